@@ -1,0 +1,14 @@
+#pragma once
+// One function per veneerprep-cli sub-command; each returns the process exit status and
+// throws on error (main turns exceptions into the one-line message on stderr).
+
+#include <string>
+#include <vector>
+
+namespace vp::cli {
+
+using CommandArgs = std::vector<std::string>;
+
+int runInfo(const CommandArgs& args);
+
+}  // namespace vp::cli

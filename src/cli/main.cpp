@@ -1,0 +1,61 @@
+// veneerprep-cli: the VeneerPrep core on the command line, no GUI.
+// This is the one place where the CLI turns errors into user messages.
+
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "args.h"
+#include "commands.h"
+#include "mesh/errors.h"
+
+namespace {
+
+struct Command {
+    const char* name;
+    const char* usage;
+    int (*run)(const vp::cli::CommandArgs&);
+};
+
+const Command kCommands[] = {
+    {"info", "info MESH [--json]", vp::cli::runInfo},
+};
+
+void printUsage(std::ostream& out) {
+    out << "usage: veneerprep-cli COMMAND ...\n";
+    for (const Command& c : kCommands) out << "  veneerprep-cli " << c.usage << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+        printUsage(argc < 2 ? std::cerr : std::cout);
+        return argc < 2 ? 2 : 0;
+    }
+    const std::string name = argv[1];
+    const std::vector<std::string> args(argv + 2, argv + argc);
+    for (const Command& c : kCommands) {
+        if (name != c.name) continue;
+        try {
+            return c.run(args);
+        } catch (const vp::cli::UsageError& e) {
+            std::cerr << "veneerprep-cli " << name << ": " << e.what() << "\nusage: veneerprep-cli "
+                      << c.usage << "\n";
+            return 2;
+        } catch (const vp::CancelledError& e) {
+            std::cerr << "veneerprep-cli " << name << ": " << e.what() << "\n";
+            return 130;
+        } catch (const std::bad_alloc&) {
+            std::cerr << "veneerprep-cli " << name << ": error: out of memory\n";
+            return 1;
+        } catch (const std::exception& e) {
+            std::cerr << "veneerprep-cli " << name << ": error: " << e.what() << "\n";
+            return 1;
+        }
+    }
+    std::cerr << "veneerprep-cli: unknown command '" << name << "'\n";
+    printUsage(std::cerr);
+    return 2;
+}

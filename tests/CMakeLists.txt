@@ -1,0 +1,16 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Every test binary sees the bundled scans and the shared data folder.
+function(vp_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    VP_DATA_DIR="${VENEERPREP_DATA_DIR}"
+    VP_SHARED_DATA_DIR="${VENEERPREP_SHARED_DATA_DIR}"
+    VP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    VP_CLI="$<TARGET_FILE:veneerprep-cli>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(mesh)
