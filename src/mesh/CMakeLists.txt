@@ -2,9 +2,12 @@ add_library(vp_mesh STATIC
   adjacency.cpp
   mesh_io.cpp
   mesh_report.cpp
+  self_intersection.cpp
   tooth_frame.cpp
   triangle_mesh.cpp
   weld.cpp
 )
 target_include_directories(vp_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vp_mesh PUBLIC Eigen3::Eigen)
+find_package(CGAL REQUIRED)
+# CGAL is used privately, in self_intersection.cpp only.
+target_link_libraries(vp_mesh PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)

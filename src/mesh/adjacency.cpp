@@ -102,6 +102,25 @@ int MeshAdjacency::oppositeFace(int f, int k) const {
     return e.face0 == f ? e.face1 : e.face0;
 }
 
+bool MeshAdjacency::isConsistentlyOriented() const {
+    for (int f = 0; f < faceCount(); ++f) {
+        for (int k = 0; k < 3; ++k) {
+            const MeshEdge& e = edges_[faceEdge(f, k)];
+            if (e.faceCount != 2 || e.face0 != f) continue;
+            // Face f runs from -> to along the edge; its neighbour must run to -> from.
+            const int from = triangles_[f][k];
+            const int to = triangles_[f][(k + 1) % 3];
+            const int g = e.face1;
+            const Triangle& t = triangles_[g];
+            bool opposite = false;
+            for (int j = 0; j < 3; ++j)
+                if (t[j] == to && t[(j + 1) % 3] == from) opposite = true;
+            if (!opposite) return false;
+        }
+    }
+    return true;
+}
+
 std::vector<std::vector<int>> MeshAdjacency::boundaryLoops() const {
     // Start vertex of each border edge in its face's orientation.
     std::vector<int> start(edges_.size(), -1);

@@ -57,6 +57,10 @@ class MeshAdjacency {
     /// True when every edge has exactly two faces (watertight and edge-manifold).
     bool isClosed() const { return boundaryEdgeCount_ == 0 && nonManifoldEdgeCount_ == 0; }
 
+    /// True when the two faces of every two-face edge traverse it in opposite directions,
+    /// i.e. all faces are oriented alike (outward or inward, checked by signedVolume).
+    bool isConsistentlyOriented() const;
+
     /// Border loops as vertex sequences, each running in the direction of its faces'
     /// orientation (so the surface lies to the left of the walk, seen from outside).
     std::vector<std::vector<int>> boundaryLoops() const;
