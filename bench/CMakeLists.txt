@@ -1,1 +1,12 @@
+find_package(CGAL REQUIRED)
 
+# Each benchmark is a plain program printing its figures next to the named peer's.
+function(vp_add_bench name)
+  add_executable(${name} ${ARGN})
+  target_compile_definitions(${name} PRIVATE
+    VP_DATA_DIR="${VENEERPREP_DATA_DIR}"
+    VP_SHARED_DATA_DIR="${VENEERPREP_SHARED_DATA_DIR}")
+endfunction()
+
+vp_add_bench(mesh_load_bench mesh_load_bench.cpp)
+target_link_libraries(mesh_load_bench PRIVATE vp_mesh CGAL::CGAL)

@@ -8,7 +8,7 @@ function(vp_add_test name)
   target_compile_definitions(${name} PRIVATE
     VP_DATA_DIR="${VENEERPREP_DATA_DIR}"
     VP_SHARED_DATA_DIR="${VENEERPREP_SHARED_DATA_DIR}"
-    VP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+    VP_TEST_DIR="${PROJECT_SOURCE_DIR}/tests"
     VP_CLI="$<TARGET_FILE:veneerprep-cli>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
