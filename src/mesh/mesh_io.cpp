@@ -553,12 +553,14 @@ std::string readFileBytes(const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw IoError(path, "no such file");
     if (std::filesystem::is_directory(path, ec)) throw IoError(path, "is a directory, not a file");
+    if (!std::filesystem::is_regular_file(path, ec)) throw IoError(path, "is not a regular file");
+    const auto size = std::filesystem::file_size(path, ec);
+    if (ec) throw IoError(path, "cannot read its size: " + ec.message());
     std::FILE* file = std::fopen(path.c_str(), "rb");
     if (!file) throw IoError(path, std::string("cannot open: ") + std::strerror(errno));
-    std::string bytes;
-    char buffer[1 << 16];
-    size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) bytes.append(buffer, n);
+    // One read of the whole file: no growth copies for a 20 MB scan.
+    std::string bytes(size, '\0');
+    bytes.resize(std::fread(bytes.data(), 1, bytes.size(), file));
     const bool failed = std::ferror(file);
     std::fclose(file);
     if (failed) throw IoError(path, "read error");
