@@ -1,5 +1,6 @@
 add_library(vp_mesh STATIC
   adjacency.cpp
+  closest_point.cpp
   mesh_io.cpp
   mesh_report.cpp
   self_intersection.cpp
