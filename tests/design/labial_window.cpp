@@ -1,0 +1,104 @@
+#include "labial_window.h"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+namespace vp::testing {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kCrownLengthMm = 10.0;
+constexpr double kInsetMm = 1.0;
+
+Vec3 point(const nlohmann::json& tooth, const char* name) {
+    const auto& p = tooth.at(name);
+    return {p.at(0).get<double>(), p.at(1).get<double>(), p.at(2).get<double>()};
+}
+
+// Labial-most surface point at proximal offset x and height h, found by a ray from outside.
+bool labialPoint(const TriangleMesh& mesh, const CrownAxes& a, double x, double h, Vec3& hit,
+                 Vec3& normal) {
+    const Vec3 origin = a.centre + x * a.proximal + h * a.incisal + 20.0 * a.labial;
+    return castRay(mesh, origin, -a.labial, hit, normal);
+}
+
+}  // namespace
+
+CrownAxes readCrownAxes(const std::string& jsonPath, const std::string& toothKey) {
+    std::ifstream in(jsonPath);
+    if (!in) throw std::runtime_error("cannot read " + jsonPath);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json& tooth = j.at(toothKey);
+    CrownAxes a;
+    a.centre = point(tooth, "c");
+    a.incisal = (point(tooth, "z") - a.centre).normalized();
+    const Vec3 labial = point(tooth, "y") - a.centre;
+    a.labial = (labial - labial.dot(a.incisal) * a.incisal).normalized();
+    a.proximal = a.labial.cross(a.incisal);
+    return a;
+}
+
+bool castRay(const TriangleMesh& mesh, const Vec3& origin, const Vec3& direction, Vec3& hit,
+             Vec3& normal) {
+    // Möller–Trumbore on every face; the nearest positive hit wins.
+    double best = 1e300;
+    for (int f = 0; f < mesh.faceCount(); ++f) {
+        const Vec3 &a = mesh.corner(f, 0), &b = mesh.corner(f, 1), &c = mesh.corner(f, 2);
+        const Vec3 e1 = b - a, e2 = c - a, pv = direction.cross(e2);
+        const double det = e1.dot(pv);
+        if (std::abs(det) < 1e-14) continue;
+        const Vec3 tv = origin - a;
+        const double u = tv.dot(pv) / det;
+        if (u < 0.0 || u > 1.0) continue;
+        const Vec3 qv = tv.cross(e1);
+        const double v = direction.dot(qv) / det;
+        if (v < 0.0 || u + v > 1.0) continue;
+        const double s = e2.dot(qv) / det;
+        if (s > 0.0 && s < best) {
+            best = s;
+            normal = e1.cross(e2).normalized();
+        }
+    }
+    if (best == 1e300) return false;
+    hit = origin + best * direction;
+    return true;
+}
+
+double lineAngleOffset(const TriangleMesh& mesh, const CrownAxes& axes, double h, int side) {
+    const double step = 0.05;
+    Vec3 hit, normal;
+    for (double x = 0.0; std::abs(x) < 10.0; x += side * step) {
+        if (!labialPoint(mesh, axes, x, h, hit, normal)) return x;
+        if (normal.dot(axes.labial) <= std::abs(normal.dot(axes.proximal))) return x;
+    }
+    return side * 10.0;
+}
+
+std::vector<Vec3> labialWindowMargin(const TriangleMesh& mesh, const CrownAxes& axes) {
+    double tip = -1e300;
+    for (const Vec3& p : mesh.positions) tip = std::max(tip, (p - axes.centre).dot(axes.incisal));
+    const double top = tip - kInsetMm, bottom = tip - kCrownLengthMm + kInsetMm;
+    std::vector<Vec3> points;
+    // A superellipse |u|^4 + |v|^4 = 1 in window coordinates: a rectangle with rounded corners,
+    // ten points at equal angles starting on the +proximal side.
+    for (int k = 0; k < 10; ++k) {
+        const double theta = 2.0 * kPi * k / 10.0;
+        const double c = std::cos(theta), s = std::sin(theta);
+        const double u = std::copysign(std::sqrt(std::abs(c)), c);
+        const double v = std::copysign(std::sqrt(std::abs(s)), s);
+        const double h = 0.5 * (top + bottom) + 0.5 * v * (top - bottom);
+        const double lo = lineAngleOffset(mesh, axes, h, -1) + kInsetMm;
+        const double hi = lineAngleOffset(mesh, axes, h, +1) - kInsetMm;
+        const double x = 0.5 * (lo + hi) + 0.5 * u * (hi - lo);
+        Vec3 hit, normal;
+        if (!labialPoint(mesh, axes, x, h, hit, normal))
+            throw std::runtime_error("no labial surface at window point " + std::to_string(k));
+        points.push_back(hit);
+    }
+    return points;
+}
+
+}  // namespace vp::testing

@@ -1,0 +1,244 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "design/closed_bspline.h"
+#include "design/margin_points.h"
+#include "design/segmentation.h"
+#include "design/tooth_surface.h"
+#include "mesh/adjacency.h"
+#include "mesh/errors.h"
+#include "mesh/mesh_io.h"
+#include "mesh/self_intersection.h"
+
+namespace vp {
+namespace {
+
+const std::string kData = VP_DATA_DIR;
+const std::string kScan11 = kData + "/incisor_cbct_openfulljaw_p26_fdi11";
+const std::string kScan21 = kData + "/incisor_cbct_openfulljaw_p26_fdi21";
+const std::string kCrown = kData + "/incisor_crown_opensurface_openfulljaw_p26_fdi11";
+
+// A flat grid in z = 0 over [0, n]² with unit cells split along one diagonal, counter-clockwise
+// seen from +z.
+TriangleMesh grid(int n) {
+    TriangleMesh m;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) m.positions.emplace_back(i, j, 0.0);
+    auto id = [n](int i, int j) { return j * (n + 1) + i; };
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            m.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+            m.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        }
+    return m;
+}
+
+std::vector<Vec3> circle(const Vec3& centre, double radius, int count) {
+    std::vector<Vec3> points;
+    for (int k = 0; k < count; ++k) {
+        const double a = 2.0 * M_PI * k / count;
+        points.push_back(centre + radius * Vec3(std::cos(a), std::sin(a), 0.0));
+    }
+    return points;
+}
+
+double loopLength(const SegmentedTooth& tooth) {
+    double length = 0.0;
+    const auto& loop = tooth.marginLoop;
+    for (size_t i = 0; i < loop.size(); ++i)
+        length +=
+            (tooth.mesh.positions[loop[(i + 1) % loop.size()]] - tooth.mesh.positions[loop[i]])
+                .norm();
+    return length;
+}
+
+// Checks everything the cut must keep: same surface, manifold, oriented, a closed margin along
+// edges with the preparation area on its left, labels that add up.
+void expectValidSegmentation(const ToothSurface& surface, const SegmentedTooth& tooth) {
+    const TriangleMesh& in = surface.mesh();
+    const TriangleMesh& out = tooth.mesh;
+    ASSERT_EQ(tooth.faceLabels.size(), out.triangles.size());
+    ASSERT_EQ(tooth.parentFace.size(), out.triangles.size());
+    ASSERT_EQ(tooth.inputVertexCount, in.vertexCount());
+    for (int v = 0; v < in.vertexCount(); ++v) ASSERT_EQ(out.positions[v], in.positions[v]);
+    // Same surface: every vertex on the input (new ones on their parent faces), same area.
+    double worst = 0.0;
+    for (int v = in.vertexCount(); v < out.vertexCount(); ++v)
+        worst = std::max(worst, surface.closestPoints().closest(out.positions[v]).distance);
+    EXPECT_LE(worst, 1e-9);
+    EXPECT_NEAR(surfaceArea(out), surfaceArea(in), 1e-9 * surfaceArea(in));
+    for (int f = 0; f < out.faceCount(); ++f) {
+        // Each face lies in its parent and faces the same way.
+        const Vec3 n = faceNormalScaled(out, f);
+        ASSERT_GT(n.dot(surface.faceNormal(tooth.parentFace[f])), 0.0) << "face " << f;
+    }
+    // Manifold and consistently oriented, with the input's border.
+    const MeshAdjacency a(out), ain(in);
+    EXPECT_EQ(a.nonManifoldEdgeCount(), 0);
+    EXPECT_EQ(a.boundaryLoops().size(), ain.boundaryLoops().size());
+    EXPECT_TRUE(a.isConsistentlyOriented());
+    EXPECT_EQ(degenerateFaceCount(out), 0);
+    // The margin: closed, simple, along edges, preparation area on its left.
+    const auto& loop = tooth.marginLoop;
+    ASSERT_GE(loop.size(), 3u);
+    EXPECT_EQ(std::set<int>(loop.begin(), loop.end()).size(), loop.size());
+    std::map<std::pair<int, int>, int> faceRunning;  // directed edge → face
+    for (int f = 0; f < out.faceCount(); ++f)
+        for (int k = 0; k < 3; ++k)
+            faceRunning[{out.triangles[f][k], out.triangles[f][(k + 1) % 3]}] = f;
+    for (size_t i = 0; i < loop.size(); ++i) {
+        const int u = loop[i], w = loop[(i + 1) % loop.size()];
+        ASSERT_TRUE(faceRunning.count({u, w})) << "margin edge " << i << " is not a mesh edge";
+        const int left = faceRunning[std::make_pair(u, w)];
+        EXPECT_EQ(tooth.faceLabels[left], 1);
+        const auto right = faceRunning.find(std::make_pair(w, u));
+        if (right != faceRunning.end()) {
+            EXPECT_EQ(tooth.faceLabels[right->second], 0);
+        }
+        EXPECT_LE(surface.closestPoints().closest(out.positions[u]).distance, 1e-6);
+    }
+    // Labels are constant across every non-margin edge.
+    std::set<std::pair<int, int>> marginEdges;
+    for (size_t i = 0; i < loop.size(); ++i) {
+        const int u = loop[i], w = loop[(i + 1) % loop.size()];
+        marginEdges.insert({std::min(u, w), std::max(u, w)});
+    }
+    for (const auto& [edge, f] : faceRunning) {
+        const auto twin = faceRunning.find({edge.second, edge.first});
+        if (twin == faceRunning.end()) continue;
+        if (marginEdges.count(
+                {std::min(edge.first, edge.second), std::max(edge.first, edge.second)}))
+            continue;
+        ASSERT_EQ(tooth.faceLabels[f], tooth.faceLabels[twin->second]);
+    }
+    const double prep = labelledArea(tooth, 1), other = labelledArea(tooth, 0);
+    EXPECT_GT(prep, 0.0);
+    EXPECT_GT(other, 0.0);
+    EXPECT_NEAR(prep + other, surfaceArea(in), 1e-9 * surfaceArea(in));
+}
+
+TEST(Segmentation, CircleOnAFlatGridCutsExactlyTheLoopsPolygon) {
+    const ToothSurface surface(grid(12));
+    const SegmentedTooth tooth = segmentTooth(surface, circle({6.3, 5.8, 0.0}, 3.2, 9));
+    expectValidSegmentation(surface, tooth);
+    // On a plane the preparation area is the polygon of the margin loop (shoelace formula) and
+    // the loop runs counter-clockwise around it.
+    double shoelace = 0.0;
+    const auto& loop = tooth.marginLoop;
+    for (size_t i = 0; i < loop.size(); ++i) {
+        const Vec3 &p = tooth.mesh.positions[loop[i]],
+                   &q = tooth.mesh.positions[loop[(i + 1) % loop.size()]];
+        shoelace += 0.5 * (p.x() * q.y() - q.x() * p.y());
+    }
+    EXPECT_NEAR(labelledArea(tooth, 1), shoelace, 1e-9);
+    EXPECT_NEAR(shoelace, M_PI * 3.2 * 3.2, 0.02 * M_PI * 3.2 * 3.2);
+    // Every margin vertex lies on the plane and within the circle's band.
+    for (int v : loop) {
+        EXPECT_EQ(tooth.mesh.positions[v].z(), 0.0);
+        EXPECT_NEAR((tooth.mesh.positions[v] - Vec3(6.3, 5.8, 0)).norm(), 3.2, 0.05);
+    }
+}
+
+// Distance from p to the margin loop's polyline.
+double distanceToLoop(const SegmentedTooth& tooth, const Vec3& p) {
+    double best = 1e300;
+    const auto& loop = tooth.marginLoop;
+    for (size_t i = 0; i < loop.size(); ++i) {
+        const Vec3 &a = tooth.mesh.positions[loop[i]],
+                   &b = tooth.mesh.positions[loop[(i + 1) % loop.size()]];
+        const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+        best = std::min(best, (a + t * (b - a) - p).norm());
+    }
+    return best;
+}
+
+int vertexAt(int n, int i, int j) {
+    return j * (n + 1) + i;
+}
+
+TEST(Segmentation, MarginThroughVerticesAndEdgeMidpoints) {
+    const ToothSurface surface(grid(10));
+    // Points on grid vertices and on edge midpoints: the first sample is point 0, on vertex
+    // (3, 3), which the loop must use as it is; the loop passes close to every point.
+    const std::vector<Vec3> points = {{3, 3, 0}, {5, 2.5, 0}, {7, 3, 0}, {7.5, 5, 0},
+                                      {7, 7, 0}, {5, 7.5, 0}, {3, 7, 0}, {2.5, 5, 0}};
+    const SegmentedTooth tooth = segmentTooth(surface, points);
+    expectValidSegmentation(surface, tooth);
+    const std::set<int> loop(tooth.marginLoop.begin(), tooth.marginLoop.end());
+    EXPECT_TRUE(loop.count(vertexAt(10, 3, 3)));
+    for (const Vec3& p : points) EXPECT_LE(distanceToLoop(tooth, p), 0.01);
+}
+
+// The smallest height of any face of the mesh, mm.
+double smallestHeight(const TriangleMesh& mesh) {
+    double smallest = 1e300;
+    for (int f = 0; f < mesh.faceCount(); ++f) {
+        const double twiceArea = faceNormalScaled(mesh, f).norm();
+        for (int k = 0; k < 3; ++k)
+            smallest = std::min(
+                smallest, twiceArea / (mesh.corner(f, (k + 1) % 3) - mesh.corner(f, k)).norm());
+    }
+    return smallest;
+}
+
+TEST(Segmentation, SnapsNearVerticesInsteadOfMakingSlivers) {
+    const ToothSurface surface(grid(10));
+    // Points 1 µm off grid vertices: without snapping the cut leaves slivers there.
+    std::vector<Vec3> points = circle({5, 5, 0}, 3.0, 4);
+    for (Vec3& p : points) p = p.array().round().matrix() + Vec3(0.001, -0.0007, 0);
+    SegmentationOptions snapping, exact;
+    snapping.snapToleranceMm = 0.005;
+    exact.snapToleranceMm = 0.0;
+    const SegmentedTooth slivers = segmentTooth(surface, points, exact);
+    expectValidSegmentation(surface, slivers);
+    EXPECT_LT(smallestHeight(slivers.mesh), 0.1 * snapping.snapToleranceMm);
+
+    const SegmentedTooth tooth = segmentTooth(surface, points, snapping);
+    expectValidSegmentation(surface, tooth);
+    EXPECT_TRUE(
+        std::set<int>(tooth.marginLoop.begin(), tooth.marginLoop.end()).count(vertexAt(10, 8, 5)));
+    EXPECT_GE(smallestHeight(tooth.mesh), 0.5 * snapping.snapToleranceMm);
+    EXPECT_NEAR(labelledArea(tooth, 1), labelledArea(slivers, 1), 0.005 * loopLength(tooth));
+}
+
+class RealScan : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(RealScan, LabialWindowMarginSegmentsTheTooth) {
+    const std::string base = GetParam();
+    const ToothSurface surface(readMesh(base + ".stl"));
+    const std::vector<Vec3> points = readMarginPoints(base + ".margin.csv");
+    const SegmentedTooth tooth = segmentTooth(surface, points);
+    expectValidSegmentation(surface, tooth);
+    // The preparation area is the labial window: smaller than the rest, a few tens of mm².
+    const double prep = labelledArea(tooth, 1);
+    EXPECT_GT(prep, 15.0);
+    EXPECT_LT(prep, 60.0);
+    // Its length agrees with the B-spline's projection onto the surface (densely sampled).
+    const ClosedCubicBSpline curve(points);
+    const std::vector<double> t = curve.arcLengthParameters(4000);
+    double projected = 0.0;
+    Vec3 previous = surface.closestPoints().closest(curve.position(t.back())).point;
+    for (double u : t) {
+        const Vec3 p = surface.closestPoints().closest(curve.position(u)).point;
+        projected += (p - previous).norm();
+        previous = p;
+    }
+    EXPECT_NEAR(loopLength(tooth), projected, 0.02 * projected);
+    // No new self-intersections.
+    EXPECT_EQ(selfIntersectingFacePairs(tooth.mesh).size(),
+              selfIntersectingFacePairs(surface.mesh()).size());
+}
+
+INSTANTIATE_TEST_SUITE_P(BundledScans, RealScan, ::testing::Values(kScan11, kScan21, kCrown),
+                         [](const auto& info) {
+                             return std::string(info.index == 0   ? "Incisor11"
+                                                : info.index == 1 ? "Incisor21"
+                                                                  : "OpenCrown");
+                         });
+
+}  // namespace
+}  // namespace vp
