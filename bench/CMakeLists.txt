@@ -10,3 +10,8 @@ endfunction()
 
 vp_add_bench(mesh_load_bench mesh_load_bench.cpp)
 target_link_libraries(mesh_load_bench PRIVATE vp_mesh CGAL::CGAL)
+# Closest-point throughput against CGAL's AABB tree (CGAL in this one TU).
+add_executable(bench_closest_point closest_point_bench.cpp)
+target_link_libraries(bench_closest_point PRIVATE vp_mesh CGAL::CGAL)
+target_compile_definitions(bench_closest_point PRIVATE
+  VENEERPREP_SHARED_DATA_DIR="${VENEERPREP_SHARED_DATA_DIR}")

@@ -15,3 +15,4 @@ endfunction()
 
 add_subdirectory(mesh)
 add_subdirectory(cli)
+add_subdirectory(design)
