@@ -14,3 +14,4 @@ function(vp_add_test name)
 endfunction()
 
 add_subdirectory(mesh)
+add_subdirectory(trajectory)
