@@ -1,9 +1,13 @@
+find_package(nlohmann_json 3 REQUIRED)
+
 add_library(vp_trajectory STATIC
   bspline_basis.cpp
+  calibration.cpp
   curve_fitting.cpp
   nurbs_curve.cpp
   nurbs_surface.cpp
+  rigid_registration.cpp
   surface_fitting.cpp
 )
 target_include_directories(vp_trajectory PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vp_trajectory PUBLIC vp_mesh Eigen3::Eigen)
+target_link_libraries(vp_trajectory PUBLIC vp_mesh Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)

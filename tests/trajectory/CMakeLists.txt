@@ -4,5 +4,6 @@ vp_add_test(test_trajectory
   test_nurbs_surface.cpp
   test_curve_fitting.cpp
   test_surface_fitting.cpp
+  test_registration.cpp
 )
 target_link_libraries(test_trajectory PRIVATE vp_trajectory)
