@@ -1,8 +1,10 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(veneerprep-cli
+  accuracy_command.cpp
   args.cpp
   info_command.cpp
   main.cpp
 )
 target_link_libraries(veneerprep-cli PRIVATE vp_mesh nlohmann_json::nlohmann_json)
+target_link_libraries(veneerprep-cli PRIVATE vp_trajectory)

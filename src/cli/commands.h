@@ -10,5 +10,6 @@ namespace vp::cli {
 using CommandArgs = std::vector<std::string>;
 
 int runInfo(const CommandArgs& args);
+int runAccuracy(const CommandArgs& args);
 
 }  // namespace vp::cli

@@ -20,6 +20,9 @@ struct Command {
 
 const Command kCommands[] = {
     {"info", "info MESH [--json]", vp::cli::runInfo},
+    {"accuracy",
+     "accuracy --theoretical FEATURES.csv --measured MEAS.csv [--confidence 0.95] [--json]",
+     vp::cli::runAccuracy},
 };
 
 void printUsage(std::ostream& out) {

@@ -1,13 +1,16 @@
 find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost REQUIRED)
 
 add_library(vp_trajectory STATIC
+  accuracy.cpp
   bspline_basis.cpp
   calibration.cpp
   curve_fitting.cpp
   nurbs_curve.cpp
   nurbs_surface.cpp
+  point_table.cpp
   rigid_registration.cpp
   surface_fitting.cpp
 )
 target_include_directories(vp_trajectory PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vp_trajectory PUBLIC vp_mesh Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(vp_trajectory PUBLIC vp_mesh Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json Boost::headers)

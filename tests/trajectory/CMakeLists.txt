@@ -5,5 +5,8 @@ vp_add_test(test_trajectory
   test_curve_fitting.cpp
   test_surface_fitting.cpp
   test_registration.cpp
+  test_accuracy.cpp
 )
-target_link_libraries(test_trajectory PRIVATE vp_trajectory)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(test_trajectory PRIVATE vp_trajectory nlohmann_json::nlohmann_json)
+add_dependencies(test_trajectory veneerprep-cli)
