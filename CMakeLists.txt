@@ -33,6 +33,7 @@ get_filename_component(VENEERPREP_SHARED_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/..
 
 add_subdirectory(src/mesh)
 add_subdirectory(src/design)
+add_subdirectory(src/trajectory)
 add_subdirectory(src/cli)
 
 if(VENEERPREP_BUILD_TESTS)
