@@ -32,6 +32,7 @@ set(VENEERPREP_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/data)
 get_filename_component(VENEERPREP_SHARED_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared/data ABSOLUTE)
 
 add_subdirectory(src/mesh)
+add_subdirectory(src/robot)
 add_subdirectory(src/cli)
 
 if(VENEERPREP_BUILD_TESTS)

@@ -1,0 +1,406 @@
+#include "job_runner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "errors.h"
+
+namespace vp::robot {
+
+namespace {
+
+// A pose within this distance of a planned point counts as having reached it (GetPose is
+// float32: ~2e-5 mm at 300 mm from the base).
+constexpr double kOnPathMm = 0.02;
+constexpr double kWatchdogMarginS = 1.0;
+
+double dist(const Pose& a, const Pose& b) {
+    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                     (a.z - b.z) * (a.z - b.z));
+}
+
+double distToSegment(const Pose& q, const Pose& a, const Pose& b) {
+    const double ab[3] = {b.x - a.x, b.y - a.y, b.z - a.z};
+    const double aq[3] = {q.x - a.x, q.y - a.y, q.z - a.z};
+    const double len2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+    double t = len2 > 0 ? (ab[0] * aq[0] + ab[1] * aq[1] + ab[2] * aq[2]) / len2 : 0;
+    t = std::clamp(t, 0.0, 1.0);
+    const Pose p{a.x + t * ab[0], a.y + t * ab[1], a.z + t * ab[2], 0};
+    return dist(q, p);
+}
+
+std::string poseText(const Pose& p) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(3) << "(" << p.x << ", " << p.y << ", " << p.z << ") mm";
+    return s.str();
+}
+
+// One queued step of a layer: a speed change, a move (planned, or added by the driver with
+// move = -1), the spindle, or a dwell.
+struct Step {
+    enum Kind { Speed, Move, SpindleOn, SpindleOff, Dwell } kind = Move;
+    Pose target;
+    double value = 0;  // speed mm/s or dwell s
+    long move = -1;
+    int cost() const { return kind == SpindleOn || kind == SpindleOff ? 2 : 1; }
+};
+
+class LayerStream {
+  public:
+    LayerStream(Magician& robot, const CheckedJob& job, int layer, JobReport& report,
+                const ProgressCallback& progress)
+        : robot_(robot),
+          job_(job),
+          layer_(job.layers[layer]),
+          layerPos_(layer),
+          report_(report),
+          progress_(progress),
+          opt_(robot.options()) {}
+
+    /// Streams from `first`; with `entry`, re-enters the cut at that pose first.
+    /// \return true when the whole layer executed.
+    bool run(size_t first, const std::optional<Pose>& entry);
+
+  private:
+    void plan(size_t first, const std::optional<Pose>& entry);
+    void addSpeed(double v);
+    void send(Step& s);
+    void poll();
+    double expectedSeconds(const Step& s) const;
+    void stop(StopReason reason, const std::string& why);
+    void linkLost(const std::string& why);
+    void locate(const Pose& q);
+
+    Magician& robot_;
+    const CheckedJob& job_;
+    const CheckedLayer& layer_;
+    int layerPos_;
+    JobReport& report_;
+    const ProgressCallback& progress_;
+    const DriverOptions& opt_;
+    std::vector<Step> steps_;
+    std::vector<uint64_t> index_;  // last firmware index of each sent step
+    size_t sent_ = 0, done_ = 0;
+    uint64_t executed_ = 0;
+    uint64_t left_ = 0;
+    double lastPoll_ = -1e300, lastAdvance_ = 0;
+    double speed_ = -1;
+    size_t first_ = 0;
+    std::optional<Pose> entry_;
+    long lastMove_ = -1;  // last planned move executed in this run
+};
+
+void LayerStream::addSpeed(double v) {
+    if (v == speed_) return;
+    Step s;
+    s.kind = Step::Speed;
+    s.value = v;
+    steps_.push_back(s);
+    speed_ = v;
+}
+
+void LayerStream::plan(size_t first, const std::optional<Pose>& entry) {
+    const auto& moves = layer_.moves;
+    const Pose start = robot_.state().pose;
+    const double transit = std::min(opt_.transitSpeedMmS, moves.front().speedMmS * 4);
+    auto move = [&](const Pose& p, long m) {
+        Step s;
+        s.kind = Step::Move;
+        s.target = p;
+        s.value = speed_;
+        s.move = m;
+        steps_.push_back(s);
+    };
+    auto spindleOn = [&] {
+        Step on;
+        on.kind = Step::SpindleOn;
+        steps_.push_back(on);
+        Step dwell;
+        dwell.kind = Step::Dwell;
+        dwell.value = opt_.spindleSpinUpS;
+        steps_.push_back(dwell);
+    };
+    if (!entry) {
+        checkExtraMove(start, moves[first].target, job_, false, "the transit");
+        addSpeed(transit);
+        move(moves[first].target, long(first));
+        spindleOn();
+        ++first;
+    } else {
+        Pose above = *entry;
+        above.z = std::max(entry->z, job_.envelope.max[2]);
+        checkExtraMove(start, above, job_, false, "the transit above the stop position");
+        checkExtraMove(above, *entry, job_, true, "the re-entry");
+        addSpeed(transit);
+        move(above, -1);
+        spindleOn();
+        addSpeed(moves[first].speedMmS);
+        move(*entry, -1);
+    }
+    for (size_t i = first; i < moves.size(); ++i) {
+        addSpeed(moves[i].speedMmS);
+        move(moves[i].target, long(i));
+    }
+    Step off;
+    off.kind = Step::SpindleOff;
+    steps_.push_back(off);
+}
+
+void LayerStream::send(Step& s) {
+    uint64_t idx = 0;
+    switch (s.kind) {
+        case Step::Speed: idx = robot_.queueCartesianSpeed(s.value); break;
+        case Step::Move: idx = robot_.queueMove(s.target); break;
+        case Step::SpindleOn: idx = robot_.queueSpindle(true); break;
+        case Step::SpindleOff: idx = robot_.queueSpindle(false); break;
+        case Step::Dwell: idx = robot_.queueWait(s.value); break;
+    }
+    index_.push_back(idx);
+    if (s.move >= 0) {
+        ++report_.pointsSent;
+        report_.sent.push_back(SentMove{layer_.layer, size_t(s.move), idx});
+    }
+    ++sent_;
+    left_ -= std::min<uint64_t>(left_, s.cost());
+    const uint64_t inFlight = robot_.lastQueuedIndex() - executed_;
+    report_.maxInFlight = std::max<size_t>(report_.maxInFlight, inFlight);
+}
+
+double LayerStream::expectedSeconds(const Step& s) const {
+    if (s.kind == Step::Dwell) return s.value;
+    if (s.kind != Step::Move) return 0;
+    const size_t i = size_t(&s - steps_.data());
+    Pose from = s.target;
+    for (size_t k = i; k-- > 0;)
+        if (steps_[k].kind == Step::Move) {
+            from = steps_[k].target;
+            break;
+        }
+    const double v = std::max(1.0, s.value);
+    return dist(from, s.target) / v + v / opt_.accelerationMmS2;
+}
+
+void LayerStream::poll() {
+    const uint64_t executed = robot_.executedIndex();
+    left_ = robot_.leftSpace();
+    const protocol::AlarmSet alarms = robot_.alarms();
+    const double now = robot_.link().now();
+    lastPoll_ = now;
+    if (executed != executed_) lastAdvance_ = now;
+    executed_ = executed;
+    const size_t before = done_;
+    while (done_ < sent_ && index_[done_] <= executed_) {
+        if (steps_[done_].move >= 0) {
+            ++report_.pointsExecuted;
+            lastMove_ = steps_[done_].move;
+            report_.lastLayer = layer_.layer;
+            report_.lastExecutedMove = lastMove_;
+        }
+        ++done_;
+    }
+    if (done_ == sent_ && sent_ < steps_.size()) ++report_.hostStalls;
+    if (alarms.anyActive()) {
+        std::string names;
+        for (uint8_t c : alarms.codes()) {
+            if (c == protocol::alarm::kReset) continue;
+            report_.alarms.push_back(c);
+            names += (names.empty() ? "" : ", ") + protocol::alarm::name(c);
+        }
+        stop(StopReason::Alarm, "the robot raised " + names);
+        return;
+    }
+    if (progress_ && done_ != before) {
+        Progress p;
+        p.layer = layerPos_ + 1;
+        p.layerCount = int(job_.layers.size());
+        p.pointsTotal = layer_.moves.size();
+        p.pointsDone = lastMove_ >= 0 ? size_t(lastMove_ + 1) : first_;
+        if (!progress_(p)) robot_.requestStop();
+    }
+    if (done_ < sent_) {
+        const double allowed = 2 * expectedSeconds(steps_[done_]) + kWatchdogMarginS;
+        if (now - lastAdvance_ > allowed) {
+            std::ostringstream m;
+            m << "the robot stopped executing: queued index " << executed_ + 1
+              << " has not finished after " << std::fixed << std::setprecision(1)
+              << now - lastAdvance_ << " s";
+            stop(StopReason::RobotStalled, m.str());
+        }
+    }
+}
+
+void LayerStream::locate(const Pose& q) {
+    const auto& moves = layer_.moves;
+    ResumePoint r;
+    r.layer = layerPos_;
+    const long j = lastMove_;
+    if (j < 0) {
+        // No planned point reached in this run: begin again as this run began.
+        r.nextMove = first_;
+        r.position = entry_ ? *entry_ : moves[first_].target;
+        report_.resume = r;
+        return;
+    }
+    const Pose& pj = moves[j].target;
+    if (dist(q, pj) <= kOnPathMm) {
+        if (size_t(j) + 1 == moves.size()) return;  // the layer's last point: nothing left
+        r.nextMove = size_t(j) + 1;
+        r.position = pj;
+    } else if (j >= 1 && distToSegment(q, moves[j - 1].target, pj) <= kOnPathMm) {
+        // ForceStop aborted the move to point j and the firmware counted it finished: the
+        // rest of that segment must still be cut.
+        --report_.pointsExecuted;
+        report_.lastExecutedMove = j - 1;
+        r.nextMove = size_t(j);
+        r.position = q;
+    } else if (size_t(j) + 1 < moves.size() &&
+               distToSegment(q, pj, moves[j + 1].target) <= kOnPathMm) {
+        r.nextMove = size_t(j) + 1;
+        r.position = q;
+    } else {
+        report_.message += "; the arm stopped at " + poseText(q) +
+                           ", off the planned path near point " + std::to_string(j + 1) +
+                           ": resume refused";
+        return;
+    }
+    report_.resume = r;
+}
+
+void LayerStream::stop(StopReason reason, const std::string& why) {
+    report_.reason = reason;
+    report_.message = why;
+    robot_.forceStop();
+    executed_ = robot_.executedIndex();
+    lastPoll_ = -1e300;
+    // Count what the firmware reports as finished, then check it against where the arm is.
+    while (done_ < sent_ && index_[done_] <= executed_) {
+        if (steps_[done_].move >= 0) {
+            ++report_.pointsExecuted;
+            lastMove_ = steps_[done_].move;
+            report_.lastLayer = layer_.layer;
+            report_.lastExecutedMove = lastMove_;
+        }
+        ++done_;
+    }
+    const Pose q = robot_.state().pose;
+    robot_.clearQueue();
+    robot_.spindleOffNow();
+    locate(q);
+}
+
+void LayerStream::linkLost(const std::string& why) {
+    if (!robot_.reconnect()) {
+        report_.reason = StopReason::LinkLost;
+        report_.robotStopped = false;
+        report_.message = why + "; the device did not come back after " +
+                          std::to_string(opt_.reconnectAttempts) +
+                          " reconnection attempts: the robot may still run its queued moves "
+                          "with the spindle on";
+        return;
+    }
+    try {
+        stop(StopReason::LinkLost, why);
+        report_.message += "; reconnected, robot stopped, spindle off";
+    } catch (const RobotError& e) {
+        report_.robotStopped = false;
+        report_.resume.reset();
+        report_.message = why + "; reconnected but the stop sequence failed: " + e.what();
+    }
+}
+
+bool LayerStream::run(size_t first, const std::optional<Pose>& entry) {
+    first_ = first;
+    entry_ = entry;
+    plan(first, entry);  // may throw SafetyError: nothing of this layer has been sent
+    try {
+        left_ = robot_.leftSpace();
+        if (left_ < 4) throw RobotError("the robot's queue has only " + std::to_string(left_) +
+                                        " free entries");
+        const uint64_t window = std::min<uint64_t>(uint64_t(opt_.maxInFlight), left_ - 1);
+        executed_ = robot_.executedIndex();
+        lastAdvance_ = robot_.link().now();
+        for (;;) {
+            if (robot_.stopRequested()) {
+                stop(StopReason::Stopped, "stopped on request");
+                return false;
+            }
+            const double now = robot_.link().now();
+            if (sent_ < steps_.size()) {
+                const int cost = steps_[sent_].cost();
+                const uint64_t inFlight = robot_.lastQueuedIndex() - executed_;
+                if (inFlight + cost <= window && left_ >= uint64_t(cost) + 1) {
+                    if (done_ == sent_) lastAdvance_ = now;  // the queue was idle
+                    send(steps_[sent_]);
+                    if (now - lastPoll_ < opt_.pollIntervalS) continue;
+                } else {
+                    robot_.link().sleep(std::max(0.0, lastPoll_ + opt_.pollIntervalS - now));
+                }
+            } else if (done_ == steps_.size()) {
+                break;
+            } else {
+                robot_.link().sleep(std::max(0.0, lastPoll_ + opt_.pollIntervalS - now));
+            }
+            poll();
+            if (report_.reason != StopReason::Completed) return false;
+        }
+    } catch (const LinkError& e) {
+        linkLost(e.what());
+        return false;
+    } catch (const ProtocolError& e) {
+        linkLost(e.what());
+        return false;
+    }
+    const Pose end = robot_.state().pose;
+    report_.endPoseErrorMm = std::max(report_.endPoseErrorMm, dist(end, layer_.moves.back().target));
+    return true;
+}
+
+JobReport runFrom(Magician& robot, const CheckedJob& job, const ResumePoint* from,
+                  const ProgressCallback& progress) {
+    JobReport report;
+    const double t0 = robot.link().now();
+    robot.clearStopRequest();
+    const int firstLayer = from ? from->layer : 0;
+    for (int l = firstLayer; l < int(job.layers.size()); ++l) {
+        LayerStream stream(robot, job, l, report, progress);
+        const bool resumeHere = from && l == from->layer && from->nextMove > 0;
+        const bool done = resumeHere
+                              ? stream.run(from->nextMove, from->position)
+                              : stream.run(0, std::nullopt);
+        if (!done) break;
+    }
+    report.seconds = robot.link().now() - t0;
+    return report;
+}
+
+}  // namespace
+
+const char* stopReasonName(StopReason r) {
+    switch (r) {
+        case StopReason::Completed: return "completed";
+        case StopReason::Stopped: return "stopped";
+        case StopReason::Alarm: return "alarm";
+        case StopReason::LinkLost: return "link lost";
+        case StopReason::RobotStalled: return "robot stalled";
+    }
+    return "stopped";
+}
+
+JobReport runJob(Magician& robot, const CheckedJob& job, const ProgressCallback& progress) {
+    return runFrom(robot, job, nullptr, progress);
+}
+
+JobReport resumeJob(Magician& robot, const CheckedJob& job, const ResumePoint& from,
+                    const ProgressCallback& progress) {
+    if (from.layer < 0 || from.layer >= int(job.layers.size()) ||
+        from.nextMove >= job.layers[from.layer].moves.size())
+        throw SafetyError("resume point outside the job (layer " + std::to_string(from.layer + 1) +
+                          ", point " + std::to_string(from.nextMove + 1) + ")");
+    robot.clearAlarms();
+    robot.home();
+    return runFrom(robot, job, &from, progress);
+}
+
+}  // namespace vp::robot

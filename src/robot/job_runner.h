@@ -1,0 +1,79 @@
+#pragma once
+// Streams checked layers to the robot (safety_gate.h) and keeps track of where it is.
+//
+// Per layer: the Cartesian speed of the first pass, a straight transit from where the arm
+// stands to the first point (checked before it is sent), the spindle on with its spin-up
+// dwell, every planned point as a MOVL (a speed change queued wherever the pass speed
+// changes), the spindle off. Flow control keeps the robot's queue fed but never overfull:
+// at most min(maxInFlight, free space read at the start - 1) commands not yet executed, and
+// never more than the free space last read; the executed index, the free space and the
+// alarms are polled every pollIntervalS. An alarm, a stop request, a robot that stops
+// executing, or a lost link ends the layer with the stop sequence: force-stop, read the
+// executed index and the pose, clear the queue, spindle off; the report then says the last
+// executed point and where to resume. resumeJob continues from there after a reconnection:
+// clear alarms, home, transit above the stop position (at the envelope's top), spindle on,
+// straight down into the cut, and on with the next point, nothing skipped or repeated.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "magician.h"
+#include "safety_gate.h"
+
+namespace vp::robot {
+
+struct Progress {
+    int layer = 0;        ///< 1-based
+    int layerCount = 0;
+    size_t pointsDone = 0, pointsTotal = 0;  ///< within the layer
+};
+/// Called on every poll that saw progress; return false to stop the job (emergency stop).
+using ProgressCallback = std::function<bool(const Progress&)>;
+
+enum class StopReason { Completed, Stopped, Alarm, LinkLost, RobotStalled };
+const char* stopReasonName(StopReason r);
+
+/// Where a stopped job continues: layer index (into CheckedJob::layers), the next move to
+/// send, and the pose to re-enter the cut at (on the planned path).
+struct ResumePoint {
+    int layer = 0;
+    size_t nextMove = 0;
+    Pose position;
+};
+
+/// One planned point sent, and the queue index the firmware gave it.
+struct SentMove {
+    int layer = 0;
+    size_t move = 0;
+    uint64_t index = 0;
+};
+
+struct JobReport {
+    StopReason reason = StopReason::Completed;
+    std::string message;
+    size_t pointsSent = 0, pointsExecuted = 0;
+    std::vector<uint8_t> alarms;  ///< alarm codes seen (reset bit excluded)
+    double seconds = 0;           ///< on the link's clock
+    /// The last point known to be executed: layer index and move, -1 for none.
+    int lastLayer = -1;
+    long lastExecutedMove = -1;
+    bool robotStopped = true;   ///< false when the link never came back (robot state unknown)
+    std::optional<ResumePoint> resume;
+    std::vector<SentMove> sent;
+    size_t maxInFlight = 0;
+    size_t hostStalls = 0;         ///< polls that found the queue empty with points left to send
+    double endPoseErrorMm = 0;     ///< GetPose vs the last point, at the end of each layer (max)
+};
+
+/// Runs every layer of the checked job. The driver must be connected (and homed).
+JobReport runJob(Magician& robot, const CheckedJob& job, const ProgressCallback& progress = {});
+
+/// Continues a stopped job at `from` (JobReport::resume). The driver must be connected again
+/// (Magician::connect after reconnect); this clears alarms and homes first.
+/// \throw SafetyError when the re-entry moves would leave the workspace or the envelope.
+JobReport resumeJob(Magician& robot, const CheckedJob& job, const ResumePoint& from,
+                    const ProgressCallback& progress = {});
+
+}  // namespace vp::robot

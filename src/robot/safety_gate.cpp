@@ -1,0 +1,102 @@
+#include "safety_gate.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "errors.h"
+
+namespace vp::robot {
+
+namespace {
+
+std::string where(int layer, const CheckedMove& m) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(3) << "layer " << layer + 1 << ", pass " << m.pass + 1
+      << " (" << passKindName(m.kind) << "), point " << m.point + 1 << " (" << m.target.x << ", "
+      << m.target.y << ", " << m.target.z << ") mm";
+    return s.str();
+}
+
+std::string boxText(const Envelope& e) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(3) << "(" << e.min[0] << ", " << e.min[1] << ", "
+      << e.min[2] << ")..(" << e.max[0] << ", " << e.max[1] << ", " << e.max[2] << ") mm";
+    return s.str();
+}
+
+}  // namespace
+
+size_t CheckedJob::points() const {
+    size_t n = 0;
+    for (const CheckedLayer& l : layers) n += l.moves.size();
+    return n;
+}
+
+CheckedJob checkJob(const Job& job, const SafetyLimits& limits, std::optional<int> onlyLayer) {
+    if (job.frame != "robot" && !limits.allowModelFrame)
+        throw SafetyError("the trajectory is in the \"" + job.frame +
+                          "\" frame, not the robot's: calibrate it first (plan --calibration) "
+                          "or pass the explicit option to send it anyway");
+    if (!(limits.maxSpeedMmS > 0)) throw SafetyError("the speed cap must be positive");
+    if (onlyLayer && (*onlyLayer < 0 || *onlyLayer >= int(job.layers.size())))
+        throw SafetyError("layer " + std::to_string(*onlyLayer + 1) + " does not exist (the job has " +
+                          std::to_string(job.layers.size()) + ")");
+    CheckedJob out;
+    out.envelope = job.envelope;
+    out.arm = limits.arm;
+    out.pathCheckStepMm = limits.pathCheckStepMm;
+    for (int l = 0; l < int(job.layers.size()); ++l) {
+        if (onlyLayer && l != *onlyLayer) continue;
+        CheckedLayer layer;
+        layer.layer = l;
+        layer.depthMm = job.layers[l].depthMm;
+        const auto& passes = job.layers[l].passes;
+        for (int p = 0; p < int(passes.size()); ++p) {
+            const Pass& pass = passes[p];
+            if (!(pass.speedMmS > 0) || !std::isfinite(pass.speedMmS))
+                throw SafetyError("layer " + std::to_string(l + 1) + ", pass " +
+                                  std::to_string(p + 1) + ": speed " +
+                                  std::to_string(pass.speedMmS) + " mm/s is not positive");
+            const double speed = std::min(pass.speedMmS, limits.maxSpeedMmS);
+            if (speed < pass.speedMmS) ++out.cappedPasses;
+            for (int k = 0; k < int(pass.points.size()); ++k) {
+                const auto& q = pass.points[k];
+                CheckedMove m;
+                m.target = Pose{q[0], q[1], q[2], limits.toolR};
+                m.speedMmS = speed;
+                m.kind = pass.kind;
+                m.pass = p;
+                m.point = k;
+                if (!job.envelope.contains(q))
+                    throw SafetyError(where(l, m) + " lies outside the allowed envelope " +
+                                      boxText(job.envelope));
+                const Reach r = checkReach(m.target, limits.arm);
+                if (!r.ok()) throw SafetyError(where(l, m) + " is unreachable: " + r.reason());
+                if (!layer.moves.empty()) {
+                    const SegmentReach s = checkSegment(layer.moves.back().target, m.target,
+                                                        limits.arm, limits.pathCheckStepMm);
+                    if (!s.reach.ok())
+                        throw SafetyError("the straight move to " + where(l, m) +
+                                          " leaves the workspace: " + s.reach.reason());
+                }
+                layer.moves.push_back(m);
+            }
+        }
+        out.layers.push_back(std::move(layer));
+    }
+    return out;
+}
+
+void checkExtraMove(const Pose& from, const Pose& to, const CheckedJob& job, bool inEnvelope,
+                    const std::string& what) {
+    std::ostringstream t;
+    t << std::fixed << std::setprecision(3) << what << " to (" << to.x << ", " << to.y << ", "
+      << to.z << ") mm";
+    if (inEnvelope && !job.envelope.contains({to.x, to.y, to.z}))
+        throw SafetyError(t.str() + " would leave the allowed envelope " + boxText(job.envelope));
+    const SegmentReach s = checkSegment(from, to, job.arm, job.pathCheckStepMm);
+    if (!s.reach.ok()) throw SafetyError(t.str() + " leaves the workspace: " + s.reach.reason());
+}
+
+}  // namespace vp::robot
