@@ -51,10 +51,14 @@ PassKind parseKind(const json& j, const std::string& source, const std::string& 
 
 const char* passKindName(PassKind k) {
     switch (k) {
-        case PassKind::Approach: return "approach";
-        case PassKind::Margin: return "margin";
-        case PassKind::Axial: return "axial";
-        case PassKind::Retract: return "retract";
+        case PassKind::Approach:
+            return "approach";
+        case PassKind::Margin:
+            return "margin";
+        case PassKind::Axial:
+            return "axial";
+        case PassKind::Retract:
+            return "retract";
     }
     return "pass";
 }

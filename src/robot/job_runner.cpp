@@ -151,11 +151,21 @@ void LayerStream::plan(size_t first, const std::optional<Pose>& entry) {
 void LayerStream::send(Step& s) {
     uint64_t idx = 0;
     switch (s.kind) {
-        case Step::Speed: idx = robot_.queueCartesianSpeed(s.value); break;
-        case Step::Move: idx = robot_.queueMove(s.target); break;
-        case Step::SpindleOn: idx = robot_.queueSpindle(true); break;
-        case Step::SpindleOff: idx = robot_.queueSpindle(false); break;
-        case Step::Dwell: idx = robot_.queueWait(s.value); break;
+        case Step::Speed:
+            idx = robot_.queueCartesianSpeed(s.value);
+            break;
+        case Step::Move:
+            idx = robot_.queueMove(s.target);
+            break;
+        case Step::SpindleOn:
+            idx = robot_.queueSpindle(true);
+            break;
+        case Step::SpindleOff:
+            idx = robot_.queueSpindle(false);
+            break;
+        case Step::Dwell:
+            idx = robot_.queueWait(s.value);
+            break;
     }
     index_.push_back(idx);
     if (s.move >= 0) {
@@ -316,8 +326,9 @@ bool LayerStream::run(size_t first, const std::optional<Pose>& entry) {
     plan(first, entry);  // may throw SafetyError: nothing of this layer has been sent
     try {
         left_ = robot_.leftSpace();
-        if (left_ < 4) throw RobotError("the robot's queue has only " + std::to_string(left_) +
-                                        " free entries");
+        if (left_ < 4)
+            throw RobotError("the robot's queue has only " + std::to_string(left_) +
+                             " free entries");
         const uint64_t window = std::min<uint64_t>(uint64_t(opt_.maxInFlight), left_ - 1);
         executed_ = robot_.executedIndex();
         lastAdvance_ = robot_.link().now();
@@ -353,7 +364,8 @@ bool LayerStream::run(size_t first, const std::optional<Pose>& entry) {
         return false;
     }
     const Pose end = robot_.state().pose;
-    report_.endPoseErrorMm = std::max(report_.endPoseErrorMm, dist(end, layer_.moves.back().target));
+    report_.endPoseErrorMm =
+        std::max(report_.endPoseErrorMm, dist(end, layer_.moves.back().target));
     return true;
 }
 
@@ -366,9 +378,8 @@ JobReport runFrom(Magician& robot, const CheckedJob& job, const ResumePoint* fro
     for (int l = firstLayer; l < int(job.layers.size()); ++l) {
         LayerStream stream(robot, job, l, report, progress);
         const bool resumeHere = from && l == from->layer && from->nextMove > 0;
-        const bool done = resumeHere
-                              ? stream.run(from->nextMove, from->position)
-                              : stream.run(0, std::nullopt);
+        const bool done =
+            resumeHere ? stream.run(from->nextMove, from->position) : stream.run(0, std::nullopt);
         if (!done) break;
     }
     report.seconds = robot.link().now() - t0;
@@ -379,11 +390,16 @@ JobReport runFrom(Magician& robot, const CheckedJob& job, const ResumePoint* fro
 
 const char* stopReasonName(StopReason r) {
     switch (r) {
-        case StopReason::Completed: return "completed";
-        case StopReason::Stopped: return "stopped";
-        case StopReason::Alarm: return "alarm";
-        case StopReason::LinkLost: return "link lost";
-        case StopReason::RobotStalled: return "robot stalled";
+        case StopReason::Completed:
+            return "completed";
+        case StopReason::Stopped:
+            return "stopped";
+        case StopReason::Alarm:
+            return "alarm";
+        case StopReason::LinkLost:
+            return "link lost";
+        case StopReason::RobotStalled:
+            return "robot stalled";
     }
     return "stopped";
 }

@@ -25,7 +25,7 @@
 namespace vp::robot {
 
 struct Progress {
-    int layer = 0;        ///< 1-based
+    int layer = 0;  ///< 1-based
     int layerCount = 0;
     size_t pointsDone = 0, pointsTotal = 0;  ///< within the layer
 };
@@ -59,12 +59,12 @@ struct JobReport {
     /// The last point known to be executed: layer index and move, -1 for none.
     int lastLayer = -1;
     long lastExecutedMove = -1;
-    bool robotStopped = true;   ///< false when the link never came back (robot state unknown)
+    bool robotStopped = true;  ///< false when the link never came back (robot state unknown)
     std::optional<ResumePoint> resume;
     std::vector<SentMove> sent;
     size_t maxInFlight = 0;
-    size_t hostStalls = 0;         ///< polls that found the queue empty with points left to send
-    double endPoseErrorMm = 0;     ///< GetPose vs the last point, at the end of each layer (max)
+    size_t hostStalls = 0;      ///< polls that found the queue empty with points left to send
+    double endPoseErrorMm = 0;  ///< GetPose vs the last point, at the end of each layer (max)
 };
 
 /// Runs every layer of the checked job. The driver must be connected (and homed).

@@ -19,7 +19,9 @@ std::string Reach::reason() const {
     std::ostringstream m;
     m << std::fixed << std::setprecision(2);
     switch (failure) {
-        case ReachFailure::None: m << "reachable"; break;
+        case ReachFailure::None:
+            m << "reachable";
+            break;
         case ReachFailure::OutOfReach:
             m << "wrist " << value << " mm from the shoulder, outside the arm's reach " << min
               << ".." << max << " mm";
@@ -40,8 +42,8 @@ std::string Reach::reason() const {
 }
 
 Pose forwardKinematics(const JointAngles& q, const ArmModel& arm) {
-    const double h = arm.rearArm * std::sin(q.j2 * kDeg) + arm.foreArm * std::cos(q.j3 * kDeg) +
-                     arm.tool.x;
+    const double h =
+        arm.rearArm * std::sin(q.j2 * kDeg) + arm.foreArm * std::cos(q.j3 * kDeg) + arm.tool.x;
     const double c1 = std::cos(q.j1 * kDeg), s1 = std::sin(q.j1 * kDeg);
     Pose p;
     p.x = h * c1 - arm.tool.y * s1;

@@ -50,18 +50,18 @@ struct ArmModel {
 /// Why a pose cannot be reached; the alarm the firmware raises for it is in parentheses.
 enum class ReachFailure {
     None,
-    OutOfReach,   ///< wrist farther than the arms can stretch or fold (PLAN_INV_CALC 0x11)
-    OnBaseAxis,   ///< wrist on or behind the J1 axis (PLAN_INV_SINGULARITY 0x10)
-    JointLimit,   ///< one joint beyond its soft limit (PLAN_INV_LIMIT 0x12)
-    Parallelogram ///< J2 - J3 linkage angle beyond its limit (PLAN_INV_LIMIT 0x12)
+    OutOfReach,    ///< wrist farther than the arms can stretch or fold (PLAN_INV_CALC 0x11)
+    OnBaseAxis,    ///< wrist on or behind the J1 axis (PLAN_INV_SINGULARITY 0x10)
+    JointLimit,    ///< one joint beyond its soft limit (PLAN_INV_LIMIT 0x12)
+    Parallelogram  ///< J2 - J3 linkage angle beyond its limit (PLAN_INV_LIMIT 0x12)
 };
 
 /// Outcome of checkReach: the joint angles when reachable, else which limit and by how much.
 struct Reach {
     ReachFailure failure = ReachFailure::None;
-    JointAngles joints;   ///< valid when ok(); for JointLimit the out-of-range solution
-    int joint = 0;        ///< 1..4 for JointLimit
-    double value = 0;     ///< the offending angle (deg) or wrist distance (mm)
+    JointAngles joints;  ///< valid when ok(); for JointLimit the out-of-range solution
+    int joint = 0;       ///< 1..4 for JointLimit
+    double value = 0;    ///< the offending angle (deg) or wrist distance (mm)
     double min = 0, max = 0;
     bool ok() const { return failure == ReachFailure::None; }
     /// e.g. "J3 = 97.21° beyond its limit -10..95°" or "wrist 290.4 mm from the shoulder,

@@ -22,8 +22,10 @@ std::string printable(const std::string& bytes) {
     std::string out;
     for (char c : bytes) {
         const unsigned char u = static_cast<unsigned char>(c);
-        if (std::isprint(u)) out.push_back(c);
-        else if (!out.empty() && out.back() != ' ') out.push_back(' ');
+        if (std::isprint(u))
+            out.push_back(c);
+        else if (!out.empty() && out.back() != ' ')
+            out.push_back(' ');
     }
     while (!out.empty() && out.back() == ' ') out.pop_back();
     return out;
@@ -153,7 +155,8 @@ DeviceInfo Magician::identify() {
     }
     consecutiveTimeouts_ = 0;
     info.name = protocol::decodeString(*reply);
-    info.version = protocol::decodeDeviceVersion(request(makeFrame(Command::DeviceVersion, kCtrlGet)));
+    info.version =
+        protocol::decodeDeviceVersion(request(makeFrame(Command::DeviceVersion, kCtrlGet)));
     return info;
 }
 
@@ -163,8 +166,8 @@ DeviceInfo Magician::connect() {
     clearQueue();
     startQueue();
     setToolOffset(options_.tool);
-    request(makeFrame(Command::PtpCommonParams, kCtrlSet,
-                      protocol::encodePtpCommonParams({100, 100})));
+    request(
+        makeFrame(Command::PtpCommonParams, kCtrlSet, protocol::encodePtpCommonParams({100, 100})));
     protocol::PtpJointParams joints;
     for (int i = 0; i < 4; ++i) {
         joints.velocity[i] = 100;
@@ -203,7 +206,8 @@ bool Magician::reconnect() {
 }
 
 RobotState Magician::state() {
-    const protocol::PoseState p = protocol::decodePoseState(request(makeFrame(Command::Pose, kCtrlGet)));
+    const protocol::PoseState p =
+        protocol::decodePoseState(request(makeFrame(Command::Pose, kCtrlGet)));
     RobotState s;
     s.pose = Pose{p.x, p.y, p.z, p.r};
     s.joints = JointAngles{p.joint[0], p.joint[1], p.joint[2], p.joint[3]};
@@ -219,9 +223,9 @@ void Magician::clearAlarms() {
 }
 
 void Magician::setToolOffset(const ToolOffset& tool) {
-    request(makeFrame(Command::EndEffectorParams, kCtrlSet,
-                      protocol::encodeEndEffectorParams(
-                          {float(tool.x), float(tool.y), float(tool.z)})));
+    request(makeFrame(
+        Command::EndEffectorParams, kCtrlSet,
+        protocol::encodeEndEffectorParams({float(tool.x), float(tool.y), float(tool.z)})));
     options_.tool = tool;
 }
 
@@ -263,7 +267,8 @@ uint64_t Magician::queueSpindle(bool on) {
     const uint8_t eio = static_cast<uint8_t>(options_.spindleEio);
     enqueue(makeFrame(Command::IoMultiplexing, kCtrlQueued,
                       protocol::encodeIoPair({eio, protocol::kIoFunctionDo})));
-    return enqueue(makeFrame(Command::IoDo, kCtrlQueued, protocol::encodeIoPair({eio, uint8_t(on)})));
+    return enqueue(
+        makeFrame(Command::IoDo, kCtrlQueued, protocol::encodeIoPair({eio, uint8_t(on)})));
 }
 
 uint64_t Magician::queueWait(double seconds) {

@@ -32,11 +32,11 @@ struct DriverOptions {
     double homingTimeoutS = 90;
     int reconnectAttempts = 5;  ///< after a lost link, one per reconnectDelayS
     double reconnectDelayS = 1.0;
-    int spindleEio = 4;              ///< EIO address of the spindle's switch (a DO)
-    double spindleSpinUpS = 0.5;     ///< dwell after switching the spindle on
-    ToolOffset tool;                 ///< end-effector offset set at connect (mm)
-    double accelerationMmS2 = 200;   ///< PTP Cartesian acceleration for the job
-    double transitSpeedMmS = 20;     ///< moves the driver adds between planned points
+    int spindleEio = 4;             ///< EIO address of the spindle's switch (a DO)
+    double spindleSpinUpS = 0.5;    ///< dwell after switching the spindle on
+    ToolOffset tool;                ///< end-effector offset set at connect (mm)
+    double accelerationMmS2 = 200;  ///< PTP Cartesian acceleration for the job
+    double transitSpeedMmS = 20;    ///< moves the driver adds between planned points
 };
 
 struct DeviceInfo {
@@ -80,8 +80,8 @@ class Magician {
     uint64_t lastQueuedIndex() const { return lastQueued_; }
 
     void startQueue();
-    void pauseQueue();   ///< StopExec: finishes the current command
-    void forceStop();    ///< ForceStopExec: stops mid-move
+    void pauseQueue();  ///< StopExec: finishes the current command
+    void forceStop();   ///< ForceStopExec: stops mid-move
     void clearQueue();
     uint64_t executedIndex();  ///< GetQueuedCmdCurrentIndex: last completed command
     uint64_t leftSpace();

@@ -73,26 +73,46 @@ class Reader {
 
 const char* commandName(uint8_t id) {
     switch (static_cast<Command>(id)) {
-        case Command::DeviceName: return "DeviceName";
-        case Command::DeviceVersion: return "DeviceVersion";
-        case Command::Pose: return "Pose";
-        case Command::Alarms: return "AlarmsState";
-        case Command::HomeParams: return "HOMEParams";
-        case Command::HomeCmd: return "HOMECmd";
-        case Command::EndEffectorParams: return "EndEffectorParams";
-        case Command::PtpJointParams: return "PTPJointParams";
-        case Command::PtpCoordinateParams: return "PTPCoordinateParams";
-        case Command::PtpCommonParams: return "PTPCommonParams";
-        case Command::PtpCmd: return "PTPCmd";
-        case Command::WaitCmd: return "WAITCmd";
-        case Command::IoMultiplexing: return "IOMultiplexing";
-        case Command::IoDo: return "IODO";
-        case Command::QueueStartExec: return "QueuedCmdStartExec";
-        case Command::QueueStopExec: return "QueuedCmdStopExec";
-        case Command::QueueForceStopExec: return "QueuedCmdForceStopExec";
-        case Command::QueueClear: return "QueuedCmdClear";
-        case Command::QueueCurrentIndex: return "QueuedCmdCurrentIndex";
-        case Command::QueueLeftSpace: return "QueuedCmdLeftSpace";
+        case Command::DeviceName:
+            return "DeviceName";
+        case Command::DeviceVersion:
+            return "DeviceVersion";
+        case Command::Pose:
+            return "Pose";
+        case Command::Alarms:
+            return "AlarmsState";
+        case Command::HomeParams:
+            return "HOMEParams";
+        case Command::HomeCmd:
+            return "HOMECmd";
+        case Command::EndEffectorParams:
+            return "EndEffectorParams";
+        case Command::PtpJointParams:
+            return "PTPJointParams";
+        case Command::PtpCoordinateParams:
+            return "PTPCoordinateParams";
+        case Command::PtpCommonParams:
+            return "PTPCommonParams";
+        case Command::PtpCmd:
+            return "PTPCmd";
+        case Command::WaitCmd:
+            return "WAITCmd";
+        case Command::IoMultiplexing:
+            return "IOMultiplexing";
+        case Command::IoDo:
+            return "IODO";
+        case Command::QueueStartExec:
+            return "QueuedCmdStartExec";
+        case Command::QueueStopExec:
+            return "QueuedCmdStopExec";
+        case Command::QueueForceStopExec:
+            return "QueuedCmdForceStopExec";
+        case Command::QueueClear:
+            return "QueuedCmdClear";
+        case Command::QueueCurrentIndex:
+            return "QueuedCmdCurrentIndex";
+        case Command::QueueLeftSpace:
+            return "QueuedCmdLeftSpace";
     }
     return "command";
 }
@@ -152,16 +172,35 @@ bool AlarmSet::anyActive() const {
 std::string alarm::name(uint8_t code) {
     const char* n = nullptr;
     switch (code) {
-        case kReset: n = "RESET (power-up)"; break;
-        case 0x01: n = "UNDEFINED_INSTRUCTION"; break;
-        case kPlanSingularity: n = "PLAN_INV_SINGULARITY"; break;
-        case kPlanInvCalc: n = "PLAN_INV_CALC (target unreachable)"; break;
-        case kPlanInvLimit: n = "PLAN_INV_LIMIT (target beyond a joint limit)"; break;
-        case kPlanMotionType: n = "PLAN_MOTIONTYPE"; break;
-        case kMoveSingularity: n = "MOVE_INV_SINGULARITY"; break;
-        case kMoveInvCalc: n = "MOVE_INV_CALC (path leaves the workspace)"; break;
-        case kMoveInvLimit: n = "MOVE_INV_LIMIT (path beyond a joint limit)"; break;
-        default: break;
+        case kReset:
+            n = "RESET (power-up)";
+            break;
+        case 0x01:
+            n = "UNDEFINED_INSTRUCTION";
+            break;
+        case kPlanSingularity:
+            n = "PLAN_INV_SINGULARITY";
+            break;
+        case kPlanInvCalc:
+            n = "PLAN_INV_CALC (target unreachable)";
+            break;
+        case kPlanInvLimit:
+            n = "PLAN_INV_LIMIT (target beyond a joint limit)";
+            break;
+        case kPlanMotionType:
+            n = "PLAN_MOTIONTYPE";
+            break;
+        case kMoveSingularity:
+            n = "MOVE_INV_SINGULARITY";
+            break;
+        case kMoveInvCalc:
+            n = "MOVE_INV_CALC (path leaves the workspace)";
+            break;
+        case kMoveInvLimit:
+            n = "MOVE_INV_LIMIT (path beyond a joint limit)";
+            break;
+        default:
+            break;
     }
     std::ostringstream m;
     m << "0x" << std::hex << (code < 16 ? "0" : "") << int(code);

@@ -49,7 +49,13 @@ constexpr uint8_t kMaxSendLen = 0xA9;
 constexpr uint8_t kMaxFirmwareLen = 250;
 
 /// PTP modes (§3.3).
-enum class PtpMode : uint8_t { JumpXyz = 0, MovjXyz = 1, MovlXyz = 2, MovjAngle = 4, MovlAngle = 5 };
+enum class PtpMode : uint8_t {
+    JumpXyz = 0,
+    MovjXyz = 1,
+    MovlXyz = 2,
+    MovjAngle = 4,
+    MovlAngle = 5
+};
 /// EIO multiplex functions (§3.5).
 constexpr uint8_t kIoFunctionDo = 1;
 

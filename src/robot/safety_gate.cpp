@@ -40,8 +40,9 @@ CheckedJob checkJob(const Job& job, const SafetyLimits& limits, std::optional<in
                           "or pass the explicit option to send it anyway");
     if (!(limits.maxSpeedMmS > 0)) throw SafetyError("the speed cap must be positive");
     if (onlyLayer && (*onlyLayer < 0 || *onlyLayer >= int(job.layers.size())))
-        throw SafetyError("layer " + std::to_string(*onlyLayer + 1) + " does not exist (the job has " +
-                          std::to_string(job.layers.size()) + ")");
+        throw SafetyError("layer " + std::to_string(*onlyLayer + 1) +
+                          " does not exist (the job has " + std::to_string(job.layers.size()) +
+                          ")");
     CheckedJob out;
     out.envelope = job.envelope;
     out.arm = limits.arm;

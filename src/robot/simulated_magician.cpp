@@ -58,11 +58,15 @@ double ratio(float percent) {
 }
 
 uint8_t planAlarm(ReachFailure f, bool moving) {
-    const uint8_t base = moving ? protocol::alarm::kMoveSingularity : protocol::alarm::kPlanSingularity;
+    const uint8_t base =
+        moving ? protocol::alarm::kMoveSingularity : protocol::alarm::kPlanSingularity;
     switch (f) {
-        case ReachFailure::OnBaseAxis: return base;
-        case ReachFailure::OutOfReach: return static_cast<uint8_t>(base + 1);
-        default: return static_cast<uint8_t>(base + 2);
+        case ReachFailure::OnBaseAxis:
+            return base;
+        case ReachFailure::OutOfReach:
+            return static_cast<uint8_t>(base + 1);
+        default:
+            return static_cast<uint8_t>(base + 2);
     }
 }
 
@@ -97,7 +101,8 @@ bool knownCommand(uint8_t id) {
         case Command::QueueForceStopExec:
         case Command::QueueClear:
         case Command::QueueCurrentIndex:
-        case Command::QueueLeftSpace: return true;
+        case Command::QueueLeftSpace:
+            return true;
     }
     return false;
 }
@@ -188,17 +193,35 @@ void SimulatedMagician::handle(const Frame& f, double t) {
 
 std::optional<std::vector<uint8_t>> SimulatedMagician::handleQueued(const Frame& f, double t) {
     switch (static_cast<Command>(f.id)) {
-        case Command::PtpCmd: protocol::decodePtpCommand(f); break;
-        case Command::WaitCmd: protocol::decodeU32(f); break;
+        case Command::PtpCmd:
+            protocol::decodePtpCommand(f);
+            break;
+        case Command::WaitCmd:
+            protocol::decodeU32(f);
+            break;
         case Command::IoDo:
-        case Command::IoMultiplexing: protocol::decodeIoPair(f); break;
-        case Command::HomeParams: protocol::decodeHomeParams(f); break;
-        case Command::EndEffectorParams: protocol::decodeEndEffectorParams(f); break;
-        case Command::PtpCoordinateParams: protocol::decodePtpCoordinateParams(f); break;
-        case Command::PtpJointParams: protocol::decodePtpJointParams(f); break;
-        case Command::PtpCommonParams: protocol::decodePtpCommonParams(f); break;
-        case Command::HomeCmd: break;  // parameters (none or a u32 reserved) are ignored
-        default: return handleImmediate(f);  // queue control and Gets are never queued
+        case Command::IoMultiplexing:
+            protocol::decodeIoPair(f);
+            break;
+        case Command::HomeParams:
+            protocol::decodeHomeParams(f);
+            break;
+        case Command::EndEffectorParams:
+            protocol::decodeEndEffectorParams(f);
+            break;
+        case Command::PtpCoordinateParams:
+            protocol::decodePtpCoordinateParams(f);
+            break;
+        case Command::PtpJointParams:
+            protocol::decodePtpJointParams(f);
+            break;
+        case Command::PtpCommonParams:
+            protocol::decodePtpCommonParams(f);
+            break;
+        case Command::HomeCmd:
+            break;  // parameters (none or a u32 reserved) are ignored
+        default:
+            return handleImmediate(f);  // queue control and Gets are never queued
     }
     if (queue_.size() >= options_.queueCapacity) {
         ++stats_.overflows;
@@ -223,7 +246,8 @@ std::optional<std::vector<uint8_t>> SimulatedMagician::handleImmediate(const Fra
         case Command::DeviceName:
             if (set) return std::vector<uint8_t>{};
             return encodeString(options_.deviceName);
-        case Command::DeviceVersion: return encodeDeviceVersion(options_.version);
+        case Command::DeviceVersion:
+            return encodeDeviceVersion(options_.version);
         case Command::Pose: {
             const JointAngles q = joints();
             const Pose p = forwardKinematics(q, arm());
@@ -284,7 +308,8 @@ std::optional<std::vector<uint8_t>> SimulatedMagician::handleImmediate(const Fra
             queue_.clear();
             dryAt_ = -1;
             return std::vector<uint8_t>{};
-        case Command::QueueCurrentIndex: return encodeU64(currentIndex_);
+        case Command::QueueCurrentIndex:
+            return encodeU64(currentIndex_);
         case Command::QueueLeftSpace: {
             const uint64_t left = options_.queueCapacity - queue_.size();
             return options_.leftSpace64 ? encodeU64(left) : encodeU32(uint32_t(left));
@@ -303,17 +328,28 @@ std::optional<std::vector<uint8_t>> SimulatedMagician::handleImmediate(const Fra
 void SimulatedMagician::applySetting(const Frame& f) {
     using namespace protocol;
     switch (static_cast<Command>(f.id)) {
-        case Command::HomeParams: home_ = decodeHomeParams(f); break;
-        case Command::EndEffectorParams: tool_ = decodeEndEffectorParams(f); break;
-        case Command::PtpCoordinateParams: coordinate_ = decodePtpCoordinateParams(f); break;
-        case Command::PtpJointParams: joint_ = decodePtpJointParams(f); break;
-        case Command::PtpCommonParams: common_ = decodePtpCommonParams(f); break;
+        case Command::HomeParams:
+            home_ = decodeHomeParams(f);
+            break;
+        case Command::EndEffectorParams:
+            tool_ = decodeEndEffectorParams(f);
+            break;
+        case Command::PtpCoordinateParams:
+            coordinate_ = decodePtpCoordinateParams(f);
+            break;
+        case Command::PtpJointParams:
+            joint_ = decodePtpJointParams(f);
+            break;
+        case Command::PtpCommonParams:
+            common_ = decodePtpCommonParams(f);
+            break;
         case Command::IoDo: {
             const IoPair p = decodeIoPair(f);
             if (p.address < io_.size()) io_[p.address] = p.value ? 1 : 0;
             break;
         }
-        default: break;  // IOMultiplexing: every EIO the driver uses is a DO
+        default:
+            break;  // IOMultiplexing: every EIO the driver uses is a DO
     }
 }
 
@@ -333,7 +369,8 @@ void SimulatedMagician::reply(const Frame& request, std::vector<uint8_t> params,
     lastReady_ = ready;
     if (every(fa.strayFrameEvery)) {
         const auto ms = static_cast<uint32_t>(t * 1000);
-        output_.push_back({ready, protocol::encodeFrame(Frame{kDeviceTime, 0, protocol::encodeU32(ms)})});
+        output_.push_back(
+            {ready, protocol::encodeFrame(Frame{kDeviceTime, 0, protocol::encodeU32(ms)})});
     }
     if (every(fa.duplicateReplyEvery)) output_.push_back({ready, bytes});
     output_.push_back({ready, std::move(bytes)});
@@ -412,12 +449,12 @@ void SimulatedMagician::startNext() {
                     m->qTo = checkReach(m->to, a).joints;
                     m->alarmAtEnd = planAlarm(path.reach.failure, true);
                 }
-                const Trapezoid xyz(distance(p0, m->to),
-                                    std::min<double>(coordinate_.xyzVelocity, kMaxXyzVelocity) *
-                                        ratio(common_.velocityRatio),
-                                    std::min<double>(coordinate_.xyzAcceleration,
-                                                     kMaxXyzAcceleration) *
-                                        ratio(common_.accelerationRatio));
+                const Trapezoid xyz(
+                    distance(p0, m->to),
+                    std::min<double>(coordinate_.xyzVelocity, kMaxXyzVelocity) *
+                        ratio(common_.velocityRatio),
+                    std::min<double>(coordinate_.xyzAcceleration, kMaxXyzAcceleration) *
+                        ratio(common_.accelerationRatio));
                 const Trapezoid rot(std::abs(m->to.r - p0.r),
                                     std::min<double>(coordinate_.rVelocity, kMaxRVelocity) *
                                         ratio(common_.velocityRatio),
@@ -460,8 +497,12 @@ void SimulatedMagician::startNext() {
             m->duration = m->profile.T + options_.faults.extraHomingSeconds;
             break;
         }
-        case Command::WaitCmd: m->duration = decodeU32(f) / 1000.0; break;
-        default: applySetting(f); break;
+        case Command::WaitCmd:
+            m->duration = decodeU32(f) / 1000.0;
+            break;
+        default:
+            applySetting(f);
+            break;
     }
     active_ = std::move(m);
 }
@@ -475,10 +516,9 @@ JointAngles SimulatedMagician::jointsAt(double t) const {
     } else if (m.kind == Motion::Dwell) {
         return joints_;
     }
-    return JointAngles{m.qFrom.j1 + u * (m.qTo.j1 - m.qFrom.j1),
-                       m.qFrom.j2 + u * (m.qTo.j2 - m.qFrom.j2),
-                       m.qFrom.j3 + u * (m.qTo.j3 - m.qFrom.j3),
-                       m.qFrom.j4 + u * (m.qTo.j4 - m.qFrom.j4)};
+    return JointAngles{
+        m.qFrom.j1 + u * (m.qTo.j1 - m.qFrom.j1), m.qFrom.j2 + u * (m.qTo.j2 - m.qFrom.j2),
+        m.qFrom.j3 + u * (m.qTo.j3 - m.qFrom.j3), m.qFrom.j4 + u * (m.qTo.j4 - m.qFrom.j4)};
 }
 
 void SimulatedMagician::finishActive(double t, bool aborted) {
@@ -502,7 +542,8 @@ void SimulatedMagician::finishActive(double t, bool aborted) {
         x.ioAddress = p.address;
         x.ioLevel = p.value ? 1 : 0;
     }
-    const bool motion = m.kind != Motion::Dwell || e.frame.id == static_cast<uint8_t>(Command::PtpCmd);
+    const bool motion =
+        m.kind != Motion::Dwell || e.frame.id == static_cast<uint8_t>(Command::PtpCmd);
     executed_.push_back(x);
     currentIndex_ = e.index;
     queue_.pop_front();

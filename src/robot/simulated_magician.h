@@ -36,17 +36,17 @@
 namespace vp::robot {
 
 struct SimulatorFaults {
-    uint64_t dropReplyEvery = 0;     ///< every N-th reply is never sent (0 = never)
-    uint64_t corruptReplyEvery = 0;  ///< every N-th reply has a byte flipped (bad checksum)
-    uint64_t delayReplyEvery = 0;    ///< every N-th reply (and what follows it) is late ...
-    double delaySeconds = 0.6;       ///< ... by this much
-    uint64_t duplicateReplyEvery = 0;     ///< every N-th reply is sent twice
-    uint64_t strayFrameEvery = 0;         ///< a GetDeviceTime frame precedes every N-th reply
-    uint64_t disconnectAfterFrames = 0;   ///< the link drops after this many valid frames
-    double reconnectAfterSeconds = -1;    ///< and comes back this long after (< 0: never)
-    bool textFirmware = false;            ///< answers like GRBL firmware, with text lines
-    bool silent = false;                  ///< never answers (wrong device, powered off)
-    double extraHomingSeconds = 0;        ///< slow homing
+    uint64_t dropReplyEvery = 0;         ///< every N-th reply is never sent (0 = never)
+    uint64_t corruptReplyEvery = 0;      ///< every N-th reply has a byte flipped (bad checksum)
+    uint64_t delayReplyEvery = 0;        ///< every N-th reply (and what follows it) is late ...
+    double delaySeconds = 0.6;           ///< ... by this much
+    uint64_t duplicateReplyEvery = 0;    ///< every N-th reply is sent twice
+    uint64_t strayFrameEvery = 0;        ///< a GetDeviceTime frame precedes every N-th reply
+    uint64_t disconnectAfterFrames = 0;  ///< the link drops after this many valid frames
+    double reconnectAfterSeconds = -1;   ///< and comes back this long after (< 0: never)
+    bool textFirmware = false;           ///< answers like GRBL firmware, with text lines
+    bool silent = false;                 ///< never answers (wrong device, powered off)
+    double extraHomingSeconds = 0;       ///< slow homing
 };
 
 struct SimulatorOptions {
@@ -54,9 +54,9 @@ struct SimulatorOptions {
     uint64_t firstIndex = 1;  ///< index given to the first queued command
     bool replyWhenFull = false;
     bool pauseOnAlarm = true;
-    bool leftSpace64 = false;      ///< LeftSpace reply as u64 (VL) instead of u32 (DLL)
-    double replyLatency = 0.002;   ///< firmware processing time per request (s)
-    ArmModel arm;                  ///< links and soft limits; the tool is set by the protocol
+    bool leftSpace64 = false;     ///< LeftSpace reply as u64 (VL) instead of u32 (DLL)
+    double replyLatency = 0.002;  ///< firmware processing time per request (s)
+    ArmModel arm;                 ///< links and soft limits; the tool is set by the protocol
     JointAngles powerUpJoints{0, 45, 45, 0};
     std::string deviceName = "Dobot";
     protocol::DeviceVersion version{3, 5, 0};
@@ -69,11 +69,11 @@ class SimulatedMagician {
     struct Executed {
         uint64_t index = 0;
         uint8_t id = 0;
-        Pose target;      ///< for PTP and HOME: the commanded target (tool tip)
-        Pose reached;     ///< pose when it finished (equals target unless stopped or alarmed)
+        Pose target;   ///< for PTP and HOME: the commanded target (tool tip)
+        Pose reached;  ///< pose when it finished (equals target unless stopped or alarmed)
         double finishedAt = 0;
-        bool aborted = false;   ///< ended by ForceStop or Clear
-        uint8_t alarm = 0xFF;   ///< alarm code it raised, 0xFF for none
+        bool aborted = false;              ///< ended by ForceStop or Clear
+        uint8_t alarm = 0xFF;              ///< alarm code it raised, 0xFF for none
         int ioAddress = -1, ioLevel = -1;  ///< for SetIODO
     };
     struct Stats {
