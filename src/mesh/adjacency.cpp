@@ -102,6 +102,39 @@ int MeshAdjacency::oppositeFace(int f, int k) const {
     return e.face0 == f ? e.face1 : e.face0;
 }
 
+int MeshAdjacency::nonManifoldVertexCount() const {
+    // Per vertex: flood its incident faces across its incident two-face edges; a manifold
+    // vertex reaches all of them from the first.
+    std::vector<int> fan;
+    std::vector<char> reached;
+    int count = 0;
+    for (int v = 0; v < vertexCount(); ++v) {
+        const IndexRange faces = vertexFaces(v);
+        if (faces.size() == 0) continue;
+        reached.assign(faces.size(), 0);
+        fan.assign(1, faces[0]);
+        reached[0] = 1;
+        int reachedCount = 1;
+        while (!fan.empty()) {
+            const int f = fan.back();
+            fan.pop_back();
+            for (int e : vertexEdges(v)) {
+                const MeshEdge& edge = edges_[e];
+                if (edge.faceCount != 2 || (edge.face0 != f && edge.face1 != f)) continue;
+                const int g = edge.face0 == f ? edge.face1 : edge.face0;
+                for (int i = 0; i < faces.size(); ++i)
+                    if (faces[i] == g && !reached[i]) {
+                        reached[i] = 1;
+                        ++reachedCount;
+                        fan.push_back(g);
+                    }
+            }
+        }
+        if (reachedCount != faces.size()) ++count;
+    }
+    return count;
+}
+
 bool MeshAdjacency::isConsistentlyOriented() const {
     for (int f = 0; f < faceCount(); ++f) {
         for (int k = 0; k < 3; ++k) {

@@ -52,6 +52,10 @@ class MeshAdjacency {
     /// The face on the other side of face f's edge k, or −1 on a border or non-manifold edge.
     int oppositeFace(int f, int k) const;
 
+    /// Vertices whose incident faces do not form one fan joined across shared edges (two
+    /// surface sheets touching at a point, a bow-tie). O(sum of valences).
+    int nonManifoldVertexCount() const;
+
     int boundaryEdgeCount() const { return boundaryEdgeCount_; }
     int nonManifoldEdgeCount() const { return nonManifoldEdgeCount_; }
     /// True when every edge has exactly two faces (watertight and edge-manifold).

@@ -13,6 +13,7 @@ MeshReport inspectMesh(const TriangleMesh& mesh) {
     report.boundaryEdges = adjacency.boundaryEdgeCount();
     report.boundaryLoops = static_cast<int>(adjacency.boundaryLoops().size());
     report.nonManifoldEdges = adjacency.nonManifoldEdgeCount();
+    report.nonManifoldVertices = adjacency.nonManifoldVertexCount();
     report.degenerateFaces = degenerateFaceCount(mesh);
     report.areaMm2 = surfaceArea(mesh);
     if (report.closed) report.volumeMm3 = signedVolume(mesh);

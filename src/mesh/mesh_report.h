@@ -14,8 +14,9 @@ struct MeshReport {
     bool closed = false;  ///< every edge has exactly two faces
     int boundaryLoops = 0;
     int boundaryEdges = 0;
-    int nonManifoldEdges = 0;  ///< edges with more than two faces
-    int degenerateFaces = 0;   ///< zero-area faces
+    int nonManifoldEdges = 0;     ///< edges with more than two faces
+    int nonManifoldVertices = 0;  ///< vertices where sheets touch at a point
+    int degenerateFaces = 0;      ///< zero-area faces
     double areaMm2 = 0.0;
     std::optional<double> volumeMm3;  ///< signed volume; only for closed meshes
     BoundingBox bbox;

@@ -72,6 +72,18 @@ TEST(Adjacency, ThirdFaceOnAnEdgeIsNonManifold) {
     EXPECT_EQ(adj.edges()[diagonal].face1, -1);
 }
 
+TEST(Adjacency, BowTieVertexIsNonManifold) {
+    // Two triangles touching only at vertex 0.
+    TriangleMesh m;
+    m.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}};
+    m.triangles = {{0, 1, 2}, {0, 3, 4}};
+    const MeshAdjacency adj(m);
+    EXPECT_EQ(adj.nonManifoldVertexCount(), 1);
+    EXPECT_EQ(adj.nonManifoldEdgeCount(), 0);
+    EXPECT_EQ(MeshAdjacency(tetrahedron()).nonManifoldVertexCount(), 0);
+    EXPECT_EQ(MeshAdjacency(square()).nonManifoldVertexCount(), 0);
+}
+
 TEST(Adjacency, TwoHolesGiveTwoLoops) {
     // A strip of two squares side by side is one loop; two separate squares are two.
     TriangleMesh m = square();

@@ -64,6 +64,7 @@ TEST_P(RealScan, WeldedCountsAndTopologyMatchTheSourceFile) {
     const MeshAdjacency adj(m);
     EXPECT_EQ(adj.isClosed(), s.closed);
     EXPECT_EQ(adj.nonManifoldEdgeCount(), 0);
+    EXPECT_EQ(adj.nonManifoldVertexCount(), 0);
     EXPECT_TRUE(adj.isConsistentlyOriented());
     EXPECT_EQ(static_cast<int>(adj.boundaryLoops().size()), s.loops);
     EXPECT_EQ(degenerateFaceCount(m), 0);
