@@ -15,3 +15,6 @@ add_executable(bench_closest_point closest_point_bench.cpp)
 target_link_libraries(bench_closest_point PRIVATE vp_mesh CGAL::CGAL)
 target_compile_definitions(bench_closest_point PRIVATE
   VENEERPREP_SHARED_DATA_DIR="${VENEERPREP_SHARED_DATA_DIR}")
+# Streaming a layer to the simulated Magician (simulated time; no peer: the robot sets the pace).
+vp_add_bench(robot_stream_bench robot_stream_bench.cpp)
+target_link_libraries(robot_stream_bench PRIVATE vp_robot)

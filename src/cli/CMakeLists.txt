@@ -5,6 +5,8 @@ add_executable(veneerprep-cli
   args.cpp
   info_command.cpp
   main.cpp
+  robot_command.cpp
 )
 target_link_libraries(veneerprep-cli PRIVATE vp_mesh nlohmann_json::nlohmann_json)
 target_link_libraries(veneerprep-cli PRIVATE vp_trajectory)
+target_link_libraries(veneerprep-cli PRIVATE vp_robot)

@@ -23,6 +23,10 @@ const Command kCommands[] = {
     {"accuracy",
      "accuracy --theoretical FEATURES.csv --measured MEAS.csv [--confidence 0.95] [--json]",
      vp::cli::runAccuracy},
+    {"robot",
+     "robot ports [--json] | pose --port DEV [--json] | simulate [--time-scale S] [--seconds N]"
+     " [faults] | send TRAJ.json (--port DEV | --simulate) [--layer N] [--json]",
+     vp::cli::runRobot},
 };
 
 void printUsage(std::ostream& out) {

@@ -11,9 +11,10 @@ namespace vp::robot {
 
 namespace {
 
-// A pose within this distance of a planned point counts as having reached it (GetPose is
-// float32: ~2e-5 mm at 300 mm from the base).
-constexpr double kOnPathMm = 0.02;
+// A pose within kReachedMm of a planned point has reached it (GetPose is float32: ~2e-5 mm
+// at 300 mm from the base); within kOnPathMm of a planned segment it stopped on that segment.
+constexpr double kReachedMm = 0.001;
+constexpr double kOnPathMm = 0.01;
 constexpr double kWatchdogMarginS = 1.0;
 
 double dist(const Pose& a, const Pose& b) {
@@ -89,7 +90,12 @@ class LayerStream {
     double speed_ = -1;
     size_t first_ = 0;
     std::optional<Pose> entry_;
+    Pose start_;          // where the arm stood when the layer began
     long lastMove_ = -1;  // last planned move executed in this run
+    // The step being queued when the link failed: the firmware may have accepted it. Its
+    // commands would have had the indices after inDoubtBase_.
+    bool inDoubt_ = false;
+    uint64_t inDoubtBase_ = 0;
 };
 
 void LayerStream::addSpeed(double v) {
@@ -104,6 +110,7 @@ void LayerStream::addSpeed(double v) {
 void LayerStream::plan(size_t first, const std::optional<Pose>& entry) {
     const auto& moves = layer_.moves;
     const Pose start = robot_.state().pose;
+    start_ = start;
     const double transit = std::min(opt_.transitSpeedMmS, moves.front().speedMmS * 4);
     auto move = [&](const Pose& p, long m) {
         Step s;
@@ -149,13 +156,15 @@ void LayerStream::plan(size_t first, const std::optional<Pose>& entry) {
 }
 
 void LayerStream::send(Step& s) {
+    inDoubt_ = true;
+    inDoubtBase_ = robot_.lastQueuedIndex();
     uint64_t idx = 0;
     switch (s.kind) {
         case Step::Speed:
             idx = robot_.queueCartesianSpeed(s.value);
             break;
         case Step::Move:
-            idx = robot_.queueMove(s.target);
+            idx = robot_.queueMove(s.target, 2 * expectedSeconds(s));
             break;
         case Step::SpindleOn:
             idx = robot_.queueSpindle(true);
@@ -167,6 +176,7 @@ void LayerStream::send(Step& s) {
             idx = robot_.queueWait(s.value);
             break;
     }
+    inDoubt_ = false;
     index_.push_back(idx);
     if (s.move >= 0) {
         ++report_.pointsSent;
@@ -182,7 +192,7 @@ double LayerStream::expectedSeconds(const Step& s) const {
     if (s.kind == Step::Dwell) return s.value;
     if (s.kind != Step::Move) return 0;
     const size_t i = size_t(&s - steps_.data());
-    Pose from = s.target;
+    Pose from = start_;
     for (size_t k = i; k-- > 0;)
         if (steps_[k].kind == Step::Move) {
             from = steps_[k].target;
@@ -254,7 +264,13 @@ void LayerStream::locate(const Pose& q) {
         return;
     }
     const Pose& pj = moves[j].target;
-    if (dist(q, pj) <= kOnPathMm) {
+    if (!entry_ && size_t(j) == first_ && dist(q, pj) > kReachedMm) {
+        // The transit to the layer's first point was aborted: nothing was cut yet.
+        --report_.pointsExecuted;
+        report_.lastExecutedMove = -1;
+        r.nextMove = first_;
+        r.position = pj;
+    } else if (dist(q, pj) <= kReachedMm) {
         if (size_t(j) + 1 == moves.size()) return;  // the layer's last point: nothing left
         r.nextMove = size_t(j) + 1;
         r.position = pj;
@@ -281,9 +297,30 @@ void LayerStream::locate(const Pose& q) {
 void LayerStream::stop(StopReason reason, const std::string& why) {
     report_.reason = reason;
     report_.message = why;
-    robot_.forceStop();
-    executed_ = robot_.executedIndex();
-    lastPoll_ = -1e300;
+    // An emergency stop made from outside (the GUI's button) has already taken the snapshot.
+    if (!robot_.lastStop() && !robot_.emergencyStop())
+        report_.message +=
+            "; part of the emergency stop (queue clear, spindle off) did not get "
+            "through";
+    const auto snap = robot_.lastStop();
+    if (!snap) throw LinkError("the robot did not answer the emergency stop");
+    if (snap->executedIndex < executed_)
+        throw ProtocolError("the executed index went back from " + std::to_string(executed_) +
+                            " to " + std::to_string(snap->executedIndex) +
+                            ": the robot restarted, where it is in the job is unknown");
+    executed_ = snap->executedIndex;
+    if (inDoubt_ && executed_ >= inDoubtBase_ + uint64_t(steps_[sent_].cost())) {
+        // The step whose reply the lost link swallowed was accepted, and it has run.
+        inDoubt_ = false;
+        Step& s = steps_[sent_];
+        const uint64_t idx = inDoubtBase_ + uint64_t(s.cost());
+        index_.push_back(idx);
+        if (s.move >= 0) {
+            ++report_.pointsSent;
+            report_.sent.push_back(SentMove{layer_.layer, size_t(s.move), idx});
+        }
+        ++sent_;
+    }
     // Count what the firmware reports as finished, then check it against where the arm is.
     while (done_ < sent_ && index_[done_] <= executed_) {
         if (steps_[done_].move >= 0) {
@@ -294,10 +331,7 @@ void LayerStream::stop(StopReason reason, const std::string& why) {
         }
         ++done_;
     }
-    const Pose q = robot_.state().pose;
-    robot_.clearQueue();
-    robot_.spindleOffNow();
-    locate(q);
+    locate(snap->pose);
 }
 
 void LayerStream::linkLost(const std::string& why) {
@@ -312,7 +346,7 @@ void LayerStream::linkLost(const std::string& why) {
     }
     try {
         stop(StopReason::LinkLost, why);
-        report_.message += "; reconnected, robot stopped, spindle off";
+        report_.message += "; reconnected and stopped the robot";
     } catch (const RobotError& e) {
         report_.robotStopped = false;
         report_.resume.reset();
@@ -331,7 +365,7 @@ bool LayerStream::run(size_t first, const std::optional<Pose>& entry) {
                              " free entries");
         const uint64_t window = std::min<uint64_t>(uint64_t(opt_.maxInFlight), left_ - 1);
         executed_ = robot_.executedIndex();
-        lastAdvance_ = robot_.link().now();
+        lastAdvance_ = lastPoll_ = robot_.link().now();
         for (;;) {
             if (robot_.stopRequested()) {
                 stop(StopReason::Stopped, "stopped on request");

@@ -93,19 +93,34 @@ Frame Magician::request(const Frame& f) {
     throw LinkError(m.str());
 }
 
-std::optional<uint64_t> Magician::probeQueuedIndex(uint8_t avoidId) {
-    // A queued no-op whose reply carries the next index. Its id must differ from the lost
-    // command's, or a late reply to that command would pass for the probe's.
-    const Frame probe = avoidId == static_cast<uint8_t>(Command::WaitCmd)
-                            ? makeFrame(Command::PtpCommonParams, kCtrlQueued,
-                                        protocol::encodePtpCommonParams({100, 100}))
-                            : makeFrame(Command::WaitCmd, kCtrlQueued, protocol::encodeU32(0));
-    if (auto r = exchange(probe, lastQueued_)) return protocol::decodeIndex(*r);
-    noteTimeout(probe);
-    return std::nullopt;
+bool Magician::wasAccepted(const Frame& f, double runSeconds) {
+    // Let everything queued before f run; afterwards only f can occupy the queue or move the
+    // index. Gets are idempotent, so these polls may be retried freely.
+    const double deadline = link_.now() + options_.confirmTimeoutS;
+    double settleUntil = -1;
+    for (;;) {
+        const uint64_t executed = executedIndex();
+        if (executed > lastQueued_) return true;
+        if (executed == lastQueued_) {
+            if (emptyLeftSpace_ > 0 && leftSpace() < emptyLeftSpace_) return true;
+            // A firmware that does not count the running command: wait out f's own run.
+            if (settleUntil < 0)
+                settleUntil = link_.now() + runSeconds + 1.0;
+            else if (link_.now() >= settleUntil)
+                return false;
+        }
+        if (link_.now() > deadline) {
+            std::ostringstream m;
+            m << link_.name() << ": " << protocol::describe(f.id, f.ctrl)
+              << " unconfirmed: no reply, and the queue did not drain within "
+              << options_.confirmTimeoutS << " s to check it; not resent";
+            throw LinkError(m.str());
+        }
+        link_.sleep(options_.pollIntervalS);
+    }
 }
 
-uint64_t Magician::enqueue(const Frame& f) {
+uint64_t Magician::enqueue(const Frame& f, double runSeconds) {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
     for (int attempt = 0; attempt < options_.retries; ++attempt) {
         if (auto r = exchange(f, haveQueuedIndex_ ? lastQueued_ : 0)) {
@@ -115,22 +130,12 @@ uint64_t Magician::enqueue(const Frame& f) {
         }
         noteTimeout(f);
         if (!haveQueuedIndex_) break;  // no baseline: cannot tell whether it was accepted
-        const auto probe = probeQueuedIndex(f.id);
-        if (!probe) break;
-        const uint64_t before = lastQueued_;
-        lastQueued_ = *probe;
-        if (*probe == before + 2) return before + 1;  // it was accepted, only its reply was lost
-        if (*probe != before + 1) {
-            std::ostringstream m;
-            m << link_.name() << ": queued indices jumped from " << before << " to " << *probe
-              << " while checking a lost reply to " << protocol::describe(f.id, f.ctrl);
-            throw ProtocolError(m.str());
-        }
+        if (wasAccepted(f, runSeconds)) return ++lastQueued_;  // only its reply was lost
         // Not accepted: the firmware never saw it, so sending it again cannot run it twice.
     }
     std::ostringstream m;
-    m << link_.name() << ": " << protocol::describe(f.id, f.ctrl)
-      << " unconfirmed: no reply, and the queue could not be checked; not resent";
+    m << link_.name() << ": " << protocol::describe(f.id, f.ctrl) << " got no reply after "
+      << options_.retries << " attempts";
     throw LinkError(m.str());
 }
 
@@ -185,7 +190,11 @@ DeviceInfo Magician::connect() {
         }
     }
     if (!haveQueuedIndex_) throw LinkError(link_.name() + ": the command queue does not answer");
-    speedMmS_ = 0;
+    emptyLeftSpace_ = 0;
+    // The no-op runs at once; then the queue is empty and its free space is the reference.
+    for (int i = 0; i < 20 && executedIndex() < lastQueued_; ++i)
+        link_.sleep(options_.pollIntervalS);
+    if (executedIndex() >= lastQueued_) emptyLeftSpace_ = leftSpace();
     return info;
 }
 
@@ -241,22 +250,23 @@ void Magician::home() {
           << ") mm are unreachable: " << r.reason() << "; homing refused";
         throw SafetyError(m.str());
     }
-    const uint64_t idx = enqueue(makeFrame(Command::HomeCmd, kCtrlQueued, protocol::encodeU32(0)));
+    const uint64_t idx = enqueue(makeFrame(Command::HomeCmd, kCtrlQueued, protocol::encodeU32(0)),
+                                 options_.homingTimeoutS);
     waitFor(idx, options_.homingTimeoutS, "HOME");
 }
 
-uint64_t Magician::queueMove(const Pose& target, protocol::PtpMode mode) {
+uint64_t Magician::queueMove(const Pose& target, double runSeconds, protocol::PtpMode mode) {
     protocol::PtpCommand c;
     c.mode = mode;
     c.x = float(target.x);
     c.y = float(target.y);
     c.z = float(target.z);
     c.r = float(target.r);
-    return enqueue(makeFrame(Command::PtpCmd, kCtrlQueued, protocol::encodePtpCommand(c)));
+    return enqueue(makeFrame(Command::PtpCmd, kCtrlQueued, protocol::encodePtpCommand(c)),
+                   runSeconds);
 }
 
 uint64_t Magician::queueCartesianSpeed(double mmPerS) {
-    speedMmS_ = mmPerS;
     const protocol::PtpCoordinateParams p{float(mmPerS), 90.0f, float(options_.accelerationMmS2),
                                           90.0f};
     return enqueue(makeFrame(Command::PtpCoordinateParams, kCtrlQueued,
@@ -273,7 +283,7 @@ uint64_t Magician::queueSpindle(bool on) {
 
 uint64_t Magician::queueWait(double seconds) {
     const auto ms = static_cast<uint32_t>(std::lround(std::max(0.0, seconds) * 1000));
-    return enqueue(makeFrame(Command::WaitCmd, kCtrlQueued, protocol::encodeU32(ms)));
+    return enqueue(makeFrame(Command::WaitCmd, kCtrlQueued, protocol::encodeU32(ms)), seconds);
 }
 
 void Magician::startQueue() {
@@ -328,14 +338,38 @@ bool Magician::emergencyStop() {
     stopRequested_ = true;
     std::lock_guard<std::recursive_mutex> lock(mutex_);
     bool ok = true;
-    for (auto step : {&Magician::forceStop, &Magician::clearQueue, &Magician::spindleOffNow}) {
-        try {
-            (this->*step)();
-        } catch (const RobotError&) {
-            ok = false;  // keep going: every later step may still get through
-        }
+    // Each step is tried even when an earlier one failed: any of them may still get through.
+    try {
+        forceStop();
+        StopSnapshot s;
+        s.executedIndex = executedIndex();
+        s.pose = state().pose;
+        lastStop_ = s;
+    } catch (const RobotError&) {
+        ok = false;
+    }
+    try {
+        clearQueue();
+    } catch (const RobotError&) {
+        ok = false;
+    }
+    try {
+        spindleOffNow();
+    } catch (const RobotError&) {
+        ok = false;
     }
     return ok;
+}
+
+std::optional<Magician::StopSnapshot> Magician::lastStop() const {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    return lastStop_;
+}
+
+void Magician::clearStopRequest() {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    stopRequested_ = false;
+    lastStop_.reset();
 }
 
 }  // namespace vp::robot

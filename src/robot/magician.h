@@ -4,9 +4,11 @@
 // Requests are matched to replies by id and ctrl (§2.2); anything else that arrives is
 // dropped. Idempotent requests (Gets, immediate Sets) are retried on timeout, at most
 // `retries` times. A queued command is never resent blindly (§4): when its reply is missing
-// the driver queues a harmless probe and compares the index it gets with the last index it
-// knows, so it learns whether the lost command was accepted (indices advance by one per
-// accepted command) and resends only if it was not. `linkLossTimeouts` timeouts in a row
+// the driver reads the executed index until every command queued before it has run; from
+// then on only the lost command itself can be in the queue or advance the index, so the
+// free space (against the free space of the empty queue read at connect) or, failing that,
+// the index after the command's own run time tells whether it was accepted. Only a command
+// the firmware never took is sent again. `linkLossTimeouts` timeouts in a row
 // mean the link is lost (LinkError). Deadlines and sleeps run on the transport's clock.
 // emergencyStop() and requestStop() may be called from another thread at any time.
 
@@ -30,7 +32,8 @@ struct DriverOptions {
     int maxInFlight = 30;         ///< queued commands not yet executed, at most
     double pollIntervalS = 0.05;  ///< executed-index / alarm polling while streaming
     double homingTimeoutS = 90;
-    int reconnectAttempts = 5;  ///< after a lost link, one per reconnectDelayS
+    double confirmTimeoutS = 60;  ///< longest wait to learn whether a queued command was taken
+    int reconnectAttempts = 5;    ///< after a lost link, one per reconnectDelayS
     double reconnectDelayS = 1.0;
     int spindleEio = 4;             ///< EIO address of the spindle's switch (a DO)
     double spindleSpinUpS = 0.5;    ///< dwell after switching the spindle on
@@ -72,8 +75,10 @@ class Magician {
     void home();
     void setToolOffset(const ToolOffset& tool);
 
-    /// Queued commands; each returns the index the firmware gave it.
-    uint64_t queueMove(const Pose& target, protocol::PtpMode mode = protocol::PtpMode::MovlXyz);
+    /// Queued commands; each returns the index the firmware gave it. `runSeconds` bounds how
+    /// long the command takes to execute (used only when its reply is lost).
+    uint64_t queueMove(const Pose& target, double runSeconds,
+                       protocol::PtpMode mode = protocol::PtpMode::MovlXyz);
     uint64_t queueCartesianSpeed(double mmPerS);
     uint64_t queueSpindle(bool on);
     uint64_t queueWait(double seconds);
@@ -93,11 +98,20 @@ class Magician {
     void spindleOffNow();
 
     /// Force-stop, clear the queue, spindle off: from any state, any thread. Best effort:
-    /// \return false when the robot could not be reached.
+    /// \return false when a step did not get through. Between the force-stop and the clear it
+    /// reads the executed index and the pose (lastStop()): after a clear the index says
+    /// nothing more about the commands that were cleared.
     bool emergencyStop();
+    /// The executed index and pose read by the last emergencyStop(), if it got them.
+    struct StopSnapshot {
+        uint64_t executedIndex = 0;
+        Pose pose;
+    };
+    std::optional<StopSnapshot> lastStop() const;
     void requestStop() { stopRequested_ = true; }
     bool stopRequested() const { return stopRequested_; }
-    void clearStopRequest() { stopRequested_ = false; }
+    /// Forgets a stop request and the last stop snapshot (at the start of a run).
+    void clearStopRequest();
 
     Transport& link() { return link_; }
     const DriverOptions& options() const { return options_; }
@@ -105,19 +119,20 @@ class Magician {
   private:
     protocol::Frame request(const protocol::Frame& f);
     std::optional<protocol::Frame> exchange(const protocol::Frame& f, uint64_t minIndex);
-    uint64_t enqueue(const protocol::Frame& f);
-    std::optional<uint64_t> probeQueuedIndex(uint8_t avoidId);
+    uint64_t enqueue(const protocol::Frame& f, double runSeconds = 0);
+    bool wasAccepted(const protocol::Frame& f, double runSeconds);
     void noteTimeout(const protocol::Frame& f);
 
     Transport& link_;
     DriverOptions options_;
     FrameParser parser_;
-    std::recursive_mutex mutex_;
+    mutable std::recursive_mutex mutex_;
     std::atomic<bool> stopRequested_{false};
+    std::optional<StopSnapshot> lastStop_;
     uint64_t lastQueued_ = 0;
     bool haveQueuedIndex_ = false;
+    uint64_t emptyLeftSpace_ = 0;  ///< free space of the empty queue, read at connect
     int consecutiveTimeouts_ = 0;
-    double speedMmS_ = 0;
 };
 
 }  // namespace vp::robot

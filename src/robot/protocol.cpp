@@ -101,6 +101,10 @@ const char* commandName(uint8_t id) {
             return "IOMultiplexing";
         case Command::IoDo:
             return "IODO";
+        case Command::IoPwm:
+            return "IOPWM";
+        case Command::EndEffectorSuctionCup:
+            return "EndEffectorSuctionCup";
         case Command::QueueStartExec:
             return "QueuedCmdStartExec";
         case Command::QueueStopExec:
@@ -327,6 +331,19 @@ IoPair decodeIoPair(const Frame& f) {
     IoPair p;
     p.address = r.u8();
     p.value = r.u8();
+    return p;
+}
+
+std::vector<uint8_t> encodeIoPwm(const IoPwm& p) {
+    return Writer().u8(p.address).f32(p.frequency).f32(p.dutyCycle).take();
+}
+
+IoPwm decodeIoPwm(const Frame& f) {
+    Reader r(f, 9);
+    IoPwm p;
+    p.address = r.u8();
+    p.frequency = r.f32();
+    p.dutyCycle = r.f32();
     return p;
 }
 

@@ -23,6 +23,7 @@ enum class Command : uint8_t {
     HomeParams = 30,
     HomeCmd = 31,
     EndEffectorParams = 60,
+    EndEffectorSuctionCup = 62,
     PtpJointParams = 80,
     PtpCoordinateParams = 81,
     PtpCommonParams = 83,
@@ -30,6 +31,7 @@ enum class Command : uint8_t {
     WaitCmd = 110,
     IoMultiplexing = 130,
     IoDo = 131,
+    IoPwm = 132,
     QueueStartExec = 240,
     QueueStopExec = 241,
     QueueForceStopExec = 242,
@@ -108,9 +110,15 @@ struct EndEffectorParams {
 struct HomeParams {
     float x = 0, y = 0, z = 0, r = 0;
 };
-/// SetIOMultiplexing and SetIODO, 2 bytes each: EIO address 1..20 and function or level.
+/// SetIOMultiplexing and SetIODO, 2 bytes each: EIO address 1..20 and function or level;
+/// SetEndEffectorSuctionCup: enable control and on.
 struct IoPair {
     uint8_t address = 0, value = 0;
+};
+/// SetIOPWM, 9 bytes: EIO address, frequency (Hz), duty cycle (%), e.g. a spindle's speed.
+struct IoPwm {
+    uint8_t address = 0;
+    float frequency = 0, dutyCycle = 0;
 };
 struct DeviceVersion {
     uint8_t major = 0, minor = 0, revision = 0;
@@ -156,6 +164,8 @@ std::vector<uint8_t> encodeHomeParams(const HomeParams& p);
 HomeParams decodeHomeParams(const Frame& f);
 std::vector<uint8_t> encodeIoPair(const IoPair& p);
 IoPair decodeIoPair(const Frame& f);
+std::vector<uint8_t> encodeIoPwm(const IoPwm& p);
+IoPwm decodeIoPwm(const Frame& f);
 std::vector<uint8_t> encodeU32(uint32_t v);
 std::vector<uint8_t> encodeU64(uint64_t v);
 /// SetWAITCmd and the DLL-style SetHOMECmd (u32 reserved) carry one u32.

@@ -66,7 +66,16 @@ SerialPort::~SerialPort() {
 }
 
 void SerialPort::open() {
-    check(sp_get_port_by_name(path_.c_str(), &port_), "no such serial port", path_);
+    if (sp_get_port_by_name(path_.c_str(), &port_) < 0) {
+        std::string msg = lastError("no such serial port", path_);
+        // libserialport only knows ports listed in /sys/class/tty, with modem lines.
+        if (path_.rfind("/dev/pts/", 0) == 0)
+            msg +=
+                " (a pseudo-terminal: libserialport opens only ports with a /sys/class/tty "
+                "entry and modem lines, which a pseudo-terminal has not)";
+        port_ = nullptr;
+        throw LinkError(msg);
+    }
     if (sp_open(port_, SP_MODE_READ_WRITE) < 0) {
         const std::string msg = lastError("cannot open", path_);
         sp_free_port(port_);

@@ -96,6 +96,8 @@ bool knownCommand(uint8_t id) {
         case Command::WaitCmd:
         case Command::IoMultiplexing:
         case Command::IoDo:
+        case Command::IoPwm:
+        case Command::EndEffectorSuctionCup:
         case Command::QueueStartExec:
         case Command::QueueStopExec:
         case Command::QueueForceStopExec:
@@ -162,6 +164,11 @@ void SimulatedMagician::receive(const uint8_t* data, size_t size, double t) {
     parser_.feed(data, size);
     while (auto f = parser_.next()) {
         if (!knownCommand(f->id)) continue;  // unknown id: no reply (e.g. the wrong ID 21)
+        const uint64_t lose = options_.faults.loseRequestEvery;
+        if (lose && ++validRequests_ % lose == 0) {
+            ++stats_.requestsLost;  // garbled on the wire: the firmware never saw it
+            continue;
+        }
         ++stats_.framesReceived;
         const uint64_t cut = options_.faults.disconnectAfterFrames;
         const bool dropNow = cut && !disconnectDone_ && stats_.framesReceived >= cut;
@@ -201,7 +208,11 @@ std::optional<std::vector<uint8_t>> SimulatedMagician::handleQueued(const Frame&
             break;
         case Command::IoDo:
         case Command::IoMultiplexing:
+        case Command::EndEffectorSuctionCup:
             protocol::decodeIoPair(f);
+            break;
+        case Command::IoPwm:
+            protocol::decodeIoPwm(f);
             break;
         case Command::HomeParams:
             protocol::decodeHomeParams(f);
@@ -231,6 +242,7 @@ std::optional<std::vector<uint8_t>> SimulatedMagician::handleQueued(const Frame&
     if (running_ && dryAt_ >= 0) {
         ++stats_.stalls;
         stats_.stalledSeconds += t - dryAt_;
+        stalls_.push_back({dryAt_, t});
     }
     dryAt_ = -1;
     const uint64_t index = nextIndex_++;
@@ -286,6 +298,12 @@ std::optional<std::vector<uint8_t>> SimulatedMagician::handleImmediate(const Fra
             break;
         case Command::IoMultiplexing:
             if (!set) return encodeIoPair({decodeIoPair(f).address, kIoFunctionDo});
+            break;
+        case Command::IoPwm:
+            if (!set) return encodeIoPwm({decodeIoPair(f).address, 0, 0});
+            break;
+        case Command::EndEffectorSuctionCup:
+            if (!set) return encodeIoPair({1, uint8_t(suction_)});
             break;
         case Command::QueueStartExec:
             running_ = true;
@@ -348,6 +366,15 @@ void SimulatedMagician::applySetting(const Frame& f) {
             if (p.address < io_.size()) io_[p.address] = p.value ? 1 : 0;
             break;
         }
+        case Command::IoPwm: {
+            // A PWM output counts as on while its duty cycle is above zero.
+            const IoPwm p = decodeIoPwm(f);
+            if (p.address < io_.size()) io_[p.address] = p.dutyCycle > 0 ? 1 : 0;
+            break;
+        }
+        case Command::EndEffectorSuctionCup:
+            suction_ = decodeIoPair(f).value != 0;
+            break;
         default:
             break;  // IOMultiplexing: every EIO the driver uses is a DO
     }

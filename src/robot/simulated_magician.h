@@ -18,7 +18,8 @@
 //    0x12, 0x10 on the base axis), does not move, and its index still advances; a path that
 //    leaves the workspace stops where it does with the MOVE_* alarm (0x21 / 0x22); optionally
 //    the queue pauses while an alarm is active; power-up: reset alarm set, queue stopped;
-//  - injects faults: dropped, corrupted, late, duplicated replies, stray frames, a link that
+//  - injects faults: requests lost on the way in; dropped, corrupted, late, duplicated
+//    replies; stray frames; a link that
 //    drops after N frames (and optionally returns), text (GRBL) firmware, silence, slow homing.
 // Time is whatever the caller passes in (seconds); nothing here reads a clock.
 
@@ -36,6 +37,7 @@
 namespace vp::robot {
 
 struct SimulatorFaults {
+    uint64_t loseRequestEvery = 0;       ///< every N-th valid request is lost on the way in
     uint64_t dropReplyEvery = 0;         ///< every N-th reply is never sent (0 = never)
     uint64_t corruptReplyEvery = 0;      ///< every N-th reply has a byte flipped (bad checksum)
     uint64_t delayReplyEvery = 0;        ///< every N-th reply (and what follows it) is late ...
@@ -77,11 +79,15 @@ class SimulatedMagician {
         int ioAddress = -1, ioLevel = -1;  ///< for SetIODO
     };
     struct Stats {
-        uint64_t framesReceived = 0, repliesSent = 0, repliesLost = 0;
+        uint64_t framesReceived = 0, requestsLost = 0, repliesSent = 0, repliesLost = 0;
         uint64_t overflows = 0;    ///< queued frames that arrived at a full queue
         size_t maxQueueDepth = 0;  ///< most commands held at once (pending + executing)
         uint64_t stalls = 0;       ///< times the queue ran dry after a motion and refilled
         double stalledSeconds = 0;
+    };
+    /// A stall: the queue ran dry after a motion at `dry` and the next command came at `refill`.
+    struct Stall {
+        double dry = 0, refill = 0;
     };
 
     explicit SimulatedMagician(SimulatorOptions options = {});
@@ -110,6 +116,7 @@ class SimulatedMagician {
     uint64_t currentIndex() const { return currentIndex_; }
     const std::vector<Executed>& executed() const { return executed_; }
     const Stats& stats() const { return stats_; }
+    const std::vector<Stall>& stallLog() const { return stalls_; }
     const SimulatorOptions& options() const { return options_; }
 
   private:
@@ -136,6 +143,7 @@ class SimulatedMagician {
     protocol::PtpCommonParams common_;
     protocol::HomeParams home_;
     std::vector<int> io_;
+    bool suction_ = false;
     struct Entry {
         uint64_t index;
         protocol::Frame frame;
@@ -152,9 +160,11 @@ class SimulatedMagician {
     std::deque<Chunk> output_;
     double lastReady_ = 0;
     uint64_t replyCount_ = 0;
+    uint64_t validRequests_ = 0;
     double linkDownAt_ = -1;
     bool disconnectDone_ = false, textBannerSent_ = false;
     std::vector<Executed> executed_;
+    std::vector<Stall> stalls_;
     Stats stats_;
 };
 
