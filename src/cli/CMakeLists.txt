@@ -6,7 +6,9 @@ add_executable(veneerprep-cli
   info_command.cpp
   main.cpp
   robot_command.cpp
+  segment_command.cpp
 )
 target_link_libraries(veneerprep-cli PRIVATE vp_mesh nlohmann_json::nlohmann_json)
+target_link_libraries(veneerprep-cli PRIVATE vp_design)
 target_link_libraries(veneerprep-cli PRIVATE vp_trajectory)
 target_link_libraries(veneerprep-cli PRIVATE vp_robot)

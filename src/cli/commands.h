@@ -12,5 +12,6 @@ using CommandArgs = std::vector<std::string>;
 int runInfo(const CommandArgs& args);
 int runAccuracy(const CommandArgs& args);
 int runRobot(const CommandArgs& args);
+int runSegment(const CommandArgs& args);
 
 }  // namespace vp::cli

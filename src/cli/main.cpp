@@ -27,6 +27,10 @@ const Command kCommands[] = {
      "robot ports [--json] | pose --port DEV [--json] | simulate [--time-scale S] [--seconds N]"
      " [faults] | send TRAJ.json (--port DEV | --simulate) [--layer N] [--json]",
      vp::cli::runRobot},
+    {"segment",
+     "segment MESH --margin POINTS.csv [--samples N] [--seed X,Y,Z] [-o REGIONS.ply] "
+     "[--margin-out LINE.csv] [--json]",
+     vp::cli::runSegment},
 };
 
 void printUsage(std::ostream& out) {

@@ -9,6 +9,9 @@ add_executable(make_example_margins make_example_margins.cpp)
 target_link_libraries(make_example_margins PRIVATE vp_labial_window vp_design)
 
 vp_add_test(test_design
+  test_closed_bspline.cpp
+  test_margin_input.cpp
   test_segmentation.cpp
 )
 target_link_libraries(test_design PRIVATE vp_design vp_labial_window)
+target_link_libraries(test_design PRIVATE nlohmann_json::nlohmann_json)

@@ -101,4 +101,21 @@ std::vector<Vec3> labialWindowMargin(const TriangleMesh& mesh, const CrownAxes& 
     return points;
 }
 
+std::vector<Vec3> crownRingMargin(const TriangleMesh& mesh, const CrownAxes& axes, double belowTip,
+                                  int count) {
+    double tip = -1e300;
+    for (const Vec3& p : mesh.positions) tip = std::max(tip, (p - axes.centre).dot(axes.incisal));
+    const Vec3 onAxis = axes.centre + (tip - belowTip) * axes.incisal;
+    std::vector<Vec3> points;
+    for (int k = 0; k < count; ++k) {
+        const double a = 2.0 * kPi * k / count;
+        const Vec3 out = std::cos(a) * axes.labial + std::sin(a) * axes.proximal;
+        Vec3 hit, normal;
+        if (!castRay(mesh, onAxis + 20.0 * out, -out, hit, normal))
+            throw std::runtime_error("no crown surface at ring point " + std::to_string(k));
+        points.push_back(hit);
+    }
+    return points;
+}
+
 }  // namespace vp::testing

@@ -32,6 +32,11 @@ bool castRay(const TriangleMesh& mesh, const Vec3& origin, const Vec3& direction
 /// tip along the long axis (the crown length the open crown scan was cut at).
 std::vector<Vec3> labialWindowMargin(const TriangleMesh& mesh, const CrownAxes& axes);
 
+/// `count` points round the crown at `belowTip` mm below the incisal tip along the long axis,
+/// each the outermost surface point seen from outside towards the axis: a full-crown margin.
+std::vector<Vec3> crownRingMargin(const TriangleMesh& mesh, const CrownAxes& axes, double belowTip,
+                                  int count);
+
 /// Proximal line angle at height h above the crown centre along the long axis: the signed
 /// offset along axes.proximal (towards `side` = ±1) where the labial normal reaches 45°.
 double lineAngleOffset(const TriangleMesh& mesh, const CrownAxes& axes, double h, int side);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
+#include <random>
 #include <set>
 #include <string>
 
@@ -9,6 +11,7 @@
 #include "design/margin_points.h"
 #include "design/segmentation.h"
 #include "design/tooth_surface.h"
+#include "labial_window.h"
 #include "mesh/adjacency.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
@@ -239,6 +242,168 @@ INSTANTIATE_TEST_SUITE_P(BundledScans, RealScan, ::testing::Values(kScan11, kSca
                                                 : info.index == 1 ? "Incisor21"
                                                                   : "OpenCrown");
                          });
+
+// One scan loaded once for the tests that follow.
+class Incisor11 : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        surface = std::make_unique<ToothSurface>(readMesh(kScan11 + ".stl"));
+        window = readMarginPoints(kScan11 + ".margin.csv");
+        axes = testing::readCrownAxes(kData + "/openfulljaw_p26_maxilla_teeth_axes.json", "8");
+    }
+    static void TearDownTestSuite() { surface.reset(); }
+    static std::unique_ptr<ToothSurface> surface;
+    static std::vector<Vec3> window;
+    static testing::CrownAxes axes;
+};
+std::unique_ptr<ToothSurface> Incisor11::surface;
+std::vector<Vec3> Incisor11::window;
+testing::CrownAxes Incisor11::axes;
+
+TEST_F(Incisor11, FlipSwapsTheSidesAndIsItsOwnInverse) {
+    const SegmentedTooth tooth = segmentTooth(*surface, window);
+    SegmentedTooth flipped = tooth;
+    flipPreparationSide(flipped);
+    expectValidSegmentation(*surface, flipped);
+    EXPECT_NEAR(labelledArea(flipped, 1), labelledArea(tooth, 0), 1e-9);
+    for (int f = 0; f < tooth.mesh.faceCount(); ++f)
+        ASSERT_EQ(flipped.faceLabels[f], 1 - tooth.faceLabels[f]);
+    flipPreparationSide(flipped);
+    EXPECT_EQ(flipped.faceLabels, tooth.faceLabels);
+    EXPECT_EQ(flipped.marginLoop, tooth.marginLoop);
+}
+
+TEST_F(Incisor11, SeedPointChoosesTheSide) {
+    const SegmentedTooth byDefault = segmentTooth(*surface, window);
+    // A seed on the labial face inside the window, and one on the lingual side (1 mm off the
+    // surface is allowed).
+    Vec3 inside = Vec3::Zero();
+    for (const Vec3& p : window) inside += p / window.size();
+    SegmentationOptions options;
+    options.seedPoint = inside;
+    const SegmentedTooth seeded = segmentTooth(*surface, window, options);
+    EXPECT_EQ(seeded.faceLabels, byDefault.faceLabels);
+    EXPECT_EQ(seeded.marginLoop, byDefault.marginLoop);
+    Vec3 hit, normal;
+    ASSERT_TRUE(testing::castRay(surface->mesh(), axes.centre - 20.0 * axes.labial, axes.labial,
+                                 hit, normal));
+    options.seedPoint = hit - 0.5 * axes.labial;
+    const SegmentedTooth lingual = segmentTooth(*surface, window, options);
+    expectValidSegmentation(*surface, lingual);
+    EXPECT_NEAR(labelledArea(lingual, 1), labelledArea(byDefault, 0), 1e-9);
+}
+
+TEST_F(Incisor11, ClosedScanTakesTheSmallerSide) {
+    // A ring round the crown 7 mm below the tip: crown side (~100 mm²) against crown neck and
+    // root; the smaller side is the crown.
+    const std::vector<Vec3> ring = testing::crownRingMargin(surface->mesh(), axes, 7.0, 12);
+    const SegmentedTooth tooth = segmentTooth(*surface, ring);
+    expectValidSegmentation(*surface, tooth);
+    EXPECT_LT(labelledArea(tooth, 1), labelledArea(tooth, 0));
+    // The preparation area holds the incisal tip.
+    double tip = -1e300;
+    int tipVertex = 0;
+    for (int v = 0; v < surface->mesh().vertexCount(); ++v) {
+        const double h = (surface->mesh().positions[v] - axes.centre).dot(axes.incisal);
+        if (h > tip) tip = h, tipVertex = v;
+    }
+    for (int f = 0; f < tooth.mesh.faceCount(); ++f)
+        for (int k = 0; k < 3; ++k)
+            if (tooth.mesh.triangles[f][k] == tipVertex) {
+                EXPECT_EQ(tooth.faceLabels[f], 1);
+            }
+}
+
+TEST(OpenScan, PreparationIsTheSideWithoutTheBorderEvenWhenLarger) {
+    const ToothSurface crown(readMesh(kCrown + ".stl"));
+    const auto axes =
+        testing::readCrownAxes(kData + "/openfulljaw_p26_maxilla_teeth_axes.json", "8");
+    // A ring 1.5 mm above the cut border: the band holding the border is the smaller side, yet
+    // the preparation area is the rest (a full-crown margin).
+    const std::vector<Vec3> ring = testing::crownRingMargin(crown.mesh(), axes, 8.5, 12);
+    const SegmentedTooth tooth = segmentTooth(crown, ring);
+    expectValidSegmentation(crown, tooth);
+    EXPECT_GT(labelledArea(tooth, 1), labelledArea(tooth, 0));
+    for (int f = 0; f < tooth.mesh.faceCount(); ++f)
+        for (int k = 0; k < 3; ++k) {
+            const int v = tooth.mesh.triangles[f][k];
+            if (v < tooth.inputVertexCount && crown.isBorderVertex(v)) {
+                ASSERT_EQ(tooth.faceLabels[f], 0);
+            }
+        }
+}
+
+TEST_F(Incisor11, FewSamplesMeanLongJumpsOverManyFaces) {
+    // 8 samples on a 22 mm margin: each walk crosses some 15 faces.
+    for (int samples : {8, 13, 50, 1000}) {
+        SCOPED_TRACE(samples);
+        SegmentationOptions options;
+        options.samples = samples;
+        const SegmentedTooth tooth = segmentTooth(*surface, window, options);
+        expectValidSegmentation(*surface, tooth);
+    }
+}
+
+TEST_F(Incisor11, ClumsyClicksGiveAValidCutOrAClearError) {
+    // The window's points each moved up to 0.6 mm along the surface, in random order of
+    // magnitude, with 8 to 12 points: every result is a valid cut.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> jitter(-0.6, 0.6);
+    int valid = 0;
+    for (int trial = 0; trial < 24; ++trial) {
+        std::vector<Vec3> points;
+        const int n = 8 + trial % 5;
+        const ClosedCubicBSpline curve(window);
+        for (double t : curve.arcLengthParameters(n)) {
+            const Vec3 moved =
+                curve.position(t) + Vec3(jitter(rng), 0.3 * jitter(rng), jitter(rng));
+            points.push_back(surface->closestPoints().closest(moved).point);
+        }
+        SCOPED_TRACE(trial);
+        const SegmentedTooth tooth = segmentTooth(*surface, points);
+        expectValidSegmentation(*surface, tooth);
+        ++valid;
+    }
+    EXPECT_EQ(valid, 24);
+}
+
+// Area of the preparation area's shadow on the plane across `axis` (mm²): Σ A_f n_f·axis. By
+// Stokes it depends on the margin loop only, not on the roughness of the surface inside it.
+double projectedPreparationArea(const SegmentedTooth& tooth, const Vec3& axis) {
+    double sum = 0.0;
+    for (int f = 0; f < tooth.mesh.faceCount(); ++f)
+        if (tooth.faceLabels[f] == 1) sum += 0.5 * faceNormalScaled(tooth.mesh, f).dot(axis);
+    return sum;
+}
+
+TEST(DenseScan, SameMarginGivesTheSamePreparationArea) {
+    const ToothSurface coarse(readMesh(kScan11 + ".stl"));
+    const ToothSurface dense(readMesh(VP_SHARED_DATA_DIR "/incisor_dense456k_fdi11.stl"));
+    const std::vector<Vec3> points = readMarginPoints(kScan11 + ".margin.csv");
+    const SegmentedTooth a = segmentTooth(coarse, points), b = segmentTooth(dense, points);
+    const auto axes =
+        testing::readCrownAxes(kData + "/openfulljaw_p26_maxilla_teeth_axes.json", "8");
+    // The dense scan carries 0.005 mm noise on 0.045 mm edges, which adds 2.5 % to the area of
+    // any patch of it (403.2 against 393.4 mm² in all), so the same region is compared by its
+    // share of the scan's area and by its shadow on the labial plane.
+    const double shareA = labelledArea(a, 1) / surfaceArea(coarse.mesh());
+    const double shareB = labelledArea(b, 1) / surfaceArea(dense.mesh());
+    EXPECT_NEAR(shareB, shareA, 0.01 * shareA);
+    const double shadowA = projectedPreparationArea(a, axes.labial);
+    const double shadowB = projectedPreparationArea(b, axes.labial);
+    EXPECT_GT(shadowA, 20.0);
+    EXPECT_NEAR(shadowB, shadowA, 0.01 * shadowA);
+    EXPECT_NEAR(labelledArea(b, 1),
+                labelledArea(a, 1) * surfaceArea(dense.mesh()) / surfaceArea(coarse.mesh()),
+                0.01 * labelledArea(a, 1));
+    // The dense cut is sound too (checked without the slower self-intersection test).
+    const MeshAdjacency adjacency(b.mesh);
+    EXPECT_TRUE(adjacency.isClosed());
+    EXPECT_TRUE(adjacency.isConsistentlyOriented());
+    EXPECT_NEAR(labelledArea(b, 1) + labelledArea(b, 0), surfaceArea(dense.mesh()),
+                1e-9 * surfaceArea(dense.mesh()));
+    EXPECT_EQ(std::set<int>(b.marginLoop.begin(), b.marginLoop.end()).size(), b.marginLoop.size());
+}
 
 }  // namespace
 }  // namespace vp
