@@ -11,10 +11,11 @@ endfunction()
 vp_add_bench(mesh_load_bench mesh_load_bench.cpp)
 target_link_libraries(mesh_load_bench PRIVATE vp_mesh CGAL::CGAL)
 # Closest-point throughput against CGAL's AABB tree (CGAL in this one TU).
-add_executable(bench_closest_point closest_point_bench.cpp)
-target_link_libraries(bench_closest_point PRIVATE vp_mesh CGAL::CGAL)
-target_compile_definitions(bench_closest_point PRIVATE
-  VENEERPREP_SHARED_DATA_DIR="${VENEERPREP_SHARED_DATA_DIR}")
+vp_add_bench(closest_point_bench closest_point_bench.cpp)
+target_link_libraries(closest_point_bench PRIVATE vp_mesh CGAL::CGAL)
 # Streaming a layer to the simulated Magician (simulated time; no peer: the robot sets the pace).
 vp_add_bench(robot_stream_bench robot_stream_bench.cpp)
 target_link_libraries(robot_stream_bench PRIVATE vp_robot)
+# The whole margin update after one control point moves, per stage.
+vp_add_bench(margin_update_bench margin_update_bench.cpp)
+target_link_libraries(margin_update_bench PRIVATE vp_design)

@@ -1,7 +1,7 @@
 // Closest-point throughput: vp::ClosestPointTree against CGAL's AABB_tree::closest_point on the
 // same mesh and the same queries, in the same run. Prints build times and queries per second
 // for queries near the surface (margin samples are) and queries spread over the bounding box.
-// Usage: bench_closest_point [MESH] (default: the dense 456k-face scan).
+// Usage: closest_point_bench [MESH] (default: the dense 456k-face scan).
 
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
@@ -31,7 +31,7 @@ double seconds(std::chrono::steady_clock::time_point since) {
 
 std::string defaultMesh() {
     const char* dir = std::getenv("VENEERPREP_SHARED_DATA_DIR");
-    return std::string(dir ? dir : VENEERPREP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl";
+    return std::string(dir ? dir : VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl";
 }
 
 std::vector<vp::Vec3> queries(const vp::TriangleMesh& mesh, bool nearSurface, int count) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <numeric>
 #include <string>
 #include <unordered_map>
 
@@ -204,23 +205,28 @@ class Cutter {
           line_(line),
           pointCount_(std::max(1, line.marginPointCount)) {}
 
-    MarginCut run() {
-        MarginCut cut;
+    // Fills `cut`, reusing its storage: an update during a drag then allocates nothing big.
+    void run(MarginCut& cut) {
         cut.inputVertexCount = mesh_.vertexCount();
-        cut.mesh.positions = mesh_.positions;
+        cut.mesh.positions.reserve(mesh_.positions.size() + line_.points.size());
+        cut.mesh.positions.assign(mesh_.positions.begin(), mesh_.positions.end());
+        cut.loop.clear();
         placeVertices(cut);
         checkLoopIsSimple(cut);
         collectSegments(cut);
-        cut.mesh.triangles = mesh_.triangles;
+        // Each polyline point adds about four faces; reserve more so the appends never move.
+        const size_t extra = 8 * line_.points.size() + 64;
+        cut.mesh.triangles.reserve(mesh_.triangles.size() + extra);
+        cut.mesh.triangles.assign(mesh_.triangles.begin(), mesh_.triangles.end());
+        cut.parentFace.reserve(mesh_.triangles.size() + extra);
         cut.parentFace.resize(mesh_.faceCount());
-        for (int f = 0; f < mesh_.faceCount(); ++f) cut.parentFace[f] = f;
+        std::iota(cut.parentFace.begin(), cut.parentFace.end(), 0);
         std::vector<int> split;
         split.reserve(faces_.size());
         for (const auto& entry : faces_) split.push_back(entry.first);
         std::sort(split.begin(), split.end());  // a reproducible face order
         for (int f : split) retriangulate(f, faces_[f], cut);
         connect(cut);
-        return cut;
     }
 
   private:
@@ -471,7 +477,8 @@ class Cutter {
             return -1;
         };
 
-        cut.faceNeighbours = s_.faceNeighbours();
+        cut.faceNeighbours.reserve(3 * cut.mesh.triangles.capacity());
+        cut.faceNeighbours.assign(s_.faceNeighbours().begin(), s_.faceNeighbours().end());
         cut.faceNeighbours.resize(3 * static_cast<size_t>(m.faceCount()), -1);
         for (int f : subFaces_)
             for (int k = 0; k < 3; ++k) {
@@ -505,8 +512,8 @@ class Cutter {
 
 }  // namespace
 
-MarginCut cutAlongMargin(const ToothSurface& surface, const MarginLine& line) {
-    return Cutter(surface, line).run();
+void cutAlongMargin(const ToothSurface& surface, const MarginLine& line, MarginCut& cut) {
+    Cutter(surface, line).run(cut);
 }
 
 }  // namespace vp

@@ -32,9 +32,10 @@ struct MarginCut {
     std::vector<int> rightFaces;
 };
 
+/// Fills `cut`, reusing the storage it already has (a dragged point re-cuts many times).
 /// \pre line comes from traceMarginLine on the same surface.
 /// \throw InvalidInputError naming the margin points nearby when the polyline crosses or
-///        touches itself.
-MarginCut cutAlongMargin(const ToothSurface& surface, const MarginLine& line);
+///        touches itself; `cut` is then in an unspecified state.
+void cutAlongMargin(const ToothSurface& surface, const MarginLine& line, MarginCut& cut);
 
 }  // namespace vp

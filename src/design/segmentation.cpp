@@ -23,25 +23,24 @@ std::string mm(double value) {
 }
 
 // Breadth-first search over faces from `seeds` that never crosses a severed slot (border or
-// margin edge); marks reached faces with `region` and returns the faces in visiting order.
-std::vector<int> flood(const std::vector<int>& neighbours, const std::vector<int>& seeds,
-                       int region, std::vector<int>& regionOf) {
-    std::vector<int> queue;
+// margin edge); marks reached faces with `region` and appends them to `queue`.
+void flood(const std::vector<int>& neighbours, const std::vector<int>& seeds, int region,
+           std::vector<int>& regionOf, std::vector<int>& queue) {
+    size_t head = queue.size();
     for (int f : seeds)
         if (f >= 0 && regionOf[f] < 0) regionOf[f] = region, queue.push_back(f);
-    for (size_t head = 0; head < queue.size(); ++head) {
+    for (; head < queue.size(); ++head) {
         const int f = queue[head];
         for (int k = 0; k < 3; ++k) {
             const int g = neighbours[3 * f + k];
             if (g >= 0 && regionOf[g] < 0) regionOf[g] = region, queue.push_back(g);
         }
     }
-    return queue;
 }
 
-double area(const TriangleMesh& mesh, const std::vector<int>& faces) {
+double area(const TriangleMesh& mesh, const int* first, const int* last) {
     double sum = 0.0;
-    for (int f : faces) sum += faceArea(mesh, f);
+    for (const int* f = first; f != last; ++f) sum += faceArea(mesh, *f);
     return sum;
 }
 
@@ -77,77 +76,117 @@ double distanceToLoop(const MarginCut& cut, const Vec3& p) {
 
 }  // namespace
 
-SegmentedTooth segmentTooth(const ToothSurface& surface, const std::vector<Vec3>& marginPoints,
-                            const SegmentationOptions& options) {
+struct MarginEditor::Workspace {
+    MarginCut cut;
+    std::vector<int> queue;
+    SegmentedTooth next;
+};
+
+namespace {
+
+void checkOptions(const ToothSurface& surface, const SegmentationOptions& options) {
     if (options.samples < 8)
         throw InvalidInputError("the margin needs at least 8 samples, got " +
                                 std::to_string(options.samples));
-    if (options.seedPoint) {
-        if (!options.seedPoint->allFinite())
-            throw InvalidInputError("the seed point is not finite");
-        const double d = surface.closestPoints().closest(*options.seedPoint).distance;
-        if (d > kMaxSeedDistanceMm)
-            throw InvalidInputError("the seed point is " + mm(d) +
-                                    " mm from the surface (at most " + mm(kMaxSeedDistanceMm) +
-                                    " mm)");
-    }
-    const MarginLine line =
-        traceMarginLine(surface, marginPoints, options.samples, options.snapToleranceMm);
-    MarginCut cut = cutAlongMargin(surface, line);
+    if (!options.seedPoint) return;
+    if (!options.seedPoint->allFinite()) throw InvalidInputError("the seed point is not finite");
+    const double d = surface.closestPoints().closest(*options.seedPoint).distance;
+    if (d > kMaxSeedDistanceMm)
+        throw InvalidInputError("the seed point is " + mm(d) + " mm from the surface (at most " +
+                                mm(kMaxSeedDistanceMm) + " mm)");
+}
 
-    // SPEC.md §7: flood each side of the margin from the faces along it.
-    const int nf = cut.mesh.faceCount();
-    std::vector<int> regionOf(nf, -1);
-    const std::vector<int> left = flood(cut.faceNeighbours, cut.leftFaces, 0, regionOf);
-    for (int f : cut.rightFaces)
-        if (f >= 0 && regionOf[f] == 0)
-            throw InvalidInputError(
-                "the margin does not split the mesh in two: its two sides are connected around it");
-    const std::vector<int> right = flood(cut.faceNeighbours, cut.rightFaces, 1, regionOf);
-    if (left.empty() || right.empty())
-        throw InvalidInputError(
-            "the margin does not split the mesh in two: it has a side with no faces");
-
-    // Which side is the preparation area: the seed's; else the one without the open border;
-    // else the smaller.
-    int prep = -1;
+// Which side (0: left of the traced loop, 1: right) is the preparation area: the seed's; else
+// the one without the open border; else the smaller. `queue` holds side 0's faces, then 1's.
+int preparationSide(const ToothSurface& surface, const MarginCut& cut,
+                    const std::vector<int>& regionOf, const std::vector<int>& queue,
+                    size_t leftCount, const SegmentationOptions& options) {
     if (options.seedPoint) {
         const Vec3& seed = *options.seedPoint;
         if (distanceToLoop(cut, seed) <= kSeedOnMarginMm)
             throw InvalidInputError("the seed point lies on the margin");
         const ClosestPoint cp = surface.closestPoints().closest(seed);
-        prep = regionOf[subFaceNearest(cut, surface.mesh().faceCount(), cp.face, cp.point)];
-        if (prep < 0)
+        const int side =
+            regionOf[subFaceNearest(cut, surface.mesh().faceCount(), cp.face, cp.point)];
+        if (side < 0)
             throw InvalidInputError(
                 "the seed point lies on a part of the scan the margin does not bound");
-    } else {
+        return side;
+    }
+    const int* left = queue.data();
+    const int* right = queue.data() + leftCount;
+    const int* end = queue.data() + queue.size();
+    if (surface.adjacency().boundaryEdgeCount() > 0) {
         bool border[2] = {false, false};
-        for (const std::vector<int>* side : {&left, &right})
-            for (int f : *side)
-                for (int k = 0; k < 3; ++k) {
-                    const int v = cut.mesh.triangles[f][k];
-                    if (v < cut.inputVertexCount && surface.isBorderVertex(v))
-                        border[regionOf[f]] = true;
-                }
-        if (border[0] != border[1]) {
-            prep = border[0] ? 1 : 0;
-        } else {
-            prep = area(cut.mesh, left) <= area(cut.mesh, right) ? 0 : 1;
-        }
+        for (const int* f = left; f != end; ++f)
+            for (int k = 0; k < 3; ++k) {
+                const int v = cut.mesh.triangles[*f][k];
+                if (v < cut.inputVertexCount && surface.isBorderVertex(v))
+                    border[regionOf[*f]] = true;
+            }
+        if (border[0] != border[1]) return border[0] ? 1 : 0;
     }
+    return area(cut.mesh, left, right) <= area(cut.mesh, right, end) ? 0 : 1;
+}
 
-    SegmentedTooth tooth;
-    tooth.faceLabels.resize(nf);
+}  // namespace
+
+MarginEditor::MarginEditor(const ToothSurface& surface)
+    : surface_(surface), work_(std::make_unique<Workspace>()) {}
+
+MarginEditor::~MarginEditor() = default;
+
+const SegmentedTooth& MarginEditor::update(const std::vector<Vec3>& marginPoints,
+                                           const SegmentationOptions& options) {
+    checkOptions(surface_, options);
+    const MarginLine line =
+        traceMarginLine(surface_, marginPoints, options.samples, options.snapToleranceMm);
+    MarginCut& cut = work_->cut;
+    cutAlongMargin(surface_, line, cut);
+
+    // SPEC.md §7: flood each side of the margin from the faces along it; the labels array
+    // holds the side while it is being found.
+    SegmentedTooth& next = work_->next;
+    const int nf = cut.mesh.faceCount();
+    std::vector<int>& regionOf = next.faceLabels;
+    regionOf.assign(nf, -1);
+    std::vector<int>& queue = work_->queue;
+    queue.clear();
+    flood(cut.faceNeighbours, cut.leftFaces, 0, regionOf, queue);
+    const size_t leftCount = queue.size();
+    for (int f : cut.rightFaces)
+        if (f >= 0 && regionOf[f] == 0)
+            throw InvalidInputError(
+                "the margin does not split the mesh in two: its two sides are connected around it");
+    flood(cut.faceNeighbours, cut.rightFaces, 1, regionOf, queue);
+    if (leftCount == 0 || queue.size() == leftCount)
+        throw InvalidInputError(
+            "the margin does not split the mesh in two: it has a side with no faces");
+    const int prep = preparationSide(surface_, cut, regionOf, queue, leftCount, options);
+
+    next.detachedFaces.clear();
     for (int f = 0; f < nf; ++f) {
-        tooth.faceLabels[f] = regionOf[f] == prep ? 1 : 0;
-        if (regionOf[f] < 0) tooth.detachedFaces.push_back(f);
+        if (regionOf[f] < 0) next.detachedFaces.push_back(f);
+        regionOf[f] = regionOf[f] == prep ? 1 : 0;
     }
-    tooth.marginLoop = std::move(cut.loop);
-    if (prep == 1) std::reverse(tooth.marginLoop.begin(), tooth.marginLoop.end());
-    tooth.mesh = std::move(cut.mesh);
-    tooth.parentFace = std::move(cut.parentFace);
-    tooth.inputVertexCount = cut.inputVertexCount;
-    return tooth;
+    next.marginLoop.assign(cut.loop.begin(), cut.loop.end());
+    if (prep == 1) std::reverse(next.marginLoop.begin(), next.marginLoop.end());
+    std::swap(next.mesh, cut.mesh);
+    std::swap(next.parentFace, cut.parentFace);
+    next.inputVertexCount = cut.inputVertexCount;
+    std::swap(next, current_);  // the old result's storage is reused by the next update
+    return current_;
+}
+
+void MarginEditor::flip() {
+    flipPreparationSide(current_);
+}
+
+SegmentedTooth segmentTooth(const ToothSurface& surface, const std::vector<Vec3>& marginPoints,
+                            const SegmentationOptions& options) {
+    MarginEditor editor(surface);
+    editor.update(marginPoints, options);
+    return std::move(editor.current_);
 }
 
 void flipPreparationSide(SegmentedTooth& tooth) {

@@ -3,6 +3,7 @@
 // (SPEC.md §6–7): closed B-spline through the picked points, exact projection, the margin
 // polyline on the surface, the cut along it, and the breadth-first labelling of the two sides.
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -55,6 +56,35 @@ struct SegmentationOptions {
 ///        than 1 mm from the surface or lies on the margin; options.samples < 8.
 SegmentedTooth segmentTooth(const ToothSurface& surface, const std::vector<Vec3>& marginPoints,
                             const SegmentationOptions& options = {});
+
+/// Live margin editing (SPEC.md §5: the curve updates at once while a point is dragged): keeps
+/// the last good segmentation and reuses all working storage between updates, so an update
+/// allocates nothing large once the sizes settle. Not thread-safe; one editor per window.
+class MarginEditor {
+  public:
+    /// \pre `surface` outlives the editor.
+    explicit MarginEditor(const ToothSurface& surface);
+    ~MarginEditor();
+    MarginEditor(const MarginEditor&) = delete;
+    MarginEditor& operator=(const MarginEditor&) = delete;
+
+    /// Segments the scan for `marginPoints`, as segmentTooth; the result becomes current().
+    /// \throw as segmentTooth; current() then stays as it was.
+    const SegmentedTooth& update(const std::vector<Vec3>& marginPoints,
+                                 const SegmentationOptions& options = {});
+    /// The last successful result (empty before the first).
+    const SegmentedTooth& current() const { return current_; }
+    /// flipPreparationSide on current().
+    void flip();
+
+  private:
+    friend SegmentedTooth segmentTooth(const ToothSurface&, const std::vector<Vec3>&,
+                                       const SegmentationOptions&);
+    struct Workspace;
+    const ToothSurface& surface_;
+    std::unique_ptr<Workspace> work_;
+    SegmentedTooth current_;
+};
 
 /// Swaps the preparation area and the other side of the margin (labels and loop direction).
 void flipPreparationSide(SegmentedTooth& tooth);
