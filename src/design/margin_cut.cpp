@@ -495,8 +495,8 @@ class Cutter {
             const int left = slotRunning(a, b), right = slotRunning(b, a);
             cut.leftFaces[i] = left >= 0 ? left / 3 : -1;
             cut.rightFaces[i] = right >= 0 ? right / 3 : -1;
-            if (left >= 0) cut.faceNeighbours[left] = -1;
-            if (right >= 0) cut.faceNeighbours[right] = -1;
+            if (left >= 0) cut.faceNeighbours[left] = -2;
+            if (right >= 0) cut.faceNeighbours[right] = -2;
         }
     }
 

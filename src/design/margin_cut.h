@@ -23,8 +23,8 @@ struct MarginCut {
     int inputVertexCount = 0;
     /// The margin's vertices of `mesh` in the order of the line (closed, none twice).
     std::vector<int> loop;
-    /// Per face, 3 slots (edge from corner k to k + 1): the face across it, −1 across the open
-    /// border, a non-manifold edge or a margin edge.
+    /// Per face, 3 slots (edge from corner k to k + 1): the face across it; −1 across the open
+    /// border or a non-manifold edge, −2 across a margin edge.
     std::vector<int> faceNeighbours;
     /// Per margin edge loop[i] → loop[i + 1]: the face on its left (which runs along it in the
     /// same direction) and on its right, −1 where there is none.

@@ -22,25 +22,27 @@ std::string mm(double value) {
     return text;
 }
 
-// Breadth-first search over faces from `seeds` that never crosses a severed slot (border or
-// margin edge); marks reached faces with `region` and appends them to `queue`.
-void flood(const std::vector<int>& neighbours, const std::vector<int>& seeds, int region,
-           std::vector<int>& regionOf, std::vector<int>& queue) {
-    size_t head = queue.size();
-    for (int f : seeds)
-        if (f >= 0 && regionOf[f] < 0) regionOf[f] = region, queue.push_back(f);
-    for (; head < queue.size(); ++head) {
-        const int f = queue[head];
-        for (int k = 0; k < 3; ++k) {
-            const int g = neighbours[3 * f + k];
-            if (g >= 0 && regionOf[g] < 0) regionOf[g] = region, queue.push_back(g);
+// One step of a breadth-first search on side `side`: expands the face at queue[head]. Returns
+// false when it reaches a face of the other side, i.e. the margin does not separate them.
+bool expand(const std::vector<int>& neighbours, int side, std::vector<int>& sideOf,
+            std::vector<int>& queue, size_t head) {
+    const int f = queue[head];
+    for (int k = 0; k < 3; ++k) {
+        const int g = neighbours[3 * f + k];
+        if (g < 0) continue;  // border or margin edge
+        if (sideOf[g] < 0) {
+            sideOf[g] = side;
+            queue.push_back(g);
+        } else if (sideOf[g] != side) {
+            return false;
         }
     }
+    return true;
 }
 
-double area(const TriangleMesh& mesh, const int* first, const int* last) {
+double area(const TriangleMesh& mesh, const std::vector<int>& faces) {
     double sum = 0.0;
-    for (const int* f = first; f != last; ++f) sum += faceArea(mesh, *f);
+    for (int f : faces) sum += faceArea(mesh, f);
     return sum;
 }
 
@@ -78,7 +80,7 @@ double distanceToLoop(const MarginCut& cut, const Vec3& p) {
 
 struct MarginEditor::Workspace {
     MarginCut cut;
-    std::vector<int> queue;
+    std::vector<int> queue[2];
     SegmentedTooth next;
 };
 
@@ -96,37 +98,62 @@ void checkOptions(const ToothSurface& surface, const SegmentationOptions& option
                                 mm(kMaxSeedDistanceMm) + " mm)");
 }
 
-// Which side (0: left of the traced loop, 1: right) is the preparation area: the seed's; else
-// the one without the open border; else the smaller. `queue` holds side 0's faces, then 1's.
+const char* const kNotSplit =
+    "the margin does not split the mesh in two: its two sides are connected around it";
+
+// SPEC.md §7: breadth-first search from the faces on both sides of the margin, never across
+// it. The two searches advance in turn, so the first to run out has found the smaller side
+// in about twice its size; the rest of the margin's connected part is the other side.
+// Returns the side found completely; sideOf holds it for that side's faces.
+int floodSmallerSide(const MarginCut& cut, std::vector<int>& sideOf, std::vector<int> (&queue)[2]) {
+    for (int side = 0; side < 2; ++side) {
+        queue[side].clear();
+        for (int f : side == 0 ? cut.leftFaces : cut.rightFaces) {
+            if (f < 0 || sideOf[f] == side) continue;
+            if (sideOf[f] >= 0) throw InvalidInputError(kNotSplit);
+            sideOf[f] = side;
+            queue[side].push_back(f);
+        }
+    }
+    if (queue[0].empty() || queue[1].empty())
+        throw InvalidInputError(
+            "the margin does not split the mesh in two: it has a side with no faces");
+    size_t head[2] = {0, 0};
+    for (;;) {
+        for (int side = 0; side < 2; ++side) {
+            if (head[side] == queue[side].size()) return side;
+            if (!expand(cut.faceNeighbours, side, sideOf, queue[side], head[side]++))
+                throw InvalidInputError(kNotSplit);
+        }
+    }
+}
+
+// Which side is the preparation area: the seed's; else the one without the open border;
+// else the smaller. `small` is the side flooded completely (its faces in `smallFaces`), the
+// other side being the rest of connected part `part`.
 int preparationSide(const ToothSurface& surface, const MarginCut& cut,
-                    const std::vector<int>& regionOf, const std::vector<int>& queue,
-                    size_t leftCount, const SegmentationOptions& options) {
+                    const std::vector<int>& sideOf, int small, const std::vector<int>& smallFaces,
+                    int part, const SegmentationOptions& options) {
     if (options.seedPoint) {
         const Vec3& seed = *options.seedPoint;
         if (distanceToLoop(cut, seed) <= kSeedOnMarginMm)
             throw InvalidInputError("the seed point lies on the margin");
         const ClosestPoint cp = surface.closestPoints().closest(seed);
-        const int side =
-            regionOf[subFaceNearest(cut, surface.mesh().faceCount(), cp.face, cp.point)];
-        if (side < 0)
-            throw InvalidInputError(
-                "the seed point lies on a part of the scan the margin does not bound");
-        return side;
+        const int f = subFaceNearest(cut, surface.mesh().faceCount(), cp.face, cp.point);
+        if (sideOf[f] == small) return small;
+        if (surface.faceComponent(cut.parentFace[f]) == part) return 1 - small;
+        throw InvalidInputError(
+            "the seed point lies on a part of the scan the margin does not bound");
     }
-    const int* left = queue.data();
-    const int* right = queue.data() + leftCount;
-    const int* end = queue.data() + queue.size();
-    if (surface.adjacency().boundaryEdgeCount() > 0) {
-        bool border[2] = {false, false};
-        for (const int* f = left; f != end; ++f)
-            for (int k = 0; k < 3; ++k) {
-                const int v = cut.mesh.triangles[*f][k];
-                if (v < cut.inputVertexCount && surface.isBorderVertex(v))
-                    border[regionOf[*f]] = true;
-            }
-        if (border[0] != border[1]) return border[0] ? 1 : 0;
-    }
-    return area(cut.mesh, left, right) <= area(cut.mesh, right, end) ? 0 : 1;
+    // The cut never touches the border, so the part's border edges are all on one side or the
+    // other: count those of the small side.
+    int smallBorder = 0;
+    for (int f : smallFaces)
+        for (int k = 0; k < 3; ++k) smallBorder += cut.faceNeighbours[3 * f + k] == -1;
+    const bool otherBorder = surface.componentBorderEdges(part) > smallBorder;
+    if ((smallBorder > 0) != otherBorder) return smallBorder > 0 ? 1 - small : small;
+    const double smallArea = area(cut.mesh, smallFaces);
+    return smallArea <= surface.componentArea(part) - smallArea ? small : 1 - small;
 }
 
 }  // namespace
@@ -144,30 +171,28 @@ const SegmentedTooth& MarginEditor::update(const std::vector<Vec3>& marginPoints
     MarginCut& cut = work_->cut;
     cutAlongMargin(surface_, line, cut);
 
-    // SPEC.md §7: flood each side of the margin from the faces along it; the labels array
-    // holds the side while it is being found.
+    // The labels array holds the side (0: left of the traced loop, 1: right) while it is found.
     SegmentedTooth& next = work_->next;
     const int nf = cut.mesh.faceCount();
-    std::vector<int>& regionOf = next.faceLabels;
-    regionOf.assign(nf, -1);
-    std::vector<int>& queue = work_->queue;
-    queue.clear();
-    flood(cut.faceNeighbours, cut.leftFaces, 0, regionOf, queue);
-    const size_t leftCount = queue.size();
-    for (int f : cut.rightFaces)
-        if (f >= 0 && regionOf[f] == 0)
-            throw InvalidInputError(
-                "the margin does not split the mesh in two: its two sides are connected around it");
-    flood(cut.faceNeighbours, cut.rightFaces, 1, regionOf, queue);
-    if (leftCount == 0 || queue.size() == leftCount)
-        throw InvalidInputError(
-            "the margin does not split the mesh in two: it has a side with no faces");
-    const int prep = preparationSide(surface_, cut, regionOf, queue, leftCount, options);
+    std::vector<int>& sideOf = next.faceLabels;
+    sideOf.assign(nf, -1);
+    const int small = floodSmallerSide(cut, sideOf, work_->queue);
+    const int part = surface_.faceComponent(cut.parentFace[work_->queue[small].front()]);
+    const int prep =
+        preparationSide(surface_, cut, sideOf, small, work_->queue[small], part, options);
 
     next.detachedFaces.clear();
     for (int f = 0; f < nf; ++f) {
-        if (regionOf[f] < 0) next.detachedFaces.push_back(f);
-        regionOf[f] = regionOf[f] == prep ? 1 : 0;
+        int side = sideOf[f];
+        if (side != small) {
+            if (surface_.faceComponent(cut.parentFace[f]) != part) {
+                next.detachedFaces.push_back(f);
+                sideOf[f] = 0;
+                continue;
+            }
+            side = 1 - small;
+        }
+        sideOf[f] = side == prep ? 1 : 0;
     }
     next.marginLoop.assign(cut.loop.begin(), cut.loop.end());
     if (prep == 1) std::reverse(next.marginLoop.begin(), next.marginLoop.end());

@@ -27,6 +27,32 @@ ToothSurface::ToothSurface(TriangleMesh mesh)
         if (e.faceCount != 2) borderVertex_[e.v0] = borderVertex_[e.v1] = 1;
     }
     meanEdgeLength_ = adjacency_.edges().empty() ? 0.0 : total / adjacency_.edges().size();
+
+    // Connected parts by breadth-first search across two-face edges.
+    faceComponent_.assign(nf, -1);
+    std::vector<int> queue;
+    queue.reserve(nf);
+    for (int start = 0; start < nf; ++start) {
+        if (faceComponent_[start] >= 0) continue;
+        const int c = static_cast<int>(componentArea_.size());
+        componentArea_.push_back(0.0);
+        componentBorderEdges_.push_back(0);
+        queue.assign(1, start);
+        faceComponent_[start] = c;
+        for (size_t head = 0; head < queue.size(); ++head) {
+            const int f = queue[head];
+            componentArea_[c] += faceArea(mesh_, f);
+            for (int k = 0; k < 3; ++k) {
+                const int g = faceNeighbours_[3 * f + k];
+                if (g < 0) {
+                    ++componentBorderEdges_[c];
+                } else if (faceComponent_[g] < 0) {
+                    faceComponent_[g] = c;
+                    queue.push_back(g);
+                }
+            }
+        }
+    }
 }
 
 }  // namespace vp

@@ -31,6 +31,12 @@ class ToothSurface {
     bool isBorderEdge(int e) const { return adjacency_.edges()[e].faceCount != 2; }
     /// Mean edge length, mm.
     double meanEdgeLength() const { return meanEdgeLength_; }
+    /// The connected part (faces joined across two-face edges) that face f belongs to.
+    int faceComponent(int f) const { return faceComponent_[f]; }
+    /// Area (mm²) of connected part c.
+    double componentArea(int c) const { return componentArea_[c]; }
+    /// Number of open-border and non-manifold edge sides of the faces of connected part c.
+    int componentBorderEdges(int c) const { return componentBorderEdges_[c]; }
 
   private:
     TriangleMesh mesh_;
@@ -39,6 +45,9 @@ class ToothSurface {
     std::vector<int> faceNeighbours_;
     std::vector<Vec3> faceNormals_;
     std::vector<char> borderVertex_;
+    std::vector<int> faceComponent_;
+    std::vector<double> componentArea_;
+    std::vector<int> componentBorderEdges_;
     double meanEdgeLength_ = 0.0;
 };
 

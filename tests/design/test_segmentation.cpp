@@ -208,6 +208,61 @@ TEST(Segmentation, SnapsNearVerticesInsteadOfMakingSlivers) {
     EXPECT_NEAR(labelledArea(tooth, 1), labelledArea(slivers, 1), 0.005 * loopLength(tooth));
 }
 
+TEST(Segmentation, LooseFragmentsStayOtherAndAreNotFlipped) {
+    // A grid and, apart from it, a second small grid: the margin on the first leaves the
+    // second detached.
+    TriangleMesh m = grid(10);
+    const TriangleMesh loose = grid(2);
+    const int offset = m.vertexCount(), firstLoose = m.faceCount();
+    for (const Vec3& p : loose.positions) m.positions.push_back(p + Vec3(20, 0, 0));
+    for (const Triangle& t : loose.triangles)
+        m.triangles.push_back({t[0] + offset, t[1] + offset, t[2] + offset});
+    const ToothSurface surface(m);
+    SegmentedTooth tooth = segmentTooth(surface, circle({5, 5, 0}, 2.5, 7));
+    expectValidSegmentation(surface, tooth);
+    ASSERT_EQ(tooth.detachedFaces.size(), loose.triangles.size());
+    EXPECT_EQ(tooth.detachedFaces.front(), firstLoose);
+    EXPECT_NEAR(labelledArea(tooth, 1), M_PI * 2.5 * 2.5, 0.03 * M_PI * 2.5 * 2.5);
+    flipPreparationSide(tooth);
+    for (int f : tooth.detachedFaces) EXPECT_EQ(tooth.faceLabels[f], 0);
+    EXPECT_NEAR(labelledArea(tooth, 1), 100.0 - M_PI * 2.5 * 2.5, 0.03 * M_PI * 2.5 * 2.5);
+    // A seed on the fragment names no side of the margin.
+    SegmentationOptions options;
+    options.seedPoint = Vec3(21, 1, 0);
+    EXPECT_THROW(segmentTooth(surface, circle({5, 5, 0}, 2.5, 7), options), InvalidInputError);
+}
+
+TEST(MarginEditorTest, UpdatesLikeSegmentToothAndKeepsTheLastGoodResultOnError) {
+    const ToothSurface surface(readMesh(kScan11 + ".stl"));
+    const std::vector<Vec3> window = readMarginPoints(kScan11 + ".margin.csv");
+    MarginEditor editor(surface);
+    EXPECT_TRUE(editor.current().marginLoop.empty());
+    // Drag point 3 in steps; every update equals a fresh segmentation.
+    for (int step = 0; step < 4; ++step) {
+        std::vector<Vec3> points = window;
+        points[3] =
+            surface.closestPoints().closest(points[3] + Vec3(0.1 * step, 0, 0.05 * step)).point;
+        const SegmentedTooth& live = editor.update(points);
+        const SegmentedTooth fresh = segmentTooth(surface, points);
+        ASSERT_EQ(live.mesh.positions, fresh.mesh.positions);
+        ASSERT_EQ(live.mesh.triangles, fresh.mesh.triangles);
+        ASSERT_EQ(live.faceLabels, fresh.faceLabels);
+        ASSERT_EQ(live.marginLoop, fresh.marginLoop);
+        ASSERT_EQ(live.parentFace, fresh.parentFace);
+    }
+    const SegmentedTooth before = editor.current();
+    std::vector<Vec3> crossing = window;
+    std::swap(crossing[1], crossing[6]);
+    EXPECT_THROW(editor.update(crossing), InvalidInputError);
+    EXPECT_THROW(editor.update({window[0], window[1]}), InvalidInputError);
+    EXPECT_EQ(editor.current().mesh.triangles, before.mesh.triangles);
+    EXPECT_EQ(editor.current().faceLabels, before.faceLabels);
+    EXPECT_EQ(editor.current().marginLoop, before.marginLoop);
+    editor.flip();
+    EXPECT_NEAR(labelledArea(editor.current(), 1), labelledArea(before, 0), 1e-9);
+    expectValidSegmentation(surface, editor.current());
+}
+
 class RealScan : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RealScan, LabialWindowMarginSegmentsTheTooth) {
