@@ -431,6 +431,51 @@ double projectedPreparationArea(const SegmentedTooth& tooth, const Vec3& axis) {
     return sum;
 }
 
+// Random loops anywhere on a scan, up to 4.5 mm across, also over the incisal edge and the open
+// border: each gives a valid cut or an InvalidInputError (on the closed tooth all are valid; on
+// the open crown the loops reaching the border are refused), never another failure.
+void randomLoops(const std::string& path, int count, int minimumValid) {
+    SCOPED_TRACE(path);
+    const ToothSurface surface(readMesh(path));
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<int> vertex(0, surface.mesh().vertexCount() - 1);
+    std::uniform_real_distribution<double> radius(0.6, 4.5), unit(0.0, 1.0);
+    int valid = 0;
+    for (int trial = 0; trial < count; ++trial) {
+        const int v = vertex(rng);
+        const Vec3 centre = surface.mesh().positions[v];
+        const Vec3 normal = surface.faceNormal(surface.adjacency().vertexFaces(v)[0]);
+        const Vec3 e1 = normal.unitOrthogonal(), e2 = normal.cross(e1);
+        const double r = radius(rng);
+        const int n = 6 + trial % 7;
+        std::vector<Vec3> points;
+        for (int k = 0; k < n; ++k) {
+            const double a = 2 * M_PI * (k + 0.3 * unit(rng)) / n;
+            const double rk = r * (0.8 + 0.4 * unit(rng));
+            points.push_back(surface.closestPoints()
+                                 .closest(centre + rk * (std::cos(a) * e1 + std::sin(a) * e2))
+                                 .point);
+        }
+        SCOPED_TRACE(::testing::Message() << "trial " << trial << " at vertex " << v << " r " << r);
+        try {
+            const SegmentedTooth tooth = segmentTooth(surface, points);
+            expectValidSegmentation(surface, tooth);
+            ++valid;
+        } catch (const InvalidInputError&) {
+            // A clear refusal (crossing itself, over the border, too small) is acceptable here.
+        }
+    }
+    EXPECT_GE(valid, minimumValid);
+}
+
+TEST(RandomLoops, AnywhereOnTheClosedTooth) {
+    randomLoops(kScan11 + ".stl", 40, 40);
+}
+
+TEST(RandomLoops, AnywhereOnTheOpenCrown) {
+    randomLoops(kCrown + ".stl", 30, 15);
+}
+
 TEST(DenseScan, SameMarginGivesTheSamePreparationArea) {
     const ToothSurface coarse(readMesh(kScan11 + ".stl"));
     const ToothSurface dense(readMesh(VP_SHARED_DATA_DIR "/incisor_dense456k_fdi11.stl"));
