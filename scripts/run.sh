@@ -10,3 +10,4 @@ scan="$root/data/incisor_cbct_openfulljaw_p26_fdi11.stl"
 "$root/scripts/build.sh"
 
 "$build/src/cli/veneerprep-cli" info "$scan"
+"$build/src/cli/veneerprep-cli" segment "$scan" --margin "${scan%.stl}.margin.csv"

@@ -85,7 +85,7 @@ class FaceTriangulation {
     // it lies on). Returns false when it falls on no triangle.
     bool insert(int x) {
         int best = -1, bestSlot = -1;
-        double bestMin = -kOnEdge;
+        double bestMin = -onEdge();
         for (int t = 0; t < static_cast<int>(tri.size()); ++t) {
             double lowest = 1e300;
             int slot = 0;
@@ -98,7 +98,7 @@ class FaceTriangulation {
         }
         if (best < 0) return false;
         const std::array<int, 3> t = tri[best];
-        if (bestMin > kOnEdge) {
+        if (bestMin > onEdge()) {
             tri[best] = {t[0], t[1], x};
             tri.push_back({t[1], t[2], x});
             tri.push_back({t[2], t[0], x});
@@ -123,7 +123,7 @@ class FaceTriangulation {
                     const int a = tri[t][k], b = tri[t][(k + 1) % 3], c = tri[t][(k + 2) % 3];
                     int other, d;
                     if (isFixed(a, b) || !findHalfEdge(b, a, other, d)) continue;
-                    if (inCircle(p[a], p[b], p[c], p[d]) <= 1e-18 * scale4()) continue;
+                    if (inCircle(p[a], p[b], p[c], p[d]) <= 1e-18 * std::pow(scale(), 4)) continue;
                     if (flip(t, other, a, b, c, d)) flipped = true;
                 }
             if (!flipped) return;
@@ -144,7 +144,7 @@ class FaceTriangulation {
             for (int x = 0; x < static_cast<int>(p.size()); ++x) {
                 if (x == u || x == v) continue;
                 const double along = (p[x] - pu).dot(pv - pu) / len;
-                if (std::abs(orient(pu, pv, p[x])) / len <= kOnEdge && along > 0.0 && along < len)
+                if (std::abs(orient(pu, pv, p[x])) / len <= onEdge() && along > 0.0 && along < len)
                     return false;
             }
             bool flipped = false;
@@ -163,11 +163,13 @@ class FaceTriangulation {
     }
 
   private:
-    static constexpr double kOnEdge = 1e-9;  // mm: a point this close to a line is on it
+    // A point this close to a line is on it: far below the margin's snap distance (at least
+    // 1e-8 of an edge), far above rounding.
+    double onEdge() const { return 1e-10 * scale(); }
 
-    double scale4() const {
-        const double d = (p[1] - p[0]).squaredNorm() + (p[2] - p[0]).squaredNorm();
-        return d * d;
+    // The face's size, mm.
+    double scale() const {
+        return std::sqrt((p[1] - p[0]).squaredNorm() + (p[2] - p[0]).squaredNorm());
     }
 
     bool isFixed(int a, int b) const {

@@ -102,7 +102,12 @@ class Tracer {
     }
 
   private:
-    double tolerance(double length) const { return std::min(snap_, 0.1 * length); }
+    // Snap distance for an edge of this length: the user's tolerance, at most a tenth of the
+    // edge, and at least a rounding-sized 1e-8 of it so that no point is left a hair off an
+    // edge, where the cut could not tell which side of it the point is on.
+    double tolerance(double length) const {
+        return std::max(std::min(snap_, 0.1 * length), 1e-8 * length);
+    }
 
     // The point at fraction w from vertex a along edge `edge`, moved onto an end vertex when
     // within the snap tolerance.
@@ -359,7 +364,6 @@ MarginLine traceMarginLine(const ToothSurface& surface, const std::vector<Vec3>&
                                 std::to_string(projections.size()) + " face(s)");
 
     MarginLine line;
-    line.curveLengthMm = curve.length();
     line.marginPointCount = n;
     for (size_t i = 0; i < projections.size(); ++i) {
         line.points.push_back(projections[i].point);

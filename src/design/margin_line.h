@@ -31,8 +31,7 @@ struct MarginLine {
     /// Closed polyline (the last point joins the first); every two consecutive points lie on a
     /// common face; no two consecutive points are the same location.
     std::vector<SurfacePoint> points;
-    double curveLengthMm = 0.0;  ///< length of the B-spline in space
-    int marginPointCount = 0;    ///< how many points the dentist gave
+    int marginPointCount = 0;  ///< how many points the dentist gave
 };
 
 /// Traces the closed margin through marginPoints (mm, in order) on the surface.

@@ -1,6 +1,7 @@
 #include "segmentation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 
@@ -90,6 +91,8 @@ void checkOptions(const ToothSurface& surface, const SegmentationOptions& option
     if (options.samples < 8)
         throw InvalidInputError("the margin needs at least 8 samples, got " +
                                 std::to_string(options.samples));
+    if (!(options.snapToleranceMm >= 0.0) || !std::isfinite(options.snapToleranceMm))
+        throw InvalidInputError("the snap tolerance must be a finite distance ≥ 0 mm");
     if (!options.seedPoint) return;
     if (!options.seedPoint->allFinite()) throw InvalidInputError("the seed point is not finite");
     const double d = surface.closestPoints().closest(*options.seedPoint).distance;

@@ -53,7 +53,8 @@ struct SegmentationOptions {
 ///        when: fewer than 3 points; a point farther than 1 mm from the surface; two points
 ///        closer than 0.05 mm; the margin on the surface crosses itself; it crosses the open
 ///        border of the scan; it does not split the mesh in two; the seed point is farther
-///        than 1 mm from the surface or lies on the margin; options.samples < 8.
+///        than 1 mm from the surface or lies on the margin; options.samples < 8; a negative
+///        snap tolerance.
 SegmentedTooth segmentTooth(const ToothSurface& surface, const std::vector<Vec3>& marginPoints,
                             const SegmentationOptions& options = {});
 

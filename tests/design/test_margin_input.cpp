@@ -174,6 +174,10 @@ TEST_F(BadMargin, TooFewSamplesAndBadSeed) {
     options.samples = 5;
     EXPECT_EQ(errorOf(*tooth, window, options), "the margin needs at least 8 samples, got 5");
     options = {};
+    options.snapToleranceMm = -0.01;
+    EXPECT_EQ(errorOf(*tooth, window, options),
+              "the snap tolerance must be a finite distance ≥ 0 mm");
+    options = {};
     options.seedPoint = Vec3(52, -10, 64);
     EXPECT_EQ(errorOf(*tooth, window, options).rfind("the seed point is ", 0), 0u);
     options.seedPoint = window[0] + Vec3(0, 0, std::nan(""));
