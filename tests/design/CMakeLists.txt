@@ -10,6 +10,7 @@ target_link_libraries(make_example_margins PRIVATE vp_labial_window vp_design)
 
 vp_add_test(test_design
   test_closed_bspline.cpp
+  test_example_margins.cpp
   test_margin_input.cpp
   test_segmentation.cpp
 )

@@ -68,13 +68,20 @@ bool castRay(const TriangleMesh& mesh, const Vec3& origin, const Vec3& direction
 }
 
 double lineAngleOffset(const TriangleMesh& mesh, const CrownAxes& axes, double h, int side) {
-    const double step = 0.05;
-    Vec3 hit, normal;
-    for (double x = 0.0; std::abs(x) < 10.0; x += side * step) {
-        if (!labialPoint(mesh, axes, x, h, hit, normal)) return x;
-        if (normal.dot(axes.labial) <= std::abs(normal.dot(axes.proximal))) return x;
+    // Still labial at offset x: the ray hits and the normal is nearer labial than proximal.
+    auto labial = [&](double x) {
+        Vec3 hit, normal;
+        return labialPoint(mesh, axes, x, h, hit, normal) &&
+               normal.dot(axes.labial) > std::abs(normal.dot(axes.proximal));
+    };
+    // Walk out in 0.5 mm steps, then bisect the step where the face turns to 0.01 mm.
+    double inside = 0.0, outside = side * 0.5;
+    while (labial(outside) && std::abs(outside) < 10.0) inside = outside, outside += side * 0.5;
+    while (std::abs(outside - inside) > 0.01) {
+        const double mid = 0.5 * (inside + outside);
+        (labial(mid) ? inside : outside) = mid;
     }
-    return side * 10.0;
+    return inside;
 }
 
 std::vector<Vec3> labialWindowMargin(const TriangleMesh& mesh, const CrownAxes& axes) {
