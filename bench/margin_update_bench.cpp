@@ -100,8 +100,7 @@ int main(int argc, char** argv) {
     const std::string data = VP_DATA_DIR;
     const std::string margin = data + "/incisor_cbct_openfulljaw_p26_fdi11.margin.csv";
     bench(data + "/incisor_cbct_openfulljaw_p26_fdi11.stl", margin);
-    bench(
-        std::string(shared ? shared : VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl",
-        margin);
+    bench(std::string(shared ? shared : VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl",
+          margin);
     return 0;
 }
