@@ -71,6 +71,9 @@ void bench(const std::string& meshPath, const std::string& marginPath) {
         whole.push_back(ms(start));
         if (sink < 0 || tooth.marginLoop.empty() || c.loop.empty()) std::abort();
     }
+    // The first update allocates the editor's storage; the drag's later ones reuse it.
+    const double first = whole.front();
+    whole.erase(whole.begin());
     const double wholeMedian = median(whole);
     std::printf("%s: %d faces (surface set-up %.0f ms, once per scan)\n", meshPath.c_str(),
                 surface.mesh().faceCount(), prepare);
@@ -81,8 +84,9 @@ void bench(const std::string& meshPath, const std::string& marginPath) {
     std::printf("  cut          %6.2f ms\n", median(cut));
     std::printf("  label (BFS)  %6.2f ms  (whole − trace − cut)\n",
                 wholeMedian - median(trace) - median(cut));
-    std::printf("  whole update %6.2f ms median, %6.2f ms max over %d drags\n", wholeMedian,
-                *std::max_element(whole.begin(), whole.end()), steps);
+    std::printf(
+        "  whole update %6.2f ms median, %6.2f ms max over %d drag steps (first: %.2f ms)\n",
+        wholeMedian, *std::max_element(whole.begin(), whole.end()), steps - 1, first);
 }
 
 }  // namespace

@@ -328,6 +328,16 @@ TEST_F(Incisor11, FlipSwapsTheSidesAndIsItsOwnInverse) {
     EXPECT_EQ(flipped.marginLoop, tooth.marginLoop);
 }
 
+TEST_F(Incisor11, ClickOrderDirectionDoesNotMatter) {
+    const SegmentedTooth forward = segmentTooth(*surface, window);
+    const std::vector<Vec3> reversed(window.rbegin(), window.rend());
+    const SegmentedTooth backward = segmentTooth(*surface, reversed);
+    expectValidSegmentation(*surface, backward);
+    // Same preparation area up to the different sampling of the same curve.
+    EXPECT_NEAR(labelledArea(backward, 1), labelledArea(forward, 1),
+                0.002 * labelledArea(forward, 1));
+}
+
 TEST_F(Incisor11, SeedPointChoosesTheSide) {
     const SegmentedTooth byDefault = segmentTooth(*surface, window);
     // A seed on the labial face inside the window, and one on the lingual side (1 mm off the
