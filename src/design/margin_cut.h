@@ -36,6 +36,7 @@ struct MarginCut {
 /// \pre line comes from traceMarginLine on the same surface.
 /// \throw InvalidInputError naming the margin points nearby when the polyline crosses or
 ///        touches itself; `cut` is then in an unspecified state.
+/// \throw TopologyError when the polyline runs through a degenerate (zero-area) face.
 void cutAlongMargin(const ToothSurface& surface, const MarginLine& line, MarginCut& cut);
 
 }  // namespace vp

@@ -55,6 +55,7 @@ struct SegmentationOptions {
 ///        border of the scan; it does not split the mesh in two; the seed point is farther
 ///        than 1 mm from the surface or lies on the margin; options.samples < 8; a negative
 ///        snap tolerance.
+/// \throw TopologyError when the margin runs through a degenerate (zero-area) face.
 SegmentedTooth segmentTooth(const ToothSurface& surface, const std::vector<Vec3>& marginPoints,
                             const SegmentationOptions& options = {});
 
