@@ -5,6 +5,7 @@ add_executable(veneerprep-cli
   args.cpp
   info_command.cpp
   main.cpp
+  prepare_command.cpp
   robot_command.cpp
   segment_command.cpp
 )
@@ -12,3 +13,4 @@ target_link_libraries(veneerprep-cli PRIVATE vp_mesh nlohmann_json::nlohmann_jso
 target_link_libraries(veneerprep-cli PRIVATE vp_design)
 target_link_libraries(veneerprep-cli PRIVATE vp_trajectory)
 target_link_libraries(veneerprep-cli PRIVATE vp_robot)
+target_link_libraries(veneerprep-cli PRIVATE vp_design)

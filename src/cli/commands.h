@@ -13,5 +13,6 @@ int runInfo(const CommandArgs& args);
 int runAccuracy(const CommandArgs& args);
 int runRobot(const CommandArgs& args);
 int runSegment(const CommandArgs& args);
+int runPrepare(const CommandArgs& args);
 
 }  // namespace vp::cli

@@ -31,6 +31,10 @@ const Command kCommands[] = {
      "segment MESH --margin POINTS.csv [--samples N] [--seed X,Y,Z] [-o REGIONS.ply] "
      "[--margin-out LINE.csv] [--json]",
      vp::cli::runSegment},
+    {"prepare",
+     "prepare MESH (--margin POINTS.csv | --regions REGIONS.ply) (--depth MM | --layers D1,D2,...) "
+     "[--profile C,M,I] [--margin-type shoulder|chamfer] [--bur-diameter MM] [-o PREFIX] [--json]",
+     vp::cli::runPrepare},
 };
 
 void printUsage(std::ostream& out) {

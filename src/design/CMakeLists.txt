@@ -1,10 +1,22 @@
 add_library(vp_design STATIC
   closed_bspline.cpp
+  depth_profile.cpp
+  margin_chord_split.cpp
   margin_cut.cpp
+  margin_distance.cpp
   margin_line.cpp
+  margin_loops.cpp
   margin_points.cpp
+  offset_border.cpp
+  preparation.cpp
+  preparation_check.cpp
+  preparation_report.cpp
   segmentation.cpp
   tooth_surface.cpp
+  vertex_normals.cpp
 )
 target_include_directories(vp_design PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vp_design PUBLIC vp_mesh)
+find_package(CGAL REQUIRED)
+# CGAL is used privately, in preparation_report.cpp only.
+target_link_libraries(vp_design PRIVATE CGAL::CGAL)

@@ -16,3 +16,18 @@ vp_add_test(test_design
 )
 target_link_libraries(test_design PRIVATE vp_design vp_labial_window)
 target_link_libraries(test_design PRIVATE nlohmann_json::nlohmann_json)
+
+# The preparation model (offset, border repair, wall, layers); CGAL checks in one TU.
+find_package(CGAL REQUIRED)
+vp_add_test(test_preparation
+  cgal_checks.cpp
+  mesh_builders.cpp
+  scan_fixtures.cpp
+  test_depth_profile.cpp
+  test_margin_distance.cpp
+  test_margin_loops.cpp
+  test_offset_border.cpp
+  test_preparation.cpp
+  test_vertex_normals.cpp
+)
+target_link_libraries(test_preparation PRIVATE vp_design CGAL::CGAL nlohmann_json::nlohmann_json)

@@ -1,0 +1,167 @@
+// veneerprep-cli prepare: the layered preparation models of a segmented tooth (SPEC.md §8–11).
+//
+//   prepare MESH (--margin POINTS.csv | --regions REGIONS.ply) (--depth MM | --layers D1,D2,…)
+//           [--profile C,M,I] [--margin-type shoulder|chamfer] [--bur-diameter MM]
+//           [-o PREFIX] [--json]
+//
+// Writes PREFIX_layerK.stl and PREFIX_layerK.ply (with the planning regions as face labels:
+// 0 untouched, 1 axial, 2 finishing line, 3 margin wall) for K = 1, 2, …; PREFIX defaults to
+// MESH's file name without extension, in the current directory.
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "args.h"
+#include "commands.h"
+#include "design/preparation.h"
+#include "design/preparation_report.h"
+#include "mesh/errors.h"
+#include "mesh/mesh_io.h"
+
+namespace vp::cli {
+
+namespace {
+
+// The regions file must be a cut of MESH: its vertices on MESH's surface. Checked on an even
+// sample so a wrong file is caught without measuring every vertex of a dense scan.
+void checkSameSurface(const PreparationReporter& original, const TriangleMesh& regions,
+                      const std::string& regionsPath) {
+    constexpr int kSamples = 2000;
+    constexpr double kToleranceMm = 1e-3;
+    const int step = std::max(1, regions.vertexCount() / kSamples);
+    for (int v = 0; v < regions.vertexCount(); v += step) {
+        const double d = original.distanceToOriginal(regions.positions[v]);
+        if (d > kToleranceMm) {
+            std::ostringstream out;
+            out << "vertex " << v << " is " << d << " mm from MESH's surface: it is not a cut "
+                << "of that mesh";
+            throw IoError(regionsPath, out.str());
+        }
+    }
+}
+
+PreparationOptions parseOptions(const Args& args) {
+    PreparationOptions options;
+    const std::string type = args.value("--margin-type").value_or("shoulder");
+    if (type == "shoulder")
+        options.marginProfile = MarginProfile::Shoulder;
+    else if (type == "chamfer")
+        options.marginProfile = MarginProfile::Chamfer;
+    else
+        throw UsageError("--margin-type must be shoulder or chamfer, not '" + type + "'");
+    const double diameter = args.number("--bur-diameter", 2.0 * options.burRadiusMm);
+    if (!(diameter > 0.0)) throw UsageError("--bur-diameter must be positive");
+    options.burRadiusMm = 0.5 * diameter;
+    if (const auto profile = args.value("--profile")) {
+        const std::vector<double> zones = parseNumberList(*profile, "--profile");
+        if (zones.size() != 3)
+            throw UsageError("--profile takes three depths: cervical,middle,incisal");
+        options.zoneWeights = std::array<double, 3>{zones[0], zones[1], zones[2]};
+    }
+    return options;
+}
+
+std::vector<double> parseDepths(const Args& args) {
+    const auto depth = args.value("--depth");
+    const auto layers = args.value("--layers");
+    if (depth && layers) throw UsageError("give --depth or --layers, not both");
+    if (depth) return {parseNumber(*depth, "--depth")};
+    if (layers) return parseNumberList(*layers, "--layers");
+    throw UsageError("give --depth MM or --layers D1,D2,...");
+}
+
+}  // namespace
+
+int runPrepare(const CommandArgs& argv) {
+    const Args args(argv,
+                    {"--margin", "--regions", "--depth", "--layers", "--profile", "--margin-type",
+                     "--bur-diameter", "-o"},
+                    {"--json"});
+    const std::string meshPath = args.positional(0, "MESH");
+    if (args.positionals().size() > 1)
+        throw UsageError("unexpected argument '" + args.positionals()[1] + "'");
+    const std::vector<double> depths = parseDepths(args);
+    const PreparationOptions options = parseOptions(args);
+    const auto regionsPath = args.value("--regions");
+    if (args.value("--margin") && regionsPath)
+        throw UsageError("give --margin or --regions, not both");
+    if (!regionsPath) {
+        if (args.value("--margin"))
+            throw UsageError(
+                "--margin needs the margin segmentation, which this build does not have yet; "
+                "pass --regions REGIONS.ply (a cut mesh with face labels 1 preparation, 0 other)");
+        throw UsageError("give --margin POINTS.csv or --regions REGIONS.ply");
+    }
+    const std::string prefix =
+        args.value("-o").value_or(std::filesystem::path(meshPath).stem().string());
+
+    const auto start = std::chrono::steady_clock::now();
+    const TriangleMesh original = readMesh(meshPath);
+    std::vector<int> labels;
+    const TriangleMesh segmented = readMesh(*regionsPath, {}, &labels);
+    if (labels.empty())
+        throw IoError(*regionsPath, "no per-face 'label' property (1 preparation, 0 other)");
+    const PreparationReporter reporter(original);
+    checkSameSurface(reporter, segmented, *regionsPath);
+    const std::vector<PreparationLayer> layers = prepareLayers(segmented, labels, depths, options);
+    std::vector<LayerReport> reports;
+    for (const PreparationLayer& layer : layers) reports.push_back(reporter.report(layer));
+    std::vector<std::string> written;
+    for (size_t k = 0; k < layers.size(); ++k) {
+        const std::string base = prefix + "_layer" + std::to_string(k + 1);
+        writeStl(base + ".stl", layers[k].mesh);
+        writePly(base + ".ply", layers[k].mesh, &layers[k].regions);
+        written.push_back(base);
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    if (args.flag("--json")) {
+        nlohmann::json j;
+        j["layers"] = nlohmann::json::array();
+        for (size_t k = 0; k < reports.size(); ++k) {
+            const LayerReport& r = reports[k];
+            nlohmann::json l;
+            l["depth_mm"] = r.depthMm;
+            l["faces"] = r.faces;
+            l["closed"] = r.closed;
+            l["self_intersections"] = r.selfIntersectingPairs;
+            l["depth_error_p50_mm"] = r.depthErrorP50Mm;
+            l["depth_error_p99_mm"] = r.depthErrorP99Mm;
+            l["depth_error_max_mm"] = r.depthErrorMaxMm;
+            l["removed_volume_mm3"] =
+                r.removedVolumeMm3 ? nlohmann::json(*r.removedVolumeMm3) : nlohmann::json(nullptr);
+            l["wall_height_min_mm"] = r.wallHeightMinMm;
+            l["wall_height_max_mm"] = r.wallHeightMaxMm;
+            l["foldbacks_corrected"] = r.foldbacksCorrected;
+            l["normal_smoothing_radius_mm"] = r.normalSmoothingRadiusMm;
+            l["stl"] = written[k] + ".stl";
+            l["ply"] = written[k] + ".ply";
+            j["layers"].push_back(l);
+        }
+        j["seconds"] = seconds;
+        std::cout << j.dump() << "\n";
+        return 0;
+    }
+    std::cout << std::fixed << std::setprecision(4);
+    for (size_t k = 0; k < reports.size(); ++k) {
+        const LayerReport& r = reports[k];
+        std::cout << "layer " << k + 1 << "  depth " << r.depthMm << " mm  faces " << r.faces
+                  << (r.closed ? "  closed" : "  open") << "  self-intersections "
+                  << r.selfIntersectingPairs << "\n  depth error p50 " << r.depthErrorP50Mm
+                  << " mm  p99 " << r.depthErrorP99Mm << " mm  max " << r.depthErrorMaxMm
+                  << " mm\n  wall height " << r.wallHeightMinMm << " – " << r.wallHeightMaxMm
+                  << " mm";
+        if (r.removedVolumeMm3) std::cout << "  removed volume " << *r.removedVolumeMm3 << " mm³";
+        std::cout << "\n  wrote " << written[k] << ".stl, " << written[k] << ".ply\n";
+    }
+    std::cout << "seconds " << seconds << "\n";
+    return 0;
+}
+
+}  // namespace vp::cli

@@ -1,0 +1,476 @@
+#include "preparation.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "margin_chord_split.h"
+#include "margin_distance.h"
+#include "margin_loops.h"
+#include "mesh/adjacency.h"
+#include "mesh/errors.h"
+#include "mesh/tooth_frame.h"
+#include "preparation_check.h"
+#include "vertex_normals.h"
+
+namespace vp {
+
+namespace {
+
+// The normal field's smoothing radius grows by √2 a level from h/√2 (h the mean edge) up to
+// this (beyond, the neighbourhood would reach around the incisal edge).
+constexpr double kMaxNormalSmoothingMm = 1.0;
+// An offset face whose normal turned by more than 60° from the scan's is folded (or nearly).
+constexpr double kFoldedCosine = 0.5;
+// Depth statistics exclude the 0.5 mm next to the margin (the depth_error).
+constexpr double kDepthStatisticsMarginMm = 0.5;
+
+std::string mm(double value) {
+    std::ostringstream out;
+    out.precision(3);
+    out << std::fixed << value << " mm";
+    return out.str();
+}
+
+std::string point(const Vec3& p) {
+    std::ostringstream out;
+    out.precision(3);
+    out << std::fixed << "(" << p.x() << ", " << p.y() << ", " << p.z() << ") mm";
+    return out.str();
+}
+
+void validateOptions(const PreparationOptions& o) {
+    if (!(o.burRadiusMm > 0.0) || !std::isfinite(o.burRadiusMm))
+        throw InvalidInputError("bur radius " + mm(o.burRadiusMm) + " must be positive");
+    if (o.zoneWeights)
+        for (double w : *o.zoneWeights)
+            if (!(w > 0.0) || !std::isfinite(w))
+                throw InvalidInputError("depth profile: zone depths must be positive, got " +
+                                        mm(w));
+    if (o.incisalAxis && (!o.incisalAxis->allFinite() || o.incisalAxis->norm() < 1e-12))
+        throw InvalidInputError("incisal axis must be a finite non-zero vector");
+    if (o.foldFreeDepthMm &&
+        !(*o.foldFreeDepthMm >= kMinDepthMm && *o.foldFreeDepthMm <= kMaxDepthMm))
+        throw InvalidInputError("fold-free depth " + mm(*o.foldFreeDepthMm) + " is outside " +
+                                mm(kMinDepthMm) + " – " + mm(kMaxDepthMm));
+}
+
+}  // namespace
+
+struct PreparationDesigner::State {
+    PreparationOptions options;
+    double foldFreeDepth = kMaxDepthMm;
+    TriangleMesh surface;     // the input after the chord split: the same surface
+    std::vector<int> labels;  // per face of surface
+    std::unique_ptr<MeshAdjacency> adjacency;
+    std::vector<Vec3> rawNormals, normals;
+    std::vector<int> offsetVertices;  // interior and margin vertices: those whose normal is used
+    double meanEdge = 0.0;
+    double smoothingRadius = 0.0;  // σ of the normal smoothing, 0: eq. 4 as is
+    int chords = 0;
+    int folded = 0;
+    double preparationArea = 0.0;
+    Vec3 axis = Vec3::UnitZ();
+
+    // Margin vertices flattened over the loops: loop l holds [loopOffsets[l], loopOffsets[l+1]).
+    std::vector<int> loopOffsets;
+    std::vector<int> marginVertex;  // surface vertex of each margin entry
+    std::vector<double> marginZone;
+    std::vector<int> interior;  // preparation vertices off the margin
+    std::vector<double> interiorZone, interiorMarginDistance;
+    std::vector<std::array<int, 3>> marginCorners;  // {face, corner, margin entry}
+    std::vector<int> preparationFaces;
+    std::vector<double> preparationFaceMarginDistance;
+
+    void checkInput(const TriangleMesh& mesh) const;
+    void findMargin();
+    void chooseAxis();
+    void measureMarginDistances();
+    bool smoothFurther();
+    int countFolded(double depth) const;
+    std::array<double, 3> zoneDepths(double depth) const;
+};
+
+void PreparationDesigner::State::checkInput(const TriangleMesh& mesh) const {
+    const MeshAdjacency input(mesh);
+    if (input.nonManifoldEdgeCount() > 0)
+        throw TopologyError("the segmented mesh has " +
+                            std::to_string(input.nonManifoldEdgeCount()) +
+                            " edges with more than two faces");
+    if (!input.isConsistentlyOriented())
+        throw TopologyError("the segmented mesh's faces are not consistently oriented");
+    if (input.isClosed() && signedVolume(mesh) <= 0.0)
+        throw TopologyError("the segmented mesh is oriented inward (signed volume " +
+                            std::to_string(signedVolume(mesh)) + " mm³)");
+}
+
+void PreparationDesigner::State::findMargin() {
+    const std::vector<std::vector<int>> loops = marginLoops(surface, *adjacency, labels);
+    std::vector<int> entry(surface.vertexCount(), -1);
+    loopOffsets = {0};
+    for (const std::vector<int>& loop : loops) {
+        for (int v : loop) {
+            entry[v] = static_cast<int>(marginVertex.size());
+            marginVertex.push_back(v);
+        }
+        loopOffsets.push_back(static_cast<int>(marginVertex.size()));
+    }
+    std::vector<char> inPreparation(surface.vertexCount(), 0);
+    for (int f = 0; f < surface.faceCount(); ++f) {
+        if (labels[f] != kPreparationLabel) continue;
+        preparationFaces.push_back(f);
+        preparationArea += faceArea(surface, f);
+        for (int k = 0; k < 3; ++k) {
+            const int v = surface.triangles[f][k];
+            inPreparation[v] = 1;
+            if (entry[v] >= 0) marginCorners.push_back({f, k, entry[v]});
+        }
+    }
+    for (int v = 0; v < surface.vertexCount(); ++v)
+        if (inPreparation[v] && entry[v] < 0) interior.push_back(v);
+    if (interior.empty()) throw TopologyError("the preparation area has no vertex off the margin");
+}
+
+void PreparationDesigner::State::chooseAxis() {
+    if (options.incisalAxis) {
+        axis = options.incisalAxis->normalized();
+        return;
+    }
+    axis = computeToothFrame(surface).axes.col(0);
+    Vec3 preparationCentre = Vec3::Zero();
+    for (int v : interior) preparationCentre += surface.positions[v];
+    preparationCentre /= static_cast<double>(interior.size());
+    // The open border of a scan is at the gum: the incisal edge is away from it.
+    Vec3 borderCentre = Vec3::Zero();
+    int borderVertices = 0;
+    for (const MeshEdge& e : adjacency->edges())
+        if (e.isBoundary()) {
+            borderCentre += surface.positions[e.v0] + surface.positions[e.v1];
+            borderVertices += 2;
+        }
+    if (borderVertices > 0) {
+        if ((preparationCentre - borderCentre / borderVertices).dot(axis) < 0.0) axis = -axis;
+        return;
+    }
+    // A closed tooth: the veneer is on the crown, the end of the tooth nearer the window.
+    double lo = INFINITY, hi = -INFINITY;
+    for (const Vec3& p : surface.positions) {
+        lo = std::min(lo, p.dot(axis));
+        hi = std::max(hi, p.dot(axis));
+    }
+    const double t = preparationCentre.dot(axis);
+    if (hi - t > t - lo) axis = -axis;
+}
+
+void PreparationDesigner::State::measureMarginDistances() {
+    std::vector<std::vector<Vec3>> loops;
+    for (size_t l = 0; l + 1 < loopOffsets.size(); ++l) {
+        loops.emplace_back();
+        for (int g = loopOffsets[l]; g < loopOffsets[l + 1]; ++g)
+            loops.back().push_back(surface.positions[marginVertex[g]]);
+    }
+    // Far enough for the widest band (the deepest layer), the chamfer and the statistics.
+    const double cap =
+        std::max({kMaxDepthMm, options.burRadiusMm, kDepthStatisticsMarginMm}) + 0.01;
+    std::vector<Vec3> points;
+    for (int v : interior) points.push_back(surface.positions[v]);
+    interiorMarginDistance = distanceToLoops(points, loops, cap);
+    points.clear();
+    for (int f : preparationFaces)
+        points.push_back((surface.corner(f, 0) + surface.corner(f, 1) + surface.corner(f, 2)) /
+                         3.0);
+    preparationFaceMarginDistance = distanceToLoops(points, loops, cap);
+
+    // Zone coordinate: 0 at the cervical end of the window, 1 at the incisal end.
+    double lo = INFINITY, hi = -INFINITY;
+    for (int v : marginVertex) {
+        lo = std::min(lo, surface.positions[v].dot(axis));
+        hi = std::max(hi, surface.positions[v].dot(axis));
+    }
+    const double span = std::max(hi - lo, 1e-9);
+    for (int v : interior) interiorZone.push_back((surface.positions[v].dot(axis) - lo) / span);
+    for (int v : marginVertex) marginZone.push_back((surface.positions[v].dot(axis) - lo) / span);
+}
+
+int PreparationDesigner::State::countFolded(double depth) const {
+    int folded = 0;
+    for (int f : preparationFaces) {
+        const Triangle& t = surface.triangles[f];
+        Vec3 p[3];
+        for (int k = 0; k < 3; ++k) p[k] = surface.positions[t[k]] - depth * normals[t[k]];
+        const Vec3 before = faceNormalScaled(surface, f);
+        const Vec3 after = (p[1] - p[0]).cross(p[2] - p[0]);
+        if (before.dot(after) <= kFoldedCosine * before.norm() * after.norm()) ++folded;
+    }
+    return folded;
+}
+
+// Next smoothing level: σ = h/√2, h, √2·h, 2h, … (h the mean edge length of the area).
+bool PreparationDesigner::State::smoothFurther() {
+    const double next =
+        smoothingRadius == 0.0 ? meanEdge / std::sqrt(2.0) : smoothingRadius * std::sqrt(2.0);
+    if (next > kMaxNormalSmoothingMm) return false;
+    smoothingRadius = next;
+    normals = smoothedNormals(surface, *adjacency, rawNormals, offsetVertices, smoothingRadius);
+    folded = countFolded(foldFreeDepth);
+    return true;
+}
+
+std::array<double, 3> PreparationDesigner::State::zoneDepths(double depth) const {
+    if (!std::isfinite(depth) || depth < kMinDepthMm - 1e-12 || depth > kMaxDepthMm + 1e-12)
+        throw InvalidInputError("depth " + mm(depth) + " is outside " + mm(kMinDepthMm) + " – " +
+                                mm(kMaxDepthMm));
+    if (!options.zoneWeights) return {depth, depth, depth};
+    const std::array<double, 3>& w = *options.zoneWeights;
+    const double deepest = std::max({w[0], w[1], w[2]});
+    std::array<double, 3> zones;
+    for (int z = 0; z < 3; ++z) {
+        zones[z] = depth * w[z] / deepest;
+        if (zones[z] < kMinZoneDepthMm)
+            throw InvalidInputError("depth profile: at " + mm(depth) + " the " +
+                                    (z == 0   ? "cervical"
+                                     : z == 1 ? "middle"
+                                              : "incisal") +
+                                    " zone would be " + mm(zones[z]) + " deep, under " +
+                                    mm(kMinZoneDepthMm));
+    }
+    return zones;
+}
+
+PreparationDesigner::PreparationDesigner(const TriangleMesh& segmented,
+                                         const std::vector<int>& faceLabels,
+                                         const PreparationOptions& options)
+    : state_(std::make_unique<State>()) {
+    State& s = *state_;
+    validateMesh(segmented);
+    validateFaceLabels(segmented, faceLabels);
+    validateOptions(options);
+    s.options = options;
+    s.foldFreeDepth = options.foldFreeDepthMm.value_or(kMaxDepthMm);
+    s.checkInput(segmented);
+    s.surface = segmented;
+    s.labels = faceLabels;
+    s.chords = splitMarginChords(s.surface, s.labels);
+    s.adjacency = std::make_unique<MeshAdjacency>(s.surface);
+    s.findMargin();
+    s.rawNormals = angleAreaWeightedNormals(s.surface);
+    s.normals = s.rawNormals;
+    s.offsetVertices = s.interior;
+    s.offsetVertices.insert(s.offsetVertices.end(), s.marginVertex.begin(), s.marginVertex.end());
+    {
+        double length = 0.0;
+        for (int f : s.preparationFaces)
+            for (int k = 0; k < 3; ++k)
+                length += (s.surface.corner(f, k) - s.surface.corner(f, (k + 1) % 3)).norm();
+        s.meanEdge = length / (3.0 * s.preparationFaces.size());
+    }
+    for (int v : s.interior)
+        if (s.normals[v].isZero())
+            throw TopologyError("preparation vertex " + std::to_string(v) + " at " +
+                                point(s.surface.positions[v]) + " has only degenerate faces");
+    for (int v : s.marginVertex)
+        if (s.normals[v].isZero())
+            throw TopologyError("margin vertex " + std::to_string(v) + " at " +
+                                point(s.surface.positions[v]) + " has only degenerate faces");
+    s.chooseAxis();
+    s.measureMarginDistances();
+    s.folded = s.countFolded(s.foldFreeDepth);
+    while (s.folded > 0 && s.smoothFurther()) {
+    }
+}
+
+PreparationDesigner::~PreparationDesigner() = default;
+PreparationDesigner::PreparationDesigner(PreparationDesigner&&) noexcept = default;
+PreparationDesigner& PreparationDesigner::operator=(PreparationDesigner&&) noexcept = default;
+
+bool PreparationDesigner::smoothNormalsFurther() {
+    return state_->smoothFurther();
+}
+
+double PreparationDesigner::normalSmoothingRadiusMm() const {
+    return state_->smoothingRadius;
+}
+int PreparationDesigner::foldedFacesAtFoldFreeDepth() const {
+    return state_->folded;
+}
+int PreparationDesigner::chordsSplit() const {
+    return state_->chords;
+}
+double PreparationDesigner::preparationAreaMm2() const {
+    return state_->preparationArea;
+}
+Vec3 PreparationDesigner::incisalAxis() const {
+    return state_->axis;
+}
+
+void PreparationDesigner::update(double depthMm, PreparationLayer& layer,
+                                 double finishingBandMm) const {
+    const State& s = *state_;
+    const std::array<double, 3> zones = s.zoneDepths(depthMm);
+    const bool chamfer = s.options.marginProfile == MarginProfile::Chamfer;
+    const double burRadius = s.options.burRadiusMm;
+    const int surfaceFaces = s.surface.faceCount();
+    layer.depthMm = depthMm;
+    layer.finishingBandMm = std::max(depthMm, finishingBandMm);
+    layer.normalSmoothingRadiusMm = s.smoothingRadius;
+    layer.selfIntersectingPairs = -1;
+    layer.borderRepair = {};
+
+    // §8: the interior of the preparation area moves inward along the vertex normals.
+    TriangleMesh& mesh = layer.mesh;
+    mesh.positions.assign(s.surface.positions.begin(), s.surface.positions.end());
+    layer.offsetVertices.clear();
+    layer.targetDepthMm.clear();
+    layer.marginDistanceMm.clear();
+    for (size_t i = 0; i < s.interior.size(); ++i) {
+        const int v = s.interior[i];
+        const double distance = s.interiorMarginDistance[i];
+        double depth = zoneDepth(zones, s.interiorZone[i]);
+        if (chamfer) depth = chamferDepth(depth, burRadius, distance);
+        mesh.positions[v] -= depth * s.normals[v];
+        layer.offsetVertices.push_back(v);
+        layer.targetDepthMm.push_back(depth);
+        layer.marginDistanceMm.push_back(distance);
+    }
+
+    // §9 b, c: the offset border, one copy of each margin vertex (none where the wall has no
+    // height: a chamfer meeting the surface), repaired loop by loop.
+    std::vector<int> copyIndex(s.marginVertex.size());
+    std::vector<Vec3> margin, border;
+    std::vector<double> heights;
+    layer.wallHeightMinMm = INFINITY;
+    layer.wallHeightMaxMm = 0.0;
+    for (size_t l = 0; l + 1 < s.loopOffsets.size(); ++l) {
+        margin.clear();
+        border.clear();
+        heights.clear();
+        for (int g = s.loopOffsets[l]; g < s.loopOffsets[l + 1]; ++g) {
+            const int v = s.marginVertex[g];
+            const double depth = zoneDepth(zones, s.marginZone[g]);
+            const double height = chamfer ? chamferStepHeight(depth, burRadius) : depth;
+            margin.push_back(s.surface.positions[v]);
+            border.push_back(s.surface.positions[v] - height * s.normals[v]);
+            heights.push_back(height);
+        }
+        const BorderRepairResult repair =
+            repairOffsetBorder(margin, border, heights, s.options.borderRepair);
+        layer.borderRepair.foldbacksMoved += repair.foldbacksMoved;
+        layer.borderRepair.rounds = std::max(layer.borderRepair.rounds, repair.rounds);
+        layer.borderRepair.remaining += repair.remaining;
+        for (int g = s.loopOffsets[l], i = 0; g < s.loopOffsets[l + 1]; ++g, ++i) {
+            const double height = (border[i] - margin[i]).norm();
+            layer.wallHeightMinMm = std::min(layer.wallHeightMinMm, height);
+            layer.wallHeightMaxMm = std::max(layer.wallHeightMaxMm, height);
+            if (heights[i] < s.options.borderRepair.anchorHeightMm) {
+                copyIndex[g] = s.marginVertex[g];
+                continue;
+            }
+            copyIndex[g] = mesh.vertexCount();
+            mesh.positions.push_back(border[i]);
+            layer.offsetVertices.push_back(copyIndex[g]);
+            layer.targetDepthMm.push_back(heights[i]);
+            layer.marginDistanceMm.push_back(0.0);
+        }
+    }
+
+    // The preparation faces take the border copies; regions for planning (§11).
+    mesh.triangles.assign(s.surface.triangles.begin(), s.surface.triangles.end());
+    for (const auto& [f, k, g] : s.marginCorners) mesh.triangles[f][k] = copyIndex[g];
+    layer.regions.assign(surfaceFaces, static_cast<int>(PreparationRegion::Untouched));
+    for (size_t i = 0; i < s.preparationFaces.size(); ++i)
+        layer.regions[s.preparationFaces[i]] =
+            static_cast<int>(s.preparationFaceMarginDistance[i] < layer.finishingBandMm
+                                 ? PreparationRegion::FinishingLine
+                                 : PreparationRegion::Axial);
+
+    // §10: the wall. Preparation faces run along margin edge (m_i → m_j), the outer faces
+    // the other way; the wall takes (m_i → m_j) and the offset border edge (b_j → b_i).
+    const auto addWall = [&](int a, int b, int c) {
+        mesh.triangles.push_back({a, b, c});
+        layer.regions.push_back(static_cast<int>(PreparationRegion::MarginWall));
+    };
+    for (size_t l = 0; l + 1 < s.loopOffsets.size(); ++l) {
+        const int first = s.loopOffsets[l], count = s.loopOffsets[l + 1] - first;
+        for (int i = 0; i < count; ++i) {
+            const int gi = first + i, gj = first + (i + 1) % count;
+            const int mi = s.marginVertex[gi], mj = s.marginVertex[gj];
+            const int bi = copyIndex[gi], bj = copyIndex[gj];
+            const bool wallAtI = bi != mi, wallAtJ = bj != mj;
+            if (wallAtI && wallAtJ) {
+                // The shorter diagonal of the quad (m_i, m_j, b_j, b_i).
+                const auto& p = mesh.positions;
+                if ((p[mi] - p[bj]).squaredNorm() <= (p[mj] - p[bi]).squaredNorm()) {
+                    addWall(mi, mj, bj);
+                    addWall(mi, bj, bi);
+                } else {
+                    addWall(mi, mj, bi);
+                    addWall(mj, bj, bi);
+                }
+            } else if (wallAtJ) {
+                addWall(mi, mj, bj);
+            } else if (wallAtI) {
+                addWall(mi, mj, bi);
+            }
+        }
+    }
+}
+
+PreparationLayer PreparationDesigner::build(double depthMm, double finishingBandMm) const {
+    PreparationLayer layer;
+    update(depthMm, layer, finishingBandMm);
+    return layer;
+}
+
+std::vector<PreparationLayer> prepareLayers(const TriangleMesh& segmented,
+                                            const std::vector<int>& faceLabels,
+                                            const std::vector<double>& depthsMm,
+                                            const PreparationOptions& options) {
+    if (depthsMm.empty()) throw InvalidInputError("no preparation depth given");
+    for (size_t k = 0; k < depthsMm.size(); ++k) {
+        if (!std::isfinite(depthsMm[k]) || depthsMm[k] < kMinDepthMm || depthsMm[k] > kMaxDepthMm)
+            throw InvalidInputError("layer " + std::to_string(k + 1) + ": depth " +
+                                    mm(depthsMm[k]) + " is outside " + mm(kMinDepthMm) + " – " +
+                                    mm(kMaxDepthMm));
+        if (k > 0 && depthsMm[k] <= depthsMm[k - 1])
+            throw InvalidInputError("layer " + std::to_string(k + 1) + ": depth " +
+                                    mm(depthsMm[k]) + " is not deeper than layer " +
+                                    std::to_string(k) + " (" + mm(depthsMm[k - 1]) +
+                                    "); layers are cumulative");
+    }
+    PreparationOptions designOptions = options;
+    if (!designOptions.foldFreeDepthMm) designOptions.foldFreeDepthMm = depthsMm.back();
+    PreparationDesigner designer(segmented, faceLabels, designOptions);
+    const double band = depthsMm.back();
+    std::vector<PreparationLayer> layers(depthsMm.size());
+    for (;;) {
+        bool clean = true;
+        for (size_t k = 0; k < depthsMm.size() && clean; ++k) {
+            PreparationLayer& layer = layers[k];
+            designer.update(depthsMm[k], layer, band);
+            const auto pairs = preparationSelfIntersections(layer);
+            layer.selfIntersectingPairs = static_cast<int>(pairs.size());
+            if (pairs.empty()) continue;
+            const auto untouched = [&](int f) {
+                return layer.regions[f] == static_cast<int>(PreparationRegion::Untouched);
+            };
+            for (const auto& [a, b] : pairs)
+                if (untouched(a) && untouched(b))
+                    throw TopologyError("the scan itself self-intersects near " +
+                                        point(layer.mesh.corner(a, 0)) + " (faces " +
+                                        std::to_string(a) + " and " + std::to_string(b) + ")");
+            clean = false;
+            if (!designer.smoothNormalsFurther())
+                throw TopologyError(
+                    "layer " + std::to_string(k + 1) + " (" + mm(depthsMm[k]) + "): the offset " +
+                    "self-intersects in " + std::to_string(pairs.size()) + " face pairs, first " +
+                    "near " + point(layer.mesh.corner(pairs[0].first, 0)) +
+                    ", even with the smoothest normal field; the depth is too large for the " +
+                    "tooth's shape there");
+        }
+        if (clean) return layers;
+    }
+}
+
+}  // namespace vp

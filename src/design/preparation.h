@@ -1,0 +1,128 @@
+#pragma once
+// The preparation model: the segmented tooth with its preparation area offset inward by the
+// depth, the offset border repaired and the margin wall stitched in (SPEC.md §8–11).
+//
+// PreparationDesigner does the depth-independent work once (narrow-triangle split, margin
+// loops, vertex normals, distances to the margin, the zone coordinate) so a depth change only
+// re-offsets, repairs the border and rebuilds the wall: the depth slider's path.
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "depth_profile.h"
+#include "mesh/triangle_mesh.h"
+#include "offset_border.h"
+
+namespace vp {
+
+/// Depth range of one layer, mm.
+constexpr double kMinDepthMm = 0.1;
+constexpr double kMaxDepthMm = 1.5;
+/// Shallowest zone of a three-zone profile, mm (a layer's zones scale with its depth).
+constexpr double kMinZoneDepthMm = 0.05;
+
+/// Face labels of a preparation model, for trajectory planning (SPEC.md §11).
+enum class PreparationRegion : int {
+    Untouched = 0,      ///< non-preparation area, exactly as scanned
+    Axial = 1,          ///< preparation area beyond the finishing-line band
+    FinishingLine = 2,  ///< preparation area within the band along the margin
+    MarginWall = 3,     ///< the wall (shoulder) joining the offset border to the margin
+};
+
+struct PreparationOptions {
+    MarginProfile marginProfile = MarginProfile::Shoulder;
+    /// Radius of the ball-ended bur whose path the chamfer follows, mm (half the diameter).
+    double burRadiusMm = 0.6;
+    /// Relative depths of the cervical, middle and incisal thirds of the window; a layer's
+    /// deepest zone gets the layer's depth, the others scale with it. Unset: uniform depth.
+    std::optional<std::array<double, 3>> zoneWeights;
+    /// Unit direction of the tooth's long axis pointing incisally, for the zones. Unset: the
+    /// largest principal axis, pointing away from the scan's open border, or on a closed scan
+    /// toward the end of the tooth nearer to the preparation area (the crown).
+    std::optional<Vec3> incisalAxis;
+    /// The normal field is smoothed (over a neighbourhood growing level by level from half
+    /// the mean edge length) just until offsetting by this depth folds no face of the
+    /// preparation area: not at all on a smooth scan, more on a noisy dense one. Unset: the
+    /// deepest layer in prepareLayers, kMaxDepthMm in PreparationDesigner (any slider depth).
+    std::optional<double> foldFreeDepthMm;
+    BorderRepairOptions borderRepair;
+};
+
+/// One preparation model (one layer).
+struct PreparationLayer {
+    double depthMm = 0.0;          ///< the layer's depth (its deepest zone's)
+    double finishingBandMm = 0.0;  ///< width of the finishing-line band used for `regions`
+    TriangleMesh mesh;             ///< outer region + wall + offset preparation area
+    std::vector<int> regions;      ///< per face, a PreparationRegion value
+    /// Vertices of `mesh` that the offset moved (interior of the preparation area and the
+    /// offset border), with the depth asked at each and its original distance to the margin.
+    std::vector<int> offsetVertices;
+    std::vector<double> targetDepthMm;
+    std::vector<double> marginDistanceMm;
+    /// |border − margin| along the margin (the wall height), mm.
+    double wallHeightMinMm = 0.0;
+    double wallHeightMaxMm = 0.0;
+    BorderRepairResult borderRepair;       ///< summed over the margin loops
+    double normalSmoothingRadiusMm = 0.0;  ///< σ of the normal field's smoothing, 0: none
+    /// Self-intersecting face pairs found by prepareLayers' check; −1 when not checked.
+    int selfIntersectingPairs = -1;
+};
+
+class PreparationDesigner {
+  public:
+    /// segmented: a cut mesh whose margin runs along its edges; faceLabels: 1 for the
+    /// preparation area, 0 elsewhere (validateFaceLabels). The mesh must be edge-manifold and
+    /// consistently oriented, outward when closed (positive signed volume).
+    /// \throw InvalidInputError on bad labels or options; TopologyError on a non-manifold or
+    ///        inward mesh, a margin that is not a set of simple loops or touches the open
+    ///        border, a preparation area without interior vertices.
+    PreparationDesigner(const TriangleMesh& segmented, const std::vector<int>& faceLabels,
+                        const PreparationOptions& options = {});
+    ~PreparationDesigner();
+    PreparationDesigner(PreparationDesigner&&) noexcept;
+    PreparationDesigner& operator=(PreparationDesigner&&) noexcept;
+
+    /// Builds the preparation model for depthMm (SPEC.md §8–10) into `layer`, reusing its
+    /// storage. The finishing-line band is max(depthMm, finishingBandMm) wide (§11).
+    /// Vertices of the non-preparation area keep their indices and exact positions.
+    /// \throw InvalidInputError when depthMm is outside [kMinDepthMm, kMaxDepthMm] or a zone
+    ///        would be shallower than kMinZoneDepthMm.
+    void update(double depthMm, PreparationLayer& layer, double finishingBandMm = 0.0) const;
+    PreparationLayer build(double depthMm, double finishingBandMm = 0.0) const;
+
+    /// Smooths the normal field one level further (√2 times the radius); false when it is
+    /// already at the limit (1 mm). Used to repair a self-intersecting offset.
+    bool smoothNormalsFurther();
+    /// σ (mm) of the Gaussian smoothing of the eq. 4 normals (smoothedNormals); 0: none.
+    double normalSmoothingRadiusMm() const;
+    /// Preparation faces whose offset by foldFreeDepthMm still folds (> 60° turn).
+    int foldedFacesAtFoldFreeDepth() const;
+    /// Narrow margin triangles split (SPEC.md §9 a).
+    int chordsSplit() const;
+    /// Area of the preparation area, mm².
+    double preparationAreaMm2() const;
+    /// Unit incisal direction used for the zones.
+    Vec3 incisalAxis() const;
+
+  private:
+    struct State;
+    std::unique_ptr<State> state_;
+};
+
+/// The core call of the command line and the window: one checked preparation model per
+/// cumulative depth (SPEC.md §8 layers; each deeper than the one before). The finishing-line
+/// band of every layer is as wide as the deepest layer. Every layer is checked for
+/// self-intersections among the faces it moved or added and their neighbours; when one
+/// self-intersects, the normal field is smoothed further and all layers are rebuilt.
+/// \throw InvalidInputError on a depth outside the range or layers not increasing;
+///        TopologyError naming the layer, the number of pairs and where, when a layer still
+///        self-intersects at the smoothest normal field, or when the scan itself does;
+///        and what PreparationDesigner throws.
+std::vector<PreparationLayer> prepareLayers(const TriangleMesh& segmented,
+                                            const std::vector<int>& faceLabels,
+                                            const std::vector<double>& depthsMm,
+                                            const PreparationOptions& options = {});
+
+}  // namespace vp

@@ -1,0 +1,94 @@
+#include "preparation_report.h"
+
+// CGAL stays in this translation unit: the AABB tree answers the exact closest-point queries.
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "mesh/adjacency.h"
+
+namespace vp {
+
+namespace {
+
+using Kernel = CGAL::Simple_cartesian<double>;
+using Triangles = std::vector<Kernel::Triangle_3>;
+using Primitive = CGAL::AABB_triangle_primitive<Kernel, Triangles::const_iterator>;
+using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+
+constexpr double kDepthStatisticsMarginMm = 0.5;
+
+Kernel::Point_3 toPoint(const Vec3& p) {
+    return {p.x(), p.y(), p.z()};
+}
+
+// Nearest-rank percentile q ∈ (0, 1] of values (reordered).
+double percentile(std::vector<double>& values, double q) {
+    if (values.empty()) return 0.0;
+    const size_t rank = static_cast<size_t>(std::ceil(q * static_cast<double>(values.size())));
+    const size_t index = std::clamp<size_t>(rank, 1, values.size()) - 1;
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(index),
+                     values.end());
+    return values[index];
+}
+
+}  // namespace
+
+struct PreparationReporter::Tree {
+    Triangles triangles;
+    AabbTree tree;
+};
+
+PreparationReporter::PreparationReporter(const TriangleMesh& original)
+    : tree_(std::make_unique<Tree>()) {
+    tree_->triangles.reserve(original.triangles.size());
+    for (int f = 0; f < original.faceCount(); ++f)
+        tree_->triangles.emplace_back(toPoint(original.corner(f, 0)),
+                                      toPoint(original.corner(f, 1)),
+                                      toPoint(original.corner(f, 2)));
+    tree_->tree.insert(tree_->triangles.cbegin(), tree_->triangles.cend());
+    tree_->tree.build();
+    tree_->tree.accelerate_distance_queries();
+    originalClosed_ = MeshAdjacency(original).isClosed();
+    originalVolume_ = signedVolume(original);
+}
+
+PreparationReporter::~PreparationReporter() = default;
+
+double PreparationReporter::distanceToOriginal(const Vec3& p) const {
+    return std::sqrt(tree_->tree.squared_distance(toPoint(p)));
+}
+
+LayerReport PreparationReporter::report(const PreparationLayer& layer) const {
+    LayerReport r;
+    r.depthMm = layer.depthMm;
+    r.faces = layer.mesh.faceCount();
+    const MeshAdjacency adjacency(layer.mesh);
+    r.closed = adjacency.isClosed();
+    r.consistentlyOriented = adjacency.isConsistentlyOriented();
+    r.selfIntersectingPairs = layer.selfIntersectingPairs;
+    if (r.closed && originalClosed_)
+        r.removedVolumeMm3 = originalVolume_ - signedVolume(layer.mesh);
+
+    std::vector<double> errors;
+    for (size_t i = 0; i < layer.offsetVertices.size(); ++i) {
+        if (layer.marginDistanceMm[i] <= kDepthStatisticsMarginMm) continue;
+        const double d = distanceToOriginal(layer.mesh.positions[layer.offsetVertices[i]]);
+        errors.push_back(std::abs(d - layer.targetDepthMm[i]));
+    }
+    r.depthSamples = static_cast<int>(errors.size());
+    if (!errors.empty()) r.depthErrorMaxMm = *std::max_element(errors.begin(), errors.end());
+    r.depthErrorP99Mm = percentile(errors, 0.99);
+    r.depthErrorP50Mm = percentile(errors, 0.50);
+    r.wallHeightMinMm = layer.wallHeightMinMm;
+    r.wallHeightMaxMm = layer.wallHeightMaxMm;
+    r.foldbacksCorrected = layer.borderRepair.foldbacksMoved;
+    r.normalSmoothingRadiusMm = layer.normalSmoothingRadiusMm;
+    return r;
+}
+
+}  // namespace vp

@@ -1,0 +1,53 @@
+#pragma once
+// What a preparation layer achieved, measured against the original scan: removed volume,
+// depth accuracy and wall height (issue "Preparation mesh", Report per layer).
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "mesh/triangle_mesh.h"
+#include "preparation.h"
+
+namespace vp {
+
+struct LayerReport {
+    double depthMm = 0.0;
+    int faces = 0;
+    bool closed = false;  ///< every edge has exactly two faces
+    bool consistentlyOriented = false;
+    int selfIntersectingPairs = -1;  ///< from prepareLayers' check; −1 when not checked
+    /// Original volume minus preparation volume, mm³; only when both are closed.
+    std::optional<double> removedVolumeMm3;
+    /// |distance to the original surface − target depth| over the offset vertices farther
+    /// than 0.5 mm from the margin: median, 99th percentile and maximum, mm.
+    double depthErrorP50Mm = 0.0;
+    double depthErrorP99Mm = 0.0;
+    double depthErrorMaxMm = 0.0;
+    int depthSamples = 0;
+    double wallHeightMinMm = 0.0;
+    double wallHeightMaxMm = 0.0;
+    int foldbacksCorrected = 0;
+    double normalSmoothingRadiusMm = 0.0;
+};
+
+/// Measures layers against the original scan. Holds a search tree over the scan's triangles,
+/// built once, for exact distances from the offset vertices to the original surface.
+class PreparationReporter {
+  public:
+    /// \pre validateMesh(original) passes; the original outlives nothing (it is copied).
+    explicit PreparationReporter(const TriangleMesh& original);
+    ~PreparationReporter();
+
+    /// Exact distance (mm) from p to the original surface.
+    double distanceToOriginal(const Vec3& p) const;
+    LayerReport report(const PreparationLayer& layer) const;
+
+  private:
+    struct Tree;
+    std::unique_ptr<Tree> tree_;
+    double originalVolume_ = 0.0;
+    bool originalClosed_ = false;
+};
+
+}  // namespace vp
