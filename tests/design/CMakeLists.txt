@@ -27,6 +27,7 @@ vp_add_test(test_preparation
   test_margin_distance.cpp
   test_margin_loops.cpp
   test_offset_border.cpp
+  test_prepare_cli.cpp
   test_preparation.cpp
   test_vertex_normals.cpp
 )
