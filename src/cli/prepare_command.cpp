@@ -4,6 +4,8 @@
 //           [--profile C,M,I] [--margin-type shoulder|chamfer] [--bur-diameter MM]
 //           [-o PREFIX] [--json]
 //
+// The preparation area comes from the margin points (segmented as `segment` does) or from a
+// regions file (a cut mesh with face labels 1 preparation, 0 other, as `segment -o` writes).
 // Writes PREFIX_layerK.stl and PREFIX_layerK.ply (with the planning regions as face labels:
 // 0 untouched, 1 axial, 2 finishing line, 3 margin wall) for K = 1, 2, …; PREFIX defaults to
 // MESH's file name without extension, in the current directory.
@@ -15,11 +17,16 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <utility>
 
 #include "args.h"
 #include "commands.h"
+#include "design/margin_loops.h"
+#include "design/margin_points.h"
 #include "design/preparation.h"
 #include "design/preparation_report.h"
+#include "design/segmentation.h"
+#include "design/tooth_surface.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 
@@ -87,28 +94,30 @@ int runPrepare(const CommandArgs& argv) {
         throw UsageError("unexpected argument '" + args.positionals()[1] + "'");
     const std::vector<double> depths = parseDepths(args);
     const PreparationOptions options = parseOptions(args);
+    const auto marginPath = args.value("--margin");
     const auto regionsPath = args.value("--regions");
-    if (args.value("--margin") && regionsPath)
-        throw UsageError("give --margin or --regions, not both");
-    if (!regionsPath) {
-        if (args.value("--margin"))
-            throw UsageError(
-                "--margin needs the margin segmentation, which this build does not have yet; "
-                "pass --regions REGIONS.ply (a cut mesh with face labels 1 preparation, 0 other)");
+    if (marginPath && regionsPath) throw UsageError("give --margin or --regions, not both");
+    if (!marginPath && !regionsPath)
         throw UsageError("give --margin POINTS.csv or --regions REGIONS.ply");
-    }
     const std::string prefix =
         args.value("-o").value_or(std::filesystem::path(meshPath).stem().string());
 
     const auto start = std::chrono::steady_clock::now();
     const TriangleMesh original = readMesh(meshPath);
-    std::vector<int> labels;
-    const TriangleMesh segmented = readMesh(*regionsPath, {}, &labels);
-    if (labels.empty())
-        throw IoError(*regionsPath, "no per-face 'label' property (1 preparation, 0 other)");
     const PreparationReporter reporter(original);
-    checkSameSurface(reporter, segmented, *regionsPath);
-    const std::vector<PreparationLayer> layers = prepareLayers(segmented, labels, depths, options);
+    SegmentedTooth tooth;
+    if (marginPath) {
+        // The same segmentation `segment` runs (SPEC.md §6–7), then the preparation on it.
+        tooth = segmentTooth(ToothSurface(original), readMarginPoints(*marginPath));
+    } else {
+        std::vector<int> labels;
+        TriangleMesh segmented = readMesh(*regionsPath, {}, &labels);
+        if (labels.empty())
+            throw IoError(*regionsPath, "no per-face 'label' property (1 preparation, 0 other)");
+        checkSameSurface(reporter, segmented, *regionsPath);
+        tooth = segmentedToothFromLabels(std::move(segmented), std::move(labels));
+    }
+    const std::vector<PreparationLayer> layers = prepareLayers(tooth, depths, options);
     std::vector<LayerReport> reports;
     for (const PreparationLayer& layer : layers) reports.push_back(reporter.report(layer));
     std::vector<std::string> written;

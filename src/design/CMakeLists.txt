@@ -17,6 +17,3 @@ add_library(vp_design STATIC
 )
 target_include_directories(vp_design PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vp_design PUBLIC vp_mesh)
-find_package(CGAL REQUIRED)
-# CGAL is used privately, in preparation_report.cpp only.
-target_link_libraries(vp_design PRIVATE CGAL::CGAL)

@@ -83,4 +83,22 @@ std::vector<std::vector<int>> marginLoops(const TriangleMesh& mesh, const MeshAd
     return loops;
 }
 
+SegmentedTooth segmentedToothFromLabels(TriangleMesh mesh, std::vector<int> faceLabels) {
+    validateMesh(mesh);
+    validateFaceLabels(mesh, faceLabels);
+    std::vector<std::vector<int>> loops = marginLoops(mesh, MeshAdjacency(mesh), faceLabels);
+    if (loops.size() != 1)
+        throw InvalidInputError("face labels: the preparation area has " +
+                                std::to_string(loops.size()) +
+                                " margin loops; one closed margin is expected");
+    SegmentedTooth tooth;
+    tooth.marginLoop = std::move(loops[0]);
+    tooth.parentFace.resize(mesh.faceCount());
+    for (int f = 0; f < mesh.faceCount(); ++f) tooth.parentFace[f] = f;
+    tooth.inputVertexCount = mesh.vertexCount();
+    tooth.mesh = std::move(mesh);
+    tooth.faceLabels = std::move(faceLabels);
+    return tooth;
+}
+
 }  // namespace vp

@@ -6,6 +6,7 @@
 
 #include "mesh/adjacency.h"
 #include "mesh/triangle_mesh.h"
+#include "segmentation.h"
 
 namespace vp {
 
@@ -25,5 +26,12 @@ void validateFaceLabels(const TriangleMesh& mesh, const std::vector<int>& faceLa
 ///        a vertex (the preparation area pinched to a point); the message names the vertex.
 std::vector<std::vector<int>> marginLoops(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                                           const std::vector<int>& faceLabels);
+
+/// A SegmentedTooth from a cut mesh and its face labels alone (a regions file such as
+/// `segment -o` writes): the margin loop read back from the labels, every face its own parent,
+/// every vertex an input vertex.
+/// \throw InvalidInputError on bad labels or when the labels give more than one margin loop;
+///        TopologyError as marginLoops.
+SegmentedTooth segmentedToothFromLabels(TriangleMesh mesh, std::vector<int> faceLabels);
 
 }  // namespace vp

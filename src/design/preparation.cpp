@@ -41,6 +41,18 @@ std::string point(const Vec3& p) {
     return out.str();
 }
 
+// True when the labels' loops are exactly `expected`, up to where the loop starts.
+bool sameLoop(const std::vector<std::vector<int>>& loops, const std::vector<int>& expected) {
+    if (loops.size() != 1 || loops[0].size() != expected.size() || expected.empty()) return false;
+    const std::vector<int>& loop = loops[0];
+    const auto start = std::find(loop.begin(), loop.end(), expected[0]);
+    if (start == loop.end()) return false;
+    const size_t offset = static_cast<size_t>(start - loop.begin());
+    for (size_t i = 0; i < loop.size(); ++i)
+        if (loop[(offset + i) % loop.size()] != expected[i]) return false;
+    return true;
+}
+
 void validateOptions(const PreparationOptions& o) {
     if (!(o.burRadiusMm > 0.0) || !std::isfinite(o.burRadiusMm))
         throw InvalidInputError("bur radius " + mm(o.burRadiusMm) + " must be positive");
@@ -85,7 +97,7 @@ struct PreparationDesigner::State {
     std::vector<double> preparationFaceMarginDistance;
 
     void checkInput(const TriangleMesh& mesh) const;
-    void findMargin();
+    void findMargin(const std::vector<int>& expectedLoop);
     void chooseAxis();
     void measureMarginDistances();
     bool smoothFurther();
@@ -106,8 +118,14 @@ void PreparationDesigner::State::checkInput(const TriangleMesh& mesh) const {
                             std::to_string(signedVolume(mesh)) + " mm³)");
 }
 
-void PreparationDesigner::State::findMargin() {
+void PreparationDesigner::State::findMargin(const std::vector<int>& expectedLoop) {
     const std::vector<std::vector<int>> loops = marginLoops(surface, *adjacency, labels);
+    if (!sameLoop(loops, expectedLoop))
+        throw InvalidInputError("the segmented tooth's margin loop (" +
+                                std::to_string(expectedLoop.size()) +
+                                " vertices) is not the border of its preparation area (" +
+                                std::to_string(loops.size()) + " loop(s), " +
+                                std::to_string(loops.empty() ? 0 : loops[0].size()) + " vertices)");
     std::vector<int> entry(surface.vertexCount(), -1);
     loopOffsets = {0};
     for (const std::vector<int>& loop : loops) {
@@ -239,22 +257,21 @@ std::array<double, 3> PreparationDesigner::State::zoneDepths(double depth) const
     return zones;
 }
 
-PreparationDesigner::PreparationDesigner(const TriangleMesh& segmented,
-                                         const std::vector<int>& faceLabels,
+PreparationDesigner::PreparationDesigner(const SegmentedTooth& tooth,
                                          const PreparationOptions& options)
     : state_(std::make_unique<State>()) {
     State& s = *state_;
-    validateMesh(segmented);
-    validateFaceLabels(segmented, faceLabels);
+    validateMesh(tooth.mesh);
+    validateFaceLabels(tooth.mesh, tooth.faceLabels);
     validateOptions(options);
     s.options = options;
     s.foldFreeDepth = options.foldFreeDepthMm.value_or(kMaxDepthMm);
-    s.checkInput(segmented);
-    s.surface = segmented;
-    s.labels = faceLabels;
+    s.checkInput(tooth.mesh);
+    s.surface = tooth.mesh;
+    s.labels = tooth.faceLabels;
     s.chords = splitMarginChords(s.surface, s.labels);
     s.adjacency = std::make_unique<MeshAdjacency>(s.surface);
-    s.findMargin();
+    s.findMargin(tooth.marginLoop);
     s.rawNormals = angleAreaWeightedNormals(s.surface);
     s.normals = s.rawNormals;
     s.offsetVertices = s.interior;
@@ -423,8 +440,7 @@ PreparationLayer PreparationDesigner::build(double depthMm, double finishingBand
     return layer;
 }
 
-std::vector<PreparationLayer> prepareLayers(const TriangleMesh& segmented,
-                                            const std::vector<int>& faceLabels,
+std::vector<PreparationLayer> prepareLayers(const SegmentedTooth& tooth,
                                             const std::vector<double>& depthsMm,
                                             const PreparationOptions& options) {
     if (depthsMm.empty()) throw InvalidInputError("no preparation depth given");
@@ -441,7 +457,7 @@ std::vector<PreparationLayer> prepareLayers(const TriangleMesh& segmented,
     }
     PreparationOptions designOptions = options;
     if (!designOptions.foldFreeDepthMm) designOptions.foldFreeDepthMm = depthsMm.back();
-    PreparationDesigner designer(segmented, faceLabels, designOptions);
+    PreparationDesigner designer(tooth, designOptions);
     const double band = depthsMm.back();
     std::vector<PreparationLayer> layers(depthsMm.size());
     for (;;) {

@@ -14,6 +14,7 @@
 #include "depth_profile.h"
 #include "mesh/triangle_mesh.h"
 #include "offset_border.h"
+#include "segmentation.h"
 
 namespace vp {
 
@@ -72,14 +73,15 @@ struct PreparationLayer {
 
 class PreparationDesigner {
   public:
-    /// segmented: a cut mesh whose margin runs along its edges; faceLabels: 1 for the
-    /// preparation area, 0 elsewhere (validateFaceLabels). The mesh must be edge-manifold and
-    /// consistently oriented, outward when closed (positive signed volume).
-    /// \throw InvalidInputError on bad labels or options; TopologyError on a non-manifold or
-    ///        inward mesh, a margin that is not a set of simple loops or touches the open
-    ///        border, a preparation area without interior vertices.
-    PreparationDesigner(const TriangleMesh& segmented, const std::vector<int>& faceLabels,
-                        const PreparationOptions& options = {});
+    /// tooth: the cut scan (segmentTooth, or segmentedToothFromLabels for a regions file);
+    /// its face labels are authoritative and must give exactly its margin loop. The mesh must
+    /// be edge-manifold and consistently oriented, outward when closed (positive volume).
+    /// \throw InvalidInputError on bad labels, a margin loop the labels do not give, or bad
+    ///        options; TopologyError on a non-manifold or inward mesh, a margin that is not a
+    ///        simple loop or touches the open border, a preparation area without interior
+    ///        vertices.
+    explicit PreparationDesigner(const SegmentedTooth& tooth,
+                                 const PreparationOptions& options = {});
     ~PreparationDesigner();
     PreparationDesigner(PreparationDesigner&&) noexcept;
     PreparationDesigner& operator=(PreparationDesigner&&) noexcept;
@@ -120,8 +122,7 @@ class PreparationDesigner {
 ///        TopologyError naming the layer, the number of pairs and where, when a layer still
 ///        self-intersects at the smoothest normal field, or when the scan itself does;
 ///        and what PreparationDesigner throws.
-std::vector<PreparationLayer> prepareLayers(const TriangleMesh& segmented,
-                                            const std::vector<int>& faceLabels,
+std::vector<PreparationLayer> prepareLayers(const SegmentedTooth& tooth,
                                             const std::vector<double>& depthsMm,
                                             const PreparationOptions& options = {});
 

@@ -1,30 +1,16 @@
 #include "preparation_report.h"
 
-// CGAL stays in this translation unit: the AABB tree answers the exact closest-point queries.
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
-#include <CGAL/Simple_cartesian.h>
-
 #include <algorithm>
 #include <cmath>
 
 #include "mesh/adjacency.h"
+#include "mesh/closest_point.h"
 
 namespace vp {
 
 namespace {
 
-using Kernel = CGAL::Simple_cartesian<double>;
-using Triangles = std::vector<Kernel::Triangle_3>;
-using Primitive = CGAL::AABB_triangle_primitive<Kernel, Triangles::const_iterator>;
-using AabbTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
-
 constexpr double kDepthStatisticsMarginMm = 0.5;
-
-Kernel::Point_3 toPoint(const Vec3& p) {
-    return {p.x(), p.y(), p.z()};
-}
 
 // Nearest-rank percentile q ∈ (0, 1] of values (reordered).
 double percentile(std::vector<double>& values, double q) {
@@ -38,21 +24,8 @@ double percentile(std::vector<double>& values, double q) {
 
 }  // namespace
 
-struct PreparationReporter::Tree {
-    Triangles triangles;
-    AabbTree tree;
-};
-
 PreparationReporter::PreparationReporter(const TriangleMesh& original)
-    : tree_(std::make_unique<Tree>()) {
-    tree_->triangles.reserve(original.triangles.size());
-    for (int f = 0; f < original.faceCount(); ++f)
-        tree_->triangles.emplace_back(toPoint(original.corner(f, 0)),
-                                      toPoint(original.corner(f, 1)),
-                                      toPoint(original.corner(f, 2)));
-    tree_->tree.insert(tree_->triangles.cbegin(), tree_->triangles.cend());
-    tree_->tree.build();
-    tree_->tree.accelerate_distance_queries();
+    : tree_(std::make_unique<ClosestPointTree>(original)) {
     originalClosed_ = MeshAdjacency(original).isClosed();
     originalVolume_ = signedVolume(original);
 }
@@ -60,7 +33,7 @@ PreparationReporter::PreparationReporter(const TriangleMesh& original)
 PreparationReporter::~PreparationReporter() = default;
 
 double PreparationReporter::distanceToOriginal(const Vec3& p) const {
-    return std::sqrt(tree_->tree.squared_distance(toPoint(p)));
+    return tree_->closest(p).distance;
 }
 
 LayerReport PreparationReporter::report(const PreparationLayer& layer) const {

@@ -11,6 +11,8 @@
 
 namespace vp {
 
+class ClosestPointTree;
+
 struct LayerReport {
     double depthMm = 0.0;
     int faces = 0;
@@ -31,8 +33,8 @@ struct LayerReport {
     double normalSmoothingRadiusMm = 0.0;
 };
 
-/// Measures layers against the original scan. Holds a search tree over the scan's triangles,
-/// built once, for exact distances from the offset vertices to the original surface.
+/// Measures layers against the original scan. Holds the exact closest-point tree of the scan
+/// (ClosestPointTree), built once, for distances from the offset vertices to its surface.
 class PreparationReporter {
   public:
     /// \pre validateMesh(original) passes; the original outlives nothing (it is copied).
@@ -44,8 +46,7 @@ class PreparationReporter {
     LayerReport report(const PreparationLayer& layer) const;
 
   private:
-    struct Tree;
-    std::unique_ptr<Tree> tree_;
+    std::unique_ptr<ClosestPointTree> tree_;
     double originalVolume_ = 0.0;
     bool originalClosed_ = false;
 };

@@ -31,4 +31,5 @@ vp_add_test(test_preparation
   test_preparation.cpp
   test_vertex_normals.cpp
 )
-target_link_libraries(test_preparation PRIVATE vp_design CGAL::CGAL nlohmann_json::nlohmann_json)
+target_link_libraries(test_preparation PRIVATE vp_design vp_labial_window CGAL::CGAL
+  nlohmann_json::nlohmann_json)

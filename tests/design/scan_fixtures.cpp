@@ -4,54 +4,17 @@
 #include <cmath>
 #include <deque>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
+#include <string>
 
 #include "mesh/adjacency.h"
 #include "mesh/mesh_io.h"
 
 namespace vp::test {
 
-namespace {
-
-Vec3 toVec(const nlohmann::json& j) {
-    return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
-}
-
-// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection §5.1.5).
-Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0 && d2 <= 0) return a;
-    const Vec3 bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0 && d4 <= d3) return b;
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-    const Vec3 cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0 && d5 <= d6) return c;
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-        return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-    const double denom = 1.0 / (va + vb + vc);
-    return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
-}  // namespace
-
-ToothAxes toothAxes(const std::string& key) {
-    std::ifstream in(std::string(VP_DATA_DIR) + "/openfulljaw_p26_maxilla_teeth_axes.json");
-    if (!in) throw std::runtime_error("cannot open the teeth axes file");
-    const nlohmann::json j = nlohmann::json::parse(in).at(key);
-    ToothAxes axes;
-    axes.centre = toVec(j.at("c"));
-    axes.distal = (toVec(j.at("x")) - axes.centre).normalized();
-    axes.labial = (toVec(j.at("y")) - axes.centre).normalized();
-    axes.incisal = (toVec(j.at("z")) - axes.centre).normalized();
-    return axes;
+testing::CrownAxes toothAxes(const std::string& key) {
+    return testing::readCrownAxes(
+        std::string(VP_DATA_DIR) + "/openfulljaw_p26_maxilla_teeth_axes.json", key);
 }
 
 TriangleMesh loadScan(const std::string& fileName) {
@@ -60,7 +23,7 @@ TriangleMesh loadScan(const std::string& fileName) {
     return readMesh(dir + "/" + fileName);
 }
 
-std::vector<int> labialWindow(const TriangleMesh& mesh, const ToothAxes& axes,
+std::vector<int> labialWindow(const TriangleMesh& mesh, const testing::CrownAxes& axes,
                               const WindowShape& shape) {
     double tip = -INFINITY;
     for (const Vec3& p : mesh.positions) tip = std::max(tip, (p - axes.centre).dot(axes.incisal));
@@ -73,7 +36,7 @@ std::vector<int> labialWindow(const TriangleMesh& mesh, const ToothAxes& axes,
     for (int f = 0; f < nf; ++f) {
         const Vec3 c =
             (mesh.corner(f, 0) + mesh.corner(f, 1) + mesh.corner(f, 2)) / 3.0 - axes.centre;
-        const double x = c.dot(axes.distal) / shape.halfWidthMm;
+        const double x = c.dot(axes.proximal) / shape.halfWidthMm;
         const double z = (c.dot(axes.incisal) - midLong) / halfLong;
         candidate[f] = faceNormal(mesh, f).dot(axes.labial) > 0.2 && x * x + z * z < 1.0;
         if (candidate[f] && x * x + z * z < seedDistance) seedDistance = x * x + z * z, seed = f;
@@ -126,15 +89,6 @@ std::vector<int> labialWindow(const TriangleMesh& mesh, const ToothAxes& axes,
         }
         if (!changed) return labels;
     }
-}
-
-double bruteForceDistance(const TriangleMesh& mesh, const Vec3& p) {
-    double best = INFINITY;
-    for (int f = 0; f < mesh.faceCount(); ++f)
-        best = std::min(best, (p - closestOnTriangle(p, mesh.corner(f, 0), mesh.corner(f, 1),
-                                                     mesh.corner(f, 2)))
-                                  .squaredNorm());
-    return std::sqrt(best);
 }
 
 double windingNumber(const TriangleMesh& mesh, const Vec3& p) {

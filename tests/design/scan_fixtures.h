@@ -5,20 +5,14 @@
 #include <string>
 #include <vector>
 
+#include "labial_window.h"
 #include "mesh/triangle_mesh.h"
 
 namespace vp::test {
 
-/// A tooth's principal axes from data/openfulljaw_p26_maxilla_teeth_axes.json (unit vectors).
-struct ToothAxes {
-    Vec3 centre;
-    Vec3 distal;   ///< x − c: mesio-distal, pointing away from the midline
-    Vec3 labial;   ///< y − c
-    Vec3 incisal;  ///< z − c: the long axis, pointing incisally
-};
-
-/// key: Universal tooth number ("8" = FDI 11, "9" = FDI 21).
-ToothAxes toothAxes(const std::string& key);
+/// A tooth's crown axes from data/openfulljaw_p26_maxilla_teeth_axes.json; key: Universal
+/// tooth number ("8" = FDI 11, "9" = FDI 21).
+testing::CrownAxes toothAxes(const std::string& key);
 
 /// A scan from data/ (or the shared data folder for the dense scan).
 TriangleMesh loadScan(const std::string& fileName);
@@ -34,11 +28,8 @@ struct WindowShape {
     double incisalInsetMm = 1.0;
     double cervicalEndMm = 7.5;
 };
-std::vector<int> labialWindow(const TriangleMesh& mesh, const ToothAxes& axes,
+std::vector<int> labialWindow(const TriangleMesh& mesh, const testing::CrownAxes& axes,
                               const WindowShape& shape = {});
-
-/// Exact distance from p to the mesh by looking at every triangle.
-double bruteForceDistance(const TriangleMesh& mesh, const Vec3& p);
 
 /// Generalised winding number of a closed mesh at p: 1 inside, 0 outside.
 double windingNumber(const TriangleMesh& mesh, const Vec3& p);

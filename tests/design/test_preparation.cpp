@@ -5,13 +5,19 @@
 #include <map>
 #include <memory>
 
+#include <Eigen/QR>
+
 #include "cgal_checks.h"
 #include "design/depth_profile.h"
 #include "design/margin_loops.h"
+#include "design/margin_points.h"
 #include "design/preparation.h"
 #include "design/preparation_check.h"
 #include "design/preparation_report.h"
+#include "design/segmentation.h"
+#include "design/tooth_surface.h"
 #include "mesh/adjacency.h"
+#include "mesh/closest_point.h"
 #include "mesh/errors.h"
 #include "mesh_builders.h"
 #include "scan_fixtures.h"
@@ -27,8 +33,9 @@ int regionCount(const PreparationLayer& layer, PreparationRegion region) {
 }
 
 // The properties every preparation model must have, whatever the input.
-void expectValidLayer(const TriangleMesh& original, const std::vector<int>& labels,
-                      const PreparationLayer& layer) {
+void expectValidLayer(const SegmentedTooth& tooth, const PreparationLayer& layer) {
+    const TriangleMesh& original = tooth.mesh;
+    const std::vector<int>& labels = tooth.faceLabels;
     SCOPED_TRACE("depth " + std::to_string(layer.depthMm));
     const MeshAdjacency input(original), output(layer.mesh);
     EXPECT_EQ(output.nonManifoldEdgeCount(), 0);
@@ -63,11 +70,36 @@ void expectValidLayer(const TriangleMesh& original, const std::vector<int>& labe
     EXPECT_GT(regionCount(layer, PreparationRegion::FinishingLine), 0);
 }
 
+// The offset surfaces (axial and finishing-line faces) of consecutive layers never meet, the
+// deeper layer's moved vertices lie inside the shallower layer and its volume is smaller.
+void expectNested(const std::vector<PreparationLayer>& layers) {
+    const auto offsetSurface = [](const PreparationLayer& layer) {
+        TriangleMesh m;
+        m.positions = layer.mesh.positions;
+        for (int f = 0; f < layer.mesh.faceCount(); ++f)
+            if (layer.regions[f] == static_cast<int>(PreparationRegion::Axial) ||
+                layer.regions[f] == static_cast<int>(PreparationRegion::FinishingLine))
+                m.triangles.push_back(layer.mesh.triangles[f]);
+        return m;
+    };
+    for (size_t k = 0; k + 1 < layers.size(); ++k) {
+        const PreparationLayer &outer = layers[k], &inner = layers[k + 1];
+        EXPECT_FALSE(test::cgalSurfacesIntersect(offsetSurface(outer), offsetSurface(inner))) << k;
+        int outside = 0;
+        for (size_t i = 0; i < inner.offsetVertices.size(); i += 23)
+            outside += test::windingNumber(outer.mesh,
+                                           inner.mesh.positions[inner.offsetVertices[i]]) < 0.5;
+        EXPECT_EQ(outside, 0) << k;
+        EXPECT_LT(signedVolume(inner.mesh), signedVolume(outer.mesh));
+    }
+}
+
 // A bundled scan with its labial window and the five layers, built once for all tests.
 struct ScanFixture {
     TriangleMesh mesh;
-    test::ToothAxes axes;
+    testing::CrownAxes axes;
     std::vector<int> labels;
+    SegmentedTooth tooth;
     std::vector<PreparationLayer> layers;
     std::unique_ptr<PreparationReporter> reporter;
     double preparationArea = 0.0;
@@ -81,7 +113,8 @@ const ScanFixture& scan(const std::string& file, const std::string& key) {
         entry->mesh = test::loadScan(file);
         entry->axes = test::toothAxes(key);
         entry->labels = test::labialWindow(entry->mesh, entry->axes);
-        entry->layers = prepareLayers(entry->mesh, entry->labels, kDepths);
+        entry->tooth = segmentedToothFromLabels(entry->mesh, entry->labels);
+        entry->layers = prepareLayers(entry->tooth, kDepths);
         entry->reporter = std::make_unique<PreparationReporter>(entry->mesh);
         for (int f = 0; f < entry->mesh.faceCount(); ++f)
             if (entry->labels[f] == kPreparationLabel)
@@ -104,7 +137,7 @@ TEST_P(RealScan, EveryLayerIsAValidSolidWithTheNonPreparationAreaUntouched) {
     const ScanFixture& s = fixture();
     ASSERT_EQ(s.layers.size(), kDepths.size());
     for (const PreparationLayer& layer : s.layers) {
-        expectValidLayer(s.mesh, s.labels, layer);
+        expectValidLayer(s.tooth, layer);
         EXPECT_GT(regionCount(layer, PreparationRegion::MarginWall), 0);
         EXPECT_NEAR(layer.wallHeightMinMm, layer.depthMm, 1e-9);  // shoulder: full height
         EXPECT_NEAR(layer.wallHeightMaxMm, layer.depthMm, 1e-9);
@@ -131,7 +164,8 @@ TEST_P(RealScan, DepthErrorUsesExactDistancesToTheScan) {
     int checked = 0;
     for (size_t i = 0; i < layer.offsetVertices.size() && checked < 40; i += 17) {
         const Vec3& p = layer.mesh.positions[layer.offsetVertices[i]];
-        EXPECT_NEAR(s.reporter->distanceToOriginal(p), test::bruteForceDistance(s.mesh, p), 1e-9);
+        EXPECT_NEAR(s.reporter->distanceToOriginal(p), closestPointBruteForce(s.mesh, p).distance,
+                    1e-9);
         ++checked;
     }
     EXPECT_EQ(checked, 40);
@@ -156,28 +190,7 @@ TEST_P(RealScan, RemovedVolumeIsPreparationAreaTimesDepth) {
 TEST_P(RealScan, LayersAreNested) {
     const ScanFixture& s = fixture();
     if (!MeshAdjacency(s.mesh).isClosed()) GTEST_SKIP() << "inside/outside needs a closed scan";
-    // The offset surfaces (axial and finishing-line faces) of consecutive layers never meet,
-    // and the deeper layer's moved vertices lie inside the shallower layer.
-    const auto offsetSurface = [](const PreparationLayer& layer) {
-        std::vector<char> chosen(layer.mesh.faceCount());
-        TriangleMesh m;
-        m.positions = layer.mesh.positions;
-        for (int f = 0; f < layer.mesh.faceCount(); ++f)
-            if (layer.regions[f] == static_cast<int>(PreparationRegion::Axial) ||
-                layer.regions[f] == static_cast<int>(PreparationRegion::FinishingLine))
-                m.triangles.push_back(layer.mesh.triangles[f]);
-        return m;
-    };
-    for (size_t k = 0; k + 1 < s.layers.size(); ++k) {
-        const PreparationLayer &outer = s.layers[k], &inner = s.layers[k + 1];
-        EXPECT_FALSE(test::cgalSurfacesIntersect(offsetSurface(outer), offsetSurface(inner))) << k;
-        int outside = 0;
-        for (size_t i = 0; i < inner.offsetVertices.size(); i += 23)
-            outside += test::windingNumber(outer.mesh,
-                                           inner.mesh.positions[inner.offsetVertices[i]]) < 0.5;
-        EXPECT_EQ(outside, 0) << k;
-        EXPECT_LT(signedVolume(inner.mesh), signedVolume(outer.mesh));
-    }
+    expectNested(s.layers);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -191,6 +204,89 @@ INSTANTIATE_TEST_SUITE_P(
                                                                                 : "tooth");
     });
 
+// The example margins shipped in data/, segmented as the application does (SPEC.md §6–7):
+// smooth margins through the faces, with the cut's narrow triangles along them.
+struct MarginFixture {
+    TriangleMesh scan;
+    SegmentedTooth tooth;
+    std::vector<PreparationLayer> layers;
+    std::unique_ptr<PreparationReporter> reporter;
+    double preparationArea = 0.0;
+};
+
+const MarginFixture& exampleMargin(const std::string& stem) {
+    static std::map<std::string, std::unique_ptr<MarginFixture>> cache;
+    std::unique_ptr<MarginFixture>& entry = cache[stem];
+    if (!entry) {
+        entry = std::make_unique<MarginFixture>();
+        entry->scan = test::loadScan(stem + ".stl");
+        entry->tooth =
+            segmentTooth(ToothSurface(entry->scan),
+                         readMarginPoints(std::string(VP_DATA_DIR) + "/" + stem + ".margin.csv"));
+        entry->layers = prepareLayers(entry->tooth, kDepths);
+        entry->reporter = std::make_unique<PreparationReporter>(entry->scan);
+        entry->preparationArea = labelledArea(entry->tooth, kPreparationLabel);
+    }
+    return *entry;
+}
+
+class ExampleMargin : public ::testing::TestWithParam<const char*> {
+  protected:
+    const MarginFixture& fixture() const { return exampleMargin(GetParam()); }
+};
+
+TEST_P(ExampleMargin, LayersAreValidSolidsAsDeepAsAsked) {
+    const MarginFixture& s = fixture();
+    EXPECT_GT(s.preparationArea, 20.0);
+    for (const PreparationLayer& layer : s.layers) {
+        expectValidLayer(s.tooth, layer);
+        EXPECT_NEAR(layer.wallHeightMinMm, layer.depthMm, 1e-9);
+        EXPECT_NEAR(layer.wallHeightMaxMm, layer.depthMm, 1e-9);
+        const LayerReport r = s.reporter->report(layer);  // against the scan before the cut
+        EXPECT_GT(r.depthSamples, 300);
+        EXPECT_LE(r.depthErrorP50Mm, 0.005) << layer.depthMm;
+        EXPECT_LE(r.depthErrorP99Mm, 0.02) << layer.depthMm;
+    }
+}
+
+TEST_P(ExampleMargin, RemovedVolumeTendsToAreaTimesDepth) {
+    const MarginFixture& s = fixture();
+    if (!MeshAdjacency(s.scan).isClosed()) GTEST_SKIP() << "volume needs a closed scan";
+    // The shell under a surface of mean curvature H holds A·d − (∫H dA)·d² + (∫K dA)·d³/3:
+    // V/d is a quadratic in d whose value at d = 0 is the preparation area.
+    Eigen::MatrixXd design(s.layers.size(), 3);
+    Eigen::VectorXd perDepth(s.layers.size());
+    for (size_t k = 0; k < s.layers.size(); ++k) {
+        const double d = s.layers[k].depthMm;
+        const LayerReport r = s.reporter->report(s.layers[k]);
+        ASSERT_TRUE(r.removedVolumeMm3);
+        design.row(k) << 1.0, d, d * d;
+        perDepth[k] = *r.removedVolumeMm3 / d;
+        if (k > 0) {
+            EXPECT_LT(perDepth[k], perDepth[k - 1]);  // the labial face is convex
+        }
+    }
+    const Eigen::Vector3d fit = design.colPivHouseholderQr().solve(perDepth);
+    EXPECT_NEAR(fit[0] / s.preparationArea, 1.0, 0.01);
+    EXPECT_LT(std::abs(perDepth[0] / s.preparationArea - 1.0), 0.05);  // at 0.15 mm
+}
+
+TEST_P(ExampleMargin, LayersAreNested) {
+    const MarginFixture& s = fixture();
+    if (!MeshAdjacency(s.scan).isClosed()) GTEST_SKIP() << "inside/outside needs a closed scan";
+    expectNested(s.layers);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scans, ExampleMargin,
+                         ::testing::Values("incisor_cbct_openfulljaw_p26_fdi11",
+                                           "incisor_cbct_openfulljaw_p26_fdi21",
+                                           "incisor_crown_opensurface_openfulljaw_p26_fdi11"),
+                         [](const auto& info) {
+                             const std::string name = info.param;
+                             return name.substr(name.size() - 5) +
+                                    (name.find("crown") != std::string::npos ? "_crown" : "_tooth");
+                         });
+
 TEST(Preparation, SphericalCapOffsetsToRadiusMinusDepth) {
     const double radius = 5.0;
     const TriangleMesh sphere = test::icosphere(radius, 4);
@@ -198,7 +294,7 @@ TEST(Preparation, SphericalCapOffsetsToRadiusMinusDepth) {
     for (int f = 0; f < sphere.faceCount(); ++f)
         labels[f] = (sphere.corner(f, 0) + sphere.corner(f, 1) + sphere.corner(f, 2)).z() / 3 >
                     radius * std::cos(35.0 * M_PI / 180);
-    const PreparationDesigner designer(sphere, labels);
+    const PreparationDesigner designer(segmentedToothFromLabels(sphere, labels));
     EXPECT_EQ(designer.normalSmoothingRadiusMm(), 0.0);
     for (double depth : {0.3, 0.5, 1.0}) {
         const PreparationLayer layer = designer.build(depth);
@@ -234,10 +330,9 @@ TEST(Preparation, ChamferFollowsTheBallAndMeetsTheSurfaceAtTheMargin) {
         }
         return best;
     };
-    const std::vector<PreparationLayer> layers =
-        prepareLayers(s.mesh, s.labels, {0.45, 1.0}, options);
+    const std::vector<PreparationLayer> layers = prepareLayers(s.tooth, {0.45, 1.0}, options);
     for (const PreparationLayer& layer : layers) {
-        expectValidLayer(s.mesh, s.labels, layer);
+        expectValidLayer(s.tooth, layer);
         const double step = chamferStepHeight(layer.depthMm, radius);
         EXPECT_NEAR(layer.wallHeightMinMm, step, 1e-9);
         EXPECT_NEAR(layer.wallHeightMaxMm, step, 1e-9);
@@ -263,12 +358,12 @@ TEST(Preparation, ThreeZoneProfileGradesTheDepthAlongTheToothAxis) {
     const ScanFixture& s = scan("incisor_cbct_openfulljaw_p26_fdi11.stl", "8");
     PreparationOptions options;
     options.zoneWeights = std::array<double, 3>{0.3, 0.5, 0.7};
-    const PreparationDesigner designer(s.mesh, s.labels, options);
+    const PreparationDesigner designer(s.tooth, options);
     // The default axis (principal axis toward the crown end) agrees with the published one.
     EXPECT_GT(designer.incisalAxis().dot(s.axes.incisal), std::cos(15.0 * M_PI / 180));
-    const std::vector<PreparationLayer> layers = prepareLayers(s.mesh, s.labels, {0.7}, options);
+    const std::vector<PreparationLayer> layers = prepareLayers(s.tooth, {0.7}, options);
     const PreparationLayer& layer = layers[0];
-    expectValidLayer(s.mesh, s.labels, layer);
+    expectValidLayer(s.tooth, layer);
     EXPECT_NEAR(layer.wallHeightMinMm, 0.3, 1e-6);
     EXPECT_NEAR(layer.wallHeightMaxMm, 0.7, 1e-6);
     const Vec3 axis = designer.incisalAxis();
@@ -307,7 +402,7 @@ TEST(Preparation, ThreeZoneProfileGradesTheDepthAlongTheToothAxis) {
 
 TEST(Preparation, UpdateIsRepeatableWhateverCameBefore) {
     const ScanFixture& s = scan("incisor_cbct_openfulljaw_p26_fdi11.stl", "8");
-    const PreparationDesigner designer(s.mesh, s.labels);
+    const PreparationDesigner designer(s.tooth);
     PreparationLayer layer;
     designer.update(0.3, layer);
     const PreparationLayer first = layer;
@@ -325,11 +420,11 @@ TEST(Preparation, SelfIntersectionIsRepairedBySmoothingTheNormals) {
     const ScanFixture& s = scan("incisor_cbct_openfulljaw_p26_fdi11.stl", "8");
     PreparationOptions options;
     options.foldFreeDepthMm = 0.3;
-    const PreparationDesigner designer(s.mesh, s.labels, options);
+    const PreparationDesigner designer(s.tooth, options);
     EXPECT_FALSE(preparationSelfIntersections(designer.build(1.5), 1).empty());
-    const std::vector<PreparationLayer> layers = prepareLayers(s.mesh, s.labels, {1.5}, options);
+    const std::vector<PreparationLayer> layers = prepareLayers(s.tooth, {1.5}, options);
     EXPECT_GT(layers[0].normalSmoothingRadiusMm, designer.normalSmoothingRadiusMm());
-    expectValidLayer(s.mesh, s.labels, layers[0]);
+    expectValidLayer(s.tooth, layers[0]);
 }
 
 TEST(Preparation, RefusesAnOffsetThroughTheOtherSideOfTheTooth) {
@@ -340,9 +435,10 @@ TEST(Preparation, RefusesAnOffsetThroughTheOtherSideOfTheTooth) {
         const Vec3 c = (slab.corner(f, 0) + slab.corner(f, 1) + slab.corner(f, 2)) / 3;
         labels[f] = c.z() > 0.39 && (c - Vec3(5, 5, c.z())).norm() < 3.0;
     }
-    EXPECT_NO_THROW(prepareLayers(slab, labels, {0.3}));
+    const SegmentedTooth tooth = segmentedToothFromLabels(slab, labels);
+    EXPECT_NO_THROW(prepareLayers(tooth, {0.3}));
     try {
-        prepareLayers(slab, labels, {0.5});
+        prepareLayers(tooth, {0.5});
         FAIL() << "expected a TopologyError";
     } catch (const TopologyError& e) {
         EXPECT_NE(std::string(e.what()).find("self-intersects"), std::string::npos) << e.what();
@@ -352,48 +448,56 @@ TEST(Preparation, RefusesAnOffsetThroughTheOtherSideOfTheTooth) {
 
 TEST(Preparation, RefusesBadInput) {
     const ScanFixture& s = scan("incisor_cbct_openfulljaw_p26_fdi11.stl", "8");
-    EXPECT_THROW(prepareLayers(s.mesh, s.labels, {}), InvalidInputError);
-    EXPECT_THROW(prepareLayers(s.mesh, s.labels, {0.05}), InvalidInputError);
-    EXPECT_THROW(prepareLayers(s.mesh, s.labels, {2.0}), InvalidInputError);
-    EXPECT_THROW(prepareLayers(s.mesh, s.labels, {0.3, 0.3}), InvalidInputError);
-    EXPECT_THROW(prepareLayers(s.mesh, s.labels, {0.45, 0.3}), InvalidInputError);
-    EXPECT_THROW(prepareLayers(s.mesh, std::vector<int>(10, 1), {0.3}), InvalidInputError);
-    const PreparationDesigner designer(s.mesh, s.labels);
+    EXPECT_THROW(prepareLayers(s.tooth, {}), InvalidInputError);
+    EXPECT_THROW(prepareLayers(s.tooth, {0.05}), InvalidInputError);
+    EXPECT_THROW(prepareLayers(s.tooth, {2.0}), InvalidInputError);
+    EXPECT_THROW(prepareLayers(s.tooth, {0.3, 0.3}), InvalidInputError);
+    EXPECT_THROW(prepareLayers(s.tooth, {0.45, 0.3}), InvalidInputError);
+    EXPECT_THROW(segmentedToothFromLabels(s.mesh, std::vector<int>(10, 1)), InvalidInputError);
+    SegmentedTooth wrongLoop = s.tooth;
+    wrongLoop.marginLoop.pop_back();
+    EXPECT_THROW(PreparationDesigner{wrongLoop}, InvalidInputError);
+    wrongLoop = s.tooth;
+    std::reverse(wrongLoop.marginLoop.begin(), wrongLoop.marginLoop.end());
+    EXPECT_THROW(PreparationDesigner{wrongLoop}, InvalidInputError);
+    const PreparationDesigner designer(s.tooth);
     PreparationLayer layer;
     EXPECT_THROW(designer.update(1.6, layer), InvalidInputError);
     EXPECT_THROW(designer.update(NAN, layer), InvalidInputError);
     PreparationOptions options;
     options.zoneWeights = std::array<double, 3>{0.1, 0.5, 0.7};
-    EXPECT_THROW(prepareLayers(s.mesh, s.labels, {0.2}, options), InvalidInputError);  // 0.029 mm
+    EXPECT_THROW(prepareLayers(s.tooth, {0.2}, options), InvalidInputError);  // 0.029 mm
     options.zoneWeights = std::array<double, 3>{0.3, -0.5, 0.7};
-    EXPECT_THROW(PreparationDesigner(s.mesh, s.labels, options), InvalidInputError);
+    EXPECT_THROW(PreparationDesigner(s.tooth, options), InvalidInputError);
     options = {};
     options.burRadiusMm = 0.0;
-    EXPECT_THROW(PreparationDesigner(s.mesh, s.labels, options), InvalidInputError);
+    EXPECT_THROW(PreparationDesigner(s.tooth, options), InvalidInputError);
 
     TriangleMesh inward = s.mesh;
     for (Triangle& t : inward.triangles) std::swap(t[1], t[2]);
-    EXPECT_THROW(PreparationDesigner(inward, s.labels), TopologyError);
-    TriangleMesh flipped = s.mesh;
-    std::swap(flipped.triangles[0][1], flipped.triangles[0][2]);
-    EXPECT_THROW(PreparationDesigner(flipped, s.labels), TopologyError);
-    TriangleMesh finned = s.mesh;
-    std::vector<int> finnedLabels = s.labels;
-    finned.positions.push_back(Vec3(0, 0, 0));
-    const Triangle& t = finned.triangles[0];
-    finned.triangles.push_back({t[0], t[1], finned.vertexCount() - 1});
-    finnedLabels.push_back(0);
-    EXPECT_THROW(PreparationDesigner(finned, finnedLabels), TopologyError);
+    EXPECT_THROW(PreparationDesigner{segmentedToothFromLabels(inward, s.labels)}, TopologyError);
+    int outer = 0;
+    while (s.labels[outer] == kPreparationLabel) ++outer;
+    SegmentedTooth flipped = s.tooth;
+    std::swap(flipped.mesh.triangles[outer][1], flipped.mesh.triangles[outer][2]);
+    EXPECT_THROW(PreparationDesigner{flipped}, TopologyError);
+    SegmentedTooth finned = s.tooth;
+    finned.mesh.positions.push_back(Vec3(0, 0, 0));
+    const Triangle t = finned.mesh.triangles[outer];
+    finned.mesh.triangles.push_back({t[0], t[1], finned.mesh.vertexCount() - 1});
+    finned.faceLabels.push_back(0);
+    EXPECT_THROW(PreparationDesigner{finned}, TopologyError);
 }
 
 TEST(Preparation, DenseScanGivesAValidModelLikeTheSimplifiedOne) {
     const ScanFixture& coarse = scan("incisor_cbct_openfulljaw_p26_fdi11.stl", "8");
     const TriangleMesh dense = test::loadScan("incisor_dense456k_fdi11.stl");
     ASSERT_GT(dense.faceCount(), 400000);
-    const std::vector<int> labels = test::labialWindow(dense, coarse.axes);
-    const std::vector<PreparationLayer> layers = prepareLayers(dense, labels, {0.45});
+    const SegmentedTooth tooth =
+        segmentedToothFromLabels(dense, test::labialWindow(dense, coarse.axes));
+    const std::vector<PreparationLayer> layers = prepareLayers(tooth, {0.45});
     const PreparationLayer& layer = layers[0];
-    expectValidLayer(dense, labels, layer);
+    expectValidLayer(tooth, layer);
     const LayerReport r = PreparationReporter(dense).report(layer);
     const LayerReport coarseReport = coarse.reporter->report(coarse.layers[2]);
     ASSERT_TRUE(r.removedVolumeMm3 && coarseReport.removedVolumeMm3);

@@ -104,6 +104,24 @@ TEST_F(PrepareCommand, ChamferProfileAndDepthOptions) {
     EXPECT_TRUE(fs::exists(prefix + "_layer1.stl"));
 }
 
+TEST_F(PrepareCommand, SegmentsTheMarginPointsItself) {
+    const std::string prefix = (dir_ / "margin").string();
+    const std::string margin =
+        std::string(VP_DATA_DIR) + "/incisor_cbct_openfulljaw_p26_fdi11.margin.csv";
+    const CliRun r = runCli(
+        "prepare " + scanPath_ + " --margin " + margin + " --depth 0.5 -o " + prefix + " --json",
+        dir_);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json l = nlohmann::json::parse(r.out).at("layers").at(0);
+    EXPECT_TRUE(l.at("closed").get<bool>());
+    EXPECT_EQ(l.at("self_intersections").get<int>(), 0);
+    EXPECT_LE(l.at("depth_error_p99_mm").get<double>(), 0.02);
+    EXPECT_NEAR(l.at("wall_height_max_mm").get<double>(), 0.5, 1e-9);
+    std::vector<int> regions;
+    const TriangleMesh ply = readMesh(prefix + "_layer1.ply", {}, &regions);
+    EXPECT_TRUE(MeshAdjacency(ply).isClosed());
+}
+
 TEST_F(PrepareCommand, ExplainsBadUsage) {
     const std::string common =
         "prepare " + scanPath_ + " --regions " + regionsPath_ + " -o " + (dir_ / "bad").string();
@@ -120,9 +138,17 @@ TEST_F(PrepareCommand, ExplainsBadUsage) {
     EXPECT_EQ(r.status, 2);
     r = runCli(common + " --depth 0.3 --profile 0.3,0.5", dir_);
     EXPECT_EQ(r.status, 2);
-    r = runCli("prepare " + scanPath_ + " --margin points.csv --depth 0.3", dir_);
+    r = runCli("prepare " + scanPath_ + " --depth 0.3", dir_);
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--regions"), std::string::npos) << r.err;
+    r = runCli(common + " --margin points.csv --depth 0.3", dir_);
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("not both"), std::string::npos) << r.err;
+    r = runCli("prepare " + scanPath_ + " --margin " + (dir_ / "missing.csv").string() +
+                   " --depth 0.3 -o " + (dir_ / "bad").string(),
+               dir_);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("missing.csv"), std::string::npos) << r.err;
     // A regions file that is not a cut of MESH.
     const std::string other = std::string(VP_DATA_DIR) + "/incisor_cbct_openfulljaw_p26_fdi21.stl";
     r = runCli("prepare " + other + " --regions " + regionsPath_ + " --depth 0.3 -o " +
