@@ -19,3 +19,6 @@ target_link_libraries(robot_stream_bench PRIVATE vp_robot)
 # The whole margin update after one control point moves, per stage.
 vp_add_bench(margin_update_bench margin_update_bench.cpp)
 target_link_libraries(margin_update_bench PRIVATE vp_design)
+# The depth slider: re-offset, repair and wall after a depth change (28k and 456k scans).
+vp_add_bench(prepare_bench prepare_bench.cpp)
+target_link_libraries(prepare_bench PRIVATE vp_design)

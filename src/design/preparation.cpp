@@ -19,9 +19,9 @@ namespace vp {
 
 namespace {
 
-// The normal field's smoothing radius grows by √2 a level from h/√2 (h the mean edge) up to
+// The normal field's smoothing radius grows by √2 a level from two mean edge lengths up to
 // this (beyond, the neighbourhood would reach around the incisal edge).
-constexpr double kMaxNormalSmoothingMm = 1.0;
+constexpr double kMaxNormalSmoothingMm = 2.0;
 // An offset face whose normal turned by more than 60° from the scan's is folded (or nearly).
 constexpr double kFoldedCosine = 0.5;
 // Depth statistics exclude the 0.5 mm next to the margin (the depth_error).
@@ -80,7 +80,7 @@ struct PreparationDesigner::State {
     std::vector<Vec3> rawNormals, normals;
     std::vector<int> offsetVertices;  // interior and margin vertices: those whose normal is used
     double meanEdge = 0.0;
-    double smoothingRadius = 0.0;  // σ of the normal smoothing, 0: eq. 4 as is
+    double smoothingRadius = 0.0;  // of the normal smoothing kernel, 0: eq. 4 as is
     int chords = 0;
     int folded = 0;
     double preparationArea = 0.0;
@@ -225,10 +225,9 @@ int PreparationDesigner::State::countFolded(double depth) const {
     return folded;
 }
 
-// Next smoothing level: σ = h/√2, h, √2·h, 2h, … (h the mean edge length of the area).
+// Next smoothing level: radius 2h, 2√2·h, 4h, … (h the mean edge length of the area).
 bool PreparationDesigner::State::smoothFurther() {
-    const double next =
-        smoothingRadius == 0.0 ? meanEdge / std::sqrt(2.0) : smoothingRadius * std::sqrt(2.0);
+    const double next = smoothingRadius == 0.0 ? 2.0 * meanEdge : smoothingRadius * std::sqrt(2.0);
     if (next > kMaxNormalSmoothingMm) return false;
     smoothingRadius = next;
     normals = smoothedNormals(surface, *adjacency, rawNormals, offsetVertices, smoothingRadius);

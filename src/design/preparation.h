@@ -43,8 +43,8 @@ struct PreparationOptions {
     /// largest principal axis, pointing away from the scan's open border, or on a closed scan
     /// toward the end of the tooth nearer to the preparation area (the crown).
     std::optional<Vec3> incisalAxis;
-    /// The normal field is smoothed (over a neighbourhood growing level by level from half
-    /// the mean edge length) just until offsetting by this depth folds no face of the
+    /// The normal field is smoothed (over a neighbourhood growing level by level from two
+    /// mean edge lengths) just until offsetting by this depth folds no face of the
     /// preparation area: not at all on a smooth scan, more on a noisy dense one. Unset: the
     /// deepest layer in prepareLayers, kMaxDepthMm in PreparationDesigner (any slider depth).
     std::optional<double> foldFreeDepthMm;
@@ -66,7 +66,7 @@ struct PreparationLayer {
     double wallHeightMinMm = 0.0;
     double wallHeightMaxMm = 0.0;
     BorderRepairResult borderRepair;       ///< summed over the margin loops
-    double normalSmoothingRadiusMm = 0.0;  ///< σ of the normal field's smoothing, 0: none
+    double normalSmoothingRadiusMm = 0.0;  ///< radius of the normal smoothing, 0: none
     /// Self-intersecting face pairs found by prepareLayers' check; −1 when not checked.
     int selfIntersectingPairs = -1;
 };
@@ -95,9 +95,9 @@ class PreparationDesigner {
     PreparationLayer build(double depthMm, double finishingBandMm = 0.0) const;
 
     /// Smooths the normal field one level further (√2 times the radius); false when it is
-    /// already at the limit (1 mm). Used to repair a self-intersecting offset.
+    /// already at the limit (2 mm). Used to repair a self-intersecting offset.
     bool smoothNormalsFurther();
-    /// σ (mm) of the Gaussian smoothing of the eq. 4 normals (smoothedNormals); 0: none.
+    /// Radius (mm) of the smoothing of the eq. 4 normals (smoothedNormals); 0: none.
     double normalSmoothingRadiusMm() const;
     /// Preparation faces whose offset by foldFreeDepthMm still folds (> 60° turn).
     int foldedFacesAtFoldFreeDepth() const;

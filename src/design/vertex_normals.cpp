@@ -36,15 +36,14 @@ std::vector<Vec3> angleAreaWeightedNormals(const TriangleMesh& mesh) {
 
 std::vector<Vec3> smoothedNormals(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                                   const std::vector<Vec3>& normals,
-                                  const std::vector<int>& vertices, double sigmaMm) {
+                                  const std::vector<int>& vertices, double radiusMm) {
     const int nv = mesh.vertexCount();
     std::vector<double> vertexArea(nv, 0.0);
     for (int f = 0; f < mesh.faceCount(); ++f) {
         const double third = faceArea(mesh, f) / 3.0;
         for (int k = 0; k < 3; ++k) vertexArea[mesh.triangles[f][k]] += third;
     }
-    const double reach2 = 9.0 * sigmaMm * sigmaMm;
-    const double inverseTwoSigma2 = 1.0 / (2.0 * sigmaMm * sigmaMm);
+    const double reach2 = radiusMm * radiusMm;
     std::vector<Vec3> smoothed = normals;
     // seen[u] == v + 1 marks u as visited from v, so the marks never need clearing.
     std::vector<int> seen(nv, 0), stack;
@@ -56,8 +55,8 @@ std::vector<Vec3> smoothedNormals(const TriangleMesh& mesh, const MeshAdjacency&
         while (!stack.empty()) {
             const int u = stack.back();
             stack.pop_back();
-            const double r2 = (mesh.positions[u] - centre).squaredNorm();
-            sum += vertexArea[u] * std::exp(-r2 * inverseTwoSigma2) * normals[u];
+            const double falloff = 1.0 - (mesh.positions[u] - centre).squaredNorm() / reach2;
+            sum += vertexArea[u] * falloff * falloff * normals[u];
             for (int w : adjacency.vertexNeighbours(u)) {
                 if (seen[w] == v + 1) continue;
                 seen[w] = v + 1;

@@ -15,15 +15,16 @@ namespace vp {
 /// \pre validateMesh(mesh) passes.
 std::vector<Vec3> angleAreaWeightedNormals(const TriangleMesh& mesh);
 
-/// The normal field averaged over a surface neighbourhood of radius about sigmaMm: for each
-/// vertex v in `vertices`, normalize( Σ_u a_u · exp(−|p_u − p_v|² / 2σ²) · n_u ) over the
-/// vertices u within 3σ of v reached along mesh edges without leaving that ball (so a thin
+/// The normal field averaged over a surface neighbourhood of radius radiusMm: for each vertex
+/// v in `vertices`, normalize( Σ_u a_u · (1 − |p_u − p_v|² / ρ²)² · n_u ) over the vertices u
+/// within ρ = radiusMm of v reached along mesh edges without leaving that ball (so a thin
 /// part of the tooth does not mix its two sides), a_u the vertex area (a third of the incident
-/// face areas). The kernel is centred in space and weighted by area, so it is unbiased on an
-/// irregular mesh: on a sphere it stays radial. Other vertices keep their normal.
-/// \pre normals.size() == mesh.vertexCount(); adjacency of mesh; sigmaMm > 0.
+/// face areas). The smooth, compactly supported kernel is centred in space and weighted by
+/// area, so it is unbiased on an irregular mesh: on a sphere the normals stay radial. Other
+/// vertices keep their normal. \pre normals.size() == mesh.vertexCount(); adjacency of mesh;
+/// radiusMm > 0.
 std::vector<Vec3> smoothedNormals(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                                   const std::vector<Vec3>& normals,
-                                  const std::vector<int>& vertices, double sigmaMm);
+                                  const std::vector<int>& vertices, double radiusMm);
 
 }  // namespace vp

@@ -29,7 +29,7 @@ TEST(VertexNormals, AreRadialOnASphereBeforeAndAfterSmoothing) {
     const MeshAdjacency adjacency(sphere);
     std::vector<int> all(sphere.vertexCount());
     for (int v = 0; v < sphere.vertexCount(); ++v) all[v] = v;
-    normals = smoothedNormals(sphere, adjacency, normals, all, 0.6);
+    normals = smoothedNormals(sphere, adjacency, normals, all, 1.5);
     double smoothedWorst = 0.0;
     for (int v = 0; v < sphere.vertexCount(); ++v) {
         EXPECT_NEAR(normals[v].norm(), 1.0, 1e-12);
@@ -55,7 +55,7 @@ TEST(VertexNormals, SmoothingRemovesNoise) {
         return sum / sphere.vertexCount();
     };
     const double raw = meanError();
-    normals = smoothedNormals(sphere, MeshAdjacency(sphere), normals, all, 0.6);
+    normals = smoothedNormals(sphere, MeshAdjacency(sphere), normals, all, 1.5);
     EXPECT_GT(raw, 0.025);
     EXPECT_LT(meanError(), raw / 4);
 }
