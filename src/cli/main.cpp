@@ -32,7 +32,7 @@ const Command kCommands[] = {
      "[--margin-out LINE.csv] [--json]",
      vp::cli::runSegment},
     {"prepare",
-     "prepare MESH (--margin POINTS.csv | --regions REGIONS.ply) (--depth MM | --layers D1,D2,...) "
+     "prepare MESH (--margin POINTS.csv | --regions REGIONS.ply) [--depth MM | --layers D1,D2,...] "
      "[--profile C,M,I] [--margin-type shoulder|chamfer] [--bur-diameter MM] [-o PREFIX] [--json]",
      vp::cli::runPrepare},
 };

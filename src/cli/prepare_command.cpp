@@ -1,8 +1,12 @@
 // veneerprep-cli prepare: the layered preparation models of a segmented tooth (SPEC.md §8–11).
 //
-//   prepare MESH (--margin POINTS.csv | --regions REGIONS.ply) (--depth MM | --layers D1,D2,…)
+//   prepare MESH (--margin POINTS.csv | --regions REGIONS.ply) [--depth MM | --layers D1,D2,…]
 //           [--profile C,M,I] [--margin-type shoulder|chamfer] [--bur-diameter MM]
 //           [-o PREFIX] [--json]
+//
+// Without --depth or --layers it makes the study's layers 0.15, 0.30 and 0.45 mm. --profile
+// gives the relative depths of the cervical, middle and incisal thirds: each layer's deepest
+// zone gets the layer's depth (--depth 0.7 --profile 0.3,0.5,0.7 cuts 0.3 / 0.5 / 0.7 mm).
 //
 // The preparation area comes from the margin points (segmented as `segment` does) or from a
 // regions file (a cut mesh with face labels 1 preparation, 0 other, as `segment -o` writes).
@@ -79,7 +83,7 @@ std::vector<double> parseDepths(const Args& args) {
     if (depth && layers) throw UsageError("give --depth or --layers, not both");
     if (depth) return {parseNumber(*depth, "--depth")};
     if (layers) return parseNumberList(*layers, "--layers");
-    throw UsageError("give --depth MM or --layers D1,D2,...");
+    return kStudyLayersMm;
 }
 
 }  // namespace

@@ -24,8 +24,6 @@ namespace {
 constexpr double kMaxNormalSmoothingMm = 2.0;
 // An offset face whose normal turned by more than 60° from the scan's is folded (or nearly).
 constexpr double kFoldedCosine = 0.5;
-// Depth statistics exclude the 0.5 mm next to the margin (the depth_error).
-constexpr double kDepthStatisticsMarginMm = 0.5;
 
 std::string mm(double value) {
     std::ostringstream out;
@@ -103,6 +101,13 @@ struct PreparationDesigner::State {
     bool smoothFurther();
     int countFolded(double depth) const;
     std::array<double, 3> zoneDepths(double depth) const;
+    void measureEdgeLength();
+    void checkNormals() const;
+    void offsetInterior(const std::array<double, 3>& zones, PreparationLayer& layer) const;
+    void offsetBorders(const std::array<double, 3>& zones, PreparationLayer& layer,
+                       std::vector<int>& copyIndex) const;
+    void assembleFaces(const std::vector<int>& copyIndex, PreparationLayer& layer) const;
+    void stitchWall(const std::vector<int>& copyIndex, PreparationLayer& layer) const;
 };
 
 void PreparationDesigner::State::checkInput(const TriangleMesh& mesh) const {
@@ -256,6 +261,21 @@ std::array<double, 3> PreparationDesigner::State::zoneDepths(double depth) const
     return zones;
 }
 
+void PreparationDesigner::State::measureEdgeLength() {
+    double length = 0.0;
+    for (int f : preparationFaces)
+        for (int k = 0; k < 3; ++k)
+            length += (surface.corner(f, k) - surface.corner(f, (k + 1) % 3)).norm();
+    meanEdge = length / (3.0 * static_cast<double>(preparationFaces.size()));
+}
+
+void PreparationDesigner::State::checkNormals() const {
+    for (int v : offsetVertices)
+        if (rawNormals[v].isZero())
+            throw TopologyError("preparation vertex " + std::to_string(v) + " at " +
+                                point(surface.positions[v]) + " has only degenerate faces");
+}
+
 PreparationDesigner::PreparationDesigner(const SegmentedTooth& tooth,
                                          const PreparationOptions& options)
     : state_(std::make_unique<State>()) {
@@ -275,21 +295,8 @@ PreparationDesigner::PreparationDesigner(const SegmentedTooth& tooth,
     s.normals = s.rawNormals;
     s.offsetVertices = s.interior;
     s.offsetVertices.insert(s.offsetVertices.end(), s.marginVertex.begin(), s.marginVertex.end());
-    {
-        double length = 0.0;
-        for (int f : s.preparationFaces)
-            for (int k = 0; k < 3; ++k)
-                length += (s.surface.corner(f, k) - s.surface.corner(f, (k + 1) % 3)).norm();
-        s.meanEdge = length / (3.0 * s.preparationFaces.size());
-    }
-    for (int v : s.interior)
-        if (s.normals[v].isZero())
-            throw TopologyError("preparation vertex " + std::to_string(v) + " at " +
-                                point(s.surface.positions[v]) + " has only degenerate faces");
-    for (int v : s.marginVertex)
-        if (s.normals[v].isZero())
-            throw TopologyError("margin vertex " + std::to_string(v) + " at " +
-                                point(s.surface.positions[v]) + " has only degenerate faces");
+    s.checkNormals();
+    s.measureEdgeLength();
     s.chooseAxis();
     s.measureMarginDistances();
     s.folded = s.countFolded(s.foldFreeDepth);
@@ -325,62 +332,74 @@ void PreparationDesigner::update(double depthMm, PreparationLayer& layer,
                                  double finishingBandMm) const {
     const State& s = *state_;
     const std::array<double, 3> zones = s.zoneDepths(depthMm);
-    const bool chamfer = s.options.marginProfile == MarginProfile::Chamfer;
-    const double burRadius = s.options.burRadiusMm;
-    const int surfaceFaces = s.surface.faceCount();
     layer.depthMm = depthMm;
     layer.finishingBandMm = std::max(depthMm, finishingBandMm);
     layer.normalSmoothingRadiusMm = s.smoothingRadius;
     layer.selfIntersectingPairs = -1;
-    layer.borderRepair = {};
+    std::vector<int> copyIndex(s.marginVertex.size());
+    s.offsetInterior(zones, layer);
+    s.offsetBorders(zones, layer, copyIndex);
+    s.assembleFaces(copyIndex, layer);
+    s.stitchWall(copyIndex, layer);
+}
 
-    // §8: the interior of the preparation area moves inward along the vertex normals.
+// §8: the interior of the preparation area moves inward along the vertex normals.
+void PreparationDesigner::State::offsetInterior(const std::array<double, 3>& zones,
+                                                PreparationLayer& layer) const {
+    const bool chamfer = options.marginProfile == MarginProfile::Chamfer;
     TriangleMesh& mesh = layer.mesh;
-    mesh.positions.assign(s.surface.positions.begin(), s.surface.positions.end());
+    mesh.positions.assign(surface.positions.begin(), surface.positions.end());
     layer.offsetVertices.clear();
     layer.targetDepthMm.clear();
     layer.marginDistanceMm.clear();
-    for (size_t i = 0; i < s.interior.size(); ++i) {
-        const int v = s.interior[i];
-        const double distance = s.interiorMarginDistance[i];
-        double depth = zoneDepth(zones, s.interiorZone[i]);
-        if (chamfer) depth = chamferDepth(depth, burRadius, distance);
-        mesh.positions[v] -= depth * s.normals[v];
+    for (size_t i = 0; i < interior.size(); ++i) {
+        const int v = interior[i];
+        const double distance = interiorMarginDistance[i];
+        double depth = zoneDepth(zones, interiorZone[i]);
+        if (chamfer) depth = chamferDepth(depth, options.burRadiusMm, distance);
+        mesh.positions[v] -= depth * normals[v];
         layer.offsetVertices.push_back(v);
         layer.targetDepthMm.push_back(depth);
         layer.marginDistanceMm.push_back(distance);
     }
+}
 
-    // §9 b, c: the offset border, one copy of each margin vertex (none where the wall has no
-    // height: a chamfer meeting the surface), repaired loop by loop.
-    std::vector<int> copyIndex(s.marginVertex.size());
+// §9 b, c: the offset border, one copy of each margin vertex (none where the wall has no
+// height: a chamfer meeting the surface), repaired loop by loop. copyIndex[g] is the vertex
+// the preparation faces use for margin entry g.
+void PreparationDesigner::State::offsetBorders(const std::array<double, 3>& zones,
+                                               PreparationLayer& layer,
+                                               std::vector<int>& copyIndex) const {
+    const bool chamfer = options.marginProfile == MarginProfile::Chamfer;
+    TriangleMesh& mesh = layer.mesh;
     std::vector<Vec3> margin, border;
     std::vector<double> heights;
+    layer.borderRepair = {};
     layer.wallHeightMinMm = INFINITY;
     layer.wallHeightMaxMm = 0.0;
-    for (size_t l = 0; l + 1 < s.loopOffsets.size(); ++l) {
+    for (size_t l = 0; l + 1 < loopOffsets.size(); ++l) {
         margin.clear();
         border.clear();
         heights.clear();
-        for (int g = s.loopOffsets[l]; g < s.loopOffsets[l + 1]; ++g) {
-            const int v = s.marginVertex[g];
-            const double depth = zoneDepth(zones, s.marginZone[g]);
-            const double height = chamfer ? chamferStepHeight(depth, burRadius) : depth;
-            margin.push_back(s.surface.positions[v]);
-            border.push_back(s.surface.positions[v] - height * s.normals[v]);
+        for (int g = loopOffsets[l]; g < loopOffsets[l + 1]; ++g) {
+            const int v = marginVertex[g];
+            const double depth = zoneDepth(zones, marginZone[g]);
+            const double height = chamfer ? chamferStepHeight(depth, options.burRadiusMm) : depth;
+            margin.push_back(surface.positions[v]);
+            border.push_back(surface.positions[v] - height * normals[v]);
             heights.push_back(height);
         }
         const BorderRepairResult repair =
-            repairOffsetBorder(margin, border, heights, s.options.borderRepair);
+            repairOffsetBorder(margin, border, heights, options.borderRepair);
         layer.borderRepair.foldbacksMoved += repair.foldbacksMoved;
         layer.borderRepair.rounds = std::max(layer.borderRepair.rounds, repair.rounds);
         layer.borderRepair.remaining += repair.remaining;
-        for (int g = s.loopOffsets[l], i = 0; g < s.loopOffsets[l + 1]; ++g, ++i) {
+        for (int g = loopOffsets[l], i = 0; g < loopOffsets[l + 1]; ++g, ++i) {
             const double height = (border[i] - margin[i]).norm();
             layer.wallHeightMinMm = std::min(layer.wallHeightMinMm, height);
             layer.wallHeightMaxMm = std::max(layer.wallHeightMaxMm, height);
-            if (heights[i] < s.options.borderRepair.anchorHeightMm) {
-                copyIndex[g] = s.marginVertex[g];
+            if (heights[i] < options.borderRepair.anchorHeightMm) {
+                copyIndex[g] = marginVertex[g];
                 continue;
             }
             copyIndex[g] = mesh.vertexCount();
@@ -390,28 +409,36 @@ void PreparationDesigner::update(double depthMm, PreparationLayer& layer,
             layer.marginDistanceMm.push_back(0.0);
         }
     }
+}
 
-    // The preparation faces take the border copies; regions for planning (§11).
-    mesh.triangles.assign(s.surface.triangles.begin(), s.surface.triangles.end());
-    for (const auto& [f, k, g] : s.marginCorners) mesh.triangles[f][k] = copyIndex[g];
-    layer.regions.assign(surfaceFaces, static_cast<int>(PreparationRegion::Untouched));
-    for (size_t i = 0; i < s.preparationFaces.size(); ++i)
-        layer.regions[s.preparationFaces[i]] =
-            static_cast<int>(s.preparationFaceMarginDistance[i] < layer.finishingBandMm
+// The preparation faces take the border copies; regions for planning (§11).
+void PreparationDesigner::State::assembleFaces(const std::vector<int>& copyIndex,
+                                               PreparationLayer& layer) const {
+    layer.mesh.triangles.assign(surface.triangles.begin(), surface.triangles.end());
+    for (const auto& [f, k, g] : marginCorners) layer.mesh.triangles[f][k] = copyIndex[g];
+    layer.regions.assign(surface.faceCount(), static_cast<int>(PreparationRegion::Untouched));
+    for (size_t i = 0; i < preparationFaces.size(); ++i)
+        layer.regions[preparationFaces[i]] =
+            static_cast<int>(preparationFaceMarginDistance[i] < layer.finishingBandMm
                                  ? PreparationRegion::FinishingLine
                                  : PreparationRegion::Axial);
+}
 
-    // §10: the wall. Preparation faces run along margin edge (m_i → m_j), the outer faces
-    // the other way; the wall takes (m_i → m_j) and the offset border edge (b_j → b_i).
+// §10: the wall. Preparation faces run along margin edge (m_i → m_j), the outer faces the
+// other way; the wall takes (m_i → m_j) and the offset border edge (b_j → b_i), so every edge
+// has its two faces in opposite directions (counter-clockwise seen from outside).
+void PreparationDesigner::State::stitchWall(const std::vector<int>& copyIndex,
+                                            PreparationLayer& layer) const {
+    TriangleMesh& mesh = layer.mesh;
     const auto addWall = [&](int a, int b, int c) {
         mesh.triangles.push_back({a, b, c});
         layer.regions.push_back(static_cast<int>(PreparationRegion::MarginWall));
     };
-    for (size_t l = 0; l + 1 < s.loopOffsets.size(); ++l) {
-        const int first = s.loopOffsets[l], count = s.loopOffsets[l + 1] - first;
+    for (size_t l = 0; l + 1 < loopOffsets.size(); ++l) {
+        const int first = loopOffsets[l], count = loopOffsets[l + 1] - first;
         for (int i = 0; i < count; ++i) {
             const int gi = first + i, gj = first + (i + 1) % count;
-            const int mi = s.marginVertex[gi], mj = s.marginVertex[gj];
+            const int mi = marginVertex[gi], mj = marginVertex[gj];
             const int bi = copyIndex[gi], bj = copyIndex[gj];
             const bool wallAtI = bi != mi, wallAtJ = bj != mj;
             if (wallAtI && wallAtJ) {

@@ -23,6 +23,11 @@ constexpr double kMinDepthMm = 0.1;
 constexpr double kMaxDepthMm = 1.5;
 /// Shallowest zone of a three-zone profile, mm (a layer's zones scale with its depth).
 constexpr double kMinZoneDepthMm = 0.05;
+/// The study's cumulative layers, mm (SPEC.md §8).
+inline const std::vector<double> kStudyLayersMm{0.15, 0.30, 0.45};
+/// Depth accuracy is measured on offset vertices farther than this from the margin, mm (the
+/// wall and the repaired border next to it are not a parallel offset).
+constexpr double kDepthStatisticsMarginMm = 0.5;
 
 /// Face labels of a preparation model, for trajectory planning (SPEC.md §11).
 enum class PreparationRegion : int {

@@ -10,8 +10,6 @@ namespace vp {
 
 namespace {
 
-constexpr double kDepthStatisticsMarginMm = 0.5;
-
 // Nearest-rank percentile q ∈ (0, 1] of values (reordered).
 double percentile(std::vector<double>& values, double q) {
     if (values.empty()) return 0.0;

@@ -54,11 +54,10 @@ class PrepareCommand : public ::testing::Test {
 fs::path PrepareCommand::dir_;
 std::string PrepareCommand::scanPath_, PrepareCommand::regionsPath_;
 
-TEST_F(PrepareCommand, WritesOneCheckedModelPerLayer) {
+TEST_F(PrepareCommand, WritesOneCheckedModelPerLayerOfTheStudy) {
     const std::string prefix = (dir_ / "prep").string();
-    const CliRun r = runCli("prepare " + scanPath_ + " --regions " + regionsPath_ +
-                                " --layers 0.15,0.30,0.45 -o " + prefix + " --json",
-                            dir_);
+    const CliRun r = runCli(
+        "prepare " + scanPath_ + " --regions " + regionsPath_ + " -o " + prefix + " --json", dir_);
     ASSERT_EQ(r.status, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     ASSERT_EQ(j.at("layers").size(), 3u);
@@ -125,9 +124,9 @@ TEST_F(PrepareCommand, SegmentsTheMarginPointsItself) {
 TEST_F(PrepareCommand, ExplainsBadUsage) {
     const std::string common =
         "prepare " + scanPath_ + " --regions " + regionsPath_ + " -o " + (dir_ / "bad").string();
-    CliRun r = runCli(common, dir_);
+    CliRun r = runCli(common + " --depth 0.3 --layers 0.15,0.3", dir_);
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find("--depth"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("not both"), std::string::npos) << r.err;
     r = runCli(common + " --depth 2.5", dir_);
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.err.find("2.500 mm is outside"), std::string::npos) << r.err;
