@@ -11,3 +11,5 @@ scan="$root/data/incisor_cbct_openfulljaw_p26_fdi11.stl"
 
 "$build/src/cli/veneerprep-cli" info "$scan"
 "$build/src/cli/veneerprep-cli" segment "$scan" --margin "${scan%.stl}.margin.csv"
+"$build/src/cli/veneerprep-cli" prepare "$scan" --margin "${scan%.stl}.margin.csv" \
+  -o "$build/prepared_$(basename "${scan%.stl}")"

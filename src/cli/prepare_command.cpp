@@ -166,10 +166,10 @@ int runPrepare(const CommandArgs& argv) {
         const LayerReport& r = reports[k];
         std::cout << "layer " << k + 1 << "  depth " << r.depthMm << " mm  faces " << r.faces
                   << (r.closed ? "  closed" : "  open") << "  self-intersections "
-                  << r.selfIntersectingPairs << "\n  depth error p50 " << r.depthErrorP50Mm
-                  << " mm  p99 " << r.depthErrorP99Mm << " mm  max " << r.depthErrorMaxMm
-                  << " mm\n  wall height " << r.wallHeightMinMm << " – " << r.wallHeightMaxMm
-                  << " mm";
+                  << r.selfIntersectingPairs << std::setprecision(1) << "\n  depth error p50 "
+                  << 1000 * r.depthErrorP50Mm << " µm  p99 " << 1000 * r.depthErrorP99Mm
+                  << " µm  max " << 1000 * r.depthErrorMaxMm << " µm" << std::setprecision(4)
+                  << "\n  wall height " << r.wallHeightMinMm << " – " << r.wallHeightMaxMm << " mm";
         if (r.removedVolumeMm3) std::cout << "  removed volume " << *r.removedVolumeMm3 << " mm³";
         std::cout << "\n  wrote " << written[k] << ".stl, " << written[k] << ".ply\n";
     }

@@ -39,6 +39,7 @@ void expectValidLayer(const SegmentedTooth& tooth, const PreparationLayer& layer
     SCOPED_TRACE("depth " + std::to_string(layer.depthMm));
     const MeshAdjacency input(original), output(layer.mesh);
     EXPECT_EQ(output.nonManifoldEdgeCount(), 0);
+    EXPECT_EQ(output.nonManifoldVertexCount(), 0);
     EXPECT_TRUE(output.isConsistentlyOriented());
     EXPECT_EQ(output.isClosed(), input.isClosed());
     EXPECT_EQ(output.boundaryEdgeCount(), input.boundaryEdgeCount());
@@ -171,9 +172,12 @@ TEST_P(RealScan, DepthErrorUsesExactDistancesToTheScan) {
     EXPECT_EQ(checked, 40);
 }
 
-TEST_P(RealScan, RemovedVolumeIsPreparationAreaTimesDepth) {
+// Volume and inside/outside need a closed scan.
+class ClosedScan : public RealScan {};
+
+TEST_P(ClosedScan, RemovedVolumeIsPreparationAreaTimesDepth) {
     const ScanFixture& s = fixture();
-    if (!MeshAdjacency(s.mesh).isClosed()) GTEST_SKIP() << "volume needs a closed scan";
+    ASSERT_TRUE(MeshAdjacency(s.mesh).isClosed());
     for (const PreparationLayer& layer : s.layers) {
         const LayerReport r = s.reporter->report(layer);
         ASSERT_TRUE(r.removedVolumeMm3);
@@ -187,22 +191,24 @@ TEST_P(RealScan, RemovedVolumeIsPreparationAreaTimesDepth) {
     }
 }
 
-TEST_P(RealScan, LayersAreNested) {
+TEST_P(ClosedScan, LayersAreNested) {
     const ScanFixture& s = fixture();
-    if (!MeshAdjacency(s.mesh).isClosed()) GTEST_SKIP() << "inside/outside needs a closed scan";
+    ASSERT_TRUE(MeshAdjacency(s.mesh).isClosed());
     expectNested(s.layers);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Scans, RealScan,
-    ::testing::Values(ScanCase{"incisor_cbct_openfulljaw_p26_fdi11.stl", "8"},
-                      ScanCase{"incisor_cbct_openfulljaw_p26_fdi21.stl", "9"},
-                      ScanCase{"incisor_crown_opensurface_openfulljaw_p26_fdi11.stl", "8"}),
-    [](const auto& info) {
-        return std::string(info.param.key) + "_" +
-               (std::string(info.param.file).find("crown") != std::string::npos ? "crown"
-                                                                                : "tooth");
-    });
+const ScanCase kFdi11{"incisor_cbct_openfulljaw_p26_fdi11.stl", "8"};
+const ScanCase kFdi21{"incisor_cbct_openfulljaw_p26_fdi21.stl", "9"};
+const ScanCase kCrown{"incisor_crown_opensurface_openfulljaw_p26_fdi11.stl", "8"};
+
+std::string scanName(const ::testing::TestParamInfo<ScanCase>& info) {
+    const std::string file = info.param.file;
+    return std::string(info.param.key) +
+           (file.find("crown") != std::string::npos ? "_crown" : "_tooth");
+}
+
+INSTANTIATE_TEST_SUITE_P(Scans, RealScan, ::testing::Values(kFdi11, kFdi21, kCrown), scanName);
+INSTANTIATE_TEST_SUITE_P(Scans, ClosedScan, ::testing::Values(kFdi11, kFdi21), scanName);
 
 // The example margins shipped in data/, segmented as the application does (SPEC.md §6–7):
 // smooth margins through the faces, with the cut's narrow triangles along them.
@@ -249,9 +255,11 @@ TEST_P(ExampleMargin, LayersAreValidSolidsAsDeepAsAsked) {
     }
 }
 
-TEST_P(ExampleMargin, RemovedVolumeTendsToAreaTimesDepth) {
+class ClosedExampleMargin : public ExampleMargin {};
+
+TEST_P(ClosedExampleMargin, RemovedVolumeTendsToAreaTimesDepth) {
     const MarginFixture& s = fixture();
-    if (!MeshAdjacency(s.scan).isClosed()) GTEST_SKIP() << "volume needs a closed scan";
+    ASSERT_TRUE(MeshAdjacency(s.scan).isClosed());
     // The shell under a surface of mean curvature H holds A·d − (∫H dA)·d² + (∫K dA)·d³/3:
     // V/d is a quadratic in d whose value at d = 0 is the preparation area.
     Eigen::MatrixXd design(s.layers.size(), 3);
@@ -271,21 +279,27 @@ TEST_P(ExampleMargin, RemovedVolumeTendsToAreaTimesDepth) {
     EXPECT_LT(std::abs(perDepth[0] / s.preparationArea - 1.0), 0.05);  // at 0.15 mm
 }
 
-TEST_P(ExampleMargin, LayersAreNested) {
+TEST_P(ClosedExampleMargin, LayersAreNested) {
     const MarginFixture& s = fixture();
-    if (!MeshAdjacency(s.scan).isClosed()) GTEST_SKIP() << "inside/outside needs a closed scan";
+    ASSERT_TRUE(MeshAdjacency(s.scan).isClosed());
     expectNested(s.layers);
+}
+
+std::string marginName(const ::testing::TestParamInfo<const char*>& info) {
+    const std::string name = info.param;
+    return name.substr(name.size() - 5) +
+           (name.find("crown") != std::string::npos ? "_crown" : "_tooth");
 }
 
 INSTANTIATE_TEST_SUITE_P(Scans, ExampleMargin,
                          ::testing::Values("incisor_cbct_openfulljaw_p26_fdi11",
                                            "incisor_cbct_openfulljaw_p26_fdi21",
                                            "incisor_crown_opensurface_openfulljaw_p26_fdi11"),
-                         [](const auto& info) {
-                             const std::string name = info.param;
-                             return name.substr(name.size() - 5) +
-                                    (name.find("crown") != std::string::npos ? "_crown" : "_tooth");
-                         });
+                         marginName);
+INSTANTIATE_TEST_SUITE_P(Scans, ClosedExampleMargin,
+                         ::testing::Values("incisor_cbct_openfulljaw_p26_fdi11",
+                                           "incisor_cbct_openfulljaw_p26_fdi21"),
+                         marginName);
 
 TEST(Preparation, SphericalCapOffsetsToRadiusMinusDepth) {
     const double radius = 5.0;
