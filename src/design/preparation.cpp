@@ -116,6 +116,10 @@ void PreparationDesigner::State::checkInput(const TriangleMesh& mesh) const {
         throw TopologyError("the segmented mesh has " +
                             std::to_string(input.nonManifoldEdgeCount()) +
                             " edges with more than two faces");
+    if (input.nonManifoldVertexCount() > 0)
+        throw TopologyError("the segmented mesh has " +
+                            std::to_string(input.nonManifoldVertexCount()) +
+                            " vertices where surface sheets touch at a point");
     if (!input.isConsistentlyOriented())
         throw TopologyError("the segmented mesh's faces are not consistently oriented");
     if (input.isClosed() && signedVolume(mesh) <= 0.0)

@@ -80,7 +80,7 @@ class PreparationDesigner {
   public:
     /// tooth: the cut scan (segmentTooth, or segmentedToothFromLabels for a regions file);
     /// its face labels are authoritative and must give exactly its margin loop. The mesh must
-    /// be edge-manifold and consistently oriented, outward when closed (positive volume).
+    /// be manifold (edges and vertices) and consistently oriented, outward when closed.
     /// \throw InvalidInputError on bad labels, a margin loop the labels do not give, or bad
     ///        options; TopologyError on a non-manifold or inward mesh, a margin that is not a
     ///        simple loop or touches the open border, a preparation area without interior

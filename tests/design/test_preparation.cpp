@@ -501,6 +501,23 @@ TEST(Preparation, RefusesBadInput) {
     finned.mesh.triangles.push_back({t[0], t[1], finned.mesh.vertexCount() - 1});
     finned.faceLabels.push_back(0);
     EXPECT_THROW(PreparationDesigner{finned}, TopologyError);
+    // A second tetrahedron touching the scan at one vertex: a bow-tie.
+    SegmentedTooth bowTie = s.tooth;
+    const int apex = s.tooth.mesh.triangles[outer][0], n = bowTie.mesh.vertexCount();
+    const Vec3 p = bowTie.mesh.positions[apex];
+    for (const Vec3& d : {Vec3(5, 0, 0), Vec3(0, 5, 0), Vec3(0, 0, 5)})
+        bowTie.mesh.positions.push_back(p + d);
+    for (const Triangle& t : {Triangle{apex, n + 1, n}, Triangle{apex, n, n + 2},
+                              Triangle{apex, n + 2, n + 1}, Triangle{n, n + 1, n + 2}}) {
+        bowTie.mesh.triangles.push_back(t);
+        bowTie.faceLabels.push_back(0);
+    }
+    try {
+        PreparationDesigner{bowTie};
+        FAIL() << "expected a TopologyError";
+    } catch (const TopologyError& e) {
+        EXPECT_NE(std::string(e.what()).find("touch at a point"), std::string::npos) << e.what();
+    }
 }
 
 TEST(Preparation, DenseScanGivesAValidModelLikeTheSimplifiedOne) {
