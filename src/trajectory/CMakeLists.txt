@@ -1,16 +1,24 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost REQUIRED)
+find_package(CGAL REQUIRED)
 
 add_library(vp_trajectory STATIC
   accuracy.cpp
+  axial_passes.cpp
+  ball_end_bur.cpp
   bspline_basis.cpp
   calibration.cpp
   curve_fitting.cpp
+  layer_planning.cpp
+  margin_pass.cpp
   nurbs_curve.cpp
   nurbs_surface.cpp
+  path_checks.cpp
   point_table.cpp
   rigid_registration.cpp
+  surface_distance.cpp
   surface_fitting.cpp
+  tool_path.cpp
 )
 target_include_directories(vp_trajectory PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vp_trajectory PUBLIC vp_mesh Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json Boost::headers)
+target_link_libraries(vp_trajectory PUBLIC vp_mesh Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json Boost::headers CGAL::CGAL)

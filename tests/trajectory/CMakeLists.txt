@@ -6,6 +6,7 @@ vp_add_test(test_trajectory
   test_surface_fitting.cpp
   test_registration.cpp
   test_accuracy.cpp
+  test_bur_path.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_trajectory PRIVATE vp_trajectory nlohmann_json::nlohmann_json)

@@ -1,0 +1,321 @@
+#include "layer_planning.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+
+#include "axial_passes.h"
+#include "margin_pass.h"
+#include "mesh/adjacency.h"
+#include "mesh/errors.h"
+#include "mesh/region_labels.h"
+#include "path_checks.h"
+#include "surface_distance.h"
+#include "surface_fitting.h"
+
+namespace vp {
+
+namespace {
+
+constexpr double kCheckStepMm = 0.05;  // sampling of the swept ball along each segment
+
+std::vector<int> facesWhere(const std::vector<int>& labels, bool (*keep)(int)) {
+    std::vector<int> faces;
+    for (size_t f = 0; f < labels.size(); ++f)
+        if (keep(labels[f])) faces.push_back(static_cast<int>(f));
+    return faces;
+}
+
+std::vector<Vec3> faceVertices(const TriangleMesh& mesh, const std::vector<int>& faces) {
+    std::vector<char> seen(mesh.vertexCount(), 0);
+    std::vector<Vec3> points;
+    for (const int f : faces)
+        for (const int v : mesh.triangles[f])
+            if (!seen[v]) {
+                seen[v] = 1;
+                points.push_back(mesh.positions[v]);
+            }
+    return points;
+}
+
+// Points from a to b at most `spacing` apart, both ends included.
+std::vector<Vec3> straightMove(const Vec3& a, const Vec3& b, double spacing) {
+    const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
+    std::vector<Vec3> points;
+    for (int i = 0; i <= pieces; ++i)
+        points.push_back(a + (static_cast<double>(i) / pieces) * (b - a));
+    return points;
+}
+
+std::string describePoint(double depth, size_t pass, PassKind kind, int point, const Vec3& p) {
+    std::ostringstream s;
+    s.precision(3);
+    s << std::fixed << "layer " << depth << " mm, pass " << pass << " (" << passKindName(kind)
+      << "), point " << point << " (" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+    return s.str();
+}
+
+std::string mm(double value) {
+    std::ostringstream s;
+    s.precision(4);
+    s << std::fixed << value << " mm";
+    return s.str();
+}
+
+SurfaceFit fitAxialArea(const std::vector<Vec3>& points, const PlanOptions& o) {
+    SurfaceFitOptions fitOptions;
+    fitOptions.controlPointsU = o.controlPointsU;
+    fitOptions.controlPointsV = o.controlPointsV;
+    for (int attempt = 0;; ++attempt) {
+        SurfaceFit fit = fitSurface(points, fitOptions);
+        if (fit.maxDeviationMm <= o.maxFitErrorMm) return fit;
+        const int nu = fitOptions.controlPointsU * 3 / 2, nv = fitOptions.controlPointsV * 3 / 2;
+        if (attempt == 2 || static_cast<int>(points.size()) < 4 * (nu + nv)) {
+            const Vec3& worst = points[fit.worstPoint];
+            std::ostringstream s;
+            s.precision(4);
+            s << std::fixed << "axial surface: the fit with " << fitOptions.controlPointsU << " x "
+              << fitOptions.controlPointsV << " control points deviates " << fit.maxDeviationMm
+              << " mm (more than " << o.maxFitErrorMm << " mm) at axial vertex (" << worst.x()
+              << ", " << worst.y() << ", " << worst.z() << ")";
+            throw SolverError(s.str());
+        }
+        fitOptions.controlPointsU = nu;
+        fitOptions.controlPointsV = nv;
+    }
+}
+
+void checkOptions(const PlanOptions& o) {
+    if (!(o.bur.diameterMm > 0.0) || !(o.bur.shankLengthMm >= 0.0) || !(o.scallopMm > 0.0) ||
+        !(o.scallopMm < o.bur.radius()) || !(o.speedMmS > 0.0) || !(o.timeStepS > 0.0) ||
+        !(o.safeClearanceMm > 0.0) || o.marginSamples < 8 || !(o.maxFitErrorMm > 0.0) ||
+        !(o.gougeToleranceMm >= 0.0))
+        throw InvalidInputError(
+            "plan: bur diameter, scallop (below the bur radius), speed, time step, safe "
+            "clearance and tolerances must be positive, margin samples at least 8");
+}
+
+}  // namespace
+
+Vec3 preparationFeedAxis(const TriangleMesh& layer, const std::vector<int>& labels) {
+    const std::vector<int> floorFaces = facesWhere(labels, isPreparationFloor);
+    if (floorFaces.empty())
+        throw InvalidInputError("feed axis: no face carries a preparation floor label (1 or 2)");
+    const std::vector<Vec3> points = faceVertices(layer, floorFaces);
+    Vec3 centroid = Vec3::Zero();
+    for (const Vec3& p : points) centroid += p;
+    centroid /= static_cast<double>(points.size());
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (const Vec3& p : points) covariance += (p - centroid) * (p - centroid).transpose();
+    const Vec3 axis =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvectors().col(0);
+    Vec3 outward = Vec3::Zero();
+    for (const int f : floorFaces) outward += faceNormalScaled(layer, f);
+    return axis.dot(outward) > 0.0 ? Vec3(-axis) : axis;
+}
+
+std::vector<Vec3> bandOuterContour(const TriangleMesh& layer, const std::vector<int>& labels) {
+    const MeshAdjacency adjacency(layer);
+    const int band = toInt(RegionLabel::FinishingLineBand);
+    std::unordered_map<int, int> next;
+    for (int f = 0; f < layer.faceCount(); ++f) {
+        if (labels[f] != band) continue;
+        for (int k = 0; k < 3; ++k) {
+            const int other = adjacency.oppositeFace(f, k);
+            if (other >= 0 && isPreparationFloor(labels[other])) continue;
+            const int a = layer.triangles[f][k], b = layer.triangles[f][(k + 1) % 3];
+            if (!next.emplace(a, b).second)
+                throw TopologyError("finishing-line band: its outer contour branches at vertex " +
+                                    std::to_string(a));
+        }
+    }
+    if (next.empty()) throw TopologyError("finishing-line band: it has no outer contour");
+    std::vector<Vec3> loop;
+    const int start = next.begin()->first;
+    int v = start;
+    do {
+        loop.push_back(layer.positions[v]);
+        const auto it = next.find(v);
+        if (it == next.end() || loop.size() > next.size())
+            throw TopologyError("finishing-line band: its outer contour is open at vertex " +
+                                std::to_string(v));
+        v = it->second;
+    } while (v != start);
+    if (loop.size() != next.size())
+        throw TopologyError("finishing-line band: its outer contour forms more than one loop (" +
+                            std::to_string(loop.size()) + " of " + std::to_string(next.size()) +
+                            " edges in the first)");
+    return loop;
+}
+
+LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, double depthMm,
+                    const Vec3& feedAxis, const Vec3& up, const PlanOptions& o,
+                    const TriangleMesh* neighbour) {
+    checkOptions(o);
+    validateMesh(layer);
+    if (static_cast<int>(labels.size()) != layer.faceCount())
+        throw InvalidInputError("plan: " + std::to_string(labels.size()) + " face labels for " +
+                                std::to_string(layer.faceCount()) + " faces");
+    const std::vector<int> axialFaces =
+        facesWhere(labels, [](int l) { return l == toInt(RegionLabel::AxialArea); });
+    const std::vector<int> bandFaces =
+        facesWhere(labels, [](int l) { return l == toInt(RegionLabel::FinishingLineBand); });
+    if (axialFaces.empty() || bandFaces.empty())
+        throw InvalidInputError("plan: the layer has no " +
+                                std::string(axialFaces.empty() ? "axial-area (label 1)"
+                                                               : "finishing-line band (label 2)") +
+                                " faces");
+    const std::vector<int> outsideFaces =
+        facesWhere(labels, [](int l) { return !isPreparationFloor(l); });
+    const double R = o.bur.radius(), allowedOvercut = o.bur.diameterMm / 3.0;
+    const SurfaceDistance floor(layer, facesWhere(labels, isPreparationFloor));
+    std::optional<SurfaceDistance> outside, other;
+    if (!outsideFaces.empty()) outside.emplace(layer, outsideFaces);
+    if (neighbour) {
+        validateMesh(*neighbour);
+        other.emplace(*neighbour);
+    }
+    const Vec3 lift = -feedAxis.normalized(), shankUp = up.normalized();
+
+    LayerPath path;
+    path.depthMm = depthMm;
+    LayerPathReport& report = path.report;
+    const std::vector<Vec3> axialPoints = faceVertices(layer, axialFaces);
+    const SurfaceFit fit = fitAxialArea(axialPoints, o);
+    report.maxFitErrorMm = fit.maxDeviationMm;
+    report.rmsFitErrorMm = fit.rmsDeviationMm;
+    report.controlPointsU = fit.surface.countU;
+    report.controlPointsV = fit.surface.countV;
+
+    const double spacing = pointSpacingForSpeed(o.speedMmS, o.timeStepS);
+    const AxialPasses axial =
+        planAxialPasses(fit, layer, axialFaces, floor, {R, o.scallopMm, spacing});
+    report.stepoverMm = axial.stepoverMm;
+    MarginPassOptions marginOptions;
+    marginOptions.ballRadiusMm = R;
+    marginOptions.offsetMm = o.bur.diameterMm / 6.0;
+    marginOptions.samples = o.marginSamples;
+    const MarginPass margin = planMarginPass(bandOuterContour(layer, labels), floor, marginOptions);
+    report.marginMaxDeviationMm = margin.maxDeviationMm;
+    report.marginRmsDeviationMm = margin.rmsDeviationMm;
+
+    // The safe plane lies safeClearance above the highest point of the tooth along −feed.
+    double top = -INFINITY;
+    for (const Vec3& p : layer.positions) top = std::max(top, lift.dot(p));
+    top += o.safeClearanceMm;
+    const auto above = [&](const Vec3& p) { return Vec3(p + (top - lift.dot(p)) * lift); };
+    const auto add = [&](PassKind kind, std::vector<Vec3> points) {
+        path.passes.push_back({kind, o.speedMmS, std::move(points)});
+    };
+    add(PassKind::Approach,
+        straightMove(above(margin.points.front()), margin.points.front(), spacing));
+    add(PassKind::Margin, margin.points);
+    for (size_t i = 0; i < axial.passes.size(); ++i) {
+        const std::vector<Vec3>& pass = axial.passes[i];
+        const Vec3& from = path.passes.back().points.back();
+        // A short link stays on the floor when its chord keeps clear of gouge and overcut;
+        // any other goes up to the safe plane and back down.
+        bool direct = path.passes.back().kind == PassKind::Axial &&
+                      (pass.front() - from).norm() <= 3.0 * axial.allowedStepoverMm;
+        if (direct) {
+            const std::vector<Vec3> link = {from, pass.front()};
+            direct = sweptBallPenetration(floor, link, R, kCheckStepMm) <= o.gougeToleranceMm &&
+                     (!outside ||
+                      sweptBallPenetration(*outside, link, R, kCheckStepMm) <= allowedOvercut);
+        }
+        if (direct) {
+            // The link rides the floor like the passes: its inner points are placed on it.
+            std::vector<Vec3> linked = straightMove(from, pass.front(), spacing);
+            linked.erase(linked.begin());
+            linked.pop_back();
+            for (Vec3& p : linked) p = placeBallOnFloor(floor, p, R);
+            linked.insert(linked.end(), pass.begin(), pass.end());
+            add(PassKind::Axial, std::move(linked));
+        } else {
+            add(PassKind::Retract, straightMove(from, above(from), spacing));
+            add(PassKind::Approach, straightMove(above(pass.front()), pass.front(), spacing));
+            add(PassKind::Axial, pass);
+        }
+    }
+    const Vec3 last = path.passes.back().points.back();
+    add(PassKind::Retract, straightMove(last, above(last), spacing));
+
+    // Checks over every pass, each with the move into it from the previous pass.
+    report.maxGougeMm = -INFINITY;
+    report.minClearanceMm = other ? INFINITY : NAN;
+    report.maxOvercutMm = 0.0;
+    std::vector<std::vector<Vec3>> cutting;
+    for (size_t i = 0; i < path.passes.size(); ++i) {
+        const PathPass& pass = path.passes[i];
+        std::vector<Vec3> swept;
+        if (i > 0) swept.push_back(path.passes[i - 1].points.back());
+        swept.insert(swept.end(), pass.points.begin(), pass.points.end());
+        const int offset = i > 0 ? 1 : 0;
+        const auto where = [&](int k) {
+            const int point = std::max(0, k - offset);
+            return describePoint(depthMm, i, pass.kind, point, pass.points[point]);
+        };
+        int worst = 0;
+        const double gouge = sweptBallPenetration(floor, swept, R, kCheckStepMm, &worst);
+        report.maxGougeMm = std::max(report.maxGougeMm, gouge);
+        if (gouge > o.gougeToleranceMm)
+            throw InvalidInputError(where(worst) + ": the ball reaches " + mm(gouge) +
+                                    " below the preparation floor (" + mm(o.gougeToleranceMm) +
+                                    " allowed)");
+        if (outside) {
+            const double overcut = sweptBallPenetration(*outside, swept, R, kCheckStepMm, &worst);
+            report.maxOvercutMm = std::max(report.maxOvercutMm, overcut);
+            if (overcut > allowedOvercut + o.gougeToleranceMm)
+                throw InvalidInputError(where(worst) + ": the ball reaches " + mm(overcut) +
+                                        " past the margin wall (1/3 of the bur, " +
+                                        mm(allowedOvercut) + ", allowed)");
+        }
+        if (other) {
+            const double touch = sweptBallPenetration(*other, swept, R, kCheckStepMm, &worst);
+            report.minClearanceMm = std::min(report.minClearanceMm, -touch);
+            if (touch >= 0.0)
+                throw InvalidInputError(where(worst) + ": the ball touches the neighbouring tooth");
+        }
+        const bool cuts = pass.kind == PassKind::Margin || pass.kind == PassKind::Axial;
+        if (!cuts) continue;
+        cutting.push_back(pass.points);
+        // The shank above every cutting point.
+        for (size_t k = 0; k < pass.points.size(); ++k) {
+            const Vec3& c = pass.points[k];
+            const auto here = [&] {
+                return describePoint(depthMm, i, pass.kind, static_cast<int>(k), c);
+            };
+            const double shankGouge = shankPenetration(floor, c, shankUp, R, o.bur.shankLengthMm);
+            if (shankGouge > o.gougeToleranceMm)
+                throw InvalidInputError(here() + ": the shank reaches " + mm(shankGouge) +
+                                        " below the preparation floor");
+            double overcut = 0.0;
+            if (outside) {
+                overcut = std::max(R - outside->closest(c).signedDistance,
+                                   shankPenetration(*outside, c, shankUp, R, o.bur.shankLengthMm));
+                report.maxOvercutMm = std::max(report.maxOvercutMm, overcut);
+                if (overcut > allowedOvercut + o.gougeToleranceMm)
+                    throw InvalidInputError(here() + ": the bur reaches " + mm(overcut) +
+                                            " past the margin wall (" + mm(allowedOvercut) +
+                                            " allowed)");
+            }
+            if (pass.kind == PassKind::Margin)
+                report.marginOvercutMm.push_back(std::max(0.0, overcut));
+            if (other) {
+                const double touch = shankPenetration(*other, c, shankUp, R, o.bur.shankLengthMm);
+                report.minClearanceMm = std::min(report.minClearanceMm, -touch);
+                if (touch >= 0.0)
+                    throw InvalidInputError(here() + ": the shank touches the neighbouring tooth");
+            }
+        }
+    }
+    report.uncoveredVertices =
+        static_cast<int>(uncoveredPoints(axialPoints, cutting, R + o.scallopMm).size());
+    return path;
+}
+
+}  // namespace vp

@@ -1,0 +1,53 @@
+#pragma once
+// The bur path of one preparation layer (SPEC.md §11–13): from a layer mesh whose faces carry
+// the region labels of mesh/region_labels.h to the checked ball-centre path: approach from a
+// safe height along the feed axis, the margin pass, the axial passes, retract.
+
+#include <vector>
+
+#include "ball_end_bur.h"
+#include "mesh/triangle_mesh.h"
+#include "tool_path.h"
+
+namespace vp {
+
+struct PlanOptions {
+    BallEndBur bur;
+    double scallopMm = 0.01;       ///< maximum scallop height between axial passes
+    double speedMmS = 12.0;        ///< study: 12 mm/s
+    double timeStepS = 0.02;       ///< the robot plays one point per time step
+    double safeClearanceMm = 3.0;  ///< safe plane above the tooth's highest point along −feed
+    int marginSamples = 200;       ///< study: 200
+    int controlPointsU = 16;       ///< study: 16 × 19; grown when the fit misses maxFitErrorMm
+    int controlPointsV = 19;
+    double maxFitErrorMm = 0.01;
+    double gougeToleranceMm = 0.005;
+};
+
+/// The direction the bur feeds into the tooth: the smallest principal axis of the
+/// preparation floor's vertices (SPEC.md §3, on the area being cut), signed against the
+/// floor's mean outward normal.
+/// \throw InvalidInputError when no face carries a floor label.
+Vec3 preparationFeedAxis(const TriangleMesh& layer, const std::vector<int>& labels);
+
+/// Plans and checks one layer. `up` is the shank's direction in the model frame (−feed
+/// without calibration; the robot's +z carried back into the model frame with one).
+/// Checks, each failing with an error that names the pass and point: the ball never reaches
+/// more than gougeToleranceMm below the floor (axial area and band); neither ball nor shank
+/// reaches past the wall and untouched surface by more than 1/3 of the bur diameter; the bur
+/// never touches the neighbouring tooth (when given); the fitted axial surface deviates from
+/// the axial vertices by at most maxFitErrorMm (the control grid grows by half, twice, when
+/// 16 × 19 does not reach it).
+/// \throw InvalidInputError on bad labels, options or a failed check; TopologyError when the
+/// band's outer contour is not one closed loop; SolverError when the fit cannot reach
+/// maxFitErrorMm.
+LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, double depthMm,
+                    const Vec3& feedAxis, const Vec3& up, const PlanOptions& options,
+                    const TriangleMesh* neighbour = nullptr);
+
+/// The outer contour of the finishing-line band: the loop of band edges whose other face is
+/// not floor (wall, untouched, or none), running with the band faces' orientation.
+/// \throw TopologyError when these edges do not form exactly one simple closed loop.
+std::vector<Vec3> bandOuterContour(const TriangleMesh& layer, const std::vector<int>& labels);
+
+}  // namespace vp

@@ -1,0 +1,61 @@
+#include "tool_path.h"
+
+namespace vp {
+
+const char* passKindName(PassKind kind) {
+    switch (kind) {
+        case PassKind::Approach:
+            return "approach";
+        case PassKind::Margin:
+            return "margin";
+        case PassKind::Axial:
+            return "axial";
+        case PassKind::Retract:
+            return "retract";
+    }
+    return "?";
+}
+
+namespace {
+
+// Length of pass i including the move from the previous pass's last point.
+double passLength(const LayerPath& layer, size_t i) {
+    const std::vector<Vec3>& p = layer.passes[i].points;
+    double length = 0.0;
+    if (i > 0 && !p.empty() && !layer.passes[i - 1].points.empty())
+        length += (p.front() - layer.passes[i - 1].points.back()).norm();
+    for (size_t k = 1; k < p.size(); ++k) length += (p[k] - p[k - 1]).norm();
+    return length;
+}
+
+}  // namespace
+
+double pathLength(const LayerPath& layer) {
+    double length = 0.0;
+    for (size_t i = 0; i < layer.passes.size(); ++i) length += passLength(layer, i);
+    return length;
+}
+
+double estimatedSeconds(const LayerPath& layer) {
+    double seconds = 0.0;
+    for (size_t i = 0; i < layer.passes.size(); ++i)
+        seconds += passLength(layer, i) / layer.passes[i].speedMmS;
+    return seconds;
+}
+
+int pointCount(const LayerPath& layer) {
+    size_t count = 0;
+    for (const PathPass& p : layer.passes) count += p.points.size();
+    return static_cast<int>(count);
+}
+
+ToolPath transformed(const ToolPath& path, const RigidTransform& modelToRobot) {
+    ToolPath out = path;
+    out.robotFrame = true;
+    for (LayerPath& layer : out.layers)
+        for (PathPass& pass : layer.passes)
+            for (Vec3& p : pass.points) p = modelToRobot.apply(p);
+    return out;
+}
+
+}  // namespace vp

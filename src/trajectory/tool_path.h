@@ -1,0 +1,62 @@
+#pragma once
+// The bur path of a preparation: per layer the passes the ball centre follows (SPEC.md §12–14).
+
+#include <string>
+#include <vector>
+
+#include "mesh/triangle_mesh.h"
+#include "rigid_registration.h"
+
+namespace vp {
+
+enum class PassKind { Approach, Margin, Axial, Retract };
+
+/// "approach", "margin", "axial" or "retract".
+const char* passKindName(PassKind kind);
+
+/// One pass: ball-centre points in mm, played in order at speedMmS.
+struct PathPass {
+    PassKind kind = PassKind::Axial;
+    double speedMmS = 12.0;
+    std::vector<Vec3> points;
+};
+
+/// What the checks measured on a layer's path (all in mm).
+struct LayerPathReport {
+    double maxFitErrorMm = 0.0;  ///< axial surface vs the axial area's vertices
+    double rmsFitErrorMm = 0.0;
+    int controlPointsU = 0;  ///< the fitted surface's grid (more than 16 × 19 when needed)
+    int controlPointsV = 0;
+    double stepoverMm = 0.0;            ///< between adjacent axial passes' ball centres
+    double marginMaxDeviationMm = 0.0;  ///< margin pass foot points vs their target contour
+    double marginRmsDeviationMm = 0.0;
+    std::vector<double> marginOvercutMm;  ///< per margin point: reach past the designed wall
+    double maxOvercutMm = 0.0;            ///< over every cutting point, ball and shank
+    double maxGougeMm = 0.0;              ///< deepest reach below the floor (≤ 0 is none)
+    int uncoveredVertices = 0;    ///< axial vertices farther than R + scallop from the swept ball
+    double minClearanceMm = 0.0;  ///< bur to the neighbouring tooth; NaN without one
+};
+
+struct LayerPath {
+    double depthMm = 0.0;
+    std::vector<PathPass> passes;
+    LayerPathReport report;
+};
+
+struct ToolPath {
+    bool robotFrame = false;  ///< false: model frame
+    double burDiameterMm = 1.2;
+    std::vector<LayerPath> layers;  ///< in order of depth
+};
+
+/// Length of the polyline through every point of every pass, including the moves from one
+/// pass's last point to the next pass's first, mm.
+double pathLength(const LayerPath& layer);
+/// Σ over passes of (length of the pass, including the move into it) / its speed, s.
+double estimatedSeconds(const LayerPath& layer);
+int pointCount(const LayerPath& layer);
+
+/// The same path with every point carried by the transform (the report is unchanged).
+ToolPath transformed(const ToolPath& path, const RigidTransform& modelToRobot);
+
+}  // namespace vp
