@@ -1,6 +1,5 @@
 find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost REQUIRED)
-find_package(CGAL REQUIRED)
 
 add_library(vp_trajectory STATIC
   accuracy.cpp
@@ -21,4 +20,4 @@ add_library(vp_trajectory STATIC
   tool_path.cpp
 )
 target_include_directories(vp_trajectory PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vp_trajectory PUBLIC vp_mesh Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json Boost::headers CGAL::CGAL)
+target_link_libraries(vp_trajectory PUBLIC vp_mesh Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json Boost::headers)

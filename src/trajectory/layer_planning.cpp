@@ -135,7 +135,8 @@ std::vector<Vec3> bandOuterContour(const TriangleMesh& layer, const std::vector<
     }
     if (next.empty()) throw TopologyError("finishing-line band: it has no outer contour");
     std::vector<Vec3> loop;
-    const int start = next.begin()->first;
+    int start = next.begin()->first;  // the lowest vertex id, so the loop start is reproducible
+    for (const auto& edge : next) start = std::min(start, edge.first);
     int v = start;
     do {
         loop.push_back(layer.positions[v]);

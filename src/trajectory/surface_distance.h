@@ -1,10 +1,10 @@
 #pragma once
 // Closest points and signed distances to (a subset of the faces of) a triangle mesh: the
 // gouge, overcut and clearance checks of the bur path and the placement of the ball centre
-// on the preparation floor. An AABB tree (CGAL) answers each query in O(log n); the sign
-// comes from the angle-weighted pseudo-normal at the closest feature (Bærentzen & Aanæs,
-// "Signed distance computation using the angle weighted pseudonormal", IEEE TVCG 2005), so it
-// is right at edges and vertices too.
+// on the preparation floor. The exact closest point comes from the mesh module's bounding-
+// volume hierarchy (mesh/closest_point.h); the sign from the angle-weighted pseudo-normal at
+// the closest feature (Bærentzen & Aanæs, "Signed distance computation using the angle
+// weighted pseudonormal", IEEE TVCG 2005), so it is right at edges and vertices too.
 
 #include <memory>
 #include <vector>
