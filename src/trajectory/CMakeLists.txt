@@ -15,9 +15,11 @@ add_library(vp_trajectory STATIC
   path_checks.cpp
   point_table.cpp
   rigid_registration.cpp
+  robot_frame.cpp
   surface_distance.cpp
   surface_fitting.cpp
   tool_path.cpp
+  trajectory_io.cpp
 )
 target_include_directories(vp_trajectory PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vp_trajectory PUBLIC vp_mesh Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json Boost::headers)

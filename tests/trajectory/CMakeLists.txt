@@ -7,7 +7,10 @@ vp_add_test(test_trajectory
   test_registration.cpp
   test_accuracy.cpp
   test_bur_path.cpp
+  test_robot_frame.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_trajectory PRIVATE vp_trajectory nlohmann_json::nlohmann_json)
+# The robot module only to check that what the planner writes is what the robot reads.
+target_link_libraries(test_trajectory PRIVATE vp_robot)
 add_dependencies(test_trajectory veneerprep-cli)
