@@ -3,6 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_executable(veneerprep-cli
   accuracy_command.cpp
   args.cpp
+  features_command.cpp
   info_command.cpp
   main.cpp
   robot_command.cpp

@@ -23,6 +23,8 @@ const Command kCommands[] = {
     {"accuracy",
      "accuracy --theoretical FEATURES.csv --measured MEAS.csv [--confidence 0.95] [--json]",
      vp::cli::runAccuracy},
+    {"features", "features PREP_LAYER.ply -o FEATURES.csv [--cervical X,Y,Z] [--json]",
+     vp::cli::runFeatures},
     {"robot",
      "robot ports [--json] | pose --port DEV [--json] | simulate [--time-scale S] [--seconds N]"
      " [faults] | send TRAJ.json (--port DEV | --simulate) [--layer N] [--json]",

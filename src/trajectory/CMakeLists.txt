@@ -8,6 +8,7 @@ add_library(vp_trajectory STATIC
   bspline_basis.cpp
   calibration.cpp
   curve_fitting.cpp
+  feature_points.cpp
   layer_planning.cpp
   margin_pass.cpp
   nurbs_curve.cpp

@@ -7,6 +7,7 @@ vp_add_test(test_trajectory
   test_registration.cpp
   test_accuracy.cpp
   test_bur_path.cpp
+  test_feature_points.cpp
   test_robot_frame.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)

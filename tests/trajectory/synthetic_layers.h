@@ -79,4 +79,38 @@ inline CapLayer makeCapLayer(double rho = 10.0, double depth = 0.3, double margi
     return layer;
 }
 
+/// A labelled layer with an elliptic window on a shallow dome z = −0.02 (x² + y²) (feed −z):
+/// rings of ellipses (4σ cos t, 3σ sin t); the axial area is σ ≤ 0.85, the finishing-line
+/// band 0.85 < σ ≤ 1, the untouched surface 1 < σ ≤ 1.6 with its rings drifting 2 mm per unit
+/// σ toward +x, so it lies mostly on the +x (cervical) side.
+inline CapLayer makeEllipticWindow(int sectors = 360) {
+    CapLayer layer;
+    std::vector<std::pair<double, int>> rings;
+    for (int i = 1; i <= 17; ++i) rings.emplace_back(0.05 * i, 1);
+    for (int i = 1; i <= 3; ++i) rings.emplace_back(0.85 + 0.05 * i, 2);
+    for (int i = 1; i <= 6; ++i) rings.emplace_back(1.0 + 0.1 * i, 0);
+    TriangleMesh& m = layer.mesh;
+    m.positions.push_back({0, 0, 0});
+    for (const auto& [sigma, label] : rings)
+        for (int j = 0; j < sectors; ++j) {
+            const double t = 2.0 * M_PI * j / sectors;
+            const double x = 4.0 * sigma * std::cos(t) + 2.0 * std::max(0.0, sigma - 1.0);
+            const double y = 3.0 * sigma * std::sin(t);
+            m.positions.emplace_back(x, y, -0.02 * (x * x + y * y));
+        }
+    const auto at = [sectors](int ring, int j) { return 1 + ring * sectors + (j % sectors); };
+    for (int j = 0; j < sectors; ++j) {
+        m.triangles.push_back({0, at(0, j), at(0, j + 1)});
+        layer.labels.push_back(rings[0].second);
+    }
+    for (size_t i = 1; i < rings.size(); ++i)
+        for (int j = 0; j < sectors; ++j) {
+            m.triangles.push_back({at(i - 1, j), at(i, j), at(i, j + 1)});
+            m.triangles.push_back({at(i - 1, j), at(i, j + 1), at(i - 1, j + 1)});
+            layer.labels.push_back(rings[i].second);
+            layer.labels.push_back(rings[i].second);
+        }
+    return layer;
+}
+
 }  // namespace vp::test
