@@ -3,6 +3,7 @@
 #include <cassert>
 #include <cmath>
 
+#include "path_checks.h"
 #include "surface_distance.h"
 
 namespace vp {
@@ -33,6 +34,33 @@ Vec3 placeBallOnFloor(const SurfaceDistance& floor, const Vec3& estimate, double
         if (moved < 1e-7) break;
     }
     return c;
+}
+
+namespace {
+
+void subdivide(const SurfaceDistance& floor, const Vec3& a, const Vec3& b, double R, double maxDip,
+               int depth, std::vector<Vec3>& out) {
+    const double step = std::min(0.05, 0.25 * (b - a).norm());
+    if (depth < 8 && step > 0.0 && sweptBallPenetration(floor, {a, b}, R, step) > maxDip) {
+        const Vec3 middle = placeBallOnFloor(floor, 0.5 * (a + b), R);
+        subdivide(floor, a, middle, R, maxDip, depth + 1, out);
+        subdivide(floor, middle, b, R, maxDip, depth + 1, out);
+    } else {
+        out.push_back(b);
+    }
+}
+
+}  // namespace
+
+std::vector<Vec3> followFloor(const SurfaceDistance& floor, const std::vector<Vec3>& points,
+                              double R, double maxDip) {
+    std::vector<Vec3> out;
+    if (points.empty()) return out;
+    out.reserve(points.size());
+    out.push_back(points.front());
+    for (size_t k = 1; k < points.size(); ++k)
+        subdivide(floor, points[k - 1], points[k], R, maxDip, 0, out);
+    return out;
 }
 
 }  // namespace vp

@@ -1,6 +1,8 @@
 #pragma once
 // The ball-ended (round) bur and the relations the path spacing follows (SPEC.md §12–13).
 
+#include <vector>
+
 #include "mesh/triangle_mesh.h"
 
 namespace vp {
@@ -35,5 +37,13 @@ double pointSpacingForSpeed(double speedMmS, double timeStepS);
 /// makes the distance to the designed floor exactly R, whatever smooth surface gave the
 /// estimate.
 Vec3 placeBallOnFloor(const SurfaceDistance& floor, const Vec3& estimate, double ballRadiusMm);
+
+/// The polyline of ball centres with points added where the straight move between two of them
+/// would take the ball more than maxDipMm below the floor (over the convex facets of a rough
+/// scan): such a segment gets its midpoint, placed on the floor, and both halves are checked
+/// again, down to 1/256 of the segment.
+/// \pre the points are placed on the floor (placeBallOnFloor).
+std::vector<Vec3> followFloor(const SurfaceDistance& floor, const std::vector<Vec3>& points,
+                              double ballRadiusMm, double maxDipMm);
 
 }  // namespace vp

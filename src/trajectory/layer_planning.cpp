@@ -244,6 +244,11 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     }
     const Vec3 last = path.passes.back().points.back();
     add(PassKind::Retract, straightMove(last, above(last), spacing));
+    // Cutting passes keep the ball within half the gouge tolerance of the floor between
+    // their points too.
+    for (PathPass& pass : path.passes)
+        if (pass.kind == PassKind::Margin || pass.kind == PassKind::Axial)
+            pass.points = followFloor(floor, pass.points, R, 0.5 * o.gougeToleranceMm);
 
     // Checks over every pass, each with the move into it from the previous pass.
     report.maxGougeMm = -INFINITY;

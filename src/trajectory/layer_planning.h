@@ -30,7 +30,9 @@ struct PlanOptions {
 /// \throw InvalidInputError when no face carries a floor label.
 Vec3 preparationFeedAxis(const TriangleMesh& layer, const std::vector<int>& labels);
 
-/// Plans and checks one layer. `up` is the shank's direction in the model frame (−feed
+/// Plans and checks one layer. The cutting passes follow the floor (followFloor with half the
+/// gouge tolerance), so the margin pass has its 200 samples and, on a rough floor, points
+/// between them. `up` is the shank's direction in the model frame (−feed
 /// without calibration; the robot's +z carried back into the model frame with one).
 /// Checks, each failing with an error that names the pass and point: the ball never reaches
 /// more than gougeToleranceMm below the floor (axial area and band); neither ball nor shank
