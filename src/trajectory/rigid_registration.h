@@ -16,6 +16,9 @@ struct RigidTransform {
     Vec3 translation = Vec3::Zero();
     Vec3 apply(const Vec3& x) const { return rotation * x + translation; }
     Vec3 applyToDirection(const Vec3& d) const { return rotation * d; }
+    RigidTransform inverse() const {
+        return {rotation.transpose(), -(rotation.transpose() * translation)};
+    }
 };
 
 /// A point on the model and the same point measured with the robot, mm.

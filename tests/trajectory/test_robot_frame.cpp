@@ -10,6 +10,7 @@
 #include "synthetic_layers.h"
 #include "trajectory/layer_planning.h"
 #include "trajectory/robot_frame.h"
+#include "trajectory/tool_path_planning.h"
 #include "trajectory/trajectory_io.h"
 
 namespace vp {
@@ -130,6 +131,34 @@ TEST(Trajectory, WritesAtomically) {
     EXPECT_THROW(
         writeTrajectory(testing::TempDir() + "no/such/dir/traj.json", model, pathEnvelope(model)),
         IoError);
+}
+
+TEST(Trajectory, PlansEveryLayerInDepthOrderIntoTheRobotFrame) {
+    const test::CapLayer deep = test::makeCapLayer(10.0, 0.45),
+                         shallow = test::makeCapLayer(10.0, 0.15);
+    const RigidTransform pose = inFrontOfTheRobot(12.0);
+    const ToolPath path =
+        planToolPath({{0.45, &deep.mesh, &deep.labels}, {0.15, &shallow.mesh, &shallow.labels}}, {},
+                     nullptr, pose, magicianReach);
+    EXPECT_TRUE(path.robotFrame);
+    ASSERT_EQ(path.layers.size(), 2u);
+    EXPECT_DOUBLE_EQ(path.layers[0].depthMm, 0.15);
+    EXPECT_DOUBLE_EQ(path.layers[1].depthMm, 0.45);
+    // The shank stood along the robot's vertical, 12° off the feed axis, and still passed the
+    // checks; the deeper layer's floor lies 0.3 mm further down the feed axis.
+    for (const LayerPath& layer : path.layers) {
+        EXPECT_LE(layer.report.maxGougeMm, 0.005);
+        EXPECT_LE(layer.report.maxOvercutMm, 0.4);
+        EXPECT_EQ(layer.report.uncoveredVertices, 0);
+    }
+    const Vec3 pole0 = pose.inverse().apply(path.layers[0].passes[1].points[0]);
+    const Vec3 pole1 = pose.inverse().apply(path.layers[1].passes[1].points[0]);
+    EXPECT_NEAR(pole0.norm() - pole1.norm(), 0.3, 1e-3);
+    EXPECT_THROW(
+        planToolPath({{0.15, &deep.mesh, &deep.labels}, {0.15, &shallow.mesh, &shallow.labels}},
+                     {}),
+        InvalidInputError);
+    EXPECT_THROW(planToolPath({}, {}), InvalidInputError);
 }
 
 }  // namespace
