@@ -19,3 +19,7 @@ target_link_libraries(robot_stream_bench PRIVATE vp_robot)
 # The whole margin update after one control point moves, per stage.
 vp_add_bench(margin_update_bench margin_update_bench.cpp)
 target_link_libraries(margin_update_bench PRIVATE vp_design)
+# Bur path planning: surface fit and a planned layer on labial windows of the scans (no peer).
+vp_add_bench(trajectory_plan_bench trajectory_plan_bench.cpp)
+target_include_directories(trajectory_plan_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/trajectory)
+target_link_libraries(trajectory_plan_bench PRIVATE vp_trajectory)

@@ -22,6 +22,7 @@ namespace vp {
 namespace {
 
 constexpr double kCheckStepMm = 0.05;  // sampling of the swept ball along each segment
+constexpr double kLinkMm = 2.0;        // longest move from one axial pass to the next on the floor
 
 std::vector<int> facesWhere(const std::vector<int>& labels, bool (*keep)(int)) {
     std::vector<int> faces;
@@ -218,24 +219,24 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     for (size_t i = 0; i < axial.passes.size(); ++i) {
         const std::vector<Vec3>& pass = axial.passes[i];
         const Vec3& from = path.passes.back().points.back();
-        // A short link stays on the floor when its chord keeps clear of gouge and overcut;
-        // any other goes up to the safe plane and back down.
-        bool direct = path.passes.back().kind == PassKind::Axial &&
-                      (pass.front() - from).norm() <= 3.0 * axial.allowedStepoverMm;
+        // A link of up to kLinkMm rides the floor like the passes (its points placed on it)
+        // when it keeps within the allowed overcut; any other goes up to the safe plane and
+        // back down.
+        std::vector<Vec3> link;
+        bool direct =
+            path.passes.back().kind == PassKind::Axial && (pass.front() - from).norm() <= kLinkMm;
         if (direct) {
-            const std::vector<Vec3> link = {from, pass.front()};
-            direct = sweptBallPenetration(floor, link, R, kCheckStepMm) <= o.gougeToleranceMm &&
-                     (!outside ||
-                      sweptBallPenetration(*outside, link, R, kCheckStepMm) <= allowedOvercut);
+            link = straightMove(from, pass.front(), spacing);
+            for (size_t k = 1; k + 1 < link.size(); ++k)
+                link[k] = placeBallOnFloor(floor, link[k], R);
+            direct =
+                !outside || sweptBallPenetration(*outside, link, R, kCheckStepMm) <= allowedOvercut;
         }
         if (direct) {
-            // The link rides the floor like the passes: its inner points are placed on it.
-            std::vector<Vec3> linked = straightMove(from, pass.front(), spacing);
-            linked.erase(linked.begin());
-            linked.pop_back();
-            for (Vec3& p : linked) p = placeBallOnFloor(floor, p, R);
-            linked.insert(linked.end(), pass.begin(), pass.end());
-            add(PassKind::Axial, std::move(linked));
+            link.erase(link.begin());
+            link.pop_back();
+            link.insert(link.end(), pass.begin(), pass.end());
+            add(PassKind::Axial, std::move(link));
         } else {
             add(PassKind::Retract, straightMove(from, above(from), spacing));
             add(PassKind::Approach, straightMove(above(pass.front()), pass.front(), spacing));

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "labial_window.h"
 #include "mesh/closest_point.h"
 #include "mesh/mesh_io.h"
 #include "mesh/region_labels.h"
@@ -12,47 +13,10 @@
 namespace vp {
 namespace {
 
-// A labial window on a bundled scan, labelled face by face: faces facing labially (−y in the
-// scans' frame) whose centroid lies within the ellipse of semi-axes 2.8 × 3.8 mm (x, z) about
-// the labial centre are the axial area, a further 0.45 mm ring the finishing-line band, the
-// rest untouched. Depth 0: the floor is the scan itself, so the path meets the real surface's
-// curvature and facets, and the window's border continues smoothly (as a chamfer does).
-struct LabelledScan {
-    TriangleMesh mesh;
-    std::vector<int> labels;
-};
-
-LabelledScan labialWindow(const std::string& file) {
-    LabelledScan s;
-    s.mesh = readMesh(std::string(VP_DATA_DIR) + "/" + file);
-    std::vector<Vec3> normals(s.mesh.vertexCount(), Vec3::Zero());
-    for (int f = 0; f < s.mesh.faceCount(); ++f)
-        for (const int v : s.mesh.triangles[f]) normals[v] += faceNormalScaled(s.mesh, f);
-    Vec3 centre = Vec3::Zero();
-    int count = 0;
-    for (int v = 0; v < s.mesh.vertexCount(); ++v)
-        if (normals[v].normalized().y() < -0.85) {
-            centre += s.mesh.positions[v];
-            ++count;
-        }
-    centre /= count;
-    s.labels.assign(s.mesh.faceCount(), toInt(RegionLabel::Untouched));
-    for (int f = 0; f < s.mesh.faceCount(); ++f) {
-        if (faceNormal(s.mesh, f).y() > -0.2) continue;
-        const Vec3 g =
-            (s.mesh.corner(f, 0) + s.mesh.corner(f, 1) + s.mesh.corner(f, 2)) / 3.0 - centre;
-        if (std::hypot(g.x() / 2.8, g.z() / 3.8) <= 1.0)
-            s.labels[f] = toInt(RegionLabel::AxialArea);
-        else if (std::hypot(g.x() / 3.25, g.z() / 4.25) <= 1.0)
-            s.labels[f] = toInt(RegionLabel::FinishingLineBand);
-    }
-    return s;
-}
-
 class RealScanPlan : public testing::TestWithParam<const char*> {};
 
 TEST_P(RealScanPlan, NoGougeFullCoverageAndAFairSurface) {
-    const LabelledScan scan = labialWindow(GetParam());
+    const test::LabelledScan scan = test::labialWindow(std::string(VP_DATA_DIR) + "/" + GetParam());
     const Vec3 feed = preparationFeedAxis(scan.mesh, scan.labels);
     EXPECT_GT(feed.y(), 0.9);  // into the tooth from its labial (−y) face
     const PlanOptions options;
@@ -89,7 +53,8 @@ INSTANTIATE_TEST_SUITE_P(BundledScans, RealScanPlan,
                                          "incisor_cbct_openfulljaw_p26_fdi21.stl"));
 
 TEST(RealScanFeatures, PointsLieOnTheirRegions) {
-    const LabelledScan scan = labialWindow("incisor_cbct_openfulljaw_p26_fdi11.stl");
+    const test::LabelledScan scan =
+        test::labialWindow(std::string(VP_DATA_DIR) + "/incisor_cbct_openfulljaw_p26_fdi11.stl");
     const std::vector<NamedPoint> points = layerFeaturePoints(scan.mesh, scan.labels);
     ASSERT_EQ(points.size(), 15u);
     const ClosestPointTree tree(scan.mesh);
