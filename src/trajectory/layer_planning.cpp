@@ -100,6 +100,142 @@ void checkOptions(const PlanOptions& o) {
             "clearance and tolerances must be positive, margin samples at least 8");
 }
 
+// The surfaces the bur meets on a layer, and the bur.
+struct Surroundings {
+    const SurfaceDistance& floor;
+    const SurfaceDistance* outside;    ///< margin wall and untouched surface, or none
+    const SurfaceDistance* neighbour;  ///< the neighbouring tooth, or none
+    double R;
+    double allowedOvercut;  ///< 1/3 of the bur diameter
+    Vec3 lift;              ///< −feed: toward the safe plane
+    Vec3 shankUp;
+};
+
+// Approach from the safe plane, the margin pass, the axial passes joined on the floor or over
+// the safe plane, retract; cutting passes follow the floor between their points.
+std::vector<PathPass> assemblePasses(const TriangleMesh& layer, const MarginPass& margin,
+                                     const AxialPasses& axial, const Surroundings& s,
+                                     const PlanOptions& o) {
+    const double spacing = pointSpacingForSpeed(o.speedMmS, o.timeStepS);
+    // The safe plane lies safeClearance above the highest point of the tooth along −feed.
+    double top = -INFINITY;
+    for (const Vec3& p : layer.positions) top = std::max(top, s.lift.dot(p));
+    top += o.safeClearanceMm;
+    const auto above = [&](const Vec3& p) { return Vec3(p + (top - s.lift.dot(p)) * s.lift); };
+    std::vector<PathPass> passes;
+    const auto add = [&](PassKind kind, std::vector<Vec3> points) {
+        passes.push_back({kind, o.speedMmS, std::move(points)});
+    };
+    add(PassKind::Approach,
+        straightMove(above(margin.points.front()), margin.points.front(), spacing));
+    add(PassKind::Margin, margin.points);
+    for (const std::vector<Vec3>& pass : axial.passes) {
+        const Vec3 from = passes.back().points.back();
+        // A link of up to kLinkMm rides the floor like the passes (its points placed on it)
+        // when it keeps within the allowed overcut; any other goes up to the safe plane and
+        // back down.
+        std::vector<Vec3> link;
+        bool direct =
+            passes.back().kind == PassKind::Axial && (pass.front() - from).norm() <= kLinkMm;
+        if (direct) {
+            link = straightMove(from, pass.front(), spacing);
+            for (size_t k = 1; k + 1 < link.size(); ++k)
+                link[k] = placeBallOnFloor(s.floor, link[k], s.R);
+            direct = !s.outside ||
+                     sweptBallPenetration(*s.outside, link, s.R, kCheckStepMm) <= s.allowedOvercut;
+        }
+        if (direct) {
+            link.erase(link.begin());
+            link.pop_back();
+            link.insert(link.end(), pass.begin(), pass.end());
+            add(PassKind::Axial, std::move(link));
+        } else {
+            add(PassKind::Retract, straightMove(from, above(from), spacing));
+            add(PassKind::Approach, straightMove(above(pass.front()), pass.front(), spacing));
+            add(PassKind::Axial, pass);
+        }
+    }
+    const Vec3 last = passes.back().points.back();
+    add(PassKind::Retract, straightMove(last, above(last), spacing));
+    // Cutting passes keep the ball within half the gouge tolerance of the floor between
+    // their points too.
+    for (PathPass& pass : passes)
+        if (pass.kind == PassKind::Margin || pass.kind == PassKind::Axial)
+            pass.points = followFloor(s.floor, pass.points, s.R, 0.5 * o.gougeToleranceMm);
+    return passes;
+}
+
+// The ball swept along pass i, with the move into it from the previous pass: gouge below the
+// floor, overcut past the wall, contact with the neighbour.
+void checkSweptBall(LayerPath& path, size_t i, const Surroundings& s, const PlanOptions& o) {
+    const PathPass& pass = path.passes[i];
+    LayerPathReport& report = path.report;
+    std::vector<Vec3> swept;
+    if (i > 0) swept.push_back(path.passes[i - 1].points.back());
+    swept.insert(swept.end(), pass.points.begin(), pass.points.end());
+    const int offset = i > 0 ? 1 : 0;
+    const auto where = [&](int k) {
+        const int point = std::max(0, k - offset);
+        return describePoint(path.depthMm, i, pass.kind, point, pass.points[point]);
+    };
+    int worst = 0;
+    const double gouge = sweptBallPenetration(s.floor, swept, s.R, kCheckStepMm, &worst);
+    report.maxGougeMm = std::max(report.maxGougeMm, gouge);
+    if (gouge > o.gougeToleranceMm)
+        throw InvalidInputError(where(worst) + ": the ball reaches " + mm(gouge) +
+                                " below the preparation floor (" + mm(o.gougeToleranceMm) +
+                                " allowed)");
+    if (s.outside) {
+        const double overcut = sweptBallPenetration(*s.outside, swept, s.R, kCheckStepMm, &worst);
+        report.maxOvercutMm = std::max(report.maxOvercutMm, overcut);
+        if (overcut > s.allowedOvercut + o.gougeToleranceMm)
+            throw InvalidInputError(where(worst) + ": the ball reaches " + mm(overcut) +
+                                    " past the margin wall (1/3 of the bur, " +
+                                    mm(s.allowedOvercut) + ", allowed)");
+    }
+    if (s.neighbour) {
+        const double touch = sweptBallPenetration(*s.neighbour, swept, s.R, kCheckStepMm, &worst);
+        report.minClearanceMm = std::min(report.minClearanceMm, -touch);
+        if (touch >= 0.0)
+            throw InvalidInputError(where(worst) + ": the ball touches the neighbouring tooth");
+    }
+}
+
+// The shank above every point of cutting pass i, and the overcut of ball and shank along the
+// margin.
+void checkShank(LayerPath& path, size_t i, const Surroundings& s, const PlanOptions& o) {
+    const PathPass& pass = path.passes[i];
+    LayerPathReport& report = path.report;
+    const double L = o.bur.shankLengthMm;
+    for (size_t k = 0; k < pass.points.size(); ++k) {
+        const Vec3& c = pass.points[k];
+        const auto here = [&] {
+            return describePoint(path.depthMm, i, pass.kind, static_cast<int>(k), c);
+        };
+        const double shankGouge = shankPenetration(s.floor, c, s.shankUp, s.R, L);
+        if (shankGouge > o.gougeToleranceMm)
+            throw InvalidInputError(here() + ": the shank reaches " + mm(shankGouge) +
+                                    " below the preparation floor");
+        double overcut = 0.0;
+        if (s.outside) {
+            overcut = std::max(s.R - s.outside->closest(c).signedDistance,
+                               shankPenetration(*s.outside, c, s.shankUp, s.R, L));
+            report.maxOvercutMm = std::max(report.maxOvercutMm, overcut);
+            if (overcut > s.allowedOvercut + o.gougeToleranceMm)
+                throw InvalidInputError(here() + ": the bur reaches " + mm(overcut) +
+                                        " past the margin wall (" + mm(s.allowedOvercut) +
+                                        " allowed)");
+        }
+        if (pass.kind == PassKind::Margin) report.marginOvercutMm.push_back(std::max(0.0, overcut));
+        if (s.neighbour) {
+            const double touch = shankPenetration(*s.neighbour, c, s.shankUp, s.R, L);
+            report.minClearanceMm = std::min(report.minClearanceMm, -touch);
+            if (touch >= 0.0)
+                throw InvalidInputError(here() + ": the shank touches the neighbouring tooth");
+        }
+    }
+}
+
 }  // namespace
 
 Vec3 preparationFeedAxis(const TriangleMesh& layer, const std::vector<int>& labels) {
@@ -173,7 +309,6 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
                                 " faces");
     const std::vector<int> outsideFaces =
         facesWhere(labels, [](int l) { return !isPreparationFloor(l); });
-    const double R = o.bur.radius(), allowedOvercut = o.bur.diameterMm / 3.0;
     const SurfaceDistance floor(layer, facesWhere(labels, isPreparationFloor));
     std::optional<SurfaceDistance> outside, other;
     if (!outsideFaces.empty()) outside.emplace(layer, outsideFaces);
@@ -181,7 +316,9 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
         validateMesh(*neighbour);
         other.emplace(*neighbour);
     }
-    const Vec3 lift = -feedAxis.normalized(), shankUp = up.normalized();
+    const Surroundings s{floor,          outside ? &*outside : nullptr, other ? &*other : nullptr,
+                         o.bur.radius(), o.bur.diameterMm / 3.0,        -feedAxis.normalized(),
+                         up.normalized()};
 
     LayerPath path;
     path.depthMm = depthMm;
@@ -192,136 +329,32 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     report.rmsFitErrorMm = fit.rmsDeviationMm;
     report.controlPointsU = fit.surface.countU;
     report.controlPointsV = fit.surface.countV;
-
-    const double spacing = pointSpacingForSpeed(o.speedMmS, o.timeStepS);
     const AxialPasses axial =
-        planAxialPasses(fit, layer, axialFaces, floor, {R, o.scallopMm, spacing});
+        planAxialPasses(fit, layer, axialFaces, floor,
+                        {s.R, o.scallopMm, pointSpacingForSpeed(o.speedMmS, o.timeStepS)});
     report.stepoverMm = axial.stepoverMm;
     MarginPassOptions marginOptions;
-    marginOptions.ballRadiusMm = R;
+    marginOptions.ballRadiusMm = s.R;
     marginOptions.offsetMm = o.bur.diameterMm / 6.0;
     marginOptions.samples = o.marginSamples;
     const MarginPass margin = planMarginPass(bandOuterContour(layer, labels), floor, marginOptions);
     report.marginMaxDeviationMm = margin.maxDeviationMm;
     report.marginRmsDeviationMm = margin.rmsDeviationMm;
+    path.passes = assemblePasses(layer, margin, axial, s, o);
 
-    // The safe plane lies safeClearance above the highest point of the tooth along −feed.
-    double top = -INFINITY;
-    for (const Vec3& p : layer.positions) top = std::max(top, lift.dot(p));
-    top += o.safeClearanceMm;
-    const auto above = [&](const Vec3& p) { return Vec3(p + (top - lift.dot(p)) * lift); };
-    const auto add = [&](PassKind kind, std::vector<Vec3> points) {
-        path.passes.push_back({kind, o.speedMmS, std::move(points)});
-    };
-    add(PassKind::Approach,
-        straightMove(above(margin.points.front()), margin.points.front(), spacing));
-    add(PassKind::Margin, margin.points);
-    for (size_t i = 0; i < axial.passes.size(); ++i) {
-        const std::vector<Vec3>& pass = axial.passes[i];
-        const Vec3& from = path.passes.back().points.back();
-        // A link of up to kLinkMm rides the floor like the passes (its points placed on it)
-        // when it keeps within the allowed overcut; any other goes up to the safe plane and
-        // back down.
-        std::vector<Vec3> link;
-        bool direct =
-            path.passes.back().kind == PassKind::Axial && (pass.front() - from).norm() <= kLinkMm;
-        if (direct) {
-            link = straightMove(from, pass.front(), spacing);
-            for (size_t k = 1; k + 1 < link.size(); ++k)
-                link[k] = placeBallOnFloor(floor, link[k], R);
-            direct =
-                !outside || sweptBallPenetration(*outside, link, R, kCheckStepMm) <= allowedOvercut;
-        }
-        if (direct) {
-            link.erase(link.begin());
-            link.pop_back();
-            link.insert(link.end(), pass.begin(), pass.end());
-            add(PassKind::Axial, std::move(link));
-        } else {
-            add(PassKind::Retract, straightMove(from, above(from), spacing));
-            add(PassKind::Approach, straightMove(above(pass.front()), pass.front(), spacing));
-            add(PassKind::Axial, pass);
-        }
-    }
-    const Vec3 last = path.passes.back().points.back();
-    add(PassKind::Retract, straightMove(last, above(last), spacing));
-    // Cutting passes keep the ball within half the gouge tolerance of the floor between
-    // their points too.
-    for (PathPass& pass : path.passes)
-        if (pass.kind == PassKind::Margin || pass.kind == PassKind::Axial)
-            pass.points = followFloor(floor, pass.points, R, 0.5 * o.gougeToleranceMm);
-
-    // Checks over every pass, each with the move into it from the previous pass.
     report.maxGougeMm = -INFINITY;
     report.minClearanceMm = other ? INFINITY : NAN;
     report.maxOvercutMm = 0.0;
     std::vector<std::vector<Vec3>> cutting;
     for (size_t i = 0; i < path.passes.size(); ++i) {
+        checkSweptBall(path, i, s, o);
         const PathPass& pass = path.passes[i];
-        std::vector<Vec3> swept;
-        if (i > 0) swept.push_back(path.passes[i - 1].points.back());
-        swept.insert(swept.end(), pass.points.begin(), pass.points.end());
-        const int offset = i > 0 ? 1 : 0;
-        const auto where = [&](int k) {
-            const int point = std::max(0, k - offset);
-            return describePoint(depthMm, i, pass.kind, point, pass.points[point]);
-        };
-        int worst = 0;
-        const double gouge = sweptBallPenetration(floor, swept, R, kCheckStepMm, &worst);
-        report.maxGougeMm = std::max(report.maxGougeMm, gouge);
-        if (gouge > o.gougeToleranceMm)
-            throw InvalidInputError(where(worst) + ": the ball reaches " + mm(gouge) +
-                                    " below the preparation floor (" + mm(o.gougeToleranceMm) +
-                                    " allowed)");
-        if (outside) {
-            const double overcut = sweptBallPenetration(*outside, swept, R, kCheckStepMm, &worst);
-            report.maxOvercutMm = std::max(report.maxOvercutMm, overcut);
-            if (overcut > allowedOvercut + o.gougeToleranceMm)
-                throw InvalidInputError(where(worst) + ": the ball reaches " + mm(overcut) +
-                                        " past the margin wall (1/3 of the bur, " +
-                                        mm(allowedOvercut) + ", allowed)");
-        }
-        if (other) {
-            const double touch = sweptBallPenetration(*other, swept, R, kCheckStepMm, &worst);
-            report.minClearanceMm = std::min(report.minClearanceMm, -touch);
-            if (touch >= 0.0)
-                throw InvalidInputError(where(worst) + ": the ball touches the neighbouring tooth");
-        }
-        const bool cuts = pass.kind == PassKind::Margin || pass.kind == PassKind::Axial;
-        if (!cuts) continue;
+        if (pass.kind != PassKind::Margin && pass.kind != PassKind::Axial) continue;
+        checkShank(path, i, s, o);
         cutting.push_back(pass.points);
-        // The shank above every cutting point.
-        for (size_t k = 0; k < pass.points.size(); ++k) {
-            const Vec3& c = pass.points[k];
-            const auto here = [&] {
-                return describePoint(depthMm, i, pass.kind, static_cast<int>(k), c);
-            };
-            const double shankGouge = shankPenetration(floor, c, shankUp, R, o.bur.shankLengthMm);
-            if (shankGouge > o.gougeToleranceMm)
-                throw InvalidInputError(here() + ": the shank reaches " + mm(shankGouge) +
-                                        " below the preparation floor");
-            double overcut = 0.0;
-            if (outside) {
-                overcut = std::max(R - outside->closest(c).signedDistance,
-                                   shankPenetration(*outside, c, shankUp, R, o.bur.shankLengthMm));
-                report.maxOvercutMm = std::max(report.maxOvercutMm, overcut);
-                if (overcut > allowedOvercut + o.gougeToleranceMm)
-                    throw InvalidInputError(here() + ": the bur reaches " + mm(overcut) +
-                                            " past the margin wall (" + mm(allowedOvercut) +
-                                            " allowed)");
-            }
-            if (pass.kind == PassKind::Margin)
-                report.marginOvercutMm.push_back(std::max(0.0, overcut));
-            if (other) {
-                const double touch = shankPenetration(*other, c, shankUp, R, o.bur.shankLengthMm);
-                report.minClearanceMm = std::min(report.minClearanceMm, -touch);
-                if (touch >= 0.0)
-                    throw InvalidInputError(here() + ": the shank touches the neighbouring tooth");
-            }
-        }
     }
     report.uncoveredVertices =
-        static_cast<int>(uncoveredPoints(axialPoints, cutting, R + o.scallopMm).size());
+        static_cast<int>(uncoveredPoints(axialPoints, cutting, s.R + o.scallopMm).size());
     return path;
 }
 

@@ -7,17 +7,11 @@
 #include "ball_end_bur.h"
 #include "curve_fitting.h"
 #include "mesh/errors.h"
+#include "path_checks.h"
 
 namespace vp {
 
 namespace {
-
-double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
-    const Vec3 ab = b - a;
-    const double len2 = ab.squaredNorm();
-    const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    return (a + t * ab - p).norm();
-}
 
 // Points at equal arc length around a closed polyline.
 std::vector<Vec3> resampleLoop(const std::vector<Vec3>& loop, int count) {

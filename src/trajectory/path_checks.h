@@ -11,6 +11,9 @@
 
 namespace vp {
 
+/// Distance from p to the segment [a, b], mm.
+double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b);
+
 /// The deepest reach of a ball of radius R swept along the polyline into the surface:
 /// max over the swept centres of R − signed distance (≤ 0 when it never touches), sampled
 /// at most `step` mm apart along every segment. worstIndex receives the point whose segment
