@@ -22,3 +22,7 @@ target_link_libraries(margin_update_bench PRIVATE vp_design)
 # The depth slider: re-offset, repair and wall after a depth change (28k and 456k scans).
 vp_add_bench(prepare_bench prepare_bench.cpp)
 target_link_libraries(prepare_bench PRIVATE vp_design)
+# Bur path planning: surface fit and a planned layer on labial windows of the scans (no peer).
+vp_add_bench(trajectory_plan_bench trajectory_plan_bench.cpp)
+target_include_directories(trajectory_plan_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/trajectory)
+target_link_libraries(trajectory_plan_bench PRIVATE vp_trajectory)
