@@ -35,6 +35,7 @@ add_subdirectory(src/mesh)
 add_subdirectory(src/design)
 add_subdirectory(src/trajectory)
 add_subdirectory(src/robot)
+add_subdirectory(src/ui)
 add_subdirectory(src/cli)
 
 if(VENEERPREP_BUILD_TESTS)

@@ -9,9 +9,14 @@ add_executable(veneerprep-cli
   prepare_command.cpp
   robot_command.cpp
   segment_command.cpp
+  headless_scene.cpp
+  pick_command.cpp
+  points_csv.cpp
+  render_command.cpp
 )
 target_link_libraries(veneerprep-cli PRIVATE vp_mesh nlohmann_json::nlohmann_json)
 target_link_libraries(veneerprep-cli PRIVATE vp_design)
 target_link_libraries(veneerprep-cli PRIVATE vp_trajectory)
 target_link_libraries(veneerprep-cli PRIVATE vp_robot)
 target_link_libraries(veneerprep-cli PRIVATE vp_design)
+target_link_libraries(veneerprep-cli PRIVATE vp_render_osmesa)

@@ -15,5 +15,7 @@ int runFeatures(const CommandArgs& args);
 int runRobot(const CommandArgs& args);
 int runSegment(const CommandArgs& args);
 int runPrepare(const CommandArgs& args);
+int runRender(const CommandArgs& args);
+int runPick(const CommandArgs& args);
 
 }  // namespace vp::cli

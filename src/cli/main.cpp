@@ -37,6 +37,12 @@ const Command kCommands[] = {
      "prepare MESH (--margin POINTS.csv | --regions REGIONS.ply) [--depth MM | --layers D1,D2,...] "
      "[--profile C,M,I] [--margin-type shoulder|chamfer] [--bur-diameter MM] [-o PREFIX] [--json]",
      vp::cli::runPrepare},
+    {"render",
+     "render MESH -o OUT.png [--width W --height H] [--view labial|incisal|mesial|distal]\n"
+     "      [--points CSV] [--polyline CSV] [--transparency T] [--feed-axis] [--tooth FDI]",
+     vp::cli::runRender},
+    {"pick", "pick MESH --pixel X,Y [--width W --height H] [--view VIEW] [--tooth FDI] [--json]",
+     vp::cli::runPick},
 };
 
 void printUsage(std::ostream& out) {

@@ -1,0 +1,27 @@
+// The scan's surface: mesh colour, or the face's region colour (preparation / non-preparation
+// area, SPEC.md §4), Phong-lit. In a transparent pass every fragment not behind the layer
+// peeled last is discarded (front-to-back depth peeling).
+in vec3 viewPosition;
+in vec3 viewNormal;
+
+uniform vec3 meshColour;
+uniform float opacity;
+uniform bool showRegions;
+uniform usamplerBuffer faceRegions;  // one region per face, indexed by gl_PrimitiveID
+uniform vec3 regionColours[3];       // [0] unused: region 0 keeps the mesh colour
+uniform bool peelLayer;
+uniform sampler2D peeledDepth;
+
+layout(location = 0) out vec4 fragColour;
+
+void main() {
+    if (peelLayer && gl_FragCoord.z <= texelFetch(peeledDepth, ivec2(gl_FragCoord.xy), 0).r)
+        discard;
+    vec3 colour = meshColour;
+    if (showRegions) {
+        uint region = texelFetch(faceRegions, gl_PrimitiveID).r;
+        if (region != 0u) colour = regionColours[region];
+    }
+    vec3 lit = phong(toLinear(colour), viewPosition, viewNormal, gl_FrontFacing);
+    fragColour = vec4(toDisplay(lit), opacity);
+}

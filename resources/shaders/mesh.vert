@@ -1,0 +1,27 @@
+// The scan. Positions are relative to the mesh origin (kept small for float precision);
+// modelView is rigid, so its rotation part transforms normals.
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+
+uniform mat4 modelView;
+uniform mat4 modelViewProjection;
+
+#ifdef FACE_INDEX_STAGE
+out vec3 vertexViewPosition;
+out vec3 vertexViewNormal;
+#define viewPosition vertexViewPosition
+#define viewNormal vertexViewNormal
+#else
+out vec3 viewPosition;
+out vec3 viewNormal;
+#endif
+
+// Depth peeling and picking compare depths across passes: the same vertex must land on the
+// same depth in every pass.
+invariant gl_Position;
+
+void main() {
+    viewPosition = (modelView * vec4(position, 1.0)).xyz;
+    viewNormal = mat3(modelView) * normal;
+    gl_Position = modelViewProjection * vec4(position, 1.0);
+}

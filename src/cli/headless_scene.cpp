@@ -1,0 +1,88 @@
+#include "headless_scene.h"
+
+#include <vector>
+
+#include "mesh/errors.h"
+#include "mesh/mesh_io.h"
+#include "mesh/tooth_frame.h"
+#include "points_csv.h"
+#include "ui/tooth_views.h"
+
+namespace vp::cli {
+
+namespace {
+
+int pixels(const Args& args, const std::string& name, int fallback) {
+    const int n = args.integer(name, fallback);
+    if (n < 1 || n > 16384) throw UsageError(name + " must be between 1 and 16384 pixels");
+    return n;
+}
+
+}  // namespace
+
+std::set<std::string> sceneOptions(std::set<std::string> own) {
+    own.insert(
+        {"--width", "--height", "--view", "--tooth", "--transparency", "--points", "--polyline"});
+    return own;
+}
+
+std::set<std::string> sceneFlags(std::set<std::string> own) {
+    own.insert("--feed-axis");
+    return own;
+}
+
+HeadlessScene::HeadlessScene(const std::string& meshPath, const Args& args)
+    : renderer_(OffscreenContext::procAddress()) {
+    const int width = pixels(args, "--width", 1024), height = pixels(args, "--height", 768);
+    ToothView view = ToothView::Labial;
+    try {
+        view = parseToothView(args.value("--view").value_or("labial"));
+    } catch (const InvalidInputError& e) {
+        throw UsageError(std::string("--view: ") + e.what());
+    }
+    const int tooth = args.integer("--tooth", 11);
+    const double transparency = args.number("--transparency", 0.0);
+    if (transparency < 0.0 || transparency > 1.0)
+        throw UsageError("--transparency must be between 0 and 1");
+
+    std::vector<int> labels;
+    const TriangleMesh mesh = readMesh(meshPath, {}, &labels);
+    validateMesh(mesh);
+    const ToothFrame frame = computeToothFrame(mesh);
+    ToothDirections directions;
+    try {
+        directions = computeToothDirections(mesh, frame, tooth);
+    } catch (const InvalidInputError& e) {
+        throw UsageError(std::string("--tooth: ") + e.what());
+    }
+
+    renderer_.setMesh(mesh);
+    if (!labels.empty()) {
+        std::vector<FaceRegion> regions(labels.size());
+        for (size_t f = 0; f < labels.size(); ++f) {
+            if (labels[f] < 0 || labels[f] > 2)
+                throw InvalidInputError(meshPath + ": face " + std::to_string(f) + " has label " +
+                                        std::to_string(labels[f]) +
+                                        " (expected 0 none, 1 preparation, 2 non-preparation)");
+            regions[f] = static_cast<FaceRegion>(labels[f]);
+        }
+        renderer_.setFaceRegions(regions);
+    }
+    if (const auto path = args.value("--points")) renderer_.setPickedPoints(readPointsCsv(*path));
+    if (const auto path = args.value("--polyline")) {
+        std::vector<Vec3> line = readPointsCsv(*path);
+        const bool closed = line.size() > 2 && line.front() == line.back();
+        if (closed) line.pop_back();
+        renderer_.setMarginLine(line, closed);
+    }
+    if (args.flag("--feed-axis")) renderer_.setFeedAxis(feedAxisArrow(directions));
+    RenderSettings settings = renderer_.settings();
+    settings.transparency = static_cast<float>(transparency);
+    renderer_.setSettings(settings);
+
+    camera_.setViewport(width, height);
+    camera_.setSceneBox(renderer_.sceneBox());
+    applyStandardView(camera_, mesh, directions, view);
+}
+
+}  // namespace vp::cli

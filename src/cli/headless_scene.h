@@ -1,0 +1,39 @@
+#pragma once
+// The scene `render` and `pick` share: a mesh in a standard view, drawn headless through
+// OSMesa with the same renderer and camera the window uses, plus the options both accept:
+//   --width W --height H (pixels, default 1024 x 768)   --view labial|incisal|mesial|distal
+//   --tooth FDI (default 11; sets which side is mesial)  --transparency T (0 … 1)
+//   --points CSV (red spheres)  --polyline CSV (green line; closed when it ends at its start)
+//   --feed-axis (the feed-axis arrow)
+// A PLY mesh's per-face `label` (0 none, 1 preparation, 2 non-preparation) colours the regions.
+
+#include <set>
+#include <string>
+
+#include "args.h"
+#include "ui/camera.h"
+#include "ui/offscreen_context.h"
+#include "ui/renderer.h"
+
+namespace vp::cli {
+
+/// The valued options and flags of the shared scene, plus a command's own.
+std::set<std::string> sceneOptions(std::set<std::string> own);
+std::set<std::string> sceneFlags(std::set<std::string> own);
+
+class HeadlessScene {
+  public:
+    /// Reads the mesh and overlays and sets the camera. \throw UsageError on bad options,
+    /// IoError on unreadable files, RenderError when no headless context can be made.
+    HeadlessScene(const std::string& meshPath, const Args& args);
+
+    Renderer& renderer() { return renderer_; }
+    const Camera& camera() const { return camera_; }
+
+  private:
+    OffscreenContext context_;  // declared first: current before the renderer, destroyed after
+    Renderer renderer_;
+    Camera camera_;
+};
+
+}  // namespace vp::cli
