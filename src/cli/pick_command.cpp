@@ -19,9 +19,9 @@ int runPick(const CommandArgs& argv) {
     HeadlessScene scene(meshPath, args);
     const Camera& camera = scene.camera();
     if (pixel[0] < 0 || pixel[1] < 0 || pixel[0] >= camera.width() || pixel[1] >= camera.height())
-        throw UsageError("--pixel " + std::to_string(pixel[0]) + "," + std::to_string(pixel[1]) +
-                         " is outside the " + std::to_string(camera.width()) + " x " +
-                         std::to_string(camera.height()) + " image");
+        throw UsageError("--pixel " + args.required("--pixel") + " is outside the " +
+                         std::to_string(camera.width()) + " x " + std::to_string(camera.height()) +
+                         " image");
     const PickResult hit = scene.renderer().pick(camera, pixel[0], pixel[1]);
     if (args.flag("--json")) {
         nlohmann::json j;

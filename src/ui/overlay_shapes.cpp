@@ -83,22 +83,26 @@ ShapeMesh arrowShape(const Vec3& tail, const Vec3& head, double radiusMm, const 
             m.indices.insert(m.indices.end(), {i, i + 2, i + 1, i + 1, i + 2, i + 3});
         }
     };
-    auto disc = [&](const Vec3& c, double r, const Vec3& n) {
-        const auto centre = static_cast<std::uint32_t>(m.vertexCount());
-        pushVertex(m, c, n);
-        for (int k = 0; k <= kSides; ++k) pushVertex(m, c + r * ring(k), n);
+    // Flat ring between radii r0 < r1 facing n, counter-clockwise seen from that side.
+    auto flatRing = [&](const Vec3& c, double r0, double r1, const Vec3& n) {
+        const auto base = static_cast<std::uint32_t>(m.vertexCount());
+        for (int k = 0; k <= kSides; ++k) {
+            pushVertex(m, c + r0 * ring(k), n);
+            pushVertex(m, c + r1 * ring(k), n);
+        }
         for (std::uint32_t k = 0; k < kSides; ++k) {
-            // Counter-clockwise seen from the side n points to.
+            const std::uint32_t i = base + 2 * k;
             if (n.dot(axis) > 0)
-                m.indices.insert(m.indices.end(), {centre, centre + 1 + k, centre + 2 + k});
+                m.indices.insert(m.indices.end(), {i, i + 1, i + 2, i + 2, i + 1, i + 3});
             else
-                m.indices.insert(m.indices.end(), {centre, centre + 2 + k, centre + 1 + k});
+                m.indices.insert(m.indices.end(), {i, i + 2, i + 1, i + 1, i + 2, i + 3});
         }
     };
     quadStrip(a, radiusMm, b, radiusMm, 0.0);
     quadStrip(b, coneRadius, tip, 0.0, slope);
-    disc(a, radiusMm, -axis);
-    disc(b, coneRadius, -axis);
+    // The tail cap and the underside of the cone around the shaft close the solid.
+    flatRing(a, 0.0, radiusMm, -axis);
+    flatRing(b, radiusMm, coneRadius, -axis);
     return m;
 }
 

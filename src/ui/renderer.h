@@ -42,26 +42,26 @@ enum class FaceRegion : std::uint8_t { None = 0, Preparation = 1, NonPreparation
 using Rgb = Eigen::Vector3f;  ///< display (sRGB) colour, components 0 … 1
 
 struct RenderSettings {
-    Rgb meshColour{0.91f, 0.87f, 0.78f};  ///< enamel
+    Rgb meshColour{0.94f, 0.91f, 0.83f};  ///< enamel
     float transparency = 0.0f;            ///< 0 opaque … 1 invisible
     /// Point light position in camera axes (x right, y up, z towards the viewer) relative to
     /// the eye, in multiples of the eye–target distance: it keeps its place in the picture
     /// while the camera orbits and zooms. (0, 0, 0) is a headlight.
-    Vec3 lightPosition{-0.6, 0.8, 0.2};
-    float ambient = 0.22f;
-    float diffuse = 0.78f;
-    float specular = 0.28f;
-    float shininess = 40.0f;
-    Rgb preparationColour{0.24f, 0.50f, 0.93f};
-    Rgb nonPreparationColour{0.95f, 0.80f, 0.30f};
-    Rgb pointColour{0.86f, 0.08f, 0.08f};
-    Rgb highlightedPointColour{1.0f, 0.55f, 0.55f};
+    Vec3 lightPosition{-0.5, 0.7, 0.3};
+    float ambient = 0.16f;
+    float diffuse = 0.84f;
+    float specular = 0.30f;
+    float shininess = 48.0f;
+    Rgb preparationColour{0.30f, 0.52f, 0.90f};
+    Rgb nonPreparationColour{0.93f, 0.82f, 0.45f};
+    Rgb pointColour{0.95f, 0.12f, 0.10f};
+    Rgb highlightedPointColour{1.0f, 0.62f, 0.25f};
     Rgb marginColour{0.10f, 0.80f, 0.22f};
     Rgb burPathColour{0.10f, 0.78f, 0.95f};
     Rgb feedAxisColour{1.0f, 0.52f, 0.08f};
     Rgb backgroundTop{0.36f, 0.40f, 0.46f};
     Rgb backgroundBottom{0.11f, 0.12f, 0.14f};
-    double pointRadiusMm = 0.22;
+    double pointRadiusMm = 0.25;
     float marginWidthPixels = 3.0f;
     float burPathWidthPixels = 1.5f;
     /// Pulls lines lying on the surface this far towards the eye so they are not hidden.

@@ -1,7 +1,26 @@
-# Viewport tests. test_ui_render draws through OSMesa (no display needed).
-vp_add_test(test_ui_render
-  mesh_queries.cpp
-  test_picking.cpp
+# Viewport tests. test_ui_core needs no OpenGL; test_ui_render draws through OSMesa (no display
+# needed); test_ui_window drives the window and needs an X display (scripts/test.sh runs ctest
+# under xvfb-run), otherwise its tests skip.
+find_package(nlohmann_json 3 REQUIRED)
+
+vp_add_test(test_ui_core
+  test_camera.cpp
+  test_image.cpp
+  test_overlay_shapes.cpp
+  test_tooth_views.cpp
 )
-target_link_libraries(test_ui_render PRIVATE vp_render_osmesa)
+target_link_libraries(test_ui_core PRIVATE vp_render nlohmann_json::nlohmann_json)
+target_include_directories(test_ui_core PRIVATE ${PROJECT_SOURCE_DIR}/src/ui)
+
+vp_add_test(test_ui_render
+  image_compare.cpp
+  mesh_queries.cpp
+  scenes.cpp
+  test_cli_render.cpp
+  test_picking.cpp
+  test_screenshots.cpp
+  test_transparency.cpp
+)
+target_link_libraries(test_ui_render PRIVATE vp_render_osmesa nlohmann_json::nlohmann_json)
+add_dependencies(test_ui_render veneerprep-cli)
 target_include_directories(test_ui_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

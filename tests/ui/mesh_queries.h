@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "mesh/triangle_mesh.h"
+#include "ui/camera.h"
 
 namespace vp::test {
 
@@ -32,5 +33,9 @@ class SurfaceDistance {
     const TriangleMesh& mesh_;
     std::vector<Vec3> boxMin_, boxMax_;
 };
+
+/// Which pixel centres the mesh covers as `camera` sees it: a CPU rasteriser (edge functions
+/// over each projected triangle's bounding box), row-major, top row first.
+std::vector<char> coverage(const TriangleMesh& mesh, const Camera& camera);
 
 }  // namespace vp::test
