@@ -6,7 +6,7 @@ PACKAGES=(
   cmake g++ ninja-build ccache pkg-config clang-format
   qtbase5-dev libqt5opengl5-dev libgl-dev
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  libserialport-dev libosmesa6-dev
+  libserialport-dev libosmesa6-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev libmeshoptimizer-dev
   nlohmann-json3-dev
   xvfb xauth

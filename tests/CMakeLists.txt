@@ -10,7 +10,8 @@ function(vp_add_test name)
     VP_SHARED_DATA_DIR="${VENEERPREP_SHARED_DATA_DIR}"
     VP_TEST_DIR="${PROJECT_SOURCE_DIR}/tests"
     VP_CLI="$<TARGET_FILE:veneerprep-cli>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
 add_subdirectory(mesh)

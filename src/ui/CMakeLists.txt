@@ -25,6 +25,7 @@ add_library(vp_render STATIC
   gl_functions.cpp
   gl_program.cpp
   image.cpp
+  margin_picking.cpp
   overlay_shapes.cpp
   renderer.cpp
   tooth_views.cpp
@@ -36,3 +37,20 @@ target_link_libraries(vp_render PUBLIC vp_mesh PRIVATE PNG::PNG)
 
 add_library(vp_render_osmesa STATIC offscreen_context.cpp)
 target_link_libraries(vp_render_osmesa PUBLIC vp_render PRIVATE PkgConfig::OSMESA)
+
+# The window (Qt 5 Widgets; Qt's QOpenGLWidget makes the context, the renderer draws into it).
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
+add_library(vp_ui STATIC
+  main_window.cpp
+  margin_points.cpp
+  render_panel.cpp
+  user_messages.cpp
+  viewport_widget.cpp
+)
+set_target_properties(vp_ui PROPERTIES AUTOMOC ON)
+target_link_libraries(vp_ui PUBLIC vp_render Qt5::Widgets)
+
+add_executable(veneerprep main.cpp)
+target_link_libraries(veneerprep PRIVATE vp_ui)
+target_compile_definitions(veneerprep PRIVATE
+  VP_BUNDLED_SCAN="${VENEERPREP_DATA_DIR}/incisor_cbct_openfulljaw_p26_fdi11.stl")

@@ -6,6 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 vp_add_test(test_ui_core
   test_camera.cpp
   test_image.cpp
+  test_margin_picking.cpp
   test_overlay_shapes.cpp
   test_tooth_views.cpp
 )
@@ -24,3 +25,14 @@ vp_add_test(test_ui_render
 target_link_libraries(test_ui_render PRIVATE vp_render_osmesa nlohmann_json::nlohmann_json)
 add_dependencies(test_ui_render veneerprep-cli)
 target_include_directories(test_ui_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+vp_add_test(test_ui_window
+  mesh_queries.cpp
+  test_window.cpp
+)
+target_link_libraries(test_ui_window PRIVATE vp_ui Qt5::Test)
+target_include_directories(test_ui_window PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                                  ${PROJECT_SOURCE_DIR}/src/ui)
+target_compile_definitions(test_ui_window PRIVATE VP_WINDOW="$<TARGET_FILE:veneerprep>")
+add_dependencies(test_ui_window veneerprep)

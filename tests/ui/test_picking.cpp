@@ -110,14 +110,18 @@ TEST_P(PickingAccuracy, UnprojectedPointsLieOnTheSurfaceWhereTheRayHitsIt) {
 
 INSTANTIATE_TEST_SUITE_P(
     BundledScans, PickingAccuracy,
-    ::testing::Values(std::make_tuple("incisor_cbct_openfulljaw_p26_fdi11.stl", ToothView::Labial),
-                      std::make_tuple("incisor_cbct_openfulljaw_p26_fdi11.stl", ToothView::Incisal),
-                      std::make_tuple("incisor_cbct_openfulljaw_p26_fdi11.stl", ToothView::Mesial),
-                      std::make_tuple("incisor_cbct_openfulljaw_p26_fdi11.stl", ToothView::Distal),
-                      std::make_tuple("incisor_crown_opensurface_openfulljaw_p26_fdi11.stl",
-                                      ToothView::Labial),
-                      std::make_tuple("incisor_crown_opensurface_openfulljaw_p26_fdi11.stl",
-                                      ToothView::Incisal)));
+    ::testing::Values(
+        std::make_tuple("incisor_cbct_openfulljaw_p26_fdi11.stl", ToothView::Labial),
+        std::make_tuple("incisor_cbct_openfulljaw_p26_fdi11.stl", ToothView::Incisal),
+        std::make_tuple("incisor_cbct_openfulljaw_p26_fdi11.stl", ToothView::Mesial),
+        std::make_tuple("incisor_cbct_openfulljaw_p26_fdi11.stl", ToothView::Distal),
+        std::make_tuple("incisor_crown_opensurface_openfulljaw_p26_fdi11.stl", ToothView::Labial),
+        std::make_tuple("incisor_crown_opensurface_openfulljaw_p26_fdi11.stl", ToothView::Incisal)),
+    [](const auto& info) {
+        const std::string mesh = std::get<0>(info.param);
+        return std::string(mesh.find("crown") != std::string::npos ? "crown_fdi11" : "fdi11") +
+               "_" + toothViewName(std::get<1>(info.param));
+    });
 
 TEST_F(GlTest, PickingTheBackgroundOrOutsideTheImageFindsNothing) {
     const TriangleMesh mesh = readMesh(dataPath("incisor_cbct_openfulljaw_p26_fdi11.stl"));

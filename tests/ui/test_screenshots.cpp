@@ -67,7 +67,10 @@ INSTANTIATE_TEST_SUITE_P(
         std::make_tuple("incisor_cbct_openfulljaw_p26_fdi11.stl", ToothView::Distal, 11, "fdi11"),
         std::make_tuple("incisor_cbct_openfulljaw_p26_fdi21.stl", ToothView::Labial, 21, "fdi21"),
         std::make_tuple("incisor_crown_opensurface_openfulljaw_p26_fdi11.stl", ToothView::Incisal,
-                        11, "crown_fdi11")));
+                        11, "crown_fdi11")),
+    [](const auto& info) {
+        return std::string(std::get<3>(info.param)) + "_" + toothViewName(std::get<1>(info.param));
+    });
 
 TEST_F(GlTest, DesignOverlaysMatchTheReference) {
     const Framed f =

@@ -1,0 +1,103 @@
+// veneerprep: the VeneerPrep window.
+//   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--screenshot OUT.png [--size WxH]]
+// Opens FILE (or the bundled incisor scan). With --screenshot it waits until the window has
+// drawn the scan, saves the window as a PNG and exits (1 on any error, which goes to stderr).
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QFileInfo>
+#include <QImage>
+#include <QSaveFile>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <iostream>
+
+#include "main_window.h"
+#include "mesh/errors.h"
+#include "tooth_views.h"
+#include "user_messages.h"
+#include "viewport_widget.h"
+
+namespace {
+
+int fail(const QString& message) {
+    std::cerr << "veneerprep: " << message.toStdString() << "\n";
+    return 1;
+}
+
+// Saves the window once the viewport has drawn, then quits with 0 (or 1 if saving failed).
+void screenshotWhenDrawn(vp::MainWindow& window, const QString& out) {
+    auto* done = new bool(false);
+    QObject::connect(
+        window.viewport(), &vp::ViewportWidget::frameDrawn, &window, [&window, out, done] {
+            if (*done) return;
+            *done = true;
+            QTimer::singleShot(0, &window, [&window, out] {
+                const QImage image = window.grab().toImage();
+                QSaveFile file(out);
+                const bool ok =
+                    file.open(QIODevice::WriteOnly) && image.save(&file, "PNG") && file.commit();
+                if (!ok) fail(QObject::tr("cannot write %1: %2").arg(out, file.errorString()));
+                QApplication::exit(ok ? 0 : 1);
+            });
+        });
+    QObject::connect(&window, &vp::MainWindow::errorReported, &window,
+                     [] { QApplication::exit(1); });
+    QTimer::singleShot(60000, &window, [] {
+        fail(QObject::tr("the viewport did not draw within 60 s"));
+        QApplication::exit(1);
+    });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // The renderer needs an OpenGL 3.3 core context; it does its own multisampling.
+    QSurfaceFormat format;
+    format.setVersion(3, 3);
+    format.setProfile(QSurfaceFormat::CoreProfile);
+    format.setDepthBufferSize(24);
+    QSurfaceFormat::setDefaultFormat(format);
+    QApplication app(argc, argv);
+    QApplication::setApplicationName("VeneerPrep");
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription("Design a veneer preparation on a scan of an incisor.");
+    parser.addHelpOption();
+    parser.addPositionalArgument("file", "Scan to open (STL, PLY, OBJ); default: bundled incisor");
+    const QCommandLineOption tooth("tooth", "FDI number of the tooth (default 11).", "fdi", "11");
+    const QCommandLineOption view("view", "labial, incisal, mesial or distal.", "view", "labial");
+    const QCommandLineOption screenshot("screenshot", "Save the window as PNG and exit.", "png");
+    const QCommandLineOption size("size", "Window size for --screenshot (WxH).", "size",
+                                  "1280x800");
+    parser.addOptions({tooth, view, screenshot, size});
+    parser.process(app);
+
+    const QStringList files = parser.positionalArguments();
+    const QString path = files.isEmpty() ? QString(VP_BUNDLED_SCAN) : files.front();
+    vp::ToothView startView;
+    try {
+        startView = vp::parseToothView(parser.value(view).toStdString());
+    } catch (const std::exception& e) {
+        return fail(vp::userMessage(e));
+    }
+    bool toothOk = false;
+    const int fdi = parser.value(tooth).toInt(&toothOk);
+    if (!toothOk) return fail(QObject::tr("--tooth expects an FDI number such as 11"));
+
+    vp::MainWindow window;
+    const bool headless = parser.isSet(screenshot);
+    if (headless) {
+        const QStringList wh = parser.value(size).split('x');
+        if (wh.size() != 2 || wh[0].toInt() < 320 || wh[1].toInt() < 240)
+            return fail(QObject::tr("--size expects WxH, at least 320x240"));
+        window.resize(wh[0].toInt(), wh[1].toInt());
+        screenshotWhenDrawn(window, parser.value(screenshot));
+    }
+    // Before the window shows, errors go to stderr; a failed start exits in screenshot mode.
+    if (!window.setTooth(fdi) && headless) return 1;
+    if (!window.openFile(path) && headless) return 1;
+    window.viewport()->setView(startView);
+    window.show();
+    return app.exec();
+}

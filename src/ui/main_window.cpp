@@ -1,0 +1,189 @@
+#include "main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QStatusBar>
+#include <QToolBar>
+#include <QUndoStack>
+#include <iostream>
+#include <memory>
+
+#include "margin_points.h"
+#include "mesh/mesh_io.h"
+#include "render_panel.h"
+#include "user_messages.h"
+#include "viewport_widget.h"
+
+namespace vp {
+
+namespace {
+
+bool isScanFile(const QString& path) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == "stl" || suffix == "ply" || suffix == "obj";
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+    points_ = new MarginPoints(this);
+    viewport_ = new ViewportWidget(points_, this);
+    setCentralWidget(viewport_);
+    panel_ = new RenderPanel(viewport_->settings(), this);
+    auto* dock = new QDockWidget(tr("Rendering"), this);
+    dock->setObjectName("rendering");
+    dock->setWidget(panel_);
+    dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    addDockWidget(Qt::RightDockWidgetArea, dock);
+    connect(panel_, &RenderPanel::settingsChanged, viewport_, &ViewportWidget::setSettings);
+    connect(panel_, &RenderPanel::feedAxisToggled, viewport_, &ViewportWidget::setFeedAxisVisible);
+    connect(viewport_, &ViewportWidget::failed, this, &MainWindow::reportMessage);
+    connect(points_, &MarginPoints::changed, this, &MainWindow::updateStatus);
+    createActions();
+    setAcceptDrops(true);
+    setWindowTitle(tr("VeneerPrep"));
+    resize(1280, 800);
+    updateStatus();
+}
+
+void MainWindow::createActions() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    QAction* open = file->addAction(tr("&Open scan..."), this, [this] {
+        const QString path =
+            QFileDialog::getOpenFileName(this, tr("Open scan"), QFileInfo(fileName_).absolutePath(),
+                                         tr("Scans (*.stl *.ply *.obj);;All files (*)"));
+        if (!path.isEmpty()) openFile(path);
+    });
+    open->setShortcut(QKeySequence::Open);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = points_->undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    QAction* redo = points_->undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcut(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    QAction* remove =
+        edit->addAction(tr("&Delete margin point"), points_, &MarginPoints::removeSelected);
+    remove->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
+    remove->setShortcutContext(Qt::WindowShortcut);
+    addAction(remove);
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    QToolBar* bar = addToolBar(tr("Views"));
+    bar->setObjectName("views");
+    const struct {
+        ToothView view;
+        const char* name;
+        const char* key;
+    } views[] = {{ToothView::Labial, QT_TR_NOOP("&Labial"), "1"},
+                 {ToothView::Incisal, QT_TR_NOOP("&Incisal"), "2"},
+                 {ToothView::Mesial, QT_TR_NOOP("&Mesial"), "3"},
+                 {ToothView::Distal, QT_TR_NOOP("&Distal"), "4"}};
+    for (const auto& v : views) {
+        QAction* a = view->addAction(tr(v.name), this, [this, v] { viewport_->setView(v.view); });
+        a->setShortcut(QKeySequence(v.key));
+        bar->addAction(a);
+    }
+    bar->addSeparator();
+    bar->addAction(undo);
+    bar->addAction(redo);
+    bar->addSeparator();
+    bar->addWidget(new QLabel(tr(" Tooth (FDI) "), this));
+    tooth_ = new QComboBox(this);
+    for (int quadrant = 1; quadrant <= 4; ++quadrant)
+        for (int n = 1; n <= 3; ++n) tooth_->addItem(QString::number(10 * quadrant + n));
+    tooth_->setCurrentText("11");
+    tooth_->setToolTip(tr("Which tooth the scan shows: sets which side the mesial view is on"));
+    connect(tooth_, &QComboBox::currentTextChanged, this,
+            [this](const QString& text) { setTooth(text.toInt()); });
+    bar->addWidget(tooth_);
+}
+
+bool MainWindow::openFile(const QString& path) {
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    try {
+        auto mesh = std::make_shared<TriangleMesh>(readMesh(path.toStdString()));
+        validateMesh(*mesh);
+        viewport_->setMesh(std::move(mesh), tooth_->currentText().toInt());
+    } catch (const std::exception& e) {
+        QApplication::restoreOverrideCursor();
+        reportError(tr("Opening %1").arg(QFileInfo(path).fileName()), e);
+        return false;
+    }
+    QApplication::restoreOverrideCursor();
+    fileName_ = path;
+    points_->reset();
+    setWindowTitle(tr("%1 – VeneerPrep").arg(QFileInfo(path).fileName()));
+    updateStatus();
+    return true;
+}
+
+bool MainWindow::setTooth(int fdiTooth) {
+    try {
+        viewport_->setTooth(fdiTooth);
+    } catch (const std::exception& e) {
+        reportError(tr("Setting the tooth number"), e);
+        return false;
+    }
+    const QString text = QString::number(fdiTooth);
+    if (tooth_->findText(text) < 0) tooth_->addItem(text);
+    const QSignalBlocker block(tooth_);
+    tooth_->setCurrentText(text);
+    return true;
+}
+
+void MainWindow::reportError(const QString& action, const std::exception& error) {
+    reportMessage(action, userMessage(error));
+}
+
+void MainWindow::reportMessage(const QString& action, const QString& message) {
+    lastError_ = tr("%1 failed.\n%2").arg(action, message);
+    statusBar()->showMessage(lastError_.section('\n', 0, 1).replace('\n', ' '), 10000);
+    if (isVisible()) {
+        // Window-modal but not blocking, so the event loop (and a test driving it) goes on.
+        auto* box = new QMessageBox(QMessageBox::Warning, tr("VeneerPrep"), lastError_,
+                                    QMessageBox::Ok, this);
+        box->setAttribute(Qt::WA_DeleteOnClose);
+        box->open();
+    } else {
+        std::cerr << "veneerprep: " << lastError_.toStdString() << "\n";
+    }
+    emit errorReported(lastError_);
+}
+
+void MainWindow::updateStatus() {
+    const TriangleMesh* mesh = viewport_->mesh();
+    if (!mesh) return;
+    statusBar()->showMessage(
+        tr("%1 triangles   %2 margin points").arg(mesh->faceCount()).arg(points_->points().size()));
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() == 1 && urls.front().isLocalFile() && isScanFile(urls.front().toLocalFile()))
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (urls.size() == 1 && urls.front().isLocalFile()) {
+        event->acceptProposedAction();
+        openFile(urls.front().toLocalFile());
+    }
+}
+
+}  // namespace vp

@@ -1,0 +1,38 @@
+#pragma once
+// The rendering panel (SPEC.md §4): mesh colour, transparency, light position, ambient and
+// specular levels, antialiasing and the feed-axis arrow, all applied live.
+
+#include <QWidget>
+
+#include "renderer.h"
+
+class QCheckBox;
+class QFormLayout;
+class QPushButton;
+class QSlider;
+
+namespace vp {
+
+class RenderPanel : public QWidget {
+    Q_OBJECT
+
+  public:
+    explicit RenderPanel(const RenderSettings& initial, QWidget* parent = nullptr);
+    const RenderSettings& settings() const { return settings_; }
+
+  signals:
+    void settingsChanged(const RenderSettings& settings);
+    void feedAxisToggled(bool visible);
+
+  private:
+    QSlider* addSlider(QFormLayout* form, const QString& label, int min, int max, int value);
+    void showColour();
+    void apply();
+
+    RenderSettings settings_;
+    QPushButton* colour_;
+    QSlider *transparency_, *lightX_, *lightY_, *lightZ_, *ambient_, *specular_;
+    QCheckBox* antialiasing_;
+};
+
+}  // namespace vp

@@ -1,0 +1,14 @@
+#pragma once
+// The one place where the window turns errors of the core and of the renderer into words for
+// the dentist. Every handler in the window calls it; nothing else formats an error.
+
+#include <QString>
+#include <exception>
+
+namespace vp {
+
+/// A sentence or two saying what went wrong and what to check, from the exception's type and
+/// its message (which already names the file, line or point).
+QString userMessage(const std::exception& error);
+
+}  // namespace vp

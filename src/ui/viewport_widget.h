@@ -1,0 +1,94 @@
+#pragma once
+// The 3-D viewport of the window: draws through the same Renderer the command line uses, into
+// a QOpenGLWidget, and turns the mouse into camera moves and margin-point edits (SPEC.md §5):
+//   left click on the scan       adds a margin point (inserted into the segment it lands on)
+//   left drag on a point         moves it along the surface
+//   right click on a point       removes it; Delete or Backspace removes the selected one
+//   left drag elsewhere          orbits; middle or right drag, or shift + left drag, pans
+//   wheel                        zooms
+// Positions in the public functions are widget coordinates (logical pixels).
+
+#include <QOpenGLWidget>
+#include <QPointF>
+#include <memory>
+#include <optional>
+
+#include "camera.h"
+#include "mesh/triangle_mesh.h"
+#include "renderer.h"
+#include "tooth_views.h"
+
+namespace vp {
+
+class MarginPoints;
+
+class ViewportWidget : public QOpenGLWidget {
+    Q_OBJECT
+
+  public:
+    ViewportWidget(MarginPoints* points, QWidget* parent = nullptr);
+    ~ViewportWidget() override;
+
+    /// Shows a new scan in the labial view. \throw InvalidInputError on a bad FDI number.
+    void setMesh(std::shared_ptr<const TriangleMesh> mesh, int fdiTooth);
+    /// Which tooth the scan is (sets which side is mesial). \throw InvalidInputError.
+    void setTooth(int fdiTooth);
+    const TriangleMesh* mesh() const { return mesh_.get(); }
+    void setSettings(const RenderSettings& settings);
+    const RenderSettings& settings() const { return settings_; }
+    void setFeedAxisVisible(bool visible);
+    void setView(ToothView view);
+
+    const Camera& camera() const { return camera_; }
+    /// Where a world point appears in the widget.
+    QPointF widgetPosition(const Vec3& world) const;
+    /// The scan's surface point under a widget position, from the depth buffer.
+    std::optional<Vec3> surfacePointAt(const QPointF& position);
+
+  signals:
+    /// A frame was drawn and shown.
+    void frameDrawn();
+    /// Drawing failed; `message` comes from userMessage().
+    void failed(const QString& action, const QString& message);
+
+  protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void resizeGL(int width, int height) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+
+  private:
+    enum class Gesture { None, Pending, Orbit, Pan, MovePoint };
+
+    void uploadMesh();
+    void updateOverlays();
+    void updateCameraSize();
+    std::vector<Eigen::Vector2d> projectedPoints() const;
+    Eigen::Vector2d devicePosition(const QPointF& p) const;
+    void releaseRenderer();
+
+    MarginPoints* points_;
+    std::unique_ptr<Renderer> renderer_;
+    std::shared_ptr<const TriangleMesh> mesh_;
+    bool meshUploaded_ = false;
+    ToothDirections directions_;
+    int fdiTooth_ = 11;
+    RenderSettings settings_;
+    bool feedAxisVisible_ = true;
+    Camera camera_;
+    ToothView view_ = ToothView::Labial;
+    bool cameraMoved_ = false;  ///< navigated since the last standard view: keep it on resize
+
+    Gesture gesture_ = Gesture::None;
+    Qt::MouseButton button_ = Qt::NoButton;
+    QPointF pressPosition_, lastPosition_;
+    int dragIndex_ = -1;
+    Vec3 dragFrom_ = Vec3::Zero();
+    bool dragMoved_ = false;
+};
+
+}  // namespace vp
