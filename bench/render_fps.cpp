@@ -1,12 +1,17 @@
 // Frames per second of the viewport renderer, headless (OSMesa), at 1024 x 768 on the dense
-// 456k-triangle scan: opaque and transparent frames, picking, and, as the peer, the same
-// frames when the mesh is re-uploaded every frame instead of once.
+// 456k-triangle scan: opaque frames with and without 4x multisampling, transparent frames
+// (depth peeling) and picking; and, as the peer, the same opaque frames when the mesh is
+// uploaded again every frame instead of once.
 //
 // usage: bench_render_fps [MESH] [FRAMES]
 // MESH defaults to $VENEERPREP_SHARED_DATA_DIR/incisor_dense456k_fdi11.stl.
+//
+// Each figure is the median of three batches. Wall time depends on what else the machine
+// runs; CPU time (all threads of the process, llvmpipe's included) is the work a frame costs.
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -23,45 +28,44 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds(Clock::time_point since) {
-    return std::chrono::duration<double>(Clock::now() - since).count();
-}
-
-// CPU time of the whole process (every llvmpipe thread): the work a frame costs, which unlike
-// wall time does not depend on what else the machine is running.
 double cpuSeconds() {
     timespec t{};
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
-struct Rate {
-    double wallMs = 0.0;  ///< per frame
-    double cpuMs = 0.0;   ///< per frame
+struct Cost {
+    double wallMs = 0.0;
+    double cpuMs = 0.0;
 };
+
+// Median over three batches of `work(n)`, per item.
+template <typename Work>
+Cost median3(int n, Work work) {
+    Cost batches[3];
+    for (Cost& b : batches) {
+        const auto start = Clock::now();
+        const double cpuStart = cpuSeconds();
+        work(n);
+        b.wallMs = 1e3 * std::chrono::duration<double>(Clock::now() - start).count() / n;
+        b.cpuMs = 1e3 * (cpuSeconds() - cpuStart) / n;
+    }
+    auto mid = [&](double Cost::*field) {
+        double v[3] = {batches[0].*field, batches[1].*field, batches[2].*field};
+        std::sort(v, v + 3);
+        return v[1];
+    };
+    return {mid(&Cost::wallMs), mid(&Cost::cpuMs)};
+}
+
+void printFrames(const char* name, const Cost& c, const std::string& note = "") {
+    std::printf("| %-30s | %8.2f | %9.1f | %9.1f | %s\n", name, 1e3 / c.wallMs, c.wallMs, c.cpuMs,
+                note.c_str());
+}
 
 std::string defaultMesh() {
     const char* dir = std::getenv("VENEERPREP_SHARED_DATA_DIR");
     return std::string(dir ? dir : VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl";
-}
-
-// Renders `frames` frames, orbiting 2° between them, and waits for the last one.
-Rate measure(vp::Renderer& renderer, vp::Camera camera, int frames, bool reupload,
-             const vp::TriangleMesh& mesh) {
-    const auto start = Clock::now();
-    const double cpuStart = cpuSeconds();
-    for (int i = 0; i < frames; ++i) {
-        if (reupload) renderer.setMesh(mesh);
-        camera.orbit(camera.height() / 90.0, 0.0);
-        renderer.render(camera);
-    }
-    renderer.readImage();
-    return {1e3 * seconds(start) / frames, 1e3 * (cpuSeconds() - cpuStart) / frames};
-}
-
-void printRate(const char* name, const Rate& r, const char* note = "") {
-    std::printf("%-15s %8.2f frames/s  %8.1f ms/frame wall  %8.1f ms/frame CPU%s\n", name,
-                1e3 / r.wallMs, r.wallMs, r.cpuMs, note);
 }
 
 }  // namespace
@@ -69,66 +73,85 @@ void printRate(const char* name, const Rate& r, const char* note = "") {
 int main(int argc, char** argv) {
     try {
         const std::string path = argc > 1 ? argv[1] : defaultMesh();
-        const int frames = argc > 2 ? std::atoi(argv[2]) : 30;
-        auto start = Clock::now();
+        const int frames = argc > 2 ? std::max(1, std::atoi(argv[2])) : 10;
         const vp::TriangleMesh mesh = vp::readMesh(path);
-        const double readSeconds = seconds(start);
 
         vp::OffscreenContext context;
         vp::Renderer renderer(vp::OffscreenContext::procAddress());
-        start = Clock::now();
-        renderer.setMesh(mesh);
-        renderer.readImage();
-        const double uploadSeconds = seconds(start);
-
+        const Cost upload = median3(1, [&](int) {
+            renderer.setMesh(mesh);
+            renderer.readImage();
+        });
         const vp::ToothDirections directions =
             vp::computeToothDirections(mesh, vp::computeToothFrame(mesh));
         vp::Camera camera;
         camera.setViewport(1024, 768);
         camera.setSceneBox(renderer.sceneBox());
         vp::applyStandardView(camera, mesh, directions, vp::ToothView::Labial);
-        renderer.render(camera);  // creates the framebuffers
+        renderer.render(camera);  // creates the framebuffers and compiles the shaders' variants
         renderer.readImage();
 
-        const Rate opaque = measure(renderer, camera, frames, false, mesh);
-        const Rate reuploaded = measure(renderer, camera, std::max(3, frames / 5), true, mesh);
-
-        vp::RenderSettings settings = renderer.settings();
+        // Frames orbit 2° apart; the last is waited for by reading the image back.
+        auto orbitFrames = [&](bool reupload) {
+            return [&, reupload](int n) {
+                vp::Camera c = camera;
+                for (int i = 0; i < n; ++i) {
+                    if (reupload) renderer.setMesh(mesh);
+                    c.orbit(c.height() / 90.0, 0.0);
+                    renderer.render(c);
+                }
+                renderer.readImage();
+            };
+        };
+        vp::RenderSettings settings;
+        renderer.setSettings(settings);
+        const Cost opaque = median3(frames, orbitFrames(false));
+        const Cost reuploaded = median3(std::max(2, frames / 2), orbitFrames(true));
+        settings.antialiasing = false;
+        renderer.setSettings(settings);
+        const Cost aliased = median3(frames, orbitFrames(false));
+        settings.antialiasing = true;
         settings.transparency = 0.5f;
         renderer.setSettings(settings);
-        const Rate transparent = measure(renderer, camera, std::max(3, frames / 5), false, mesh);
+        const Cost transparent = median3(std::max(2, frames / 3), orbitFrames(false));
         const int layers = renderer.stats().lastTransparentLayers;
         settings.transparency = 0.0f;
         renderer.setSettings(settings);
 
-        // Picking after a camera move renders the picking pass; a second pick reuses it.
-        const int picks = 10;
-        double pickPass = 0.0, pickCached = 0.0;
-        for (int i = 0; i < picks; ++i) {
-            camera.orbit(4.0, 0.0);
-            start = Clock::now();
-            renderer.pick(camera, 512, 384);
-            pickPass += seconds(start);
-            start = Clock::now();
-            renderer.pick(camera, 520, 390);
-            pickCached += seconds(start);
-        }
+        // A pick after a camera move renders the picking pass; a second pick reuses it.
+        vp::Camera pickCamera = camera;
+        const Cost pickPass = median3(frames, [&](int n) {
+            for (int i = 0; i < n; ++i) {
+                pickCamera.orbit(4.0, 0.0);
+                renderer.pick(pickCamera, 512, 384);
+            }
+        });
+        const Cost pickCached = median3(100, [&](int n) {
+            for (int i = 0; i < n; ++i) renderer.pick(pickCamera, 500 + i % 20, 380);
+        });
 
-        std::printf("renderer        %s\n", renderer.glDescription().c_str());
-        std::printf("mesh            %s (%d triangles, %d vertices)\n", path.c_str(),
+        std::printf("renderer: %s\n", renderer.glDescription().c_str());
+        std::printf("mesh: %s (%d triangles, %d vertices), viewport 1024 x 768\n", path.c_str(),
                     mesh.faceCount(), mesh.vertexCount());
-        std::printf("viewport        1024 x 768, %d samples\n", renderer.stats().samples);
-        std::printf("read STL        %8.1f ms\n", 1e3 * readSeconds);
-        std::printf("upload once     %8.1f ms\n", 1e3 * uploadSeconds);
-        printRate("opaque", opaque);
+        std::printf("near/far planes in the labial view: %.2f / %.2f mm\n\n", camera.nearPlane(),
+                    camera.farPlane());
+        std::printf("| %-30s | %8s | %9s | %9s |\n", "frame", "frames/s", "wall ms", "CPU ms");
+        std::printf("|%s|----------|-----------|-----------|\n", std::string(32, '-').c_str());
+        printFrames("opaque, 4x multisampling", opaque);
+        printFrames("opaque, no multisampling", aliased);
         char note[96];
-        std::snprintf(note, sizeof note, "  (upload once is %.2fx faster in CPU time)",
+        std::snprintf(note, sizeof note, "upload once: %.2fx less CPU per frame",
                       reuploaded.cpuMs / opaque.cpuMs);
-        printRate("re-upload peer", reuploaded, note);
-        std::snprintf(note, sizeof note, "  (%d depth layers)", layers);
-        printRate("transparent", transparent, note);
-        std::printf("pick, new view  %8.1f ms\n", 1e3 * pickPass / picks);
-        std::printf("pick, same view %8.3f ms\n", 1e3 * pickCached / picks);
+        printFrames("peer: re-upload every frame", reuploaded, note);
+        std::snprintf(note, sizeof note, "%d depth layers", layers);
+        printFrames("transparent 0.5, 4x MSAA", transparent, note);
+        std::printf("\n| %-30s | %9s | %9s |\n", "operation", "wall ms", "CPU ms");
+        std::printf("|%s|-----------|-----------|\n", std::string(32, '-').c_str());
+        std::printf("| %-30s | %9.1f | %9.1f |\n", "upload mesh once", upload.wallMs, upload.cpuMs);
+        std::printf("| %-30s | %9.1f | %9.1f |\n", "pick after a camera move", pickPass.wallMs,
+                    pickPass.cpuMs);
+        std::printf("| %-30s | %9.3f | %9.3f |\n", "pick, same view", pickCached.wallMs,
+                    pickCached.cpuMs);
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "bench_render_fps: %s\n", e.what());

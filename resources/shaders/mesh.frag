@@ -23,5 +23,10 @@ void main() {
         if (region != 0u) colour = regionColours[region];
     }
     vec3 lit = phong(toLinear(colour), viewPosition, viewNormal, gl_FrontFacing);
-    fragColour = vec4(toDisplay(lit), opacity);
+    // A see-through surface grows opaque towards grazing angles, as glass and enamel do
+    // (Schlick's Fresnel falloff, (1 − cos θ)^5): the outline stays readable, and a face seen
+    // head-on keeps exactly the transparency the user set.
+    float facing = abs(dot(normalize(viewNormal), normalize(-viewPosition)));
+    float alpha = mix(opacity, 1.0, pow(1.0 - facing, 5.0));
+    fragColour = vec4(toDisplay(lit), alpha);
 }

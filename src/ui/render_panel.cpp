@@ -3,6 +3,8 @@
 #include <QCheckBox>
 #include <QColorDialog>
 #include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
 #include <QPushButton>
 #include <QSlider>
 #include <cmath>
@@ -57,11 +59,22 @@ RenderPanel::RenderPanel(const RenderSettings& initial, QWidget* parent)
 
 QSlider* RenderPanel::addSlider(QFormLayout* form, const QString& label, int min, int max,
                                 int value) {
-    auto* slider = new QSlider(Qt::Horizontal, this);
+    auto* row = new QWidget(this);
+    auto* layout = new QHBoxLayout(row);
+    layout->setContentsMargins(0, 0, 0, 0);
+    auto* slider = new QSlider(Qt::Horizontal, row);
     slider->setRange(min, max);
     slider->setValue(value);
+    auto* readout = new QLabel(row);
+    readout->setMinimumWidth(readout->fontMetrics().horizontalAdvance("-0.00"));
+    readout->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    auto show = [readout](int v) { readout->setText(QString::number(v / 100.0, 'f', 2)); };
+    show(value);
+    connect(slider, &QSlider::valueChanged, readout, show);
     connect(slider, &QSlider::valueChanged, this, &RenderPanel::apply);
-    form->addRow(label, slider);
+    layout->addWidget(slider);
+    layout->addWidget(readout);
+    form->addRow(label, row);
     return slider;
 }
 

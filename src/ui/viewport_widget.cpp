@@ -146,6 +146,9 @@ void ViewportWidget::paintGL() {
         renderer_->render(camera_);
         renderer_->present(defaultFramebufferObject());
     } catch (const std::exception& e) {
+        // Report once: without a renderer the viewport stays empty instead of failing again
+        // on every frame.
+        renderer_.reset();
         emit failed(tr("Drawing the viewport"), userMessage(e));
         return;
     }
