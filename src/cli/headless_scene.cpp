@@ -14,7 +14,7 @@ namespace {
 
 int pixels(const Args& args, const std::string& name, int fallback) {
     const int n = args.integer(name, fallback);
-    if (n < 1 || n > 16384) throw UsageError(name + " must be between 1 and 16384 pixels");
+    if (n < 1 || n > 8192) throw UsageError(name + " must be between 1 and 8192 pixels");
     return n;
 }
 
@@ -34,6 +34,9 @@ std::set<std::string> sceneFlags(std::set<std::string> own) {
 HeadlessScene::HeadlessScene(const std::string& meshPath, const Args& args)
     : renderer_(OffscreenContext::procAddress()) {
     const int width = pixels(args, "--width", 1024), height = pixels(args, "--height", 768);
+    // Every buffer of a frame together takes about 60 bytes per pixel.
+    if (double(width) * height > 4096.0 * 4096.0)
+        throw UsageError("--width x --height may not exceed 4096 x 4096 pixels in all");
     ToothView view = ToothView::Labial;
     try {
         view = parseToothView(args.value("--view").value_or("labial"));

@@ -1,7 +1,8 @@
 #pragma once
 // The scene `render` and `pick` share: a mesh in a standard view, drawn headless through
 // OSMesa with the same renderer and camera the window uses, plus the options both accept:
-//   --width W --height H (pixels, default 1024 x 768)   --view labial|incisal|mesial|distal
+//   --width W --height H (pixels, default 1024 x 768, at most 4096 x 4096 in all)
+//   --view labial|incisal|mesial|distal
 //   --tooth FDI (default 11; sets which side is mesial)  --transparency T (0 … 1)
 //   --points CSV (red spheres)  --polyline CSV (green line; closed when it ends at its start)
 //   --feed-axis (the feed-axis arrow)

@@ -63,6 +63,8 @@ struct Renderer::Impl {
     void drawLines(const Camera& camera, bool hiddenPart);
     void drawTransparentMesh(const Camera& camera);
     void drawFullscreen(const gl::Program& p);
+    void drawPickPass(const Camera& camera, const Eigen::Matrix4f& matrix);
+    void compositeLayers();
 
     Eigen::Matrix4d modelView(const Camera& camera) const {
         Eigen::Matrix4d t = Eigen::Matrix4d::Identity();
@@ -213,6 +215,14 @@ void Renderer::Impl::ensureDisplayTargets(int w, int h) {
     const int wanted =
         settings.antialiasing && maxSamples >= 2 ? std::min(kWantedSamples, maxSamples) : 0;
     if (w == width && h == height && wanted == samples && msFbo) return;
+    GLint maxRenderbuffer = 0, maxTexture = 0;
+    gl.GetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxRenderbuffer);
+    gl.GetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
+    const int limit = std::min(maxRenderbuffer, maxTexture);
+    if (w > limit || h > limit)
+        throw RenderError("an image of " + std::to_string(w) + " x " + std::to_string(h) +
+                          " pixels is larger than this OpenGL context allows (" +
+                          std::to_string(limit) + " per side)");
     deleteTargets(displayFbos, displayTextures, displayRenderbuffers);
     width = w;
     height = h;
@@ -532,7 +542,11 @@ void Renderer::Impl::drawTransparentMesh(const Camera& camera) {
         gl.Enable(GL_DEPTH_TEST);
     }
     stats.lastTransparentLayers = layers;
+    compositeLayers();
+}
 
+// The peeled layers over the opaque scene, into the final image.
+void Renderer::Impl::compositeLayers() {
     gl.BindFramebuffer(GL_FRAMEBUFFER, finalFbo);
     gl.Disable(GL_DEPTH_TEST);
     gl.ActiveTexture(GL_TEXTURE0 + kAccumulatedUnit);
@@ -546,6 +560,27 @@ void Renderer::Impl::drawTransparentMesh(const Camera& camera) {
         gl.BindTexture(GL_TEXTURE_2D, 0);
     }
     gl.ActiveTexture(GL_TEXTURE0);
+}
+
+// The mesh alone, each pixel's face index and float depth; kept until the camera or mesh changes.
+void Renderer::Impl::drawPickPass(const Camera& camera, const Eigen::Matrix4f& matrix) {
+    gl.Viewport(0, 0, pickWidth, pickHeight);
+    gl.Disable(GL_SCISSOR_TEST);
+    gl.Disable(GL_BLEND);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    const GLint noFace[4] = {-1, 0, 0, 0};
+    gl.ClearBufferiv(GL_COLOR, 0, noFace);
+    const float farDepth = 1.0f;
+    gl.ClearBufferfv(GL_DEPTH, 0, &farDepth);
+    drawMesh(pickProgram, camera, false);
+    gl.BindVertexArray(0);
+    gl.UseProgram(0);
+    pickValid = true;
+    pickMatrix = matrix;
+    pickGeneration = meshGeneration;
+    ++stats.pickPassesRendered;
 }
 
 // ---- Renderer --------------------------------------------------------------------------------
@@ -592,10 +627,6 @@ void Renderer::setMesh(const TriangleMesh& m) {
     d.uploadArrow();
     d.uploadRibbon(d.margin, {d.marginPoints}, d.marginClosed);
     d.uploadRibbon(d.burPath, d.burPolylines, false);
-}
-
-bool Renderer::hasMesh() const {
-    return impl_->mesh.count > 0;
 }
 
 void Renderer::setFaceRegions(const std::vector<FaceRegion>& regions) {
@@ -751,25 +782,8 @@ PickResult Renderer::pick(const Camera& camera, double x, double y) {
     d.ensurePickTargets(camera.width(), camera.height());
     const Eigen::Matrix4f matrix = (camera.projectionMatrix() * d.modelView(camera)).cast<float>();
     gl.BindFramebuffer(GL_FRAMEBUFFER, d.pickFbo);
-    if (!d.pickValid || matrix != d.pickMatrix || d.pickGeneration != d.meshGeneration) {
-        gl.Viewport(0, 0, d.pickWidth, d.pickHeight);
-        gl.Disable(GL_SCISSOR_TEST);
-        gl.Disable(GL_BLEND);
-        gl.Enable(GL_DEPTH_TEST);
-        gl.DepthFunc(GL_LESS);
-        gl.DepthMask(GL_TRUE);
-        const GLint noFace[4] = {-1, 0, 0, 0};
-        gl.ClearBufferiv(GL_COLOR, 0, noFace);
-        const float farDepth = 1.0f;
-        gl.ClearBufferfv(GL_DEPTH, 0, &farDepth);
-        d.drawMesh(d.pickProgram, camera, false);
-        gl.BindVertexArray(0);
-        gl.UseProgram(0);
-        d.pickValid = true;
-        d.pickMatrix = matrix;
-        d.pickGeneration = d.meshGeneration;
-        ++d.stats.pickPassesRendered;
-    }
+    if (!d.pickValid || matrix != d.pickMatrix || d.pickGeneration != d.meshGeneration)
+        d.drawPickPass(camera, matrix);
     // GL rows count from the bottom.
     const int row = d.pickHeight - 1 - py;
     float depth = 1.0f;

@@ -109,7 +109,6 @@ class Renderer {
     /// Uploads the mesh once (positions relative to its box centre as float, area-weighted
     /// vertex normals, triangles). Clears the face regions. \pre validateMesh(mesh) passes.
     void setMesh(const TriangleMesh& mesh);
-    bool hasMesh() const;
     /// One region per face, or empty to show the mesh colour everywhere. Uploads one byte per
     /// face. \throw InvalidInputError when the size differs from the face count.
     void setFaceRegions(const std::vector<FaceRegion>& regions);

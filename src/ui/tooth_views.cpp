@@ -58,6 +58,81 @@ double bulge(const std::vector<double>& outline) {
     return sum / filled;
 }
 
+// The crown: vertices within the incisal kCrownHeightMm along the incisal axis (at most 70 %
+// of the mesh's length). Heights are measured from the centroid.
+struct Crown {
+    double top = 0.0, base = 0.0, length = 0.0;  ///< heights, mm
+    double mdMid = 0.0;                          ///< middle of its mesio-distal extent
+    Vec3 centre = Vec3::Zero();
+};
+
+Crown findCrown(const TriangleMesh& mesh, const ToothFrame& frame, const Vec3& incisal) {
+    const Vec3 md = frame.axes.col(1);
+    Crown c;
+    double bottom = std::numeric_limits<double>::infinity();
+    c.top = -bottom;
+    for (const Vec3& p : mesh.positions) {
+        const double t = (p - frame.centroid).dot(incisal);
+        c.top = std::max(c.top, t);
+        bottom = std::min(bottom, t);
+    }
+    c.length = c.top - bottom;
+    c.base = c.top - std::min(kCrownHeightMm, 0.7 * c.length);
+    double mdLo = std::numeric_limits<double>::infinity(), mdHi = -mdLo;
+    Vec3 sum = Vec3::Zero();
+    int count = 0;
+    for (const Vec3& p : mesh.positions) {
+        const Vec3 d = p - frame.centroid;
+        if (d.dot(incisal) < c.base) continue;
+        mdLo = std::min(mdLo, d.dot(md));
+        mdHi = std::max(mdHi, d.dot(md));
+        sum += p;
+        ++count;
+    }
+    c.mdMid = 0.5 * (mdLo + mdHi);
+    c.centre = sum / std::max(count, 1);
+    return c;
+}
+
+// +1 when the crown's outline in the mid-sagittal section bulges more on the +feed side:
+// the section md = mdMid is sampled at kOutlineBins heights by intersecting each crossing
+// triangle's cut segment, on both sides of the feed axis.
+double bulgingSide(const TriangleMesh& mesh, const ToothFrame& frame, const Vec3& incisal,
+                   const Crown& crown) {
+    const Vec3 md = frame.axes.col(1), feed = frame.axes.col(2);
+    const double binLo = crown.base, binHi = crown.top - 0.03 * crown.length;
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> plusSide(kOutlineBins, nan), minusSide(kOutlineBins, nan);
+    for (int f = 0; f < mesh.faceCount(); ++f) {
+        double s[3], t[3], u[3];
+        for (int k = 0; k < 3; ++k) {
+            const Vec3 d = mesh.corner(f, k) - frame.centroid;
+            s[k] = d.dot(md) - crown.mdMid;
+            t[k] = d.dot(incisal);
+            u[k] = d.dot(feed);
+        }
+        double cutT[2], cutU[2];
+        int cuts = 0;
+        for (int k = 0; k < 3 && cuts < 2; ++k) {
+            const int j = (k + 1) % 3;
+            if ((s[k] < 0.0) == (s[j] < 0.0)) continue;
+            const double w = s[k] / (s[k] - s[j]);
+            cutT[cuts] = t[k] + w * (t[j] - t[k]);
+            cutU[cuts] = u[k] + w * (u[j] - u[k]);
+            ++cuts;
+        }
+        if (cuts < 2) continue;
+        for (int b = 0; b < kOutlineBins; ++b) {
+            const double h = binLo + (b + 0.5) * (binHi - binLo) / kOutlineBins;
+            if ((cutT[0] < h) == (cutT[1] < h)) continue;
+            const double v = cutU[0] + (h - cutT[0]) / (cutT[1] - cutT[0]) * (cutU[1] - cutU[0]);
+            if (std::isnan(plusSide[b]) || v > plusSide[b]) plusSide[b] = v;
+            if (std::isnan(minusSide[b]) || -v > minusSide[b]) minusSide[b] = -v;
+        }
+    }
+    return bulge(plusSide) >= bulge(minusSide) ? 1.0 : -1.0;
+}
+
 }  // namespace
 
 ToothView parseToothView(const std::string& name) {
@@ -93,66 +168,9 @@ ToothDirections computeToothDirections(const TriangleMesh& mesh, const ToothFram
     ToothDirections out;
     out.maxillary = quadrant == 1 || quadrant == 2 || quadrant == 5 || quadrant == 6;
     out.incisal = incisalSign(mesh, frame) * frame.axes.col(0);
-    const Vec3 md = frame.axes.col(1), feed = frame.axes.col(2);
-
-    // The crown: vertices within the incisal kCrownHeightMm (at most 70 % of the length).
-    double top = -std::numeric_limits<double>::infinity(), bottom = -top;
-    for (const Vec3& p : mesh.positions) {
-        const double t = (p - frame.centroid).dot(out.incisal);
-        top = std::max(top, t);
-        bottom = std::min(bottom, t);
-    }
-    const double length = top - bottom;
-    const double crownBase = top - std::min(kCrownHeightMm, 0.7 * length);
-    double mdLo = std::numeric_limits<double>::infinity(), mdHi = -mdLo;
-    Vec3 sum = Vec3::Zero();
-    int count = 0;
-    for (const Vec3& p : mesh.positions) {
-        const Vec3 d = p - frame.centroid;
-        if (d.dot(out.incisal) < crownBase) continue;
-        mdLo = std::min(mdLo, d.dot(md));
-        mdHi = std::max(mdHi, d.dot(md));
-        sum += p;
-        ++count;
-    }
-    out.crownCentre = sum / std::max(count, 1);
-
-    // Outline of the mid-sagittal section md = mdMid on each side of the feed axis, sampled at
-    // kOutlineBins heights by intersecting each crossing triangle's cut segment.
-    const double mdMid = 0.5 * (mdLo + mdHi);
-    const double binLo = crownBase, binHi = top - 0.03 * length;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    std::vector<double> plusSide(kOutlineBins, nan), minusSide(kOutlineBins, nan);
-    for (int f = 0; f < mesh.faceCount(); ++f) {
-        double s[3], t[3], u[3];
-        for (int k = 0; k < 3; ++k) {
-            const Vec3 d = mesh.corner(f, k) - frame.centroid;
-            s[k] = d.dot(md) - mdMid;
-            t[k] = d.dot(out.incisal);
-            u[k] = d.dot(feed);
-        }
-        double cutT[2], cutU[2];
-        int cuts = 0;
-        for (int k = 0; k < 3 && cuts < 2; ++k) {
-            const int j = (k + 1) % 3;
-            if ((s[k] < 0.0) == (s[j] < 0.0)) continue;
-            const double w = s[k] / (s[k] - s[j]);
-            cutT[cuts] = t[k] + w * (t[j] - t[k]);
-            cutU[cuts] = u[k] + w * (u[j] - u[k]);
-            ++cuts;
-        }
-        if (cuts < 2) continue;
-        for (int b = 0; b < kOutlineBins; ++b) {
-            const double h = binLo + (b + 0.5) * (binHi - binLo) / kOutlineBins;
-            if ((cutT[0] < h) == (cutT[1] < h)) continue;
-            const double w = (h - cutT[0]) / (cutT[1] - cutT[0]);
-            const double v = cutU[0] + w * (cutU[1] - cutU[0]);
-            if (std::isnan(plusSide[b]) || v > plusSide[b]) plusSide[b] = v;
-            if (std::isnan(minusSide[b]) || -v > minusSide[b]) minusSide[b] = -v;
-        }
-    }
-    out.labial = bulge(plusSide) >= bulge(minusSide) ? feed : Vec3(-feed);
-
+    const Crown crown = findCrown(mesh, frame, out.incisal);
+    out.crownCentre = crown.centre;
+    out.labial = bulgingSide(mesh, frame, out.incisal, crown) * frame.axes.col(2);
     const double side = quadrant % 2 == 1 ? 1.0 : -1.0;
     out.mesial = side * out.labial.cross(out.incisal).normalized();
     out.labialExtent = 0.0;
