@@ -3,6 +3,11 @@
 # under xvfb-run), otherwise its tests skip.
 find_package(nlohmann_json 3 REQUIRED)
 
+# Brute-force reference geometry shared by the render and window tests.
+add_library(vp_ui_test_support STATIC mesh_queries.cpp)
+target_link_libraries(vp_ui_test_support PUBLIC vp_render)
+target_include_directories(vp_ui_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 vp_add_test(test_ui_core
   test_camera.cpp
   test_image.cpp
@@ -11,28 +16,21 @@ vp_add_test(test_ui_core
   test_tooth_views.cpp
 )
 target_link_libraries(test_ui_core PRIVATE vp_render nlohmann_json::nlohmann_json)
-target_include_directories(test_ui_core PRIVATE ${PROJECT_SOURCE_DIR}/src/ui)
 
 vp_add_test(test_ui_render
   image_compare.cpp
-  mesh_queries.cpp
   scenes.cpp
   test_cli_render.cpp
   test_picking.cpp
   test_screenshots.cpp
   test_transparency.cpp
 )
-target_link_libraries(test_ui_render PRIVATE vp_render_osmesa nlohmann_json::nlohmann_json)
+target_link_libraries(test_ui_render PRIVATE vp_render_osmesa vp_ui_test_support
+                                             nlohmann_json::nlohmann_json)
 add_dependencies(test_ui_render veneerprep-cli)
-target_include_directories(test_ui_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-vp_add_test(test_ui_window
-  mesh_queries.cpp
-  test_window.cpp
-)
-target_link_libraries(test_ui_window PRIVATE vp_ui Qt5::Test)
-target_include_directories(test_ui_window PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-                                                  ${PROJECT_SOURCE_DIR}/src/ui)
+vp_add_test(test_ui_window test_window.cpp)
+target_link_libraries(test_ui_window PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 target_compile_definitions(test_ui_window PRIVATE VP_WINDOW="$<TARGET_FILE:veneerprep>")
 add_dependencies(test_ui_window veneerprep)

@@ -16,11 +16,11 @@
 #include <fstream>
 #include <memory>
 
-#include "main_window.h"
-#include "margin_points.h"
 #include "mesh_queries.h"
 #include "ui/image.h"
-#include "viewport_widget.h"
+#include "ui/main_window.h"
+#include "ui/margin_points.h"
+#include "ui/viewport_widget.h"
 
 namespace vp::test {
 
