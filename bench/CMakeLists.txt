@@ -27,5 +27,5 @@ vp_add_bench(trajectory_plan_bench trajectory_plan_bench.cpp)
 target_include_directories(trajectory_plan_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/trajectory)
 target_link_libraries(trajectory_plan_bench PRIVATE vp_trajectory)
 # Viewport frames per second, headless (OSMesa); the peer re-uploads the mesh every frame.
-vp_add_bench(bench_render_fps render_fps.cpp)
-target_link_libraries(bench_render_fps PRIVATE vp_render_osmesa)
+vp_add_bench(render_fps_bench render_fps_bench.cpp)
+target_link_libraries(render_fps_bench PRIVATE vp_render_osmesa)

@@ -11,7 +11,6 @@ add_executable(veneerprep-cli
   segment_command.cpp
   headless_scene.cpp
   pick_command.cpp
-  points_csv.cpp
   render_command.cpp
 )
 target_link_libraries(veneerprep-cli PRIVATE vp_mesh nlohmann_json::nlohmann_json)

@@ -2,10 +2,10 @@
 
 #include <vector>
 
+#include "design/margin_points.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 #include "mesh/tooth_frame.h"
-#include "points_csv.h"
 #include "ui/tooth_views.h"
 
 namespace vp::cli {
@@ -63,20 +63,22 @@ HeadlessScene::HeadlessScene(const std::string& meshPath, const Args& args)
     if (!labels.empty()) {
         std::vector<FaceRegion> regions(labels.size());
         for (size_t f = 0; f < labels.size(); ++f) {
-            if (labels[f] < 0 || labels[f] > 2)
+            if (labels[f] != 0 && labels[f] != 1)
                 throw InvalidInputError(meshPath + ": face " + std::to_string(f) + " has label " +
                                         std::to_string(labels[f]) +
-                                        " (expected 0 none, 1 preparation, 2 non-preparation)");
-            regions[f] = static_cast<FaceRegion>(labels[f]);
+                                        " (expected 1 preparation area or 0 other, as segment "
+                                        "writes them)");
+            regions[f] = labels[f] == 1 ? FaceRegion::Preparation : FaceRegion::NonPreparation;
         }
         renderer_.setFaceRegions(regions);
     }
-    if (const auto path = args.value("--points")) renderer_.setPickedPoints(readPointsCsv(*path));
+    if (const auto path = args.value("--points"))
+        renderer_.setPickedPoints(readMarginPoints(*path));
     if (const auto path = args.value("--polyline")) {
-        std::vector<Vec3> line = readPointsCsv(*path);
-        const bool closed = line.size() > 2 && line.front() == line.back();
-        if (closed) line.pop_back();
-        renderer_.setMarginLine(line, closed);
+        // The margin is a closed loop (SPEC.md §6), written without repeating its start.
+        std::vector<Vec3> line = readMarginPoints(*path);
+        if (line.size() > 2 && line.front() == line.back()) line.pop_back();
+        renderer_.setMarginLine(line, true);
     }
     if (args.flag("--feed-axis")) renderer_.setFeedAxis(feedAxisArrow(directions));
     RenderSettings settings = renderer_.settings();

@@ -4,9 +4,11 @@
 //   --width W --height H (pixels, default 1024 x 768, at most 4096 x 4096 in all)
 //   --view labial|incisal|mesial|distal
 //   --tooth FDI (default 11; sets which side is mesial)  --transparency T (0 … 1)
-//   --points CSV (red spheres)  --polyline CSV (green line; closed when it ends at its start)
+//   --points CSV (red spheres)  --polyline CSV (the margin: a green closed line, e.g. from
+//   `segment --margin-out`)
 //   --feed-axis (the feed-axis arrow)
-// A PLY mesh's per-face `label` (0 none, 1 preparation, 2 non-preparation) colours the regions.
+// CSV files are read as margin points (design/margin_points.h). A PLY mesh's per-face `label`,
+// as `segment -o` writes it (1 preparation area, 0 other), colours the regions.
 
 #include <set>
 #include <string>

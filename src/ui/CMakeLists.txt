@@ -42,7 +42,7 @@ target_link_libraries(vp_render_osmesa PUBLIC vp_render PRIVATE PkgConfig::OSMES
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
 add_library(vp_ui STATIC
   main_window.cpp
-  margin_points.cpp
+  margin_points_model.cpp
   render_panel.cpp
   user_messages.cpp
   viewport_widget.cpp

@@ -19,7 +19,7 @@
 #include <iostream>
 #include <memory>
 
-#include "margin_points.h"
+#include "margin_points_model.h"
 #include "mesh/mesh_io.h"
 #include "render_panel.h"
 #include "user_messages.h"
@@ -37,7 +37,7 @@ bool isScanFile(const QString& path) {
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-    points_ = new MarginPoints(this);
+    points_ = new MarginPointsModel(this);
     viewport_ = new ViewportWidget(points_, this);
     setCentralWidget(viewport_);
     panel_ = new RenderPanel(viewport_->settings(), this);
@@ -49,7 +49,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(panel_, &RenderPanel::settingsChanged, viewport_, &ViewportWidget::setSettings);
     connect(panel_, &RenderPanel::feedAxisToggled, viewport_, &ViewportWidget::setFeedAxisVisible);
     connect(viewport_, &ViewportWidget::failed, this, &MainWindow::reportMessage);
-    connect(points_, &MarginPoints::changed, this, &MainWindow::updateStatus);
+    connect(points_, &MarginPointsModel::changed, this, &MainWindow::updateStatus);
     createActions();
     setAcceptDrops(true);
     setWindowTitle(tr("VeneerPrep"));
@@ -80,7 +80,7 @@ void MainWindow::createActions() {
     edit->addAction(redo);
     edit->addSeparator();
     QAction* remove =
-        edit->addAction(tr("&Delete margin point"), points_, &MarginPoints::removeSelected);
+        edit->addAction(tr("&Delete margin point"), points_, &MarginPointsModel::removeSelected);
     remove->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
     remove->setShortcutContext(Qt::WindowShortcut);
     addAction(remove);

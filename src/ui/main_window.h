@@ -10,7 +10,7 @@ class QComboBox;
 
 namespace vp {
 
-class MarginPoints;
+class MarginPointsModel;
 class RenderPanel;
 class ViewportWidget;
 
@@ -26,7 +26,7 @@ class MainWindow : public QMainWindow {
     bool setTooth(int fdiTooth);
 
     ViewportWidget* viewport() const { return viewport_; }
-    MarginPoints* marginPoints() const { return points_; }
+    MarginPointsModel* marginPoints() const { return points_; }
     /// The last error shown to the user, empty when there was none.
     const QString& lastError() const { return lastError_; }
 
@@ -44,7 +44,7 @@ class MainWindow : public QMainWindow {
     void reportMessage(const QString& action, const QString& message);
     void updateStatus();
 
-    MarginPoints* points_;
+    MarginPointsModel* points_;
     ViewportWidget* viewport_;
     RenderPanel* panel_;
     QComboBox* tooth_ = nullptr;

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "margin_picking.h"
-#include "margin_points.h"
+#include "margin_points_model.h"
 #include "mesh/tooth_frame.h"
 #include "user_messages.h"
 
@@ -21,11 +21,11 @@ constexpr double kInsertPixels = 8.0;     // ... this close to the margin insert
 
 }  // namespace
 
-ViewportWidget::ViewportWidget(MarginPoints* points, QWidget* parent)
+ViewportWidget::ViewportWidget(MarginPointsModel* points, QWidget* parent)
     : QOpenGLWidget(parent), points_(points) {
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
-    connect(points_, &MarginPoints::changed, this, &ViewportWidget::updateOverlays);
+    connect(points_, &MarginPointsModel::changed, this, &ViewportWidget::updateOverlays);
 }
 
 ViewportWidget::~ViewportWidget() {

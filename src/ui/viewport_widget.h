@@ -20,13 +20,13 @@
 
 namespace vp {
 
-class MarginPoints;
+class MarginPointsModel;
 
 class ViewportWidget : public QOpenGLWidget {
     Q_OBJECT
 
   public:
-    ViewportWidget(MarginPoints* points, QWidget* parent = nullptr);
+    ViewportWidget(MarginPointsModel* points, QWidget* parent = nullptr);
     ~ViewportWidget() override;
 
     /// Shows a new scan in the labial view. \throw InvalidInputError on a bad FDI number.
@@ -71,7 +71,7 @@ class ViewportWidget : public QOpenGLWidget {
     Eigen::Vector2d devicePosition(const QPointF& p) const;
     void releaseRenderer();
 
-    MarginPoints* points_;
+    MarginPointsModel* points_;
     std::unique_ptr<Renderer> renderer_;
     std::shared_ptr<const TriangleMesh> mesh_;
     bool meshUploaded_ = false;

@@ -25,7 +25,7 @@ ImageDifference compareImages(const RgbaImage& a, const RgbaImage& b) {
 }
 
 ::testing::AssertionResult matchesReference(const RgbaImage& image, const std::string& name) {
-    const std::string reference = std::string(VP_TEST_DIR) + "/reference/" + name + ".png";
+    const std::string reference = std::string(VP_TEST_DIR) + "/ui/reference/" + name + ".png";
     if (std::getenv("VP_UPDATE_REFERENCES")) {
         writePng(reference, image);
         return ::testing::AssertionSuccess() << "updated " << reference;

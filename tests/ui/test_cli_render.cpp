@@ -68,8 +68,7 @@ TEST(CliRender, DrawsPointsAndPolylineFromCsv) {
     for (int i = 0; i < mesh.vertexCount(); ++i)
         if (mesh.positions[i].y() < mesh.positions[front].y()) front = i;
     const Vec3 p = mesh.positions[front];
-    std::ofstream(points) << "# margin points\nx,y,z\n"
-                          << p.x() << "," << p.y() << "," << p.z() << "\n";
+    std::ofstream(points) << "x,y,z\n" << p.x() << "," << p.y() << "," << p.z() << "\n";
     const CliRun r = cli("render " + scan() + " -o " + out + " --points " + points +
                          " --polyline " + points + " --feed-axis --width 400 --height 300");
     ASSERT_EQ(r.status, 0) << r.out;
@@ -80,6 +79,33 @@ TEST(CliRender, DrawsPointsAndPolylineFromCsv) {
     EXPECT_GT(red, 10);
     std::filesystem::remove(out);
     std::filesystem::remove(points);
+}
+
+// The labels `segment` writes (1 preparation area, 0 other) show blue and yellow, and the
+// margin it traces shows green.
+TEST(CliRender, ShowsTheRegionsAndMarginOfASegmentedScan) {
+    const std::string regions = temp("vp_cli_regions.ply"), line = temp("vp_cli_line.csv"),
+                      out = temp("vp_cli_regions.png");
+    const std::string margin =
+        std::string(VP_DATA_DIR) + "/incisor_cbct_openfulljaw_p26_fdi11.margin.csv";
+    CliRun r = cli("segment " + scan() + " --margin " + margin + " -o " + regions +
+                   " --margin-out " + line);
+    ASSERT_EQ(r.status, 0) << r.out;
+    r = cli("render " + regions + " -o " + out + " --polyline " + line +
+            " --width 400 --height 300");
+    ASSERT_EQ(r.status, 0) << r.out;
+    const RgbaImage image = readPng(out);
+    int blue = 0, yellow = 0, green = 0;
+    for (size_t i = 0; i < image.pixels.size(); i += 4) {
+        const int red = image.pixels[i], g = image.pixels[i + 1], b = image.pixels[i + 2];
+        blue += b > red + 40 && b > g;
+        yellow += red > b + 40 && g > b + 30;
+        green += g > red + 50 && g > b + 50;
+    }
+    EXPECT_GT(blue, 1000);
+    EXPECT_GT(yellow, 3000);
+    EXPECT_GT(green, 100);
+    for (const std::string& f : {regions, line, out}) std::filesystem::remove(f);
 }
 
 TEST(CliPick, JsonPointLiesOnTheScanAndBackgroundMisses) {

@@ -191,7 +191,8 @@ namespace vp::test {
 TEST_F(GlTest, ReferenceComparisonDetectsAChangedPicture) {
     const Framed f =
         frame(renderer(), dataPath("incisor_cbct_openfulljaw_p26_fdi11.stl"), ToothView::Mesial);
-    const RgbaImage reference = readPng(std::string(VP_TEST_DIR) + "/reference/fdi11_mesial.png");
+    const RgbaImage reference =
+        readPng(std::string(VP_TEST_DIR) + "/ui/reference/fdi11_mesial.png");
     EXPECT_LE(compareImages(draw(renderer(), f.camera), reference).differingShare, kDifferingShare);
     RenderSettings s;
     s.lightPosition.x() = -s.lightPosition.x();

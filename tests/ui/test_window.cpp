@@ -19,7 +19,7 @@
 #include "mesh_queries.h"
 #include "ui/image.h"
 #include "ui/main_window.h"
-#include "ui/margin_points.h"
+#include "ui/margin_points_model.h"
 #include "ui/viewport_widget.h"
 
 namespace vp::test {
@@ -68,7 +68,7 @@ class WindowTest : public ::testing::Test {
     void TearDown() override { window_.reset(); }
 
     ViewportWidget* viewport() const { return window_->viewport(); }
-    MarginPoints* points() const { return window_->marginPoints(); }
+    MarginPointsModel* points() const { return window_->marginPoints(); }
 
     // Widget positions over the scan: projections of vertices the camera sees directly,
     // spread over the tooth; `count` of them, each at least `spacing` pixels from the others.

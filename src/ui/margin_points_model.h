@@ -10,11 +10,11 @@
 
 namespace vp {
 
-class MarginPoints : public QObject {
+class MarginPointsModel : public QObject {
     Q_OBJECT
 
   public:
-    explicit MarginPoints(QObject* parent = nullptr);
+    explicit MarginPointsModel(QObject* parent = nullptr);
 
     const std::vector<Vec3>& points() const { return points_; }
     QUndoStack* undoStack() { return &undoStack_; }

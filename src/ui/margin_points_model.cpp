@@ -1,4 +1,4 @@
-#include "margin_points.h"
+#include "margin_points_model.h"
 
 #include <QUndoCommand>
 #include <cassert>
@@ -10,7 +10,7 @@ class MarginEdit : public QUndoCommand {
   public:
     enum class Kind { Insert, Remove, Move };
 
-    MarginEdit(MarginPoints& points, Kind kind, int index, const Vec3& from, const Vec3& to)
+    MarginEdit(MarginPointsModel& points, Kind kind, int index, const Vec3& from, const Vec3& to)
         : points_(points), kind_(kind), index_(index), from_(from), to_(to) {
         const int n = index + 1;
         setText(kind == Kind::Insert   ? QObject::tr("add margin point %1").arg(n)
@@ -47,66 +47,66 @@ class MarginEdit : public QUndoCommand {
     }
 
   private:
-    MarginPoints& points_;
+    MarginPointsModel& points_;
     Kind kind_;
     int index_;
     Vec3 from_, to_;
 };
 
-MarginPoints::MarginPoints(QObject* parent) : QObject(parent) {}
+MarginPointsModel::MarginPointsModel(QObject* parent) : QObject(parent) {}
 
-void MarginPoints::setSelected(int index) {
+void MarginPointsModel::setSelected(int index) {
     if (index == selected_) return;
     selected_ = index;
     emit changed();
 }
 
-void MarginPoints::insert(int index, const Vec3& p) {
+void MarginPointsModel::insert(int index, const Vec3& p) {
     assert(index >= 0 && index <= static_cast<int>(points_.size()));
     undoStack_.push(new MarginEdit(*this, MarginEdit::Kind::Insert, index, p, p));
 }
 
-void MarginPoints::move(int index, const Vec3& from, const Vec3& to) {
+void MarginPointsModel::move(int index, const Vec3& from, const Vec3& to) {
     assert(index >= 0 && index < static_cast<int>(points_.size()));
     undoStack_.push(new MarginEdit(*this, MarginEdit::Kind::Move, index, from, to));
 }
 
-void MarginPoints::remove(int index) {
+void MarginPointsModel::remove(int index) {
     assert(index >= 0 && index < static_cast<int>(points_.size()));
     undoStack_.push(
         new MarginEdit(*this, MarginEdit::Kind::Remove, index, points_[index], points_[index]));
 }
 
-void MarginPoints::removeSelected() {
+void MarginPointsModel::removeSelected() {
     if (selected_ >= 0) remove(selected_);
 }
 
-void MarginPoints::preview(int index, const Vec3& p) {
+void MarginPointsModel::preview(int index, const Vec3& p) {
     assert(index >= 0 && index < static_cast<int>(points_.size()));
     points_[index] = p;
     emit changed();
 }
 
-void MarginPoints::reset() {
+void MarginPointsModel::reset() {
     undoStack_.clear();
     points_.clear();
     selected_ = -1;
     emit changed();
 }
 
-void MarginPoints::set(int index, const Vec3& p) {
+void MarginPointsModel::set(int index, const Vec3& p) {
     points_[index] = p;
     selected_ = index;
     emit changed();
 }
 
-void MarginPoints::insertAt(int index, const Vec3& p) {
+void MarginPointsModel::insertAt(int index, const Vec3& p) {
     points_.insert(points_.begin() + index, p);
     selected_ = index;
     emit changed();
 }
 
-void MarginPoints::eraseAt(int index) {
+void MarginPointsModel::eraseAt(int index) {
     points_.erase(points_.begin() + index);
     selected_ = -1;
     emit changed();

@@ -3,7 +3,7 @@
 // (depth peeling) and picking; and, as the peer, the same opaque frames when the mesh is
 // uploaded again every frame instead of once.
 //
-// usage: bench_render_fps [MESH] [FRAMES]
+// usage: render_fps_bench [MESH] [FRAMES]
 // MESH defaults to $VENEERPREP_SHARED_DATA_DIR/incisor_dense456k_fdi11.stl.
 //
 // Each figure is the median of three batches. Wall time depends on what else the machine
@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
                     pickCached.cpuMs);
         return 0;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "bench_render_fps: %s\n", e.what());
+        std::fprintf(stderr, "render_fps_bench: %s\n", e.what());
         return 1;
     }
 }
