@@ -63,12 +63,10 @@ HeadlessScene::HeadlessScene(const std::string& meshPath, const Args& args)
     if (!labels.empty()) {
         std::vector<FaceRegion> regions(labels.size());
         for (size_t f = 0; f < labels.size(); ++f) {
-            if (labels[f] != 0 && labels[f] != 1)
-                throw InvalidInputError(meshPath + ": face " + std::to_string(f) + " has label " +
-                                        std::to_string(labels[f]) +
-                                        " (expected 1 preparation area or 0 other, as segment "
-                                        "writes them)");
-            regions[f] = labels[f] == 1 ? FaceRegion::Preparation : FaceRegion::NonPreparation;
+            if (labels[f] < 0)
+                throw InvalidInputError(meshPath + ": face " + std::to_string(f) +
+                                        " has the negative label " + std::to_string(labels[f]));
+            regions[f] = labels[f] > 0 ? FaceRegion::Preparation : FaceRegion::NonPreparation;
         }
         renderer_.setFaceRegions(regions);
     }

@@ -7,8 +7,9 @@
 //   --points CSV (red spheres)  --polyline CSV (the margin: a green closed line, e.g. from
 //   `segment --margin-out`)
 //   --feed-axis (the feed-axis arrow)
-// CSV files are read as margin points (design/margin_points.h). A PLY mesh's per-face `label`,
-// as `segment -o` writes it (1 preparation area, 0 other), colours the regions.
+// CSV files are read as margin points (design/margin_points.h). A PLY mesh's per-face `label`
+// colours the regions: 0 the non-preparation area (yellow), any positive label the preparation
+// area (blue): `segment -o` writes 1 for it, `prepare -o` 1 to 3 for its parts.
 
 #include <set>
 #include <string>

@@ -108,6 +108,33 @@ TEST(CliRender, ShowsTheRegionsAndMarginOfASegmentedScan) {
     for (const std::string& f : {regions, line, out}) std::filesystem::remove(f);
 }
 
+// Labels 1–3 (the parts of a prepared window, as `prepare -o` writes them) are all the
+// preparation area; a negative label is refused, naming the face.
+TEST(CliRender, PositiveLabelsArePreparationAndNegativeOnesAreRefused) {
+    const TriangleMesh mesh = readMesh(scan());
+    std::vector<int> labels(mesh.faceCount(), 0);
+    for (int f = 0; f < mesh.faceCount(); ++f)
+        if (mesh.corner(f, 0).y() < 2.0) labels[f] = 1 + f % 3;  // the labial side (−y)
+    const std::string ply = temp("vp_cli_parts.ply"), out = temp("vp_cli_parts.png");
+    writePly(ply, mesh, &labels);
+    CliRun r = cli("render " + ply + " -o " + out + " --width 320 --height 240");
+    ASSERT_EQ(r.status, 0) << r.out;
+    const RgbaImage image = readPng(out);
+    int blue = 0;
+    for (size_t i = 0; i < image.pixels.size(); i += 4)
+        blue +=
+            image.pixels[i + 2] > image.pixels[i] + 40 && image.pixels[i + 2] > image.pixels[i + 1];
+    EXPECT_GT(blue, 2000);
+    labels[7] = -1;
+    writePly(ply, mesh, &labels);
+    std::filesystem::remove(out);
+    r = cli("render " + ply + " -o " + out);
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.out.find("face 7 has the negative label -1"), std::string::npos) << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    std::filesystem::remove(ply);
+}
+
 TEST(CliPick, JsonPointLiesOnTheScanAndBackgroundMisses) {
     const CliRun hit = cli("pick " + scan() + " --pixel 512,400 --json");
     ASSERT_EQ(hit.status, 0) << hit.out;
