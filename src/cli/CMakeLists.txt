@@ -6,6 +6,7 @@ add_executable(veneerprep-cli
   features_command.cpp
   info_command.cpp
   main.cpp
+  plan_command.cpp
   prepare_command.cpp
   robot_command.cpp
   segment_command.cpp

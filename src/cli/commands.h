@@ -12,6 +12,7 @@ using CommandArgs = std::vector<std::string>;
 int runInfo(const CommandArgs& args);
 int runAccuracy(const CommandArgs& args);
 int runFeatures(const CommandArgs& args);
+int runPlan(const CommandArgs& args);
 int runRobot(const CommandArgs& args);
 int runSegment(const CommandArgs& args);
 int runPrepare(const CommandArgs& args);

@@ -25,6 +25,11 @@ const Command kCommands[] = {
      vp::cli::runAccuracy},
     {"features", "features PREP_LAYER.ply -o FEATURES.csv [--cervical X,Y,Z] [--json]",
      vp::cli::runFeatures},
+    {"plan",
+     "plan MESH --margin POINTS.csv [--layers D1,D2,...] [--margin-type shoulder|chamfer] "
+     "[--bur-diameter MM] [--scallop MM] [--calibration CAL.json] [--neighbour MESH2] "
+     "-o TRAJ.json [--json]",
+     vp::cli::runPlan},
     {"robot",
      "robot ports [--json] | pose --port DEV [--json] | simulate [--time-scale S] [--seconds N]"
      " [faults] | send TRAJ.json (--port DEV | --simulate) [--layer N] [--json]",

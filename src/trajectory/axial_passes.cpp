@@ -138,17 +138,18 @@ AxialPasses planAxialPasses(const SurfaceFit& fit, const TriangleMesh& mesh,
             for (int k = 0; k <= 8; ++k) {
                 const double u = std::clamp(x[i] + (x[i + 1] - x[i]) * k / 8, 0.0, 1.0);
                 maxSpeedV = std::max(maxSpeedV, centre.dv(u, v).norm());
-                minCurvature = std::min(minCurvature, centre.curvatureV(u, v));
+                // Curvature inside the area only: the fit's border is the least certain.
+                if (k > 0 && k < 8) minCurvature = std::min(minCurvature, centre.curvatureV(u, v));
             }
     }
     if (!(maxSpeedV > 0.0)) throw InvalidInputError("axial passes: the axial area is empty");
-    if (R * minCurvature <= -1.0)
-        throw InvalidInputError("axial passes: the axial area is more concave (radius " +
-                                std::to_string(-1.0 / minCurvature) + " mm) than the bur (" +
-                                std::to_string(R) + " mm)");
+    // Where the floor is concave across the passes the same centre spacing leaves a higher
+    // cusp: h = s² / (8 R (1 + R κ)). A groove tighter than the ball (1 + R κ ≤ 0, a chamfer
+    // ramp of exactly the bur's radius where the fit bends a little more) cannot be reached
+    // deeper by closer passes, so the reduction stops at half the flat stepover.
     AxialPasses result;
-    result.allowedStepoverMm =
-        stepoverForScallop(R, o.scallopMm) * std::sqrt(std::min(1.0, 1.0 + R * minCurvature));
+    result.allowedStepoverMm = stepoverForScallop(R, o.scallopMm) *
+                               std::sqrt(std::clamp(1.0 + R * minCurvature, 0.25, 1.0));
     const int count =
         std::max(1, static_cast<int>(std::ceil((v1 - v0) * maxSpeedV / result.allowedStepoverMm)));
     const double dv = (v1 - v0) / count;

@@ -26,15 +26,14 @@ struct AxialPasses {
 
 /// Plans the passes. The stepover between ball-centre curves is at most
 /// stepoverForScallop(R, h) (the flat-floor relation h = R − sqrt(R² − s²/4)), reduced by
-/// sqrt(1 + R κ) where the area is concave across the passes (normal curvature κ < 0), where
-/// the same centre spacing leaves a higher cusp. Passes are placed half a stepover inside the
+/// sqrt(1 + R κ), down to half, where the area is concave across the passes (normal curvature
+/// κ < 0), where the same centre spacing leaves a higher cusp. Passes are placed half a stepover inside the
 /// area's extreme v; each spans the area's chords across its strip of one stepover and a
 /// quarter stepover more at both ends; every centre is placed on the floor with
 /// placeBallOnFloor.
 /// \pre `fit` was made from the vertices of `areaFaces` of `mesh`; `floor` is the preparation
 /// floor (axial area and finishing-line band).
-/// \throw InvalidInputError when options are not positive, or the area is more concave than
-/// the ball (R κ ≤ −1: the ball cannot reach its bottom).
+/// \throw InvalidInputError when options are not positive or the area is empty.
 AxialPasses planAxialPasses(const SurfaceFit& fit, const TriangleMesh& mesh,
                             const std::vector<int>& areaFaces, const SurfaceDistance& floor,
                             const AxialPassOptions& options);

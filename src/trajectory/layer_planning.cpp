@@ -158,10 +158,16 @@ std::vector<PathPass> assemblePasses(const TriangleMesh& layer, const MarginPass
     const Vec3 last = passes.back().points.back();
     add(PassKind::Retract, straightMove(last, above(last), spacing));
     // Cutting passes keep the ball within half the gouge tolerance of the floor between
-    // their points too.
-    for (PathPass& pass : passes)
-        if (pass.kind == PassKind::Margin || pass.kind == PassKind::Axial)
-            pass.points = followFloor(s.floor, pass.points, s.R, 0.5 * o.gougeToleranceMm);
+    // their points too, and from the previous pass's last point when they follow it on the
+    // floor.
+    for (size_t i = 0; i < passes.size(); ++i) {
+        std::vector<Vec3>& points = passes[i].points;
+        if (passes[i].kind != PassKind::Margin && passes[i].kind != PassKind::Axial) continue;
+        const bool linked = i > 0 && passes[i - 1].kind == PassKind::Axial;
+        if (linked) points.insert(points.begin(), passes[i - 1].points.back());
+        points = followFloor(s.floor, points, s.R, 0.5 * o.gougeToleranceMm);
+        if (linked) points.erase(points.begin());
+    }
     return passes;
 }
 

@@ -1,0 +1,153 @@
+// veneerprep-cli plan MESH --margin POINTS.csv [--layers D1,D2,…] [--margin-type shoulder|chamfer]
+//   [--bur-diameter MM] [--scallop MM] [--calibration CAL.json] [--neighbour MESH2]
+//   -o TRAJ.json [--json]
+//
+// The preparation layers of the tooth (as `prepare` makes them, SPEC.md §8–11), the checked
+// bur path of each (SPEC.md §12–13) and, with a calibration, the path in the robot's frame,
+// every point checked against the Magician's workspace (SPEC.md §14). Writes TRAJ.json.
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "args.h"
+#include "commands.h"
+#include "design/margin_points.h"
+#include "design/preparation.h"
+#include "design/segmentation.h"
+#include "design/tooth_surface.h"
+#include "mesh/mesh_io.h"
+#include "mesh/region_labels.h"
+#include "robot/kinematics.h"
+#include "trajectory/calibration.h"
+#include "trajectory/tool_path_planning.h"
+#include "trajectory/trajectory_io.h"
+
+namespace vp::cli {
+
+namespace {
+
+// The preparation writes the planner's region labels.
+static_assert(static_cast<int>(PreparationRegion::Untouched) == toInt(RegionLabel::Untouched));
+static_assert(static_cast<int>(PreparationRegion::Axial) == toInt(RegionLabel::AxialArea));
+static_assert(static_cast<int>(PreparationRegion::FinishingLine) ==
+              toInt(RegionLabel::FinishingLineBand));
+static_assert(static_cast<int>(PreparationRegion::MarginWall) == toInt(RegionLabel::MarginWall));
+
+nlohmann::json numberOrNull(double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+// The Magician's inverse kinematics and joint limits (reference §5) at the point.
+std::string magicianReach(const Vec3& p) {
+    const robot::Reach reach = robot::checkReach({p.x(), p.y(), p.z(), 0.0});
+    return reach.ok() ? std::string() : reach.reason();
+}
+
+nlohmann::json layerJson(const LayerPath& layer) {
+    const LayerPathReport& r = layer.report;
+    return {{"depth_mm", layer.depthMm},
+            {"passes", layer.passes.size()},
+            {"points", pointCount(layer)},
+            {"path_length_mm", pathLength(layer)},
+            {"estimated_seconds", estimatedSeconds(layer)},
+            {"min_clearance_mm", numberOrNull(r.minClearanceMm)},
+            {"max_fit_error_mm", r.maxFitErrorMm},
+            {"rms_fit_error_mm", r.rmsFitErrorMm},
+            {"control_points", {r.controlPointsU, r.controlPointsV}},
+            {"stepover_mm", r.stepoverMm},
+            {"max_gouge_mm", std::max(0.0, r.maxGougeMm)},
+            {"max_overcut_mm", r.maxOvercutMm},
+            {"margin_overcut_mm", r.marginOvercutMm},
+            {"margin_max_deviation_mm", r.marginMaxDeviationMm},
+            {"uncovered_vertices", r.uncoveredVertices}};
+}
+
+}  // namespace
+
+int runPlan(const CommandArgs& argv) {
+    const Args args(argv,
+                    {"--margin", "--layers", "--margin-type", "--bur-diameter", "--scallop",
+                     "--calibration", "--neighbour", "-o"},
+                    {"--json"});
+    const std::string meshPath = args.positional(0, "MESH");
+    if (args.positionals().size() > 1)
+        throw UsageError("unexpected argument '" + args.positionals()[1] + "'");
+    const std::string marginPath = args.required("--margin");
+    const std::string output = args.required("-o");
+    const std::vector<double> depths = args.value("--layers")
+                                           ? parseNumberList(*args.value("--layers"), "--layers")
+                                           : kStudyLayersMm;
+    PlanOptions plan;
+    plan.bur.diameterMm = args.number("--bur-diameter", plan.bur.diameterMm);
+    plan.scallopMm = args.number("--scallop", plan.scallopMm);
+    if (!(plan.bur.diameterMm > 0.0)) throw UsageError("--bur-diameter must be positive");
+    if (!(plan.scallopMm > 0.0 && plan.scallopMm < plan.bur.radius()))
+        throw UsageError("--scallop must be positive and below the bur radius");
+    PreparationOptions preparation;
+    preparation.burRadiusMm = plan.bur.radius();
+    const std::string type = args.value("--margin-type").value_or("shoulder");
+    if (type == "chamfer")
+        preparation.marginProfile = MarginProfile::Chamfer;
+    else if (type != "shoulder")
+        throw UsageError("--margin-type must be shoulder or chamfer, not '" + type + "'");
+
+    const auto start = std::chrono::steady_clock::now();
+    const TriangleMesh original = readMesh(meshPath);
+    const SegmentedTooth tooth = segmentTooth(ToothSurface(original), readMarginPoints(marginPath));
+    const std::vector<PreparationLayer> layers = prepareLayers(tooth, depths, preparation);
+    std::optional<TriangleMesh> neighbour;
+    if (const auto path = args.value("--neighbour")) neighbour = readMesh(*path);
+    std::optional<Registration> calibration;
+    if (const auto path = args.value("--calibration"))
+        calibration = registerRigid(readCalibration(*path));
+
+    std::vector<LabelledLayer> labelled;
+    for (const PreparationLayer& layer : layers)
+        labelled.push_back({layer.depthMm, &layer.mesh, &layer.regions});
+    const ToolPath path = planToolPath(
+        labelled, plan, neighbour ? &*neighbour : nullptr,
+        calibration ? std::optional<RigidTransform>(calibration->modelToRobot) : std::nullopt,
+        magicianReach);
+    writeTrajectory(output, path, pathEnvelope(path));
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    if (args.flag("--json")) {
+        nlohmann::json j;
+        j["frame"] = path.robotFrame ? "robot" : "model";
+        j["layers"] = nlohmann::json::array();
+        for (const LayerPath& layer : path.layers) j["layers"].push_back(layerJson(layer));
+        if (calibration)
+            j["calibration"] = {{"rms_mm", calibration->rmsMm},
+                                {"residuals_mm", calibration->residualsMm}};
+        j["seconds"] = seconds;
+        std::cout << j.dump() << "\n";
+        return 0;
+    }
+    std::cout << std::fixed << std::setprecision(4);
+    if (calibration)
+        std::cout << "calibration RMS " << calibration->rmsMm << " mm over "
+                  << calibration->residualsMm.size() << " points\n";
+    for (const LayerPath& layer : path.layers) {
+        const LayerPathReport& r = layer.report;
+        std::cout << "layer " << layer.depthMm << " mm  " << layer.passes.size() << " passes  "
+                  << pointCount(layer) << " points  " << std::setprecision(1) << pathLength(layer)
+                  << " mm  " << estimatedSeconds(layer) << " s" << std::setprecision(4)
+                  << "\n  surface fit max " << r.maxFitErrorMm << " mm (" << r.controlPointsU
+                  << " x " << r.controlPointsV << ")  gouge " << std::max(0.0, r.maxGougeMm)
+                  << " mm  overcut " << r.maxOvercutMm << " mm  margin deviation "
+                  << r.marginMaxDeviationMm << " mm";
+        if (std::isfinite(r.minClearanceMm))
+            std::cout << "  neighbour clearance " << r.minClearanceMm << " mm";
+        std::cout << "\n";
+    }
+    std::cout << "wrote " << output << " (" << (path.robotFrame ? "robot" : "model")
+              << " frame)  seconds " << std::setprecision(2) << seconds << "\n";
+    return 0;
+}
+
+}  // namespace vp::cli
