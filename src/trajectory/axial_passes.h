@@ -27,8 +27,8 @@ struct AxialPasses {
 /// Plans the passes. The stepover between ball-centre curves is at most
 /// stepoverForScallop(R, h) (the flat-floor relation h = R − sqrt(R² − s²/4)), reduced by
 /// sqrt(1 + R κ), down to half, where the area is concave across the passes (normal curvature
-/// κ < 0), where the same centre spacing leaves a higher cusp. Passes are placed half a stepover inside the
-/// area's extreme v; each spans the area's chords across its strip of one stepover and a
+/// κ < 0), where the same centre spacing leaves a higher cusp. Passes are placed half a stepover
+/// inside the area's extreme v; each spans the area's chords across its strip of one stepover and a
 /// quarter stepover more at both ends; every centre is placed on the floor with
 /// placeBallOnFloor.
 /// \pre `fit` was made from the vertices of `areaFaces` of `mesh`; `floor` is the preparation
