@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds in Release, runs the command-line steps on the bundled incisor
-# scan (info, segment and prepare with its example margin), then opens the VeneerPrep window on
+# Installs what is missing, builds in Release, runs the design workflow headless on the bundled
+# incisor scan with its example margin and calibration (info, segment, prepare the study's layers,
+# plan the bur path in the robot frame, send it to the simulated robot, render the design) and
+# lists what it wrote, then opens the VeneerPrep window on
 # the bundled scan or on the scan given as first argument. Without a display the window runs
 # under xvfb-run and saves a screenshot instead: build/veneerprep-window.png.
 set -euo pipefail
@@ -12,10 +14,19 @@ window_scan="${1:-$scan}"
 "$root/scripts/setup.sh"
 "$root/scripts/build.sh"
 
-"$build/src/cli/veneerprep-cli" info "$scan"
-"$build/src/cli/veneerprep-cli" segment "$scan" --margin "${scan%.stl}.margin.csv"
-"$build/src/cli/veneerprep-cli" prepare "$scan" --margin "${scan%.stl}.margin.csv" \
-  -o "$build/prepared_$(basename "${scan%.stl}")"
+cli="$build/src/cli/veneerprep-cli"
+margin="${scan%.stl}.margin.csv"
+out="$build/example"
+mkdir -p "$out"
+"$cli" info "$scan"
+"$cli" segment "$scan" --margin "$margin" -o "$out/regions.ply" --margin-out "$out/margin_line.csv"
+"$cli" prepare "$scan" --margin "$margin" -o "$out/preparation"
+"$cli" plan "$scan" --margin "$margin" --calibration "${scan%.stl}.calibration.json" \
+  -o "$out/trajectory.json"
+"$cli" robot send "$out/trajectory.json" --simulate
+"$cli" render "$out/regions.ply" --polyline "$out/margin_line.csv" -o "$out/design.png"
+echo "wrote to $out:"
+ls -1 "$out"
 if [ -n "${DISPLAY:-}" ]; then
   exec "$build/src/ui/veneerprep" "$window_scan"
 fi
