@@ -5,6 +5,7 @@ include(GoogleTest)
 function(vp_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
   target_compile_definitions(${name} PRIVATE
     VP_DATA_DIR="${VENEERPREP_DATA_DIR}"
     VP_SHARED_DATA_DIR="${VENEERPREP_SHARED_DATA_DIR}"

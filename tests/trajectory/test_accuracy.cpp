@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -116,16 +118,7 @@ TEST(PointTable, RoundTripsAndNamesBadLines) {
     EXPECT_THROW(writePointTable(path, {{"A,B", {0, 0, 0}}}), InvalidInputError);
 }
 
-std::string runCli(const std::string& arguments, int* status) {
-    const std::string command = std::string(VP_CLI) + " " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string out;
-    char buffer[4096];
-    size_t got = 0;
-    while ((got = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, got);
-    *status = WEXITSTATUS(pclose(pipe));
-    return out;
-}
+using test::runCli;
 
 TEST(AccuracyCommand, PrintsTheJsonTheIssueSpecifies) {
     const std::string theoretical =

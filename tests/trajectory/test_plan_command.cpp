@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,16 +17,7 @@ namespace {
 const std::string kScan = std::string(VP_DATA_DIR) + "/incisor_cbct_openfulljaw_p26_fdi11";
 const std::string kNeighbour = std::string(VP_DATA_DIR) + "/incisor_cbct_openfulljaw_p26_fdi21.stl";
 
-std::string runCli(const std::string& arguments, int* status) {
-    const std::string command = std::string(VP_CLI) + " " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    std::string out;
-    char buffer[4096];
-    size_t got = 0;
-    while ((got = fread(buffer, 1, sizeof buffer, pipe)) > 0) out.append(buffer, got);
-    *status = WEXITSTATUS(pclose(pipe));
-    return out;
-}
+using test::runCli;
 
 std::string plan(const std::string& extra, const std::string& traj, int* status) {
     return runCli(

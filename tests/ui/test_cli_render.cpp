@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -24,13 +26,7 @@ struct CliRun {
 
 CliRun cli(const std::string& arguments) {
     CliRun r;
-    const std::string command = std::string(VP_CLI) + " " + arguments + " 2>&1";
-    FILE* pipe = popen(command.c_str(), "r");
-    if (!pipe) return r;
-    std::array<char, 512> buffer;
-    while (fgets(buffer.data(), buffer.size(), pipe)) r.out += buffer.data();
-    const int status = pclose(pipe);
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = test::runCli(arguments, &r.status);
     return r;
 }
 

@@ -40,4 +40,11 @@ inline CliResult runCli(const std::string& arguments) {
     return r;
 }
 
+/// The same run with stdout and stderr joined (stdout first), for tests that only look for text.
+inline std::string runCli(const std::string& arguments, int* status) {
+    const CliResult r = runCli(arguments);
+    *status = r.status;
+    return r.out + r.err;
+}
+
 }  // namespace vp::test
