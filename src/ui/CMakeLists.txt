@@ -43,12 +43,14 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
 add_library(vp_ui STATIC
   main_window.cpp
   margin_points_model.cpp
+  depth_panel.cpp
   render_panel.cpp
+  tooth_design.cpp
   user_messages.cpp
   viewport_widget.cpp
 )
 set_target_properties(vp_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(vp_ui PUBLIC vp_render Qt5::Widgets)
+target_link_libraries(vp_ui PUBLIC vp_render vp_design Qt5::Widgets)
 
 add_executable(veneerprep main.cpp)
 target_link_libraries(veneerprep PRIVATE vp_ui)

@@ -3,9 +3,11 @@
 #include <QAction>
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -19,9 +21,12 @@
 #include <iostream>
 #include <memory>
 
+#include "depth_panel.h"
+#include "design/margin_points.h"
 #include "margin_points_model.h"
 #include "mesh/mesh_io.h"
 #include "render_panel.h"
+#include "tooth_design.h"
 #include "user_messages.h"
 #include "viewport_widget.h"
 
@@ -34,7 +39,19 @@ bool isScanFile(const QString& path) {
     return suffix == "stl" || suffix == "ply" || suffix == "obj";
 }
 
+// The example margin shipped beside a scan: data/SCAN.margin.csv for data/SCAN.stl.
+QString exampleMarginPath(const QString& scanPath) {
+    const QFileInfo scan(scanPath);
+    return scan.dir().filePath(scan.completeBaseName() + ".margin.csv");
+}
+
+double elapsedMs(const QElapsedTimer& timer) {
+    return timer.nsecsElapsed() / 1e6;
+}
+
 }  // namespace
+
+MainWindow::~MainWindow() = default;
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     points_ = new MarginPointsModel(this);
@@ -48,8 +65,27 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     addDockWidget(Qt::RightDockWidgetArea, dock);
     connect(panel_, &RenderPanel::settingsChanged, viewport_, &ViewportWidget::setSettings);
     connect(panel_, &RenderPanel::feedAxisToggled, viewport_, &ViewportWidget::setFeedAxisVisible);
+    depth_ = new DepthPanel(this);
+    auto* depthDock = new QDockWidget(tr("Depth"), this);
+    depthDock->setObjectName("depth");
+    depthDock->setWidget(depth_);
+    depthDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    addDockWidget(Qt::RightDockWidgetArea, depthDock);
+    splitDockWidget(depthDock, dock, Qt::Vertical);
     connect(viewport_, &ViewportWidget::failed, this, &MainWindow::reportMessage);
-    connect(points_, &MarginPointsModel::changed, this, &MainWindow::updateStatus);
+    connect(points_, &MarginPointsModel::changed, this, &MainWindow::updateMargin);
+    preparationTimer_.setSingleShot(true);
+    preparationTimer_.setInterval(0);
+    connect(&preparationTimer_, &QTimer::timeout, this, &MainWindow::updatePreparation);
+    connect(depth_, &DepthPanel::depthChanged, this, [this] {
+        if (depth_->showPreparation()) updatePreparation();
+    });
+    connect(depth_, &DepthPanel::showPreparationToggled, this, [this](bool show) {
+        if (show)
+            updatePreparation();
+        else
+            viewport_->setPreparation(nullptr, {});
+    });
     createActions();
     setAcceptDrops(true);
     setWindowTitle(tr("VeneerPrep"));
@@ -66,6 +102,12 @@ void MainWindow::createActions() {
         if (!path.isEmpty()) openFile(path);
     });
     open->setShortcut(QKeySequence::Open);
+    file->addAction(tr("Load &margin points..."), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Load margin points"), QFileInfo(fileName_).absolutePath(),
+            tr("Margin points (*.csv);;All files (*)"));
+        if (!path.isEmpty()) loadMarginPoints(path);
+    });
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
@@ -84,6 +126,10 @@ void MainWindow::createActions() {
     remove->setShortcuts({QKeySequence::Delete, QKeySequence(Qt::Key_Backspace)});
     remove->setShortcutContext(Qt::WindowShortcut);
     addAction(remove);
+    QAction* flip =
+        edit->addAction(tr("&Flip preparation side"), this, &MainWindow::flipPreparationSide);
+    flip->setShortcut(QKeySequence("F"));
+    flip->setToolTip(tr("Swap the preparation area (blue) and the rest (yellow)"));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     QToolBar* bar = addToolBar(tr("Views"));
@@ -104,6 +150,7 @@ void MainWindow::createActions() {
     bar->addSeparator();
     bar->addAction(undo);
     bar->addAction(redo);
+    bar->addAction(flip);
     bar->addSeparator();
     bar->addWidget(new QLabel(tr(" Tooth (FDI) "), this));
     tooth_ = new QComboBox(this);
@@ -121,7 +168,9 @@ bool MainWindow::openFile(const QString& path) {
     try {
         auto mesh = std::make_shared<TriangleMesh>(readMesh(path.toStdString()));
         validateMesh(*mesh);
+        auto design = std::make_unique<ToothDesign>(*mesh);
         viewport_->setMesh(std::move(mesh), tooth_->currentText().toInt());
+        design_ = std::move(design);
     } catch (const std::exception& e) {
         QApplication::restoreOverrideCursor();
         reportError(tr("Opening %1").arg(QFileInfo(path).fileName()), e);
@@ -129,10 +178,94 @@ bool MainWindow::openFile(const QString& path) {
     }
     QApplication::restoreOverrideCursor();
     fileName_ = path;
+    designedPoints_.clear();
     points_->reset();
     setWindowTitle(tr("%1 – VeneerPrep").arg(QFileInfo(path).fileName()));
+    const QString margin = exampleMarginPath(path);
+    if (QFileInfo::exists(margin)) loadMarginPoints(margin);
     updateStatus();
     return true;
+}
+
+bool MainWindow::loadMarginPoints(const QString& path) {
+    try {
+        points_->replaceAll(readMarginPoints(path.toStdString()));
+    } catch (const std::exception& e) {
+        reportError(tr("Loading the margin points"), e);
+        return false;
+    }
+    return true;
+}
+
+void MainWindow::flipPreparationSide() {
+    if (!design_ || !design_->hasMargin()) {
+        statusBar()->showMessage(tr("Flip side: there is no margin yet (at least 3 points)."),
+                                 5000);
+        return;
+    }
+    design_->flipSide();
+    showMarginDesign();
+    if (depth_->showPreparation()) preparationTimer_.start();
+}
+
+// Every edit and every drag step: the core re-segments; on failure the last good margin stays
+// drawn and the message appears beside the point being edited.
+void MainWindow::updateMargin() {
+    const std::vector<Vec3>& points = points_->points();
+    if (!design_ || points == designedPoints_) {
+        updateStatus();
+        return;
+    }
+    designedPoints_ = points;
+    if (points.size() < 3) {
+        marginError_.clear();
+        viewport_->setPointMessage(-1, QString());
+        viewport_->setMarginDesign({}, {});
+        viewport_->setPreparation(nullptr, {});
+        updateStatus();
+        return;
+    }
+    QElapsedTimer timer;
+    timer.start();
+    try {
+        design_->updateMargin(points);
+        marginMs_ = elapsedMs(timer);
+        marginError_.clear();
+        viewport_->setPointMessage(-1, QString());
+        showMarginDesign();
+        if (depth_->showPreparation()) preparationTimer_.start();
+    } catch (const std::exception& e) {
+        marginMs_ = elapsedMs(timer);
+        marginError_ = userMessage(e);
+        viewport_->setPointMessage(points_->selected(), marginError_);
+    }
+    updateStatus();
+}
+
+void MainWindow::showMarginDesign() {
+    viewport_->setMarginDesign(design_->marginPolyline(), design_->scanRegions());
+}
+
+void MainWindow::updatePreparation() {
+    if (!design_ || !depth_->showPreparation()) return;
+    if (!design_->hasMargin()) {
+        depth_->setMessage(tr("The preparation needs a margin: place at least 3 points."));
+        viewport_->setPreparation(nullptr, {});
+        return;
+    }
+    QElapsedTimer timer;
+    timer.start();
+    try {
+        const PreparationLayer& layer = design_->preparation(depth_->depthMm());
+        viewport_->setPreparation(std::make_shared<TriangleMesh>(layer.mesh),
+                                  preparationRegions(layer));
+        depth_->setReport(design_->report());
+    } catch (const std::exception& e) {
+        depth_->setMessage(userMessage(e));
+        viewport_->setPreparation(nullptr, {});
+    }
+    preparationMs_ = elapsedMs(timer);
+    updateStatus();
 }
 
 bool MainWindow::setTooth(int fdiTooth) {
@@ -171,8 +304,15 @@ void MainWindow::reportMessage(const QString& action, const QString& message) {
 void MainWindow::updateStatus() {
     const TriangleMesh* mesh = viewport_->mesh();
     if (!mesh) return;
-    statusBar()->showMessage(
-        tr("%1 triangles   %2 margin points").arg(mesh->faceCount()).arg(points_->points().size()));
+    QString text =
+        tr("%1 triangles   %2 margin points").arg(mesh->faceCount()).arg(points_->points().size());
+    if (!marginError_.isEmpty())
+        text += tr("   Margin: %1").arg(QString(marginError_).replace('\n', ' '));
+    else if (design_ && design_->hasMargin())
+        text += tr("   Margin updated in %1 ms").arg(marginMs_, 0, 'f', 1);
+    if (depth_->showPreparation())
+        text += tr("   Preparation updated in %1 ms").arg(preparationMs_, 0, 'f', 1);
+    statusBar()->showMessage(text);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {

@@ -1,17 +1,26 @@
 #pragma once
 // The VeneerPrep window: the viewport with the scan, the rendering panel, File → Open and drag
-// and drop of scans, standard views, and undo/redo of every margin-point edit.
+// and drop of scans, standard views, and undo/redo of every margin-point edit; the margin step
+// (the core's margin line and regions, live while a point is dragged, errors beside the point)
+// and the depth step (the preparation at the chosen depth with the core's report).
 
 #include <QMainWindow>
 #include <QString>
+#include <QTimer>
 #include <exception>
+#include <memory>
+#include <vector>
+
+#include "mesh/triangle_mesh.h"
 
 class QComboBox;
 
 namespace vp {
 
+class DepthPanel;
 class MarginPointsModel;
 class RenderPanel;
+class ToothDesign;
 class ViewportWidget;
 
 class MainWindow : public QMainWindow {
@@ -19,14 +28,28 @@ class MainWindow : public QMainWindow {
 
   public:
     explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
 
-    /// Opens a scan (STL, PLY, OBJ); on failure keeps the current one and reports why.
+    /// Opens a scan (STL, PLY, OBJ) and, when one lies beside it (SCAN.margin.csv), its
+    /// example margin; on failure keeps the current scan and reports why.
     bool openFile(const QString& path);
+    /// Replaces the margin points by those of a CSV file (one undoable edit).
+    bool loadMarginPoints(const QString& path);
+    /// Swaps the preparation area and the other side of the margin.
+    void flipPreparationSide();
     /// Which tooth the scan is, as an FDI number (default 11). On failure reports why.
     bool setTooth(int fdiTooth);
 
     ViewportWidget* viewport() const { return viewport_; }
     MarginPointsModel* marginPoints() const { return points_; }
+    DepthPanel* depthPanel() const { return depth_; }
+    /// The design on the open scan; null before a scan is open.
+    const ToothDesign* design() const { return design_.get(); }
+    /// The core's complaint about the current margin points, empty when they give a margin.
+    const QString& marginError() const { return marginError_; }
+    /// Wall-clock time of the last margin update and preparation update, ms.
+    double lastMarginUpdateMs() const { return marginMs_; }
+    double lastPreparationUpdateMs() const { return preparationMs_; }
     /// The last error shown to the user, empty when there was none.
     const QString& lastError() const { return lastError_; }
 
@@ -43,10 +66,20 @@ class MainWindow : public QMainWindow {
     void reportError(const QString& action, const std::exception& error);
     void reportMessage(const QString& action, const QString& message);
     void updateStatus();
+    void updateMargin();
+    void updatePreparation();
+    void showMarginDesign();
 
     MarginPointsModel* points_;
     ViewportWidget* viewport_;
     RenderPanel* panel_;
+    DepthPanel* depth_;
+    std::unique_ptr<ToothDesign> design_;
+    std::vector<Vec3> designedPoints_;  ///< the points the margin was last computed for
+    QTimer preparationTimer_;           ///< coalesces preparation updates while dragging
+    QString marginError_;
+    double marginMs_ = 0.0;
+    double preparationMs_ = 0.0;
     QComboBox* tooth_ = nullptr;
     QString fileName_;
     QString lastError_;

@@ -53,6 +53,21 @@ class MarginEdit : public QUndoCommand {
     Vec3 from_, to_;
 };
 
+// Loading a margin file: all points at once, undone in one step.
+class MarginReplace : public QUndoCommand {
+  public:
+    MarginReplace(MarginPointsModel& points, std::vector<Vec3> to)
+        : points_(points), from_(points.points()), to_(std::move(to)) {
+        setText(QObject::tr("load %1 margin points").arg(to_.size()));
+    }
+    void redo() override { points_.assign(to_); }
+    void undo() override { points_.assign(from_); }
+
+  private:
+    MarginPointsModel& points_;
+    std::vector<Vec3> from_, to_;
+};
+
 MarginPointsModel::MarginPointsModel(QObject* parent) : QObject(parent) {}
 
 void MarginPointsModel::setSelected(int index) {
@@ -84,6 +99,16 @@ void MarginPointsModel::removeSelected() {
 void MarginPointsModel::preview(int index, const Vec3& p) {
     assert(index >= 0 && index < static_cast<int>(points_.size()));
     points_[index] = p;
+    emit changed();
+}
+
+void MarginPointsModel::replaceAll(const std::vector<Vec3>& points) {
+    undoStack_.push(new MarginReplace(*this, points));
+}
+
+void MarginPointsModel::assign(const std::vector<Vec3>& points) {
+    points_ = points;
+    selected_ = -1;
     emit changed();
 }
 

@@ -33,6 +33,8 @@ class MarginPointsModel : public QObject {
     void removeSelected();
     /// Shows the point at p while it is dragged, without recording an edit.
     void preview(int index, const Vec3& p);
+    /// Replaces every point by `points` as one edit (a margin file was loaded).
+    void replaceAll(const std::vector<Vec3>& points);
     /// Drops every point and the edit history (a new scan was opened).
     void reset();
 
@@ -41,6 +43,8 @@ class MarginPointsModel : public QObject {
 
   private:
     friend class MarginEdit;
+    friend class MarginReplace;
+    void assign(const std::vector<Vec3>& points);
     void set(int index, const Vec3& p);
     void insertAt(int index, const Vec3& p);
     void eraseAt(int index);

@@ -1,9 +1,11 @@
 #include "viewport_widget.h"
 
 #include <QKeyEvent>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QWheelEvent>
+#include <algorithm>
 #include <cmath>
 
 #include "margin_picking.h"
@@ -26,6 +28,15 @@ ViewportWidget::ViewportWidget(MarginPointsModel* points, QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
     connect(points_, &MarginPointsModel::changed, this, &ViewportWidget::updateOverlays);
+    messageLabel_ = new QLabel(this);
+    messageLabel_->setObjectName("pointMessage");
+    messageLabel_->setWordWrap(true);
+    messageLabel_->setMaximumWidth(320);
+    messageLabel_->setStyleSheet(
+        "QLabel { background: rgba(120, 20, 20, 215); color: white; border: 1px solid "
+        "rgb(255, 120, 110); border-radius: 4px; padding: 4px 6px; }");
+    messageLabel_->setAttribute(Qt::WA_TransparentForMouseEvents);
+    messageLabel_->hide();
 }
 
 ViewportWidget::~ViewportWidget() {
@@ -44,6 +55,11 @@ void ViewportWidget::setMesh(std::shared_ptr<const TriangleMesh> mesh, int fdiTo
     fdiTooth_ = fdiTooth;
     mesh_ = std::move(mesh);
     meshUploaded_ = false;
+    marginLine_.clear();
+    scanRegions_.clear();
+    preparation_.reset();
+    preparationRegions_.clear();
+    setPointMessage(-1, QString());
     updateCameraSize();
     setView(ToothView::Labial);
     if (renderer_) uploadMesh();
@@ -83,10 +99,58 @@ void ViewportWidget::setView(ToothView view) {
     update();
 }
 
+void ViewportWidget::setMarginDesign(std::vector<Vec3> marginLine,
+                                     std::vector<FaceRegion> regions) {
+    marginLine_ = std::move(marginLine);
+    scanRegions_ = std::move(regions);
+    if (renderer_ && meshUploaded_ && !preparation_) {
+        makeCurrent();
+        renderer_->setFaceRegions(scanRegions_);
+        doneCurrent();
+    }
+    updateOverlays();
+}
+
+void ViewportWidget::setPreparation(std::shared_ptr<const TriangleMesh> preparation,
+                                    std::vector<FaceRegion> regions) {
+    const bool wasShown = preparation_ != nullptr;
+    preparation_ = std::move(preparation);
+    preparationRegions_ = std::move(regions);
+    if (renderer_ && (preparation_ || wasShown)) uploadMesh();
+    update();
+}
+
+void ViewportWidget::setPointMessage(int index, const QString& message) {
+    messagePoint_ = index;
+    pointMessage_ = message;
+    messageLabel_->setText(message);
+    messageLabel_->setVisible(!message.isEmpty());
+    messageLabel_->adjustSize();
+    placePointMessage();
+}
+
+// Beside the point concerned: below right of it, or on the side where the label fits.
+void ViewportWidget::placePointMessage() {
+    if (pointMessage_.isEmpty()) return;
+    const std::vector<Vec3>& p = points_->points();
+    const QSize size = messageLabel_->size();
+    QPoint at(12, 12);
+    if (messagePoint_ >= 0 && messagePoint_ < int(p.size())) {
+        const QPoint point = widgetPosition(p[messagePoint_]).toPoint();
+        at = point + QPoint(14, 10);
+        if (at.x() + size.width() > width() - 4) at.setX(point.x() - 14 - size.width());
+        if (at.y() + size.height() > height() - 4) at.setY(point.y() - 10 - size.height());
+    }
+    at.setX(std::clamp(at.x(), 4, std::max(4, width() - size.width() - 4)));
+    at.setY(std::clamp(at.y(), 4, std::max(4, height() - size.height() - 4)));
+    if (messageLabel_->pos() != at) messageLabel_->move(at);
+}
+
 void ViewportWidget::uploadMesh() {
     makeCurrent();
     try {
-        renderer_->setMesh(*mesh_);
+        renderer_->setMesh(preparation_ ? *preparation_ : *mesh_);
+        renderer_->setFaceRegions(preparation_ ? preparationRegions_ : scanRegions_);
         meshUploaded_ = true;
     } catch (const std::exception& e) {
         emit failed(tr("Showing the scan"), userMessage(e));
@@ -103,7 +167,11 @@ void ViewportWidget::updateOverlays() {
     makeCurrent();
     const std::vector<Vec3>& p = points_->points();
     renderer_->setPickedPoints(p, points_->selected());
-    renderer_->setMarginLine(p, p.size() > 2);
+    // The core's margin on the surface once there is one; until then the chords in order.
+    if (marginLine_.empty())
+        renderer_->setMarginLine(p, false);
+    else
+        renderer_->setMarginLine(marginLine_, true);
     renderer_->setFeedAxis(feedAxisVisible_ ? std::optional<Arrow>(feedAxisArrow(directions_))
                                             : std::nullopt);
     doneCurrent();
@@ -152,6 +220,7 @@ void ViewportWidget::paintGL() {
         emit failed(tr("Drawing the viewport"), userMessage(e));
         return;
     }
+    placePointMessage();
     emit frameDrawn();
 }
 

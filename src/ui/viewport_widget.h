@@ -18,6 +18,8 @@
 #include "renderer.h"
 #include "tooth_views.h"
 
+class QLabel;
+
 namespace vp {
 
 class MarginPointsModel;
@@ -38,6 +40,21 @@ class ViewportWidget : public QOpenGLWidget {
     const RenderSettings& settings() const { return settings_; }
     void setFeedAxisVisible(bool visible);
     void setView(ToothView view);
+    /// The margin as the core traced it on the scan (closed, mm) and the scan's face regions
+    /// (or empty): drawn instead of the straight chords between the points.
+    void setMarginDesign(std::vector<Vec3> marginLine, std::vector<FaceRegion> regions);
+    /// Shows the preparation model instead of the scan (nullptr: the scan again); `regions`
+    /// has one entry per face of `preparation`.
+    void setPreparation(std::shared_ptr<const TriangleMesh> preparation,
+                        std::vector<FaceRegion> regions);
+    bool showsPreparation() const { return preparation_ != nullptr; }
+    const TriangleMesh* preparation() const { return preparation_.get(); }
+    /// The margin line drawn (the core's), empty when the chords are drawn instead.
+    const std::vector<Vec3>& marginLine() const { return marginLine_; }
+    const std::vector<FaceRegion>& scanRegions() const { return scanRegions_; }
+    /// A message next to margin point `index` (the core's error about it); empty hides it.
+    void setPointMessage(int index, const QString& message);
+    const QString& pointMessage() const { return pointMessage_; }
 
     const Camera& camera() const { return camera_; }
     /// Where a world point appears in the widget.
@@ -70,11 +87,19 @@ class ViewportWidget : public QOpenGLWidget {
     std::vector<Eigen::Vector2d> projectedPoints() const;
     Eigen::Vector2d devicePosition(const QPointF& p) const;
     void releaseRenderer();
+    void placePointMessage();
 
     MarginPointsModel* points_;
     std::unique_ptr<Renderer> renderer_;
     std::shared_ptr<const TriangleMesh> mesh_;
     bool meshUploaded_ = false;
+    std::vector<Vec3> marginLine_;
+    std::vector<FaceRegion> scanRegions_;
+    std::shared_ptr<const TriangleMesh> preparation_;
+    std::vector<FaceRegion> preparationRegions_;
+    QLabel* messageLabel_ = nullptr;
+    QString pointMessage_;
+    int messagePoint_ = -1;
     ToothDirections directions_;
     int fdiTooth_ = 11;
     RenderSettings settings_;

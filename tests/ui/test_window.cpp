@@ -8,6 +8,7 @@
 #include <QMessageBox>
 #include <QMouseEvent>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QUndoStack>
@@ -16,10 +17,18 @@
 #include <fstream>
 #include <memory>
 
+#include <QLabel>
+#include <QListWidget>
+#include <QSlider>
+#include <map>
+
+#include "design/margin_points.h"
 #include "mesh_queries.h"
+#include "ui/depth_panel.h"
 #include "ui/image.h"
 #include "ui/main_window.h"
 #include "ui/margin_points_model.h"
+#include "ui/tooth_design.h"
 #include "ui/viewport_widget.h"
 
 namespace vp::test {
@@ -55,6 +64,8 @@ class WindowTest : public ::testing::Test {
                             "under xvfb-run)";
         window_ = std::make_unique<MainWindow>();
         ASSERT_TRUE(window_->openFile(kScan));
+        // The bundled scan opens with its example margin; the picking tests start without.
+        if (!keepExampleMargin()) points()->reset();
         mesh_ = *window_->viewport()->mesh();
         window_->resize(1000, 700);
         QSignalSpy drawn(viewport(), &ViewportWidget::frameDrawn);
@@ -66,6 +77,7 @@ class WindowTest : public ::testing::Test {
     }
 
     void TearDown() override { window_.reset(); }
+    virtual bool keepExampleMargin() const { return false; }
 
     ViewportWidget* viewport() const { return window_->viewport(); }
     MarginPointsModel* points() const { return window_->marginPoints(); }
@@ -226,6 +238,172 @@ TEST_F(WindowTest, ScreenshotModeSavesTheDrawnWindow) {
         }
     EXPECT_GT(ivory, 500);
     std::filesystem::remove(out);
+}
+
+// The design steps on the bundled scan with its example margin (data/*.margin.csv).
+class DesignTest : public WindowTest {
+  protected:
+    bool keepExampleMargin() const override { return true; }
+
+    void waitForFrame() {
+        QSignalSpy drawn(viewport(), &ViewportWidget::frameDrawn);
+        viewport()->update();
+        ASSERT_TRUE(drawn.wait(20000)) << "the viewport did not redraw";
+    }
+
+    // Pixels of the drawn viewport by colour: preparation blue, other-region yellow, margin
+    // green (the renderer's default colours, shaded).
+    struct ColourCounts {
+        int blue = 0, yellow = 0, green = 0;
+    };
+    ColourCounts countColours() {
+        const QImage image = viewport()->grabFramebuffer();
+        ColourCounts c;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) {
+                const QColor p = image.pixelColor(x, y);
+                const int r = p.red(), g = p.green(), b = p.blue();
+                c.blue += b > r + 60 && b > g + 20;
+                c.yellow += r > b + 70 && g > b + 50 && r >= g - 10;
+                c.green += g > r + 80 && g > b + 60;
+            }
+        return c;
+    }
+};
+
+// Edge → face count of a mesh: closed when every edge has exactly two faces.
+bool isClosedManifold(const TriangleMesh& mesh) {
+    std::map<std::pair<int, int>, int> edges;
+    for (const auto& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) {
+            const int a = t[k], b = t[(k + 1) % 3];
+            ++edges[{std::min(a, b), std::max(a, b)}];
+        }
+    for (const auto& [edge, faces] : edges)
+        if (faces != 2) return false;
+    return !edges.empty();
+}
+
+TEST_F(DesignTest, ExampleMarginGivesRegionsAndAMarginOnTheSurface) {
+    const std::vector<Vec3> example =
+        readMarginPoints(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.margin.csv");
+    EXPECT_EQ(points()->points(), example);
+    ASSERT_TRUE(window_->marginError().isEmpty()) << window_->marginError().toStdString();
+    ASSERT_NE(window_->design(), nullptr);
+    ASSERT_TRUE(window_->design()->hasMargin());
+
+    const std::vector<FaceRegion>& regions = viewport()->scanRegions();
+    ASSERT_EQ(int(regions.size()), mesh_.faceCount());
+    const auto count = [&](FaceRegion r) { return std::count(regions.begin(), regions.end(), r); };
+    EXPECT_GT(count(FaceRegion::Preparation), 100);
+    EXPECT_GT(count(FaceRegion::NonPreparation), 100);
+    EXPECT_EQ(count(FaceRegion::None), 0);
+
+    // The drawn margin is the core's line on the surface, not the chords between the points.
+    const std::vector<Vec3>& line = viewport()->marginLine();
+    ASSERT_GT(line.size(), example.size());
+    EXPECT_EQ(line, window_->design()->marginPolyline());
+    const SurfaceDistance distance(mesh_);
+    double worst = 0.0;
+    for (const Vec3& p : line) worst = std::max(worst, distance(p));
+    EXPECT_LT(worst, 0.001) << "the drawn margin leaves the surface";
+
+    // And the viewport shows both regions and the margin.
+    waitForFrame();
+    const ColourCounts colours = countColours();
+    EXPECT_GT(colours.blue, 500);
+    EXPECT_GT(colours.yellow, 500);
+    EXPECT_GT(colours.green, 50);
+}
+
+TEST_F(DesignTest, FlipSwapsTheRegions) {
+    const std::vector<FaceRegion> before = viewport()->scanRegions();
+    window_->flipPreparationSide();
+    const std::vector<FaceRegion>& after = viewport()->scanRegions();
+    ASSERT_EQ(after.size(), before.size());
+    int swapped = 0;
+    for (size_t f = 0; f < before.size(); ++f) swapped += after[f] != before[f];
+    // Faces the margin crosses take the side of their first piece, so a few may not swap.
+    EXPECT_GT(swapped, int(0.98 * before.size()));
+    // The flip holds through later edits.
+    const Vec3 p = points()->points()[0];
+    points()->preview(0, p);
+    points()->move(0, p, p);
+    EXPECT_EQ(viewport()->scanRegions(), after);
+}
+
+TEST_F(DesignTest, DepthSliderChangesThePreparationWhichStaysClosed) {
+    DepthPanel* depth = window_->depthPanel();
+    EXPECT_EQ(depth->layersMm(), (std::vector<double>{0.15, 0.30, 0.45}));
+    depth->setShowPreparation(true);
+    ASSERT_NE(viewport()->preparation(), nullptr)
+        << depth->findChild<QLabel*>("preparationReport")->text().toStdString();
+    const TriangleMesh shallow = *viewport()->preparation();
+    EXPECT_TRUE(isClosedManifold(shallow));
+
+    depth->slider()->setValue(45);  // 0.45 mm, as a drag of the slider ends
+    ASSERT_NE(viewport()->preparation(), nullptr);
+    const TriangleMesh deep = *viewport()->preparation();
+    EXPECT_TRUE(isClosedManifold(deep));
+    // The outer region keeps its vertices; the preparation area moved 0.45 mm in, not 0.15.
+    const SurfaceDistance distance(mesh_);
+    double shallowMax = 0.0, deepMax = 0.0;
+    for (int v = 0; v < shallow.vertexCount(); v += 7)
+        shallowMax = std::max(shallowMax, distance(shallow.positions[v]));
+    for (int v = 0; v < deep.vertexCount(); v += 7)
+        deepMax = std::max(deepMax, distance(deep.positions[v]));
+    EXPECT_NEAR(shallowMax, 0.15, 0.03);
+    EXPECT_NEAR(deepMax, 0.45, 0.05);
+    const QString report = depth->findChild<QLabel*>("preparationReport")->text();
+    EXPECT_TRUE(report.contains("0.45 mm")) << report.toStdString();
+    EXPECT_TRUE(report.contains("closed")) << report.toStdString();
+    EXPECT_FALSE(report.contains("not closed")) << report.toStdString();
+
+    // Selecting a layer shows it; hiding the preparation shows the scan again.
+    depth->layerList()->setCurrentRow(1);
+    EXPECT_DOUBLE_EQ(depth->depthMm(), 0.30);
+    depth->setShowPreparation(false);
+    EXPECT_EQ(viewport()->preparation(), nullptr);
+}
+
+TEST_F(DesignTest, PointDraggedOffTheToothShowsAnErrorAndKeepsTheLastGoodMargin) {
+    const std::vector<Vec3> good = viewport()->marginLine();
+    ASSERT_FALSE(good.empty());
+    const std::vector<Vec3> original = points()->points();
+    // Drag point 3 two millimetres straight out of the tooth (away from its centre).
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& p : mesh_.positions) centre += p;
+    centre /= mesh_.vertexCount();
+    const Vec3 out = original[3] + 2.0 * (original[3] - centre).normalized();
+    ASSERT_GT(SurfaceDistance(mesh_)(out), 1.0);
+    points()->setSelected(3);
+    points()->preview(3, out);
+
+    EXPECT_FALSE(window_->marginError().isEmpty());
+    EXPECT_TRUE(window_->marginError().contains("mm")) << window_->marginError().toStdString();
+    EXPECT_EQ(viewport()->pointMessage(), window_->marginError());
+    auto* label = viewport()->findChild<QLabel*>("pointMessage");
+    ASSERT_NE(label, nullptr);
+    EXPECT_TRUE(label->isVisible());
+    // Beside the point concerned: one of its corners within 30 pixels of the point.
+    const QPointF at = viewport()->widgetPosition(out);
+    const QRectF box = label->geometry();
+    double nearest = 1e9;
+    for (const QPointF& corner :
+         {box.topLeft(), box.topRight(), box.bottomLeft(), box.bottomRight()})
+        nearest = std::min(nearest, QLineF(at, corner).length());
+    EXPECT_LT(nearest, 30.0) << "label at " << box.x() << "," << box.y() << " point at " << at.x()
+                             << "," << at.y();
+    EXPECT_TRUE(window_->statusBar()->currentMessage().contains("Margin:"));
+    EXPECT_EQ(viewport()->marginLine(), good);
+    for (QWidget* w : QApplication::topLevelWidgets())
+        EXPECT_EQ(qobject_cast<QMessageBox*>(w), nullptr) << "no modal box for a margin error";
+
+    // Back on the tooth, the error goes and the margin follows again.
+    points()->preview(3, original[3]);
+    EXPECT_TRUE(window_->marginError().isEmpty());
+    EXPECT_FALSE(label->isVisible());
+    EXPECT_EQ(viewport()->marginLine(), good);
 }
 
 }  // namespace vp::test

@@ -1,0 +1,167 @@
+#include "depth_panel.h"
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSlider>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+#include "design/preparation.h"
+
+namespace vp {
+
+namespace {
+
+// The slider runs in hundredths of a millimetre, the precision the dentist works to.
+int hundredths(double mm) {
+    return static_cast<int>(std::lround(100.0 * mm));
+}
+
+QString millimetres(double mm) {
+    return QString::number(mm, 'f', 2);
+}
+
+}  // namespace
+
+DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent) {
+    auto* column = new QVBoxLayout(this);
+    show_ = new QCheckBox(tr("Show the preparation"), this);
+    show_->setToolTip(tr("Draw the prepared tooth at the depth below instead of the scan"));
+    column->addWidget(show_);
+
+    auto* depthRow = new QHBoxLayout;
+    slider_ = new QSlider(Qt::Horizontal, this);
+    slider_->setObjectName("depthSlider");
+    slider_->setRange(hundredths(kMinDepthMm), hundredths(kMaxDepthMm));
+    slider_->setValue(hundredths(kStudyLayersMm.front()));
+    spin_ = new QDoubleSpinBox(this);
+    spin_->setRange(kMinDepthMm, kMaxDepthMm);
+    spin_->setDecimals(2);
+    spin_->setSingleStep(0.01);
+    spin_->setSuffix(tr(" mm"));
+    spin_->setValue(kStudyLayersMm.front());
+    depthRow->addWidget(new QLabel(tr("Depth"), this));
+    depthRow->addWidget(slider_, 1);
+    depthRow->addWidget(spin_);
+    column->addLayout(depthRow);
+    connect(slider_, &QSlider::valueChanged, this, [this](int value) {
+        const QSignalBlocker block(spin_);
+        spin_->setValue(value / 100.0);
+        emit depthChanged(value / 100.0);
+    });
+    connect(spin_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [this](double value) { slider_->setValue(hundredths(value)); });
+    connect(show_, &QCheckBox::toggled, this, &DepthPanel::showPreparationToggled);
+
+    column->addWidget(new QLabel(tr("Layers (cumulative depth, mm)"), this));
+    layers_ = new QListWidget(this);
+    layers_->setObjectName("layers");
+    layers_->setMaximumHeight(110);
+    layers_->setToolTip(tr("Double-click to edit a depth; selecting a layer shows it"));
+    column->addWidget(layers_);
+    setLayersMm(kStudyLayersMm);
+    connect(layers_, &QListWidget::currentItemChanged, this, [this](QListWidgetItem* item) {
+        bool ok = false;
+        const double depth = item ? item->text().toDouble(&ok) : 0.0;
+        if (ok) setDepthMm(depth);
+    });
+    connect(layers_, &QListWidget::itemChanged, this, [this](QListWidgetItem* item) {
+        bool ok = false;
+        const double depth = std::clamp(item->text().toDouble(&ok), kMinDepthMm, kMaxDepthMm);
+        const QSignalBlocker block(layers_);
+        item->setText(millimetres(ok ? depth : kMinDepthMm));
+        if (item == layers_->currentItem()) setDepthMm(item->text().toDouble());
+    });
+    auto* buttons = new QHBoxLayout;
+    auto* add = new QPushButton(tr("Add layer"), this);
+    auto* remove = new QPushButton(tr("Remove layer"), this);
+    connect(add, &QPushButton::clicked, this, &DepthPanel::addLayer);
+    connect(remove, &QPushButton::clicked, this, &DepthPanel::removeLayer);
+    buttons->addWidget(add);
+    buttons->addWidget(remove);
+    column->addLayout(buttons);
+
+    report_ = new QLabel(this);
+    report_->setObjectName("preparationReport");
+    report_->setWordWrap(true);
+    report_->setTextFormat(Qt::RichText);
+    report_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    column->addWidget(report_);
+    column->addStretch(1);
+    setMessage(tr("Tick \"Show the preparation\" to see the tooth prepared at this depth."));
+}
+
+double DepthPanel::depthMm() const {
+    return slider_->value() / 100.0;
+}
+
+void DepthPanel::setDepthMm(double depthMm) {
+    slider_->setValue(hundredths(std::clamp(depthMm, kMinDepthMm, kMaxDepthMm)));
+}
+
+bool DepthPanel::showPreparation() const {
+    return show_->isChecked();
+}
+
+void DepthPanel::setShowPreparation(bool show) {
+    show_->setChecked(show);
+}
+
+std::vector<double> DepthPanel::layersMm() const {
+    std::vector<double> depths;
+    for (int i = 0; i < layers_->count(); ++i)
+        depths.push_back(layers_->item(i)->text().toDouble());
+    return depths;
+}
+
+void DepthPanel::setLayersMm(const std::vector<double>& layersMm) {
+    const QSignalBlocker block(layers_);
+    layers_->clear();
+    for (double depth : layersMm) {
+        auto* item = new QListWidgetItem(millimetres(depth), layers_);
+        item->setFlags(item->flags() | Qt::ItemIsEditable);
+    }
+}
+
+// A new layer 0.15 mm below the deepest (the study's step), within the range.
+void DepthPanel::addLayer() {
+    const std::vector<double> depths = layersMm();
+    const double deepest = depths.empty() ? 0.0 : depths.back();
+    auto* item = new QListWidgetItem(millimetres(std::min(deepest + 0.15, kMaxDepthMm)), layers_);
+    item->setFlags(item->flags() | Qt::ItemIsEditable);
+    layers_->setCurrentItem(item);
+}
+
+void DepthPanel::removeLayer() {
+    if (layers_->count() > 1) delete layers_->takeItem(layers_->currentRow());
+}
+
+void DepthPanel::setReport(const LayerReport& r) {
+    const QString volume = r.removedVolumeMm3 ? tr("%1 mm³").arg(*r.removedVolumeMm3, 0, 'f', 2)
+                                              : tr("— (the scan is open)");
+    report_->setText(
+        tr("<b>Preparation at %1 mm</b><br>Removed volume: %2<br>Depth error (median / 99th "
+           "percentile / max): %3 / %4 / %5 mm over %6 vertices<br>Wall height: %7–%8 mm<br>%9 "
+           "faces, %10")
+            .arg(millimetres(r.depthMm), volume)
+            .arg(r.depthErrorP50Mm, 0, 'f', 3)
+            .arg(r.depthErrorP99Mm, 0, 'f', 3)
+            .arg(r.depthErrorMaxMm, 0, 'f', 3)
+            .arg(r.depthSamples)
+            .arg(r.wallHeightMinMm, 0, 'f', 2)
+            .arg(r.wallHeightMaxMm, 0, 'f', 2)
+            .arg(r.faces)
+            .arg(r.closed ? tr("closed") : tr("<font color=#c03020>not closed</font>")));
+}
+
+void DepthPanel::setMessage(const QString& message) {
+    report_->setText(message.toHtmlEscaped());
+}
+
+}  // namespace vp

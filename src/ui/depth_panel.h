@@ -1,0 +1,56 @@
+#pragma once
+// The depth step (SPEC.md §8): the depth of the preparation shown, by slider or spin box
+// (0.10–1.50 mm, the core's range), the cumulative layers (default the study's 0.15 / 0.30 /
+// 0.45 mm, editable), and the core's report of the preparation shown: removed volume, depth
+// accuracy, closedness.
+
+#include <QWidget>
+#include <vector>
+
+#include "design/preparation_report.h"
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QSlider;
+
+namespace vp {
+
+class DepthPanel : public QWidget {
+    Q_OBJECT
+
+  public:
+    explicit DepthPanel(QWidget* parent = nullptr);
+
+    double depthMm() const;
+    /// Sets slider and spin box (clamped to the range); emits depthChanged when it moved.
+    void setDepthMm(double depthMm);
+    bool showPreparation() const;
+    void setShowPreparation(bool show);
+    /// The layers as listed, mm (the dentist keeps them increasing; the core checks).
+    std::vector<double> layersMm() const;
+    void setLayersMm(const std::vector<double>& layersMm);
+
+    /// Shows the report of the preparation drawn, or a message why there is none.
+    void setReport(const LayerReport& report);
+    void setMessage(const QString& message);
+    QSlider* slider() const { return slider_; }
+    QListWidget* layerList() const { return layers_; }
+
+  signals:
+    void depthChanged(double depthMm);
+    void showPreparationToggled(bool show);
+
+  private:
+    void addLayer();
+    void removeLayer();
+
+    QCheckBox* show_;
+    QSlider* slider_;
+    QDoubleSpinBox* spin_;
+    QListWidget* layers_;
+    QLabel* report_;
+};
+
+}  // namespace vp

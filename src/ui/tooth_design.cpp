@@ -1,0 +1,71 @@
+#include "tooth_design.h"
+
+#include <cassert>
+
+namespace vp {
+
+ToothDesign::ToothDesign(const TriangleMesh& scan)
+    : surface_(scan), editor_(surface_), reporter_(scan), scanFaces_(scan.faceCount()) {}
+
+ToothDesign::~ToothDesign() = default;
+
+void ToothDesign::updateMargin(const std::vector<Vec3>& points) {
+    editor_.update(points);
+    if (flipped_) editor_.flip();
+    designer_.reset();
+}
+
+void ToothDesign::flipSide() {
+    assert(hasMargin());
+    editor_.flip();
+    flipped_ = !flipped_;
+    designer_.reset();
+}
+
+bool ToothDesign::hasMargin() const {
+    return !editor_.current().marginLoop.empty();
+}
+
+const SegmentedTooth& ToothDesign::segmented() const {
+    return editor_.current();
+}
+
+std::vector<Vec3> ToothDesign::marginPolyline() const {
+    const SegmentedTooth& tooth = editor_.current();
+    std::vector<Vec3> line;
+    line.reserve(tooth.marginLoop.size());
+    for (int v : tooth.marginLoop) line.push_back(tooth.mesh.positions[v]);
+    return line;
+}
+
+std::vector<FaceRegion> ToothDesign::scanRegions() const {
+    const SegmentedTooth& tooth = editor_.current();
+    if (tooth.faceLabels.empty()) return {};
+    std::vector<FaceRegion> regions(scanFaces_, FaceRegion::None);
+    for (size_t f = 0; f < tooth.faceLabels.size(); ++f) {
+        FaceRegion& r = regions[tooth.parentFace[f]];
+        if (r == FaceRegion::None)
+            r = tooth.faceLabels[f] > 0 ? FaceRegion::Preparation : FaceRegion::NonPreparation;
+    }
+    return regions;
+}
+
+const PreparationLayer& ToothDesign::preparation(double depthMm) {
+    assert(hasMargin());
+    if (!designer_) designer_ = std::make_unique<PreparationDesigner>(editor_.current());
+    designer_->update(depthMm, layer_);
+    return layer_;
+}
+
+LayerReport ToothDesign::report() const {
+    return reporter_.report(layer_);
+}
+
+std::vector<FaceRegion> preparationRegions(const PreparationLayer& layer) {
+    std::vector<FaceRegion> regions(layer.regions.size());
+    for (size_t f = 0; f < regions.size(); ++f)
+        regions[f] = layer.regions[f] > 0 ? FaceRegion::Preparation : FaceRegion::NonPreparation;
+    return regions;
+}
+
+}  // namespace vp

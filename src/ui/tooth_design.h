@@ -1,0 +1,59 @@
+#pragma once
+// The design the window edits, on top of the core (SPEC.md §5–11): the scan prepared once
+// (ToothSurface), the live margin (MarginEditor) and the live preparation at the chosen depth
+// (PreparationDesigner, measured by PreparationReporter). It only calls the core and keeps
+// the last good results; errors come back as exceptions for the window to show.
+
+#include <memory>
+#include <vector>
+
+#include "design/preparation.h"
+#include "design/preparation_report.h"
+#include "design/segmentation.h"
+#include "design/tooth_surface.h"
+#include "renderer.h"
+
+namespace vp {
+
+class ToothDesign {
+  public:
+    /// \throw InvalidInputError when validateMesh(scan) fails.
+    explicit ToothDesign(const TriangleMesh& scan);
+    ~ToothDesign();
+
+    /// Re-segments the scan for `points` (MarginEditor::update).
+    /// \throw as segmentTooth; the last good margin then stays current.
+    void updateMargin(const std::vector<Vec3>& points);
+    /// Swaps the preparation area and the other side, now and for every later margin update,
+    /// until flipped back. \pre hasMargin().
+    void flipSide();
+    bool flipped() const { return flipped_; }
+    bool hasMargin() const;
+    const SegmentedTooth& segmented() const;
+    /// The margin on the surface (the cut's loop), mm, closed.
+    std::vector<Vec3> marginPolyline() const;
+    /// Per face of the scan (as opened): the side of the margin it lies on. A scan face the
+    /// margin crosses takes the side of its first piece.
+    std::vector<FaceRegion> scanRegions() const;
+
+    /// The preparation model at depthMm for the current margin, reusing its storage; the
+    /// depth-independent work is redone only after the margin changed.
+    /// \throw as PreparationDesigner. \pre hasMargin().
+    const PreparationLayer& preparation(double depthMm);
+    /// Removed volume and depth accuracy of the last preparation().
+    LayerReport report() const;
+
+  private:
+    ToothSurface surface_;
+    MarginEditor editor_;
+    std::unique_ptr<PreparationDesigner> designer_;
+    PreparationReporter reporter_;
+    PreparationLayer layer_;
+    int scanFaces_ = 0;
+    bool flipped_ = false;
+};
+
+/// Renderer regions for a preparation model's faces (PreparationRegion values).
+std::vector<FaceRegion> preparationRegions(const PreparationLayer& layer);
+
+}  // namespace vp
