@@ -39,7 +39,7 @@ add_library(vp_render_osmesa STATIC offscreen_context.cpp)
 target_link_libraries(vp_render_osmesa PUBLIC vp_render PRIVATE PkgConfig::OSMESA)
 
 # The window (Qt 5 Widgets; Qt's QOpenGLWidget makes the context, the renderer draws into it).
-find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Concurrent)
 add_library(vp_ui STATIC
   main_window.cpp
   margin_points_model.cpp
@@ -50,7 +50,7 @@ add_library(vp_ui STATIC
   viewport_widget.cpp
 )
 set_target_properties(vp_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(vp_ui PUBLIC vp_render vp_design Qt5::Widgets)
+target_link_libraries(vp_ui PUBLIC vp_render vp_design Qt5::Widgets Qt5::Concurrent)
 
 add_executable(veneerprep main.cpp)
 target_link_libraries(veneerprep PRIVATE vp_ui)

@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QSlider>
 #include <QVBoxLayout>
@@ -86,6 +87,21 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent) {
     buttons->addWidget(add);
     buttons->addWidget(remove);
     column->addLayout(buttons);
+    prepare_ = new QPushButton(tr("Prepare all layers"), this);
+    prepare_->setObjectName("prepareLayers");
+    prepare_->setToolTip(tr("Build and check every layer's preparation model in the background"));
+    connect(prepare_, &QPushButton::clicked, this, &DepthPanel::prepareLayersRequested);
+    column->addWidget(prepare_);
+    busy_ = new QProgressBar(this);
+    busy_->setRange(0, 0);  // the core reports no fraction done: a busy bar
+    busy_->setTextVisible(false);
+    busy_->setMaximumHeight(8);
+    busy_->hide();
+    column->addWidget(busy_);
+    layersMessage_ = new QLabel(this);
+    layersMessage_->setObjectName("layersMessage");
+    layersMessage_->setWordWrap(true);
+    column->addWidget(layersMessage_);
 
     report_ = new QLabel(this);
     report_->setObjectName("preparationReport");
@@ -158,6 +174,16 @@ void DepthPanel::setReport(const LayerReport& r) {
             .arg(r.wallHeightMaxMm, 0, 'f', 2)
             .arg(r.faces)
             .arg(r.closed ? tr("closed") : tr("<font color=#c03020>not closed</font>")));
+}
+
+void DepthPanel::setPreparingLayers(bool busy) {
+    prepare_->setEnabled(!busy);
+    busy_->setVisible(busy);
+    if (busy) layersMessage_->setText(tr("Preparing and checking the layers..."));
+}
+
+void DepthPanel::setLayersMessage(const QString& message) {
+    layersMessage_->setText(message);
 }
 
 void DepthPanel::setMessage(const QString& message) {

@@ -13,6 +13,8 @@ class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
 class QListWidget;
+class QProgressBar;
+class QPushButton;
 class QSlider;
 
 namespace vp {
@@ -35,12 +37,18 @@ class DepthPanel : public QWidget {
     /// Shows the report of the preparation drawn, or a message why there is none.
     void setReport(const LayerReport& report);
     void setMessage(const QString& message);
+    /// While the layers are prepared in the background: a busy bar, the button disabled.
+    void setPreparingLayers(bool busy);
+    /// What the last "Prepare all layers" gave, or why it failed.
+    void setLayersMessage(const QString& message);
+    QPushButton* prepareButton() const { return prepare_; }
     QSlider* slider() const { return slider_; }
     QListWidget* layerList() const { return layers_; }
 
   signals:
     void depthChanged(double depthMm);
     void showPreparationToggled(bool show);
+    void prepareLayersRequested();
 
   private:
     void addLayer();
@@ -51,6 +59,9 @@ class DepthPanel : public QWidget {
     QDoubleSpinBox* spin_;
     QListWidget* layers_;
     QLabel* report_;
+    QPushButton* prepare_;
+    QProgressBar* busy_;
+    QLabel* layersMessage_;
 };
 
 }  // namespace vp

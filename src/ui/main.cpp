@@ -1,7 +1,9 @@
 // veneerprep: the VeneerPrep window.
-//   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--screenshot OUT.png [--size WxH]]
-// Opens FILE (or the bundled incisor scan). With --screenshot it waits until the window has
-// drawn the scan, saves the window as a PNG and exits (1 on any error, which goes to stderr).
+//   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--depth MM] [--screenshot OUT.png [--size WxH]]
+// Opens FILE (or the bundled incisor scan) with the example margin beside it (FILE.margin.csv);
+// --depth shows the preparation at MM instead of the scan. With --screenshot it waits until the
+// window has drawn the scan, saves the window as a PNG and exits (1 on any error, which goes to
+// stderr).
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -12,6 +14,7 @@
 #include <QTimer>
 #include <iostream>
 
+#include "depth_panel.h"
 #include "main_window.h"
 #include "mesh/errors.h"
 #include "tooth_views.h"
@@ -70,7 +73,9 @@ int main(int argc, char** argv) {
     const QCommandLineOption screenshot("screenshot", "Save the window as PNG and exit.", "png");
     const QCommandLineOption size("size", "Window size for --screenshot (WxH).", "size",
                                   "1280x800");
-    parser.addOptions({tooth, view, screenshot, size});
+    const QCommandLineOption depth("depth", "Show the preparation at this depth (0.10-1.50 mm).",
+                                   "mm");
+    parser.addOptions({tooth, view, depth, screenshot, size});
     parser.process(app);
 
     const QStringList files = parser.positionalArguments();
@@ -98,6 +103,14 @@ int main(int argc, char** argv) {
     if (!window.setTooth(fdi) && headless) return 1;
     if (!window.openFile(path) && headless) return 1;
     window.viewport()->setView(startView);
+    if (parser.isSet(depth)) {
+        bool depthOk = false;
+        const double mm = parser.value(depth).toDouble(&depthOk);
+        if (!depthOk || mm < 0.1 || mm > 1.5)
+            return fail(QObject::tr("--depth expects a depth from 0.10 to 1.50 mm"));
+        window.depthPanel()->setDepthMm(mm);
+        window.depthPanel()->setShowPreparation(true);
+    }
     window.show();
     return app.exec();
 }

@@ -18,6 +18,7 @@
 #include <QStyle>
 #include <QToolBar>
 #include <QUndoStack>
+#include <QtConcurrent>
 #include <iostream>
 #include <memory>
 
@@ -51,7 +52,10 @@ double elapsedMs(const QElapsedTimer& timer) {
 
 }  // namespace
 
-MainWindow::~MainWindow() = default;
+// The background run holds only its own copies; waiting lets it end before the window goes.
+MainWindow::~MainWindow() {
+    layersWatcher_.waitForFinished();
+}
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     points_ = new MarginPointsModel(this);
@@ -71,7 +75,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     depthDock->setWidget(depth_);
     depthDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
     addDockWidget(Qt::RightDockWidgetArea, depthDock);
-    splitDockWidget(depthDock, dock, Qt::Vertical);
+    // Tabbed so that the window still fits a small screen (800 x 600); the step in front.
+    tabifyDockWidget(dock, depthDock);
+    depthDock->raise();
     connect(viewport_, &ViewportWidget::failed, this, &MainWindow::reportMessage);
     connect(points_, &MarginPointsModel::changed, this, &MainWindow::updateMargin);
     preparationTimer_.setSingleShot(true);
@@ -80,6 +86,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(depth_, &DepthPanel::depthChanged, this, [this] {
         if (depth_->showPreparation()) updatePreparation();
     });
+    connect(depth_, &DepthPanel::prepareLayersRequested, this, &MainWindow::prepareAllLayers);
+    connect(&layersWatcher_, &QFutureWatcher<LayersRun>::finished, this,
+            &MainWindow::finishPreparingLayers);
     connect(depth_, &DepthPanel::showPreparationToggled, this, [this](bool show) {
         if (show)
             updatePreparation();
@@ -107,6 +116,11 @@ void MainWindow::createActions() {
             this, tr("Load margin points"), QFileInfo(fileName_).absolutePath(),
             tr("Margin points (*.csv);;All files (*)"));
         if (!path.isEmpty()) loadMarginPoints(path);
+    });
+    file->addAction(tr("&Export layers..."), this, [this] {
+        const QString dir = QFileDialog::getExistingDirectory(
+            this, tr("Export the prepared layers to"), QFileInfo(fileName_).absolutePath());
+        if (!dir.isEmpty()) exportLayers(dir);
     });
     file->addSeparator();
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
@@ -204,6 +218,7 @@ void MainWindow::flipPreparationSide() {
         return;
     }
     design_->flipSide();
+    layers_.clear();
     showMarginDesign();
     if (depth_->showPreparation()) preparationTimer_.start();
 }
@@ -217,6 +232,7 @@ void MainWindow::updateMargin() {
         return;
     }
     designedPoints_ = points;
+    layers_.clear();  // they were for the margin before this edit
     if (points.size() < 3) {
         marginError_.clear();
         viewport_->setPointMessage(-1, QString());
@@ -240,6 +256,75 @@ void MainWindow::updateMargin() {
         viewport_->setPointMessage(points_->selected(), marginError_);
     }
     updateStatus();
+}
+
+bool MainWindow::prepareAllLayers() {
+    if (layersWatcher_.isRunning()) return false;
+    if (!design_ || !design_->hasMargin()) {
+        depth_->setLayersMessage(tr("The layers need a margin: place at least 3 points."));
+        return false;
+    }
+    layers_.clear();
+    depth_->setPreparingLayers(true);
+    // Copies: the dentist may edit the margin while the layers are built.
+    layersWatcher_.setFuture(
+        QtConcurrent::run([tooth = design_->segmented(), depths = depth_->layersMm(),
+                           points = designedPoints_, flipped = design_->flipped()] {
+            LayersRun run;
+            run.points = points;
+            run.flipped = flipped;
+            try {
+                run.layers = prepareLayers(tooth, depths);
+            } catch (...) {
+                run.error = std::current_exception();
+            }
+            return run;
+        }));
+    return true;
+}
+
+void MainWindow::finishPreparingLayers() {
+    LayersRun run = layersWatcher_.result();
+    depth_->setPreparingLayers(false);
+    if (run.error) {
+        try {
+            std::rethrow_exception(run.error);
+        } catch (const std::exception& e) {
+            depth_->setLayersMessage(tr("Preparing the layers failed.\n%1").arg(userMessage(e)));
+        }
+    } else if (!design_ || run.points != designedPoints_ || run.flipped != design_->flipped()) {
+        depth_->setLayersMessage(tr("The margin changed meanwhile: prepare the layers again."));
+    } else {
+        layers_ = std::move(run.layers);
+        QString text = tr("%1 layers prepared and checked:").arg(layers_.size());
+        for (const PreparationLayer& layer : layers_)
+            text += tr("\n%1 mm: %2 faces, %3 self-intersections")
+                        .arg(layer.depthMm, 0, 'f', 2)
+                        .arg(layer.mesh.faceCount())
+                        .arg(layer.selfIntersectingPairs);
+        depth_->setLayersMessage(text);
+    }
+    emit layersPrepared();
+}
+
+bool MainWindow::exportLayers(const QString& directory) {
+    if (layers_.empty()) {
+        statusBar()->showMessage(tr("Export: prepare the layers first."), 5000);
+        return false;
+    }
+    const QString base = QDir(directory).filePath(QFileInfo(fileName_).completeBaseName());
+    try {
+        for (size_t k = 0; k < layers_.size(); ++k) {
+            const std::string name = (base + "_layer%1").arg(k + 1).toStdString();
+            writeStl(name + ".stl", layers_[k].mesh);
+            writePly(name + ".ply", layers_[k].mesh, &layers_[k].regions);
+        }
+    } catch (const std::exception& e) {
+        reportError(tr("Exporting the layers"), e);
+        return false;
+    }
+    statusBar()->showMessage(tr("Wrote %1 layers to %2").arg(layers_.size()).arg(directory), 10000);
+    return true;
 }
 
 void MainWindow::showMarginDesign() {

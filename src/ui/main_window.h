@@ -4,6 +4,7 @@
 // (the core's margin line and regions, live while a point is dragged, errors beside the point)
 // and the depth step (the preparation at the chosen depth with the core's report).
 
+#include <QFutureWatcher>
 #include <QMainWindow>
 #include <QString>
 #include <QTimer>
@@ -11,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "design/preparation.h"
 #include "mesh/triangle_mesh.h"
 
 class QComboBox;
@@ -37,6 +39,13 @@ class MainWindow : public QMainWindow {
     bool loadMarginPoints(const QString& path);
     /// Swaps the preparation area and the other side of the margin.
     void flipPreparationSide();
+    /// Starts prepareLayers for the listed layers on a background thread; layersPrepared
+    /// follows. False (and a message) without a margin or while a run is going on.
+    bool prepareAllLayers();
+    /// The layers of the last finished run, for the current margin (empty when it changed).
+    const std::vector<PreparationLayer>& preparedLayers() const { return layers_; }
+    /// Writes DIR/SCAN_layerK.stl and .ply (with the regions) for every prepared layer.
+    bool exportLayers(const QString& directory);
     /// Which tooth the scan is, as an FDI number (default 11). On failure reports why.
     bool setTooth(int fdiTooth);
 
@@ -56,6 +65,8 @@ class MainWindow : public QMainWindow {
   signals:
     /// An error was reported to the user (also on stderr when the window is not interactive).
     void errorReported(const QString& message);
+    /// A "Prepare all layers" run ended (preparedLayers() is empty when it failed).
+    void layersPrepared();
 
   protected:
     void dragEnterEvent(class QDragEnterEvent* event) override;
@@ -69,6 +80,7 @@ class MainWindow : public QMainWindow {
     void updateMargin();
     void updatePreparation();
     void showMarginDesign();
+    void finishPreparingLayers();
 
     MarginPointsModel* points_;
     ViewportWidget* viewport_;
@@ -78,6 +90,15 @@ class MainWindow : public QMainWindow {
     std::vector<Vec3> designedPoints_;  ///< the points the margin was last computed for
     QTimer preparationTimer_;           ///< coalesces preparation updates while dragging
     QString marginError_;
+    /// The background run: its layers, or what it threw.
+    struct LayersRun {
+        std::vector<PreparationLayer> layers;
+        std::exception_ptr error;
+        std::vector<Vec3> points;  ///< the margin points it ran for
+        bool flipped = false;
+    };
+    QFutureWatcher<LayersRun> layersWatcher_;
+    std::vector<PreparationLayer> layers_;
     double marginMs_ = 0.0;
     double preparationMs_ = 0.0;
     QComboBox* tooth_ = nullptr;

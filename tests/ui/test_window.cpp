@@ -11,6 +11,7 @@
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTest>
+#include <QTimer>
 #include <QUndoStack>
 #include <cstdlib>
 #include <filesystem>
@@ -19,10 +20,12 @@
 
 #include <QLabel>
 #include <QListWidget>
+#include <QPushButton>
 #include <QSlider>
 #include <map>
 
 #include "design/margin_points.h"
+#include "mesh/mesh_io.h"
 #include "mesh_queries.h"
 #include "ui/depth_panel.h"
 #include "ui/image.h"
@@ -404,6 +407,52 @@ TEST_F(DesignTest, PointDraggedOffTheToothShowsAnErrorAndKeepsTheLastGoodMargin)
     EXPECT_TRUE(window_->marginError().isEmpty());
     EXPECT_FALSE(label->isVisible());
     EXPECT_EQ(viewport()->marginLine(), good);
+}
+
+TEST_F(DesignTest, PreparesAllLayersInTheBackgroundAndExportsThem) {
+    QSignalSpy prepared(window_.get(), &MainWindow::layersPrepared);
+    // The window keeps handling events while the layers are built: a timer ticks meanwhile.
+    int ticks = 0;
+    QTimer ticker;
+    QObject::connect(&ticker, &QTimer::timeout, [&] { ++ticks; });
+    ticker.start(10);
+    QTest::mouseClick(window_->depthPanel()->prepareButton(), Qt::LeftButton);
+    EXPECT_FALSE(window_->depthPanel()->prepareButton()->isEnabled());
+    ASSERT_TRUE(prepared.wait(60000));
+    ticker.stop();
+    EXPECT_GT(ticks, 0);
+    EXPECT_TRUE(window_->depthPanel()->prepareButton()->isEnabled());
+
+    const std::vector<PreparationLayer>& layers = window_->preparedLayers();
+    ASSERT_EQ(layers.size(), 3u)
+        << window_->depthPanel()->findChild<QLabel*>("layersMessage")->text().toStdString();
+    const double depths[] = {0.15, 0.30, 0.45};
+    for (size_t k = 0; k < layers.size(); ++k) {
+        EXPECT_DOUBLE_EQ(layers[k].depthMm, depths[k]);
+        EXPECT_TRUE(isClosedManifold(layers[k].mesh)) << "layer " << k + 1;
+        EXPECT_EQ(layers[k].selfIntersectingPairs, 0) << "layer " << k + 1;
+    }
+
+    const std::filesystem::path dir =
+        std::filesystem::path(testing::TempDir()) / "vp_window_layers";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    ASSERT_TRUE(window_->exportLayers(QString::fromStdString(dir.string())));
+    for (size_t k = 0; k < layers.size(); ++k) {
+        const std::string base =
+            (dir / ("incisor_cbct_openfulljaw_p26_fdi11_layer" + std::to_string(k + 1))).string();
+        std::vector<int> labels;
+        const TriangleMesh ply = readMesh(base + ".ply", {}, &labels);
+        EXPECT_EQ(ply.positions, layers[k].mesh.positions) << base;
+        EXPECT_EQ(labels, layers[k].regions) << base;
+        EXPECT_EQ(readMesh(base + ".stl").faceCount(), layers[k].mesh.faceCount()) << base;
+    }
+    std::filesystem::remove_all(dir);
+
+    // An edit of the margin makes them stale: nothing to export until prepared again.
+    const Vec3 p = points()->points()[2];
+    points()->move(2, p, p + Vec3(0.0, 0.0, 1e-4));
+    EXPECT_TRUE(window_->preparedLayers().empty());
 }
 
 }  // namespace vp::test
