@@ -29,3 +29,7 @@ target_link_libraries(trajectory_plan_bench PRIVATE vp_trajectory)
 # Viewport frames per second, headless (OSMesa); the peer re-uploads the mesh every frame.
 vp_add_bench(render_fps_bench render_fps_bench.cpp)
 target_link_libraries(render_fps_bench PRIVATE vp_render_osmesa)
+# The window's live margin and depth updates, to the frame drawn; the peer is the core call.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+vp_add_bench(window_update_bench window_update_bench.cpp)
+target_link_libraries(window_update_bench PRIVATE vp_ui Qt5::Test)
