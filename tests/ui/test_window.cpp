@@ -319,6 +319,41 @@ TEST_F(DesignTest, ExampleMarginGivesRegionsAndAMarginOnTheSurface) {
     EXPECT_GT(colours.green, 50);
 }
 
+TEST_F(DesignTest, DraggingAPointMovesTheMarginLiveAndUndoRestoresIt) {
+    const std::vector<Vec3> before = viewport()->marginLine();
+    const std::vector<FaceRegion> regionsBefore = viewport()->scanRegions();
+    const int edits = points()->undoStack()->count();
+    // Point 4 dragged 15 pixels towards the middle of the margin on screen, step by step.
+    QPointF middle(0, 0);
+    for (const Vec3& p : points()->points()) middle += viewport()->widgetPosition(p);
+    middle /= double(points()->points().size());
+    const QPoint from = viewport()->widgetPosition(points()->points()[4]).toPoint();
+    const QPointF direction = (middle - from) / QLineF(from, middle).length();
+    const QPoint to = from + (15.0 * direction).toPoint();
+    QTest::mousePress(viewport(), Qt::LeftButton, Qt::NoModifier, from);
+    for (int k = 1; k <= 5; ++k) {
+        const QPoint p = from + (to - from) * k / 5;
+        QMouseEvent move(QEvent::MouseMove, p, viewport()->mapToGlobal(p), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport(), &move);
+    }
+    // Still dragging: the core's margin and the regions have followed already.
+    EXPECT_TRUE(window_->marginError().isEmpty()) << window_->marginError().toStdString();
+    const std::vector<Vec3> during = viewport()->marginLine();
+    EXPECT_NE(during, before);
+    EXPECT_NE(viewport()->scanRegions(), regionsBefore);
+    EXPECT_EQ(points()->undoStack()->count(), edits);
+    const SurfaceDistance distance(mesh_);
+    double worst = 0.0;
+    for (const Vec3& p : during) worst = std::max(worst, distance(p));
+    EXPECT_LT(worst, 0.001);
+    QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::NoModifier, to);
+    EXPECT_EQ(points()->undoStack()->count(), edits + 1);
+    points()->undoStack()->undo();
+    EXPECT_EQ(viewport()->marginLine(), before);
+    EXPECT_EQ(viewport()->scanRegions(), regionsBefore);
+}
+
 TEST_F(DesignTest, FlipSwapsTheRegions) {
     const std::vector<FaceRegion> before = viewport()->scanRegions();
     window_->flipPreparationSide();
