@@ -234,6 +234,7 @@ void MainWindow::updateMargin() {
     designedPoints_ = points;
     layers_.clear();  // they were for the margin before this edit
     if (points.size() < 3) {
+        design_->clearMargin();
         marginError_.clear();
         viewport_->setPointMessage(-1, QString());
         viewport_->setMarginDesign({}, {});
@@ -262,6 +263,11 @@ bool MainWindow::prepareAllLayers() {
     if (layersWatcher_.isRunning()) return false;
     if (!design_ || !design_->hasMargin()) {
         depth_->setLayersMessage(tr("The layers need a margin: place at least 3 points."));
+        return false;
+    }
+    if (!marginError_.isEmpty()) {
+        depth_->setLayersMessage(
+            tr("The margin points do not give a margin yet:\n%1").arg(marginError_));
         return false;
     }
     layers_.clear();

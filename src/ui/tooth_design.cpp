@@ -12,6 +12,12 @@ ToothDesign::~ToothDesign() = default;
 void ToothDesign::updateMargin(const std::vector<Vec3>& points) {
     editor_.update(points);
     if (flipped_) editor_.flip();
+    hasMargin_ = true;
+    designer_.reset();
+}
+
+void ToothDesign::clearMargin() {
+    hasMargin_ = false;
     designer_.reset();
 }
 
@@ -23,7 +29,7 @@ void ToothDesign::flipSide() {
 }
 
 bool ToothDesign::hasMargin() const {
-    return !editor_.current().marginLoop.empty();
+    return hasMargin_;
 }
 
 const SegmentedTooth& ToothDesign::segmented() const {
@@ -31,6 +37,7 @@ const SegmentedTooth& ToothDesign::segmented() const {
 }
 
 std::vector<Vec3> ToothDesign::marginPolyline() const {
+    if (!hasMargin_) return {};
     const SegmentedTooth& tooth = editor_.current();
     std::vector<Vec3> line;
     line.reserve(tooth.marginLoop.size());
@@ -40,7 +47,7 @@ std::vector<Vec3> ToothDesign::marginPolyline() const {
 
 std::vector<FaceRegion> ToothDesign::scanRegions() const {
     const SegmentedTooth& tooth = editor_.current();
-    if (tooth.faceLabels.empty()) return {};
+    if (!hasMargin_) return {};
     std::vector<FaceRegion> regions(scanFaces_, FaceRegion::None);
     for (size_t f = 0; f < tooth.faceLabels.size(); ++f) {
         FaceRegion& r = regions[tooth.parentFace[f]];

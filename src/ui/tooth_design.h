@@ -24,6 +24,8 @@ class ToothDesign {
     /// Re-segments the scan for `points` (MarginEditor::update).
     /// \throw as segmentTooth; the last good margin then stays current.
     void updateMargin(const std::vector<Vec3>& points);
+    /// No margin any more (fewer than 3 points left).
+    void clearMargin();
     /// Swaps the preparation area and the other side, now and for every later margin update,
     /// until flipped back. \pre hasMargin().
     void flipSide();
@@ -51,6 +53,7 @@ class ToothDesign {
     PreparationLayer layer_;
     int scanFaces_ = 0;
     bool flipped_ = false;
+    bool hasMargin_ = false;
 };
 
 /// Renderer regions for a preparation model's faces (PreparationRegion values).

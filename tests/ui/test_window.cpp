@@ -354,6 +354,25 @@ TEST_F(DesignTest, DraggingAPointMovesTheMarginLiveAndUndoRestoresIt) {
     EXPECT_EQ(viewport()->scanRegions(), regionsBefore);
 }
 
+TEST_F(DesignTest, FewerThanThreePointsLeaveNoMarginToPrepare) {
+    while (points()->points().size() > 2) points()->remove(0);
+    EXPECT_TRUE(viewport()->marginLine().empty());
+    EXPECT_TRUE(viewport()->scanRegions().empty());
+    EXPECT_TRUE(window_->marginError().isEmpty()) << "still placing points is no error";
+    EXPECT_FALSE(window_->design()->hasMargin());
+    EXPECT_FALSE(window_->prepareAllLayers());
+    window_->depthPanel()->setShowPreparation(true);
+    EXPECT_EQ(viewport()->preparation(), nullptr);
+    // Undo brings the margin back.
+    while (points()->undoStack()->canUndo() && points()->points().size() < 10)
+        points()->undoStack()->undo();
+    EXPECT_TRUE(window_->design()->hasMargin());
+    EXPECT_FALSE(viewport()->marginLine().empty());
+    // The preparation follows on the next turn of the event loop (updates are coalesced).
+    for (int k = 0; k < 100 && !viewport()->preparation(); ++k) QTest::qWait(10);
+    ASSERT_NE(viewport()->preparation(), nullptr) << "the ticked preparation comes back too";
+}
+
 TEST_F(DesignTest, FlipSwapsTheRegions) {
     const std::vector<FaceRegion> before = viewport()->scanRegions();
     window_->flipPreparationSide();
