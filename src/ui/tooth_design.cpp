@@ -48,12 +48,17 @@ std::vector<Vec3> ToothDesign::marginPolyline() const {
 std::vector<FaceRegion> ToothDesign::scanRegions() const {
     const SegmentedTooth& tooth = editor_.current();
     if (!hasMargin_) return {};
-    std::vector<FaceRegion> regions(scanFaces_, FaceRegion::None);
+    // A scan face the margin crosses takes the side that holds most of its area, so the
+    // colours change as close to the line as whole faces allow.
+    std::vector<double> preparationShare(scanFaces_, 0.0);
     for (size_t f = 0; f < tooth.faceLabels.size(); ++f) {
-        FaceRegion& r = regions[tooth.parentFace[f]];
-        if (r == FaceRegion::None)
-            r = tooth.faceLabels[f] > 0 ? FaceRegion::Preparation : FaceRegion::NonPreparation;
+        const double area = faceArea(tooth.mesh, int(f));
+        preparationShare[tooth.parentFace[f]] += tooth.faceLabels[f] > 0 ? area : -area;
     }
+    std::vector<FaceRegion> regions(scanFaces_);
+    for (int f = 0; f < scanFaces_; ++f)
+        regions[f] =
+            preparationShare[f] > 0.0 ? FaceRegion::Preparation : FaceRegion::NonPreparation;
     return regions;
 }
 

@@ -35,7 +35,7 @@ class ToothDesign {
     /// The margin on the surface (the cut's loop), mm, closed.
     std::vector<Vec3> marginPolyline() const;
     /// Per face of the scan (as opened): the side of the margin it lies on. A scan face the
-    /// margin crosses takes the side of its first piece.
+    /// margin crosses takes the side holding most of its area.
     std::vector<FaceRegion> scanRegions() const;
 
     /// The preparation model at depthMm for the current margin, reusing its storage; the

@@ -380,8 +380,8 @@ TEST_F(DesignTest, FlipSwapsTheRegions) {
     ASSERT_EQ(after.size(), before.size());
     int swapped = 0;
     for (size_t f = 0; f < before.size(); ++f) swapped += after[f] != before[f];
-    // Faces the margin crosses take the side of their first piece, so a few may not swap.
-    EXPECT_GT(swapped, int(0.98 * before.size()));
+    // Each scan face takes the side holding most of its area: all swap but exact halves.
+    EXPECT_GE(swapped, int(before.size()) - 2);
     // The flip holds through later edits.
     const Vec3 p = points()->points()[0];
     points()->preview(0, p);
