@@ -273,11 +273,15 @@ int runSend(const std::vector<std::string>& argv) {
                   << (checked.cappedPasses ? ", speeds capped" : "") << "\n";
     if (!args.flag("--no-home")) robot.home();
     int lastShown = -1;
+    // On a terminal the progress line redraws in place; in a log, one line per 10 %.
+    const bool terminal = isatty(STDERR_FILENO);
+    const int stepPercent = terminal ? 1 : 10;
     const ProgressCallback progress = [&](const Progress& p) {
         const int percent = int(100 * p.pointsDone / std::max<size_t>(1, p.pointsTotal));
-        if (!json && percent != lastShown) {
-            std::cerr << "\rlayer " << p.layer << "/" << p.layerCount << ": " << p.pointsDone << "/"
-                      << p.pointsTotal << " points (" << percent << " %)" << std::flush;
+        if (!json && percent / stepPercent != lastShown / stepPercent) {
+            std::cerr << (terminal ? "\r" : "") << "layer " << p.layer << "/" << p.layerCount
+                      << ": " << p.pointsDone << "/" << p.pointsTotal << " points (" << percent
+                      << " %)" << (terminal ? "" : "\n") << std::flush;
             lastShown = percent;
         }
         return true;
