@@ -33,3 +33,13 @@ target_link_libraries(render_fps_bench PRIVATE vp_render_osmesa)
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
 vp_add_bench(window_update_bench window_update_bench.cpp)
 target_link_libraries(window_update_bench PRIVATE vp_ui Qt5::Test)
+# Quadric simplification against CGAL and, when installed, meshoptimizer (CGAL in this one TU).
+vp_add_bench(simplify_bench simplify_bench.cpp)
+target_link_libraries(simplify_bench PRIVATE vp_mesh CGAL::CGAL)
+# Eigen inside CGAL's Garland–Heckbert policies trips a false maybe-uninitialized warning.
+target_compile_options(simplify_bench PRIVATE -Wno-maybe-uninitialized)
+find_package(meshoptimizer QUIET)
+if(meshoptimizer_FOUND)
+  target_link_libraries(simplify_bench PRIVATE meshoptimizer::meshoptimizer)
+  target_compile_definitions(simplify_bench PRIVATE VP_HAVE_MESHOPTIMIZER)
+endif()

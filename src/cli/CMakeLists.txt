@@ -13,6 +13,7 @@ add_executable(veneerprep-cli
   render_command.cpp
   robot_command.cpp
   segment_command.cpp
+  simplify_command.cpp
 )
 # The CLI renders through OSMesa only: it must never link libGL as well.
 target_link_libraries(veneerprep-cli PRIVATE

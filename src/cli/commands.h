@@ -18,5 +18,6 @@ int runSegment(const CommandArgs& args);
 int runPrepare(const CommandArgs& args);
 int runRender(const CommandArgs& args);
 int runPick(const CommandArgs& args);
+int runSimplify(const CommandArgs& args);
 
 }  // namespace vp::cli

@@ -20,6 +20,7 @@ struct Command {
 
 const Command kCommands[] = {
     {"info", "info MESH [--json]", vp::cli::runInfo},
+    {"simplify", "simplify IN -o OUT (--faces N | --max-error MM) [--json]", vp::cli::runSimplify},
     {"accuracy",
      "accuracy --theoretical FEATURES.csv --measured MEAS.csv [--confidence 0.95] [--json]",
      vp::cli::runAccuracy},

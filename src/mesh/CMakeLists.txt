@@ -1,14 +1,17 @@
 add_library(vp_mesh STATIC
   adjacency.cpp
   closest_point.cpp
+  hausdorff.cpp
   mesh_io.cpp
   mesh_report.cpp
   self_intersection.cpp
+  simplification.cpp
+  spatial_order.cpp
   tooth_frame.cpp
   triangle_mesh.cpp
   weld.cpp
 )
 target_include_directories(vp_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(CGAL REQUIRED)
-# CGAL is used privately, in self_intersection.cpp only.
+# CGAL is used privately, in self_intersection.cpp and hausdorff.cpp only.
 target_link_libraries(vp_mesh PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)

@@ -1,0 +1,874 @@
+#include "simplification.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <limits>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "errors.h"
+#include "hausdorff.h"
+#include "spatial_order.h"
+
+namespace vp {
+
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// The 3×3 system A v = −b counts as well-conditioned when det A > kConditioning · (tr A)³.
+// For the eigenvalues λ1 ≥ λ2 ≥ λ3 ≥ 0 of the positive semi-definite A this bounds the product
+// of the ratios λ2/λ1 · λ3/λ1 from below, so flat (rank 1) and ridge-like (rank 2) quadrics
+// take the fallback instead of a minimiser that slides along the free direction.
+constexpr double kConditioning = 1e-7;
+// A minimiser farther than this many edge lengths from the edge midpoint is not trusted.
+constexpr double kMaxReach = 2.0;
+// Progress is reported every this many queue pops.
+constexpr int kPopsPerReport = 4096;
+
+// vᵀ Q v for the symmetric 4×4 quadric Q = [A b; bᵀ c] (Garland–Heckbert eq. 2), plus the total
+// face area it was built from, which turns the quadric error into a mean squared distance.
+struct Quadric {
+    double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0;
+    double b0 = 0, b1 = 0, b2 = 0, c = 0;
+    double area = 0;
+
+    // The plane n·x + d = 0 (|n| = 1) with weight w: K_p = w p pᵀ, p = (n, d).
+    void addPlane(const Vec3& n, double d, double w) {
+        a00 += w * n.x() * n.x();
+        a01 += w * n.x() * n.y();
+        a02 += w * n.x() * n.z();
+        a11 += w * n.y() * n.y();
+        a12 += w * n.y() * n.z();
+        a22 += w * n.z() * n.z();
+        b0 += w * d * n.x();
+        b1 += w * d * n.y();
+        b2 += w * d * n.z();
+        c += w * d * d;
+    }
+    void add(const Quadric& q) {
+        a00 += q.a00, a01 += q.a01, a02 += q.a02, a11 += q.a11, a12 += q.a12, a22 += q.a22;
+        b0 += q.b0, b1 += q.b1, b2 += q.b2, c += q.c, area += q.area;
+    }
+    double error(const Vec3& v) const {
+        const double x = v.x(), y = v.y(), z = v.z();
+        const double e = x * (a00 * x + 2 * a01 * y + 2 * a02 * z) + y * (a11 * y + 2 * a12 * z) +
+                         a22 * z * z + 2 * (b0 * x + b1 * y + b2 * z) + c;
+        return e > 0.0 ? e : 0.0;  // rounding can push a near-zero error below zero
+    }
+};
+
+Quadric sum(const Quadric& p, const Quadric& q) {
+    Quadric s = p;
+    s.add(q);
+    return s;
+}
+
+// The quadric error as a distance (mm): the area-weighted RMS distance of v to the planes.
+double errorDistance(const Quadric& q, const Vec3& v) {
+    return std::sqrt(q.error(v) / std::max(q.area, std::numeric_limits<double>::min()));
+}
+
+// Where a collapse puts the merged vertex and what it costs: the quadric error Q(v) (mm⁴),
+// area-weighted as in Garland–Heckbert, so that a vertex standing for a large patch becomes
+// dearer to move and the faces stay evenly spread.
+struct Placement {
+    double cost = kInfinity;
+    Vec3 position = Vec3::Zero();
+    int endpoint = -1;  // 0 or 1 when the position is that end of the edge, −1 for a new point
+};
+
+// Minimiser of Q = Qa + Qb over the merged vertex, or the best of the endpoints and the
+// midpoint when the 3×3 system is ill-conditioned. Costs ∞ when its error distance exceeds
+// maxErrorMm (so that the collapse is never made).
+Placement optimalPlacement(const Quadric& qa, const Quadric& qb, const Vec3& pa, const Vec3& pb,
+                           double maxErrorMm) {
+    const Quadric q = sum(qa, qb);
+    // Cofactors of the symmetric A: A⁻¹ = C / det A.
+    const double c00 = q.a11 * q.a22 - q.a12 * q.a12;
+    const double c01 = q.a02 * q.a12 - q.a01 * q.a22;
+    const double c02 = q.a01 * q.a12 - q.a02 * q.a11;
+    const double det = q.a00 * c00 + q.a01 * c01 + q.a02 * c02;
+    const double trace = q.a00 + q.a11 + q.a22;
+    const Vec3 mid = 0.5 * (pa + pb);
+    Placement best;
+    bool solved = false;
+    if (det > kConditioning * trace * trace * trace) {
+        const double c11 = q.a00 * q.a22 - q.a02 * q.a02;
+        const double c12 = q.a01 * q.a02 - q.a00 * q.a12;
+        const double c22 = q.a00 * q.a11 - q.a01 * q.a01;
+        const double s = -1.0 / det;
+        const Vec3 v(s * (c00 * q.b0 + c01 * q.b1 + c02 * q.b2),
+                     s * (c01 * q.b0 + c11 * q.b1 + c12 * q.b2),
+                     s * (c02 * q.b0 + c12 * q.b1 + c22 * q.b2));
+        if ((v - mid).squaredNorm() <= kMaxReach * kMaxReach * (pb - pa).squaredNorm()) {
+            // At the minimiser A v = −b, so vᵀAv + 2bᵀv + c = bᵀv + c.
+            const double e = q.b0 * v.x() + q.b1 * v.y() + q.b2 * v.z() + q.c;
+            best = {e > 0.0 ? e : 0.0, v};
+            solved = true;
+        }
+    }
+    if (!solved) {
+        best = {q.error(pa), pa, 0};
+        const double eb = q.error(pb);
+        if (eb < best.cost) best = {eb, pb, 1};
+        const double em = q.error(mid);
+        if (em < best.cost) best = {em, mid, -1};
+    }
+    if (best.cost > maxErrorMm * maxErrorMm * q.area) best.cost = kInfinity;
+    return best;
+}
+
+// A border collapse keeps one end where it is, so that the border stays a chain of the input's
+// border vertices: the cheaper end of a border edge, the border end of an edge into the
+// interior. Costs ∞ beyond maxErrorMm like optimalPlacement.
+Placement endpointPlacement(const Quadric& qa, const Quadric& qb, const Vec3& pa, const Vec3& pb,
+                            bool aMayStay, bool bMayStay, double maxErrorMm) {
+    const Quadric q = sum(qa, qb);
+    Placement best;
+    if (aMayStay) best = {q.error(pa), pa, 0};
+    if (bMayStay) {
+        const double eb = q.error(pb);
+        if (eb < best.cost) best = {eb, pb, 1};
+    }
+    if (best.cost > maxErrorMm * maxErrorMm * q.area) best.cost = kInfinity;
+    return best;
+}
+
+// A candidate collapse in the queue. `stamp` is the sum of the two vertices' versions when it
+// was evaluated; versions only grow, so a different sum later means the entry is outdated.
+struct QueuedEdge {
+    int u, v;
+    std::uint32_t stamp;
+};
+
+// The cost as the bits of a non-negative float (which order like the numbers), without the 16
+// lowest mantissa bits: 2¹⁶ keys that resolve costs to 2⁻⁷ ≈ 0.8 %, finer than the quadric
+// metric's own accuracy.
+std::uint32_t costKey(double cost) {
+    const float f = static_cast<float>(cost);
+    std::uint32_t bits;
+    std::memcpy(&bits, &f, sizeof bits);
+    return bits >> 16;
+}
+
+// Monotone priority queue of collapses by cost: one bucket per key (Dial 1969) and a cursor
+// that only moves forward, so push and pop are O(1) plus one sweep over the 2¹⁶ keys per run.
+// A bucket is a stack: the entries pushed last, still in the cache, come out first. Garland–
+// Heckbert costs never fall below the cost of the collapse just made (the merged quadric is a
+// sum of positive semi-definite ones), which is the monotonicity this needs; keys are clamped
+// to the cursor where a fallback placement breaks it slightly.
+class CollapseQueue {
+  public:
+    CollapseQueue() : buckets_(kKeys) { spare_.reserve(kKeys); }
+    bool empty() const { return size_ == 0; }
+    std::size_t size() const { return size_; }
+    void push(std::uint32_t key, const QueuedEdge& e) {
+        std::vector<QueuedEdge>& bucket = buckets_[std::max(key, cursor_)];
+        if (bucket.capacity() == 0 && !spare_.empty()) {
+            bucket.swap(spare_.back());
+            spare_.pop_back();
+        }
+        bucket.push_back(e);
+        ++size_;
+    }
+    QueuedEdge pop() {
+        assert(size_ > 0);
+        while (buckets_[cursor_].empty()) {
+            // The cursor never comes back: keep the drained bucket's memory for another.
+            if (buckets_[cursor_].capacity() > 0) {
+                spare_.emplace_back();
+                spare_.back().swap(buckets_[cursor_]);
+            }
+            ++cursor_;
+        }
+        const QueuedEdge e = buckets_[cursor_].back();
+        buckets_[cursor_].pop_back();
+        --size_;
+        return e;
+    }
+
+  private:
+    static constexpr std::uint32_t kKeys = 1u << 16;
+    std::vector<std::vector<QueuedEdge>> buckets_;
+    std::vector<std::vector<QueuedEdge>> spare_;  // emptied buckets' storage, to reuse
+    std::uint32_t cursor_ = 0;
+    std::size_t size_ = 0;
+};
+
+// One applied collapse: `removed` merged into `kept`, which moved to `position` (mm, input frame).
+struct Collapse {
+    int kept;
+    int removed;
+    Vec3 position;
+    double errorMm;  // error distance of the collapse
+    int facesAfter;  // faces left once it is made
+};
+
+enum VertexFlag : std::uint32_t { kBorder = 1, kLocked = 2, kRemoved = 4, kRefused = 8 };
+
+// Faces are stored with a stride of 4 corners (the fourth unused), so that a corner's face and
+// its neighbours in the face come from masks and a small table.
+constexpr int kToNext[4] = {1, 1, -2, 0};
+constexpr int kToPrev[4] = {2, -1, -1, 0};
+inline int nextCorner(int c) {
+    return c + kToNext[c & 3];
+}
+inline int prevCorner(int c) {
+    return c + kToPrev[c & 3];
+}
+
+// Garland–Heckbert edge collapse on a face list with per-vertex corner lists, updated locally.
+// Candidate collapses wait in a monotone queue; a collapse moves one vertex, so only that
+// vertex's edges are evaluated again and pushed, and the entries it outdates are skipped when
+// they come up (their stamp no longer matches). All arrays are sized once; a collapse allocates
+// nothing beyond the queue's amortised growth.
+class EdgeCollapser {
+  public:
+    EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& options);
+
+    // Collapses until at most targetFaces faces remain or no collapse within the error bound
+    // passes the checks. progress covers [done, done + share] of the caller's whole.
+    void run(int targetFaces, const ProgressCallback& progress, double done, double share);
+
+    int faceCount() const { return faces_; }
+    const std::vector<Collapse>& log() const { return log_; }
+
+  private:
+    template <typename Visit>
+    void forEachNeighbour(int v, Visit visit);
+    struct ClassifyScratch {
+        std::vector<int> asNext, asPrev, prevSlot;
+    };
+    void classifyVertex(int v, ClassifyScratch& seen);
+    void addBorderPlane(int corner);
+    Placement placement(int u, int v) const {
+        const bool borderU = has(u, kBorder), borderV = has(v, kBorder);
+        if (borderU || borderV)
+            return endpointPlacement(quad(u), quad(v), pos(u), pos(v), borderU, borderV,
+                                     maxErrorMm_);
+        return optimalPlacement(quad(u), quad(v), pos(u), pos(v), maxErrorMm_);
+    }
+    bool chordFollowsBorder(int from, int to) const;
+    void pushEdge(int u, int v);
+    bool faceStaysSound(int corner, const Vec3& p) const;
+    bool canCollapse(int a, int b, const Vec3& p);
+    void collapse(int a, int b, const Vec3& p);
+    void requeueAround(int a);
+
+    double cosMaxNormalChange_;
+    double minQuality_;
+    double borderWeight_;
+    double maxErrorMm_;  // collapses whose error distance exceeds this are not considered
+    Vec3 origin_;        // positions are kept relative to the bounding-box centre for precision
+
+    // What a placement reads of a vertex, in two cache lines.
+    struct alignas(64) VertexGeometry {
+        Quadric quadric;
+        Vec3 position;
+    };
+    // A face corner: its vertex (−1 once the face is removed) and the next corner of the same
+    // vertex (−1 at the end of the vertex's list), side by side so a list walk reads one line.
+    struct Corner {
+        int vertex;
+        int next;
+    };
+    Vec3& pos(int v) { return geometry_[v].position; }
+    const Vec3& pos(int v) const { return geometry_[v].position; }
+    Quadric& quad(int v) { return geometry_[v].quadric; }
+    const Quadric& quad(int v) const { return geometry_[v].quadric; }
+    int& cornerVertex(int c) { return corners_[c].vertex; }
+    int cornerVertex(int c) const { return corners_[c].vertex; }
+    int& cornerNext(int c) { return corners_[c].next; }
+
+    std::vector<int> originalIndex_;  // input index of each (renumbered) vertex
+    std::vector<VertexGeometry> geometry_;
+    // Per vertex: VertexFlag bits in the low 4 bits, above them a version that is bumped
+    // whenever the vertex's collapses change cost. One word, so an outdated queue entry is
+    // recognised with one memory access per vertex.
+    std::vector<std::uint32_t> state_;
+    bool has(int v, VertexFlag f) const { return state_[v] & f; }
+    std::uint32_t version(int v) const { return state_[v] >> 4; }
+    void bumpVersion(int v) { state_[v] += 16; }
+    std::vector<int> faceCount_;   // faces incident to each vertex
+    std::vector<Corner> corners_;  // 4 per face, the fourth unused
+    std::vector<int> head_;        // first corner of each vertex's corner list, −1 if none
+    int faces_ = 0;
+
+    // Border loops, for the vertices on one: the current neighbours along the loop (in the
+    // faces' direction) and the input's, which the current loop is a sub-chain of.
+    double borderToleranceMm_;
+    std::vector<int> borderNext_, borderPrev_, inputBorderNext_;
+
+    CollapseQueue queue_;
+    std::vector<int> mark_;  // per-vertex visit stamps
+    int stamp_ = 0;
+    std::vector<int> ring_;                                     // scratch: a one-ring
+    std::vector<int> fanNext_, fanPrev_, fanCorner_, fanTwin_;  // scratch: a vertex's fan
+    std::vector<Collapse> log_;
+};
+
+EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& options)
+    : cosMaxNormalChange_(std::cos(options.maxNormalChangeDeg * M_PI / 180.0)),
+      minQuality_(options.minTriangleQuality),
+      borderWeight_(options.boundaryWeight),
+      maxErrorMm_(options.maxErrorMm > 0.0 ? options.maxErrorMm : kInfinity),
+      borderToleranceMm_(std::min(options.borderToleranceMm, maxErrorMm_)) {
+    const int nv = mesh.vertexCount();
+    const BoundingBox box = boundingBox(mesh);
+    origin_ = 0.5 * (box.min + box.max);
+    // Vertices are renumbered along a Z-order curve and faces sorted by their first vertex, so
+    // that a one-ring's vertices, faces and corners lie close together in memory: the collapse
+    // loop walks rings all the time and then mostly hits the cache.
+    originalIndex_ = zOrder(mesh.positions, box);
+    std::vector<int> index(nv);
+    for (int v = 0; v < nv; ++v) index[originalIndex_[v]] = v;
+    geometry_.resize(nv);
+    for (int v = 0; v < nv; ++v) pos(v) = mesh.positions[originalIndex_[v]] - origin_;
+
+    // Faces with a repeated corner have no area and no edge of their own: leave them out.
+    std::vector<int> firstOffsets(nv + 1, 0);
+    for (const Triangle& t : mesh.triangles)
+        if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0])
+            ++firstOffsets[std::min({index[t[0]], index[t[1]], index[t[2]]}) + 1];
+    for (int v = 0; v < nv; ++v) firstOffsets[v + 1] += firstOffsets[v];
+    faces_ = firstOffsets[nv];
+    corners_.assign(4 * static_cast<std::size_t>(faces_), Corner{-1, -1});
+    for (const Triangle& t : mesh.triangles) {
+        if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
+        const int f = firstOffsets[std::min({index[t[0]], index[t[1]], index[t[2]]})]++;
+        for (int k = 0; k < 3; ++k) cornerVertex(4 * f + k) = index[t[k]];
+    }
+
+    head_.assign(nv, -1);
+    faceCount_.assign(nv, 0);
+    int maxValence = 0;
+    for (int c = static_cast<int>(corners_.size()) - 1; c >= 0; --c) {
+        const int v = cornerVertex(c);
+        if (v < 0) continue;
+        cornerNext(c) = head_[v];
+        head_[v] = c;
+        maxValence = std::max(maxValence, ++faceCount_[v]);
+    }
+
+    // Face plane quadrics, weighted by area (Garland–Heckbert §5 "area weighting").
+    for (int f = 0; f < faces_; ++f) {
+        const int t[3] = {cornerVertex(4 * f), cornerVertex(4 * f + 1), cornerVertex(4 * f + 2)};
+        const Vec3& a = pos(t[0]);
+        const Vec3 n = (pos(t[1]) - a).cross(pos(t[2]) - a);
+        const double twiceArea = n.norm();
+        if (twiceArea == 0.0) continue;
+        Quadric q;
+        const Vec3 unit = n / twiceArea;
+        q.addPlane(unit, -unit.dot(a), 0.5 * twiceArea);
+        q.area = 0.5 * twiceArea;
+        for (int k = 0; k < 3; ++k) quad(t[k]).add(q);
+    }
+
+    state_.assign(nv, 0);
+    mark_.assign(nv, 0);
+    for (auto* fan : {&fanNext_, &fanPrev_, &fanCorner_, &fanTwin_}) fan->resize(maxValence);
+    ClassifyScratch seen{std::vector<int>(nv, 0), std::vector<int>(nv, 0), std::vector<int>(nv)};
+    for (int v = 0; v < nv; ++v) classifyVertex(v, seen);
+    inputBorderNext_ = borderNext_;
+
+    // Every edge once, from its lower end.
+    for (int v = 0; v < nv; ++v) {
+        if (has(v, kLocked)) continue;
+        forEachNeighbour(v, [&](int w) {
+            if (w > v) pushEdge(v, w);
+        });
+    }
+    ring_.reserve(64);
+    log_.reserve(nv);
+}
+
+// Finds v's border edges, adds their constraint planes, and locks v where the surface is not a
+// disc or half-disc around it: two faces running the same way along an edge, more than one
+// border, or several fans meeting at v. `seen` holds three per-vertex scratch arrays: stamps of
+// the neighbours met as next and as previous corner, and the fan slot of the latter.
+void EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
+    int n = 0;
+    for (int c = head_[v]; c >= 0; c = cornerNext(c), ++n) {
+        fanNext_[n] = cornerVertex(nextCorner(c));
+        fanPrev_[n] = cornerVertex(prevCorner(c));
+        fanCorner_[n] = c;
+    }
+    if (n == 0) return;
+    const int stamp = v + 1;
+    bool manifold = true;
+    for (int i = 0; i < n; ++i) {
+        if (seen.asNext[fanNext_[i]] == stamp || seen.asPrev[fanPrev_[i]] == stamp)
+            manifold = false;
+        seen.asNext[fanNext_[i]] = stamp;
+        seen.asPrev[fanPrev_[i]] = stamp;
+        seen.prevSlot[fanPrev_[i]] = i;
+    }
+    // Turning around v, the face after face i runs the edge v→next(i) back: it has next(i) as
+    // its previous corner. An edge without that face is a border edge.
+    int bordersOut = 0, bordersIn = 0, start = 0;
+    for (int i = 0; i < n; ++i) {
+        const bool twin = seen.asPrev[fanNext_[i]] == stamp;
+        fanTwin_[i] = twin ? seen.prevSlot[fanNext_[i]] : -1;
+        if (!twin) {
+            ++bordersOut;
+            addBorderPlane(fanCorner_[i]);
+            if (borderNext_.empty()) {
+                borderNext_.assign(head_.size(), -1);
+                borderPrev_.assign(head_.size(), -1);
+            }
+            borderNext_[v] = fanNext_[i];
+            borderPrev_[fanNext_[i]] = v;
+        }
+        if (seen.asNext[fanPrev_[i]] != stamp) {
+            ++bordersIn;
+            start = i;  // the fan starts here
+        }
+    }
+    if (bordersOut != bordersIn || bordersOut > 1) manifold = false;
+    if (manifold) {
+        // One fan: turning from face to face must reach all n faces.
+        int count = 1;
+        for (int i = fanTwin_[start]; i >= 0 && i != start && count <= n; i = fanTwin_[i]) ++count;
+        if (count != n) manifold = false;
+    }
+    if (bordersOut > 0) state_[v] |= kBorder;
+    if (!manifold) state_[v] |= kLocked;
+}
+
+// Constraint plane through the border edge leaving `corner`, perpendicular to its face
+// (Garland 1999 §4.5), weighted by the squared edge length so that it scales like the face
+// planes it competes with; added to both ends.
+void EdgeCollapser::addBorderPlane(int corner) {
+    const int v = cornerVertex(corner);
+    const int next = cornerVertex(nextCorner(corner));
+    const Vec3& p = pos(v);
+    const Vec3 faceNormal = (pos(next) - p).cross(pos(cornerVertex(prevCorner(corner))) - p);
+    const Vec3 edge = pos(next) - p;
+    const Vec3 n = edge.cross(faceNormal);
+    const double length = n.norm();
+    if (length == 0.0) return;
+    const Vec3 unit = n / length;
+    Quadric q;
+    q.addPlane(unit, -unit.dot(p), borderWeight_ * edge.squaredNorm());
+    quad(v).add(q);
+    quad(next).add(q);
+}
+
+// Calls visit(w) once for every vertex w sharing an edge with v.
+template <typename Visit>
+void EdgeCollapser::forEachNeighbour(int v, Visit visit) {
+    const int stamp = ++stamp_;
+    for (int c = head_[v]; c >= 0; c = cornerNext(c)) {
+        if (cornerVertex(c) < 0) continue;
+        const int next = cornerVertex(nextCorner(c));
+        const int prev = cornerVertex(prevCorner(c));
+        if (mark_[next] != stamp) {
+            mark_[next] = stamp;
+            visit(next);
+        }
+        if (mark_[prev] != stamp) {
+            mark_[prev] = stamp;
+            visit(prev);
+        }
+    }
+}
+
+void EdgeCollapser::pushEdge(int u, int v) {
+    if ((state_[u] | state_[v]) & kLocked) return;
+    const Placement pl = placement(u, v);
+    if (pl.cost == kInfinity) return;
+    queue_.push(costKey(pl.cost), {u, v, version(u) + version(v)});
+}
+
+// The face of `corner` keeps its orientation and shape when that corner moves to p: its normal
+// turns by at most the allowed angle, and its quality 4√3·area / Σ edge² = 2√3·|n| / Σ edge²
+// stays above the bound or does not drop. Compared squared, without roots or divisions.
+bool EdgeCollapser::faceStaysSound(int corner, const Vec3& p) const {
+    const Vec3& v = pos(cornerVertex(corner));
+    const Vec3& q1 = pos(cornerVertex(nextCorner(corner)));
+    const Vec3& q2 = pos(cornerVertex(prevCorner(corner)));
+    const Vec3 e1 = q1 - p, e2 = q2 - p;
+    const Vec3 after = e1.cross(e2);
+    const Vec3 before = (q1 - v).cross(q2 - v);
+    const double dot = before.dot(after);
+    const double squaredAfter = after.squaredNorm(), squaredBefore = before.squaredNorm();
+    if (squaredAfter == 0.0) return false;
+    if (squaredBefore > 0.0) {
+        // before·after ≥ cos θmax · |before| |after|
+        const double bound =
+            cosMaxNormalChange_ * cosMaxNormalChange_ * squaredBefore * squaredAfter;
+        if (cosMaxNormalChange_ >= 0.0 ? (dot < 0.0 || dot * dot < bound)
+                                       : (dot < 0.0 && dot * dot > bound))
+            return false;
+    }
+    const double opposite = (q1 - q2).squaredNorm();
+    const double sumAfter = e1.squaredNorm() + e2.squaredNorm() + opposite;
+    // 12·|n|² ≥ (q_min · Σ)²  ⇔  2√3·|n| / Σ ≥ q_min
+    if (12.0 * squaredAfter >= minQuality_ * minQuality_ * sumAfter * sumAfter) return true;
+    const double sumBefore = (q1 - v).squaredNorm() + (q2 - v).squaredNorm() + opposite;
+    // quality after ≥ quality before  ⇔  |n_after|² Σ_before² ≥ |n_before|² Σ_after²
+    return squaredAfter * sumBefore * sumBefore >= squaredBefore * sumAfter * sumAfter;
+}
+
+bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
+    // The faces on edge ab (they vanish) and their third vertices. The ring's positions are
+    // fetched ahead: the face checks below need them, and they are rarely in the cache.
+    int vanishing = 0;
+    int opposite[2] = {-1, -1};
+    for (int c = head_[b]; c >= 0; c = cornerNext(c)) {
+        if (cornerVertex(c) < 0) continue;
+        const int next = cornerVertex(nextCorner(c));
+        const int prev = cornerVertex(prevCorner(c));
+        __builtin_prefetch(&pos(next));
+        if (next != a && prev != a) continue;
+        if (vanishing == 2) return false;
+        opposite[vanishing++] = next == a ? prev : next;
+    }
+    if (vanishing == 0) return false;
+    const bool borderEdge = vanishing == 1;
+    // An interior edge between two border vertices would pinch the surface into two sheets.
+    if (!borderEdge && has(a, kBorder) && has(b, kBorder)) return false;
+    if (vanishing == 2 && opposite[0] == opposite[1]) return false;
+    for (int i = 0; i < vanishing; ++i) {
+        const int o = opposite[i];
+        // A lone triangle would vanish; an interior vertex of valence 3 would be left with two
+        // faces on the same three vertices (the tetrahedron case of the link condition).
+        if (faceCount_[o] <= 1) return false;
+        if (!has(o, kBorder) && faceCount_[o] <= 3) return false;
+    }
+    // Link condition (Dey et al. 1999): a and b have exactly the opposite vertices as common
+    // neighbours (a border edge's missing face counts as an outside vertex shared by both).
+    const int ringOfA = ++stamp_;
+    for (int c = head_[a]; c >= 0; c = cornerNext(c)) {
+        if (cornerVertex(c) < 0) continue;
+        const int next = cornerVertex(nextCorner(c));
+        __builtin_prefetch(&pos(next));
+        mark_[next] = ringOfA;
+        mark_[cornerVertex(prevCorner(c))] = ringOfA;
+    }
+    const int counted = ++stamp_;
+    int common = 0;
+    for (int c = head_[b]; c >= 0; c = cornerNext(c)) {
+        if (cornerVertex(c) < 0) continue;
+        for (int w : {cornerVertex(nextCorner(c)), cornerVertex(prevCorner(c))}) {
+            if (mark_[w] == ringOfA) {
+                ++common;
+                mark_[w] = counted;
+            }
+        }
+    }
+    if (common != vanishing) return false;
+    // A border edge: b leaves the loop, and the new border edge from or to a must stay within
+    // the tolerance of the input border vertices it now stands for.
+    if (borderEdge && !(borderNext_[a] == b ? chordFollowsBorder(a, borderNext_[b])
+                                            : chordFollowsBorder(borderPrev_[b], a)))
+        return false;
+
+    for (int c = head_[a]; c >= 0; c = cornerNext(c)) {
+        if (cornerVertex(c) < 0) continue;
+        if (cornerVertex(nextCorner(c)) == b || cornerVertex(prevCorner(c)) == b) continue;
+        if (!faceStaysSound(c, p)) return false;
+    }
+    for (int c = head_[b]; c >= 0; c = cornerNext(c)) {
+        if (cornerVertex(c) < 0) continue;
+        if (cornerVertex(nextCorner(c)) == a || cornerVertex(prevCorner(c)) == a) continue;
+        if (!faceStaysSound(c, p)) return false;
+    }
+    return true;
+}
+
+// The input border vertices strictly between `from` and `to` along the loop lie within the
+// border tolerance of the segment from–to.
+bool EdgeCollapser::chordFollowsBorder(int from, int to) const {
+    const Vec3& p = pos(from);
+    const Vec3 chord = pos(to) - p;
+    const double squaredLength = chord.squaredNorm();
+    const double tolerance2 = borderToleranceMm_ * borderToleranceMm_;
+    for (int x = inputBorderNext_[from]; x != to; x = inputBorderNext_[x]) {
+        // Border vertices never move, so pos(x) is the input position even once x is removed.
+        const Vec3 d = pos(x) - p;
+        const double t =
+            squaredLength > 0.0 ? std::clamp(d.dot(chord) / squaredLength, 0.0, 1.0) : 0.0;
+        if ((d - t * chord).squaredNorm() > tolerance2) return false;
+    }
+    return true;
+}
+
+void EdgeCollapser::collapse(int a, int b, const Vec3& p) {
+    // The faces on edge ab vanish. Their corners stay in the lists of their third vertices,
+    // marked removed (−1), and are skipped by every walk until that list is rebuilt: unlinking
+    // them would cost a walk along each list.
+    for (int c = head_[b]; c >= 0; c = cornerNext(c)) {
+        const int face = c & ~3;
+        const int t[3] = {cornerVertex(face), cornerVertex(face + 1), cornerVertex(face + 2)};
+        if (t[0] != a && t[1] != a && t[2] != a) continue;
+        for (int k = 0; k < 3; ++k) {
+            --faceCount_[t[k]];
+            cornerVertex(face + k) = -1;
+        }
+        --faces_;
+    }
+    // a's list: its own live corners, then b's, which now belong to a.
+    int* link = &head_[a];
+    for (int c = head_[a]; c >= 0; c = cornerNext(c)) {
+        if (cornerVertex(c) < 0) continue;
+        *link = c;
+        link = &cornerNext(c);
+    }
+    for (int c = head_[b]; c >= 0; c = cornerNext(c)) {
+        if (cornerVertex(c) < 0) continue;
+        cornerVertex(c) = a;
+        *link = c;
+        link = &cornerNext(c);
+    }
+    *link = -1;
+    faceCount_[a] += faceCount_[b];
+    head_[b] = -1;
+    faceCount_[b] = 0;
+    pos(a) = p;
+    quad(a).add(quad(b));
+    if (has(b, kBorder) && has(a, kBorder)) {
+        // b leaves its border loop.
+        if (borderNext_[a] == b) {
+            borderNext_[a] = borderNext_[b];
+            borderPrev_[borderNext_[b]] = a;
+        } else {
+            assert(borderPrev_[a] == b);
+            borderPrev_[a] = borderPrev_[b];
+            borderNext_[borderPrev_[b]] = a;
+        }
+    }
+    assert(!has(b, kBorder) || has(a, kBorder));
+    state_[a] = (state_[a] | (state_[b] & kBorder)) & ~kRefused;
+    state_[b] |= kRemoved;
+    bumpVersion(a);
+    log_.push_back(
+        {originalIndex_[a], originalIndex_[b], p + origin_, errorDistance(quad(a), p), faces_});
+    requeueAround(a);
+}
+
+// After a collapse into a, a's edges have new costs: queue them. A neighbour whose collapse was
+// refused before gets all its edges queued again, since its ring changed and they may pass now.
+void EdgeCollapser::requeueAround(int a) {
+    ring_.clear();
+    forEachNeighbour(a, [&](int w) { ring_.push_back(w); });
+    for (int w : ring_) {
+        if (has(w, kRefused)) {
+            state_[w] &= ~kRefused;
+            bumpVersion(w);
+            forEachNeighbour(w, [&](int x) { pushEdge(w, x); });
+        } else {
+            pushEdge(a, w);
+        }
+    }
+}
+
+void EdgeCollapser::run(int targetFaces, const ProgressCallback& progress, double done,
+                        double share) {
+    const int startFaces = faces_;
+    const double startQueued = std::max<double>(1.0, queue_.size());
+    double reported = 0.0;
+    int pops = 0;
+    while (faces_ > targetFaces && !queue_.empty()) {
+        if (progress && ++pops % kPopsPerReport == 0) {
+            // Towards the face target, or (error bound only) towards an empty queue.
+            const double fraction = targetFaces > 0 ? double(startFaces - faces_) /
+                                                          std::max(1, startFaces - targetFaces)
+                                                    : 1.0 - queue_.size() / startQueued;
+            reported = std::max(reported, std::min(fraction, 1.0));
+            if (!progress(done + share * reported)) throw CancelledError();
+        }
+        const QueuedEdge e = queue_.pop();
+        if ((state_[e.u] | state_[e.v]) & kRemoved || version(e.u) + version(e.v) != e.stamp)
+            continue;
+        const Placement pl = placement(e.u, e.v);
+        // The vertex that stays is the one whose position the collapse keeps, if any.
+        const int kept = pl.endpoint == 1 ? e.v : e.u, removed = kept == e.u ? e.v : e.u;
+        if (!canCollapse(kept, removed, pl.position)) {
+            state_[e.u] |= kRefused;
+            state_[e.v] |= kRefused;
+            continue;
+        }
+        collapse(kept, removed, pl.position);
+    }
+}
+
+// The mesh after the first `count` collapses of `log`, rebuilt from the input: every vertex is
+// replaced by the vertex it finally merged into, faces that lose a corner that way are dropped.
+// This is exactly the collapser's state after those collapses, so any prefix can be measured.
+TriangleMesh replayCollapses(const TriangleMesh& input, const std::vector<Collapse>& log,
+                             std::size_t count) {
+    const int nv = input.vertexCount();
+    std::vector<int> parent(nv);
+    std::iota(parent.begin(), parent.end(), 0);
+    std::vector<Vec3> position = input.positions;
+    for (std::size_t i = 0; i < count; ++i) {
+        parent[log[i].removed] = log[i].kept;
+        position[log[i].kept] = log[i].position;
+    }
+    auto root = [&](int v) {
+        int r = v;
+        while (parent[r] != r) r = parent[r];
+        while (parent[v] != r) {
+            const int up = parent[v];
+            parent[v] = r;
+            v = up;
+        }
+        return r;
+    };
+    TriangleMesh out;
+    std::vector<int> index(nv, -1);
+    out.triangles.reserve(input.triangles.size());
+    for (const Triangle& t : input.triangles) {
+        const Triangle r{root(t[0]), root(t[1]), root(t[2])};
+        if (r[0] == r[1] || r[1] == r[2] || r[2] == r[0]) continue;
+        out.triangles.push_back(r);
+    }
+    // Vertices keep the input order.
+    for (const Triangle& t : out.triangles)
+        for (int k = 0; k < 3; ++k) index[t[k]] = 0;
+    for (int v = 0; v < nv; ++v)
+        if (index[v] == 0) {
+            index[v] = out.vertexCount();
+            out.positions.push_back(position[v]);
+        }
+    for (Triangle& t : out.triangles)
+        for (int k = 0; k < 3; ++k) t[k] = index[t[k]];
+    return out;
+}
+
+double largestError(const std::vector<Collapse>& log, std::size_t count) {
+    double e = 0.0;
+    for (std::size_t i = 0; i < count; ++i) e = std::max(e, log[i].errorMm);
+    return e;
+}
+
+// A prefix of the collapse log and the mesh it gives.
+struct Prefix {
+    std::size_t count = 0;
+    TriangleMesh mesh;
+    double distanceMm = 0.0;
+};
+
+// The quadric error under-reads the Hausdorff distance, so the whole log may overshoot the
+// bound: find a long prefix within it. On a smooth surface the distance falls about like a power
+// of the face count (d ∝ faces⁻¹ for a fixed shape), so each trial fits d = C·facesᵝ through the
+// two nearest measurements around the bound (β = −1 while only the one beyond it is known) and
+// aims a little inside the bound. The search keeps the longest prefix measured within the bound;
+// the empty prefix, the input itself, always is.
+Prefix backOffToBound(const TriangleMesh& input, const std::vector<Collapse>& log, Prefix over,
+                      double maxErrorMm, const HausdorffMeter& meter,
+                      const ProgressCallback& progress) {
+    constexpr int kMaxTrials = 6;
+    constexpr double kAim = 0.95, kGoodEnough = 0.85;
+    auto facesAt = [&](std::size_t count) {
+        return count ? log[count - 1].facesAfter : input.faceCount();
+    };
+    Prefix good;
+    good.mesh = replayCollapses(input, log, 0);
+    const std::size_t closeEnough = std::max<std::size_t>(1, over.count / 200);
+    for (int trial = 0; trial < kMaxTrials && over.count - good.count > closeEnough &&
+                        good.distanceMm < kGoodEnough * maxErrorMm;
+         ++trial) {
+        if (progress && !progress(double(trial) / kMaxTrials)) throw CancelledError();
+        const double overFaces = facesAt(over.count), goodFaces = facesAt(good.count);
+        const double beta = good.distanceMm > 0.0 ? std::log(over.distanceMm / good.distanceMm) /
+                                                        std::log(overFaces / goodFaces)
+                                                  : -1.0;
+        const double faces = overFaces * std::pow(kAim * maxErrorMm / over.distanceMm, 1.0 / beta);
+        // The first prefix with at most that many faces (facesAfter falls along the log).
+        std::size_t next =
+            static_cast<std::size_t>(
+                std::partition_point(log.begin() + good.count, log.begin() + over.count,
+                                     [&](const Collapse& c) { return c.facesAfter > faces; }) -
+                log.begin()) +
+            1;
+        if (!(next > good.count && next < over.count))
+            next = good.count + (over.count - good.count) / 2;
+        Prefix trialPrefix{next, replayCollapses(input, log, next), 0.0};
+        trialPrefix.distanceMm = meter.measure(trialPrefix.mesh).symmetricMm();
+        (trialPrefix.distanceMm <= maxErrorMm ? good : over) = std::move(trialPrefix);
+    }
+    return good;
+}
+
+void checkOptions(const SimplifyOptions& o) {
+    auto fail = [](const std::string& what) { throw InvalidInputError("simplify: " + what); };
+    if (o.targetFaces < 0)
+        fail("target face count must not be negative, got " + std::to_string(o.targetFaces));
+    if (!(o.maxErrorMm >= 0.0) || !std::isfinite(o.maxErrorMm))
+        fail("maximum error must be a non-negative number of mm, got " +
+             std::to_string(o.maxErrorMm));
+    if (o.targetFaces == 0 && o.maxErrorMm == 0.0)
+        fail("give a target face count or a maximum error in mm");
+    if (!(o.maxNormalChangeDeg > 0.0 && o.maxNormalChangeDeg <= 180.0))
+        fail("maximum normal change must be in (0, 180] degrees, got " +
+             std::to_string(o.maxNormalChangeDeg));
+    if (!(o.minTriangleQuality >= 0.0 && o.minTriangleQuality < 1.0))
+        fail("minimum triangle quality must be in [0, 1), got " +
+             std::to_string(o.minTriangleQuality));
+    if (!(o.borderToleranceMm >= 0.0) || !std::isfinite(o.borderToleranceMm))
+        fail("border tolerance must be a non-negative number of mm, got " +
+             std::to_string(o.borderToleranceMm));
+    if (!(o.boundaryWeight >= 0.0) || !std::isfinite(o.boundaryWeight))
+        fail("border weight must be a non-negative number, got " +
+             std::to_string(o.boundaryWeight));
+}
+
+}  // namespace
+
+SimplifyResult simplifyMesh(const TriangleMesh& mesh, const SimplifyOptions& options) {
+    checkOptions(options);
+    validateMesh(mesh);
+    const bool bounded = options.maxErrorMm > 0.0;
+    const bool measure = bounded || options.measureHausdorff;
+    // Share of the progress bar for the collapses; measuring takes the rest.
+    const double collapseShare = measure ? 0.5 : 1.0;
+
+    EdgeCollapser collapser(mesh, options);
+    collapser.run(options.targetFaces, options.progress, 0.0, collapseShare);
+    const std::vector<Collapse>& log = collapser.log();
+
+    SimplifyResult result;
+    std::size_t count = log.size();
+    result.mesh = replayCollapses(mesh, log, count);
+    if (!measure) {
+        result.collapses = static_cast<int>(count);
+        result.quadricErrorMm = largestError(log, count);
+        return result;
+    }
+    const HausdorffMeter meter(mesh);
+    const double measureShare = bounded ? 0.1 : 1.0 - collapseShare;
+    ProgressCallback measureProgress, backOffProgress;
+    if (options.progress) {
+        measureProgress = [&](double f) {
+            return options.progress(collapseShare + measureShare * f);
+        };
+        backOffProgress = [&](double f) {
+            return options.progress(collapseShare + measureShare +
+                                    (1.0 - collapseShare - measureShare) * f);
+        };
+    }
+    double distance = meter.measure(result.mesh, measureProgress).symmetricMm();
+    if (bounded && distance > options.maxErrorMm) {
+        Prefix within = backOffToBound(mesh, log, Prefix{count, std::move(result.mesh), distance},
+                                       options.maxErrorMm, meter, backOffProgress);
+        count = within.count;
+        result.mesh = std::move(within.mesh);
+        distance = within.distanceMm;
+    }
+    if (options.progress && !options.progress(1.0)) throw CancelledError();
+    result.collapses = static_cast<int>(count);
+    result.quadricErrorMm = largestError(log, count);
+    result.hausdorffMm = distance;
+    return result;
+}
+
+}  // namespace vp
