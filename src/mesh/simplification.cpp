@@ -8,6 +8,7 @@
 #include <cstring>
 #include <ctime>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -160,44 +161,70 @@ std::uint32_t costKey(double cost) {
 
 // Monotone priority queue of collapses by cost: one bucket per key (Dial 1969) and a cursor
 // that only moves forward, so push and pop are O(1) plus one sweep over the 2¹⁶ keys per run.
-// A bucket is a stack: the entries pushed last, still in the cache, come out first. Garland–
-// Heckbert costs never fall below the cost of the collapse just made (the merged quadric is a
-// sum of positive semi-definite ones), which is the monotonicity this needs; keys are clamped
-// to the cursor where a fallback placement breaks it slightly.
+// A bucket is a stack of fixed-size chunks from a recycled pool: the entries pushed last, still
+// in the cache, come out first, and nothing is ever copied or reallocated. Garland–Heckbert
+// costs never fall below the cost of the collapse just made (the merged quadric is a sum of
+// positive semi-definite ones), which is the monotonicity this needs; keys are clamped to the
+// cursor where a fallback placement breaks it slightly.
 class CollapseQueue {
   public:
-    CollapseQueue() : buckets_(kKeys) { spare_.reserve(kKeys); }
+    CollapseQueue() : top_(kKeys, -1) {}
     bool empty() const { return size_ == 0; }
     std::size_t size() const { return size_; }
     void push(std::uint32_t key, const QueuedEdge& e) {
-        std::vector<QueuedEdge>& bucket = buckets_[std::max(key, cursor_)];
-        if (bucket.capacity() == 0 && !spare_.empty()) {
-            bucket.swap(spare_.back());
-            spare_.pop_back();
+        int& top = top_[std::max(key, cursor_)];
+        if (top < 0 || chunk(top).count == kChunkEntries) {
+            const int fresh = takeChunk();
+            chunk(fresh).below = top;
+            top = fresh;
         }
-        bucket.push_back(e);
+        Chunk& c = chunk(top);
+        c.entries[c.count++] = e;
         ++size_;
     }
     QueuedEdge pop() {
         assert(size_ > 0);
-        while (buckets_[cursor_].empty()) {
-            // The cursor never comes back: keep the drained bucket's memory for another.
-            if (buckets_[cursor_].capacity() > 0) {
-                spare_.emplace_back();
-                spare_.back().swap(buckets_[cursor_]);
-            }
-            ++cursor_;
+        while (top_[cursor_] < 0) ++cursor_;
+        const int top = top_[cursor_];
+        Chunk& c = chunk(top);
+        const QueuedEdge e = c.entries[--c.count];
+        if (c.count == 0) {
+            top_[cursor_] = c.below;
+            c.below = free_;
+            free_ = top;
         }
-        const QueuedEdge e = buckets_[cursor_].back();
-        buckets_[cursor_].pop_back();
         --size_;
         return e;
     }
 
   private:
     static constexpr std::uint32_t kKeys = 1u << 16;
-    std::vector<std::vector<QueuedEdge>> buckets_;
-    std::vector<std::vector<QueuedEdge>> spare_;  // emptied buckets' storage, to reuse
+    static constexpr int kChunkEntries = 32;
+    static constexpr int kChunksPerBlock = 256;
+    struct Chunk {
+        QueuedEdge entries[kChunkEntries];
+        int count;
+        int below;  // the chunk under this one in its bucket, or the next free chunk
+    };
+    Chunk& chunk(int i) { return blocks_[i / kChunksPerBlock][i % kChunksPerBlock]; }
+    int takeChunk() {
+        if (free_ < 0) {
+            // A new block of chunks, threaded onto the free list.
+            blocks_.push_back(std::make_unique<Chunk[]>(kChunksPerBlock));
+            const int first = static_cast<int>(blocks_.size() - 1) * kChunksPerBlock;
+            for (int i = kChunksPerBlock - 1; i >= 0; --i) {
+                blocks_.back()[i].below = free_;
+                free_ = first + i;
+            }
+        }
+        const int c = free_;
+        free_ = chunk(c).below;
+        chunk(c).count = 0;
+        return c;
+    }
+    std::vector<int> top_;  // top chunk of each key's stack, −1 when empty
+    std::vector<std::unique_ptr<Chunk[]>> blocks_;
+    int free_ = -1;
     std::uint32_t cursor_ = 0;
     std::size_t size_ = 0;
 };
