@@ -15,7 +15,6 @@
 
 #include "errors.h"
 #include "hausdorff.h"
-#include "spatial_order.h"
 
 namespace vp {
 
@@ -285,6 +284,10 @@ class EdgeCollapser {
     bool chordFollowsBorder(int from, int to) const;
     void pushEdge(int u, int v);
     bool faceStaysSound(int corner, const Vec3& p) const;
+    struct FanCorner {
+        int corner, next, prev;
+    };
+    void gatherFan(int v, std::vector<FanCorner>& fan);
     bool canCollapse(int a, int b, const Vec3& p);
     void collapse(int a, int b, const Vec3& p);
     void requeueAround(int a);
@@ -314,7 +317,6 @@ class EdgeCollapser {
     int cornerVertex(int c) const { return corners_[c].vertex; }
     int& cornerNext(int c) { return corners_[c].next; }
 
-    std::vector<int> originalIndex_;  // input index of each (renumbered) vertex
     std::vector<VertexGeometry> geometry_;
     // Per vertex: VertexFlag bits in the low 4 bits, above them a version that is bumped
     // whenever the vertex's collapses change cost. One word, so an outdated queue entry is
@@ -336,7 +338,8 @@ class EdgeCollapser {
     CollapseQueue queue_;
     std::vector<int> mark_;  // per-vertex visit stamps
     int stamp_ = 0;
-    std::vector<int> ring_;                                     // scratch: a one-ring
+    std::vector<int> ring_;               // scratch: a one-ring
+    std::vector<FanCorner> fanA_, fanB_;  // scratch: the fans of a collapse's two vertices
     std::vector<int> fanNext_, fanPrev_, fanCorner_, fanTwin_;  // scratch: a vertex's fan
     std::vector<Collapse> log_;
 };
@@ -350,27 +353,23 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
     const int nv = mesh.vertexCount();
     const BoundingBox box = boundingBox(mesh);
     origin_ = 0.5 * (box.min + box.max);
-    // Vertices are renumbered along a Z-order curve and faces sorted by their first vertex, so
-    // that a one-ring's vertices, faces and corners lie close together in memory: the collapse
-    // loop walks rings all the time and then mostly hits the cache.
-    originalIndex_ = zOrder(mesh.positions, box);
-    std::vector<int> index(nv);
-    for (int v = 0; v < nv; ++v) index[originalIndex_[v]] = v;
     geometry_.resize(nv);
-    for (int v = 0; v < nv; ++v) pos(v) = mesh.positions[originalIndex_[v]] - origin_;
+    for (int v = 0; v < nv; ++v) pos(v) = mesh.positions[v] - origin_;
 
-    // Faces with a repeated corner have no area and no edge of their own: leave them out.
+    // Faces with a repeated corner have no area and no edge of their own: leave them out. The
+    // others are sorted by their lowest vertex, so that a vertex's faces lie close together in
+    // memory (scans list neighbouring vertices close together).
     std::vector<int> firstOffsets(nv + 1, 0);
     for (const Triangle& t : mesh.triangles)
         if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0])
-            ++firstOffsets[std::min({index[t[0]], index[t[1]], index[t[2]]}) + 1];
+            ++firstOffsets[std::min({t[0], t[1], t[2]}) + 1];
     for (int v = 0; v < nv; ++v) firstOffsets[v + 1] += firstOffsets[v];
     faces_ = firstOffsets[nv];
     corners_.assign(4 * static_cast<std::size_t>(faces_), Corner{-1, -1});
     for (const Triangle& t : mesh.triangles) {
         if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
-        const int f = firstOffsets[std::min({index[t[0]], index[t[1]], index[t[2]]})]++;
-        for (int k = 0; k < 3; ++k) cornerVertex(4 * f + k) = index[t[k]];
+        const int f = firstOffsets[std::min({t[0], t[1], t[2]})]++;
+        for (int k = 0; k < 3; ++k) cornerVertex(4 * f + k) = t[k];
     }
 
     head_.assign(nv, -1);
@@ -413,6 +412,8 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
         });
     }
     ring_.reserve(64);
+    fanA_.reserve(64);
+    fanB_.reserve(64);
     log_.reserve(nv);
 }
 
@@ -544,19 +545,34 @@ bool EdgeCollapser::faceStaysSound(int corner, const Vec3& p) const {
     return squaredAfter * sumBefore * sumBefore >= squaredBefore * sumAfter * sumAfter;
 }
 
+// Gathers v's live corners with their face's other two vertices, dropping the corners of
+// removed faces from the list on the way.
+void EdgeCollapser::gatherFan(int v, std::vector<FanCorner>& fan) {
+    fan.clear();
+    int* link = &head_[v];
+    for (int c = *link; c >= 0; c = cornerNext(c)) {
+        if (cornerVertex(c) < 0) continue;
+        *link = c;
+        link = &cornerNext(c);
+        const int next = cornerVertex(nextCorner(c));
+        // Fetched ahead: the face checks read these positions, rarely in the cache.
+        __builtin_prefetch(&pos(next));
+        fan.push_back({c, next, cornerVertex(prevCorner(c))});
+    }
+    *link = -1;
+}
+
+// Tests the collapse of b into a at p on the fans of a and b (fanA_, fanB_), which collapse()
+// then reuses.
 bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
-    // The faces on edge ab (they vanish) and their third vertices. The ring's positions are
-    // fetched ahead: the face checks below need them, and they are rarely in the cache.
+    gatherFan(b, fanB_);
+    // The faces on edge ab (they vanish) and their third vertices.
     int vanishing = 0;
     int opposite[2] = {-1, -1};
-    for (int c = head_[b]; c >= 0; c = cornerNext(c)) {
-        if (cornerVertex(c) < 0) continue;
-        const int next = cornerVertex(nextCorner(c));
-        const int prev = cornerVertex(prevCorner(c));
-        __builtin_prefetch(&pos(next));
-        if (next != a && prev != a) continue;
+    for (const FanCorner& f : fanB_) {
+        if (f.next != a && f.prev != a) continue;
         if (vanishing == 2) return false;
-        opposite[vanishing++] = next == a ? prev : next;
+        opposite[vanishing++] = f.next == a ? f.prev : f.next;
     }
     if (vanishing == 0) return false;
     const bool borderEdge = vanishing == 1;
@@ -572,19 +588,13 @@ bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
     }
     // Link condition (Dey et al. 1999): a and b have exactly the opposite vertices as common
     // neighbours (a border edge's missing face counts as an outside vertex shared by both).
+    gatherFan(a, fanA_);
     const int ringOfA = ++stamp_;
-    for (int c = head_[a]; c >= 0; c = cornerNext(c)) {
-        if (cornerVertex(c) < 0) continue;
-        const int next = cornerVertex(nextCorner(c));
-        __builtin_prefetch(&pos(next));
-        mark_[next] = ringOfA;
-        mark_[cornerVertex(prevCorner(c))] = ringOfA;
-    }
+    for (const FanCorner& f : fanA_) mark_[f.next] = mark_[f.prev] = ringOfA;
     const int counted = ++stamp_;
     int common = 0;
-    for (int c = head_[b]; c >= 0; c = cornerNext(c)) {
-        if (cornerVertex(c) < 0) continue;
-        for (int w : {cornerVertex(nextCorner(c)), cornerVertex(prevCorner(c))}) {
+    for (const FanCorner& f : fanB_) {
+        for (int w : {f.next, f.prev}) {
             if (mark_[w] == ringOfA) {
                 ++common;
                 mark_[w] = counted;
@@ -598,16 +608,10 @@ bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
                                             : chordFollowsBorder(borderPrev_[b], a)))
         return false;
 
-    for (int c = head_[a]; c >= 0; c = cornerNext(c)) {
-        if (cornerVertex(c) < 0) continue;
-        if (cornerVertex(nextCorner(c)) == b || cornerVertex(prevCorner(c)) == b) continue;
-        if (!faceStaysSound(c, p)) return false;
-    }
-    for (int c = head_[b]; c >= 0; c = cornerNext(c)) {
-        if (cornerVertex(c) < 0) continue;
-        if (cornerVertex(nextCorner(c)) == a || cornerVertex(prevCorner(c)) == a) continue;
-        if (!faceStaysSound(c, p)) return false;
-    }
+    for (const FanCorner& f : fanA_)
+        if (f.next != b && f.prev != b && !faceStaysSound(f.corner, p)) return false;
+    for (const FanCorner& f : fanB_)
+        if (f.next != a && f.prev != a && !faceStaysSound(f.corner, p)) return false;
     return true;
 }
 
@@ -628,32 +632,40 @@ bool EdgeCollapser::chordFollowsBorder(int from, int to) const {
     return true;
 }
 
+// Collapses b into a at p. \pre canCollapse(a, b, p) just passed, so fanA_ and fanB_ hold
+// their fans.
 void EdgeCollapser::collapse(int a, int b, const Vec3& p) {
     // The faces on edge ab vanish. Their corners stay in the lists of their third vertices,
-    // marked removed (−1), and are skipped by every walk until that list is rebuilt: unlinking
-    // them would cost a walk along each list.
-    for (int c = head_[b]; c >= 0; c = cornerNext(c)) {
-        const int face = c & ~3;
-        const int t[3] = {cornerVertex(face), cornerVertex(face + 1), cornerVertex(face + 2)};
-        if (t[0] != a && t[1] != a && t[2] != a) continue;
+    // marked removed (−1), until gatherFan drops them there: unlinking them now would cost a
+    // walk along each list.
+    for (const FanCorner& f : fanB_) {
+        if (f.next != a && f.prev != a) continue;
+        const int face = f.corner & ~3;
         for (int k = 0; k < 3; ++k) {
-            --faceCount_[t[k]];
+            --faceCount_[cornerVertex(face + k)];
             cornerVertex(face + k) = -1;
         }
         --faces_;
     }
-    // a's list: its own live corners, then b's, which now belong to a.
+    // a's list: its own live corners, then b's, which now belong to a. The merged ring, for
+    // requeueAround, comes from the same fans.
+    ring_.clear();
+    const int ring = ++stamp_;
+    mark_[a] = mark_[b] = ring;
     int* link = &head_[a];
-    for (int c = head_[a]; c >= 0; c = cornerNext(c)) {
-        if (cornerVertex(c) < 0) continue;
-        *link = c;
-        link = &cornerNext(c);
-    }
-    for (int c = head_[b]; c >= 0; c = cornerNext(c)) {
-        if (cornerVertex(c) < 0) continue;
-        cornerVertex(c) = a;
-        *link = c;
-        link = &cornerNext(c);
+    for (const std::vector<FanCorner>* fan : {&fanA_, &fanB_}) {
+        for (const FanCorner& f : *fan) {
+            if (cornerVertex(f.corner) < 0) continue;
+            cornerVertex(f.corner) = a;
+            *link = f.corner;
+            link = &cornerNext(f.corner);
+            for (int w : {f.next, f.prev}) {
+                if (mark_[w] != ring) {
+                    mark_[w] = ring;
+                    ring_.push_back(w);
+                }
+            }
+        }
     }
     *link = -1;
     faceCount_[a] += faceCount_[b];
@@ -676,16 +688,14 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& p) {
     state_[a] = (state_[a] | (state_[b] & kBorder)) & ~kRefused;
     state_[b] |= kRemoved;
     bumpVersion(a);
-    log_.push_back(
-        {originalIndex_[a], originalIndex_[b], p + origin_, errorDistance(quad(a), p), faces_});
+    log_.push_back({a, b, p + origin_, errorDistance(quad(a), p), faces_});
     requeueAround(a);
 }
 
-// After a collapse into a, a's edges have new costs: queue them. A neighbour whose collapse was
-// refused before gets all its edges queued again, since its ring changed and they may pass now.
+// After a collapse into a, a's edges (to the vertices in ring_) have new costs: queue them. A
+// neighbour whose collapse was refused before gets all its edges queued again, since its ring
+// changed and they may pass now.
 void EdgeCollapser::requeueAround(int a) {
-    ring_.clear();
-    forEachNeighbour(a, [&](int w) { ring_.push_back(w); });
     for (int w : ring_) {
         if (has(w, kRefused)) {
             state_[w] &= ~kRefused;
