@@ -272,8 +272,8 @@ class EdgeCollapser {
     struct ClassifyScratch {
         std::vector<int> asNext, asPrev, prevSlot;
     };
-    void classifyVertex(int v, ClassifyScratch& seen);
-    void addBorderPlane(int corner);
+    int classifyVertex(int v, ClassifyScratch& seen);
+    void addBorderPlane(int corner, int to);
     Placement placement(int u, int v) const {
         const bool borderU = has(u, kBorder), borderV = has(v, kBorder);
         if (borderU || borderV)
@@ -401,16 +401,18 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
     mark_.assign(nv, 0);
     for (auto* fan : {&fanNext_, &fanPrev_, &fanCorner_, &fanTwin_}) fan->resize(maxValence);
     ClassifyScratch seen{std::vector<int>(nv, 0), std::vector<int>(nv, 0), std::vector<int>(nv)};
-    for (int v = 0; v < nv; ++v) classifyVertex(v, seen);
-    inputBorderNext_ = borderNext_;
-
-    // Every edge once, from its lower end.
-    for (int v = 0; v < nv; ++v) {
+    // One pass over the vertices, from the last: classify v (which completes its quadric),
+    // then queue its edges to the higher vertices, already complete. Every edge once.
+    for (int v = nv - 1; v >= 0; --v) {
+        const int n = classifyVertex(v, seen);
         if (has(v, kLocked)) continue;
-        forEachNeighbour(v, [&](int w) {
-            if (w > v) pushEdge(v, w);
-        });
+        for (int i = 0; i < n; ++i) {
+            if (fanNext_[i] > v) pushEdge(v, fanNext_[i]);
+            // A border neighbour met only as a previous corner.
+            if (fanPrev_[i] > v && seen.asNext[fanPrev_[i]] != v + 1) pushEdge(v, fanPrev_[i]);
+        }
     }
+    inputBorderNext_ = borderNext_;
     ring_.reserve(64);
     fanA_.reserve(64);
     fanB_.reserve(64);
@@ -421,14 +423,14 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
 // disc or half-disc around it: two faces running the same way along an edge, more than one
 // border, or several fans meeting at v. `seen` holds three per-vertex scratch arrays: stamps of
 // the neighbours met as next and as previous corner, and the fan slot of the latter.
-void EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
+int EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
     int n = 0;
     for (int c = head_[v]; c >= 0; c = cornerNext(c), ++n) {
         fanNext_[n] = cornerVertex(nextCorner(c));
         fanPrev_[n] = cornerVertex(prevCorner(c));
         fanCorner_[n] = c;
     }
-    if (n == 0) return;
+    if (n == 0) return 0;
     const int stamp = v + 1;
     bool manifold = true;
     for (int i = 0; i < n; ++i) {
@@ -446,7 +448,7 @@ void EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
         fanTwin_[i] = twin ? seen.prevSlot[fanNext_[i]] : -1;
         if (!twin) {
             ++bordersOut;
-            addBorderPlane(fanCorner_[i]);
+            addBorderPlane(fanCorner_[i], v);
             if (borderNext_.empty()) {
                 borderNext_.assign(head_.size(), -1);
                 borderPrev_.assign(head_.size(), -1);
@@ -456,6 +458,7 @@ void EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
         }
         if (seen.asNext[fanPrev_[i]] != stamp) {
             ++bordersIn;
+            addBorderPlane(prevCorner(fanCorner_[i]), v);
             start = i;  // the fan starts here
         }
     }
@@ -468,25 +471,24 @@ void EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
     }
     if (bordersOut > 0) state_[v] |= kBorder;
     if (!manifold) state_[v] |= kLocked;
+    return n;
 }
 
 // Constraint plane through the border edge leaving `corner`, perpendicular to its face
 // (Garland 1999 §4.5), weighted by the squared edge length so that it scales like the face
-// planes it competes with; added to both ends.
-void EdgeCollapser::addBorderPlane(int corner) {
-    const int v = cornerVertex(corner);
-    const int next = cornerVertex(nextCorner(corner));
-    const Vec3& p = pos(v);
-    const Vec3 faceNormal = (pos(next) - p).cross(pos(cornerVertex(prevCorner(corner))) - p);
-    const Vec3 edge = pos(next) - p;
+// planes it competes with; added to the edge's end `to` (each end adds it for itself).
+void EdgeCollapser::addBorderPlane(int corner, int to) {
+    const Vec3& p = pos(cornerVertex(corner));
+    const Vec3& next = pos(cornerVertex(nextCorner(corner)));
+    const Vec3 faceNormal = (next - p).cross(pos(cornerVertex(prevCorner(corner))) - p);
+    const Vec3 edge = next - p;
     const Vec3 n = edge.cross(faceNormal);
     const double length = n.norm();
     if (length == 0.0) return;
     const Vec3 unit = n / length;
     Quadric q;
     q.addPlane(unit, -unit.dot(p), borderWeight_ * edge.squaredNorm());
-    quad(v).add(q);
-    quad(next).add(q);
+    quad(to).add(q);
 }
 
 // Calls visit(w) once for every vertex w sharing an edge with v.
