@@ -32,71 +32,105 @@ constexpr double kMaxReach = 2.0;
 // Progress is reported every this many queue pops.
 constexpr int kPopsPerReport = 4096;
 
-// vᵀ Q v for the symmetric 4×4 quadric Q = [A b; bᵀ c] (Garland–Heckbert eq. 2), plus the total
-// face area it was built from, which turns the quadric error into a mean squared distance.
-struct Quadric {
+// A vertex's quadric (Garland–Heckbert eq. 2) written about a point p, the vertex itself:
+// Q(p + d) = dᵀ A d + 2 gᵀ d + e, with A = Σ w n nᵀ, g = Σ w s n, e = Σ w s² over its planes
+// n·x + δ = 0 of weight w, where s = n·p + δ is the plane's offset at p. Held about the vertex,
+// g and e stay of the size of the vertex's own distances to its planes, so the stored copy in
+// single precision keeps their digits; all arithmetic is in double. `area` is the total face
+// area the planes come from, which turns Q into a mean squared distance.
+struct LocalQuadric {
     double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0;
-    double b0 = 0, b1 = 0, b2 = 0, c = 0;
+    double g0 = 0, g1 = 0, g2 = 0, e = 0;
     double area = 0;
 
-    // The plane n·x + d = 0 (|n| = 1) with weight w: K_p = w p pᵀ, p = (n, d).
-    void addPlane(const Vec3& n, double d, double w) {
-        a00 += w * n.x() * n.x();
-        a01 += w * n.x() * n.y();
-        a02 += w * n.x() * n.z();
-        a11 += w * n.y() * n.y();
-        a12 += w * n.y() * n.z();
-        a22 += w * n.z() * n.z();
-        b0 += w * d * n.x();
-        b1 += w * d * n.y();
-        b2 += w * d * n.z();
-        c += w * d * d;
+    Vec3 timesA(const Vec3& d) const {
+        return {a00 * d.x() + a01 * d.y() + a02 * d.z(), a01 * d.x() + a11 * d.y() + a12 * d.z(),
+                a02 * d.x() + a12 * d.y() + a22 * d.z()};
     }
-    void add(const Quadric& q) {
-        a00 += q.a00, a01 += q.a01, a02 += q.a02, a11 += q.a11, a12 += q.a12, a22 += q.a22;
-        b0 += q.b0, b1 += q.b1, b2 += q.b2, c += q.c, area += q.area;
-    }
-    double error(const Vec3& v) const {
-        const double x = v.x(), y = v.y(), z = v.z();
-        const double e = x * (a00 * x + 2 * a01 * y + 2 * a02 * z) + y * (a11 * y + 2 * a12 * z) +
-                         a22 * z * z + 2 * (b0 * x + b1 * y + b2 * z) + c;
-        return e > 0.0 ? e : 0.0;  // rounding can push a near-zero error below zero
+    double error(const Vec3& d) const {
+        const double q = d.dot(timesA(d)) + 2 * (g0 * d.x() + g1 * d.y() + g2 * d.z()) + e;
+        return q > 0.0 ? q : 0.0;  // rounding can push a near-zero error below zero
     }
 };
 
-Quadric sum(const Quadric& p, const Quadric& q) {
-    Quadric s = p;
-    s.add(q);
-    return s;
+// What the collapse loop reads of a vertex, in one cache line: its quadric about its position
+// (LocalQuadric in single precision), the position relative to the mesh centre, and the head
+// and length of its corner list.
+struct alignas(64) VertexRecord {
+    float a[6];  // A: a00 a01 a02 a11 a12 a22
+    float g[3];
+    float e;
+    float area;
+    float p[3];
+    int head;       // first corner of the vertex's corner list, −1 if none
+    int faceCount;  // faces incident to the vertex
+
+    Vec3 position() const { return {p[0], p[1], p[2]}; }
+    void setPosition(const Vec3& x) {
+        p[0] = float(x.x()), p[1] = float(x.y()), p[2] = float(x.z());
+    }
+    LocalQuadric quadric() const {
+        return {a[0], a[1], a[2], a[3], a[4], a[5], g[0], g[1], g[2], e, area};
+    }
+    void setQuadric(const LocalQuadric& q) {
+        a[0] = float(q.a00), a[1] = float(q.a01), a[2] = float(q.a02);
+        a[3] = float(q.a11), a[4] = float(q.a12), a[5] = float(q.a22);
+        g[0] = float(q.g0), g[1] = float(q.g1), g[2] = float(q.g2);
+        e = float(q.e), area = float(q.area);
+    }
+    // Adds w n nᵀ for a plane through the vertex (s = 0: it adds nothing to g and e).
+    void addPlaneThrough(const Vec3& n, double w) {
+        a[0] += float(w * n.x() * n.x()), a[1] += float(w * n.x() * n.y());
+        a[2] += float(w * n.x() * n.z()), a[3] += float(w * n.y() * n.y());
+        a[4] += float(w * n.y() * n.z()), a[5] += float(w * n.z() * n.z());
+    }
+};
+static_assert(sizeof(VertexRecord) == 64, "a vertex record fills one cache line");
+
+// The sum of the quadrics of u and v about u's position: v's quadric moved by d = pu − pv,
+// Q_v(pu + x) = Q_v(pv + d + x), so g += A_v d and e += 2 g_v·d + dᵀ A_v d.
+LocalQuadric sumAbout(const VertexRecord& u, const VertexRecord& v) {
+    const LocalQuadric qu = u.quadric(), qv = v.quadric();
+    const Vec3 d = u.position() - v.position();
+    const Vec3 ad = qv.timesA(d);
+    LocalQuadric q;
+    q.a00 = qu.a00 + qv.a00, q.a01 = qu.a01 + qv.a01, q.a02 = qu.a02 + qv.a02;
+    q.a11 = qu.a11 + qv.a11, q.a12 = qu.a12 + qv.a12, q.a22 = qu.a22 + qv.a22;
+    q.g0 = qu.g0 + qv.g0 + ad.x(), q.g1 = qu.g1 + qv.g1 + ad.y(), q.g2 = qu.g2 + qv.g2 + ad.z();
+    q.e = qu.e + qv.e + 2 * (qv.g0 * d.x() + qv.g1 * d.y() + qv.g2 * d.z()) + d.dot(ad);
+    q.area = qu.area + qv.area;
+    return q;
 }
 
-// The quadric error as a distance (mm): the area-weighted RMS distance of v to the planes.
-double errorDistance(const Quadric& q, const Vec3& v) {
-    return std::sqrt(q.error(v) / std::max(q.area, std::numeric_limits<double>::min()));
+// The quadric moved to be about p + d (for a vertex that moves by d): g += A d, e = Q(p + d).
+LocalQuadric movedBy(const LocalQuadric& q, const Vec3& d) {
+    LocalQuadric m = q;
+    const Vec3 ad = q.timesA(d);
+    m.e = q.error(d);
+    m.g0 += ad.x(), m.g1 += ad.y(), m.g2 += ad.z();
+    return m;
 }
 
-// Where a collapse puts the merged vertex and what it costs: the quadric error Q(v) (mm⁴),
-// area-weighted as in Garland–Heckbert, so that a vertex standing for a large patch becomes
-// dearer to move and the faces stay evenly spread.
+// Where a collapse puts the merged vertex, as an offset from the first vertex of the edge, and
+// what it costs: the quadric error Q (mm⁴), area-weighted as in Garland–Heckbert, so that a
+// vertex standing for a large patch becomes dearer to move and the faces stay evenly spread.
 struct Placement {
     double cost = kInfinity;
-    Vec3 position = Vec3::Zero();
+    Vec3 offset = Vec3::Zero();
     int endpoint = -1;  // 0 or 1 when the position is that end of the edge, −1 for a new point
 };
 
-// Minimiser of Q = Qa + Qb over the merged vertex, or the best of the endpoints and the
-// midpoint when the 3×3 system is ill-conditioned. Costs ∞ when its error distance exceeds
-// maxErrorMm (so that the collapse is never made).
-Placement optimalPlacement(const Quadric& qa, const Quadric& qb, const Vec3& pa, const Vec3& pb,
-                           double maxErrorMm) {
-    const Quadric q = sum(qa, qb);
+// Minimiser of Q = Qu + Qv (about u, the edge running to u + edge), or the best of the endpoints
+// and the midpoint when the 3×3 system is ill-conditioned. Costs ∞ when its error distance
+// √(Q / area) exceeds maxErrorMm (so that the collapse is never made).
+Placement optimalPlacement(const LocalQuadric& q, const Vec3& edge, double maxErrorMm) {
     // Cofactors of the symmetric A: A⁻¹ = C / det A.
     const double c00 = q.a11 * q.a22 - q.a12 * q.a12;
     const double c01 = q.a02 * q.a12 - q.a01 * q.a22;
     const double c02 = q.a01 * q.a12 - q.a02 * q.a11;
     const double det = q.a00 * c00 + q.a01 * c01 + q.a02 * c02;
     const double trace = q.a00 + q.a11 + q.a22;
-    const Vec3 mid = 0.5 * (pa + pb);
+    const Vec3 mid = 0.5 * edge;
     Placement best;
     bool solved = false;
     if (det > kConditioning * trace * trace * trace) {
@@ -104,20 +138,21 @@ Placement optimalPlacement(const Quadric& qa, const Quadric& qb, const Vec3& pa,
         const double c12 = q.a01 * q.a02 - q.a00 * q.a12;
         const double c22 = q.a00 * q.a11 - q.a01 * q.a01;
         const double s = -1.0 / det;
-        const Vec3 v(s * (c00 * q.b0 + c01 * q.b1 + c02 * q.b2),
-                     s * (c01 * q.b0 + c11 * q.b1 + c12 * q.b2),
-                     s * (c02 * q.b0 + c12 * q.b1 + c22 * q.b2));
-        if ((v - mid).squaredNorm() <= kMaxReach * kMaxReach * (pb - pa).squaredNorm()) {
-            // At the minimiser A v = −b, so vᵀAv + 2bᵀv + c = bᵀv + c.
-            const double e = q.b0 * v.x() + q.b1 * v.y() + q.b2 * v.z() + q.c;
-            best = {e > 0.0 ? e : 0.0, v};
+        // A d = −g
+        const Vec3 d(s * (c00 * q.g0 + c01 * q.g1 + c02 * q.g2),
+                     s * (c01 * q.g0 + c11 * q.g1 + c12 * q.g2),
+                     s * (c02 * q.g0 + c12 * q.g1 + c22 * q.g2));
+        if ((d - mid).squaredNorm() <= kMaxReach * kMaxReach * edge.squaredNorm()) {
+            // At the minimiser A d = −g, so dᵀAd + 2gᵀd + e = gᵀd + e.
+            const double e = q.g0 * d.x() + q.g1 * d.y() + q.g2 * d.z() + q.e;
+            best = {e > 0.0 ? e : 0.0, d};
             solved = true;
         }
     }
     if (!solved) {
-        best = {q.error(pa), pa, 0};
-        const double eb = q.error(pb);
-        if (eb < best.cost) best = {eb, pb, 1};
+        best = {q.error(Vec3::Zero()), Vec3::Zero(), 0};
+        const double eb = q.error(edge);
+        if (eb < best.cost) best = {eb, edge, 1};
         const double em = q.error(mid);
         if (em < best.cost) best = {em, mid, -1};
     }
@@ -128,14 +163,13 @@ Placement optimalPlacement(const Quadric& qa, const Quadric& qb, const Vec3& pa,
 // A border collapse keeps one end where it is, so that the border stays a chain of the input's
 // border vertices: the cheaper end of a border edge, the border end of an edge into the
 // interior. Costs ∞ beyond maxErrorMm like optimalPlacement.
-Placement endpointPlacement(const Quadric& qa, const Quadric& qb, const Vec3& pa, const Vec3& pb,
-                            bool aMayStay, bool bMayStay, double maxErrorMm) {
-    const Quadric q = sum(qa, qb);
+Placement endpointPlacement(const LocalQuadric& q, const Vec3& edge, bool firstMayStay,
+                            bool secondMayStay, double maxErrorMm) {
     Placement best;
-    if (aMayStay) best = {q.error(pa), pa, 0};
-    if (bMayStay) {
-        const double eb = q.error(pb);
-        if (eb < best.cost) best = {eb, pb, 1};
+    if (firstMayStay) best = {q.error(Vec3::Zero()), Vec3::Zero(), 0};
+    if (secondMayStay) {
+        const double eb = q.error(edge);
+        if (eb < best.cost) best = {eb, edge, 1};
     }
     if (best.cost > maxErrorMm * maxErrorMm * q.area) best.cost = kInfinity;
     return best;
@@ -233,7 +267,8 @@ struct Collapse {
     int kept;
     int removed;
     Vec3 position;
-    double errorMm;  // error distance of the collapse
+    float errorMm;   // error distance of the collapse
+    bool moved;      // whether `kept` moved (else it stays where it was, exactly)
     int facesAfter;  // faces left once it is made
 };
 
@@ -275,11 +310,11 @@ class EdgeCollapser {
     int classifyVertex(int v, ClassifyScratch& seen);
     void addBorderPlane(int corner, int to);
     Placement placement(int u, int v) const {
+        const LocalQuadric q = sumAbout(vertex_[u], vertex_[v]);
+        const Vec3 edge = pos(v) - pos(u);
         const bool borderU = has(u, kBorder), borderV = has(v, kBorder);
-        if (borderU || borderV)
-            return endpointPlacement(quad(u), quad(v), pos(u), pos(v), borderU, borderV,
-                                     maxErrorMm_);
-        return optimalPlacement(quad(u), quad(v), pos(u), pos(v), maxErrorMm_);
+        if (borderU || borderV) return endpointPlacement(q, edge, borderU, borderV, maxErrorMm_);
+        return optimalPlacement(q, edge, maxErrorMm_);
     }
     bool chordFollowsBorder(int from, int to) const;
     void pushEdge(int u, int v);
@@ -289,7 +324,7 @@ class EdgeCollapser {
     };
     void gatherFan(int v, std::vector<FanCorner>& fan);
     bool canCollapse(int a, int b, const Vec3& p);
-    void collapse(int a, int b, const Vec3& p);
+    void collapse(int a, int b, const Vec3& offset, bool moved);
     void requeueAround(int a);
 
     double cosMaxNormalChange_;
@@ -298,26 +333,20 @@ class EdgeCollapser {
     double maxErrorMm_;  // collapses whose error distance exceeds this are not considered
     Vec3 origin_;        // positions are kept relative to the bounding-box centre for precision
 
-    // What a placement reads of a vertex, in two cache lines.
-    struct alignas(64) VertexGeometry {
-        Quadric quadric;
-        Vec3 position;
-    };
     // A face corner: its vertex (−1 once the face is removed) and the next corner of the same
     // vertex (−1 at the end of the vertex's list), side by side so a list walk reads one line.
     struct Corner {
         int vertex;
         int next;
     };
-    Vec3& pos(int v) { return geometry_[v].position; }
-    const Vec3& pos(int v) const { return geometry_[v].position; }
-    Quadric& quad(int v) { return geometry_[v].quadric; }
-    const Quadric& quad(int v) const { return geometry_[v].quadric; }
+    Vec3 pos(int v) const { return vertex_[v].position(); }
+    int& head(int v) { return vertex_[v].head; }
+    int& faceCount(int v) { return vertex_[v].faceCount; }
     int& cornerVertex(int c) { return corners_[c].vertex; }
     int cornerVertex(int c) const { return corners_[c].vertex; }
     int& cornerNext(int c) { return corners_[c].next; }
 
-    std::vector<VertexGeometry> geometry_;
+    std::vector<VertexRecord> vertex_;
     // Per vertex: VertexFlag bits in the low 4 bits, above them a version that is bumped
     // whenever the vertex's collapses change cost. One word, so an outdated queue entry is
     // recognised with one memory access per vertex.
@@ -325,9 +354,7 @@ class EdgeCollapser {
     bool has(int v, VertexFlag f) const { return state_[v] & f; }
     std::uint32_t version(int v) const { return state_[v] >> 4; }
     void bumpVersion(int v) { state_[v] += 16; }
-    std::vector<int> faceCount_;   // faces incident to each vertex
     std::vector<Corner> corners_;  // 4 per face, the fourth unused
-    std::vector<int> head_;        // first corner of each vertex's corner list, −1 if none
     int faces_ = 0;
 
     // Border loops, for the vertices on one: the current neighbours along the loop (in the
@@ -353,8 +380,16 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
     const int nv = mesh.vertexCount();
     const BoundingBox box = boundingBox(mesh);
     origin_ = 0.5 * (box.min + box.max);
-    geometry_.resize(nv);
-    for (int v = 0; v < nv; ++v) pos(v) = mesh.positions[v] - origin_;
+    vertex_.resize(nv);
+    for (int v = 0; v < nv; ++v) {
+        VertexRecord& r = vertex_[v];
+        std::fill(std::begin(r.a), std::end(r.a), 0.0f);
+        std::fill(std::begin(r.g), std::end(r.g), 0.0f);
+        r.e = r.area = 0.0f;
+        r.setPosition(mesh.positions[v] - origin_);
+        r.head = -1;
+        r.faceCount = 0;
+    }
 
     // Faces with a repeated corner have no area and no edge of their own: leave them out. The
     // others are sorted by their lowest vertex, so that a vertex's faces lie close together in
@@ -372,29 +407,28 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
         for (int k = 0; k < 3; ++k) cornerVertex(4 * f + k) = t[k];
     }
 
-    head_.assign(nv, -1);
-    faceCount_.assign(nv, 0);
     int maxValence = 0;
     for (int c = static_cast<int>(corners_.size()) - 1; c >= 0; --c) {
         const int v = cornerVertex(c);
         if (v < 0) continue;
-        cornerNext(c) = head_[v];
-        head_[v] = c;
-        maxValence = std::max(maxValence, ++faceCount_[v]);
+        cornerNext(c) = head(v);
+        head(v) = c;
+        maxValence = std::max(maxValence, ++faceCount(v));
     }
 
-    // Face plane quadrics, weighted by area (Garland–Heckbert §5 "area weighting").
+    // Face plane quadrics, weighted by area (Garland–Heckbert §5 "area weighting"). Each face's
+    // plane passes through its corners, so about them it only adds to A.
     for (int f = 0; f < faces_; ++f) {
         const int t[3] = {cornerVertex(4 * f), cornerVertex(4 * f + 1), cornerVertex(4 * f + 2)};
-        const Vec3& a = pos(t[0]);
+        const Vec3 a = pos(t[0]);
         const Vec3 n = (pos(t[1]) - a).cross(pos(t[2]) - a);
         const double twiceArea = n.norm();
         if (twiceArea == 0.0) continue;
-        Quadric q;
         const Vec3 unit = n / twiceArea;
-        q.addPlane(unit, -unit.dot(a), 0.5 * twiceArea);
-        q.area = 0.5 * twiceArea;
-        for (int k = 0; k < 3; ++k) quad(t[k]).add(q);
+        for (int k = 0; k < 3; ++k) {
+            vertex_[t[k]].addPlaneThrough(unit, 0.5 * twiceArea);
+            vertex_[t[k]].area += float(0.5 * twiceArea);
+        }
     }
 
     state_.assign(nv, 0);
@@ -425,7 +459,7 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
 // the neighbours met as next and as previous corner, and the fan slot of the latter.
 int EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
     int n = 0;
-    for (int c = head_[v]; c >= 0; c = cornerNext(c), ++n) {
+    for (int c = head(v); c >= 0; c = cornerNext(c), ++n) {
         fanNext_[n] = cornerVertex(nextCorner(c));
         fanPrev_[n] = cornerVertex(prevCorner(c));
         fanCorner_[n] = c;
@@ -450,8 +484,8 @@ int EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
             ++bordersOut;
             addBorderPlane(fanCorner_[i], v);
             if (borderNext_.empty()) {
-                borderNext_.assign(head_.size(), -1);
-                borderPrev_.assign(head_.size(), -1);
+                borderNext_.assign(vertex_.size(), -1);
+                borderPrev_.assign(vertex_.size(), -1);
             }
             borderNext_[v] = fanNext_[i];
             borderPrev_[fanNext_[i]] = v;
@@ -478,24 +512,21 @@ int EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
 // (Garland 1999 §4.5), weighted by the squared edge length so that it scales like the face
 // planes it competes with; added to the edge's end `to` (each end adds it for itself).
 void EdgeCollapser::addBorderPlane(int corner, int to) {
-    const Vec3& p = pos(cornerVertex(corner));
-    const Vec3& next = pos(cornerVertex(nextCorner(corner)));
+    const Vec3 p = pos(cornerVertex(corner));
+    const Vec3 next = pos(cornerVertex(nextCorner(corner)));
     const Vec3 faceNormal = (next - p).cross(pos(cornerVertex(prevCorner(corner))) - p);
     const Vec3 edge = next - p;
     const Vec3 n = edge.cross(faceNormal);
     const double length = n.norm();
     if (length == 0.0) return;
-    const Vec3 unit = n / length;
-    Quadric q;
-    q.addPlane(unit, -unit.dot(p), borderWeight_ * edge.squaredNorm());
-    quad(to).add(q);
+    vertex_[to].addPlaneThrough(n / length, borderWeight_ * edge.squaredNorm());
 }
 
 // Calls visit(w) once for every vertex w sharing an edge with v.
 template <typename Visit>
 void EdgeCollapser::forEachNeighbour(int v, Visit visit) {
     const int stamp = ++stamp_;
-    for (int c = head_[v]; c >= 0; c = cornerNext(c)) {
+    for (int c = head(v); c >= 0; c = cornerNext(c)) {
         if (cornerVertex(c) < 0) continue;
         const int next = cornerVertex(nextCorner(c));
         const int prev = cornerVertex(prevCorner(c));
@@ -521,9 +552,9 @@ void EdgeCollapser::pushEdge(int u, int v) {
 // turns by at most the allowed angle, and its quality 4√3·area / Σ edge² = 2√3·|n| / Σ edge²
 // stays above the bound or does not drop. Compared squared, without roots or divisions.
 bool EdgeCollapser::faceStaysSound(int corner, const Vec3& p) const {
-    const Vec3& v = pos(cornerVertex(corner));
-    const Vec3& q1 = pos(cornerVertex(nextCorner(corner)));
-    const Vec3& q2 = pos(cornerVertex(prevCorner(corner)));
+    const Vec3 v = pos(cornerVertex(corner));
+    const Vec3 q1 = pos(cornerVertex(nextCorner(corner)));
+    const Vec3 q2 = pos(cornerVertex(prevCorner(corner)));
     const Vec3 e1 = q1 - p, e2 = q2 - p;
     const Vec3 after = e1.cross(e2);
     const Vec3 before = (q1 - v).cross(q2 - v);
@@ -551,14 +582,14 @@ bool EdgeCollapser::faceStaysSound(int corner, const Vec3& p) const {
 // removed faces from the list on the way.
 void EdgeCollapser::gatherFan(int v, std::vector<FanCorner>& fan) {
     fan.clear();
-    int* link = &head_[v];
+    int* link = &head(v);
     for (int c = *link; c >= 0; c = cornerNext(c)) {
         if (cornerVertex(c) < 0) continue;
         *link = c;
         link = &cornerNext(c);
         const int next = cornerVertex(nextCorner(c));
         // Fetched ahead: the face checks read these positions, rarely in the cache.
-        __builtin_prefetch(&pos(next));
+        __builtin_prefetch(&vertex_[next]);
         fan.push_back({c, next, cornerVertex(prevCorner(c))});
     }
     *link = -1;
@@ -585,8 +616,8 @@ bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
         const int o = opposite[i];
         // A lone triangle would vanish; an interior vertex of valence 3 would be left with two
         // faces on the same three vertices (the tetrahedron case of the link condition).
-        if (faceCount_[o] <= 1) return false;
-        if (!has(o, kBorder) && faceCount_[o] <= 3) return false;
+        if (faceCount(o) <= 1) return false;
+        if (!has(o, kBorder) && faceCount(o) <= 3) return false;
     }
     // Link condition (Dey et al. 1999): a and b have exactly the opposite vertices as common
     // neighbours (a border edge's missing face counts as an outside vertex shared by both).
@@ -620,7 +651,7 @@ bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
 // The input border vertices strictly between `from` and `to` along the loop lie within the
 // border tolerance of the segment from–to.
 bool EdgeCollapser::chordFollowsBorder(int from, int to) const {
-    const Vec3& p = pos(from);
+    const Vec3 p = pos(from);
     const Vec3 chord = pos(to) - p;
     const double squaredLength = chord.squaredNorm();
     const double tolerance2 = borderToleranceMm_ * borderToleranceMm_;
@@ -634,9 +665,9 @@ bool EdgeCollapser::chordFollowsBorder(int from, int to) const {
     return true;
 }
 
-// Collapses b into a at p. \pre canCollapse(a, b, p) just passed, so fanA_ and fanB_ hold
-// their fans.
-void EdgeCollapser::collapse(int a, int b, const Vec3& p) {
+// Collapses b into a, which moves by `offset` if `moved`. \pre canCollapse(a, b, pos(a) +
+// offset) just passed, so fanA_ and fanB_ hold their fans.
+void EdgeCollapser::collapse(int a, int b, const Vec3& offset, bool moved) {
     // The faces on edge ab vanish. Their corners stay in the lists of their third vertices,
     // marked removed (−1), until gatherFan drops them there: unlinking them now would cost a
     // walk along each list.
@@ -644,7 +675,7 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& p) {
         if (f.next != a && f.prev != a) continue;
         const int face = f.corner & ~3;
         for (int k = 0; k < 3; ++k) {
-            --faceCount_[cornerVertex(face + k)];
+            --faceCount(cornerVertex(face + k));
             cornerVertex(face + k) = -1;
         }
         --faces_;
@@ -654,7 +685,7 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& p) {
     ring_.clear();
     const int ring = ++stamp_;
     mark_[a] = mark_[b] = ring;
-    int* link = &head_[a];
+    int* link = &head(a);
     for (const std::vector<FanCorner>* fan : {&fanA_, &fanB_}) {
         for (const FanCorner& f : *fan) {
             if (cornerVertex(f.corner) < 0) continue;
@@ -670,11 +701,14 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& p) {
         }
     }
     *link = -1;
-    faceCount_[a] += faceCount_[b];
-    head_[b] = -1;
-    faceCount_[b] = 0;
-    pos(a) = p;
-    quad(a).add(quad(b));
+    faceCount(a) += faceCount(b);
+    head(b) = -1;
+    faceCount(b) = 0;
+    // The merged quadric, moved to be about the new position.
+    const LocalQuadric merged = movedBy(sumAbout(vertex_[a], vertex_[b]), offset);
+    const Vec3 p = pos(a) + offset;
+    vertex_[a].setQuadric(merged);
+    if (moved) vertex_[a].setPosition(p);
     if (has(b, kBorder) && has(a, kBorder)) {
         // b leaves its border loop.
         if (borderNext_[a] == b) {
@@ -690,7 +724,8 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& p) {
     state_[a] = (state_[a] | (state_[b] & kBorder)) & ~kRefused;
     state_[b] |= kRemoved;
     bumpVersion(a);
-    log_.push_back({a, b, p + origin_, errorDistance(quad(a), p), faces_});
+    const float error = float(std::sqrt(merged.e / std::max(merged.area, 1e-300)));
+    log_.push_back({a, b, pos(a) + origin_, error, moved, faces_});
     requeueAround(a);
 }
 
@@ -729,13 +764,15 @@ void EdgeCollapser::run(int targetFaces, const ProgressCallback& progress, doubl
             continue;
         const Placement pl = placement(e.u, e.v);
         // The vertex that stays is the one whose position the collapse keeps, if any.
+        const bool moved = pl.endpoint < 0;
         const int kept = pl.endpoint == 1 ? e.v : e.u, removed = kept == e.u ? e.v : e.u;
-        if (!canCollapse(kept, removed, pl.position)) {
+        const Vec3 offset = moved ? pl.offset : Vec3::Zero();
+        if (!canCollapse(kept, removed, pos(kept) + offset)) {
             state_[e.u] |= kRefused;
             state_[e.v] |= kRefused;
             continue;
         }
-        collapse(kept, removed, pl.position);
+        collapse(kept, removed, offset, moved);
     }
 }
 
@@ -750,7 +787,7 @@ TriangleMesh replayCollapses(const TriangleMesh& input, const std::vector<Collap
     std::vector<Vec3> position = input.positions;
     for (std::size_t i = 0; i < count; ++i) {
         parent[log[i].removed] = log[i].kept;
-        position[log[i].kept] = log[i].position;
+        if (log[i].moved) position[log[i].kept] = log[i].position;
     }
     auto root = [&](int v) {
         int r = v;
@@ -785,7 +822,7 @@ TriangleMesh replayCollapses(const TriangleMesh& input, const std::vector<Collap
 
 double largestError(const std::vector<Collapse>& log, std::size_t count) {
     double e = 0.0;
-    for (std::size_t i = 0; i < count; ++i) e = std::max(e, log[i].errorMm);
+    for (std::size_t i = 0; i < count; ++i) e = std::max(e, double(log[i].errorMm));
     return e;
 }
 

@@ -165,7 +165,8 @@ TEST(SimplifyAnalytic, PlaneStaysOnThePlaneAndKeepsItsCorners) {
     const SimplifyResult r = simplifyTo(input, 50);
     EXPECT_LE(r.mesh.faceCount(), 50);
     expectSound(input, r.mesh);
-    for (const Vec3& p : r.mesh.positions) EXPECT_NEAR(normal.dot(p - origin), 0.0, 1e-9);
+    // Moved vertices are held in single precision about the mesh centre: 1e-6 of its 13 mm size.
+    for (const Vec3& p : r.mesh.positions) EXPECT_NEAR(normal.dot(p - origin), 0.0, 2e-5);
     // The four corners of the outline survive exactly; every border vertex stays on the outline.
     for (const Vec3& corner : {origin, Vec3(origin + u), Vec3(origin + v), Vec3(origin + u + v)}) {
         double nearest = INFINITY;
