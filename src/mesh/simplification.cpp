@@ -90,15 +90,22 @@ static_assert(sizeof(VertexRecord) == 64, "a vertex record fills one cache line"
 // The sum of the quadrics of u and v about u's position: v's quadric moved by d = pu − pv,
 // Q_v(pu + x) = Q_v(pv + d + x), so g += A_v d and e += 2 g_v·d + dᵀ A_v d.
 LocalQuadric sumAbout(const VertexRecord& u, const VertexRecord& v) {
-    const LocalQuadric qu = u.quadric(), qv = v.quadric();
-    const Vec3 d = u.position() - v.position();
-    const Vec3 ad = qv.timesA(d);
+    // Read straight from the records: this runs for every queued edge.
+    const double dx = double(u.p[0]) - v.p[0], dy = double(u.p[1]) - v.p[1],
+                 dz = double(u.p[2]) - v.p[2];
+    const double v00 = v.a[0], v01 = v.a[1], v02 = v.a[2], v11 = v.a[3], v12 = v.a[4], v22 = v.a[5];
+    const double adx = v00 * dx + v01 * dy + v02 * dz;
+    const double ady = v01 * dx + v11 * dy + v12 * dz;
+    const double adz = v02 * dx + v12 * dy + v22 * dz;
     LocalQuadric q;
-    q.a00 = qu.a00 + qv.a00, q.a01 = qu.a01 + qv.a01, q.a02 = qu.a02 + qv.a02;
-    q.a11 = qu.a11 + qv.a11, q.a12 = qu.a12 + qv.a12, q.a22 = qu.a22 + qv.a22;
-    q.g0 = qu.g0 + qv.g0 + ad.x(), q.g1 = qu.g1 + qv.g1 + ad.y(), q.g2 = qu.g2 + qv.g2 + ad.z();
-    q.e = qu.e + qv.e + 2 * (qv.g0 * d.x() + qv.g1 * d.y() + qv.g2 * d.z()) + d.dot(ad);
-    q.area = qu.area + qv.area;
+    q.a00 = u.a[0] + v00, q.a01 = u.a[1] + v01, q.a02 = u.a[2] + v02;
+    q.a11 = u.a[3] + v11, q.a12 = u.a[4] + v12, q.a22 = u.a[5] + v22;
+    q.g0 = double(u.g[0]) + v.g[0] + adx;
+    q.g1 = double(u.g[1]) + v.g[1] + ady;
+    q.g2 = double(u.g[2]) + v.g[2] + adz;
+    q.e = double(u.e) + v.e + 2 * (v.g[0] * dx + v.g[1] * dy + v.g[2] * dz) +
+          (dx * adx + dy * ady + dz * adz);
+    q.area = double(u.area) + v.area;
     return q;
 }
 
@@ -318,7 +325,7 @@ class EdgeCollapser {
     }
     bool chordFollowsBorder(int from, int to) const;
     void pushEdge(int u, int v);
-    bool faceStaysSound(int corner, const Vec3& p) const;
+    bool faceStaysSound(const Vec3& v, int next, int prev, const Vec3& p) const;
     struct FanCorner {
         int corner, next, prev;
     };
@@ -548,13 +555,11 @@ void EdgeCollapser::pushEdge(int u, int v) {
     queue_.push(costKey(pl.cost), {u, v, version(u) + version(v)});
 }
 
-// The face of `corner` keeps its orientation and shape when that corner moves to p: its normal
+// The face (v, next, prev) keeps its orientation and shape when v moves to p: its normal
 // turns by at most the allowed angle, and its quality 4√3·area / Σ edge² = 2√3·|n| / Σ edge²
 // stays above the bound or does not drop. Compared squared, without roots or divisions.
-bool EdgeCollapser::faceStaysSound(int corner, const Vec3& p) const {
-    const Vec3 v = pos(cornerVertex(corner));
-    const Vec3 q1 = pos(cornerVertex(nextCorner(corner)));
-    const Vec3 q2 = pos(cornerVertex(prevCorner(corner)));
+bool EdgeCollapser::faceStaysSound(const Vec3& v, int next, int prev, const Vec3& p) const {
+    const Vec3 q1 = pos(next), q2 = pos(prev);
     const Vec3 e1 = q1 - p, e2 = q2 - p;
     const Vec3 after = e1.cross(e2);
     const Vec3 before = (q1 - v).cross(q2 - v);
@@ -641,10 +646,11 @@ bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
                                             : chordFollowsBorder(borderPrev_[b], a)))
         return false;
 
+    const Vec3 pa = pos(a), pb = pos(b);
     for (const FanCorner& f : fanA_)
-        if (f.next != b && f.prev != b && !faceStaysSound(f.corner, p)) return false;
+        if (f.next != b && f.prev != b && !faceStaysSound(pa, f.next, f.prev, p)) return false;
     for (const FanCorner& f : fanB_)
-        if (f.next != a && f.prev != a && !faceStaysSound(f.corner, p)) return false;
+        if (f.next != a && f.prev != a && !faceStaysSound(pb, f.next, f.prev, p)) return false;
     return true;
 }
 
