@@ -788,12 +788,12 @@ void EdgeCollapser::run(int targetFaces, const ProgressCallback& progress, doubl
 TriangleMesh replayCollapses(const TriangleMesh& input, const std::vector<Collapse>& log,
                              std::size_t count) {
     const int nv = input.vertexCount();
-    std::vector<int> parent(nv);
+    // parent: the vertex each one merged into; lastMove: the collapse that last moved it.
+    std::vector<int> parent(nv), lastMove(nv, -1);
     std::iota(parent.begin(), parent.end(), 0);
-    std::vector<Vec3> position = input.positions;
     for (std::size_t i = 0; i < count; ++i) {
         parent[log[i].removed] = log[i].kept;
-        if (log[i].moved) position[log[i].kept] = log[i].position;
+        if (log[i].moved) lastMove[log[i].kept] = static_cast<int>(i);
     }
     auto root = [&](int v) {
         int r = v;
@@ -819,7 +819,8 @@ TriangleMesh replayCollapses(const TriangleMesh& input, const std::vector<Collap
     for (int v = 0; v < nv; ++v)
         if (index[v] == 0) {
             index[v] = out.vertexCount();
-            out.positions.push_back(position[v]);
+            out.positions.push_back(lastMove[v] < 0 ? input.positions[v]
+                                                    : log[lastMove[v]].position);
         }
     for (Triangle& t : out.triangles)
         for (int k = 0; k < 3; ++k) t[k] = index[t[k]];
