@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "brute_force_distance.h"
 #include "mesh/adjacency.h"
 #include "mesh/errors.h"
 #include "mesh/hausdorff.h"
@@ -237,6 +238,18 @@ TEST(SimplifyStop, MaxErrorModeRespectsTheBound) {
         EXPECT_LT(r.mesh.faceCount(), input.faceCount() / reduction) << bound << " mm";
         expectSound(input, r.mesh);
     }
+}
+
+TEST(SimplifyStop, BoundHoldsForAnIndependentDistance) {
+    // Vertices of each mesh measured against the other by brute force: a subset of the
+    // samples behind the reported distance, so never farther than the bound.
+    const TriangleMesh& input = scan(kCrown);
+    SimplifyOptions options;
+    options.maxErrorMm = 0.03;
+    const SimplifyResult r = simplifyMesh(input, options);
+    EXPECT_LE(bruteForceOneSided(input.positions, r.mesh), 0.03);
+    EXPECT_LE(bruteForceOneSided(r.mesh.positions, input), 0.03);
+    EXPECT_GT(bruteForceOneSided(input.positions, r.mesh), 0.01) << "uses little of the bound";
 }
 
 TEST(SimplifyStop, LooserBoundGivesFewerFaces) {
