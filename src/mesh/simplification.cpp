@@ -54,15 +54,15 @@ struct LocalQuadric {
 };
 
 // What the collapse loop reads of a vertex, in one cache line: its quadric about its position
-// (LocalQuadric in single precision), the position relative to the mesh centre, and the head
-// and length of its corner list.
+// (LocalQuadric in single precision), the position relative to the mesh centre, where its
+// corner list starts in the pool, and its face count.
 struct alignas(64) VertexRecord {
     float a[6];  // A: a00 a01 a02 a11 a12 a22
     float g[3];
     float e;
     float area;
     float p[3];
-    int head;       // first corner of the vertex's corner list, −1 if none
+    int list;       // its corner list in the pool (see EdgeCollapser::pool_), −1 if none
     int faceCount;  // faces incident to the vertex
 
     Vec3 position() const { return {p[0], p[1], p[2]}; }
@@ -340,18 +340,17 @@ class EdgeCollapser {
     double maxErrorMm_;  // collapses whose error distance exceeds this are not considered
     Vec3 origin_;        // positions are kept relative to the bounding-box centre for precision
 
-    // A face corner: its vertex (−1 once the face is removed) and the next corner of the same
-    // vertex (−1 at the end of the vertex's list), side by side so a list walk reads one line.
-    struct Corner {
-        int vertex;
-        int next;
-    };
     Vec3 pos(int v) const { return vertex_[v].position(); }
-    int& head(int v) { return vertex_[v].head; }
     int& faceCount(int v) { return vertex_[v].faceCount; }
-    int& cornerVertex(int c) { return corners_[c].vertex; }
-    int cornerVertex(int c) const { return corners_[c].vertex; }
-    int& cornerNext(int c) { return corners_[c].next; }
+    int& cornerVertex(int c) { return corners_[c]; }
+    int cornerVertex(int c) const { return corners_[c]; }
+    // A vertex's corner list: pool_[list − 2] is its capacity, pool_[list − 1] its length, then
+    // its corners. Contiguous, so the corners' faces are all fetched at once rather than one
+    // after the other along a linked list.
+    int* listBegin(int v) { return &pool_[vertex_[v].list]; }
+    int& listLength(int v) { return pool_[vertex_[v].list - 1]; }
+    int listCapacity(int v) const { return pool_[vertex_[v].list - 2]; }
+    void newList(int v, int capacity);
 
     std::vector<VertexRecord> vertex_;
     // Per vertex: VertexFlag bits in the low 4 bits, above them a version that is bumped
@@ -361,7 +360,9 @@ class EdgeCollapser {
     bool has(int v, VertexFlag f) const { return state_[v] & f; }
     std::uint32_t version(int v) const { return state_[v] >> 4; }
     void bumpVersion(int v) { state_[v] += 16; }
-    std::vector<Corner> corners_;  // 4 per face, the fourth unused
+    std::vector<int> corners_;  // the vertex of each corner, 4 per face (the fourth unused),
+                                // −1 once the face is removed
+    std::vector<int> pool_;     // the vertices' corner lists
     int faces_ = 0;
 
     // Border loops, for the vertices on one: the current neighbours along the loop (in the
@@ -394,7 +395,7 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
         std::fill(std::begin(r.g), std::end(r.g), 0.0f);
         r.e = r.area = 0.0f;
         r.setPosition(mesh.positions[v] - origin_);
-        r.head = -1;
+        r.list = -1;
         r.faceCount = 0;
     }
 
@@ -407,21 +408,26 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
             ++firstOffsets[std::min({t[0], t[1], t[2]}) + 1];
     for (int v = 0; v < nv; ++v) firstOffsets[v + 1] += firstOffsets[v];
     faces_ = firstOffsets[nv];
-    corners_.assign(4 * static_cast<std::size_t>(faces_), Corner{-1, -1});
+    corners_.assign(4 * static_cast<std::size_t>(faces_), -1);
     for (const Triangle& t : mesh.triangles) {
         if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
         const int f = firstOffsets[std::min({t[0], t[1], t[2]})]++;
         for (int k = 0; k < 3; ++k) cornerVertex(4 * f + k) = t[k];
     }
 
+    // Corner lists, each with room for a few more corners so that a merge usually fits.
+    for (int c = 0; c < static_cast<int>(corners_.size()); ++c)
+        if (corners_[c] >= 0) ++faceCount(corners_[c]);
+    // Room for the lists (3 corners per face, a header and 4 spare per vertex) and for the
+    // lists that move when a merge outgrows them.
+    pool_.reserve(3 * static_cast<std::size_t>(faces_) + 10 * static_cast<std::size_t>(nv));
     int maxValence = 0;
-    for (int c = static_cast<int>(corners_.size()) - 1; c >= 0; --c) {
-        const int v = cornerVertex(c);
-        if (v < 0) continue;
-        cornerNext(c) = head(v);
-        head(v) = c;
-        maxValence = std::max(maxValence, ++faceCount(v));
+    for (int v = 0; v < nv; ++v) {
+        maxValence = std::max(maxValence, faceCount(v));
+        if (faceCount(v) > 0) newList(v, faceCount(v) + 4);
     }
+    for (int c = 0; c < static_cast<int>(corners_.size()); ++c)
+        if (corners_[c] >= 0) listBegin(corners_[c])[listLength(corners_[c])++] = c;
 
     // Face plane quadrics, weighted by area (Garland–Heckbert §5 "area weighting"). Each face's
     // plane passes through its corners, so about them it only adds to A.
@@ -465,11 +471,12 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
 // border, or several fans meeting at v. `seen` holds three per-vertex scratch arrays: stamps of
 // the neighbours met as next and as previous corner, and the fan slot of the latter.
 int EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
-    int n = 0;
-    for (int c = head(v); c >= 0; c = cornerNext(c), ++n) {
-        fanNext_[n] = cornerVertex(nextCorner(c));
-        fanPrev_[n] = cornerVertex(prevCorner(c));
-        fanCorner_[n] = c;
+    const int n = vertex_[v].list < 0 ? 0 : listLength(v);
+    for (int i = 0; i < n; ++i) {
+        const int c = listBegin(v)[i];
+        fanNext_[i] = cornerVertex(nextCorner(c));
+        fanPrev_[i] = cornerVertex(prevCorner(c));
+        fanCorner_[i] = c;
     }
     if (n == 0) return 0;
     const int stamp = v + 1;
@@ -533,7 +540,9 @@ void EdgeCollapser::addBorderPlane(int corner, int to) {
 template <typename Visit>
 void EdgeCollapser::forEachNeighbour(int v, Visit visit) {
     const int stamp = ++stamp_;
-    for (int c = head(v); c >= 0; c = cornerNext(c)) {
+    const int* list = listBegin(v);
+    for (int i = 0, n = listLength(v); i < n; ++i) {
+        const int c = list[i];
         if (cornerVertex(c) < 0) continue;
         const int next = cornerVertex(nextCorner(c));
         const int prev = cornerVertex(prevCorner(c));
@@ -587,17 +596,28 @@ bool EdgeCollapser::faceStaysSound(const Vec3& v, int next, int prev, const Vec3
 // removed faces from the list on the way.
 void EdgeCollapser::gatherFan(int v, std::vector<FanCorner>& fan) {
     fan.clear();
-    int* link = &head(v);
-    for (int c = *link; c >= 0; c = cornerNext(c)) {
+    int* list = listBegin(v);
+    int kept = 0;
+    for (int i = 0, n = listLength(v); i < n; ++i) {
+        const int c = list[i];
         if (cornerVertex(c) < 0) continue;
-        *link = c;
-        link = &cornerNext(c);
+        list[kept++] = c;
         const int next = cornerVertex(nextCorner(c));
-        // Fetched ahead: the face checks read these positions, rarely in the cache.
+        // Fetched ahead: the face checks read these vertices, rarely in the cache.
         __builtin_prefetch(&vertex_[next]);
         fan.push_back({c, next, cornerVertex(prevCorner(c))});
     }
-    *link = -1;
+    listLength(v) = kept;
+}
+
+// A fresh list for v with room for `capacity` corners at the end of the pool. The old one, if
+// any, is left behind: lists only move when a merge outgrows them, so the pool grows by a few
+// entries per collapse at most.
+void EdgeCollapser::newList(int v, int capacity) {
+    pool_.push_back(capacity);
+    pool_.push_back(0);
+    vertex_[v].list = static_cast<int>(pool_.size());
+    pool_.resize(pool_.size() + capacity);
 }
 
 // Tests the collapse of b into a at p on the fans of a and b (fanA_, fanB_), which collapse()
@@ -688,16 +708,20 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& offset, bool moved) {
     }
     // a's list: its own live corners, then b's, which now belong to a. The merged ring, for
     // requeueAround, comes from the same fans.
+    int live = 0;
+    for (const std::vector<FanCorner>* fan : {&fanA_, &fanB_})
+        for (const FanCorner& f : *fan) live += cornerVertex(f.corner) >= 0 ? 1 : 0;
+    if (live > listCapacity(a)) newList(a, live + 4);
     ring_.clear();
     const int ring = ++stamp_;
     mark_[a] = mark_[b] = ring;
-    int* link = &head(a);
+    int* list = listBegin(a);
+    int length = 0;
     for (const std::vector<FanCorner>* fan : {&fanA_, &fanB_}) {
         for (const FanCorner& f : *fan) {
             if (cornerVertex(f.corner) < 0) continue;
             cornerVertex(f.corner) = a;
-            *link = f.corner;
-            link = &cornerNext(f.corner);
+            list[length++] = f.corner;
             for (int w : {f.next, f.prev}) {
                 if (mark_[w] != ring) {
                     mark_[w] = ring;
@@ -706,9 +730,9 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& offset, bool moved) {
             }
         }
     }
-    *link = -1;
+    listLength(a) = length;
     faceCount(a) += faceCount(b);
-    head(b) = -1;
+    vertex_[b].list = -1;
     faceCount(b) = 0;
     // The merged quadric, moved to be about the new position.
     const LocalQuadric merged = movedBy(sumAbout(vertex_[a], vertex_[b]), offset);
