@@ -239,13 +239,14 @@ class CollapseQueue {
 
   private:
     static constexpr std::uint32_t kKeys = 1u << 16;
-    static constexpr int kChunkEntries = 32;
+    static constexpr int kChunkEntries = 42;  // with the header, 8 cache lines
     static constexpr int kChunksPerBlock = 256;
-    struct Chunk {
-        QueuedEdge entries[kChunkEntries];
+    struct alignas(64) Chunk {
         int count;
         int below;  // the chunk under this one in its bucket, or the next free chunk
+        QueuedEdge entries[kChunkEntries];
     };
+    static_assert(sizeof(Chunk) == 512, "a chunk fills whole cache lines");
     Chunk& chunk(int i) { return blocks_[i / kChunksPerBlock][i % kChunksPerBlock]; }
     int takeChunk() {
         if (free_ < 0) {
