@@ -624,7 +624,10 @@ void EdgeCollapser::newList(int v, int capacity) {
 // Tests the collapse of b into a at p on the fans of a and b (fanA_, fanB_), which collapse()
 // then reuses.
 bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
+    // Both fans first: their vertices are then on their way into the cache while the checks
+    // below start.
     gatherFan(b, fanB_);
+    gatherFan(a, fanA_);
     // The faces on edge ab (they vanish) and their third vertices.
     int vanishing = 0;
     int opposite[2] = {-1, -1};
@@ -647,7 +650,6 @@ bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
     }
     // Link condition (Dey et al. 1999): a and b have exactly the opposite vertices as common
     // neighbours (a border edge's missing face counts as an outside vertex shared by both).
-    gatherFan(a, fanA_);
     const int ringOfA = ++stamp_;
     for (const FanCorner& f : fanA_) mark_[f.next] = mark_[f.prev] = ringOfA;
     const int counted = ++stamp_;
