@@ -1,36 +1,15 @@
 #pragma once
-// Brute-force point-to-surface distances for the tests: every triangle, no spatial index, an
-// implementation independent of the CGAL one behind hausdorff.h.
+// Brute-force point-to-surface distances for the tests: every triangle, no spatial index, so
+// independent of the CGAL tree behind hausdorff.h.
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include "mesh/closest_point.h"
 #include "mesh/triangle_mesh.h"
 
 namespace vp {
-
-// Closest point on triangle abc (Ericson, Real-Time Collision Detection, §5.1.5).
-inline Vec3 closestOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0 && d2 <= 0) return a;
-    const Vec3 bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0 && d4 <= d3) return b;
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-    const Vec3 cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0 && d5 <= d6) return c;
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-        return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-    const double denom = 1.0 / (va + vb + vc);
-    return a + ab * (vb * denom) + ac * (vc * denom);
-}
 
 inline double bruteForceOneSided(const std::vector<Vec3>& samples, const TriangleMesh& to) {
     double worst = 0.0;
@@ -38,8 +17,8 @@ inline double bruteForceOneSided(const std::vector<Vec3>& samples, const Triangl
         double best = INFINITY;
         for (int f = 0; f < to.faceCount(); ++f)
             best = std::min(
-                best, (closestOnTriangle(p, to.corner(f, 0), to.corner(f, 1), to.corner(f, 2)) - p)
-                          .norm());
+                best, closestPointOnTriangle(p, to.corner(f, 0), to.corner(f, 1), to.corner(f, 2))
+                          .distance);
         worst = std::max(worst, best);
     }
     return worst;

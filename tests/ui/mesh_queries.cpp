@@ -32,49 +32,6 @@ RayHit castRay(const TriangleMesh& mesh, const Vec3& origin, const Vec3& directi
     return best;
 }
 
-Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-    const Vec3 ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0 && d2 <= 0) return a;
-    const Vec3 bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0 && d4 <= d3) return b;
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-    const Vec3 cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0 && d5 <= d6) return c;
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-        return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-    const double denom = 1.0 / (va + vb + vc);
-    return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
-SurfaceDistance::SurfaceDistance(const TriangleMesh& mesh) : mesh_(mesh) {
-    boxMin_.resize(mesh.faceCount());
-    boxMax_.resize(mesh.faceCount());
-    for (int f = 0; f < mesh.faceCount(); ++f) {
-        boxMin_[f] = mesh.corner(f, 0).cwiseMin(mesh.corner(f, 1)).cwiseMin(mesh.corner(f, 2));
-        boxMax_[f] = mesh.corner(f, 0).cwiseMax(mesh.corner(f, 1)).cwiseMax(mesh.corner(f, 2));
-    }
-}
-
-double SurfaceDistance::operator()(const Vec3& p) const {
-    double best2 = std::numeric_limits<double>::infinity();
-    for (int f = 0; f < mesh_.faceCount(); ++f) {
-        const Vec3 outside =
-            (boxMin_[f] - p).cwiseMax(Vec3::Zero()) + (p - boxMax_[f]).cwiseMax(Vec3::Zero());
-        if (outside.squaredNorm() >= best2) continue;
-        const Vec3 q =
-            closestPointOnTriangle(p, mesh_.corner(f, 0), mesh_.corner(f, 1), mesh_.corner(f, 2));
-        best2 = std::min(best2, (q - p).squaredNorm());
-    }
-    return std::sqrt(best2);
-}
-
 std::vector<char> coverage(const TriangleMesh& mesh, const Camera& camera) {
     const int w = camera.width(), h = camera.height();
     std::vector<char> mask(size_t(w) * h, 0);

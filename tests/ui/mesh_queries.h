@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "mesh/closest_point.h"
 #include "mesh/triangle_mesh.h"
 #include "ui/camera.h"
 
@@ -19,19 +20,15 @@ struct RayHit {
 /// Nearest intersection with t > 0 (Möller–Trumbore, double precision, both sides).
 RayHit castRay(const TriangleMesh& mesh, const Vec3& origin, const Vec3& direction);
 
-/// Closest point on triangle abc to p (Ericson, Real-Time Collision Detection, §5.1.5).
-Vec3 closestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
-
-/// Distance from points to a mesh; skips triangles whose bounding box is farther than the
-/// best distance found so far, which keeps brute force fast enough for tests.
+/// Exact distance from points to a mesh, through the mesh module's closest-point tree (itself
+/// tested against brute force over every triangle).
 class SurfaceDistance {
   public:
-    explicit SurfaceDistance(const TriangleMesh& mesh);
-    double operator()(const Vec3& p) const;
+    explicit SurfaceDistance(const TriangleMesh& mesh) : tree_(mesh) {}
+    double operator()(const Vec3& p) const { return tree_.closest(p).distance; }
 
   private:
-    const TriangleMesh& mesh_;
-    std::vector<Vec3> boxMin_, boxMax_;
+    ClosestPointTree tree_;
 };
 
 /// Which pixel centres the mesh covers as `camera` sees it: a CPU rasteriser (edge functions

@@ -90,10 +90,10 @@ TEST_P(PickingAccuracy, UnprojectedPointsLieOnTheSurfaceWhereTheRayHitsIt) {
             ++s.bothHit;
             s.toRay.push_back((gpu.point - cpu.point).norm());
             s.toSurface.push_back(surfaceDistance(gpu.point));
-            const Vec3 onFace =
-                closestPointOnTriangle(gpu.point, mesh.corner(gpu.face, 0),
-                                       mesh.corner(gpu.face, 1), mesh.corner(gpu.face, 2));
-            s.toFace.push_back((onFace - gpu.point).norm());
+            s.toFace.push_back(closestPointOnTriangle(gpu.point, mesh.corner(gpu.face, 0),
+                                                      mesh.corner(gpu.face, 1),
+                                                      mesh.corner(gpu.face, 2))
+                                   .distance);
         }
     }
     print(meshName, toothViewName(view), s);
