@@ -20,22 +20,14 @@
 #include "design/segmentation.h"
 #include "design/tooth_surface.h"
 #include "mesh/mesh_io.h"
-#include "mesh/region_labels.h"
 #include "robot/kinematics.h"
 #include "trajectory/calibration.h"
-#include "trajectory/tool_path_planning.h"
+#include "trajectory/preparation_path.h"
 #include "trajectory/trajectory_io.h"
 
 namespace vp::cli {
 
 namespace {
-
-// The preparation writes the planner's region labels.
-static_assert(static_cast<int>(PreparationRegion::Untouched) == toInt(RegionLabel::Untouched));
-static_assert(static_cast<int>(PreparationRegion::Axial) == toInt(RegionLabel::AxialArea));
-static_assert(static_cast<int>(PreparationRegion::FinishingLine) ==
-              toInt(RegionLabel::FinishingLineBand));
-static_assert(static_cast<int>(PreparationRegion::MarginWall) == toInt(RegionLabel::MarginWall));
 
 nlohmann::json numberOrNull(double v) {
     return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
@@ -81,7 +73,8 @@ int runPlan(const CommandArgs& argv) {
     const std::vector<double> depths = args.value("--layers")
                                            ? parseNumberList(*args.value("--layers"), "--layers")
                                            : kStudyLayersMm;
-    PlanOptions plan;
+    PathPlanSetup setup;
+    PlanOptions& plan = setup.options;
     plan.bur.diameterMm = args.number("--bur-diameter", plan.bur.diameterMm);
     plan.scallopMm = args.number("--scallop", plan.scallopMm);
     if (!(plan.bur.diameterMm > 0.0)) throw UsageError("--bur-diameter must be positive");
@@ -105,13 +98,10 @@ int runPlan(const CommandArgs& argv) {
     if (const auto path = args.value("--calibration"))
         calibration = registerRigid(readCalibration(*path));
 
-    std::vector<LabelledLayer> labelled;
-    for (const PreparationLayer& layer : layers)
-        labelled.push_back({layer.depthMm, &layer.mesh, &layer.regions});
-    const ToolPath path = planToolPath(
-        labelled, plan, neighbour ? &*neighbour : nullptr,
-        calibration ? std::optional<RigidTransform>(calibration->modelToRobot) : std::nullopt,
-        magicianReach);
+    if (neighbour) setup.neighbour = &*neighbour;
+    if (calibration) setup.modelToRobot = calibration->modelToRobot;
+    setup.reachable = magicianReach;
+    const ToolPath path = planPreparationPath(layers, setup);
     writeTrajectory(output, path, pathEnvelope(path));
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -15,6 +15,7 @@ add_library(vp_trajectory STATIC
   nurbs_surface.cpp
   path_checks.cpp
   point_table.cpp
+  preparation_path.cpp
   rigid_registration.cpp
   robot_frame.cpp
   surface_distance.cpp
@@ -24,4 +25,4 @@ add_library(vp_trajectory STATIC
   trajectory_io.cpp
 )
 target_include_directories(vp_trajectory PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vp_trajectory PUBLIC vp_mesh Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json Boost::headers)
+target_link_libraries(vp_trajectory PUBLIC vp_design vp_mesh Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json Boost::headers)

@@ -298,7 +298,10 @@ std::vector<Vec3> bandOuterContour(const TriangleMesh& layer, const std::vector<
 
 LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, double depthMm,
                     const Vec3& feedAxis, const Vec3& up, const PlanOptions& o,
-                    const TriangleMesh* neighbour) {
+                    const TriangleMesh* neighbour, const ProgressCallback& progress) {
+    const auto reached = [&](double fraction) {
+        if (progress && !progress(fraction)) throw CancelledError();
+    };
     checkOptions(o);
     validateMesh(layer);
     if (static_cast<int>(labels.size()) != layer.faceCount())
@@ -330,7 +333,9 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     path.depthMm = depthMm;
     LayerPathReport& report = path.report;
     const std::vector<Vec3> axialPoints = faceVertices(layer, axialFaces);
+    reached(0.0);
     const SurfaceFit fit = fitAxialArea(axialPoints, o);
+    reached(0.2);
     report.maxFitErrorMm = fit.maxDeviationMm;
     report.rmsFitErrorMm = fit.rmsDeviationMm;
     report.controlPointsU = fit.surface.countU;
@@ -339,6 +344,7 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
         planAxialPasses(fit, layer, axialFaces, floor,
                         {s.R, o.scallopMm, pointSpacingForSpeed(o.speedMmS, o.timeStepS)});
     report.stepoverMm = axial.stepoverMm;
+    reached(0.3);
     MarginPassOptions marginOptions;
     marginOptions.ballRadiusMm = s.R;
     marginOptions.offsetMm = o.bur.diameterMm / 6.0;
@@ -347,6 +353,7 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     report.marginMaxDeviationMm = margin.maxDeviationMm;
     report.marginRmsDeviationMm = margin.rmsDeviationMm;
     path.passes = assemblePasses(layer, margin, axial, s, o);
+    reached(0.4);
 
     report.maxGougeMm = -INFINITY;
     report.minClearanceMm = other ? INFINITY : NAN;
@@ -355,9 +362,11 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     for (size_t i = 0; i < path.passes.size(); ++i) {
         checkSweptBall(path, i, s, o);
         const PathPass& pass = path.passes[i];
-        if (pass.kind != PassKind::Margin && pass.kind != PassKind::Axial) continue;
-        checkShank(path, i, s, o);
-        cutting.push_back(pass.points);
+        if (pass.kind == PassKind::Margin || pass.kind == PassKind::Axial) {
+            checkShank(path, i, s, o);
+            cutting.push_back(pass.points);
+        }
+        reached(0.4 + 0.55 * static_cast<double>(i + 1) / static_cast<double>(path.passes.size()));
     }
     report.uncoveredVertices =
         static_cast<int>(uncoveredPoints(axialPoints, cutting, s.R + o.scallopMm).size());

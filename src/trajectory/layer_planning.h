@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ball_end_bur.h"
+#include "mesh/progress.h"
 #include "mesh/triangle_mesh.h"
 #include "tool_path.h"
 
@@ -42,10 +43,11 @@ Vec3 preparationFeedAxis(const TriangleMesh& layer, const std::vector<int>& labe
 /// 16 × 19 does not reach it).
 /// \throw InvalidInputError on bad labels, options or a failed check; TopologyError when the
 /// band's outer contour is not one closed loop; SolverError when the fit cannot reach
-/// maxFitErrorMm.
+/// maxFitErrorMm; CancelledError when `progress` (the fraction of the layer done, called
+/// between stages and passes) returns false.
 LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, double depthMm,
                     const Vec3& feedAxis, const Vec3& up, const PlanOptions& options,
-                    const TriangleMesh* neighbour = nullptr);
+                    const TriangleMesh* neighbour = nullptr, const ProgressCallback& progress = {});
 
 /// The outer contour of the finishing-line band: the loop of band edges whose other face is
 /// not floor (wall, untouched, or none), running with the band faces' orientation.

@@ -12,7 +12,7 @@ namespace vp {
 ToolPath planToolPath(std::vector<LabelledLayer> layers, const PlanOptions& options,
                       const TriangleMesh* neighbour,
                       const std::optional<RigidTransform>& modelToRobot,
-                      const ReachabilityCheck& reachable) {
+                      const ReachabilityCheck& reachable, const ProgressCallback& progress) {
     if (layers.empty()) throw InvalidInputError("plan: no layer given");
     for (const LabelledLayer& layer : layers)
         if (!layer.mesh || !layer.labels)
@@ -28,10 +28,21 @@ ToolPath planToolPath(std::vector<LabelledLayer> layers, const PlanOptions& opti
     if (modelToRobot) checkFeedAxisTilt(*modelToRobot, feed);
     ToolPath path;
     path.burDiameterMm = options.bur.diameterMm;
-    for (const LabelledLayer& layer : layers)
-        path.layers.push_back(
-            planLayer(*layer.mesh, *layer.labels, layer.depthMm, feed, up, options, neighbour));
-    return modelToRobot ? toRobotFrame(path, *modelToRobot, feed, reachable) : path;
+    const double share = 1.0 / static_cast<double>(layers.size());
+    for (size_t i = 0; i < layers.size(); ++i) {
+        // Layer i fills [i, i + 1) / count of the whole.
+        ProgressCallback layerProgress;
+        if (progress)
+            layerProgress = [&, i](double f) {
+                return progress((static_cast<double>(i) + f) * share);
+            };
+        const LabelledLayer& layer = layers[i];
+        path.layers.push_back(planLayer(*layer.mesh, *layer.labels, layer.depthMm, feed, up,
+                                        options, neighbour, layerProgress));
+    }
+    if (modelToRobot) path = toRobotFrame(path, *modelToRobot, feed, reachable);
+    if (progress && !progress(1.0)) throw CancelledError();
+    return path;
 }
 
 }  // namespace vp

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "layer_planning.h"
+#include "mesh/progress.h"
 #include "rigid_registration.h"
 #include "robot_frame.h"
 #include "tool_path.h"
@@ -24,11 +25,14 @@ struct LabelledLayer {
 /// (preparationFeedAxis); the shank points along −feed, or, with a calibration, along the
 /// robot's +z carried into the model frame. With a calibration the path is returned in the
 /// robot frame, the feed-axis tilt and every point checked (toRobotFrame with `reachable`).
-/// \throw InvalidInputError when no layer is given, two layers have the same depth, a layer
-/// lacks its mesh or labels, or what planLayer and toRobotFrame throw.
+/// `progress` receives the fraction done, layer by layer and stage by stage within a layer.
+/// \throw CancelledError when progress returns false; InvalidInputError when no layer is given, two
+/// layers have the same depth, a layer lacks its mesh or labels, or what planLayer and toRobotFrame
+/// throw.
 ToolPath planToolPath(std::vector<LabelledLayer> layers, const PlanOptions& options,
                       const TriangleMesh* neighbour = nullptr,
                       const std::optional<RigidTransform>& modelToRobot = std::nullopt,
-                      const ReachabilityCheck& reachable = {});
+                      const ReachabilityCheck& reachable = {},
+                      const ProgressCallback& progress = {});
 
 }  // namespace vp
