@@ -11,6 +11,7 @@ add_library(vp_design STATIC
   preparation.cpp
   preparation_check.cpp
   preparation_report.cpp
+  removed_depth.cpp
   segmentation.cpp
   tooth_surface.cpp
   vertex_normals.cpp

@@ -472,7 +472,8 @@ PreparationLayer PreparationDesigner::build(double depthMm, double finishingBand
 
 std::vector<PreparationLayer> prepareLayers(const SegmentedTooth& tooth,
                                             const std::vector<double>& depthsMm,
-                                            const PreparationOptions& options) {
+                                            const PreparationOptions& options,
+                                            const ProgressCallback& progress) {
     if (depthsMm.empty()) throw InvalidInputError("no preparation depth given");
     for (size_t k = 0; k < depthsMm.size(); ++k) {
         if (!std::isfinite(depthsMm[k]) || depthsMm[k] < kMinDepthMm || depthsMm[k] > kMaxDepthMm)
@@ -487,7 +488,18 @@ std::vector<PreparationLayer> prepareLayers(const SegmentedTooth& tooth,
     }
     PreparationOptions designOptions = options;
     if (!designOptions.foldFreeDepthMm) designOptions.foldFreeDepthMm = depthsMm.back();
+    // The depth-independent work counts as one layer; a rebuild after smoothing repeats
+    // fractions already reported, so only new highs are passed on.
+    double reported = -1.0;
+    const auto report = [&](double fraction) {
+        if (!progress || fraction <= reported) return;
+        reported = fraction;
+        if (!progress(fraction)) throw CancelledError();
+    };
+    const double steps = static_cast<double>(depthsMm.size() + 1);
+    report(0.0);
     PreparationDesigner designer(tooth, designOptions);
+    report(1.0 / steps);
     const double band = depthsMm.back();
     std::vector<PreparationLayer> layers(depthsMm.size());
     for (;;) {
@@ -497,7 +509,11 @@ std::vector<PreparationLayer> prepareLayers(const SegmentedTooth& tooth,
             designer.update(depthsMm[k], layer, band);
             const auto pairs = preparationSelfIntersections(layer);
             layer.selfIntersectingPairs = static_cast<int>(pairs.size());
-            if (pairs.empty()) continue;
+            if (pairs.empty()) {
+                // The last layer's 1 is reported once all are clean, just before returning.
+                if (k + 1 < depthsMm.size()) report(static_cast<double>(k + 2) / steps);
+                continue;
+            }
             const auto untouched = [&](int f) {
                 return layer.regions[f] == static_cast<int>(PreparationRegion::Untouched);
             };
@@ -515,7 +531,10 @@ std::vector<PreparationLayer> prepareLayers(const SegmentedTooth& tooth,
                     ", even with the smoothest normal field; the depth is too large for the " +
                     "tooth's shape there");
         }
-        if (clean) return layers;
+        if (clean) {
+            report(1.0);
+            return layers;
+        }
     }
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "depth_profile.h"
+#include "mesh/progress.h"
 #include "mesh/triangle_mesh.h"
 #include "offset_border.h"
 #include "segmentation.h"
@@ -126,9 +127,13 @@ class PreparationDesigner {
 /// \throw InvalidInputError on a depth outside the range or layers not increasing;
 ///        TopologyError naming the layer, the number of pairs and where, when a layer still
 ///        self-intersects at the smoothest normal field, or when the scan itself does;
-///        and what PreparationDesigner throws.
+///        and what PreparationDesigner throws; CancelledError when `progress` returns false.
+/// `progress` (optional) hears the fraction done, never decreasing, and 1 when the layers are
+/// ready; it is asked after the depth-independent work and after each layer is built and
+/// checked (a rebuild after smoothing reports nothing until it passes the fraction reached).
 std::vector<PreparationLayer> prepareLayers(const SegmentedTooth& tooth,
                                             const std::vector<double>& depthsMm,
-                                            const PreparationOptions& options = {});
+                                            const PreparationOptions& options = {},
+                                            const ProgressCallback& progress = {});
 
 }  // namespace vp

@@ -43,6 +43,8 @@ class PreparationReporter {
 
     /// Exact distance (mm) from p to the original surface.
     double distanceToOriginal(const Vec3& p) const;
+    /// The original surface's closest-point tree (for removedDepthPerVertex).
+    const ClosestPointTree& originalTree() const { return *tree_; }
     LayerReport report(const PreparationLayer& layer) const;
 
   private:

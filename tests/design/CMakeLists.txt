@@ -29,6 +29,8 @@ vp_add_test(test_preparation
   test_offset_border.cpp
   test_prepare_cli.cpp
   test_preparation.cpp
+  test_prepare_progress.cpp
+  test_removed_depth.cpp
   test_vertex_normals.cpp
 )
 target_link_libraries(test_preparation PRIVATE vp_design vp_labial_window CGAL::CGAL
