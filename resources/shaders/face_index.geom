@@ -6,14 +6,17 @@ layout(triangle_strip, max_vertices = 3) out;
 
 in vec3 vertexViewPosition[];
 in vec3 vertexViewNormal[];
+in float vertexScalar[];
 out vec3 viewPosition;
 out vec3 viewNormal;
+out float scalarValue;
 
 void main() {
     for (int k = 0; k < 3; ++k) {
         gl_Position = gl_in[k].gl_Position;
         viewPosition = vertexViewPosition[k];
         viewNormal = vertexViewNormal[k];
+        scalarValue = vertexScalar[k];
         gl_PrimitiveID = gl_PrimitiveIDIn;
         EmitVertex();
     }

@@ -22,6 +22,7 @@ add_custom_command(
 
 add_library(vp_render STATIC
   camera.cpp
+  colour_ramp.cpp
   gl_functions.cpp
   gl_program.cpp
   image.cpp

@@ -42,6 +42,7 @@ namespace vp::gl {
     X(DEPTHFUNC, DepthFunc)                                           \
     X(DEPTHMASK, DepthMask)                                           \
     X(DISABLE, Disable)                                               \
+    X(DISABLEVERTEXATTRIBARRAY, DisableVertexAttribArray)             \
     X(DRAWARRAYS, DrawArrays)                                         \
     X(DRAWBUFFERS, DrawBuffers)                                       \
     X(DRAWELEMENTS, DrawElements)                                     \

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "colour_ramp.h"
 #include "gl_functions.h"
 #include "gl_program.h"
 #include "mesh/errors.h"
@@ -53,6 +54,8 @@ struct Renderer::Impl {
     void uploadInstances(Geometry& g, const std::vector<float>& data);
     void uploadPoints();
     void uploadArrow();
+    void uploadArrowShape(Geometry& g, const std::optional<Arrow>& a, const Rgb& colour);
+    void uploadFrameAxes();
     void uploadRibbon(Geometry& g, const std::vector<std::vector<Vec3>>& polylines, bool closed);
 
     // Passes.
@@ -81,17 +84,23 @@ struct Renderer::Impl {
     // The mesh, drawn around `origin` (its box centre) so float coordinates stay small.
     Geometry mesh;
     int meshFaces = 0;
+    int meshVertices = 0;
     int meshGeneration = 0;
     BoundingBox meshBox{Vec3::Constant(-1.0), Vec3::Constant(1.0)};
     Vec3 origin = Vec3::Zero();
     GLuint regionBuffer = 0, regionTexture = 0;
     bool showRegions = false;
+    GLuint scalarBuffer = 0;
+    bool showScalars = false;
+    Eigen::Vector2f scalarRange{0.0f, 1.0f};
 
     // Overlays, kept on the CPU too so they can be re-uploaded around a new origin.
     Geometry sphere, arrowGeometry, margin, burPath, empty;
     std::vector<Vec3> points;
     int highlighted = -1;
     std::optional<Arrow> arrow;
+    std::vector<Arrow> frameAxes;
+    Geometry frameGeometry[3];
     std::vector<Vec3> marginPoints;
     bool marginClosed = false;
     std::vector<std::vector<Vec3>> burPolylines;
@@ -154,6 +163,13 @@ Renderer::Impl::Impl(const ProcAddress& getProcAddress)
     gl.GenBuffers(1, &arrowGeometry.vertices);
     gl.GenBuffers(1, &arrowGeometry.indices);
     gl.GenBuffers(1, &arrowGeometry.instanceBuffer);
+    for (Geometry& g : frameGeometry) {
+        gl.GenVertexArrays(1, &g.vao);
+        gl.GenBuffers(1, &g.vertices);
+        gl.GenBuffers(1, &g.indices);
+        gl.GenBuffers(1, &g.instanceBuffer);
+    }
+    gl.GenBuffers(1, &scalarBuffer);
     createRibbonGeometry(margin);
     createRibbonGeometry(burPath);
 }
@@ -162,13 +178,15 @@ Renderer::Impl::~Impl() {
     deleteTargets(displayFbos, displayTextures, displayRenderbuffers);
     deleteTargets(transparencyFbos, transparencyTextures, transparencyRenderbuffers);
     deleteTargets(pickFbos, pickTextures, pickRenderbuffers);
-    for (Geometry* g : {&mesh, &sphere, &arrowGeometry, &margin, &burPath, &empty}) {
+    for (Geometry* g : {&mesh, &sphere, &arrowGeometry, &frameGeometry[0], &frameGeometry[1],
+                        &frameGeometry[2], &margin, &burPath, &empty}) {
         gl.DeleteVertexArrays(1, &g->vao);
         const GLuint buffers[] = {g->vertices, g->indices, g->instanceBuffer};
         gl.DeleteBuffers(3, buffers);
     }
     gl.DeleteTextures(1, &regionTexture);
     gl.DeleteBuffers(1, &regionBuffer);
+    gl.DeleteBuffers(1, &scalarBuffer);
     gl.DeleteQueries(1, &query);
 }
 
@@ -376,14 +394,24 @@ void Renderer::Impl::uploadPoints() {
 }
 
 void Renderer::Impl::uploadArrow() {
-    if (!arrow) {
-        arrowGeometry.count = 0;
+    uploadArrowShape(arrowGeometry, arrow, settings.feedAxisColour);
+}
+
+void Renderer::Impl::uploadFrameAxes() {
+    for (int k = 0; k < 3; ++k)
+        uploadArrowShape(frameGeometry[k],
+                         frameAxes.empty() ? std::nullopt : std::optional<Arrow>(frameAxes[k]),
+                         settings.frameAxisColours[k]);
+}
+
+void Renderer::Impl::uploadArrowShape(Geometry& g, const std::optional<Arrow>& a, const Rgb& c) {
+    if (!a) {
+        g.count = 0;
         return;
     }
-    const ShapeMesh shape = arrowShape(arrow->tail, arrow->head, arrow->radiusMm, origin);
-    createShapeGeometry(arrowGeometry, shape);
-    const Rgb& c = settings.feedAxisColour;
-    uploadInstances(arrowGeometry, {0.0f, 0.0f, 0.0f, 1.0f, c.x(), c.y(), c.z()});
+    const ShapeMesh shape = arrowShape(a->tail, a->head, a->radiusMm, origin);
+    createShapeGeometry(g, shape);
+    uploadInstances(g, {0.0f, 0.0f, 0.0f, 1.0f, c.x(), c.y(), c.z()});
     stats.overlayBytesUploaded +=
         shape.vertices.size() * sizeof(float) + shape.indices.size() * sizeof(GLuint);
 }
@@ -442,6 +470,9 @@ void Renderer::Impl::drawMesh(const gl::Program& p, const Camera& camera, bool p
                                       settings.nonPreparationColour};
         p.set("regionColours", regionColours, 3);
         p.set("peelLayer", peel ? 1 : 0);
+        p.set("showScalars", showScalars ? 1 : 0);
+        p.set("scalarRange", scalarRange);
+        p.set("rampColours", colourRampStops().data(), kColourRampStops);
         gl.ActiveTexture(GL_TEXTURE0 + kRegionUnit);
         gl.BindTexture(GL_TEXTURE_BUFFER, regionTexture);
     }
@@ -455,7 +486,8 @@ void Renderer::Impl::drawSolids(const Camera& camera) {
     solidProgram.set("modelView", Eigen::Matrix4f(mv.cast<float>()));
     solidProgram.set("projection", Eigen::Matrix4f(camera.projectionMatrix().cast<float>()));
     setLighting(solidProgram, camera);
-    for (const Geometry* g : {&sphere, &arrowGeometry}) {
+    for (const Geometry* g :
+         {&sphere, &arrowGeometry, &frameGeometry[0], &frameGeometry[1], &frameGeometry[2]}) {
         if (g->count == 0 || g->instances == 0) continue;
         gl.BindVertexArray(g->vao);
         gl.DrawElementsInstanced(GL_TRIANGLES, g->count, GL_UNSIGNED_INT, nullptr, g->instances);
@@ -616,8 +648,13 @@ void Renderer::setMesh(const TriangleMesh& m) {
     for (size_t f = 0; f < m.triangles.size(); ++f)
         for (int k = 0; k < 3; ++k) shape.indices[3 * f + k] = std::uint32_t(m.triangles[f][k]);
     d.createShapeGeometry(d.mesh, shape);
+    d.gl.BindVertexArray(d.mesh.vao);
+    d.gl.DisableVertexAttribArray(2);  // no colour map for the new mesh yet
+    d.gl.BindVertexArray(0);
+    d.showScalars = false;
     d.checkMemory("the mesh");
     d.meshFaces = m.faceCount();
+    d.meshVertices = m.vertexCount();
     ++d.meshGeneration;
     d.stats.meshBytesUploaded +=
         shape.vertices.size() * sizeof(float) + shape.indices.size() * sizeof(GLuint);
@@ -625,6 +662,7 @@ void Renderer::setMesh(const TriangleMesh& m) {
     // Overlays are stored around the origin: place them around the new one.
     d.uploadPoints();
     d.uploadArrow();
+    d.uploadFrameAxes();
     d.uploadRibbon(d.margin, {d.marginPoints}, d.marginClosed);
     d.uploadRibbon(d.burPath, d.burPolylines, false);
 }
@@ -645,6 +683,40 @@ void Renderer::setFaceRegions(const std::vector<FaceRegion>& regions) {
     d.gl.BufferData(GL_TEXTURE_BUFFER, GLsizeiptr(regions.size()), regions.data(), GL_DYNAMIC_DRAW);
     d.gl.BindBuffer(GL_TEXTURE_BUFFER, 0);
     d.stats.meshBytesUploaded += regions.size();
+}
+
+void Renderer::setVertexScalars(const std::vector<float>& values, float low, float high) {
+    Impl& d = *impl_;
+    const int vertices = d.mesh.count > 0 ? d.meshVertices : 0;
+    if (!values.empty() && static_cast<int>(values.size()) != vertices)
+        throw InvalidInputError("colour map: " + std::to_string(values.size()) +
+                                " values for a mesh of " + std::to_string(vertices) + " vertices");
+    if (!values.empty() && !(low < high))
+        throw InvalidInputError("colour map: the range " + std::to_string(low) + " – " +
+                                std::to_string(high) + " is empty");
+    d.gl.BindVertexArray(d.mesh.vao);
+    d.showScalars = !values.empty();
+    if (d.showScalars) {
+        d.scalarRange = Eigen::Vector2f(low, high);
+        d.gl.BindBuffer(GL_ARRAY_BUFFER, d.scalarBuffer);
+        d.gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(values.size() * sizeof(float)), values.data(),
+                        GL_DYNAMIC_DRAW);
+        d.gl.EnableVertexAttribArray(2);
+        d.gl.VertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
+        d.gl.BindBuffer(GL_ARRAY_BUFFER, 0);
+        d.stats.meshBytesUploaded += values.size() * sizeof(float);
+    } else {
+        d.gl.DisableVertexAttribArray(2);
+    }
+    d.gl.BindVertexArray(0);
+}
+
+void Renderer::setFrameAxes(const std::vector<Arrow>& axes) {
+    if (!axes.empty() && axes.size() != 3)
+        throw InvalidInputError("tooth frame: " + std::to_string(axes.size()) +
+                                " axes given, 3 expected");
+    impl_->frameAxes = axes;
+    impl_->uploadFrameAxes();
 }
 
 void Renderer::setPickedPoints(const std::vector<Vec3>& points, int highlighted) {
@@ -674,12 +746,17 @@ void Renderer::setSettings(const RenderSettings& s) {
     const bool instancesChanged = s.pointColour != d.settings.pointColour ||
                                   s.highlightedPointColour != d.settings.highlightedPointColour ||
                                   s.pointRadiusMm != d.settings.pointRadiusMm;
-    const bool arrowChanged = s.feedAxisColour != d.settings.feedAxisColour;
+    bool arrowChanged = s.feedAxisColour != d.settings.feedAxisColour;
+    for (int k = 0; k < 3; ++k)
+        arrowChanged |= s.frameAxisColours[k] != d.settings.frameAxisColours[k];
     d.settings = s;
     d.settings.transparency = std::clamp(s.transparency, 0.0f, 1.0f);
     d.settings.maxTransparentLayers = std::max(1, s.maxTransparentLayers);
     if (instancesChanged) d.uploadPoints();
-    if (arrowChanged) d.uploadArrow();
+    if (arrowChanged) {
+        d.uploadArrow();
+        d.uploadFrameAxes();
+    }
 }
 
 const RenderSettings& Renderer::settings() const {
@@ -696,6 +773,10 @@ BoundingBox Renderer::sceneBox() const {
     if (d.arrow) {
         grow(box, d.arrow->tail, 2.5 * d.arrow->radiusMm);
         grow(box, d.arrow->head, 2.5 * d.arrow->radiusMm);
+    }
+    for (const Arrow& a : d.frameAxes) {
+        grow(box, a.tail, 2.5 * a.radiusMm);
+        grow(box, a.head, 2.5 * a.radiusMm);
     }
     return box;
 }

@@ -59,6 +59,8 @@ struct RenderSettings {
     Rgb marginColour{0.10f, 0.80f, 0.22f};
     Rgb burPathColour{0.10f, 0.78f, 0.95f};
     Rgb feedAxisColour{1.0f, 0.52f, 0.08f};
+    /// The tooth frame's principal axes, largest variance first (red, green, blue).
+    Rgb frameAxisColours[3] = {{0.90f, 0.22f, 0.20f}, {0.25f, 0.78f, 0.30f}, {0.25f, 0.45f, 0.95f}};
     Rgb backgroundTop{0.36f, 0.40f, 0.46f};
     Rgb backgroundBottom{0.11f, 0.12f, 0.14f};
     double pointRadiusMm = 0.25;
@@ -119,6 +121,14 @@ class Renderer {
     /// A set of open polylines (the bur path).
     void setBurPath(const std::vector<std::vector<Vec3>>& polylines);
     void setFeedAxis(const std::optional<Arrow>& arrow);
+    /// The tooth frame's three axes as arrows (colours frameAxisColours), or none (empty).
+    /// \throw InvalidInputError unless 0 or 3 arrows are given.
+    void setFrameAxes(const std::vector<Arrow>& axes);
+    /// A colour map over the mesh: one value per vertex, drawn through colourRamp() with
+    /// `low` at its blue end and `high` at its red end, instead of the mesh and region colours;
+    /// empty values go back to them. setMesh clears it. Uploads 4 bytes per vertex.
+    /// \throw InvalidInputError when the size differs from the vertex count or low ≥ high.
+    void setVertexScalars(const std::vector<float>& values, float low, float high);
     void setSettings(const RenderSettings& settings);
     const RenderSettings& settings() const;
 

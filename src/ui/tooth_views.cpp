@@ -209,4 +209,17 @@ Arrow feedAxisArrow(const ToothDirections& d) {
     return arrow;
 }
 
+std::vector<Arrow> toothFrameArrows(const TriangleMesh& mesh, const ToothFrame& frame) {
+    Vec3 reach = Vec3::Zero();
+    for (const Vec3& p : mesh.positions)
+        reach = reach.cwiseMax(frame.axes.transpose() * (p - frame.centroid));
+    std::vector<Arrow> arrows(3);
+    for (int k = 0; k < 3; ++k) {
+        arrows[k].tail = frame.centroid;
+        arrows[k].head = frame.centroid + (reach[k] + 1.5) * frame.axes.col(k);
+        arrows[k].radiusMm = 0.12;
+    }
+    return arrows;
+}
+
 }  // namespace vp

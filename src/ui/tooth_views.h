@@ -17,6 +17,7 @@
 //   patient's left for an upper tooth and to the right for a lower one).
 
 #include <string>
+#include <vector>
 
 #include "camera.h"
 #include "mesh/tooth_frame.h"
@@ -62,5 +63,10 @@ void applyStandardView(Camera& camera, const TriangleMesh& mesh, const ToothDire
 /// pointing in the feed direction (towards the tooth), its head 0.4 mm outside the most
 /// labial vertex and its shaft 6 mm long.
 Arrow feedAxisArrow(const ToothDirections& directions);
+
+/// The tooth frame's principal axes (SPEC.md §3) as three arrows from the centroid, largest
+/// variance first, each reaching 1.5 mm past the mesh's farthest vertex along it so that it
+/// shows out of an opaque tooth. \pre frame = computeToothFrame(mesh).
+std::vector<Arrow> toothFrameArrows(const TriangleMesh& mesh, const ToothFrame& frame);
 
 }  // namespace vp

@@ -21,6 +21,7 @@ vp_add_test(test_ui_render
   image_compare.cpp
   scenes.cpp
   test_cli_render.cpp
+  test_colour_map.cpp
   test_picking.cpp
   test_screenshots.cpp
   test_transparency.cpp

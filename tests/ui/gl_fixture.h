@@ -30,6 +30,7 @@ class GlTest : public ::testing::Test {
         renderer_->setMarginLine({}, false);
         renderer_->setBurPath({});
         renderer_->setFeedAxis(std::nullopt);
+        renderer_->setFrameAxes({});
     }
     static Renderer& renderer() { return *renderer_; }
 
