@@ -42,7 +42,10 @@ target_link_libraries(vp_render_osmesa PUBLIC vp_render PRIVATE PkgConfig::OSMES
 # The window (Qt 5 Widgets; Qt's QOpenGLWidget makes the context, the renderer draws into it).
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Concurrent)
 add_library(vp_ui STATIC
+  check_panel.cpp
+  import_panel.cpp
   main_window.cpp
+  pointer_readout.cpp
   margin_points_model.cpp
   depth_panel.cpp
   render_panel.cpp

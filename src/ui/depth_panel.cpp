@@ -91,9 +91,17 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent) {
     prepare_->setObjectName("prepareLayers");
     prepare_->setToolTip(tr("Build and check every layer's preparation model in the background"));
     connect(prepare_, &QPushButton::clicked, this, &DepthPanel::prepareLayersRequested);
-    column->addWidget(prepare_);
+    cancel_ = new QPushButton(tr("Cancel"), this);
+    cancel_->setObjectName("cancelLayers");
+    cancel_->setEnabled(false);
+    connect(cancel_, &QPushButton::clicked, this, &DepthPanel::cancelLayersRequested);
+    auto* prepareRow = new QHBoxLayout;
+    prepareRow->addWidget(prepare_, 1);
+    prepareRow->addWidget(cancel_);
+    column->addLayout(prepareRow);
     busy_ = new QProgressBar(this);
-    busy_->setRange(0, 0);  // the core reports no fraction done: a busy bar
+    busy_->setObjectName("layersProgress");
+    busy_->setRange(0, 1000);
     busy_->setTextVisible(false);
     busy_->setMaximumHeight(8);
     busy_->hide();
@@ -178,8 +186,14 @@ void DepthPanel::setReport(const LayerReport& r) {
 
 void DepthPanel::setPreparingLayers(bool busy) {
     prepare_->setEnabled(!busy);
+    cancel_->setEnabled(busy);
     busy_->setVisible(busy);
+    busy_->setValue(0);
     if (busy) layersMessage_->setText(tr("Preparing and checking the layers..."));
+}
+
+void DepthPanel::setLayersProgress(double fraction) {
+    busy_->setValue(static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * 1000)));
 }
 
 void DepthPanel::setLayersMessage(const QString& message) {

@@ -37,11 +37,16 @@ class DepthPanel : public QWidget {
     /// Shows the report of the preparation drawn, or a message why there is none.
     void setReport(const LayerReport& report);
     void setMessage(const QString& message);
-    /// While the layers are prepared in the background: a busy bar, the button disabled.
+    /// While the layers are prepared in the background: a progress bar and Cancel, the
+    /// button disabled.
     void setPreparingLayers(bool busy);
+    /// The fraction of the layers done (0 … 1) while they are prepared.
+    void setLayersProgress(double fraction);
     /// What the last "Prepare all layers" gave, or why it failed.
     void setLayersMessage(const QString& message);
     QPushButton* prepareButton() const { return prepare_; }
+    QPushButton* cancelLayersButton() const { return cancel_; }
+    QProgressBar* layersProgress() const { return busy_; }
     QSlider* slider() const { return slider_; }
     QListWidget* layerList() const { return layers_; }
 
@@ -49,6 +54,7 @@ class DepthPanel : public QWidget {
     void depthChanged(double depthMm);
     void showPreparationToggled(bool show);
     void prepareLayersRequested();
+    void cancelLayersRequested();
 
   private:
     void addLayer();
@@ -60,6 +66,7 @@ class DepthPanel : public QWidget {
     QListWidget* layers_;
     QLabel* report_;
     QPushButton* prepare_;
+    QPushButton* cancel_;
     QProgressBar* busy_;
     QLabel* layersMessage_;
 };

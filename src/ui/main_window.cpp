@@ -22,10 +22,13 @@
 #include <iostream>
 #include <memory>
 
+#include "check_panel.h"
 #include "depth_panel.h"
 #include "design/margin_points.h"
+#include "import_panel.h"
 #include "margin_points_model.h"
 #include "mesh/mesh_io.h"
+#include "pointer_readout.h"
 #include "render_panel.h"
 #include "tooth_design.h"
 #include "user_messages.h"
@@ -54,6 +57,7 @@ double elapsedMs(const QElapsedTimer& timer) {
 
 // The background run holds only its own copies; waiting lets it end before the window goes.
 MainWindow::~MainWindow() {
+    layersCancel_ = true;
     layersWatcher_.waitForFinished();
 }
 
@@ -77,6 +81,41 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     addDockWidget(Qt::RightDockWidgetArea, depthDock);
     // Tabbed so that the window still fits a small screen (800 x 600); the step in front.
     tabifyDockWidget(dock, depthDock);
+    // The import and check steps (import_panel.h, check_panel.h), the pointer readout.
+    import_ = new ImportPanel(this);
+    check_ = new CheckPanel(viewport_, this);
+    const std::pair<QWidget*, const char*> steps[] = {{import_, QT_TR_NOOP("Import")},
+                                                      {check_, QT_TR_NOOP("Check")}};
+    for (const auto& [panel, title] : steps) {
+        auto* stepDock = new QDockWidget(tr(title), this);
+        stepDock->setObjectName(QString(title).toLower());
+        stepDock->setWidget(panel);
+        stepDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+        addDockWidget(Qt::RightDockWidgetArea, stepDock);
+        tabifyDockWidget(depthDock, stepDock);
+    }
+    connect(import_, &ImportPanel::frameAxesToggled, viewport_,
+            &ViewportWidget::setFrameAxesVisible);
+    connect(import_, &ImportPanel::simplified, this, [this](auto original, auto simplified) {
+        points_->undoStack()->push(new SimplifyScanCommand(
+            std::move(original), std::move(simplified),
+            [this](std::shared_ptr<const TriangleMesh> scan) { replaceScan(std::move(scan)); }));
+    });
+    connect(check_, &CheckPanel::activeChanged, this, [this](bool on) {
+        if (on && !depth_->showPreparation())
+            depth_->setShowPreparation(true);  // updates the preparation, and so the check
+        else if (on)
+            updatePreparation();
+    });
+    auto* pointer = new QLabel(this);
+    statusBar()->addPermanentWidget(pointer);
+    readout_ = new PointerReadout(viewport_, pointer, [this](const Vec3& p) {
+        return design_ ? std::optional<double>(design_->removedDepthAt(p)) : std::nullopt;
+    });
+    layersProgressTimer_.setInterval(50);
+    connect(&layersProgressTimer_, &QTimer::timeout, this,
+            [this] { depth_->setLayersProgress(layersFraction_.load()); });
+    connect(depth_, &DepthPanel::cancelLayersRequested, this, [this] { layersCancel_ = true; });
     depthDock->raise();
     connect(viewport_, &ViewportWidget::failed, this, &MainWindow::reportMessage);
     connect(points_, &MarginPointsModel::changed, this, &MainWindow::updateMargin);
@@ -90,10 +129,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(&layersWatcher_, &QFutureWatcher<LayersRun>::finished, this,
             &MainWindow::finishPreparingLayers);
     connect(depth_, &DepthPanel::showPreparationToggled, this, [this](bool show) {
-        if (show)
+        if (show) {
             updatePreparation();
-        else
+        } else {
             viewport_->setPreparation(nullptr, {});
+            check_->clear(tr("Show the preparation (Depth step) to check it."));
+        }
     });
     createActions();
     setAcceptDrops(true);
@@ -183,8 +224,9 @@ bool MainWindow::openFile(const QString& path) {
         auto mesh = std::make_shared<TriangleMesh>(readMesh(path.toStdString()));
         validateMesh(*mesh);
         auto design = std::make_unique<ToothDesign>(*mesh);
-        viewport_->setMesh(std::move(mesh), tooth_->currentText().toInt());
+        viewport_->setMesh(mesh, tooth_->currentText().toInt());
         design_ = std::move(design);
+        import_->setScan(std::move(mesh));
     } catch (const std::exception& e) {
         QApplication::restoreOverrideCursor();
         reportError(tr("Opening %1").arg(QFileInfo(path).fileName()), e);
@@ -271,16 +313,22 @@ bool MainWindow::prepareAllLayers() {
         return false;
     }
     layers_.clear();
+    layersFraction_ = 0.0;
+    layersCancel_ = false;
     depth_->setPreparingLayers(true);
+    layersProgressTimer_.start();
     // Copies: the dentist may edit the margin while the layers are built.
     layersWatcher_.setFuture(
         QtConcurrent::run([tooth = design_->segmented(), depths = depth_->layersMm(),
-                           points = designedPoints_, flipped = design_->flipped()] {
+                           points = designedPoints_, flipped = design_->flipped(), this] {
             LayersRun run;
             run.points = points;
             run.flipped = flipped;
             try {
-                run.layers = prepareLayers(tooth, depths);
+                run.layers = prepareLayers(tooth, depths, {}, [this](double fraction) {
+                    layersFraction_ = fraction;
+                    return !layersCancel_.load();
+                });
             } catch (...) {
                 run.error = std::current_exception();
             }
@@ -289,8 +337,26 @@ bool MainWindow::prepareAllLayers() {
     return true;
 }
 
+void MainWindow::replaceScan(std::shared_ptr<const TriangleMesh> scan) {
+    layersCancel_ = true;  // a run going on is for the scan replaced
+    try {
+        auto design = std::make_unique<ToothDesign>(*scan);
+        viewport_->setMesh(scan, tooth_->currentText().toInt());
+        design_ = std::move(design);
+    } catch (const std::exception& e) {
+        reportError(tr("Replacing the scan"), e);
+        return;
+    }
+    import_->setScan(std::move(scan));
+    designedPoints_.clear();
+    layers_.clear();
+    updateMargin();
+}
+
 void MainWindow::finishPreparingLayers() {
     LayersRun run = layersWatcher_.result();
+    layersProgressTimer_.stop();
+    depth_->setLayersProgress(layersFraction_.load());  // where the run got to
     depth_->setPreparingLayers(false);
     if (run.error) {
         try {
@@ -342,6 +408,7 @@ void MainWindow::updatePreparation() {
     if (!design_->hasMargin()) {
         depth_->setMessage(tr("The preparation needs a margin: place at least 3 points."));
         viewport_->setPreparation(nullptr, {});
+        check_->clear(tr("The preparation needs a margin: place at least 3 points."));
         return;
     }
     QElapsedTimer timer;
@@ -350,10 +417,13 @@ void MainWindow::updatePreparation() {
         const PreparationLayer& layer = design_->preparation(depth_->depthMm());
         viewport_->setPreparation(std::make_shared<TriangleMesh>(layer.mesh),
                                   preparationRegions(layer));
-        depth_->setReport(design_->report());
+        const LayerReport report = design_->report();
+        depth_->setReport(report);
+        if (check_->isActive()) check_->showCheck(layer, report, design_->removedDepthMm());
     } catch (const std::exception& e) {
         depth_->setMessage(userMessage(e));
         viewport_->setPreparation(nullptr, {});
+        check_->clear(userMessage(e));
     }
     preparationMs_ = elapsedMs(timer);
     updateStatus();

@@ -8,6 +8,7 @@
 #include <QMainWindow>
 #include <QString>
 #include <QTimer>
+#include <atomic>
 #include <exception>
 #include <memory>
 #include <vector>
@@ -19,7 +20,10 @@ class QComboBox;
 
 namespace vp {
 
+class CheckPanel;
 class DepthPanel;
+class ImportPanel;
+class PointerReadout;
 class MarginPointsModel;
 class RenderPanel;
 class ToothDesign;
@@ -52,6 +56,9 @@ class MainWindow : public QMainWindow {
     ViewportWidget* viewport() const { return viewport_; }
     MarginPointsModel* marginPoints() const { return points_; }
     DepthPanel* depthPanel() const { return depth_; }
+    ImportPanel* importPanel() const { return import_; }
+    CheckPanel* checkPanel() const { return check_; }
+    PointerReadout* pointerReadout() const { return readout_; }
     /// The design on the open scan; null before a scan is open.
     const ToothDesign* design() const { return design_.get(); }
     /// The core's complaint about the current margin points, empty when they give a margin.
@@ -81,6 +88,8 @@ class MainWindow : public QMainWindow {
     void updatePreparation();
     void showMarginDesign();
     void finishPreparingLayers();
+    /// Makes `scan` the design's scan (a simplification or its undo); the margin points stay.
+    void replaceScan(std::shared_ptr<const TriangleMesh> scan);
 
     MarginPointsModel* points_;
     ViewportWidget* viewport_;
@@ -98,6 +107,12 @@ class MainWindow : public QMainWindow {
         bool flipped = false;
     };
     QFutureWatcher<LayersRun> layersWatcher_;
+    std::atomic<double> layersFraction_{0.0};
+    std::atomic<bool> layersCancel_{false};
+    QTimer layersProgressTimer_;  ///< shows layersFraction_ while the run goes on
+    ImportPanel* import_;
+    CheckPanel* check_;
+    PointerReadout* readout_;
     std::vector<PreparationLayer> layers_;
     double marginMs_ = 0.0;
     double preparationMs_ = 0.0;

@@ -2,6 +2,8 @@
 
 #include <cassert>
 
+#include "design/removed_depth.h"
+
 namespace vp {
 
 ToothDesign::ToothDesign(const TriangleMesh& scan)
@@ -71,6 +73,14 @@ const PreparationLayer& ToothDesign::preparation(double depthMm) {
 
 LayerReport ToothDesign::report() const {
     return reporter_.report(layer_);
+}
+
+std::vector<double> ToothDesign::removedDepthMm() const {
+    return removedDepthPerVertex(reporter_.originalTree(), layer_.mesh);
+}
+
+double ToothDesign::removedDepthAt(const Vec3& point) const {
+    return vp::removedDepthAt(reporter_.originalTree(), point);
 }
 
 std::vector<FaceRegion> preparationRegions(const PreparationLayer& layer) {

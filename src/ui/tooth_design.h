@@ -44,6 +44,11 @@ class ToothDesign {
     const PreparationLayer& preparation(double depthMm);
     /// Removed volume and depth accuracy of the last preparation().
     LayerReport report() const;
+    /// Per vertex of the last preparation(): its distance to the scan as opened, mm
+    /// (removedDepthPerVertex). \pre preparation() was called.
+    std::vector<double> removedDepthMm() const;
+    /// Distance (mm) from a point to the scan as opened (removedDepthAt).
+    double removedDepthAt(const Vec3& point) const;
 
   private:
     ToothSurface surface_;

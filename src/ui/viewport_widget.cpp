@@ -10,6 +10,7 @@
 
 #include "margin_picking.h"
 #include "margin_points_model.h"
+#include "mesh/errors.h"
 #include "mesh/tooth_frame.h"
 #include "user_messages.h"
 
@@ -51,7 +52,10 @@ void ViewportWidget::releaseRenderer() {
 }
 
 void ViewportWidget::setMesh(std::shared_ptr<const TriangleMesh> mesh, int fdiTooth) {
-    directions_ = computeToothDirections(*mesh, computeToothFrame(*mesh), fdiTooth);
+    const ToothFrame frame = computeToothFrame(*mesh);
+    directions_ = computeToothDirections(*mesh, frame, fdiTooth);
+    frameArrows_ = toothFrameArrows(*mesh, frame);
+    scalars_.clear();
     fdiTooth_ = fdiTooth;
     mesh_ = std::move(mesh);
     meshUploaded_ = false;
@@ -91,6 +95,28 @@ void ViewportWidget::setFeedAxisVisible(bool visible) {
     updateOverlays();
 }
 
+void ViewportWidget::setFrameAxesVisible(bool visible) {
+    frameAxesVisible_ = visible;
+    updateOverlays();
+}
+
+void ViewportWidget::setVertexScalars(std::vector<float> values, float low, float high) {
+    const TriangleMesh* shown = preparation_ ? preparation_.get() : mesh_.get();
+    const size_t vertices = shown ? shown->positions.size() : 0;
+    if (!values.empty() && values.size() != vertices)
+        throw InvalidInputError("colour map: " + std::to_string(values.size()) +
+                                " values for a mesh of " + std::to_string(vertices) + " vertices");
+    scalars_ = std::move(values);
+    scalarLow_ = low;
+    scalarHigh_ = high;
+    if (renderer_ && meshUploaded_) {
+        makeCurrent();
+        renderer_->setVertexScalars(scalars_, scalarLow_, scalarHigh_);
+        doneCurrent();
+    }
+    update();
+}
+
 void ViewportWidget::setView(ToothView view) {
     if (!mesh_) return;
     view_ = view;
@@ -116,6 +142,7 @@ void ViewportWidget::setPreparation(std::shared_ptr<const TriangleMesh> preparat
     const bool wasShown = preparation_ != nullptr;
     preparation_ = std::move(preparation);
     preparationRegions_ = std::move(regions);
+    if (preparation_ || wasShown) scalars_.clear();
     if (renderer_ && (preparation_ || wasShown)) uploadMesh();
     update();
 }
@@ -151,6 +178,7 @@ void ViewportWidget::uploadMesh() {
     try {
         renderer_->setMesh(preparation_ ? *preparation_ : *mesh_);
         renderer_->setFaceRegions(preparation_ ? preparationRegions_ : scanRegions_);
+        renderer_->setVertexScalars(scalars_, scalarLow_, scalarHigh_);
         meshUploaded_ = true;
     } catch (const std::exception& e) {
         emit failed(tr("Showing the scan"), userMessage(e));
@@ -174,6 +202,7 @@ void ViewportWidget::updateOverlays() {
         renderer_->setMarginLine(marginLine_, true);
     renderer_->setFeedAxis(feedAxisVisible_ ? std::optional<Arrow>(feedAxisArrow(directions_))
                                             : std::nullopt);
+    renderer_->setFrameAxes(frameAxesVisible_ ? frameArrows_ : std::vector<Arrow>{});
     doneCurrent();
     update();
 }

@@ -39,6 +39,14 @@ class ViewportWidget : public QOpenGLWidget {
     void setSettings(const RenderSettings& settings);
     const RenderSettings& settings() const { return settings_; }
     void setFeedAxisVisible(bool visible);
+    /// Draws the tooth frame's principal axes (toothFrameArrows) from the scan's centroid.
+    void setFrameAxesVisible(bool visible);
+    bool frameAxesVisible() const { return frameAxesVisible_; }
+    /// A colour map over the mesh drawn (the preparation when shown): one value per vertex,
+    /// `low` … `high` across the ramp (Renderer::setVertexScalars); empty values remove it. A
+    /// new mesh or preparation drops it. \throw InvalidInputError on a size mismatch.
+    void setVertexScalars(std::vector<float> values, float low, float high);
+    const std::vector<float>& vertexScalars() const { return scalars_; }
     void setView(ToothView view);
     /// The margin as the core traced it on the scan (closed, mm) and the scan's face regions
     /// (or empty): drawn instead of the straight chords between the points.
@@ -104,6 +112,10 @@ class ViewportWidget : public QOpenGLWidget {
     int fdiTooth_ = 11;
     RenderSettings settings_;
     bool feedAxisVisible_ = true;
+    bool frameAxesVisible_ = false;
+    std::vector<Arrow> frameArrows_;
+    std::vector<float> scalars_;
+    float scalarLow_ = 0.0f, scalarHigh_ = 1.0f;
     Camera camera_;
     ToothView view_ = ToothView::Labial;
     bool cameraMoved_ = false;  ///< navigated since the last standard view: keep it on resize

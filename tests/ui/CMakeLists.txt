@@ -35,3 +35,6 @@ vp_add_test(test_ui_window test_window.cpp)
 target_link_libraries(test_ui_window PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 target_compile_definitions(test_ui_window PRIVATE VP_WINDOW="$<TARGET_FILE:veneerprep>")
 add_dependencies(test_ui_window veneerprep)
+
+vp_add_test(test_ui_window_steps test_window_steps.cpp)
+target_link_libraries(test_ui_window_steps PRIVATE vp_ui vp_ui_test_support Qt5::Test)

@@ -1,0 +1,169 @@
+#include "check_panel.h"
+
+#include <QCheckBox>
+#include <QLabel>
+#include <QLinearGradient>
+#include <QPainter>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "colour_ramp.h"
+#include "design/preparation_check.h"
+#include "mesh/adjacency.h"
+#include "viewport_widget.h"
+
+namespace vp {
+
+namespace {
+
+constexpr int kRampWidth = 16, kRampHeight = 150, kMargin = 8;
+
+QColor toQColor(const Rgb& c) {
+    return QColor::fromRgbF(c.x(), c.y(), c.z());
+}
+
+QString mark(bool good, const QString& text) {
+    return QString("<font color=%1>%2 %3</font>")
+        .arg(good ? "#208040" : "#c03020", good ? "✔" : "✘", text);
+}
+
+}  // namespace
+
+DepthLegend::DepthLegend(QWidget* parent) : QWidget(parent) {
+    setObjectName("depthLegend");
+    setAttribute(Qt::WA_TransparentForMouseEvents);
+    resize(sizeHint());
+}
+
+void DepthLegend::setRange(double lowMm, double highMm) {
+    low_ = lowMm;
+    high_ = highMm;
+    update();
+}
+
+QSize DepthLegend::sizeHint() const {
+    const QFontMetrics m(font());
+    return {kMargin * 3 + kRampWidth + m.horizontalAdvance("0.000 mm"),
+            kMargin * 2 + kRampHeight + m.height() * 2};
+}
+
+// The ramp upright, high values on top, labelled at its five stops.
+void DepthLegend::paintEvent(QPaintEvent*) {
+    QPainter painter(this);
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(QColor(20, 22, 26, 190));
+    painter.drawRoundedRect(rect(), 5, 5);
+    const QFontMetrics m(font());
+    const int top = kMargin + m.height();
+    const QRect ramp(kMargin, top, kRampWidth, kRampHeight);
+    QLinearGradient gradient(ramp.bottomLeft(), ramp.topLeft());
+    const auto& stops = colourRampStops();
+    for (int k = 0; k < kColourRampStops; ++k)
+        gradient.setColorAt(double(k) / (kColourRampStops - 1), toQColor(stops[k]));
+    painter.fillRect(ramp, gradient);
+    painter.setPen(Qt::white);
+    painter.drawText(QPoint(kMargin, kMargin + m.ascent()), tr("Removed depth"));
+    for (int k = 0; k < kColourRampStops; ++k) {
+        const double t = double(k) / (kColourRampStops - 1);
+        const int y = ramp.bottom() - int(t * (kRampHeight - 1));
+        painter.drawLine(ramp.right() + 1, y, ramp.right() + 4, y);
+        painter.drawText(QPoint(ramp.right() + 7, y + m.ascent() / 2 - 1),
+                         tr("%1 mm").arg(low_ + t * (high_ - low_), 0, 'f', 3));
+    }
+}
+
+CheckPanel::CheckPanel(ViewportWidget* viewport, QWidget* parent)
+    : QWidget(parent), viewport_(viewport) {
+    auto* column = new QVBoxLayout(this);
+    active_ = new QCheckBox(tr("Colour map of the removed depth"), this);
+    active_->setObjectName("removedDepthMap");
+    active_->setToolTip(
+        tr("Colours the prepared tooth by how deep it cuts: blue none, green the layer's "
+           "depth, red twice it"));
+    column->addWidget(active_);
+    checks_ = new QLabel(this);
+    checks_->setObjectName("preparationChecks");
+    checks_->setWordWrap(true);
+    checks_->setTextFormat(Qt::RichText);
+    checks_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    column->addWidget(checks_);
+    column->addStretch(1);
+    legend_ = new DepthLegend(viewport_);
+    legend_->move(10, 10);
+    legend_->hide();
+    connect(active_, &QCheckBox::toggled, this, [this](bool on) {
+        if (!on) clear(tr("Tick the colour map to check the preparation shown."));
+        emit activeChanged(on);
+    });
+    clear(tr("Tick the colour map to check the preparation shown."));
+}
+
+bool CheckPanel::isActive() const {
+    return active_->isChecked();
+}
+
+void CheckPanel::setActive(bool active) {
+    active_->setChecked(active);
+}
+
+QString CheckPanel::checksText() const {
+    return checks_->text();
+}
+
+void CheckPanel::clear(const QString& why) {
+    selfIntersections_ = -1;
+    legend_->hide();
+    if (viewport_->showsPreparation() && !viewport_->vertexScalars().empty())
+        viewport_->setVertexScalars({}, 0.0f, 1.0f);
+    checks_->setText(why.toHtmlEscaped());
+}
+
+void CheckPanel::showCheck(const PreparationLayer& layer, const LayerReport& report,
+                           const std::vector<double>& removedDepthMm) {
+    const double high = 2.0 * layer.depthMm;
+    viewport_->setVertexScalars(std::vector<float>(removedDepthMm.begin(), removedDepthMm.end()),
+                                0.0f, float(high));
+    legend_->setRange(0.0, high);
+    legend_->resize(legend_->sizeHint());
+    legend_->show();
+    legend_->raise();
+
+    selfIntersections_ = static_cast<int>(preparationSelfIntersections(layer).size());
+    const MeshAdjacency adjacency(layer.mesh);
+    const bool manifold =
+        adjacency.nonManifoldEdgeCount() == 0 && adjacency.nonManifoldVertexCount() == 0;
+    const double deepest = removedDepthMm.empty()
+                               ? 0.0
+                               : *std::max_element(removedDepthMm.begin(), removedDepthMm.end());
+    const QString volume = report.removedVolumeMm3
+                               ? tr("%1 mm³").arg(*report.removedVolumeMm3, 0, 'f', 2)
+                               : tr("— (the scan is open)");
+    const double tolerance = 0.02;  // the study scanner's precision, SPEC.md §1
+    checks_->setText(
+        tr("<b>Check of the preparation at %1 mm</b><br>Removed volume: %2<br>Deepest cut: "
+           "%3 mm<br>%4<br>%5<br>%6<br>%7<br>%8")
+            .arg(layer.depthMm, 0, 'f', 2)
+            .arg(volume)
+            .arg(deepest, 0, 'f', 3)
+            .arg(mark(report.closed, report.closed ? tr("closed") : tr("not closed")))
+            .arg(mark(manifold, manifold ? tr("manifold")
+                                         : tr("%1 non-manifold edges, %2 vertices")
+                                               .arg(adjacency.nonManifoldEdgeCount())
+                                               .arg(adjacency.nonManifoldVertexCount())))
+            .arg(mark(report.consistentlyOriented, report.consistentlyOriented
+                                                       ? tr("consistently oriented")
+                                                       : tr("inconsistent orientation")))
+            .arg(mark(selfIntersections_ == 0,
+                      tr("%1 self-intersecting face pairs").arg(selfIntersections_)))
+            .arg(mark(report.depthErrorP99Mm <= tolerance,
+                      tr("depth error median %1, 99th percentile %2, max %3 mm (%4 vertices "
+                         "beyond %5 mm of the margin)")
+                          .arg(report.depthErrorP50Mm, 0, 'f', 3)
+                          .arg(report.depthErrorP99Mm, 0, 'f', 3)
+                          .arg(report.depthErrorMaxMm, 0, 'f', 3)
+                          .arg(report.depthSamples)
+                          .arg(kDepthStatisticsMarginMm, 0, 'f', 1))));
+}
+
+}  // namespace vp

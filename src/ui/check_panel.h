@@ -1,0 +1,71 @@
+#pragma once
+// The check step (SPEC.md §8–11, issue "Check"): the removed depth over the prepared tooth as
+// a colour map with its legend in mm, the removed volume, and the preparation's checks — closed,
+// manifold, consistently oriented, self-intersections and depth accuracy from the core's
+// report. The map's range runs from 0 (blue) through the layer's depth (green) to twice it
+// (red), so the aimed-at depth reads green and any excess stands out.
+
+#include <QWidget>
+#include <vector>
+
+#include "design/preparation.h"
+#include "design/preparation_report.h"
+
+class QCheckBox;
+class QLabel;
+
+namespace vp {
+
+class ViewportWidget;
+
+/// The colour map's legend: the ramp with its values in mm, drawn over the viewport.
+class DepthLegend : public QWidget {
+    Q_OBJECT
+
+  public:
+    explicit DepthLegend(QWidget* parent = nullptr);
+    void setRange(double lowMm, double highMm);
+    double highMm() const { return high_; }
+    QSize sizeHint() const override;
+
+  protected:
+    void paintEvent(class QPaintEvent* event) override;
+
+  private:
+    double low_ = 0.0, high_ = 1.0;
+};
+
+class CheckPanel : public QWidget {
+    Q_OBJECT
+
+  public:
+    /// The colour map goes to `viewport`, the legend over its top-left corner.
+    explicit CheckPanel(ViewportWidget* viewport, QWidget* parent = nullptr);
+
+    /// Whether the dentist asked for the check (the colour map ticked).
+    bool isActive() const;
+    void setActive(bool active);
+    /// Checks the preparation shown in the viewport: `removedDepthMm` per vertex of
+    /// layer.mesh (removedDepthPerVertex), `report` from PreparationReporter. Runs the
+    /// core's self-intersection check of the layer. \pre the viewport shows layer.mesh.
+    void showCheck(const PreparationLayer& layer, const LayerReport& report,
+                   const std::vector<double>& removedDepthMm);
+    /// No preparation to check (none shown, or it failed): map and legend go.
+    void clear(const QString& why);
+    const DepthLegend* legend() const { return legend_; }
+    QString checksText() const;
+    /// Self-intersecting face pairs of the last check (−1 before one).
+    int selfIntersectingPairs() const { return selfIntersections_; }
+
+  signals:
+    void activeChanged(bool active);
+
+  private:
+    ViewportWidget* viewport_;
+    QCheckBox* active_;
+    QLabel* checks_;
+    DepthLegend* legend_;
+    int selfIntersections_ = -1;
+};
+
+}  // namespace vp

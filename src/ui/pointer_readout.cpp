@@ -1,0 +1,62 @@
+#include "pointer_readout.h"
+
+#include <QEvent>
+#include <QLabel>
+#include <QMouseEvent>
+
+#include "viewport_widget.h"
+
+namespace vp {
+
+PointerReadout::PointerReadout(ViewportWidget* viewport, QLabel* label, DepthAt depthAt)
+    : QObject(viewport), viewport_(viewport), label_(label), depthAt_(std::move(depthAt)) {
+    viewport_->setMouseTracking(true);
+    viewport_->installEventFilter(this);
+    coalesce_.setSingleShot(true);
+    coalesce_.setInterval(0);
+    connect(&coalesce_, &QTimer::timeout, this, &PointerReadout::readOut);
+    label_->setObjectName("pointerReadout");
+    label_->setTextFormat(Qt::PlainText);
+}
+
+bool PointerReadout::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == viewport_) {
+        if (event->type() == QEvent::MouseMove) {
+            const auto* move = static_cast<QMouseEvent*>(event);
+            position_ = move->localPos();
+            inside_ = true;
+            // While a button is held the viewport orbits, pans or drags a point: read out
+            // after the move has been handled, against the new camera.
+            coalesce_.start();
+        } else if (event->type() == QEvent::Leave) {
+            inside_ = false;
+            coalesce_.start();
+        }
+    }
+    return QObject::eventFilter(watched, event);
+}
+
+void PointerReadout::readOut() {
+    point_.reset();
+    if (inside_) {
+        QElapsedTimer timer;
+        timer.start();
+        point_ = viewport_->surfacePointAt(position_);
+        std::optional<double> depth;
+        if (point_ && viewport_->showsPreparation()) depth = depthAt_(*point_);
+        totalMs_ += timer.nsecsElapsed() / 1e6;
+        ++readouts_;
+        if (point_) {
+            QString text = tr("x %1  y %2  z %3 mm")
+                               .arg(point_->x(), 0, 'f', 3)
+                               .arg(point_->y(), 0, 'f', 3)
+                               .arg(point_->z(), 0, 'f', 3);
+            if (depth) text += tr("   removed depth %1 mm").arg(*depth, 0, 'f', 3);
+            label_->setText(text);
+            return;
+        }
+    }
+    label_->clear();
+}
+
+}  // namespace vp

@@ -1,0 +1,384 @@
+// The import and check steps and the status bar's pointer readout, driven with QTest under an
+// X server (xvfb-run) on the bundled scan with its example margin: simplification in the
+// background (result, Hausdorff distance, undo, cancel), the tooth frame's axes, the removed
+// depth colour map against the layer's depth, the preparation's checks, "Prepare all layers"
+// cancelled, and the readout against the surface. Without a display every test is skipped.
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QCheckBox>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QUndoStack>
+#include <algorithm>
+#include <cstdlib>
+#include <memory>
+
+#include "design/preparation.h"
+#include "mesh/adjacency.h"
+#include "mesh/hausdorff.h"
+#include "mesh_queries.h"
+#include "ui/check_panel.h"
+#include "ui/depth_panel.h"
+#include "ui/import_panel.h"
+#include "ui/main_window.h"
+#include "ui/margin_points_model.h"
+#include "ui/pointer_readout.h"
+#include "ui/tooth_design.h"
+#include "ui/viewport_widget.h"
+
+namespace vp::test {
+
+namespace {
+
+const char* const kScan = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl";
+
+bool haveDisplay() {
+    const char* display = std::getenv("DISPLAY");
+    return display && *display;
+}
+
+// "x 1.234  y -5.678  z 9.012 mm   removed depth 0.151 mm" → the position and the depth.
+struct Readout {
+    bool valid = false;
+    Vec3 point = Vec3::Zero();
+    double depthMm = -1.0;
+};
+Readout parseReadout(const QString& text) {
+    static const QRegularExpression position(
+        R"(x (-?\d+\.\d+)\s+y (-?\d+\.\d+)\s+z (-?\d+\.\d+) mm)");
+    static const QRegularExpression depth(R"(removed depth (\d+\.\d+) mm)");
+    Readout r;
+    const auto p = position.match(text);
+    if (!p.hasMatch()) return r;
+    r.valid = true;
+    r.point = Vec3(p.captured(1).toDouble(), p.captured(2).toDouble(), p.captured(3).toDouble());
+    const auto d = depth.match(text);
+    if (d.hasMatch()) r.depthMm = d.captured(1).toDouble();
+    return r;
+}
+
+}  // namespace
+
+class StepsTest : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        if (!haveDisplay()) return;
+        QSurfaceFormat format;
+        format.setVersion(3, 3);
+        format.setProfile(QSurfaceFormat::CoreProfile);
+        QSurfaceFormat::setDefaultFormat(format);
+        static int argc = 1;
+        static char name[] = "test_ui_window_steps";
+        static char* argv[] = {name, nullptr};
+        app_ = new QApplication(argc, argv);
+    }
+
+    void SetUp() override {
+        if (!haveDisplay())
+            GTEST_SKIP() << "no X display: the window tests need one (scripts/test.sh runs them "
+                            "under xvfb-run)";
+        window_ = std::make_unique<MainWindow>();
+        ASSERT_TRUE(window_->openFile(kScan));  // with its example margin
+        mesh_ = *viewport()->mesh();
+        window_->resize(1000, 700);
+        QSignalSpy drawn(viewport(), &ViewportWidget::frameDrawn);
+        window_->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+        if (drawn.isEmpty()) {
+            ASSERT_TRUE(drawn.wait(20000)) << "the viewport never drew";
+        }
+    }
+
+    void TearDown() override { window_.reset(); }
+
+    ViewportWidget* viewport() const { return window_->viewport(); }
+    ImportPanel* importPanel() const { return window_->importPanel(); }
+    QUndoStack* undoStack() const { return window_->marginPoints()->undoStack(); }
+
+    void waitForFrame() {
+        QSignalSpy drawn(viewport(), &ViewportWidget::frameDrawn);
+        viewport()->update();
+        ASSERT_TRUE(drawn.wait(20000)) << "the viewport did not redraw";
+    }
+
+    // A mouse move without buttons, then the turn of the event loop the readout waits for.
+    QString hover(const QPoint& p) {
+        QMouseEvent move(QEvent::MouseMove, p, viewport()->mapToGlobal(p), Qt::NoButton,
+                         Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport(), &move);
+        QTest::qWait(20);
+        return window_->findChild<QLabel*>("pointerReadout")->text();
+    }
+
+    // The CPU ray through the centre of the device pixel a widget position falls in.
+    RayHit rayThrough(const TriangleMesh& mesh, const QPoint& p) const {
+        const double ratio = viewport()->devicePixelRatioF();
+        Vec3 origin, direction;
+        viewport()->camera().pixelRay(std::floor(p.x() * ratio) + 0.5,
+                                      std::floor(p.y() * ratio) + 0.5, origin, direction);
+        return castRay(mesh, origin, direction);
+    }
+
+    // Widget pixels where `mesh` vertex v is seen directly (the ray through it hits it first).
+    std::vector<std::pair<QPoint, int>> visibleVertices(const TriangleMesh& mesh,
+                                                        const std::vector<int>& candidates,
+                                                        int count) const {
+        std::vector<std::pair<QPoint, int>> out;
+        for (size_t i = 0; i < candidates.size() && int(out.size()) < count; i += 7) {
+            const int v = candidates[i];
+            const QPoint p = viewport()->widgetPosition(mesh.positions[v]).toPoint();
+            if (p.x() < 5 || p.y() < 5 || p.x() > viewport()->width() - 5 ||
+                p.y() > viewport()->height() - 5)
+                continue;
+            const RayHit hit = rayThrough(mesh, p);
+            if (hit.hit && (hit.point - mesh.positions[v]).norm() < 0.1) out.push_back({p, v});
+        }
+        return out;
+    }
+
+    static inline QApplication* app_ = nullptr;
+    std::unique_ptr<MainWindow> window_;
+    TriangleMesh mesh_;
+};
+
+TEST_F(StepsTest, ImportPanelDescribesTheScan) {
+    const QString text = importPanel()->scanText();
+    EXPECT_TRUE(text.contains(QString("%1 triangles").arg(mesh_.faceCount())))
+        << text.toStdString();
+    EXPECT_TRUE(text.contains(QString("%1 vertices").arg(mesh_.vertexCount())))
+        << text.toStdString();
+    const bool closed = MeshAdjacency(mesh_).isClosed();
+    EXPECT_TRUE(text.contains(closed ? "closed" : "open")) << text.toStdString();
+    const Vec3 size = boundingBox(mesh_).max - boundingBox(mesh_).min;
+    EXPECT_TRUE(text.contains(QString::number(size.x(), 'f', 2))) << text.toStdString();
+    EXPECT_TRUE(text.contains(QString::number(size.z(), 'f', 2))) << text.toStdString();
+}
+
+TEST_F(StepsTest, SimplificationReplacesTheScanUndoablyAndReportsItsError) {
+    const TriangleMesh* original = viewport()->mesh();
+    const int edits = undoStack()->count();
+    QSignalSpy ended(importPanel(), &ImportPanel::simplificationEnded);
+    importPanel()->setTargetFaces(4000);
+    QTest::mouseClick(importPanel()->simplifyButton(), Qt::LeftButton);
+    EXPECT_FALSE(importPanel()->simplifyButton()->isEnabled());
+    EXPECT_TRUE(importPanel()->cancelButton()->isEnabled());
+    EXPECT_TRUE(importPanel()->progressBar()->isVisible());
+    ASSERT_TRUE(ended.wait(60000));
+    EXPECT_TRUE(importPanel()->simplifyButton()->isEnabled());
+    EXPECT_FALSE(importPanel()->progressBar()->isVisible());
+
+    ASSERT_NE(viewport()->mesh(), original);
+    const TriangleMesh simplified = *viewport()->mesh();
+    EXPECT_LE(simplified.faceCount(), 4000);
+    EXPECT_GT(simplified.faceCount(), 3500);
+    EXPECT_EQ(MeshAdjacency(simplified).isClosed(), MeshAdjacency(mesh_).isClosed());
+    // The Hausdorff distance shown is the one between the scan and its simplification.
+    const QString result = importPanel()->resultText();
+    const auto shown =
+        QRegularExpression(R"(Hausdorff distance to the scan (\d+\.\d+) mm)").match(result);
+    ASSERT_TRUE(shown.hasMatch()) << result.toStdString();
+    const double hausdorff = sampledHausdorffDistance(mesh_, simplified);
+    EXPECT_NEAR(shown.captured(1).toDouble(), hausdorff, 0.0015) << result.toStdString();
+    EXPECT_GT(hausdorff, 0.0);
+    EXPECT_LT(hausdorff, 0.2);
+    EXPECT_TRUE(
+        importPanel()->scanText().contains(QString("%1 triangles").arg(simplified.faceCount())));
+
+    // The design now runs on the simplified scan: its margin lies on it.
+    ASSERT_TRUE(window_->design()->hasMargin()) << window_->marginError().toStdString();
+    const SurfaceDistance onSimplified(simplified);
+    double worst = 0.0;
+    for (const Vec3& p : viewport()->marginLine()) worst = std::max(worst, onSimplified(p));
+    EXPECT_LT(worst, 0.001);
+    EXPECT_EQ(int(viewport()->scanRegions().size()), simplified.faceCount());
+
+    // One edit: undo brings the scan back, redo the simplification.
+    ASSERT_EQ(undoStack()->count(), edits + 1);
+    undoStack()->undo();
+    ASSERT_NE(viewport()->mesh(), nullptr);
+    EXPECT_EQ(viewport()->mesh()->positions, mesh_.positions);
+    EXPECT_EQ(viewport()->mesh()->triangles, mesh_.triangles);
+    EXPECT_EQ(int(viewport()->scanRegions().size()), mesh_.faceCount());
+    undoStack()->redo();
+    EXPECT_EQ(viewport()->mesh()->faceCount(), simplified.faceCount());
+}
+
+TEST_F(StepsTest, CancelledSimplificationLeavesTheScanUnchanged) {
+    const TriangleMesh* original = viewport()->mesh();
+    const int edits = undoStack()->count();
+    QSignalSpy ended(importPanel(), &ImportPanel::simplificationEnded);
+    importPanel()->setMaxErrorMm(0.05);
+    QTest::mouseClick(importPanel()->simplifyButton(), Qt::LeftButton);
+    QTest::mouseClick(importPanel()->cancelButton(), Qt::LeftButton);
+    ASSERT_TRUE(ended.wait(60000));
+    EXPECT_EQ(viewport()->mesh(), original);
+    EXPECT_EQ(viewport()->mesh()->positions, mesh_.positions);
+    EXPECT_EQ(undoStack()->count(), edits);
+    EXPECT_TRUE(importPanel()->resultText().contains("Cancelled"))
+        << importPanel()->resultText().toStdString();
+    EXPECT_TRUE(importPanel()->simplifyButton()->isEnabled());
+}
+
+TEST_F(StepsTest, FrameAxesAreDrawnWhenTicked) {
+    const auto reddish = [](const QImage& image) {
+        int n = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) {
+                const QColor p = image.pixelColor(x, y);
+                n += p.red() > p.green() + 90 && p.red() > p.blue() + 90;
+            }
+        return n;
+    };
+    waitForFrame();
+    const int before = reddish(viewport()->grabFramebuffer());
+    importPanel()->findChild<QCheckBox*>()->setChecked(true);
+    EXPECT_TRUE(viewport()->frameAxesVisible());
+    waitForFrame();
+    EXPECT_GT(reddish(viewport()->grabFramebuffer()), before + 30) << "no red long axis drawn";
+}
+
+TEST_F(StepsTest, ColourMapShowsTheRemovedDepthOfTheLayer) {
+    CheckPanel* check = window_->checkPanel();
+    check->setActive(true);
+    EXPECT_TRUE(window_->depthPanel()->showPreparation());
+    ASSERT_NE(viewport()->preparation(), nullptr);
+    const TriangleMesh prepared = *viewport()->preparation();
+    const std::vector<float>& map = viewport()->vertexScalars();
+    ASSERT_EQ(map.size(), prepared.positions.size());
+    EXPECT_TRUE(check->legend()->isVisible());
+    EXPECT_DOUBLE_EQ(check->legend()->highMm(), 0.30);
+
+    // The same layer built by the core: the map against the layer's depth.
+    ToothDesign design(mesh_);
+    design.updateMargin(window_->marginPoints()->points());
+    const PreparationLayer& layer = design.preparation(0.15);
+    ASSERT_EQ(layer.mesh.positions, prepared.positions);
+    std::vector<double> error;
+    for (size_t i = 0; i < layer.offsetVertices.size(); ++i)
+        if (layer.marginDistanceMm[i] > kDepthStatisticsMarginMm)
+            error.push_back(std::abs(map[layer.offsetVertices[i]] - 0.15));
+    ASSERT_GT(error.size(), 300u);
+    std::sort(error.begin(), error.end());
+    EXPECT_LT(error[error.size() / 2], 0.005);
+    EXPECT_LT(error[error.size() * 99 / 100], 0.02);
+    EXPECT_LT(error.back(), 0.05);
+    float untouched = 0.0f;
+    for (int f = 0; f < layer.mesh.faceCount(); ++f)
+        if (layer.regions[f] == int(PreparationRegion::Untouched))
+            for (int v : layer.mesh.triangles[f]) untouched = std::max(untouched, map[v]);
+    EXPECT_LT(untouched, 1e-5f);
+
+    // Drawn: at the layer's depth the ramp is green (its middle), the untouched region blue.
+    waitForFrame();
+    const QImage image = viewport()->grabFramebuffer();
+    const double ratio = viewport()->devicePixelRatioF();
+    std::vector<int> deep;
+    for (size_t i = 0; i < layer.offsetVertices.size(); ++i)
+        if (layer.marginDistanceMm[i] > 1.0) deep.push_back(layer.offsetVertices[i]);
+    const auto seen = visibleVertices(prepared, deep, 20);
+    ASSERT_GE(seen.size(), 10u);
+    int green = 0;
+    for (const auto& [p, v] : seen) {
+        const QColor c = image.pixelColor(int(p.x() * ratio), int(p.y() * ratio));
+        green += c.green() > c.red() + 40 && c.green() > c.blue() + 30;
+    }
+    EXPECT_GE(green, int(seen.size()) - 2);
+
+    const QString checks = check->checksText();
+    EXPECT_TRUE(checks.contains("closed") && !checks.contains("not closed"))
+        << checks.toStdString();
+    EXPECT_TRUE(checks.contains("manifold") && !checks.contains("non-manifold"))
+        << checks.toStdString();
+    EXPECT_TRUE(checks.contains("0 self-intersecting face pairs")) << checks.toStdString();
+    EXPECT_TRUE(checks.contains("Removed volume")) << checks.toStdString();
+    EXPECT_EQ(check->selfIntersectingPairs(), 0);
+
+    // A deeper layer re-colours; unticking takes the map away.
+    window_->depthPanel()->slider()->setValue(45);
+    ASSERT_EQ(viewport()->vertexScalars().size(), viewport()->preparation()->positions.size());
+    EXPECT_DOUBLE_EQ(check->legend()->highMm(), 0.90);
+    EXPECT_TRUE(check->checksText().contains("0.45 mm"));
+    check->setActive(false);
+    EXPECT_TRUE(viewport()->vertexScalars().empty());
+    EXPECT_FALSE(check->legend()->isVisible());
+}
+
+TEST_F(StepsTest, StatusBarShowsThePointerOnTheSurfaceAndTheLocalDepth) {
+    // Over the scan: the readout is the surface point under the pointer.
+    std::vector<int> all(mesh_.vertexCount());
+    for (int v = 0; v < mesh_.vertexCount(); ++v) all[v] = v;
+    const auto seen = visibleVertices(mesh_, all, 8);
+    ASSERT_GE(seen.size(), 5u);
+    const SurfaceDistance distance(mesh_);
+    for (const auto& [p, v] : seen) {
+        const Readout r = parseReadout(hover(p));
+        ASSERT_TRUE(r.valid) << "no position at " << p.x() << ", " << p.y();
+        EXPECT_LT(distance(r.point), 0.01);
+        const RayHit expected = rayThrough(mesh_, p);
+        ASSERT_TRUE(expected.hit);
+        EXPECT_LT((r.point - expected.point).norm(), 0.01);
+        EXPECT_LT(r.depthMm, 0.0) << "no depth over the scan";
+    }
+    // Off the tooth: nothing.
+    EXPECT_TRUE(hover(QPoint(3, 3)).isEmpty());
+
+    // Over the preparation: the point on it and the local removed depth.
+    window_->depthPanel()->setShowPreparation(true);
+    ASSERT_NE(viewport()->preparation(), nullptr);
+    waitForFrame();
+    const TriangleMesh prepared = *viewport()->preparation();
+    ToothDesign design(mesh_);
+    design.updateMargin(window_->marginPoints()->points());
+    const PreparationLayer& layer = design.preparation(0.15);
+    std::vector<int> deep;
+    for (size_t i = 0; i < layer.offsetVertices.size(); ++i)
+        if (layer.marginDistanceMm[i] > 1.0) deep.push_back(layer.offsetVertices[i]);
+    const auto over = visibleVertices(prepared, deep, 6);
+    ASSERT_GE(over.size(), 4u);
+    const SurfaceDistance onPreparation(prepared);
+    for (const auto& [p, v] : over) {
+        const Readout r = parseReadout(hover(p));
+        ASSERT_TRUE(r.valid);
+        EXPECT_LT(onPreparation(r.point), 0.01);
+        EXPECT_NEAR(r.depthMm, 0.15, 0.02);
+        EXPECT_NEAR(r.depthMm, distance(r.point), 0.0006);  // 3 decimals shown
+    }
+    const PointerReadout* readout = window_->pointerReadout();
+    std::printf("[pointer] %d readouts, %.3f ms each on average (pick pass + 1-pixel read)\n",
+                readout->readouts(), readout->meanReadoutMs());
+}
+
+TEST_F(StepsTest, PrepareAllLayersShowsProgressAndCancels) {
+    DepthPanel* depth = window_->depthPanel();
+    QSignalSpy prepared(window_.get(), &MainWindow::layersPrepared);
+    QTest::mouseClick(depth->prepareButton(), Qt::LeftButton);
+    EXPECT_TRUE(depth->cancelLayersButton()->isEnabled());
+    EXPECT_TRUE(depth->layersProgress()->isVisible());
+    QTest::mouseClick(depth->cancelLayersButton(), Qt::LeftButton);
+    ASSERT_TRUE(prepared.wait(60000));
+    EXPECT_TRUE(window_->preparedLayers().empty());
+    const QString message = depth->findChild<QLabel*>("layersMessage")->text();
+    EXPECT_TRUE(message.contains("Cancelled")) << message.toStdString();
+    EXPECT_FALSE(depth->cancelLayersButton()->isEnabled());
+    EXPECT_FALSE(depth->layersProgress()->isVisible());
+
+    // Run to the end: the bar shows the core's 1 before it hides, and the layers are there.
+    int highest = 0;
+    QObject::connect(depth->layersProgress(), &QProgressBar::valueChanged,
+                     [&](int value) { highest = std::max(highest, value); });
+    QTest::mouseClick(depth->prepareButton(), Qt::LeftButton);
+    ASSERT_TRUE(prepared.wait(60000));
+    EXPECT_EQ(window_->preparedLayers().size(), 3u);
+    EXPECT_EQ(highest, depth->layersProgress()->maximum());
+}
+
+}  // namespace vp::test
