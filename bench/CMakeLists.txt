@@ -43,3 +43,6 @@ if(meshoptimizer_FOUND)
   target_link_libraries(simplify_bench PRIVATE meshoptimizer::meshoptimizer)
   target_compile_definitions(simplify_bench PRIVATE VP_HAVE_MESHOPTIMIZER)
 endif()
+# The Check step's colour map and pointer depth against the depth slider's update.
+vp_add_bench(check_step_bench check_step_bench.cpp)
+target_link_libraries(check_step_bench PRIVATE vp_design)

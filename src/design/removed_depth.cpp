@@ -3,10 +3,10 @@
 namespace vp {
 
 std::vector<double> removedDepthPerVertex(const ClosestPointTree& original,
-                                          const TriangleMesh& preparation) {
-    std::vector<double> depths(preparation.positions.size());
-    for (size_t v = 0; v < depths.size(); ++v)
-        depths[v] = original.closest(preparation.positions[v]).distance;
+                                          const PreparationLayer& layer) {
+    std::vector<double> depths(layer.mesh.positions.size(), 0.0);
+    for (int v : layer.offsetVertices)
+        depths[v] = original.closest(layer.mesh.positions[v]).distance;
     return depths;
 }
 

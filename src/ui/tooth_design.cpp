@@ -76,7 +76,7 @@ LayerReport ToothDesign::report() const {
 }
 
 std::vector<double> ToothDesign::removedDepthMm() const {
-    return removedDepthPerVertex(reporter_.originalTree(), layer_.mesh);
+    return removedDepthPerVertex(reporter_.originalTree(), layer_);
 }
 
 double ToothDesign::removedDepthAt(const Vec3& point) const {

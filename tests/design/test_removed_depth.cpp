@@ -18,31 +18,33 @@ namespace vp {
 namespace {
 
 TEST(RemovedDepth, ExactOnASquare) {
-    // The square [0, 2]² in z = 0, two triangles.
+    // The square [0, 2]² in z = 0, two triangles; a "layer" whose vertices 0, 2, 3, 4 moved.
     TriangleMesh square;
     square.positions = {{0, 0, 0}, {2, 0, 0}, {2, 2, 0}, {0, 2, 0}};
     square.triangles = {{0, 1, 2}, {0, 2, 3}};
     const ClosestPointTree tree(square);
-    TriangleMesh prepared;
-    prepared.positions = {{1.0, 1.0, -0.3},   // under the middle: 0.3
-                          {0.5, 1.5, 0.0},    // on the surface: 0
-                          {3.0, 1.0, -0.4},   // beyond the edge x = 2: √(1 + 0.16)
-                          {-1.0, -1.0, 0.0},  // beyond the corner (0, 0): √2
-                          {1.2, 0.7, -1.25}};
-    prepared.triangles = {{0, 1, 2}, {0, 3, 4}};
-    const std::vector<double> depth = removedDepthPerVertex(tree, prepared);
+    PreparationLayer layer;
+    layer.mesh.positions = {{1.0, 1.0, -0.3},   // under the middle: 0.3
+                            {0.5, 1.5, 0.0},    // not moved: 0
+                            {3.0, 1.0, -0.4},   // beyond the edge x = 2: √(1 + 0.16)
+                            {-1.0, -1.0, 0.0},  // beyond the corner (0, 0): √2
+                            {1.2, 0.7, -1.25}};
+    layer.mesh.triangles = {{0, 1, 2}, {0, 3, 4}};
+    layer.offsetVertices = {0, 2, 3, 4};
+    const std::vector<double> depth = removedDepthPerVertex(tree, layer);
     ASSERT_EQ(depth.size(), 5u);
     EXPECT_NEAR(depth[0], 0.3, 1e-15);
-    EXPECT_NEAR(depth[1], 0.0, 1e-15);
+    EXPECT_EQ(depth[1], 0.0);
     EXPECT_NEAR(depth[2], std::sqrt(1.16), 1e-15);
     EXPECT_NEAR(depth[3], std::sqrt(2.0), 1e-15);
     EXPECT_NEAR(depth[4], 1.25, 1e-15);
-    EXPECT_DOUBLE_EQ(removedDepthAt(tree, prepared.positions[2]), depth[2]);
+    EXPECT_DOUBLE_EQ(removedDepthAt(tree, layer.mesh.positions[2]), depth[2]);
+    EXPECT_NEAR(removedDepthAt(tree, {1.5, 0.5, 2.0}), 2.0, 1e-15);
 }
 
 // A 0.30 mm layer of the bundled scan's example margin: every sampled vertex agrees with the
-// brute-force closest point; the untouched region is on the scan and the offset vertices away
-// from the margin lie at the layer's depth.
+// brute-force closest point (the vertices not moved, given 0, do lie on the scan) and the
+// offset vertices away from the margin lie at the layer's depth.
 TEST(RemovedDepth, MatchesBruteForceAndTheDepthOnTheBundledScan) {
     const std::string stem = "incisor_cbct_openfulljaw_p26_fdi11";
     const TriangleMesh scan = test::loadScan(stem + ".stl");
@@ -51,7 +53,7 @@ TEST(RemovedDepth, MatchesBruteForceAndTheDepthOnTheBundledScan) {
                      readMarginPoints(std::string(VP_DATA_DIR) + "/" + stem + ".margin.csv"));
     const PreparationLayer layer = PreparationDesigner(tooth).build(0.30);
     const ClosestPointTree tree(scan);
-    const std::vector<double> depth = removedDepthPerVertex(tree, layer.mesh);
+    const std::vector<double> depth = removedDepthPerVertex(tree, layer);
     ASSERT_EQ(depth.size(), layer.mesh.positions.size());
 
     int compared = 0;
