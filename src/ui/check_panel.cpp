@@ -43,7 +43,8 @@ void DepthLegend::setRange(double lowMm, double highMm) {
 
 QSize DepthLegend::sizeHint() const {
     const QFontMetrics m(font());
-    return {kMargin * 3 + kRampWidth + m.horizontalAdvance("0.000 mm"),
+    const int labels = kMargin * 2 + kRampWidth + 7 + m.horizontalAdvance("0.000 mm");
+    return {std::max(labels, kMargin * 2 + m.horizontalAdvance(tr("Removed depth"))),
             kMargin * 2 + kRampHeight + m.height() * 2};
 }
 
@@ -55,7 +56,7 @@ void DepthLegend::paintEvent(QPaintEvent*) {
     painter.setBrush(QColor(20, 22, 26, 190));
     painter.drawRoundedRect(rect(), 5, 5);
     const QFontMetrics m(font());
-    const int top = kMargin + m.height();
+    const int top = kMargin + m.height() + m.height() / 2;  // room for the title and a label
     const QRect ramp(kMargin, top, kRampWidth, kRampHeight);
     QLinearGradient gradient(ramp.bottomLeft(), ramp.topLeft());
     const auto& stops = colourRampStops();

@@ -25,8 +25,11 @@ bool PointerReadout::eventFilter(QObject* watched, QEvent* event) {
             const auto* move = static_cast<QMouseEvent*>(event);
             position_ = move->localPos();
             inside_ = true;
-            // While a button is held the viewport orbits, pans or drags a point: read out
-            // after the move has been handled, against the new camera.
+            // While a button is held the camera may orbit or pan, and each readout would
+            // render the picking pass again (a frame's cost): the readout waits for the
+            // release, and hovering reads the pass drawn once for the view.
+            if (move->buttons() == Qt::NoButton) coalesce_.start();
+        } else if (event->type() == QEvent::MouseButtonRelease) {
             coalesce_.start();
         } else if (event->type() == QEvent::Leave) {
             inside_ = false;

@@ -4,7 +4,8 @@
 // local removed depth too. The point comes from the viewport's depth-buffer unprojection
 // (SPEC.md §5), the same as a click: the picking pass is rendered once per camera or mesh
 // change and each move then reads back one pixel, so the readout costs no full pick per move.
-// Moves are coalesced: one readout per pass of the event loop.
+// Moves are coalesced (one readout per pass of the event loop) and skipped while a button is
+// held, when the camera may be moving.
 
 #include <QElapsedTimer>
 #include <QObject>

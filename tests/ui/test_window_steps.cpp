@@ -352,9 +352,17 @@ TEST_F(StepsTest, StatusBarShowsThePointerOnTheSurfaceAndTheLocalDepth) {
         EXPECT_NEAR(r.depthMm, 0.15, 0.02);
         EXPECT_NEAR(r.depthMm, distance(r.point), 0.0006);  // 3 decimals shown
     }
+    // What a readout costs once the picking pass is drawn for this view (the usual case: the
+    // pointer moves, the camera does not), against the first readouts after the mesh changed.
     const PointerReadout* readout = window_->pointerReadout();
-    std::printf("[pointer] %d readouts, %.3f ms each on average (pick pass + 1-pixel read)\n",
-                readout->readouts(), readout->meanReadoutMs());
+    const auto total = [&] { return readout->readouts() * readout->meanReadoutMs(); };
+    const double before = total();
+    const int count = readout->readouts();
+    for (const auto& [p, v] : over) hover(p);
+    std::printf(
+        "[pointer] %d readouts so far, %.3f ms on average; over the same view again: "
+        "%.3f ms each\n",
+        count, before / count, (total() - before) / (readout->readouts() - count));
 }
 
 TEST_F(StepsTest, PrepareAllLayersShowsProgressAndCancels) {
