@@ -1,5 +1,6 @@
 add_library(vp_design STATIC
   closed_bspline.cpp
+  cross_section.cpp
   depth_profile.cpp
   margin_chord_split.cpp
   margin_cut.cpp

@@ -29,6 +29,7 @@ vp_add_test(test_preparation
   test_offset_border.cpp
   test_prepare_cli.cpp
   test_preparation.cpp
+  test_cross_section.cpp
   test_prepare_progress.cpp
   test_removed_depth.cpp
   test_vertex_normals.cpp
