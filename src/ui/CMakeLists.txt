@@ -43,6 +43,7 @@ target_link_libraries(vp_render_osmesa PUBLIC vp_render PRIVATE PkgConfig::OSMES
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Concurrent)
 add_library(vp_ui STATIC
   check_panel.cpp
+  cross_section_view.cpp
   import_panel.cpp
   main_window.cpp
   pointer_readout.cpp

@@ -8,6 +8,7 @@
 #include <algorithm>
 
 #include "colour_ramp.h"
+#include "cross_section_view.h"
 #include "design/preparation_check.h"
 #include "mesh/adjacency.h"
 #include "viewport_widget.h"
@@ -89,6 +90,19 @@ CheckPanel::CheckPanel(ViewportWidget* viewport, QWidget* parent)
     checks_->setTextFormat(Qt::RichText);
     checks_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     column->addWidget(checks_);
+    auto* sectionOn = new QCheckBox(tr("Cross-section: drag a line over the tooth"), this);
+    sectionOn->setObjectName("crossSectionTool");
+    sectionOn->setToolTip(
+        tr("While ticked, a left drag in the viewport cuts scan and "
+           "preparation along the line instead of editing the margin"));
+    column->addWidget(sectionOn);
+    section_ = new CrossSectionView(viewport_, this);
+    section_->hide();
+    column->addWidget(section_, 1);
+    connect(sectionOn, &QCheckBox::toggled, this, [this](bool on) {
+        section_->setArmed(on);
+        section_->setVisible(on);
+    });
     column->addStretch(1);
     legend_ = new DepthLegend(viewport_);
     legend_->move(10, 10);
@@ -118,6 +132,7 @@ void CheckPanel::clear(const QString& why) {
     if (viewport_->showsPreparation() && !viewport_->vertexScalars().empty())
         viewport_->setVertexScalars({}, 0.0f, 1.0f);
     checks_->setText(why.toHtmlEscaped());
+    section_->refresh();
 }
 
 void CheckPanel::showCheck(const PreparationLayer& layer, const LayerReport& report,
@@ -130,6 +145,7 @@ void CheckPanel::showCheck(const PreparationLayer& layer, const LayerReport& rep
     legend_->show();
     legend_->raise();
 
+    section_->refresh();
     selfIntersections_ = static_cast<int>(preparationSelfIntersections(layer).size());
     const MeshAdjacency adjacency(layer.mesh);
     const bool manifold =

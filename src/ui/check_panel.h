@@ -2,7 +2,8 @@
 // The check step (SPEC.md §8–11, issue "Check"): the removed depth over the prepared tooth as
 // a colour map with its legend in mm, the removed volume, and the preparation's checks — closed,
 // manifold, consistently oriented, self-intersections and depth accuracy from the core's
-// report. The map's range runs from 0 (blue) through the layer's depth (green) to twice it
+// report; and a cross-section along a line dragged over the viewport (cross_section_view.h).
+// The map's range runs from 0 (blue) through the layer's depth (green) to twice it
 // (red), so the aimed-at depth reads green and any excess stands out.
 
 #include <QWidget>
@@ -16,6 +17,7 @@ class QLabel;
 
 namespace vp {
 
+class CrossSectionView;
 class ViewportWidget;
 
 /// The colour map's legend: the ramp with its values in mm, drawn over the viewport.
@@ -53,6 +55,7 @@ class CheckPanel : public QWidget {
     /// No preparation to check (none shown, or it failed): map and legend go.
     void clear(const QString& why);
     const DepthLegend* legend() const { return legend_; }
+    CrossSectionView* crossSection() const { return section_; }
     QString checksText() const;
     /// Self-intersecting face pairs of the last check (−1 before one).
     int selfIntersectingPairs() const { return selfIntersections_; }
@@ -65,6 +68,7 @@ class CheckPanel : public QWidget {
     QCheckBox* active_;
     QLabel* checks_;
     DepthLegend* legend_;
+    CrossSectionView* section_;
     int selfIntersections_ = -1;
 };
 

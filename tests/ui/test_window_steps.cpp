@@ -27,6 +27,7 @@
 #include "mesh/hausdorff.h"
 #include "mesh_queries.h"
 #include "ui/check_panel.h"
+#include "ui/cross_section_view.h"
 #include "ui/depth_panel.h"
 #include "ui/import_panel.h"
 #include "ui/main_window.h"
@@ -363,6 +364,69 @@ TEST_F(StepsTest, StatusBarShowsThePointerOnTheSurfaceAndTheLocalDepth) {
         "[pointer] %d readouts so far, %.3f ms on average; over the same view again: "
         "%.3f ms each\n",
         count, before / count, (total() - before) / (readout->readouts() - count));
+}
+
+// A line dragged across the preparation area: the drag edits no margin point and moves no
+// camera; both profiles lie on the cut plane and on their meshes, and the preparation's profile
+// lies the layer's depth inside the scan's.
+TEST_F(StepsTest, DraggedLineCutsScanAndPreparation) {
+    CheckPanel* check = window_->checkPanel();
+    check->setActive(true);
+    ASSERT_NE(viewport()->preparation(), nullptr);
+    check->findChild<QCheckBox*>("crossSectionTool")->setChecked(true);
+    CrossSectionView* section = check->crossSection();
+    EXPECT_TRUE(section->armed());
+    waitForFrame();
+
+    ToothDesign design(mesh_);
+    design.updateMargin(window_->marginPoints()->points());
+    const PreparationLayer& layer = design.preparation(0.15);
+    Vec3 centre = Vec3::Zero();
+    for (int v : layer.offsetVertices) centre += layer.mesh.positions[v];
+    centre /= double(layer.offsetVertices.size());
+    const QPoint middle = viewport()->widgetPosition(centre).toPoint();
+    const QPoint from = middle - QPoint(60, 10), to = middle + QPoint(60, 10);
+    const std::vector<Vec3> points = window_->marginPoints()->points();
+    const Eigen::Matrix4d view = viewport()->camera().viewMatrix();
+    QTest::mousePress(viewport(), Qt::LeftButton, Qt::NoModifier, from);
+    for (int k = 1; k <= 6; ++k) {
+        const QPoint p = from + (to - from) * k / 6;
+        QMouseEvent move(QEvent::MouseMove, p, viewport()->mapToGlobal(p), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport(), &move);
+    }
+    QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::NoModifier, to);
+    EXPECT_EQ(window_->marginPoints()->points(), points);
+    EXPECT_TRUE(viewport()->camera().viewMatrix().isApprox(view));
+    ASSERT_TRUE(section->hasCut());
+
+    const Vec3 o = section->planePoint(), n = section->planeNormal();
+    const SurfaceDistance onScan(mesh_), onPreparation(*viewport()->preparation());
+    ASSERT_GT(section->scanSection().size(), 20u);
+    ASSERT_GT(section->preparationSection().size(), 20u);
+    for (const Vec3& p : section->scanSection()) {
+        EXPECT_LT(std::abs(n.dot(p - o)), 1e-6);
+        EXPECT_LT(onScan(p), 1e-6);
+    }
+    double deepest = 0.0;
+    for (const Vec3& p : section->preparationSection()) {
+        EXPECT_LT(std::abs(n.dot(p - o)), 1e-6);
+        EXPECT_LT(onPreparation(p), 1e-6);
+        deepest = std::max(deepest, onScan(p));
+    }
+    EXPECT_NEAR(deepest, 0.15, 0.02) << "the preparation's profile runs the depth inside";
+
+    // Unarmed, a left drag orbits again.
+    check->findChild<QCheckBox*>("crossSectionTool")->setChecked(false);
+    QTest::mousePress(viewport(), Qt::LeftButton, Qt::NoModifier, from + QPoint(0, 80));
+    for (int k = 1; k <= 6; ++k) {
+        const QPoint p = from + QPoint(10 * k, 80);
+        QMouseEvent move(QEvent::MouseMove, p, viewport()->mapToGlobal(p), Qt::NoButton,
+                         Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport(), &move);
+    }
+    QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::NoModifier, from + QPoint(60, 80));
+    EXPECT_FALSE(viewport()->camera().viewMatrix().isApprox(view));
 }
 
 TEST_F(StepsTest, PrepareAllLayersShowsProgressAndCancels) {
