@@ -55,6 +55,9 @@ nlohmann::json layerJson(const LayerPath& layer) {
             {"max_overcut_mm", r.maxOvercutMm},
             {"margin_overcut_mm", r.marginOvercutMm},
             {"margin_max_deviation_mm", r.marginMaxDeviationMm},
+            {"rest_passes", r.restPasses},
+            {"unreachable_vertices", r.unreachableVertices},
+            {"max_unreachable_mm", r.maxUnreachableMm},
             {"uncovered_vertices", r.uncoveredVertices}};
 }
 

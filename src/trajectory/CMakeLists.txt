@@ -15,6 +15,7 @@ add_library(vp_trajectory STATIC
   nurbs_surface.cpp
   path_checks.cpp
   point_table.cpp
+  rest_pass.cpp
   preparation_path.cpp
   rigid_registration.cpp
   robot_frame.cpp

@@ -14,6 +14,7 @@
 #include "mesh/errors.h"
 #include "mesh/region_labels.h"
 #include "path_checks.h"
+#include "rest_pass.h"
 #include "surface_distance.h"
 #include "surface_fitting.h"
 
@@ -340,7 +341,7 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     report.rmsFitErrorMm = fit.rmsDeviationMm;
     report.controlPointsU = fit.surface.countU;
     report.controlPointsV = fit.surface.countV;
-    const AxialPasses axial =
+    AxialPasses axial =
         planAxialPasses(fit, layer, axialFaces, floor,
                         {s.R, o.scallopMm, pointSpacingForSpeed(o.speedMmS, o.timeStepS)});
     report.stepoverMm = axial.stepoverMm;
@@ -352,6 +353,17 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     const MarginPass margin = planMarginPass(bandOuterContour(layer, labels), floor, marginOptions);
     report.marginMaxDeviationMm = margin.maxDeviationMm;
     report.marginRmsDeviationMm = margin.rmsDeviationMm;
+    // Rest passes for what the margin and axial passes leave uncut, after the axial passes.
+    std::vector<std::vector<Vec3>> planned = axial.passes;
+    planned.push_back(margin.points);
+    const RestPassOptions restOptions{s.R, o.scallopMm, 0.9 * o.gougeToleranceMm,
+                                      pointSpacingForSpeed(o.speedMmS, o.timeStepS)};
+    const Vec3 restStart = axial.passes.empty() ? margin.points.back() : axial.passes.back().back();
+    RestPasses rest = planRestPasses(axialPoints, planned, floor, restStart, restOptions);
+    report.restPasses = static_cast<int>(rest.passes.size());
+    report.unreachableVertices = static_cast<int>(rest.unreachable.size());
+    report.maxUnreachableMm = rest.maxUnreachableMm;
+    for (std::vector<Vec3>& pass : rest.passes) axial.passes.push_back(std::move(pass));
     path.passes = assemblePasses(layer, margin, axial, s, o);
     reached(0.4);
 
@@ -368,8 +380,12 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
         }
         reached(0.4 + 0.55 * static_cast<double>(i + 1) / static_cast<double>(path.passes.size()));
     }
+    // Vertices out of every ball's reach count as unreachable, not as uncovered by the path.
+    const std::vector<int> uncovered = uncoveredPoints(axialPoints, cutting, s.R + o.scallopMm);
     report.uncoveredVertices =
-        static_cast<int>(uncoveredPoints(axialPoints, cutting, s.R + o.scallopMm).size());
+        static_cast<int>(std::count_if(uncovered.begin(), uncovered.end(), [&](int v) {
+            return !std::binary_search(rest.unreachable.begin(), rest.unreachable.end(), v);
+        }));
     return path;
 }
 

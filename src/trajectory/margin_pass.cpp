@@ -86,13 +86,23 @@ MarginPass planMarginPass(const std::vector<Vec3>& contour, const SurfaceDistanc
     for (int k = 0; k < dense; ++k)
         curvePoints[k] = curvePoint(pass.curve, static_cast<double>(k) / dense);
     const std::vector<Vec3> samples = resampleLoop(curvePoints, o.samples);
+    // The ball the target contour itself asks for at each of its points: R out along the
+    // floor normal, settled on the floor. On a flat band the deviation of the pass from these
+    // centres is that of its contact points from the contour; in a chamfer (a groove of the
+    // ball's own radius) every point of the groove's arc is a contact point, and only the
+    // centres say where the ball is.
+    std::vector<Vec3> targetCentres;
+    targetCentres.reserve(pass.target.size());
+    for (const Vec3& t : pass.target)
+        targetCentres.push_back(
+            placeBallOnFloor(floor, t + o.ballRadiusMm * floor.closest(t).normal, o.ballRadiusMm));
     double sum = 0.0;
     for (const Vec3& s : samples) {
         const SurfacePoint foot = floor.closest(s);
         const Vec3 centre =
             placeBallOnFloor(floor, foot.point + o.ballRadiusMm * foot.normal, o.ballRadiusMm);
         pass.points.push_back(centre);
-        const double e = distanceToClosedPolyline(floor.closest(centre).point, pass.target);
+        const double e = distanceToClosedPolyline(centre, targetCentres);
         pass.maxDeviationMm = std::max(pass.maxDeviationMm, e);
         sum += e * e;
     }

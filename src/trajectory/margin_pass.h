@@ -26,7 +26,9 @@ struct MarginPass {
     std::vector<Vec3> points;
     std::vector<Vec3> target;  ///< the offset contour on the floor, resampled (closed loop)
     NurbsCurve curve;          ///< the fitted periodic cubic B-spline
-    /// Distance from each ball's contact point (closest floor point) to the target contour.
+    /// Distance from each ball centre to the centres of the balls touching the floor at the
+    /// target contour's points (the polyline through them): on a flat band the distance of the
+    /// contact points from the contour, in a chamfer groove where the ball sits across it.
     double maxDeviationMm = 0.0;
     double rmsDeviationMm = 0.0;
 };

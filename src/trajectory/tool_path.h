@@ -33,6 +33,12 @@ struct LayerPathReport {
     std::vector<double> marginOvercutMm;  ///< per margin point: reach past the designed wall
     double maxOvercutMm = 0.0;            ///< over every cutting point, ball and shank
     double maxGougeMm = 0.0;              ///< deepest reach below the floor (≤ 0 is none)
+    int restPasses = 0;                   ///< axial passes added for vertices the others left uncut
+    /// Axial vertices in a groove tighter than the ball: no ball within the gouge tolerance
+    /// reaches them within R + scallop (not counted as uncovered), and how far the nearest
+    /// such ball stays beyond R.
+    int unreachableVertices = 0;
+    double maxUnreachableMm = 0.0;
     int uncoveredVertices = 0;    ///< axial vertices farther than R + scallop from the swept ball
     double minClearanceMm = 0.0;  ///< bur to the neighbouring tooth; NaN without one
 };

@@ -31,8 +31,9 @@ TEST_P(RealScanPlan, NoGougeFullCoverageAndAFairSurface) {
     // The border continues smoothly, so the ball barely touches the surface beyond it.
     EXPECT_LE(r.maxOvercutMm, 0.01);
     // The target contour is the offset of a face-by-face (zigzag) border; the smooth fitted
-    // pass stays within the zigzag's amplitude of it.
-    EXPECT_LE(r.marginMaxDeviationMm, 0.1);
+    // pass stays within the zigzag's amplitude of it (measured between ball centres, so
+    // magnified by 1 + R κ on the convex labial face).
+    EXPECT_LE(r.marginMaxDeviationMm, 0.12);
     EXPECT_LE(r.marginRmsDeviationMm, 0.04);
 
     // Every cutting point is a ball of radius R standing on the scan: its distance to the
