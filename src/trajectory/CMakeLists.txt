@@ -10,6 +10,7 @@ add_library(vp_trajectory STATIC
   curve_fitting.cpp
   feature_points.cpp
   layer_planning.cpp
+  local_quadric.cpp
   margin_pass.cpp
   nurbs_curve.cpp
   nurbs_surface.cpp

@@ -9,6 +9,7 @@
 #include <unordered_map>
 
 #include "axial_passes.h"
+#include "local_quadric.h"
 #include "margin_pass.h"
 #include "mesh/adjacency.h"
 #include "mesh/errors.h"
@@ -68,22 +69,56 @@ std::string mm(double value) {
     return s.str();
 }
 
-SurfaceFit fitAxialArea(const std::vector<Vec3>& points, const PlanOptions& o) {
+// The axial surface fit and its deviation from the scanned surface: the local quadrics of the
+// vertices (local_quadric.h), so the scanner's noise is not counted as fit error.
+struct AxialFit {
+    SurfaceFit fit;
+    double surfaceMaxMm = 0.0, surfaceRmsMm = 0.0;
+    int worst = 0;
+    double noiseRmsMm = 0.0;
+    std::vector<Vec3> scanned;  ///< the scanned surface at each vertex (its local quadric)
+};
+
+void measureAgainstScannedSurface(AxialFit& a, const std::vector<Vec3>& reference) {
+    double sum = 0.0;
+    a.surfaceMaxMm = 0.0;
+    for (size_t k = 0; k < reference.size(); ++k) {
+        const Eigen::Vector2d uv =
+            projectToSurface(a.fit.surface, reference[k], a.fit.parameters[k]);
+        const double e = (surfacePoint(a.fit.surface, uv.x(), uv.y()) - reference[k]).norm();
+        sum += e * e;
+        if (e > a.surfaceMaxMm) {
+            a.surfaceMaxMm = e;
+            a.worst = static_cast<int>(k);
+        }
+    }
+    a.surfaceRmsMm = std::sqrt(sum / static_cast<double>(reference.size()));
+}
+
+AxialFit fitAxialArea(const std::vector<Vec3>& points, const PlanOptions& o) {
     SurfaceFitOptions fitOptions;
     fitOptions.controlPointsU = o.controlPointsU;
     fitOptions.controlPointsV = o.controlPointsV;
+    AxialFit a;
     for (int attempt = 0;; ++attempt) {
-        SurfaceFit fit = fitSurface(points, fitOptions);
-        if (fit.maxDeviationMm <= o.maxFitErrorMm) return fit;
+        a.fit = fitSurface(points, fitOptions);
+        if (attempt == 0) {
+            LocalQuadricSurface scanned = localQuadricSurface(points, a.fit.plane);
+            a.scanned = std::move(scanned.points);
+            a.noiseRmsMm = scanned.noiseRmsMm;
+        }
+        measureAgainstScannedSurface(a, a.scanned);
+        if (a.surfaceMaxMm <= o.maxFitErrorMm) return a;
         const int nu = fitOptions.controlPointsU * 3 / 2, nv = fitOptions.controlPointsV * 3 / 2;
         if (attempt == 2 || static_cast<int>(points.size()) < 4 * (nu + nv)) {
-            const Vec3& worst = points[fit.worstPoint];
+            const Vec3& worst = points[a.worst];
             std::ostringstream s;
             s.precision(4);
             s << std::fixed << "axial surface: the fit with " << fitOptions.controlPointsU << " x "
-              << fitOptions.controlPointsV << " control points deviates " << fit.maxDeviationMm
-              << " mm (more than " << o.maxFitErrorMm << " mm) at axial vertex (" << worst.x()
-              << ", " << worst.y() << ", " << worst.z() << ")";
+              << fitOptions.controlPointsV << " control points deviates " << a.surfaceMaxMm
+              << " mm (more than " << o.maxFitErrorMm
+              << " mm) from the scanned surface at axial vertex (" << worst.x() << ", " << worst.y()
+              << ", " << worst.z() << ")";
             throw SolverError(s.str());
         }
         fitOptions.controlPointsU = nu;
@@ -335,8 +370,12 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     LayerPathReport& report = path.report;
     const std::vector<Vec3> axialPoints = faceVertices(layer, axialFaces);
     reached(0.0);
-    const SurfaceFit fit = fitAxialArea(axialPoints, o);
+    const AxialFit axialFit = fitAxialArea(axialPoints, o);
+    const SurfaceFit& fit = axialFit.fit;
     reached(0.2);
+    report.maxSurfaceErrorMm = axialFit.surfaceMaxMm;
+    report.rmsSurfaceErrorMm = axialFit.surfaceRmsMm;
+    report.scanNoiseRmsMm = axialFit.noiseRmsMm;
     report.maxFitErrorMm = fit.maxDeviationMm;
     report.rmsFitErrorMm = fit.rmsDeviationMm;
     report.controlPointsU = fit.surface.countU;

@@ -39,8 +39,11 @@ Vec3 preparationFeedAxis(const TriangleMesh& layer, const std::vector<int>& labe
 /// more than gougeToleranceMm below the floor (axial area and band); neither ball nor shank
 /// reaches past the wall and untouched surface by more than 1/3 of the bur diameter; the bur
 /// never touches the neighbouring tooth (when given); the fitted axial surface deviates from
-/// the axial vertices by at most maxFitErrorMm (the control grid grows by half, twice, when
-/// 16 × 19 does not reach it).
+/// the scanned surface at the axial vertices by at most maxFitErrorMm (the control grid grows
+/// by half, twice, when 16 × 19 does not reach it). The scanned surface at a vertex is the
+/// local least-squares quadric of the vertices within 0.25 mm (local_quadric.h): on a clean
+/// scan the vertex itself to a µm, on a noisy one the surface without the scanner's noise,
+/// which no fair surface follows (the report gives the deviation from the raw vertices too).
 /// \throw InvalidInputError on bad labels, options or a failed check; TopologyError when the
 /// band's outer contour is not one closed loop; SolverError when the fit cannot reach
 /// maxFitErrorMm; CancelledError when `progress` (the fraction of the layer done, called

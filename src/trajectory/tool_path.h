@@ -25,7 +25,12 @@ struct PathPass {
 struct LayerPathReport {
     double maxFitErrorMm = 0.0;  ///< axial surface vs the axial area's vertices
     double rmsFitErrorMm = 0.0;
-    int controlPointsU = 0;  ///< the fitted surface's grid (more than 16 × 19 when needed)
+    /// The axial surface vs the scanned surface at the axial vertices (their local quadrics,
+    /// free of scanner noise): what maxFitErrorMm of the options bounds.
+    double maxSurfaceErrorMm = 0.0;
+    double rmsSurfaceErrorMm = 0.0;
+    double scanNoiseRmsMm = 0.0;  ///< the vertices' residuals from their local quadrics
+    int controlPointsU = 0;       ///< the fitted surface's grid (more than 16 × 19 when needed)
     int controlPointsV = 0;
     double stepoverMm = 0.0;            ///< between adjacent axial passes' ball centres
     double marginMaxDeviationMm = 0.0;  ///< margin pass foot points vs their target contour
@@ -39,7 +44,8 @@ struct LayerPathReport {
     /// such ball stays beyond R.
     int unreachableVertices = 0;
     double maxUnreachableMm = 0.0;
-    int uncoveredVertices = 0;    ///< axial vertices farther than R + scallop from the swept ball
+    /// Axial vertices farther than R + scallop from the swept ball.
+    int uncoveredVertices = 0;
     double minClearanceMm = 0.0;  ///< bur to the neighbouring tooth; NaN without one
 };
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <string>
 
 #include "labial_window.h"
@@ -9,6 +10,8 @@
 #include "mesh/region_labels.h"
 #include "trajectory/feature_points.h"
 #include "trajectory/layer_planning.h"
+#include "trajectory/local_quadric.h"
+#include "trajectory/surface_fitting.h"
 
 namespace vp {
 namespace {
@@ -71,6 +74,75 @@ TEST(RealScanFeatures, PointsLieOnTheirRegions) {
     // Symmetric pairs: A and C lie on opposite sides of the window, B and D too.
     EXPECT_GT((points[0].position - points[2].position).norm(), 5.0);
     EXPECT_GT((points[1].position - points[3].position).norm(), 5.0);
+}
+
+// The dense scan carries 5 µm Gaussian noise along the normals (its SOURCE.md): at 18,000
+// axial vertices the noise alone exceeds 0.01 mm at single vertices, and more control points
+// only start to follow it. Against the scanned surface (the local quadrics) the study's grid
+// comes close to 0.01 mm, and the local quadrics' residuals are the noise.
+TEST(DenseScanFit, WithinTheToleranceOfTheScannedSurfaceNotOfItsNoise) {
+    const std::string path = std::string(VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl";
+    if (!std::ifstream(path).good()) GTEST_SKIP() << path << " is absent";
+    const test::LabelledScan scan = test::labialWindow(path);
+    std::vector<char> seen(scan.mesh.vertexCount(), 0);
+    std::vector<Vec3> axial;
+    for (int f = 0; f < scan.mesh.faceCount(); ++f)
+        if (scan.labels[f] == toInt(RegionLabel::AxialArea))
+            for (const int v : scan.mesh.triangles[f])
+                if (!seen[v]) {
+                    seen[v] = 1;
+                    axial.push_back(scan.mesh.positions[v]);
+                }
+    ASSERT_GT(axial.size(), 10000u);
+    const LocalQuadricSurface scanned = localQuadricSurface(axial, fitSurface(axial).plane);
+    const SurfaceFit fit = fitSurface(axial);
+    EXPECT_NEAR(scanned.noiseRmsMm, 0.005, 0.0005);
+    EXPECT_GT(scanned.noiseMaxMm, 0.01);
+    EXPECT_NEAR(fit.rmsDeviationMm, 0.005, 0.0005);
+    EXPECT_GT(fit.maxDeviationMm, 0.01);
+    double worst = 0.0, sum = 0.0;
+    for (size_t k = 0; k < axial.size(); ++k) {
+        const Eigen::Vector2d uv =
+            projectToSurface(fit.surface, scanned.points[k], fit.parameters[k]);
+        const double e = (surfacePoint(fit.surface, uv.x(), uv.y()) - scanned.points[k]).norm();
+        worst = std::max(worst, e);
+        sum += e * e;
+    }
+    // Within a quarter of the noise on average; the largest deviations lie along the window's
+    // border, where the quadrics see one side only (0.014 mm on this depth-0 window; within
+    // 0.01 mm on the prepared axial area the planner fits).
+    EXPECT_LE(std::sqrt(sum / static_cast<double>(axial.size())), 0.00125);
+    EXPECT_LE(worst, 0.015);
+}
+
+// On a clean quadric the scanned surface is the points themselves; uniform noise of
+// ±0.005 mm is mostly removed and measured.
+TEST(LocalQuadric, ReproducesAQuadricAndRemovesKnownNoise) {
+    std::vector<Vec3> clean, noisy;
+    unsigned seed = 7;
+    const auto uniform = [&] {
+        seed = seed * 1103515245u + 12345u;
+        return static_cast<double>((seed >> 8) & 0xffff) / 65535.0 - 0.5;
+    };
+    for (int i = 0; i < 60; ++i)
+        for (int j = 0; j < 60; ++j) {
+            const double x = 0.05 * i, y = 0.05 * j;
+            const Vec3 p(x, y, 0.2 * x * x - 0.1 * x * y + 0.05 * y * y);
+            clean.push_back(p);
+            noisy.push_back(p + Vec3(0, 0, 0.01 * uniform()));
+        }
+    const SurfaceFit fit = fitSurface(clean);
+    const LocalQuadricSurface exact = localQuadricSurface(clean, fit.plane);
+    for (size_t k = 0; k < clean.size(); ++k)
+        EXPECT_LT((exact.points[k] - clean[k]).norm(), 2e-4) << k;
+    const LocalQuadricSurface denoised = localQuadricSurface(noisy, fitSurface(noisy).plane);
+    double before = 0.0, after = 0.0;
+    for (size_t k = 0; k < clean.size(); ++k) {
+        before += (noisy[k] - clean[k]).squaredNorm();
+        after += (denoised.points[k] - clean[k]).squaredNorm();
+    }
+    EXPECT_LT(after, 0.25 * before);  // RMS error halved at least
+    EXPECT_NEAR(denoised.noiseRmsMm, 0.01 / std::sqrt(12.0), 0.001);
 }
 
 }  // namespace
