@@ -49,12 +49,18 @@ nlohmann::json layerJson(const LayerPath& layer) {
             {"min_clearance_mm", numberOrNull(r.minClearanceMm)},
             {"max_fit_error_mm", r.maxFitErrorMm},
             {"rms_fit_error_mm", r.rmsFitErrorMm},
+            {"max_surface_error_mm", r.maxSurfaceErrorMm},
+            {"rms_surface_error_mm", r.rmsSurfaceErrorMm},
+            {"scan_noise_rms_mm", r.scanNoiseRmsMm},
             {"control_points", {r.controlPointsU, r.controlPointsV}},
             {"stepover_mm", r.stepoverMm},
             {"max_gouge_mm", std::max(0.0, r.maxGougeMm)},
             {"max_overcut_mm", r.maxOvercutMm},
             {"margin_overcut_mm", r.marginOvercutMm},
             {"margin_max_deviation_mm", r.marginMaxDeviationMm},
+            {"rest_passes", r.restPasses},
+            {"unreachable_vertices", r.unreachableVertices},
+            {"max_unreachable_mm", r.maxUnreachableMm},
             {"uncovered_vertices", r.uncoveredVertices}};
 }
 

@@ -10,11 +10,13 @@ add_library(vp_trajectory STATIC
   curve_fitting.cpp
   feature_points.cpp
   layer_planning.cpp
+  local_quadric.cpp
   margin_pass.cpp
   nurbs_curve.cpp
   nurbs_surface.cpp
   path_checks.cpp
   point_table.cpp
+  rest_pass.cpp
   preparation_path.cpp
   rigid_registration.cpp
   robot_frame.cpp
