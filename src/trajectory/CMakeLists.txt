@@ -22,6 +22,7 @@ add_library(vp_trajectory STATIC
   surface_fitting.cpp
   tool_path.cpp
   tool_path_planning.cpp
+  trajectory_csv.cpp
   trajectory_io.cpp
 )
 target_include_directories(vp_trajectory PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -46,7 +46,13 @@ add_library(vp_ui STATIC
   import_panel.cpp
   main_window.cpp
   pointer_readout.cpp
+  main_window_workflow.cpp
   margin_points_model.cpp
+  measure_panel.cpp
+  plan_panel.cpp
+  preparation_plan.cpp
+  robot_panel.cpp
+  robot_session.cpp
   depth_panel.cpp
   render_panel.cpp
   tooth_design.cpp
@@ -54,7 +60,8 @@ add_library(vp_ui STATIC
   viewport_widget.cpp
 )
 set_target_properties(vp_ui PROPERTIES AUTOMOC ON)
-target_link_libraries(vp_ui PUBLIC vp_render vp_design Qt5::Widgets Qt5::Concurrent)
+target_link_libraries(vp_ui PUBLIC vp_render vp_design vp_trajectory vp_robot Qt5::Widgets
+                            Qt5::Concurrent)
 
 add_executable(veneerprep main.cpp)
 target_link_libraries(veneerprep PRIVATE vp_ui)

@@ -116,6 +116,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(&layersProgressTimer_, &QTimer::timeout, this,
             [this] { depth_->setLayersProgress(layersFraction_.load()); });
     connect(depth_, &DepthPanel::cancelLayersRequested, this, [this] { layersCancel_ = true; });
+    createWorkflowSteps(depthDock);
     depthDock->raise();
     connect(viewport_, &ViewportWidget::failed, this, &MainWindow::reportMessage);
     connect(points_, &MarginPointsModel::changed, this, &MainWindow::updateMargin);

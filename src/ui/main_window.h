@@ -25,6 +25,9 @@ class DepthPanel;
 class ImportPanel;
 class PointerReadout;
 class MarginPointsModel;
+class MeasurePanel;
+class PlanPanel;
+class RobotPanel;
 class RenderPanel;
 class ToothDesign;
 class ViewportWidget;
@@ -59,6 +62,9 @@ class MainWindow : public QMainWindow {
     ImportPanel* importPanel() const { return import_; }
     CheckPanel* checkPanel() const { return check_; }
     PointerReadout* pointerReadout() const { return readout_; }
+    PlanPanel* planPanel() const { return plan_; }
+    RobotPanel* robotPanel() const { return robot_; }
+    MeasurePanel* measurePanel() const { return measure_; }
     /// The design on the open scan; null before a scan is open.
     const ToothDesign* design() const { return design_.get(); }
     /// The core's complaint about the current margin points, empty when they give a margin.
@@ -90,11 +96,16 @@ class MainWindow : public QMainWindow {
     void finishPreparingLayers();
     /// Makes `scan` the design's scan (a simplification or its undo); the margin points stay.
     void replaceScan(std::shared_ptr<const TriangleMesh> scan);
+    /// The plan, robot and measure steps (main_window_workflow.cpp), tabbed with `tabWith`.
+    void createWorkflowSteps(class QDockWidget* tabWith);
 
     MarginPointsModel* points_;
     ViewportWidget* viewport_;
     RenderPanel* panel_;
     DepthPanel* depth_;
+    PlanPanel* plan_ = nullptr;
+    RobotPanel* robot_ = nullptr;
+    MeasurePanel* measure_ = nullptr;
     std::unique_ptr<ToothDesign> design_;
     std::vector<Vec3> designedPoints_;  ///< the points the margin was last computed for
     QTimer preparationTimer_;           ///< coalesces preparation updates while dragging

@@ -5,6 +5,7 @@
 
 #include "mesh/errors.h"
 #include "render_error.h"
+#include "robot/errors.h"
 
 namespace vp {
 
@@ -22,9 +23,30 @@ QString userMessage(const std::exception& error) {
     if (dynamic_cast<const RenderError*>(&error))
         return QObject::tr("The viewport cannot draw the scan (OpenGL 3.3 core is needed).\n%1")
             .arg(what);
+    if (dynamic_cast<const robot::SafetyError*>(&error))
+        return QObject::tr("Refused for safety: nothing was sent.\n%1").arg(what);
+    if (dynamic_cast<const robot::LinkError*>(&error))
+        return QObject::tr("The link to the robot failed (cable, port, power).\n%1").arg(what);
+    if (dynamic_cast<const robot::ProtocolError*>(&error))
+        return QObject::tr("The device does not answer as a Dobot Magician.\n%1").arg(what);
+    if (dynamic_cast<const robot::AlarmError*>(&error))
+        return QObject::tr("The robot raised an alarm.\n%1").arg(what);
+    if (dynamic_cast<const robot::RobotError*>(&error))
+        return QObject::tr("The robot: %1").arg(what);
     if (dynamic_cast<const std::bad_alloc*>(&error))
         return QObject::tr("There is not enough memory for this scan.");
     return QObject::tr("Unexpected error: %1").arg(what);
+}
+
+QString userMessage(std::exception_ptr error) {
+    if (!error) return QString();
+    try {
+        std::rethrow_exception(error);
+    } catch (const std::exception& e) {
+        return userMessage(e);
+    } catch (...) {
+        return QObject::tr("Unexpected error.");
+    }
 }
 
 }  // namespace vp

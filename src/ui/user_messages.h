@@ -10,5 +10,7 @@ namespace vp {
 /// A sentence or two saying what went wrong and what to check, from the exception's type and
 /// its message (which already names the file, line or point).
 QString userMessage(const std::exception& error);
+/// The same for an exception caught as a pointer (a background run's); null gives "".
+QString userMessage(std::exception_ptr error);
 
 }  // namespace vp

@@ -147,6 +147,11 @@ void ViewportWidget::setPreparation(std::shared_ptr<const TriangleMesh> preparat
     update();
 }
 
+void ViewportWidget::setBurPath(std::vector<std::vector<Vec3>> polylines) {
+    burPath_ = std::move(polylines);
+    updateOverlays();
+}
+
 void ViewportWidget::setPointMessage(int index, const QString& message) {
     messagePoint_ = index;
     pointMessage_ = message;
@@ -200,6 +205,7 @@ void ViewportWidget::updateOverlays() {
         renderer_->setMarginLine(p, false);
     else
         renderer_->setMarginLine(marginLine_, true);
+    renderer_->setBurPath(burPath_);
     renderer_->setFeedAxis(feedAxisVisible_ ? std::optional<Arrow>(feedAxisArrow(directions_))
                                             : std::nullopt);
     renderer_->setFrameAxes(frameAxesVisible_ ? frameArrows_ : std::vector<Arrow>{});

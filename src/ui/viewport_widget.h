@@ -60,6 +60,10 @@ class ViewportWidget : public QOpenGLWidget {
     /// The margin line drawn (the core's), empty when the chords are drawn instead.
     const std::vector<Vec3>& marginLine() const { return marginLine_; }
     const std::vector<FaceRegion>& scanRegions() const { return scanRegions_; }
+    /// The bur path (ball-centre polylines, mm) drawn over the scan or preparation; empty
+    /// hides it.
+    void setBurPath(std::vector<std::vector<Vec3>> polylines);
+    const std::vector<std::vector<Vec3>>& burPath() const { return burPath_; }
     /// A message next to margin point `index` (the core's error about it); empty hides it.
     void setPointMessage(int index, const QString& message);
     const QString& pointMessage() const { return pointMessage_; }
@@ -105,6 +109,7 @@ class ViewportWidget : public QOpenGLWidget {
     std::vector<FaceRegion> scanRegions_;
     std::shared_ptr<const TriangleMesh> preparation_;
     std::vector<FaceRegion> preparationRegions_;
+    std::vector<std::vector<Vec3>> burPath_;
     QLabel* messageLabel_ = nullptr;
     QString pointMessage_;
     int messagePoint_ = -1;

@@ -38,3 +38,5 @@ add_dependencies(test_ui_window veneerprep)
 
 vp_add_test(test_ui_window_steps test_window_steps.cpp)
 target_link_libraries(test_ui_window_steps PRIVATE vp_ui vp_ui_test_support Qt5::Test)
+vp_add_test(test_ui_workflow test_workflow.cpp)
+target_link_libraries(test_ui_workflow PRIVATE vp_ui vp_ui_test_support Qt5::Test)

@@ -1,0 +1,326 @@
+#include "measure_panel.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "background_task.h"
+#include "robot_session.h"
+#include "trajectory/feature_points.h"
+#include "user_messages.h"
+
+namespace vp {
+
+namespace {
+
+constexpr double kTouchApproachMm = 3.0;  // the bur comes down onto a feature point from here
+
+QTableWidgetItem* cell(const QString& text) {
+    auto* item = new QTableWidgetItem(text);
+    item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    return item;
+}
+
+QString mm(double v) {
+    return QString::number(v, 'f', 4);
+}
+
+}  // namespace
+
+MeasurePanel::MeasurePanel(std::shared_ptr<RobotSession> session, QWidget* parent)
+    : QWidget(parent), session_(std::move(session)) {
+    auto* column = new QVBoxLayout(this);
+    auto* layerRow = new QHBoxLayout;
+    layerRow->addWidget(new QLabel(tr("Layer"), this));
+    layer_ = new QComboBox(this);
+    layer_->setObjectName("measureLayer");
+    layerRow->addWidget(layer_, 1);
+    auto* find = new QPushButton(tr("Feature points"), this);
+    find->setToolTip(tr("A–F on the finishing line, I–IX on the axial area of the layer"));
+    layerRow->addWidget(find);
+    column->addLayout(layerRow);
+    connect(find, &QPushButton::clicked, this,
+            [this] { findFeaturePoints(layer_->currentIndex()); });
+
+    points_ = new QTableWidget(0, 5, this);
+    points_->setObjectName("featurePoints");
+    points_->setHorizontalHeaderLabels(
+        {tr("point"), tr("x mm"), tr("y mm"), tr("z mm"), tr("recorded")});
+    points_->verticalHeader()->hide();
+    points_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    points_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    points_->setMinimumHeight(140);
+    column->addWidget(points_);
+
+    auto* repRow = new QHBoxLayout;
+    repRow->addWidget(new QLabel(tr("Repetitions n"), this));
+    repetitions_ = new QSpinBox(this);
+    repetitions_->setRange(2, 30);
+    repetitions_->setValue(5);  // study: n = 5
+    repRow->addWidget(repetitions_);
+    repRow->addStretch(1);
+    column->addLayout(repRow);
+    auto* buttons = new QHBoxLayout;
+    auto* move = new QPushButton(tr("Move robot there"), this);
+    auto* record = new QPushButton(tr("Record pose"), this);
+    auto* all = new QPushButton(tr("Measure all"), this);
+    all->setObjectName("measureAll");
+    all->setToolTip(tr("Touch every point n times with the robot and record its pose"));
+    auto* clear = new QPushButton(tr("Clear"), this);
+    buttons->addWidget(move);
+    buttons->addWidget(record);
+    buttons->addWidget(all);
+    buttons->addWidget(clear);
+    column->addLayout(buttons);
+    connect(move, &QPushButton::clicked, this, [this] { moveToPoint(points_->currentRow()); });
+    connect(record, &QPushButton::clicked, this, [this] { recordPose(points_->currentRow()); });
+    connect(all, &QPushButton::clicked, this, &MeasurePanel::measureAll);
+    connect(clear, &QPushButton::clicked, this, &MeasurePanel::clearMeasurements);
+    robotButtons_ = {move, record, all};
+
+    summary_ = new QLabel(this);
+    summary_->setObjectName("accuracySummary");
+    summary_->setWordWrap(true);
+    column->addWidget(summary_);
+    accuracy_ = new QTableWidget(0, 8, this);
+    accuracy_->setObjectName("accuracyTable");
+    accuracy_->setHorizontalHeaderLabels({tr("point"), tr("axis"), tr("mean mm"), tr("s mm"),
+                                          tr("ε mm"), tr("RSD %"), tr("CI low"), tr("CI high")});
+    accuracy_->verticalHeader()->hide();
+    accuracy_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    accuracy_->setMinimumHeight(160);
+    column->addWidget(accuracy_, 1);
+    message_ = new QLabel(this);
+    message_->setObjectName("measureMessage");
+    message_->setWordWrap(true);
+    column->addWidget(message_);
+    setMessage(tr("Plan the layers and calibrate the robot, then find the feature points."));
+}
+
+MeasurePanel::~MeasurePanel() {
+    if (busy_) session_->emergencyStop();
+    for (QFuture<std::exception_ptr>& f : futures_) f.waitForFinished();
+}
+
+void MeasurePanel::setPlan(std::shared_ptr<const PreparationPlan> plan) {
+    plan_ = std::move(plan);
+    layer_->clear();
+    if (plan_)
+        for (const PreparationLayer& layer : plan_->layers)
+            layer_->addItem(tr("%1 mm").arg(layer.depthMm, 0, 'f', 2));
+    features_.clear();
+    clearMeasurements();
+}
+
+void MeasurePanel::setRegistration(const std::optional<Registration>& registration) {
+    registration_ = registration;
+    clearMeasurements();
+}
+
+bool MeasurePanel::findFeaturePoints(int layer) {
+    if (!plan_ || layer < 0 || layer >= int(plan_->layers.size())) {
+        setMessage(tr("Plan the layers first."));
+        return false;
+    }
+    try {
+        const PreparationLayer& l = plan_->layers[size_t(layer)];
+        features_ = layerFeaturePoints(l.mesh, l.regions);
+    } catch (const std::exception& e) {
+        features_.clear();
+        setMessage(tr("The feature points could not be found.\n%1").arg(userMessage(e)));
+        fillPoints();
+        return false;
+    }
+    layer_->setCurrentIndex(layer);
+    clearMeasurements();
+    setMessage(tr("%1 feature points on the %2 mm layer.")
+                   .arg(features_.size())
+                   .arg(plan_->layers[size_t(layer)].depthMm, 0, 'f', 2));
+    return true;
+}
+
+void MeasurePanel::setRepetitions(int n) {
+    repetitions_->setValue(n);
+}
+
+int MeasurePanel::repetitions() const {
+    return repetitions_->value();
+}
+
+std::optional<Vec3> MeasurePanel::robotTarget(int row) {
+    if (row < 0 || row >= int(features_.size())) {
+        setMessage(tr("Select a feature point first."));
+        return std::nullopt;
+    }
+    if (!registration_) {
+        setMessage(tr("Calibrate the robot first (Robot step)."));
+        return std::nullopt;
+    }
+    if (!session_->connected() || busy_) {
+        setMessage(tr("Connect the robot first (Robot step)."));
+        return std::nullopt;
+    }
+    session_->rearm();  // the dentist starts something new after a stop
+    return registration_->modelToRobot.apply(features_[size_t(row)].position);
+}
+
+void MeasurePanel::setBusy(bool busy) {
+    busy_ = busy;
+    for (QWidget* w : robotButtons_) w->setEnabled(!busy);
+}
+
+bool MeasurePanel::moveToPoint(int row) {
+    const std::optional<Vec3> target = robotTarget(row);
+    if (!target) return false;
+    setBusy(true);
+    setMessage(tr("Moving to %1...").arg(QString::fromStdString(features_[size_t(row)].name)));
+    futures_.push_back(runInBackground(
+        this, [session = session_, p = *target] { session->moveTo(p, kTouchApproachMm); },
+        [this](std::exception_ptr e) {
+            setBusy(false);
+            setMessage(e ? tr("The move failed.\n%1").arg(userMessage(e)) : tr("At the point."));
+        }));
+    return true;
+}
+
+bool MeasurePanel::recordPose(int row) {
+    if (!robotTarget(row)) return false;
+    try {
+        const robot::Pose p = session_->pose();
+        const Vec3 model = registration_->modelToRobot.inverse().apply(Vec3(p.x, p.y, p.z));
+        measured_.push_back({features_[size_t(row)].name, model, 0});
+    } catch (const std::exception& e) {
+        setMessage(tr("Reading the pose failed.\n%1").arg(userMessage(e)));
+        return false;
+    }
+    fillPoints();
+    analyse();
+    return true;
+}
+
+bool MeasurePanel::measureAll() {
+    if (features_.empty() || !robotTarget(0)) {
+        if (features_.empty()) setMessage(tr("Find the feature points first."));
+        return false;
+    }
+    std::vector<NamedPoint> targets;
+    for (size_t k = 0; k < features_.size(); ++k)
+        targets.push_back({features_[k].name, *robotTarget(int(k)), 0});
+    auto poses = std::make_shared<std::vector<NamedPoint>>();
+    setBusy(true);
+    setMessage(tr("Measuring %1 points %2 times...").arg(targets.size()).arg(repetitions()));
+    futures_.push_back(runInBackground(
+        this,
+        [session = session_, targets, n = repetitions(), poses] {
+            for (int rep = 0; rep < n; ++rep)
+                for (const NamedPoint& t : targets) {
+                    session->moveTo(t.position, kTouchApproachMm);
+                    const robot::Pose p = session->pose();
+                    poses->push_back({t.name, Vec3(p.x, p.y, p.z), 0});
+                }
+        },
+        [this, poses](std::exception_ptr e) {
+            setBusy(false);
+            // What was recorded before a fault still counts.
+            const RigidTransform toModel = registration_->modelToRobot.inverse();
+            for (const NamedPoint& p : *poses)
+                measured_.push_back({p.name, toModel.apply(p.position), 0});
+            fillPoints();
+            if (e) {
+                setMessage(tr("Measuring stopped after %1 poses.\n%2")
+                               .arg(poses->size())
+                               .arg(userMessage(e)));
+                return;
+            }
+            analyse();
+            emit measured();
+        }));
+    return true;
+}
+
+void MeasurePanel::clearMeasurements() {
+    measured_.clear();
+    report_.reset();
+    fillPoints();
+    fillAccuracy();
+}
+
+bool MeasurePanel::analyse() {
+    try {
+        report_ = analyseAccuracy(features_, measured_);
+    } catch (const std::exception& e) {
+        report_.reset();
+        fillAccuracy();
+        setMessage(tr("No accuracy table yet.\n%1").arg(userMessage(e)));
+        return false;
+    }
+    fillAccuracy();
+    setMessage(tr("Accuracy of %1 points from %2 poses.")
+                   .arg(report_->points.size())
+                   .arg(measured_.size()));
+    return true;
+}
+
+void MeasurePanel::fillPoints() {
+    points_->setRowCount(int(features_.size()));
+    for (int row = 0; row < int(features_.size()); ++row) {
+        const NamedPoint& p = features_[size_t(row)];
+        const auto count = std::count_if(measured_.begin(), measured_.end(),
+                                         [&](const NamedPoint& m) { return m.name == p.name; });
+        points_->setItem(row, 0, cell(QString::fromStdString(p.name)));
+        for (int c = 0; c < 3; ++c) points_->setItem(row, 1 + c, cell(mm(p.position[c])));
+        points_->setItem(row, 4, cell(QString::number(count)));
+    }
+}
+
+void MeasurePanel::fillAccuracy() {
+    accuracy_->setRowCount(0);
+    if (!report_) {
+        summary_->clear();
+        return;
+    }
+    const char* axes[] = {"x", "y", "z"};
+    for (const PointStatistics& p : report_->points)
+        for (int a = 0; a < 3; ++a) {
+            const AxisStatistics& s = p.axes[size_t(a)];
+            const int row = accuracy_->rowCount();
+            accuracy_->insertRow(row);
+            accuracy_->setItem(row, 0, cell(QString::fromStdString(p.point)));
+            accuracy_->setItem(row, 1, cell(axes[a]));
+            accuracy_->setItem(row, 2, cell(mm(s.mean)));
+            accuracy_->setItem(row, 3, cell(mm(s.s)));
+            accuracy_->setItem(row, 4, cell(mm(s.epsilon)));
+            accuracy_->setItem(
+                row, 5,
+                cell(s.rsdPercent ? QString::number(*s.rsdPercent, 'f', 4) : QStringLiteral("—")));
+            accuracy_->setItem(row, 6, cell(mm(s.ciLow)));
+            accuracy_->setItem(row, 7, cell(mm(s.ciHigh)));
+        }
+    QString text = report_->k1 ? tr("k1 = %1 (%2 % one-sided, n = %3)")
+                                     .arg(*report_->k1, 0, 'f', 3)
+                                     .arg(100 * report_->confidence, 0, 'f', 0)
+                                     .arg(report_->points.front().n)
+                               : tr("k1 per point (the points have different n)");
+    for (int a = 0; a < 3; ++a) {
+        const AxisRanges& r = report_->ranges[size_t(a)];
+        text +=
+            tr("<br>%1: ε %2–%3 mm, CI width %4–%5 mm")
+                .arg(axes[a])
+                .arg(mm(r.epsilon.min), mm(r.epsilon.max), mm(r.ciWidth.min), mm(r.ciWidth.max));
+    }
+    summary_->setText(text);
+}
+
+void MeasurePanel::setMessage(const QString& message) {
+    messageText_ = message;
+    message_->setText(message);
+}
+
+}  // namespace vp

@@ -1,0 +1,91 @@
+#pragma once
+// The measure step (SPEC.md §15): the feature points A–F and I–IX of a planned layer (core
+// feature_points.h), the robot's pose recorded at each, n times, and the accuracy table of the
+// core (accuracy.h): per point and axis the mean, s, ε, RSD and the interval x̄ ± k1·s, with
+// k1 and the ranges over all points. Poses are carried into the model frame by the
+// calibration, so the table is in the tooth's axes like the feature points.
+
+#include <QFuture>
+#include <QWidget>
+#include <exception>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "preparation_plan.h"
+#include "trajectory/accuracy.h"
+#include "trajectory/point_table.h"
+#include "trajectory/rigid_registration.h"
+
+class QComboBox;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+
+namespace vp {
+
+class RobotSession;
+
+class MeasurePanel : public QWidget {
+    Q_OBJECT
+
+  public:
+    explicit MeasurePanel(std::shared_ptr<RobotSession> session, QWidget* parent = nullptr);
+    ~MeasurePanel() override;
+
+    void setPlan(std::shared_ptr<const PreparationPlan> plan);
+    void setRegistration(const std::optional<Registration>& registration);
+
+    /// The feature points of plan layer `layer` (0-based). False and a message on failure.
+    bool findFeaturePoints(int layer);
+    const std::vector<NamedPoint>& featurePoints() const { return features_; }
+    void setRepetitions(int n);
+    int repetitions() const;
+
+    /// Moves the robot onto feature point `row` (from 3 mm above) in the background.
+    bool moveToPoint(int row);
+    /// Records the robot's pose now as a measurement of feature point `row`.
+    bool recordPose(int row);
+    /// For every point, n times: move onto it from above and record the pose; the table
+    /// follows. In the background; measured() follows.
+    bool measureAll();
+    void clearMeasurements();
+    /// The measurements so far, model frame.
+    const std::vector<NamedPoint>& measurements() const { return measured_; }
+    /// analyseAccuracy on the measurements; the table shows it.
+    bool analyse();
+    const std::optional<AccuracyReport>& report() const { return report_; }
+    bool busy() const { return busy_; }
+    const QString& message() const { return messageText_; }
+
+  signals:
+    void measured();
+
+  private:
+    void setMessage(const QString& message);
+    void fillPoints();
+    void fillAccuracy();
+    void setBusy(bool busy);
+    std::optional<Vec3> robotTarget(int row);
+
+    std::shared_ptr<RobotSession> session_;
+    std::shared_ptr<const PreparationPlan> plan_;
+    std::optional<Registration> registration_;
+    std::vector<NamedPoint> features_;
+    std::vector<NamedPoint> measured_;
+    std::optional<AccuracyReport> report_;
+    bool busy_ = false;
+    QString messageText_;
+    std::vector<QFuture<std::exception_ptr>> futures_;
+
+    QComboBox* layer_;
+    QSpinBox* repetitions_;
+    QTableWidget* points_;
+    QTableWidget* accuracy_;
+    QLabel* summary_;
+    QLabel* message_;
+    std::vector<QWidget*> robotButtons_;
+};
+
+}  // namespace vp

@@ -1,0 +1,357 @@
+#include "plan_panel.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <cmath>
+
+#include "background_task.h"
+#include "mesh/mesh_io.h"
+#include "trajectory/trajectory_csv.h"
+#include "trajectory/trajectory_io.h"
+#include "user_messages.h"
+
+namespace vp {
+
+namespace {
+
+enum Column { Depth, Passes, Points, Length, Time, Gouge, Overcut, Clearance, Fit, Checks, Count };
+
+QDoubleSpinBox* spinBox(QWidget* parent, double min, double max, double value, int decimals,
+                        double step, const QString& suffix) {
+    auto* box = new QDoubleSpinBox(parent);
+    box->setRange(min, max);
+    box->setDecimals(decimals);
+    box->setSingleStep(step);
+    box->setValue(value);
+    box->setSuffix(suffix);
+    return box;
+}
+
+QTableWidgetItem* cell(const QString& text) {
+    auto* item = new QTableWidgetItem(text);
+    item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
+    item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    return item;
+}
+
+QTableWidgetItem* checkCell(const PathCheck& check) {
+    const QString text =
+        check.measured() ? QString::number(check.valueMm, 'f', 4) : QObject::tr("— (no neighbour)");
+    QTableWidgetItem* item = cell(text);
+    item->setToolTip(QObject::tr("%1: %2, limit %3 %4 mm")
+                         .arg(QString::fromStdString(check.name))
+                         .arg(check.passed() ? QObject::tr("pass") : QObject::tr("FAIL"))
+                         .arg(check.atMost ? "≤" : "≥")
+                         .arg(check.limitMm, 0, 'f', 4));
+    if (check.measured())
+        item->setBackground(check.passed() ? QColor(200, 235, 200) : QColor(245, 190, 180));
+    return item;
+}
+
+}  // namespace
+
+PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
+    auto* column = new QVBoxLayout(this);
+    auto* form = new QFormLayout;
+    const PlanSettings defaults;
+    diameter_ = spinBox(this, 0.5, 3.0, defaults.plan.bur.diameterMm, 2, 0.1, tr(" mm"));
+    diameter_->setObjectName("burDiameter");
+    diameter_->setToolTip(tr("Diameter of the round (ball-ended) bur; study: 1.2 mm"));
+    scallop_ = spinBox(this, 0.001, 0.2, defaults.plan.scallopMm, 3, 0.001, tr(" mm"));
+    scallop_->setObjectName("scallopHeight");
+    scallop_->setToolTip(tr("Largest ridge left between two axial passes; study: 0.01 mm"));
+    speed_ = spinBox(this, 1.0, 25.0, defaults.plan.speedMmS, 1, 1.0, tr(" mm/s"));
+    speed_->setObjectName("burSpeed");
+    speed_->setToolTip(tr("Feed speed of the bur; study: 12 mm/s, the robot caps at 25 mm/s"));
+    marginType_ = new QComboBox(this);
+    marginType_->addItem(tr("Shoulder"), int(MarginProfile::Shoulder));
+    marginType_->addItem(tr("Chamfer"), int(MarginProfile::Chamfer));
+    marginType_->setToolTip(
+        tr("Shape of the finishing line: a flat shoulder or a chamfer that "
+           "follows the bur"));
+    form->addRow(tr("Bur diameter"), diameter_);
+    form->addRow(tr("Scallop height"), scallop_);
+    form->addRow(tr("Speed"), speed_);
+    form->addRow(tr("Margin type"), marginType_);
+    column->addLayout(form);
+
+    auto* neighbourRow = new QHBoxLayout;
+    auto* neighbour = new QPushButton(tr("Neighbour tooth..."), this);
+    neighbour->setToolTip(tr("Scan of the neighbouring tooth, for the clearance check"));
+    neighbourLabel_ = new QLabel(tr("no neighbour"), this);
+    neighbourRow->addWidget(neighbour);
+    neighbourRow->addWidget(neighbourLabel_, 1);
+    column->addLayout(neighbourRow);
+    connect(neighbour, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Neighbouring tooth"), QString(),
+                                                          tr("Scans (*.stl *.ply *.obj)"));
+        if (!path.isEmpty()) loadNeighbour(path);
+    });
+
+    planButton_ = new QPushButton(tr("Plan"), this);
+    planButton_->setObjectName("plan");
+    planButton_->setToolTip(tr("Plan and check the bur path of every layer in the background"));
+    connect(planButton_, &QPushButton::clicked, this, &PlanPanel::planRequested);
+    column->addWidget(planButton_);
+    busy_ = new QProgressBar(this);
+    busy_->setRange(0, 0);  // the planner reports no fraction done: a busy bar
+    busy_->setTextVisible(false);
+    busy_->setMaximumHeight(8);
+    busy_->hide();
+    column->addWidget(busy_);
+
+    auto* layerRow = new QHBoxLayout;
+    layerRow->addWidget(new QLabel(tr("Layer shown"), this));
+    layer_ = new QComboBox(this);
+    layer_->setObjectName("planLayer");
+    layerRow->addWidget(layer_, 1);
+    showPath_ = new QCheckBox(tr("Bur path"), this);
+    showPath_->setChecked(true);
+    layerRow->addWidget(showPath_);
+    column->addLayout(layerRow);
+    connect(layer_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            [this] { emitBurPath(); });
+    connect(showPath_, &QCheckBox::toggled, this, [this] { emitBurPath(); });
+
+    table_ = new QTableWidget(0, Count, this);
+    table_->setObjectName("planLayers");
+    table_->setHorizontalHeaderLabels({tr("Depth\nmm"), tr("Passes"), tr("Points"),
+                                       tr("Length\nmm"), tr("Time\ns"), tr("Gouge\nmm"),
+                                       tr("Overcut\nmm"), tr("Clearance\nmm"), tr("Fit error\nmm"),
+                                       tr("Checks")});
+    table_->verticalHeader()->hide();
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setMinimumHeight(120);
+    connect(table_, &QTableWidget::currentCellChanged, this, [this](int row) {
+        if (row >= 0) showLayer(row);
+    });
+    column->addWidget(table_);
+
+    message_ = new QLabel(this);
+    message_->setObjectName("planMessage");
+    message_->setWordWrap(true);
+    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    column->addWidget(message_);
+
+    auto* exports = new QHBoxLayout;
+    exportJson_ = new QPushButton(tr("Export TRAJ.json..."), this);
+    exportCsv_ = new QPushButton(tr("Export CSV..."), this);
+    exportJson_->setEnabled(false);
+    exportCsv_->setEnabled(false);
+    exports->addWidget(exportJson_);
+    exports->addWidget(exportCsv_);
+    column->addLayout(exports);
+    connect(exportJson_, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export the trajectory"),
+                                                          "trajectory.json", tr("JSON (*.json)"));
+        if (!path.isEmpty()) exportJson(path);
+    });
+    connect(exportCsv_, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Export the trajectory"),
+                                                          "trajectory.csv", tr("CSV (*.csv)"));
+        if (!path.isEmpty()) exportCsv(path);
+    });
+    column->addStretch(1);
+    setMessage(tr("Plan the bur path of the layers once the margin is drawn."));
+}
+
+// The run holds only its own copies; it must end before the panel goes.
+PlanPanel::~PlanPanel() {
+    future_.waitForFinished();
+}
+
+PlanSettings PlanPanel::settings() const {
+    PlanSettings s;
+    s.plan.bur.diameterMm = diameter_->value();
+    s.plan.scallopMm = scallop_->value();
+    s.plan.speedMmS = speed_->value();
+    s.marginProfile = static_cast<MarginProfile>(marginType_->currentData().toInt());
+    return s;
+}
+
+void PlanPanel::setSettings(const PlanSettings& s) {
+    diameter_->setValue(s.plan.bur.diameterMm);
+    scallop_->setValue(s.plan.scallopMm);
+    speed_->setValue(s.plan.speedMmS);
+    marginType_->setCurrentIndex(marginType_->findData(int(s.marginProfile)));
+}
+
+bool PlanPanel::planning() const {
+    return running_ != nullptr;
+}
+
+bool PlanPanel::plan(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
+                     std::vector<double> depthsMm, std::vector<Vec3> marginPoints, bool flipped) {
+    if (planning()) return false;
+    const PlanSettings s = settings();
+    if (!(s.plan.scallopMm < s.plan.bur.radius())) {
+        setMessage(tr("The scallop height must stay below the bur radius (%1 mm).")
+                       .arg(s.plan.bur.radius(), 0, 'f', 2));
+        return false;
+    }
+    running_ = std::make_shared<PreparationPlan>();
+    runningPoints_ = std::move(marginPoints);
+    runningFlipped_ = flipped;
+    planButton_->setEnabled(false);
+    busy_->show();
+    setMessage(tr("Planning %1 layers...").arg(depthsMm.size()));
+    // Copies: the dentist may go on editing while the path is planned.
+    future_ = runInBackground(
+        this,
+        [result = running_, tooth, prepared = std::move(prepared), depths = std::move(depthsMm), s,
+         neighbour = neighbour_]() mutable {
+            *result = planPreparation(tooth, std::move(prepared), depths, s, neighbour);
+        },
+        [this](std::exception_ptr error) { finish(error); });
+    return true;
+}
+
+void PlanPanel::finish(std::exception_ptr error) {
+    std::shared_ptr<PreparationPlan> result = std::move(running_);
+    running_.reset();
+    planButton_->setEnabled(true);
+    busy_->hide();
+    if (error) {
+        plan_.reset();
+        fillTable();
+        setMessage(tr("Planning failed.\n%1").arg(userMessage(error)));
+    } else {
+        plan_ = std::move(result);
+        planPoints_ = std::move(runningPoints_);
+        planFlipped_ = runningFlipped_;
+        fillTable();
+        int failed = 0;
+        for (const LayerPath& layer : plan_->path.layers)
+            for (const PathCheck& check : layerChecks(layer, plan_->settings.plan))
+                failed += !check.passed();
+        setMessage(
+            failed ? tr("%1 layers planned; %2 checks FAILED (red).")
+                         .arg(plan_->path.layers.size())
+                         .arg(failed)
+                   : tr("%1 layers planned; every check passed.").arg(plan_->path.layers.size()));
+    }
+    emit planned();
+    emitBurPath();
+}
+
+bool PlanPanel::isPlanFor(const std::vector<Vec3>& marginPoints, bool flipped) const {
+    return plan_ && marginPoints == planPoints_ && flipped == planFlipped_;
+}
+
+void PlanPanel::forget(const QString& why) {
+    if (!plan_) return;
+    plan_.reset();
+    fillTable();
+    setMessage(why);
+    emit planned();
+    emitBurPath();
+}
+
+void PlanPanel::fillTable() {
+    const QSignalBlocker blockTable(table_);
+    const QSignalBlocker blockLayer(layer_);
+    table_->setRowCount(0);
+    layer_->clear();
+    exportJson_->setEnabled(plan_ != nullptr);
+    exportCsv_->setEnabled(plan_ != nullptr);
+    if (!plan_) return;
+    const std::vector<LayerPath>& layers = plan_->path.layers;
+    table_->setRowCount(int(layers.size()));
+    for (int row = 0; row < int(layers.size()); ++row) {
+        const LayerPath& layer = layers[row];
+        const std::vector<PathCheck> checks = layerChecks(layer, plan_->settings.plan);
+        bool passed = true;
+        for (const PathCheck& c : checks) passed &= c.passed();
+        table_->setItem(row, Depth, cell(QString::number(layer.depthMm, 'f', 2)));
+        table_->setItem(row, Passes, cell(QString::number(layer.passes.size())));
+        table_->setItem(row, Points, cell(QString::number(pointCount(layer))));
+        table_->setItem(row, Length, cell(QString::number(pathLength(layer), 'f', 1)));
+        table_->setItem(row, Time, cell(QString::number(estimatedSeconds(layer), 'f', 1)));
+        table_->setItem(row, Gouge, checkCell(checks[0]));
+        table_->setItem(row, Overcut, checkCell(checks[1]));
+        table_->setItem(row, Clearance, checkCell(checks[2]));
+        table_->setItem(row, Fit, checkCell(checks[3]));
+        QTableWidgetItem* status = cell(passed ? tr("pass") : tr("FAIL"));
+        status->setBackground(passed ? QColor(200, 235, 200) : QColor(245, 190, 180));
+        table_->setItem(row, Checks, status);
+        layer_->addItem(tr("%1 mm").arg(layer.depthMm, 0, 'f', 2));
+    }
+    layer_->setCurrentIndex(0);
+}
+
+void PlanPanel::showLayer(int layer) {
+    if (layer < 0 || layer >= layer_->count()) return;
+    layer_->setCurrentIndex(layer);
+    emitBurPath();
+}
+
+int PlanPanel::shownLayer() const {
+    return layer_->currentIndex();
+}
+
+void PlanPanel::emitBurPath() {
+    const int k = layer_->currentIndex();
+    if (!plan_ || !showPath_->isChecked() || k < 0 || k >= int(plan_->path.layers.size())) {
+        emit burPathChanged({});
+        return;
+    }
+    emit burPathChanged(passPolylines(plan_->path.layers[k]));
+    emit layerShown(plan_->path.layers[k].depthMm);
+}
+
+bool PlanPanel::loadNeighbour(const QString& path) {
+    try {
+        auto mesh = std::make_shared<TriangleMesh>(readMesh(path.toStdString()));
+        validateMesh(*mesh);
+        neighbour_ = std::move(mesh);
+    } catch (const std::exception& e) {
+        setMessage(tr("The neighbouring tooth could not be loaded.\n%1").arg(userMessage(e)));
+        return false;
+    }
+    neighbourLabel_->setText(QFileInfo(path).fileName());
+    setMessage(tr("Plan again to check the clearance to %1.").arg(QFileInfo(path).fileName()));
+    return true;
+}
+
+bool PlanPanel::exportJson(const QString& path) {
+    if (!plan_) return false;
+    try {
+        writeTrajectory(path.toStdString(), plan_->path, pathEnvelope(plan_->path));
+    } catch (const std::exception& e) {
+        setMessage(tr("Exporting the trajectory failed.\n%1").arg(userMessage(e)));
+        return false;
+    }
+    setMessage(tr("Wrote %1 (model frame).").arg(path));
+    return true;
+}
+
+bool PlanPanel::exportCsv(const QString& path) {
+    if (!plan_) return false;
+    try {
+        writeTrajectoryCsv(path.toStdString(), plan_->path);
+    } catch (const std::exception& e) {
+        setMessage(tr("Exporting the trajectory failed.\n%1").arg(userMessage(e)));
+        return false;
+    }
+    setMessage(tr("Wrote %1 (model frame).").arg(path));
+    return true;
+}
+
+void PlanPanel::setMessage(const QString& message) {
+    messageText_ = message;
+    message_->setText(message);
+}
+
+}  // namespace vp

@@ -1,0 +1,107 @@
+#pragma once
+// The plan step (SPEC.md §12–13): bur diameter, scallop height, speed and margin type; "Plan"
+// runs the core's planning of every layer on a background thread (preparation_plan.h); per
+// layer the passes, points, path length, estimated time and the checks (gouge, overcut,
+// neighbour clearance, surface fit) with pass or fail; the bur path of the chosen layer drawn
+// over the preparation; export of the trajectory as TRAJ.json (as `veneerprep-cli plan`
+// writes it) and as CSV. Errors of the core show in the panel.
+
+#include <QFuture>
+#include <QWidget>
+#include <exception>
+#include <memory>
+#include <vector>
+
+#include "preparation_plan.h"
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+
+namespace vp {
+
+class PlanPanel : public QWidget {
+    Q_OBJECT
+
+  public:
+    explicit PlanPanel(QWidget* parent = nullptr);
+    ~PlanPanel() override;
+
+    PlanSettings settings() const;
+    void setSettings(const PlanSettings& settings);
+
+    /// Starts planning `depthsMm` on the cut tooth in the background (the depth step's
+    /// `prepared` layers reused when they fit); planned() follows. `marginPoints` and
+    /// `flipped` identify the design the plan is for. False (and a message) while a run goes on.
+    bool plan(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
+              std::vector<double> depthsMm, std::vector<Vec3> marginPoints, bool flipped);
+    /// A message instead of a plan (no margin yet ...).
+    void setMessage(const QString& message);
+    bool planning() const;
+
+    /// The last plan, null before one succeeded or after forget().
+    std::shared_ptr<const PreparationPlan> currentPlan() const { return plan_; }
+    /// Whether the plan was made for this design.
+    bool isPlanFor(const std::vector<Vec3>& marginPoints, bool flipped) const;
+    /// Drops the plan (the design changed); planned() follows.
+    void forget(const QString& why);
+
+    /// Loads the neighbouring tooth for the clearance check. \return false and a message on
+    /// a bad file.
+    bool loadNeighbour(const QString& path);
+    /// Which layer's path is drawn (index into the plan's layers).
+    void showLayer(int layer);
+    int shownLayer() const;
+
+    bool exportJson(const QString& path);
+    bool exportCsv(const QString& path);
+
+    QPushButton* planButton() const { return planButton_; }
+    QTableWidget* layerTable() const { return table_; }
+    const QString& message() const { return messageText_; }
+
+  signals:
+    void planRequested();
+    /// A run ended, or the plan was dropped: currentPlan() is the new state.
+    void planned();
+    /// The polylines to draw (empty: none).
+    void burPathChanged(const std::vector<std::vector<Vec3>>& polylines);
+    /// The layer whose path is drawn now, by its depth (for the preparation shown under it).
+    void layerShown(double depthMm);
+
+  private:
+    void finish(std::exception_ptr error);
+    void fillTable();
+    void emitBurPath();
+
+    QDoubleSpinBox* diameter_;
+    QDoubleSpinBox* scallop_;
+    QDoubleSpinBox* speed_;
+    QComboBox* marginType_;
+    QLabel* neighbourLabel_;
+    QPushButton* planButton_;
+    QProgressBar* busy_;
+    QComboBox* layer_;
+    QCheckBox* showPath_;
+    QTableWidget* table_;
+    QLabel* message_;
+    QPushButton* exportJson_;
+    QPushButton* exportCsv_;
+    QString messageText_;
+
+    std::shared_ptr<const TriangleMesh> neighbour_;
+    std::shared_ptr<const PreparationPlan> plan_;
+    std::vector<Vec3> planPoints_;
+    bool planFlipped_ = false;
+    // The run in progress: what it is for and what it gives.
+    std::shared_ptr<PreparationPlan> running_;
+    std::vector<Vec3> runningPoints_;
+    bool runningFlipped_ = false;
+    QFuture<std::exception_ptr> future_;
+};
+
+}  // namespace vp

@@ -1,0 +1,91 @@
+#include "preparation_plan.h"
+
+#include <cmath>
+#include <limits>
+
+#include "robot/kinematics.h"
+#include "trajectory/tool_path_planning.h"
+
+namespace vp {
+
+namespace {
+
+std::vector<LabelledLayer> labelled(const std::vector<PreparationLayer>& layers) {
+    std::vector<LabelledLayer> out;
+    for (const PreparationLayer& layer : layers)
+        out.push_back({layer.depthMm, &layer.mesh, &layer.regions});
+    return out;
+}
+
+bool sameDepths(const std::vector<PreparationLayer>& layers, const std::vector<double>& depths) {
+    if (layers.size() != depths.size()) return false;
+    for (size_t k = 0; k < depths.size(); ++k)
+        if (std::abs(layers[k].depthMm - depths[k]) > 1e-9) return false;
+    return true;
+}
+
+}  // namespace
+
+PreparationOptions preparationOptions(const PlanSettings& settings) {
+    PreparationOptions options;
+    options.burRadiusMm = settings.plan.bur.radius();
+    options.marginProfile = settings.marginProfile;
+    return options;
+}
+
+PreparationPlan planPreparation(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
+                                const std::vector<double>& depthsMm, const PlanSettings& settings,
+                                std::shared_ptr<const TriangleMesh> neighbour) {
+    const PreparationOptions options = preparationOptions(settings);
+    const PreparationOptions depthStep;
+    const bool reuse = options.burRadiusMm == depthStep.burRadiusMm &&
+                       options.marginProfile == depthStep.marginProfile &&
+                       sameDepths(prepared, depthsMm);
+    PreparationPlan plan;
+    plan.layers = reuse ? std::move(prepared) : prepareLayers(tooth, depthsMm, options);
+    plan.settings = settings;
+    plan.neighbour = std::move(neighbour);
+    plan.path = planToolPath(labelled(plan.layers), settings.plan, plan.neighbour.get());
+    return plan;
+}
+
+std::string magicianReach(const Vec3& p) {
+    const robot::Reach reach = robot::checkReach({p.x(), p.y(), p.z(), 0.0});
+    return reach.ok() ? std::string() : reach.reason();
+}
+
+ToolPath planInRobotFrame(const PreparationPlan& plan, const RigidTransform& modelToRobot) {
+    return planToolPath(labelled(plan.layers), plan.settings.plan, plan.neighbour.get(),
+                        modelToRobot, magicianReach);
+}
+
+bool PathCheck::measured() const {
+    return std::isfinite(valueMm);
+}
+
+bool PathCheck::passed() const {
+    if (!measured()) return true;
+    return atMost ? valueMm <= limitMm : valueMm >= limitMm;
+}
+
+std::vector<PathCheck> layerChecks(const LayerPath& layer, const PlanOptions& options) {
+    const LayerPathReport& r = layer.report;
+    return {{"gouge", std::max(0.0, r.maxGougeMm), options.gougeToleranceMm, true},
+            {"overcut", r.maxOvercutMm, options.bur.diameterMm / 3.0, true},
+            {"neighbour clearance", r.minClearanceMm, 0.0, false},
+            {"surface fit", r.maxFitErrorMm, options.maxFitErrorMm, true}};
+}
+
+std::vector<std::vector<Vec3>> passPolylines(const LayerPath& layer) {
+    std::vector<std::vector<Vec3>> out;
+    // Consecutive passes are joined so the moves between them are drawn too.
+    for (const PathPass& pass : layer.passes) {
+        std::vector<Vec3> line;
+        if (!out.empty() && !out.back().empty()) line.push_back(out.back().back());
+        line.insert(line.end(), pass.points.begin(), pass.points.end());
+        out.push_back(std::move(line));
+    }
+    return out;
+}
+
+}  // namespace vp

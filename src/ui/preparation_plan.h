@@ -1,0 +1,75 @@
+#pragma once
+// The plan step of the window (SPEC.md §12–14), on top of the same core calls as
+// `veneerprep-cli plan`: the prepared layers (prepared again when the bur or the margin type
+// differ from those the depth step used), planToolPath in the model frame for the drawing,
+// and, once the robot is calibrated, planToolPath again with the calibration and the
+// Magician's workspace check, which gives the robot-frame path the robot is sent.
+// Qt-free: the window runs these on a background thread.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "design/depth_profile.h"
+#include "design/preparation.h"
+#include "design/segmentation.h"
+#include "trajectory/layer_planning.h"
+#include "trajectory/rigid_registration.h"
+#include "trajectory/tool_path.h"
+
+namespace vp {
+
+struct PlanSettings {
+    PlanOptions plan;  ///< bur, scallop, speed (study: 1.2 mm, 0.01 mm, 12 mm/s)
+    MarginProfile marginProfile = MarginProfile::Shoulder;
+};
+
+/// A finished plan: the layers it was planned on, what it was planned with, its path.
+struct PreparationPlan {
+    std::vector<PreparationLayer> layers;  ///< in order of depth
+    PlanSettings settings;
+    std::shared_ptr<const TriangleMesh> neighbour;  ///< for the clearance check, or null
+    ToolPath path;                                  ///< model frame
+};
+
+/// The preparation options the CLI's plan derives from its settings (bur radius, margin type).
+PreparationOptions preparationOptions(const PlanSettings& settings);
+
+/// Plans every layer of `depthsMm`. `prepared` (the depth step's layers, made with the default
+/// PreparationOptions) is used as it is when the settings ask for those options and the
+/// depths match; otherwise the layers are prepared again with preparationOptions(settings).
+/// \throw what prepareLayers and planToolPath throw (InvalidInputError naming the failed
+/// check, pass and point; TopologyError; SolverError).
+PreparationPlan planPreparation(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
+                                const std::vector<double>& depthsMm, const PlanSettings& settings,
+                                std::shared_ptr<const TriangleMesh> neighbour = nullptr);
+
+/// Empty when the Dobot Magician (default arm, robot/kinematics.h) reaches the point (robot
+/// frame, mm), else why not: the check `plan --calibration` uses.
+std::string magicianReach(const Vec3& robotPointMm);
+
+/// The plan's path in the robot frame: planToolPath on the same layers and settings with the
+/// calibration and magicianReach. \throw InvalidInputError when the calibration tilts the
+/// feed axis too far or naming the layer, pass and point the robot cannot reach.
+ToolPath planInRobotFrame(const PreparationPlan& plan, const RigidTransform& modelToRobot);
+
+/// One check of a planned layer: the value the core measured against its limit.
+struct PathCheck {
+    std::string name;    ///< "gouge", "overcut", "neighbour clearance", "surface fit"
+    double valueMm = 0;  ///< NaN when not measured (no neighbour)
+    double limitMm = 0;
+    bool atMost = true;  ///< pass when value ≤ limit (else when value ≥ limit)
+    bool measured() const;
+    bool passed() const;  ///< true when not measured
+};
+
+/// The checks of layer_planning.h's planLayer contract on one layer's report: gouge below the
+/// floor ≤ gougeToleranceMm, overcut of ball and shank ≤ 1/3 of the bur diameter, clearance
+/// to the neighbouring tooth ≥ 0, surface fit error ≤ maxFitErrorMm.
+std::vector<PathCheck> layerChecks(const LayerPath& layer, const PlanOptions& options);
+
+/// The layer's passes as polylines, for the viewport.
+std::vector<std::vector<Vec3>> passPolylines(const LayerPath& layer);
+
+}  // namespace vp

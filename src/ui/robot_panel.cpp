@@ -1,0 +1,687 @@
+#include "robot_panel.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <chrono>
+
+#include "background_task.h"
+#include "robot/errors.h"
+#include "trajectory/calibration.h"
+#include "user_messages.h"
+
+namespace vp {
+
+namespace {
+
+const char* const kSimulated = QT_TRANSLATE_NOOP("RobotPanel", "Simulated robot");
+constexpr double kTouchApproachMm = 5.0;  // the bur comes down onto a touched point from here
+constexpr int kResidualColumn = 6;
+
+QTableWidgetItem* numberCell(double value) {
+    return new QTableWidgetItem(QString::number(value, 'f', 4));
+}
+
+QString poseText(const robot::Pose& p) {
+    return QObject::tr("(%1, %2, %3) mm")
+        .arg(p.x, 0, 'f', 3)
+        .arg(p.y, 0, 'f', 3)
+        .arg(p.z, 0, 'f', 3);
+}
+
+}  // namespace
+
+RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
+    auto* column = new QVBoxLayout(this);
+    stop_ = new QPushButton(tr("EMERGENCY STOP"), this);
+    stop_->setObjectName("emergencyStop");
+    stop_->setMinimumHeight(40);
+    stop_->setStyleSheet(
+        "QPushButton { background: rgb(200, 25, 20); color: white; font-weight: bold; }");
+    stop_->setToolTip(tr("Stops the robot at once: force-stop, queue cleared, spindle off"));
+    connect(stop_, &QPushButton::clicked, this, &RobotPanel::emergencyStop);
+    column->addWidget(stop_);
+    stopAction_ = new QAction(tr("EMERGENCY STOP"), this);
+    stopAction_->setObjectName("emergencyStopAction");
+    stopAction_->setShortcut(QKeySequence(Qt::Key_Escape));
+    stopAction_->setShortcutContext(Qt::ApplicationShortcut);
+    connect(stopAction_, &QAction::triggered, this, &RobotPanel::emergencyStop);
+
+    // Connection.
+    auto* link = new QGroupBox(tr("Robot"), this);
+    auto* linkColumn = new QVBoxLayout(link);
+    auto* portRow = new QHBoxLayout;
+    port_ = new QComboBox(link);
+    port_->setObjectName("robotPort");
+    auto* refresh = new QPushButton(tr("Refresh"), link);
+    portRow->addWidget(port_, 1);
+    portRow->addWidget(refresh);
+    linkColumn->addLayout(portRow);
+    auto* simRow = new QHBoxLayout;
+    simRow->addWidget(new QLabel(tr("Simulation speed"), link));
+    simSpeed_ = new QDoubleSpinBox(link);
+    simSpeed_->setRange(1, 500);
+    simSpeed_->setDecimals(0);
+    simSpeed_->setValue(10);
+    simSpeed_->setPrefix(tr("× "));
+    simSpeed_->setToolTip(tr("How much faster than real time the simulated robot runs"));
+    simRow->addWidget(simSpeed_);
+    linkColumn->addLayout(simRow);
+    auto* connectRow = new QHBoxLayout;
+    connect_ = new QPushButton(tr("Connect"), link);
+    connect_->setObjectName("robotConnect");
+    home_ = new QPushButton(tr("Home"), link);
+    home_->setObjectName("robotHome");
+    auto* readPose = new QPushButton(tr("Read pose"), link);
+    connectRow->addWidget(connect_);
+    connectRow->addWidget(home_);
+    connectRow->addWidget(readPose);
+    linkColumn->addLayout(connectRow);
+    device_ = new QLabel(tr("not connected"), link);
+    device_->setWordWrap(true);
+    linkColumn->addWidget(device_);
+    column->addWidget(link);
+    connect(refresh, &QPushButton::clicked, this, &RobotPanel::refreshPorts);
+    connect(connect_, &QPushButton::clicked, this, &RobotPanel::connectRobot);
+    connect(home_, &QPushButton::clicked, this, &RobotPanel::homeRobot);
+    connect(readPose, &QPushButton::clicked, this, &RobotPanel::showPose);
+
+    // Calibration.
+    auto* cal = new QGroupBox(tr("Calibration (touch ≥ 3 points of the tooth)"), this);
+    auto* calColumn = new QVBoxLayout(cal);
+    pairs_ = new QTableWidget(0, 7, cal);
+    pairs_->setObjectName("calibrationPairs");
+    pairs_->setHorizontalHeaderLabels({tr("model x"), tr("model y"), tr("model z"), tr("robot x"),
+                                       tr("robot y"), tr("robot z"), tr("residual")});
+    pairs_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    pairs_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    pairs_->setMinimumHeight(110);
+    calColumn->addWidget(pairs_);
+    auto* pairRow1 = new QHBoxLayout;
+    auto* add = new QPushButton(tr("Add point"), cal);
+    auto* remove = new QPushButton(tr("Remove"), cal);
+    auto* fromSelection = new QPushButton(tr("Model point from selection"), cal);
+    fromSelection->setToolTip(tr("The selected margin point as the model point of the row"));
+    pairRow1->addWidget(add);
+    pairRow1->addWidget(remove);
+    pairRow1->addWidget(fromSelection);
+    calColumn->addLayout(pairRow1);
+    auto* pairRow2 = new QHBoxLayout;
+    auto* moveTo = new QPushButton(tr("Move robot there"), cal);
+    moveTo->setToolTip(tr("Moves the bur to the row's robot point, from 5 mm above"));
+    auto* record = new QPushButton(tr("Record pose"), cal);
+    record->setToolTip(tr("The robot's pose (bur touching the model point) as the robot point"));
+    auto* load = new QPushButton(tr("Load CAL.json..."), cal);
+    pairRow2->addWidget(moveTo);
+    pairRow2->addWidget(record);
+    pairRow2->addWidget(load);
+    calColumn->addLayout(pairRow2);
+    auto* calibrate = new QPushButton(tr("Calibrate"), cal);
+    calibrate->setObjectName("calibrate");
+    calColumn->addWidget(calibrate);
+    calibration_ = new QLabel(tr("not calibrated"), cal);
+    calibration_->setObjectName("calibrationResult");
+    calibration_->setWordWrap(true);
+    calColumn->addWidget(calibration_);
+    column->addWidget(cal);
+    connect(add, &QPushButton::clicked, this, [this] {
+        const int row = pairs_->rowCount();
+        pairs_->insertRow(row);
+        for (int c = 0; c < 6; ++c) pairs_->setItem(row, c, numberCell(0.0));
+        pairs_->selectRow(row);
+    });
+    connect(remove, &QPushButton::clicked, this, [this] {
+        if (pairs_->currentRow() >= 0) pairs_->removeRow(pairs_->currentRow());
+    });
+    connect(fromSelection, &QPushButton::clicked, this, [this] {
+        const int row = pairs_->currentRow();
+        const std::optional<Vec3> p = modelPoint_ ? modelPoint_() : std::nullopt;
+        if (row < 0 || !p) {
+            setMessage(tr("Select a row and a margin point on the tooth first."));
+            return;
+        }
+        for (int c = 0; c < 3; ++c) pairs_->setItem(row, c, numberCell((*p)[c]));
+    });
+    connect(moveTo, &QPushButton::clicked, this, [this] { moveToPair(pairs_->currentRow()); });
+    connect(record, &QPushButton::clicked, this, [this] { recordPose(pairs_->currentRow()); });
+    connect(load, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Calibration"), QString(),
+                                                          tr("Calibration (*.json)"));
+        if (!path.isEmpty()) loadCalibration(path);
+    });
+    connect(calibrate, &QPushButton::clicked, this, &RobotPanel::calibrate);
+    connect(pairs_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (item->column() < kResidualColumn && registration_) {
+            registration_.reset();
+            calibration_->setText(tr("The points changed: calibrate again."));
+            forgetJob(QString());
+        }
+    });
+
+    // The job.
+    auto* job = new QGroupBox(tr("Send"), this);
+    auto* jobColumn = new QVBoxLayout(job);
+    check_ = new QPushButton(tr("Check path in robot frame"), job);
+    check_->setObjectName("checkPath");
+    check_->setToolTip(
+        tr("Plans the path in the robot frame and checks every point against "
+           "the robot's workspace and the safety envelope"));
+    jobColumn->addWidget(check_);
+    layers_ = new QListWidget(job);
+    layers_->setObjectName("sendLayers");
+    layers_->setMaximumHeight(80);
+    jobColumn->addWidget(layers_);
+    send_ = new QPushButton(tr("Send layers to robot"), job);
+    send_->setObjectName("sendLayers");
+    send_->setMinimumHeight(32);
+    jobColumn->addWidget(send_);
+    progress_ = new QProgressBar(job);
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    jobColumn->addWidget(progress_);
+    current_ = new QLabel(job);
+    current_->setObjectName("currentPoint");
+    jobColumn->addWidget(current_);
+    auto* jobRow = new QHBoxLayout;
+    continue_ = new QPushButton(tr("Continue"), job);
+    continue_->setObjectName("continueLayers");
+    continue_->setToolTip(tr("Cut the next layer after inspecting the tooth"));
+    resume_ = new QPushButton(tr("Resume"), job);
+    resume_->setObjectName("resume");
+    jobRow->addWidget(continue_);
+    jobRow->addWidget(resume_);
+    jobColumn->addLayout(jobRow);
+    column->addWidget(job);
+    connect(check_, &QPushButton::clicked, this, &RobotPanel::checkPath);
+    connect(send_, &QPushButton::clicked, this, &RobotPanel::sendLayers);
+    connect(continue_, &QPushButton::clicked, this, &RobotPanel::continueWithNextLayer);
+    connect(resume_, &QPushButton::clicked, this, &RobotPanel::resume);
+
+    message_ = new QLabel(this);
+    message_->setObjectName("robotMessage");
+    message_->setWordWrap(true);
+    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    column->addWidget(message_);
+    column->addStretch(1);
+    robotButtons_ = {connect_, home_, readPose, moveTo, record, check_, send_, continue_, resume_};
+    refreshPorts();
+    updateButtons();
+}
+
+// The worker uses the session: stop the arm and let the worker end before the session goes.
+RobotPanel::~RobotPanel() {
+    if (busy_) session_->emergencyStop();
+    for (QFuture<std::exception_ptr>& f : futures_) f.waitForFinished();
+}
+
+void RobotPanel::setPlan(std::shared_ptr<const PreparationPlan> plan,
+                         std::function<bool()> isCurrent) {
+    plan_ = std::move(plan);
+    planIsCurrent_ = std::move(isCurrent);
+    forgetJob(plan_ ? tr("A new plan: check it in the robot frame before sending.") : QString());
+}
+
+void RobotPanel::setModelPointSource(std::function<std::optional<Vec3>()> source) {
+    modelPoint_ = std::move(source);
+}
+
+void RobotPanel::refreshPorts() {
+    const QString current = port_->currentText();
+    port_->clear();
+    port_->addItem(tr(kSimulated));
+    try {
+        for (const robot::PortInfo& p : RobotSession::ports())
+            port_->addItem(QString::fromStdString(p.name),
+                           QString::fromStdString(p.description +
+                                                  (p.knownDobotId ? " (Dobot USB bridge)" : "")));
+    } catch (const std::exception& e) {
+        setMessage(tr("Listing the serial ports failed.\n%1").arg(userMessage(e)));
+    }
+    if (port_->findText(current) >= 0) port_->setCurrentText(current);
+}
+
+void RobotPanel::choosePort(const QString& name) {
+    port_->setCurrentText(name);
+}
+
+void RobotPanel::setSimulationSpeed(double timeScale) {
+    simSpeed_->setValue(timeScale);
+}
+
+void RobotPanel::setBusy(bool busy) {
+    busy_ = busy;
+    updateButtons();
+    emit busyChanged(busy);
+}
+
+void RobotPanel::updateButtons() {
+    for (QWidget* w : robotButtons_) w->setEnabled(!busy_);
+    if (busy_) return;
+    const bool connected = session_->connected();
+    home_->setEnabled(connected);
+    check_->setEnabled(plan_ && registration_);
+    send_->setEnabled(connected && jobReady() && !waiting_);
+    continue_->setEnabled(connected && waiting_);
+    resume_->setEnabled(connected && lastReport_ && lastReport_->resume.has_value() &&
+                        lastReport_->reason != robot::StopReason::Completed);
+    connect_->setText(connected ? tr("Disconnect") : tr("Connect"));
+}
+
+void RobotPanel::run(const QString& what, std::function<void()> work, std::function<void()> then) {
+    session_->rearm();  // the dentist starts something new after a stop
+    setBusy(true);
+    setMessage(what + "...");
+    keep(runInBackground(this, std::move(work),
+                         [this, what, then = std::move(then)](std::exception_ptr e) {
+                             setBusy(false);
+                             if (e) {
+                                 setMessage(tr("%1 failed.\n%2").arg(what, userMessage(e)));
+                                 return;
+                             }
+                             setMessage(what + tr(": done."));
+                             if (then) then();
+                         }));
+}
+
+void RobotPanel::keep(QFuture<std::exception_ptr> future) {
+    futures_.erase(
+        std::remove_if(futures_.begin(), futures_.end(),
+                       [](const QFuture<std::exception_ptr>& f) { return f.isFinished(); }),
+        futures_.end());
+    futures_.push_back(std::move(future));
+}
+
+bool RobotPanel::connectRobot() {
+    if (busy_) return false;
+    if (session_->connected()) {
+        session_->disconnect();
+        homed_ = false;
+        waiting_ = false;
+        device_->setText(tr("not connected"));
+        updateButtons();
+        return true;
+    }
+    try {
+        const std::string device =
+            port_->currentIndex() == 0
+                ? session_->connectSimulated(simSpeed_->value())
+                : session_->connectSerial(port_->currentText().toStdString());
+        device_->setText(tr("Connected: %1").arg(QString::fromStdString(device)));
+        setMessage(tr("Connected. Home the robot before it moves."));
+    } catch (const std::exception& e) {
+        setMessage(tr("Connecting failed.\n%1").arg(userMessage(e)));
+        updateButtons();
+        return false;
+    }
+    homed_ = false;
+    updateButtons();
+    return true;
+}
+
+bool RobotPanel::homeRobot() {
+    if (busy_ || !session_->connected()) return false;
+    run(
+        tr("Homing"), [this] { session_->home(); },
+        [this] {
+            homed_ = true;
+            showPose();
+        });
+    return true;
+}
+
+void RobotPanel::showPose() {
+    if (busy_ || !session_->connected()) return;
+    session_->rearm();
+    try {
+        device_->setText(tr("Pose %1").arg(poseText(session_->pose())));
+    } catch (const std::exception& e) {
+        setMessage(tr("Reading the pose failed.\n%1").arg(userMessage(e)));
+    }
+}
+
+void RobotPanel::setPairs(const std::vector<PointPair>& pairs) {
+    const QSignalBlocker block(pairs_);
+    pairs_->setRowCount(int(pairs.size()));
+    for (int row = 0; row < int(pairs.size()); ++row)
+        for (int c = 0; c < 3; ++c) {
+            pairs_->setItem(row, c, numberCell(pairs[row].model[c]));
+            pairs_->setItem(row, 3 + c, numberCell(pairs[row].robot[c]));
+        }
+    registration_.reset();
+    calibration_->setText(tr("%1 points: calibrate.").arg(pairs.size()));
+    forgetJob(QString());
+}
+
+std::vector<PointPair> RobotPanel::pairs() const {
+    std::vector<PointPair> out;
+    for (int row = 0; row < pairs_->rowCount(); ++row) {
+        PointPair p;
+        for (int c = 0; c < 3; ++c) {
+            const QTableWidgetItem* m = pairs_->item(row, c);
+            const QTableWidgetItem* r = pairs_->item(row, 3 + c);
+            p.model[c] = m ? m->text().toDouble() : 0.0;
+            p.robot[c] = r ? r->text().toDouble() : 0.0;
+        }
+        out.push_back(p);
+    }
+    return out;
+}
+
+bool RobotPanel::loadCalibration(const QString& path) {
+    try {
+        setPairs(readCalibration(path.toStdString()));
+    } catch (const std::exception& e) {
+        setMessage(tr("Loading the calibration failed.\n%1").arg(userMessage(e)));
+        return false;
+    }
+    return true;
+}
+
+bool RobotPanel::moveToPair(int row) {
+    if (busy_ || !session_->connected() || row < 0 || row >= pairs_->rowCount()) {
+        setMessage(tr("Connect the robot and select a row first."));
+        return false;
+    }
+    if (!homed_) {
+        setMessage(tr("Home the robot before it moves."));
+        return false;
+    }
+    const Vec3 target = pairs()[size_t(row)].robot;
+    run(
+        tr("Moving to point %1").arg(row + 1),
+        [this, target] { session_->moveTo(target, kTouchApproachMm); }, [this] { showPose(); });
+    return true;
+}
+
+bool RobotPanel::recordPose(int row) {
+    if (busy_ || !session_->connected() || row < 0 || row >= pairs_->rowCount()) {
+        setMessage(tr("Connect the robot and select a row first."));
+        return false;
+    }
+    session_->rearm();
+    try {
+        const robot::Pose p = session_->pose();
+        pairs_->setItem(row, 3, numberCell(p.x));
+        pairs_->setItem(row, 4, numberCell(p.y));
+        pairs_->setItem(row, 5, numberCell(p.z));
+    } catch (const std::exception& e) {
+        setMessage(tr("Reading the pose failed.\n%1").arg(userMessage(e)));
+        return false;
+    }
+    return true;
+}
+
+bool RobotPanel::calibrate() {
+    try {
+        registration_ = registerRigid(pairs());
+    } catch (const std::exception& e) {
+        registration_.reset();
+        calibration_->setText(tr("Calibration refused.\n%1").arg(userMessage(e)));
+        forgetJob(QString());
+        updateButtons();
+        return false;
+    }
+    fillResiduals();
+    calibration_->setText(tr("Calibrated on %1 points: RMS %2 mm, max %3 mm.")
+                              .arg(registration_->residualsMm.size())
+                              .arg(registration_->rmsMm, 0, 'f', 4)
+                              .arg(registration_->maxResidualMm, 0, 'f', 4));
+    forgetJob(tr("Calibrated: check the path in the robot frame before sending."));
+    emit calibrated();
+    return true;
+}
+
+void RobotPanel::fillResiduals() {
+    const QSignalBlocker block(pairs_);
+    for (int row = 0; row < pairs_->rowCount(); ++row) {
+        auto* item = numberCell(registration_->residualsMm.at(size_t(row)));
+        item->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
+        pairs_->setItem(row, kResidualColumn, item);
+    }
+}
+
+void RobotPanel::forgetJob(const QString& why) {
+    jobChecked_ = false;
+    layers_->clear();
+    if (!why.isEmpty()) setMessage(why);
+    updateButtons();
+}
+
+bool RobotPanel::checkPath() {
+    if (busy_) return false;
+    if (!plan_ || (planIsCurrent_ && !planIsCurrent_())) {
+        setMessage(tr("Plan the current design first (Plan step)."));
+        return false;
+    }
+    if (!registration_) {
+        setMessage(tr("Calibrate the robot first."));
+        return false;
+    }
+    auto robotPath = std::make_shared<ToolPath>();
+    run(
+        tr("Checking the path in the robot frame"),
+        [plan = plan_, transform = registration_->modelToRobot, robotPath] {
+            *robotPath = planInRobotFrame(*plan, transform);
+        },
+        [this, robotPath] {
+            std::vector<size_t> points;
+            try {
+                points = session_->loadJob(*robotPath);
+            } catch (const std::exception& e) {
+                setMessage(tr("The path is refused.\n%1").arg(userMessage(e)));
+                return;
+            }
+            jobChecked_ = true;
+            layers_->clear();
+            size_t total = 0;
+            for (size_t k = 0; k < points.size(); ++k) {
+                auto* item = new QListWidgetItem(tr("Layer %1: %2 mm, %3 points")
+                                                     .arg(k + 1)
+                                                     .arg(robotPath->layers[k].depthMm, 0, 'f', 2)
+                                                     .arg(points[k]),
+                                                 layers_);
+                item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
+                item->setCheckState(Qt::Checked);
+                total += points[k];
+            }
+            setMessage(tr("%1 points in %2 layers are reachable and inside the safety envelope.")
+                           .arg(total)
+                           .arg(points.size()));
+            updateButtons();
+        });
+    return true;
+}
+
+void RobotPanel::setLayersToSend(const std::vector<int>& layers) {
+    for (int i = 0; i < layers_->count(); ++i)
+        layers_->item(i)->setCheckState(std::find(layers.begin(), layers.end(), i) != layers.end()
+                                            ? Qt::Checked
+                                            : Qt::Unchecked);
+}
+
+std::vector<int> RobotPanel::layersToSend() const {
+    std::vector<int> out;
+    for (int i = 0; i < layers_->count(); ++i)
+        if (layers_->item(i)->checkState() == Qt::Checked) out.push_back(i);
+    return out;
+}
+
+bool RobotPanel::sendLayers() {
+    if (busy_ || waiting_) return false;
+    if (!session_->connected()) {
+        setMessage(tr("Connect the robot first."));
+        return false;
+    }
+    if (!jobReady()) {
+        setMessage(tr("Check the path in the robot frame first."));
+        return false;
+    }
+    if (planIsCurrent_ && !planIsCurrent_()) {
+        forgetJob(tr("The design changed after planning: plan and check again."));
+        return false;
+    }
+    queue_ = layersToSend();
+    if (queue_.empty()) {
+        setMessage(tr("Tick at least one layer to send."));
+        return false;
+    }
+    queuePos_ = 0;
+    executed_ = 0;
+    sent_.clear();
+    layersDone_ = 0;
+    lastReport_.reset();
+    startLayer(false);
+    return true;
+}
+
+bool RobotPanel::continueWithNextLayer() {
+    if (busy_ || !waiting_) return false;
+    waiting_ = false;
+    startLayer(false);
+    return true;
+}
+
+bool RobotPanel::resume() {
+    if (busy_ || !lastReport_ || !lastReport_->resume || queuePos_ >= queue_.size()) return false;
+    startLayer(true);
+    return true;
+}
+
+robot::ProgressCallback RobotPanel::progressCallback(int layer) {
+    // Called on the worker at every poll that saw progress: a few updates per frame at most.
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+    return [this, layer, last](const robot::Progress& p) {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - *last < std::chrono::milliseconds(30) && p.pointsDone != p.pointsTotal)
+            return true;
+        *last = now;
+        QMetaObject::invokeMethod(
+            this,
+            [this, layer, done = p.pointsDone, total = p.pointsTotal] {
+                progress_->setRange(0, int(total));
+                progress_->setValue(int(done));
+                current_->setText(tr("Layer %1 (%2 of %3): point %4 of %5")
+                                      .arg(layer + 1)
+                                      .arg(queuePos_ + 1)
+                                      .arg(queue_.size())
+                                      .arg(done)
+                                      .arg(total));
+                emit progressed(layer, done, total);
+            },
+            Qt::QueuedConnection);
+        return true;
+    };
+}
+
+void RobotPanel::startLayer(bool resuming) {
+    const int layer = queue_[queuePos_];
+    auto report = std::make_shared<robot::JobReport>();
+    const bool home = !homed_;
+    const std::optional<robot::ResumePoint> from =
+        resuming ? lastReport_->resume : std::optional<robot::ResumePoint>();
+    const robot::ProgressCallback progress = progressCallback(layer);
+    session_->rearm();
+    setBusy(true);
+    current_->setText(
+        tr("Layer %1 (%2 of %3): starting").arg(layer + 1).arg(queuePos_ + 1).arg(queue_.size()));
+    setMessage(resuming
+                   ? tr("Resuming layer %1 from point %2...").arg(layer + 1).arg(from->nextMove + 1)
+                   : tr("Cutting layer %1...").arg(layer + 1));
+    keep(runInBackground(
+        this,
+        [this, layer, report, home, from, progress] {
+            if (home) session_->home();
+            *report = from ? session_->resumeLayer(layer, *from, progress)
+                           : session_->runLayer(layer, progress);
+        },
+        [this, report, home](std::exception_ptr error) {
+            if (home && !error) homed_ = true;
+            layerEnded(error, *report);
+        }));
+}
+
+void RobotPanel::layerEnded(std::exception_ptr error, const robot::JobReport& report) {
+    const int layer = queue_[queuePos_];
+    setBusy(false);
+    if (error) {
+        // Nothing of the layer was sent (a refused transit, a failed homing) or the driver
+        // failed outside the stream: no resume point to offer.
+        lastReport_.reset();
+        setMessage(tr("Layer %1 could not run.\n%2").arg(layer + 1).arg(userMessage(error)));
+        updateButtons();
+        emit layerRunEnded();
+        return;
+    }
+    lastReport_ = report;
+    executed_ += report.pointsExecuted;
+    sent_.insert(sent_.end(), report.sent.begin(), report.sent.end());
+    const size_t total = session_->job().layers[size_t(layer)].moves.size();
+    if (report.reason == robot::StopReason::Completed) {
+        ++layersDone_;
+        progress_->setRange(0, int(total));
+        progress_->setValue(int(total));
+        ++queuePos_;
+        if (queuePos_ < queue_.size()) {
+            waiting_ = true;
+            setMessage(tr("Layer %1 done. Inspect the tooth, then press Continue for layer %2.")
+                           .arg(layer + 1)
+                           .arg(queue_[queuePos_] + 1));
+        } else {
+            setMessage(
+                tr("All %1 layers done: %2 points executed.").arg(layersDone_).arg(executed_));
+        }
+    } else {
+        const long last = report.lastLayer == layer ? report.lastExecutedMove : -1;
+        QString text = tr("Layer %1 stopped (%2): %3\nLast executed point: %4 of %5.")
+                           .arg(layer + 1)
+                           .arg(robot::stopReasonName(report.reason))
+                           .arg(QString::fromStdString(report.message))
+                           .arg(last + 1)
+                           .arg(total);
+        if (report.resume) {
+            resume_->setText(tr("Resume from point %1").arg(report.resume->nextMove + 1));
+            text += tr("\nCheck the tooth and the robot, then resume from point %1.")
+                        .arg(report.resume->nextMove + 1);
+        } else {
+            resume_->setText(tr("Resume"));
+            text += tr("\nNo safe resume point: home the robot and check the tooth.");
+        }
+        if (!report.robotStopped)
+            text += tr("\nThe robot's state is unknown: switch it off at the power switch.");
+        setMessage(text);
+    }
+    updateButtons();
+    emit layerRunEnded();
+}
+
+void RobotPanel::emergencyStop() {
+    stopTime_ = session_->linkTime();
+    const bool ok = session_->emergencyStop();
+    waiting_ = false;
+    if (!busy_) queue_.clear();  // no further layers after a stop between layers
+    setMessage(session_->connected()
+                   ? (ok ? tr("EMERGENCY STOP: the robot stopped, its queue is cleared and the "
+                              "spindle is off.")
+                         : tr("EMERGENCY STOP: part of the stop did not reach the robot. Switch "
+                              "it off at the power switch."))
+                   : tr("EMERGENCY STOP: no robot is connected."));
+    updateButtons();
+}
+
+void RobotPanel::setMessage(const QString& message) {
+    messageText_ = message;
+    message_->setText(message);
+}
+
+}  // namespace vp

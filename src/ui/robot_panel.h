@@ -1,0 +1,165 @@
+#pragma once
+// The robot step (SPEC.md §14): choose the serial port (libserialport, through the robot
+// module) or the simulated Magician, connect and home; calibrate by touching ≥ 3 points of the
+// tooth with the bur (model point, robot pose) and registering them (residuals shown, fewer
+// than 3 or collinear points refused with the core's message); the plan carried into the
+// robot frame and through the Magician's workspace and the safety gate before anything is
+// sent; then "Send layers to robot": the checked layers in order on a worker thread through
+// the core job runner, with the progress, the current layer and point, a pause after each
+// layer for the dentist to inspect (Continue), and the emergency stop, always visible, which
+// stops the stream at once. A fault says what happened and offers "Resume from point N".
+
+#include <QFuture>
+#include <QWidget>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "preparation_plan.h"
+#include "robot/job_runner.h"
+#include "robot_session.h"
+#include "trajectory/rigid_registration.h"
+
+class QAction;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+
+namespace vp {
+
+class RobotPanel : public QWidget {
+    Q_OBJECT
+
+  public:
+    explicit RobotPanel(QWidget* parent = nullptr);
+    ~RobotPanel() override;
+
+    RobotSession& session() { return *session_; }
+    /// Shared with the measure step.
+    std::shared_ptr<RobotSession> sharedSession() const { return session_; }
+    /// The toolbar's emergency stop (the panel shows its own button too).
+    QAction* emergencyStopAction() const { return stopAction_; }
+
+    /// The plan to send (null: none); `isCurrent` tells whether it still fits the design.
+    void setPlan(std::shared_ptr<const PreparationPlan> plan, std::function<bool()> isCurrent);
+    /// Where "Model point from selection" takes its point (the selected margin point).
+    void setModelPointSource(std::function<std::optional<Vec3>()> source);
+
+    // The steps, as the buttons run them; each returns false (and shows why) when it cannot
+    // start. Robot work runs in the background: busyChanged(false) follows.
+    void refreshPorts();
+    /// "Simulated robot" or a port name from the list.
+    void choosePort(const QString& name);
+    void setSimulationSpeed(double timeScale);
+    bool connectRobot();
+    bool homeRobot();
+    /// Calibration pairs: model point and robot point, mm.
+    void setPairs(const std::vector<PointPair>& pairs);
+    std::vector<PointPair> pairs() const;
+    bool loadCalibration(const QString& path);
+    /// Moves the arm to the robot point of pair `row` (from 5 mm above).
+    bool moveToPair(int row);
+    /// Takes the robot's pose as the robot point of pair `row`.
+    bool recordPose(int row);
+    /// registerRigid on the pairs; the residuals go into the table.
+    bool calibrate();
+    const std::optional<Registration>& registration() const { return registration_; }
+    /// The plan in the robot frame (planInRobotFrame) through the safety gate.
+    bool checkPath();
+    /// Which layers are sent (0-based); all after checkPath.
+    void setLayersToSend(const std::vector<int>& layers);
+    std::vector<int> layersToSend() const;
+    bool sendLayers();
+    bool continueWithNextLayer();
+    bool resume();
+    void emergencyStop();
+
+    bool busy() const { return busy_; }
+    bool jobReady() const { return session_->hasJob() && jobChecked_; }
+    bool waitingToContinue() const { return waiting_; }
+    /// The last layer run's report; empty before one ended.
+    const std::optional<robot::JobReport>& lastReport() const { return lastReport_; }
+    /// Planned points executed over every layer and resume since the last Send.
+    size_t pointsExecuted() const { return executed_; }
+    /// Every planned point sent since the last Send and the queue index the robot gave it.
+    const std::vector<robot::SentMove>& sentMoves() const { return sent_; }
+    /// Layers finished since the last Send.
+    int layersCompleted() const { return layersDone_; }
+    const QString& message() const { return messageText_; }
+    /// When the emergency stop was last pressed, on the link's clock (RobotSession::linkTime).
+    double lastStopTime() const { return stopTime_; }
+
+    QPushButton* sendButton() const { return send_; }
+    QPushButton* continueButton() const { return continue_; }
+    QPushButton* resumeButton() const { return resume_; }
+    QPushButton* stopButton() const { return stop_; }
+    QProgressBar* progressBar() const { return progress_; }
+    QLabel* currentLabel() const { return current_; }
+
+  signals:
+    void busyChanged(bool busy);
+    void calibrated();
+    /// A layer run ended (completed or not): lastReport() holds it.
+    void layerRunEnded();
+    /// Progress of the running layer (on the window's thread).
+    void progressed(int layer, qulonglong pointsDone, qulonglong pointsTotal);
+
+  private:
+    void setBusy(bool busy);
+    void run(const QString& what, std::function<void()> work, std::function<void()> then = {});
+    void setMessage(const QString& message);
+    void updateButtons();
+    void forgetJob(const QString& why);
+    void startLayer(bool resuming);
+    void layerEnded(std::exception_ptr error, const robot::JobReport& report);
+    robot::ProgressCallback progressCallback(int layer);
+    void fillResiduals();
+    void showPose();
+    void keep(QFuture<std::exception_ptr> future);
+
+    std::shared_ptr<RobotSession> session_ = std::make_shared<RobotSession>();
+    std::shared_ptr<const PreparationPlan> plan_;
+    std::function<bool()> planIsCurrent_;
+    std::function<std::optional<Vec3>()> modelPoint_;
+    std::optional<Registration> registration_;
+    bool jobChecked_ = false;
+    bool homed_ = false;
+    bool busy_ = false;
+    bool waiting_ = false;
+    std::vector<int> queue_;  ///< layers of this Send, in order
+    size_t queuePos_ = 0;
+    std::optional<robot::JobReport> lastReport_;
+    size_t executed_ = 0;
+    std::vector<robot::SentMove> sent_;
+    int layersDone_ = 0;
+    QString messageText_;
+    double stopTime_ = 0;
+    std::vector<QFuture<std::exception_ptr>> futures_;
+
+    QComboBox* port_;
+    QDoubleSpinBox* simSpeed_;
+    QPushButton* connect_;
+    QPushButton* home_;
+    QLabel* device_;
+    QTableWidget* pairs_;
+    QLabel* calibration_;
+    QPushButton* check_;
+    QListWidget* layers_;
+    QPushButton* send_;
+    QPushButton* continue_;
+    QPushButton* resume_;
+    QPushButton* stop_;
+    QAction* stopAction_;
+    QProgressBar* progress_;
+    QLabel* current_;
+    QLabel* message_;
+    std::vector<QWidget*> robotButtons_;  ///< disabled while the robot works
+};
+
+}  // namespace vp

@@ -1,0 +1,310 @@
+#include "robot_session.h"
+
+#include <algorithm>
+#include <chrono>
+#include <sstream>
+#include <thread>
+
+#include "mesh/errors.h"
+#include "robot/errors.h"
+#include "robot/simulated_magician.h"
+#include "robot/simulated_port.h"
+#include "trajectory/trajectory_io.h"
+
+namespace vp {
+
+namespace {
+
+using robot::Pose;
+
+// The simulated Magician on simulated time, held back to `scale` times the wall clock so the
+// arm moves as a real one would, and safe to call from two threads: the job runner's and the
+// emergency stop's. Sleeps go in short slices so a stop from the other thread gets in between.
+class PacedSimulatedLink : public robot::Transport {
+  public:
+    PacedSimulatedLink(robot::SimulatedMagician& robot, double scale)
+        : port_(robot), scale_(scale), wallAnchor_(std::chrono::steady_clock::now()) {}
+
+    void write(const uint8_t* data, size_t size) override {
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            port_.write(data, size);
+        }
+        pace();
+    }
+    size_t read(uint8_t* out, size_t capacity, double timeoutS) override {
+        size_t n = 0;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            n = port_.read(out, capacity, timeoutS);
+        }
+        pace();
+        return n;
+    }
+    void discardInput() override {
+        std::lock_guard<std::mutex> lock(mutex_);
+        port_.discardInput();
+    }
+    void reopen() override {
+        std::lock_guard<std::mutex> lock(mutex_);
+        port_.reopen();
+    }
+    double now() const override {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return port_.now();
+    }
+    void sleep(double seconds) override {
+        constexpr double kSliceS = 0.01;  // simulated seconds per slice
+        while (seconds > 0) {
+            const double slice = std::min(seconds, kSliceS);
+            {
+                std::lock_guard<std::mutex> lock(mutex_);
+                port_.sleep(slice);
+            }
+            seconds -= slice;
+            pace();
+        }
+    }
+    std::string name() const override { return port_.name(); }
+
+  private:
+    // Waits until the wall clock has caught up with the simulated clock / scale. While the
+    // arm stands idle the wall clock runs on alone: that lead is dropped (re-anchoring), so a
+    // job started later still plays at the scale instead of catching up at full speed.
+    void pace() {
+        using Clock = std::chrono::steady_clock;
+        const double simulated = now();
+        const Clock::time_point wall = Clock::now();
+        Clock::time_point due;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            due =
+                wallAnchor_ + std::chrono::duration_cast<Clock::duration>(
+                                  std::chrono::duration<double>((simulated - simAnchor_) / scale_));
+            if (wall - due > std::chrono::milliseconds(50)) {
+                wallAnchor_ = wall;
+                simAnchor_ = simulated;
+                return;
+            }
+        }
+        std::this_thread::sleep_until(due);
+    }
+
+    robot::SimulatedPort port_;
+    double scale_;
+    std::chrono::steady_clock::time_point wallAnchor_;
+    double simAnchor_ = 0;
+    mutable std::mutex mutex_;
+};
+
+std::string deviceText(const robot::DeviceInfo& info, const std::string& link) {
+    std::ostringstream s;
+    s << info.name << " " << int(info.version.major) << "." << int(info.version.minor) << "."
+      << int(info.version.revision) << " on " << link;
+    return s.str();
+}
+
+}  // namespace
+
+// One robot operation at a time; the second is refused instead of interleaving its commands.
+class RobotSession::Busy {
+  public:
+    Busy(RobotSession& session, const char* what) : session_(session) {
+        if (!session.robot_) throw robot::RobotError(std::string(what) + ": no robot connected");
+        if (session.busy_.exchange(true))
+            throw robot::RobotError(std::string(what) +
+                                    ": the robot is busy with another operation");
+        if (session.stopped_) {
+            session.busy_ = false;
+            throw robot::RobotError(std::string(what) + ": refused after the emergency stop");
+        }
+    }
+    ~Busy() { session_.busy_ = false; }
+    Busy(const Busy&) = delete;
+    Busy& operator=(const Busy&) = delete;
+
+  private:
+    RobotSession& session_;
+};
+
+RobotSession::RobotSession() = default;
+
+RobotSession::~RobotSession() {
+    if (connected() && !busy_) disconnect();
+}
+
+std::vector<robot::PortInfo> RobotSession::ports() {
+    return robot::listSerialPorts();
+}
+
+std::string RobotSession::connectSerial(const std::string& port) {
+    disconnect();
+    auto link = std::make_unique<robot::SerialPort>(port);
+    auto driver = std::make_unique<robot::Magician>(*link);
+    const robot::DeviceInfo info = driver->connect();
+    std::lock_guard<std::mutex> lock(stopMutex_);
+    link_ = std::move(link);
+    robot_ = std::move(driver);
+    return deviceText(info, port);
+}
+
+std::string RobotSession::connectSimulated(double timeScale) {
+    disconnect();
+    auto simulator = std::make_unique<robot::SimulatedMagician>();
+    auto link = std::make_unique<PacedSimulatedLink>(*simulator, std::max(1.0, timeScale));
+    auto driver = std::make_unique<robot::Magician>(*link);
+    const robot::DeviceInfo info = driver->connect();
+    std::lock_guard<std::mutex> lock(stopMutex_);
+    simulator_ = std::move(simulator);
+    link_ = std::move(link);
+    robot_ = std::move(driver);
+    return deviceText(info, "the simulated Magician");
+}
+
+void RobotSession::disconnect() {
+    if (busy_) throw robot::RobotError("disconnect: the robot is busy");
+    std::lock_guard<std::mutex> lock(stopMutex_);
+    robot_.reset();
+    link_.reset();
+    simulator_.reset();
+}
+
+void RobotSession::home() {
+    const Busy busy(*this, "home");
+    robot_->clearStopRequest();
+    {
+        std::lock_guard<std::mutex> lock(stopMutex_);
+        if (stopped_) throw robot::RobotError("homing was stopped by the emergency stop");
+    }
+    robot_->home();
+    // A stop during homing force-stops HOME, which the firmware counts as finished.
+    if (stopped_) throw robot::RobotError("homing was stopped by the emergency stop");
+}
+
+robot::Pose RobotSession::pose() {
+    const Busy busy(*this, "read the pose");
+    return robot_->state().pose;
+}
+
+void RobotSession::moveTo(const Vec3& target, double approachMm) {
+    const Busy busy(*this, "move");
+    robot_->clearStopRequest();
+    const Pose to{target.x(), target.y(), target.z(), 0.0};
+    std::vector<Pose> waypoints;
+    if (approachMm > 0) waypoints.push_back({to.x, to.y, to.z + approachMm, 0.0});
+    waypoints.push_back(to);
+    robot::ArmModel arm;
+    arm.tool = robot_->options().tool;
+    Pose from = robot_->state().pose;
+    for (const Pose& p : waypoints) {
+        const robot::SegmentReach reach = robot::checkSegment(from, p, arm);
+        if (!reach.reach.ok()) {
+            std::ostringstream m;
+            m.precision(2);
+            m << std::fixed << "the move to (" << p.x << ", " << p.y << ", " << p.z
+              << ") mm is refused: " << reach.reach.reason() << " at " << 100 * reach.t
+              << " % of the way";
+            throw robot::SafetyError(m.str());
+        }
+        from = p;
+    }
+    const double speed = robot_->options().transitSpeedMmS;
+    robot_->queueCartesianSpeed(speed);
+    from = robot_->state().pose;
+    for (const Pose& p : waypoints) {
+        const double dist =
+            std::sqrt((p.x - from.x) * (p.x - from.x) + (p.y - from.y) * (p.y - from.y) +
+                      (p.z - from.z) * (p.z - from.z));
+        const double seconds = dist / speed + 2.0;
+        uint64_t index = 0;
+        {
+            // Queued either before a stop, which then clears it, or not at all.
+            std::lock_guard<std::mutex> lock(stopMutex_);
+            if (stopped_) throw robot::RobotError("the move was stopped by the emergency stop");
+            index = robot_->queueMove(p, seconds);
+        }
+        robot_->waitFor(index, 2 * seconds + 5.0, "the move");
+        from = p;
+    }
+}
+
+std::vector<size_t> RobotSession::loadJob(const ToolPath& robotPath) {
+    if (busy_) throw robot::RobotError("load the job: the robot is busy");
+    if (!robotPath.robotFrame)
+        throw robot::SafetyError("the path is in the model frame: calibrate the robot first");
+    // The same text `plan` writes and `robot send` reads, so the window sends what the command
+    // line would.
+    const std::string text = trajectoryJson(robotPath, pathEnvelope(robotPath));
+    const robot::Job job = robot::parseJob(text, "the planned path");
+    robot::CheckedJob checked = robot::checkJob(job, robot::SafetyLimits{});
+    std::vector<size_t> points;
+    for (const robot::CheckedLayer& layer : checked.layers) points.push_back(layer.moves.size());
+    job_ = std::move(checked);
+    return points;
+}
+
+robot::CheckedJob RobotSession::layerJob(int layer) const {
+    // Every layer has passed the gate in loadJob; this keeps one of them, as `robot send
+    // --layer` does.
+    robot::CheckedJob one = *job_;
+    one.layers = {job_->layers.at(size_t(layer))};
+    one.cappedPasses = 0;
+    return one;
+}
+
+// While the runner streams, the emergency stop goes through its stop request. The runner
+// clears that request as it starts; a stop pressed in that instant is caught by the progress
+// callback, which declines to go on.
+class RobotSession::Streaming {
+  public:
+    explicit Streaming(RobotSession& session) : session_(session) { session_.streaming_ = true; }
+    ~Streaming() { session_.streaming_ = false; }
+    Streaming(const Streaming&) = delete;
+    Streaming& operator=(const Streaming&) = delete;
+
+  private:
+    RobotSession& session_;
+};
+
+robot::JobReport RobotSession::runLayer(int layer, const robot::ProgressCallback& progress) {
+    const Busy busy(*this, "send the layer");
+    if (!job_) throw robot::RobotError("send the layer: no checked job");
+    const robot::CheckedJob one = layerJob(layer);
+    const Streaming streaming(*this);
+    return robot::runJob(*robot_, one, [this, &progress](const robot::Progress& p) {
+        return !stopped_ && (!progress || progress(p));
+    });
+}
+
+robot::JobReport RobotSession::resumeLayer(int layer, const robot::ResumePoint& from,
+                                           const robot::ProgressCallback& progress) {
+    const Busy busy(*this, "resume the layer");
+    if (!job_) throw robot::RobotError("resume the layer: no checked job");
+    const robot::CheckedJob one = layerJob(layer);
+    robot_->connect();
+    robot::ResumePoint inLayer = from;
+    inLayer.layer = 0;  // the index into the one-layer job
+    if (stopped_) throw robot::RobotError("resume: refused after the emergency stop");
+    const Streaming streaming(*this);
+    return robot::resumeJob(*robot_, one, inLayer, [this, &progress](const robot::Progress& p) {
+        return !stopped_ && (!progress || progress(p));
+    });
+}
+
+double RobotSession::linkTime() {
+    std::lock_guard<std::mutex> lock(stopMutex_);
+    return link_ ? link_->now() : 0.0;
+}
+
+bool RobotSession::emergencyStop() {
+    stopped_ = true;
+    std::lock_guard<std::mutex> lock(stopMutex_);
+    if (!robot_) return false;
+    if (streaming_) {
+        robot_->requestStop();
+        return true;
+    }
+    return robot_->emergencyStop();
+}
+
+}  // namespace vp

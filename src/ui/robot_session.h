@@ -1,0 +1,113 @@
+#pragma once
+// The window's connection to the Dobot Magician (SPEC.md §14), on the robot module: a serial
+// port (libserialport, robot/serial_port.h) or the simulated Magician, paced to wall time so
+// the dentist sees the arm move; homing, moves to touched points for the calibration and the
+// measurement; and the job: the robot-frame path through the same TRAJ.json text and safety
+// gate as `veneerprep-cli robot send`, streamed one layer at a time by the core job runner.
+//
+// Threads: the robot calls (connect excepted) may run on a worker thread, one at a time
+// (a second call while one runs throws RobotError "busy"); emergencyStop() may be called from
+// any thread at any time. While a layer streams, it asks the job runner to stop, which at its
+// next step (one request or one poll interval, 50 ms) sends the driver's stop sequence
+// itself (force-stop, queue clear, spindle off) with its own record of what ran: two threads
+// talking to the robot at once would let the runner count cleared moves as executed or queue
+// one more move after the clear. Otherwise (homing, a move) it sends the stop sequence at
+// once. Until rearm(), every further robot call is refused, so a sequence of moves (the
+// measurement) ends at the stop. connect and disconnect run on the thread that owns the
+// session, never while busy.
+// Qt-free.
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "robot/job.h"
+#include "robot/job_runner.h"
+#include "robot/magician.h"
+#include "robot/safety_gate.h"
+#include "robot/serial_port.h"
+#include "trajectory/tool_path.h"
+
+namespace vp::robot {
+class SimulatedMagician;
+}
+
+namespace vp {
+
+class RobotSession {
+  public:
+    RobotSession();
+    ~RobotSession();
+    RobotSession(const RobotSession&) = delete;
+    RobotSession& operator=(const RobotSession&) = delete;
+
+    /// Serial ports, Magician USB bridges first. \throw robot::LinkError.
+    static std::vector<robot::PortInfo> ports();
+
+    /// Opens the port and connects (robot::Magician::connect). \return "NAME VERSION on PORT".
+    /// \throw robot::RobotError (LinkError, ProtocolError); the session stays disconnected.
+    std::string connectSerial(const std::string& port);
+    /// A simulated Magician whose simulated time runs `timeScale` times faster than the wall
+    /// clock (1: real time). \pre timeScale ≥ 1.
+    std::string connectSimulated(double timeScale);
+    /// \pre !busy().
+    void disconnect();
+    bool connected() const { return robot_ != nullptr; }
+    bool simulated() const { return simulator_ != nullptr; }
+    bool busy() const { return busy_; }
+    /// The simulated arm, null on a serial port (tests read what it executed).
+    const robot::SimulatedMagician* simulator() const { return simulator_.get(); }
+
+    /// HOME, checked by the driver. \throw robot::RobotError.
+    void home();
+    robot::Pose pose();
+    /// Moves the tool tip to `target` (robot frame, mm), from `approachMm` above it when
+    /// positive, at the driver's transit speed; every segment checked with the inverse
+    /// kinematics first. \throw robot::SafetyError naming the unreachable segment; RobotError.
+    void moveTo(const Vec3& target, double approachMm = 0.0);
+
+    /// Loads the robot-frame path as the job: TRAJ.json text (trajectoryJson with the planner's
+    /// envelope), parsed as `robot send` reads it, and every layer through the safety gate.
+    /// \return points per layer. \throw robot::SafetyError, InvalidInputError.
+    std::vector<size_t> loadJob(const ToolPath& robotPath);
+    bool hasJob() const { return job_.has_value(); }
+    const robot::CheckedJob& job() const { return *job_; }
+
+    /// Runs layer `layer` (0-based, of the job) to its end or a stop. \pre hasJob().
+    /// \throw robot::RobotError when the run cannot start (busy, not connected).
+    robot::JobReport runLayer(int layer, const robot::ProgressCallback& progress);
+    /// After a stop in layer `layer`: reconnects the driver, clears alarms, homes and goes on
+    /// from `from` (JobReport::resume). \throw robot::RobotError, SafetyError.
+    robot::JobReport resumeLayer(int layer, const robot::ResumePoint& from,
+                                 const robot::ProgressCallback& progress);
+
+    /// Stops the robot, from any thread (see above). \return false when the robot did not
+    /// take every step of the stop sequence (or no robot is connected).
+    bool emergencyStop();
+    /// The link's clock (simulated time on the simulated robot), s; 0 when not connected.
+    /// Any thread.
+    double linkTime();
+    /// Whether the emergency stop was pressed since the last rearm().
+    bool stopped() const { return stopped_; }
+    /// Allows robot calls again after an emergency stop (the dentist starts something new).
+    void rearm() { stopped_ = false; }
+
+  private:
+    class Busy;
+    class Streaming;
+    robot::CheckedJob layerJob(int layer) const;
+
+    std::unique_ptr<robot::SimulatedMagician> simulator_;
+    std::unique_ptr<robot::Transport> link_;
+    std::unique_ptr<robot::Magician> robot_;
+    std::optional<robot::CheckedJob> job_;
+    std::atomic<bool> busy_{false};
+    std::atomic<bool> stopped_{false};
+    std::atomic<bool> streaming_{false};  ///< the job runner owns the link
+    std::mutex stopMutex_;  ///< keeps the driver alive while an emergency stop uses it
+};
+
+}  // namespace vp

@@ -1,0 +1,390 @@
+// The whole workflow in the window, driven with QTest under an X server (xvfb-run): the
+// bundled scan with its example margin and a point added by a click, the layers prepared,
+// the bur path planned and drawn, the simulated robot connected, homed and calibrated by
+// touching the example calibration's points, the layers sent with an emergency stop in the
+// middle of the first and a resume, a pause before the second, and the feature points
+// measured. Each step's result is checked. Without a display every test is skipped.
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QListWidget>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QTest>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+
+#include "mesh/mesh_io.h"
+#include "mesh/region_labels.h"
+#include "mesh_queries.h"
+#include "robot/job.h"
+#include "robot/protocol.h"
+#include "robot/simulated_magician.h"
+#include "trajectory/calibration.h"
+#include "trajectory/surface_distance.h"
+#include "ui/depth_panel.h"
+#include "ui/main_window.h"
+#include "ui/margin_points_model.h"
+#include "ui/measure_panel.h"
+#include "ui/plan_panel.h"
+#include "ui/robot_panel.h"
+#include "ui/tooth_design.h"
+#include "ui/viewport_widget.h"
+
+namespace vp::test {
+
+namespace {
+
+const char* const kScan = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl";
+const char* const kCalibration = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json";
+
+bool haveDisplay() {
+    const char* display = std::getenv("DISPLAY");
+    return display && *display;
+}
+
+// Runs the event loop until `done` or the timeout; true when done.
+bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
+    for (int waited = 0; waited < timeoutMs; waited += 10) {
+        if (done()) return true;
+        QTest::qWait(10);
+    }
+    return done();
+}
+
+bool isClosedManifold(const TriangleMesh& mesh) {
+    std::map<std::pair<int, int>, int> edges;
+    for (const auto& t : mesh.triangles)
+        for (int k = 0; k < 3; ++k) {
+            const int a = t[k], b = t[(k + 1) % 3];
+            ++edges[{std::min(a, b), std::max(a, b)}];
+        }
+    for (const auto& [edge, faces] : edges)
+        if (faces != 2) return false;
+    return !edges.empty();
+}
+
+double distance(const robot::Pose& a, const robot::Pose& b) {
+    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                     (a.z - b.z) * (a.z - b.z));
+}
+
+}  // namespace
+
+class WorkflowTest : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        if (!haveDisplay()) return;
+        QSurfaceFormat format;
+        format.setVersion(3, 3);
+        format.setProfile(QSurfaceFormat::CoreProfile);
+        QSurfaceFormat::setDefaultFormat(format);
+        static int argc = 1;
+        static char name[] = "test_ui_workflow";
+        static char* argv[] = {name, nullptr};
+        app_ = new QApplication(argc, argv);
+    }
+
+    void SetUp() override {
+        if (!haveDisplay())
+            GTEST_SKIP() << "no X display: the window tests need one (scripts/test.sh runs them "
+                            "under xvfb-run)";
+        window_ = std::make_unique<MainWindow>();
+        ASSERT_TRUE(window_->openFile(kScan));
+        mesh_ = *window_->viewport()->mesh();
+        window_->resize(1200, 800);
+        QSignalSpy drawn(viewport(), &ViewportWidget::frameDrawn);
+        window_->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+        if (drawn.isEmpty()) {
+            ASSERT_TRUE(drawn.wait(20000)) << "the viewport never drew";
+        }
+    }
+
+    void TearDown() override { window_.reset(); }
+
+    ViewportWidget* viewport() const { return window_->viewport(); }
+    MarginPointsModel* points() const { return window_->marginPoints(); }
+    PlanPanel* plan() const { return window_->planPanel(); }
+    RobotPanel* robot() const { return window_->robotPanel(); }
+    MeasurePanel* measure() const { return window_->measurePanel(); }
+
+    RayHit rayThrough(const QPoint& p) const {
+        const double ratio = viewport()->devicePixelRatioF();
+        Vec3 origin, direction;
+        viewport()->camera().pixelRay(std::floor(p.x() * ratio) + 0.5,
+                                      std::floor(p.y() * ratio) + 0.5, origin, direction);
+        return castRay(mesh_, origin, direction);
+    }
+
+    // Adds a margin point by a click on the drawn margin, away from the other points.
+    void clickOnTheMargin() {
+        const std::vector<Vec3> before = points()->points();
+        const std::vector<Vec3>& line = viewport()->marginLine();
+        ASSERT_FALSE(line.empty());
+        for (size_t i = 0; i < line.size(); i += 3) {
+            const QPoint p = viewport()->widgetPosition(line[i]).toPoint();
+            const RayHit hit = rayThrough(p);
+            if (!hit.hit || (hit.point - line[i]).norm() > 0.1) continue;
+            bool farFromPoints = true;
+            for (const Vec3& q : before)
+                farFromPoints &= QLineF(p, viewport()->widgetPosition(q)).length() > 40;
+            if (!farFromPoints) continue;
+            QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, p);
+            ASSERT_EQ(points()->points().size(), before.size() + 1);
+            const int added = points()->selected();
+            ASSERT_GE(added, 0);
+            EXPECT_LT((points()->points()[size_t(added)] - line[i]).norm(), 0.3)
+                << "the new point is where the click was";
+            return;
+        }
+        FAIL() << "no visible stretch of the margin to click on";
+    }
+
+    static inline QApplication* app_ = nullptr;
+    std::unique_ptr<MainWindow> window_;
+    TriangleMesh mesh_;
+};
+
+TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
+    // 1. The margin: the example's points and one more clicked on the line; both regions.
+    ASSERT_TRUE(window_->design() && window_->design()->hasMargin());
+    clickOnTheMargin();
+    ASSERT_TRUE(window_->marginError().isEmpty()) << window_->marginError().toStdString();
+    const std::vector<FaceRegion>& regions = viewport()->scanRegions();
+    ASSERT_EQ(int(regions.size()), mesh_.faceCount());
+    EXPECT_GT(std::count(regions.begin(), regions.end(), FaceRegion::Preparation), 100);
+    EXPECT_GT(std::count(regions.begin(), regions.end(), FaceRegion::NonPreparation), 100);
+
+    // 2. Two layers, prepared in the background: closed and free of self-intersections.
+    window_->depthPanel()->setLayersMm({0.15, 0.30});
+    QSignalSpy prepared(window_.get(), &MainWindow::layersPrepared);
+    QTest::mouseClick(window_->depthPanel()->prepareButton(), Qt::LeftButton);
+    ASSERT_TRUE(prepared.wait(60000));
+    ASSERT_EQ(window_->preparedLayers().size(), 2u);
+    for (const PreparationLayer& layer : window_->preparedLayers()) {
+        EXPECT_TRUE(isClosedManifold(layer.mesh)) << layer.depthMm << " mm";
+        EXPECT_EQ(layer.selfIntersectingPairs, 0) << layer.depthMm << " mm";
+    }
+
+    // 3. The plan, in the background; the window keeps handling events meanwhile.
+    QSignalSpy planned(plan(), &PlanPanel::planned);
+    QTest::mouseClick(plan()->planButton(), Qt::LeftButton);
+    EXPECT_TRUE(plan()->planning());
+    EXPECT_FALSE(plan()->planButton()->isEnabled());
+    ASSERT_TRUE(planned.wait(60000));
+    const std::shared_ptr<const PreparationPlan> result = plan()->currentPlan();
+    ASSERT_TRUE(result) << plan()->message().toStdString();
+    ASSERT_EQ(result->path.layers.size(), 2u);
+    EXPECT_FALSE(result->path.robotFrame);
+    EXPECT_EQ(plan()->layerTable()->rowCount(), 2);
+    const double radius = result->settings.plan.bur.radius();
+    for (size_t k = 0; k < 2; ++k) {
+        const LayerPath& layer = result->path.layers[k];
+        EXPECT_GT(pointCount(layer), 500);
+        EXPECT_GT(pathLength(layer), 50.0);
+        for (const PathCheck& check : layerChecks(layer, result->settings.plan))
+            EXPECT_TRUE(check.passed()) << check.name << " " << check.valueMm;
+        EXPECT_EQ(plan()->layerTable()->item(int(k), 9)->text().toStdString(), "pass");
+        // The ball never sinks into the floor it cuts by more than the gouge tolerance.
+        std::vector<int> floor;
+        for (size_t f = 0; f < result->layers[k].regions.size(); ++f)
+            if (isPreparationFloor(result->layers[k].regions[f])) floor.push_back(int(f));
+        const vp::SurfaceDistance surface(result->layers[k].mesh, floor);
+        for (const PathPass& pass : layer.passes)
+            for (const Vec3& c : pass.points)
+                ASSERT_GT(surface.closest(c).signedDistance,
+                          radius - result->settings.plan.gougeToleranceMm - 1e-6)
+                    << "layer " << k << ", " << passKindName(pass.kind);
+    }
+    // The chosen layer's path is drawn over the preparation at its depth.
+    ASSERT_EQ(viewport()->burPath(), passPolylines(result->path.layers[0]));
+    EXPECT_TRUE(viewport()->showsPreparation());
+    EXPECT_DOUBLE_EQ(window_->depthPanel()->depthMm(), 0.15);
+    plan()->showLayer(1);
+    EXPECT_EQ(viewport()->burPath(), passPolylines(result->path.layers[1]));
+
+    // Exports: the JSON the robot module reads back, the CSV one row per point.
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "vp_workflow";
+    std::filesystem::create_directories(dir);
+    ASSERT_TRUE(plan()->exportJson(QString::fromStdString((dir / "traj.json").string())));
+    ASSERT_TRUE(plan()->exportCsv(QString::fromStdString((dir / "traj.csv").string())));
+    const robot::Job exported = robot::readJob((dir / "traj.json").string());
+    ASSERT_EQ(exported.layers.size(), 2u);
+    size_t exportedPoints = 0;
+    for (const robot::Pass& pass : exported.layers[1].passes) exportedPoints += pass.points.size();
+    EXPECT_EQ(int(exportedPoints), pointCount(result->path.layers[1]));
+    std::ifstream csv(dir / "traj.csv");
+    int rows = 0;
+    for (std::string line; std::getline(csv, line);) rows += !line.empty() && line[0] != '#';
+    EXPECT_EQ(rows, 1 + pointCount(result->path.layers[0]) + pointCount(result->path.layers[1]));
+
+    // 4. The simulated robot: connect and home.
+    robot()->choosePort(QObject::tr("Simulated robot"));
+    robot()->setSimulationSpeed(100);
+    ASSERT_TRUE(robot()->connectRobot()) << robot()->message().toStdString();
+    ASSERT_TRUE(robot()->session().simulated());
+    ASSERT_TRUE(robot()->homeRobot());
+    ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 30000));
+    EXPECT_EQ(robot()->message().toStdString(), "Homing: done.");
+
+    // 5. Calibration: fewer than 3 points are refused with the core's reason; then each of
+    // the example's robot points is touched and the pose recorded.
+    const std::vector<PointPair> example = readCalibration(kCalibration);
+    ASSERT_GE(example.size(), 3u);
+    robot()->setPairs({example[0], example[1]});
+    EXPECT_FALSE(robot()->calibrate());
+    EXPECT_FALSE(robot()->registration());
+    robot()->setPairs(example);
+    for (int row = 0; row < int(example.size()); ++row) {
+        ASSERT_TRUE(robot()->moveToPair(row));
+        ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 30000));
+        ASSERT_TRUE(robot()->recordPose(row)) << robot()->message().toStdString();
+        const Vec3 recorded = robot()->pairs()[size_t(row)].robot;
+        EXPECT_LT((recorded - example[size_t(row)].robot).norm(), 0.001) << "pair " << row;
+    }
+    ASSERT_TRUE(robot()->calibrate());
+    EXPECT_LT(robot()->registration()->rmsMm, 0.01);
+
+    // 6. The path in the robot frame through the workspace and the safety gate.
+    EXPECT_FALSE(robot()->sendButton()->isEnabled());
+    ASSERT_TRUE(robot()->checkPath());
+    ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 60000));
+    ASSERT_TRUE(robot()->jobReady()) << robot()->message().toStdString();
+    const robot::CheckedJob& job = robot()->session().job();
+    ASSERT_EQ(job.layers.size(), 2u);
+    EXPECT_EQ(int(job.layers[0].moves.size()), pointCount(result->path.layers[0]));
+    EXPECT_EQ(robot()->layersToSend(), (std::vector<int>{0, 1}));
+
+    // 7. Send: the emergency stop in the middle of layer 1 stops the stream at once.
+    QSignalSpy ended(robot(), &RobotPanel::layerRunEnded);
+    size_t doneAtStop = 0;
+    const size_t firstLayer = job.layers[0].moves.size();
+    QObject::connect(robot(), &RobotPanel::progressed, robot(),
+                     [&](int, qulonglong done, qulonglong) {
+                         if (doneAtStop == 0 && done >= firstLayer / 3) {
+                             doneAtStop = done;
+                             QTest::mouseClick(robot()->stopButton(), Qt::LeftButton);
+                         }
+                     });
+    QTest::mouseClick(robot()->sendButton(), Qt::LeftButton);
+    ASSERT_TRUE(robot()->busy());
+    ASSERT_TRUE(ended.wait(60000));
+    ASSERT_GT(doneAtStop, 0u);
+    ASSERT_TRUE(robot()->lastReport());
+    const robot::JobReport stopped = *robot()->lastReport();
+    EXPECT_EQ(stopped.reason, robot::StopReason::Stopped) << stopped.message;
+    EXPECT_LT(stopped.pointsExecuted, firstLayer);
+    EXPECT_GE(stopped.pointsExecuted, doneAtStop);
+    const robot::SimulatedMagician* sim = robot()->session().simulator();
+    ASSERT_NE(sim, nullptr);
+    // The arm stops within two poll intervals of the button, on the robot's clock: no move
+    // of the stopped run finishes later.
+    const double pressed = robot()->lastStopTime();
+    ASSERT_GT(pressed, 0.0);
+    double lastFinished = 0;
+    for (const robot::SentMove& m : stopped.sent)
+        for (const robot::SimulatedMagician::Executed& e : sim->executed())
+            if (e.index == m.index) lastFinished = std::max(lastFinished, e.finishedAt);
+    EXPECT_LT(lastFinished, pressed + 0.1) << "s on the robot's clock";
+    EXPECT_EQ(sim->queued(), 0u) << "the queue is cleared";
+    EXPECT_EQ(sim->ioLevel(4), 0) << "the spindle is off";
+    ASSERT_TRUE(stopped.resume);
+    EXPECT_TRUE(robot()->resumeButton()->isEnabled());
+    EXPECT_EQ(robot()->resumeButton()->text().toStdString(),
+              "Resume from point " + std::to_string(stopped.resume->nextMove + 1));
+
+    // Resume finishes layer 1; then the window waits for the dentist before layer 2.
+    QTest::mouseClick(robot()->resumeButton(), Qt::LeftButton);
+    ASSERT_TRUE(ended.wait(60000));
+    ASSERT_EQ(robot()->lastReport()->reason, robot::StopReason::Completed)
+        << robot()->lastReport()->message;
+    EXPECT_TRUE(robot()->waitingToContinue());
+    EXPECT_EQ(robot()->layersCompleted(), 1);
+    EXPECT_TRUE(robot()->continueButton()->isEnabled());
+    QTest::qWait(200);
+    EXPECT_FALSE(robot()->busy()) << "layer 2 must wait for Continue";
+    QTest::mouseClick(robot()->continueButton(), Qt::LeftButton);
+    ASSERT_TRUE(ended.wait(60000));
+    ASSERT_EQ(robot()->lastReport()->reason, robot::StopReason::Completed)
+        << robot()->lastReport()->message;
+    EXPECT_EQ(robot()->layersCompleted(), 2);
+    EXPECT_FALSE(robot()->waitingToContinue());
+    EXPECT_EQ(robot()->pointsExecuted(), job.points());
+
+    // Every planned point of both layers was executed once, in order, where it was planned.
+    std::map<uint64_t, const robot::SentMove*> byIndex;
+    for (const robot::SentMove& m : robot()->sentMoves()) byIndex.emplace(m.index, &m);
+    size_t layer = 0, next = 0;
+    for (const robot::SimulatedMagician::Executed& e : sim->executed()) {
+        if (e.id != uint8_t(robot::protocol::Command::PtpCmd) || e.aborted) continue;
+        const auto it = byIndex.find(e.index);
+        if (it == byIndex.end()) continue;  // a move the driver added (transit, re-entry)
+        if (next == job.layers[layer].moves.size()) {
+            ++layer;
+            next = 0;
+        }
+        ASSERT_LT(layer, 2u);
+        ASSERT_EQ(it->second->layer, int(layer));
+        ASSERT_EQ(it->second->move, next) << "queued index " << e.index;
+        EXPECT_LT(distance(e.reached, job.layers[layer].moves[next].target), 0.01);
+        ++next;
+    }
+    EXPECT_EQ(layer, 1u);
+    EXPECT_EQ(next, job.layers[1].moves.size());
+
+    // 8. Measure: the feature points of the first layer touched twice each.
+    ASSERT_TRUE(measure()->findFeaturePoints(0)) << measure()->message().toStdString();
+    ASSERT_EQ(measure()->featurePoints().size(), 15u);
+    measure()->setRepetitions(2);
+    QSignalSpy measuredSpy(measure(), &MeasurePanel::measured);
+    ASSERT_TRUE(measure()->measureAll()) << measure()->message().toStdString();
+    ASSERT_TRUE(measuredSpy.wait(60000)) << measure()->message().toStdString();
+    ASSERT_TRUE(measure()->report()) << measure()->message().toStdString();
+    const AccuracyReport& accuracy = *measure()->report();
+    ASSERT_EQ(accuracy.points.size(), 15u);
+    ASSERT_TRUE(accuracy.k1);
+    EXPECT_NEAR(*accuracy.k1, 6.314, 0.001);  // t(0.95; 1)
+    for (const PointStatistics& p : accuracy.points)
+        for (const AxisStatistics& a : p.axes) {
+            EXPECT_LT(a.epsilon, 0.01) << p.point;  // the simulated arm goes where it is sent
+            EXPECT_LE(a.ciLow, a.mean);
+            EXPECT_GE(a.ciHigh, a.mean);
+        }
+}
+
+TEST_F(WorkflowTest, PlanningWithoutAMarginSaysSoAndSendingWithoutACheckedPathIsRefused) {
+    points()->reset();
+    QTest::mouseClick(plan()->planButton(), Qt::LeftButton);
+    EXPECT_FALSE(plan()->planning());
+    EXPECT_NE(plan()->message().indexOf("margin"), -1) << plan()->message().toStdString();
+    EXPECT_FALSE(plan()->currentPlan());
+
+    robot()->choosePort(QObject::tr("Simulated robot"));
+    ASSERT_TRUE(robot()->connectRobot());
+    EXPECT_FALSE(robot()->sendLayers());
+    EXPECT_FALSE(robot()->checkPath());
+    EXPECT_NE(robot()->message().indexOf("Plan"), -1) << robot()->message().toStdString();
+    // Collinear touched points are refused with the core's reason.
+    robot()->setPairs({{Vec3(0, 0, 0), Vec3(200, 0, 0)},
+                       {Vec3(1, 0, 0), Vec3(201, 0, 0)},
+                       {Vec3(2, 0, 0), Vec3(202, 0, 0)}});
+    EXPECT_FALSE(robot()->calibrate());
+    EXPECT_FALSE(robot()->registration());
+    // The emergency stop is always at hand, also when nothing runs.
+    EXPECT_TRUE(robot()->stopButton()->isVisible() || !robot()->isVisible());
+    robot()->emergencyStop();
+    EXPECT_NE(robot()->message().indexOf("EMERGENCY STOP"), -1);
+}
+
+}  // namespace vp::test
