@@ -48,6 +48,7 @@ add_library(vp_ui STATIC
   main_window.cpp
   pointer_readout.cpp
   main_window_workflow.cpp
+  step_dock.cpp
   margin_points_model.cpp
   measure_panel.cpp
   plan_panel.cpp

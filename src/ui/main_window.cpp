@@ -30,6 +30,7 @@
 #include "mesh/mesh_io.h"
 #include "pointer_readout.h"
 #include "render_panel.h"
+#include "step_dock.h"
 #include "tooth_design.h"
 #include "user_messages.h"
 #include "viewport_widget.h"
@@ -66,34 +67,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     viewport_ = new ViewportWidget(points_, this);
     setCentralWidget(viewport_);
     panel_ = new RenderPanel(viewport_->settings(), this);
-    auto* dock = new QDockWidget(tr("Rendering"), this);
-    dock->setObjectName("rendering");
-    dock->setWidget(panel_);
-    dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-    addDockWidget(Qt::RightDockWidgetArea, dock);
+    QDockWidget* rendering = addStepDock(this, tr("Rendering"), "rendering", panel_);
     connect(panel_, &RenderPanel::settingsChanged, viewport_, &ViewportWidget::setSettings);
     connect(panel_, &RenderPanel::feedAxisToggled, viewport_, &ViewportWidget::setFeedAxisVisible);
     depth_ = new DepthPanel(this);
-    auto* depthDock = new QDockWidget(tr("Depth"), this);
-    depthDock->setObjectName("depth");
-    depthDock->setWidget(depth_);
-    depthDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-    addDockWidget(Qt::RightDockWidgetArea, depthDock);
     // Tabbed so that the window still fits a small screen (800 x 600); the step in front.
-    tabifyDockWidget(dock, depthDock);
+    stepDock_ = addStepDock(this, tr("Depth"), "depth", depth_, rendering);
     // The import and check steps (import_panel.h, check_panel.h), the pointer readout.
     import_ = new ImportPanel(this);
     check_ = new CheckPanel(viewport_, this);
-    const std::pair<QWidget*, const char*> steps[] = {{import_, QT_TR_NOOP("Import")},
-                                                      {check_, QT_TR_NOOP("Check")}};
-    for (const auto& [panel, title] : steps) {
-        auto* stepDock = new QDockWidget(tr(title), this);
-        stepDock->setObjectName(QString(title).toLower());
-        stepDock->setWidget(panel);
-        stepDock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-        addDockWidget(Qt::RightDockWidgetArea, stepDock);
-        tabifyDockWidget(depthDock, stepDock);
-    }
+    addStepDock(this, tr("Check"), "check", check_,
+                addStepDock(this, tr("Import"), "import", import_, stepDock_));
     connect(import_, &ImportPanel::frameAxesToggled, viewport_,
             &ViewportWidget::setFrameAxesVisible);
     connect(import_, &ImportPanel::simplified, this, [this](auto original, auto simplified) {
@@ -116,8 +100,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(&layersProgressTimer_, &QTimer::timeout, this,
             [this] { depth_->setLayersProgress(layersFraction_.load()); });
     connect(depth_, &DepthPanel::cancelLayersRequested, this, [this] { layersCancel_ = true; });
-    createWorkflowSteps(depthDock);
-    depthDock->raise();
+    createWorkflowSteps(stepDock_);
+    stepDock_->raise();
     connect(viewport_, &ViewportWidget::failed, this, &MainWindow::reportMessage);
     connect(points_, &MarginPointsModel::changed, this, &MainWindow::updateMargin);
     preparationTimer_.setSingleShot(true);
@@ -142,6 +126,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setWindowTitle(tr("VeneerPrep"));
     resize(1280, 800);
     updateStatus();
+}
+
+// The docks take their share of the window once it has its size (--size, the screen's).
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (docksFitted_) return;
+    docksFitted_ = true;
+    fitStepDocks(this, stepDock_, 0.3, 260, 460);
 }
 
 void MainWindow::createActions() {

@@ -84,6 +84,7 @@ class MainWindow : public QMainWindow {
   protected:
     void dragEnterEvent(class QDragEnterEvent* event) override;
     void dropEvent(class QDropEvent* event) override;
+    void showEvent(class QShowEvent* event) override;
 
   private:
     void createActions();
@@ -128,6 +129,8 @@ class MainWindow : public QMainWindow {
     double marginMs_ = 0.0;
     double preparationMs_ = 0.0;
     QComboBox* tooth_ = nullptr;
+    class QDockWidget* stepDock_ = nullptr;  ///< the Depth step's dock, the others tabbed with it
+    bool docksFitted_ = false;
     QString fileName_;
     QString lastError_;
 };

@@ -4,7 +4,6 @@
 // plan's layers and the robot's calibration.
 
 #include <QDockWidget>
-#include <QScrollArea>
 #include <QToolBar>
 #include <QToolButton>
 
@@ -14,27 +13,11 @@
 #include "measure_panel.h"
 #include "plan_panel.h"
 #include "robot_panel.h"
+#include "step_dock.h"
 #include "tooth_design.h"
 #include "viewport_widget.h"
 
 namespace vp {
-
-namespace {
-
-QDockWidget* stepDock(QMainWindow* window, const QString& title, const char* name, QWidget* panel) {
-    auto* scroll = new QScrollArea(window);
-    scroll->setWidget(panel);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
-    auto* dock = new QDockWidget(title, window);
-    dock->setObjectName(name);
-    dock->setWidget(scroll);
-    dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-    window->addDockWidget(Qt::RightDockWidgetArea, dock);
-    return dock;
-}
-
-}  // namespace
 
 void MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
     plan_ = new PlanPanel(this);
@@ -45,9 +28,7 @@ void MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
          {std::tuple<QWidget*, QString, const char*>{plan_, tr("Plan"), "plan"},
           {robot_, tr("Robot"), "robot"},
           {measure_, tr("Measure"), "measure"}}) {
-        QDockWidget* dock = stepDock(this, title, name, panel);
-        tabifyDockWidget(previous, dock);
-        previous = dock;
+        previous = addStepDock(this, title, name, panel, previous);
     }
 
     // The emergency stop stays in sight whichever step is in front.
