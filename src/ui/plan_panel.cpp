@@ -103,13 +103,22 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
     planButton_->setObjectName("plan");
     planButton_->setToolTip(tr("Plan and check the bur path of every layer in the background"));
     connect(planButton_, &QPushButton::clicked, this, &PlanPanel::planRequested);
-    column->addWidget(planButton_);
+    cancel_ = new QPushButton(tr("Cancel"), this);
+    cancel_->setObjectName("cancelPlan");
+    cancel_->setEnabled(false);
+    connect(cancel_, &QPushButton::clicked, this, &PlanPanel::cancel);
+    auto* planRow = new QHBoxLayout;
+    planRow->addWidget(planButton_, 1);
+    planRow->addWidget(cancel_);
+    column->addLayout(planRow);
     busy_ = new QProgressBar(this);
-    busy_->setRange(0, 0);  // the planner reports no fraction done: a busy bar
-    busy_->setTextVisible(false);
-    busy_->setMaximumHeight(8);
+    busy_->setRange(0, 1000);
     busy_->hide();
     column->addWidget(busy_);
+    progressTimer_.setInterval(50);
+    connect(&progressTimer_, &QTimer::timeout, this, [this] {
+        if (fraction_) busy_->setValue(int(1000 * fraction_->load()));
+    });
 
     auto* layerRow = new QHBoxLayout;
     layerRow->addWidget(new QLabel(tr("Layer shown"), this));
@@ -169,6 +178,7 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
 
 // The run holds only its own copies; it must end before the panel goes.
 PlanPanel::~PlanPanel() {
+    cancel();
     future_.waitForFinished();
 }
 
@@ -205,14 +215,23 @@ bool PlanPanel::plan(const SegmentedTooth& tooth, std::vector<PreparationLayer> 
     runningPoints_ = std::move(marginPoints);
     runningFlipped_ = flipped;
     planButton_->setEnabled(false);
+    cancel_->setEnabled(true);
+    fraction_ = std::make_shared<std::atomic<double>>(0.0);
+    cancelRequested_ = std::make_shared<std::atomic<bool>>(false);
+    busy_->setValue(0);
     busy_->show();
+    progressTimer_.start();
     setMessage(tr("Planning %1 layers...").arg(depthsMm.size()));
     // Copies: the dentist may go on editing while the path is planned.
     future_ = runInBackground(
         this,
         [result = running_, tooth, prepared = std::move(prepared), depths = std::move(depthsMm), s,
-         neighbour = neighbour_]() mutable {
-            *result = planPreparation(tooth, std::move(prepared), depths, s, neighbour);
+         neighbour = neighbour_, fraction = fraction_, cancel = cancelRequested_]() mutable {
+            *result = planPreparation(tooth, std::move(prepared), depths, s, neighbour,
+                                      [fraction, cancel](double done) {
+                                          fraction->store(done);
+                                          return !cancel->load();
+                                      });
         },
         [this](std::exception_ptr error) { finish(error); });
     return true;
@@ -222,11 +241,14 @@ void PlanPanel::finish(std::exception_ptr error) {
     std::shared_ptr<PreparationPlan> result = std::move(running_);
     running_.reset();
     planButton_->setEnabled(true);
+    cancel_->setEnabled(false);
+    progressTimer_.stop();
     busy_->hide();
     if (error) {
         plan_.reset();
         fillTable();
-        setMessage(tr("Planning failed.\n%1").arg(userMessage(error)));
+        setMessage(cancelRequested_->load() ? tr("Planning cancelled.")
+                                            : tr("Planning failed.\n%1").arg(userMessage(error)));
     } else {
         plan_ = std::move(result);
         planPoints_ = std::move(runningPoints_);
@@ -244,6 +266,10 @@ void PlanPanel::finish(std::exception_ptr error) {
     }
     emit planned();
     emitBurPath();
+}
+
+void PlanPanel::cancel() {
+    if (cancelRequested_) cancelRequested_->store(true);
 }
 
 bool PlanPanel::isPlanFor(const std::vector<Vec3>& marginPoints, bool flipped) const {

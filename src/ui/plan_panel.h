@@ -1,13 +1,16 @@
 #pragma once
 // The plan step (SPEC.md §12–13): bur diameter, scallop height, speed and margin type; "Plan"
-// runs the core's planning of every layer on a background thread (preparation_plan.h); per
+// runs the core's planning of every layer on a background thread (preparation_plan.h), with
+// its progress and a Cancel button; per
 // layer the passes, points, path length, estimated time and the checks (gouge, overcut,
 // neighbour clearance, surface fit) with pass or fail; the bur path of the chosen layer drawn
 // over the preparation; export of the trajectory as TRAJ.json (as `veneerprep-cli plan`
 // writes it) and as CSV. Errors of the core show in the panel.
 
 #include <QFuture>
+#include <QTimer>
 #include <QWidget>
+#include <atomic>
 #include <exception>
 #include <memory>
 #include <vector>
@@ -42,6 +45,8 @@ class PlanPanel : public QWidget {
     /// A message instead of a plan (no margin yet ...).
     void setMessage(const QString& message);
     bool planning() const;
+    /// Asks the running plan to stop; planned() follows with no plan.
+    void cancel();
 
     /// The last plan, null before one succeeded or after forget().
     std::shared_ptr<const PreparationPlan> currentPlan() const { return plan_; }
@@ -61,6 +66,7 @@ class PlanPanel : public QWidget {
     bool exportCsv(const QString& path);
 
     QPushButton* planButton() const { return planButton_; }
+    QPushButton* cancelButton() const { return cancel_; }
     QTableWidget* layerTable() const { return table_; }
     const QString& message() const { return messageText_; }
 
@@ -84,7 +90,11 @@ class PlanPanel : public QWidget {
     QComboBox* marginType_;
     QLabel* neighbourLabel_;
     QPushButton* planButton_;
+    QPushButton* cancel_;
     QProgressBar* busy_;
+    QTimer progressTimer_;
+    std::shared_ptr<std::atomic<double>> fraction_;
+    std::shared_ptr<std::atomic<bool>> cancelRequested_;
     QComboBox* layer_;
     QCheckBox* showPath_;
     QTableWidget* table_;

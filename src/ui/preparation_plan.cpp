@@ -4,17 +4,16 @@
 #include <limits>
 
 #include "robot/kinematics.h"
-#include "trajectory/tool_path_planning.h"
+#include "trajectory/preparation_path.h"
 
 namespace vp {
 
 namespace {
 
-std::vector<LabelledLayer> labelled(const std::vector<PreparationLayer>& layers) {
-    std::vector<LabelledLayer> out;
-    for (const PreparationLayer& layer : layers)
-        out.push_back({layer.depthMm, &layer.mesh, &layer.regions});
-    return out;
+// The fractions [from, to] of a whole run for one of its stages.
+ProgressCallback stage(const ProgressCallback& progress, double from, double to) {
+    if (!progress) return {};
+    return [=](double fraction) { return progress(from + (to - from) * fraction); };
 }
 
 bool sameDepths(const std::vector<PreparationLayer>& layers, const std::vector<double>& depths) {
@@ -35,17 +34,22 @@ PreparationOptions preparationOptions(const PlanSettings& settings) {
 
 PreparationPlan planPreparation(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
                                 const std::vector<double>& depthsMm, const PlanSettings& settings,
-                                std::shared_ptr<const TriangleMesh> neighbour) {
+                                std::shared_ptr<const TriangleMesh> neighbour,
+                                const ProgressCallback& progress) {
     const PreparationOptions options = preparationOptions(settings);
     const PreparationOptions depthStep;
     const bool reuse = options.burRadiusMm == depthStep.burRadiusMm &&
                        options.marginProfile == depthStep.marginProfile &&
                        sameDepths(prepared, depthsMm);
     PreparationPlan plan;
-    plan.layers = reuse ? std::move(prepared) : prepareLayers(tooth, depthsMm, options);
+    plan.layers = reuse ? std::move(prepared)
+                        : prepareLayers(tooth, depthsMm, options, stage(progress, 0.0, 0.5));
     plan.settings = settings;
     plan.neighbour = std::move(neighbour);
-    plan.path = planToolPath(labelled(plan.layers), settings.plan, plan.neighbour.get());
+    PathPlanSetup setup;
+    setup.options = settings.plan;
+    setup.neighbour = plan.neighbour.get();
+    plan.path = planPreparationPath(plan.layers, setup, stage(progress, reuse ? 0.0 : 0.5, 1.0));
     return plan;
 }
 
@@ -55,8 +59,12 @@ std::string magicianReach(const Vec3& p) {
 }
 
 ToolPath planInRobotFrame(const PreparationPlan& plan, const RigidTransform& modelToRobot) {
-    return planToolPath(labelled(plan.layers), plan.settings.plan, plan.neighbour.get(),
-                        modelToRobot, magicianReach);
+    PathPlanSetup setup;
+    setup.options = plan.settings.plan;
+    setup.neighbour = plan.neighbour.get();
+    setup.modelToRobot = modelToRobot;
+    setup.reachable = magicianReach;
+    return planPreparationPath(plan.layers, setup);
 }
 
 bool PathCheck::measured() const {

@@ -1,9 +1,9 @@
 #pragma once
 // The plan step of the window (SPEC.md §12–14), on top of the same core calls as
 // `veneerprep-cli plan`: the prepared layers (prepared again when the bur or the margin type
-// differ from those the depth step used), planToolPath in the model frame for the drawing,
-// and, once the robot is calibrated, planToolPath again with the calibration and the
-// Magician's workspace check, which gives the robot-frame path the robot is sent.
+// differ from those the depth step used), planPreparationPath in the model frame for the
+// drawing, and, once the robot is calibrated, planPreparationPath again with the calibration
+// and the Magician's workspace check, which gives the robot-frame path the robot is sent.
 // Qt-free: the window runs these on a background thread.
 
 #include <memory>
@@ -14,6 +14,7 @@
 #include "design/depth_profile.h"
 #include "design/preparation.h"
 #include "design/segmentation.h"
+#include "mesh/progress.h"
 #include "trajectory/layer_planning.h"
 #include "trajectory/rigid_registration.h"
 #include "trajectory/tool_path.h"
@@ -39,18 +40,20 @@ PreparationOptions preparationOptions(const PlanSettings& settings);
 /// Plans every layer of `depthsMm`. `prepared` (the depth step's layers, made with the default
 /// PreparationOptions) is used as it is when the settings ask for those options and the
 /// depths match; otherwise the layers are prepared again with preparationOptions(settings).
-/// \throw what prepareLayers and planToolPath throw (InvalidInputError naming the failed
-/// check, pass and point; TopologyError; SolverError).
+/// `progress` hears the fraction done (preparing, then planning); false cancels.
+/// \throw what prepareLayers and planPreparationPath throw (InvalidInputError naming the
+/// failed check, pass and point; TopologyError; SolverError; CancelledError).
 PreparationPlan planPreparation(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
                                 const std::vector<double>& depthsMm, const PlanSettings& settings,
-                                std::shared_ptr<const TriangleMesh> neighbour = nullptr);
+                                std::shared_ptr<const TriangleMesh> neighbour = nullptr,
+                                const ProgressCallback& progress = {});
 
 /// Empty when the Dobot Magician (default arm, robot/kinematics.h) reaches the point (robot
 /// frame, mm), else why not: the check `plan --calibration` uses.
 std::string magicianReach(const Vec3& robotPointMm);
 
-/// The plan's path in the robot frame: planToolPath on the same layers and settings with the
-/// calibration and magicianReach. \throw InvalidInputError when the calibration tilts the
+/// The plan's path in the robot frame: planPreparationPath on the same layers and settings
+/// with the calibration and magicianReach. \throw InvalidInputError when the calibration tilts the
 /// feed axis too far or naming the layer, pass and point the robot cannot reach.
 ToolPath planInRobotFrame(const PreparationPlan& plan, const RigidTransform& modelToRobot);
 

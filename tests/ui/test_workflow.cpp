@@ -363,6 +363,20 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
         }
 }
 
+TEST_F(WorkflowTest, PlanningCanBeCancelled) {
+    QSignalSpy planned(plan(), &PlanPanel::planned);
+    QTest::mouseClick(plan()->planButton(), Qt::LeftButton);
+    ASSERT_TRUE(plan()->planning());
+    ASSERT_TRUE(plan()->cancelButton()->isEnabled());
+    QTest::mouseClick(plan()->cancelButton(), Qt::LeftButton);
+    ASSERT_TRUE(planned.wait(60000));
+    EXPECT_FALSE(plan()->planning());
+    EXPECT_FALSE(plan()->currentPlan());
+    EXPECT_EQ(plan()->message().toStdString(), "Planning cancelled.");
+    EXPECT_TRUE(viewport()->burPath().empty());
+    EXPECT_TRUE(plan()->planButton()->isEnabled());
+}
+
 TEST_F(WorkflowTest, PlanningWithoutAMarginSaysSoAndSendingWithoutACheckedPathIsRefused) {
     points()->reset();
     QTest::mouseClick(plan()->planButton(), Qt::LeftButton);
