@@ -40,15 +40,22 @@ void MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
     plan_ = new PlanPanel(this);
     robot_ = new RobotPanel(this);
     measure_ = new MeasurePanel(robot_->sharedSession(), this);
-    QDockWidget* previous = tabWith;
+    // A tab group of their own: seven tabs in one bar would widen the docks past a small
+    // screen's width (800 x 600); in front of it the robot step, with its emergency stop.
+    QDockWidget* previous = nullptr;
+    QDockWidget* robotDock = nullptr;
     for (auto [panel, title, name] :
          {std::tuple<QWidget*, QString, const char*>{plan_, tr("Plan"), "plan"},
           {robot_, tr("Robot"), "robot"},
           {measure_, tr("Measure"), "measure"}}) {
         QDockWidget* dock = stepDock(this, title, name, panel);
-        tabifyDockWidget(previous, dock);
+        if (previous) tabifyDockWidget(previous, dock);
+        if (panel == robot_) robotDock = dock;
         previous = dock;
     }
+
+    robotDock->raise();
+    (void)tabWith;
 
     // The emergency stop stays in sight whichever step is in front.
     QToolBar* bar = addToolBar(tr("Robot"));
