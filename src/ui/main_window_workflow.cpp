@@ -23,13 +23,13 @@ void MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
     plan_ = new PlanPanel(this);
     robot_ = new RobotPanel(this);
     measure_ = new MeasurePanel(robot_->sharedSession(), this);
+    // Tabbed after the design steps, in the order of the workflow.
     QDockWidget* previous = tabWith;
     for (auto [panel, title, name] :
          {std::tuple<QWidget*, QString, const char*>{plan_, tr("Plan"), "plan"},
           {robot_, tr("Robot"), "robot"},
-          {measure_, tr("Measure"), "measure"}}) {
+          {measure_, tr("Measure"), "measure"}})
         previous = addStepDock(this, title, name, panel, previous);
-    }
 
     // The emergency stop stays in sight whichever step is in front.
     QToolBar* bar = addToolBar(tr("Robot"));
