@@ -66,18 +66,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     points_ = new MarginPointsModel(this);
     viewport_ = new ViewportWidget(points_, this);
     setCentralWidget(viewport_);
+    // One tab per step, in the order of the workflow, so that the window still fits a small
+    // screen (800 x 600): import, depth, check (import_panel.h, check_panel.h), then plan, robot
+    // and measure (main_window_workflow.cpp), and the rendering settings last.
+    import_ = new ImportPanel(this);
+    QDockWidget* importDock = addStepDock(this, tr("Import"), "import", import_);
+    depth_ = new DepthPanel(this);
+    stepDock_ = addStepDock(this, tr("Depth"), "depth", depth_, importDock);
+    check_ = new CheckPanel(viewport_, this);
+    QDockWidget* checkDock = addStepDock(this, tr("Check"), "check", check_, stepDock_);
     panel_ = new RenderPanel(viewport_->settings(), this);
-    QDockWidget* rendering = addStepDock(this, tr("Rendering"), "rendering", panel_);
+    addStepDock(this, tr("Rendering"), "rendering", panel_, createWorkflowSteps(checkDock));
     connect(panel_, &RenderPanel::settingsChanged, viewport_, &ViewportWidget::setSettings);
     connect(panel_, &RenderPanel::feedAxisToggled, viewport_, &ViewportWidget::setFeedAxisVisible);
-    depth_ = new DepthPanel(this);
-    // Tabbed so that the window still fits a small screen (800 x 600); the step in front.
-    stepDock_ = addStepDock(this, tr("Depth"), "depth", depth_, rendering);
-    // The import and check steps (import_panel.h, check_panel.h), the pointer readout.
-    import_ = new ImportPanel(this);
-    check_ = new CheckPanel(viewport_, this);
-    addStepDock(this, tr("Check"), "check", check_,
-                addStepDock(this, tr("Import"), "import", import_, stepDock_));
     connect(import_, &ImportPanel::frameAxesToggled, viewport_,
             &ViewportWidget::setFrameAxesVisible);
     connect(import_, &ImportPanel::simplified, this, [this](auto original, auto simplified) {
@@ -100,7 +101,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(&layersProgressTimer_, &QTimer::timeout, this,
             [this] { depth_->setLayersProgress(layersFraction_.load()); });
     connect(depth_, &DepthPanel::cancelLayersRequested, this, [this] { layersCancel_ = true; });
-    createWorkflowSteps(stepDock_);
     stepDock_->raise();
     connect(viewport_, &ViewportWidget::failed, this, &MainWindow::reportMessage);
     connect(points_, &MarginPointsModel::changed, this, &MainWindow::updateMargin);

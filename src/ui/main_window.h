@@ -97,8 +97,9 @@ class MainWindow : public QMainWindow {
     void finishPreparingLayers();
     /// Makes `scan` the design's scan (a simplification or its undo); the margin points stay.
     void replaceScan(std::shared_ptr<const TriangleMesh> scan);
-    /// The plan, robot and measure steps (main_window_workflow.cpp), tabbed with `tabWith`.
-    void createWorkflowSteps(class QDockWidget* tabWith);
+    /// Adds the plan, robot and measure steps (main_window_workflow.cpp) tabbed after
+    /// `tabWith`; returns the last of their docks.
+    class QDockWidget* createWorkflowSteps(class QDockWidget* tabWith);
 
     MarginPointsModel* points_;
     ViewportWidget* viewport_;

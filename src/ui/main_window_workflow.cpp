@@ -19,7 +19,7 @@
 
 namespace vp {
 
-void MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
+QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
     plan_ = new PlanPanel(this);
     robot_ = new RobotPanel(this);
     measure_ = new MeasurePanel(robot_->sharedSession(), this);
@@ -76,6 +76,7 @@ void MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
         if (selected < 0 || selected >= int(points_->points().size())) return std::nullopt;
         return points_->points()[size_t(selected)];
     });
+    return previous;
 }
 
 }  // namespace vp

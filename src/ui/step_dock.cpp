@@ -3,6 +3,7 @@
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QScrollArea>
+#include <QTabBar>
 #include <algorithm>
 
 namespace vp {
@@ -18,6 +19,7 @@ QDockWidget* addStepDock(QMainWindow* window, const QString& title, const char* 
     dock->setWidget(scroll);
     dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
     window->addDockWidget(Qt::RightDockWidgetArea, dock);
+    window->setTabPosition(Qt::RightDockWidgetArea, QTabWidget::North);
     if (tabWith) window->tabifyDockWidget(tabWith, dock);
     return dock;
 }
@@ -25,6 +27,11 @@ QDockWidget* addStepDock(QMainWindow* window, const QString& title, const char* 
 void fitStepDocks(QMainWindow* window, QDockWidget* dock, double share, int minimum, int maximum) {
     const int width = std::clamp(static_cast<int>(share * window->width()), minimum, maximum);
     window->resizeDocks({dock}, {width}, Qt::Horizontal);
+    // The steps' names in full (scrolling the tab bar when narrow) rather than elided to "Pl...".
+    for (QTabBar* tabs : window->findChildren<QTabBar*>(QString(), Qt::FindDirectChildrenOnly)) {
+        tabs->setElideMode(Qt::ElideNone);
+        tabs->setUsesScrollButtons(true);
+    }
 }
 
 }  // namespace vp

@@ -15,7 +15,8 @@ namespace vp {
 QDockWidget* addStepDock(QMainWindow* window, const QString& title, const char* name,
                          QWidget* panel, QDockWidget* tabWith = nullptr);
 
-/// Gives the right dock area `share` of the window's width, within [minimum, maximum] pixels.
+/// Gives the right dock area `share` of the window's width, within [minimum, maximum] pixels,
+/// and shows the steps' tab names unelided.
 /// \pre `dock` was added by addStepDock and the window has its final size.
 void fitStepDocks(QMainWindow* window, QDockWidget* dock, double share, int minimum, int maximum);
 
