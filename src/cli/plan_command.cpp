@@ -137,6 +137,10 @@ int runPlan(const CommandArgs& argv) {
                   << " x " << r.controlPointsV << ")  gouge " << std::max(0.0, r.maxGougeMm)
                   << " mm  overcut " << r.maxOvercutMm << " mm  margin deviation "
                   << r.marginMaxDeviationMm << " mm";
+        std::cout << "\n  surface vs scanned surface max " << r.maxSurfaceErrorMm
+                  << " mm (scan noise RMS " << r.scanNoiseRmsMm << " mm)  uncovered "
+                  << r.uncoveredVertices << "  unreachable " << r.unreachableVertices << " (by "
+                  << r.maxUnreachableMm << " mm)  rest passes " << r.restPasses;
         if (std::isfinite(r.minClearanceMm))
             std::cout << "  neighbour clearance " << r.minClearanceMm << " mm";
         std::cout << "\n";

@@ -243,8 +243,7 @@ void checkSweptBall(LayerPath& path, size_t i, const Surroundings& s, const Plan
     }
 }
 
-// The shank above every point of cutting pass i, and the overcut of ball and shank along the
-// margin.
+// The shank above every point of pass i, and the overcut of ball and shank along the margin.
 void checkShank(LayerPath& path, size_t i, const Surroundings& s, const PlanOptions& o) {
     const PathPass& pass = path.passes[i];
     LayerPathReport& report = path.report;
@@ -413,10 +412,10 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     for (size_t i = 0; i < path.passes.size(); ++i) {
         checkSweptBall(path, i, s, o);
         const PathPass& pass = path.passes[i];
-        if (pass.kind == PassKind::Margin || pass.kind == PassKind::Axial) {
-            checkShank(path, i, s, o);
+        // The shank above the ball on the moves to and from the safe plane too.
+        checkShank(path, i, s, o);
+        if (pass.kind == PassKind::Margin || pass.kind == PassKind::Axial)
             cutting.push_back(pass.points);
-        }
         reached(0.4 + 0.55 * static_cast<double>(i + 1) / static_cast<double>(path.passes.size()));
     }
     // Vertices out of every ball's reach count as unreachable, not as uncovered by the path.

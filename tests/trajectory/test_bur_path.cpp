@@ -245,6 +245,31 @@ TEST(LayerPlanning, NeighbourToothClearance) {
     }
 }
 
+TEST(LayerPlanning, ShankClearanceOfAnOverhangingNeighbour) {
+    // A plate over the whole window, 5 mm above the tooth's top: above the safe plane's ball
+    // (3 mm + R) but across the 10 mm shank from the first approach on.
+    const test::CapLayer cap = test::makeCapLayer();
+    double top = -INFINITY;
+    for (const Vec3& p : cap.mesh.positions) top = std::max(top, p.z());
+    TriangleMesh plate;
+    const double z = top + 5.0;
+    plate.positions = {{-20, -20, z}, {20, -20, z}, {20, 20, z}, {-20, 20, z}};
+    plate.triangles = {{0, 2, 1}, {0, 3, 2}};  // facing −z, toward the bur below it
+    try {
+        planCap(cap, &plate);
+        FAIL() << "no error";
+    } catch (const InvalidInputError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("pass 0 (approach), point 0 "), std::string::npos) << what;
+        EXPECT_NE(what.find("the shank touches the neighbouring tooth"), std::string::npos) << what;
+    }
+    // Raised 20 mm above the top, the plate is clear of the shank's top on the safe plane by
+    // 20 − 3 − 10 − R.
+    for (Vec3& p : plate.positions) p.z() = top + 20.0;
+    const CapPlan clear = planCap(cap, &plate);
+    EXPECT_NEAR(clear.path.report.minClearanceMm, 20.0 - 3.0 - 10.0 - 0.6, 0.06);
+}
+
 TEST(LayerPlanning, RefusesBadLabels) {
     test::CapLayer cap = test::makeCapLayer();
     const Vec3 feed(0, 0, -1);
