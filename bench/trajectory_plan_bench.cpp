@@ -1,7 +1,9 @@
 // Bur path planning speed (issue "Bur path planning"): the NURBS surface fit of a labial
 // window's vertices and the whole planned and checked layer, on the bundled scans and the
-// dense 456k-face scan. No peer: no library at hand plans ball-end paths on a tooth; the
-// figures are absolute (median of 5 runs after one warm-up).
+// dense 456k-face scan; then the study's three layers of the real preparations (shoulder and
+// chamfer margin) planned with planPreparationPath, the call of `plan` and the window. No peer:
+// no library at hand plans ball-end paths on a tooth; the figures are absolute (median of 5
+// runs after one warm-up; one run on the dense scan's preparation).
 
 #include <algorithm>
 #include <chrono>
@@ -9,18 +11,23 @@
 #include <string>
 #include <vector>
 
+#include "design/margin_points.h"
+#include "design/preparation.h"
+#include "design/segmentation.h"
+#include "design/tooth_surface.h"
 #include "labial_window.h"
 #include "mesh/errors.h"
 #include "trajectory/layer_planning.h"
+#include "trajectory/preparation_path.h"
 #include "trajectory/surface_fitting.h"
 
 namespace {
 
 template <class F>
-double medianMs(F&& run) {
+double medianMs(F&& run, int runs = 5) {
     run();
     std::vector<double> ms;
-    for (int i = 0; i < 5; ++i) {
+    for (int i = 0; i < runs; ++i) {
         const auto t0 = std::chrono::steady_clock::now();
         run();
         ms.push_back(
@@ -28,7 +35,7 @@ double medianMs(F&& run) {
                 .count());
     }
     std::sort(ms.begin(), ms.end());
-    return ms[2];
+    return ms[ms.size() / 2];
 }
 
 }  // namespace
@@ -75,6 +82,48 @@ int main() {
         std::printf("%-52s %7zu %9.1f %9.4f %9.4f %9s %8s %7s\n", name.c_str(), axial.size(), fitMs,
                     fit.maxDeviationMm, fit.rmsDeviationMm, layerMs.c_str(), points.c_str(),
                     passes.c_str());
+    }
+    std::printf("\n%-44s %-8s %7s %9s %7s %7s %7s %7s %8s %7s %7s\n",
+                "preparation (0.15/0.30/0.45)", "margin", "plan ms", "uncov", "unreach", "fit mm",
+                "gouge", "overcut", "m.dev", "mm", "s");
+    const std::string shared = VP_SHARED_DATA_DIR;
+    const std::vector<std::pair<std::string, std::string>> preparations = {
+        {dir + "/incisor_crown_opensurface_openfulljaw_p26_fdi11.stl",
+         dir + "/incisor_crown_opensurface_openfulljaw_p26_fdi11.margin.csv"},
+        {dir + "/incisor_cbct_openfulljaw_p26_fdi11.stl",
+         dir + "/incisor_cbct_openfulljaw_p26_fdi11.margin.csv"},
+        {dir + "/incisor_cbct_openfulljaw_p26_fdi21.stl",
+         dir + "/incisor_cbct_openfulljaw_p26_fdi21.margin.csv"},
+        // The dense scan is the subdivided fdi11 scan, in its frame: the same margin points.
+        {shared + "/incisor_dense456k_fdi11.stl",
+         dir + "/incisor_cbct_openfulljaw_p26_fdi11.margin.csv"}};
+    for (const auto& [meshPath, marginPath] : preparations) {
+        const std::string name = meshPath.substr(meshPath.find_last_of('/') + 1);
+        for (const MarginProfile profile : {MarginProfile::Shoulder, MarginProfile::Chamfer}) {
+            const char* profileName = profile == MarginProfile::Chamfer ? "chamfer" : "shoulder";
+            try {
+                const SegmentedTooth tooth =
+                    segmentTooth(ToothSurface(readMesh(meshPath)), readMarginPoints(marginPath));
+                PreparationOptions options;
+                options.marginProfile = profile;
+                const std::vector<PreparationLayer> layers =
+                    prepareLayers(tooth, kStudyLayersMm, options);
+                ToolPath path;
+                const bool dense = meshPath.find("dense") != std::string::npos;
+                const double ms =
+                    medianMs([&] { path = planPreparationPath(layers, {}); }, dense ? 1 : 5);
+                for (const LayerPath& l : path.layers) {
+                    const LayerPathReport& r = l.report;
+                    std::printf(
+                        "%-38s %.2f %-8s %7.0f %9d %7d %7.4f %7.4f %7.4f %8.4f %7.1f %7.1f\n",
+                        name.c_str(), l.depthMm, profileName, ms, r.uncoveredVertices,
+                        r.unreachableVertices, r.maxSurfaceErrorMm, std::max(0.0, r.maxGougeMm),
+                        r.maxOvercutMm, r.marginMaxDeviationMm, pathLength(l), estimatedSeconds(l));
+                }
+            } catch (const Error& e) {
+                std::printf("%-38s %-8s refused: %s\n", name.c_str(), profileName, e.what());
+            }
+        }
     }
     return 0;
 }
