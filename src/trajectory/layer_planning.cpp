@@ -220,6 +220,10 @@ void checkSweptBall(LayerPath& path, size_t i, const Surroundings& s, const Plan
         const int point = std::max(0, k - offset);
         return describePoint(path.depthMm, i, pass.kind, point, pass.points[point]);
     };
+    for (size_t k = 0; k < pass.points.size(); ++k)
+        if (!pass.points[k].allFinite())
+            throw InvalidInputError(where(static_cast<int>(k) + offset) +
+                                    ": the point is not finite");
     int worst = 0;
     const double gouge = sweptBallPenetration(s.floor, swept, s.R, kCheckStepMm, &worst);
     report.maxGougeMm = std::max(report.maxGougeMm, gouge);

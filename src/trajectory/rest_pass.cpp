@@ -45,10 +45,11 @@ RestPasses planRestPasses(const std::vector<Vec3>& vertices,
         if (done[i]) continue;
         const Vec3 c = ballReaching(floor, vertices[uncut[i]], o);
         const double away = (vertices[uncut[i]] - c).norm();
-        if (away > reach) {
+        if (!(away <= reach)) {  // also when the floor gave no direction (a degenerate face)
             result.unreachable.push_back(uncut[i]);
             result.maxUnreachableMm = std::max(result.maxUnreachableMm, away - o.ballRadiusMm);
         }
+        if (!c.allFinite()) continue;
         balls.push_back(c);
         for (size_t j = i; j < uncut.size(); ++j)
             if ((vertices[uncut[j]] - c).norm() <= reach) done[j] = 1;
