@@ -341,6 +341,7 @@ void MainWindow::replaceScan(std::shared_ptr<const TriangleMesh> scan) {
         return;
     }
     import_->setScan(std::move(scan));
+    check_->clear(tr("The scan changed: the check follows the new preparation."));
     designedPoints_.clear();
     layers_.clear();
     updateMargin();
