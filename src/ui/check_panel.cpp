@@ -90,7 +90,7 @@ CheckPanel::CheckPanel(ViewportWidget* viewport, QWidget* parent)
     checks_->setTextFormat(Qt::RichText);
     checks_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     column->addWidget(checks_);
-    auto* sectionOn = new QCheckBox(tr("Cross-section: drag a line over the tooth"), this);
+    auto* sectionOn = new QCheckBox(tr("Cross-section along a dragged line"), this);
     sectionOn->setObjectName("crossSectionTool");
     sectionOn->setToolTip(
         tr("While ticked, a left drag in the viewport cuts scan and "
