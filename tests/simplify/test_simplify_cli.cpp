@@ -1,7 +1,6 @@
 // veneerprep-cli simplify: the JSON report, the written mesh, and usage errors.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -9,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli_runner.h"
 #include "mesh/mesh_io.h"
 
 namespace vp {
@@ -17,21 +17,8 @@ namespace {
 const std::string kCrown =
     std::string(VP_DATA_DIR) + "/incisor_crown_opensurface_openfulljaw_p26_fdi11.stl";
 
-struct CliRun {
-    int status;
-    std::string out;
-};
-
-CliRun cli(const std::string& args) {
-    const std::string command = std::string(VP_CLI) + " simplify " + args + " 2>/dev/null";
-    FILE* pipe = popen(command.c_str(), "r");
-    CliRun r{-1, ""};
-    if (!pipe) return r;
-    char buffer[4096];
-    while (std::fgets(buffer, sizeof buffer, pipe)) r.out += buffer;
-    const int status = pclose(pipe);
-    r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+test::CliResult cli(const std::string& args) {
+    return test::runCli("simplify " + args);
 }
 
 std::string tempPath(const std::string& name) {
@@ -42,8 +29,8 @@ std::string tempPath(const std::string& name) {
 
 TEST(SimplifyCli, JsonReportMatchesTheWrittenMesh) {
     const std::string out = tempPath("crown.ply");
-    const CliRun r = cli(kCrown + " -o " + out + " --faces 1000 --json");
-    ASSERT_EQ(r.status, 0) << r.out;
+    const test::CliResult r = cli(kCrown + " -o " + out + " --faces 1000 --json");
+    ASSERT_EQ(r.status, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j.size(), 4u);
     EXPECT_EQ(j.at("faces_in").get<int>(), readMesh(kCrown).faceCount());
@@ -57,8 +44,8 @@ TEST(SimplifyCli, JsonReportMatchesTheWrittenMesh) {
 
 TEST(SimplifyCli, MaxErrorModeStaysWithinTheBound) {
     const std::string out = tempPath("crown.stl");
-    const CliRun r = cli(kCrown + " -o " + out + " --max-error 0.03 --json");
-    ASSERT_EQ(r.status, 0) << r.out;
+    const test::CliResult r = cli(kCrown + " -o " + out + " --max-error 0.03 --json");
+    ASSERT_EQ(r.status, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_LE(j.at("hausdorff_mm").get<double>(), 0.03);
     EXPECT_LT(j.at("faces_out").get<int>(), j.at("faces_in").get<int>());
@@ -67,12 +54,16 @@ TEST(SimplifyCli, MaxErrorModeStaysWithinTheBound) {
 
 TEST(SimplifyCli, UsageErrorsExitWithTwoAndWriteNothing) {
     const std::string out = tempPath("never.ply");
-    EXPECT_EQ(cli(kCrown + " -o " + out).status, 2);                      // no target
+    const test::CliResult none = cli(kCrown + " -o " + out);  // no target
+    EXPECT_EQ(none.status, 2);
+    EXPECT_NE(none.err.find("--faces"), std::string::npos) << none.err;
     EXPECT_EQ(cli(kCrown + " --faces 100").status, 2);                    // no output
     EXPECT_EQ(cli(kCrown + " -o " + out + " --faces 0").status, 2);       // empty target
     EXPECT_EQ(cli(kCrown + " -o " + out + " --faces abc").status, 2);     // not a number
     EXPECT_EQ(cli(kCrown + " -o " + out + " --max-error -1").status, 2);  // negative bound
-    EXPECT_EQ(cli("/nonexistent.stl -o " + out + " --faces 100").status, 1);
+    const test::CliResult missing = cli("/nonexistent.stl -o " + out + " --faces 100");
+    EXPECT_EQ(missing.status, 1);
+    EXPECT_NE(missing.err.find("/nonexistent.stl"), std::string::npos) << missing.err;
     EXPECT_FALSE(std::filesystem::exists(out));
 }
 
