@@ -4,9 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -22,7 +20,7 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The 3×3 system A v = −b counts as well-conditioned when det A > kConditioning · (tr A)³.
+// The 3×3 system A d = −g counts as well-conditioned when det A > kConditioning · (tr A)³.
 // For the eigenvalues λ1 ≥ λ2 ≥ λ3 ≥ 0 of the positive semi-definite A this bounds the product
 // of the ratios λ2/λ1 · λ3/λ1 from below, so flat (rank 1) and ridge-like (rank 2) quadrics
 // take the fallback instead of a minimiser that slides along the free direction.
@@ -310,6 +308,10 @@ class EdgeCollapser {
     const std::vector<Collapse>& log() const { return log_; }
 
   private:
+    void buildFaces(const TriangleMesh& mesh);
+    int buildCornerLists();
+    void addFacePlanes();
+    void classifyAndQueue();
     template <typename Visit>
     void forEachNeighbour(int v, Visit visit);
     struct ClassifyScratch {
@@ -399,10 +401,24 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
         r.list = -1;
         r.faceCount = 0;
     }
+    buildFaces(mesh);
+    const int maxValence = buildCornerLists();
+    addFacePlanes();
+    state_.assign(nv, 0);
+    mark_.assign(nv, 0);
+    for (auto* fan : {&fanNext_, &fanPrev_, &fanCorner_, &fanTwin_}) fan->resize(maxValence);
+    classifyAndQueue();
+    ring_.reserve(64);
+    fanA_.reserve(64);
+    fanB_.reserve(64);
+    log_.reserve(nv);
+}
 
-    // Faces with a repeated corner have no area and no edge of their own: leave them out. The
-    // others are sorted by their lowest vertex, so that a vertex's faces lie close together in
-    // memory (scans list neighbouring vertices close together).
+// Faces with a repeated corner have no area and no edge of their own: they are left out. The
+// others are sorted by their lowest vertex, so that a vertex's faces lie close together in
+// memory (scans list neighbouring vertices close together).
+void EdgeCollapser::buildFaces(const TriangleMesh& mesh) {
+    const int nv = mesh.vertexCount();
     std::vector<int> firstOffsets(nv + 1, 0);
     for (const Triangle& t : mesh.triangles)
         if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0])
@@ -415,23 +431,29 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
         const int f = firstOffsets[std::min({t[0], t[1], t[2]})]++;
         for (int k = 0; k < 3; ++k) cornerVertex(4 * f + k) = t[k];
     }
+}
 
-    // Corner lists, each with room for a few more corners so that a merge usually fits.
+// The corner lists, each with room for a few more corners so that a merge usually fits.
+// Returns the largest face count of a vertex.
+int EdgeCollapser::buildCornerLists() {
     for (int c = 0; c < static_cast<int>(corners_.size()); ++c)
         if (corners_[c] >= 0) ++faceCount(corners_[c]);
     // Room for the lists (3 corners per face, a header and 4 spare per vertex) and for the
     // lists that move when a merge outgrows them.
-    pool_.reserve(3 * static_cast<std::size_t>(faces_) + 10 * static_cast<std::size_t>(nv));
+    pool_.reserve(3 * static_cast<std::size_t>(faces_) + 10 * vertex_.size());
     int maxValence = 0;
-    for (int v = 0; v < nv; ++v) {
+    for (int v = 0; v < static_cast<int>(vertex_.size()); ++v) {
         maxValence = std::max(maxValence, faceCount(v));
         if (faceCount(v) > 0) newList(v, faceCount(v) + 4);
     }
     for (int c = 0; c < static_cast<int>(corners_.size()); ++c)
         if (corners_[c] >= 0) listBegin(corners_[c])[listLength(corners_[c])++] = c;
+    return maxValence;
+}
 
-    // Face plane quadrics, weighted by area (Garland–Heckbert §5 "area weighting"). Each face's
-    // plane passes through its corners, so about them it only adds to A.
+// Face plane quadrics, weighted by area (Garland–Heckbert §5 "area weighting"). Each face's
+// plane passes through its corners, so about them it only adds to A.
+void EdgeCollapser::addFacePlanes() {
     for (int f = 0; f < faces_; ++f) {
         const int t[3] = {cornerVertex(4 * f), cornerVertex(4 * f + 1), cornerVertex(4 * f + 2)};
         const Vec3 a = pos(t[0]);
@@ -444,13 +466,14 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
             vertex_[t[k]].area += float(0.5 * twiceArea);
         }
     }
+}
 
-    state_.assign(nv, 0);
-    mark_.assign(nv, 0);
-    for (auto* fan : {&fanNext_, &fanPrev_, &fanCorner_, &fanTwin_}) fan->resize(maxValence);
+// One pass over the vertices, from the last: classify v (which completes its quadric with its
+// border planes), then queue its edges to the higher vertices, already complete. Every edge
+// is queued once.
+void EdgeCollapser::classifyAndQueue() {
+    const int nv = static_cast<int>(vertex_.size());
     ClassifyScratch seen{std::vector<int>(nv, 0), std::vector<int>(nv, 0), std::vector<int>(nv)};
-    // One pass over the vertices, from the last: classify v (which completes its quadric),
-    // then queue its edges to the higher vertices, already complete. Every edge once.
     for (int v = nv - 1; v >= 0; --v) {
         const int n = classifyVertex(v, seen);
         if (has(v, kLocked)) continue;
@@ -461,10 +484,6 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
         }
     }
     inputBorderNext_ = borderNext_;
-    ring_.reserve(64);
-    fanA_.reserve(64);
-    fanB_.reserve(64);
-    log_.reserve(nv);
 }
 
 // Finds v's border edges, adds their constraint planes, and locks v where the surface is not a

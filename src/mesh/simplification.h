@@ -5,12 +5,16 @@
 // Method: M. Garland, P. Heckbert, "Surface simplification using quadric error metrics",
 // SIGGRAPH 1997. Every vertex carries the area-weighted sum of the plane quadrics of its faces
 // (eq. 2, K_p = p pᵀ); open borders add constraint planes through each border edge,
-// perpendicular to its face (Garland 1999, §4.5), so an open scan keeps its outline. Edges
-// collapse in order of increasing error, the new vertex at the minimiser of the summed
+// perpendicular to its face (Garland 1999, §4.5). Edges collapse in order of increasing error
+// (exact greedy order, to 0.8 % in cost), the new vertex at the minimiser of the summed
 // quadric (eq. 1: solve A v = −b) or, where that 3×3 system is ill-conditioned, at the best of
 // the two endpoints and the midpoint. A collapse is refused when it would break the mesh: the
 // link condition (Dey et al. 1999) keeps it manifold, a bounded normal change forbids folded
-// faces and a quality bound forbids slivers.
+// faces and a quality bound forbids slivers. An open border keeps its outline: its vertices
+// stay input border vertices (a collapse on or into the border keeps the border end in place)
+// and a border edge is only shortened while the new edge passes within borderToleranceMm of the
+// input border vertices it replaces. Moved vertices are stored in single precision about the
+// mesh centre (about 1e-7 of the mesh size); unmoved ones keep their input coordinates.
 
 #include "progress.h"
 #include "triangle_mesh.h"
