@@ -314,10 +314,7 @@ class EdgeCollapser {
     void classifyAndQueue();
     template <typename Visit>
     void forEachNeighbour(int v, Visit visit);
-    struct ClassifyScratch {
-        std::vector<int> asNext, asPrev, prevSlot;
-    };
-    int classifyVertex(int v, ClassifyScratch& seen);
+    int classifyVertex(int v);
     void addBorderPlane(int corner, int to);
     Placement placement(int u, int v) const {
         const LocalQuadric q = sumAbout(vertex_[u], vertex_[v]);
@@ -472,15 +469,15 @@ void EdgeCollapser::addFacePlanes() {
 // border planes), then queue its edges to the higher vertices, already complete. Every edge
 // is queued once.
 void EdgeCollapser::classifyAndQueue() {
-    const int nv = static_cast<int>(vertex_.size());
-    ClassifyScratch seen{std::vector<int>(nv, 0), std::vector<int>(nv, 0), std::vector<int>(nv)};
-    for (int v = nv - 1; v >= 0; --v) {
-        const int n = classifyVertex(v, seen);
+    for (int v = static_cast<int>(vertex_.size()) - 1; v >= 0; --v) {
+        const int n = classifyVertex(v);
         if (has(v, kLocked)) continue;
         for (int i = 0; i < n; ++i) {
             if (fanNext_[i] > v) pushEdge(v, fanNext_[i]);
             // A border neighbour met only as a previous corner.
-            if (fanPrev_[i] > v && seen.asNext[fanPrev_[i]] != v + 1) pushEdge(v, fanPrev_[i]);
+            if (fanPrev_[i] > v && std::find(fanNext_.begin(), fanNext_.begin() + n, fanPrev_[i]) ==
+                                       fanNext_.begin() + n)
+                pushEdge(v, fanPrev_[i]);
         }
     }
     inputBorderNext_ = borderNext_;
@@ -488,9 +485,9 @@ void EdgeCollapser::classifyAndQueue() {
 
 // Finds v's border edges, adds their constraint planes, and locks v where the surface is not a
 // disc or half-disc around it: two faces running the same way along an edge, more than one
-// border, or several fans meeting at v. `seen` holds three per-vertex scratch arrays: stamps of
-// the neighbours met as next and as previous corner, and the fan slot of the latter.
-int EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
+// border, or several fans meeting at v. Fans hold a handful of faces, so the pairs are simply
+// compared. Fills fanNext_ and fanPrev_; returns the number of faces.
+int EdgeCollapser::classifyVertex(int v) {
     const int n = vertex_[v].list < 0 ? 0 : listLength(v);
     for (int i = 0; i < n; ++i) {
         const int c = listBegin(v)[i];
@@ -498,23 +495,23 @@ int EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
         fanPrev_[i] = cornerVertex(prevCorner(c));
         fanCorner_[i] = c;
     }
-    if (n == 0) return 0;
-    const int stamp = v + 1;
     bool manifold = true;
-    for (int i = 0; i < n; ++i) {
-        if (seen.asNext[fanNext_[i]] == stamp || seen.asPrev[fanPrev_[i]] == stamp)
-            manifold = false;
-        seen.asNext[fanNext_[i]] = stamp;
-        seen.asPrev[fanPrev_[i]] = stamp;
-        seen.prevSlot[fanPrev_[i]] = i;
-    }
-    // Turning around v, the face after face i runs the edge v→next(i) back: it has next(i) as
-    // its previous corner. An edge without that face is a border edge.
     int bordersOut = 0, bordersIn = 0, start = 0;
     for (int i = 0; i < n; ++i) {
-        const bool twin = seen.asPrev[fanNext_[i]] == stamp;
-        fanTwin_[i] = twin ? seen.prevSlot[fanNext_[i]] : -1;
-        if (!twin) {
+        // Turning around v, the face after face i runs the edge v→next(i) back: it has next(i)
+        // as its previous corner. An edge without that face is a border edge.
+        int twin = -1;
+        bool entered = false;  // some face runs v→prev(i), so the edge prev(i)→v is inside
+        for (int j = 0; j < n; ++j) {
+            if (j != i && fanNext_[j] == fanNext_[i]) manifold = false;
+            if (fanPrev_[j] == fanNext_[i]) {
+                if (twin >= 0) manifold = false;
+                twin = j;
+            }
+            if (fanNext_[j] == fanPrev_[i]) entered = true;
+        }
+        fanTwin_[i] = twin;
+        if (twin < 0) {
             ++bordersOut;
             addBorderPlane(fanCorner_[i], v);
             if (borderNext_.empty()) {
@@ -524,14 +521,14 @@ int EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
             borderNext_[v] = fanNext_[i];
             borderPrev_[fanNext_[i]] = v;
         }
-        if (seen.asNext[fanPrev_[i]] != stamp) {
+        if (!entered) {
             ++bordersIn;
             addBorderPlane(prevCorner(fanCorner_[i]), v);
             start = i;  // the fan starts here
         }
     }
     if (bordersOut != bordersIn || bordersOut > 1) manifold = false;
-    if (manifold) {
+    if (manifold && n > 0) {
         // One fan: turning from face to face must reach all n faces.
         int count = 1;
         for (int i = fanTwin_[start]; i >= 0 && i != start && count <= n; i = fanTwin_[i]) ++count;
