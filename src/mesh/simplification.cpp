@@ -280,15 +280,15 @@ struct Collapse {
 
 enum VertexFlag : std::uint32_t { kBorder = 1, kLocked = 2, kRemoved = 4, kRefused = 8 };
 
-// Faces are stored with a stride of 4 corners (the fourth unused), so that a corner's face and
-// its neighbours in the face come from masks and a small table.
-constexpr int kToNext[4] = {1, 1, -2, 0};
-constexpr int kToPrev[4] = {2, -1, -1, 0};
+// Corner c is corner c % 3 of face c / 3; its neighbours in the face follow counter-clockwise.
+inline int faceOf(int c) {
+    return c / 3;
+}
 inline int nextCorner(int c) {
-    return c + kToNext[c & 3];
+    return c % 3 == 2 ? c - 2 : c + 1;
 }
 inline int prevCorner(int c) {
-    return c + kToPrev[c & 3];
+    return c % 3 == 0 ? c + 2 : c - 1;
 }
 
 // Garland–Heckbert edge collapse on a face list with per-vertex corner lists, updated locally.
@@ -360,8 +360,7 @@ class EdgeCollapser {
     bool has(int v, VertexFlag f) const { return state_[v] & f; }
     std::uint32_t version(int v) const { return state_[v] >> 4; }
     void bumpVersion(int v) { state_[v] += 16; }
-    std::vector<int> corners_;  // the vertex of each corner, 4 per face (the fourth unused),
-                                // −1 once the face is removed
+    std::vector<int> corners_;  // the vertex of each corner, 3 per face, −1 once it is removed
     std::vector<int> pool_;     // the vertices' corner lists
     int faces_ = 0;
 
@@ -422,11 +421,11 @@ void EdgeCollapser::buildFaces(const TriangleMesh& mesh) {
             ++firstOffsets[std::min({t[0], t[1], t[2]}) + 1];
     for (int v = 0; v < nv; ++v) firstOffsets[v + 1] += firstOffsets[v];
     faces_ = firstOffsets[nv];
-    corners_.assign(4 * static_cast<std::size_t>(faces_), -1);
+    corners_.assign(3 * static_cast<std::size_t>(faces_), -1);
     for (const Triangle& t : mesh.triangles) {
         if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
         const int f = firstOffsets[std::min({t[0], t[1], t[2]})]++;
-        for (int k = 0; k < 3; ++k) cornerVertex(4 * f + k) = t[k];
+        for (int k = 0; k < 3; ++k) cornerVertex(3 * f + k) = t[k];
     }
 }
 
@@ -452,7 +451,7 @@ int EdgeCollapser::buildCornerLists() {
 // plane passes through its corners, so about them it only adds to A.
 void EdgeCollapser::addFacePlanes() {
     for (int f = 0; f < faces_; ++f) {
-        const int t[3] = {cornerVertex(4 * f), cornerVertex(4 * f + 1), cornerVertex(4 * f + 2)};
+        const int t[3] = {cornerVertex(3 * f), cornerVertex(3 * f + 1), cornerVertex(3 * f + 2)};
         const Vec3 a = pos(t[0]);
         const Vec3 n = (pos(t[1]) - a).cross(pos(t[2]) - a);
         const double twiceArea = n.norm();
@@ -718,7 +717,7 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& offset, bool moved) {
     // walk along each list.
     for (const FanCorner& f : fanB_) {
         if (f.next != a && f.prev != a) continue;
-        const int face = f.corner & ~3;
+        const int face = 3 * faceOf(f.corner);
         for (int k = 0; k < 3; ++k) {
             --faceCount(cornerVertex(face + k));
             cornerVertex(face + k) = -1;
