@@ -87,24 +87,36 @@ static_assert(sizeof(VertexRecord) == 64, "a vertex record fills one cache line"
 
 // The sum of the quadrics of u and v about u's position: v's quadric moved by d = pu − pv,
 // Q_v(pu + x) = Q_v(pv + d + x), so g += A_v d and e += 2 g_v·d + dᵀ A_v d.
-LocalQuadric sumAbout(const VertexRecord& u, const VertexRecord& v) {
-    // Read straight from the records: this runs for every queued edge.
-    const double dx = double(u.p[0]) - v.p[0], dy = double(u.p[1]) - v.p[1],
-                 dz = double(u.p[2]) - v.p[2];
+// A vertex's record in double precision, read once to evaluate its edges one after another.
+struct ExpandedVertex {
+    LocalQuadric q;
+    Vec3 p;
+};
+
+ExpandedVertex expand(const VertexRecord& r) {
+    return {r.quadric(), r.position()};
+}
+
+LocalQuadric sumAbout(const ExpandedVertex& u, const VertexRecord& v) {
+    const double dx = u.p.x() - v.p[0], dy = u.p.y() - v.p[1], dz = u.p.z() - v.p[2];
     const double v00 = v.a[0], v01 = v.a[1], v02 = v.a[2], v11 = v.a[3], v12 = v.a[4], v22 = v.a[5];
     const double adx = v00 * dx + v01 * dy + v02 * dz;
     const double ady = v01 * dx + v11 * dy + v12 * dz;
     const double adz = v02 * dx + v12 * dy + v22 * dz;
     LocalQuadric q;
-    q.a00 = u.a[0] + v00, q.a01 = u.a[1] + v01, q.a02 = u.a[2] + v02;
-    q.a11 = u.a[3] + v11, q.a12 = u.a[4] + v12, q.a22 = u.a[5] + v22;
-    q.g0 = double(u.g[0]) + v.g[0] + adx;
-    q.g1 = double(u.g[1]) + v.g[1] + ady;
-    q.g2 = double(u.g[2]) + v.g[2] + adz;
-    q.e = double(u.e) + v.e + 2 * (v.g[0] * dx + v.g[1] * dy + v.g[2] * dz) +
+    q.a00 = u.q.a00 + v00, q.a01 = u.q.a01 + v01, q.a02 = u.q.a02 + v02;
+    q.a11 = u.q.a11 + v11, q.a12 = u.q.a12 + v12, q.a22 = u.q.a22 + v22;
+    q.g0 = u.q.g0 + v.g[0] + adx;
+    q.g1 = u.q.g1 + v.g[1] + ady;
+    q.g2 = u.q.g2 + v.g[2] + adz;
+    q.e = u.q.e + v.e + 2 * (v.g[0] * dx + v.g[1] * dy + v.g[2] * dz) +
           (dx * adx + dy * ady + dz * adz);
-    q.area = double(u.area) + v.area;
+    q.area = u.q.area + v.area;
     return q;
+}
+
+LocalQuadric sumAbout(const VertexRecord& u, const VertexRecord& v) {
+    return sumAbout(expand(u), v);
 }
 
 // The quadric moved to be about p + d (for a vertex that moves by d): g += A d, e = Q(p + d).
@@ -316,15 +328,17 @@ class EdgeCollapser {
     void forEachNeighbour(int v, Visit visit);
     int classifyVertex(int v);
     void addBorderPlane(int corner, int to);
-    Placement placement(int u, int v) const {
-        const LocalQuadric q = sumAbout(vertex_[u], vertex_[v]);
-        const Vec3 edge = pos(v) - pos(u);
+    Placement placement(int u, int v) const { return placement(expand(vertex_[u]), u, v); }
+    // The same with u's record already expanded (eu).
+    Placement placement(const ExpandedVertex& eu, int u, int v) const {
+        const LocalQuadric q = sumAbout(eu, vertex_[v]);
+        const Vec3 edge = pos(v) - eu.p;
         const bool borderU = has(u, kBorder), borderV = has(v, kBorder);
         if (borderU || borderV) return endpointPlacement(q, edge, borderU, borderV, maxErrorMm_);
         return optimalPlacement(q, edge, maxErrorMm_);
     }
     bool chordFollowsBorder(int from, int to) const;
-    void pushEdge(int u, int v);
+    void pushEdge(const ExpandedVertex& eu, int u, int v);
     bool faceStaysSound(const Vec3& v, int next, int prev, const Vec3& p) const;
     struct FanCorner {
         int corner, next, prev;
@@ -471,12 +485,13 @@ void EdgeCollapser::classifyAndQueue() {
     for (int v = static_cast<int>(vertex_.size()) - 1; v >= 0; --v) {
         const int n = classifyVertex(v);
         if (has(v, kLocked)) continue;
+        const ExpandedVertex ev = expand(vertex_[v]);
         for (int i = 0; i < n; ++i) {
-            if (fanNext_[i] > v) pushEdge(v, fanNext_[i]);
+            if (fanNext_[i] > v) pushEdge(ev, v, fanNext_[i]);
             // A border neighbour met only as a previous corner.
             if (fanPrev_[i] > v && std::find(fanNext_.begin(), fanNext_.begin() + n, fanPrev_[i]) ==
                                        fanNext_.begin() + n)
-                pushEdge(v, fanPrev_[i]);
+                pushEdge(ev, v, fanPrev_[i]);
         }
     }
     inputBorderNext_ = borderNext_;
@@ -573,9 +588,9 @@ void EdgeCollapser::forEachNeighbour(int v, Visit visit) {
     }
 }
 
-void EdgeCollapser::pushEdge(int u, int v) {
+void EdgeCollapser::pushEdge(const ExpandedVertex& eu, int u, int v) {
     if ((state_[u] | state_[v]) & kLocked) return;
-    const Placement pl = placement(u, v);
+    const Placement pl = placement(eu, u, v);
     if (pl.cost == kInfinity) return;
     queue_.push(costKey(pl.cost), {u, v, version(u) + version(v)});
 }
@@ -781,13 +796,15 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& offset, bool moved) {
 // neighbour whose collapse was refused before gets all its edges queued again, since its ring
 // changed and they may pass now.
 void EdgeCollapser::requeueAround(int a) {
+    const ExpandedVertex ea = expand(vertex_[a]);
     for (int w : ring_) {
         if (has(w, kRefused)) {
             state_[w] &= ~kRefused;
             bumpVersion(w);
-            forEachNeighbour(w, [&](int x) { pushEdge(w, x); });
+            const ExpandedVertex ew = expand(vertex_[w]);
+            forEachNeighbour(w, [&](int x) { pushEdge(ew, w, x); });
         } else {
-            pushEdge(a, w);
+            pushEdge(ea, a, w);
         }
     }
 }
