@@ -27,6 +27,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kConditioning = 1e-7;
 // A minimiser farther than this many edge lengths from the edge midpoint is not trusted.
 constexpr double kMaxReach = 2.0;
+// How many queue entries ahead the collapse loop fetches vertex states.
+constexpr int kLookAhead = 4;
 // Progress is reported every this many queue pops.
 constexpr int kPopsPerReport = 4096;
 
@@ -246,6 +248,15 @@ class CollapseQueue {
         --size_;
         return e;
     }
+    // The entries that pop() returns next, as far as they are already in the cursor's top
+    // chunk (up to `count`; later pushes may come first): returns how many, into `next`.
+    int peek(const QueuedEdge** next, int count) const {
+        if (size_ == 0 || top_[cursor_] < 0) return 0;
+        const Chunk& c = chunk(top_[cursor_]);
+        const int n = std::min(count, c.count);
+        for (int i = 0; i < n; ++i) next[i] = &c.entries[c.count - 1 - i];
+        return n;
+    }
 
   private:
     static constexpr std::uint32_t kKeys = 1u << 16;
@@ -258,6 +269,7 @@ class CollapseQueue {
     };
     static_assert(sizeof(Chunk) == 512, "a chunk fills whole cache lines");
     Chunk& chunk(int i) { return blocks_[i / kChunksPerBlock][i % kChunksPerBlock]; }
+    const Chunk& chunk(int i) const { return blocks_[i / kChunksPerBlock][i % kChunksPerBlock]; }
     int takeChunk() {
         if (free_ < 0) {
             // A new block of chunks, threaded onto the free list.
@@ -629,13 +641,18 @@ void EdgeCollapser::gatherFan(int v, std::vector<FanCorner>& fan) {
     fan.clear();
     int* list = listBegin(v);
     int kept = 0;
-    for (int i = 0, n = listLength(v); i < n; ++i) {
+    const int n = listLength(v);
+    // The faces first, all at once: they lie apart in memory.
+    for (int i = 0; i < n; ++i) __builtin_prefetch(&corners_[list[i]]);
+    for (int i = 0; i < n; ++i) {
         const int c = list[i];
         if (cornerVertex(c) < 0) continue;
         list[kept++] = c;
         const int next = cornerVertex(nextCorner(c));
-        // Fetched ahead: the face checks read these vertices, rarely in the cache.
+        // Fetched ahead: the face checks and the requeueing read these vertices, rarely in
+        // the cache.
         __builtin_prefetch(&vertex_[next]);
+        __builtin_prefetch(&state_[next]);
         fan.push_back({c, next, cornerVertex(prevCorner(c))});
     }
     listLength(v) = kept;
@@ -825,8 +842,18 @@ void EdgeCollapser::run(int targetFaces, const ProgressCallback& progress, doubl
             if (!progress(done + share * reported)) throw CancelledError();
         }
         const QueuedEdge e = queue_.pop();
+        // Most entries are outdated and dismissed at once on their vertices' states, which are
+        // rarely in the cache: fetch those of the entries coming next while this one is handled.
+        const QueuedEdge* next[kLookAhead];
+        for (int i = 0, n = queue_.peek(next, kLookAhead); i < n; ++i) {
+            __builtin_prefetch(&state_[next[i]->u]);
+            __builtin_prefetch(&state_[next[i]->v]);
+        }
         if ((state_[e.u] | state_[e.v]) & kRemoved || version(e.u) + version(e.v) != e.stamp)
             continue;
+        // The corner lists that canCollapse reads, on their way while the placement is solved.
+        __builtin_prefetch(&pool_[vertex_[e.u].list]);
+        __builtin_prefetch(&pool_[vertex_[e.v].list]);
         const Placement pl = placement(e.u, e.v);
         // The vertex that stays is the one whose position the collapse keeps, if any.
         const bool moved = pl.endpoint < 0;
