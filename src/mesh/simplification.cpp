@@ -214,36 +214,39 @@ std::uint32_t costKey(double cost) {
 // Monotone priority queue of collapses by cost: one bucket per key (Dial 1969) and a cursor
 // that only moves forward, so push and pop are O(1) plus one sweep over the 2¹⁶ keys per run.
 // A bucket is a stack of fixed-size chunks from a recycled pool: the entries pushed last, still
-// in the cache, come out first, and nothing is ever copied or reallocated. Garland–Heckbert
+// in the cache, come out first, and nothing is ever copied or reallocated. The fill of each
+// bucket's top chunk is kept beside the bucket, not in the chunk, so that a push only writes to
+// the chunk and never waits for it to come into the cache. Garland–Heckbert
 // costs never fall below the cost of the collapse just made (the merged quadric is a sum of
 // positive semi-definite ones), which is the monotonicity this needs; keys are clamped to the
 // cursor where a fallback placement breaks it slightly.
 class CollapseQueue {
   public:
-    CollapseQueue() : top_(kKeys, -1) {}
+    CollapseQueue() : top_(kKeys, Top{-1, 0}) {}
     bool empty() const { return size_ == 0; }
     std::size_t size() const { return size_; }
     void push(std::uint32_t key, const QueuedEdge& e) {
-        int& top = top_[std::max(key, cursor_)];
-        if (top < 0 || chunk(top).count == kChunkEntries) {
+        Top& top = top_[std::max(key, cursor_)];
+        if (top.chunk < 0 || top.count == kChunkEntries) {
             const int fresh = takeChunk();
-            chunk(fresh).below = top;
-            top = fresh;
+            chunk(fresh).below = top.chunk;
+            top = {fresh, 0};
         }
-        Chunk& c = chunk(top);
-        c.entries[c.count++] = e;
+        chunk(top.chunk).entries[top.count++] = e;
         ++size_;
     }
     QueuedEdge pop() {
         assert(size_ > 0);
-        while (top_[cursor_] < 0) ++cursor_;
-        const int top = top_[cursor_];
-        Chunk& c = chunk(top);
-        const QueuedEdge e = c.entries[--c.count];
-        if (c.count == 0) {
-            top_[cursor_] = c.below;
+        while (top_[cursor_].chunk < 0) ++cursor_;
+        Top& top = top_[cursor_];
+        Chunk& c = chunk(top.chunk);
+        const QueuedEdge e = c.entries[--top.count];
+        if (top.count == 0) {
+            // The chunk below, if any, is full.
+            const int emptied = top.chunk;
+            top = {c.below, c.below < 0 ? 0 : kChunkEntries};
             c.below = free_;
-            free_ = top;
+            free_ = emptied;
         }
         --size_;
         return e;
@@ -251,10 +254,11 @@ class CollapseQueue {
     // The entries that pop() returns next, as far as they are already in the cursor's top
     // chunk (up to `count`; later pushes may come first): returns how many, into `next`.
     int peek(const QueuedEdge** next, int count) const {
-        if (size_ == 0 || top_[cursor_] < 0) return 0;
-        const Chunk& c = chunk(top_[cursor_]);
-        const int n = std::min(count, c.count);
-        for (int i = 0; i < n; ++i) next[i] = &c.entries[c.count - 1 - i];
+        if (size_ == 0 || top_[cursor_].chunk < 0) return 0;
+        const Top& top = top_[cursor_];
+        const Chunk& c = chunk(top.chunk);
+        const int n = std::min(count, top.count);
+        for (int i = 0; i < n; ++i) next[i] = &c.entries[top.count - 1 - i];
         return n;
     }
 
@@ -263,9 +267,12 @@ class CollapseQueue {
     static constexpr int kChunkEntries = 42;  // with the header, 8 cache lines
     static constexpr int kChunksPerBlock = 256;
     struct alignas(64) Chunk {
-        int count;
         int below;  // the chunk under this one in its bucket, or the next free chunk
         QueuedEdge entries[kChunkEntries];
+    };
+    struct Top {
+        int chunk;  // the top chunk of a key's stack, −1 when empty
+        int count;  // its entries
     };
     static_assert(sizeof(Chunk) == 512, "a chunk fills whole cache lines");
     Chunk& chunk(int i) { return blocks_[i / kChunksPerBlock][i % kChunksPerBlock]; }
@@ -282,10 +289,9 @@ class CollapseQueue {
         }
         const int c = free_;
         free_ = chunk(c).below;
-        chunk(c).count = 0;
         return c;
     }
-    std::vector<int> top_;  // top chunk of each key's stack, −1 when empty
+    std::vector<Top> top_;  // per key
     std::vector<std::unique_ptr<Chunk[]>> blocks_;
     int free_ = -1;
     std::uint32_t cursor_ = 0;
