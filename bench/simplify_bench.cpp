@@ -8,6 +8,13 @@
 // bounded_error_symmetric_Hausdorff_distance (error bound 1e-4 mm) against the input, and
 // CGAL's self-intersection test. Only the simplification itself is timed (wall clock; process
 // CPU time beside it, since the machine may be shared). CGAL lives in this one file.
+//
+// Ours and meshoptimizer are timed over the same work: from the indexed input mesh
+// (vp::TriangleMesh) to a compact indexed result mesh. simplifyMesh checks the input, builds its
+// own adjacency and quadrics and returns a mesh of the vertices it kept; meshopt_simplify builds
+// its adjacency and quadrics inside the call, so its timing also covers writing the input into
+// the float and index arrays it reads and gathering its output indices into a result mesh. The
+// CGAL methods are timed from a halfedge mesh already built, on their edge collapse alone.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
@@ -141,32 +148,32 @@ vp::TriangleMesh simplifyCgal(const vp::TriangleMesh& mesh, int target, bool gar
 
 #ifdef VP_HAVE_MESHOPTIMIZER
 vp::TriangleMesh simplifyMeshopt(const vp::TriangleMesh& mesh, int target, Timing& time) {
-    std::vector<float> positions;
-    positions.reserve(3 * mesh.positions.size());
-    for (const vp::Vec3& p : mesh.positions)
-        positions.insert(positions.end(), {float(p.x()), float(p.y()), float(p.z())});
-    std::vector<unsigned> indices;
-    indices.reserve(3 * mesh.triangles.size());
-    for (const vp::Triangle& t : mesh.triangles) indices.insert(indices.end(), t.begin(), t.end());
-    std::vector<unsigned> out(indices.size());
-    std::size_t count = 0;
-    time = timed([&] {
-        // A target error of 1 (the whole mesh extent) lets the face count decide.
-        count = meshopt_simplify(out.data(), indices.data(), indices.size(), positions.data(),
-                                 mesh.positions.size(), 3 * sizeof(float), 3 * std::size_t(target),
-                                 1.0f, 0, nullptr);
-    });
     vp::TriangleMesh result;
-    std::vector<int> index(mesh.positions.size(), -1);
-    for (std::size_t i = 0; i < count; ++i) {
-        int& slot = index[out[i]];
-        if (slot < 0) {
-            slot = result.vertexCount();
-            result.positions.push_back(mesh.positions[out[i]]);
+    time = timed([&] {
+        std::vector<float> positions;
+        positions.reserve(3 * mesh.positions.size());
+        for (const vp::Vec3& p : mesh.positions)
+            positions.insert(positions.end(), {float(p.x()), float(p.y()), float(p.z())});
+        std::vector<unsigned> indices;
+        indices.reserve(3 * mesh.triangles.size());
+        for (const vp::Triangle& t : mesh.triangles)
+            indices.insert(indices.end(), t.begin(), t.end());
+        std::vector<unsigned> out(indices.size());
+        // A target error of 1 (the whole mesh extent) lets the face count decide.
+        const std::size_t count = meshopt_simplify(
+            out.data(), indices.data(), indices.size(), positions.data(), mesh.positions.size(),
+            3 * sizeof(float), 3 * std::size_t(target), 1.0f, 0, nullptr);
+        std::vector<int> index(mesh.positions.size(), -1);
+        for (std::size_t i = 0; i < count; ++i) {
+            int& slot = index[out[i]];
+            if (slot < 0) {
+                slot = result.vertexCount();
+                result.positions.push_back(mesh.positions[out[i]]);
+            }
         }
-    }
-    for (std::size_t i = 0; i < count; i += 3)
-        result.triangles.push_back({index[out[i]], index[out[i + 1]], index[out[i + 2]]});
+        for (std::size_t i = 0; i < count; i += 3)
+            result.triangles.push_back({index[out[i]], index[out[i + 1]], index[out[i + 2]]});
+    });
     return result;
 }
 #endif
