@@ -15,6 +15,10 @@
 // its adjacency and quadrics inside the call, so its timing also covers writing the input into
 // the float and index arrays it reads and gathering its output indices into a result mesh. The
 // CGAL methods are timed from a halfedge mesh already built, on their edge collapse alone.
+// The first large computation in a process also pays for the system mapping fresh memory pages
+// (up to a tenth of a second here), which would fall on whichever method runs first: ours and
+// meshoptimizer, the two fast ones, are each run once untimed before their timed run, so that
+// both are timed on an equally warm heap. The CGAL methods take seconds and run once.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
@@ -222,27 +226,28 @@ int main(int argc, char** argv) {
         const SurfaceMesh input = toSurfaceMesh(mesh);
         std::printf("%s: %d faces -> %d\n\n", path.c_str(), mesh.faceCount(), target);
         std::vector<Row> rows;
-        auto run = [&](const char* key, const char* name,
+        auto run = [&](const char* key, const char* name, bool warmUp,
                        const std::function<vp::TriangleMesh(Timing&)>& simplify) {
             if (!methods.count(key)) return;
             Row row;
             row.method = name;
+            if (warmUp) simplify(row.time);
             const vp::TriangleMesh result = simplify(row.time);
             measure(input, result, row);
             rows.push_back(row);
             std::fflush(stdout);
         };
-        run("ours", "VeneerPrep Garland-Heckbert",
+        run("ours", "VeneerPrep Garland-Heckbert", true,
             [&](Timing& t) { return simplifyOurs(mesh, target, t); });
 #ifdef VP_HAVE_MESHOPTIMIZER
-        run("meshopt", "meshoptimizer meshopt_simplify",
+        run("meshopt", "meshoptimizer meshopt_simplify", true,
             [&](Timing& t) { return simplifyMeshopt(mesh, target, t); });
 #else
         if (methods.count("meshopt")) std::printf("(meshoptimizer not found at build time)\n");
 #endif
-        run("cgal-gh", "CGAL Garland-Heckbert plane",
+        run("cgal-gh", "CGAL Garland-Heckbert plane", false,
             [&](Timing& t) { return simplifyCgal(mesh, target, true, t); });
-        run("cgal-lt", "CGAL Lindstrom-Turk",
+        run("cgal-lt", "CGAL Lindstrom-Turk", false,
             [&](Timing& t) { return simplifyCgal(mesh, target, false, t); });
 
         std::printf("%-32s %9s %9s %7s %13s %14s\n", "method", "seconds", "cpu s", "faces",
