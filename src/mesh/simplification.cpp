@@ -361,6 +361,7 @@ class EdgeCollapser {
     struct FanCorner {
         int corner, next, prev;
     };
+    void fetchFan(int v) const;
     void gatherFan(int v, std::vector<FanCorner>& fan);
     bool canCollapse(int a, int b, const Vec3& p);
     void collapse(int a, int b, const Vec3& offset, bool moved);
@@ -641,16 +642,20 @@ bool EdgeCollapser::faceStaysSound(const Vec3& v, int next, int prev, const Vec3
     return squaredAfter * sumBefore * sumBefore >= squaredBefore * sumAfter * sumAfter;
 }
 
+// Starts fetching the faces of v's corner list, which lie apart in memory, all at once.
+void EdgeCollapser::fetchFan(int v) const {
+    const int* list = &pool_[vertex_[v].list];
+    for (int i = 0, n = pool_[vertex_[v].list - 1]; i < n; ++i)
+        __builtin_prefetch(&corners_[list[i]]);
+}
+
 // Gathers v's live corners with their face's other two vertices, dropping the corners of
 // removed faces from the list on the way.
 void EdgeCollapser::gatherFan(int v, std::vector<FanCorner>& fan) {
     fan.clear();
     int* list = listBegin(v);
     int kept = 0;
-    const int n = listLength(v);
-    // The faces first, all at once: they lie apart in memory.
-    for (int i = 0; i < n; ++i) __builtin_prefetch(&corners_[list[i]]);
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0, n = listLength(v); i < n; ++i) {
         const int c = list[i];
         if (cornerVertex(c) < 0) continue;
         list[kept++] = c;
@@ -677,8 +682,10 @@ void EdgeCollapser::newList(int v, int capacity) {
 // Tests the collapse of b into a at p on the fans of a and b (fanA_, fanB_), which collapse()
 // then reuses.
 bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
-    // Both fans first: their vertices are then on their way into the cache while the checks
-    // below start.
+    // Both fans first, their faces fetched together: their vertices are then on their way into
+    // the cache while the checks below start.
+    fetchFan(b);
+    fetchFan(a);
     gatherFan(b, fanB_);
     gatherFan(a, fanA_);
     // The faces on edge ab (they vanish) and their third vertices.
