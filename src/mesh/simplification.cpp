@@ -216,10 +216,10 @@ std::uint32_t costKey(double cost) {
 // A bucket is a stack of fixed-size chunks from a recycled pool: the entries pushed last, still
 // in the cache, come out first, and nothing is ever copied or reallocated. The fill of each
 // bucket's top chunk is kept beside the bucket, not in the chunk, so that a push only writes to
-// the chunk and never waits for it to come into the cache. Garland–Heckbert
-// costs never fall below the cost of the collapse just made (the merged quadric is a sum of
-// positive semi-definite ones), which is the monotonicity this needs; keys are clamped to the
-// cursor where a fallback placement breaks it slightly.
+// the chunk and never waits for it to come into the cache. Garland–Heckbert costs never fall
+// below the cost of the collapse just made (the merged quadric is a sum of positive
+// semi-definite ones), which is the monotonicity this needs; keys are clamped to the cursor
+// where a fallback placement breaks it slightly.
 class CollapseQueue {
   public:
     CollapseQueue() : top_(kKeys, Top{-1, 0}) {}
