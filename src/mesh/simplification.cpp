@@ -4,9 +4,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <limits>
 #include <memory>
 #include <numeric>
@@ -22,13 +20,15 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The 3×3 system A v = −b counts as well-conditioned when det A > kConditioning · (tr A)³.
+// The 3×3 system A d = −g counts as well-conditioned when det A > kConditioning · (tr A)³.
 // For the eigenvalues λ1 ≥ λ2 ≥ λ3 ≥ 0 of the positive semi-definite A this bounds the product
 // of the ratios λ2/λ1 · λ3/λ1 from below, so flat (rank 1) and ridge-like (rank 2) quadrics
 // take the fallback instead of a minimiser that slides along the free direction.
 constexpr double kConditioning = 1e-7;
 // A minimiser farther than this many edge lengths from the edge midpoint is not trusted.
 constexpr double kMaxReach = 2.0;
+// How many queue entries ahead the collapse loop fetches vertex states.
+constexpr int kLookAhead = 4;
 // Progress is reported every this many queue pops.
 constexpr int kPopsPerReport = 4096;
 
@@ -89,24 +89,36 @@ static_assert(sizeof(VertexRecord) == 64, "a vertex record fills one cache line"
 
 // The sum of the quadrics of u and v about u's position: v's quadric moved by d = pu − pv,
 // Q_v(pu + x) = Q_v(pv + d + x), so g += A_v d and e += 2 g_v·d + dᵀ A_v d.
-LocalQuadric sumAbout(const VertexRecord& u, const VertexRecord& v) {
-    // Read straight from the records: this runs for every queued edge.
-    const double dx = double(u.p[0]) - v.p[0], dy = double(u.p[1]) - v.p[1],
-                 dz = double(u.p[2]) - v.p[2];
+// A vertex's record in double precision, read once to evaluate its edges one after another.
+struct ExpandedVertex {
+    LocalQuadric q;
+    Vec3 p;
+};
+
+ExpandedVertex expand(const VertexRecord& r) {
+    return {r.quadric(), r.position()};
+}
+
+LocalQuadric sumAbout(const ExpandedVertex& u, const VertexRecord& v) {
+    const double dx = u.p.x() - v.p[0], dy = u.p.y() - v.p[1], dz = u.p.z() - v.p[2];
     const double v00 = v.a[0], v01 = v.a[1], v02 = v.a[2], v11 = v.a[3], v12 = v.a[4], v22 = v.a[5];
     const double adx = v00 * dx + v01 * dy + v02 * dz;
     const double ady = v01 * dx + v11 * dy + v12 * dz;
     const double adz = v02 * dx + v12 * dy + v22 * dz;
     LocalQuadric q;
-    q.a00 = u.a[0] + v00, q.a01 = u.a[1] + v01, q.a02 = u.a[2] + v02;
-    q.a11 = u.a[3] + v11, q.a12 = u.a[4] + v12, q.a22 = u.a[5] + v22;
-    q.g0 = double(u.g[0]) + v.g[0] + adx;
-    q.g1 = double(u.g[1]) + v.g[1] + ady;
-    q.g2 = double(u.g[2]) + v.g[2] + adz;
-    q.e = double(u.e) + v.e + 2 * (v.g[0] * dx + v.g[1] * dy + v.g[2] * dz) +
+    q.a00 = u.q.a00 + v00, q.a01 = u.q.a01 + v01, q.a02 = u.q.a02 + v02;
+    q.a11 = u.q.a11 + v11, q.a12 = u.q.a12 + v12, q.a22 = u.q.a22 + v22;
+    q.g0 = u.q.g0 + v.g[0] + adx;
+    q.g1 = u.q.g1 + v.g[1] + ady;
+    q.g2 = u.q.g2 + v.g[2] + adz;
+    q.e = u.q.e + v.e + 2 * (v.g[0] * dx + v.g[1] * dy + v.g[2] * dz) +
           (dx * adx + dy * ady + dz * adz);
-    q.area = double(u.area) + v.area;
+    q.area = u.q.area + v.area;
     return q;
+}
+
+LocalQuadric sumAbout(const VertexRecord& u, const VertexRecord& v) {
+    return sumAbout(expand(u), v);
 }
 
 // The quadric moved to be about p + d (for a vertex that moves by d): g += A d, e = Q(p + d).
@@ -202,39 +214,52 @@ std::uint32_t costKey(double cost) {
 // Monotone priority queue of collapses by cost: one bucket per key (Dial 1969) and a cursor
 // that only moves forward, so push and pop are O(1) plus one sweep over the 2¹⁶ keys per run.
 // A bucket is a stack of fixed-size chunks from a recycled pool: the entries pushed last, still
-// in the cache, come out first, and nothing is ever copied or reallocated. Garland–Heckbert
-// costs never fall below the cost of the collapse just made (the merged quadric is a sum of
-// positive semi-definite ones), which is the monotonicity this needs; keys are clamped to the
-// cursor where a fallback placement breaks it slightly.
+// in the cache, come out first, and nothing is ever copied or reallocated. The fill of each
+// bucket's top chunk is kept beside the bucket, not in the chunk, so that a push only writes to
+// the chunk and never waits for it to come into the cache. Garland–Heckbert costs never fall
+// below the cost of the collapse just made (the merged quadric is a sum of positive
+// semi-definite ones), which is the monotonicity this needs; keys are clamped to the cursor
+// where a fallback placement breaks it slightly.
 class CollapseQueue {
   public:
-    CollapseQueue() : top_(kKeys, -1) {}
+    CollapseQueue() : top_(kKeys, Top{-1, 0}) {}
     bool empty() const { return size_ == 0; }
     std::size_t size() const { return size_; }
     void push(std::uint32_t key, const QueuedEdge& e) {
-        int& top = top_[std::max(key, cursor_)];
-        if (top < 0 || chunk(top).count == kChunkEntries) {
+        Top& top = top_[std::max(key, cursor_)];
+        if (top.chunk < 0 || top.count == kChunkEntries) {
             const int fresh = takeChunk();
-            chunk(fresh).below = top;
-            top = fresh;
+            chunk(fresh).below = top.chunk;
+            top = {fresh, 0};
         }
-        Chunk& c = chunk(top);
-        c.entries[c.count++] = e;
+        chunk(top.chunk).entries[top.count++] = e;
         ++size_;
     }
     QueuedEdge pop() {
         assert(size_ > 0);
-        while (top_[cursor_] < 0) ++cursor_;
-        const int top = top_[cursor_];
-        Chunk& c = chunk(top);
-        const QueuedEdge e = c.entries[--c.count];
-        if (c.count == 0) {
-            top_[cursor_] = c.below;
+        while (top_[cursor_].chunk < 0) ++cursor_;
+        Top& top = top_[cursor_];
+        Chunk& c = chunk(top.chunk);
+        const QueuedEdge e = c.entries[--top.count];
+        if (top.count == 0) {
+            // The chunk below, if any, is full.
+            const int emptied = top.chunk;
+            top = {c.below, c.below < 0 ? 0 : kChunkEntries};
             c.below = free_;
-            free_ = top;
+            free_ = emptied;
         }
         --size_;
         return e;
+    }
+    // The entries that pop() returns next, as far as they are already in the cursor's top
+    // chunk (up to `count`; later pushes may come first): returns how many, into `next`.
+    int peek(const QueuedEdge** next, int count) const {
+        if (size_ == 0 || top_[cursor_].chunk < 0) return 0;
+        const Top& top = top_[cursor_];
+        const Chunk& c = chunk(top.chunk);
+        const int n = std::min(count, top.count);
+        for (int i = 0; i < n; ++i) next[i] = &c.entries[top.count - 1 - i];
+        return n;
     }
 
   private:
@@ -242,12 +267,16 @@ class CollapseQueue {
     static constexpr int kChunkEntries = 42;  // with the header, 8 cache lines
     static constexpr int kChunksPerBlock = 256;
     struct alignas(64) Chunk {
-        int count;
         int below;  // the chunk under this one in its bucket, or the next free chunk
         QueuedEdge entries[kChunkEntries];
     };
+    struct Top {
+        int chunk;  // the top chunk of a key's stack, −1 when empty
+        int count;  // its entries
+    };
     static_assert(sizeof(Chunk) == 512, "a chunk fills whole cache lines");
     Chunk& chunk(int i) { return blocks_[i / kChunksPerBlock][i % kChunksPerBlock]; }
+    const Chunk& chunk(int i) const { return blocks_[i / kChunksPerBlock][i % kChunksPerBlock]; }
     int takeChunk() {
         if (free_ < 0) {
             // A new block of chunks, threaded onto the free list.
@@ -260,10 +289,9 @@ class CollapseQueue {
         }
         const int c = free_;
         free_ = chunk(c).below;
-        chunk(c).count = 0;
         return c;
     }
-    std::vector<int> top_;  // top chunk of each key's stack, −1 when empty
+    std::vector<Top> top_;  // per key
     std::vector<std::unique_ptr<Chunk[]>> blocks_;
     int free_ = -1;
     std::uint32_t cursor_ = 0;
@@ -282,15 +310,15 @@ struct Collapse {
 
 enum VertexFlag : std::uint32_t { kBorder = 1, kLocked = 2, kRemoved = 4, kRefused = 8 };
 
-// Faces are stored with a stride of 4 corners (the fourth unused), so that a corner's face and
-// its neighbours in the face come from masks and a small table.
-constexpr int kToNext[4] = {1, 1, -2, 0};
-constexpr int kToPrev[4] = {2, -1, -1, 0};
+// Corner c is corner c % 3 of face c / 3; its neighbours in the face follow counter-clockwise.
+inline int faceOf(int c) {
+    return c / 3;
+}
 inline int nextCorner(int c) {
-    return c + kToNext[c & 3];
+    return c % 3 == 2 ? c - 2 : c + 1;
 }
 inline int prevCorner(int c) {
-    return c + kToPrev[c & 3];
+    return c % 3 == 0 ? c + 2 : c - 1;
 }
 
 // Garland–Heckbert edge collapse on a face list with per-vertex corner lists, updated locally.
@@ -310,26 +338,30 @@ class EdgeCollapser {
     const std::vector<Collapse>& log() const { return log_; }
 
   private:
+    void buildFaces(const TriangleMesh& mesh);
+    int buildCornerLists();
+    void addFacePlanes();
+    void classifyAndQueue();
     template <typename Visit>
     void forEachNeighbour(int v, Visit visit);
-    struct ClassifyScratch {
-        std::vector<int> asNext, asPrev, prevSlot;
-    };
-    int classifyVertex(int v, ClassifyScratch& seen);
+    int classifyVertex(int v);
     void addBorderPlane(int corner, int to);
-    Placement placement(int u, int v) const {
-        const LocalQuadric q = sumAbout(vertex_[u], vertex_[v]);
-        const Vec3 edge = pos(v) - pos(u);
+    Placement placement(int u, int v) const { return placement(expand(vertex_[u]), u, v); }
+    // The same with u's record already expanded (eu).
+    Placement placement(const ExpandedVertex& eu, int u, int v) const {
+        const LocalQuadric q = sumAbout(eu, vertex_[v]);
+        const Vec3 edge = pos(v) - eu.p;
         const bool borderU = has(u, kBorder), borderV = has(v, kBorder);
         if (borderU || borderV) return endpointPlacement(q, edge, borderU, borderV, maxErrorMm_);
         return optimalPlacement(q, edge, maxErrorMm_);
     }
     bool chordFollowsBorder(int from, int to) const;
-    void pushEdge(int u, int v);
+    void pushEdge(const ExpandedVertex& eu, int u, int v);
     bool faceStaysSound(const Vec3& v, int next, int prev, const Vec3& p) const;
     struct FanCorner {
         int corner, next, prev;
     };
+    void fetchFan(int v) const;
     void gatherFan(int v, std::vector<FanCorner>& fan);
     bool canCollapse(int a, int b, const Vec3& p);
     void collapse(int a, int b, const Vec3& offset, bool moved);
@@ -361,8 +393,7 @@ class EdgeCollapser {
     bool has(int v, VertexFlag f) const { return state_[v] & f; }
     std::uint32_t version(int v) const { return state_[v] >> 4; }
     void bumpVersion(int v) { state_[v] += 16; }
-    std::vector<int> corners_;  // the vertex of each corner, 4 per face (the fourth unused),
-                                // −1 once the face is removed
+    std::vector<int> corners_;  // the vertex of each corner, 3 per face, −1 once it is removed
     std::vector<int> pool_;     // the vertices' corner lists
     int faces_ = 0;
 
@@ -399,41 +430,61 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
         r.list = -1;
         r.faceCount = 0;
     }
+    buildFaces(mesh);
+    const int maxValence = buildCornerLists();
+    addFacePlanes();
+    state_.assign(nv, 0);
+    mark_.assign(nv, 0);
+    for (auto* fan : {&fanNext_, &fanPrev_, &fanCorner_, &fanTwin_}) fan->resize(maxValence);
+    classifyAndQueue();
+    ring_.reserve(64);
+    fanA_.reserve(64);
+    fanB_.reserve(64);
+    log_.reserve(nv);
+}
 
-    // Faces with a repeated corner have no area and no edge of their own: leave them out. The
-    // others are sorted by their lowest vertex, so that a vertex's faces lie close together in
-    // memory (scans list neighbouring vertices close together).
+// Faces with a repeated corner have no area and no edge of their own: they are left out. The
+// others are sorted by their lowest vertex, so that a vertex's faces lie close together in
+// memory (scans list neighbouring vertices close together).
+void EdgeCollapser::buildFaces(const TriangleMesh& mesh) {
+    const int nv = mesh.vertexCount();
     std::vector<int> firstOffsets(nv + 1, 0);
     for (const Triangle& t : mesh.triangles)
         if (t[0] != t[1] && t[1] != t[2] && t[2] != t[0])
             ++firstOffsets[std::min({t[0], t[1], t[2]}) + 1];
     for (int v = 0; v < nv; ++v) firstOffsets[v + 1] += firstOffsets[v];
     faces_ = firstOffsets[nv];
-    corners_.assign(4 * static_cast<std::size_t>(faces_), -1);
+    corners_.assign(3 * static_cast<std::size_t>(faces_), -1);
     for (const Triangle& t : mesh.triangles) {
         if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
         const int f = firstOffsets[std::min({t[0], t[1], t[2]})]++;
-        for (int k = 0; k < 3; ++k) cornerVertex(4 * f + k) = t[k];
+        for (int k = 0; k < 3; ++k) cornerVertex(3 * f + k) = t[k];
     }
+}
 
-    // Corner lists, each with room for a few more corners so that a merge usually fits.
+// The corner lists, each with room for a few more corners so that a merge usually fits.
+// Returns the largest face count of a vertex.
+int EdgeCollapser::buildCornerLists() {
     for (int c = 0; c < static_cast<int>(corners_.size()); ++c)
         if (corners_[c] >= 0) ++faceCount(corners_[c]);
     // Room for the lists (3 corners per face, a header and 4 spare per vertex) and for the
     // lists that move when a merge outgrows them.
-    pool_.reserve(3 * static_cast<std::size_t>(faces_) + 10 * static_cast<std::size_t>(nv));
+    pool_.reserve(3 * static_cast<std::size_t>(faces_) + 10 * vertex_.size());
     int maxValence = 0;
-    for (int v = 0; v < nv; ++v) {
+    for (int v = 0; v < static_cast<int>(vertex_.size()); ++v) {
         maxValence = std::max(maxValence, faceCount(v));
         if (faceCount(v) > 0) newList(v, faceCount(v) + 4);
     }
     for (int c = 0; c < static_cast<int>(corners_.size()); ++c)
         if (corners_[c] >= 0) listBegin(corners_[c])[listLength(corners_[c])++] = c;
+    return maxValence;
+}
 
-    // Face plane quadrics, weighted by area (Garland–Heckbert §5 "area weighting"). Each face's
-    // plane passes through its corners, so about them it only adds to A.
+// Face plane quadrics, weighted by area (Garland–Heckbert §5 "area weighting"). Each face's
+// plane passes through its corners, so about them it only adds to A.
+void EdgeCollapser::addFacePlanes() {
     for (int f = 0; f < faces_; ++f) {
-        const int t[3] = {cornerVertex(4 * f), cornerVertex(4 * f + 1), cornerVertex(4 * f + 2)};
+        const int t[3] = {cornerVertex(3 * f), cornerVertex(3 * f + 1), cornerVertex(3 * f + 2)};
         const Vec3 a = pos(t[0]);
         const Vec3 n = (pos(t[1]) - a).cross(pos(t[2]) - a);
         const double twiceArea = n.norm();
@@ -444,34 +495,32 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
             vertex_[t[k]].area += float(0.5 * twiceArea);
         }
     }
+}
 
-    state_.assign(nv, 0);
-    mark_.assign(nv, 0);
-    for (auto* fan : {&fanNext_, &fanPrev_, &fanCorner_, &fanTwin_}) fan->resize(maxValence);
-    ClassifyScratch seen{std::vector<int>(nv, 0), std::vector<int>(nv, 0), std::vector<int>(nv)};
-    // One pass over the vertices, from the last: classify v (which completes its quadric),
-    // then queue its edges to the higher vertices, already complete. Every edge once.
-    for (int v = nv - 1; v >= 0; --v) {
-        const int n = classifyVertex(v, seen);
+// One pass over the vertices, from the last: classify v (which completes its quadric with its
+// border planes), then queue its edges to the higher vertices, already complete. Every edge
+// is queued once.
+void EdgeCollapser::classifyAndQueue() {
+    for (int v = static_cast<int>(vertex_.size()) - 1; v >= 0; --v) {
+        const int n = classifyVertex(v);
         if (has(v, kLocked)) continue;
+        const ExpandedVertex ev = expand(vertex_[v]);
         for (int i = 0; i < n; ++i) {
-            if (fanNext_[i] > v) pushEdge(v, fanNext_[i]);
+            if (fanNext_[i] > v) pushEdge(ev, v, fanNext_[i]);
             // A border neighbour met only as a previous corner.
-            if (fanPrev_[i] > v && seen.asNext[fanPrev_[i]] != v + 1) pushEdge(v, fanPrev_[i]);
+            if (fanPrev_[i] > v && std::find(fanNext_.begin(), fanNext_.begin() + n, fanPrev_[i]) ==
+                                       fanNext_.begin() + n)
+                pushEdge(ev, v, fanPrev_[i]);
         }
     }
     inputBorderNext_ = borderNext_;
-    ring_.reserve(64);
-    fanA_.reserve(64);
-    fanB_.reserve(64);
-    log_.reserve(nv);
 }
 
 // Finds v's border edges, adds their constraint planes, and locks v where the surface is not a
 // disc or half-disc around it: two faces running the same way along an edge, more than one
-// border, or several fans meeting at v. `seen` holds three per-vertex scratch arrays: stamps of
-// the neighbours met as next and as previous corner, and the fan slot of the latter.
-int EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
+// border, or several fans meeting at v. Fans hold a handful of faces, so the pairs are simply
+// compared. Fills fanNext_ and fanPrev_; returns the number of faces.
+int EdgeCollapser::classifyVertex(int v) {
     const int n = vertex_[v].list < 0 ? 0 : listLength(v);
     for (int i = 0; i < n; ++i) {
         const int c = listBegin(v)[i];
@@ -479,23 +528,23 @@ int EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
         fanPrev_[i] = cornerVertex(prevCorner(c));
         fanCorner_[i] = c;
     }
-    if (n == 0) return 0;
-    const int stamp = v + 1;
     bool manifold = true;
-    for (int i = 0; i < n; ++i) {
-        if (seen.asNext[fanNext_[i]] == stamp || seen.asPrev[fanPrev_[i]] == stamp)
-            manifold = false;
-        seen.asNext[fanNext_[i]] = stamp;
-        seen.asPrev[fanPrev_[i]] = stamp;
-        seen.prevSlot[fanPrev_[i]] = i;
-    }
-    // Turning around v, the face after face i runs the edge v→next(i) back: it has next(i) as
-    // its previous corner. An edge without that face is a border edge.
     int bordersOut = 0, bordersIn = 0, start = 0;
     for (int i = 0; i < n; ++i) {
-        const bool twin = seen.asPrev[fanNext_[i]] == stamp;
-        fanTwin_[i] = twin ? seen.prevSlot[fanNext_[i]] : -1;
-        if (!twin) {
+        // Turning around v, the face after face i runs the edge v→next(i) back: it has next(i)
+        // as its previous corner. An edge without that face is a border edge.
+        int twin = -1;
+        bool entered = false;  // some face runs v→prev(i), so the edge prev(i)→v is inside
+        for (int j = 0; j < n; ++j) {
+            if (j != i && fanNext_[j] == fanNext_[i]) manifold = false;
+            if (fanPrev_[j] == fanNext_[i]) {
+                if (twin >= 0) manifold = false;
+                twin = j;
+            }
+            if (fanNext_[j] == fanPrev_[i]) entered = true;
+        }
+        fanTwin_[i] = twin;
+        if (twin < 0) {
             ++bordersOut;
             addBorderPlane(fanCorner_[i], v);
             if (borderNext_.empty()) {
@@ -505,14 +554,14 @@ int EdgeCollapser::classifyVertex(int v, ClassifyScratch& seen) {
             borderNext_[v] = fanNext_[i];
             borderPrev_[fanNext_[i]] = v;
         }
-        if (seen.asNext[fanPrev_[i]] != stamp) {
+        if (!entered) {
             ++bordersIn;
             addBorderPlane(prevCorner(fanCorner_[i]), v);
             start = i;  // the fan starts here
         }
     }
     if (bordersOut != bordersIn || bordersOut > 1) manifold = false;
-    if (manifold) {
+    if (manifold && n > 0) {
         // One fan: turning from face to face must reach all n faces.
         int count = 1;
         for (int i = fanTwin_[start]; i >= 0 && i != start && count <= n; i = fanTwin_[i]) ++count;
@@ -558,9 +607,9 @@ void EdgeCollapser::forEachNeighbour(int v, Visit visit) {
     }
 }
 
-void EdgeCollapser::pushEdge(int u, int v) {
+void EdgeCollapser::pushEdge(const ExpandedVertex& eu, int u, int v) {
     if ((state_[u] | state_[v]) & kLocked) return;
-    const Placement pl = placement(u, v);
+    const Placement pl = placement(eu, u, v);
     if (pl.cost == kInfinity) return;
     queue_.push(costKey(pl.cost), {u, v, version(u) + version(v)});
 }
@@ -593,6 +642,13 @@ bool EdgeCollapser::faceStaysSound(const Vec3& v, int next, int prev, const Vec3
     return squaredAfter * sumBefore * sumBefore >= squaredBefore * sumAfter * sumAfter;
 }
 
+// Starts fetching the faces of v's corner list, which lie apart in memory, all at once.
+void EdgeCollapser::fetchFan(int v) const {
+    const int* list = &pool_[vertex_[v].list];
+    for (int i = 0, n = pool_[vertex_[v].list - 1]; i < n; ++i)
+        __builtin_prefetch(&corners_[list[i]]);
+}
+
 // Gathers v's live corners with their face's other two vertices, dropping the corners of
 // removed faces from the list on the way.
 void EdgeCollapser::gatherFan(int v, std::vector<FanCorner>& fan) {
@@ -604,8 +660,10 @@ void EdgeCollapser::gatherFan(int v, std::vector<FanCorner>& fan) {
         if (cornerVertex(c) < 0) continue;
         list[kept++] = c;
         const int next = cornerVertex(nextCorner(c));
-        // Fetched ahead: the face checks read these vertices, rarely in the cache.
+        // Fetched ahead: the face checks and the requeueing read these vertices, rarely in
+        // the cache.
         __builtin_prefetch(&vertex_[next]);
+        __builtin_prefetch(&state_[next]);
         fan.push_back({c, next, cornerVertex(prevCorner(c))});
     }
     listLength(v) = kept;
@@ -624,8 +682,10 @@ void EdgeCollapser::newList(int v, int capacity) {
 // Tests the collapse of b into a at p on the fans of a and b (fanA_, fanB_), which collapse()
 // then reuses.
 bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
-    // Both fans first: their vertices are then on their way into the cache while the checks
-    // below start.
+    // Both fans first, their faces fetched together: their vertices are then on their way into
+    // the cache while the checks below start.
+    fetchFan(b);
+    fetchFan(a);
     gatherFan(b, fanB_);
     gatherFan(a, fanA_);
     // The faces on edge ab (they vanish) and their third vertices.
@@ -702,7 +762,7 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& offset, bool moved) {
     // walk along each list.
     for (const FanCorner& f : fanB_) {
         if (f.next != a && f.prev != a) continue;
-        const int face = f.corner & ~3;
+        const int face = 3 * faceOf(f.corner);
         for (int k = 0; k < 3; ++k) {
             --faceCount(cornerVertex(face + k));
             cornerVertex(face + k) = -1;
@@ -766,13 +826,15 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& offset, bool moved) {
 // neighbour whose collapse was refused before gets all its edges queued again, since its ring
 // changed and they may pass now.
 void EdgeCollapser::requeueAround(int a) {
+    const ExpandedVertex ea = expand(vertex_[a]);
     for (int w : ring_) {
         if (has(w, kRefused)) {
             state_[w] &= ~kRefused;
             bumpVersion(w);
-            forEachNeighbour(w, [&](int x) { pushEdge(w, x); });
+            const ExpandedVertex ew = expand(vertex_[w]);
+            forEachNeighbour(w, [&](int x) { pushEdge(ew, w, x); });
         } else {
-            pushEdge(a, w);
+            pushEdge(ea, a, w);
         }
     }
 }
@@ -793,8 +855,18 @@ void EdgeCollapser::run(int targetFaces, const ProgressCallback& progress, doubl
             if (!progress(done + share * reported)) throw CancelledError();
         }
         const QueuedEdge e = queue_.pop();
+        // Most entries are outdated and dismissed at once on their vertices' states, which are
+        // rarely in the cache: fetch those of the entries coming next while this one is handled.
+        const QueuedEdge* next[kLookAhead];
+        for (int i = 0, n = queue_.peek(next, kLookAhead); i < n; ++i) {
+            __builtin_prefetch(&state_[next[i]->u]);
+            __builtin_prefetch(&state_[next[i]->v]);
+        }
         if ((state_[e.u] | state_[e.v]) & kRemoved || version(e.u) + version(e.v) != e.stamp)
             continue;
+        // The corner lists that canCollapse reads, on their way while the placement is solved.
+        __builtin_prefetch(&pool_[vertex_[e.u].list]);
+        __builtin_prefetch(&pool_[vertex_[e.v].list]);
         const Placement pl = placement(e.u, e.v);
         // The vertex that stays is the one whose position the collapse keeps, if any.
         const bool moved = pl.endpoint < 0;
