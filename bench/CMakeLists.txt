@@ -46,3 +46,6 @@ endif()
 # The Check step's colour map and pointer depth against the depth slider's update.
 vp_add_bench(check_step_bench check_step_bench.cpp)
 target_link_libraries(check_step_bench PRIVATE vp_design)
+# Project files by scan path and with the scan embedded; the peer reads and writes the STL alone.
+vp_add_bench(project_file_bench project_file_bench.cpp)
+target_link_libraries(project_file_bench PRIVATE vp_ui)

@@ -45,6 +45,9 @@ add_library(vp_ui STATIC
   check_panel.cpp
   cross_section_view.cpp
   import_panel.cpp
+  autosave.cpp
+  base64.cpp
+  design_report.cpp
   main_window.cpp
   pointer_readout.cpp
   main_window_workflow.cpp
@@ -56,14 +59,17 @@ add_library(vp_ui STATIC
   robot_panel.cpp
   robot_session.cpp
   depth_panel.cpp
+  project_file.cpp
+  recent_files.cpp
   render_panel.cpp
   tooth_design.cpp
   user_messages.cpp
   viewport_widget.cpp
 )
 set_target_properties(vp_ui PROPERTIES AUTOMOC ON)
+find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(vp_ui PUBLIC vp_render vp_design vp_trajectory vp_robot Qt5::Widgets
-                            Qt5::Concurrent)
+                            Qt5::Concurrent PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(veneerprep main.cpp)
 target_link_libraries(veneerprep PRIVATE vp_ui)

@@ -47,6 +47,7 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent) {
     spin_->setSingleStep(0.01);
     spin_->setSuffix(tr(" mm"));
     spin_->setValue(kStudyLayersMm.front());
+    spin_->setKeyboardTracking(false);  // one depth change per typed value, not per digit
     depthRow->addWidget(new QLabel(tr("Depth"), this));
     depthRow->addWidget(slider_, 1);
     depthRow->addWidget(spin_);
@@ -78,6 +79,7 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent) {
         const QSignalBlocker block(layers_);
         item->setText(millimetres(ok ? depth : kMinDepthMm));
         if (item == layers_->currentItem()) setDepthMm(item->text().toDouble());
+        emit layersEdited();
     });
     auto* buttons = new QHBoxLayout;
     auto* add = new QPushButton(tr("Add layer"), this);
@@ -159,11 +161,14 @@ void DepthPanel::addLayer() {
     const double deepest = depths.empty() ? 0.0 : depths.back();
     auto* item = new QListWidgetItem(millimetres(std::min(deepest + 0.15, kMaxDepthMm)), layers_);
     item->setFlags(item->flags() | Qt::ItemIsEditable);
+    emit layersEdited();
     layers_->setCurrentItem(item);
 }
 
 void DepthPanel::removeLayer() {
-    if (layers_->count() > 1) delete layers_->takeItem(layers_->currentRow());
+    if (layers_->count() <= 1) return;
+    delete layers_->takeItem(layers_->currentRow());
+    emit layersEdited();
 }
 
 void DepthPanel::setReport(const LayerReport& r) {

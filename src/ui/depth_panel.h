@@ -55,6 +55,8 @@ class DepthPanel : public QWidget {
     void showPreparationToggled(bool show);
     void prepareLayersRequested();
     void cancelLayersRequested();
+    /// The dentist added, removed or edited a layer (not sent by setLayersMm).
+    void layersEdited();
 
   private:
     void addLayer();

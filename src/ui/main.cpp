@@ -1,15 +1,21 @@
 // veneerprep: the VeneerPrep window.
 //   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--depth MM] [--screenshot OUT.png [--size WxH]]
-// Opens FILE (or the bundled incisor scan) with the example margin beside it (FILE.margin.csv);
-// --depth shows the preparation at MM instead of the scan. With --screenshot it waits until the
-// window has drawn the scan, saves the window as a PNG and exits (1 on any error, which goes to
-// stderr).
+// Opens FILE, a scan (or the bundled incisor scan) with the example margin beside it
+// (FILE.margin.csv) or a project (.vprep); --depth shows the preparation at MM instead of the
+// scan. Interactively it keeps the recent files and autosaves in the user's settings and
+// application data, and first offers to restore an autosave the last run left. With
+// --screenshot it waits until the window has drawn the scan, saves the window as a PNG and
+// exits (1 on any error, which goes to stderr); it then touches no settings or autosave.
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QImage>
+#include <QLocale>
+#include <QMessageBox>
 #include <QSaveFile>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <iostream>
@@ -67,7 +73,8 @@ int main(int argc, char** argv) {
     QCommandLineParser parser;
     parser.setApplicationDescription("Design a veneer preparation on a scan of an incisor.");
     parser.addHelpOption();
-    parser.addPositionalArgument("file", "Scan to open (STL, PLY, OBJ); default: bundled incisor");
+    parser.addPositionalArgument(
+        "file", "Scan (STL, PLY, OBJ) or project (.vprep) to open; default: bundled incisor");
     const QCommandLineOption tooth("tooth", "FDI number of the tooth (default 11).", "fdi", "11");
     const QCommandLineOption view("view", "labial, incisal, mesial or distal.", "view", "labial");
     const QCommandLineOption screenshot("screenshot", "Save the window as PNG and exit.", "png");
@@ -101,7 +108,25 @@ int main(int argc, char** argv) {
     }
     // Before the window shows, errors go to stderr; a failed start exits in screenshot mode.
     if (!window.setTooth(fdi) && headless) return 1;
-    if (!window.openFile(path) && headless) return 1;
+    bool restored = false;
+    if (!headless) {
+        window.setSettingsFile(
+            QSettings(QSettings::IniFormat, QSettings::UserScope, "VeneerPrep", "veneerprep")
+                .fileName());
+        window.setAutosaveDirectory(
+            QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave");
+        restored = window.offerAutosaveRestore([](const QString&, const QDateTime& written) {
+            return QMessageBox::question(
+                       nullptr, QObject::tr("VeneerPrep"),
+                       QObject::tr("The last session left unsaved work (autosaved %1).\n"
+                                   "Restore it?")
+                           .arg(QLocale().toString(written, QLocale::ShortFormat))) ==
+                   QMessageBox::Yes;
+        });
+    }
+    const bool project = QFileInfo(path).suffix().toLower() == "vprep";
+    if (!restored && !(project ? window.openProject(path) : window.openFile(path)) && headless)
+        return 1;
     window.viewport()->setView(startView);
     if (parser.isSet(depth)) {
         bool depthOk = false;

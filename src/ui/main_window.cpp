@@ -2,6 +2,8 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QBuffer>
+#include <QCloseEvent>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -11,25 +13,35 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QSaveFile>
+#include <QScopedValueRollback>
+#include <QSlider>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTemporaryDir>
 #include <QToolBar>
 #include <QUndoStack>
 #include <QtConcurrent>
 #include <iostream>
 #include <memory>
 
+#include "autosave.h"
 #include "check_panel.h"
 #include "depth_panel.h"
 #include "design/margin_points.h"
+#include "design_edits.h"
 #include "import_panel.h"
 #include "margin_points_model.h"
+#include "measure_panel.h"
 #include "mesh/mesh_io.h"
+#include "plan_panel.h"
 #include "pointer_readout.h"
 #include "render_panel.h"
+#include "robot_panel.h"
 #include "step_dock.h"
 #include "tooth_design.h"
 #include "user_messages.h"
@@ -54,12 +66,22 @@ double elapsedMs(const QElapsedTimer& timer) {
     return timer.nsecsElapsed() / 1e6;
 }
 
+bool isProjectFile(const QString& path) {
+    return QFileInfo(path).suffix().toLower() == "vprep";
+}
+
+QString millimetres(double mm) {
+    return QString::number(mm, 'f', 2);
+}
+
 }  // namespace
 
 // The background run holds only its own copies; waiting lets it end before the window goes.
 MainWindow::~MainWindow() {
     layersCancel_ = true;
     layersWatcher_.waitForFinished();
+    // The edit history clears as it goes: no edit, nothing to autosave or discard.
+    undoStack()->disconnect(this);
 }
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
@@ -107,9 +129,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     preparationTimer_.setSingleShot(true);
     preparationTimer_.setInterval(0);
     connect(&preparationTimer_, &QTimer::timeout, this, &MainWindow::updatePreparation);
-    connect(depth_, &DepthPanel::depthChanged, this, [this] {
+    connect(depth_, &DepthPanel::depthChanged, this, [this](double depthMm) {
+        recordDepth(depthMm);
         if (depth_->showPreparation()) updatePreparation();
     });
+    connectDesignHistory();
     connect(depth_, &DepthPanel::prepareLayersRequested, this, &MainWindow::prepareAllLayers);
     connect(&layersWatcher_, &QFutureWatcher<LayersRun>::finished, this,
             &MainWindow::finishPreparingLayers);
@@ -136,6 +160,35 @@ void MainWindow::showEvent(QShowEvent* event) {
     fitStepDocks(this, stepDock_, 0.3, 260, 460);
 }
 
+// One edit history for the design, and the autosave that follows it.
+void MainWindow::connectDesignHistory() {
+    // The steps of one slider drag merge into one edit.
+    connect(depth_->slider(), &QSlider::sliderPressed, this, [this] { ++depthGesture_; });
+    connect(depth_, &DepthPanel::layersEdited, this, &MainWindow::recordLayers);
+    recordedDepth_ = depth_->depthMm();
+    recordedLayers_ = depth_->layersMm();
+    autosave_ = new Autosave(
+        [this] {
+            std::optional<DesignProject> project = currentProject();
+            if (project) project->savedAs = projectPath_.toStdString();
+            return project;
+        },
+        this);
+    // In the status bar, not a box: a full disk must not bring a box with every edit.
+    connect(autosave_, &Autosave::failed, this, [this](const QString& message) {
+        statusBar()->showMessage(tr("Autosave failed: %1").arg(QString(message).replace('\n', ' ')),
+                                 10000);
+    });
+    connect(undoStack(), &QUndoStack::indexChanged, this, [this] {
+        updateTitle();
+        if (undoStack()->isClean() && !unsavedChanges_)
+            autosave_->discard();
+        else
+            autosave_->committed();
+    });
+    connect(points_, &MarginPointsModel::changed, autosave_, &Autosave::changed);
+}
+
 void MainWindow::createActions() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     QAction* open = file->addAction(tr("&Open scan..."), this, [this] {
@@ -145,6 +198,7 @@ void MainWindow::createActions() {
         if (!path.isEmpty()) openFile(path);
     });
     open->setShortcut(QKeySequence::Open);
+    createProjectActions(file);
     file->addAction(tr("Load &margin points..."), this, [this] {
         const QString path = QFileDialog::getOpenFileName(
             this, tr("Load margin points"), QFileInfo(fileName_).absolutePath(),
@@ -160,10 +214,10 @@ void MainWindow::createActions() {
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = points_->undoStack()->createUndoAction(this, tr("&Undo"));
+    QAction* undo = undoStack()->createUndoAction(this, tr("&Undo"));
     undo->setShortcut(QKeySequence::Undo);
     undo->setIcon(QIcon::fromTheme("edit-undo", style()->standardIcon(QStyle::SP_ArrowBack)));
-    QAction* redo = points_->undoStack()->createRedoAction(this, tr("&Redo"));
+    QAction* redo = undoStack()->createRedoAction(this, tr("&Redo"));
     redo->setShortcut(QKeySequence::Redo);
     redo->setIcon(QIcon::fromTheme("edit-redo", style()->standardIcon(QStyle::SP_ArrowForward)));
     edit->addAction(undo);
@@ -217,8 +271,9 @@ bool MainWindow::openFile(const QString& path) {
         auto mesh = std::make_shared<TriangleMesh>(readMesh(path.toStdString()));
         validateMesh(*mesh);
         auto design = std::make_unique<ToothDesign>(*mesh);
-        viewport_->setMesh(mesh, tooth_->currentText().toInt());
+        viewport_->setMesh(mesh, fdiTooth_);
         design_ = std::move(design);
+        openedScan_ = mesh;
         import_->setScan(std::move(mesh));
     } catch (const std::exception& e) {
         QApplication::restoreOverrideCursor();
@@ -227,13 +282,427 @@ bool MainWindow::openFile(const QString& path) {
     }
     QApplication::restoreOverrideCursor();
     fileName_ = path;
+    scanPath_ = QFileInfo(path).absoluteFilePath();
+    embeddedScan_.clear();
+    projectPath_.clear();
+    unsavedChanges_ = false;
     designedPoints_.clear();
     points_->reset();
-    setWindowTitle(tr("%1 – VeneerPrep").arg(QFileInfo(path).fileName()));
     const QString margin = exampleMarginPath(path);
     if (QFileInfo::exists(margin)) loadMarginPoints(margin);
+    recent_.add(path);
+    updateTitle();
     updateStatus();
     return true;
+}
+
+void MainWindow::createProjectActions(QMenu* file) {
+    file->addAction(tr("Open &project..."), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Open project"),
+            QFileInfo(projectPath_.isEmpty() ? fileName_ : projectPath_).absolutePath(),
+            tr("VeneerPrep projects (*.vprep);;All files (*)"));
+        if (!path.isEmpty()) openProject(path);
+    });
+    recentMenu_ = file->addMenu(tr("Open &recent"));
+    connect(recentMenu_, &QMenu::aboutToShow, this, [this] {
+        recentMenu_->clear();
+        for (const QString& path : recent_.files()) {
+            const QFileInfo info(path);
+            recentMenu_->addAction(tr("%1   (%2)").arg(info.fileName(), info.absolutePath()), this,
+                                   [this, path] { openRecent(path); });
+        }
+        if (recentMenu_->isEmpty())
+            recentMenu_->addAction(tr("No recent files"))->setEnabled(false);
+    });
+    const auto saveAs = [this] {
+        QString path = QFileDialog::getSaveFileName(
+            this, tr("Save project"),
+            projectPath_.isEmpty() ? QFileInfo(fileName_).completeBaseName() + ".vprep"
+                                   : projectPath_,
+            tr("VeneerPrep projects (*.vprep)"));
+        if (path.isEmpty()) return;
+        if (QFileInfo(path).suffix().isEmpty()) path += ".vprep";
+        saveProject(path, embedScan_);
+    };
+    file->addAction(tr("&Save project"), this,
+                    [this, saveAs] {
+                        if (projectPath_.isEmpty())
+                            saveAs();
+                        else
+                            saveProject(projectPath_, embedScan_);
+                    })
+        ->setShortcut(QKeySequence::Save);
+    file->addAction(tr("Save project &as..."), this, saveAs)->setShortcut(QKeySequence::SaveAs);
+    QAction* embed = file->addAction(tr("&Embed the scan in the project"));
+    embed->setCheckable(true);
+    embed->setToolTip(tr("Copy the scan into the project file instead of referring to it"));
+    connect(embed, &QAction::toggled, this, [this](bool on) { embedScan_ = on; });
+    file->addSeparator();
+    file->addAction(tr("Save &screenshot..."), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Save screenshot"), QFileInfo(fileName_).completeBaseName() + ".png",
+            tr("PNG images (*.png)"));
+        if (!path.isEmpty()) saveScreenshot(path);
+    });
+    file->addAction(tr("Export &report..."), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Export the design report"),
+            QFileInfo(fileName_).completeBaseName() + "_report.html", tr("HTML (*.html)"));
+        if (!path.isEmpty()) exportReport(path);
+    });
+    file->addSeparator();
+}
+
+QUndoStack* MainWindow::undoStack() const {
+    return points_->undoStack();
+}
+
+std::optional<DesignProject> MainWindow::currentProject() const {
+    if (!design_) return std::nullopt;
+    DesignProject project;
+    project.scanPath = scanPath_.toStdString();
+    project.scanName = QFileInfo(fileName_).fileName().toStdString();
+    project.embeddedScan = embeddedScan_;
+    const std::shared_ptr<const TriangleMesh>& scan = import_->scan();
+    if (scan && scan != openedScan_) {
+        // Simplified since it was opened: the design is on the simplified scan, which then
+        // goes into the project, as binary PLY (exact coordinates).
+        if (simplifiedScan_.first.lock() != scan) {
+            QTemporaryDir dir;
+            const std::string ply = QDir(dir.path()).filePath("scan.ply").toStdString();
+            writePly(ply, *scan);
+            simplifiedScan_ = {scan, readFileBytes(ply)};
+        }
+        project.scanPath.clear();
+        project.scanName =
+            QFileInfo(fileName_).completeBaseName().toStdString() + "_simplified.ply";
+        project.embeddedScan = simplifiedScan_.second;
+    }
+    project.fdiTooth = fdiTooth_;
+    project.marginPoints = points_->points();
+    project.flipped = design_->flipped();
+    project.depthMm = depth_->depthMm();
+    project.zoneWeights = design_->preparationOptions().zoneWeights;
+    project.layersMm = depth_->layersMm();
+    project.plan = plan_->settings();
+    project.calibration = robot_->pairs();
+    return project;
+}
+
+bool MainWindow::saveProject(const QString& path, bool embedScan) {
+    if (!design_) {
+        statusBar()->showMessage(tr("Save project: open a scan first."), 5000);
+        return false;
+    }
+    try {
+        writeProject(path.toStdString(), *currentProject(), embedScan);
+    } catch (const std::exception& e) {
+        reportError(tr("Saving the project %1").arg(QFileInfo(path).fileName()), e);
+        return false;
+    }
+    projectPath_ = QFileInfo(path).absoluteFilePath();
+    unsavedChanges_ = false;
+    undoStack()->setClean();
+    autosave_->discard();
+    recent_.add(path);
+    updateTitle();
+    statusBar()->showMessage(tr("Saved %1").arg(projectPath_), 5000);
+    return true;
+}
+
+bool MainWindow::openProject(const QString& path) {
+    return openProjectFile(path, false);
+}
+
+// Everything that can fail (reading, checking, the scan, the design on it) happens before
+// the first change to the window, so a bad project leaves the current design as it was.
+bool MainWindow::openProjectFile(const QString& path, bool fromAutosave) {
+    if (layersWatcher_.isRunning()) layersWatcher_.waitForFinished();
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    DesignProject project;
+    std::shared_ptr<TriangleMesh> mesh;
+    std::unique_ptr<ToothDesign> design;
+    try {
+        project = readProject(path.toStdString());
+        mesh = std::make_shared<TriangleMesh>(loadProjectScan(project, path.toStdString()));
+        validateMesh(*mesh);
+        design = std::make_unique<ToothDesign>(*mesh);
+        if (fromAutosave && !project.scanPath.empty() &&
+            QFileInfo(QString::fromStdString(project.scanPath)).absolutePath() ==
+                QFileInfo(autosave_->path()).absolutePath()) {
+            // The autosave's copy of an embedded scan goes with the autosave: keep the bytes.
+            project.embeddedScan = readFileBytes(project.scanPath);
+            project.scanPath.clear();
+        }
+        viewport_->setMesh(mesh, project.fdiTooth);
+    } catch (const std::exception& e) {
+        QApplication::restoreOverrideCursor();
+        reportError(tr("Opening the project %1").arg(QFileInfo(path).fileName()), e);
+        return false;
+    }
+    QApplication::restoreOverrideCursor();
+    const QScopedValueRollback<bool> applying(applyingEdit_, true);
+    design_ = std::move(design);
+    openedScan_ = mesh;
+    import_->setScan(mesh);
+    design_->setFlipped(project.flipped);
+    design_->setZoneWeights(project.zoneWeights);
+    applyTooth(project.fdiTooth);
+    scanPath_ = QString::fromStdString(project.scanPath);
+    embeddedScan_ = std::move(project.embeddedScan);
+    fileName_ = scanPath_.isEmpty() ? QString::fromStdString(project.scanName) : scanPath_;
+    projectPath_ =
+        fromAutosave ? QString::fromStdString(project.savedAs) : QFileInfo(path).absoluteFilePath();
+    layers_.clear();
+    designedPoints_.clear();
+    points_->reset();
+    depth_->setLayersMm(project.layersMm);
+    recordedLayers_ = depth_->layersMm();
+    depth_->setDepthMm(project.depthMm);
+    recordedDepth_ = depth_->depthMm();
+    plan_->setSettings(project.plan);
+    robot_->setPairs(project.calibration);
+    points_->replaceAll(project.marginPoints);
+    // A restored autosave is not saved anywhere yet; an opened project is.
+    unsavedChanges_ = fromAutosave;
+    undoStack()->clear();
+    if (!fromAutosave) recent_.add(path);
+    updateTitle();
+    updateStatus();
+    return true;
+}
+
+PlanSettings MainWindow::planSettings() const {
+    return plan_->settings();
+}
+
+void MainWindow::setPlanSettings(const PlanSettings& plan) {
+    plan_->setSettings(plan);
+    markChanged();
+}
+
+std::vector<PointPair> MainWindow::calibrationPairs() const {
+    return robot_->pairs();
+}
+
+std::optional<std::array<double, 3>> MainWindow::zoneWeights() const {
+    return design_ ? design_->preparationOptions().zoneWeights : std::nullopt;
+}
+
+void MainWindow::setZoneWeights(const std::optional<std::array<double, 3>>& weights) {
+    if (!design_ || weights == zoneWeights()) return;
+    const std::optional<std::array<double, 3>> before = zoneWeights();
+    const auto apply = [this](const std::optional<std::array<double, 3>>& w) {
+        design_->setZoneWeights(w);
+        layers_.clear();
+        if (depth_->showPreparation()) preparationTimer_.start();
+    };
+    apply(weights);
+    undoStack()->push(new DesignEdit<std::optional<std::array<double, 3>>>(
+        DesignEditKind::Profile, weights ? tr("three-zone depth profile") : tr("uniform depth"),
+        before, weights, apply));
+}
+
+void MainWindow::setCalibrationPairs(const std::vector<PointPair>& pairs) {
+    robot_->setPairs(pairs);
+    markChanged();
+}
+
+// Calibration and a restored design are not in the edit history but still unsaved work.
+void MainWindow::markChanged() {
+    unsavedChanges_ = true;
+    updateTitle();
+    autosave_->committed();
+}
+
+void MainWindow::recordDepth(double depthMm) {
+    if (applyingEdit_ || depthMm == recordedDepth_) return;
+    const double before = recordedDepth_;
+    recordedDepth_ = depthMm;
+    const auto apply = [this](const double& depth) {
+        const QScopedValueRollback<bool> applying(applyingEdit_, true);
+        depth_->setDepthMm(depth);
+        recordedDepth_ = depth;
+    };
+    undoStack()->push(new DesignEdit<double>(
+        DesignEditKind::Depth, tr("depth %1 mm").arg(millimetres(depthMm)), before, depthMm, apply,
+        depth_->slider()->isSliderDown() ? depthGesture_ : 0));
+}
+
+void MainWindow::recordLayers() {
+    const std::vector<double> layers = depth_->layersMm();
+    if (applyingEdit_ || layers == recordedLayers_) return;
+    const std::vector<double> before = recordedLayers_;
+    recordedLayers_ = layers;
+    QStringList text;
+    for (double depth : layers) text << millimetres(depth);
+    undoStack()->push(new DesignEdit<std::vector<double>>(
+        DesignEditKind::Layers, tr("layers %1 mm").arg(text.join(" / ")), before, layers,
+        [this](const std::vector<double>& depths) {
+            const QScopedValueRollback<bool> applying(applyingEdit_, true);
+            depth_->setLayersMm(depths);
+            recordedLayers_ = depths;
+        }));
+}
+
+void MainWindow::updateTitle() {
+    const QString name = QFileInfo(projectPath_.isEmpty() ? fileName_ : projectPath_).fileName();
+    setWindowTitle(name.isEmpty() ? tr("VeneerPrep") : tr("%1[*] – VeneerPrep").arg(name));
+    setWindowModified(design_ && (unsavedChanges_ || !undoStack()->isClean()));
+}
+
+void MainWindow::setAutosaveDirectory(const QString& directory, int intervalMs) {
+    autosave_->setDirectory(directory);
+    autosave_->setIntervalMs(intervalMs);
+}
+
+QString MainWindow::autosavePath() const {
+    return autosave_->path();
+}
+
+bool MainWindow::offerAutosaveRestore(
+    const std::function<bool(const QString& path, const QDateTime& written)>& restore) {
+    const QString path = autosave_->path();
+    if (path.isEmpty() || !QFileInfo::exists(path)) return false;
+    if (!restore(path, QFileInfo(path).lastModified())) {
+        autosave_->discard();
+        return false;
+    }
+    // A failed restore keeps the file, for the dentist to look at or try again.
+    return openProjectFile(path, true);
+}
+
+void MainWindow::setSettingsFile(const QString& settingsFile) {
+    recent_.setSettingsFile(settingsFile);
+}
+
+bool MainWindow::openRecent(const QString& path) {
+    if (!QFileInfo::exists(path)) {
+        recent_.remove(path);
+        reportMessage(
+            tr("Opening %1").arg(QFileInfo(path).fileName()),
+            tr("The file %1 is no longer there; it was removed from the recent files.").arg(path));
+        return false;
+    }
+    return isProjectFile(path) ? openProject(path) : openFile(path);
+}
+
+bool MainWindow::saveScreenshot(const QString& path) {
+    const QImage image = viewport_->grabFramebuffer();
+    QSaveFile file(path);
+    if (image.isNull() || !file.open(QIODevice::WriteOnly) || !image.save(&file, "PNG") ||
+        !file.commit()) {
+        reportMessage(tr("Saving the screenshot %1").arg(QFileInfo(path).fileName()),
+                      image.isNull() ? tr("The viewport has not drawn anything yet.")
+                                     : tr("Cannot write %1: %2").arg(path, file.errorString()));
+        return false;
+    }
+    statusBar()->showMessage(tr("Saved %1").arg(path), 5000);
+    return true;
+}
+
+// The design's parameters as the report lists them, with their units.
+std::vector<ReportParameter> MainWindow::reportParameters(const DesignProject& project) const {
+    std::vector<ReportParameter> parameters;
+    const auto parameter = [&](const QString& name, const QString& value) {
+        parameters.push_back({name.toStdString(), value.toStdString()});
+    };
+    parameter(tr("Scan"),
+              tr("%1 (%2 triangles)").arg(fileName_).arg(viewport_->mesh()->faceCount()));
+    if (!projectPath_.isEmpty()) parameter(tr("Project"), projectPath_);
+    parameter(tr("Tooth (FDI)"), QString::number(project.fdiTooth));
+    parameter(tr("Margin points"), QString::number(project.marginPoints.size()));
+    if (!marginError_.isEmpty()) parameter(tr("Margin"), QString(marginError_).replace('\n', ' '));
+    parameter(tr("Preparation side"), project.flipped ? tr("flipped") : tr("as segmented"));
+    parameter(tr("Depth shown"), tr("%1 mm").arg(millimetres(project.depthMm)));
+    if (project.zoneWeights) {
+        const auto& w = *project.zoneWeights;
+        parameter(tr("Depth profile (cervical / middle / incisal)"),
+                  tr("%1 / %2 / %3").arg(w[0]).arg(w[1]).arg(w[2]));
+    } else {
+        parameter(tr("Depth profile"), tr("uniform"));
+    }
+    QStringList layers;
+    for (double depth : project.layersMm) layers << millimetres(depth);
+    parameter(tr("Layers"), tr("%1 mm").arg(layers.join(" / ")));
+    parameter(tr("Bur diameter"), tr("%1 mm").arg(project.plan.plan.bur.diameterMm));
+    parameter(tr("Scallop height"), tr("%1 mm").arg(project.plan.plan.scallopMm));
+    parameter(tr("Speed"), tr("%1 mm/s").arg(project.plan.plan.speedMmS));
+    parameter(tr("Margin profile"), project.plan.marginProfile == MarginProfile::Chamfer
+                                        ? tr("chamfer")
+                                        : tr("shoulder"));
+    if (!project.calibration.empty())
+        parameter(tr("Calibration"), tr("%1 point pairs").arg(project.calibration.size()));
+    return parameters;
+}
+
+// The bur path per layer of the plan, when one was made for this design.
+std::vector<ReportPlanLayer> MainWindow::reportPlan() const {
+    std::vector<ReportPlanLayer> rows;
+    const std::shared_ptr<const PreparationPlan> plan = plan_->currentPlan();
+    if (!plan || !design_ || !plan_->isPlanFor(designedPoints_, design_->flipped())) return rows;
+    for (const LayerPath& layer : plan->path.layers)
+        rows.push_back({layer.depthMm, int(layer.passes.size()), pointCount(layer),
+                        pathLength(layer), estimatedSeconds(layer), layer.report.maxGougeMm,
+                        layer.report.maxOvercutMm});
+    return rows;
+}
+
+// The labial and incisal views as the viewport draws them (margin, regions, the preparation
+// when shown); the viewport is left in the labial view, the standard one.
+std::vector<ReportImage> MainWindow::reportViews() {
+    std::vector<ReportImage> images;
+    for (const auto& [view, caption] : {std::pair(ToothView::Incisal, tr("Incisal view")),
+                                        std::pair(ToothView::Labial, tr("Labial view"))}) {
+        viewport_->setView(view);
+        const QImage image = viewport_->grabFramebuffer();
+        QByteArray png;
+        QBuffer buffer(&png);
+        if (image.isNull() || !buffer.open(QIODevice::WriteOnly) || !image.save(&buffer, "PNG"))
+            continue;
+        images.insert(images.begin(),
+                      {caption.toStdString(), std::string(png.constData(), png.size())});
+    }
+    return images;
+}
+
+bool MainWindow::exportReport(const QString& path) {
+    if (!design_) {
+        statusBar()->showMessage(tr("Report: open a scan first."), 5000);
+        return false;
+    }
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    try {
+        const DesignProject project = *currentProject();
+        DesignReport report;
+        report.title = project.scanName;
+        report.createdAt = QDateTime::currentDateTime().toString(Qt::ISODate).toStdString();
+        report.parameters = reportParameters(project);
+        report.images = reportViews();
+        for (const PreparationLayer& layer : layers_)
+            report.layers.push_back(design_->report(layer));
+        report.plan = reportPlan();
+        report.accuracy = measure_->report();
+        writeDesignReport(path.toStdString(), report);
+    } catch (const std::exception& e) {
+        QApplication::restoreOverrideCursor();
+        reportError(tr("Writing the report %1").arg(QFileInfo(path).fileName()), e);
+        return false;
+    }
+    QApplication::restoreOverrideCursor();
+    statusBar()->showMessage(tr("Wrote the report %1").arg(path), 10000);
+    return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    // A clean close of a saved design needs no autosave; unsaved work keeps one, offered at
+    // the next start, so closing never loses a design either.
+    if (isWindowModified())
+        autosave_->committed();
+    else
+        autosave_->discard();
+    QMainWindow::closeEvent(event);
 }
 
 bool MainWindow::loadMarginPoints(const QString& path) {
@@ -252,8 +721,18 @@ void MainWindow::flipPreparationSide() {
                                  5000);
         return;
     }
-    design_->flipSide();
+    const bool before = design_->flipped();
+    applyFlipped(!before);
+    undoStack()->push(new DesignEdit<bool>(DesignEditKind::Side, tr("flip the preparation side"),
+                                           before, !before,
+                                           [this](bool flipped) { applyFlipped(flipped); }));
+}
+
+void MainWindow::applyFlipped(bool flipped) {
+    if (!design_) return;
+    design_->setFlipped(flipped);
     layers_.clear();
+    if (!design_->hasMargin()) return;
     showMarginDesign();
     if (depth_->showPreparation()) preparationTimer_.start();
 }
@@ -311,14 +790,15 @@ bool MainWindow::prepareAllLayers() {
     depth_->setPreparingLayers(true);
     layersProgressTimer_.start();
     // Copies: the dentist may edit the margin while the layers are built.
-    layersWatcher_.setFuture(
-        QtConcurrent::run([tooth = design_->segmented(), depths = depth_->layersMm(),
-                           points = designedPoints_, flipped = design_->flipped(), this] {
+    layersWatcher_.setFuture(QtConcurrent::run(
+        [tooth = design_->segmented(), depths = depth_->layersMm(), points = designedPoints_,
+         flipped = design_->flipped(), options = design_->preparationOptions(), this] {
             LayersRun run;
             run.points = points;
             run.flipped = flipped;
+            run.zoneWeights = options.zoneWeights;
             try {
-                run.layers = prepareLayers(tooth, depths, {}, [this](double fraction) {
+                run.layers = prepareLayers(tooth, depths, options, [this](double fraction) {
                     layersFraction_ = fraction;
                     return !layersCancel_.load();
                 });
@@ -334,6 +814,8 @@ void MainWindow::replaceScan(std::shared_ptr<const TriangleMesh> scan) {
     layersCancel_ = true;  // a run going on is for the scan replaced
     try {
         auto design = std::make_unique<ToothDesign>(*scan);
+        design->setFlipped(design_->flipped());
+        design->setZoneWeights(design_->preparationOptions().zoneWeights);
         viewport_->setMesh(scan, tooth_->currentText().toInt());
         design_ = std::move(design);
     } catch (const std::exception& e) {
@@ -358,7 +840,8 @@ void MainWindow::finishPreparingLayers() {
         } catch (const std::exception& e) {
             depth_->setLayersMessage(tr("Preparing the layers failed.\n%1").arg(userMessage(e)));
         }
-    } else if (!design_ || run.points != designedPoints_ || run.flipped != design_->flipped()) {
+    } else if (!design_ || run.points != designedPoints_ || run.flipped != design_->flipped() ||
+               run.zoneWeights != design_->preparationOptions().zoneWeights) {
         depth_->setLayersMessage(tr("The margin changed meanwhile: prepare the layers again."));
     } else {
         layers_ = std::move(run.layers);
@@ -424,12 +907,28 @@ void MainWindow::updatePreparation() {
 }
 
 bool MainWindow::setTooth(int fdiTooth) {
+    const int before = fdiTooth_;
+    if (!applyTooth(fdiTooth)) return false;
+    if (fdiTooth != before && !applyingEdit_)
+        undoStack()->push(new DesignEdit<int>(DesignEditKind::Tooth, tr("tooth %1").arg(fdiTooth),
+                                              before, fdiTooth, [this](int tooth) {
+                                                  const QScopedValueRollback<bool> applying(
+                                                      applyingEdit_, true);
+                                                  applyTooth(tooth);
+                                              }));
+    return true;
+}
+
+bool MainWindow::applyTooth(int fdiTooth) {
     try {
         viewport_->setTooth(fdiTooth);
     } catch (const std::exception& e) {
         reportError(tr("Setting the tooth number"), e);
+        const QSignalBlocker block(tooth_);
+        tooth_->setCurrentText(QString::number(fdiTooth_));
         return false;
     }
+    fdiTooth_ = fdiTooth;
     const QString text = QString::number(fdiTooth);
     if (tooth_->findText(text) < 0) tooth_->addItem(text);
     const QSignalBlocker block(tooth_);
@@ -472,7 +971,8 @@ void MainWindow::updateStatus() {
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
     const QList<QUrl> urls = event->mimeData()->urls();
-    if (urls.size() == 1 && urls.front().isLocalFile() && isScanFile(urls.front().toLocalFile()))
+    if (urls.size() == 1 && urls.front().isLocalFile() &&
+        (isScanFile(urls.front().toLocalFile()) || isProjectFile(urls.front().toLocalFile())))
         event->acceptProposedAction();
 }
 
@@ -480,7 +980,8 @@ void MainWindow::dropEvent(QDropEvent* event) {
     const QList<QUrl> urls = event->mimeData()->urls();
     if (urls.size() == 1 && urls.front().isLocalFile()) {
         event->acceptProposedAction();
-        openFile(urls.front().toLocalFile());
+        const QString path = urls.front().toLocalFile();
+        isProjectFile(path) ? openProject(path) : openFile(path);
     }
 }
 

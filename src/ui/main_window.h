@@ -2,25 +2,37 @@
 // The VeneerPrep window: the viewport with the scan, the rendering panel, File → Open and drag
 // and drop of scans, standard views, and undo/redo of every margin-point edit; the margin step
 // (the core's margin line and regions, live while a point is dragged, errors beside the point)
-// and the depth step (the preparation at the chosen depth with the core's report).
+// and the depth step (the preparation at the chosen depth with the core's report). Around
+// them: project files, one undo history for every design edit, autosave, recent files, and
+// the screenshot and HTML report exports.
 
+#include <QDateTime>
 #include <QFutureWatcher>
 #include <QMainWindow>
 #include <QString>
 #include <QTimer>
+#include <array>
 #include <atomic>
 #include <exception>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "design/preparation.h"
+#include "design_report.h"
 #include "mesh/triangle_mesh.h"
+#include "project_file.h"
+#include "recent_files.h"
 
 class QComboBox;
+class QMenu;
+class QUndoStack;
 
 namespace vp {
 
 class CheckPanel;
+class Autosave;
 class DepthPanel;
 class ImportPanel;
 class PointerReadout;
@@ -53,8 +65,55 @@ class MainWindow : public QMainWindow {
     const std::vector<PreparationLayer>& preparedLayers() const { return layers_; }
     /// Writes DIR/SCAN_layerK.stl and .ply (with the regions) for every prepared layer.
     bool exportLayers(const QString& directory);
-    /// Which tooth the scan is, as an FDI number (default 11). On failure reports why.
+    /// Which tooth the scan is, as an FDI number (default 11), as an undoable edit. On
+    /// failure reports why.
     bool setTooth(int fdiTooth);
+
+    /// Opens a project file (.vprep): its scan and the whole design, with a fresh edit
+    /// history. All of it is read and checked first: on any error the current design stays
+    /// and the message names the file and the member at fault.
+    bool openProject(const QString& path);
+    /// Saves the design as a project file, atomically; embedScan copies the scan into it.
+    bool saveProject(const QString& path, bool embedScan = false);
+    /// The project file the design was last opened from or saved to, empty if none.
+    const QString& projectPath() const { return projectPath_; }
+    /// The design as a project file would hold it; nothing before a scan is open.
+    std::optional<DesignProject> currentProject() const;
+    /// The design's one edit history: margin points, depth, profile, layers, side, tooth.
+    QUndoStack* undoStack() const;
+    /// The plan step's bur, scallop, speed and margin profile (PlanPanel's settings).
+    PlanSettings planSettings() const;
+    void setPlanSettings(const PlanSettings& plan);
+    /// The three-zone depth profile (PreparationOptions::zoneWeights: relative depths of the
+    /// cervical, middle and incisal thirds), an undoable edit; unset: uniform depth.
+    std::optional<std::array<double, 3>> zoneWeights() const;
+    void setZoneWeights(const std::optional<std::array<double, 3>>& weights);
+    /// The calibration's point pairs (model, robot; RobotPanel's), kept with the design.
+    std::vector<PointPair> calibrationPairs() const;
+    void setCalibrationPairs(const std::vector<PointPair>& pairs);
+
+    /// Autosaves into `directory` (off while empty, the default): at once after every edit,
+    /// within intervalMs after any other change.
+    void setAutosaveDirectory(const QString& directory, int intervalMs = 30000);
+    /// The autosave file, empty when autosave is off.
+    QString autosavePath() const;
+    /// When an autosave is there (the last run did not close a saved design cleanly), asks
+    /// `restore` (given the file and when it was written) and restores it or removes it.
+    /// True when a design was restored.
+    bool offerAutosaveRestore(
+        const std::function<bool(const QString& path, const QDateTime& written)>& restore);
+    /// Where File → Open recent is kept (INI); unset, it lasts as long as the window.
+    void setSettingsFile(const QString& settingsFile);
+    QStringList recentFiles() const { return recent_.files(); }
+    /// Opens a recent project or scan; a file that is gone is reported and dropped.
+    bool openRecent(const QString& path);
+
+    /// Saves the viewport as PNG, atomically.
+    bool saveScreenshot(const QString& path);
+    /// Writes the HTML report: labial and incisal views, the parameters, each prepared
+    /// layer's checks, the bur path of a plan made for this design and the accuracy table of
+    /// the measurements, when there are any.
+    bool exportReport(const QString& path);
 
     ViewportWidget* viewport() const { return viewport_; }
     MarginPointsModel* marginPoints() const { return points_; }
@@ -82,6 +141,7 @@ class MainWindow : public QMainWindow {
     void layersPrepared();
 
   protected:
+    void closeEvent(class QCloseEvent* event) override;
     void dragEnterEvent(class QDragEnterEvent* event) override;
     void dropEvent(class QDropEvent* event) override;
     void showEvent(class QShowEvent* event) override;
@@ -100,6 +160,18 @@ class MainWindow : public QMainWindow {
     /// Adds the plan, robot and measure steps (main_window_workflow.cpp) tabbed after
     /// `tabWith`; returns the last of their docks.
     class QDockWidget* createWorkflowSteps(class QDockWidget* tabWith);
+    void connectDesignHistory();
+    void createProjectActions(QMenu* file);
+    bool openProjectFile(const QString& path, bool fromAutosave);
+    bool applyTooth(int fdiTooth);
+    void applyFlipped(bool flipped);
+    void recordDepth(double depthMm);
+    void recordLayers();
+    void updateTitle();
+    void markChanged();
+    std::vector<ReportParameter> reportParameters(const DesignProject& project) const;
+    std::vector<ReportImage> reportViews();
+    std::vector<ReportPlanLayer> reportPlan() const;
 
     MarginPointsModel* points_;
     ViewportWidget* viewport_;
@@ -118,6 +190,7 @@ class MainWindow : public QMainWindow {
         std::exception_ptr error;
         std::vector<Vec3> points;  ///< the margin points it ran for
         bool flipped = false;
+        std::optional<std::array<double, 3>> zoneWeights;
     };
     QFutureWatcher<LayersRun> layersWatcher_;
     std::atomic<double> layersFraction_{0.0};
@@ -134,6 +207,26 @@ class MainWindow : public QMainWindow {
     bool docksFitted_ = false;
     QString fileName_;
     QString lastError_;
+
+    /// The scan as the project refers to it: its file, or (opened from a project that
+    /// embeds it) its bytes.
+    QString scanPath_;
+    std::string embeddedScan_;
+    std::shared_ptr<const TriangleMesh> openedScan_;  ///< the scan as read, before simplifying
+    /// The simplified scan as PLY bytes, written once per simplification for the project.
+    mutable std::pair<std::weak_ptr<const TriangleMesh>, std::string> simplifiedScan_;
+    QString projectPath_;
+    bool embedScan_ = false;  ///< File → Embed the scan in the project
+    int fdiTooth_ = 11;
+    /// The values the last recorded edit left, the "before" of the next one.
+    double recordedDepth_ = 0.0;
+    std::vector<double> recordedLayers_;
+    bool applyingEdit_ = false;    ///< an undo or redo (or a project) sets the widgets
+    int depthGesture_ = 0;         ///< numbers the slider drags, whose steps merge into one edit
+    bool unsavedChanges_ = false;  ///< changes outside the edit history (calibration, restore)
+    Autosave* autosave_ = nullptr;
+    RecentFiles recent_;
+    QMenu* recentMenu_ = nullptr;
 };
 
 }  // namespace vp

@@ -30,6 +30,20 @@ void ToothDesign::flipSide() {
     designer_.reset();
 }
 
+void ToothDesign::setFlipped(bool flipped) {
+    if (flipped == flipped_) return;
+    if (hasMargin_) {
+        flipSide();
+    } else {
+        flipped_ = flipped;
+    }
+}
+
+void ToothDesign::setZoneWeights(const std::optional<std::array<double, 3>>& weights) {
+    options_.zoneWeights = weights;
+    designer_.reset();
+}
+
 bool ToothDesign::hasMargin() const {
     return hasMargin_;
 }
@@ -66,7 +80,7 @@ std::vector<FaceRegion> ToothDesign::scanRegions() const {
 
 const PreparationLayer& ToothDesign::preparation(double depthMm) {
     assert(hasMargin());
-    if (!designer_) designer_ = std::make_unique<PreparationDesigner>(editor_.current());
+    if (!designer_) designer_ = std::make_unique<PreparationDesigner>(editor_.current(), options_);
     designer_->update(depthMm, layer_);
     return layer_;
 }
@@ -81,6 +95,10 @@ std::vector<double> ToothDesign::removedDepthMm() const {
 
 double ToothDesign::removedDepthAt(const Vec3& point) const {
     return vp::removedDepthAt(reporter_.originalTree(), point);
+}
+
+LayerReport ToothDesign::report(const PreparationLayer& layer) const {
+    return reporter_.report(layer);
 }
 
 std::vector<FaceRegion> preparationRegions(const PreparationLayer& layer) {

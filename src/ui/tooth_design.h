@@ -4,7 +4,9 @@
 // (PreparationDesigner, measured by PreparationReporter). It only calls the core and keeps
 // the last good results; errors come back as exceptions for the window to show.
 
+#include <array>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "design/preparation.h"
@@ -30,6 +32,12 @@ class ToothDesign {
     /// until flipped back. \pre hasMargin().
     void flipSide();
     bool flipped() const { return flipped_; }
+    /// Sets the side (flipSide when it differs); without a margin, for the next one.
+    void setFlipped(bool flipped);
+    /// The three-zone depth profile of the preparation (PreparationOptions::zoneWeights);
+    /// unset: uniform depth.
+    void setZoneWeights(const std::optional<std::array<double, 3>>& weights);
+    const PreparationOptions& preparationOptions() const { return options_; }
     bool hasMargin() const;
     const SegmentedTooth& segmented() const;
     /// The margin on the surface (the cut's loop), mm, closed.
@@ -49,12 +57,15 @@ class ToothDesign {
     std::vector<double> removedDepthMm() const;
     /// Distance (mm) from a point to the scan as opened (removedDepthAt).
     double removedDepthAt(const Vec3& point) const;
+    /// Removed volume and depth accuracy of any layer of this scan.
+    LayerReport report(const PreparationLayer& layer) const;
 
   private:
     ToothSurface surface_;
     MarginEditor editor_;
     std::unique_ptr<PreparationDesigner> designer_;
     PreparationReporter reporter_;
+    PreparationOptions options_;
     PreparationLayer layer_;
     int scanFaces_ = 0;
     bool flipped_ = false;

@@ -1,0 +1,138 @@
+#include "design_report.h"
+
+#include <cstdio>
+
+#include "base64.h"
+#include "mesh/mesh_io.h"
+
+namespace vp {
+
+namespace {
+
+std::string escape(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (char c : text) {
+        switch (c) {
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            default:
+                out += c;
+        }
+    }
+    return out;
+}
+
+std::string fixed(double value, int decimals) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    return text;
+}
+
+std::string cell(const std::string& text) {
+    return "<td>" + escape(text) + "</td>";
+}
+
+std::string headerRow(std::initializer_list<const char*> names) {
+    std::string row = "<tr>";
+    for (const char* name : names) row += std::string("<th>") + name + "</th>";
+    return row + "</tr>\n";
+}
+
+std::string layerChecks(const std::vector<LayerReport>& layers) {
+    std::string html = "<h2 id=\"layers\">Layer checks</h2>\n<table>\n";
+    html += headerRow({"Depth (mm)", "Faces", "Closed", "Consistently oriented",
+                       "Self-intersecting pairs", "Removed volume (mm³)",
+                       "Depth error median / 99% / max (mm)", "Depth samples", "Wall height (mm)"});
+    for (const LayerReport& r : layers) {
+        html += "<tr>" + cell(fixed(r.depthMm, 2)) + cell(std::to_string(r.faces)) +
+                cell(r.closed ? "yes" : "NO") + cell(r.consistentlyOriented ? "yes" : "NO") +
+                cell(r.selfIntersectingPairs < 0 ? "not checked"
+                                                 : std::to_string(r.selfIntersectingPairs)) +
+                cell(r.removedVolumeMm3 ? fixed(*r.removedVolumeMm3, 2) : "— (open scan)") +
+                cell(fixed(r.depthErrorP50Mm, 3) + " / " + fixed(r.depthErrorP99Mm, 3) + " / " +
+                     fixed(r.depthErrorMaxMm, 3)) +
+                cell(std::to_string(r.depthSamples)) +
+                cell(fixed(r.wallHeightMinMm, 2) + "–" + fixed(r.wallHeightMaxMm, 2)) + "</tr>\n";
+    }
+    return html + "</table>\n";
+}
+
+std::string planTable(const std::vector<ReportPlanLayer>& plan) {
+    std::string html = "<h2 id=\"plan\">Bur path</h2>\n<table>\n";
+    html += headerRow({"Depth (mm)", "Passes", "Points", "Length (mm)", "Estimated time (s)",
+                       "Deepest gouge (mm)", "Largest overcut (mm)"});
+    for (const ReportPlanLayer& layer : plan)
+        html += "<tr>" + cell(fixed(layer.depthMm, 2)) + cell(std::to_string(layer.passes)) +
+                cell(std::to_string(layer.points)) + cell(fixed(layer.pathLengthMm, 1)) +
+                cell(fixed(layer.estimatedSeconds, 1)) + cell(fixed(layer.maxGougeMm, 3)) +
+                cell(fixed(layer.maxOvercutMm, 3)) + "</tr>\n";
+    return html + "</table>\n";
+}
+
+std::string accuracyTable(const AccuracyReport& accuracy) {
+    std::string html = "<h2 id=\"accuracy\">Accuracy of the feature points</h2>\n<p>" +
+                       escape(fixed(100.0 * accuracy.confidence, 0)) +
+                       " % confidence intervals x̄ ± k1·s (mm).</p>\n<table>\n";
+    html += headerRow(
+        {"Point", "n", "Axis", "Mean (mm)", "s (mm)", "ε (mm)", "RSD (%)", "Interval (mm)"});
+    const char* const axes[] = {"x", "y", "z"};
+    for (const PointStatistics& p : accuracy.points)
+        for (int k = 0; k < 3; ++k) {
+            const AxisStatistics& a = p.axes[k];
+            html += "<tr>" + cell(k == 0 ? p.point : "") + cell(k == 0 ? std::to_string(p.n) : "") +
+                    cell(axes[k]) + cell(fixed(a.mean, 3)) + cell(fixed(a.s, 3)) +
+                    cell(fixed(a.epsilon, 3)) + cell(a.rsdPercent ? fixed(*a.rsdPercent, 2) : "—") +
+                    cell("[" + fixed(a.ciLow, 3) + ", " + fixed(a.ciHigh, 3) + "]") + "</tr>\n";
+        }
+    return html + "</table>\n";
+}
+
+}  // namespace
+
+std::string designReportHtml(const DesignReport& report) {
+    std::string html =
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
+        "VeneerPrep design: " +
+        escape(report.title) +
+        "</title>\n<style>body{font-family:sans-serif;margin:2em}table{border-collapse:"
+        "collapse;margin-bottom:1.5em}td,th{border:1px solid #999;padding:2px 8px;text-align:"
+        "right}th{background:#eee}figure{display:inline-block;margin:0 1em 1em 0}"
+        "img{max-width:560px;border:1px solid #999}</style>\n</head>\n<body>\n";
+    html += "<h1>VeneerPrep design: " + escape(report.title) + "</h1>\n";
+    if (!report.createdAt.empty()) html += "<p>" + escape(report.createdAt) + "</p>\n";
+    if (!report.images.empty()) {
+        html += "<h2 id=\"views\">Views</h2>\n";
+        for (const ReportImage& image : report.images)
+            html += "<figure><img alt=\"" + escape(image.caption) +
+                    "\" src=\"data:image/png;base64," + encodeBase64(image.png) +
+                    "\"><figcaption>" + escape(image.caption) + "</figcaption></figure>\n";
+    }
+    if (!report.parameters.empty()) {
+        html += "<h2 id=\"parameters\">Parameters</h2>\n<table>\n";
+        for (const ReportParameter& p : report.parameters)
+            html += "<tr><th>" + escape(p.name) + "</th>" + cell(p.value) + "</tr>\n";
+        html += "</table>\n";
+    }
+    if (!report.layers.empty()) html += layerChecks(report.layers);
+    if (!report.plan.empty()) html += planTable(report.plan);
+    if (report.accuracy && !report.accuracy->points.empty())
+        html += accuracyTable(*report.accuracy);
+    return html + "</body>\n</html>\n";
+}
+
+void writeDesignReport(const std::string& path, const DesignReport& report) {
+    writeFileAtomically(path, designReportHtml(report));
+}
+
+}  // namespace vp

@@ -1,0 +1,54 @@
+#pragma once
+// The design report: one self-contained HTML file (images embedded as PNG data) with the
+// views of the design, its parameters, the checks of every prepared layer (faces, closed,
+// self-intersections, removed volume, depth accuracy: the core's LayerReport), and, when the
+// plan and measure steps have results, the bur path per layer and the accuracy table of the
+// feature points (SPEC.md §15, the core's AccuracyReport). A section without data is left out.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "design/preparation_report.h"
+#include "trajectory/accuracy.h"
+
+namespace vp {
+
+struct ReportImage {
+    std::string caption;
+    std::string png;  ///< the PNG file's bytes
+};
+
+struct ReportParameter {
+    std::string name;
+    std::string value;  ///< with its unit
+};
+
+/// The bur path of one layer, as the plan step gives it (pathLength, estimatedSeconds,
+/// pointCount and the LayerPathReport of the trajectory module).
+struct ReportPlanLayer {
+    double depthMm = 0.0;
+    int passes = 0;
+    int points = 0;
+    double pathLengthMm = 0.0;
+    double estimatedSeconds = 0.0;
+    double maxGougeMm = 0.0;
+    double maxOvercutMm = 0.0;
+};
+
+struct DesignReport {
+    std::string title;      ///< the scan's name
+    std::string createdAt;  ///< date and time, as shown
+    std::vector<ReportParameter> parameters;
+    std::vector<ReportImage> images;
+    std::vector<LayerReport> layers;         ///< the prepared layers' checks; empty: no section
+    std::vector<ReportPlanLayer> plan;       ///< empty: no plan section
+    std::optional<AccuracyReport> accuracy;  ///< unset: no accuracy section
+};
+
+/// The report as HTML 5 text (every string escaped).
+std::string designReportHtml(const DesignReport& report);
+/// Writes designReportHtml atomically (temporary file, then rename). \throw IoError.
+void writeDesignReport(const std::string& path, const DesignReport& report);
+
+}  // namespace vp

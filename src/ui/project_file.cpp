@@ -1,0 +1,307 @@
+#include "project_file.h"
+
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "base64.h"
+#include "mesh/errors.h"
+#include "mesh/mesh_io.h"
+
+namespace vp {
+
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+constexpr const char* kFormatName = "veneerprep-project";
+/// Coordinates beyond ±10 m are no tooth scan: a hostile or corrupt file.
+constexpr double kMaxCoordinateMm = 1e4;
+/// More than this many margin points or calibration pairs, or layers, is no design.
+constexpr size_t kMaxPoints = 100000;
+constexpr size_t kMaxLayers = 64;
+
+json point(const Vec3& p) {
+    return json::array({p.x(), p.y(), p.z()});
+}
+
+// Reads members of the parsed file, throwing IoError(file, "/json/pointer: what").
+class Reader {
+  public:
+    explicit Reader(const std::string& file) : file_(file) {}
+
+    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+        throw IoError(file_, (where.empty() ? std::string("/") : where) + ": " + what);
+    }
+
+    const json& member(const json& object, const std::string& where, const char* key) const {
+        if (!object.is_object()) fail(where, "expected an object");
+        const auto it = object.find(key);
+        if (it == object.end()) fail(where, std::string("the member \"") + key + "\" is missing");
+        return *it;
+    }
+
+    const json* optionalMember(const json& object, const char* key) const {
+        const auto it = object.find(key);
+        return it == object.end() ? nullptr : &*it;
+    }
+
+    const json& array(const json& value, const std::string& where, size_t maxSize) const {
+        if (!value.is_array()) fail(where, "expected an array, got " + describe(value));
+        if (value.size() > maxSize)
+            fail(where, std::to_string(value.size()) + " entries, more than the " +
+                            std::to_string(maxSize) + " a design can have");
+        return value;
+    }
+
+    double number(const json& value, const std::string& where, double low, double high) const {
+        if (!value.is_number()) fail(where, "expected a number, got " + describe(value));
+        const double v = value.get<double>();
+        if (!std::isfinite(v)) fail(where, "the number is not finite");
+        if (v < low || v > high)
+            fail(where, "the number " + value.dump() + " is outside [" + shortest(low) + ", " +
+                            shortest(high) + "]");
+        return v;
+    }
+
+    Vec3 point(const json& value, const std::string& where) const {
+        const json& xyz = array(value, where, 3);
+        if (xyz.size() != 3) fail(where, "expected three coordinates [x, y, z] in mm");
+        Vec3 p;
+        for (int k = 0; k < 3; ++k)
+            p[k] = number(xyz[k], where + "/" + std::to_string(k), -kMaxCoordinateMm,
+                          kMaxCoordinateMm);
+        return p;
+    }
+
+    std::string string(const json& value, const std::string& where) const {
+        if (!value.is_string()) fail(where, "expected a string, got " + describe(value));
+        return value.get<std::string>();
+    }
+
+    bool boolean(const json& value, const std::string& where) const {
+        if (!value.is_boolean()) fail(where, "expected true or false, got " + describe(value));
+        return value.get<bool>();
+    }
+
+  private:
+    static std::string describe(const json& value) {
+        const std::string text = value.dump();
+        return std::string(value.type_name()) + " " +
+               (text.size() > 40 ? text.substr(0, 40) + "..." : text);
+    }
+    static std::string shortest(double v) { return json(v).dump(); }
+
+    const std::string& file_;
+};
+
+std::string extensionOf(const std::string& name) {
+    std::string ext = fs::path(name).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+
+void parseScan(const Reader& in, const json& scan, const std::string& projectPath,
+               DesignProject& project) {
+    if (const json* embedded = in.optionalMember(scan, "embedded")) {
+        project.scanName =
+            in.string(in.member(*embedded, "/scan/embedded", "name"), "/scan/embedded/name");
+        const std::string ext = extensionOf(project.scanName);
+        if (ext != ".stl" && ext != ".ply" && ext != ".obj")
+            in.fail("/scan/embedded/name",
+                    "the scan '" + project.scanName + "' is not .stl, .ply or .obj");
+        const std::string text =
+            in.string(in.member(*embedded, "/scan/embedded", "base64"), "/scan/embedded/base64");
+        size_t bad = 0;
+        if (!decodeBase64(text, project.embeddedScan, bad))
+            in.fail("/scan/embedded/base64", "not base64 at character " + std::to_string(bad) +
+                                                 " of " + std::to_string(text.size()));
+        if (project.embeddedScan.empty()) in.fail("/scan/embedded/base64", "the scan is empty");
+        return;
+    }
+    const std::string path = in.string(in.member(scan, "/scan", "path"), "/scan/path");
+    if (path.empty()) in.fail("/scan/path", "the scan path is empty");
+    fs::path scanPath(path);
+    if (scanPath.is_relative()) scanPath = fs::absolute(projectPath).parent_path() / scanPath;
+    project.scanPath = scanPath.lexically_normal().string();
+    const json* name = in.optionalMember(scan, "name");
+    project.scanName = name ? in.string(*name, "/scan/name") : scanPath.filename().string();
+}
+
+void parseDesign(const Reader& in, const json& root, DesignProject& project) {
+    const json& fdi = in.member(in.member(root, "", "tooth"), "/tooth", "fdi");
+    if (!fdi.is_number_integer()) in.fail("/tooth/fdi", "expected an FDI number such as 11");
+    const auto tooth = fdi.get<long long>();
+    const long long quadrant = tooth / 10, number = tooth % 10;
+    if (quadrant < 1 || quadrant > 8 || number < 1 || number > (quadrant <= 4 ? 8 : 5))
+        in.fail("/tooth/fdi", "FDI tooth number " + fdi.dump() + " does not exist");
+    project.fdiTooth = int(tooth);
+
+    const json& margin = in.member(root, "", "margin");
+    const json& points =
+        in.array(in.member(margin, "/margin", "points"), "/margin/points", kMaxPoints);
+    project.marginPoints.clear();
+    for (size_t k = 0; k < points.size(); ++k)
+        project.marginPoints.push_back(in.point(points[k], "/margin/points/" + std::to_string(k)));
+    project.flipped = in.boolean(in.member(margin, "/margin", "flipped"), "/margin/flipped");
+
+    const json& depth = in.member(root, "", "depth");
+    project.depthMm = in.number(in.member(depth, "/depth", "shownMm"), "/depth/shownMm",
+                                kMinDepthMm, kMaxDepthMm);
+    project.zoneWeights.reset();
+    if (const json* weights = in.optionalMember(depth, "zoneWeights")) {
+        const json& w = in.array(*weights, "/depth/zoneWeights", 3);
+        if (w.size() != 3)
+            in.fail("/depth/zoneWeights", "expected three weights [cervical, middle, incisal]");
+        std::array<double, 3> zones;
+        for (int k = 0; k < 3; ++k)
+            zones[k] = in.number(w[k], "/depth/zoneWeights/" + std::to_string(k), 1e-3, 1e3);
+        project.zoneWeights = zones;
+    }
+
+    const json& layers = in.array(in.member(root, "", "layersMm"), "/layersMm", kMaxLayers);
+    if (layers.empty()) in.fail("/layersMm", "a design has at least one layer");
+    project.layersMm.clear();
+    for (size_t k = 0; k < layers.size(); ++k)
+        project.layersMm.push_back(
+            in.number(layers[k], "/layersMm/" + std::to_string(k), kMinDepthMm, kMaxDepthMm));
+}
+
+void parsePlanAndCalibration(const Reader& in, const json& root, DesignProject& project) {
+    const json& plan = in.member(root, "", "plan");
+    project.plan.plan.bur.diameterMm =
+        in.number(in.member(plan, "/plan", "burDiameterMm"), "/plan/burDiameterMm", 0.1, 10.0);
+    project.plan.plan.scallopMm =
+        in.number(in.member(plan, "/plan", "scallopMm"), "/plan/scallopMm", 1e-4, 1.0);
+    project.plan.plan.speedMmS =
+        in.number(in.member(plan, "/plan", "speedMmS"), "/plan/speedMmS", 0.1, 200.0);
+    const std::string margin = in.string(in.member(plan, "/plan", "margin"), "/plan/margin");
+    if (margin != "shoulder" && margin != "chamfer")
+        in.fail("/plan/margin", "expected \"shoulder\" or \"chamfer\", got \"" + margin + "\"");
+    project.plan.marginProfile =
+        margin == "chamfer" ? MarginProfile::Chamfer : MarginProfile::Shoulder;
+
+    const json& pairs =
+        in.array(in.member(in.member(root, "", "calibration"), "/calibration", "pairs"),
+                 "/calibration/pairs", kMaxPoints);
+    project.calibration.clear();
+    for (size_t k = 0; k < pairs.size(); ++k) {
+        const std::string where = "/calibration/pairs/" + std::to_string(k);
+        project.calibration.push_back(
+            {in.point(in.member(pairs[k], where, "model"), where + "/model"),
+             in.point(in.member(pairs[k], where, "robot"), where + "/robot")});
+    }
+    if (const json* savedAs = in.optionalMember(root, "savedAs"))
+        project.savedAs = in.string(*savedAs, "/savedAs");
+}
+
+}  // namespace
+
+std::string projectToJson(const DesignProject& project, const std::string& projectPath,
+                          bool embedScan) {
+    json root;
+    root["format"] = kFormatName;
+    root["version"] = DesignProject::kFormatVersion;
+    std::string embedded;
+    if (embedScan || project.scanPath.empty()) {
+        const std::string bytes =
+            project.embeddedScan.empty() ? readFileBytes(project.scanPath) : project.embeddedScan;
+        // Spliced in after dump(): the JSON writer would escape-check tens of MB byte by byte,
+        // and base64 needs no escaping.
+        root["scan"]["embedded"] = {{"name", project.scanName}, {"base64", ""}};
+        embedded = encodeBase64(bytes);
+    } else {
+        // Relative to the project when both lie under one root, so a folder moved as a whole
+        // (a USB stick, another machine) keeps working.
+        const fs::path scan(project.scanPath);
+        const fs::path directory = fs::absolute(projectPath).parent_path();
+        std::error_code ec;
+        const fs::path relative = fs::relative(scan, directory, ec);
+        root["scan"]["path"] =
+            (!ec && !relative.empty() && scan.root_path() == directory.root_path() ? relative
+                                                                                   : scan)
+                .generic_string();
+        root["scan"]["name"] = project.scanName;
+    }
+    root["tooth"]["fdi"] = project.fdiTooth;
+    json points = json::array();
+    for (const Vec3& p : project.marginPoints) points.push_back(point(p));
+    root["margin"] = {{"points", points}, {"flipped", project.flipped}};
+    root["depth"]["shownMm"] = project.depthMm;
+    if (project.zoneWeights) root["depth"]["zoneWeights"] = *project.zoneWeights;
+    root["layersMm"] = project.layersMm;
+    root["plan"] = {
+        {"burDiameterMm", project.plan.plan.bur.diameterMm},
+        {"scallopMm", project.plan.plan.scallopMm},
+        {"speedMmS", project.plan.plan.speedMmS},
+        {"margin", project.plan.marginProfile == MarginProfile::Chamfer ? "chamfer" : "shoulder"}};
+    json pairs = json::array();
+    for (const PointPair& pair : project.calibration)
+        pairs.push_back({{"model", point(pair.model)}, {"robot", point(pair.robot)}});
+    root["calibration"]["pairs"] = pairs;
+    if (!project.savedAs.empty()) root["savedAs"] = project.savedAs;
+    std::string text = root.dump(1) + "\n";
+    if (embedded.empty()) return text;
+    // The only unescaped `"base64": ""` is the member itself (quotes in strings are \").
+    const std::string member = "\"base64\": \"";
+    const size_t at = text.find(member + "\"") + member.size();
+    std::string out;
+    out.reserve(text.size() + embedded.size());
+    out.append(text, 0, at).append(embedded).append(text, at, std::string::npos);
+    return out;
+}
+
+void writeProject(const std::string& path, const DesignProject& project, bool embedScan) {
+    writeFileAtomically(path, projectToJson(project, path, embedScan));
+}
+
+DesignProject parseProject(std::string_view text, const std::string& projectPath) {
+    json root;
+    try {
+        root = json::parse(text.begin(), text.end());
+    } catch (const json::parse_error& e) {
+        throw IoError(projectPath,
+                      "not a project file: malformed JSON at byte " + std::to_string(e.byte));
+    } catch (const json::exception& e) {
+        // A number beyond the range of a double (out_of_range 406): the lexer gives no offset.
+        throw IoError(projectPath, std::string("not a project file: ") + e.what());
+    }
+    const Reader in(projectPath);
+    const json* format = root.is_object() ? in.optionalMember(root, "format") : nullptr;
+    if (!format || *format != kFormatName)
+        in.fail("/format", std::string("not a VeneerPrep project (expected \"format\": \"") +
+                               kFormatName + "\")");
+    const json& version = in.member(root, "", "version");
+    if (!version.is_number_integer() || version.get<long long>() != DesignProject::kFormatVersion)
+        in.fail("/version", "format version " + version.dump() +
+                                " is not supported (this VeneerPrep reads version " +
+                                std::to_string(DesignProject::kFormatVersion) + ")");
+    DesignProject project;
+    parseScan(in, in.member(root, "", "scan"), projectPath, project);
+    parseDesign(in, root, project);
+    parsePlanAndCalibration(in, root, project);
+    return project;
+}
+
+DesignProject readProject(const std::string& path) {
+    return parseProject(readFileBytes(path), path);
+}
+
+TriangleMesh loadProjectScan(const DesignProject& project, const std::string& projectPath) {
+    if (!project.embeddedScan.empty()) {
+        const std::string name = projectPath + " (embedded scan " + project.scanName + ")";
+        const std::string ext = extensionOf(project.scanName);
+        if (ext == ".stl") return parseStl(project.embeddedScan, name);
+        if (ext == ".ply") return parsePly(project.embeddedScan, name);
+        return parseObj(project.embeddedScan, name);
+    }
+    try {
+        return readMesh(project.scanPath);
+    } catch (const IoError& e) {
+        throw IoError(projectPath,
+                      "/scan/path: the scan cannot be opened: " + std::string(e.what()));
+    }
+}
+
+}  // namespace vp

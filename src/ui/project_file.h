@@ -1,0 +1,78 @@
+#pragma once
+// The design saved as a project file (.vprep): JSON with a format version holding the scan
+// (its path, relative to the project file when it can be, or an embedded base64 copy of the
+// scan file), the margin points, the preparation side, the tooth, the depth shown and its
+// three-zone profile, the layers, the bur path parameters and the calibration pairs.
+//
+// {"format": "veneerprep-project", "version": 1,
+//  "scan": {"path": "scan.stl", "name": "scan.stl"}
+//        | {"embedded": {"name": "scan.stl", "base64": "..."}},
+//  "tooth": {"fdi": 11},
+//  "margin": {"points": [[x, y, z], ...], "flipped": false},
+//  "depth": {"shownMm": 0.15, "zoneWeights": [cervical, middle, incisal]},   (weights optional)
+//  "layersMm": [0.15, 0.30, 0.45],
+//  "plan": {"burDiameterMm": 1.2, "scallopMm": 0.01, "speedMmS": 12, "margin": "shoulder"},
+//  "calibration": {"pairs": [{"model": [x, y, z], "robot": [x, y, z]}, ...]},
+//  "savedAs": "/abs/path.vprep"}   (autosaves only: the project the design belongs to)
+//
+// Numbers are written in the shortest form that reads back to the same double, so a saved
+// design reopens bit for bit. Lengths in mm.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "design/preparation.h"
+#include "mesh/triangle_mesh.h"
+#include "preparation_plan.h"
+#include "trajectory/rigid_registration.h"
+
+namespace vp {
+
+struct DesignProject {
+    static constexpr int kFormatVersion = 1;
+
+    /// The scan file, absolute; empty when the scan only exists embedded.
+    std::string scanPath;
+    /// The scan file's name (its extension gives the format of an embedded copy).
+    std::string scanName;
+    /// The scan file's bytes when the project carries it, else empty.
+    std::string embeddedScan;
+    int fdiTooth = 11;
+    std::vector<Vec3> marginPoints;
+    bool flipped = false;
+    double depthMm = kStudyLayersMm.front();
+    /// Relative depths of the cervical, middle and incisal thirds; unset: uniform depth.
+    std::optional<std::array<double, 3>> zoneWeights;
+    std::vector<double> layersMm = kStudyLayersMm;
+    /// The plan step's bur, scallop, speed and margin profile.
+    PlanSettings plan;
+    std::vector<PointPair> calibration;
+    /// The project file an autosave belongs to, absolute; empty otherwise.
+    std::string savedAs;
+};
+
+/// The project as JSON text. With embedScan (or when the scan has no path) the scan file's
+/// bytes go into the project; otherwise its path, relative to projectPath's directory.
+/// \throw IoError when the scan must be embedded and cannot be read.
+std::string projectToJson(const DesignProject& project, const std::string& projectPath,
+                          bool embedScan);
+/// Writes projectToJson atomically (temporary file, then rename). \throw IoError.
+void writeProject(const std::string& path, const DesignProject& project, bool embedScan);
+
+/// Parses a project file's text; relative scan paths are taken from projectPath's directory.
+/// \throw IoError naming projectPath and the JSON byte offset or the member (as a JSON
+/// pointer such as /margin/points/3/1) and what is wrong: malformed JSON, another format or
+/// version, a missing or mistyped member, a non-finite or out-of-range number (coordinates
+/// beyond ±10 m, depths outside the core's range, a bad FDI number), bad base64.
+DesignProject parseProject(std::string_view text, const std::string& projectPath);
+/// readFileBytes + parseProject. \throw IoError.
+DesignProject readProject(const std::string& path);
+
+/// The project's scan, read from its path or decoded from its embedded copy.
+/// \throw IoError naming the project file and the scan when it is missing or malformed.
+TriangleMesh loadProjectScan(const DesignProject& project, const std::string& projectPath);
+
+}  // namespace vp

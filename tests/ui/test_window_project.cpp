@@ -1,0 +1,556 @@
+// Around the design in the window, under an X server (xvfb-run): project files (round trip,
+// corrupt files), one undo history for every design edit, autosave and restore, recent files,
+// the screenshot and the HTML report. Without a display every test is skipped.
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QComboBox>
+#include <QListWidget>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <QUndoStack>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "mesh/mesh_io.h"
+#include "ui/base64.h"
+#include "ui/depth_panel.h"
+#include "ui/import_panel.h"
+#include "ui/main_window.h"
+#include "ui/margin_points_model.h"
+#include "ui/tooth_design.h"
+#include "ui/viewport_widget.h"
+
+namespace vp::test {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kScan = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl";
+
+bool haveDisplay() {
+    const char* display = std::getenv("DISPLAY");
+    return display && *display;
+}
+
+void closeMessageBoxes() {
+    for (QWidget* w : QApplication::topLevelWidgets())
+        if (auto* box = qobject_cast<QMessageBox*>(w)) box->close();
+}
+
+// Everything the window shows of a design.
+struct DesignState {
+    std::vector<Vec3> points;
+    std::vector<Vec3> marginLine;
+    std::vector<FaceRegion> regions;
+    std::vector<double> layers;
+    double depth = 0.0;
+    std::optional<std::array<double, 3>> zoneWeights;
+    bool flipped = false;
+    int tooth = 0;
+    PlanSettings plan;
+    size_t calibrationPairs = 0;
+};
+
+DesignState stateOf(const MainWindow& window) {
+    DesignState s;
+    s.points = window.marginPoints()->points();
+    s.marginLine = window.viewport()->marginLine();
+    s.regions = window.viewport()->scanRegions();
+    s.layers = window.depthPanel()->layersMm();
+    s.depth = window.depthPanel()->depthMm();
+    s.zoneWeights = window.zoneWeights();
+    s.flipped = window.design()->flipped();
+    s.tooth = window.currentProject()->fdiTooth;
+    s.plan = window.planSettings();
+    s.calibrationPairs = window.calibrationPairs().size();
+    return s;
+}
+
+void expectSameState(const DesignState& a, const DesignState& b) {
+    EXPECT_EQ(a.points, b.points);  // bit for bit
+    EXPECT_EQ(a.marginLine, b.marginLine);
+    EXPECT_EQ(a.regions, b.regions);
+    EXPECT_EQ(a.layers, b.layers);
+    EXPECT_EQ(a.depth, b.depth);
+    EXPECT_EQ(a.zoneWeights, b.zoneWeights);
+    EXPECT_EQ(a.flipped, b.flipped);
+    EXPECT_EQ(a.tooth, b.tooth);
+    EXPECT_EQ(a.plan.plan.bur.diameterMm, b.plan.plan.bur.diameterMm);
+    EXPECT_EQ(a.plan.plan.scallopMm, b.plan.plan.scallopMm);
+    EXPECT_EQ(a.plan.plan.speedMmS, b.plan.plan.speedMmS);
+    EXPECT_EQ(a.plan.marginProfile, b.plan.marginProfile);
+    EXPECT_EQ(a.calibrationPairs, b.calibrationPairs);
+}
+
+}  // namespace
+
+class ProjectWindowTest : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        if (!haveDisplay()) return;
+        QSurfaceFormat format;
+        format.setVersion(3, 3);
+        format.setProfile(QSurfaceFormat::CoreProfile);
+        QSurfaceFormat::setDefaultFormat(format);
+        static int argc = 1;
+        static char name[] = "test_ui_project";
+        static char* argv[] = {name, nullptr};
+        app_ = new QApplication(argc, argv);
+    }
+
+    void SetUp() override {
+        if (!haveDisplay())
+            GTEST_SKIP() << "no X display: the window tests need one (scripts/test.sh runs them "
+                            "under xvfb-run)";
+        dir_ = fs::path(testing::TempDir()) /
+               ("vp_project_" +
+                std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+        window_ = newWindow();
+        ASSERT_TRUE(window_->openFile(kScan));  // with its example margin
+        ASSERT_TRUE(window_->design()->hasMargin());
+    }
+
+    void TearDown() override {
+        closeMessageBoxes();
+        window_.reset();
+        fs::remove_all(dir_);
+    }
+
+    std::unique_ptr<MainWindow> newWindow() {
+        auto window = std::make_unique<MainWindow>();
+        window->setSettingsFile(path("settings.ini"));
+        window->resize(900, 650);
+        return window;
+    }
+
+    void show(MainWindow& window) {
+        QSignalSpy drawn(window.viewport(), &ViewportWidget::frameDrawn);
+        window.show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+        if (drawn.isEmpty()) {
+            ASSERT_TRUE(drawn.wait(20000)) << "the viewport never drew";
+        }
+    }
+
+    QString path(const std::string& name) const {
+        return QString::fromStdString((dir_ / name).string());
+    }
+
+    // A design different from the example in every field.
+    void editEveryField() {
+        window_->flipPreparationSide();
+        ASSERT_TRUE(window_->setTooth(21));
+        window_->depthPanel()->setDepthMm(0.42);
+        window_->setZoneWeights(std::array<double, 3>{0.6, 1.0, 0.8});
+        window_->depthPanel()->setLayersMm({0.2, 0.35, 0.5, 0.7});
+        PlanSettings plan;
+        plan.plan.bur.diameterMm = 1.0;
+        plan.plan.scallopMm = 0.02;
+        plan.plan.speedMmS = 8.0;
+        plan.marginProfile = MarginProfile::Chamfer;
+        window_->setPlanSettings(plan);
+        window_->setCalibrationPairs(
+            {{{0, 0, 0}, {200, 0, 10}}, {{10, 0, 0}, {210, 0, 10}}, {{0, 10, 0}, {200, 10, 10}}});
+        const Vec3 p = window_->marginPoints()->points()[2];
+        window_->marginPoints()->move(2, p, p + Vec3(0.0, 0.0, 1.0 / 3.0 * 1e-2));
+    }
+
+    static inline QApplication* app_ = nullptr;
+    fs::path dir_;
+    std::unique_ptr<MainWindow> window_;
+};
+
+TEST_F(ProjectWindowTest, ProjectRoundTripRestoresAnIdenticalDesign) {
+    editEveryField();
+    const DesignState saved = stateOf(*window_);
+    ASSERT_TRUE(saved.flipped);
+    EXPECT_TRUE(window_->isWindowModified());
+    ASSERT_TRUE(window_->saveProject(path("design.vprep")));
+    EXPECT_FALSE(window_->isWindowModified());
+    EXPECT_EQ(window_->projectPath(), path("design.vprep"));
+    EXPECT_TRUE(window_->undoStack()->isClean());
+
+    // The scan is stored relative to the project.
+    const nlohmann::json json =
+        nlohmann::json::parse(readFileBytes((dir_ / "design.vprep").string()));
+    EXPECT_TRUE(fs::path(json["scan"]["path"].get<std::string>()).is_relative());
+
+    auto reopened = newWindow();
+    ASSERT_TRUE(reopened->openProject(path("design.vprep"))) << reopened->lastError().toStdString();
+    expectSameState(saved, stateOf(*reopened));
+    EXPECT_EQ(reopened->undoStack()->count(), 0) << "a fresh edit history";
+    EXPECT_FALSE(reopened->isWindowModified());
+    EXPECT_EQ(reopened->viewport()->mesh()->positions, window_->viewport()->mesh()->positions);
+
+    // Embedded: the copy opens without the original scan's folder.
+    ASSERT_TRUE(window_->saveProject(path("embedded.vprep"), true));
+    fs::copy_file(dir_ / "embedded.vprep", dir_ / "moved.vprep");
+    auto embedded = newWindow();
+    ASSERT_TRUE(embedded->openProject(path("moved.vprep"))) << embedded->lastError().toStdString();
+    expectSameState(saved, stateOf(*embedded));
+    EXPECT_EQ(embedded->viewport()->mesh()->triangles, window_->viewport()->mesh()->triangles);
+    // And saved again it stays embedded (there is no scan file to refer to).
+    ASSERT_TRUE(embedded->saveProject(path("again.vprep")));
+    const nlohmann::json again =
+        nlohmann::json::parse(readFileBytes((dir_ / "again.vprep").string()));
+    EXPECT_TRUE(again["scan"].contains("embedded"));
+}
+
+TEST_F(ProjectWindowTest, ASimplifiedScanGoesIntoTheProject) {
+    window_->flipPreparationSide();
+    auto* import = window_->findChild<ImportPanel*>();
+    ASSERT_NE(import, nullptr);
+    const int faces = window_->viewport()->mesh()->faceCount();
+    import->setTargetFaces(faces / 2);
+    QSignalSpy ended(import, &ImportPanel::simplificationEnded);
+    ASSERT_TRUE(import->startSimplification());
+    ASSERT_TRUE(ended.wait(60000));
+    const TriangleMesh simplified = *window_->viewport()->mesh();
+    ASSERT_LT(simplified.faceCount(), faces);
+    EXPECT_TRUE(window_->design()->flipped()) << "the side stays through the simplification";
+    const DesignState saved = stateOf(*window_);
+
+    ASSERT_TRUE(window_->saveProject(path("simplified.vprep")));
+    const DesignProject project = readProject(path("simplified.vprep").toStdString());
+    EXPECT_TRUE(project.scanPath.empty());
+    EXPECT_FALSE(project.embeddedScan.empty());
+    auto reopened = newWindow();
+    ASSERT_TRUE(reopened->openProject(path("simplified.vprep")))
+        << reopened->lastError().toStdString();
+    EXPECT_EQ(reopened->viewport()->mesh()->positions, simplified.positions);
+    EXPECT_EQ(reopened->viewport()->mesh()->triangles, simplified.triangles);
+    expectSameState(saved, stateOf(*reopened));
+    // Undoing the simplification makes the project refer to the scan file again.
+    window_->undoStack()->undo();
+    ASSERT_EQ(window_->viewport()->mesh()->faceCount(), faces);
+    EXPECT_FALSE(window_->currentProject()->scanPath.empty());
+}
+
+TEST_F(ProjectWindowTest, CorruptProjectIsReportedAndTheCurrentDesignStays) {
+    ASSERT_TRUE(window_->saveProject(path("good.vprep")));
+    const std::string good = readFileBytes((dir_ / "good.vprep").string());
+    editEveryField();
+    const DesignState before = stateOf(*window_);
+    const int edits = window_->undoStack()->count();
+    const auto withText = [&](const std::string& from, const std::string& to) {
+        std::string text = good;
+        const size_t at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        return text.replace(at, from.size(), to);
+    };
+    // NaN before the first coordinate of the first margin point.
+    std::string nan = good;
+    nan.insert(nan.find('[', nan.find('[', nan.find("\"points\"")) + 1) + 1, "NaN, ");
+    const struct {
+        std::string name, text, expected;
+    } cases[] = {
+        {"truncated.vprep", good.substr(0, good.size() - 40), "malformed JSON at byte"},
+        {"version.vprep", withText("\"version\": 1", "\"version\": 99"), "/version"},
+        {"scan.vprep", withText("\"path\": \"", "\"path\": \"gone/"), "/scan/path"},
+        {"nan.vprep", nan, "malformed JSON at byte"},
+        {"huge.vprep", withText("\"fdi\": 11", "\"fdi\": 1e300"), "/tooth/fdi"},
+        {"overflow.vprep", withText("\"fdi\": 11", "\"fdi\": 1e400"), "number overflow"},
+        {"depth.vprep", withText("\"shownMm\": 0.15", "\"shownMm\": 15"), "/depth/shownMm"},
+    };
+    for (const auto& c : cases) {
+        SCOPED_TRACE(c.name);
+        std::ofstream(dir_ / c.name, std::ios::binary) << c.text;
+        EXPECT_FALSE(window_->openProject(path(c.name)));
+        const QString error = window_->lastError();
+        EXPECT_TRUE(error.contains(QString::fromStdString(c.name))) << error.toStdString();
+        EXPECT_TRUE(error.contains(QString::fromStdString(c.expected))) << error.toStdString();
+        closeMessageBoxes();
+        expectSameState(before, stateOf(*window_));
+        EXPECT_EQ(window_->undoStack()->count(), edits) << "the edit history stays too";
+        EXPECT_EQ(window_->projectPath(), path("good.vprep"));
+    }
+}
+
+TEST_F(ProjectWindowTest, DepthFlipToothAndLayersUndoAndRedoInOneHistory) {
+    show(*window_);
+    QUndoStack* undo = window_->undoStack();
+    EXPECT_EQ(undo, window_->marginPoints()->undoStack()) << "one history for the design";
+    DepthPanel* depth = window_->depthPanel();
+    const DesignState start = stateOf(*window_);
+    const int base = undo->count();
+
+    // A drag of the slider is one edit, however many steps it takes.
+    QSlider* slider = depth->slider();
+    slider->setSliderDown(true);
+    for (int value = 16; value <= 40; value += 3) slider->setValue(value);
+    slider->setSliderDown(false);
+    EXPECT_DOUBLE_EQ(depth->depthMm(), 0.40);
+    EXPECT_EQ(undo->count(), base + 1);
+    // Two settled changes (keyboard, spin box) are two.
+    depth->setDepthMm(0.5);
+    depth->setDepthMm(0.6);
+    EXPECT_EQ(undo->count(), base + 3);
+    undo->undo();
+    EXPECT_DOUBLE_EQ(depth->depthMm(), 0.5);
+    undo->undo();
+    undo->undo();
+    EXPECT_DOUBLE_EQ(depth->depthMm(), 0.15);
+    undo->redo();
+    EXPECT_DOUBLE_EQ(depth->depthMm(), 0.40);
+    EXPECT_EQ(undo->count(), base + 3) << "undo and redo record nothing";
+
+    // Flip.
+    window_->flipPreparationSide();
+    ASSERT_TRUE(window_->design()->flipped());
+    const std::vector<FaceRegion> flipped = window_->viewport()->scanRegions();
+    EXPECT_NE(flipped, start.regions);
+    undo->undo();
+    EXPECT_FALSE(window_->design()->flipped());
+    EXPECT_EQ(window_->viewport()->scanRegions(), start.regions);
+    undo->redo();
+    EXPECT_TRUE(window_->design()->flipped());
+    EXPECT_EQ(window_->viewport()->scanRegions(), flipped);
+
+    // The three-zone depth profile.
+    window_->setZoneWeights(std::array<double, 3>{0.5, 1.0, 0.75});
+    ASSERT_TRUE(window_->zoneWeights());
+    EXPECT_EQ((*window_->zoneWeights())[2], 0.75);
+    undo->undo();
+    EXPECT_FALSE(window_->zoneWeights());
+    undo->redo();
+    ASSERT_TRUE(window_->zoneWeights());
+    EXPECT_EQ((*window_->zoneWeights())[0], 0.5);
+
+    // Tooth: the combo box and the viewport follow.
+    ASSERT_TRUE(window_->setTooth(22));
+    QComboBox* combo = nullptr;
+    for (QComboBox* c : window_->findChildren<QComboBox*>())
+        if (c->findText("21") >= 0) combo = c;
+    ASSERT_NE(combo, nullptr);
+    EXPECT_EQ(combo->currentText(), "22");
+    undo->undo();
+    EXPECT_EQ(window_->currentProject()->fdiTooth, 11);
+    EXPECT_EQ(combo->currentText(), "11");
+    undo->redo();
+    EXPECT_EQ(window_->currentProject()->fdiTooth, 22);
+    // Choosing in the combo box is an edit as well.
+    combo->setCurrentText("12");
+    EXPECT_EQ(window_->currentProject()->fdiTooth, 12);
+    undo->undo();
+    EXPECT_EQ(combo->currentText(), "22");
+
+    // Layers: Add layer is an edit (and selects the new layer: a depth edit).
+    const int beforeAdd = undo->index();
+    QPushButton* add = nullptr;
+    for (QPushButton* b : depth->findChildren<QPushButton*>())
+        if (b->text() == "Add layer") add = b;
+    ASSERT_NE(add, nullptr);
+    QTest::mouseClick(add, Qt::LeftButton);
+    EXPECT_EQ(depth->layersMm(), (std::vector<double>{0.15, 0.30, 0.45, 0.60}));
+    EXPECT_DOUBLE_EQ(depth->depthMm(), 0.60);
+    EXPECT_EQ(undo->index(), beforeAdd + 2);
+    undo->undo();
+    undo->undo();
+    EXPECT_EQ(depth->layersMm(), start.layers);
+    undo->redo();
+    EXPECT_EQ(depth->layersMm(), (std::vector<double>{0.15, 0.30, 0.45, 0.60}));
+    // Editing a layer's depth in the list is an edit.
+    undo->redo();
+    depth->layerList()->item(1)->setText("0.33");
+    EXPECT_EQ(depth->layersMm(), (std::vector<double>{0.15, 0.33, 0.45, 0.60}));
+    undo->undo();
+    EXPECT_EQ(depth->layersMm(), (std::vector<double>{0.15, 0.30, 0.45, 0.60}));
+
+    // The margin points share the history: undoing everything gives the opened design.
+    while (undo->index() > 1) undo->undo();
+    expectSameState(start, stateOf(*window_));
+}
+
+TEST_F(ProjectWindowTest, AutosaveIsWrittenOnEditsAndRestoredAfterACrash) {
+    window_->setAutosaveDirectory(path("autosave"), 60000);
+    const QString autosave = window_->autosavePath();
+    ASSERT_FALSE(autosave.isEmpty());
+    ASSERT_TRUE(window_->saveProject(path("design.vprep")));
+    EXPECT_FALSE(QFileInfo::exists(autosave)) << "a saved design needs no autosave";
+
+    // Each committed edit is written at once.
+    editEveryField();
+    ASSERT_TRUE(QFileInfo::exists(autosave));
+    const DesignProject written = readProject(autosave.toStdString());
+    EXPECT_EQ(written.marginPoints, window_->marginPoints()->points());
+    EXPECT_TRUE(written.flipped);
+    EXPECT_EQ(written.layersMm, window_->depthPanel()->layersMm());
+    EXPECT_EQ(written.calibration.size(), 3u);
+    EXPECT_EQ(written.savedAs, path("design.vprep").toStdString());
+
+    // Other changes (a point being dragged) within the interval.
+    window_->setAutosaveDirectory(path("autosave"), 50);
+    const Vec3 original = window_->marginPoints()->points()[0];
+    const Vec3 dragged = original + Vec3(0.01, 0.0, 0.0);
+    window_->marginPoints()->preview(0, dragged);
+    QTest::qWait(300);
+    EXPECT_EQ(readProject(autosave.toStdString()).marginPoints[0], dragged);
+    window_->marginPoints()->move(0, original, dragged);
+    const DesignState crashed = stateOf(*window_);
+
+    // A crash: the window goes without a close. The next start offers the autosave.
+    window_.reset();
+    ASSERT_TRUE(QFileInfo::exists(autosave));
+    window_ = newWindow();
+    window_->setAutosaveDirectory(path("autosave"));
+    QString offered;
+    QDateTime when;
+    ASSERT_TRUE(window_->offerAutosaveRestore([&](const QString& file, const QDateTime& time) {
+        offered = file;
+        when = time;
+        return true;
+    })) << window_->lastError().toStdString();
+    EXPECT_EQ(offered, autosave);
+    EXPECT_LT(std::abs(when.secsTo(QDateTime::currentDateTime())), 60);
+    expectSameState(crashed, stateOf(*window_));
+    EXPECT_EQ(window_->projectPath(), path("design.vprep")) << "it belongs to the saved project";
+    EXPECT_TRUE(window_->isWindowModified()) << "restored work is not saved yet";
+
+    // Saved and closed cleanly: nothing to offer at the next start.
+    ASSERT_TRUE(window_->saveProject(window_->projectPath()));
+    EXPECT_FALSE(QFileInfo::exists(autosave));
+    window_->close();
+    auto next = newWindow();
+    next->setAutosaveDirectory(path("autosave"));
+    bool asked = false;
+    EXPECT_FALSE(next->offerAutosaveRestore([&](const QString&, const QDateTime&) {
+        asked = true;
+        return true;
+    }));
+    EXPECT_FALSE(asked);
+}
+
+TEST_F(ProjectWindowTest, AnAutosaveOfAnEmbeddedScanRestoresAndADeclinedOneIsRemoved) {
+    ASSERT_TRUE(window_->saveProject(path("embedded.vprep"), true));
+    auto window = newWindow();
+    ASSERT_TRUE(window->openProject(path("embedded.vprep")));
+    window->setAutosaveDirectory(path("autosave"));
+    window->flipPreparationSide();
+    const DesignState flipped = stateOf(*window);
+    window.reset();  // crash
+    fs::remove(dir_ / "embedded.vprep");
+
+    auto restored = newWindow();
+    restored->setAutosaveDirectory(path("autosave"));
+    ASSERT_TRUE(restored->offerAutosaveRestore([](const QString&, const QDateTime&) {
+        return true;
+    })) << restored->lastError().toStdString();
+    expectSameState(flipped, stateOf(*restored));
+    ASSERT_TRUE(restored->saveProject(path("rescued.vprep")));
+    EXPECT_TRUE(readProject(path("rescued.vprep").toStdString()).scanPath.empty())
+        << "the scan is embedded again, not a reference to the autosave's copy";
+    EXPECT_FALSE(QFileInfo::exists(restored->autosavePath()));
+    // A declined autosave is removed.
+    restored->flipPreparationSide();
+    ASSERT_TRUE(QFileInfo::exists(restored->autosavePath()));
+    restored.reset();
+    auto declined = newWindow();
+    declined->setAutosaveDirectory(path("autosave"));
+    EXPECT_FALSE(
+        declined->offerAutosaveRestore([](const QString&, const QDateTime&) { return false; }));
+    EXPECT_FALSE(QFileInfo::exists(declined->autosavePath()));
+    EXPECT_TRUE(fs::is_empty(dir_ / "autosave"));
+}
+
+TEST_F(ProjectWindowTest, RecentFilesAreKeptInTheSettingsFile) {
+    const QString scan = QFileInfo(kScan).absoluteFilePath();
+    EXPECT_EQ(window_->recentFiles(), QStringList{scan});
+    ASSERT_TRUE(window_->saveProject(path("a.vprep")));
+    ASSERT_TRUE(window_->saveProject(path("b.vprep")));
+    EXPECT_EQ(window_->recentFiles(), (QStringList{path("b.vprep"), path("a.vprep"), scan}));
+    ASSERT_TRUE(window_->openProject(path("a.vprep")));
+    EXPECT_EQ(window_->recentFiles(), (QStringList{path("a.vprep"), path("b.vprep"), scan}));
+    EXPECT_TRUE(QFileInfo::exists(path("settings.ini")));
+
+    // Another window (the next start) reads the same list; the menu shows it.
+    auto next = newWindow();
+    EXPECT_EQ(next->recentFiles(), (QStringList{path("a.vprep"), path("b.vprep"), scan}));
+    QMenu* recent = nullptr;
+    for (QMenu* menu : next->findChildren<QMenu*>())
+        if (menu->title() == "Open &recent") recent = menu;
+    ASSERT_NE(recent, nullptr);
+    emit recent->aboutToShow();
+    ASSERT_EQ(recent->actions().size(), 3);
+    EXPECT_TRUE(recent->actions()[1]->text().startsWith("b.vprep"));
+    recent->actions()[1]->trigger();
+    EXPECT_EQ(next->projectPath(), path("b.vprep"));
+
+    // A file that is gone is reported and dropped.
+    fs::remove(dir_ / "a.vprep");
+    EXPECT_FALSE(next->openRecent(path("a.vprep")));
+    EXPECT_TRUE(next->lastError().contains("a.vprep"));
+    EXPECT_EQ(next->recentFiles(), (QStringList{path("b.vprep"), scan}));
+    // At most ten, most recent first.
+    for (int k = 0; k < 12; ++k) next->saveProject(path("p" + std::to_string(k) + ".vprep"));
+    EXPECT_EQ(next->recentFiles().size(), RecentFiles::kMaxFiles);
+    EXPECT_EQ(next->recentFiles().front(), path("p11.vprep"));
+}
+
+TEST_F(ProjectWindowTest, ScreenshotAndReportShowTheDesign) {
+    show(*window_);
+    ASSERT_TRUE(window_->saveScreenshot(path("shot.png")));
+    const QImage shot(path("shot.png"));
+    ASSERT_FALSE(shot.isNull());
+    EXPECT_EQ(shot.size(), window_->viewport()->grabFramebuffer().size());
+
+    QSignalSpy prepared(window_.get(), &MainWindow::layersPrepared);
+    ASSERT_TRUE(window_->prepareAllLayers());
+    ASSERT_TRUE(prepared.wait(60000));
+    ASSERT_EQ(window_->preparedLayers().size(), 3u);
+    ASSERT_TRUE(window_->exportReport(path("report.html"))) << window_->lastError().toStdString();
+    EXPECT_FALSE(fs::exists(dir_ / "report.html.partial"));
+    const std::string html = readFileBytes((dir_ / "report.html").string());
+    for (const char* expected :
+         {"<th>Tooth (FDI)</th><td>11</td>", "<th>Layers</th><td>0.15 / 0.30 / 0.45 mm</td>",
+          "<th>Bur diameter</th><td>1.2 mm</td>", "<th>Margin points</th><td>",
+          "<th>Margin profile</th><td>shoulder</td>", "Labial view", "Incisal view",
+          "id=\"layers\""})
+        EXPECT_NE(html.find(expected), std::string::npos) << expected;
+    EXPECT_EQ(html.find("id=\"plan\""), std::string::npos) << "no plan, no bur path table";
+    EXPECT_EQ(html.find("id=\"accuracy\""), std::string::npos) << "no measurements, no table";
+    // One row per layer, each closed and free of self-intersections.
+    for (const char* depth : {"<tr><td>0.15</td>", "<tr><td>0.30</td>", "<tr><td>0.45</td>"}) {
+        const size_t row = html.find(depth, html.find("id=\"layers\""));
+        ASSERT_NE(row, std::string::npos) << depth;
+        EXPECT_EQ(html.compare(html.find("</td>", row + 14) + 5, 24, "<td>yes</td><td>yes</td>"), 0)
+            << html.substr(row, 200);
+    }
+    // Two PNG views of the viewport's size, showing the blue preparation area.
+    size_t at = 0;
+    int images = 0;
+    while ((at = html.find("data:image/png;base64,", at)) != std::string::npos) {
+        at += 22;
+        const std::string text = html.substr(at, html.find('"', at) - at);
+        std::string png;
+        size_t bad = 0;
+        ASSERT_TRUE(decodeBase64(text, png, bad));
+        const QImage image =
+            QImage::fromData(reinterpret_cast<const uchar*>(png.data()), int(png.size()), "PNG");
+        ASSERT_FALSE(image.isNull());
+        EXPECT_EQ(image.size(), shot.size());
+        int blue = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) {
+                const QColor p = image.pixelColor(x, y);
+                blue += p.blue() > p.red() + 60 && p.blue() > p.green() + 20;
+            }
+        EXPECT_GT(blue, 100) << "view " << images;
+        ++images;
+    }
+    EXPECT_EQ(images, 2);
+}
+
+}  // namespace vp::test
