@@ -89,6 +89,10 @@ struct ScanCase {
     double maxHausdorffMm;  // what a 0.02 mm scanner and the study's design can live with
 };
 
+void PrintTo(const ScanCase& c, std::ostream* os) {
+    *os << *c.path << " to " << c.faces << " faces";
+}
+
 class SimplifyScan : public ::testing::TestWithParam<ScanCase> {};
 
 TEST_P(SimplifyScan, KeepsTopologyOrientationAndShape) {
@@ -108,7 +112,12 @@ INSTANTIATE_TEST_SUITE_P(
     RealScans, SimplifyScan,
     ::testing::Values(ScanCase{&kClosed11, 3355, 0.03}, ScanCase{&kClosed11, 1000, 0.08},
                       ScanCase{&kClosed21, 3355, 0.03}, ScanCase{&kClosed21, 1000, 0.08},
-                      ScanCase{&kCrown, 3355, 0.03}, ScanCase{&kCrown, 1000, 0.08}));
+                      ScanCase{&kCrown, 3355, 0.03}, ScanCase{&kCrown, 1000, 0.08}),
+    [](const ::testing::TestParamInfo<ScanCase>& info) {
+        const std::string& path = *info.param.path;
+        const std::string scan = path == kCrown ? "crown" : path == kClosed11 ? "fdi11" : "fdi21";
+        return scan + "_" + std::to_string(info.param.faces) + "faces";
+    });
 
 double pointSegmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
     const Vec3 ab = b - a;
