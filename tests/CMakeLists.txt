@@ -11,7 +11,7 @@ function(vp_add_test name)
     VP_SHARED_DATA_DIR="${VENEERPREP_SHARED_DATA_DIR}"
     VP_TEST_DIR="${PROJECT_SOURCE_DIR}/tests"
     VP_CLI="$<TARGET_FILE:veneerprep-cli>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
     PROPERTIES SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
