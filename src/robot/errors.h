@@ -41,6 +41,13 @@ class AlarmError : public RobotError {
     using RobotError::RobotError;
 };
 
+/// A command refused because the emergency stop was requested: after a stop the driver
+/// sends nothing but the stop sequence until it is re-armed (Magician::clearStopRequest).
+class StoppedError : public RobotError {
+  public:
+    using RobotError::RobotError;
+};
+
 /// A trajectory file (TRAJ.json) cannot be read or is malformed; the message names the file
 /// and the key, layer, pass or point.
 class JobFileError : public RobotError {

@@ -67,7 +67,8 @@ class LayerStream {
   private:
     void plan(size_t first, const std::optional<Pose>& entry);
     void addSpeed(double v);
-    void send(Step& s);
+    bool send(Step& s);
+    uint64_t queue(const Step& s);
     void poll();
     double expectedSeconds(const Step& s) const;
     void stop(StopReason reason, const std::string& why);
@@ -155,26 +156,16 @@ void LayerStream::plan(size_t first, const std::optional<Pose>& entry) {
     steps_.push_back(off);
 }
 
-void LayerStream::send(Step& s) {
+// \return false when the driver refused the step because the stop was requested.
+bool LayerStream::send(Step& s) {
     inDoubt_ = true;
     inDoubtBase_ = robot_.lastQueuedIndex();
     uint64_t idx = 0;
-    switch (s.kind) {
-        case Step::Speed:
-            idx = robot_.queueCartesianSpeed(s.value);
-            break;
-        case Step::Move:
-            idx = robot_.queueMove(s.target, 2 * expectedSeconds(s));
-            break;
-        case Step::SpindleOn:
-            idx = robot_.queueSpindle(true);
-            break;
-        case Step::SpindleOff:
-            idx = robot_.queueSpindle(false);
-            break;
-        case Step::Dwell:
-            idx = robot_.queueWait(s.value);
-            break;
+    try {
+        idx = queue(s);
+    } catch (const StoppedError&) {
+        inDoubt_ = false;  // refused before it was written
+        return false;
     }
     inDoubt_ = false;
     index_.push_back(idx);
@@ -186,6 +177,23 @@ void LayerStream::send(Step& s) {
     left_ -= std::min<uint64_t>(left_, s.cost());
     const uint64_t inFlight = robot_.lastQueuedIndex() - executed_;
     report_.maxInFlight = std::max<size_t>(report_.maxInFlight, inFlight);
+    return true;
+}
+
+uint64_t LayerStream::queue(const Step& s) {
+    switch (s.kind) {
+        case Step::Speed:
+            return robot_.queueCartesianSpeed(s.value);
+        case Step::Move:
+            return robot_.queueMove(s.target, 2 * expectedSeconds(s));
+        case Step::SpindleOn:
+            return robot_.queueSpindle(true);
+        case Step::SpindleOff:
+            return robot_.queueSpindle(false);
+        case Step::Dwell:
+            return robot_.queueWait(s.value);
+    }
+    return 0;
 }
 
 double LayerStream::expectedSeconds(const Step& s) const {
@@ -204,8 +212,13 @@ double LayerStream::expectedSeconds(const Step& s) const {
 
 void LayerStream::poll() {
     const uint64_t executed = robot_.executedIndex();
-    left_ = robot_.leftSpace();
+    const uint64_t left = robot_.leftSpace();
     const protocol::AlarmSet alarms = robot_.alarms();
+    // A stop from another thread may have cleared the queue and run its spindle-off between
+    // these reads: the index would then count the cleared commands. The stop sequence's own
+    // snapshot (read after the force-stop, before the clear) decides instead.
+    if (robot_.stopRequested()) return;
+    left_ = left;
     const double now = robot_.link().now();
     lastPoll_ = now;
     if (executed != executed_) lastAdvance_ = now;
@@ -364,7 +377,10 @@ bool LayerStream::run(size_t first, const std::optional<Pose>& entry) {
             throw RobotError("the robot's queue has only " + std::to_string(left_) +
                              " free entries");
         const uint64_t window = std::min<uint64_t>(uint64_t(opt_.maxInFlight), left_ - 1);
-        executed_ = robot_.executedIndex();
+        // Read after a stop from another thread, the index may count its spindle-off: the
+        // stop's snapshot decides then (as in poll()).
+        const uint64_t executed = robot_.executedIndex();
+        if (!robot_.stopRequested()) executed_ = executed;
         lastAdvance_ = lastPoll_ = robot_.link().now();
         for (;;) {
             if (robot_.stopRequested()) {
@@ -377,7 +393,7 @@ bool LayerStream::run(size_t first, const std::optional<Pose>& entry) {
                 const uint64_t inFlight = robot_.lastQueuedIndex() - executed_;
                 if (inFlight + cost <= window && left_ >= uint64_t(cost) + 1) {
                     if (done_ == sent_) lastAdvance_ = now;  // the queue was idle
-                    send(steps_[sent_]);
+                    if (!send(steps_[sent_])) continue;      // stopped: handled above
                     if (now - lastPoll_ < opt_.pollIntervalS) continue;
                 } else {
                     robot_.link().sleep(std::max(0.0, lastPoll_ + opt_.pollIntervalS - now));
@@ -403,11 +419,32 @@ bool LayerStream::run(size_t first, const std::optional<Pose>& entry) {
     return true;
 }
 
-JobReport runFrom(Magician& robot, const CheckedJob& job, const ResumePoint* from,
-                  const ProgressCallback& progress) {
-    JobReport report;
-    const double t0 = robot.link().now();
+// Re-arms the driver (a new run is its caller's decision that the arm may move again), then
+// gives the progress callback the last word before anything is sent: a stop pressed just
+// before the run, whose request the re-arming forgot, is honoured when the callback declines.
+// \return false when the run must not begin; the report then says so.
+bool arm(Magician& robot, const CheckedJob& job, const ResumePoint& at,
+         const ProgressCallback& progress, JobReport& report) {
     robot.clearStopRequest();
+    if (!progress || job.layers.empty()) return true;
+    Progress p;
+    p.layer = at.layer + 1;
+    p.layerCount = int(job.layers.size());
+    p.pointsTotal = job.layers[at.layer].moves.size();
+    p.pointsDone = at.nextMove;
+    if (progress(p)) return true;
+    report.reason = StopReason::Stopped;
+    report.message = "stopped on request before anything was sent";
+    if (!robot.emergencyStop())
+        report.message +=
+            "; part of the emergency stop (queue clear, spindle off) did not get "
+            "through";
+    report.resume = at;
+    return false;
+}
+
+void runFrom(Magician& robot, const CheckedJob& job, const ResumePoint* from,
+             const ProgressCallback& progress, JobReport& report) {
     const int firstLayer = from ? from->layer : 0;
     for (int l = firstLayer; l < int(job.layers.size()); ++l) {
         LayerStream stream(robot, job, l, report, progress);
@@ -416,8 +453,6 @@ JobReport runFrom(Magician& robot, const CheckedJob& job, const ResumePoint* fro
             resumeHere ? stream.run(from->nextMove, from->position) : stream.run(0, std::nullopt);
         if (!done) break;
     }
-    report.seconds = robot.link().now() - t0;
-    return report;
 }
 
 }  // namespace
@@ -439,7 +474,13 @@ const char* stopReasonName(StopReason r) {
 }
 
 JobReport runJob(Magician& robot, const CheckedJob& job, const ProgressCallback& progress) {
-    return runFrom(robot, job, nullptr, progress);
+    JobReport report;
+    const double t0 = robot.link().now();
+    ResumePoint start;
+    if (!job.layers.empty()) start.position = job.layers[0].moves.front().target;
+    if (arm(robot, job, start, progress, report)) runFrom(robot, job, nullptr, progress, report);
+    report.seconds = robot.link().now() - t0;
+    return report;
 }
 
 JobReport resumeJob(Magician& robot, const CheckedJob& job, const ResumePoint& from,
@@ -448,9 +489,15 @@ JobReport resumeJob(Magician& robot, const CheckedJob& job, const ResumePoint& f
         from.nextMove >= job.layers[from.layer].moves.size())
         throw SafetyError("resume point outside the job (layer " + std::to_string(from.layer + 1) +
                           ", point " + std::to_string(from.nextMove + 1) + ")");
-    robot.clearAlarms();
-    robot.home();
-    return runFrom(robot, job, &from, progress);
+    JobReport report;
+    const double t0 = robot.link().now();
+    if (arm(robot, job, from, progress, report)) {
+        robot.clearAlarms();
+        robot.home();
+        runFrom(robot, job, &from, progress, report);
+    }
+    report.seconds = robot.link().now() - t0;
+    return report;
 }
 
 }  // namespace vp::robot

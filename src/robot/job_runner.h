@@ -29,7 +29,8 @@ struct Progress {
     int layerCount = 0;
     size_t pointsDone = 0, pointsTotal = 0;  ///< within the layer
 };
-/// Called on every poll that saw progress; return false to stop the job (emergency stop).
+/// Called once before anything is sent and then on every poll that saw progress; return
+/// false to stop the job (emergency stop).
 using ProgressCallback = std::function<bool(const Progress&)>;
 
 enum class StopReason { Completed, Stopped, Alarm, LinkLost, RobotStalled };
@@ -67,11 +68,15 @@ struct JobReport {
     double endPoseErrorMm = 0;  ///< GetPose vs the last point, at the end of each layer (max)
 };
 
-/// Runs every layer of the checked job. The driver must be connected (and homed).
+/// Runs every layer of the checked job. The driver must be connected (and homed). Re-arms the
+/// driver after an earlier stop (Magician::clearStopRequest), then asks `progress` before the
+/// first command: a caller whose callback declines once its own stop was pressed loses no
+/// stop between its last check and this call.
 JobReport runJob(Magician& robot, const CheckedJob& job, const ProgressCallback& progress = {});
 
 /// Continues a stopped job at `from` (JobReport::resume). The driver must be connected again
-/// (Magician::connect after reconnect); this clears alarms and homes first.
+/// (Magician::connect after reconnect); this re-arms the driver and asks `progress` as
+/// runJob does, then clears alarms and homes.
 /// \throw SafetyError when the re-entry moves would leave the workspace or the envelope.
 JobReport resumeJob(Magician& robot, const CheckedJob& job, const ResumePoint& from,
                     const ProgressCallback& progress = {});

@@ -120,9 +120,14 @@ bool Magician::wasAccepted(const Frame& f, double runSeconds) {
     }
 }
 
-uint64_t Magician::enqueue(const Frame& f, double runSeconds) {
+uint64_t Magician::enqueue(const Frame& f, double runSeconds, bool stopSequence) {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
     for (int attempt = 0; attempt < options_.retries; ++attempt) {
+        // Checked under the lock emergencyStop() takes after setting the request: a command
+        // either goes out before the stop sequence (which then clears it) or not at all.
+        if (stopRequested_ && !stopSequence)
+            throw StoppedError(link_.name() + ": " + protocol::describe(f.id, f.ctrl) +
+                               " refused: the emergency stop was requested");
         if (auto r = exchange(f, haveQueuedIndex_ ? lastQueued_ : 0)) {
             lastQueued_ = protocol::decodeIndex(*r);
             haveQueuedIndex_ = true;
@@ -275,10 +280,12 @@ uint64_t Magician::queueCartesianSpeed(double mmPerS) {
 
 uint64_t Magician::queueSpindle(bool on) {
     const uint8_t eio = static_cast<uint8_t>(options_.spindleEio);
+    // Switching the spindle off is part of the stop sequence: allowed after a stop.
     enqueue(makeFrame(Command::IoMultiplexing, kCtrlQueued,
-                      protocol::encodeIoPair({eio, protocol::kIoFunctionDo})));
+                      protocol::encodeIoPair({eio, protocol::kIoFunctionDo})),
+            0, !on);
     return enqueue(
-        makeFrame(Command::IoDo, kCtrlQueued, protocol::encodeIoPair({eio, uint8_t(on)})));
+        makeFrame(Command::IoDo, kCtrlQueued, protocol::encodeIoPair({eio, uint8_t(on)})), 0, !on);
 }
 
 uint64_t Magician::queueWait(double seconds) {
@@ -344,7 +351,7 @@ bool Magician::emergencyStop() {
         StopSnapshot s;
         s.executedIndex = executedIndex();
         s.pose = state().pose;
-        lastStop_ = s;
+        if (!lastStop_) lastStop_ = s;
     } catch (const RobotError&) {
         ok = false;
     }

@@ -10,7 +10,12 @@
 // the index after the command's own run time tells whether it was accepted. Only a command
 // the firmware never took is sent again. `linkLossTimeouts` timeouts in a row
 // mean the link is lost (LinkError). Deadlines and sleeps run on the transport's clock.
-// emergencyStop() and requestStop() may be called from another thread at any time.
+// emergencyStop() and requestStop() may be called from another thread at any time. From the
+// moment either has set the stop request, the driver refuses every queued command (HOME,
+// moves, speeds, dwells, spindle on: StoppedError) except the stop sequence's spindle off,
+// until clearStopRequest() re-arms it; the request is checked under the same lock as the
+// write, so a command is either on the wire before the stop (and the stop sequence, which
+// takes that lock after it, clears it) or never sent.
 
 #include <atomic>
 #include <cstdint>
@@ -97,12 +102,15 @@ class Magician {
     /// that only honours queued IO.
     void spindleOffNow();
 
-    /// Force-stop, clear the queue, spindle off: from any state, any thread. Best effort:
-    /// \return false when a step did not get through. Between the force-stop and the clear it
-    /// reads the executed index and the pose (lastStop()): after a clear the index says
-    /// nothing more about the commands that were cleared.
+    /// Sets the stop request, then force-stop, clear the queue, spindle off: from any state,
+    /// any thread. Best effort: \return false when a step did not get through. Between the
+    /// force-stop and the clear it reads the executed index and the pose (lastStop()): after
+    /// a clear, and once the stop sequence's own spindle-off has run, the index says nothing
+    /// more about the commands that were cleared.
     bool emergencyStop();
-    /// The executed index and pose read by the last emergencyStop(), if it got them.
+    /// The executed index and pose read by the first emergencyStop() since clearStopRequest()
+    /// that got them (a second stop must not replace it: its index counts the first one's
+    /// spindle-off).
     struct StopSnapshot {
         uint64_t executedIndex = 0;
         Pose pose;
@@ -110,7 +118,9 @@ class Magician {
     std::optional<StopSnapshot> lastStop() const;
     void requestStop() { stopRequested_ = true; }
     bool stopRequested() const { return stopRequested_; }
-    /// Forgets a stop request and the last stop snapshot (at the start of a run).
+    /// Re-arms the driver: forgets the stop request and the stop snapshot. Only the caller that
+    /// decides the arm may move again calls it (runJob and resumeJob do, then ask their
+    /// progress callback before anything is sent).
     void clearStopRequest();
 
     Transport& link() { return link_; }
@@ -119,7 +129,7 @@ class Magician {
   private:
     protocol::Frame request(const protocol::Frame& f);
     std::optional<protocol::Frame> exchange(const protocol::Frame& f, uint64_t minIndex);
-    uint64_t enqueue(const protocol::Frame& f, double runSeconds = 0);
+    uint64_t enqueue(const protocol::Frame& f, double runSeconds = 0, bool stopSequence = false);
     bool wasAccepted(const protocol::Frame& f, double runSeconds);
     void noteTimeout(const protocol::Frame& f);
 

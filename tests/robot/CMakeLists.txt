@@ -5,6 +5,7 @@ vp_add_test(test_robot
   test_kinematics.cpp
   test_simulator.cpp
   test_driver.cpp
+  test_emergency_stop.cpp
   test_job.cpp
   test_serial_pty.cpp
 )

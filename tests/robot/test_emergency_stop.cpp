@@ -1,0 +1,290 @@
+// The emergency stop pressed from a second thread while the job runner streams, at every
+// frame of a layer in turn: after the stop request nothing but the stop sequence reaches the
+// simulated Magician, the report counts exactly the points the robot executed, and the resume
+// cuts every remaining point once. Also HOME and a run started just after a stop.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "robot/errors.h"
+#include "robot/job_runner.h"
+#include "robot/safety_gate.h"
+#include "robot/simulated_port.h"
+#include "robot_test_jobs.h"
+
+using namespace vp::robot;
+using protocol::Command;
+
+namespace {
+
+constexpr int kSpindle = 4;
+
+double dist(const Pose& a, const Pose& b) {
+    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                     (a.z - b.z) * (a.z - b.z));
+}
+
+// One frame as it left the host, and whether the stop had been requested when it did.
+struct Written {
+    uint8_t id = 0, ctrl = 0;
+    std::vector<uint8_t> params;
+    bool afterStop = false;
+};
+
+// The simulated port made safe for two threads (runner and emergency stop), recording every
+// frame written; `beforeFrame(n)` runs before the n-th frame (1-based) goes out.
+class WatchedLink : public Transport {
+  public:
+    explicit WatchedLink(SimulatedPort& port) : port_(port) {}
+    std::function<void(long)> beforeFrame;
+    std::function<bool()> stopped;
+
+    void write(const uint8_t* data, size_t size) override {
+        Written w;
+        w.afterStop = stopped && stopped();
+        const long n = ++frames_;
+        if (beforeFrame) beforeFrame(n);
+        if (size >= 6) {
+            w.id = data[3];
+            w.ctrl = data[4];
+            w.params.assign(data + 5, data + size - 1);
+        }
+        std::lock_guard<std::mutex> lock(mutex_);
+        written_.push_back(w);
+        port_.write(data, size);
+    }
+    size_t read(uint8_t* out, size_t capacity, double timeoutS) override {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return port_.read(out, capacity, timeoutS);
+    }
+    void discardInput() override {
+        std::lock_guard<std::mutex> lock(mutex_);
+        port_.discardInput();
+    }
+    void reopen() override {
+        std::lock_guard<std::mutex> lock(mutex_);
+        port_.reopen();
+    }
+    double now() const override {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return port_.now();
+    }
+    void sleep(double seconds) override {
+        std::lock_guard<std::mutex> lock(mutex_);
+        port_.sleep(seconds);
+    }
+    std::string name() const override { return port_.name(); }
+
+    void restartCount() {
+        frames_ = 0;
+        std::lock_guard<std::mutex> lock(mutex_);
+        written_.clear();
+    }
+    std::vector<Written> written() const {
+        std::lock_guard<std::mutex> lock(mutex_);
+        return written_;
+    }
+
+  private:
+    SimulatedPort& port_;
+    std::atomic<long> frames_{0};
+    mutable std::mutex mutex_;
+    std::vector<Written> written_;
+};
+
+struct Rig {
+    Rig() : port(sim), link(port), robot(link) {
+        link.stopped = [this] { return robot.stopRequested(); };
+    }
+    SimulatedMagician sim;
+    SimulatedPort port;
+    WatchedLink link;
+    Magician robot;
+};
+
+// What the stop sequence may send: reads, force-stop, clear, start (for the queued spindle
+// off), and the spindle off, immediate or queued.
+std::string forbiddenAfterStop(const std::vector<Written>& written) {
+    for (const Written& w : written) {
+        if (!w.afterStop || w.ctrl == protocol::kCtrlGet) continue;
+        const auto c = Command(w.id);
+        if (c == Command::QueueForceStopExec || c == Command::QueueClear ||
+            c == Command::QueueStartExec)
+            continue;
+        if (c == Command::IoMultiplexing && w.ctrl == protocol::kCtrlQueued) continue;
+        if (c == Command::IoDo && w.params.size() == 2 && w.params[1] == 0) continue;
+        return protocol::describe(w.id, w.ctrl);
+    }
+    return {};
+}
+
+// A planned point counts as executed when the firmware finished its move, or force-stopped it
+// within 1 um of its target.
+bool reached(const SimulatedMagician::Executed& e) {
+    return e.id == uint8_t(Command::PtpCmd) && (!e.aborted || dist(e.reached, e.target) <= 0.001);
+}
+
+// Planned points the robot really executed among `sent`, in execution order.
+std::vector<size_t> executedPoints(const SimulatedMagician& sim,
+                                   const std::vector<SentMove>& sent) {
+    std::map<uint64_t, size_t> byIndex;
+    for (const SentMove& m : sent) byIndex[m.index] = m.move;
+    std::vector<size_t> out;
+    for (const auto& e : sim.executed()) {
+        const auto it = byIndex.find(e.index);
+        if (it != byIndex.end() && reached(e)) out.push_back(it->second);
+    }
+    return out;
+}
+
+enum class Press { Request, EmergencyStop };
+
+// Streams the layer, presses the stop from a second thread just before frame `k` of the run
+// leaves the host, checks the stop and resumes. \return false when the layer finished first.
+bool stopAtFrameThenResume(const CheckedJob& job, long k, Press press) {
+    Rig rig;
+    rig.robot.connect();
+    rig.robot.home();
+    rig.link.restartCount();
+    std::thread stopper;
+    std::atomic<bool> stopOk{true};
+    rig.link.beforeFrame = [&](long n) {
+        if (n != k) return;
+        stopper = std::thread([&] {
+            if (press == Press::Request)
+                rig.robot.requestStop();
+            else
+                stopOk = rig.robot.emergencyStop();
+        });
+        // The request is set before the emergency stop waits for the driver: from here on the
+        // stop has been pressed, while this frame is already on its way.
+        while (!rig.robot.stopRequested()) std::this_thread::yield();
+    };
+    const JobReport first = runJob(rig.robot, job);
+    if (stopper.joinable()) stopper.join();
+    rig.link.beforeFrame = nullptr;
+    const std::string at = "stop before frame " + std::to_string(k);
+    if (first.reason == StopReason::Completed) {
+        EXPECT_GT(k, 1) << at;
+        return false;
+    }
+    EXPECT_EQ(first.reason, StopReason::Stopped) << at << ": " << first.message;
+    EXPECT_TRUE(stopOk) << at;
+    EXPECT_EQ(forbiddenAfterStop(rig.link.written()), "") << at << ": sent after the stop";
+    EXPECT_EQ(rig.sim.ioLevel(kSpindle), 0) << at;
+
+    const std::vector<size_t> done = executedPoints(rig.sim, first.sent);
+    EXPECT_EQ(first.pointsExecuted, done.size()) << at << ": " << first.message;
+    EXPECT_EQ(first.lastExecutedMove, done.empty() ? -1L : long(done.back())) << at;
+    const auto& moves = job.layers[0].moves;
+    if (!first.resume) {
+        EXPECT_EQ(done.size(), moves.size()) << at << ": no resume point with points left";
+        return true;
+    }
+    EXPECT_EQ(first.resume->nextMove, done.empty() ? 0 : done.back() + 1) << at;
+    // Everything the robot did until now; a resume adds the re-entry moves.
+    const size_t before = rig.sim.executed().size();
+    rig.robot.connect();
+    const JobReport second = resumeJob(rig.robot, job, *first.resume);
+    EXPECT_EQ(second.reason, StopReason::Completed) << at << ": " << second.message;
+    std::vector<SentMove> sent = first.sent;
+    sent.insert(sent.end(), second.sent.begin(), second.sent.end());
+    const std::vector<size_t> all = executedPoints(rig.sim, sent);
+    EXPECT_EQ(all.size(), moves.size()) << at << ": points executed in all";
+    for (size_t i = 0; i < std::min(all.size(), moves.size()); ++i)
+        if (all[i] != i) {
+            ADD_FAILURE() << at << ": execution " << i << " was point " << all[i];
+            break;
+        }
+    size_t extras = 0;
+    std::map<uint64_t, bool> planned;
+    for (const SentMove& m : sent) planned[m.index] = true;
+    for (size_t i = before; i < rig.sim.executed().size(); ++i) {
+        const auto& e = rig.sim.executed()[i];
+        if (e.id == uint8_t(Command::PtpCmd) && !planned.count(e.index)) ++extras;
+    }
+    EXPECT_EQ(extras, first.resume->nextMove > 0 ? 2u : 0u) << at << ": re-entry moves";
+    return true;
+}
+
+CheckedJob smallLayer() {
+    return checkJob(test::layerJob(100), SafetyLimits{});
+}
+
+}  // namespace
+
+TEST(EmergencyStop, PressedBeforeEveryFrameOfALayerFromASecondThread) {
+    const CheckedJob job = smallLayer();
+    for (Press press : {Press::Request, Press::EmergencyStop}) {
+        long k = 1;
+        while (stopAtFrameThenResume(job, k, press) && !::testing::Test::HasFailure()) ++k;
+        EXPECT_GT(k, 300) << "frames in the layer";
+    }
+}
+
+TEST(EmergencyStop, HomeIsRefusedOnceTheStopIsPressedUntilRearmed) {
+    for (Press press : {Press::Request, Press::EmergencyStop}) {
+        Rig rig;
+        rig.robot.connect();
+        rig.link.restartCount();
+        std::thread stopper;
+        // Pressed while home() reads the HOME parameters, after any check its caller made.
+        rig.link.beforeFrame = [&](long n) {
+            if (n != 1) return;
+            stopper = std::thread([&] {
+                if (press == Press::Request)
+                    rig.robot.requestStop();
+                else
+                    rig.robot.emergencyStop();
+            });
+            while (!rig.robot.stopRequested()) std::this_thread::yield();
+        };
+        EXPECT_THROW(rig.robot.home(), StoppedError);
+        stopper.join();
+        rig.link.beforeFrame = nullptr;
+        rig.port.sleep(5);
+        for (const auto& e : rig.sim.executed()) EXPECT_NE(e.id, uint8_t(Command::HomeCmd));
+        EXPECT_EQ(forbiddenAfterStop(rig.link.written()), "");
+        EXPECT_THROW(rig.robot.queueMove(Pose{250, 0, 50, 0}, 5), StoppedError);
+        rig.robot.clearStopRequest();
+        rig.robot.home();
+        EXPECT_NEAR(rig.robot.state().pose.x, 250, 1e-3);
+    }
+}
+
+TEST(EmergencyStop, ARunStartedJustAfterTheStopSendsNothing) {
+    // The window checks its stop flag, the stop is pressed, then the run begins and re-arms
+    // the driver: the callback's first answer, asked before any command, keeps the stop.
+    Rig rig;
+    rig.robot.connect();
+    rig.robot.home();
+    std::atomic<bool> pressed{false};
+    pressed = true;
+    rig.robot.emergencyStop();
+    rig.link.restartCount();
+    const CheckedJob job = smallLayer();
+    const JobReport r = runJob(rig.robot, job, [&](const Progress&) { return !pressed; });
+    EXPECT_EQ(r.reason, StopReason::Stopped) << r.message;
+    EXPECT_EQ(r.pointsSent, 0u);
+    ASSERT_TRUE(r.resume);
+    EXPECT_EQ(r.resume->nextMove, 0u);
+    for (const Written& w : rig.link.written()) {
+        EXPECT_NE(w.id, uint8_t(Command::PtpCmd));
+        EXPECT_NE(w.id, uint8_t(Command::HomeCmd));
+    }
+    const JobReport again =
+        resumeJob(rig.robot, job, *r.resume, [&](const Progress&) { return !pressed; });
+    EXPECT_EQ(again.reason, StopReason::Stopped);
+    for (const Written& w : rig.link.written()) EXPECT_NE(w.id, uint8_t(Command::HomeCmd));
+    pressed = false;
+    const JobReport run =
+        resumeJob(rig.robot, job, *r.resume, [&](const Progress&) { return !pressed; });
+    EXPECT_EQ(run.reason, StopReason::Completed) << run.message;
+    EXPECT_EQ(run.pointsExecuted, job.layers[0].moves.size());
+}
