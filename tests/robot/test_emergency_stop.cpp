@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -38,11 +39,12 @@ struct Written {
 };
 
 // The simulated port made safe for two threads (runner and emergency stop), recording every
-// frame written; `beforeFrame(n)` runs before the n-th frame (1-based) goes out.
+// frame written; `beforeFrame(n)` runs before the n-th frame (1-based) goes out, `onClock(n)`
+// at the n-th reading of the clock (the runner reads it right after its stop check too).
 class WatchedLink : public Transport {
   public:
     explicit WatchedLink(SimulatedPort& port) : port_(port) {}
-    std::function<void(long)> beforeFrame;
+    std::function<void(long)> beforeFrame, onClock;
     std::function<bool()> stopped;
 
     void write(const uint8_t* data, size_t size) override {
@@ -72,6 +74,8 @@ class WatchedLink : public Transport {
         port_.reopen();
     }
     double now() const override {
+        const long n = ++clockReads_;
+        if (onClock) onClock(n);
         std::lock_guard<std::mutex> lock(mutex_);
         return port_.now();
     }
@@ -83,6 +87,7 @@ class WatchedLink : public Transport {
 
     void restartCount() {
         frames_ = 0;
+        clockReads_ = 0;
         std::lock_guard<std::mutex> lock(mutex_);
         written_.clear();
     }
@@ -94,6 +99,7 @@ class WatchedLink : public Transport {
   private:
     SimulatedPort& port_;
     std::atomic<long> frames_{0};
+    mutable std::atomic<long> clockReads_{0};
     mutable std::mutex mutex_;
     std::vector<Written> written_;
 };
@@ -144,32 +150,44 @@ std::vector<size_t> executedPoints(const SimulatedMagician& sim,
 }
 
 enum class Press { Request, EmergencyStop };
+enum class At { Frame, ClockRead };
 
 // Streams the layer, presses the stop from a second thread just before frame `k` of the run
-// leaves the host, checks the stop and resumes. \return false when the layer finished first.
-bool stopAtFrameThenResume(const CheckedJob& job, long k, Press press) {
+// leaves the host (or at its k-th clock reading), checks the stop and resumes.
+// \return false when the layer finished first.
+bool stopThenResume(const CheckedJob& job, long k, Press press, At when) {
     Rig rig;
     rig.robot.connect();
     rig.robot.home();
     rig.link.restartCount();
     std::thread stopper;
-    std::atomic<bool> stopOk{true};
-    rig.link.beforeFrame = [&](long n) {
+    // As the window does: the button sets its own flag first, which the callback reports.
+    std::atomic<bool> pressed{false}, stopOk{true}, stopDone{false};
+    auto trigger = [&](long n) {
         if (n != k) return;
         stopper = std::thread([&] {
+            pressed = true;
             if (press == Press::Request)
                 rig.robot.requestStop();
             else
                 stopOk = rig.robot.emergencyStop();
+            stopDone = true;
         });
         // The request is set before the emergency stop waits for the driver: from here on the
         // stop has been pressed, while this frame is already on its way.
         while (!rig.robot.stopRequested()) std::this_thread::yield();
+        if (when == At::Frame) return;
+        // Between two requests the whole stop sequence gets in first; inside one it cannot.
+        const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(3);
+        while (!stopDone && std::chrono::steady_clock::now() < until) std::this_thread::yield();
     };
-    const JobReport first = runJob(rig.robot, job);
+    (when == At::Frame ? rig.link.beforeFrame : rig.link.onClock) = trigger;
+    const JobReport first = runJob(rig.robot, job, [&](const Progress&) { return !pressed; });
     if (stopper.joinable()) stopper.join();
-    rig.link.beforeFrame = nullptr;
-    const std::string at = "stop before frame " + std::to_string(k);
+    rig.link.beforeFrame = rig.link.onClock = nullptr;
+    const std::string at =
+        std::string(when == At::Frame ? "stop before frame " : "stop at clock reading ") +
+        std::to_string(k) + (press == Press::Request ? " (request)" : " (emergency stop)");
     if (first.reason == StopReason::Completed) {
         EXPECT_GT(k, 1) << at;
         return false;
@@ -223,8 +241,20 @@ TEST(EmergencyStop, PressedBeforeEveryFrameOfALayerFromASecondThread) {
     const CheckedJob job = smallLayer();
     for (Press press : {Press::Request, Press::EmergencyStop}) {
         long k = 1;
-        while (stopAtFrameThenResume(job, k, press) && !::testing::Test::HasFailure()) ++k;
+        while (stopThenResume(job, k, press, At::Frame) && !::testing::Test::HasFailure()) ++k;
         EXPECT_GT(k, 300) << "frames in the layer";
+    }
+}
+
+TEST(EmergencyStop, PressedBetweenTheRunnersStopCheckAndItsNextCommand) {
+    // Every 7th reading of the link's clock, among them the one right after the runner's stop
+    // check, before it queues the next command.
+    const CheckedJob job = smallLayer();
+    for (Press press : {Press::Request, Press::EmergencyStop}) {
+        long k = 1;
+        while (stopThenResume(job, k, press, At::ClockRead) && !::testing::Test::HasFailure())
+            k += 7;
+        EXPECT_GT(k, 300) << "clock readings in the layer";
     }
 }
 
