@@ -494,7 +494,16 @@ JobReport resumeJob(Magician& robot, const CheckedJob& job, const ResumePoint& f
     if (arm(robot, job, from, progress, report)) {
         robot.clearAlarms();
         robot.home();
-        runFrom(robot, job, &from, progress, report);
+        if (robot.stopRequested()) {
+            // The stop force-stopped HOME, which the firmware counts as finished.
+            report.reason = StopReason::Stopped;
+            report.message = "stopped on request while homing";
+            if (!robot.lastStop() && !robot.emergencyStop())
+                report.message += "; part of the emergency stop did not get through";
+            report.resume = from;
+        } else {
+            runFrom(robot, job, &from, progress, report);
+        }
     }
     report.seconds = robot.link().now() - t0;
     return report;

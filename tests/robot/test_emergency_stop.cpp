@@ -318,3 +318,41 @@ TEST(EmergencyStop, ARunStartedJustAfterTheStopSendsNothing) {
     EXPECT_EQ(run.reason, StopReason::Completed) << run.message;
     EXPECT_EQ(run.pointsExecuted, job.layers[0].moves.size());
 }
+
+TEST(EmergencyStop, StopWhileAResumeHomesEndsTheResumeThere) {
+    Rig rig;
+    rig.robot.connect();
+    rig.robot.home();
+    const CheckedJob job = smallLayer();
+    const JobReport first =
+        runJob(rig.robot, job, [](const Progress& p) { return p.pointsDone < 50; });
+    ASSERT_TRUE(first.resume) << first.message;
+    rig.robot.connect();
+    rig.link.restartCount();
+    std::thread stopper;
+    // Frames of resumeJob: clear alarms, HOME parameters, HOME, then its polls: executed
+    // index, alarms (5), ... The stop comes while the arm homes.
+    rig.link.beforeFrame = [&](long n) {
+        if (n != 5) return;
+        stopper = std::thread([&] { rig.robot.emergencyStop(); });
+        while (!rig.robot.stopRequested()) std::this_thread::yield();
+    };
+    const JobReport second = resumeJob(rig.robot, job, *first.resume);
+    stopper.join();
+    rig.link.beforeFrame = nullptr;
+    EXPECT_EQ(second.reason, StopReason::Stopped) << second.message;
+    EXPECT_EQ(second.pointsSent, 0u);
+    EXPECT_EQ(forbiddenAfterStop(rig.link.written()), "");
+    ASSERT_TRUE(second.resume);
+    EXPECT_EQ(second.resume->nextMove, first.resume->nextMove);
+    bool homeAborted = false;
+    for (const auto& e : rig.sim.executed())
+        homeAborted |= e.id == uint8_t(Command::HomeCmd) && e.aborted;
+    EXPECT_TRUE(homeAborted) << "the stop came while homing";
+    rig.robot.connect();
+    const JobReport third = resumeJob(rig.robot, job, *second.resume);
+    EXPECT_EQ(third.reason, StopReason::Completed) << third.message;
+    std::vector<SentMove> sent = first.sent;
+    sent.insert(sent.end(), third.sent.begin(), third.sent.end());
+    EXPECT_EQ(executedPoints(rig.sim, sent).size(), job.layers[0].moves.size());
+}
