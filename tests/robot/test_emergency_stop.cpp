@@ -44,7 +44,7 @@ struct Written {
 class WatchedLink : public Transport {
   public:
     explicit WatchedLink(SimulatedPort& port) : port_(port) {}
-    std::function<void(long)> beforeFrame, onClock;
+    std::function<void(long)> beforeFrame, onClock, beforeSleep;
     std::function<bool()> stopped;
 
     void write(const uint8_t* data, size_t size) override {
@@ -80,6 +80,7 @@ class WatchedLink : public Transport {
         return port_.now();
     }
     void sleep(double seconds) override {
+        if (beforeSleep) beforeSleep(++sleeps_);
         std::lock_guard<std::mutex> lock(mutex_);
         port_.sleep(seconds);
     }
@@ -88,6 +89,7 @@ class WatchedLink : public Transport {
     void restartCount() {
         frames_ = 0;
         clockReads_ = 0;
+        sleeps_ = 0;
         std::lock_guard<std::mutex> lock(mutex_);
         written_.clear();
     }
@@ -100,6 +102,7 @@ class WatchedLink : public Transport {
     SimulatedPort& port_;
     std::atomic<long> frames_{0};
     mutable std::atomic<long> clockReads_{0};
+    std::atomic<long> sleeps_{0};
     mutable std::mutex mutex_;
     std::vector<Written> written_;
 };
@@ -329,17 +332,13 @@ TEST(EmergencyStop, StopWhileAResumeHomesEndsTheResumeThere) {
     ASSERT_TRUE(first.resume) << first.message;
     rig.robot.connect();
     rig.link.restartCount();
-    std::thread stopper;
-    // Frames of resumeJob: clear alarms, HOME parameters, HOME, then its polls: executed
-    // index, alarms (5), ... The stop comes while the arm homes.
-    rig.link.beforeFrame = [&](long n) {
-        if (n != 5) return;
-        stopper = std::thread([&] { rig.robot.emergencyStop(); });
-        while (!rig.robot.stopRequested()) std::this_thread::yield();
+    // resumeJob first sleeps between two polls of the homing arm, outside the driver's lock:
+    // the whole stop sequence from a second thread gets in there.
+    rig.link.beforeSleep = [&](long n) {
+        if (n == 1) std::thread([&] { rig.robot.emergencyStop(); }).join();
     };
     const JobReport second = resumeJob(rig.robot, job, *first.resume);
-    stopper.join();
-    rig.link.beforeFrame = nullptr;
+    rig.link.beforeSleep = nullptr;
     EXPECT_EQ(second.reason, StopReason::Stopped) << second.message;
     EXPECT_EQ(second.pointsSent, 0u);
     EXPECT_EQ(forbiddenAfterStop(rig.link.written()), "");
