@@ -188,7 +188,13 @@ robot::Pose RobotSession::pose() {
 
 void RobotSession::moveTo(const Vec3& target, double approachMm) {
     const Busy busy(*this, "move");
+    // Re-armed only if no stop came meanwhile: a stop after this check sets the driver's stop
+    // flag again (under the same lock), and the driver then refuses every queued command.
     robot_->clearStopRequest();
+    {
+        std::lock_guard<std::mutex> lock(stopMutex_);
+        if (stopped_) throw robot::RobotError("the move was stopped by the emergency stop");
+    }
     const Pose to{target.x(), target.y(), target.z(), 0.0};
     std::vector<Pose> waypoints;
     if (approachMm > 0) waypoints.push_back({to.x, to.y, to.z + approachMm, 0.0});
