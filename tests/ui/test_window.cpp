@@ -33,50 +33,22 @@
 #include "ui/margin_points_model.h"
 #include "ui/tooth_design.h"
 #include "ui/viewport_widget.h"
+#include "window_fixture.h"
 
 namespace vp::test {
 
-namespace {
-
-const char* const kScan = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl";
-
-bool haveDisplay() {
-    const char* display = std::getenv("DISPLAY");
-    return display && *display;
-}
-
-}  // namespace
-
 class WindowTest : public ::testing::Test {
   protected:
-    static void SetUpTestSuite() {
-        if (!haveDisplay()) return;
-        QSurfaceFormat format;
-        format.setVersion(3, 3);
-        format.setProfile(QSurfaceFormat::CoreProfile);
-        QSurfaceFormat::setDefaultFormat(format);
-        static int argc = 1;
-        static char name[] = "test_ui_window";
-        static char* argv[] = {name, nullptr};
-        app_ = new QApplication(argc, argv);
-    }
+    static void SetUpTestSuite() { windowApplication(); }
 
     void SetUp() override {
-        if (!haveDisplay())
-            GTEST_SKIP() << "no X display: the window tests need one (scripts/test.sh runs them "
-                            "under xvfb-run)";
+        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
         window_ = std::make_unique<MainWindow>();
-        ASSERT_TRUE(window_->openFile(kScan));
+        ASSERT_TRUE(window_->openFile(kBundledScan));
         // The bundled scan opens with its example margin; the picking tests start without.
         if (!keepExampleMargin()) points()->reset();
         mesh_ = *window_->viewport()->mesh();
-        window_->resize(1000, 700);
-        QSignalSpy drawn(viewport(), &ViewportWidget::frameDrawn);
-        window_->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
-        if (drawn.isEmpty()) {
-            ASSERT_TRUE(drawn.wait(20000)) << "the viewport never drew";
-        }
+        ASSERT_TRUE(showAndWaitForFrame(*window_, QSize(1000, 700)));
     }
 
     void TearDown() override { window_.reset(); }
@@ -124,7 +96,6 @@ class WindowTest : public ::testing::Test {
         QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::NoModifier, to);
     }
 
-    static inline QApplication* app_ = nullptr;
     std::unique_ptr<MainWindow> window_;
     TriangleMesh mesh_;
 };
@@ -226,8 +197,8 @@ TEST_F(WindowTest, ABadFileIsReportedAndTheScanStays) {
 TEST_F(WindowTest, ScreenshotModeSavesTheDrawnWindow) {
     const std::string out = testing::TempDir() + "/vp_window_screenshot.png";
     std::filesystem::remove(out);
-    const std::string command =
-        std::string(VP_WINDOW) + " " + kScan + " --view mesial --size 800x600 --screenshot " + out;
+    const std::string command = std::string(VP_WINDOW) + " " + kBundledScan +
+                                " --view mesial --size 800x600 --screenshot " + out;
     ASSERT_EQ(std::system(command.c_str()), 0) << command;
     const RgbaImage image = readPng(out);
     EXPECT_EQ(image.width, 800);

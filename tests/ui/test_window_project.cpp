@@ -29,19 +29,13 @@
 #include "ui/margin_points_model.h"
 #include "ui/tooth_design.h"
 #include "ui/viewport_widget.h"
+#include "window_fixture.h"
 
 namespace vp::test {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-const char* const kScan = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl";
-
-bool haveDisplay() {
-    const char* display = std::getenv("DISPLAY");
-    return display && *display;
-}
 
 void closeMessageBoxes() {
     for (QWidget* w : QApplication::topLevelWidgets())
@@ -97,29 +91,17 @@ void expectSameState(const DesignState& a, const DesignState& b) {
 
 class ProjectWindowTest : public ::testing::Test {
   protected:
-    static void SetUpTestSuite() {
-        if (!haveDisplay()) return;
-        QSurfaceFormat format;
-        format.setVersion(3, 3);
-        format.setProfile(QSurfaceFormat::CoreProfile);
-        QSurfaceFormat::setDefaultFormat(format);
-        static int argc = 1;
-        static char name[] = "test_ui_project";
-        static char* argv[] = {name, nullptr};
-        app_ = new QApplication(argc, argv);
-    }
+    static void SetUpTestSuite() { windowApplication(); }
 
     void SetUp() override {
-        if (!haveDisplay())
-            GTEST_SKIP() << "no X display: the window tests need one (scripts/test.sh runs them "
-                            "under xvfb-run)";
+        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
         dir_ = fs::path(testing::TempDir()) /
                ("vp_project_" +
                 std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
         fs::remove_all(dir_);
         fs::create_directories(dir_);
         window_ = newWindow();
-        ASSERT_TRUE(window_->openFile(kScan));  // with its example margin
+        ASSERT_TRUE(window_->openFile(kBundledScan));  // with its example margin
         ASSERT_TRUE(window_->design()->hasMargin());
     }
 
@@ -136,14 +118,7 @@ class ProjectWindowTest : public ::testing::Test {
         return window;
     }
 
-    void show(MainWindow& window) {
-        QSignalSpy drawn(window.viewport(), &ViewportWidget::frameDrawn);
-        window.show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
-        if (drawn.isEmpty()) {
-            ASSERT_TRUE(drawn.wait(20000)) << "the viewport never drew";
-        }
-    }
+    void show(MainWindow& window) { ASSERT_TRUE(showAndWaitForFrame(window, window.size())); }
 
     QString path(const std::string& name) const {
         return QString::fromStdString((dir_ / name).string());
@@ -168,7 +143,6 @@ class ProjectWindowTest : public ::testing::Test {
         window_->marginPoints()->move(2, p, p + Vec3(0.0, 0.0, 1.0 / 3.0 * 1e-2));
     }
 
-    static inline QApplication* app_ = nullptr;
     fs::path dir_;
     std::unique_ptr<MainWindow> window_;
 };
@@ -466,7 +440,7 @@ TEST_F(ProjectWindowTest, AnAutosaveOfAnEmbeddedScanRestoresAndADeclinedOneIsRem
 }
 
 TEST_F(ProjectWindowTest, RecentFilesAreKeptInTheSettingsFile) {
-    const QString scan = QFileInfo(kScan).absoluteFilePath();
+    const QString scan = QFileInfo(kBundledScan).absoluteFilePath();
     EXPECT_EQ(window_->recentFiles(), QStringList{scan});
     ASSERT_TRUE(window_->saveProject(path("a.vprep")));
     ASSERT_TRUE(window_->saveProject(path("b.vprep")));

@@ -35,17 +35,11 @@
 #include "ui/pointer_readout.h"
 #include "ui/tooth_design.h"
 #include "ui/viewport_widget.h"
+#include "window_fixture.h"
 
 namespace vp::test {
 
 namespace {
-
-const char* const kScan = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl";
-
-bool haveDisplay() {
-    const char* display = std::getenv("DISPLAY");
-    return display && *display;
-}
 
 // "x 1.234  y -5.678  z 9.012 mm   removed depth 0.151 mm" → the position and the depth.
 struct Readout {
@@ -71,32 +65,14 @@ Readout parseReadout(const QString& text) {
 
 class StepsTest : public ::testing::Test {
   protected:
-    static void SetUpTestSuite() {
-        if (!haveDisplay()) return;
-        QSurfaceFormat format;
-        format.setVersion(3, 3);
-        format.setProfile(QSurfaceFormat::CoreProfile);
-        QSurfaceFormat::setDefaultFormat(format);
-        static int argc = 1;
-        static char name[] = "test_ui_window_steps";
-        static char* argv[] = {name, nullptr};
-        app_ = new QApplication(argc, argv);
-    }
+    static void SetUpTestSuite() { windowApplication(); }
 
     void SetUp() override {
-        if (!haveDisplay())
-            GTEST_SKIP() << "no X display: the window tests need one (scripts/test.sh runs them "
-                            "under xvfb-run)";
+        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
         window_ = std::make_unique<MainWindow>();
-        ASSERT_TRUE(window_->openFile(kScan));  // with its example margin
+        ASSERT_TRUE(window_->openFile(kBundledScan));  // with its example margin
         mesh_ = *viewport()->mesh();
-        window_->resize(1000, 700);
-        QSignalSpy drawn(viewport(), &ViewportWidget::frameDrawn);
-        window_->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
-        if (drawn.isEmpty()) {
-            ASSERT_TRUE(drawn.wait(20000)) << "the viewport never drew";
-        }
+        ASSERT_TRUE(showAndWaitForFrame(*window_, QSize(1000, 700)));
     }
 
     void TearDown() override { window_.reset(); }
@@ -115,8 +91,11 @@ class StepsTest : public ::testing::Test {
     QString hover(const QPoint& p) {
         QMouseEvent move(QEvent::MouseMove, p, viewport()->mapToGlobal(p), Qt::NoButton,
                          Qt::NoButton, Qt::NoModifier);
+        const int before = window_->pointerReadout()->readouts();
         QApplication::sendEvent(viewport(), &move);
-        QTest::qWait(20);
+        // However busy the machine, the readout for this move has been made.
+        for (int k = 0; k < 500 && window_->pointerReadout()->readouts() == before; ++k)
+            QTest::qWait(10);
         return window_->findChild<QLabel*>("pointerReadout")->text();
     }
 
@@ -146,7 +125,6 @@ class StepsTest : public ::testing::Test {
         return out;
     }
 
-    static inline QApplication* app_ = nullptr;
     std::unique_ptr<MainWindow> window_;
     TriangleMesh mesh_;
 };

@@ -40,18 +40,13 @@
 #include "ui/robot_panel.h"
 #include "ui/tooth_design.h"
 #include "ui/viewport_widget.h"
+#include "window_fixture.h"
 
 namespace vp::test {
 
 namespace {
 
-const char* const kScan = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl";
 const char* const kCalibration = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json";
-
-bool haveDisplay() {
-    const char* display = std::getenv("DISPLAY");
-    return display && *display;
-}
 
 // Runs the event loop until `done` or the timeout; true when done.
 bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
@@ -83,32 +78,14 @@ double distance(const robot::Pose& a, const robot::Pose& b) {
 
 class WorkflowTest : public ::testing::Test {
   protected:
-    static void SetUpTestSuite() {
-        if (!haveDisplay()) return;
-        QSurfaceFormat format;
-        format.setVersion(3, 3);
-        format.setProfile(QSurfaceFormat::CoreProfile);
-        QSurfaceFormat::setDefaultFormat(format);
-        static int argc = 1;
-        static char name[] = "test_ui_workflow";
-        static char* argv[] = {name, nullptr};
-        app_ = new QApplication(argc, argv);
-    }
+    static void SetUpTestSuite() { windowApplication(); }
 
     void SetUp() override {
-        if (!haveDisplay())
-            GTEST_SKIP() << "no X display: the window tests need one (scripts/test.sh runs them "
-                            "under xvfb-run)";
+        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
         window_ = std::make_unique<MainWindow>();
-        ASSERT_TRUE(window_->openFile(kScan));
+        ASSERT_TRUE(window_->openFile(kBundledScan));
         mesh_ = *window_->viewport()->mesh();
-        window_->resize(1200, 800);
-        QSignalSpy drawn(viewport(), &ViewportWidget::frameDrawn);
-        window_->show();
-        ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
-        if (drawn.isEmpty()) {
-            ASSERT_TRUE(drawn.wait(20000)) << "the viewport never drew";
-        }
+        ASSERT_TRUE(showAndWaitForFrame(*window_, QSize(1200, 800)));
     }
 
     void TearDown() override { window_.reset(); }
@@ -151,7 +128,6 @@ class WorkflowTest : public ::testing::Test {
         FAIL() << "no visible stretch of the margin to click on";
     }
 
-    static inline QApplication* app_ = nullptr;
     std::unique_ptr<MainWindow> window_;
     TriangleMesh mesh_;
 };

@@ -1,0 +1,65 @@
+#pragma once
+// What every window test needs: a display (scripts/test.sh runs them under xvfb-run), one
+// QApplication per test program with the renderer's OpenGL 3.3 core format, and a window that
+// is shown and has drawn its first frame before the test touches it.
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QSignalSpy>
+#include <QSize>
+#include <QSurfaceFormat>
+#include <QTest>
+#include <cstdlib>
+
+#include "ui/main_window.h"
+#include "ui/viewport_widget.h"
+
+namespace vp::test {
+
+inline const char* const kBundledScan = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl";
+
+inline bool haveDisplay() {
+    const char* display = std::getenv("DISPLAY");
+    return display && *display;
+}
+
+inline const char* const kNoDisplay =
+    "no X display: the window tests need one (scripts/test.sh runs them under xvfb-run)";
+
+/// The test program's QApplication, made on the first call (null without a display).
+inline QApplication* windowApplication() {
+    static QApplication* app = []() -> QApplication* {
+        if (!haveDisplay()) return nullptr;
+        QSurfaceFormat format;
+        format.setVersion(3, 3);
+        format.setProfile(QSurfaceFormat::CoreProfile);
+        QSurfaceFormat::setDefaultFormat(format);
+        static int argc = 1;
+        static char name[] = "veneerprep-test";
+        static char* argv[] = {name, nullptr};
+        return new QApplication(argc, argv);
+    }();
+    return app;
+}
+
+/// Resizes and shows `window`, then waits until it is exposed and its viewport has drawn and
+/// stopped redrawing.
+inline ::testing::AssertionResult showAndWaitForFrame(MainWindow& window, QSize size) {
+    window.resize(size);
+    QSignalSpy drawn(window.viewport(), &ViewportWidget::frameDrawn);
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window))
+        return ::testing::AssertionFailure() << "the window was never exposed";
+    if (drawn.isEmpty() && !drawn.wait(20000))
+        return ::testing::AssertionFailure() << "the viewport never drew";
+    // Settled: the docks take their share of the window after the first show, and a test
+    // reading pixels must see the frame of the final layout.
+    for (int k = 0; k < 20; ++k) {
+        QSignalSpy more(window.viewport(), &ViewportWidget::frameDrawn);
+        if (!more.wait(150)) break;
+    }
+    return ::testing::AssertionSuccess();
+}
+
+}  // namespace vp::test
