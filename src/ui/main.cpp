@@ -1,5 +1,6 @@
 // veneerprep: the VeneerPrep window.
-//   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--depth MM] [--screenshot OUT.png [--size WxH]]
+//   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--depth MM] [--step STEP]
+//              [--screenshot OUT.png [--size WxH]]
 // Opens FILE, a scan (or the bundled incisor scan) with the example margin beside it
 // (FILE.margin.csv) or a project (.vprep); --depth shows the preparation at MM instead of the
 // scan. Interactively it keeps the recent files and autosaves in the user's settings and
@@ -82,7 +83,10 @@ int main(int argc, char** argv) {
                                   "1280x800");
     const QCommandLineOption depth("depth", "Show the preparation at this depth (0.10-1.50 mm).",
                                    "mm");
-    parser.addOptions({tooth, view, depth, screenshot, size});
+    const QCommandLineOption step(
+        "step", "The step in front: import, depth, check, plan, robot, measure, rendering.", "step",
+        "depth");
+    parser.addOptions({tooth, view, depth, step, screenshot, size});
     parser.process(app);
 
     const QStringList files = parser.positionalArguments();
@@ -136,6 +140,10 @@ int main(int argc, char** argv) {
         window.depthPanel()->setDepthMm(mm);
         window.depthPanel()->setShowPreparation(true);
     }
+    if (!window.showStep(parser.value(step)))
+        return fail(
+            QObject::tr("--step expects import, depth, check, plan, robot, measure or "
+                        "rendering"));
     window.show();
     return app.exec();
 }

@@ -152,6 +152,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     updateStatus();
 }
 
+bool MainWindow::showStep(const QString& name) {
+    auto* dock = findChild<QDockWidget*>(name, Qt::FindDirectChildrenOnly);
+    if (!dock) return false;
+    dock->raise();
+    return true;
+}
+
 // The docks take their share of the window once it has its size (--size, the screen's).
 void MainWindow::showEvent(QShowEvent* event) {
     QMainWindow::showEvent(event);

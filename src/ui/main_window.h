@@ -115,6 +115,10 @@ class MainWindow : public QMainWindow {
     /// the measurements, when there are any.
     bool exportReport(const QString& path);
 
+    /// Brings a step's tab to the front: import, depth, check, plan, robot, measure or
+    /// rendering. False for any other name.
+    bool showStep(const QString& name);
+
     ViewportWidget* viewport() const { return viewport_; }
     MarginPointsModel* marginPoints() const { return points_; }
     DepthPanel* depthPanel() const { return depth_; }

@@ -31,7 +31,7 @@ target_link_libraries(test_ui_render PRIVATE vp_render_osmesa vp_ui_test_support
 add_dependencies(test_ui_render veneerprep-cli)
 
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-vp_add_test(test_ui_window test_window.cpp)
+vp_add_test(test_ui_window test_window.cpp image_compare.cpp)
 target_link_libraries(test_ui_window PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 target_compile_definitions(test_ui_window PRIVATE VP_WINDOW="$<TARGET_FILE:veneerprep>")
 add_dependencies(test_ui_window veneerprep)

@@ -25,6 +25,7 @@
 #include <map>
 
 #include "design/margin_points.h"
+#include "image_compare.h"
 #include "mesh/mesh_io.h"
 #include "mesh_queries.h"
 #include "ui/depth_panel.h"
@@ -212,6 +213,31 @@ TEST_F(WindowTest, ScreenshotModeSavesTheDrawnWindow) {
         }
     EXPECT_GT(ivory, 500);
     std::filesystem::remove(out);
+}
+
+// Each step of the workflow in front, as README.md shows it: the window saved by --screenshot
+// on the bundled scan with its example margin and the preparation at 0.30 mm, compared with
+// tests/ui/reference/window_STEP.png above the status bar (which shows timings).
+TEST_F(WindowTest, EachStepMatchesItsReferenceScreenshot) {
+    for (const char* step : {"import", "depth", "check", "plan", "robot", "measure"}) {
+        const std::string out = testing::TempDir() + "/vp_window_" + step + ".png";
+        std::filesystem::remove(out);
+        const std::string command = std::string(VP_WINDOW) + " " + kBundledScan +
+                                    " --depth 0.3 --step " + step +
+                                    " --size 1024x640 --screenshot " + out;
+        ASSERT_EQ(std::system(command.c_str()), 0) << command;
+        RgbaImage image = readPng(out);
+        ASSERT_EQ(image.width, 1024);
+        ASSERT_EQ(image.height, 640);
+        image.height -= 32;  // the status bar
+        image.pixels.resize(4 * size_t(image.width) * image.height);
+        EXPECT_TRUE(matchesReference(image, std::string("window_") + step));
+        std::filesystem::remove(out);
+    }
+    // An unknown step is refused before anything is drawn.
+    const std::string bad = std::string(VP_WINDOW) + " " + kBundledScan +
+                            " --step polish --screenshot " + testing::TempDir() + "/vp_bad.png";
+    EXPECT_NE(std::system(bad.c_str()), 0);
 }
 
 // The design steps on the bundled scan with its example margin (data/*.margin.csv).
