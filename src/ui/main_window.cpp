@@ -489,6 +489,14 @@ void MainWindow::setPlanSettings(const PlanSettings& plan) {
     markChanged();
 }
 
+// The dentist's edit of a plan setting, already shown by the panel: one undoable edit.
+void MainWindow::planSettingsEdited(const PlanSettings& before) {
+    undoStack()->push(new DesignEdit<PlanSettings>(
+        DesignEditKind::PlanSettings, tr("plan settings"), before, plan_->settings(),
+        [this](const PlanSettings& s) { setPlanSettings(s); }));
+    markChanged();
+}
+
 std::vector<PointPair> MainWindow::calibrationPairs() const {
     return robot_->pairs();
 }

@@ -173,6 +173,7 @@ class MainWindow : public QMainWindow {
     void recordLayers();
     void updateTitle();
     void markChanged();
+    void planSettingsEdited(const PlanSettings& before);
     std::vector<ReportParameter> reportParameters(const DesignProject& project) const;
     std::vector<ReportImage> reportViews();
     std::vector<ReportPlanLayer> reportPlan() const;

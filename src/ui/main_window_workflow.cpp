@@ -53,6 +53,7 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
         plan_->plan(design_->segmented(), layers_, depth_->layersMm(), designedPoints_,
                     design_->flipped());
     });
+    connect(plan_, &PlanPanel::settingsEdited, this, &MainWindow::planSettingsEdited);
     connect(plan_, &PlanPanel::burPathChanged, viewport_, &ViewportWidget::setBurPath);
     connect(plan_, &PlanPanel::layerShown, this, [this](double depthMm) {
         depth_->setDepthMm(depthMm);

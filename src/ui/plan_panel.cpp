@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <cmath>
@@ -85,6 +86,18 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(tr("Speed"), speed_);
     form->addRow(tr("Margin type"), marginType_);
     column->addLayout(form);
+    // One edit per settled value: typing is taken on Enter or leaving the box.
+    const auto edited = [this] {
+        const PlanSettings before = lastSettings_;
+        lastSettings_ = settings();
+        if (lastSettings_ != before) emit settingsEdited(before);
+    };
+    for (QDoubleSpinBox* box : {diameter_, scallop_, speed_}) {
+        box->setKeyboardTracking(false);
+        connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this, edited);
+    }
+    connect(marginType_, qOverload<int>(&QComboBox::currentIndexChanged), this, edited);
+    lastSettings_ = settings();
 
     auto* neighbourRow = new QHBoxLayout;
     auto* neighbour = new QPushButton(tr("Neighbour tooth..."), this);
@@ -192,10 +205,15 @@ PlanSettings PlanPanel::settings() const {
 }
 
 void PlanPanel::setSettings(const PlanSettings& s) {
-    diameter_->setValue(s.plan.bur.diameterMm);
-    scallop_->setValue(s.plan.scallopMm);
-    speed_->setValue(s.plan.speedMmS);
-    marginType_->setCurrentIndex(marginType_->findData(int(s.marginProfile)));
+    {
+        const QSignalBlocker blockDiameter(diameter_), blockScallop(scallop_), blockSpeed(speed_),
+            blockType(marginType_);
+        diameter_->setValue(s.plan.bur.diameterMm);
+        scallop_->setValue(s.plan.scallopMm);
+        speed_->setValue(s.plan.speedMmS);
+        marginType_->setCurrentIndex(marginType_->findData(int(s.marginProfile)));
+    }
+    lastSettings_ = settings();
 }
 
 bool PlanPanel::planning() const {

@@ -72,6 +72,9 @@ class PlanPanel : public QWidget {
 
   signals:
     void planRequested();
+    /// The dentist changed a setting (bur, scallop, speed, margin type): from `before` to the
+    /// current settings(). Not emitted by setSettings().
+    void settingsEdited(const PlanSettings& before);
     /// A run ended, or the plan was dropped: currentPlan() is the new state.
     void planned();
     /// The polylines to draw (empty: none).
@@ -88,6 +91,7 @@ class PlanPanel : public QWidget {
     QDoubleSpinBox* scallop_;
     QDoubleSpinBox* speed_;
     QComboBox* marginType_;
+    PlanSettings lastSettings_;  ///< the settings as last edited or set, for settingsEdited
     QLabel* neighbourLabel_;
     QPushButton* planButton_;
     QPushButton* cancel_;

@@ -24,6 +24,13 @@ namespace vp {
 struct PlanSettings {
     PlanOptions plan;  ///< bur, scallop, speed (study: 1.2 mm, 0.01 mm, 12 mm/s)
     MarginProfile marginProfile = MarginProfile::Shoulder;
+
+    /// Equal in what the Plan step sets (bur diameter, scallop, speed, margin profile).
+    bool operator==(const PlanSettings& o) const {
+        return plan.bur.diameterMm == o.plan.bur.diameterMm && plan.scallopMm == o.plan.scallopMm &&
+               plan.speedMmS == o.plan.speedMmS && marginProfile == o.marginProfile;
+    }
+    bool operator!=(const PlanSettings& o) const { return !(*this == o); }
 };
 
 /// A finished plan: the layers it was planned on, what it was planned with, its path.

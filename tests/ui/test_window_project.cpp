@@ -6,6 +6,7 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QListWidget>
 #include <QMenu>
 #include <QMessageBox>
@@ -27,6 +28,7 @@
 #include "ui/import_panel.h"
 #include "ui/main_window.h"
 #include "ui/margin_points_model.h"
+#include "ui/preparation_plan.h"
 #include "ui/tooth_design.h"
 #include "ui/viewport_widget.h"
 #include "window_fixture.h"
@@ -251,6 +253,35 @@ TEST_F(ProjectWindowTest, CorruptProjectIsReportedAndTheCurrentDesignStays) {
         EXPECT_EQ(window_->undoStack()->count(), edits) << "the edit history stays too";
         EXPECT_EQ(window_->projectPath(), path("good.vprep"));
     }
+}
+
+// The Plan step's settings, edited in its boxes, are design edits too: one per settled value,
+// undone and redone in the same history; setting them from a project records nothing.
+TEST_F(ProjectWindowTest, PlanSettingsEditedInThePanelUndoAndRedo) {
+    show(*window_);
+    QUndoStack* undo = window_->undoStack();
+    const int base = undo->count();
+    auto* diameter = window_->findChild<QDoubleSpinBox*>("burDiameter");
+    auto* speed = window_->findChild<QDoubleSpinBox*>("burSpeed");
+    ASSERT_NE(diameter, nullptr);
+    ASSERT_NE(speed, nullptr);
+    const PlanSettings start = window_->planSettings();
+    diameter->setValue(1.6);
+    speed->setValue(8.0);
+    EXPECT_EQ(undo->count(), base + 2);
+    EXPECT_EQ(window_->planSettings().plan.bur.diameterMm, 1.6);
+    undo->undo();
+    EXPECT_EQ(window_->planSettings().plan.speedMmS, start.plan.speedMmS);
+    EXPECT_EQ(window_->planSettings().plan.bur.diameterMm, 1.6);
+    undo->undo();
+    EXPECT_TRUE(window_->planSettings() == start);
+    EXPECT_EQ(diameter->value(), start.plan.bur.diameterMm) << "the panel shows the undone value";
+    undo->redo();
+    undo->redo();
+    EXPECT_EQ(window_->planSettings().plan.speedMmS, 8.0);
+    EXPECT_EQ(undo->count(), base + 2) << "undo and redo record nothing";
+    window_->setPlanSettings(start);
+    EXPECT_EQ(undo->count(), base + 2) << "a setting from a project is not an edit";
 }
 
 TEST_F(ProjectWindowTest, DepthFlipToothAndLayersUndoAndRedoInOneHistory) {
