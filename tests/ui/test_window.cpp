@@ -86,16 +86,7 @@ class WindowTest : public ::testing::Test {
         return castRay(mesh_, origin, direction);
     }
 
-    void drag(const QPoint& from, const QPoint& to) {
-        QTest::mousePress(viewport(), Qt::LeftButton, Qt::NoModifier, from);
-        for (int k = 1; k <= 6; ++k) {
-            const QPoint p = from + (to - from) * k / 6;
-            QMouseEvent move(QEvent::MouseMove, p, viewport()->mapToGlobal(p), Qt::NoButton,
-                             Qt::LeftButton, Qt::NoModifier);
-            QApplication::sendEvent(viewport(), &move);
-        }
-        QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::NoModifier, to);
-    }
+    void drag(const QPoint& from, const QPoint& to) { leftDrag(viewport(), from, to); }
 
     std::unique_ptr<MainWindow> window_;
     TriangleMesh mesh_;
@@ -271,19 +262,6 @@ class DesignTest : public WindowTest {
     }
 };
 
-// Edge → face count of a mesh: closed when every edge has exactly two faces.
-bool isClosedManifold(const TriangleMesh& mesh) {
-    std::map<std::pair<int, int>, int> edges;
-    for (const auto& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) {
-            const int a = t[k], b = t[(k + 1) % 3];
-            ++edges[{std::min(a, b), std::max(a, b)}];
-        }
-    for (const auto& [edge, faces] : edges)
-        if (faces != 2) return false;
-    return !edges.empty();
-}
-
 TEST_F(DesignTest, ExampleMarginGivesRegionsAndAMarginOnTheSurface) {
     const std::vector<Vec3> example =
         readMarginPoints(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.margin.csv");
@@ -328,12 +306,7 @@ TEST_F(DesignTest, DraggingAPointMovesTheMarginLiveAndUndoRestoresIt) {
     const QPointF direction = (middle - from) / QLineF(from, middle).length();
     const QPoint to = from + (15.0 * direction).toPoint();
     QTest::mousePress(viewport(), Qt::LeftButton, Qt::NoModifier, from);
-    for (int k = 1; k <= 5; ++k) {
-        const QPoint p = from + (to - from) * k / 5;
-        QMouseEvent move(QEvent::MouseMove, p, viewport()->mapToGlobal(p), Qt::NoButton,
-                         Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(viewport(), &move);
-    }
+    moveHoldingLeft(viewport(), from, to, 5);
     // Still dragging: the core's margin and the regions have followed already.
     EXPECT_TRUE(window_->marginError().isEmpty()) << window_->marginError().toStdString();
     const std::vector<Vec3> during = viewport()->marginLine();

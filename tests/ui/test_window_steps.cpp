@@ -366,14 +366,7 @@ TEST_F(StepsTest, DraggedLineCutsScanAndPreparation) {
     const QPoint from = middle - QPoint(60, 10), to = middle + QPoint(60, 10);
     const std::vector<Vec3> points = window_->marginPoints()->points();
     const Eigen::Matrix4d view = viewport()->camera().viewMatrix();
-    QTest::mousePress(viewport(), Qt::LeftButton, Qt::NoModifier, from);
-    for (int k = 1; k <= 6; ++k) {
-        const QPoint p = from + (to - from) * k / 6;
-        QMouseEvent move(QEvent::MouseMove, p, viewport()->mapToGlobal(p), Qt::NoButton,
-                         Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(viewport(), &move);
-    }
-    QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::NoModifier, to);
+    leftDrag(viewport(), from, to);
     EXPECT_EQ(window_->marginPoints()->points(), points);
     EXPECT_TRUE(viewport()->camera().viewMatrix().isApprox(view));
     ASSERT_TRUE(section->hasCut());
@@ -396,14 +389,7 @@ TEST_F(StepsTest, DraggedLineCutsScanAndPreparation) {
 
     // Unarmed, a left drag orbits again.
     check->findChild<QCheckBox*>("crossSectionTool")->setChecked(false);
-    QTest::mousePress(viewport(), Qt::LeftButton, Qt::NoModifier, from + QPoint(0, 80));
-    for (int k = 1; k <= 6; ++k) {
-        const QPoint p = from + QPoint(10 * k, 80);
-        QMouseEvent move(QEvent::MouseMove, p, viewport()->mapToGlobal(p), Qt::NoButton,
-                         Qt::LeftButton, Qt::NoModifier);
-        QApplication::sendEvent(viewport(), &move);
-    }
-    QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::NoModifier, from + QPoint(60, 80));
+    leftDrag(viewport(), from + QPoint(0, 80), from + QPoint(60, 80));
     EXPECT_FALSE(viewport()->camera().viewMatrix().isApprox(view));
 }
 

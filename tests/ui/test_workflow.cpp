@@ -57,18 +57,6 @@ bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
     return done();
 }
 
-bool isClosedManifold(const TriangleMesh& mesh) {
-    std::map<std::pair<int, int>, int> edges;
-    for (const auto& t : mesh.triangles)
-        for (int k = 0; k < 3; ++k) {
-            const int a = t[k], b = t[(k + 1) % 3];
-            ++edges[{std::min(a, b), std::max(a, b)}];
-        }
-    for (const auto& [edge, faces] : edges)
-        if (faces != 2) return false;
-    return !edges.empty();
-}
-
 double distance(const robot::Pose& a, const robot::Pose& b) {
     return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
                      (a.z - b.z) * (a.z - b.z));

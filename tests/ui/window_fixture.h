@@ -6,12 +6,16 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QMouseEvent>
+#include <QPoint>
 #include <QSignalSpy>
 #include <QSize>
 #include <QSurfaceFormat>
 #include <QTest>
 #include <cstdlib>
 
+#include "mesh/adjacency.h"
+#include "mesh/triangle_mesh.h"
 #include "ui/main_window.h"
 #include "ui/viewport_widget.h"
 
@@ -60,6 +64,29 @@ inline ::testing::AssertionResult showAndWaitForFrame(MainWindow& window, QSize 
         if (!more.wait(150)) break;
     }
     return ::testing::AssertionSuccess();
+}
+
+/// Mouse moves with the left button held from `from` to `to` in `steps` equal steps (the
+/// button is pressed and released by the caller, or by leftDrag).
+inline void moveHoldingLeft(QWidget* widget, const QPoint& from, const QPoint& to, int steps) {
+    for (int k = 1; k <= steps; ++k) {
+        const QPoint p = from + (to - from) * k / steps;
+        QMouseEvent move(QEvent::MouseMove, p, widget->mapToGlobal(p), Qt::NoButton, Qt::LeftButton,
+                         Qt::NoModifier);
+        QApplication::sendEvent(widget, &move);
+    }
+}
+
+/// A left-button drag from `from` to `to` in six steps.
+inline void leftDrag(QWidget* widget, const QPoint& from, const QPoint& to) {
+    QTest::mousePress(widget, Qt::LeftButton, Qt::NoModifier, from);
+    moveHoldingLeft(widget, from, to, 6);
+    QTest::mouseRelease(widget, Qt::LeftButton, Qt::NoModifier, to);
+}
+
+/// A non-empty mesh whose every edge has exactly two faces (MeshAdjacency::isClosed).
+inline bool isClosedManifold(const TriangleMesh& mesh) {
+    return mesh.faceCount() > 0 && MeshAdjacency(mesh).isClosed();
 }
 
 }  // namespace vp::test
