@@ -55,10 +55,7 @@ void expectSameDesign(const DesignProject& a, const DesignProject& b) {
     EXPECT_EQ(a.depthMm, b.depthMm);
     EXPECT_EQ(a.zoneWeights, b.zoneWeights);
     EXPECT_EQ(a.layersMm, b.layersMm);
-    EXPECT_EQ(a.plan.plan.bur.diameterMm, b.plan.plan.bur.diameterMm);
-    EXPECT_EQ(a.plan.plan.scallopMm, b.plan.plan.scallopMm);
-    EXPECT_EQ(a.plan.plan.speedMmS, b.plan.plan.speedMmS);
-    EXPECT_EQ(a.plan.marginProfile, b.plan.marginProfile);
+    EXPECT_TRUE(a.plan == b.plan) << "bur, scallop, speed and margin profile";
     ASSERT_EQ(a.calibration.size(), b.calibration.size());
     for (size_t k = 0; k < a.calibration.size(); ++k) {
         EXPECT_EQ(a.calibration[k].model, b.calibration[k].model);

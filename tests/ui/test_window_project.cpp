@@ -82,10 +82,7 @@ void expectSameState(const DesignState& a, const DesignState& b) {
     EXPECT_EQ(a.zoneWeights, b.zoneWeights);
     EXPECT_EQ(a.flipped, b.flipped);
     EXPECT_EQ(a.tooth, b.tooth);
-    EXPECT_EQ(a.plan.plan.bur.diameterMm, b.plan.plan.bur.diameterMm);
-    EXPECT_EQ(a.plan.plan.scallopMm, b.plan.plan.scallopMm);
-    EXPECT_EQ(a.plan.plan.speedMmS, b.plan.plan.speedMmS);
-    EXPECT_EQ(a.plan.marginProfile, b.plan.marginProfile);
+    EXPECT_TRUE(a.plan == b.plan) << "bur, scallop, speed and margin profile";
     EXPECT_EQ(a.calibrationPairs, b.calibrationPairs);
 }
 
