@@ -8,6 +8,7 @@
 #include <Eigen/QR>
 
 #include "cgal_checks.h"
+#include "dense_scan.h"
 #include "design/depth_profile.h"
 #include "design/margin_loops.h"
 #include "design/margin_points.h"
@@ -521,6 +522,7 @@ TEST(Preparation, RefusesBadInput) {
 }
 
 TEST(Preparation, DenseScanGivesAValidModelLikeTheSimplifiedOne) {
+    if (!test::haveDenseScan()) GTEST_SKIP() << "shared dense scan not found: " << test::kDenseScan;
     const ScanFixture& coarse = scan("incisor_cbct_openfulljaw_p26_fdi11.stl", "8");
     const TriangleMesh dense = test::loadScan("incisor_dense456k_fdi11.stl");
     ASSERT_GT(dense.faceCount(), 400000);

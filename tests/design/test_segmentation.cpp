@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "dense_scan.h"
 #include "design/closed_bspline.h"
 #include "design/margin_points.h"
 #include "design/segmentation.h"
@@ -487,8 +488,9 @@ TEST(RandomLoops, AnywhereOnTheOpenCrown) {
 }
 
 TEST(DenseScan, SameMarginGivesTheSamePreparationArea) {
+    if (!test::haveDenseScan()) GTEST_SKIP() << "shared dense scan not found: " << test::kDenseScan;
     const ToothSurface coarse(readMesh(kScan11 + ".stl"));
-    const ToothSurface dense(readMesh(VP_SHARED_DATA_DIR "/incisor_dense456k_fdi11.stl"));
+    const ToothSurface dense(readMesh(test::kDenseScan));
     const std::vector<Vec3> points = readMarginPoints(kScan11 + ".margin.csv");
     const SegmentedTooth a = segmentTooth(coarse, points), b = segmentTooth(dense, points);
     const auto axes =

@@ -3,6 +3,7 @@
 #include <random>
 #include <string>
 
+#include "dense_scan.h"
 #include "mesh/closest_point.h"
 #include "mesh/mesh_io.h"
 
@@ -110,8 +111,9 @@ TEST(ClosestPointTree, EqualsBruteForceOnOpenCrown) {
 }
 
 TEST(ClosestPointTree, EqualsBruteForceOnDenseScan) {
+    if (!test::haveDenseScan()) GTEST_SKIP() << "shared dense scan not found: " << test::kDenseScan;
     // 456k faces: brute force costs 0.5 M triangle tests a query, so fewer queries.
-    expectTreeEqualsBruteForce(VP_SHARED_DATA_DIR "/incisor_dense456k_fdi11.stl", 300);
+    expectTreeEqualsBruteForce(test::kDenseScan, 300);
 }
 
 }  // namespace

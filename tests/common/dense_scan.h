@@ -1,0 +1,17 @@
+#pragma once
+// The dense 456k-face scan lives only in ../shared/data (too large to ship in data/); the tests
+// that need it skip, naming the path, where it is absent.
+
+#include <fstream>
+#include <string>
+
+namespace vp::test {
+
+inline const std::string kDenseScan =
+    std::string(VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl";
+
+inline bool haveDenseScan() {
+    return std::ifstream(kDenseScan).good();
+}
+
+}  // namespace vp::test
