@@ -27,8 +27,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kConditioning = 1e-7;
 // A minimiser farther than this many edge lengths from the edge midpoint is not trusted.
 constexpr double kMaxReach = 2.0;
-// How many queue entries ahead the collapse loop fetches vertex states.
-constexpr int kLookAhead = 4;
+// How many queue entries ahead the collapse loop looks (see EdgeCollapser::run).
+constexpr int kLookAhead = 8;
 // Progress is reported every this many queue pops.
 constexpr int kPopsPerReport = 4096;
 
@@ -54,15 +54,14 @@ struct LocalQuadric {
 };
 
 // What the collapse loop reads of a vertex, in one cache line: its quadric about its position
-// (LocalQuadric in single precision), the position relative to the mesh centre, where its
-// corner list starts in the pool, and its face count.
+// (LocalQuadric in single precision), the position relative to the mesh centre and its face
+// count.
 struct alignas(64) VertexRecord {
     float a[6];  // A: a00 a01 a02 a11 a12 a22
     float g[3];
     float e;
     float area;
     float p[3];
-    int list;       // its corner list in the pool (see EdgeCollapser::pool_), −1 if none
     int faceCount;  // faces incident to the vertex
 
     Vec3 position() const { return {p[0], p[1], p[2]}; }
@@ -259,6 +258,12 @@ class CollapseQueue {
         const Chunk& c = chunk(top.chunk);
         const int n = std::min(count, top.count);
         for (int i = 0; i < n; ++i) next[i] = &c.entries[top.count - 1 - i];
+        // The entries after those, written long ago and rarely still in the cache.
+        const int later = top.count - 1 - 2 * count;
+        if (later >= 0)
+            __builtin_prefetch(&c.entries[later]);
+        else if (c.below >= 0)
+            __builtin_prefetch(&chunk(c.below).entries[kChunkEntries + later]);
         return n;
     }
 
@@ -366,6 +371,18 @@ class EdgeCollapser {
     bool canCollapse(int a, int b, const Vec3& p);
     void collapse(int a, int b, const Vec3& offset, bool moved);
     void requeueAround(int a);
+    // Whether the queue entry still stands for a collapse of two live vertices as evaluated.
+    bool current(const QueuedEdge& e) const {
+        return !((state_[e.u].bits | state_[e.v].bits) & kRemoved) &&
+               version(e.u) + version(e.v) == e.stamp;
+    }
+    // Starts fetching what a collapse of the edge reads first: its ends' records and lists.
+    void fetchEnds(const QueuedEdge& e) const {
+        for (const int v : {e.u, e.v}) {
+            __builtin_prefetch(&vertex_[v]);
+            if (state_[v].list >= 0) __builtin_prefetch(&pool_[state_[v].list - 1]);
+        }
+    }
 
     double cosMaxNormalChange_;
     double minQuality_;
@@ -380,19 +397,25 @@ class EdgeCollapser {
     // A vertex's corner list: pool_[list − 2] is its capacity, pool_[list − 1] its length, then
     // its corners. Contiguous, so the corners' faces are all fetched at once rather than one
     // after the other along a linked list.
-    int* listBegin(int v) { return &pool_[vertex_[v].list]; }
-    int& listLength(int v) { return pool_[vertex_[v].list - 1]; }
-    int listCapacity(int v) const { return pool_[vertex_[v].list - 2]; }
+    int* listBegin(int v) { return &pool_[state_[v].list]; }
+    int& listLength(int v) { return pool_[state_[v].list - 1]; }
+    int listCapacity(int v) const { return pool_[state_[v].list - 2]; }
     void newList(int v, int capacity);
 
     std::vector<VertexRecord> vertex_;
     // Per vertex: VertexFlag bits in the low 4 bits, above them a version that is bumped
-    // whenever the vertex's collapses change cost. One word, so an outdated queue entry is
-    // recognised with one memory access per vertex.
-    std::vector<std::uint32_t> state_;
-    bool has(int v, VertexFlag f) const { return state_[v] & f; }
-    std::uint32_t version(int v) const { return state_[v] >> 4; }
-    void bumpVersion(int v) { state_[v] += 16; }
+    // whenever the vertex's collapses change cost; and where its corner list starts in the
+    // pool (pool_), −1 if it has none. Together in 8 bytes, so that an outdated queue entry is
+    // recognised with one memory access per vertex, and for a current one the corner lists can
+    // be fetched at once, without waiting for the vertex records.
+    struct VertexState {
+        std::uint32_t bits;
+        int list;
+    };
+    std::vector<VertexState> state_;
+    bool has(int v, VertexFlag f) const { return state_[v].bits & f; }
+    std::uint32_t version(int v) const { return state_[v].bits >> 4; }
+    void bumpVersion(int v) { state_[v].bits += 16; }
     std::vector<int> corners_;  // the vertex of each corner, 3 per face, −1 once it is removed
     std::vector<int> pool_;     // the vertices' corner lists
     int faces_ = 0;
@@ -427,13 +450,12 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
         std::fill(std::begin(r.g), std::end(r.g), 0.0f);
         r.e = r.area = 0.0f;
         r.setPosition(mesh.positions[v] - origin_);
-        r.list = -1;
         r.faceCount = 0;
     }
+    state_.assign(nv, VertexState{0, -1});
     buildFaces(mesh);
     const int maxValence = buildCornerLists();
     addFacePlanes();
-    state_.assign(nv, 0);
     mark_.assign(nv, 0);
     for (auto* fan : {&fanNext_, &fanPrev_, &fanCorner_, &fanTwin_}) fan->resize(maxValence);
     classifyAndQueue();
@@ -521,7 +543,7 @@ void EdgeCollapser::classifyAndQueue() {
 // border, or several fans meeting at v. Fans hold a handful of faces, so the pairs are simply
 // compared. Fills fanNext_ and fanPrev_; returns the number of faces.
 int EdgeCollapser::classifyVertex(int v) {
-    const int n = vertex_[v].list < 0 ? 0 : listLength(v);
+    const int n = state_[v].list < 0 ? 0 : listLength(v);
     for (int i = 0; i < n; ++i) {
         const int c = listBegin(v)[i];
         fanNext_[i] = cornerVertex(nextCorner(c));
@@ -567,8 +589,8 @@ int EdgeCollapser::classifyVertex(int v) {
         for (int i = fanTwin_[start]; i >= 0 && i != start && count <= n; i = fanTwin_[i]) ++count;
         if (count != n) manifold = false;
     }
-    if (bordersOut > 0) state_[v] |= kBorder;
-    if (!manifold) state_[v] |= kLocked;
+    if (bordersOut > 0) state_[v].bits |= kBorder;
+    if (!manifold) state_[v].bits |= kLocked;
     return n;
 }
 
@@ -608,7 +630,7 @@ void EdgeCollapser::forEachNeighbour(int v, Visit visit) {
 }
 
 void EdgeCollapser::pushEdge(const ExpandedVertex& eu, int u, int v) {
-    if ((state_[u] | state_[v]) & kLocked) return;
+    if ((state_[u].bits | state_[v].bits) & kLocked) return;
     const Placement pl = placement(eu, u, v);
     if (pl.cost == kInfinity) return;
     queue_.push(costKey(pl.cost), {u, v, version(u) + version(v)});
@@ -644,9 +666,8 @@ bool EdgeCollapser::faceStaysSound(const Vec3& v, int next, int prev, const Vec3
 
 // Starts fetching the faces of v's corner list, which lie apart in memory, all at once.
 void EdgeCollapser::fetchFan(int v) const {
-    const int* list = &pool_[vertex_[v].list];
-    for (int i = 0, n = pool_[vertex_[v].list - 1]; i < n; ++i)
-        __builtin_prefetch(&corners_[list[i]]);
+    const int* list = &pool_[state_[v].list];
+    for (int i = 0, n = list[-1]; i < n; ++i) __builtin_prefetch(&corners_[list[i]]);
 }
 
 // Gathers v's live corners with their face's other two vertices, dropping the corners of
@@ -675,17 +696,16 @@ void EdgeCollapser::gatherFan(int v, std::vector<FanCorner>& fan) {
 void EdgeCollapser::newList(int v, int capacity) {
     pool_.push_back(capacity);
     pool_.push_back(0);
-    vertex_[v].list = static_cast<int>(pool_.size());
+    state_[v].list = static_cast<int>(pool_.size());
     pool_.resize(pool_.size() + capacity);
 }
 
 // Tests the collapse of b into a at p on the fans of a and b (fanA_, fanB_), which collapse()
-// then reuses.
+// then reuses. \pre fetchFan(a) and fetchFan(b) were called, early enough for the faces to
+// be on their way.
 bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
-    // Both fans first, their faces fetched together: their vertices are then on their way into
-    // the cache while the checks below start.
-    fetchFan(b);
-    fetchFan(a);
+    // Both fans first: their vertices are then on their way into the cache while the checks
+    // below start.
     gatherFan(b, fanB_);
     gatherFan(a, fanA_);
     // The faces on edge ab (they vanish) and their third vertices.
@@ -795,7 +815,7 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& offset, bool moved) {
     }
     listLength(a) = length;
     faceCount(a) += faceCount(b);
-    vertex_[b].list = -1;
+    state_[b].list = -1;
     faceCount(b) = 0;
     // The merged quadric, moved to be about the new position.
     const LocalQuadric merged = movedBy(sumAbout(vertex_[a], vertex_[b]), offset);
@@ -814,8 +834,8 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& offset, bool moved) {
         }
     }
     assert(!has(b, kBorder) || has(a, kBorder));
-    state_[a] = (state_[a] | (state_[b] & kBorder)) & ~kRefused;
-    state_[b] |= kRemoved;
+    state_[a].bits = (state_[a].bits | (state_[b].bits & kBorder)) & ~kRefused;
+    state_[b].bits |= kRemoved;
     bumpVersion(a);
     const float error = float(std::sqrt(merged.e / std::max(merged.area, 1e-300)));
     log_.push_back({a, b, pos(a) + origin_, error, moved, faces_});
@@ -829,7 +849,7 @@ void EdgeCollapser::requeueAround(int a) {
     const ExpandedVertex ea = expand(vertex_[a]);
     for (int w : ring_) {
         if (has(w, kRefused)) {
-            state_[w] &= ~kRefused;
+            state_[w].bits &= ~kRefused;
             bumpVersion(w);
             const ExpandedVertex ew = expand(vertex_[w]);
             forEachNeighbour(w, [&](int x) { pushEdge(ew, w, x); });
@@ -856,25 +876,30 @@ void EdgeCollapser::run(int targetFaces, const ProgressCallback& progress, doubl
         }
         const QueuedEdge e = queue_.pop();
         // Most entries are outdated and dismissed at once on their vertices' states, which are
-        // rarely in the cache: fetch those of the entries coming next while this one is handled.
+        // rarely in the cache. A pipeline over the entries coming next hides the misses: the
+        // farther half have their states fetched; the nearer half, whose states have arrived,
+        // have the vertex records and corner lists fetched if they are still current.
         const QueuedEdge* next[kLookAhead];
-        for (int i = 0, n = queue_.peek(next, kLookAhead); i < n; ++i) {
+        const int n = queue_.peek(next, kLookAhead);
+        for (int i = kLookAhead / 2; i < n; ++i) {
             __builtin_prefetch(&state_[next[i]->u]);
             __builtin_prefetch(&state_[next[i]->v]);
         }
-        if ((state_[e.u] | state_[e.v]) & kRemoved || version(e.u) + version(e.v) != e.stamp)
-            continue;
-        // The corner lists that canCollapse reads, on their way while the placement is solved.
-        __builtin_prefetch(&pool_[vertex_[e.u].list]);
-        __builtin_prefetch(&pool_[vertex_[e.v].list]);
+        for (int i = 0; i < std::min(n, kLookAhead / 2); ++i)
+            if (current(*next[i])) fetchEnds(*next[i]);
+        if (!current(e)) continue;
+        // The faces that canCollapse reads, on their way while the placement is solved (the
+        // corner lists were fetched a few entries ago).
+        fetchFan(e.u);
+        fetchFan(e.v);
         const Placement pl = placement(e.u, e.v);
         // The vertex that stays is the one whose position the collapse keeps, if any.
         const bool moved = pl.endpoint < 0;
         const int kept = pl.endpoint == 1 ? e.v : e.u, removed = kept == e.u ? e.v : e.u;
         const Vec3 offset = moved ? pl.offset : Vec3::Zero();
         if (!canCollapse(kept, removed, pos(kept) + offset)) {
-            state_[e.u] |= kRefused;
-            state_[e.v] |= kRefused;
+            state_[e.u].bits |= kRefused;
+            state_[e.v].bits |= kRefused;
             continue;
         }
         collapse(kept, removed, offset, moved);
