@@ -234,6 +234,8 @@ class CollapseQueue {
         chunk(top.chunk).entries[top.count++] = e;
         ++size_;
     }
+    // Starts fetching the bucket that push(key, …) writes to.
+    void fetch(std::uint32_t key) const { __builtin_prefetch(&top_[std::max(key, cursor_)]); }
     QueuedEdge pop() {
         assert(size_ > 0);
         while (top_[cursor_].chunk < 0) ++cursor_;
@@ -361,6 +363,12 @@ class EdgeCollapser {
         return optimalPlacement(q, edge, maxErrorMm_);
     }
     bool chordFollowsBorder(int from, int to) const;
+    struct KeyedEdge {
+        std::uint32_t key;
+        QueuedEdge edge;
+    };
+    // The queue entry for collapsing edge uv; false when it is locked or beyond the error bound.
+    bool evaluateEdge(const ExpandedVertex& eu, int u, int v, KeyedEdge& out) const;
     void pushEdge(const ExpandedVertex& eu, int u, int v);
     bool faceStaysSound(const Vec3& v, int next, int prev, const Vec3& p) const;
     struct FanCorner {
@@ -429,6 +437,7 @@ class EdgeCollapser {
     std::vector<int> mark_;  // per-vertex visit stamps
     int stamp_ = 0;
     std::vector<int> ring_;               // scratch: a one-ring
+    std::vector<KeyedEdge> pending_;      // scratch: entries evaluated, to be pushed
     std::vector<FanCorner> fanA_, fanB_;  // scratch: the fans of a collapse's two vertices
     std::vector<int> fanNext_, fanPrev_, fanCorner_, fanTwin_;  // scratch: a vertex's fan
     std::vector<Collapse> log_;
@@ -460,6 +469,7 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
     for (auto* fan : {&fanNext_, &fanPrev_, &fanCorner_, &fanTwin_}) fan->resize(maxValence);
     classifyAndQueue();
     ring_.reserve(64);
+    pending_.reserve(64);
     fanA_.reserve(64);
     fanB_.reserve(64);
     log_.reserve(nv);
@@ -629,11 +639,17 @@ void EdgeCollapser::forEachNeighbour(int v, Visit visit) {
     }
 }
 
-void EdgeCollapser::pushEdge(const ExpandedVertex& eu, int u, int v) {
-    if ((state_[u].bits | state_[v].bits) & kLocked) return;
+bool EdgeCollapser::evaluateEdge(const ExpandedVertex& eu, int u, int v, KeyedEdge& out) const {
+    if ((state_[u].bits | state_[v].bits) & kLocked) return false;
     const Placement pl = placement(eu, u, v);
-    if (pl.cost == kInfinity) return;
-    queue_.push(costKey(pl.cost), {u, v, version(u) + version(v)});
+    if (pl.cost == kInfinity) return false;
+    out = {costKey(pl.cost), {u, v, version(u) + version(v)}};
+    return true;
+}
+
+void EdgeCollapser::pushEdge(const ExpandedVertex& eu, int u, int v) {
+    KeyedEdge e;
+    if (evaluateEdge(eu, u, v, e)) queue_.push(e.key, e.edge);
 }
 
 // The face (v, next, prev) keeps its orientation and shape when v moves to p: its normal
@@ -844,19 +860,23 @@ void EdgeCollapser::collapse(int a, int b, const Vec3& offset, bool moved) {
 
 // After a collapse into a, a's edges (to the vertices in ring_) have new costs: queue them. A
 // neighbour whose collapse was refused before gets all its edges queued again, since its ring
-// changed and they may pass now.
+// changed and they may pass now. a's edges are all evaluated before any is pushed, so that
+// their buckets, scattered over the keys, are fetched together rather than one by one.
 void EdgeCollapser::requeueAround(int a) {
     const ExpandedVertex ea = expand(vertex_[a]);
+    pending_.clear();
     for (int w : ring_) {
         if (has(w, kRefused)) {
             state_[w].bits &= ~kRefused;
             bumpVersion(w);
             const ExpandedVertex ew = expand(vertex_[w]);
             forEachNeighbour(w, [&](int x) { pushEdge(ew, w, x); });
-        } else {
-            pushEdge(ea, a, w);
+        } else if (KeyedEdge e; evaluateEdge(ea, a, w, e)) {
+            queue_.fetch(e.key);
+            pending_.push_back(e);
         }
     }
+    for (const KeyedEdge& e : pending_) queue_.push(e.key, e.edge);
 }
 
 void EdgeCollapser::run(int targetFaces, const ProgressCallback& progress, double done,
