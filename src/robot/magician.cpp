@@ -93,12 +93,19 @@ Frame Magician::request(const Frame& f) {
     throw LinkError(m.str());
 }
 
-bool Magician::wasAccepted(const Frame& f, double runSeconds) {
+bool Magician::wasAccepted(const Frame& f, double runSeconds, bool stopSequence) {
     // Let everything queued before f run; afterwards only f can occupy the queue or move the
     // index. Gets are idempotent, so these polls may be retried freely.
     const double deadline = link_.now() + options_.confirmTimeoutS;
     double settleUntil = -1;
     for (;;) {
+        // This wait holds the lock for as long as the queue takes to drain: an emergency stop
+        // must not wait behind it. The stop sequence clears the queue, f with it if it was
+        // taken, and a resume re-reads the index.
+        if (stopRequested_ && !stopSequence)
+            throw StoppedError(link_.name() + ": " + protocol::describe(f.id, f.ctrl) +
+                               " left unconfirmed (its reply was lost): the emergency stop was "
+                               "requested");
         const uint64_t executed = executedIndex();
         if (executed > lastQueued_) return true;
         if (executed == lastQueued_) {
@@ -135,7 +142,7 @@ uint64_t Magician::enqueue(const Frame& f, double runSeconds, bool stopSequence)
         }
         noteTimeout(f);
         if (!haveQueuedIndex_) break;  // no baseline: cannot tell whether it was accepted
-        if (wasAccepted(f, runSeconds)) return ++lastQueued_;  // only its reply was lost
+        if (wasAccepted(f, runSeconds, stopSequence)) return ++lastQueued_;  // reply lost
         // Not accepted: the firmware never saw it, so sending it again cannot run it twice.
     }
     std::ostringstream m;

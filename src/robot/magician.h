@@ -15,7 +15,9 @@
 // moves, speeds, dwells, spindle on: StoppedError) except the stop sequence's spindle off,
 // until clearStopRequest() re-arms it; the request is checked under the same lock as the
 // write, so a command is either on the wire before the stop (and the stop sequence, which
-// takes that lock after it, clears it) or never sent.
+// takes that lock after it, clears it) or never sent. The wait to confirm a lost reply ends
+// with StoppedError at the first poll after a stop request, so the stop sequence waits behind
+// one request at most (retries x replyTimeoutS), never behind the queue draining.
 
 #include <atomic>
 #include <cstdint>
@@ -130,7 +132,8 @@ class Magician {
     protocol::Frame request(const protocol::Frame& f);
     std::optional<protocol::Frame> exchange(const protocol::Frame& f, uint64_t minIndex);
     uint64_t enqueue(const protocol::Frame& f, double runSeconds = 0, bool stopSequence = false);
-    bool wasAccepted(const protocol::Frame& f, double runSeconds);
+    /// \throw StoppedError as soon as a stop is requested, unless f is part of the stop sequence.
+    bool wasAccepted(const protocol::Frame& f, double runSeconds, bool stopSequence);
     void noteTimeout(const protocol::Frame& f);
 
     Transport& link_;

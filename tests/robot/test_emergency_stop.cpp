@@ -108,7 +108,8 @@ class WatchedLink : public Transport {
 };
 
 struct Rig {
-    Rig() : port(sim), link(port), robot(link) {
+    explicit Rig(SimulatorOptions options = {})
+        : sim(std::move(options)), port(sim), link(port), robot(link) {
         link.stopped = [this] { return robot.stopRequested(); };
     }
     SimulatedMagician sim;
@@ -354,4 +355,62 @@ TEST(EmergencyStop, StopWhileAResumeHomesEndsTheResumeThere) {
     std::vector<SentMove> sent = first.sent;
     sent.insert(sent.end(), third.sent.begin(), third.sent.end());
     EXPECT_EQ(executedPoints(rig.sim, sent).size(), job.layers[0].moves.size());
+}
+
+// A queued move whose reply is lost: the driver waits for the queue to drain before it can
+// tell whether the move was taken, holding the driver meanwhile. An emergency stop pressed
+// during that wait gets through at once, with the queue still full of moves.
+TEST(EmergencyStop, ALostReplyDoesNotHoldTheStopBack) {
+    const int kMoves = 12;  // about a second each: the queue drains in ~12 s
+    auto load = [](Rig& rig, int count) {
+        for (int i = 0; i < count; ++i)
+            rig.robot.queueMove(Pose{250, i % 2 ? 60.0 : -60.0, 50, 0}, 2.0);
+    };
+    uint64_t repliesBefore = 0;
+    {
+        Rig probe;  // the simulation is deterministic: count the replies up to the last move
+        probe.robot.connect();
+        probe.robot.home();
+        load(probe, kMoves);
+        repliesBefore = probe.sim.stats().repliesSent;
+    }
+    SimulatorOptions options;
+    options.faults.dropReplyEvery = repliesBefore + 1;  // the reply to the next move
+    Rig rig(options);
+    rig.robot.connect();
+    rig.robot.home();
+    load(rig, kMoves);
+    ASSERT_EQ(rig.sim.stats().repliesLost, 0u);
+    std::thread stopper;
+    std::atomic<double> pressedAt{-1}, stoppedAt{-1};
+    std::atomic<bool> stopOk{false};
+    // The driver sleeps between its polls of the queue, waiting to confirm the lost reply.
+    rig.link.beforeSleep = [&](long) {
+        if (stopper.joinable()) return;
+        stopper = std::thread([&] {
+            stopOk = rig.robot.emergencyStop();
+            stoppedAt = rig.link.now();
+        });
+        while (!rig.robot.stopRequested()) std::this_thread::yield();
+        pressedAt = rig.link.now();
+    };
+    EXPECT_THROW(rig.robot.queueMove(Pose{250, 0, 50, 0}, 2.0), StoppedError);
+    ASSERT_TRUE(stopper.joinable()) << "the driver never waited to confirm the move";
+    stopper.join();
+    rig.link.beforeSleep = nullptr;
+    EXPECT_EQ(rig.sim.stats().repliesLost, 1u);
+    EXPECT_TRUE(stopOk);
+    // Simulated seconds from the press to the end of the stop sequence: one poll and the
+    // sequence itself, not the ~12 s the queue needed to drain.
+    EXPECT_LT(stoppedAt - pressedAt, 0.5);
+    rig.port.sleep(1);  // the queued spindle-off of the stop sequence runs
+    EXPECT_EQ(rig.sim.queued(), 0u);
+    EXPECT_EQ(rig.sim.ioLevel(kSpindle), 0);
+    EXPECT_EQ(forbiddenAfterStop(rig.link.written()), "");
+    // The move running at the press was force-stopped; none of the queued ones ran.
+    size_t finished = 0, aborted = 0;
+    for (const auto& e : rig.sim.executed())
+        if (e.id == uint8_t(Command::PtpCmd)) ++(e.aborted ? aborted : finished);
+    EXPECT_EQ(finished, 0u);
+    EXPECT_EQ(aborted, 1u);
 }
