@@ -310,11 +310,16 @@ void LayerStream::locate(const Pose& q) {
 void LayerStream::stop(StopReason reason, const std::string& why) {
     report_.reason = reason;
     report_.message = why;
-    // An emergency stop made from outside (the GUI's button) has already taken the snapshot.
-    if (!robot_.lastStop() && !robot_.emergencyStop())
+    // An emergency stop made from outside (the GUI's button) may have done it all already. One
+    // that did not get every step through leaves queued moves or the spindle running: the
+    // link was lost, so it is made again once the link is back.
+    if (!robot_.stopCompleted() && !robot_.emergencyStop() &&
+        !(robot_.reconnect() && robot_.emergencyStop())) {
+        report_.robotStopped = false;
         report_.message +=
             "; part of the emergency stop (queue clear, spindle off) did not get "
             "through";
+    }
     const auto snap = robot_.lastStop();
     if (!snap) throw LinkError("the robot did not answer the emergency stop");
     if (snap->executedIndex < executed_)
@@ -359,7 +364,7 @@ void LayerStream::linkLost(const std::string& why) {
     }
     try {
         stop(StopReason::LinkLost, why);
-        report_.message += "; reconnected and stopped the robot";
+        if (report_.robotStopped) report_.message += "; reconnected and stopped the robot";
     } catch (const RobotError& e) {
         report_.robotStopped = false;
         report_.resume.reset();
@@ -498,7 +503,7 @@ JobReport resumeJob(Magician& robot, const CheckedJob& job, const ResumePoint& f
             // The stop force-stopped HOME, which the firmware counts as finished.
             report.reason = StopReason::Stopped;
             report.message = "stopped on request while homing";
-            if (!robot.lastStop() && !robot.emergencyStop())
+            if (!robot.stopCompleted() && !robot.emergencyStop())
                 report.message += "; part of the emergency stop did not get through";
             report.resume = from;
         } else {

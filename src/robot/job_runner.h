@@ -60,7 +60,9 @@ struct JobReport {
     /// The last point known to be executed: layer index and move, -1 for none.
     int lastLayer = -1;
     long lastExecutedMove = -1;
-    bool robotStopped = true;  ///< false when the link never came back (robot state unknown)
+    /// False when the stop sequence did not get through, not even after reconnecting: the
+    /// robot may still run queued moves with the spindle on.
+    bool robotStopped = true;
     std::optional<ResumePoint> resume;
     std::vector<SentMove> sent;
     size_t maxInFlight = 0;

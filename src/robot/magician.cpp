@@ -372,7 +372,13 @@ bool Magician::emergencyStop() {
     } catch (const RobotError&) {
         ok = false;
     }
+    stopCompleted_ = ok;
     return ok;
+}
+
+bool Magician::stopCompleted() const {
+    std::lock_guard<std::recursive_mutex> lock(mutex_);
+    return stopCompleted_;
 }
 
 std::optional<Magician::StopSnapshot> Magician::lastStop() const {
@@ -383,6 +389,7 @@ std::optional<Magician::StopSnapshot> Magician::lastStop() const {
 void Magician::clearStopRequest() {
     std::lock_guard<std::recursive_mutex> lock(mutex_);
     stopRequested_ = false;
+    stopCompleted_ = false;
     lastStop_.reset();
 }
 

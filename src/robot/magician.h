@@ -118,6 +118,10 @@ class Magician {
         Pose pose;
     };
     std::optional<StopSnapshot> lastStop() const;
+    /// Whether an emergencyStop() since clearStopRequest() got every step through. Until one
+    /// has, the robot may hold queued moves or a running spindle: whoever handles the stop
+    /// (after a reconnect too) runs emergencyStop() again.
+    bool stopCompleted() const;
     void requestStop() { stopRequested_ = true; }
     bool stopRequested() const { return stopRequested_; }
     /// Re-arms the driver: forgets the stop request and the stop snapshot. Only the caller that
@@ -142,6 +146,7 @@ class Magician {
     mutable std::recursive_mutex mutex_;
     std::atomic<bool> stopRequested_{false};
     std::optional<StopSnapshot> lastStop_;
+    bool stopCompleted_ = false;
     uint64_t lastQueued_ = 0;
     bool haveQueuedIndex_ = false;
     uint64_t emptyLeftSpace_ = 0;  ///< free space of the empty queue, read at connect

@@ -414,3 +414,52 @@ TEST(EmergencyStop, ALostReplyDoesNotHoldTheStopBack) {
     EXPECT_EQ(finished, 0u);
     EXPECT_EQ(aborted, 1u);
 }
+
+// The link drops in the middle of the stop sequence, after the force-stop and the snapshot,
+// before the queue clear and the spindle off: the robot stands with its queue full and the
+// spindle on. The runner reconnects and makes the stop again; the report says when it could not.
+TEST(EmergencyStop, AStopCutShortByALostLinkIsCompletedAfterReconnecting) {
+    const CheckedJob job = smallLayer();
+    const int kPressAt = 40;  // progress reports into the layer
+    // The frames the robot has received when the stop is pressed (the run is deterministic).
+    uint64_t framesAtPress = 0;
+    {
+        Rig probe;
+        probe.robot.connect();
+        probe.robot.home();
+        int calls = 0;
+        runJob(probe.robot, job, [&](const Progress&) {
+            if (++calls < kPressAt) return true;
+            if (framesAtPress == 0) framesAtPress = probe.sim.stats().framesReceived;
+            return false;
+        });
+        ASSERT_GT(framesAtPress, 0u);
+    }
+    for (const bool linkReturns : {true, false}) {
+        SimulatorOptions options;
+        // Force-stop, executed index and pose get through; the link then drops.
+        options.faults.disconnectAfterFrames = framesAtPress + 4;
+        options.faults.reconnectAfterSeconds = linkReturns ? 2.0 : -1;
+        Rig rig(options);
+        rig.robot.connect();
+        rig.robot.home();
+        int calls = 0;
+        const JobReport r =
+            runJob(rig.robot, job, [&](const Progress&) { return ++calls < kPressAt; });
+        EXPECT_EQ(r.reason, StopReason::Stopped) << r.message;
+        EXPECT_EQ(r.robotStopped, linkReturns) << r.message;
+        EXPECT_EQ(rig.robot.stopCompleted(), linkReturns);
+        if (!linkReturns) {
+            EXPECT_NE(r.message.find("did not get through"), std::string::npos) << r.message;
+            EXPECT_EQ(rig.sim.ioLevel(kSpindle), 1) << "the spindle runs on: the report says so";
+            continue;
+        }
+        rig.port.sleep(1);
+        EXPECT_EQ(rig.sim.ioLevel(kSpindle), 0) << r.message;
+        EXPECT_EQ(rig.sim.queued(), 0u);
+        const std::vector<size_t> done = executedPoints(rig.sim, r.sent);
+        EXPECT_EQ(r.pointsExecuted, done.size()) << r.message;
+        ASSERT_TRUE(r.resume);
+        EXPECT_EQ(r.resume->nextMove, done.empty() ? 0 : done.back() + 1);
+    }
+}
