@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_data.h"
 #include "design/margin_points.h"
 #include "design/preparation.h"
 #include "design/removed_depth.h"
@@ -90,11 +91,7 @@ void run(const std::string& scan, const std::string& margin, int rounds) {
 
 int main(int argc, char** argv) {
     const int rounds = argc > 1 ? std::atoi(argv[1]) : 20;
-    const char* shared = std::getenv("VENEERPREP_SHARED_DATA_DIR");
-    const std::string sharedDir = shared ? shared : VP_SHARED_DATA_DIR;
-    const std::string margin =
-        std::string(VP_DATA_DIR) + "/incisor_cbct_openfulljaw_p26_fdi11.margin.csv";
-    run(std::string(VP_DATA_DIR) + "/incisor_cbct_openfulljaw_p26_fdi11.stl", margin, rounds);
-    run(sharedDir + "/incisor_dense456k_fdi11.stl", margin, std::max(4, rounds / 4));
+    run(vp::bench::bundledScan(), vp::bench::exampleMargin(), rounds);
+    run(vp::bench::denseScan(), vp::bench::exampleMargin(), std::max(4, rounds / 4));
     return 0;
 }

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_data.h"
 #include "mesh/closest_point.h"
 #include "mesh/mesh_io.h"
 
@@ -27,11 +28,6 @@ using CgalTree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
 
 double seconds(std::chrono::steady_clock::time_point since) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
-}
-
-std::string defaultMesh() {
-    const char* dir = std::getenv("VENEERPREP_SHARED_DATA_DIR");
-    return std::string(dir ? dir : VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl";
 }
 
 std::vector<vp::Vec3> queries(const vp::TriangleMesh& mesh, bool nearSurface, int count) {
@@ -55,7 +51,7 @@ std::vector<vp::Vec3> queries(const vp::TriangleMesh& mesh, bool nearSurface, in
 }  // namespace
 
 int main(int argc, char** argv) {
-    const std::string path = argc > 1 ? argv[1] : defaultMesh();
+    const std::string path = argc > 1 ? argv[1] : vp::bench::denseScan();
     const vp::TriangleMesh mesh = vp::readMesh(path);
     std::printf("mesh %s: %d faces\n", path.c_str(), mesh.faceCount());
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_data.h"
 #include "design/closed_bspline.h"
 #include "design/margin_cut.h"
 #include "design/margin_line.h"
@@ -100,11 +101,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: margin_update_bench [MESH MARGIN.csv]...\n");
         return 2;
     }
-    const char* shared = std::getenv("VENEERPREP_SHARED_DATA_DIR");
-    const std::string data = VP_DATA_DIR;
-    const std::string margin = data + "/incisor_cbct_openfulljaw_p26_fdi11.margin.csv";
-    bench(data + "/incisor_cbct_openfulljaw_p26_fdi11.stl", margin);
-    bench(std::string(shared ? shared : VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl",
-          margin);
+    bench(vp::bench::bundledScan(), vp::bench::exampleMargin());
+    bench(vp::bench::denseScan(), vp::bench::exampleMargin());
     return 0;
 }

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_data.h"
 #include "mesh/adjacency.h"
 #include "mesh/mesh_io.h"
 
@@ -34,8 +35,7 @@ double medianSeconds(int repeats, F body) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    const std::string path =
-        argc > 1 ? argv[1] : std::string(VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl";
+    const std::string path = argc > 1 ? argv[1] : vp::bench::denseScan();
     const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 5;
 
     std::size_t ourFaces = 0, ourEdges = 0;

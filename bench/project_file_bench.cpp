@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_data.h"
 #include "design/margin_points.h"
 #include "mesh/mesh_io.h"
 #include "ui/project_file.h"
@@ -36,8 +37,7 @@ void run(const std::string& scan, int repeats) {
     vp::DesignProject project;
     project.scanPath = fs::absolute(scan).string();
     project.scanName = fs::path(scan).filename().string();
-    project.marginPoints =
-        vp::readMarginPoints(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.margin.csv");
+    project.marginPoints = vp::readMarginPoints(vp::bench::exampleMargin());
     const std::string byPath = (fs::temp_directory_path() / "vp_bench_path.vprep").string();
     const std::string embedded = (fs::temp_directory_path() / "vp_bench_embedded.vprep").string();
     const std::string raw = (fs::temp_directory_path() / "vp_bench_raw.stl").string();
@@ -77,8 +77,8 @@ void run(const std::string& scan, int repeats) {
 
 int main(int argc, char** argv) {
     const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 5;
-    run(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl", repeats);
-    const std::string dense = std::string(VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl";
+    run(vp::bench::bundledScan(), repeats);
+    const std::string dense = vp::bench::denseScan();
     if (std::filesystem::exists(dense)) run(dense, repeats);
     return 0;
 }

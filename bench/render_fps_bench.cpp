@@ -18,6 +18,7 @@
 #include <exception>
 #include <string>
 
+#include "bench_data.h"
 #include "mesh/mesh_io.h"
 #include "mesh/tooth_frame.h"
 #include "ui/offscreen_context.h"
@@ -63,16 +64,11 @@ void printFrames(const char* name, const Cost& c, const std::string& note = "") 
                 note.c_str());
 }
 
-std::string defaultMesh() {
-    const char* dir = std::getenv("VENEERPREP_SHARED_DATA_DIR");
-    return std::string(dir ? dir : VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
     try {
-        const std::string path = argc > 1 ? argv[1] : defaultMesh();
+        const std::string path = argc > 1 ? argv[1] : vp::bench::denseScan();
         const int frames = argc > 2 ? std::max(1, std::atoi(argv[2])) : 10;
         const vp::TriangleMesh mesh = vp::readMesh(path);
 

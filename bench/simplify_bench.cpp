@@ -45,6 +45,7 @@
 #include <meshoptimizer.h>
 #endif
 
+#include "bench_data.h"
 #include "mesh/mesh_io.h"
 #include "mesh/simplification.h"
 
@@ -203,7 +204,7 @@ std::set<std::string> parseMethods(const std::string& list) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string path = std::string(VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl";
+    std::string path = vp::bench::denseScan();
     int target = 3355;
     std::set<std::string> methods = parseMethods("ours,meshopt,cgal-gh,cgal-lt");
     for (int i = 1; i < argc; ++i) {

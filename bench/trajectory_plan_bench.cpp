@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_data.h"
 #include "design/margin_points.h"
 #include "design/preparation.h"
 #include "design/segmentation.h"
@@ -46,8 +47,7 @@ int main() {
     const std::vector<std::string> scans = {
         dir + "/incisor_crown_opensurface_openfulljaw_p26_fdi11.stl",
         dir + "/incisor_cbct_openfulljaw_p26_fdi11.stl",
-        dir + "/incisor_cbct_openfulljaw_p26_fdi21.stl",
-        std::string(VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl"};
+        dir + "/incisor_cbct_openfulljaw_p26_fdi21.stl", vp::bench::denseScan()};
     std::printf("%-52s %7s %9s %9s %9s %9s %8s %7s\n", "scan (labial window 5.6 x 7.6 mm)",
                 "axial v", "fit ms", "max mm", "rms mm", "layer ms", "points", "passes");
     for (const std::string& path : scans) {
@@ -86,7 +86,6 @@ int main() {
     std::printf("\n%-44s %-8s %7s %9s %7s %7s %7s %7s %8s %7s %7s\n",
                 "preparation (0.15/0.30/0.45)", "margin", "plan ms", "uncov", "unreach", "fit mm",
                 "gouge", "overcut", "m.dev", "mm", "s");
-    const std::string shared = VP_SHARED_DATA_DIR;
     const std::vector<std::pair<std::string, std::string>> preparations = {
         {dir + "/incisor_crown_opensurface_openfulljaw_p26_fdi11.stl",
          dir + "/incisor_crown_opensurface_openfulljaw_p26_fdi11.margin.csv"},
@@ -95,8 +94,7 @@ int main() {
         {dir + "/incisor_cbct_openfulljaw_p26_fdi21.stl",
          dir + "/incisor_cbct_openfulljaw_p26_fdi21.margin.csv"},
         // The dense scan is the subdivided fdi11 scan, in its frame: the same margin points.
-        {shared + "/incisor_dense456k_fdi11.stl",
-         dir + "/incisor_cbct_openfulljaw_p26_fdi11.margin.csv"}};
+        {vp::bench::denseScan(), vp::bench::exampleMargin()}};
     for (const auto& [meshPath, marginPath] : preparations) {
         const std::string name = meshPath.substr(meshPath.find_last_of('/') + 1);
         for (const MarginProfile profile : {MarginProfile::Shoulder, MarginProfile::Chamfer}) {
