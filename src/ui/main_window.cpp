@@ -665,8 +665,9 @@ std::vector<ReportPlanLayer> MainWindow::reportPlan() const {
 }
 
 // The labial and incisal views as the viewport draws them (margin, regions, the preparation
-// when shown); the viewport is left in the labial view, the standard one.
+// when shown); the viewport's camera is put back as the user left it.
 std::vector<ReportImage> MainWindow::reportViews() {
+    const ViewportWidget::ViewState userView = viewport_->viewState();
     std::vector<ReportImage> images;
     for (const auto& [view, caption] : {std::pair(ToothView::Incisal, tr("Incisal view")),
                                         std::pair(ToothView::Labial, tr("Labial view"))}) {
@@ -679,6 +680,7 @@ std::vector<ReportImage> MainWindow::reportViews() {
         images.insert(images.begin(),
                       {caption.toStdString(), std::string(png.constData(), png.size())});
     }
+    viewport_->setViewState(userView);
     return images;
 }
 

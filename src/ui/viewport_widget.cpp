@@ -125,6 +125,14 @@ void ViewportWidget::setView(ToothView view) {
     update();
 }
 
+void ViewportWidget::setViewState(const ViewState& state) {
+    camera_ = state.camera;
+    view_ = state.view;
+    cameraMoved_ = state.navigated;
+    updateCameraSize();  // the widget may have been resized since
+    update();
+}
+
 void ViewportWidget::setMarginDesign(std::vector<Vec3> marginLine,
                                      std::vector<FaceRegion> regions) {
     marginLine_ = std::move(marginLine);

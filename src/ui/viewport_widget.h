@@ -69,6 +69,15 @@ class ViewportWidget : public QOpenGLWidget {
     const QString& pointMessage() const { return pointMessage_; }
 
     const Camera& camera() const { return camera_; }
+    /// The camera as the user left it (pose, standard view, whether navigated since), to put
+    /// back after drawing other views (the report's).
+    struct ViewState {
+        Camera camera;
+        ToothView view;
+        bool navigated;
+    };
+    ViewState viewState() const { return {camera_, view_, cameraMoved_}; }
+    void setViewState(const ViewState& state);
     /// Where a world point appears in the widget.
     QPointF widgetPosition(const Vec3& world) const;
     /// The scan's surface point under a widget position, from the depth buffer.

@@ -512,7 +512,18 @@ TEST_F(ProjectWindowTest, ScreenshotAndReportShowTheDesign) {
     ASSERT_TRUE(window_->prepareAllLayers());
     ASSERT_TRUE(prepared.wait(60000));
     ASSERT_EQ(window_->preparedLayers().size(), 3u);
+    // The dentist looks from the mesial side, turned a little: the report's views must not
+    // take that away.
+    window_->viewport()->setView(ToothView::Mesial);
+    const QPoint centre = window_->viewport()->rect().center();
+    const Vec3 mesialEye = window_->viewport()->camera().eye();
+    test::leftDrag(window_->viewport(), centre, centre + QPoint(40, 25));
+    const Camera before = window_->viewport()->camera();
+    ASSERT_GT((before.eye() - mesialEye).norm(), 1.0) << "the drag turned the view";
     ASSERT_TRUE(window_->exportReport(path("report.html"))) << window_->lastError().toStdString();
+    EXPECT_LT((window_->viewport()->camera().eye() - before.eye()).norm(), 1e-9);
+    EXPECT_LT((window_->viewport()->camera().up() - before.up()).norm(), 1e-12);
+    EXPECT_LT((window_->viewport()->camera().target() - before.target()).norm(), 1e-9);
     EXPECT_FALSE(fs::exists(dir_ / "report.html.partial"));
     const std::string html = readFileBytes((dir_ / "report.html").string());
     for (const char* expected :
