@@ -322,25 +322,10 @@ void MainWindow::createProjectActions(QMenu* file) {
         if (recentMenu_->isEmpty())
             recentMenu_->addAction(tr("No recent files"))->setEnabled(false);
     });
-    const auto saveAs = [this] {
-        QString path = QFileDialog::getSaveFileName(
-            this, tr("Save project"),
-            projectPath_.isEmpty() ? QFileInfo(fileName_).completeBaseName() + ".vprep"
-                                   : projectPath_,
-            tr("VeneerPrep projects (*.vprep)"));
-        if (path.isEmpty()) return;
-        if (QFileInfo(path).suffix().isEmpty()) path += ".vprep";
-        saveProject(path, embedScan_);
-    };
-    file->addAction(tr("&Save project"), this,
-                    [this, saveAs] {
-                        if (projectPath_.isEmpty())
-                            saveAs();
-                        else
-                            saveProject(projectPath_, embedScan_);
-                    })
+    file->addAction(tr("&Save project"), this, [this] { saveFromMenu(false); })
         ->setShortcut(QKeySequence::Save);
-    file->addAction(tr("Save project &as..."), this, saveAs)->setShortcut(QKeySequence::SaveAs);
+    file->addAction(tr("Save project &as..."), this, [this] { saveFromMenu(true); })
+        ->setShortcut(QKeySequence::SaveAs);
     QAction* embed = file->addAction(tr("&Embed the scan in the project"));
     embed->setCheckable(true);
     embed->setToolTip(tr("Copy the scan into the project file instead of referring to it"));
@@ -395,6 +380,17 @@ std::optional<DesignProject> MainWindow::currentProject() const {
     project.plan = plan_->settings();
     project.calibration = robot_->pairs();
     return project;
+}
+
+bool MainWindow::saveFromMenu(bool askPath) {
+    if (!askPath && !projectPath_.isEmpty()) return saveProject(projectPath_, embedScan_);
+    QString path = QFileDialog::getSaveFileName(
+        this, tr("Save project"),
+        projectPath_.isEmpty() ? QFileInfo(fileName_).completeBaseName() + ".vprep" : projectPath_,
+        tr("VeneerPrep projects (*.vprep)"));
+    if (path.isEmpty()) return false;
+    if (QFileInfo(path).suffix().isEmpty()) path += ".vprep";
+    return saveProject(path, embedScan_);
 }
 
 bool MainWindow::saveProject(const QString& path, bool embedScan) {
@@ -713,12 +709,28 @@ bool MainWindow::exportReport(const QString& path) {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-    // A clean close of a saved design needs no autosave; unsaved work keeps one, offered at
-    // the next start, so closing never loses a design either.
-    if (isWindowModified())
-        autosave_->committed();
-    else
-        autosave_->discard();
+    // A clean close of a saved design needs no autosave. Unsaved work is saved, dropped or
+    // kept open as the dentist chooses; a save that fails keeps the window open.
+    CloseChoice choice = CloseChoice::Discard;
+    if (isWindowModified()) {
+        if (closeQuestion_) {
+            choice = closeQuestion_();
+        } else {
+            const auto answer = QMessageBox::question(
+                this, tr("VeneerPrep"),
+                tr("The design of %1 has changes that are not saved. Save them before closing?")
+                    .arg(fileName_.isEmpty() ? tr("this scan") : QFileInfo(fileName_).fileName()),
+                QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+            choice = answer == QMessageBox::Save      ? CloseChoice::Save
+                     : answer == QMessageBox::Discard ? CloseChoice::Discard
+                                                      : CloseChoice::Cancel;
+        }
+    }
+    if (choice == CloseChoice::Cancel || (choice == CloseChoice::Save && !saveFromMenu(false))) {
+        event->ignore();
+        return;
+    }
+    autosave_->discard();
     QMainWindow::closeEvent(event);
 }
 

@@ -102,6 +102,11 @@ class MainWindow : public QMainWindow {
     /// True when a design was restored.
     bool offerAutosaveRestore(
         const std::function<bool(const QString& path, const QDateTime& written)>& restore);
+    /// What closing a window with unsaved changes does: save them first, drop them (and their
+    /// autosave), or stay open.
+    enum class CloseChoice { Save, Discard, Cancel };
+    /// Asked on close when the design has unsaved changes; unset, a Save / Discard / Cancel box.
+    void setCloseQuestion(std::function<CloseChoice()> ask) { closeQuestion_ = std::move(ask); }
     /// Where File → Open recent is kept (INI); unset, it lasts as long as the window.
     void setSettingsFile(const QString& settingsFile);
     QStringList recentFiles() const { return recent_.files(); }
@@ -166,6 +171,9 @@ class MainWindow : public QMainWindow {
     class QDockWidget* createWorkflowSteps(class QDockWidget* tabWith);
     void connectDesignHistory();
     void createProjectActions(QMenu* file);
+    /// File → Save (`askPath` false: to the project's file when it has one) or Save as.
+    /// \return false when nothing was saved (cancelled or failed, which is reported).
+    bool saveFromMenu(bool askPath);
     bool openProjectFile(const QString& path, bool fromAutosave);
     bool applyTooth(int fdiTooth);
     void applyFlipped(bool flipped);
@@ -226,8 +234,9 @@ class MainWindow : public QMainWindow {
     /// The values the last recorded edit left, the "before" of the next one.
     double recordedDepth_ = 0.0;
     std::vector<double> recordedLayers_;
-    bool applyingEdit_ = false;    ///< an undo or redo (or a project) sets the widgets
-    int depthGesture_ = 0;         ///< numbers the slider drags, whose steps merge into one edit
+    bool applyingEdit_ = false;  ///< an undo or redo (or a project) sets the widgets
+    int depthGesture_ = 0;       ///< numbers the slider drags, whose steps merge into one edit
+    std::function<CloseChoice()> closeQuestion_;
     bool unsavedChanges_ = false;  ///< changes outside the edit history (calibration, restore)
     Autosave* autosave_ = nullptr;
     RecentFiles recent_;

@@ -435,6 +435,56 @@ TEST_F(ProjectWindowTest, AutosaveIsWrittenOnEditsAndRestoredAfterACrash) {
     EXPECT_FALSE(asked);
 }
 
+TEST_F(ProjectWindowTest, ClosingAsksAboutUnsavedChangesAndDoesWhatWasChosen) {
+    fs::create_directories(dir_ / "cases");
+    window_->setAutosaveDirectory(path("autosave"), 60000);
+    ASSERT_TRUE(window_->saveProject(path("cases/design.vprep")));
+    int asked = 0;
+    auto answer = MainWindow::CloseChoice::Cancel;
+    window_->setCloseQuestion([&] {
+        ++asked;
+        return answer;
+    });
+    window_->show();
+    EXPECT_TRUE(window_->close()) << "saved: closes without a question";
+    EXPECT_EQ(asked, 0);
+
+    window_->show();
+    window_->flipPreparationSide();
+    ASSERT_TRUE(window_->isWindowModified());
+    EXPECT_FALSE(window_->close()) << "cancelled";
+    EXPECT_EQ(asked, 1);
+    EXPECT_TRUE(window_->isVisible());
+    EXPECT_TRUE(window_->design()->flipped());
+    EXPECT_TRUE(QFileInfo::exists(window_->autosavePath())) << "the change keeps its autosave";
+
+    answer = MainWindow::CloseChoice::Save;
+    EXPECT_TRUE(window_->close());
+    EXPECT_EQ(asked, 2);
+    EXPECT_TRUE(readProject(path("cases/design.vprep").toStdString()).flipped);
+    EXPECT_FALSE(QFileInfo::exists(window_->autosavePath()));
+
+    window_->show();
+    window_->flipPreparationSide();
+    answer = MainWindow::CloseChoice::Discard;
+    EXPECT_TRUE(window_->close());
+    EXPECT_EQ(asked, 3);
+    EXPECT_TRUE(readProject(path("cases/design.vprep").toStdString()).flipped)
+        << "the saved project stays as it was";
+    EXPECT_FALSE(QFileInfo::exists(window_->autosavePath())) << "discarded with the change";
+
+    // A save that fails (the project's folder became a file) keeps the window open.
+    window_->show();
+    window_->flipPreparationSide();
+    fs::remove_all(dir_ / "cases");
+    std::ofstream(dir_ / "cases") << "not a folder";
+    answer = MainWindow::CloseChoice::Save;
+    EXPECT_FALSE(window_->close());
+    EXPECT_TRUE(window_->isVisible());
+    EXPECT_TRUE(window_->isWindowModified());
+    EXPECT_TRUE(QFileInfo::exists(window_->autosavePath()));
+}
+
 TEST_F(ProjectWindowTest, AnAutosaveOfAnEmbeddedScanRestoresAndADeclinedOneIsRemoved) {
     ASSERT_TRUE(window_->saveProject(path("embedded.vprep"), true));
     auto window = newWindow();
