@@ -3,6 +3,7 @@
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -60,6 +61,39 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent) {
     connect(spin_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
             [this](double value) { slider_->setValue(hundredths(value)); });
     connect(show_, &QCheckBox::toggled, this, &DepthPanel::showPreparationToggled);
+
+    // Three-zone profile: enamel is thinner cervically, so the dentist may cut the cervical
+    // third shallower than the others; the deepest zone gets the layer's depth.
+    profile_ = new QCheckBox(tr("Depth by zone"), this);
+    profile_->setObjectName("zoneProfile");
+    profile_->setToolTip(
+        tr("Cut the cervical, middle and incisal thirds of the preparation area "
+           "to different depths, relative to each other: the deepest zone gets "
+           "the layer's depth"));
+    column->addWidget(profile_);
+    auto* zoneGrid = new QGridLayout;
+    const char* zoneNames[3] = {QT_TR_NOOP("Cervical"), QT_TR_NOOP("Middle"),
+                                QT_TR_NOOP("Incisal")};
+    for (int z = 0; z < 3; ++z) {
+        zones_[z] = new QDoubleSpinBox(this);
+        zones_[z]->setObjectName(QString("zoneWeight%1").arg(z));
+        zones_[z]->setRange(10, 100);
+        zones_[z]->setDecimals(0);
+        zones_[z]->setSingleStep(5);
+        zones_[z]->setSuffix(" %");
+        zones_[z]->setValue(100);
+        zones_[z]->setKeyboardTracking(false);
+        zones_[z]->setEnabled(false);
+        zoneGrid->addWidget(new QLabel(tr(zoneNames[z]), this), 0, z);
+        zoneGrid->addWidget(zones_[z], 1, z);
+        connect(zones_[z], qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+                [this] { emit profileEdited(zoneWeights()); });
+    }
+    column->addLayout(zoneGrid);
+    connect(profile_, &QCheckBox::toggled, this, [this](bool on) {
+        for (QDoubleSpinBox* zone : zones_) zone->setEnabled(on);
+        emit profileEdited(zoneWeights());
+    });
 
     column->addWidget(new QLabel(tr("Layers (cumulative depth, mm)"), this));
     layers_ = new QListWidget(this);
@@ -137,6 +171,22 @@ bool DepthPanel::showPreparation() const {
 
 void DepthPanel::setShowPreparation(bool show) {
     show_->setChecked(show);
+}
+
+std::optional<std::array<double, 3>> DepthPanel::zoneWeights() const {
+    if (!profile_->isChecked()) return std::nullopt;
+    return std::array<double, 3>{zones_[0]->value() / 100.0, zones_[1]->value() / 100.0,
+                                 zones_[2]->value() / 100.0};
+}
+
+void DepthPanel::setZoneWeights(const std::optional<std::array<double, 3>>& weights) {
+    const QSignalBlocker blockProfile(profile_);
+    profile_->setChecked(weights.has_value());
+    for (int z = 0; z < 3; ++z) {
+        const QSignalBlocker block(zones_[z]);
+        zones_[z]->setEnabled(weights.has_value());
+        if (weights) zones_[z]->setValue(100.0 * (*weights)[z]);
+    }
 }
 
 std::vector<double> DepthPanel::layersMm() const {

@@ -5,6 +5,8 @@
 // accuracy, closedness.
 
 #include <QWidget>
+#include <array>
+#include <optional>
 #include <vector>
 
 #include "design/preparation_report.h"
@@ -34,6 +36,12 @@ class DepthPanel : public QWidget {
     std::vector<double> layersMm() const;
     void setLayersMm(const std::vector<double>& layersMm);
 
+    /// The three-zone depth profile (PreparationOptions::zoneWeights): relative depths of the
+    /// cervical, middle and incisal thirds, unset for a uniform depth.
+    std::optional<std::array<double, 3>> zoneWeights() const;
+    /// Shows a profile without emitting profileEdited.
+    void setZoneWeights(const std::optional<std::array<double, 3>>& weights);
+
     /// Shows the report of the preparation drawn, or a message why there is none.
     void setReport(const LayerReport& report);
     void setMessage(const QString& message);
@@ -57,6 +65,9 @@ class DepthPanel : public QWidget {
     void cancelLayersRequested();
     /// The dentist added, removed or edited a layer (not sent by setLayersMm).
     void layersEdited();
+    /// The dentist switched the three-zone profile on or off or changed a zone's depth (not
+    /// sent by setZoneWeights).
+    void profileEdited(std::optional<std::array<double, 3>> weights);
 
   private:
     void addLayer();
@@ -66,6 +77,8 @@ class DepthPanel : public QWidget {
     QSlider* slider_;
     QDoubleSpinBox* spin_;
     QListWidget* layers_;
+    QCheckBox* profile_;
+    std::array<QDoubleSpinBox*, 3> zones_;
     QLabel* report_;
     QPushButton* prepare_;
     QPushButton* cancel_;

@@ -172,6 +172,7 @@ void MainWindow::connectDesignHistory() {
     // The steps of one slider drag merge into one edit.
     connect(depth_->slider(), &QSlider::sliderPressed, this, [this] { ++depthGesture_; });
     connect(depth_, &DepthPanel::layersEdited, this, &MainWindow::recordLayers);
+    connect(depth_, &DepthPanel::profileEdited, this, &MainWindow::setZoneWeights);
     recordedDepth_ = depth_->depthMm();
     recordedLayers_ = depth_->layersMm();
     autosave_ = new Autosave(
@@ -280,6 +281,7 @@ bool MainWindow::openFile(const QString& path) {
         auto design = std::make_unique<ToothDesign>(*mesh);
         viewport_->setMesh(mesh, fdiTooth_);
         design_ = std::move(design);
+        depth_->setZoneWeights(std::nullopt);
         openedScan_ = mesh;
         import_->setScan(std::move(mesh));
     } catch (const std::exception& e) {
@@ -451,6 +453,7 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave) {
     import_->setScan(mesh);
     design_->setFlipped(project.flipped);
     design_->setZoneWeights(project.zoneWeights);
+    depth_->setZoneWeights(project.zoneWeights);
     applyTooth(project.fdiTooth);
     scanPath_ = QString::fromStdString(project.scanPath);
     embeddedScan_ = std::move(project.embeddedScan);
@@ -506,6 +509,7 @@ void MainWindow::setZoneWeights(const std::optional<std::array<double, 3>>& weig
     const std::optional<std::array<double, 3>> before = zoneWeights();
     const auto apply = [this](const std::optional<std::array<double, 3>>& w) {
         design_->setZoneWeights(w);
+        depth_->setZoneWeights(w);
         layers_.clear();
         if (depth_->showPreparation()) preparationTimer_.start();
     };

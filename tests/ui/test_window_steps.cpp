@@ -8,6 +8,7 @@
 
 #include <QApplication>
 #include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QProgressBar>
@@ -289,6 +290,56 @@ TEST_F(StepsTest, ColourMapShowsTheRemovedDepthOfTheLayer) {
     check->setActive(false);
     EXPECT_TRUE(viewport()->vertexScalars().empty());
     EXPECT_FALSE(check->legend()->isVisible());
+}
+
+TEST_F(StepsTest, ZoneProfileIsSetInTheDepthStepUndoablyAndShapesThePreparation) {
+    DepthPanel* depth = window_->depthPanel();
+    auto* profile = depth->findChild<QCheckBox*>("zoneProfile");
+    auto* cervical = depth->findChild<QDoubleSpinBox*>("zoneWeight0");
+    ASSERT_TRUE(profile && cervical);
+    EXPECT_FALSE(profile->isChecked());
+    EXPECT_FALSE(cervical->isEnabled());
+    EXPECT_EQ(window_->zoneWeights(), std::nullopt);
+    depth->setDepthMm(0.30);
+    depth->setShowPreparation(true);
+
+    profile->setChecked(true);
+    EXPECT_TRUE(cervical->isEnabled());
+    EXPECT_EQ(window_->zoneWeights(), (std::array<double, 3>{1.0, 1.0, 1.0}));
+    cervical->setValue(60);
+    const std::array<double, 3> shallowCervix{0.6, 1.0, 1.0};
+    EXPECT_EQ(window_->zoneWeights(), shallowCervix);
+
+    // The preparation drawn is the core's with that profile.
+    ToothDesign design(mesh_);
+    design.updateMargin(window_->marginPoints()->points());
+    design.setZoneWeights(shallowCervix);
+    const PreparationLayer& layer = design.preparation(0.30);
+    EXPECT_TRUE(QTest::qWaitFor(
+        [&] {
+            return viewport()->preparation() &&
+                   viewport()->preparation()->positions == layer.mesh.positions;
+        },
+        30000))
+        << "the viewport shows the profiled preparation";
+    const auto [shallowest, deepest] =
+        std::minmax_element(layer.targetDepthMm.begin(), layer.targetDepthMm.end());
+    EXPECT_NEAR(*shallowest, 0.18, 1e-6) << "the cervical third: 60 % of 0.30 mm";
+    EXPECT_NEAR(*deepest, 0.30, 1e-6);
+
+    // Two steps in the design's history, each shown again by the panel.
+    undoStack()->undo();
+    EXPECT_EQ(window_->zoneWeights(), (std::array<double, 3>{1.0, 1.0, 1.0}));
+    EXPECT_DOUBLE_EQ(cervical->value(), 100.0);
+    undoStack()->undo();
+    EXPECT_EQ(window_->zoneWeights(), std::nullopt);
+    EXPECT_FALSE(profile->isChecked());
+    EXPECT_FALSE(cervical->isEnabled());
+    undoStack()->redo();
+    undoStack()->redo();
+    EXPECT_EQ(window_->zoneWeights(), shallowCervix);
+    EXPECT_TRUE(profile->isChecked());
+    EXPECT_DOUBLE_EQ(cervical->value(), 60.0);
 }
 
 TEST_F(StepsTest, StatusBarShowsThePointerOnTheSurfaceAndTheLocalDepth) {
