@@ -27,8 +27,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kConditioning = 1e-7;
 // A minimiser farther than this many edge lengths from the edge midpoint is not trusted.
 constexpr double kMaxReach = 2.0;
-// How many queue entries ahead the collapse loop looks (see EdgeCollapser::run).
-constexpr int kLookAhead = 8;
+// How many queue entries the collapse loop takes at a time (see EdgeCollapser::run).
+constexpr int kBatch = 32;
 // Progress is reported every this many queue pops.
 constexpr int kPopsPerReport = 4096;
 
@@ -252,20 +252,14 @@ class CollapseQueue {
         --size_;
         return e;
     }
-    // The entries that pop() returns next, as far as they are already in the cursor's top
-    // chunk (up to `count`; later pushes may come first): returns how many, into `next`.
-    int peek(const QueuedEdge** next, int count) const {
-        if (size_ == 0 || top_[cursor_].chunk < 0) return 0;
-        const Top& top = top_[cursor_];
-        const Chunk& c = chunk(top.chunk);
-        const int n = std::min(count, top.count);
-        for (int i = 0; i < n; ++i) next[i] = &c.entries[top.count - 1 - i];
-        // The entries after those, written long ago and rarely still in the cache.
-        const int later = top.count - 1 - 2 * count;
-        if (later >= 0)
-            __builtin_prefetch(&c.entries[later]);
-        else if (c.below >= 0)
-            __builtin_prefetch(&chunk(c.below).entries[kChunkEntries + later]);
+    // Pops up to `max` entries of the lowest key, in the order pop() gives them, into `out`:
+    // returns how many. Entries pushed meanwhile at that key come after them (their costs
+    // agree to the key's resolution, so the greedy order holds to it).
+    int popBatch(QueuedEdge* out, int max) {
+        if (size_ == 0) return 0;
+        while (top_[cursor_].chunk < 0) ++cursor_;
+        int n = 0;
+        while (n < max && top_[cursor_].chunk >= 0) out[n++] = pop();
         return n;
     }
 
@@ -884,9 +878,11 @@ void EdgeCollapser::run(int targetFaces, const ProgressCallback& progress, doubl
     const int startFaces = faces_;
     const double startQueued = std::max<double>(1.0, queue_.size());
     double reported = 0.0;
-    int pops = 0;
+    long pops = 0, nextReport = kPopsPerReport;
+    QueuedEdge batch[kBatch];
     while (faces_ > targetFaces && !queue_.empty()) {
-        if (progress && ++pops % kPopsPerReport == 0) {
+        if (progress && pops >= nextReport) {
+            nextReport += kPopsPerReport;
             // Towards the face target, or (error bound only) towards an empty queue.
             const double fraction = targetFaces > 0 ? double(startFaces - faces_) /
                                                           std::max(1, startFaces - targetFaces)
@@ -894,35 +890,42 @@ void EdgeCollapser::run(int targetFaces, const ProgressCallback& progress, doubl
             reported = std::max(reported, std::min(fraction, 1.0));
             if (!progress(done + share * reported)) throw CancelledError();
         }
-        const QueuedEdge e = queue_.pop();
-        // Most entries are outdated and dismissed at once on their vertices' states, which are
-        // rarely in the cache. A pipeline over the entries coming next hides the misses: the
-        // farther half have their states fetched; the nearer half, whose states have arrived,
-        // have the vertex records and corner lists fetched if they are still current.
-        const QueuedEdge* next[kLookAhead];
-        const int n = queue_.peek(next, kLookAhead);
-        for (int i = kLookAhead / 2; i < n; ++i) {
-            __builtin_prefetch(&state_[next[i]->u]);
-            __builtin_prefetch(&state_[next[i]->v]);
+        // Most entries are outdated and dismissed on their vertices' states, which are rarely
+        // in the cache, and a current one then needs its records, corner lists and faces, each
+        // found through the one before. Taken a batch at a time, these chains of misses run
+        // side by side: all states fetched, then for the current entries the records and
+        // lists, then the faces; only then are the entries handled, in order.
+        const int n = queue_.popBatch(batch, kBatch);
+        pops += n;
+        for (int i = 0; i < n; ++i) {
+            __builtin_prefetch(&state_[batch[i].u]);
+            __builtin_prefetch(&state_[batch[i].v]);
         }
-        for (int i = 0; i < std::min(n, kLookAhead / 2); ++i)
-            if (current(*next[i])) fetchEnds(*next[i]);
-        if (!current(e)) continue;
-        // The faces that canCollapse reads, on their way while the placement is solved (the
-        // corner lists were fetched a few entries ago).
-        fetchFan(e.u);
-        fetchFan(e.v);
-        const Placement pl = placement(e.u, e.v);
-        // The vertex that stays is the one whose position the collapse keeps, if any.
-        const bool moved = pl.endpoint < 0;
-        const int kept = pl.endpoint == 1 ? e.v : e.u, removed = kept == e.u ? e.v : e.u;
-        const Vec3 offset = moved ? pl.offset : Vec3::Zero();
-        if (!canCollapse(kept, removed, pos(kept) + offset)) {
-            state_[e.u].bits |= kRefused;
-            state_[e.v].bits |= kRefused;
-            continue;
+        int live = 0;
+        for (int i = 0; i < n; ++i)
+            if (current(batch[i])) {
+                fetchEnds(batch[i]);
+                batch[live++] = batch[i];
+            }
+        for (int i = 0; i < live; ++i) {
+            fetchFan(batch[i].u);
+            fetchFan(batch[i].v);
         }
-        collapse(kept, removed, offset, moved);
+        for (int i = 0; i < live && faces_ > targetFaces; ++i) {
+            const QueuedEdge& e = batch[i];
+            if (!current(e)) continue;  // a collapse earlier in the batch changed it
+            const Placement pl = placement(e.u, e.v);
+            // The vertex that stays is the one whose position the collapse keeps, if any.
+            const bool moved = pl.endpoint < 0;
+            const int kept = pl.endpoint == 1 ? e.v : e.u, removed = kept == e.u ? e.v : e.u;
+            const Vec3 offset = moved ? pl.offset : Vec3::Zero();
+            if (!canCollapse(kept, removed, pos(kept) + offset)) {
+                state_[e.u].bits |= kRefused;
+                state_[e.v].bits |= kRefused;
+                continue;
+            }
+            collapse(kept, removed, offset, moved);
+        }
     }
 }
 
