@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -78,16 +79,17 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     simSpeed_->setToolTip(tr("How much faster than real time the simulated robot runs"));
     simRow->addWidget(simSpeed_);
     linkColumn->addLayout(simRow);
-    auto* connectRow = new QHBoxLayout;
+    // Two buttons a row: the step's dock is narrow (30 % of the window).
+    auto* connectGrid = new QGridLayout;
     connect_ = new QPushButton(tr("Connect"), link);
     connect_->setObjectName("robotConnect");
     home_ = new QPushButton(tr("Home"), link);
     home_->setObjectName("robotHome");
     auto* readPose = new QPushButton(tr("Read pose"), link);
-    connectRow->addWidget(connect_);
-    connectRow->addWidget(home_);
-    connectRow->addWidget(readPose);
-    linkColumn->addLayout(connectRow);
+    connectGrid->addWidget(connect_, 0, 0);
+    connectGrid->addWidget(home_, 0, 1);
+    connectGrid->addWidget(readPose, 1, 0);
+    linkColumn->addLayout(connectGrid);
     device_ = new QLabel(tr("not connected"), link);
     device_->setWordWrap(true);
     linkColumn->addWidget(device_);
@@ -98,8 +100,11 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     connect(readPose, &QPushButton::clicked, this, &RobotPanel::showPose);
 
     // Calibration.
-    auto* cal = new QGroupBox(tr("Calibration (touch ≥ 3 points of the tooth)"), this);
+    auto* cal = new QGroupBox(tr("Calibration"), this);
     auto* calColumn = new QVBoxLayout(cal);
+    auto* calHint = new QLabel(tr("Touch 3 or more points of the tooth with the bur."), cal);
+    calHint->setWordWrap(true);
+    calColumn->addWidget(calHint);
     pairs_ = new QTableWidget(0, 7, cal);
     pairs_->setObjectName("calibrationPairs");
     pairs_->setHorizontalHeaderLabels({tr("model x"), tr("model y"), tr("model z"), tr("robot x"),
@@ -108,28 +113,26 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     pairs_->setSelectionBehavior(QAbstractItemView::SelectRows);
     pairs_->setMinimumHeight(110);
     calColumn->addWidget(pairs_);
-    auto* pairRow1 = new QHBoxLayout;
+    auto* pairGrid = new QGridLayout;
     auto* add = new QPushButton(tr("Add point"), cal);
     auto* remove = new QPushButton(tr("Remove"), cal);
     auto* fromSelection = new QPushButton(tr("Model point from selection"), cal);
     fromSelection->setToolTip(tr("The selected margin point as the model point of the row"));
-    pairRow1->addWidget(add);
-    pairRow1->addWidget(remove);
-    pairRow1->addWidget(fromSelection);
-    calColumn->addLayout(pairRow1);
-    auto* pairRow2 = new QHBoxLayout;
+    pairGrid->addWidget(add, 0, 0);
+    pairGrid->addWidget(remove, 0, 1);
+    pairGrid->addWidget(fromSelection, 1, 0, 1, 2);
     auto* moveTo = new QPushButton(tr("Move robot there"), cal);
     moveTo->setToolTip(tr("Moves the bur to the row's robot point, from 5 mm above"));
     auto* record = new QPushButton(tr("Record pose"), cal);
     record->setToolTip(tr("The robot's pose (bur touching the model point) as the robot point"));
     auto* load = new QPushButton(tr("Load CAL.json..."), cal);
-    pairRow2->addWidget(moveTo);
-    pairRow2->addWidget(record);
-    pairRow2->addWidget(load);
-    calColumn->addLayout(pairRow2);
     auto* calibrate = new QPushButton(tr("Calibrate"), cal);
     calibrate->setObjectName("calibrate");
-    calColumn->addWidget(calibrate);
+    pairGrid->addWidget(moveTo, 2, 0);
+    pairGrid->addWidget(record, 2, 1);
+    pairGrid->addWidget(load, 3, 0);
+    pairGrid->addWidget(calibrate, 3, 1);
+    calColumn->addLayout(pairGrid);
     calibration_ = new QLabel(tr("not calibrated"), cal);
     calibration_->setObjectName("calibrationResult");
     calibration_->setWordWrap(true);
