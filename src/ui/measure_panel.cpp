@@ -1,6 +1,7 @@
 #include "measure_panel.h"
 
 #include <QComboBox>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
@@ -67,17 +68,17 @@ MeasurePanel::MeasurePanel(std::shared_ptr<RobotSession> session, QWidget* paren
     repRow->addWidget(repetitions_);
     repRow->addStretch(1);
     column->addLayout(repRow);
-    auto* buttons = new QHBoxLayout;
+    auto* buttons = new QGridLayout;  // two a row: the step's dock is narrow
     auto* move = new QPushButton(tr("Move robot there"), this);
     auto* record = new QPushButton(tr("Record pose"), this);
     auto* all = new QPushButton(tr("Measure all"), this);
     all->setObjectName("measureAll");
     all->setToolTip(tr("Touch every point n times with the robot and record its pose"));
     auto* clear = new QPushButton(tr("Clear"), this);
-    buttons->addWidget(move);
-    buttons->addWidget(record);
-    buttons->addWidget(all);
-    buttons->addWidget(clear);
+    buttons->addWidget(move, 0, 0);
+    buttons->addWidget(record, 0, 1);
+    buttons->addWidget(all, 1, 0);
+    buttons->addWidget(clear, 1, 1);
     column->addLayout(buttons);
     connect(move, &QPushButton::clicked, this, [this] { moveToPoint(points_->currentRow()); });
     connect(record, &QPushButton::clicked, this, [this] { recordPose(points_->currentRow()); });
