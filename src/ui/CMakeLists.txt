@@ -48,6 +48,7 @@ add_library(vp_ui STATIC
   autosave.cpp
   base64.cpp
   design_report.cpp
+  report_pdf.cpp
   main_window.cpp
   pointer_readout.cpp
   main_window_workflow.cpp

@@ -100,7 +100,11 @@ std::string accuracyTable(const AccuracyReport& accuracy) {
 
 }  // namespace
 
-std::string designReportHtml(const DesignReport& report) {
+std::string reportImageName(std::size_t k) {
+    return "view" + std::to_string(k) + ".png";
+}
+
+std::string designReportHtml(const DesignReport& report, ReportImages images) {
     std::string html =
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
         "VeneerPrep design: " +
@@ -113,10 +117,15 @@ std::string designReportHtml(const DesignReport& report) {
     if (!report.createdAt.empty()) html += "<p>" + escape(report.createdAt) + "</p>\n";
     if (!report.images.empty()) {
         html += "<h2 id=\"views\">Views</h2>\n";
-        for (const ReportImage& image : report.images)
-            html += "<figure><img alt=\"" + escape(image.caption) +
-                    "\" src=\"data:image/png;base64," + encodeBase64(image.png) +
+        for (std::size_t k = 0; k < report.images.size(); ++k) {
+            const ReportImage& image = report.images[k];
+            // A renderer of named images lays them out by their width attribute.
+            const std::string source = images == ReportImages::Embedded
+                                           ? "data:image/png;base64," + encodeBase64(image.png)
+                                           : reportImageName(k) + "\" width=\"300";
+            html += "<figure><img alt=\"" + escape(image.caption) + "\" src=\"" + source +
                     "\"><figcaption>" + escape(image.caption) + "</figcaption></figure>\n";
+        }
     }
     if (!report.parameters.empty()) {
         html += "<h2 id=\"parameters\">Parameters</h2>\n<table>\n";

@@ -1,5 +1,6 @@
 #pragma once
-// The design report: one self-contained HTML file (images embedded as PNG data) with the
+// The design report: one self-contained HTML file (images embedded as PNG data; as PDF see
+// report_pdf.h) with the
 // views of the design, its parameters, the checks of every prepared layer (faces, closed,
 // self-intersections, removed volume, depth accuracy: the core's LayerReport), and, when the
 // plan and measure steps have results, the bur path per layer and the accuracy table of the
@@ -46,8 +47,14 @@ struct DesignReport {
     std::optional<AccuracyReport> accuracy;  ///< unset: no accuracy section
 };
 
+/// How the HTML refers to the images: embedded as PNG data (a file that stands alone), or by
+/// the names reportImageName(k) for a renderer that is given them (the PDF writer).
+enum class ReportImages { Embedded, Named };
+std::string reportImageName(std::size_t k);
+
 /// The report as HTML 5 text (every string escaped).
-std::string designReportHtml(const DesignReport& report);
+std::string designReportHtml(const DesignReport& report,
+                             ReportImages images = ReportImages::Embedded);
 /// Writes designReportHtml atomically (temporary file, then rename). \throw IoError.
 void writeDesignReport(const std::string& path, const DesignReport& report);
 

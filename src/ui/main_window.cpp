@@ -41,6 +41,7 @@
 #include "plan_panel.h"
 #include "pointer_readout.h"
 #include "render_panel.h"
+#include "report_pdf.h"
 #include "robot_panel.h"
 #include "step_dock.h"
 #include "tooth_design.h"
@@ -340,10 +341,14 @@ void MainWindow::createProjectActions(QMenu* file) {
         if (!path.isEmpty()) saveScreenshot(path);
     });
     file->addAction(tr("Export &report..."), this, [this] {
-        const QString path = QFileDialog::getSaveFileName(
+        QString filter;
+        QString path = QFileDialog::getSaveFileName(
             this, tr("Export the design report"),
-            QFileInfo(fileName_).completeBaseName() + "_report.html", tr("HTML (*.html)"));
-        if (!path.isEmpty()) exportReport(path);
+            QFileInfo(fileName_).completeBaseName() + "_report.pdf",
+            tr("PDF (*.pdf);;HTML, one self-contained file (*.html)"), &filter);
+        if (path.isEmpty()) return;
+        if (QFileInfo(path).suffix().isEmpty()) path += filter.startsWith("PDF") ? ".pdf" : ".html";
+        exportReport(path);
     });
     file->addSeparator();
 }
@@ -701,7 +706,10 @@ bool MainWindow::exportReport(const QString& path) {
             report.layers.push_back(design_->report(layer));
         report.plan = reportPlan();
         report.accuracy = measure_->report();
-        writeDesignReport(path.toStdString(), report);
+        if (QFileInfo(path).suffix().compare("pdf", Qt::CaseInsensitive) == 0)
+            writeDesignReportPdf(path.toStdString(), report);
+        else
+            writeDesignReport(path.toStdString(), report);
     } catch (const std::exception& e) {
         QApplication::restoreOverrideCursor();
         reportError(tr("Writing the report %1").arg(QFileInfo(path).fileName()), e);

@@ -115,9 +115,9 @@ class MainWindow : public QMainWindow {
 
     /// Saves the viewport as PNG, atomically.
     bool saveScreenshot(const QString& path);
-    /// Writes the HTML report: labial and incisal views, the parameters, each prepared
-    /// layer's checks, the bur path of a plan made for this design and the accuracy table of
-    /// the measurements, when there are any.
+    /// Writes the report (PDF when `path` ends in .pdf, else self-contained HTML): labial and
+    /// incisal views, the parameters, each prepared layer's checks, the bur path of a plan
+    /// made for this design and the accuracy table of the measurements, when there are any.
     bool exportReport(const QString& path);
 
     /// Brings a step's tab to the front: import, depth, check, plan, robot, measure or

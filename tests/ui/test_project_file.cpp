@@ -260,6 +260,10 @@ TEST(DesignReport, HoldsItsSectionsEscapedAndLeavesOutThoseWithoutData) {
     EXPECT_NE(html.find("<th>Bur diameter</th><td>1.2 mm</td>"), std::string::npos);
     EXPECT_NE(html.find("data:image/png;base64," + encodeBase64(report.images[0].png)),
               std::string::npos);
+    // For the PDF writer the views go by name.
+    const std::string named = designReportHtml(report, ReportImages::Named);
+    EXPECT_EQ(named.find("data:image"), std::string::npos);
+    EXPECT_NE(named.find("src=\"" + reportImageName(0) + "\""), std::string::npos);
     EXPECT_NE(html.find("<td>1234</td>"), std::string::npos);
     EXPECT_NE(html.find("<td>12.35</td>"), std::string::npos);
     EXPECT_NE(html.find("0.001 / 0.004 / 0.009"), std::string::npos);

@@ -614,6 +614,23 @@ TEST_F(ProjectWindowTest, ScreenshotAndReportShowTheDesign) {
         ++images;
     }
     EXPECT_EQ(images, 2);
+
+    // The same report as PDF: A4 pages holding the two views, written whole or not at all.
+    ASSERT_TRUE(window_->exportReport(path("report.pdf"))) << window_->lastError().toStdString();
+    EXPECT_FALSE(fs::exists(dir_ / "report.pdf.partial"));
+    const std::string pdf = readFileBytes((dir_ / "report.pdf").string());
+    EXPECT_EQ(pdf.compare(0, 5, "%PDF-"), 0);
+    EXPECT_NE(pdf.find("%%EOF", pdf.size() - 16), std::string::npos);
+    size_t pages = 0, views = 0;
+    for (size_t at = 0; (at = pdf.find("/Type /Page\n", at)) != std::string::npos; ++at) ++pages;
+    for (size_t at = 0; (at = pdf.find("/Subtype /Image", at)) != std::string::npos; ++at) ++views;
+    EXPECT_GE(pages, 1u);
+    EXPECT_LE(pages, 4u);
+    EXPECT_EQ(views, 2u);
+    EXPECT_NE(pdf.find("/MediaBox [0 0 595"), std::string::npos) << "A4";
+    // A folder that cannot be written: refused with the file named, nothing left behind.
+    EXPECT_FALSE(window_->exportReport(path("missing/report.pdf")));
+    EXPECT_NE(window_->lastError().indexOf("report.pdf"), -1) << window_->lastError().toStdString();
 }
 
 }  // namespace vp::test
