@@ -72,6 +72,9 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
     });
     connect(robot_, &RobotPanel::calibrated, this,
             [this] { measure_->setRegistration(robot_->registration()); });
+    robot_->setSurfacePicker([this](std::function<void(const Vec3&)> picked) {
+        viewport_->pickSurfacePoint(std::move(picked));
+    });
     robot_->setModelPointSource([this]() -> std::optional<Vec3> {
         const int selected = points_->selected();
         if (selected < 0 || selected >= int(points_->points().size())) return std::nullopt;

@@ -10,6 +10,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
+#include <QPointer>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
@@ -116,11 +117,17 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     auto* pairGrid = new QGridLayout;
     auto* add = new QPushButton(tr("Add point"), cal);
     auto* remove = new QPushButton(tr("Remove"), cal);
-    auto* fromSelection = new QPushButton(tr("Model point from selection"), cal);
+    auto* fromSelection = new QPushButton(tr("Use margin point"), cal);
     fromSelection->setToolTip(tr("The selected margin point as the model point of the row"));
     pairGrid->addWidget(add, 0, 0);
     pairGrid->addWidget(remove, 0, 1);
-    pairGrid->addWidget(fromSelection, 1, 0, 1, 2);
+    auto* pick = new QPushButton(tr("Pick on tooth"), cal);
+    pick->setObjectName("pickModelPoint");
+    pick->setToolTip(
+        tr("Click the point on the tooth in the view as the row's model point "
+           "(a right click cancels)"));
+    pairGrid->addWidget(fromSelection, 1, 0);
+    pairGrid->addWidget(pick, 1, 1);
     auto* moveTo = new QPushButton(tr("Move robot there"), cal);
     moveTo->setToolTip(tr("Moves the bur to the row's robot point, from 5 mm above"));
     auto* record = new QPushButton(tr("Record pose"), cal);
@@ -155,6 +162,21 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
             return;
         }
         for (int c = 0; c < 3; ++c) pairs_->setItem(row, c, numberCell((*p)[c]));
+    });
+    connect(pick, &QPushButton::clicked, this, [this] {
+        const int row = pairs_->currentRow();
+        if (row < 0 || !picker_) {
+            setMessage(tr("Select a row first."));
+            return;
+        }
+        setMessage(
+            tr("Click the point of row %1 on the tooth (a right click cancels).").arg(row + 1));
+        QPointer<QTableWidget> pairs = pairs_;
+        picker_([this, pairs, row](const Vec3& p) {
+            if (!pairs || row >= pairs->rowCount()) return;
+            for (int c = 0; c < 3; ++c) pairs->setItem(row, c, numberCell(p[c]));
+            setMessage(tr("Model point of row %1 picked on the tooth.").arg(row + 1));
+        });
     });
     connect(moveTo, &QPushButton::clicked, this, [this] { moveToPair(pairs_->currentRow()); });
     connect(record, &QPushButton::clicked, this, [this] { recordPose(pairs_->currentRow()); });

@@ -48,8 +48,12 @@ class RobotPanel : public QWidget {
 
     /// The plan to send (null: none); `isCurrent` tells whether it still fits the design.
     void setPlan(std::shared_ptr<const PreparationPlan> plan, std::function<bool()> isCurrent);
-    /// Where "Model point from selection" takes its point (the selected margin point).
+    /// Where "Use margin point" takes the model point of a row (the selected margin point).
     void setModelPointSource(std::function<std::optional<Vec3>()> source);
+    /// How "Pick on tooth" gets a point: `picker` arms a pick and later calls back with
+    /// the surface point clicked (ViewportWidget::pickSurfacePoint).
+    using SurfacePicker = std::function<void(std::function<void(const Vec3&)>)>;
+    void setSurfacePicker(SurfacePicker picker) { picker_ = std::move(picker); }
 
     // The steps, as the buttons run them; each returns false (and shows why) when it cannot
     // start. Robot work runs in the background: busyChanged(false) follows.
@@ -127,6 +131,7 @@ class RobotPanel : public QWidget {
     std::shared_ptr<const PreparationPlan> plan_;
     std::function<bool()> planIsCurrent_;
     std::function<std::optional<Vec3>()> modelPoint_;
+    SurfacePicker picker_;
     std::optional<Registration> registration_;
     bool jobChecked_ = false;
     bool homed_ = false;

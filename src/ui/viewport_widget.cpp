@@ -133,6 +133,14 @@ void ViewportWidget::setViewState(const ViewState& state) {
     update();
 }
 
+void ViewportWidget::pickSurfacePoint(std::function<void(const Vec3&)> picked) {
+    pick_ = std::move(picked);
+    if (pick_)
+        setCursor(Qt::CrossCursor);
+    else
+        unsetCursor();
+}
+
 void ViewportWidget::setMarginDesign(std::vector<Vec3> marginLine,
                                      std::vector<FaceRegion> regions) {
     marginLine_ = std::move(marginLine);
@@ -301,7 +309,7 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event) {
     dragMoved_ = false;
     gesture_ = Gesture::Pending;
     if (button_ == Qt::MiddleButton) gesture_ = Gesture::Pan;
-    if (button_ == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier)) {
+    if (button_ == Qt::LeftButton && !(event->modifiers() & Qt::ShiftModifier) && !pick_) {
         const double ratio = devicePixelRatioF();
         const int index = nearestScreenPoint(projectedPoints(), devicePosition(pressPosition_),
                                              kGrabPixels * ratio);
@@ -354,6 +362,16 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
     if (gesture == Gesture::MovePoint) {
         const Vec3 to = points_->points()[dragIndex_];
         if (dragMoved_ && to != dragFrom_) points_->move(dragIndex_, dragFrom_, to);
+    } else if (gesture == Gesture::Pending && button_ == Qt::LeftButton && pick_) {
+        if (const auto p = surfacePointAt(pressPosition_)) {
+            const auto picked = std::move(pick_);
+            pick_ = nullptr;
+            unsetCursor();
+            picked(*p);
+        }
+    } else if (gesture == Gesture::Pending && button_ == Qt::RightButton && pick_) {
+        pick_ = nullptr;
+        unsetCursor();
     } else if (gesture == Gesture::Pending && button_ == Qt::LeftButton) {
         if (const auto p = surfacePointAt(pressPosition_)) {
             const std::vector<Eigen::Vector2d> screen = projectedPoints();

@@ -10,6 +10,7 @@
 
 #include <QOpenGLWidget>
 #include <QPointF>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -82,6 +83,10 @@ class ViewportWidget : public QOpenGLWidget {
     QPointF widgetPosition(const Vec3& world) const;
     /// The scan's surface point under a widget position, from the depth buffer.
     std::optional<Vec3> surfacePointAt(const QPointF& position);
+    /// Arms a one-shot pick: the next left click on the surface gives its point to `picked`
+    /// instead of adding a margin point (a right click or another pick call disarms it).
+    void pickSurfacePoint(std::function<void(const Vec3&)> picked);
+    bool picking() const { return static_cast<bool>(pick_); }
 
   signals:
     /// A frame was drawn and shown.
@@ -138,6 +143,7 @@ class ViewportWidget : public QOpenGLWidget {
     Qt::MouseButton button_ = Qt::NoButton;
     QPointF pressPosition_, lastPosition_;
     int dragIndex_ = -1;
+    std::function<void(const Vec3&)> pick_;  ///< armed by pickSurfacePoint
     Vec3 dragFrom_ = Vec3::Zero();
     bool dragMoved_ = false;
 };

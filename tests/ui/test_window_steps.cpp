@@ -17,11 +17,13 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSurfaceFormat>
+#include <QTableWidget>
 #include <QTest>
 #include <QUndoStack>
 #include <algorithm>
 #include <cstdlib>
 #include <memory>
+#include <numeric>
 
 #include "design/preparation.h"
 #include "mesh/adjacency.h"
@@ -34,6 +36,7 @@
 #include "ui/main_window.h"
 #include "ui/margin_points_model.h"
 #include "ui/pointer_readout.h"
+#include "ui/robot_panel.h"
 #include "ui/tooth_design.h"
 #include "ui/viewport_widget.h"
 #include "window_fixture.h"
@@ -340,6 +343,41 @@ TEST_F(StepsTest, ZoneProfileIsSetInTheDepthStepUndoablyAndShapesThePreparation)
     EXPECT_EQ(window_->zoneWeights(), shallowCervix);
     EXPECT_TRUE(profile->isChecked());
     EXPECT_DOUBLE_EQ(cervical->value(), 60.0);
+}
+
+TEST_F(StepsTest, CalibrationModelPointIsPickedOnTheTooth) {
+    window_->setCalibrationPairs({{{0, 0, 0}, {200, 0, 10}}});
+    auto* pairs = window_->robotPanel()->findChild<QTableWidget*>("calibrationPairs");
+    auto* pick = window_->robotPanel()->findChild<QPushButton*>("pickModelPoint");
+    ASSERT_TRUE(pairs && pick);
+    pairs->selectRow(0);
+    const size_t marginPoints = window_->marginPoints()->points().size();
+    std::vector<int> all(mesh_.positions.size());
+    std::iota(all.begin(), all.end(), 0);
+    const auto seen = visibleVertices(mesh_, all, 1);
+    ASSERT_EQ(seen.size(), 1u);
+    const QPoint at = seen[0].first;
+    const Vec3 vertex = mesh_.positions[seen[0].second];
+
+    // A right click disarms the pick: nothing changes.
+    pick->click();
+    EXPECT_TRUE(viewport()->picking());
+    QTest::mouseClick(viewport(), Qt::RightButton, Qt::NoModifier, at);
+    EXPECT_FALSE(viewport()->picking());
+    EXPECT_EQ(pairs->item(0, 0)->text().toDouble(), 0.0);
+
+    pick->click();
+    QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, at);
+    EXPECT_FALSE(viewport()->picking());
+    const Vec3 picked(pairs->item(0, 0)->text().toDouble(), pairs->item(0, 1)->text().toDouble(),
+                      pairs->item(0, 2)->text().toDouble());
+    // The vertex seen under that pixel, to the pixel's size and the table's three decimals.
+    EXPECT_LT((picked - vertex).norm(), 0.05);
+    const std::optional<Vec3> surface = viewport()->surfacePointAt(at);
+    ASSERT_TRUE(surface);
+    EXPECT_LT((picked - *surface).norm(), 1e-3);
+    EXPECT_EQ(window_->marginPoints()->points().size(), marginPoints) << "no margin point added";
+    EXPECT_EQ(pairs->item(0, 3)->text().toDouble(), 200.0) << "the robot point stays";
 }
 
 TEST_F(StepsTest, StatusBarShowsThePointerOnTheSurfaceAndTheLocalDepth) {
