@@ -17,6 +17,7 @@ add_library(vp_trajectory STATIC
   path_checks.cpp
   point_table.cpp
   rest_pass.cpp
+  scanned_layer.cpp
   preparation_path.cpp
   rigid_registration.cpp
   robot_frame.cpp

@@ -9,13 +9,13 @@
 #include <unordered_map>
 
 #include "axial_passes.h"
-#include "local_quadric.h"
 #include "margin_pass.h"
 #include "mesh/adjacency.h"
 #include "mesh/errors.h"
 #include "mesh/region_labels.h"
 #include "path_checks.h"
 #include "rest_pass.h"
+#include "scanned_layer.h"
 #include "surface_distance.h"
 #include "surface_fitting.h"
 
@@ -69,46 +69,43 @@ std::string mm(double value) {
     return s.str();
 }
 
-// The axial surface fit and its deviation from the scanned surface: the local quadrics of the
-// vertices (local_quadric.h), so the scanner's noise is not counted as fit error.
+// The axial surface, fitted to the scanned surface at the axial vertices (scanned_layer.h), and
+// its deviation from that surface and from the raw vertices.
 struct AxialFit {
     SurfaceFit fit;
     double surfaceMaxMm = 0.0, surfaceRmsMm = 0.0;
     int worst = 0;
-    double noiseRmsMm = 0.0;
-    std::vector<Vec3> scanned;  ///< the scanned surface at each vertex (its local quadric)
+    double rawMaxMm = 0.0, rawRmsMm = 0.0;
 };
 
-void measureAgainstScannedSurface(AxialFit& a, const std::vector<Vec3>& reference) {
-    double sum = 0.0;
-    a.surfaceMaxMm = 0.0;
+// Distance from each reference point to the surface (from its fitted parameters on): max, RMS
+// and where the max is.
+double deviation(const SurfaceFit& fit, const std::vector<Vec3>& reference, double& rms,
+                 int& worst) {
+    double sum = 0.0, max = 0.0;
     for (size_t k = 0; k < reference.size(); ++k) {
-        const Eigen::Vector2d uv =
-            projectToSurface(a.fit.surface, reference[k], a.fit.parameters[k]);
-        const double e = (surfacePoint(a.fit.surface, uv.x(), uv.y()) - reference[k]).norm();
+        const Eigen::Vector2d uv = projectToSurface(fit.surface, reference[k], fit.parameters[k]);
+        const double e = (surfacePoint(fit.surface, uv.x(), uv.y()) - reference[k]).norm();
         sum += e * e;
-        if (e > a.surfaceMaxMm) {
-            a.surfaceMaxMm = e;
-            a.worst = static_cast<int>(k);
+        if (e > max) {
+            max = e;
+            worst = static_cast<int>(k);
         }
     }
-    a.surfaceRmsMm = std::sqrt(sum / static_cast<double>(reference.size()));
+    rms = std::sqrt(sum / static_cast<double>(reference.size()));
+    return max;
 }
 
-AxialFit fitAxialArea(const std::vector<Vec3>& points, const PlanOptions& o) {
+AxialFit fitAxialArea(const std::vector<Vec3>& points, const std::vector<Vec3>& raw,
+                      const PlanOptions& o) {
     SurfaceFitOptions fitOptions;
     fitOptions.controlPointsU = o.controlPointsU;
     fitOptions.controlPointsV = o.controlPointsV;
     AxialFit a;
     for (int attempt = 0;; ++attempt) {
         a.fit = fitSurface(points, fitOptions);
-        if (attempt == 0) {
-            LocalQuadricSurface scanned = localQuadricSurface(points, a.fit.plane);
-            a.scanned = std::move(scanned.points);
-            a.noiseRmsMm = scanned.noiseRmsMm;
-        }
-        measureAgainstScannedSurface(a, a.scanned);
-        if (a.surfaceMaxMm <= o.maxFitErrorMm) return a;
+        a.surfaceMaxMm = deviation(a.fit, points, a.surfaceRmsMm, a.worst);
+        if (a.surfaceMaxMm <= o.maxFitErrorMm) break;
         const int nu = fitOptions.controlPointsU * 3 / 2, nv = fitOptions.controlPointsV * 3 / 2;
         if (attempt == 2 || static_cast<int>(points.size()) < 4 * (nu + nv)) {
             const Vec3& worst = points[a.worst];
@@ -124,6 +121,9 @@ AxialFit fitAxialArea(const std::vector<Vec3>& points, const PlanOptions& o) {
         fitOptions.controlPointsU = nu;
         fitOptions.controlPointsV = nv;
     }
+    int unused = 0;
+    a.rawMaxMm = deviation(a.fit, raw, a.rawRmsMm, unused);
+    return a;
 }
 
 void checkOptions(const PlanOptions& o) {
@@ -281,6 +281,46 @@ void checkShank(LayerPath& path, size_t i, const Surroundings& s, const PlanOpti
     }
 }
 
+// The path's figures on the raw layer (LayerPathReport): the swept ball below the raw floor
+// and past the raw wall, and the raw axial vertices it leaves farther than R + scallop.
+void measureOnRawLayer(LayerPath& path, const TriangleMesh& layer,
+                       const std::vector<int>& axialFaces, const std::vector<int>& floorFaces,
+                       const std::vector<int>& outsideFaces, bool denoised, const PlanOptions& o) {
+    LayerPathReport& r = path.report;
+    const double R = o.bur.radius(), reach = R + o.scallopMm;
+    std::vector<std::vector<Vec3>> cutting;
+    std::vector<Vec3> swept;  // every pass with the move into it
+    for (const PathPass& pass : path.passes) {
+        swept.insert(swept.end(), pass.points.begin(), pass.points.end());
+        if (pass.kind == PassKind::Margin || pass.kind == PassKind::Axial)
+            cutting.push_back(pass.points);
+    }
+    if (!denoised) {
+        r.rawMaxGougeMm = r.maxGougeMm;
+        r.rawMaxOvercutMm = r.maxOvercutMm;
+    } else {
+        r.rawMaxGougeMm =
+            sweptBallPenetration(SurfaceDistance(layer, floorFaces), swept, R, kCheckStepMm);
+        r.rawMaxOvercutMm =
+            outsideFaces.empty()
+                ? 0.0
+                : std::max(0.0, sweptBallPenetration(SurfaceDistance(layer, outsideFaces), swept, R,
+                                                     kCheckStepMm));
+    }
+    const std::vector<Vec3> raw = faceVertices(layer, axialFaces);
+    const std::vector<int> uncovered = uncoveredPoints(raw, cutting, reach);
+    r.rawUncoveredVertices = static_cast<int>(uncovered.size());
+    r.rawMaxUncoveredMm = 0.0;
+    for (const int v : uncovered) {
+        double nearest = INFINITY;
+        for (const std::vector<Vec3>& line : cutting)
+            for (size_t k = 0; k < line.size(); ++k)
+                nearest =
+                    std::min(nearest, segmentDistance(raw[v], line[k > 0 ? k - 1 : 0], line[k]));
+        r.rawMaxUncoveredMm = std::max(r.rawMaxUncoveredMm, nearest - reach);
+    }
+}
+
 }  // namespace
 
 Vec3 preparationFeedAxis(const TriangleMesh& layer, const std::vector<int>& labels) {
@@ -355,11 +395,16 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
                                 std::string(axialFaces.empty() ? "axial-area (label 1)"
                                                                : "finishing-line band (label 2)") +
                                 " faces");
+    const std::vector<int> floorFaces = facesWhere(labels, isPreparationFloor);
     const std::vector<int> outsideFaces =
         facesWhere(labels, [](int l) { return !isPreparationFloor(l); });
-    const SurfaceDistance floor(layer, facesWhere(labels, isPreparationFloor));
+    // Planned and checked on the scanned surface, the raw layer's figures reported beside.
+    reached(0.0);
+    const ScannedLayer scanned = scannedLayer(layer, labels);
+    const TriangleMesh& surface = scanned.mesh;
+    const SurfaceDistance floor(surface, floorFaces);
     std::optional<SurfaceDistance> outside, other;
-    if (!outsideFaces.empty()) outside.emplace(layer, outsideFaces);
+    if (!outsideFaces.empty()) outside.emplace(surface, outsideFaces);
     if (neighbour) {
         validateMesh(*neighbour);
         other.emplace(*neighbour);
@@ -371,20 +416,22 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     LayerPath path;
     path.depthMm = depthMm;
     LayerPathReport& report = path.report;
-    const std::vector<Vec3> axialPoints = faceVertices(layer, axialFaces);
-    reached(0.0);
-    const AxialFit axialFit = fitAxialArea(axialPoints, o);
+    report.scanNoiseRmsMm = scanned.floorNoiseRmsMm;
+    report.scanNoiseMaxMm = scanned.floorNoiseMaxMm;
+    report.denoisedVertices =
+        scanned.floorVerticesFitted + scanned.outsideVerticesFitted - scanned.verticesKept;
+    const std::vector<Vec3> axialPoints = faceVertices(surface, axialFaces);
+    const AxialFit axialFit = fitAxialArea(axialPoints, faceVertices(layer, axialFaces), o);
     const SurfaceFit& fit = axialFit.fit;
     reached(0.2);
     report.maxSurfaceErrorMm = axialFit.surfaceMaxMm;
     report.rmsSurfaceErrorMm = axialFit.surfaceRmsMm;
-    report.scanNoiseRmsMm = axialFit.noiseRmsMm;
-    report.maxFitErrorMm = fit.maxDeviationMm;
-    report.rmsFitErrorMm = fit.rmsDeviationMm;
+    report.maxFitErrorMm = axialFit.rawMaxMm;
+    report.rmsFitErrorMm = axialFit.rawRmsMm;
     report.controlPointsU = fit.surface.countU;
     report.controlPointsV = fit.surface.countV;
     AxialPasses axial =
-        planAxialPasses(fit, layer, axialFaces, floor,
+        planAxialPasses(fit, surface, axialFaces, floor,
                         {s.R, o.scallopMm, pointSpacingForSpeed(o.speedMmS, o.timeStepS)});
     report.stepoverMm = axial.stepoverMm;
     reached(0.3);
@@ -392,7 +439,8 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     marginOptions.ballRadiusMm = s.R;
     marginOptions.offsetMm = o.bur.diameterMm / 6.0;
     marginOptions.samples = o.marginSamples;
-    const MarginPass margin = planMarginPass(bandOuterContour(layer, labels), floor, marginOptions);
+    const MarginPass margin =
+        planMarginPass(bandOuterContour(surface, labels), floor, marginOptions);
     report.marginMaxDeviationMm = margin.maxDeviationMm;
     report.marginRmsDeviationMm = margin.rmsDeviationMm;
     // Rest passes for what the margin and axial passes leave uncut, after the axial passes.
@@ -406,7 +454,7 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     report.unreachableVertices = static_cast<int>(rest.unreachable.size());
     report.maxUnreachableMm = rest.maxUnreachableMm;
     for (std::vector<Vec3>& pass : rest.passes) axial.passes.push_back(std::move(pass));
-    path.passes = assemblePasses(layer, margin, axial, s, o);
+    path.passes = assemblePasses(layer, margin, axial, s, o);  // the safe plane over the raw scan
     reached(0.4);
 
     report.maxGougeMm = -INFINITY;
@@ -420,7 +468,7 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
         checkShank(path, i, s, o);
         if (pass.kind == PassKind::Margin || pass.kind == PassKind::Axial)
             cutting.push_back(pass.points);
-        reached(0.4 + 0.55 * static_cast<double>(i + 1) / static_cast<double>(path.passes.size()));
+        reached(0.4 + 0.5 * static_cast<double>(i + 1) / static_cast<double>(path.passes.size()));
     }
     // Vertices out of every ball's reach count as unreachable, not as uncovered by the path.
     const std::vector<int> uncovered = uncoveredPoints(axialPoints, cutting, s.R + o.scallopMm);
@@ -428,6 +476,7 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
         static_cast<int>(std::count_if(uncovered.begin(), uncovered.end(), [&](int v) {
             return !std::binary_search(rest.unreachable.begin(), rest.unreachable.end(), v);
         }));
+    measureOnRawLayer(path, layer, axialFaces, floorFaces, outsideFaces, scanned.moved(), o);
     return path;
 }
 

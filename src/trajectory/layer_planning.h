@@ -31,19 +31,20 @@ struct PlanOptions {
 /// \throw InvalidInputError when no face carries a floor label.
 Vec3 preparationFeedAxis(const TriangleMesh& layer, const std::vector<int>& labels);
 
-/// Plans and checks one layer. The cutting passes follow the floor (followFloor with half the
-/// gouge tolerance), so the margin pass has its 200 samples and, on a rough floor, points
-/// between them. `up` is the shank's direction in the model frame (−feed
-/// without calibration; the robot's +z carried back into the model frame with one).
-/// Checks, each failing with an error that names the pass and point: the ball never reaches
-/// more than gougeToleranceMm below the floor (axial area and band); neither ball nor shank
-/// reaches past the wall and untouched surface by more than 1/3 of the bur diameter; the bur
-/// never touches the neighbouring tooth (when given); the fitted axial surface deviates from
-/// the scanned surface at the axial vertices by at most maxFitErrorMm (the control grid grows
-/// by half, twice, when 16 × 19 does not reach it). The scanned surface at a vertex is the
-/// local least-squares quadric of the vertices within 0.25 mm (local_quadric.h): on a clean
-/// scan the vertex itself to a µm, on a noisy one the surface without the scanner's noise,
-/// which no fair surface follows (the report gives the deviation from the raw vertices too).
+/// Plans and checks one layer on its scanned surface (scanned_layer.h: the vertices on their
+/// local least-squares quadrics of the vertices within 0.25 mm, where 15 or more lie there; on
+/// a clean scan the vertices themselves to a µm, on a noisy one the surface without the
+/// scanner's noise, which neither a fair surface nor a 1.2 mm ball follows). The report gives
+/// the same figures measured on the raw layer beside the noise. The cutting passes follow the
+/// floor (followFloor with half the gouge tolerance), so the margin pass has its 200 samples
+/// and, on a rough floor, points between them. `up` is the shank's direction in the model
+/// frame (−feed without calibration; the robot's +z carried back into the model frame with
+/// one). Checks, each failing with an error that names the pass and point: the ball never
+/// reaches more than gougeToleranceMm below the floor (axial area and band); neither ball nor
+/// shank reaches past the wall and untouched surface by more than 1/3 of the bur diameter;
+/// the bur never touches the neighbouring tooth (when given); the fitted axial surface
+/// deviates from the scanned surface at the axial vertices by at most maxFitErrorMm (the
+/// control grid grows by half, twice, when 16 × 19 does not reach it).
 /// \throw InvalidInputError on bad labels, options or a failed check; TopologyError when the
 /// band's outer contour is not one closed loop; SolverError when the fit cannot reach
 /// maxFitErrorMm; CancelledError when `progress` (the fraction of the layer done, called

@@ -1,30 +1,37 @@
 #pragma once
 // The scanned surface at each point of a scattered patch, free of the scanner's noise: the
-// least-squares quadric height z = c0 + c1 a + c2 b + c3 a² + c4 ab + c5 b² over the patch's
-// PCA plane, fitted to the points within a radius (local polynomial regression, as in moving
-// least squares). A smooth tooth is a quadric at that scale, so the residual of a point is its
-// noise; the fit tolerance of the axial surface is checked against these heights, not against
-// the noisy points (issue "Bur path planning": the dense scan's 5 µm noise alone exceeds
-// 0.01 mm at single vertices).
+// least-squares quadric height h = c0 + c1 a + c2 b + c3 a² + c4 ab + c5 b² over the point's
+// local tangent plane, fitted to the points within a radius (local polynomial regression, as
+// in moving least squares: Alexa et al., "Computing and rendering point set surfaces", IEEE
+// TVCG 2003, with a quadric instead of their weighted polynomial). A smooth tooth is a
+// quadric at that scale, so the residual of a point is its noise; the planner plans and
+// checks on these points, not on the noisy ones (issue "Bur path planning": the dense scan's
+// 5 µm noise alone exceeds 0.01 mm at single vertices and leaves pits no ball follows).
 
 #include <vector>
 
-#include "surface_fitting.h"
+#include "mesh/triangle_mesh.h"
 
 namespace vp {
 
 struct LocalQuadricSurface {
-    /// Per point: the quadric's point above the point's projection (the point itself where
-    /// fewer than minNeighbours lie within the radius).
+    /// Per point: the point moved along its local normal onto its quadric (the point itself
+    /// where fewer than minNeighbours lie within the radius).
     std::vector<Vec3> points;
-    double noiseRmsMm = 0.0;  ///< RMS of the points' residuals from their quadrics
+    int fittedPoints = 0;     ///< the points with enough neighbours, the others kept
+    double noiseRmsMm = 0.0;  ///< RMS of the fitted points' residuals from their quadrics
     double noiseMaxMm = 0.0;
 };
 
-/// \pre plane is the points' PCA plane (a SurfaceFit's); the points are a graph over it.
-/// \throw InvalidInputError when radius is not positive or minNeighbours < 6.
+/// `normals` are rough unit normals of the points (a mesh's vertex normals): the tangent
+/// plane of a point is normal to the mean of its neighbours' normals, and only neighbours
+/// whose normal lies within 90° of its own count, so a thin part's other side does not.
+/// \pre the points within the radius of each point are a graph over that plane (a surface
+/// smooth at the radius' scale).
+/// \throw InvalidInputError when radius is not positive, minNeighbours < 6 or the normals
+/// do not match the points.
 LocalQuadricSurface localQuadricSurface(const std::vector<Vec3>& points,
-                                        const PlaneParameterisation& plane, double radiusMm = 0.25,
+                                        const std::vector<Vec3>& normals, double radiusMm = 0.25,
                                         int minNeighbours = 15);
 
 }  // namespace vp

@@ -23,14 +23,18 @@ struct PathPass {
 
 /// What the checks measured on a layer's path (all in mm).
 struct LayerPathReport {
-    double maxFitErrorMm = 0.0;  ///< axial surface vs the axial area's vertices
+    double maxFitErrorMm = 0.0;  ///< axial surface vs the axial area's (raw) vertices
     double rmsFitErrorMm = 0.0;
     /// The axial surface vs the scanned surface at the axial vertices (their local quadrics,
-    /// free of scanner noise): what maxFitErrorMm of the options bounds.
+    /// free of scanner noise; scanned_layer.h): what maxFitErrorMm of the options bounds.
     double maxSurfaceErrorMm = 0.0;
     double rmsSurfaceErrorMm = 0.0;
-    double scanNoiseRmsMm = 0.0;  ///< the vertices' residuals from their local quadrics
-    int controlPointsU = 0;       ///< the fitted surface's grid (more than 16 × 19 when needed)
+    /// The floor vertices' residuals from their local quadrics (0 on a scan too sparse to
+    /// tell noise from shape), and how many vertices of the layer the scanned surface moved.
+    double scanNoiseRmsMm = 0.0;
+    double scanNoiseMaxMm = 0.0;
+    int denoisedVertices = 0;
+    int controlPointsU = 0;  ///< the fitted surface's grid (more than 16 × 19 when needed)
     int controlPointsV = 0;
     double stepoverMm = 0.0;            ///< between adjacent axial passes' ball centres
     double marginMaxDeviationMm = 0.0;  ///< margin pass foot points vs their target contour
@@ -46,6 +50,15 @@ struct LayerPathReport {
     double maxUnreachableMm = 0.0;
     /// Axial vertices farther than R + scallop from the swept ball.
     int uncoveredVertices = 0;
+    /// The path is planned and checked on the scanned surface (the figures above); the same
+    /// measured on the raw, noisy layer: the ball's reach below its floor and past its wall,
+    /// and its axial vertices farther than R + scallop from the swept ball, with the farthest
+    /// one's distance beyond R + scallop (within the noise of the scanned surface's vertices,
+    /// which are covered). Equal to the figures above when nothing was denoised.
+    double rawMaxGougeMm = 0.0;
+    double rawMaxOvercutMm = 0.0;
+    int rawUncoveredVertices = 0;
+    double rawMaxUncoveredMm = 0.0;
     double minClearanceMm = 0.0;  ///< bur to the neighbouring tooth; NaN without one
 };
 

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <string>
 
+#include "dense_scan.h"
 #include "labial_window.h"
 #include "mesh/closest_point.h"
 #include "mesh/mesh_io.h"
@@ -11,6 +12,7 @@
 #include "trajectory/feature_points.h"
 #include "trajectory/layer_planning.h"
 #include "trajectory/local_quadric.h"
+#include "trajectory/scanned_layer.h"
 #include "trajectory/surface_fitting.h"
 
 namespace vp {
@@ -78,41 +80,37 @@ TEST(RealScanFeatures, PointsLieOnTheirRegions) {
 
 // The dense scan carries 5 µm Gaussian noise along the normals (its SOURCE.md): at 18,000
 // axial vertices the noise alone exceeds 0.01 mm at single vertices, and more control points
-// only start to follow it. Against the scanned surface (the local quadrics) the study's grid
-// comes close to 0.01 mm, and the local quadrics' residuals are the noise.
+// only start to follow it. The scanned surface (the local quadrics) measures that noise, and
+// the study's grid fits it closely.
 TEST(DenseScanFit, WithinTheToleranceOfTheScannedSurfaceNotOfItsNoise) {
-    const std::string path = std::string(VP_SHARED_DATA_DIR) + "/incisor_dense456k_fdi11.stl";
-    if (!std::ifstream(path).good()) GTEST_SKIP() << path << " is absent";
-    const test::LabelledScan scan = test::labialWindow(path);
+    if (!test::haveDenseScan()) GTEST_SKIP() << test::kDenseScan << " is absent";
+    const test::LabelledScan scan = test::labialWindow(test::kDenseScan);
+    const ScannedLayer scanned = scannedLayer(scan.mesh, scan.labels);
     std::vector<char> seen(scan.mesh.vertexCount(), 0);
-    std::vector<Vec3> axial;
+    std::vector<Vec3> raw, axial;
     for (int f = 0; f < scan.mesh.faceCount(); ++f)
         if (scan.labels[f] == toInt(RegionLabel::AxialArea))
             for (const int v : scan.mesh.triangles[f])
                 if (!seen[v]) {
                     seen[v] = 1;
-                    axial.push_back(scan.mesh.positions[v]);
+                    raw.push_back(scan.mesh.positions[v]);
+                    axial.push_back(scanned.mesh.positions[v]);
                 }
     ASSERT_GT(axial.size(), 10000u);
-    const LocalQuadricSurface scanned = localQuadricSurface(axial, fitSurface(axial).plane);
+    EXPECT_NEAR(scanned.floorNoiseRmsMm, 0.005, 0.0005);
+    EXPECT_NEAR(scanned.outsideNoiseRmsMm, 0.005, 0.0005);
+    EXPECT_GT(scanned.floorNoiseMaxMm, 0.01);
+    EXPECT_LT(scanned.floorNoiseMaxMm, 6 * 0.005);  // Gaussian: nothing but noise is removed
+    EXPECT_GT(scanned.floorVerticesFitted, 0.99 * static_cast<double>(axial.size()));
+    const SurfaceFit noisy = fitSurface(raw);
+    EXPECT_NEAR(noisy.rmsDeviationMm, 0.005, 0.0005);
+    EXPECT_GT(noisy.maxDeviationMm, 0.01);
     const SurfaceFit fit = fitSurface(axial);
-    EXPECT_NEAR(scanned.noiseRmsMm, 0.005, 0.0005);
-    EXPECT_GT(scanned.noiseMaxMm, 0.01);
-    EXPECT_NEAR(fit.rmsDeviationMm, 0.005, 0.0005);
-    EXPECT_GT(fit.maxDeviationMm, 0.01);
-    double worst = 0.0, sum = 0.0;
-    for (size_t k = 0; k < axial.size(); ++k) {
-        const Eigen::Vector2d uv =
-            projectToSurface(fit.surface, scanned.points[k], fit.parameters[k]);
-        const double e = (surfacePoint(fit.surface, uv.x(), uv.y()) - scanned.points[k]).norm();
-        worst = std::max(worst, e);
-        sum += e * e;
-    }
-    // Within a quarter of the noise on average; the largest deviations lie along the window's
-    // border, where the quadrics see one side only (0.014 mm on this depth-0 window; within
-    // 0.01 mm on the prepared axial area the planner fits).
-    EXPECT_LE(std::sqrt(sum / static_cast<double>(axial.size())), 0.00125);
-    EXPECT_LE(worst, 0.015);
+    EXPECT_LE(fit.rmsDeviationMm, 0.00125);  // within a quarter of the noise on average
+    // The largest deviations lie along the window's border, where the quadrics see one side
+    // only (0.013 mm on this depth-0 window; within 0.01 mm on the prepared axial area the
+    // planner fits, test_plan_dense_scan.cpp).
+    EXPECT_LE(fit.maxDeviationMm, 0.015);
 }
 
 // On a clean quadric the scanned surface is the points themselves; uniform noise of
@@ -131,11 +129,13 @@ TEST(LocalQuadric, ReproducesAQuadricAndRemovesKnownNoise) {
             clean.push_back(p);
             noisy.push_back(p + Vec3(0, 0, 0.01 * uniform()));
         }
-    const SurfaceFit fit = fitSurface(clean);
-    const LocalQuadricSurface exact = localQuadricSurface(clean, fit.plane);
+    // Rough normals, all +z (up to 41° off the surface's): the patch is a graph over xy.
+    const std::vector<Vec3> up(clean.size(), Vec3::UnitZ());
+    const LocalQuadricSurface exact = localQuadricSurface(clean, up);
+    EXPECT_EQ(exact.fittedPoints, static_cast<int>(clean.size()));
     for (size_t k = 0; k < clean.size(); ++k)
         EXPECT_LT((exact.points[k] - clean[k]).norm(), 2e-4) << k;
-    const LocalQuadricSurface denoised = localQuadricSurface(noisy, fitSurface(noisy).plane);
+    const LocalQuadricSurface denoised = localQuadricSurface(noisy, up);
     double before = 0.0, after = 0.0;
     for (size_t k = 0; k < clean.size(); ++k) {
         before += (noisy[k] - clean[k]).squaredNorm();
