@@ -24,22 +24,28 @@ class CubeGrid {
         for (size_t k = 0; k < order_.size(); ++k)
             if (k == 0 || keys[order_[k]] != keys[order_[k - 1]]) {
                 cellKeys_.push_back(keys[order_[k]]);
+                cells_.push_back(cell(points[order_[k]]));
                 starts_.push_back(static_cast<int>(k));
             }
         starts_.push_back(static_cast<int>(order_.size()));
     }
 
+    size_t cellCount() const { return cellKeys_.size(); }
+    // The points of cube i.
     template <class Visit>
-    void forEachNear(const Vec3& p, Visit&& visit) const {
-        const Eigen::Vector3i c = cell(p);
+    void forEachIn(size_t i, Visit&& visit) const {
+        for (int j = starts_[i]; j < starts_[i + 1]; ++j) visit(order_[j]);
+    }
+    // The points of cube i and its 26 neighbours.
+    template <class Visit>
+    void forEachAround(size_t i, Visit&& visit) const {
         for (int dx = -1; dx <= 1; ++dx)
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dz = -1; dz <= 1; ++dz) {
-                    const std::uint64_t k = key(c + Eigen::Vector3i(dx, dy, dz));
+                    const std::uint64_t k = key(cells_[i] + Eigen::Vector3i(dx, dy, dz));
                     const auto it = std::lower_bound(cellKeys_.begin(), cellKeys_.end(), k);
-                    if (it == cellKeys_.end() || *it != k) continue;
-                    const size_t i = static_cast<size_t>(it - cellKeys_.begin());
-                    for (int j = starts_[i]; j < starts_[i + 1]; ++j) visit(order_[j]);
+                    if (it != cellKeys_.end() && *it == k)
+                        forEachIn(static_cast<size_t>(it - cellKeys_.begin()), visit);
                 }
     }
 
@@ -55,8 +61,35 @@ class CubeGrid {
     double cube_;
     std::vector<int> order_;
     std::vector<std::uint64_t> cellKeys_;
+    std::vector<Eigen::Vector3i> cells_;
     std::vector<int> starts_;
 };
+
+// The height of the least-squares quadric over the tangent plane normal to n at p, at p (0
+// where p lies on it), from the neighbours `near` (coordinates scaled by the radius, so every
+// monomial is at most 1 and the normal equations are well conditioned). False when the
+// neighbours do not determine a quadric (all on a line or a conic).
+bool quadricHeight(const Vec3& p, const Vec3& n, const std::vector<Vec3>& near, double radius,
+                   double& height) {
+    const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
+    Eigen::Matrix<double, 6, 6> AtA = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> Atz = Eigen::Matrix<double, 6, 1>::Zero();
+    for (const Vec3& q : near) {
+        const Vec3 d = (q - p) / radius;
+        const double a = d.dot(u), b = d.dot(v);
+        const double row[6] = {1.0, a, b, a * a, a * b, b * b};
+        for (int r = 0; r < 6; ++r) {
+            for (int c = 0; c <= r; ++c) AtA(r, c) += row[r] * row[c];
+            Atz(r) += row[r] * d.dot(n);
+        }
+    }
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(AtA.selfadjointView<Eigen::Lower>());
+    const auto pivots = ldlt.vectorD().cwiseAbs();
+    if (ldlt.info() != Eigen::Success || !(pivots.minCoeff() > 1e-12 * pivots.maxCoeff()))
+        return false;
+    height = radius * ldlt.solve(Atz)(0);
+    return std::isfinite(height);
+}
 
 }  // namespace
 
@@ -70,42 +103,32 @@ LocalQuadricSurface localQuadricSurface(const std::vector<Vec3>& points,
     const CubeGrid grid(points, radius);
     LocalQuadricSurface result;
     result.points = points;
-    std::vector<int> near;
+    std::vector<int> around;
+    std::vector<Vec3> near;
     double sum = 0.0;
-    for (size_t k = 0; k < points.size(); ++k) {
-        const Vec3& p = points[k];
-        near.clear();
-        Vec3 n = Vec3::Zero();
-        grid.forEachNear(p, [&](int j) {
-            if ((points[j] - p).squaredNorm() <= radius * radius &&
-                normals[j].dot(normals[k]) > 0.0) {
-                near.push_back(j);
-                n += normals[j];
-            }
+    // Cube by cube: the candidates of a cube's points are gathered once.
+    for (size_t i = 0; i < grid.cellCount(); ++i) {
+        around.clear();
+        grid.forEachAround(i, [&](int j) { around.push_back(j); });
+        grid.forEachIn(i, [&](int k) {
+            const Vec3& p = points[k];
+            near.clear();
+            Vec3 n = Vec3::Zero();
+            for (const int j : around)
+                if ((points[j] - p).squaredNorm() <= radius * radius &&
+                    normals[j].dot(normals[k]) > 0.0) {
+                    near.push_back(points[j]);
+                    n += normals[j];
+                }
+            double height = 0.0;
+            if (static_cast<int>(near.size()) < minNeighbours || !(n.norm() > 0.0) ||
+                !quadricHeight(p, n.normalized(), near, radius, height))
+                return;
+            result.points[k] = p + height * n.normalized();
+            ++result.fittedPoints;
+            sum += height * height;
+            result.noiseMaxMm = std::max(result.noiseMaxMm, std::abs(height));
         });
-        if (static_cast<int>(near.size()) < minNeighbours || !(n.norm() > 0.0)) continue;
-        n.normalize();
-        const Vec3 u = n.unitOrthogonal(), v = n.cross(u);
-        // Normal equations of the height fit, in coordinates scaled by the radius (well
-        // conditioned: every monomial is at most 1).
-        Eigen::Matrix<double, 6, 6> AtA = Eigen::Matrix<double, 6, 6>::Zero();
-        Eigen::Matrix<double, 6, 1> Atz = Eigen::Matrix<double, 6, 1>::Zero();
-        for (const int j : near) {
-            const Vec3 d = (points[j] - p) / radius;
-            const double a = d.dot(u), b = d.dot(v);
-            Eigen::Matrix<double, 6, 1> row;
-            row << 1.0, a, b, a * a, a * b, b * b;
-            AtA.selfadjointView<Eigen::Lower>().rankUpdate(row);
-            Atz += d.dot(n) * row;
-        }
-        const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(AtA.selfadjointView<Eigen::Lower>());
-        if (ldlt.info() != Eigen::Success || !(ldlt.rcond() > 1e-12)) continue;
-        const double height = radius * ldlt.solve(Atz)(0);
-        if (!std::isfinite(height)) continue;
-        result.points[k] = p + height * n;
-        ++result.fittedPoints;
-        sum += height * height;
-        result.noiseMaxMm = std::max(result.noiseMaxMm, std::abs(height));
     }
     if (result.fittedPoints)
         result.noiseRmsMm = std::sqrt(sum / static_cast<double>(result.fittedPoints));

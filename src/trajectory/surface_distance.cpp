@@ -1,8 +1,8 @@
 #include "surface_distance.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
-#include <unordered_map>
 
 #include "mesh/closest_point.h"
 #include "mesh/errors.h"
@@ -37,33 +37,48 @@ struct SurfaceDistance::Impl {
     std::vector<int> faceIds;  ///< their indices in the mesh
     std::vector<Vec3> faceNormals;
     std::vector<Vec3> vertexNormals;  ///< angle-weighted sums over the used faces
-    std::unordered_map<std::uint64_t, Vec3> edgeNormals;
-    std::unordered_map<std::uint64_t, int> edgeUses;
+    /// Per used face and edge k (from corner k to k + 1), index 3 f + k: the sum of the
+    /// normals of the used faces on the edge, and whether it is the only one (a border edge).
+    std::vector<Vec3> edgeNormals;
+    std::vector<char> edgeOnBorder;
     std::vector<char> borderVertex;  ///< on an edge that only one used face has
     ClosestPointTree tree;
 
     Impl(const TriangleMesh& mesh, const std::vector<int>& faces)
         : sub(subsetMesh(mesh, faces)), faceIds(faces), tree(sub) {
+        const int n = sub.faceCount();
         vertexNormals.assign(sub.positions.size(), Vec3::Zero());
         borderVertex.assign(sub.positions.size(), 0);
-        for (int local = 0; local < sub.faceCount(); ++local) {
+        faceNormals.reserve(n);
+        // The face edges sorted by their vertex pair: a run of equal keys is one edge.
+        std::vector<std::pair<std::uint64_t, int>> edges(3 * static_cast<size_t>(n));
+        for (int local = 0; local < n; ++local) {
             const Triangle& t = sub.triangles[local];
             const Vec3 &a = sub.positions[t[0]], &b = sub.positions[t[1]], &c = sub.positions[t[2]];
-            const Vec3 n = faceNormal(sub, local);
-            faceNormals.push_back(n);
-            vertexNormals[t[0]] += cornerAngle(a, b, c) * n;
-            vertexNormals[t[1]] += cornerAngle(b, c, a) * n;
-            vertexNormals[t[2]] += cornerAngle(c, a, b) * n;
-            for (int k = 0; k < 3; ++k) {
-                const std::uint64_t key = edgeKey(t[k], t[(k + 1) % 3]);
-                // try_emplace with an explicit zero: a default-constructed Eigen vector is
-                // uninitialised.
-                edgeNormals.try_emplace(key, Vec3::Zero()).first->second += n;
-                ++edgeUses[key];
-            }
+            const Vec3 normal = faceNormal(sub, local);
+            faceNormals.push_back(normal);
+            vertexNormals[t[0]] += cornerAngle(a, b, c) * normal;
+            vertexNormals[t[1]] += cornerAngle(b, c, a) * normal;
+            vertexNormals[t[2]] += cornerAngle(c, a, b) * normal;
+            for (int k = 0; k < 3; ++k)
+                edges[3 * local + k] = {edgeKey(t[k], t[(k + 1) % 3]), 3 * local + k};
         }
-        for (const auto& [key, uses] : edgeUses)
-            if (uses == 1) borderVertex[key >> 32] = borderVertex[key & 0xffffffffu] = 1;
+        std::sort(edges.begin(), edges.end());
+        edgeNormals.assign(edges.size(), Vec3::Zero());
+        edgeOnBorder.assign(edges.size(), 0);
+        for (size_t i = 0; i < edges.size();) {
+            size_t j = i;
+            Vec3 sum = Vec3::Zero();
+            for (; j < edges.size() && edges[j].first == edges[i].first; ++j)
+                sum += faceNormals[edges[j].second / 3];
+            for (size_t k = i; k < j; ++k) {
+                edgeNormals[edges[k].second] = sum;
+                edgeOnBorder[edges[k].second] = j - i == 1;
+            }
+            if (j - i == 1)
+                borderVertex[edges[i].first >> 32] = borderVertex[edges[i].first & 0xffffffffu] = 1;
+            i = j;
+        }
     }
 };
 
@@ -108,9 +123,8 @@ SurfacePoint SurfaceDistance::closest(const Vec3& q) const {
         onBorder = m.borderVertex[v];
     } else if (zeros == 1) {
         const int k = w[0] == 0.0 ? 1 : (w[1] == 0.0 ? 2 : 0);  // edge opposite the zero
-        const std::uint64_t key = edgeKey(t[k], t[(k + 1) % 3]);
-        normal = m.edgeNormals.at(key);
-        onBorder = m.edgeUses.at(key) == 1;
+        normal = m.edgeNormals[3 * local + k];
+        onBorder = m.edgeOnBorder[3 * local + k];
     }
     const double length = normal.norm();
     out.normal = length > 0.0 ? Vec3(normal / length) : m.faceNormals[local];
