@@ -3,7 +3,8 @@
 // dense 456k-face scan; then the study's three layers of the real preparations (shoulder and
 // chamfer margin) planned with planPreparationPath, the call of `plan` and the window. No peer:
 // no library at hand plans ball-end paths on a tooth; the figures are absolute (median of 5
-// runs after one warm-up; one run on the dense scan's preparation).
+// runs after one warm-up; one run on the dense scan's preparation). An argument keeps only the
+// scans whose name contains it: `trajectory_plan_bench dense`.
 
 #include <algorithm>
 #include <chrono>
@@ -41,7 +42,9 @@ double medianMs(F&& run, int runs = 5) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+    // An argument keeps only the scans whose file name contains it ("dense", "cbct", ...).
+    const std::string only = argc > 1 ? argv[1] : "";
     using namespace vp;
     const std::string dir = VP_DATA_DIR;
     const std::vector<std::string> scans = {
@@ -51,6 +54,7 @@ int main() {
     std::printf("%-52s %7s %9s %9s %9s %9s %8s %7s\n", "scan (labial window 5.6 x 7.6 mm)",
                 "axial v", "fit ms", "max mm", "rms mm", "layer ms", "points", "passes");
     for (const std::string& path : scans) {
+        if (path.find(only) == std::string::npos) continue;
         test::LabelledScan scan;
         try {
             scan = test::labialWindow(path);
@@ -83,9 +87,14 @@ int main() {
                     fit.maxDeviationMm, fit.rmsDeviationMm, layerMs.c_str(), points.c_str(),
                     passes.c_str());
     }
-    std::printf("\n%-44s %-8s %7s %9s %7s %7s %7s %7s %8s %7s %7s\n",
-                "preparation (0.15/0.30/0.45)", "margin", "plan ms", "uncov", "unreach", "fit mm",
-                "gouge", "overcut", "m.dev", "mm", "s");
+    // Planned and checked on the scanned surface (scanned_layer.h); the raw layer's figures
+    // beside it: gouge below the raw floor, overcut past the raw wall, raw axial vertices beyond
+    // R + scallop and by how much, with the floor's noise (RMS / max residual).
+    std::printf(
+        "\n%-38s %-4s %-8s %7s %5s %7s %7s %7s %7s %7s %7s %7s %7s %7s %7s %7s %7s %6s %6s\n",
+        "preparation (0.15/0.30/0.45)", "mm", "margin", "plan ms", "uncov", "unreach", "fit mm",
+        "fit rms", "gouge", "overcut", "noise", "n.max", "r.gouge", "r.overc", "r.uncov", "r.by mm",
+        "m.dev", "mm", "s");
     const std::vector<std::pair<std::string, std::string>> preparations = {
         {dir + "/incisor_crown_opensurface_openfulljaw_p26_fdi11.stl",
          dir + "/incisor_crown_opensurface_openfulljaw_p26_fdi11.margin.csv"},
@@ -96,6 +105,7 @@ int main() {
         // The dense scan is the subdivided fdi11 scan, in its frame: the same margin points.
         {vp::bench::denseScan(), vp::bench::exampleMargin()}};
     for (const auto& [meshPath, marginPath] : preparations) {
+        if (meshPath.find(only) == std::string::npos) continue;
         const std::string name = meshPath.substr(meshPath.find_last_of('/') + 1);
         for (const MarginProfile profile : {MarginProfile::Shoulder, MarginProfile::Chamfer}) {
             const char* profileName = profile == MarginProfile::Chamfer ? "chamfer" : "shoulder";
@@ -113,10 +123,14 @@ int main() {
                 for (const LayerPath& l : path.layers) {
                     const LayerPathReport& r = l.report;
                     std::printf(
-                        "%-38s %.2f %-8s %7.0f %9d %7d %7.4f %7.4f %7.4f %8.4f %7.1f %7.1f\n",
+                        "%-38s %.2f %-8s %7.0f %5d %7d %7.4f %7.4f %7.4f %7.4f %7.4f %7.4f %7.4f "
+                        "%7.4f %7d %7.4f %7.4f %6.1f %6.1f\n",
                         name.c_str(), l.depthMm, profileName, ms, r.uncoveredVertices,
-                        r.unreachableVertices, r.maxSurfaceErrorMm, std::max(0.0, r.maxGougeMm),
-                        r.maxOvercutMm, r.marginMaxDeviationMm, pathLength(l), estimatedSeconds(l));
+                        r.unreachableVertices, r.maxSurfaceErrorMm, r.rmsSurfaceErrorMm,
+                        std::max(0.0, r.maxGougeMm), r.maxOvercutMm, r.scanNoiseRmsMm,
+                        r.scanNoiseMaxMm, std::max(0.0, r.rawMaxGougeMm), r.rawMaxOvercutMm,
+                        r.rawUncoveredVertices, r.rawMaxUncoveredMm, r.marginMaxDeviationMm,
+                        pathLength(l), estimatedSeconds(l));
                 }
             } catch (const Error& e) {
                 std::printf("%-38s %-8s refused: %s\n", name.c_str(), profileName, e.what());
