@@ -52,6 +52,8 @@ nlohmann::json layerJson(const LayerPath& layer) {
             {"max_surface_error_mm", r.maxSurfaceErrorMm},
             {"rms_surface_error_mm", r.rmsSurfaceErrorMm},
             {"scan_noise_rms_mm", r.scanNoiseRmsMm},
+            {"scan_noise_max_mm", r.scanNoiseMaxMm},
+            {"denoised_vertices", r.denoisedVertices},
             {"control_points", {r.controlPointsU, r.controlPointsV}},
             {"stepover_mm", r.stepoverMm},
             {"max_gouge_mm", std::max(0.0, r.maxGougeMm)},
@@ -61,7 +63,12 @@ nlohmann::json layerJson(const LayerPath& layer) {
             {"rest_passes", r.restPasses},
             {"unreachable_vertices", r.unreachableVertices},
             {"max_unreachable_mm", r.maxUnreachableMm},
-            {"uncovered_vertices", r.uncoveredVertices}};
+            {"uncovered_vertices", r.uncoveredVertices},
+            {"raw",
+             {{"max_gouge_mm", std::max(0.0, r.rawMaxGougeMm)},
+              {"max_overcut_mm", r.rawMaxOvercutMm},
+              {"uncovered_vertices", r.rawUncoveredVertices},
+              {"max_uncovered_mm", r.rawMaxUncoveredMm}}}};
 }
 
 }  // namespace
@@ -138,9 +145,13 @@ int runPlan(const CommandArgs& argv) {
                   << " mm  overcut " << r.maxOvercutMm << " mm  margin deviation "
                   << r.marginMaxDeviationMm << " mm";
         std::cout << "\n  surface vs scanned surface max " << r.maxSurfaceErrorMm
-                  << " mm (scan noise RMS " << r.scanNoiseRmsMm << " mm)  uncovered "
-                  << r.uncoveredVertices << "  unreachable " << r.unreachableVertices << " (by "
-                  << r.maxUnreachableMm << " mm)  rest passes " << r.restPasses;
+                  << " mm (scan noise RMS " << r.scanNoiseRmsMm << " mm, max " << r.scanNoiseMaxMm
+                  << " mm)  uncovered " << r.uncoveredVertices << "  unreachable "
+                  << r.unreachableVertices << " (by " << r.maxUnreachableMm << " mm)  rest passes "
+                  << r.restPasses;
+        std::cout << "\n  raw scan: gouge " << std::max(0.0, r.rawMaxGougeMm) << " mm  overcut "
+                  << r.rawMaxOvercutMm << " mm  uncovered " << r.rawUncoveredVertices << " (by "
+                  << r.rawMaxUncoveredMm << " mm)";
         if (std::isfinite(r.minClearanceMm))
             std::cout << "  neighbour clearance " << r.minClearanceMm << " mm";
         std::cout << "\n";
