@@ -73,15 +73,30 @@ TEST_P(DenseScanPlan, CoversTheScannedSurfaceWithoutGougeAndKeepsTheMargin) {
         // Independent of the planner: the scanned surface's axial vertices against every
         // cutting segment, and every cutting point's distance to its floor.
         const ScannedLayer scanned = scannedLayer(layer.mesh, layer.regions);
+        // The cutting segments, and which pass each belongs to: without the longest axial pass
+        // and the passes on either side (a chamfer's passes overlap by half) the check must
+        // find the strip they cut (a genuine gap is not taken for noise).
+        const std::vector<PathPass>& passes = path.layers[l].passes;
         std::vector<std::pair<Vec3, Vec3>> segments;
-        for (const PathPass& pass : path.layers[l].passes)
-            if (pass.kind == PassKind::Margin || pass.kind == PassKind::Axial)
-                for (size_t k = 0; k < pass.points.size(); ++k)
-                    segments.emplace_back(pass.points[k > 0 ? k - 1 : 0], pass.points[k]);
+        std::vector<size_t> passOf;
+        size_t longest = 0;
+        for (size_t p = 0; p < passes.size(); ++p) {
+            if (passes[p].kind != PassKind::Margin && passes[p].kind != PassKind::Axial) continue;
+            for (size_t k = 0; k < passes[p].points.size(); ++k) {
+                segments.emplace_back(passes[p].points[k > 0 ? k - 1 : 0], passes[p].points[k]);
+                passOf.push_back(p);
+            }
+            if (passes[p].kind == PassKind::Axial &&
+                passes[p].points.size() > passes[longest].points.size())
+                longest = p;
+        }
+        const auto leftOut = [&](size_t p) {
+            return passes[p].kind == PassKind::Axial && p + 1 >= longest && p <= longest + 1;
+        };
         std::vector<char> seen(layer.mesh.vertexCount(), 0);
         TriangleMesh floor;
         floor.positions = scanned.mesh.positions;
-        int axial = 0, checked = 0, uncut = 0;
+        int axial = 0, checked = 0, uncut = 0, uncutWithoutLongest = 0;
         for (int f = 0; f < layer.mesh.faceCount(); ++f) {
             if (layer.regions[f] == static_cast<int>(PreparationRegion::Axial) ||
                 layer.regions[f] == static_cast<int>(PreparationRegion::FinishingLine))
@@ -92,14 +107,20 @@ TEST_P(DenseScanPlan, CoversTheScannedSurfaceWithoutGougeAndKeepsTheMargin) {
                 seen[v] = 1;
                 if (axial++ % 5) continue;
                 ++checked;
-                double nearest = INFINITY;
-                for (const auto& [a, b] : segments)
-                    nearest = std::min(nearest, segmentDistance(scanned.mesh.positions[v], a, b));
+                double nearest = INFINITY, nearestWithout = INFINITY;
+                for (size_t i = 0; i < segments.size(); ++i) {
+                    const double d = segmentDistance(scanned.mesh.positions[v], segments[i].first,
+                                                     segments[i].second);
+                    nearest = std::min(nearest, d);
+                    if (!leftOut(passOf[i])) nearestWithout = std::min(nearestWithout, d);
+                }
                 if (nearest > reach) ++uncut;
+                if (nearestWithout > reach) ++uncutWithoutLongest;
             }
         }
         EXPECT_GT(axial, 10000);
         EXPECT_EQ(uncut, 0) << "of " << checked;
+        EXPECT_GT(uncutWithoutLongest, 20) << "of " << checked;
         const ClosestPointTree tree(floor);
         for (const auto& [a, b] : segments) EXPECT_GE(tree.closest(b).distance, R - 0.005 - 1e-9);
     }
