@@ -45,6 +45,9 @@ double medianMs(F&& run, int runs = 5) {
 int main(int argc, char** argv) {
     // An argument keeps only the scans whose file name contains it ("dense", "cbct", ...).
     const std::string only = argc > 1 ? argv[1] : "";
+    const auto skip = [&](const std::string& path) {
+        return path.substr(path.find_last_of('/') + 1).find(only) == std::string::npos;
+    };
     using namespace vp;
     const std::string dir = VP_DATA_DIR;
     const std::vector<std::string> scans = {
@@ -54,7 +57,7 @@ int main(int argc, char** argv) {
     std::printf("%-52s %7s %9s %9s %9s %9s %8s %7s\n", "scan (labial window 5.6 x 7.6 mm)",
                 "axial v", "fit ms", "max mm", "rms mm", "layer ms", "points", "passes");
     for (const std::string& path : scans) {
-        if (path.find(only) == std::string::npos) continue;
+        if (skip(path)) continue;
         test::LabelledScan scan;
         try {
             scan = test::labialWindow(path);
@@ -105,7 +108,7 @@ int main(int argc, char** argv) {
         // The dense scan is the subdivided fdi11 scan, in its frame: the same margin points.
         {vp::bench::denseScan(), vp::bench::exampleMargin()}};
     for (const auto& [meshPath, marginPath] : preparations) {
-        if (meshPath.find(only) == std::string::npos) continue;
+        if (skip(meshPath)) continue;
         const std::string name = meshPath.substr(meshPath.find_last_of('/') + 1);
         for (const MarginProfile profile : {MarginProfile::Shoulder, MarginProfile::Chamfer}) {
             const char* profileName = profile == MarginProfile::Chamfer ? "chamfer" : "shoulder";

@@ -301,10 +301,27 @@ void measureOnRawLayer(LayerPath& path, const TriangleMesh& layer,
     } else {
         r.rawMaxGougeMm =
             sweptBallPenetration(SurfaceDistance(layer, floorFaces), swept, R, kCheckStepMm);
+        // Only the outside faces a ball can reach: those with a vertex within R and the face's
+        // longest edge of the swept centres (the tooth's other 90 %, not searched).
+        double longestEdge = 0.0;
+        for (const int f : outsideFaces)
+            for (int k = 0; k < 3; ++k)
+                longestEdge = std::max(longestEdge,
+                                       (layer.corner(f, k) - layer.corner(f, (k + 1) % 3)).norm());
+        std::vector<Vec3> outsideVertices;
+        for (const int f : outsideFaces)
+            for (int k = 0; k < 3; ++k) outsideVertices.push_back(layer.corner(f, k));
+        const std::vector<int> far = uncoveredPoints(outsideVertices, {swept}, R + longestEdge);
+        std::vector<char> isFar(outsideVertices.size(), 0);
+        for (const int k : far) isFar[k] = 1;
+        std::vector<int> reachable;
+        for (size_t i = 0; i < outsideFaces.size(); ++i)
+            if (!isFar[3 * i] || !isFar[3 * i + 1] || !isFar[3 * i + 2])
+                reachable.push_back(outsideFaces[i]);
         r.rawMaxOvercutMm =
-            outsideFaces.empty()
+            reachable.empty()
                 ? 0.0
-                : std::max(0.0, sweptBallPenetration(SurfaceDistance(layer, outsideFaces), swept, R,
+                : std::max(0.0, sweptBallPenetration(SurfaceDistance(layer, reachable), swept, R,
                                                      kCheckStepMm));
     }
     const std::vector<Vec3> raw = faceVertices(layer, axialFaces);
