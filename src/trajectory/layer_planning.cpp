@@ -281,6 +281,30 @@ void checkShank(LayerPath& path, size_t i, const Surroundings& s, const PlanOpti
     }
 }
 
+// The swept ball's reach past the raw layer's outside faces (≥ 0), searched on the faces with a
+// vertex within R and the longest face edge of the swept centres: no other face comes within R
+// of a ball, so the figure is that of all the faces.
+double rawOvercut(const TriangleMesh& layer, const std::vector<int>& outsideFaces,
+                  const std::vector<Vec3>& swept, double R) {
+    double longestEdge = 0.0;
+    std::vector<Vec3> corners;
+    corners.reserve(3 * outsideFaces.size());
+    for (const int f : outsideFaces)
+        for (int k = 0; k < 3; ++k) {
+            corners.push_back(layer.corner(f, k));
+            longestEdge =
+                std::max(longestEdge, (layer.corner(f, k) - layer.corner(f, (k + 1) % 3)).norm());
+        }
+    std::vector<char> far(corners.size(), 0);
+    for (const int k : uncoveredPoints(corners, {swept}, R + longestEdge)) far[k] = 1;
+    std::vector<int> reachable;
+    for (size_t i = 0; i < outsideFaces.size(); ++i)
+        if (!far[3 * i] || !far[3 * i + 1] || !far[3 * i + 2]) reachable.push_back(outsideFaces[i]);
+    if (reachable.empty()) return 0.0;
+    return std::max(
+        0.0, sweptBallPenetration(SurfaceDistance(layer, reachable), swept, R, kCheckStepMm));
+}
+
 // The path's figures on the raw layer (LayerPathReport): the swept ball below the raw floor
 // and past the raw wall, and the raw axial vertices it leaves farther than R + scallop.
 void measureOnRawLayer(LayerPath& path, const TriangleMesh& layer,
@@ -295,35 +319,12 @@ void measureOnRawLayer(LayerPath& path, const TriangleMesh& layer,
         if (pass.kind == PassKind::Margin || pass.kind == PassKind::Axial)
             cutting.push_back(pass.points);
     }
-    if (!denoised) {
-        r.rawMaxGougeMm = r.maxGougeMm;
-        r.rawMaxOvercutMm = r.maxOvercutMm;
-    } else {
-        r.rawMaxGougeMm =
-            sweptBallPenetration(SurfaceDistance(layer, floorFaces), swept, R, kCheckStepMm);
-        // Only the outside faces a ball can reach: those with a vertex within R and the face's
-        // longest edge of the swept centres (the tooth's other 90 %, not searched).
-        double longestEdge = 0.0;
-        for (const int f : outsideFaces)
-            for (int k = 0; k < 3; ++k)
-                longestEdge = std::max(longestEdge,
-                                       (layer.corner(f, k) - layer.corner(f, (k + 1) % 3)).norm());
-        std::vector<Vec3> outsideVertices;
-        for (const int f : outsideFaces)
-            for (int k = 0; k < 3; ++k) outsideVertices.push_back(layer.corner(f, k));
-        const std::vector<int> far = uncoveredPoints(outsideVertices, {swept}, R + longestEdge);
-        std::vector<char> isFar(outsideVertices.size(), 0);
-        for (const int k : far) isFar[k] = 1;
-        std::vector<int> reachable;
-        for (size_t i = 0; i < outsideFaces.size(); ++i)
-            if (!isFar[3 * i] || !isFar[3 * i + 1] || !isFar[3 * i + 2])
-                reachable.push_back(outsideFaces[i]);
-        r.rawMaxOvercutMm =
-            reachable.empty()
-                ? 0.0
-                : std::max(0.0, sweptBallPenetration(SurfaceDistance(layer, reachable), swept, R,
-                                                     kCheckStepMm));
-    }
+    r.rawMaxGougeMm =
+        denoised ? sweptBallPenetration(SurfaceDistance(layer, floorFaces), swept, R, kCheckStepMm)
+                 : r.maxGougeMm;
+    r.rawMaxOvercutMm = !denoised              ? r.maxOvercutMm
+                        : outsideFaces.empty() ? 0.0
+                                               : rawOvercut(layer, outsideFaces, swept, R);
     const std::vector<Vec3> raw = faceVertices(layer, axialFaces);
     const std::vector<int> uncovered = uncoveredPoints(raw, cutting, reach);
     r.rawUncoveredVertices = static_cast<int>(uncovered.size());
@@ -494,6 +495,7 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
             return !std::binary_search(rest.unreachable.begin(), rest.unreachable.end(), v);
         }));
     measureOnRawLayer(path, layer, axialFaces, floorFaces, outsideFaces, scanned.moved(), o);
+    reached(0.95);
     return path;
 }
 
