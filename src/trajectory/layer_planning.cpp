@@ -287,19 +287,24 @@ void checkShank(LayerPath& path, size_t i, const Surroundings& s, const PlanOpti
 double rawOvercut(const TriangleMesh& layer, const std::vector<int>& outsideFaces,
                   const std::vector<Vec3>& swept, double R) {
     double longestEdge = 0.0;
-    std::vector<Vec3> corners;
-    corners.reserve(3 * outsideFaces.size());
     for (const int f : outsideFaces)
-        for (int k = 0; k < 3; ++k) {
-            corners.push_back(layer.corner(f, k));
+        for (int k = 0; k < 3; ++k)
             longestEdge =
                 std::max(longestEdge, (layer.corner(f, k) - layer.corner(f, (k + 1) % 3)).norm());
-        }
-    std::vector<char> far(corners.size(), 0);
-    for (const int k : uncoveredPoints(corners, {swept}, R + longestEdge)) far[k] = 1;
+    const std::vector<Vec3> vertices = faceVertices(layer, outsideFaces);
+    // Each mesh vertex's index in `vertices` (faceVertices' order: first use).
+    std::vector<int> ids(layer.vertexCount(), -1);
+    for (size_t k = 0, next = 0; k < outsideFaces.size(); ++k)
+        for (const int v : layer.triangles[outsideFaces[k]])
+            if (ids[v] < 0) ids[v] = static_cast<int>(next++);
+    std::vector<char> farVertex(vertices.size(), 0);
+    for (const int k : uncoveredPoints(vertices, {swept}, R + longestEdge)) farVertex[k] = 1;
     std::vector<int> reachable;
-    for (size_t i = 0; i < outsideFaces.size(); ++i)
-        if (!far[3 * i] || !far[3 * i + 1] || !far[3 * i + 2]) reachable.push_back(outsideFaces[i]);
+    for (const int f : outsideFaces) {
+        const Triangle& t = layer.triangles[f];
+        if (!farVertex[ids[t[0]]] || !farVertex[ids[t[1]]] || !farVertex[ids[t[2]]])
+            reachable.push_back(f);
+    }
     if (reachable.empty()) return 0.0;
     return std::max(
         0.0, sweptBallPenetration(SurfaceDistance(layer, reachable), swept, R, kCheckStepMm));
