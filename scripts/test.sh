@@ -11,7 +11,9 @@ build="${VENEERPREP_BUILD_DIR:-$root/build}"
 cd "$build"
 if [ -z "${DISPLAY:-}" ]; then
   # GUI tests need an X server; everything else renders through OSMesa.
-  xvfb-run -a -s "-screen 0 1280x1024x24" ctest --output-on-failure -j "$(nproc)"
+  # -noreset: an X server resets when its last client leaves, and a test starting in that
+  # moment cannot connect.
+  xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" ctest --output-on-failure -j "$(nproc)"
 else
   ctest --output-on-failure -j "$(nproc)"
 fi
