@@ -711,8 +711,8 @@ void EdgeCollapser::newList(int v, int capacity) {
 }
 
 // Tests the collapse of b into a at p on the fans of a and b (fanA_, fanB_), which collapse()
-// then reuses. \pre fetchFan(a) and fetchFan(b) were called, early enough for the faces to
-// be on their way.
+// then reuses. The caller starts fetchFan(a) and fetchFan(b) some time before (EdgeCollapser::
+// run), so that the faces are on their way: a matter of speed only.
 bool EdgeCollapser::canCollapse(int a, int b, const Vec3& p) {
     // Both fans first: their vertices are then on their way into the cache while the checks
     // below start.
