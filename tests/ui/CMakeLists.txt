@@ -31,15 +31,15 @@ target_link_libraries(test_ui_render PRIVATE vp_render_osmesa vp_ui_test_support
 add_dependencies(test_ui_render veneerprep-cli)
 
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-vp_add_test(test_ui_window test_window.cpp image_compare.cpp)
+vp_add_test(test_ui_window SHOWS_WINDOWS test_window.cpp image_compare.cpp)
 target_link_libraries(test_ui_window PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 target_compile_definitions(test_ui_window PRIVATE VP_WINDOW="$<TARGET_FILE:veneerprep>")
 add_dependencies(test_ui_window veneerprep)
 
-vp_add_test(test_ui_window_steps test_window_steps.cpp)
+vp_add_test(test_ui_window_steps SHOWS_WINDOWS test_window_steps.cpp)
 target_link_libraries(test_ui_window_steps PRIVATE vp_ui vp_ui_test_support Qt5::Test)
-vp_add_test(test_ui_workflow test_workflow.cpp)
+vp_add_test(test_ui_workflow SHOWS_WINDOWS test_workflow.cpp)
 target_link_libraries(test_ui_workflow PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 # Project files, undo, autosave, recent files and the report (the window tests need a display).
-vp_add_test(test_ui_project test_project_file.cpp test_window_project.cpp)
+vp_add_test(test_ui_project SHOWS_WINDOWS test_project_file.cpp test_window_project.cpp)
 target_link_libraries(test_ui_project PRIVATE vp_ui Qt5::Test nlohmann_json::nlohmann_json)
