@@ -8,6 +8,7 @@ add_library(vp_robot STATIC
   job_runner.cpp
   kinematics.cpp
   magician.cpp
+  point_move.cpp
   protocol.cpp
   safety_gate.cpp
   serial_port.cpp

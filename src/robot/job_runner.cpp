@@ -131,7 +131,7 @@ void LayerStream::plan(size_t first, const std::optional<Pose>& entry) {
         steps_.push_back(dwell);
     };
     if (!entry) {
-        checkExtraMove(start, moves[first].target, job_, false, "the transit");
+        checkMove(start, moves[first].target, moveLimits(job_, false), "the transit");
         addSpeed(transit);
         move(moves[first].target, long(first));
         spindleOn();
@@ -139,8 +139,8 @@ void LayerStream::plan(size_t first, const std::optional<Pose>& entry) {
     } else {
         Pose above = *entry;
         above.z = std::max(entry->z, job_.envelope.max[2]);
-        checkExtraMove(start, above, job_, false, "the transit above the stop position");
-        checkExtraMove(above, *entry, job_, true, "the re-entry");
+        checkMove(start, above, moveLimits(job_, false), "the transit above the stop position");
+        checkMove(above, *entry, moveLimits(job_, true), "the re-entry");
         addSpeed(transit);
         move(above, -1);
         spindleOn();

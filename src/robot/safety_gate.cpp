@@ -1,5 +1,6 @@
 #include "safety_gate.h"
 
+#include <cassert>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -89,15 +90,34 @@ CheckedJob checkJob(const Job& job, const SafetyLimits& limits, std::optional<in
     return out;
 }
 
-void checkExtraMove(const Pose& from, const Pose& to, const CheckedJob& job, bool inEnvelope,
-                    const std::string& what) {
+MoveLimits moveLimits(const CheckedJob& job, bool inEnvelope) {
+    MoveLimits limits;
+    limits.arm = job.arm;
+    limits.pathCheckStepMm = job.pathCheckStepMm;
+    if (inEnvelope) limits.envelope = job.envelope;
+    return limits;
+}
+
+void checkMove(const Pose& from, const Pose& to, const MoveLimits& limits,
+               const std::string& what) {
+    assert(limits.pathCheckStepMm > 0);
     std::ostringstream t;
     t << std::fixed << std::setprecision(3) << what << " to (" << to.x << ", " << to.y << ", "
       << to.z << ") mm";
-    if (inEnvelope && !job.envelope.contains({to.x, to.y, to.z}))
-        throw SafetyError(t.str() + " would leave the allowed envelope " + boxText(job.envelope));
-    const SegmentReach s = checkSegment(from, to, job.arm, job.pathCheckStepMm);
-    if (!s.reach.ok()) throw SafetyError(t.str() + " leaves the workspace: " + s.reach.reason());
+    if (!std::isfinite(to.x) || !std::isfinite(to.y) || !std::isfinite(to.z) ||
+        !std::isfinite(to.r))
+        throw SafetyError(t.str() + " is refused: a coordinate is not a finite number");
+    if (limits.envelope && !limits.envelope->contains({to.x, to.y, to.z}))
+        throw SafetyError(t.str() + " would leave the allowed envelope " +
+                          boxText(*limits.envelope));
+    const SegmentReach s = checkSegment(from, to, limits.arm, limits.pathCheckStepMm);
+    if (!s.reach.ok()) {
+        t << " leaves the workspace at " << std::setprecision(1) << 100 * s.t
+          << " % of the way, at (" << std::setprecision(3) << from.x + s.t * (to.x - from.x) << ", "
+          << from.y + s.t * (to.y - from.y) << ", " << from.z + s.t * (to.z - from.z)
+          << ") mm: " << s.reach.reason();
+        throw SafetyError(t.str());
+    }
 }
 
 }  // namespace vp::robot

@@ -7,10 +7,11 @@
 // The frame must be "robot" unless allowModelFrame. Pass speeds must be positive and are
 // capped at maxSpeedMmS. The first failure is a SafetyError naming the layer, pass, point,
 // its coordinates and the limit it breaks. Moves the driver adds at run time (the transit
-// from where the arm stands, the re-entry after a resume) are checked by the same functions
-// before they are sent.
+// from where the arm stands, the re-entry after a resume, a move to a touched point) are
+// checked by checkMove before they are sent.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "job.h"
@@ -53,10 +54,26 @@ struct CheckedJob {
 CheckedJob checkJob(const Job& job, const SafetyLimits& limits,
                     std::optional<int> onlyLayer = std::nullopt);
 
-/// Checks a move the driver adds: the segment from -> to must be reachable and, when
-/// `envelope` is given, `to` must lie in it. `what` names the move in the message.
-/// \throw SafetyError.
-void checkExtraMove(const Pose& from, const Pose& to, const CheckedJob& job, bool inEnvelope,
-                    const std::string& what);
+/// What a move the driver makes on its own is checked against (a transit, the re-entry after
+/// a resume, a move to a touched point): the arm with the tool offset set on the robot, the
+/// spacing of the reachability samples along the straight segment, and the allowed envelope
+/// its target must lie in (none: the arm's reach and soft limits only).
+struct MoveLimits {
+    ArmModel arm;
+    double pathCheckStepMm = 1.0;
+    std::optional<Envelope> envelope;
+};
+
+/// The limits of a checked job's own moves: its arm and sampling step, and its envelope when
+/// `inEnvelope` (the re-entry into the cut; a transit starts outside it).
+MoveLimits moveLimits(const CheckedJob& job, bool inEnvelope);
+
+/// The one check of every move the driver adds, before it is sent: `to` finite, inside
+/// limits.envelope when one is given, and the straight segment from -> to within the arm's
+/// reach and soft limits at samples limits.pathCheckStepMm apart (kinematics.h
+/// checkSegment). `what` names the move; the message adds the target's coordinates and, for
+/// the workspace, where along the segment (% and point, mm) and which limit it breaks.
+/// \pre limits.pathCheckStepMm > 0. \throw SafetyError.
+void checkMove(const Pose& from, const Pose& to, const MoveLimits& limits, const std::string& what);
 
 }  // namespace vp::robot

@@ -10,10 +10,12 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 #include "background_task.h"
 #include "robot_session.h"
 #include "trajectory/feature_points.h"
+#include "trajectory/trajectory_io.h"
 #include "user_messages.h"
 
 namespace vp {
@@ -21,6 +23,29 @@ namespace vp {
 namespace {
 
 constexpr double kTouchApproachMm = 3.0;  // the bur comes down onto a feature point from here
+
+// The region the measurement may move the bur in, robot frame: the planned path's box
+// (pathEnvelope: every ball centre, so the approach columns up to the safe plane, and its
+// margin) grown by the bur radius, as a feature point lies on the layer's surface one radius
+// from the ball centres that cut it; its eight corners carried into the robot frame and boxed.
+// \throw InvalidInputError when the plan has no point.
+robot::Envelope measurementEnvelope(const PreparationPlan& plan, const RigidTransform& toRobot) {
+    const Envelope model = pathEnvelope(plan.path, 0.5 + plan.settings.plan.bur.diameterMm / 2);
+    robot::Envelope box;
+    box.min.fill(INFINITY);
+    box.max.fill(-INFINITY);
+    for (int corner = 0; corner < 8; ++corner) {
+        const Vec3 c(corner & 1 ? model.max.x() : model.min.x(),
+                     corner & 2 ? model.max.y() : model.min.y(),
+                     corner & 4 ? model.max.z() : model.min.z());
+        const Vec3 r = toRobot.apply(c);
+        for (int i = 0; i < 3; ++i) {
+            box.min[size_t(i)] = std::min(box.min[size_t(i)], r[i]);
+            box.max[size_t(i)] = std::max(box.max[size_t(i)], r[i]);
+        }
+    }
+    return box;
+}
 
 QTableWidgetItem* cell(const QString& text) {
     auto* item = new QTableWidgetItem(text);
@@ -172,6 +197,15 @@ std::optional<Vec3> MeasurePanel::robotTarget(int row) {
     return registration_->modelToRobot.apply(features_[size_t(row)].position);
 }
 
+std::optional<robot::Envelope> MeasurePanel::allowedEnvelope() {
+    try {
+        return measurementEnvelope(*plan_, registration_->modelToRobot);
+    } catch (const std::exception& e) {
+        setMessage(tr("The planned path gives no region to measure in.\n%1").arg(userMessage(e)));
+        return std::nullopt;
+    }
+}
+
 void MeasurePanel::setBusy(bool busy) {
     busy_ = busy;
     for (QWidget* w : robotButtons_) w->setEnabled(!busy);
@@ -180,10 +214,15 @@ void MeasurePanel::setBusy(bool busy) {
 bool MeasurePanel::moveToPoint(int row) {
     const std::optional<Vec3> target = robotTarget(row);
     if (!target) return false;
+    const std::optional<robot::Envelope> allowed = allowedEnvelope();
+    if (!allowed) return false;
     setBusy(true);
     setMessage(tr("Moving to %1...").arg(QString::fromStdString(features_[size_t(row)].name)));
     futures_.push_back(runInBackground(
-        this, [session = session_, p = *target] { session->moveTo(p, kTouchApproachMm); },
+        this,
+        [session = session_, p = *target, allowed] {
+            session->moveTo(p, kTouchApproachMm, allowed);
+        },
         [this](std::exception_ptr e) {
             setBusy(false);
             setMessage(e ? tr("The move failed.\n%1").arg(userMessage(e)) : tr("At the point."));
@@ -211,6 +250,8 @@ bool MeasurePanel::measureAll() {
         if (features_.empty()) setMessage(tr("Find the feature points first."));
         return false;
     }
+    const std::optional<robot::Envelope> allowed = allowedEnvelope();
+    if (!allowed) return false;
     std::vector<NamedPoint> targets;
     for (size_t k = 0; k < features_.size(); ++k)
         targets.push_back({features_[k].name, *robotTarget(int(k)), 0});
@@ -219,10 +260,10 @@ bool MeasurePanel::measureAll() {
     setMessage(tr("Measuring %1 points %2 times...").arg(targets.size()).arg(repetitions()));
     futures_.push_back(runInBackground(
         this,
-        [session = session_, targets, n = repetitions(), poses] {
+        [session = session_, targets, n = repetitions(), poses, allowed] {
             for (int rep = 0; rep < n; ++rep)
                 for (const NamedPoint& t : targets) {
-                    session->moveTo(t.position, kTouchApproachMm);
+                    session->moveTo(t.position, kTouchApproachMm, allowed);
                     const robot::Pose p = session->pose();
                     poses->push_back({t.name, Vec3(p.x, p.y, p.z), 0});
                 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "preparation_plan.h"
+#include "robot/job.h"
 #include "trajectory/accuracy.h"
 #include "trajectory/point_table.h"
 #include "trajectory/rigid_registration.h"
@@ -43,7 +44,8 @@ class MeasurePanel : public QWidget {
     void setRepetitions(int n);
     int repetitions() const;
 
-    /// Moves the robot onto feature point `row` (from 3 mm above) in the background.
+    /// Moves the robot onto feature point `row` (from 3 mm above) in the background, inside the
+    /// planned path's region (its box grown by the bur radius, robot frame).
     bool moveToPoint(int row);
     /// Records the robot's pose now as a measurement of feature point `row`.
     bool recordPose(int row);
@@ -68,6 +70,9 @@ class MeasurePanel : public QWidget {
     void fillAccuracy();
     void setBusy(bool busy);
     std::optional<Vec3> robotTarget(int row);
+    /// Where the measurement's moves may go, robot frame: the planned path's region (see the
+    /// .cpp). \pre robotTarget() succeeded (a plan and a registration).
+    std::optional<robot::Envelope> allowedEnvelope();
 
     std::shared_ptr<RobotSession> session_;
     std::shared_ptr<const PreparationPlan> plan_;

@@ -7,6 +7,7 @@
 
 #include "mesh/errors.h"
 #include "robot/errors.h"
+#include "robot/point_move.h"
 #include "robot/simulated_magician.h"
 #include "robot/simulated_port.h"
 #include "trajectory/trajectory_io.h"
@@ -186,7 +187,8 @@ robot::Pose RobotSession::pose() {
     return robot_->state().pose;
 }
 
-void RobotSession::moveTo(const Vec3& target, double approachMm) {
+void RobotSession::moveTo(const Vec3& target, double approachMm,
+                          const std::optional<robot::Envelope>& allowed) {
     const Busy busy(*this, "move");
     // Re-armed only if no stop came meanwhile: a stop after this check sets the driver's stop
     // flag again (under the same lock), and the driver then refuses every queued command.
@@ -195,43 +197,10 @@ void RobotSession::moveTo(const Vec3& target, double approachMm) {
         std::lock_guard<std::mutex> lock(stopMutex_);
         if (stopped_) throw robot::RobotError("the move was stopped by the emergency stop");
     }
-    const Pose to{target.x(), target.y(), target.z(), 0.0};
-    std::vector<Pose> waypoints;
-    if (approachMm > 0) waypoints.push_back({to.x, to.y, to.z + approachMm, 0.0});
-    waypoints.push_back(to);
-    robot::ArmModel arm;
-    arm.tool = robot_->options().tool;
-    Pose from = robot_->state().pose;
-    for (const Pose& p : waypoints) {
-        const robot::SegmentReach reach = robot::checkSegment(from, p, arm);
-        if (!reach.reach.ok()) {
-            std::ostringstream m;
-            m.precision(2);
-            m << std::fixed << "the move to (" << p.x << ", " << p.y << ", " << p.z
-              << ") mm is refused: " << reach.reach.reason() << " at " << 100 * reach.t
-              << " % of the way";
-            throw robot::SafetyError(m.str());
-        }
-        from = p;
-    }
-    const double speed = robot_->options().transitSpeedMmS;
-    robot_->queueCartesianSpeed(speed);
-    from = robot_->state().pose;
-    for (const Pose& p : waypoints) {
-        const double dist =
-            std::sqrt((p.x - from.x) * (p.x - from.x) + (p.y - from.y) * (p.y - from.y) +
-                      (p.z - from.z) * (p.z - from.z));
-        const double seconds = dist / speed + 2.0;
-        uint64_t index = 0;
-        {
-            // Queued either before a stop, which then clears it, or not at all.
-            std::lock_guard<std::mutex> lock(stopMutex_);
-            if (stopped_) throw robot::RobotError("the move was stopped by the emergency stop");
-            index = robot_->queueMove(p, seconds);
-        }
-        robot_->waitFor(index, 2 * seconds + 5.0, "the move");
-        from = p;
-    }
+    robot::MoveLimits limits;
+    limits.arm.tool = robot_->options().tool;
+    limits.envelope = allowed;
+    robot::moveToPoint(*robot_, {target.x(), target.y(), target.z(), 0.0}, approachMm, limits);
 }
 
 std::vector<size_t> RobotSession::loadJob(const ToolPath& robotPath) {

@@ -64,10 +64,13 @@ class RobotSession {
     /// HOME, checked by the driver. \throw robot::RobotError.
     void home();
     robot::Pose pose();
-    /// Moves the tool tip to `target` (robot frame, mm), from `approachMm` above it when
-    /// positive, at the driver's transit speed; every segment checked with the inverse
-    /// kinematics first. \throw robot::SafetyError naming the unreachable segment; RobotError.
-    void moveTo(const Vec3& target, double approachMm = 0.0);
+    /// Moves the tool tip onto `target` (robot frame, mm), from `approachMm` above it when
+    /// positive: robot::moveToPoint, every leg through the safety gate's checkMove (the arm
+    /// with the driver's tool offset, the point and its approach inside `allowed` when given)
+    /// before anything is sent. \throw robot::SafetyError naming the point and the limit;
+    /// StoppedError after an emergency stop; RobotError.
+    void moveTo(const Vec3& target, double approachMm = 0.0,
+                const std::optional<robot::Envelope>& allowed = std::nullopt);
 
     /// Loads the robot-frame path as the job: TRAJ.json text (trajectoryJson with the planner's
     /// envelope), parsed as `robot send` reads it, and every layer through the safety gate.

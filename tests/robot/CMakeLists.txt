@@ -7,6 +7,7 @@ vp_add_test(test_robot
   test_driver.cpp
   test_emergency_stop.cpp
   test_job.cpp
+  test_point_move.cpp
   test_serial_pty.cpp
 )
 target_link_libraries(test_robot PRIVATE vp_robot nlohmann_json::nlohmann_json)

@@ -128,10 +128,18 @@ TEST(SafetyGate, CapsSpeedsAndRefusesNonPositiveOnes) {
 
 TEST(SafetyGate, ExtraMovesAreCheckedToo) {
     const CheckedJob c = checkJob(test::layerJob(200), SafetyLimits{});
-    EXPECT_NO_THROW(checkExtraMove({250, 0, 50, 0}, {230, 0, -30, 0}, c, false, "the transit"));
-    EXPECT_NE(errorOf([&] {
-                  checkExtraMove({230, 0, -30, 0}, {230, 0, -45, 0}, c, true, "the re-entry");
-              }).find("the re-entry to (230.000, 0.000, -45.000) mm would leave the allowed"),
-              std::string::npos);
-    EXPECT_THROW(checkExtraMove({150, 0, 0, 0}, {-150, 1, 0, 0}, c, false, "x"), SafetyError);
+    EXPECT_NO_THROW(
+        checkMove({250, 0, 50, 0}, {230, 0, -30, 0}, moveLimits(c, false), "the transit"));
+    EXPECT_NE(
+        errorOf([&] {
+            checkMove({230, 0, -30, 0}, {230, 0, -45, 0}, moveLimits(c, true), "the re-entry");
+        }).find("the re-entry to (230.000, 0.000, -45.000) mm would leave the allowed"),
+        std::string::npos);
+    // Through the base axis: refused where along the way, at which point.
+    const std::string through = errorOf([&] {
+        checkMove({150, 0, 0, 0}, {-150, 1, 0, 0}, moveLimits(c, false), "x");
+    });
+    EXPECT_EQ(through.find("x to (-150.000, 1.000, 0.000) mm leaves the workspace at "), 0u)
+        << through;
+    EXPECT_NE(through.find("% of the way, at ("), std::string::npos) << through;
 }

@@ -365,4 +365,42 @@ TEST_F(WorkflowTest, PlanningWithoutAMarginSaysSoAndSendingWithoutACheckedPathIs
     EXPECT_NE(robot()->message().indexOf("EMERGENCY STOP"), -1);
 }
 
+// "Move robot there" goes through the robot module's checked move: a robot point out of the
+// arm's reach is refused with the point named, and the simulated robot receives no move.
+TEST_F(WorkflowTest, ACalibrationMoveOutOfReachIsRefusedAndNothingIsSent) {
+    robot()->choosePort(QObject::tr("Simulated robot"));
+    robot()->setSimulationSpeed(100);
+    ASSERT_TRUE(robot()->connectRobot()) << robot()->message().toStdString();
+    ASSERT_TRUE(robot()->homeRobot());
+    ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 30000));
+    const robot::SimulatedMagician* sim = robot()->session().simulator();
+    ASSERT_NE(sim, nullptr);
+    const auto moves = [&] {
+        return std::count_if(sim->executed().begin(), sim->executed().end(), [](const auto& e) {
+            return e.id == uint8_t(robot::protocol::Command::PtpCmd);
+        });
+    };
+    const size_t queued = sim->executed().size();
+    const robot::Pose home = sim->pose();
+    robot()->setPairs({{Vec3(0, 0, 0), Vec3(330, 0, -8)}, {Vec3(1, 0, 0), Vec3(230, 2, -40)}});
+
+    ASSERT_TRUE(robot()->moveToPair(0));
+    ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 30000));
+    const std::string refused = robot()->message().toStdString();
+    EXPECT_EQ(refused.find("Moving to point 1 failed."), 0u) << refused;
+    EXPECT_NE(refused.find("the move to (330.000, 0.000, -8.000) mm"), std::string::npos)
+        << refused;
+    EXPECT_NE(refused.find("leaves the workspace at "), std::string::npos) << refused;
+    EXPECT_EQ(sim->executed().size(), queued) << "nothing queued";
+    EXPECT_EQ(moves(), 0);
+    EXPECT_LT(distance(sim->pose(), home), 1e-9) << "the arm did not move";
+
+    // A point in reach: the approach 5 mm above it, then the point.
+    ASSERT_TRUE(robot()->moveToPair(1));
+    ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 30000));
+    EXPECT_EQ(robot()->message().toStdString(), "Moving to point 2: done.");
+    EXPECT_EQ(moves(), 2);
+    EXPECT_LT(distance(sim->pose(), {230, 2, -40, 0}), 0.001);
+}
+
 }  // namespace vp::test

@@ -1,0 +1,64 @@
+#include "point_move.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <vector>
+
+#include "errors.h"
+
+namespace vp::robot {
+
+namespace {
+
+std::string pointText(const Pose& p) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(3) << "(" << p.x << ", " << p.y << ", " << p.z << ") mm";
+    return s.str();
+}
+
+double dist(const Pose& a, const Pose& b) {
+    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                     (a.z - b.z) * (a.z - b.z));
+}
+
+}  // namespace
+
+void moveToPoint(Magician& robot, const Pose& target, double approachMm, const MoveLimits& limits) {
+    if (!std::isfinite(approachMm))
+        throw SafetyError("the move to " + pointText(target) +
+                          " is refused: its approach height is not a finite number");
+    std::vector<Pose> legs;
+    std::vector<std::string> names;
+    if (approachMm > 0) {
+        legs.push_back({target.x, target.y, target.z + approachMm, target.r});
+        names.push_back("the move to " + pointText(target) + ": its approach");
+    }
+    legs.push_back(target);
+    names.push_back("the move");
+    // Every leg is checked before the first is queued: a refused point leaves the arm where
+    // it stands.
+    const Pose start = robot.state().pose;
+    Pose from = start;
+    for (size_t k = 0; k < legs.size(); ++k) {
+        checkMove(from, legs[k], limits, names[k]);
+        from = legs[k];
+    }
+    const double speed = robot.options().transitSpeedMmS;
+    robot.queueCartesianSpeed(speed);
+    from = start;
+    for (const Pose& p : legs) {
+        // A bound on the leg's run time for the driver (used only when its reply is lost) and
+        // a deadline for the wait: the profile's ramps are well inside the 2 s margin.
+        const double seconds = dist(from, p) / speed + 2.0;
+        const uint64_t index = robot.queueMove(p, seconds);
+        robot.waitFor(index, 2 * seconds + 5.0, "the move");
+        // A force-stopped leg counts as finished: the stop, not the index, ends the move.
+        if (robot.stopRequested())
+            throw StoppedError("the move to " + pointText(target) +
+                               " was stopped by the emergency stop");
+        from = p;
+    }
+}
+
+}  // namespace vp::robot

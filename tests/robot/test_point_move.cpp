@@ -1,0 +1,184 @@
+// A move onto one point outside a job (calibration touch-off, measurement): checked whole by the
+// safety gate's checkMove before anything moves the arm, against the in-process simulated
+// Magician; what the simulated robot received is read back from the bytes on the link.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "robot/errors.h"
+#include "robot/frame_parser.h"
+#include "robot/point_move.h"
+#include "robot/simulated_port.h"
+
+using namespace vp::robot;
+
+namespace {
+
+// The simulated port, keeping every byte the host wrote.
+class RecordingPort : public Transport {
+  public:
+    explicit RecordingPort(SimulatedMagician& sim) : port_(sim) {}
+    void write(const uint8_t* data, size_t size) override {
+        written_.insert(written_.end(), data, data + size);
+        port_.write(data, size);
+    }
+    size_t read(uint8_t* out, size_t capacity, double timeoutS) override {
+        return port_.read(out, capacity, timeoutS);
+    }
+    void discardInput() override { port_.discardInput(); }
+    void reopen() override { port_.reopen(); }
+    double now() const override { return port_.now(); }
+    void sleep(double seconds) override { port_.sleep(seconds); }
+    std::string name() const override { return port_.name(); }
+
+    /// The frames written since the last call.
+    std::vector<protocol::Frame> takeFrames() {
+        FrameParser parser;
+        parser.feed(written_.data(), written_.size());
+        written_.clear();
+        std::vector<protocol::Frame> out;
+        while (auto f = parser.next()) out.push_back(*f);
+        return out;
+    }
+
+  private:
+    SimulatedPort port_;
+    std::vector<uint8_t> written_;
+};
+
+struct Rig {
+    Rig() : port(sim), robot(port) {
+        robot.connect();
+        robot.home();
+        port.takeFrames();
+    }
+    SimulatedMagician sim;
+    RecordingPort port;
+    Magician robot;
+};
+
+// Commands that would make the arm move or change how it moves: anything queued.
+size_t queuedFrames(const std::vector<protocol::Frame>& frames) {
+    size_t n = 0;
+    for (const protocol::Frame& f : frames) n += f.queued() ? 1 : 0;
+    return n;
+}
+
+size_t ptpFrames(const std::vector<protocol::Frame>& frames) {
+    size_t n = 0;
+    for (const protocol::Frame& f : frames) n += f.id == uint8_t(protocol::Command::PtpCmd);
+    return n;
+}
+
+std::string refusal(Rig& rig, const Pose& target, double approachMm, const MoveLimits& limits) {
+    try {
+        moveToPoint(rig.robot, target, approachMm, limits);
+    } catch (const SafetyError& e) {
+        return e.what();
+    }
+    return "not refused";
+}
+
+double dist(const Pose& a, const Pose& b) {
+    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                     (a.z - b.z) * (a.z - b.z));
+}
+
+Envelope box(std::array<double, 3> min, std::array<double, 3> max) {
+    Envelope e;
+    e.min = min;
+    e.max = max;
+    return e;
+}
+
+}  // namespace
+
+TEST(PointMove, GoesOntoThePointFromAbove) {
+    Rig rig;
+    MoveLimits limits;
+    limits.envelope = box({225, -6, -41}, {235, 6, -29});
+    const size_t before = rig.sim.executed().size();
+    moveToPoint(rig.robot, {230, 2, -40, 0}, 5.0, limits);
+    const auto frames = rig.port.takeFrames();
+    EXPECT_EQ(ptpFrames(frames), 2u) << "the approach point, then the point";
+    const auto& done = rig.sim.executed();
+    ASSERT_EQ(done.size(), before + 3) << "speed, approach, point";
+    EXPECT_EQ(done[before].id, uint8_t(protocol::Command::PtpCoordinateParams));
+    EXPECT_LT(dist(done[before + 1].reached, {230, 2, -35, 0}), 0.001);
+    EXPECT_LT(dist(done[before + 2].reached, {230, 2, -40, 0}), 0.001);
+    EXPECT_FALSE(done[before + 2].aborted);
+    EXPECT_LT(dist(rig.robot.state().pose, {230, 2, -40, 0}), 0.001);
+}
+
+TEST(PointMove, PointOutsideTheWorkspaceIsRefusedAndNothingIsSent) {
+    Rig rig;
+    const Pose home = rig.robot.state().pose;
+    const size_t before = rig.sim.executed().size();
+    // 320 mm forward: on the way there the arm's parallelogram folds beyond its limit.
+    const std::string m = refusal(rig, {320, 0, 0, 0}, 5.0, MoveLimits{});
+    EXPECT_EQ(m.find("the move to (320.000, 0.000, 0.000) mm: its approach to (320.000, 0.000, "
+                     "5.000) mm leaves the workspace at "),
+              0u)
+        << m;
+    EXPECT_NE(m.find("parallelogram angle"), std::string::npos) << m;
+    // Without the approach, the point itself: the wrist farther than the arms reach.
+    const std::string far = refusal(rig, {330, 0, -8, 0}, 0.0, MoveLimits{});
+    EXPECT_EQ(far.find("the move to (330.000, 0.000, -8.000) mm leaves the workspace at "), 0u)
+        << far;
+    const auto frames = rig.port.takeFrames();
+    EXPECT_EQ(queuedFrames(frames), 0u) << "nothing queued";
+    EXPECT_EQ(ptpFrames(frames), 0u);
+    EXPECT_EQ(rig.sim.executed().size(), before);
+    EXPECT_LT(dist(rig.sim.pose(), home), 1e-9) << "the arm stands where it stood";
+}
+
+TEST(PointMove, StraightLineThroughAJointLimitIsRefusedAtItsPoint) {
+    Rig rig;
+    moveToPoint(rig.robot, {100, -150, -80, 0}, 0.0, MoveLimits{});
+    rig.port.takeFrames();
+    // Both ends reachable, the straight line needs J3 = 97° half way (limit 95°).
+    const std::string m = refusal(rig, {100, 150, -80, 0}, 0.0, MoveLimits{});
+    EXPECT_EQ(m.find("the move to (100.000, 150.000, -80.000) mm leaves the workspace at "), 0u)
+        << m;
+    EXPECT_NE(m.find("% of the way, at (100.000, "), std::string::npos) << m;
+    EXPECT_NE(m.find("J3 = "), std::string::npos) << m;
+    EXPECT_EQ(queuedFrames(rig.port.takeFrames()), 0u);
+}
+
+TEST(PointMove, PointBelowTheAllowedEnvelopeIsRefusedAndNothingIsSent) {
+    Rig rig;
+    MoveLimits limits;
+    limits.envelope = box({225, -6, -41}, {235, 6, -29});
+    const size_t before = rig.sim.executed().size();
+    // Reachable, 1.5 mm below the envelope's floor: its approach point is inside, the point not.
+    const std::string m = refusal(rig, {230, 0, -42.5, 0}, 5.0, limits);
+    EXPECT_EQ(m,
+              "the move to (230.000, 0.000, -42.500) mm would leave the allowed envelope "
+              "(225.000, -6.000, -41.000)..(235.000, 6.000, -29.000) mm");
+    // Its approach point above the envelope's top.
+    const std::string high = refusal(rig, {230, 0, -30, 0}, 5.0, limits);
+    EXPECT_EQ(high.find("the move to (230.000, 0.000, -30.000) mm: its approach to (230.000, "
+                        "0.000, -25.000) mm would leave the allowed envelope"),
+              0u)
+        << high;
+    const auto frames = rig.port.takeFrames();
+    EXPECT_EQ(queuedFrames(frames), 0u);
+    EXPECT_EQ(rig.sim.executed().size(), before);
+    // A coordinate that is not a number (a mistyped cell) never reaches the kinematics.
+    EXPECT_NE(refusal(rig, {NAN, 0, -40, 0}, 5.0, MoveLimits{}).find("not a finite number"),
+              std::string::npos);
+    EXPECT_EQ(queuedFrames(rig.port.takeFrames()), 0u);
+}
+
+TEST(PointMove, AfterAStopRequestNothingIsQueued) {
+    Rig rig;
+    rig.robot.requestStop();
+    EXPECT_THROW(moveToPoint(rig.robot, {230, 0, -40, 0}, 5.0, MoveLimits{}), StoppedError);
+    EXPECT_EQ(queuedFrames(rig.port.takeFrames()), 0u);
+    rig.robot.clearStopRequest();
+    EXPECT_NO_THROW(moveToPoint(rig.robot, {230, 0, -40, 0}, 5.0, MoveLimits{}));
+    EXPECT_LT(dist(rig.sim.pose(), {230, 0, -40, 0}), 0.001);
+}
