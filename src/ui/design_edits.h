@@ -1,9 +1,9 @@
 #pragma once
 // The undoable edits of the design besides the margin points (those are MarginPointsModel's):
 // the depth shown and its three-zone profile, the layer list, the preparation side, the tooth
-// number and the Plan step's settings. Each records the value before and after and how to
-// apply one; the window has already applied the new value when it pushes the edit, so the
-// first redo() does nothing.
+// number, the Plan step's settings and the Robot step's calibration table. Each records the value
+// before and after and how to apply one; the window has already applied the new value when it
+// pushes the edit, so the first redo() does nothing.
 //
 // Edits of one gesture (a drag of the depth slider) share a gesture number and merge into one
 // (QUndoCommand::mergeWith); an edit whose merged result changes nothing is dropped.
@@ -15,7 +15,15 @@
 namespace vp {
 
 /// Merge ids, one per kind of edit (QUndoCommand::id).
-enum class DesignEditKind : int { Depth = 1, Profile, Layers, Side, Tooth, PlanSettings };
+enum class DesignEditKind : int {
+    Depth = 1,
+    Profile,
+    Layers,
+    Side,
+    Tooth,
+    PlanSettings,
+    Calibration
+};
 
 template <typename T>
 class DesignEdit : public QUndoCommand {

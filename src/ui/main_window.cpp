@@ -501,6 +501,18 @@ void MainWindow::planSettingsEdited(const PlanSettings& before) {
     markChanged();
 }
 
+// The dentist's edit of the calibration table, already shown by the panel: one undoable edit,
+// which restores the registration and residuals the table had.
+void MainWindow::calibrationEdited(const CalibrationTable& before, const QString& what) {
+    undoStack()->push(new DesignEdit<CalibrationTable>(DesignEditKind::Calibration, what, before,
+                                                       robot_->table(),
+                                                       [this](const CalibrationTable& table) {
+                                                           robot_->setTable(table);
+                                                           markChanged();
+                                                       }));
+    markChanged();
+}
+
 std::vector<PointPair> MainWindow::calibrationPairs() const {
     return robot_->pairs();
 }
@@ -529,7 +541,8 @@ void MainWindow::setCalibrationPairs(const std::vector<PointPair>& pairs) {
     markChanged();
 }
 
-// Calibration and a restored design are not in the edit history but still unsaved work.
+// Unsaved work the edit history alone may not show: calibration pairs set from outside the
+// panel, a restored design, a change undone past the saved state.
 void MainWindow::markChanged() {
     unsavedChanges_ = true;
     updateTitle();

@@ -31,6 +31,8 @@ class QUndoStack;
 
 namespace vp {
 
+struct CalibrationTable;
+
 class CheckPanel;
 class Autosave;
 class DepthPanel;
@@ -182,6 +184,7 @@ class MainWindow : public QMainWindow {
     void updateTitle();
     void markChanged();
     void planSettingsEdited(const PlanSettings& before);
+    void calibrationEdited(const CalibrationTable& before, const QString& what);
     std::vector<ReportParameter> reportParameters(const DesignProject& project) const;
     std::vector<ReportImage> reportViews();
     std::vector<ReportPlanLayer> reportPlan() const;

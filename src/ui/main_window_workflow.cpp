@@ -70,8 +70,9 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
         robot_->setPlan(plan_->currentPlan(), planIsCurrent);
         measure_->setPlan(plan_->currentPlan());
     });
-    connect(robot_, &RobotPanel::calibrated, this,
+    connect(robot_, &RobotPanel::registrationChanged, this,
             [this] { measure_->setRegistration(robot_->registration()); });
+    connect(robot_, &RobotPanel::tableEdited, this, &MainWindow::calibrationEdited);
     robot_->setSurfacePicker([this](std::function<void(const Vec3&)> picked) {
         viewport_->pickSurfacePoint(std::move(picked));
     });

@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -35,6 +36,13 @@ QTableWidgetItem* numberCell(double value) {
     return new QTableWidgetItem(QString::number(value, 'f', 4));
 }
 
+bool samePairs(const std::vector<PointPair>& a, const std::vector<PointPair>& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                      [](const PointPair& p, const PointPair& q) {
+                          return p.model == q.model && p.robot == q.robot;
+                      });
+}
+
 QString poseText(const robot::Pose& p) {
     return QObject::tr("(%1, %2, %3) mm")
         .arg(p.x, 0, 'f', 3)
@@ -43,6 +51,15 @@ QString poseText(const robot::Pose& p) {
 }
 
 }  // namespace
+
+bool operator==(const CalibrationTable& a, const CalibrationTable& b) {
+    if (!samePairs(a.pairs, b.pairs) || a.registration.has_value() != b.registration.has_value())
+        return false;
+    return !a.registration ||
+           (a.registration->modelToRobot.rotation == b.registration->modelToRobot.rotation &&
+            a.registration->modelToRobot.translation == b.registration->modelToRobot.translation &&
+            a.registration->residualsMm == b.registration->residualsMm);
+}
 
 RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     auto* column = new QVBoxLayout(this);
@@ -116,7 +133,9 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     calColumn->addWidget(pairs_);
     auto* pairGrid = new QGridLayout;
     auto* add = new QPushButton(tr("Add point"), cal);
+    add->setObjectName("addCalibrationPoint");
     auto* remove = new QPushButton(tr("Remove"), cal);
+    remove->setObjectName("removeCalibrationPoint");
     auto* fromSelection = new QPushButton(tr("Use margin point"), cal);
     fromSelection->setToolTip(tr("The selected margin point as the model point of the row"));
     pairGrid->addWidget(add, 0, 0);
@@ -147,12 +166,17 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     column->addWidget(cal);
     connect(add, &QPushButton::clicked, this, [this] {
         const int row = pairs_->rowCount();
-        pairs_->insertRow(row);
-        for (int c = 0; c < 6; ++c) pairs_->setItem(row, c, numberCell(0.0));
+        editTable(tr("add calibration point %1").arg(row + 1), [this, row] {
+            pairs_->insertRow(row);
+            for (int c = 0; c < 6; ++c) pairs_->setItem(row, c, numberCell(0.0));
+        });
         pairs_->selectRow(row);
     });
     connect(remove, &QPushButton::clicked, this, [this] {
-        if (pairs_->currentRow() >= 0) pairs_->removeRow(pairs_->currentRow());
+        const int row = pairs_->currentRow();
+        if (row < 0) return;
+        editTable(tr("remove calibration point %1").arg(row + 1),
+                  [this, row] { pairs_->removeRow(row); });
     });
     connect(fromSelection, &QPushButton::clicked, this, [this] {
         const int row = pairs_->currentRow();
@@ -161,7 +185,9 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
             setMessage(tr("Select a row and a margin point on the tooth first."));
             return;
         }
-        for (int c = 0; c < 3; ++c) pairs_->setItem(row, c, numberCell((*p)[c]));
+        editTable(tr("calibration point %1 from the margin point").arg(row + 1), [&] {
+            for (int c = 0; c < 3; ++c) pairs_->setItem(row, c, numberCell((*p)[c]));
+        });
     });
     connect(pick, &QPushButton::clicked, this, [this] {
         const int row = pairs_->currentRow();
@@ -174,7 +200,9 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
         QPointer<QTableWidget> pairs = pairs_;
         picker_([this, pairs, row](const Vec3& p) {
             if (!pairs || row >= pairs->rowCount()) return;
-            for (int c = 0; c < 3; ++c) pairs->setItem(row, c, numberCell(p[c]));
+            editTable(tr("calibration point %1 picked on the tooth").arg(row + 1), [&] {
+                for (int c = 0; c < 3; ++c) pairs_->setItem(row, c, numberCell(p[c]));
+            });
             setMessage(tr("Model point of row %1 picked on the tooth.").arg(row + 1));
         });
     });
@@ -186,12 +214,13 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
         if (!path.isEmpty()) loadCalibration(path);
     });
     connect(calibrate, &QPushButton::clicked, this, &RobotPanel::calibrate);
+    // The dentist's typing in a cell: the table's own changes block these signals.
     connect(pairs_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
-        if (item->column() < kResidualColumn && registration_) {
-            registration_.reset();
-            calibration_->setText(tr("The points changed: calibrate again."));
-            forgetJob(QString());
-        }
+        if (item->column() >= kResidualColumn) return;
+        const QTableWidgetItem* header = pairs_->horizontalHeaderItem(item->column());
+        recordEdit(tr("calibration point %1 %2")
+                       .arg(item->row() + 1)
+                       .arg(header ? header->text() : QString()));
     });
 
     // The job.
@@ -297,8 +326,8 @@ void RobotPanel::updateButtons() {
     home_->setEnabled(connected);
     check_->setEnabled(plan_ && registration_);
     send_->setEnabled(connected && jobReady() && !waiting_);
-    continue_->setEnabled(connected && waiting_);
-    resume_->setEnabled(connected && lastReport_ && lastReport_->resume.has_value() &&
+    continue_->setEnabled(connected && waiting_ && jobReady());
+    resume_->setEnabled(connected && jobReady() && lastReport_ && lastReport_->resume.has_value() &&
                         lastReport_->reason != robot::StopReason::Completed);
     connect_->setText(connected ? tr("Disconnect") : tr("Connect"));
 }
@@ -375,17 +404,68 @@ void RobotPanel::showPose() {
     }
 }
 
-void RobotPanel::setPairs(const std::vector<PointPair>& pairs) {
+void RobotPanel::fillPairs(const std::vector<PointPair>& pairs) {
     const QSignalBlocker block(pairs_);
     pairs_->setRowCount(int(pairs.size()));
-    for (int row = 0; row < int(pairs.size()); ++row)
+    for (int row = 0; row < int(pairs.size()); ++row) {
         for (int c = 0; c < 3; ++c) {
             pairs_->setItem(row, c, numberCell(pairs[row].model[c]));
             pairs_->setItem(row, 3 + c, numberCell(pairs[row].robot[c]));
         }
-    registration_.reset();
-    calibration_->setText(tr("%1 points: calibrate.").arg(pairs.size()));
+        delete pairs_->takeItem(row, kResidualColumn);
+    }
+}
+
+void RobotPanel::setPairs(const std::vector<PointPair>& pairs) {
+    fillPairs(pairs);
+    setTable({this->pairs(), std::nullopt});
+}
+
+void RobotPanel::setTable(const CalibrationTable& table) {
+    fillPairs(table.pairs);
+    recorded_ = {pairs(), table.registration};
+    registration_ = table.registration;
+    showRegistration();
     forgetJob(QString());
+    emit registrationChanged();
+}
+
+void RobotPanel::editTable(const QString& what, const std::function<void()>& change) {
+    {
+        const QSignalBlocker block(pairs_);
+        change();
+    }
+    recordEdit(what);
+}
+
+// Every change of a pair drops the registration made on the old pairs, and its residuals.
+void RobotPanel::recordEdit(const QString& what) {
+    const std::vector<PointPair> now = pairs();
+    if (samePairs(now, recorded_.pairs)) return;
+    const CalibrationTable before = recorded_;
+    recorded_ = {now, std::nullopt};
+    const bool wasCalibrated = registration_.has_value();
+    registration_.reset();
+    showRegistration();
+    if (wasCalibrated) calibration_->setText(tr("The points changed: calibrate again."));
+    forgetJob(QString());
+    if (wasCalibrated) emit registrationChanged();
+    emit tableEdited(before, what);
+}
+
+void RobotPanel::showRegistration() {
+    if (!registration_) {
+        const QSignalBlocker block(pairs_);
+        for (int row = 0; row < pairs_->rowCount(); ++row)
+            delete pairs_->takeItem(row, kResidualColumn);
+        calibration_->setText(tr("%1 points: calibrate.").arg(pairs_->rowCount()));
+        return;
+    }
+    fillResiduals();
+    calibration_->setText(tr("Calibrated on %1 points: RMS %2 mm, max %3 mm.")
+                              .arg(registration_->residualsMm.size())
+                              .arg(registration_->rmsMm, 0, 'f', 4)
+                              .arg(registration_->maxResidualMm, 0, 'f', 4));
 }
 
 std::vector<PointPair> RobotPanel::pairs() const {
@@ -405,7 +485,9 @@ std::vector<PointPair> RobotPanel::pairs() const {
 
 bool RobotPanel::loadCalibration(const QString& path) {
     try {
-        setPairs(readCalibration(path.toStdString()));
+        const std::vector<PointPair> pairs = readCalibration(path.toStdString());
+        editTable(tr("load the calibration %1").arg(QFileInfo(path).fileName()),
+                  [&] { fillPairs(pairs); });
     } catch (const std::exception& e) {
         setMessage(tr("Loading the calibration failed.\n%1").arg(userMessage(e)));
         return false;
@@ -437,9 +519,11 @@ bool RobotPanel::recordPose(int row) {
     session_->rearm();
     try {
         const robot::Pose p = session_->pose();
-        pairs_->setItem(row, 3, numberCell(p.x));
-        pairs_->setItem(row, 4, numberCell(p.y));
-        pairs_->setItem(row, 5, numberCell(p.z));
+        editTable(tr("calibration point %1 from the robot's pose").arg(row + 1), [&] {
+            pairs_->setItem(row, 3, numberCell(p.x));
+            pairs_->setItem(row, 4, numberCell(p.y));
+            pairs_->setItem(row, 5, numberCell(p.z));
+        });
     } catch (const std::exception& e) {
         setMessage(tr("Reading the pose failed.\n%1").arg(userMessage(e)));
         return false;
@@ -451,19 +535,20 @@ bool RobotPanel::calibrate() {
     try {
         registration_ = registerRigid(pairs());
     } catch (const std::exception& e) {
+        const bool wasCalibrated = registration_.has_value();
         registration_.reset();
+        recorded_.registration.reset();
+        showRegistration();
         calibration_->setText(tr("Calibration refused.\n%1").arg(userMessage(e)));
         forgetJob(QString());
         updateButtons();
+        if (wasCalibrated) emit registrationChanged();
         return false;
     }
-    fillResiduals();
-    calibration_->setText(tr("Calibrated on %1 points: RMS %2 mm, max %3 mm.")
-                              .arg(registration_->residualsMm.size())
-                              .arg(registration_->rmsMm, 0, 'f', 4)
-                              .arg(registration_->maxResidualMm, 0, 'f', 4));
+    recorded_.registration = registration_;
+    showRegistration();
+    emit registrationChanged();
     forgetJob(tr("Calibrated: check the path in the robot frame before sending."));
-    emit calibrated();
     return true;
 }
 
@@ -570,15 +655,33 @@ bool RobotPanel::sendLayers() {
     return true;
 }
 
+// Between layers and before a resume the design or the calibration table may have changed (an
+// edit, an undo): the rest of the job goes out only while the check it passed still holds.
+bool RobotPanel::jobStillHolds() {
+    if (planIsCurrent_ && !planIsCurrent_()) {
+        forgetJob(tr("The design changed after planning: plan and check again."));
+        return false;
+    }
+    if (!jobReady()) {
+        setMessage(
+            tr("The plan or the calibration changed: check the path in the robot frame "
+               "again."));
+        return false;
+    }
+    return true;
+}
+
 bool RobotPanel::continueWithNextLayer() {
-    if (busy_ || !waiting_) return false;
+    if (busy_ || !waiting_ || !jobStillHolds()) return false;
     waiting_ = false;
     startLayer(false);
     return true;
 }
 
 bool RobotPanel::resume() {
-    if (busy_ || !lastReport_ || !lastReport_->resume || queuePos_ >= queue_.size()) return false;
+    if (busy_ || !lastReport_ || !lastReport_->resume || queuePos_ >= queue_.size() ||
+        !jobStillHolds())
+        return false;
     startLayer(true);
     return true;
 }

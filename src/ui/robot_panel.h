@@ -33,6 +33,15 @@ class QTableWidget;
 
 namespace vp {
 
+/// The calibration table as the dentist edits it: the pairs (model point, robot point, mm, as
+/// the table shows them) and the registration on them, whose residuals it shows (from
+/// Calibrate; none once a pair changed).
+struct CalibrationTable {
+    std::vector<PointPair> pairs;
+    std::optional<Registration> registration;
+};
+bool operator==(const CalibrationTable& a, const CalibrationTable& b);
+
 class RobotPanel : public QWidget {
     Q_OBJECT
 
@@ -63,9 +72,15 @@ class RobotPanel : public QWidget {
     void setSimulationSpeed(double timeScale);
     bool connectRobot();
     bool homeRobot();
-    /// Calibration pairs: model point and robot point, mm.
+    /// Calibration pairs: model point and robot point, mm. setPairs (a project opened) drops
+    /// the registration and records no edit.
     void setPairs(const std::vector<PointPair>& pairs);
     std::vector<PointPair> pairs() const;
+    /// The table and its registration, as an edit records them.
+    CalibrationTable table() const { return recorded_; }
+    /// Shows a recorded table (undo, redo): its pairs, its registration and residuals; a
+    /// checked job is forgotten (check the path again). Records no edit.
+    void setTable(const CalibrationTable& table);
     bool loadCalibration(const QString& path);
     /// Moves the arm to the robot point of pair `row` (from 5 mm above).
     bool moveToPair(int row);
@@ -108,7 +123,13 @@ class RobotPanel : public QWidget {
 
   signals:
     void busyChanged(bool busy);
-    void calibrated();
+    /// registration() changed: calibrated, dropped by an edit or a project, restored by undo.
+    void registrationChanged();
+    /// The dentist changed the table, from `before` to table(): a pair added or removed, a
+    /// cell edited, a model point picked on the tooth or taken from a margin point, a pose
+    /// recorded, a CAL.json loaded; one signal each, `what` names it ("add calibration point
+    /// 2"). Not emitted by setPairs() or setTable().
+    void tableEdited(const CalibrationTable& before, const QString& what);
     /// A layer run ended (completed or not): lastReport() holds it.
     void layerRunEnded();
     /// Progress of the running layer (on the window's thread).
@@ -120,10 +141,16 @@ class RobotPanel : public QWidget {
     void setMessage(const QString& message);
     void updateButtons();
     void forgetJob(const QString& why);
+    bool jobStillHolds();
     void startLayer(bool resuming);
     void layerEnded(std::exception_ptr error, const robot::JobReport& report);
     robot::ProgressCallback progressCallback(int layer);
     void fillResiduals();
+    void fillPairs(const std::vector<PointPair>& pairs);
+    void showRegistration();
+    /// Runs `change` on the table (its signals blocked), then records it as one edit.
+    void editTable(const QString& what, const std::function<void()>& change);
+    void recordEdit(const QString& what);
     void showPose();
     void keep(QFuture<std::exception_ptr> future);
 
@@ -133,6 +160,7 @@ class RobotPanel : public QWidget {
     std::function<std::optional<Vec3>()> modelPoint_;
     SurfacePicker picker_;
     std::optional<Registration> registration_;
+    CalibrationTable recorded_;  ///< the table as last edited or set, for tableEdited
     bool jobChecked_ = false;
     bool homed_ = false;
     bool busy_ = false;

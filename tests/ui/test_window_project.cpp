@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QListWidget>
 #include <QMenu>
 #include <QMessageBox>
@@ -14,6 +15,7 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSurfaceFormat>
+#include <QTableWidget>
 #include <QTest>
 #include <QUndoStack>
 #include <cstdlib>
@@ -29,6 +31,7 @@
 #include "ui/main_window.h"
 #include "ui/margin_points_model.h"
 #include "ui/preparation_plan.h"
+#include "ui/robot_panel.h"
 #include "ui/tooth_design.h"
 #include "ui/viewport_widget.h"
 #include "window_fixture.h"
@@ -279,6 +282,102 @@ TEST_F(ProjectWindowTest, PlanSettingsEditedInThePanelUndoAndRedo) {
     EXPECT_EQ(undo->count(), base + 2) << "undo and redo record nothing";
     window_->setPlanSettings(start);
     EXPECT_EQ(undo->count(), base + 2) << "a setting from a project is not an edit";
+}
+
+// The Robot step's calibration table is a design edit too: adding and removing a pair and
+// typing in a cell are one edit each, undo and redo restore the table and the registration on
+// it (its residuals shown), and each marks the project modified.
+TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
+    show(*window_);
+    QUndoStack* undo = window_->undoStack();
+    RobotPanel* robot = window_->robotPanel();
+    auto* table = robot->findChild<QTableWidget*>("calibrationPairs");
+    auto* add = robot->findChild<QPushButton*>("addCalibrationPoint");
+    auto* remove = robot->findChild<QPushButton*>("removeCalibrationPoint");
+    auto* result = robot->findChild<QLabel*>("calibrationResult");
+    ASSERT_TRUE(table && add && remove && result);
+    // Four pairs, the fourth 0.3 mm off the rigid motion of the others: residuals not zero.
+    const std::vector<PointPair> start = {{{0, 0, 0}, {200, 0, 10}},
+                                          {{10, 0, 0}, {210, 0, 10}},
+                                          {{0, 10, 0}, {200, 10, 10}},
+                                          {{10, 10, 5}, {210.3, 10, 15}}};
+    const int base = undo->count();
+    window_->setCalibrationPairs(start);
+    EXPECT_EQ(undo->count(), base) << "pairs from a project are not an edit";
+    ASSERT_TRUE(window_->saveProject(path("calibration.vprep")));
+    ASSERT_FALSE(window_->isWindowModified());
+    ASSERT_TRUE(robot->calibrate());
+    EXPECT_EQ(undo->count(), base) << "calibrating changes no pair";
+    QStringList residuals;
+    for (int row = 0; row < 4; ++row) residuals << table->item(row, 6)->text();
+    EXPECT_NE(residuals[3], "0.0000");
+    const QString calibrated = result->text();
+    const Registration registration = *robot->registration();
+
+    // A cell typed in: one edit; the registration on the old pairs and its residuals go.
+    QSignalSpy registrationChanged(robot, &RobotPanel::registrationChanged);
+    table->item(1, 3)->setText("211.5");
+    EXPECT_EQ(undo->count(), base + 1);
+    EXPECT_EQ(undo->undoText(), "calibration point 2 robot x");
+    EXPECT_TRUE(window_->isWindowModified());
+    EXPECT_FALSE(robot->registration());
+    EXPECT_EQ(registrationChanged.count(), 1);
+    for (int row = 0; row < 4; ++row) EXPECT_EQ(table->item(row, 6), nullptr) << row;
+    EXPECT_EQ(result->text(), "The points changed: calibrate again.");
+    EXPECT_EQ(window_->calibrationPairs()[1].robot, Vec3(211.5, 0, 10));
+
+    undo->undo();
+    EXPECT_EQ(table->item(1, 3)->text(), "210.0000");
+    ASSERT_TRUE(robot->registration()) << "the registration on these pairs is back";
+    EXPECT_EQ(robot->registration()->residualsMm, registration.residualsMm);
+    EXPECT_EQ(robot->registration()->modelToRobot.rotation, registration.modelToRobot.rotation);
+    for (int row = 0; row < 4; ++row) EXPECT_EQ(table->item(row, 6)->text(), residuals[row]);
+    EXPECT_EQ(result->text(), calibrated);
+    EXPECT_EQ(registrationChanged.count(), 2);
+    undo->redo();
+    EXPECT_EQ(table->item(1, 3)->text(), "211.5000");
+    EXPECT_FALSE(robot->registration());
+    EXPECT_EQ(table->item(0, 6), nullptr);
+    undo->undo();
+
+    // Add a pair, then remove the first: one edit each, undone back to the four pairs.
+    QTest::mouseClick(add, Qt::LeftButton);
+    EXPECT_EQ(table->rowCount(), 5);
+    EXPECT_EQ(undo->count(), base + 1) << "the undone cell edit is replaced";
+    EXPECT_EQ(undo->undoText(), "add calibration point 5");
+    for (int c = 0; c < 6; ++c) EXPECT_EQ(table->item(4, c)->text(), "0.0000");
+    EXPECT_FALSE(robot->registration());
+    table->selectRow(0);
+    QTest::mouseClick(remove, Qt::LeftButton);
+    EXPECT_EQ(undo->count(), base + 2);
+    EXPECT_EQ(undo->undoText(), "remove calibration point 1");
+    ASSERT_EQ(window_->calibrationPairs().size(), 4u);
+    EXPECT_EQ(window_->calibrationPairs()[0].robot, Vec3(210, 0, 10));
+    undo->undo();
+    ASSERT_EQ(window_->calibrationPairs().size(), 5u);
+    EXPECT_EQ(window_->calibrationPairs()[0].robot, Vec3(200, 0, 10));
+    undo->undo();
+    const std::vector<PointPair> back = window_->calibrationPairs();
+    ASSERT_EQ(back.size(), start.size());
+    for (size_t k = 0; k < start.size(); ++k) {
+        EXPECT_EQ(back[k].model, start[k].model) << k;
+        EXPECT_EQ(back[k].robot, start[k].robot) << k;
+    }
+    ASSERT_TRUE(robot->registration());
+    EXPECT_EQ(table->item(3, 6)->text(), residuals[3]);
+    undo->redo();
+    undo->redo();
+    EXPECT_EQ(table->rowCount(), 4);
+    EXPECT_EQ(window_->calibrationPairs()[0].robot, Vec3(210, 0, 10));
+    EXPECT_EQ(undo->count(), base + 2) << "undo and redo record nothing";
+    EXPECT_TRUE(window_->isWindowModified());
+    // What is saved is the table shown.
+    ASSERT_TRUE(window_->saveProject(path("calibration.vprep")));
+    auto reopened = newWindow();
+    ASSERT_TRUE(reopened->openProject(path("calibration.vprep")));
+    ASSERT_EQ(reopened->calibrationPairs().size(), 4u);
+    EXPECT_EQ(reopened->calibrationPairs()[0].robot, Vec3(210, 0, 10));
+    EXPECT_EQ(reopened->calibrationPairs()[3].robot, Vec3(0, 0, 0));
 }
 
 TEST_F(ProjectWindowTest, DepthFlipToothAndLayersUndoAndRedoInOneHistory) {

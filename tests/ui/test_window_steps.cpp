@@ -352,6 +352,7 @@ TEST_F(StepsTest, CalibrationModelPointIsPickedOnTheTooth) {
     ASSERT_TRUE(pairs && pick);
     pairs->selectRow(0);
     const size_t marginPoints = window_->marginPoints()->points().size();
+    const int edits = undoStack()->count();
     std::vector<int> all(mesh_.positions.size());
     std::iota(all.begin(), all.end(), 0);
     const auto seen = visibleVertices(mesh_, all, 1);
@@ -378,6 +379,20 @@ TEST_F(StepsTest, CalibrationModelPointIsPickedOnTheTooth) {
     EXPECT_LT((picked - *surface).norm(), 1e-3);
     EXPECT_EQ(window_->marginPoints()->points().size(), marginPoints) << "no margin point added";
     EXPECT_EQ(pairs->item(0, 3)->text().toDouble(), 200.0) << "the robot point stays";
+
+    // The pick is one edit: undo gives the model point back, redo the picked one.
+    const QString pickedX = pairs->item(0, 0)->text();
+    EXPECT_EQ(pickedX, QString::number(picked.x(), 'f', 4));
+    EXPECT_EQ(undoStack()->count(), edits + 1) << "the cancelled pick recorded nothing";
+    EXPECT_EQ(undoStack()->undoText(), "calibration point 1 picked on the tooth");
+    EXPECT_TRUE(window_->isWindowModified());
+    undoStack()->undo();
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(pairs->item(0, c)->text(), "0.0000") << "column " << c;
+    EXPECT_EQ(pairs->item(0, 3)->text(), "200.0000");
+    undoStack()->redo();
+    EXPECT_EQ(pairs->item(0, 0)->text(), pickedX);
+    EXPECT_EQ(window_->calibrationPairs()[0].model, picked);
+    EXPECT_EQ(undoStack()->count(), edits + 1) << "undo and redo record nothing";
 }
 
 TEST_F(StepsTest, StatusBarShowsThePointerOnTheSurfaceAndTheLocalDepth) {

@@ -278,6 +278,26 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
     EXPECT_TRUE(robot()->continueButton()->isEnabled());
     QTest::qWait(200);
     EXPECT_FALSE(robot()->busy()) << "layer 2 must wait for Continue";
+    // A change of the calibration table between layers (typed, or undone) holds layer 2 back
+    // until the path is checked again in the robot frame.
+    auto* table = robot()->findChild<QTableWidget*>("calibrationPairs");
+    ASSERT_NE(table, nullptr);
+    const QString robotX = table->item(0, 3)->text();
+    table->item(0, 3)->setText("1.5");
+    EXPECT_FALSE(robot()->registration());
+    EXPECT_FALSE(robot()->continueButton()->isEnabled());
+    EXPECT_FALSE(robot()->continueWithNextLayer());
+    EXPECT_EQ(robot()->message().toStdString(),
+              "The plan or the calibration changed: check the path in the robot frame again.");
+    window_->undoStack()->undo();
+    EXPECT_EQ(table->item(0, 3)->text(), robotX);
+    ASSERT_TRUE(robot()->registration()) << "the undo restores the calibration";
+    EXPECT_FALSE(robot()->continueWithNextLayer()) << "but the path is to be checked again";
+    EXPECT_TRUE(robot()->waitingToContinue());
+    ASSERT_TRUE(robot()->checkPath());
+    ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 60000));
+    ASSERT_TRUE(robot()->jobReady()) << robot()->message().toStdString();
+    EXPECT_TRUE(robot()->continueButton()->isEnabled());
     QTest::mouseClick(robot()->continueButton(), Qt::LeftButton);
     ASSERT_TRUE(ended.wait(60000));
     ASSERT_EQ(robot()->lastReport()->reason, robot::StopReason::Completed)
