@@ -2,11 +2,13 @@
 // The robot step (SPEC.md §14): choose the serial port (libserialport, through the robot
 // module) or the simulated Magician, connect and home; calibrate by touching ≥ 3 points of the
 // tooth with the bur (model point, robot pose) and registering them (residuals shown, fewer
-// than 3 or collinear points refused with the core's message); the plan carried into the
-// robot frame and through the Magician's workspace and the safety gate before anything is
-// sent; then "Send layers to robot": the checked layers in order on a worker thread through
-// the core job runner, with the progress, the current layer and point, a pause after each
-// layer for the dentist to inspect (Continue), and the emergency stop, always visible, which
+// than 3 or collinear points refused with the core's message); each change of the table is a
+// design edit (tableEdited) that the window's history undoes with the registration it had;
+// the plan carried into the robot frame and through the Magician's workspace and the safety
+// gate before anything is sent; then "Send layers to robot": the checked layers in order on a
+// worker thread through the core job runner, with the progress, the current layer and point,
+// a pause after each layer for the dentist to inspect (Continue, once the check still holds
+// after any change of the plan or the table), and the emergency stop, always visible, which
 // stops the stream at once. A fault says what happened and offers "Resume from point N".
 
 #include <QFuture>

@@ -2,7 +2,8 @@
 // The window's connection to the Dobot Magician (SPEC.md §14), on the robot module: a serial
 // port (libserialport, robot/serial_port.h) or the simulated Magician, paced to wall time so
 // the dentist sees the arm move; homing, moves to touched points for the calibration and the
-// measurement; and the job: the robot-frame path through the same TRAJ.json text and safety
+// measurement (robot::moveToPoint, checked by the safety gate as the job's transits are); and
+// the job: the robot-frame path through the same TRAJ.json text and safety
 // gate as `veneerprep-cli robot send`, streamed one layer at a time by the core job runner.
 //
 // Threads: the robot calls (connect excepted) may run on a worker thread, one at a time

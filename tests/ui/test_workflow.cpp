@@ -345,6 +345,27 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
             EXPECT_LE(a.ciLow, a.mean);
             EXPECT_GE(a.ciHigh, a.mean);
         }
+
+    // A calibration that puts the tooth 200 mm farther out: the measurement's move is refused
+    // by the robot module's check, naming the point, and the arm receives nothing.
+    Registration far = *robot()->registration();
+    far.modelToRobot.translation.x() += 200;
+    measure()->setRegistration(far);
+    const size_t executed = sim->executed().size();
+    ASSERT_TRUE(measure()->moveToPoint(0));
+    ASSERT_TRUE(waitUntil([&] { return !measure()->busy(); }, 30000));
+    const Vec3 target = far.modelToRobot.apply(measure()->featurePoints()[0].position);
+    const std::string refused = measure()->message().toStdString();
+    EXPECT_EQ(refused.find("The move failed."), 0u) << refused;
+    EXPECT_NE(refused.find(QString("the move to (%1, %2, %3) mm")
+                               .arg(target.x(), 0, 'f', 3)
+                               .arg(target.y(), 0, 'f', 3)
+                               .arg(target.z(), 0, 'f', 3)
+                               .toStdString()),
+              std::string::npos)
+        << refused;
+    EXPECT_NE(refused.find("leaves the workspace"), std::string::npos) << refused;
+    EXPECT_EQ(sim->executed().size(), executed) << "nothing queued";
 }
 
 TEST_F(WorkflowTest, PlanningCanBeCancelled) {
