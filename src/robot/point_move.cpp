@@ -44,19 +44,25 @@ void moveToPoint(Magician& robot, const Pose& target, double approachMm, const M
         checkMove(from, legs[k], limits, names[k]);
         from = legs[k];
     }
+    // The driver refuses every queued command once a stop is requested (under the lock the stop
+    // takes); asking first only names the move in the message.
+    const auto stopped = [&] {
+        return StoppedError("the move to " + pointText(target) +
+                            " was stopped by the emergency stop");
+    };
+    if (robot.stopRequested()) throw stopped();
     const double speed = robot.options().transitSpeedMmS;
     robot.queueCartesianSpeed(speed);
     from = start;
     for (const Pose& p : legs) {
+        if (robot.stopRequested()) throw stopped();
         // A bound on the leg's run time for the driver (used only when its reply is lost) and
         // a deadline for the wait: the profile's ramps are well inside the 2 s margin.
         const double seconds = dist(from, p) / speed + 2.0;
         const uint64_t index = robot.queueMove(p, seconds);
         robot.waitFor(index, 2 * seconds + 5.0, "the move");
         // A force-stopped leg counts as finished: the stop, not the index, ends the move.
-        if (robot.stopRequested())
-            throw StoppedError("the move to " + pointText(target) +
-                               " was stopped by the emergency stop");
+        if (robot.stopRequested()) throw stopped();
         from = p;
     }
 }

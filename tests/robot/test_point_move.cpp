@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,7 +32,10 @@ class RecordingPort : public Transport {
     void discardInput() override { port_.discardInput(); }
     void reopen() override { port_.reopen(); }
     double now() const override { return port_.now(); }
-    void sleep(double seconds) override { port_.sleep(seconds); }
+    void sleep(double seconds) override {
+        if (onSleep) onSleep();
+        port_.sleep(seconds);
+    }
     std::string name() const override { return port_.name(); }
 
     /// The frames written since the last call.
@@ -43,6 +47,9 @@ class RecordingPort : public Transport {
         while (auto f = parser.next()) out.push_back(*f);
         return out;
     }
+
+    /// Called before each sleep (the driver's waits between polls).
+    std::function<void()> onSleep;
 
   private:
     SimulatedPort port_;
@@ -176,9 +183,45 @@ TEST(PointMove, PointBelowTheAllowedEnvelopeIsRefusedAndNothingIsSent) {
 TEST(PointMove, AfterAStopRequestNothingIsQueued) {
     Rig rig;
     rig.robot.requestStop();
-    EXPECT_THROW(moveToPoint(rig.robot, {230, 0, -40, 0}, 5.0, MoveLimits{}), StoppedError);
+    try {
+        moveToPoint(rig.robot, {230, 0, -40, 0}, 5.0, MoveLimits{});
+        ADD_FAILURE() << "moved after the stop";
+    } catch (const StoppedError& e) {
+        EXPECT_STREQ(e.what(),
+                     "the move to (230.000, 0.000, -40.000) mm was stopped by the emergency stop");
+    }
     EXPECT_EQ(queuedFrames(rig.port.takeFrames()), 0u);
     rig.robot.clearStopRequest();
     EXPECT_NO_THROW(moveToPoint(rig.robot, {230, 0, -40, 0}, 5.0, MoveLimits{}));
     EXPECT_LT(dist(rig.sim.pose(), {230, 0, -40, 0}), 0.001);
+}
+
+TEST(PointMove, AnEmergencyStopDuringTheApproachEndsTheMoveThere) {
+    Rig rig;
+    const Pose start = rig.robot.state().pose;
+    // Half a second into the approach (simulated time), between two polls of the wait.
+    double approachSent = -1;
+    bool stopped = false;
+    rig.port.onSleep = [&] {
+        if (approachSent < 0 && ptpFrames(rig.port.takeFrames()) > 0) approachSent = rig.port.now();
+        if (!stopped && approachSent >= 0 && rig.port.now() > approachSent + 0.5) {
+            stopped = true;
+            EXPECT_TRUE(rig.robot.emergencyStop());
+        }
+    };
+    EXPECT_THROW(moveToPoint(rig.robot, {230, 0, -40, 0}, 5.0, MoveLimits{}), StoppedError);
+    rig.port.onSleep = nullptr;
+    ASSERT_TRUE(stopped);
+    EXPECT_EQ(ptpFrames(rig.port.takeFrames()), 0u) << "the move down was never sent";
+    const auto& done = rig.sim.executed();
+    std::vector<SimulatedMagician::Executed> moves;
+    for (const auto& e : done)
+        if (e.id == uint8_t(protocol::Command::PtpCmd)) moves.push_back(e);
+    ASSERT_EQ(moves.size(), 1u);
+    EXPECT_TRUE(moves[0].aborted) << "force-stopped";
+    EXPECT_LT(dist(moves[0].target, {230, 0, -35, 0}), 1e-3) << "the approach point";
+    EXPECT_GT(dist(rig.sim.pose(), {230, 0, -35, 0}), 1.0) << "stopped on the way";
+    EXPECT_GT(dist(rig.sim.pose(), start), 1.0);
+    EXPECT_EQ(rig.sim.queued(), 0u);
+    EXPECT_EQ(rig.sim.ioLevel(4), 0) << "the spindle is off";
 }
