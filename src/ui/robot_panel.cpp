@@ -137,6 +137,7 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     auto* remove = new QPushButton(tr("Remove"), cal);
     remove->setObjectName("removeCalibrationPoint");
     auto* fromSelection = new QPushButton(tr("Use margin point"), cal);
+    fromSelection->setObjectName("useMarginPoint");
     fromSelection->setToolTip(tr("The selected margin point as the model point of the row"));
     pairGrid->addWidget(add, 0, 0);
     pairGrid->addWidget(remove, 0, 1);

@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mesh/mesh_io.h"
+#include "trajectory/calibration.h"
 #include "ui/base64.h"
 #include "ui/depth_panel.h"
 #include "ui/import_panel.h"
@@ -378,6 +379,31 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     ASSERT_EQ(reopened->calibrationPairs().size(), 4u);
     EXPECT_EQ(reopened->calibrationPairs()[0].robot, Vec3(210, 0, 10));
     EXPECT_EQ(reopened->calibrationPairs()[3].robot, Vec3(0, 0, 0));
+
+    // The selected margin point as a row's model point, and a CAL.json loaded: one edit each.
+    auto* useMargin = robot->findChild<QPushButton*>("useMarginPoint");
+    ASSERT_NE(useMargin, nullptr);
+    window_->marginPoints()->setSelected(2);
+    const Vec3 margin = window_->marginPoints()->points()[2];
+    table->selectRow(1);
+    QTest::mouseClick(useMargin, Qt::LeftButton);
+    EXPECT_EQ(undo->count(), base + 3);
+    EXPECT_EQ(undo->undoText(), "calibration point 2 from the margin point");
+    for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(table->item(1, c)->text(), QString::number(margin[c], 'f', 4)) << c;
+    const std::vector<PointPair> file =
+        readCalibration(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json");
+    ASSERT_TRUE(
+        robot->loadCalibration(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json"));
+    EXPECT_EQ(undo->count(), base + 4);
+    EXPECT_EQ(undo->undoText(),
+              "load the calibration incisor_cbct_openfulljaw_p26_fdi11.calibration.json");
+    EXPECT_EQ(table->rowCount(), int(file.size()));
+    undo->undo();
+    EXPECT_EQ(table->rowCount(), 4);
+    EXPECT_EQ(table->item(1, 0)->text(), QString::number(margin.x(), 'f', 4));
+    undo->undo();
+    EXPECT_EQ(window_->calibrationPairs()[1].model, Vec3(0, 10, 0));
 }
 
 TEST_F(ProjectWindowTest, DepthFlipToothAndLayersUndoAndRedoInOneHistory) {
