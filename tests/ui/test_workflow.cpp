@@ -311,9 +311,13 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
     for (const robot::SentMove& m : robot()->sentMoves()) byIndex.emplace(m.index, &m);
     size_t layer = 0, next = 0;
     for (const robot::SimulatedMagician::Executed& e : sim->executed()) {
-        if (e.id != uint8_t(robot::protocol::Command::PtpCmd) || e.aborted) continue;
+        if (e.id != uint8_t(robot::protocol::Command::PtpCmd)) continue;
         const auto it = byIndex.find(e.index);
         if (it == byIndex.end()) continue;  // a move the driver added (transit, re-entry)
+        // A move the stop cut short counts where the arm stopped within 1 µm of its point (as
+        // read by GetPose, float32: 2e-5 mm): the runner takes it as reached, resumes after it.
+        const robot::Pose& target = job.layers[it->second->layer].moves[it->second->move].target;
+        if (e.aborted && distance(e.reached, target) > 0.001 + 2e-5) continue;
         if (next == job.layers[layer].moves.size()) {
             ++layer;
             next = 0;
