@@ -92,12 +92,13 @@ int main(int argc, char** argv) {
     }
     // Planned and checked on the scanned surface (scanned_layer.h); the raw layer's figures
     // beside it: gouge below the raw floor, overcut past the raw wall, raw axial vertices beyond
-    // R + scallop and by how much, with the floor's noise (RMS / max residual).
+    // R + scallop and by how much, with the floor's noise (RMS / max residual) and the vertices the
+    // fold guard kept raw.
     std::printf(
-        "\n%-38s %-4s %-8s %7s %5s %7s %7s %7s %7s %7s %7s %7s %7s %7s %7s %7s %7s %6s %6s\n",
+        "\n%-38s %-4s %-8s %7s %5s %7s %7s %7s %7s %7s %7s %7s %7s %7s %7s %7s %7s %5s %6s %6s\n",
         "preparation (0.15/0.30/0.45)", "mm", "margin", "plan ms", "uncov", "unreach", "fit mm",
         "fit rms", "gouge", "overcut", "noise", "n.max", "r.gouge", "r.overc", "r.uncov", "r.by mm",
-        "m.dev", "mm", "s");
+        "m.dev", "kept", "mm", "s");
     const std::vector<std::pair<std::string, std::string>> preparations = {
         {dir + "/incisor_crown_opensurface_openfulljaw_p26_fdi11.stl",
          dir + "/incisor_crown_opensurface_openfulljaw_p26_fdi11.margin.csv"},
@@ -127,13 +128,13 @@ int main(int argc, char** argv) {
                     const LayerPathReport& r = l.report;
                     std::printf(
                         "%-38s %.2f %-8s %7.0f %5d %7d %7.4f %7.4f %7.4f %7.4f %7.4f %7.4f %7.4f "
-                        "%7.4f %7d %7.4f %7.4f %6.1f %6.1f\n",
+                        "%7.4f %7d %7.4f %7.4f %5d %6.1f %6.1f\n",
                         name.c_str(), l.depthMm, profileName, ms, r.uncoveredVertices,
                         r.unreachableVertices, r.maxSurfaceErrorMm, r.rmsSurfaceErrorMm,
                         std::max(0.0, r.maxGougeMm), r.maxOvercutMm, r.scanNoiseRmsMm,
                         r.scanNoiseMaxMm, std::max(0.0, r.rawMaxGougeMm), r.rawMaxOvercutMm,
                         r.rawUncoveredVertices, r.rawMaxUncoveredMm, r.marginMaxDeviationMm,
-                        pathLength(l), estimatedSeconds(l));
+                        r.foldKeptVertices, pathLength(l), estimatedSeconds(l));
                 }
             } catch (const Error& e) {
                 std::printf("%-38s %-8s refused: %s\n", name.c_str(), profileName, e.what());

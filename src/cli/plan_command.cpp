@@ -68,7 +68,8 @@ nlohmann::json layerJson(const LayerPath& layer) {
              {{"max_gouge_mm", std::max(0.0, r.rawMaxGougeMm)},
               {"max_overcut_mm", r.rawMaxOvercutMm},
               {"uncovered_vertices", r.rawUncoveredVertices},
-              {"max_uncovered_mm", r.rawMaxUncoveredMm}}}};
+              {"max_uncovered_mm", r.rawMaxUncoveredMm},
+              {"fold_kept_vertices", r.foldKeptVertices}}}};
 }
 
 }  // namespace
@@ -151,7 +152,8 @@ int runPlan(const CommandArgs& argv) {
                   << r.restPasses;
         std::cout << "\n  raw scan: gouge " << std::max(0.0, r.rawMaxGougeMm) << " mm  overcut "
                   << r.rawMaxOvercutMm << " mm  uncovered " << r.rawUncoveredVertices << " (by "
-                  << r.rawMaxUncoveredMm << " mm)";
+                  << r.rawMaxUncoveredMm << " mm)  fold guard kept " << r.foldKeptVertices
+                  << " vertices";
         if (std::isfinite(r.minClearanceMm))
             std::cout << "  neighbour clearance " << r.minClearanceMm << " mm";
         std::cout << "\n";

@@ -1,6 +1,7 @@
 #include "layer_planning.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -33,16 +34,49 @@ std::vector<int> facesWhere(const std::vector<int>& labels, bool (*keep)(int)) {
     return faces;
 }
 
-std::vector<Vec3> faceVertices(const TriangleMesh& mesh, const std::vector<int>& faces) {
+// The vertices of the faces, each once, in the order the faces first use them.
+std::vector<int> faceVertexIds(const TriangleMesh& mesh, const std::vector<int>& faces) {
     std::vector<char> seen(mesh.vertexCount(), 0);
-    std::vector<Vec3> points;
+    std::vector<int> ids;
     for (const int f : faces)
         for (const int v : mesh.triangles[f])
             if (!seen[v]) {
                 seen[v] = 1;
-                points.push_back(mesh.positions[v]);
+                ids.push_back(v);
             }
+    return ids;
+}
+
+std::vector<Vec3> positionsOf(const TriangleMesh& mesh, const std::vector<int>& ids) {
+    std::vector<Vec3> points;
+    points.reserve(ids.size());
+    for (const int v : ids) points.push_back(mesh.positions[v]);
     return points;
+}
+
+std::vector<Vec3> faceVertices(const TriangleMesh& mesh, const std::vector<int>& faces) {
+    return positionsOf(mesh, faceVertexIds(mesh, faces));
+}
+
+// Where the scanned surface (scanned_layer.h) differs from the raw layer: the vertices it
+// moved, and the largest move δ. A point of a face moves by a convex combination of its
+// corners' moves, so by at most δ: a distance to the faces changes by at most δ.
+struct LayerChange {
+    std::vector<char> moved;  ///< per vertex
+    int movedCount = 0;
+    double shiftMm = 0.0;
+};
+
+LayerChange layerChange(const TriangleMesh& raw, const TriangleMesh& scanned) {
+    LayerChange c;
+    c.moved.assign(raw.vertexCount(), 0);
+    for (int v = 0; v < raw.vertexCount(); ++v) {
+        if (scanned.positions[v] == raw.positions[v]) continue;
+        c.moved[v] = 1;
+        ++c.movedCount;
+        c.shiftMm = std::max(c.shiftMm, (scanned.positions[v] - raw.positions[v]).norm());
+    }
+    return c;
 }
 
 // Points from a to b at most `spacing` apart, both ends included.
@@ -78,33 +112,39 @@ struct AxialFit {
     double rawMaxMm = 0.0, rawRmsMm = 0.0;
 };
 
-// Distance from each reference point to the surface (from its fitted parameters on): max, RMS
-// and where the max is.
-double deviation(const SurfaceFit& fit, const std::vector<Vec3>& reference, double& rms,
-                 int& worst) {
+// Distance from the reference point k to the surface (from its fitted parameters on).
+double deviationAt(const SurfaceFit& fit, const Vec3& reference, size_t k) {
+    const Eigen::Vector2d uv = projectToSurface(fit.surface, reference, fit.parameters[k]);
+    return (surfacePoint(fit.surface, uv.x(), uv.y()) - reference).norm();
+}
+
+// The largest of the deviations, their RMS and where the largest is.
+double summarise(const std::vector<double>& deviations, double& rms, int& worst) {
     double sum = 0.0, max = 0.0;
-    for (size_t k = 0; k < reference.size(); ++k) {
-        const Eigen::Vector2d uv = projectToSurface(fit.surface, reference[k], fit.parameters[k]);
-        const double e = (surfacePoint(fit.surface, uv.x(), uv.y()) - reference[k]).norm();
-        sum += e * e;
-        if (e > max) {
-            max = e;
+    for (size_t k = 0; k < deviations.size(); ++k) {
+        sum += deviations[k] * deviations[k];
+        if (deviations[k] > max) {
+            max = deviations[k];
             worst = static_cast<int>(k);
         }
     }
-    rms = std::sqrt(sum / static_cast<double>(reference.size()));
+    rms = std::sqrt(sum / static_cast<double>(deviations.size()));
     return max;
 }
 
+// `raw` are the axial vertices on the raw layer, `moved` says which the scanned surface moved:
+// the others deviate as their scanned points do.
 AxialFit fitAxialArea(const std::vector<Vec3>& points, const std::vector<Vec3>& raw,
-                      const PlanOptions& o) {
+                      const std::vector<char>& moved, const PlanOptions& o) {
     SurfaceFitOptions fitOptions;
     fitOptions.controlPointsU = o.controlPointsU;
     fitOptions.controlPointsV = o.controlPointsV;
     AxialFit a;
+    std::vector<double> deviations(points.size());
     for (int attempt = 0;; ++attempt) {
         a.fit = fitSurface(points, fitOptions);
-        a.surfaceMaxMm = deviation(a.fit, points, a.surfaceRmsMm, a.worst);
+        for (size_t k = 0; k < points.size(); ++k) deviations[k] = deviationAt(a.fit, points[k], k);
+        a.surfaceMaxMm = summarise(deviations, a.surfaceRmsMm, a.worst);
         if (a.surfaceMaxMm <= o.maxFitErrorMm) break;
         const int nu = fitOptions.controlPointsU * 3 / 2, nv = fitOptions.controlPointsV * 3 / 2;
         if (attempt == 2 || static_cast<int>(points.size()) < 4 * (nu + nv)) {
@@ -121,8 +161,10 @@ AxialFit fitAxialArea(const std::vector<Vec3>& points, const std::vector<Vec3>& 
         fitOptions.controlPointsU = nu;
         fitOptions.controlPointsV = nv;
     }
+    for (size_t k = 0; k < raw.size(); ++k)
+        if (moved[k]) deviations[k] = deviationAt(a.fit, raw[k], k);
     int unused = 0;
-    a.rawMaxMm = deviation(a.fit, raw, a.rawRmsMm, unused);
+    a.rawMaxMm = summarise(deviations, a.rawRmsMm, unused);
     return a;
 }
 
@@ -145,6 +187,10 @@ struct Surroundings {
     double allowedOvercut;  ///< 1/3 of the bur diameter
     Vec3 lift;              ///< −feed: toward the safe plane
     Vec3 shankUp;
+    /// When the scanned surface moved vertices: every swept ball of the floor and outside
+    /// checks, measured again on the raw layer (measureOnRawLayer).
+    std::vector<SweptProbe>* floorProbes = nullptr;
+    std::vector<SweptProbe>* outsideProbes = nullptr;
 };
 
 // Approach from the safe plane, the margin pass, the axial passes joined on the floor or over
@@ -225,14 +271,16 @@ void checkSweptBall(LayerPath& path, size_t i, const Surroundings& s, const Plan
             throw InvalidInputError(where(static_cast<int>(k) + offset) +
                                     ": the point is not finite");
     int worst = 0;
-    const double gouge = sweptBallPenetration(s.floor, swept, s.R, kCheckStepMm, &worst);
+    const double gouge =
+        sweptBallPenetration(s.floor, swept, s.R, kCheckStepMm, &worst, s.floorProbes);
     report.maxGougeMm = std::max(report.maxGougeMm, gouge);
     if (gouge > o.gougeToleranceMm)
         throw InvalidInputError(where(worst) + ": the ball reaches " + mm(gouge) +
                                 " below the preparation floor (" + mm(o.gougeToleranceMm) +
                                 " allowed)");
     if (s.outside) {
-        const double overcut = sweptBallPenetration(*s.outside, swept, s.R, kCheckStepMm, &worst);
+        const double overcut =
+            sweptBallPenetration(*s.outside, swept, s.R, kCheckStepMm, &worst, s.outsideProbes);
         report.maxOvercutMm = std::max(report.maxOvercutMm, overcut);
         if (overcut > s.allowedOvercut + o.gougeToleranceMm)
             throw InvalidInputError(where(worst) + ": the ball reaches " + mm(overcut) +
@@ -281,65 +329,141 @@ void checkShank(LayerPath& path, size_t i, const Surroundings& s, const PlanOpti
     }
 }
 
-// The swept ball's reach past the raw layer's outside faces (≥ 0), searched on the faces with a
-// vertex within R and the longest face edge of the swept centres: no other face comes within R
+// The probes of a sweep over the scanned layer's `faces` whose raw distance may differ from the
+// scanned one go to `remeasure` (their indices); the others' R − signed distance, max over them,
+// is returned, and it is their raw figure: a probe at scanned distance d from which every face
+// with a moved vertex lies farther than d + δ has its raw closest point where the scanned one
+// is, on a face (with its edges and vertices) the scanned surface left as it was, since the
+// changed faces lie farther than d on the raw layer too. When most faces changed (a noisy dense
+// scan) every probe is measured again: the test would cost more than it saves.
+double unchangedReach(const std::vector<SweptProbe>& probes, const TriangleMesh& scanned,
+                      const std::vector<int>& faces, const LayerChange& change, double R,
+                      std::vector<int>& remeasure) {
+    std::vector<int> changed;
+    for (const int f : faces) {
+        const Triangle& t = scanned.triangles[f];
+        if (change.moved[t[0]] || change.moved[t[1]] || change.moved[t[2]]) changed.push_back(f);
+    }
+    double reach = -INFINITY;
+    std::optional<SurfaceDistance> moved;
+    if (!changed.empty() && 2 * changed.size() <= faces.size()) moved.emplace(scanned, changed);
+    for (size_t k = 0; k < probes.size(); ++k) {
+        const SweptProbe& p = probes[k];
+        const bool unchanged = changed.empty() || (moved && moved->closest(p.centre).distance >
+                                                                p.distanceMm + change.shiftMm);
+        if (unchanged)
+            reach = std::max(reach, R - p.signedDistanceMm);
+        else
+            remeasure.push_back(static_cast<int>(k));
+    }
+    return reach;
+}
+
+// The ball's reach past the raw layer's outside faces (≥ 0) at each of `centres`, searched on the
+// faces with a vertex within R + the longest face edge of a centre: no other face comes within R
 // of a ball, so the figure is that of all the faces.
 double rawOvercut(const TriangleMesh& layer, const std::vector<int>& outsideFaces,
-                  const std::vector<Vec3>& swept, double R) {
+                  const std::vector<Vec3>& centres, double R) {
+    if (centres.empty()) return 0.0;
     double longestEdge = 0.0;
     for (const int f : outsideFaces)
         for (int k = 0; k < 3; ++k)
             longestEdge =
                 std::max(longestEdge, (layer.corner(f, k) - layer.corner(f, (k + 1) % 3)).norm());
-    const std::vector<Vec3> vertices = faceVertices(layer, outsideFaces);
-    // Each mesh vertex's index in `vertices` (faceVertices' order: first use).
-    std::vector<int> ids(layer.vertexCount(), -1);
-    for (size_t k = 0, next = 0; k < outsideFaces.size(); ++k)
-        for (const int v : layer.triangles[outsideFaces[k]])
-            if (ids[v] < 0) ids[v] = static_cast<int>(next++);
-    std::vector<char> farVertex(vertices.size(), 0);
-    for (const int k : uncoveredPoints(vertices, {swept}, R + longestEdge)) farVertex[k] = 1;
+    const double reach = R + longestEdge;
+    // Only a vertex in the centres' box grown by the reach can lie within it of one.
+    Eigen::AlignedBox3d box;
+    for (const Vec3& c : centres) box.extend(c);
+    box.min().array() -= reach;
+    box.max().array() += reach;
+    std::vector<int> candidates;
+    for (const int v : faceVertexIds(layer, outsideFaces))
+        if (box.contains(layer.positions[v])) candidates.push_back(v);
+    std::vector<std::vector<Vec3>> balls;
+    balls.reserve(centres.size());
+    for (const Vec3& c : centres) balls.push_back({c});
+    std::vector<char> within(layer.vertexCount(), 0);
+    for (const int v : candidates) within[v] = 1;
+    for (const int k : uncoveredPoints(positionsOf(layer, candidates), balls, reach))
+        within[candidates[k]] = 0;
     std::vector<int> reachable;
     for (const int f : outsideFaces) {
         const Triangle& t = layer.triangles[f];
-        if (!farVertex[ids[t[0]]] || !farVertex[ids[t[1]]] || !farVertex[ids[t[2]]])
-            reachable.push_back(f);
+        if (within[t[0]] || within[t[1]] || within[t[2]]) reachable.push_back(f);
     }
     if (reachable.empty()) return 0.0;
-    return std::max(
-        0.0, sweptBallPenetration(SurfaceDistance(layer, reachable), swept, R, kCheckStepMm));
+    const SurfaceDistance raw(layer, reachable);
+    double overcut = 0.0;
+    for (const Vec3& c : centres) overcut = std::max(overcut, R - raw.closest(c).signedDistance);
+    return overcut;
 }
 
-// The path's figures on the raw layer (LayerPathReport): the swept ball below the raw floor
-// and past the raw wall, and the raw axial vertices it leaves farther than R + scallop.
-void measureOnRawLayer(LayerPath& path, const TriangleMesh& layer,
-                       const std::vector<int>& axialFaces, const std::vector<int>& floorFaces,
-                       const std::vector<int>& outsideFaces, bool denoised, const PlanOptions& o) {
+// What the checks measured on the scanned surface that the raw figures start from.
+struct ScannedMeasures {
+    const TriangleMesh& surface;
+    const LayerChange& change;
+    const std::vector<int>& axialIds;        ///< the axial vertices, in axialPoints' order
+    const std::vector<int>& uncovered;       ///< axial vertices beyond R + scallop (indices)
+    const std::vector<SweptProbe>& floor;    ///< the swept balls of the floor check
+    const std::vector<SweptProbe>& outside;  ///< and of the outside check
+};
+
+// The path's figures on the raw layer (LayerPathReport): the swept ball below the raw floor and
+// past the raw wall (the probes the scanned surface may have changed measured again), and the
+// raw axial vertices it leaves farther than R + scallop (only a moved vertex can be covered
+// otherwise than its scanned point).
+void measureOnRawLayer(LayerPath& path, const TriangleMesh& layer, const ScannedMeasures& m,
+                       const std::vector<int>& floorFaces, const std::vector<int>& outsideFaces,
+                       const PlanOptions& o) {
     LayerPathReport& r = path.report;
     const double R = o.bur.radius(), reach = R + o.scallopMm;
+    r.rawMaxGougeMm = r.maxGougeMm;
+    r.rawMaxOvercutMm = r.maxOvercutMm;
+    if (m.change.movedCount > 0) {
+        std::vector<int> again;
+        r.rawMaxGougeMm = unchangedReach(m.floor, m.surface, floorFaces, m.change, R, again);
+        if (!again.empty()) {
+            const SurfaceDistance rawFloor(layer, floorFaces);
+            for (const int k : again)
+                r.rawMaxGougeMm = std::max(r.rawMaxGougeMm,
+                                           R - rawFloor.closest(m.floor[k].centre).signedDistance);
+        }
+        r.rawMaxOvercutMm = 0.0;
+        if (!outsideFaces.empty()) {
+            again.clear();
+            r.rawMaxOvercutMm = std::max(
+                0.0, unchangedReach(m.outside, m.surface, outsideFaces, m.change, R, again));
+            // A ball farther than R + δ from the scanned faces is farther than R from the raw.
+            std::vector<Vec3> touching;
+            for (const int k : again)
+                if (m.outside[k].signedDistanceMm <= R + m.change.shiftMm)
+                    touching.push_back(m.outside[k].centre);
+            r.rawMaxOvercutMm =
+                std::max(r.rawMaxOvercutMm, rawOvercut(layer, outsideFaces, touching, R));
+        }
+    }
     std::vector<std::vector<Vec3>> cutting;
-    std::vector<Vec3> swept;  // every pass with the move into it
-    for (const PathPass& pass : path.passes) {
-        swept.insert(swept.end(), pass.points.begin(), pass.points.end());
+    for (const PathPass& pass : path.passes)
         if (pass.kind == PassKind::Margin || pass.kind == PassKind::Axial)
             cutting.push_back(pass.points);
+    std::vector<int> uncovered, moved;  // indices into axialIds
+    for (const int k : m.uncovered)
+        if (!m.change.moved[m.axialIds[k]]) uncovered.push_back(k);
+    for (size_t k = 0; k < m.axialIds.size(); ++k)
+        if (m.change.moved[m.axialIds[k]]) moved.push_back(static_cast<int>(k));
+    if (!moved.empty()) {
+        std::vector<Vec3> points;
+        for (const int k : moved) points.push_back(layer.positions[m.axialIds[k]]);
+        for (const int j : uncoveredPoints(points, cutting, reach)) uncovered.push_back(moved[j]);
     }
-    r.rawMaxGougeMm =
-        denoised ? sweptBallPenetration(SurfaceDistance(layer, floorFaces), swept, R, kCheckStepMm)
-                 : r.maxGougeMm;
-    r.rawMaxOvercutMm = !denoised              ? r.maxOvercutMm
-                        : outsideFaces.empty() ? 0.0
-                                               : rawOvercut(layer, outsideFaces, swept, R);
-    const std::vector<Vec3> raw = faceVertices(layer, axialFaces);
-    const std::vector<int> uncovered = uncoveredPoints(raw, cutting, reach);
     r.rawUncoveredVertices = static_cast<int>(uncovered.size());
     r.rawMaxUncoveredMm = 0.0;
     for (const int v : uncovered) {
+        const Vec3& p = layer.positions[m.axialIds[v]];
         double nearest = INFINITY;
         for (const std::vector<Vec3>& line : cutting)
             for (size_t k = 0; k < line.size(); ++k)
-                nearest =
-                    std::min(nearest, segmentDistance(raw[v], line[k > 0 ? k - 1 : 0], line[k]));
+                nearest = std::min(nearest, segmentDistance(p, line[k > 0 ? k - 1 : 0], line[k]));
         r.rawMaxUncoveredMm = std::max(r.rawMaxUncoveredMm, nearest - reach);
     }
 }
@@ -425,6 +549,7 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     reached(0.0);
     const ScannedLayer scanned = scannedLayer(layer, labels);
     const TriangleMesh& surface = scanned.mesh;
+    const LayerChange change = layerChange(layer, surface);
     const SurfaceDistance floor(surface, floorFaces);
     std::optional<SurfaceDistance> outside, other;
     if (!outsideFaces.empty()) outside.emplace(surface, outsideFaces);
@@ -432,9 +557,12 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
         validateMesh(*neighbour);
         other.emplace(*neighbour);
     }
-    const Surroundings s{floor,          outside ? &*outside : nullptr, other ? &*other : nullptr,
-                         o.bur.radius(), o.bur.diameterMm / 3.0,        -feedAxis.normalized(),
-                         up.normalized()};
+    std::vector<SweptProbe> floorProbes, outsideProbes;
+    const bool probed = change.movedCount > 0;
+    const Surroundings s{
+        floor,           outside ? &*outside : nullptr,   other ? &*other : nullptr,
+        o.bur.radius(),  o.bur.diameterMm / 3.0,          -feedAxis.normalized(),
+        up.normalized(), probed ? &floorProbes : nullptr, probed ? &outsideProbes : nullptr};
 
     LayerPath path;
     path.depthMm = depthMm;
@@ -443,8 +571,13 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     report.scanNoiseMaxMm = scanned.floorNoiseMaxMm;
     report.denoisedVertices =
         scanned.floorVerticesFitted + scanned.outsideVerticesFitted - scanned.verticesKept;
-    const std::vector<Vec3> axialPoints = faceVertices(surface, axialFaces);
-    const AxialFit axialFit = fitAxialArea(axialPoints, faceVertices(layer, axialFaces), o);
+    report.foldKeptVertices = scanned.verticesKept;
+    const std::vector<int> axialIds = faceVertexIds(layer, axialFaces);
+    const std::vector<Vec3> axialPoints = positionsOf(surface, axialIds);
+    std::vector<char> axialMoved(axialIds.size());
+    for (size_t k = 0; k < axialIds.size(); ++k) axialMoved[k] = change.moved[axialIds[k]];
+    const AxialFit axialFit =
+        fitAxialArea(axialPoints, positionsOf(layer, axialIds), axialMoved, o);
     const SurfaceFit& fit = axialFit.fit;
     reached(0.2);
     report.maxSurfaceErrorMm = axialFit.surfaceMaxMm;
@@ -499,7 +632,9 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
         static_cast<int>(std::count_if(uncovered.begin(), uncovered.end(), [&](int v) {
             return !std::binary_search(rest.unreachable.begin(), rest.unreachable.end(), v);
         }));
-    measureOnRawLayer(path, layer, axialFaces, floorFaces, outsideFaces, scanned.moved(), o);
+    measureOnRawLayer(path, layer,
+                      {surface, change, axialIds, uncovered, floorProbes, outsideProbes},
+                      floorFaces, outsideFaces, o);
     reached(0.95);
     return path;
 }

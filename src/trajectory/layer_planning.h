@@ -35,11 +35,12 @@ Vec3 preparationFeedAxis(const TriangleMesh& layer, const std::vector<int>& labe
 /// local least-squares quadrics of the vertices within 0.25 mm, where 15 or more lie there; on
 /// a clean scan the vertices themselves to a µm, on a noisy one the surface without the
 /// scanner's noise, which neither a fair surface nor a 1.2 mm ball follows). The report gives
-/// the same figures measured on the raw layer beside the noise. The cutting passes follow the
-/// floor (followFloor with half the gouge tolerance), so the margin pass has its 200 samples
-/// and, on a rough floor, points between them. `up` is the shank's direction in the model
-/// frame (−feed without calibration; the robot's +z carried back into the model frame with
-/// one). Checks, each failing with an error that names the pass and point: the ball never
+/// the same figures measured on the raw layer beside the noise (measured again only where a
+/// moved vertex can change them, tool_path.h) and the vertices the fold guard kept raw. The
+/// cutting passes follow the floor (followFloor with half the gouge tolerance), so the margin
+/// pass has its 200 samples and, on a rough floor, points between them. `up` is the shank's
+/// direction in the model frame (−feed without calibration; the robot's +z carried back into
+/// the model frame with one). Checks, each failing with an error that names the pass and point: the ball never
 /// reaches more than gougeToleranceMm below the floor (axial area and band); neither ball nor
 /// shank reaches past the wall and untouched surface by more than 1/3 of the bur diameter;
 /// the bur never touches the neighbouring tooth (when given); the fitted axial surface

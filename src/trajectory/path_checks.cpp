@@ -28,11 +28,14 @@ double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b) {
 }
 
 double sweptBallPenetration(const SurfaceDistance& surface, const std::vector<Vec3>& polyline,
-                            double R, double step, int* worstIndex) {
+                            double R, double step, int* worstIndex,
+                            std::vector<SweptProbe>* probes) {
     double worst = -INFINITY;
     int where = 0;
     const auto probe = [&](const Vec3& c, int index) {
-        const double p = R - surface.closest(c).signedDistance;
+        const SurfacePoint hit = surface.closest(c);
+        if (probes) probes->push_back({c, hit.distance, hit.signedDistance});
+        const double p = R - hit.signedDistance;
         if (p > worst) {
             worst = p;
             where = index;

@@ -14,12 +14,21 @@ namespace vp {
 /// Distance from p to the segment [a, b], mm.
 double segmentDistance(const Vec3& p, const Vec3& a, const Vec3& b);
 
+/// A swept ball centre and its closest point's distance and signed distance to the surface.
+struct SweptProbe {
+    Vec3 centre;
+    double distanceMm = 0.0;
+    double signedDistanceMm = 0.0;
+};
+
 /// The deepest reach of a ball of radius R swept along the polyline into the surface:
 /// max over the swept centres of R − signed distance (≤ 0 when it never touches), sampled
 /// at most `step` mm apart along every segment. worstIndex receives the point whose segment
-/// (to the next point) holds the maximum.
+/// (to the next point) holds the maximum; `probes`, when given, each sampled centre with its
+/// distances (appended, in sweep order), so the same sweep can be measured again elsewhere.
 double sweptBallPenetration(const SurfaceDistance& surface, const std::vector<Vec3>& polyline,
-                            double radiusMm, double stepMm, int* worstIndex = nullptr);
+                            double radiusMm, double stepMm, int* worstIndex = nullptr,
+                            std::vector<SweptProbe>* probes = nullptr);
 
 /// The deepest reach of the shank (radius R, from the ball centre `length` mm along `up`)
 /// into the surface: max over its axis of R − signed distance. The axis is walked by sphere

@@ -54,11 +54,17 @@ struct LayerPathReport {
     /// measured on the raw, noisy layer: the ball's reach below its floor and past its wall,
     /// and its axial vertices farther than R + scallop from the swept ball, with the farthest
     /// one's distance beyond R + scallop (within the noise of the scanned surface's vertices,
-    /// which are covered). Equal to the figures above when nothing was denoised.
+    /// which are covered). Equal to the figures above when nothing was denoised. The true raw
+    /// figures, not bounds: only the swept balls a moved face may come nearer to than to the
+    /// scanned faces (within the distance + the largest move) and the moved axial vertices
+    /// are measured again; the others' figures are the scanned ones exactly.
     double rawMaxGougeMm = 0.0;
     double rawMaxOvercutMm = 0.0;
     int rawUncoveredVertices = 0;
     double rawMaxUncoveredMm = 0.0;
+    /// Vertices the scanned surface kept at their raw position because a face of theirs would
+    /// fold (ScannedLayer::verticesKept).
+    int foldKeptVertices = 0;
     double minClearanceMm = 0.0;  ///< bur to the neighbouring tooth; NaN without one
 };
 
