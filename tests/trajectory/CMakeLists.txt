@@ -12,6 +12,7 @@ vp_add_test(test_trajectory
   test_plan_preparations.cpp
   test_plan_dense_scan.cpp
   test_scanned_layer.cpp
+  test_raw_layer_figures.cpp
   test_plan_command.cpp
   test_robot_frame.cpp
 )

@@ -73,6 +73,7 @@ TEST_P(DenseScanPlan, CoversTheScannedSurfaceWithoutGougeAndKeepsTheMargin) {
         // Independent of the planner: the scanned surface's axial vertices against every
         // cutting segment, and every cutting point's distance to its floor.
         const ScannedLayer scanned = scannedLayer(layer.mesh, layer.regions);
+        EXPECT_EQ(r.foldKeptVertices, scanned.verticesKept);
         // The cutting segments, and which pass each belongs to: without the longest axial pass
         // and the passes on either side (a chamfer's passes overlap by half) the check must
         // find the strip they cut (a genuine gap is not taken for noise).
