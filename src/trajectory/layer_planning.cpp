@@ -347,10 +347,20 @@ double unchangedReach(const std::vector<SweptProbe>& probes, const TriangleMesh&
     double reach = -INFINITY;
     std::optional<SurfaceDistance> moved;
     if (!changed.empty() && 2 * changed.size() <= faces.size()) moved.emplace(scanned, changed);
+    // The distance to the changed faces shrinks by at most as much as the centre moves, so
+    // from the last probe it was measured at it bounds the next probes' from below.
+    Vec3 measuredAt = Vec3::Zero();
+    double measured = -INFINITY;
+    const auto changedFarther = [&](const SweptProbe& p) {
+        const double limit = p.distanceMm + change.shiftMm;
+        if (measured - (p.centre - measuredAt).norm() > limit) return true;
+        measuredAt = p.centre;
+        measured = moved->closest(p.centre).distance;
+        return measured > limit;
+    };
     for (size_t k = 0; k < probes.size(); ++k) {
         const SweptProbe& p = probes[k];
-        const bool unchanged = changed.empty() || (moved && moved->closest(p.centre).distance >
-                                                                p.distanceMm + change.shiftMm);
+        const bool unchanged = changed.empty() || (moved && changedFarther(p));
         if (unchanged)
             reach = std::max(reach, R - p.signedDistanceMm);
         else
