@@ -40,12 +40,12 @@ Vec3 preparationFeedAxis(const TriangleMesh& layer, const std::vector<int>& labe
 /// cutting passes follow the floor (followFloor with half the gouge tolerance), so the margin
 /// pass has its 200 samples and, on a rough floor, points between them. `up` is the shank's
 /// direction in the model frame (−feed without calibration; the robot's +z carried back into
-/// the model frame with one). Checks, each failing with an error that names the pass and point: the ball never
-/// reaches more than gougeToleranceMm below the floor (axial area and band); neither ball nor
-/// shank reaches past the wall and untouched surface by more than 1/3 of the bur diameter;
-/// the bur never touches the neighbouring tooth (when given); the fitted axial surface
-/// deviates from the scanned surface at the axial vertices by at most maxFitErrorMm (the
-/// control grid grows by half, twice, when 16 × 19 does not reach it).
+/// the model frame with one). Checks, each failing with an error that names the pass and
+/// point: the ball never reaches more than gougeToleranceMm below the floor (axial area and
+/// band); neither ball nor shank reaches past the wall and untouched surface by more than 1/3
+/// of the bur diameter; the bur never touches the neighbouring tooth (when given); the fitted
+/// axial surface deviates from the scanned surface at the axial vertices by at most
+/// maxFitErrorMm (the control grid grows by half, twice, when 16 × 19 does not reach it).
 /// \throw InvalidInputError on bad labels, options or a failed check; TopologyError when the
 /// band's outer contour is not one closed loop; SolverError when the fit cannot reach
 /// maxFitErrorMm; CancelledError when `progress` (the fraction of the layer done, called
