@@ -25,7 +25,6 @@ struct ScannedLayer {
     double outsideNoiseMaxMm = 0.0;
     /// Fitted vertices kept at their scanned position because a face of theirs would fold.
     int verticesKept = 0;
-    bool moved() const { return floorVerticesFitted + outsideVerticesFitted > verticesKept; }
 };
 
 /// \pre labels has one region label (mesh/region_labels.h) per face of `layer`.

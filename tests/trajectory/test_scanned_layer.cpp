@@ -86,7 +86,6 @@ TEST(ScannedLayer, LeavesASparseScanAsItIs) {
         return 0.01 * (static_cast<double>((seed >> 8) & 0xffff) / 65535.0 - 0.5);
     });
     const ScannedLayer scanned = scannedLayer(mesh, labels);
-    EXPECT_FALSE(scanned.moved());
     EXPECT_EQ(scanned.floorVerticesFitted + scanned.outsideVerticesFitted, 0);
     EXPECT_EQ(scanned.mesh.positions, mesh.positions);
 }
