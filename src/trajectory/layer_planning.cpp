@@ -428,7 +428,10 @@ void measureOnRawLayer(LayerPath& path, const TriangleMesh& layer, const Scanned
     LayerPathReport& r = path.report;
     const double R = o.bur.radius(), reach = R + o.scallopMm;
     r.rawMaxGougeMm = r.maxGougeMm;
-    r.rawMaxOvercutMm = r.maxOvercutMm;
+    // The swept ball's alone (maxOvercutMm has the shank's too).
+    r.rawMaxOvercutMm = 0.0;
+    for (const SweptProbe& p : m.outside)
+        r.rawMaxOvercutMm = std::max(r.rawMaxOvercutMm, R - p.signedDistanceMm);
     if (m.change.movedCount > 0) {
         std::vector<int> again;
         r.rawMaxGougeMm = unchangedReach(m.floor, m.surface, floorFaces, m.change, R, again);
@@ -572,7 +575,7 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     const Surroundings s{
         floor,           outside ? &*outside : nullptr,   other ? &*other : nullptr,
         o.bur.radius(),  o.bur.diameterMm / 3.0,          -feedAxis.normalized(),
-        up.normalized(), probed ? &floorProbes : nullptr, probed ? &outsideProbes : nullptr};
+        up.normalized(), probed ? &floorProbes : nullptr, &outsideProbes};
 
     LayerPath path;
     path.depthMm = depthMm;

@@ -51,13 +51,14 @@ struct LayerPathReport {
     /// Axial vertices farther than R + scallop from the swept ball.
     int uncoveredVertices = 0;
     /// The path is planned and checked on the scanned surface (the figures above); the same
-    /// measured on the raw, noisy layer: the ball's reach below its floor and past its wall,
-    /// and its axial vertices farther than R + scallop from the swept ball, with the farthest
-    /// one's distance beyond R + scallop (within the noise of the scanned surface's vertices,
-    /// which are covered). Equal to the figures above when nothing was denoised. The true raw
-    /// figures, not bounds: only the swept balls a moved face may come nearer to than to the
-    /// scanned faces (within the distance + the largest move) and the moved axial vertices
-    /// are measured again; the others' figures are the scanned ones exactly.
+    /// measured on the raw, noisy layer: the swept ball's reach below its floor and past its
+    /// wall (the ball's alone: maxOvercutMm adds the shank's), and its axial vertices farther
+    /// than R + scallop from the swept ball, with the farthest one's distance beyond R +
+    /// scallop (within the noise of the scanned surface's vertices, which are covered). Equal
+    /// to the scanned ball's figures when nothing was denoised. The true raw figures, not
+    /// bounds: only the swept balls a moved face may come nearer to than to the scanned faces
+    /// (within the distance + the largest move) and the moved axial vertices are measured
+    /// again; the others' figures are the scanned ones exactly.
     double rawMaxGougeMm = 0.0;
     double rawMaxOvercutMm = 0.0;
     int rawUncoveredVertices = 0;

@@ -13,6 +13,7 @@
 #include "design/segmentation.h"
 #include "design/tooth_surface.h"
 #include "mesh/mesh_io.h"
+#include "mesh/region_labels.h"
 #include "synthetic_layers.h"
 #include "trajectory/layer_planning.h"
 #include "trajectory/path_checks.h"
@@ -96,7 +97,9 @@ TEST_P(MovedLayerRawFigures, AreThoseOfTheWholeRawLayer) {
         EXPECT_NEAR(r.rawMaxOvercutMm, ref.overcut, 1e-12);
         EXPECT_EQ(r.rawUncoveredVertices, ref.uncovered);
         // On the shoulder the deepest ball is where the margin vertices moved.
-        if (GetParam() == MarginProfile::Shoulder) EXPECT_NE(r.rawMaxGougeMm, r.maxGougeMm);
+        if (GetParam() == MarginProfile::Shoulder) {
+            EXPECT_NE(r.rawMaxGougeMm, r.maxGougeMm);
+        }
         EXPECT_LE(std::abs(r.rawMaxGougeMm - r.maxGougeMm), r.scanNoiseMaxMm + 1e-12);
     }
 }
@@ -119,13 +122,33 @@ TEST(UnmovedLayerRawFigures, AreTheScannedOnesExactly) {
     const LayerPath path = planLayer(window.mesh, window.labels, 0.0, feed, -feed, {});
     const LayerPathReport& r = path.report;
     EXPECT_EQ(r.rawMaxGougeMm, r.maxGougeMm);
-    EXPECT_EQ(r.rawMaxOvercutMm, r.maxOvercutMm);
+    EXPECT_EQ(r.rawMaxOvercutMm, r.maxOvercutMm);  // no wall: nothing past it
     EXPECT_GT(r.maxFitErrorMm, 0.0);
     EXPECT_EQ(r.maxFitErrorMm, r.maxSurfaceErrorMm);
     EXPECT_EQ(r.rmsFitErrorMm, r.rmsSurfaceErrorMm);
     EXPECT_EQ(r.rawUncoveredVertices, r.uncoveredVertices + r.unreachableVertices);
     EXPECT_EQ(r.foldKeptVertices, 0);
     EXPECT_EQ(r.denoisedVertices, 0);
+}
+
+// On a layer left as it is, the raw overcut is the swept ball's past the wall, measured alone
+// (maxOvercutMm adds the shank's): the 1/3-bur cut of the margin pass into a coarse cap's wall.
+TEST(UnmovedLayerRawFigures, OvercutIsTheSweptBallsAlone) {
+    test::CapLayer cap = test::makeCapLayer(10.0, 0.3, 0.345, 0.45, false, 120);
+    for (Vec3& p : cap.mesh.positions) p *= 3.0;  // sparser than 15 vertices in 0.25 mm
+    ASSERT_EQ(scannedLayer(cap.mesh, cap.labels).mesh.positions, cap.mesh.positions);
+    const LayerPath path = planLayer(cap.mesh, cap.labels, 0.9, {0, 0, -1}, {0, 0, 1}, {});
+    std::vector<int> outsideFaces;
+    for (int f = 0; f < cap.mesh.faceCount(); ++f)
+        if (!isPreparationFloor(cap.labels[f])) outsideFaces.push_back(f);
+    std::vector<Vec3> swept;
+    for (const PathPass& pass : path.passes)
+        swept.insert(swept.end(), pass.points.begin(), pass.points.end());
+    const double ball = std::max(
+        0.0, sweptBallPenetration(SurfaceDistance(cap.mesh, outsideFaces), swept, 0.6, 0.05));
+    EXPECT_GT(ball, 0.1) << "the margin pass reaches into the wall";
+    EXPECT_DOUBLE_EQ(path.report.rawMaxOvercutMm, ball);
+    EXPECT_LE(path.report.rawMaxOvercutMm, path.report.maxOvercutMm);
 }
 
 // `plan --json` reports the fold guard's kept vertices in its "raw" object beside the raw
