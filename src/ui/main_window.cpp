@@ -501,8 +501,8 @@ void MainWindow::planSettingsEdited(const PlanSettings& before) {
     markChanged();
 }
 
-// The dentist's edit of the calibration table, already shown by the panel: one undoable edit,
-// which restores the registration and residuals the table had.
+// The dentist's edit of the calibration table or a Calibrate, already shown by the panel: one
+// undoable edit, which restores the registration and residuals the table had.
 void MainWindow::calibrationEdited(const CalibrationTable& before, const QString& what) {
     undoStack()->push(new DesignEdit<CalibrationTable>(DesignEditKind::Calibration, what, before,
                                                        robot_->table(),

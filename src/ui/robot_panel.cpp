@@ -532,7 +532,12 @@ bool RobotPanel::recordPose(int row) {
     return true;
 }
 
+// Calibrating changes the table (its registration and residuals): one edit, so that undo
+// returns to the uncalibrated table and redo brings the registration back. Pressed again on the
+// same pairs it computes the same registration and records nothing.
 bool RobotPanel::calibrate() {
+    const CalibrationTable before = recorded_;
+    const QString what = tr("calibrate on %1 points").arg(pairs_->rowCount());
     try {
         registration_ = registerRigid(pairs());
     } catch (const std::exception& e) {
@@ -544,12 +549,14 @@ bool RobotPanel::calibrate() {
         forgetJob(QString());
         updateButtons();
         if (wasCalibrated) emit registrationChanged();
+        if (!(recorded_ == before)) emit tableEdited(before, what);
         return false;
     }
     recorded_.registration = registration_;
     showRegistration();
     emit registrationChanged();
     forgetJob(tr("Calibrated: check the path in the robot frame before sending."));
+    if (!(recorded_ == before)) emit tableEdited(before, what);
     return true;
 }
 

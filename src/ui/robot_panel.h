@@ -2,8 +2,9 @@
 // The robot step (SPEC.md §14): choose the serial port (libserialport, through the robot
 // module) or the simulated Magician, connect and home; calibrate by touching ≥ 3 points of the
 // tooth with the bur (model point, robot pose) and registering them (residuals shown, fewer
-// than 3 or collinear points refused with the core's message); each change of the table is a
-// design edit (tableEdited) that the window's history undoes with the registration it had;
+// than 3 or collinear points refused with the core's message); each change of the table, and
+// Calibrate itself, is a design edit (tableEdited) that the window's history undoes with the
+// registration it had;
 // the plan carried into the robot frame and through the Magician's workspace and the safety
 // gate before anything is sent; then "Send layers to robot": the checked layers in order on a
 // worker thread through the core job runner, with the progress, the current layer and point,
@@ -88,7 +89,8 @@ class RobotPanel : public QWidget {
     bool moveToPair(int row);
     /// Takes the robot's pose as the robot point of pair `row`.
     bool recordPose(int row);
-    /// registerRigid on the pairs; the residuals go into the table.
+    /// registerRigid on the pairs; the residuals go into the table. One edit (tableEdited
+    /// "calibrate on N points") when the registration changed.
     bool calibrate();
     const std::optional<Registration>& registration() const { return registration_; }
     /// The plan in the robot frame (planInRobotFrame) through the safety gate.
@@ -129,8 +131,9 @@ class RobotPanel : public QWidget {
     void registrationChanged();
     /// The dentist changed the table, from `before` to table(): a pair added or removed, a
     /// cell edited, a model point picked on the tooth or taken from a margin point, a pose
-    /// recorded, a CAL.json loaded; one signal each, `what` names it ("add calibration point
-    /// 2"). Not emitted by setPairs() or setTable().
+    /// recorded, a CAL.json loaded, the registration computed or dropped by Calibrate; one
+    /// signal each, `what` names it ("add calibration point 2"). Not emitted by setPairs() or
+    /// setTable().
     void tableEdited(const CalibrationTable& before, const QString& what);
     /// A layer run ended (completed or not): lastReport() holds it.
     void layerRunEnded();

@@ -308,7 +308,8 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     ASSERT_TRUE(window_->saveProject(path("calibration.vprep")));
     ASSERT_FALSE(window_->isWindowModified());
     ASSERT_TRUE(robot->calibrate());
-    EXPECT_EQ(undo->count(), base) << "calibrating changes no pair";
+    EXPECT_EQ(undo->count(), base + 1) << "Calibrate is one edit";
+    EXPECT_EQ(undo->undoText(), "calibrate on 4 points");
     QStringList residuals;
     for (int row = 0; row < 4; ++row) residuals << table->item(row, 6)->text();
     EXPECT_NE(residuals[3], "0.0000");
@@ -318,7 +319,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     // A cell typed in: one edit; the registration on the old pairs and its residuals go.
     QSignalSpy registrationChanged(robot, &RobotPanel::registrationChanged);
     table->item(1, 3)->setText("211.5");
-    EXPECT_EQ(undo->count(), base + 1);
+    EXPECT_EQ(undo->count(), base + 2);
     EXPECT_EQ(undo->undoText(), "calibration point 2 robot x");
     EXPECT_TRUE(window_->isWindowModified());
     EXPECT_FALSE(robot->registration());
@@ -344,13 +345,13 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     // Add a pair, then remove the first: one edit each, undone back to the four pairs.
     QTest::mouseClick(add, Qt::LeftButton);
     EXPECT_EQ(table->rowCount(), 5);
-    EXPECT_EQ(undo->count(), base + 1) << "the undone cell edit is replaced";
+    EXPECT_EQ(undo->count(), base + 2) << "the undone cell edit is replaced";
     EXPECT_EQ(undo->undoText(), "add calibration point 5");
     for (int c = 0; c < 6; ++c) EXPECT_EQ(table->item(4, c)->text(), "0.0000");
     EXPECT_FALSE(robot->registration());
     table->selectRow(0);
     QTest::mouseClick(remove, Qt::LeftButton);
-    EXPECT_EQ(undo->count(), base + 2);
+    EXPECT_EQ(undo->count(), base + 3);
     EXPECT_EQ(undo->undoText(), "remove calibration point 1");
     ASSERT_EQ(window_->calibrationPairs().size(), 4u);
     EXPECT_EQ(window_->calibrationPairs()[0].robot, Vec3(210, 0, 10));
@@ -370,7 +371,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     undo->redo();
     EXPECT_EQ(table->rowCount(), 4);
     EXPECT_EQ(window_->calibrationPairs()[0].robot, Vec3(210, 0, 10));
-    EXPECT_EQ(undo->count(), base + 2) << "undo and redo record nothing";
+    EXPECT_EQ(undo->count(), base + 3) << "undo and redo record nothing";
     EXPECT_TRUE(window_->isWindowModified());
     // What is saved is the table shown.
     ASSERT_TRUE(window_->saveProject(path("calibration.vprep")));
@@ -387,7 +388,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     const Vec3 margin = window_->marginPoints()->points()[2];
     table->selectRow(1);
     QTest::mouseClick(useMargin, Qt::LeftButton);
-    EXPECT_EQ(undo->count(), base + 3);
+    EXPECT_EQ(undo->count(), base + 4);
     EXPECT_EQ(undo->undoText(), "calibration point 2 from the margin point");
     for (int c = 0; c < 3; ++c)
         EXPECT_EQ(table->item(1, c)->text(), QString::number(margin[c], 'f', 4)) << c;
@@ -395,7 +396,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
         readCalibration(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json");
     ASSERT_TRUE(
         robot->loadCalibration(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json"));
-    EXPECT_EQ(undo->count(), base + 4);
+    EXPECT_EQ(undo->count(), base + 5);
     EXPECT_EQ(undo->undoText(),
               "load the calibration incisor_cbct_openfulljaw_p26_fdi11.calibration.json");
     EXPECT_EQ(table->rowCount(), int(file.size()));
@@ -404,6 +405,83 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     EXPECT_EQ(table->item(1, 0)->text(), QString::number(margin.x(), 'f', 4));
     undo->undo();
     EXPECT_EQ(window_->calibrationPairs()[1].model, Vec3(0, 10, 0));
+}
+
+// Calibrate after an edit of the table: undo returns to the uncalibrated edited table, then to
+// the table before the edit; redo brings the edit back uncalibrated, then the registration and
+// residuals Calibrate computed, exactly.
+TEST_F(ProjectWindowTest, CalibrateIsOneUndoStep) {
+    show(*window_);
+    QUndoStack* undo = window_->undoStack();
+    RobotPanel* robot = window_->robotPanel();
+    auto* table = robot->findChild<QTableWidget*>("calibrationPairs");
+    auto* calibrate = robot->findChild<QPushButton*>("calibrate");
+    auto* result = robot->findChild<QLabel*>("calibrationResult");
+    ASSERT_TRUE(table && calibrate && result);
+    const std::vector<PointPair> start = {{{0, 0, 0}, {200, 0, 10}},
+                                          {{10, 0, 0}, {210, 0, 10}},
+                                          {{0, 10, 0}, {200, 10, 10}},
+                                          {{10, 10, 5}, {210.3, 10, 15}}};
+    const int base = undo->count();
+    window_->setCalibrationPairs(start);
+    QSignalSpy registrationChanged(robot, &RobotPanel::registrationChanged);
+
+    table->item(3, 3)->setText("210.5");
+    ASSERT_EQ(undo->count(), base + 1);
+    EXPECT_EQ(undo->undoText(), "calibration point 4 robot x");
+    std::vector<PointPair> edited = start;
+    edited[3].robot = Vec3(210.5, 10, 15);
+    const Registration expected = registerRigid(edited);
+    ASSERT_GT(expected.residualsMm[3], 0.1) << "residuals that show";
+
+    QTest::mouseClick(calibrate, Qt::LeftButton);
+    EXPECT_EQ(undo->count(), base + 2);
+    EXPECT_EQ(undo->undoText(), "calibrate on 4 points");
+    ASSERT_TRUE(robot->registration());
+    EXPECT_EQ(robot->registration()->residualsMm, expected.residualsMm);
+    EXPECT_EQ(registrationChanged.count(), 1);
+    QStringList residuals;
+    for (int row = 0; row < 4; ++row) {
+        ASSERT_NE(table->item(row, 6), nullptr) << row;
+        residuals << table->item(row, 6)->text();
+        EXPECT_EQ(residuals[row], QString::number(expected.residualsMm[size_t(row)], 'f', 4));
+    }
+    const QString calibrated = result->text();
+    EXPECT_EQ(calibrated, QString("Calibrated on 4 points: RMS %1 mm, max %2 mm.")
+                              .arg(expected.rmsMm, 0, 'f', 4)
+                              .arg(expected.maxResidualMm, 0, 'f', 4));
+    QTest::mouseClick(calibrate, Qt::LeftButton);
+    EXPECT_EQ(undo->count(), base + 2) << "the same registration again records nothing";
+    const int changes = registrationChanged.count();
+
+    undo->undo();
+    EXPECT_FALSE(robot->registration()) << "back to the uncalibrated table";
+    EXPECT_EQ(registrationChanged.count(), changes + 1);
+    for (int row = 0; row < 4; ++row) EXPECT_EQ(table->item(row, 6), nullptr) << row;
+    EXPECT_EQ(result->text(), "4 points: calibrate.");
+    EXPECT_EQ(table->item(3, 3)->text(), "210.5000") << "the edit stays";
+    EXPECT_EQ(undo->redoText(), "calibrate on 4 points");
+    undo->undo();
+    EXPECT_EQ(table->item(3, 3)->text(), "210.3000");
+    EXPECT_FALSE(robot->registration());
+
+    undo->redo();
+    EXPECT_EQ(table->item(3, 3)->text(), "210.5000");
+    EXPECT_FALSE(robot->registration()) << "the edit as it was made: not calibrated";
+    EXPECT_EQ(table->item(3, 6), nullptr);
+    undo->redo();
+    ASSERT_TRUE(robot->registration()) << "redo restores the registration";
+    EXPECT_EQ(robot->registration()->residualsMm, expected.residualsMm);
+    EXPECT_EQ(robot->registration()->modelToRobot.rotation, expected.modelToRobot.rotation);
+    EXPECT_EQ(robot->registration()->modelToRobot.translation, expected.modelToRobot.translation);
+    for (int row = 0; row < 4; ++row) {
+        ASSERT_NE(table->item(row, 6), nullptr) << row;
+        EXPECT_EQ(table->item(row, 6)->text(), residuals[row]) << row;
+    }
+    EXPECT_EQ(result->text(), calibrated);
+    EXPECT_EQ(window_->calibrationPairs()[3].robot, Vec3(210.5, 10, 15));
+    EXPECT_EQ(undo->count(), base + 2) << "undo and redo record nothing";
+    EXPECT_FALSE(undo->canRedo());
 }
 
 TEST_F(ProjectWindowTest, DepthFlipToothAndLayersUndoAndRedoInOneHistory) {
