@@ -58,7 +58,8 @@ class LayerStream {
           layerPos_(layer),
           report_(report),
           progress_(progress),
-          opt_(robot.options()) {}
+          opt_(robot.options()),
+          reconnectsLeft_(opt_.reconnectAttempts) {}
 
     /// Streams from `first`; with `entry`, re-enters the cut at that pose first.
     /// \return true when the whole layer executed.
@@ -97,6 +98,9 @@ class LayerStream {
     // commands would have had the indices after inDoubtBase_.
     bool inDoubt_ = false;
     uint64_t inDoubtBase_ = 0;
+    // One budget of reconnection attempts for the whole stop sequence of this run: the
+    // reconnect after a lost link and the one after a stop that failed again share it.
+    int reconnectsLeft_;
 };
 
 void LayerStream::addSpeed(double v) {
@@ -314,7 +318,7 @@ void LayerStream::stop(StopReason reason, const std::string& why) {
     // that did not get every step through leaves queued moves or the spindle running: the
     // link was lost, so it is made again once the link is back.
     if (!robot_.stopCompleted() && !robot_.emergencyStop() &&
-        !(robot_.reconnect() && robot_.emergencyStop())) {
+        !(robot_.reconnect(reconnectsLeft_) && robot_.emergencyStop())) {
         report_.robotStopped = false;
         report_.message +=
             "; part of the emergency stop (queue clear, spindle off) did not get "
@@ -353,11 +357,11 @@ void LayerStream::stop(StopReason reason, const std::string& why) {
 }
 
 void LayerStream::linkLost(const std::string& why) {
-    if (!robot_.reconnect()) {
+    if (!robot_.reconnect(reconnectsLeft_)) {
         report_.reason = StopReason::LinkLost;
         report_.robotStopped = false;
         report_.message = why + "; the device did not come back after " +
-                          std::to_string(opt_.reconnectAttempts) +
+                          std::to_string(opt_.reconnectAttempts - reconnectsLeft_) +
                           " reconnection attempts: the robot may still run its queued moves "
                           "with the spindle on";
         return;
@@ -479,6 +483,7 @@ const char* stopReasonName(StopReason r) {
 }
 
 JobReport runJob(Magician& robot, const CheckedJob& job, const ProgressCallback& progress) {
+    robot.requireToolOf(job.arm, "the job");
     JobReport report;
     const double t0 = robot.link().now();
     ResumePoint start;
@@ -494,6 +499,7 @@ JobReport resumeJob(Magician& robot, const CheckedJob& job, const ResumePoint& f
         from.nextMove >= job.layers[from.layer].moves.size())
         throw SafetyError("resume point outside the job (layer " + std::to_string(from.layer + 1) +
                           ", point " + std::to_string(from.nextMove + 1) + ")");
+    robot.requireToolOf(job.arm, "the job");
     JobReport report;
     const double t0 = robot.link().now();
     if (arm(robot, job, from, progress, report)) {

@@ -73,13 +73,18 @@ struct JobReport {
 /// Runs every layer of the checked job. The driver must be connected (and homed). Re-arms the
 /// driver after an earlier stop (Magician::clearStopRequest), then asks `progress` before the
 /// first command: a caller whose callback declines once its own stop was pressed loses no
-/// stop between its last check and this call.
+/// stop between its last check and this call. The stop sequence after a lost link makes at
+/// most DriverOptions::reconnectAttempts reconnection attempts in all, a stop made again after
+/// reconnecting included.
+/// \throw SafetyError, nothing sent, when the job was checked for another tool offset than
+/// the one the driver sets on the robot (Magician::requireToolOf).
 JobReport runJob(Magician& robot, const CheckedJob& job, const ProgressCallback& progress = {});
 
 /// Continues a stopped job at `from` (JobReport::resume). The driver must be connected again
 /// (Magician::connect after reconnect); this re-arms the driver and asks `progress` as
 /// runJob does, then clears alarms and homes.
-/// \throw SafetyError when the re-entry moves would leave the workspace or the envelope.
+/// \throw SafetyError when the re-entry moves would leave the workspace or the envelope, or
+/// the job was checked for another tool offset (as runJob).
 JobReport resumeJob(Magician& robot, const CheckedJob& job, const ResumePoint& from,
                     const ProgressCallback& progress = {});
 

@@ -210,8 +210,9 @@ DeviceInfo Magician::connect() {
     return info;
 }
 
-bool Magician::reconnect() {
-    for (int attempt = 0; attempt < options_.reconnectAttempts; ++attempt) {
+bool Magician::reconnect(int& attemptsLeft) {
+    while (attemptsLeft > 0) {
+        --attemptsLeft;
         link_.sleep(options_.reconnectDelayS);
         try {
             link_.reopen();
@@ -250,12 +251,27 @@ void Magician::setToolOffset(const ToolOffset& tool) {
     options_.tool = tool;
 }
 
+ArmModel Magician::arm() const {
+    ArmModel a;
+    a.tool = options_.tool;
+    return a;
+}
+
+void Magician::requireToolOf(const ArmModel& checked, const std::string& what) const {
+    const ToolOffset& t = options_.tool;
+    const ToolOffset& c = checked.tool;
+    if (c.x == t.x && c.y == t.y && c.z == t.z) return;
+    std::ostringstream m;
+    m << what << " was checked for the tool offset (" << c.x << ", " << c.y << ", " << c.z
+      << ") mm, but the driver sets (" << t.x << ", " << t.y << ", " << t.z
+      << ") mm on the robot: its reach and joint limits were another tool's; check it again";
+    throw SafetyError(m.str());
+}
+
 void Magician::home() {
     const protocol::HomeParams h =
         protocol::decodeHomeParams(request(makeFrame(Command::HomeParams, kCtrlGet)));
-    ArmModel arm;
-    arm.tool = options_.tool;
-    const Reach r = checkReach(Pose{h.x, h.y, h.z, h.r}, arm);
+    const Reach r = checkReach(Pose{h.x, h.y, h.z, h.r}, arm());
     if (!r.ok()) {
         std::ostringstream m;
         m << "HOME parameters (" << h.x << ", " << h.y << ", " << h.z

@@ -70,9 +70,12 @@ class Magician {
     DeviceInfo connect();
     /// GetDeviceName and GetDeviceVersion. \throw ProtocolError as connect().
     DeviceInfo identify();
-    /// After a lost link: reopen the port and identify, up to reconnectAttempts times.
-    /// \return false when the device did not come back.
-    bool reconnect();
+    /// After a lost link: reopen the port and identify, one attempt per reconnectDelayS, each
+    /// spending one of `attemptsLeft`. The caller holds one such budget (reconnectAttempts) for
+    /// everything that follows one loss of the link, so a stop sequence that fails again after
+    /// a reconnection does not start a second round. \return false when the device did not
+    /// come back before the attempts ran out (at once when none are left).
+    bool reconnect(int& attemptsLeft);
 
     RobotState state();
     protocol::AlarmSet alarms();
@@ -81,6 +84,13 @@ class Magician {
     /// \throw SafetyError, AlarmError, LinkError.
     void home();
     void setToolOffset(const ToolOffset& tool);
+    /// The arm as the controller moves it: the default links and soft limits with the tool
+    /// offset this driver sets on the robot (DriverOptions::tool). Jobs and moves are checked
+    /// against it.
+    ArmModel arm() const;
+    /// \throw SafetyError naming `what` when `checked` was checked for another tool offset than
+    /// arm()'s: its reach and joint limits were those of another tool geometry.
+    void requireToolOf(const ArmModel& checked, const std::string& what) const;
 
     /// Queued commands; each returns the index the firmware gave it. `runSeconds` bounds how
     /// long the command takes to execute (used only when its reply is lost).

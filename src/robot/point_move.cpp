@@ -25,6 +25,7 @@ double dist(const Pose& a, const Pose& b) {
 }  // namespace
 
 void moveToPoint(Magician& robot, const Pose& target, double approachMm, const MoveLimits& limits) {
+    robot.requireToolOf(limits.arm, "the move to " + pointText(target));
     if (!std::isfinite(approachMm))
         throw SafetyError("the move to " + pointText(target) +
                           " is refused: its approach height is not a finite number");

@@ -23,8 +23,9 @@
 namespace vp::robot {
 
 /// Moves the tool tip onto `target` (robot frame, mm), from `approachMm` above it when
-/// positive. \pre the driver is connected and homed; limits.arm carries the tool offset set on
-/// the robot. \throw SafetyError naming the point and the limit, with nothing sent;
+/// positive. \pre the driver is connected and homed. \throw SafetyError naming the point and
+/// the limit, with nothing sent, also when limits.arm carries another tool offset than the
+/// one the driver sets on the robot (Magician::requireToolOf);
 /// StoppedError; AlarmError; RobotError when a leg does not finish in time; LinkError.
 void moveToPoint(Magician& robot, const Pose& target, double approachMm, const MoveLimits& limits);
 

@@ -128,7 +128,7 @@ class RobotSession::Busy {
     RobotSession& session_;
 };
 
-RobotSession::RobotSession() = default;
+RobotSession::RobotSession(robot::DriverOptions options) : options_(options) {}
 
 RobotSession::~RobotSession() {
     if (connected() && !busy_) disconnect();
@@ -141,7 +141,7 @@ std::vector<robot::PortInfo> RobotSession::ports() {
 std::string RobotSession::connectSerial(const std::string& port) {
     disconnect();
     auto link = std::make_unique<robot::SerialPort>(port);
-    auto driver = std::make_unique<robot::Magician>(*link);
+    auto driver = std::make_unique<robot::Magician>(*link, options_);
     const robot::DeviceInfo info = driver->connect();
     std::lock_guard<std::mutex> lock(stopMutex_);
     link_ = std::move(link);
@@ -153,7 +153,7 @@ std::string RobotSession::connectSimulated(double timeScale) {
     disconnect();
     auto simulator = std::make_unique<robot::SimulatedMagician>();
     auto link = std::make_unique<PacedSimulatedLink>(*simulator, std::max(1.0, timeScale));
-    auto driver = std::make_unique<robot::Magician>(*link);
+    auto driver = std::make_unique<robot::Magician>(*link, options_);
     const robot::DeviceInfo info = driver->connect();
     std::lock_guard<std::mutex> lock(stopMutex_);
     simulator_ = std::move(simulator);
@@ -182,6 +182,13 @@ void RobotSession::home() {
     if (stopped_) throw robot::RobotError("homing was stopped by the emergency stop");
 }
 
+robot::ArmModel RobotSession::arm() const {
+    if (robot_) return robot_->arm();
+    robot::ArmModel a;
+    a.tool = options_.tool;
+    return a;
+}
+
 robot::Pose RobotSession::pose() {
     const Busy busy(*this, "read the pose");
     return robot_->state().pose;
@@ -198,7 +205,7 @@ void RobotSession::moveTo(const Vec3& target, double approachMm,
         if (stopped_) throw robot::RobotError("the move was stopped by the emergency stop");
     }
     robot::MoveLimits limits;
-    limits.arm.tool = robot_->options().tool;
+    limits.arm = robot_->arm();
     limits.envelope = allowed;
     robot::moveToPoint(*robot_, {target.x(), target.y(), target.z(), 0.0}, approachMm, limits);
 }
@@ -211,7 +218,11 @@ std::vector<size_t> RobotSession::loadJob(const ToolPath& robotPath) {
     // line would.
     const std::string text = trajectoryJson(robotPath, pathEnvelope(robotPath));
     const robot::Job job = robot::parseJob(text, "the planned path");
-    robot::CheckedJob checked = robot::checkJob(job, robot::SafetyLimits{});
+    // A refused path leaves no job behind: the one checked before belongs to another path.
+    job_.reset();
+    robot::SafetyLimits limits;
+    limits.arm = arm();
+    robot::CheckedJob checked = robot::checkJob(job, limits);
     std::vector<size_t> points;
     for (const robot::CheckedLayer& layer : checked.layers) points.push_back(layer.moves.size());
     job_ = std::move(checked);

@@ -40,7 +40,10 @@ namespace vp {
 
 class RobotSession {
   public:
-    RobotSession();
+    /// `options` go to the driver at every connect; their tool offset is the one the driver
+    /// sets on the robot and the only one the job check, the job runner and the moves to
+    /// points use (arm()).
+    explicit RobotSession(robot::DriverOptions options = {});
     ~RobotSession();
     RobotSession(const RobotSession&) = delete;
     RobotSession& operator=(const RobotSession&) = delete;
@@ -62,6 +65,10 @@ class RobotSession {
     /// The simulated arm, null on a serial port (tests read what it executed).
     const robot::SimulatedMagician* simulator() const { return simulator_.get(); }
 
+    /// The arm every job and move is checked against: the tool offset the driver sets on the
+    /// robot at connect (robot::Magician::arm), also before a robot is connected.
+    robot::ArmModel arm() const;
+
     /// HOME, checked by the driver. \throw robot::RobotError.
     void home();
     robot::Pose pose();
@@ -74,8 +81,9 @@ class RobotSession {
                 const std::optional<robot::Envelope>& allowed = std::nullopt);
 
     /// Loads the robot-frame path as the job: TRAJ.json text (trajectoryJson with the planner's
-    /// envelope), parsed as `robot send` reads it, and every layer through the safety gate.
-    /// \return points per layer. \throw robot::SafetyError, InvalidInputError.
+    /// envelope), parsed as `robot send` reads it, and every layer through the safety gate
+    /// with arm(). \return points per layer. \throw robot::SafetyError naming the point and
+    /// the limit (the job is then dropped), InvalidInputError.
     std::vector<size_t> loadJob(const ToolPath& robotPath);
     bool hasJob() const { return job_.has_value(); }
     const robot::CheckedJob& job() const { return *job_; }
@@ -104,6 +112,7 @@ class RobotSession {
     class Streaming;
     robot::CheckedJob layerJob(int layer) const;
 
+    robot::DriverOptions options_;
     std::unique_ptr<robot::SimulatedMagician> simulator_;
     std::unique_ptr<robot::Transport> link_;
     std::unique_ptr<robot::Magician> robot_;

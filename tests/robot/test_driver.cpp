@@ -311,6 +311,62 @@ TEST(Driver, SlowHomingWaitsAndTooSlowHomingFails) {
     EXPECT_THROW(stuck.robot.home(), RobotError);
 }
 
+// The handpiece's tool offset, which the driver sets on the robot, is the one every check uses.
+// Near the base the bare wrist reaches these points, the tip 59.7 mm ahead of it does not (the
+// forearm would fold past J3's 95°): checked with the driver's arm the layer is refused naming
+// the point; checked for offset 0 it is refused by the runner and its resume, nothing sent.
+TEST(Driver, AJobCheckedForAnotherToolOffsetIsRefusedAndNothingIsSent) {
+    Job job;
+    job.frame = "robot";
+    job.burDiameterMm = 1.2;
+    Layer layer;
+    layer.depthMm = 0.3;
+    Pass pass;
+    pass.kind = PassKind::Axial;
+    pass.speedMmS = 12;
+    for (double x : {170.0, 160.0, 150.0, 140.0}) pass.points.push_back({x, 0, -60});
+    layer.passes = {pass};
+    job.layers = {layer};
+    job.envelope.min = {135, -5, -65};
+    job.envelope.max = {175, 5, -50};
+    DriverOptions d;
+    d.tool = ToolOffset{59.7, 0, 0};
+    Rig rig({}, d);
+    rig.robot.connect();
+    rig.robot.home();
+
+    const CheckedJob bare = checkJob(job, SafetyLimits{});
+    ASSERT_EQ(bare.points(), 4u) << "every point reachable with offset 0";
+    SafetyLimits withTool;
+    withTool.arm = rig.robot.arm();
+    EXPECT_EQ(withTool.arm.tool.x, 59.7);
+    std::string refused;
+    try {
+        checkJob(job, withTool);
+    } catch (const SafetyError& e) {
+        refused = e.what();
+    }
+    EXPECT_EQ(refused.find("layer 1, pass 1 (axial), point 3 (150.000, 0.000, -60.000) mm is "
+                           "unreachable: J3 = 95."),
+              0u)
+        << refused;
+
+    const uint64_t frames = rig.sim.stats().framesReceived;
+    const size_t executed = rig.sim.executed().size();
+    try {
+        runJob(rig.robot, bare);
+        ADD_FAILURE() << "the job checked for offset 0 was run";
+    } catch (const SafetyError& e) {
+        EXPECT_EQ(std::string(e.what()),
+                  "the job was checked for the tool offset (0, 0, 0) mm, but the driver sets "
+                  "(59.7, 0, 0) mm on the robot: its reach and joint limits were another tool's; "
+                  "check it again");
+    }
+    EXPECT_THROW(resumeJob(rig.robot, bare, ResumePoint{0, 2, {150, 0, -60, 0}}), SafetyError);
+    EXPECT_EQ(rig.sim.stats().framesReceived, frames) << "not a byte sent, not even a read";
+    EXPECT_EQ(rig.sim.executed().size(), executed);
+}
+
 TEST(Driver, ResumeRefusesAPointOutsideTheJob) {
     Rig rig;
     const CheckedJob job = checked(100);

@@ -52,6 +52,7 @@ class WatchedLink : public Transport {
         w.afterStop = stopped && stopped();
         const long n = ++frames_;
         if (beforeFrame) beforeFrame(n);
+        requirePlugged();
         if (size >= 6) {
             w.id = data[3];
             w.ctrl = data[4];
@@ -62,6 +63,7 @@ class WatchedLink : public Transport {
         port_.write(data, size);
     }
     size_t read(uint8_t* out, size_t capacity, double timeoutS) override {
+        requirePlugged();
         std::lock_guard<std::mutex> lock(mutex_);
         return port_.read(out, capacity, timeoutS);
     }
@@ -70,6 +72,8 @@ class WatchedLink : public Transport {
         port_.discardInput();
     }
     void reopen() override {
+        ++reopens_;
+        requirePlugged();
         std::lock_guard<std::mutex> lock(mutex_);
         port_.reopen();
     }
@@ -97,9 +101,19 @@ class WatchedLink : public Transport {
         std::lock_guard<std::mutex> lock(mutex_);
         return written_;
     }
+    /// Times the driver tried to open the device again (each reconnection attempt).
+    int reopens() const { return reopens_; }
+    /// The USB cable pulled for good: every write, read and reopen fails from now on.
+    void unplug() { unplugged_ = true; }
 
   private:
+    void requirePlugged() const {
+        if (unplugged_) throw LinkError("simulated Magician: device unplugged (I/O error)");
+    }
+
     SimulatedPort& port_;
+    std::atomic<int> reopens_{0};
+    std::atomic<bool> unplugged_{false};
     std::atomic<long> frames_{0};
     mutable std::atomic<long> clockReads_{0};
     std::atomic<long> sleeps_{0};
@@ -461,5 +475,53 @@ TEST(EmergencyStop, AStopCutShortByALostLinkIsCompletedAfterReconnecting) {
         EXPECT_EQ(r.pointsExecuted, done.size()) << r.message;
         ASSERT_TRUE(r.resume);
         EXPECT_EQ(r.resume->nextMove, done.empty() ? 0 : done.back() + 1);
+    }
+}
+
+// A lost link makes one bounded sequence of reconnection attempts, reconnectAttempts in all,
+// also when the stop that follows fails again: the link lost while streaming and found again
+// on the third attempt, then the cable pulled for good during the stop sequence after the
+// reconnect; and the cable pulled as the stop is pressed, before the force-stop.
+TEST(EmergencyStop, ALostLinkMakesAtMostReconnectAttemptsInAll) {
+    const CheckedJob job = smallLayer();
+    uint64_t framesAfterHome = 0;
+    {
+        Rig probe;
+        probe.robot.connect();
+        probe.robot.home();
+        framesAfterHome = probe.sim.stats().framesReceived;
+    }
+    for (const bool lostWhileStreaming : {true, false}) {
+        SimulatorOptions options;
+        if (lostWhileStreaming) {
+            options.faults.disconnectAfterFrames = framesAfterHome + 150;
+            options.faults.reconnectAfterSeconds = 2.5;  // attempts 1 s apart: the third
+        }
+        Rig rig(options);
+        rig.robot.connect();
+        rig.robot.home();
+        // The reconnect's GetDeviceName and GetDeviceVersion get through; the stop does not.
+        long sinceReopen = 0;
+        rig.link.beforeFrame = [&](long) {
+            if (rig.link.reopens() > 0 && sinceReopen < 3 && ++sinceReopen == 3) rig.link.unplug();
+        };
+        int calls = 0;
+        const JobReport r = runJob(rig.robot, job, [&](const Progress&) {
+            if (lostWhileStreaming || ++calls < 40) return true;
+            rig.link.unplug();
+            return false;
+        });
+        rig.link.beforeFrame = nullptr;
+        const std::string what = lostWhileStreaming ? "lost while streaming" : "lost at the stop";
+        EXPECT_EQ(r.reason, StopReason::LinkLost) << what << ": " << r.message;
+        EXPECT_FALSE(r.robotStopped) << what;
+        EXPECT_EQ(rig.link.reopens(), rig.robot.options().reconnectAttempts)
+            << what << ": " << r.message;
+        EXPECT_EQ(sinceReopen, lostWhileStreaming ? 3 : 0) << what;
+        EXPECT_NE(r.message.find(lostWhileStreaming ? "reconnected but the stop sequence failed"
+                                                    : "did not come back after 5 reconnection"),
+                  std::string::npos)
+            << what << ": " << r.message;
+        EXPECT_EQ(rig.sim.ioLevel(kSpindle), 1) << what << ": the report says the spindle may run";
     }
 }

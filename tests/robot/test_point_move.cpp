@@ -57,7 +57,7 @@ class RecordingPort : public Transport {
 };
 
 struct Rig {
-    Rig() : port(sim), robot(port) {
+    explicit Rig(DriverOptions options = {}) : port(sim), robot(port, options) {
         robot.connect();
         robot.home();
         port.takeFrames();
@@ -118,6 +118,34 @@ TEST(PointMove, GoesOntoThePointFromAbove) {
     EXPECT_LT(dist(done[before + 2].reached, {230, 2, -40, 0}), 0.001);
     EXPECT_FALSE(done[before + 2].aborted);
     EXPECT_LT(dist(rig.robot.state().pose, {230, 2, -40, 0}), 0.001);
+}
+
+// The touch-off is checked with the tool offset the driver sets on the robot: a point the bare
+// wrist reaches but the tip 59.7 mm ahead of it does not is refused naming it, and limits
+// made for offset 0 are refused before anything is sent.
+TEST(PointMove, ChecksWithTheToolOffsetSetOnTheRobot) {
+    const Pose target{150, 0, -60, 0};
+    {
+        Rig bare;
+        moveToPoint(bare.robot, target, 5.0, MoveLimits{});
+        EXPECT_LT(dist(bare.robot.state().pose, target), 0.001) << "reachable with offset 0";
+    }
+    DriverOptions options;
+    options.tool = ToolOffset{59.7, 0, 0};
+    Rig rig(options);
+    const size_t before = rig.sim.executed().size();
+    EXPECT_EQ(refusal(rig, target, 5.0, MoveLimits{}),
+              "the move to (150.000, 0.000, -60.000) mm was checked for the tool offset (0, 0, "
+              "0) mm, but the driver sets (59.7, 0, 0) mm on the robot: its reach and joint "
+              "limits were another tool's; check it again");
+    EXPECT_TRUE(rig.port.takeFrames().empty()) << "not a byte sent";
+    MoveLimits limits;
+    limits.arm = rig.robot.arm();
+    const std::string m = refusal(rig, target, 5.0, limits);
+    EXPECT_EQ(m.find("the move to (150.000, 0.000, -60.000) mm leaves the workspace at "), 0u) << m;
+    EXPECT_NE(m.find("J3 = "), std::string::npos) << m;
+    EXPECT_EQ(queuedFrames(rig.port.takeFrames()), 0u);
+    EXPECT_EQ(rig.sim.executed().size(), before) << "nothing queued";
 }
 
 TEST(PointMove, PointOutsideTheWorkspaceIsRefusedAndNothingIsSent) {

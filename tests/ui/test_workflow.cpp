@@ -27,11 +27,13 @@
 #include "mesh/mesh_io.h"
 #include "mesh/region_labels.h"
 #include "mesh_queries.h"
+#include "robot/errors.h"
 #include "robot/job.h"
 #include "robot/protocol.h"
 #include "robot/simulated_magician.h"
 #include "trajectory/calibration.h"
 #include "trajectory/surface_distance.h"
+#include "trajectory/tool_path.h"
 #include "ui/depth_panel.h"
 #include "ui/main_window.h"
 #include "ui/margin_points_model.h"
@@ -446,6 +448,62 @@ TEST_F(WorkflowTest, ACalibrationMoveOutOfReachIsRefusedAndNothingIsSent) {
     EXPECT_EQ(robot()->message().toStdString(), "Moving to point 2: done.");
     EXPECT_EQ(moves(), 2);
     EXPECT_LT(distance(sim->pose(), {230, 2, -40, 0}), 0.001);
+}
+
+// The session's tool offset, which its driver sets on the robot, is the one the job check and
+// the touch moves use. Near the base the bare wrist reaches these points and the tip 59.7 mm
+// ahead of it does not (the forearm would fold past J3's 95°): with that tool the path is
+// refused naming the point, no job is left to send, and the simulated robot receives nothing.
+TEST(RobotSessionTool, APathOutOfReachWithTheToolOffsetIsRefusedNamingThePoint) {
+    ToolPath path;
+    path.robotFrame = true;
+    LayerPath layer;
+    layer.depthMm = 0.3;
+    PathPass pass;
+    pass.kind = PassKind::Axial;
+    pass.speedMmS = 12;
+    for (double x : {170.0, 160.0, 150.0, 140.0}) pass.points.push_back(Vec3(x, 0, -60));
+    layer.passes = {pass};
+    path.layers = {layer};
+    {
+        RobotSession bare;
+        EXPECT_EQ(bare.loadJob(path), std::vector<size_t>{4}) << "reachable with offset 0";
+    }
+    robot::DriverOptions options;
+    options.tool = robot::ToolOffset{59.7, 0, 0};
+    RobotSession session(options);
+    EXPECT_EQ(session.arm().tool.x, 59.7) << "before a robot is connected";
+    session.connectSimulated(1000);
+    EXPECT_EQ(session.arm().tool.x, 59.7) << "the driver's";
+    session.home();
+    const robot::SimulatedMagician* sim = session.simulator();
+    ASSERT_NE(sim, nullptr);
+    const uint64_t frames = sim->stats().framesReceived;
+    const size_t executed = sim->executed().size();
+    std::string refused;
+    try {
+        session.loadJob(path);
+    } catch (const robot::SafetyError& e) {
+        refused = e.what();
+    }
+    EXPECT_EQ(refused.find("layer 1, pass 1 (axial), point 3 (150.000, 0.000, -60.000) mm is "
+                           "unreachable: J3 = 95."),
+              0u)
+        << refused;
+    EXPECT_FALSE(session.hasJob());
+    EXPECT_THROW(session.runLayer(0, {}), robot::RobotError);
+    EXPECT_EQ(sim->stats().framesReceived, frames) << "not a byte sent";
+
+    // Touching the same point with the bur is refused by the same arm, with nothing queued.
+    std::string touch;
+    try {
+        session.moveTo(Vec3(150, 0, -60), 5.0);
+    } catch (const robot::SafetyError& e) {
+        touch = e.what();
+    }
+    EXPECT_NE(touch.find("(150.000, 0.000, -60.000) mm"), std::string::npos) << touch;
+    EXPECT_NE(touch.find("J3 = "), std::string::npos) << touch;
+    EXPECT_EQ(sim->executed().size(), executed) << "nothing queued";
 }
 
 }  // namespace vp::test
