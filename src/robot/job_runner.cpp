@@ -17,11 +17,6 @@ constexpr double kReachedMm = 0.001;
 constexpr double kOnPathMm = 0.01;
 constexpr double kWatchdogMarginS = 1.0;
 
-double dist(const Pose& a, const Pose& b) {
-    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
-                     (a.z - b.z) * (a.z - b.z));
-}
-
 double distToSegment(const Pose& q, const Pose& a, const Pose& b) {
     const double ab[3] = {b.x - a.x, b.y - a.y, b.z - a.z};
     const double aq[3] = {q.x - a.x, q.y - a.y, q.z - a.z};
@@ -29,13 +24,7 @@ double distToSegment(const Pose& q, const Pose& a, const Pose& b) {
     double t = len2 > 0 ? (ab[0] * aq[0] + ab[1] * aq[1] + ab[2] * aq[2]) / len2 : 0;
     t = std::clamp(t, 0.0, 1.0);
     const Pose p{a.x + t * ab[0], a.y + t * ab[1], a.z + t * ab[2], 0};
-    return dist(q, p);
-}
-
-std::string poseText(const Pose& p) {
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(3) << "(" << p.x << ", " << p.y << ", " << p.z << ") mm";
-    return s.str();
+    return distanceMm(q, p);
 }
 
 // One queued step of a layer: a speed change, a move (planned, or added by the driver with
@@ -211,7 +200,7 @@ double LayerStream::expectedSeconds(const Step& s) const {
             break;
         }
     const double v = std::max(1.0, s.value);
-    return dist(from, s.target) / v + v / opt_.accelerationMmS2;
+    return distanceMm(from, s.target) / v + v / opt_.accelerationMmS2;
 }
 
 void LayerStream::poll() {
@@ -281,13 +270,13 @@ void LayerStream::locate(const Pose& q) {
         return;
     }
     const Pose& pj = moves[j].target;
-    if (!entry_ && size_t(j) == first_ && dist(q, pj) > kReachedMm) {
+    if (!entry_ && size_t(j) == first_ && distanceMm(q, pj) > kReachedMm) {
         // The transit to the layer's first point was aborted: nothing was cut yet.
         --report_.pointsExecuted;
         report_.lastExecutedMove = -1;
         r.nextMove = first_;
         r.position = pj;
-    } else if (dist(q, pj) <= kReachedMm) {
+    } else if (distanceMm(q, pj) <= kReachedMm) {
         if (size_t(j) + 1 == moves.size()) return;  // the layer's last point: nothing left
         r.nextMove = size_t(j) + 1;
         r.position = pj;
@@ -303,7 +292,7 @@ void LayerStream::locate(const Pose& q) {
         r.nextMove = size_t(j) + 1;
         r.position = q;
     } else {
-        report_.message += "; the arm stopped at " + poseText(q) +
+        report_.message += "; the arm stopped at " + pointText(q) +
                            ", off the planned path near point " + std::to_string(j + 1) +
                            ": resume refused";
         return;
@@ -424,7 +413,7 @@ bool LayerStream::run(size_t first, const std::optional<Pose>& entry) {
     }
     const Pose end = robot_.state().pose;
     report_.endPoseErrorMm =
-        std::max(report_.endPoseErrorMm, dist(end, layer_.moves.back().target));
+        std::max(report_.endPoseErrorMm, distanceMm(end, layer_.moves.back().target));
     return true;
 }
 

@@ -15,6 +15,17 @@ constexpr double kDeg = kPi / 180.0;
 
 }  // namespace
 
+double distanceMm(const Pose& a, const Pose& b) {
+    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
+                     (a.z - b.z) * (a.z - b.z));
+}
+
+std::string pointText(const Pose& p) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(3) << "(" << p.x << ", " << p.y << ", " << p.z << ") mm";
+    return s.str();
+}
+
 std::string Reach::reason() const {
     std::ostringstream m;
     m << std::fixed << std::setprecision(2);

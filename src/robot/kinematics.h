@@ -22,6 +22,11 @@ struct Pose {
     double x = 0, y = 0, z = 0, r = 0;  ///< mm, degrees
 };
 
+/// Distance between the tool tips of two poses, mm (r is not a position).
+double distanceMm(const Pose& a, const Pose& b);
+/// "(x, y, z) mm" to three decimals: how messages name a point.
+std::string pointText(const Pose& p);
+
 struct JointAngles {
     double j1 = 0, j2 = 0, j3 = 0, j4 = 0;  ///< degrees
 };

@@ -1,28 +1,11 @@
 #include "point_move.h"
 
 #include <cmath>
-#include <iomanip>
-#include <sstream>
 #include <vector>
 
 #include "errors.h"
 
 namespace vp::robot {
-
-namespace {
-
-std::string pointText(const Pose& p) {
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(3) << "(" << p.x << ", " << p.y << ", " << p.z << ") mm";
-    return s.str();
-}
-
-double dist(const Pose& a, const Pose& b) {
-    return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
-                     (a.z - b.z) * (a.z - b.z));
-}
-
-}  // namespace
 
 void moveToPoint(Magician& robot, const Pose& target, double approachMm, const MoveLimits& limits) {
     robot.requireToolOf(limits.arm, "the move to " + pointText(target));
@@ -59,7 +42,7 @@ void moveToPoint(Magician& robot, const Pose& target, double approachMm, const M
         if (robot.stopRequested()) throw stopped();
         // A bound on the leg's run time for the driver (used only when its reply is lost) and
         // a deadline for the wait: the profile's ramps are well inside the 2 s margin.
-        const double seconds = dist(from, p) / speed + 2.0;
+        const double seconds = distanceMm(from, p) / speed + 2.0;
         const uint64_t index = robot.queueMove(p, seconds);
         robot.waitFor(index, 2 * seconds + 5.0, "the move");
         // A force-stopped leg counts as finished: the stop, not the index, ends the move.

@@ -102,8 +102,7 @@ void checkMove(const Pose& from, const Pose& to, const MoveLimits& limits,
                const std::string& what) {
     assert(limits.pathCheckStepMm > 0);
     std::ostringstream t;
-    t << std::fixed << std::setprecision(3) << what << " to (" << to.x << ", " << to.y << ", "
-      << to.z << ") mm";
+    t << what << " to " << pointText(to);
     if (!std::isfinite(to.x) || !std::isfinite(to.y) || !std::isfinite(to.z) ||
         !std::isfinite(to.r))
         throw SafetyError(t.str() + " is refused: a coordinate is not a finite number");
@@ -112,10 +111,10 @@ void checkMove(const Pose& from, const Pose& to, const MoveLimits& limits,
                           boxText(*limits.envelope));
     const SegmentReach s = checkSegment(from, to, limits.arm, limits.pathCheckStepMm);
     if (!s.reach.ok()) {
-        t << " leaves the workspace at " << std::setprecision(1) << 100 * s.t
-          << " % of the way, at (" << std::setprecision(3) << from.x + s.t * (to.x - from.x) << ", "
-          << from.y + s.t * (to.y - from.y) << ", " << from.z + s.t * (to.z - from.z)
-          << ") mm: " << s.reach.reason();
+        const Pose at{from.x + s.t * (to.x - from.x), from.y + s.t * (to.y - from.y),
+                      from.z + s.t * (to.z - from.z), to.r};
+        t << " leaves the workspace at " << std::fixed << std::setprecision(1) << 100 * s.t
+          << " % of the way, at " << pointText(at) << ": " << s.reach.reason();
         throw SafetyError(t.str());
     }
 }

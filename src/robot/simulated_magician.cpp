@@ -75,11 +75,6 @@ Pose lerp(const Pose& a, const Pose& b, double t) {
                 a.r + t * (b.r - a.r)};
 }
 
-double distance(const Pose& a, const Pose& b) {
-    return std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) +
-                     (b.z - a.z) * (b.z - a.z));
-}
-
 bool knownCommand(uint8_t id) {
     switch (static_cast<Command>(id)) {
         case Command::DeviceName:
@@ -471,13 +466,13 @@ void SimulatedMagician::startNext() {
                 if (!path.reach.ok()) {
                     // Stop at the last checked point inside the workspace.
                     const double steps =
-                        std::max(1.0, std::ceil(distance(p0, m->target) / kPathCheckStepMm));
+                        std::max(1.0, std::ceil(distanceMm(p0, m->target) / kPathCheckStepMm));
                     m->to = lerp(p0, m->target, std::max(0.0, path.t - 1.0 / steps));
                     m->qTo = checkReach(m->to, a).joints;
                     m->alarmAtEnd = planAlarm(path.reach.failure, true);
                 }
                 const Trapezoid xyz(
-                    distance(p0, m->to),
+                    distanceMm(p0, m->to),
                     std::min<double>(coordinate_.xyzVelocity, kMaxXyzVelocity) *
                         ratio(common_.velocityRatio),
                     std::min<double>(coordinate_.xyzAcceleration, kMaxXyzAcceleration) *
