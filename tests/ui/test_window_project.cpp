@@ -285,6 +285,13 @@ TEST_F(ProjectWindowTest, PlanSettingsEditedInThePanelUndoAndRedo) {
     EXPECT_EQ(undo->count(), base + 2) << "a setting from a project is not an edit";
 }
 
+// Four calibration pairs, the fourth 0.3 mm off the rigid motion of the others: residuals that
+// are not zero.
+const std::vector<PointPair> kFourCalibrationPairs = {{{0, 0, 0}, {200, 0, 10}},
+                                                      {{10, 0, 0}, {210, 0, 10}},
+                                                      {{0, 10, 0}, {200, 10, 10}},
+                                                      {{10, 10, 5}, {210.3, 10, 15}}};
+
 // The Robot step's calibration table is a design edit too: adding and removing a pair and
 // typing in a cell are one edit each, undo and redo restore the table and the registration on
 // it (its residuals shown), and each marks the project modified.
@@ -297,11 +304,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     auto* remove = robot->findChild<QPushButton*>("removeCalibrationPoint");
     auto* result = robot->findChild<QLabel*>("calibrationResult");
     ASSERT_TRUE(table && add && remove && result);
-    // Four pairs, the fourth 0.3 mm off the rigid motion of the others: residuals not zero.
-    const std::vector<PointPair> start = {{{0, 0, 0}, {200, 0, 10}},
-                                          {{10, 0, 0}, {210, 0, 10}},
-                                          {{0, 10, 0}, {200, 10, 10}},
-                                          {{10, 10, 5}, {210.3, 10, 15}}};
+    const std::vector<PointPair> start = kFourCalibrationPairs;
     const int base = undo->count();
     window_->setCalibrationPairs(start);
     EXPECT_EQ(undo->count(), base) << "pairs from a project are not an edit";
@@ -418,10 +421,7 @@ TEST_F(ProjectWindowTest, CalibrateIsOneUndoStep) {
     auto* calibrate = robot->findChild<QPushButton*>("calibrate");
     auto* result = robot->findChild<QLabel*>("calibrationResult");
     ASSERT_TRUE(table && calibrate && result);
-    const std::vector<PointPair> start = {{{0, 0, 0}, {200, 0, 10}},
-                                          {{10, 0, 0}, {210, 0, 10}},
-                                          {{0, 10, 0}, {200, 10, 10}},
-                                          {{10, 10, 5}, {210.3, 10, 15}}};
+    const std::vector<PointPair> start = kFourCalibrationPairs;
     const int base = undo->count();
     window_->setCalibrationPairs(start);
     QSignalSpy registrationChanged(robot, &RobotPanel::registrationChanged);
