@@ -4,8 +4,11 @@
 //
 // The preparation layers of the tooth (as `prepare` makes them, SPEC.md §8–11), the checked
 // bur path of each (SPEC.md §12–13) and, with a calibration, the path in the robot's frame,
-// every point checked against the Magician's workspace (SPEC.md §14). Writes TRAJ.json.
+// every point checked against the Magician's workspace (SPEC.md §14); a calibration that does
+// not fit this tooth (calibration_check.h) is refused before anything is planned. Writes
+// TRAJ.json.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -22,6 +25,7 @@
 #include "mesh/mesh_io.h"
 #include "robot/kinematics.h"
 #include "trajectory/calibration.h"
+#include "trajectory/calibration_check.h"
 #include "trajectory/preparation_path.h"
 #include "trajectory/trajectory_io.h"
 
@@ -37,6 +41,18 @@ nlohmann::json numberOrNull(double v) {
 std::string magicianReach(const Vec3& p) {
     const robot::Reach reach = robot::checkReach({p.x(), p.y(), p.z(), 0.0});
     return reach.ok() ? std::string() : reach.reason();
+}
+
+nlohmann::json pointJson(const Vec3& p) {
+    return {p.x(), p.y(), p.z()};
+}
+
+// Whether CAL.json was made on this scan; nothing when there is no calibration or it does not
+// say (made before the scan was recorded).
+std::optional<bool> calibrationScanMatches(const std::optional<Calibration>& calibration,
+                                           const TriangleMesh& scan) {
+    if (!calibration || !calibration->scan) return std::nullopt;
+    return calibration->scan->sameGeometry(identifyScan(scan, calibration->scan->name));
 }
 
 nlohmann::json layerJson(const LayerPath& layer) {
@@ -104,13 +120,28 @@ int runPlan(const CommandArgs& argv) {
 
     const auto start = std::chrono::steady_clock::now();
     const TriangleMesh original = readMesh(meshPath);
-    const SegmentedTooth tooth = segmentTooth(ToothSurface(original), readMarginPoints(marginPath));
+    const ToothSurface surface(original);
+    const SegmentedTooth tooth = segmentTooth(surface, readMarginPoints(marginPath));
+    // The calibration must fit this tooth before anything is planned with it (docs/method.md
+    // §14): its model points on this scan, spread enough around the preparation area.
+    std::optional<Calibration> calibrationFile;
+    std::optional<CalibrationAssessment> calibrationCheck;
+    std::optional<Registration> calibration;
+    if (const auto path = args.value("--calibration")) {
+        calibrationFile = readCalibration(*path);
+        calibrationCheck = checkCalibration(calibrationFile->pairs, surface.closestPoints(),
+                                            preparationAreaPoints(tooth), magicianReach);
+        calibration = registerRigid(calibrationFile->pairs);
+    }
+    const std::optional<bool> sameScan = calibrationScanMatches(calibrationFile, original);
+    if (sameScan == false)
+        std::cerr << "warning: " << *args.value("--calibration") << " was made on "
+                  << calibrationFile->scan->name << " (" << calibrationFile->scan->vertices
+                  << " vertices, checksum " << calibrationFile->scan->checksum.substr(0, 12)
+                  << "...), not on this scan (its points lie on it within the tolerance)\n";
     const std::vector<PreparationLayer> layers = prepareLayers(tooth, depths, preparation);
     std::optional<TriangleMesh> neighbour;
     if (const auto path = args.value("--neighbour")) neighbour = readMesh(*path);
-    std::optional<Registration> calibration;
-    if (const auto path = args.value("--calibration"))
-        calibration = registerRigid(readCalibration(*path));
 
     if (neighbour) setup.neighbour = &*neighbour;
     if (calibration) setup.modelToRobot = calibration->modelToRobot;
@@ -126,8 +157,13 @@ int runPlan(const CommandArgs& argv) {
         j["layers"] = nlohmann::json::array();
         for (const LayerPath& layer : path.layers) j["layers"].push_back(layerJson(layer));
         if (calibration)
-            j["calibration"] = {{"rms_mm", calibration->rmsMm},
-                                {"residuals_mm", calibration->residualsMm}};
+            j["calibration"] = {
+                {"rms_mm", calibration->rmsMm},
+                {"residuals_mm", calibration->residualsMm},
+                {"on_scan_mm", calibrationCheck->onScanMm},
+                {"expected_tre_mm", calibrationCheck->expectedTreMm},
+                {"expected_tre_at", pointJson(calibrationCheck->worstTargetMm)},
+                {"scan_matches", sameScan ? nlohmann::json(*sameScan) : nlohmann::json()}};
         j["seconds"] = seconds;
         std::cout << j.dump() << "\n";
         return 0;
@@ -135,7 +171,11 @@ int runPlan(const CommandArgs& argv) {
     std::cout << std::fixed << std::setprecision(4);
     if (calibration)
         std::cout << "calibration RMS " << calibration->rmsMm << " mm over "
-                  << calibration->residualsMm.size() << " points\n";
+                  << calibration->residualsMm.size() << " points, on the scan within "
+                  << *std::max_element(calibrationCheck->onScanMm.begin(),
+                                       calibrationCheck->onScanMm.end())
+                  << " mm, expected registration error over the preparation area at most "
+                  << calibrationCheck->expectedTreMm << " mm\n";
     for (const LayerPath& layer : path.layers) {
         const LayerPathReport& r = layer.report;
         std::cout << "layer " << layer.depthMm << " mm  " << layer.passes.size() << " passes  "
