@@ -86,7 +86,7 @@ Calibration readCalibration(const std::string& path) {
         throw IoError(path, "malformed JSON at byte " + std::to_string(e.byte));
     } catch (const json::exception&) {
         // A number beyond the range of a double: the lexer gives no offset.
-        throw IoError(path, "a number in the file is out of range");
+        throw IoError(path, "a number is too large for a double");
     }
     if (!root.is_object() || !root.contains("pairs") || !root["pairs"].is_array())
         throw IoError(path, "expected {\"pairs\": [...]}");

@@ -127,7 +127,7 @@ TEST(Calibration, ReadsPairsAndNamesBadOnes) {
     expectMessage(writeTemp("cal_bad4.json", R"({"points": []})"), "pairs");
     expectMessage(testing::TempDir() + "cal_missing.json", "cal_missing.json");
     expectMessage(writeTemp("cal_huge.json", R"({"pairs": [{"model": [1e999, 0, 0]}]})"),
-                  "out of range");
+                  "too large for a double");
 }
 
 // CAL.json carries the scan the pairs were taken on; files made before it was recorded still
