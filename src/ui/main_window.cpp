@@ -292,6 +292,7 @@ bool MainWindow::openFile(const QString& path) {
     }
     QApplication::restoreOverrideCursor();
     fileName_ = path;
+    showScanToRobotStep();
     scanPath_ = QFileInfo(path).absoluteFilePath();
     embeddedScan_.clear();
     projectPath_.clear();
@@ -374,8 +375,7 @@ std::optional<DesignProject> MainWindow::currentProject() const {
             simplifiedScan_ = {scan, readFileBytes(ply)};
         }
         project.scanPath.clear();
-        project.scanName =
-            QFileInfo(fileName_).completeBaseName().toStdString() + "_simplified.ply";
+        project.scanName = shownScanName().toStdString();
         project.embeddedScan = simplifiedScan_.second;
     }
     project.fdiTooth = fdiTooth_;
@@ -386,7 +386,20 @@ std::optional<DesignProject> MainWindow::currentProject() const {
     project.layersMm = depth_->layersMm();
     project.plan = plan_->settings();
     project.calibration = robot_->pairs();
+    project.calibrationScan = robot_->calibrationScan();
     return project;
+}
+
+QString MainWindow::shownScanName() const {
+    const QFileInfo file(fileName_);
+    return import_->scan() && import_->scan() != openedScan_
+               ? file.completeBaseName() + "_simplified.ply"
+               : file.fileName();
+}
+
+void MainWindow::showScanToRobotStep() {
+    if (const std::shared_ptr<const TriangleMesh>& scan = import_->scan())
+        robot_->setOpenScan(identifyScan(*scan, shownScanName().toStdString()));
 }
 
 bool MainWindow::saveFromMenu(bool askPath) {
@@ -473,7 +486,8 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave) {
     depth_->setDepthMm(project.depthMm);
     recordedDepth_ = depth_->depthMm();
     plan_->setSettings(project.plan);
-    robot_->setPairs(project.calibration);
+    showScanToRobotStep();
+    robot_->setPairs(project.calibration, project.calibrationScan);
     points_->replaceAll(project.marginPoints);
     // A restored autosave is not saved anywhere yet; an opened project is.
     unsavedChanges_ = fromAutosave;
@@ -481,6 +495,12 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave) {
     if (!fromAutosave) recent_.add(path);
     updateTitle();
     updateStatus();
+    // On the margin just drawn: a calibration that does not fit stays in the table, where
+    // Calibrate refuses it until it is corrected.
+    const QString calibration = robot_->checkTableFits();
+    if (!calibration.isEmpty())
+        reportMessage(tr("Checking the project's calibration on %1").arg(shownScanName()),
+                      calibration);
     return true;
 }
 
@@ -877,6 +897,7 @@ void MainWindow::replaceScan(std::shared_ptr<const TriangleMesh> scan) {
         return;
     }
     import_->setScan(std::move(scan));
+    showScanToRobotStep();
     check_->clear(tr("The scan changed: the check follows the new preparation."));
     designedPoints_.clear();
     layers_.clear();

@@ -185,6 +185,10 @@ class MainWindow : public QMainWindow {
     void markChanged();
     void planSettingsEdited(const PlanSettings& before);
     void calibrationEdited(const CalibrationTable& before, const QString& what);
+    /// The name of the scan shown: its file's, or NAME_simplified.ply once simplified.
+    QString shownScanName() const;
+    /// Tells the Robot step which scan is open (its name, size and checksum).
+    void showScanToRobotStep();
     std::vector<ReportParameter> reportParameters(const DesignProject& project) const;
     std::vector<ReportImage> reportViews();
     std::vector<ReportPlanLayer> reportPlan() const;

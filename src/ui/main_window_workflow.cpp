@@ -1,7 +1,8 @@
 // The window's plan, robot and measure steps (SPEC.md §12–15): their docks and how they hang
 // together with the design — the plan is made for the current margin and layers and dropped
-// when the margin changes; the robot step sends the current plan; the measure step uses the
-// plan's layers and the robot's calibration.
+// when the margin changes; the robot step checks its calibration against the open scan and the
+// current preparation area and sends the current plan; the measure step uses the plan's layers
+// and the robot's calibration.
 
 #include <QDockWidget>
 #include <QToolBar>
@@ -12,9 +13,11 @@
 #include "margin_points_model.h"
 #include "measure_panel.h"
 #include "plan_panel.h"
+#include "preparation_plan.h"
 #include "robot_panel.h"
 #include "step_dock.h"
 #include "tooth_design.h"
+#include "trajectory/calibration_check.h"
 #include "viewport_widget.h"
 
 namespace vp {
@@ -76,6 +79,12 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
     robot_->setSurfacePicker([this](std::function<void(const Vec3&)> picked) {
         viewport_->pickSurfacePoint(std::move(picked));
     });
+    robot_->setCalibrationChecker(
+        [this](const std::vector<PointPair>& pairs) -> std::optional<CalibrationAssessment> {
+            if (!design_ || !design_->hasMargin() || !marginError_.isEmpty()) return std::nullopt;
+            return assessCalibration(pairs, design_->scanClosestPoints(),
+                                     preparationAreaPoints(design_->segmented()), magicianReach);
+        });
     robot_->setModelPointSource([this]() -> std::optional<Vec3> {
         const int selected = points_->selected();
         if (selected < 0 || selected >= int(points_->points().size())) return std::nullopt;

@@ -1,5 +1,6 @@
 #include "project_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -168,6 +169,23 @@ void parseDesign(const Reader& in, const json& root, DesignProject& project) {
             in.number(layers[k], "/layersMm/" + std::to_string(k), kMinDepthMm, kMaxDepthMm));
 }
 
+ScanIdentity parseCalibrationScan(const Reader& in, const json& scan) {
+    const std::string where = "/calibration/scan";
+    ScanIdentity identity;
+    identity.name = in.string(in.member(scan, where, "name"), where + "/name");
+    for (const auto& [key, count] : {std::pair<const char*, int*>{"vertices", &identity.vertices},
+                                     {"faces", &identity.faces}}) {
+        const json& value = in.member(scan, where, key);
+        if (!value.is_number_unsigned())
+            in.fail(where + "/" + key, std::string("expected a count of the scan's ") + key);
+        *count = int(in.number(value, where + "/" + key, 0, 2147483647.0));
+    }
+    identity.checksum = in.string(in.member(scan, where, "checksum"), where + "/checksum");
+    const std::string problem = scanIdentityProblem(identity);
+    if (!problem.empty()) in.fail(where, problem);
+    return identity;
+}
+
 void parsePlanAndCalibration(const Reader& in, const json& root, DesignProject& project) {
     const json& plan = in.member(root, "", "plan");
     project.plan.plan.bur.diameterMm =
@@ -192,6 +210,8 @@ void parsePlanAndCalibration(const Reader& in, const json& root, DesignProject& 
             {in.point(in.member(pairs[k], where, "model"), where + "/model"),
              in.point(in.member(pairs[k], where, "robot"), where + "/robot")});
     }
+    if (const json* scan = in.optionalMember(in.member(root, "", "calibration"), "scan"))
+        project.calibrationScan = parseCalibrationScan(in, *scan);
     if (const json* savedAs = in.optionalMember(root, "savedAs"))
         project.savedAs = in.string(*savedAs, "/savedAs");
 }
@@ -240,6 +260,11 @@ std::string projectToJson(const DesignProject& project, const std::string& proje
     for (const PointPair& pair : project.calibration)
         pairs.push_back({{"model", point(pair.model)}, {"robot", point(pair.robot)}});
     root["calibration"]["pairs"] = pairs;
+    if (const std::optional<ScanIdentity>& scan = project.calibrationScan)
+        root["calibration"]["scan"] = {{"name", scan->name},
+                                       {"vertices", scan->vertices},
+                                       {"faces", scan->faces},
+                                       {"checksum", scan->checksum}};
     if (!project.savedAs.empty()) root["savedAs"] = project.savedAs;
     std::string text = root.dump(1) + "\n";
     if (embedded.empty()) return text;
@@ -263,9 +288,10 @@ DesignProject parseProject(std::string_view text, const std::string& projectPath
     } catch (const json::parse_error& e) {
         throw IoError(projectPath,
                       "not a project file: malformed JSON at byte " + std::to_string(e.byte));
-    } catch (const json::exception& e) {
-        // A number beyond the range of a double (out_of_range 406): the lexer gives no offset.
-        throw IoError(projectPath, std::string("not a project file: ") + e.what());
+    } catch (const json::exception&) {
+        // A number beyond the range of a double (out_of_range 406): the lexer gives no offset,
+        // and its own message is no sentence for the dentist.
+        throw IoError(projectPath, "not a project file: a number is too large for a double");
     }
     const Reader in(projectPath);
     const json* format = root.is_object() ? in.optionalMember(root, "format") : nullptr;

@@ -12,7 +12,9 @@
 //  "depth": {"shownMm": 0.15, "zoneWeights": [cervical, middle, incisal]},   (weights optional)
 //  "layersMm": [0.15, 0.30, 0.45],
 //  "plan": {"burDiameterMm": 1.2, "scallopMm": 0.01, "speedMmS": 12, "margin": "shoulder"},
-//  "calibration": {"pairs": [{"model": [x, y, z], "robot": [x, y, z]}, ...]},
+//  "calibration": {"pairs": [{"model": [x, y, z], "robot": [x, y, z]}, ...],
+//                  "scan": {"name": "scan.stl", "vertices": V, "faces": F, "checksum": "..."}},
+//                 (scan optional: the scan the pairs were made on, as in CAL.json)
 //  "savedAs": "/abs/path.vprep"}   (autosaves only: the project the design belongs to)
 //
 // Numbers are written in the shortest form that reads back to the same double, so a saved
@@ -27,6 +29,7 @@
 #include "design/preparation.h"
 #include "mesh/triangle_mesh.h"
 #include "preparation_plan.h"
+#include "trajectory/calibration.h"
 #include "trajectory/rigid_registration.h"
 
 namespace vp {
@@ -50,6 +53,8 @@ struct DesignProject {
     /// The plan step's bur, scallop, speed and margin profile.
     PlanSettings plan;
     std::vector<PointPair> calibration;
+    /// The scan the calibration's pairs were made on (calibration.h); unset: unknown.
+    std::optional<ScanIdentity> calibrationScan;
     /// The project file an autosave belongs to, absolute; empty otherwise.
     std::string savedAs;
 };
@@ -66,7 +71,8 @@ void writeProject(const std::string& path, const DesignProject& project, bool em
 /// \throw IoError naming projectPath and the JSON byte offset or the member (as a JSON
 /// pointer such as /margin/points/3/1) and what is wrong: malformed JSON, another format or
 /// version, a missing or mistyped member, a non-finite or out-of-range number (coordinates
-/// beyond ±10 m, depths outside the core's range, a bad FDI number), bad base64.
+/// beyond ±10 m, depths outside the core's range, a bad FDI number), bad base64, a
+/// calibration scan that is not {name, vertices, faces, checksum of 64 hexadecimal digits}.
 DesignProject parseProject(std::string_view text, const std::string& projectPath);
 /// readFileBytes + parseProject. \throw IoError.
 DesignProject readProject(const std::string& path);

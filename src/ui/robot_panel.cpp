@@ -20,6 +20,7 @@
 #include <chrono>
 
 #include "background_task.h"
+#include "mesh/errors.h"
 #include "robot/errors.h"
 #include "trajectory/calibration.h"
 #include "user_messages.h"
@@ -43,6 +44,22 @@ bool samePairs(const std::vector<PointPair>& a, const std::vector<PointPair>& b)
                       });
 }
 
+// A new pair, or a changed model point, is taken on the open scan; a removal or a robot point
+// keeps the scan the table was made on.
+bool modelPointsTakenHere(const std::vector<PointPair>& before, const std::vector<PointPair>& now) {
+    if (now.size() < before.size()) return false;
+    for (size_t k = 0; k < now.size(); ++k)
+        if (k >= before.size() || now[k].model != before[k].model) return true;
+    return false;
+}
+
+QString scanText(const ScanIdentity& scan) {
+    return QObject::tr("%1 (%2 vertices, checksum %3…)")
+        .arg(QString::fromStdString(scan.name))
+        .arg(scan.vertices)
+        .arg(QString::fromStdString(scan.checksum.substr(0, 12)));
+}
+
 QString poseText(const robot::Pose& p) {
     return QObject::tr("(%1, %2, %3) mm")
         .arg(p.x, 0, 'f', 3)
@@ -53,7 +70,8 @@ QString poseText(const robot::Pose& p) {
 }  // namespace
 
 bool operator==(const CalibrationTable& a, const CalibrationTable& b) {
-    if (!samePairs(a.pairs, b.pairs) || a.registration.has_value() != b.registration.has_value())
+    if (!samePairs(a.pairs, b.pairs) || a.registration.has_value() != b.registration.has_value() ||
+        a.scan != b.scan)
         return false;
     return !a.registration ||
            (a.registration->modelToRobot.rotation == b.registration->modelToRobot.rotation &&
@@ -123,6 +141,11 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     auto* calHint = new QLabel(tr("Touch 3 or more points of the tooth with the bur."), cal);
     calHint->setWordWrap(true);
     calColumn->addWidget(calHint);
+    scan_ = new QLabel(cal);
+    scan_->setObjectName("calibrationScan");
+    scan_->setWordWrap(true);
+    scan_->setTextFormat(Qt::PlainText);  // a file name is no markup
+    calColumn->addWidget(scan_);
     pairs_ = new QTableWidget(0, 7, cal);
     pairs_->setObjectName("calibrationPairs");
     pairs_->setHorizontalHeaderLabels({tr("model x"), tr("model y"), tr("model z"), tr("robot x"),
@@ -153,12 +176,19 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     auto* record = new QPushButton(tr("Record pose"), cal);
     record->setToolTip(tr("The robot's pose (bur touching the model point) as the robot point"));
     auto* load = new QPushButton(tr("Load CAL.json..."), cal);
+    auto* save = new QPushButton(tr("Save CAL.json..."), cal);
+    save->setObjectName("saveCalibration");
+    save->setToolTip(tr("The pairs and the scan they were made on, as CAL.json"));
     auto* calibrate = new QPushButton(tr("Calibrate"), cal);
     calibrate->setObjectName("calibrate");
+    calibrate->setToolTip(
+        tr("Checks the pairs against this tooth (on the scan, spread around the preparation, "
+           "within the robot's reach), then registers them"));
     pairGrid->addWidget(moveTo, 2, 0);
     pairGrid->addWidget(record, 2, 1);
     pairGrid->addWidget(load, 3, 0);
-    pairGrid->addWidget(calibrate, 3, 1);
+    pairGrid->addWidget(save, 3, 1);
+    pairGrid->addWidget(calibrate, 4, 0, 1, 2);
     calColumn->addLayout(pairGrid);
     calibration_ = new QLabel(tr("not calibrated"), cal);
     calibration_->setObjectName("calibrationResult");
@@ -213,6 +243,18 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
         const QString path = QFileDialog::getOpenFileName(this, tr("Calibration"), QString(),
                                                           tr("Calibration (*.json)"));
         if (!path.isEmpty()) loadCalibration(path);
+    });
+    connect(save, &QPushButton::clicked, this, [this] {
+        const QString name =
+            recorded_.scan
+                ? QFileInfo(QString::fromStdString(recorded_.scan->name)).completeBaseName() +
+                      ".calibration.json"
+                : QString("calibration.json");
+        QString path = QFileDialog::getSaveFileName(this, tr("Save the calibration"), name,
+                                                    tr("Calibration (*.json)"));
+        if (path.isEmpty()) return;
+        if (QFileInfo(path).suffix().isEmpty()) path += ".json";
+        saveCalibration(path);
     });
     connect(calibrate, &QPushButton::clicked, this, &RobotPanel::calibrate);
     // The dentist's typing in a cell: the table's own changes block these signals.
@@ -272,6 +314,7 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     robotButtons_ = {connect_, home_, readPose, moveTo, record, check_, send_, continue_, resume_};
     refreshPorts();
     updateButtons();
+    showScan();
 }
 
 // The worker uses the session: stop the arm and let the worker end before the session goes.
@@ -417,16 +460,18 @@ void RobotPanel::fillPairs(const std::vector<PointPair>& pairs) {
     }
 }
 
-void RobotPanel::setPairs(const std::vector<PointPair>& pairs) {
+void RobotPanel::setPairs(const std::vector<PointPair>& pairs,
+                          const std::optional<ScanIdentity>& madeOn) {
     fillPairs(pairs);
-    setTable({this->pairs(), std::nullopt});
+    setTable({this->pairs(), std::nullopt, madeOn, std::nullopt});
 }
 
 void RobotPanel::setTable(const CalibrationTable& table) {
     fillPairs(table.pairs);
-    recorded_ = {pairs(), table.registration};
+    recorded_ = {pairs(), table.registration, table.scan, table.check};
     registration_ = table.registration;
     showRegistration();
+    showScan();
     forgetJob(QString());
     emit registrationChanged();
 }
@@ -439,16 +484,21 @@ void RobotPanel::editTable(const QString& what, const std::function<void()>& cha
     recordEdit(what);
 }
 
-// Every change of a pair drops the registration made on the old pairs, and its residuals.
 void RobotPanel::recordEdit(const QString& what) {
+    recordEdit(what, modelPointsTakenHere(recorded_.pairs, pairs()) ? openScan_ : recorded_.scan);
+}
+
+// Every change of a pair drops the registration made on the old pairs, and its residuals.
+void RobotPanel::recordEdit(const QString& what, const std::optional<ScanIdentity>& madeOn) {
     const std::vector<PointPair> now = pairs();
-    if (samePairs(now, recorded_.pairs)) return;
+    if (samePairs(now, recorded_.pairs) && madeOn == recorded_.scan) return;
     const CalibrationTable before = recorded_;
-    recorded_ = {now, std::nullopt};
+    recorded_ = {now, std::nullopt, madeOn, std::nullopt};
     const bool wasCalibrated = registration_.has_value();
     registration_.reset();
     showRegistration();
     if (wasCalibrated) calibration_->setText(tr("The points changed: calibrate again."));
+    showScan();
     forgetJob(QString());
     if (wasCalibrated) emit registrationChanged();
     emit tableEdited(before, what);
@@ -463,10 +513,73 @@ void RobotPanel::showRegistration() {
         return;
     }
     fillResiduals();
-    calibration_->setText(tr("Calibrated on %1 points: RMS %2 mm, max %3 mm.")
-                              .arg(registration_->residualsMm.size())
-                              .arg(registration_->rmsMm, 0, 'f', 4)
-                              .arg(registration_->maxResidualMm, 0, 'f', 4));
+    QString text = tr("Calibrated on %1 points: RMS %2 mm, max %3 mm.")
+                       .arg(registration_->residualsMm.size())
+                       .arg(registration_->rmsMm, 0, 'f', 4)
+                       .arg(registration_->maxResidualMm, 0, 'f', 4);
+    if (const std::optional<CalibrationAssessment>& check = recorded_.check)
+        text +=
+            tr("\nExpected error over the preparation area %1 mm (at most %2 mm); model "
+               "points within %3 mm of the scan.")
+                .arg(check->expectedTreMm, 0, 'f', 2)
+                .arg(CalibrationCheckOptions().maxTargetErrorMm, 0, 'f', 2)
+                .arg(*std::max_element(check->onScanMm.begin(), check->onScanMm.end()), 0, 'f', 2);
+    calibration_->setText(text);
+}
+
+void RobotPanel::setOpenScan(const ScanIdentity& scan) {
+    openScan_ = scan;
+    showScan();
+}
+
+// Which scan the pairs were made on, and a warning when it is not the one open: the pairs may
+// still lie on it (the same tooth scanned again), which Calibrate checks.
+void RobotPanel::showScan() {
+    QString text;
+    bool warn = false;
+    if (pairs_->rowCount() > 0 && !recorded_.scan) {
+        text = tr("Calibration made on: scan unknown (the CAL.json does not say).");
+    } else if (recorded_.scan) {
+        text = tr("Calibration made on %1.").arg(scanText(*recorded_.scan));
+        if (openScan_ && !recorded_.scan->sameGeometry(*openScan_)) {
+            warn = true;
+            text += tr("\nWarning: the open scan is %1, another scan. Check that the pairs "
+                       "belong to this tooth.")
+                        .arg(scanText(*openScan_));
+        }
+    }
+    scan_->setText(text);
+    scan_->setStyleSheet(warn ? "QLabel { color: rgb(190, 20, 10); }" : QString());
+}
+
+CalibrationAssessment RobotPanel::fitsTooth(const std::vector<PointPair>& pairs) const {
+    const std::optional<CalibrationAssessment> assessment =
+        checker_ ? checker_(pairs) : std::nullopt;
+    if (!assessment)
+        throw InvalidInputError(
+            "calibration: draw the margin first: the pairs are checked over the preparation "
+            "area");
+    const std::string problems = calibrationProblems(*assessment);
+    if (!problems.empty()) throw InvalidInputError(problems);
+    return *assessment;
+}
+
+QString RobotPanel::checkTableFits() {
+    const std::vector<PointPair> table = pairs();
+    if (table.empty() || !checker_) return {};
+    QString problems;
+    try {
+        const std::optional<CalibrationAssessment> assessment = checker_(table);
+        if (!assessment) return {};
+        problems = QString::fromStdString(calibrationProblems(*assessment));
+    } catch (const std::exception& e) {
+        problems = QString::fromStdString(e.what());
+    }
+    if (!problems.isEmpty())
+        calibration_->setText(
+            tr("This calibration cannot be used: correct the pairs, then calibrate.\n%1")
+                .arg(problems));
+    return problems;
 }
 
 std::vector<PointPair> RobotPanel::pairs() const {
@@ -486,13 +599,31 @@ std::vector<PointPair> RobotPanel::pairs() const {
 
 bool RobotPanel::loadCalibration(const QString& path) {
     try {
-        const std::vector<PointPair> pairs = readCalibration(path.toStdString()).pairs;
-        editTable(tr("load the calibration %1").arg(QFileInfo(path).fileName()),
-                  [&] { fillPairs(pairs); });
+        const Calibration file = readCalibration(path.toStdString());
+        {
+            const QSignalBlocker block(pairs_);
+            fillPairs(file.pairs);
+        }
+        recordEdit(tr("load the calibration %1").arg(QFileInfo(path).fileName()), file.scan);
     } catch (const std::exception& e) {
         setMessage(tr("Loading the calibration failed.\n%1").arg(userMessage(e)));
         return false;
     }
+    return true;
+}
+
+bool RobotPanel::saveCalibration(const QString& path) {
+    if (pairs_->rowCount() == 0) {
+        setMessage(tr("Add calibration points first."));
+        return false;
+    }
+    try {
+        writeCalibration(path.toStdString(), {pairs(), recorded_.scan});
+    } catch (const std::exception& e) {
+        setMessage(tr("Saving the calibration failed.\n%1").arg(userMessage(e)));
+        return false;
+    }
+    setMessage(tr("Saved the calibration to %1.").arg(QFileInfo(path).fileName()));
     return true;
 }
 
@@ -538,12 +669,16 @@ bool RobotPanel::recordPose(int row) {
 bool RobotPanel::calibrate() {
     const CalibrationTable before = recorded_;
     const QString what = tr("calibrate on %1 points").arg(pairs_->rowCount());
+    CalibrationAssessment check;
+    Registration registration;
     try {
-        registration_ = registerRigid(pairs());
+        registration = registerRigid(pairs());
+        check = fitsTooth(pairs());
     } catch (const std::exception& e) {
         const bool wasCalibrated = registration_.has_value();
         registration_.reset();
         recorded_.registration.reset();
+        recorded_.check.reset();
         showRegistration();
         calibration_->setText(tr("Calibration refused.\n%1").arg(userMessage(e)));
         forgetJob(QString());
@@ -552,8 +687,14 @@ bool RobotPanel::calibrate() {
         if (!(recorded_ == before)) emit tableEdited(before, what);
         return false;
     }
+    registration_ = registration;
     recorded_.registration = registration_;
+    recorded_.check = check;
+    // Every model point was just found on the open scan: a calibration of unknown origin is
+    // from now on the open scan's.
+    if (!recorded_.scan) recorded_.scan = openScan_;
     showRegistration();
+    showScan();
     emit registrationChanged();
     forgetJob(tr("Calibrated: check the path in the robot frame before sending."));
     if (!(recorded_ == before)) emit tableEdited(before, what);
@@ -584,6 +725,12 @@ bool RobotPanel::checkPath() {
     }
     if (!registration_) {
         setMessage(tr("Calibrate the robot first."));
+        return false;
+    }
+    try {
+        fitsTooth(pairs());
+    } catch (const std::exception& e) {
+        forgetJob(tr("The path is refused.\n%1").arg(userMessage(e)));
         return false;
     }
     auto robotPath = std::make_shared<ToolPath>();

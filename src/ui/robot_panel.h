@@ -2,7 +2,9 @@
 // The robot step (SPEC.md §14): choose the serial port (libserialport, through the robot
 // module) or the simulated Magician, connect and home; calibrate by touching ≥ 3 points of the
 // tooth with the bur (model point, robot pose) and registering them (residuals shown, fewer
-// than 3 or collinear points refused with the core's message); each change of the table, and
+// than 3 or collinear points refused with the core's message, and so is a calibration that does
+// not fit the open tooth: calibration_check.h); the scan the pairs were made on shown, with a
+// warning when it is not the open one; CAL.json loaded and saved; each change of the table, and
 // Calibrate itself, is a design edit (tableEdited) that the window's history undoes with the
 // registration it had;
 // the plan carried into the robot frame and through the Magician's workspace and the safety
@@ -23,6 +25,8 @@
 #include "preparation_plan.h"
 #include "robot/job_runner.h"
 #include "robot_session.h"
+#include "trajectory/calibration.h"
+#include "trajectory/calibration_check.h"
 #include "trajectory/rigid_registration.h"
 
 class QAction;
@@ -37,11 +41,15 @@ class QTableWidget;
 namespace vp {
 
 /// The calibration table as the dentist edits it: the pairs (model point, robot point, mm, as
-/// the table shows them) and the registration on them, whose residuals it shows (from
-/// Calibrate; none once a pair changed).
+/// the table shows them), the registration on them, whose residuals it shows (from Calibrate;
+/// none once a pair changed), the scan the pairs were made on and Calibrate's check of them.
 struct CalibrationTable {
     std::vector<PointPair> pairs;
     std::optional<Registration> registration;
+    /// From CAL.json or a project; the open scan once a model point is taken in the window, or
+    /// once Calibrate found every model point on it when it was unknown. Unset: unknown.
+    std::optional<ScanIdentity> scan;
+    std::optional<CalibrationAssessment> check;  ///< with the registration
 };
 bool operator==(const CalibrationTable& a, const CalibrationTable& b);
 
@@ -60,6 +68,14 @@ class RobotPanel : public QWidget {
 
     /// The plan to send (null: none); `isCurrent` tells whether it still fits the design.
     void setPlan(std::shared_ptr<const PreparationPlan> plan, std::function<bool()> isCurrent);
+    /// How the pairs are checked against the open tooth (assessCalibration on its scan and its
+    /// preparation area); nothing when there is no margin to check them over.
+    using CalibrationChecker =
+        std::function<std::optional<CalibrationAssessment>(const std::vector<PointPair>&)>;
+    void setCalibrationChecker(CalibrationChecker checker) { checker_ = std::move(checker); }
+    /// The scan open in the window: new model points are taken on it, and the step warns when
+    /// the calibration was made on another.
+    void setOpenScan(const ScanIdentity& scan);
     /// Where "Use margin point" takes the model point of a row (the selected margin point).
     void setModelPointSource(std::function<std::optional<Vec3>()> source);
     /// How "Pick on tooth" gets a point: `picker` arms a pick and later calls back with
@@ -75,25 +91,35 @@ class RobotPanel : public QWidget {
     void setSimulationSpeed(double timeScale);
     bool connectRobot();
     bool homeRobot();
-    /// Calibration pairs: model point and robot point, mm. setPairs (a project opened) drops
-    /// the registration and records no edit.
-    void setPairs(const std::vector<PointPair>& pairs);
+    /// Calibration pairs: model point and robot point, mm, and the scan they were made on.
+    /// setPairs (a project opened) drops the registration and records no edit.
+    void setPairs(const std::vector<PointPair>& pairs,
+                  const std::optional<ScanIdentity>& madeOn = std::nullopt);
     std::vector<PointPair> pairs() const;
     /// The table and its registration, as an edit records them.
     CalibrationTable table() const { return recorded_; }
     /// Shows a recorded table (undo, redo): its pairs, its registration and residuals; a
     /// checked job is forgotten (check the path again). Records no edit.
     void setTable(const CalibrationTable& table);
+    /// The scan the table's pairs were made on; unset: unknown.
+    const std::optional<ScanIdentity>& calibrationScan() const { return recorded_.scan; }
     bool loadCalibration(const QString& path);
+    /// Writes the table's pairs and the scan they were made on as CAL.json.
+    bool saveCalibration(const QString& path);
+    /// The pairs checked against the open tooth (a project opened): empty when they can be
+    /// used or there is no margin to check them over, else why not, which the step shows too.
+    QString checkTableFits();
     /// Moves the arm to the robot point of pair `row` (from 5 mm above).
     bool moveToPair(int row);
     /// Takes the robot's pose as the robot point of pair `row`.
     bool recordPose(int row);
-    /// registerRigid on the pairs; the residuals go into the table. One edit (tableEdited
-    /// "calibrate on N points") when the registration changed.
+    /// The pairs checked against the open tooth (checkCalibration), then registerRigid on them;
+    /// the residuals go into the table. One edit (tableEdited "calibrate on N points") when the
+    /// registration changed. Refused, with the check's message, on pairs that do not fit.
     bool calibrate();
     const std::optional<Registration>& registration() const { return registration_; }
-    /// The plan in the robot frame (planInRobotFrame) through the safety gate.
+    /// The pairs checked against the open tooth again (the margin may have changed), then the
+    /// plan in the robot frame (planInRobotFrame) through the safety gate.
     bool checkPath();
     /// Which layers are sent (0-based); all after checkPath.
     void setLayersToSend(const std::vector<int>& layers);
@@ -153,9 +179,15 @@ class RobotPanel : public QWidget {
     void fillResiduals();
     void fillPairs(const std::vector<PointPair>& pairs);
     void showRegistration();
+    void showScan();
+    /// checkCalibration through the checker. \throw InvalidInputError with its problems, or
+    /// saying that the margin is needed.
+    CalibrationAssessment fitsTooth(const std::vector<PointPair>& pairs) const;
     /// Runs `change` on the table (its signals blocked), then records it as one edit.
     void editTable(const QString& what, const std::function<void()>& change);
     void recordEdit(const QString& what);
+    /// The same with the scan the table is now made on.
+    void recordEdit(const QString& what, const std::optional<ScanIdentity>& madeOn);
     void showPose();
     void keep(QFuture<std::exception_ptr> future);
 
@@ -164,6 +196,8 @@ class RobotPanel : public QWidget {
     std::function<bool()> planIsCurrent_;
     std::function<std::optional<Vec3>()> modelPoint_;
     SurfacePicker picker_;
+    CalibrationChecker checker_;
+    std::optional<ScanIdentity> openScan_;
     std::optional<Registration> registration_;
     CalibrationTable recorded_;  ///< the table as last edited or set, for tableEdited
     bool jobChecked_ = false;
@@ -187,6 +221,7 @@ class RobotPanel : public QWidget {
     QLabel* device_;
     QTableWidget* pairs_;
     QLabel* calibration_;
+    QLabel* scan_;
     QPushButton* check_;
     QListWidget* layers_;
     QPushButton* send_;

@@ -40,6 +40,8 @@ class ToothDesign {
     const PreparationOptions& preparationOptions() const { return options_; }
     bool hasMargin() const;
     const SegmentedTooth& segmented() const;
+    /// Closest points on the scan as opened (a calibration's model points are checked on it).
+    const ClosestPointTree& scanClosestPoints() const { return surface_.closestPoints(); }
     /// The margin on the surface (the cut's loop), mm, closed.
     std::vector<Vec3> marginPolyline() const;
     /// Per face of the scan (as opened): the side of the margin it lies on. A scan face the

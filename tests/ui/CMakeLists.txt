@@ -40,6 +40,8 @@ vp_add_test(test_ui_window_steps SHOWS_WINDOWS test_window_steps.cpp)
 target_link_libraries(test_ui_window_steps PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 vp_add_test(test_ui_workflow SHOWS_WINDOWS test_workflow.cpp)
 target_link_libraries(test_ui_workflow PRIVATE vp_ui vp_ui_test_support Qt5::Test)
-# Project files, undo, autosave, recent files and the report (the window tests need a display).
-vp_add_test(test_ui_project SHOWS_WINDOWS test_project_file.cpp test_window_project.cpp)
+# Project files, undo, autosave, recent files, the report and the Robot step's calibration (the
+# window tests need a display).
+vp_add_test(test_ui_project SHOWS_WINDOWS test_project_file.cpp test_window_project.cpp
+  test_window_calibration.cpp)
 target_link_libraries(test_ui_project PRIVATE vp_ui Qt5::Test nlohmann_json::nlohmann_json)

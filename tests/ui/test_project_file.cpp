@@ -44,6 +44,7 @@ DesignProject sampleProject() {
     p.plan.plan.speedMmS = 9.5;
     p.plan.marginProfile = MarginProfile::Chamfer;
     p.calibration = {{{1, 2, 3}, {200.1, -3.3, 10.0 / 3.0}}, {{4, 5, 6}, {201, -2, 7}}};
+    p.calibrationScan = ScanIdentity{"tooth 11.stl", 14002, 28000, std::string(63, 'c') + "7"};
     return p;
 }
 
@@ -61,6 +62,7 @@ void expectSameDesign(const DesignProject& a, const DesignProject& b) {
         EXPECT_EQ(a.calibration[k].model, b.calibration[k].model);
         EXPECT_EQ(a.calibration[k].robot, b.calibration[k].robot);
     }
+    EXPECT_EQ(a.calibrationScan, b.calibrationScan);
 }
 
 std::string tempPath(const std::string& name) {
@@ -97,7 +99,20 @@ TEST(ProjectFile, RoundTripIsExactAndTheScanPathRelative) {
     EXPECT_EQ(fs::path(back.scanPath), fs::path(project.scanPath));
     EXPECT_TRUE(back.embeddedScan.empty());
     EXPECT_EQ(loadProjectScan(back, path).positions, readMesh(kScan).positions);
+    EXPECT_EQ(j["calibration"]["scan"]["name"], "tooth 11.stl");
+    EXPECT_EQ(j["calibration"]["scan"]["faces"], 28000);
     fs::remove_all(dir);
+}
+
+// Projects saved before the calibration's scan was recorded open with that scan unknown.
+TEST(ProjectFile, ACalibrationWithoutItsScanReadsAsUnknown) {
+    json j = json::parse(projectToJson(sampleProject(), "/tmp/old.vprep", false));
+    j["calibration"].erase("scan");
+    const DesignProject back = parseProject(j.dump(), "/tmp/old.vprep");
+    EXPECT_EQ(back.calibration.size(), 2u);
+    EXPECT_FALSE(back.calibrationScan);
+    EXPECT_FALSE(
+        json::parse(projectToJson(back, "/tmp/old.vprep", false))["calibration"].contains("scan"));
 }
 
 TEST(ProjectFile, EmbeddedScanTravelsWithTheProject) {
@@ -201,6 +216,14 @@ TEST(ProjectFile, CorruptAndHostileFilesNameWhatAndWhere) {
          "/plan/margin: expected \"shoulder\" or \"chamfer\", got \"bevel\""},
         {edited([](json& j) { j["calibration"]["pairs"][1].erase("robot"); }),
          "/calibration/pairs/1: the member \"robot\" is missing"},
+        {edited([](json& j) { j["calibration"]["scan"].erase("faces"); }),
+         "/calibration/scan: the member \"faces\" is missing"},
+        {edited([](json& j) { j["calibration"]["scan"]["vertices"] = -4; }),
+         "/calibration/scan/vertices: expected a count of the scan's vertices"},
+        {edited([](json& j) { j["calibration"]["scan"]["checksum"] = "XYZ"; }),
+         "/calibration/scan: \"checksum\" must be 64 lower-case hexadecimal digits"},
+        {edited([](json& j) { j["calibration"]["scan"]["name"] = "a\x1b[31m.stl"; }),
+         "/calibration/scan: \"name\" must be a file name"},
     };
     for (const auto& c : cases) {
         const std::string message = parseError(c.text);
@@ -213,10 +236,10 @@ TEST(ProjectFile, CorruptAndHostileFilesNameWhatAndWhere) {
     const size_t at = nan.find("\"points\"");
     nan.insert(nan.find('[', nan.find('[', at) + 1) + 1, "NaN, ");
     EXPECT_NE(parseError(nan).find("malformed JSON at byte"), std::string::npos);
-    // A number too large for a double is refused by the parser, which names it.
+    // A number too large for a double is refused in words, without the parser's own message.
     std::string infinite = edited([](json& j) { j["margin"]["points"][0][2] = 1234.5; });
     infinite.replace(infinite.find("1234.5"), 6, "1e999");
-    EXPECT_NE(parseError(infinite).find("number overflow parsing '1e999'"), std::string::npos)
+    EXPECT_NE(parseError(infinite).find("a number is too large for a double"), std::string::npos)
         << parseError(infinite);
 }
 

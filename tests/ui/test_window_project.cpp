@@ -239,7 +239,7 @@ TEST_F(ProjectWindowTest, CorruptProjectIsReportedAndTheCurrentDesignStays) {
         {"scan.vprep", withText("\"path\": \"", "\"path\": \"gone/"), "/scan/path"},
         {"nan.vprep", nan, "malformed JSON at byte"},
         {"huge.vprep", withText("\"fdi\": 11", "\"fdi\": 1e300"), "/tooth/fdi"},
-        {"overflow.vprep", withText("\"fdi\": 11", "\"fdi\": 1e400"), "number overflow"},
+        {"overflow.vprep", withText("\"fdi\": 11", "\"fdi\": 1e400"), "too large for a double"},
         {"depth.vprep", withText("\"shownMm\": 0.15", "\"shownMm\": 15"), "/depth/shownMm"},
     };
     for (const auto& c : cases) {
@@ -285,12 +285,14 @@ TEST_F(ProjectWindowTest, PlanSettingsEditedInThePanelUndoAndRedo) {
     EXPECT_EQ(undo->count(), base + 2) << "a setting from a project is not an edit";
 }
 
-// Four calibration pairs, the fourth 0.3 mm off the rigid motion of the others: residuals that
-// are not zero.
-const std::vector<PointPair> kFourCalibrationPairs = {{{0, 0, 0}, {200, 0, 10}},
-                                                      {{10, 0, 0}, {210, 0, 10}},
-                                                      {{0, 10, 0}, {200, 10, 10}},
-                                                      {{10, 10, 5}, {210.3, 10, 15}}};
+// Four calibration pairs on the bundled scan around its labial window (the example's first
+// four model points), robot points 180 mm ahead and 80 mm below them, the fourth 0.3 mm off
+// that rigid motion: residuals that are not zero, and a calibration that fits the tooth.
+const std::vector<PointPair> kFourCalibrationPairs = {
+    {{54.4444, 0.3348, 64.7965}, {234.4444, 0.3348, -15.2035}},
+    {{53.6871, 0.1692, 60.7254}, {233.6871, 0.1692, -19.2746}},
+    {{49.775, 0.9619, 61.2175}, {229.775, 0.9619, -18.7825}},
+    {{50.1907, 1.7228, 67.4321}, {230.4907, 1.7228, -12.5679}}};
 
 // The Robot step's calibration table is a design edit too: adding and removing a pair and
 // typing in a cell are one edit each, undo and redo restore the table and the registration on
@@ -321,7 +323,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
 
     // A cell typed in: one edit; the registration on the old pairs and its residuals go.
     QSignalSpy registrationChanged(robot, &RobotPanel::registrationChanged);
-    table->item(1, 3)->setText("211.5");
+    table->item(1, 3)->setText("234.6871");
     EXPECT_EQ(undo->count(), base + 2);
     EXPECT_EQ(undo->undoText(), "calibration point 2 robot x");
     EXPECT_TRUE(window_->isWindowModified());
@@ -329,10 +331,10 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     EXPECT_EQ(registrationChanged.count(), 1);
     for (int row = 0; row < 4; ++row) EXPECT_EQ(table->item(row, 6), nullptr) << row;
     EXPECT_EQ(result->text(), "The points changed: calibrate again.");
-    EXPECT_EQ(window_->calibrationPairs()[1].robot, Vec3(211.5, 0, 10));
+    EXPECT_EQ(window_->calibrationPairs()[1].robot, Vec3(234.6871, 0.1692, -19.2746));
 
     undo->undo();
-    EXPECT_EQ(table->item(1, 3)->text(), "210.0000");
+    EXPECT_EQ(table->item(1, 3)->text(), "233.6871");
     ASSERT_TRUE(robot->registration()) << "the registration on these pairs is back";
     EXPECT_EQ(robot->registration()->residualsMm, registration.residualsMm);
     EXPECT_EQ(robot->registration()->modelToRobot.rotation, registration.modelToRobot.rotation);
@@ -340,7 +342,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     EXPECT_EQ(result->text(), calibrated);
     EXPECT_EQ(registrationChanged.count(), 2);
     undo->redo();
-    EXPECT_EQ(table->item(1, 3)->text(), "211.5000");
+    EXPECT_EQ(table->item(1, 3)->text(), "234.6871");
     EXPECT_FALSE(robot->registration());
     EXPECT_EQ(table->item(0, 6), nullptr);
     undo->undo();
@@ -357,10 +359,10 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     EXPECT_EQ(undo->count(), base + 3);
     EXPECT_EQ(undo->undoText(), "remove calibration point 1");
     ASSERT_EQ(window_->calibrationPairs().size(), 4u);
-    EXPECT_EQ(window_->calibrationPairs()[0].robot, Vec3(210, 0, 10));
+    EXPECT_EQ(window_->calibrationPairs()[0].robot, start[1].robot);
     undo->undo();
     ASSERT_EQ(window_->calibrationPairs().size(), 5u);
-    EXPECT_EQ(window_->calibrationPairs()[0].robot, Vec3(200, 0, 10));
+    EXPECT_EQ(window_->calibrationPairs()[0].robot, start[0].robot);
     undo->undo();
     const std::vector<PointPair> back = window_->calibrationPairs();
     ASSERT_EQ(back.size(), start.size());
@@ -373,7 +375,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     undo->redo();
     undo->redo();
     EXPECT_EQ(table->rowCount(), 4);
-    EXPECT_EQ(window_->calibrationPairs()[0].robot, Vec3(210, 0, 10));
+    EXPECT_EQ(window_->calibrationPairs()[0].robot, start[1].robot);
     EXPECT_EQ(undo->count(), base + 3) << "undo and redo record nothing";
     EXPECT_TRUE(window_->isWindowModified());
     // What is saved is the table shown.
@@ -381,7 +383,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     auto reopened = newWindow();
     ASSERT_TRUE(reopened->openProject(path("calibration.vprep")));
     ASSERT_EQ(reopened->calibrationPairs().size(), 4u);
-    EXPECT_EQ(reopened->calibrationPairs()[0].robot, Vec3(210, 0, 10));
+    EXPECT_EQ(reopened->calibrationPairs()[0].robot, start[1].robot);
     EXPECT_EQ(reopened->calibrationPairs()[3].robot, Vec3(0, 0, 0));
 
     // The selected margin point as a row's model point, and a CAL.json loaded: one edit each.
@@ -407,7 +409,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     EXPECT_EQ(table->rowCount(), 4);
     EXPECT_EQ(table->item(1, 0)->text(), QString::number(margin.x(), 'f', 4));
     undo->undo();
-    EXPECT_EQ(window_->calibrationPairs()[1].model, Vec3(0, 10, 0));
+    EXPECT_EQ(window_->calibrationPairs()[1].model, start[2].model);
 }
 
 // Calibrate after an edit of the table: undo returns to the uncalibrated edited table, then to
@@ -426,11 +428,11 @@ TEST_F(ProjectWindowTest, CalibrateIsOneUndoStep) {
     window_->setCalibrationPairs(start);
     QSignalSpy registrationChanged(robot, &RobotPanel::registrationChanged);
 
-    table->item(3, 3)->setText("210.5");
+    table->item(3, 3)->setText("230.6907");
     ASSERT_EQ(undo->count(), base + 1);
     EXPECT_EQ(undo->undoText(), "calibration point 4 robot x");
     std::vector<PointPair> edited = start;
-    edited[3].robot = Vec3(210.5, 10, 15);
+    edited[3].robot = Vec3(230.6907, 1.7228, -12.5679);
     const Registration expected = registerRigid(edited);
     ASSERT_GT(expected.residualsMm[3], 0.1) << "residuals that show";
 
@@ -447,9 +449,12 @@ TEST_F(ProjectWindowTest, CalibrateIsOneUndoStep) {
         EXPECT_EQ(residuals[row], QString::number(expected.residualsMm[size_t(row)], 'f', 4));
     }
     const QString calibrated = result->text();
-    EXPECT_EQ(calibrated, QString("Calibrated on 4 points: RMS %1 mm, max %2 mm.")
-                              .arg(expected.rmsMm, 0, 'f', 4)
-                              .arg(expected.maxResidualMm, 0, 'f', 4));
+    EXPECT_EQ(calibrated.section('\n', 0, 0),
+              QString("Calibrated on 4 points: RMS %1 mm, max %2 mm.")
+                  .arg(expected.rmsMm, 0, 'f', 4)
+                  .arg(expected.maxResidualMm, 0, 'f', 4));
+    EXPECT_TRUE(calibrated.section('\n', 1).startsWith("Expected error over the preparation area "))
+        << calibrated.toStdString();
     QTest::mouseClick(calibrate, Qt::LeftButton);
     EXPECT_EQ(undo->count(), base + 2) << "the same registration again records nothing";
     const int changes = registrationChanged.count();
@@ -459,14 +464,14 @@ TEST_F(ProjectWindowTest, CalibrateIsOneUndoStep) {
     EXPECT_EQ(registrationChanged.count(), changes + 1);
     for (int row = 0; row < 4; ++row) EXPECT_EQ(table->item(row, 6), nullptr) << row;
     EXPECT_EQ(result->text(), "4 points: calibrate.");
-    EXPECT_EQ(table->item(3, 3)->text(), "210.5000") << "the edit stays";
+    EXPECT_EQ(table->item(3, 3)->text(), "230.6907") << "the edit stays";
     EXPECT_EQ(undo->redoText(), "calibrate on 4 points");
     undo->undo();
-    EXPECT_EQ(table->item(3, 3)->text(), "210.3000");
+    EXPECT_EQ(table->item(3, 3)->text(), "230.4907");
     EXPECT_FALSE(robot->registration());
 
     undo->redo();
-    EXPECT_EQ(table->item(3, 3)->text(), "210.5000");
+    EXPECT_EQ(table->item(3, 3)->text(), "230.6907");
     EXPECT_FALSE(robot->registration()) << "the edit as it was made: not calibrated";
     EXPECT_EQ(table->item(3, 6), nullptr);
     undo->redo();
@@ -479,7 +484,7 @@ TEST_F(ProjectWindowTest, CalibrateIsOneUndoStep) {
         EXPECT_EQ(table->item(row, 6)->text(), residuals[row]) << row;
     }
     EXPECT_EQ(result->text(), calibrated);
-    EXPECT_EQ(window_->calibrationPairs()[3].robot, Vec3(210.5, 10, 15));
+    EXPECT_EQ(window_->calibrationPairs()[3].robot, Vec3(230.6907, 1.7228, -12.5679));
     EXPECT_EQ(undo->count(), base + 2) << "undo and redo record nothing";
     EXPECT_FALSE(undo->canRedo());
 }
