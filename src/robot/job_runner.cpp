@@ -13,6 +13,7 @@ namespace {
 
 // A pose within kReachedMm of a planned point has reached it (GetPose is float32: ~2e-5 mm
 // at 300 mm from the base); within kOnPathMm of a planned segment it stopped on that segment.
+// Both grow by DriverOptions::poseToleranceMm, how far off its target the arm may end.
 constexpr double kReachedMm = 0.001;
 constexpr double kOnPathMm = 0.01;
 constexpr double kWatchdogMarginS = 1.0;
@@ -270,17 +271,19 @@ void LayerStream::locate(const Pose& q) {
         return;
     }
     const Pose& pj = moves[j].target;
-    if (!entry_ && size_t(j) == first_ && distanceMm(q, pj) > kReachedMm) {
+    const double reachedMm = kReachedMm + opt_.poseToleranceMm;
+    const double onPathMm = kOnPathMm + opt_.poseToleranceMm;
+    if (!entry_ && size_t(j) == first_ && distanceMm(q, pj) > reachedMm) {
         // The transit to the layer's first point was aborted: nothing was cut yet.
         --report_.pointsExecuted;
         report_.lastExecutedMove = -1;
         r.nextMove = first_;
         r.position = pj;
-    } else if (distanceMm(q, pj) <= kReachedMm) {
+    } else if (distanceMm(q, pj) <= reachedMm) {
         if (size_t(j) + 1 == moves.size()) return;  // the layer's last point: nothing left
         r.nextMove = size_t(j) + 1;
         r.position = pj;
-    } else if (j >= 1 && distToSegment(q, moves[j - 1].target, pj) <= kOnPathMm) {
+    } else if (j >= 1 && distToSegment(q, moves[j - 1].target, pj) <= onPathMm) {
         // ForceStop aborted the move to point j and the firmware counted it finished: the
         // rest of that segment must still be cut.
         --report_.pointsExecuted;
@@ -288,7 +291,7 @@ void LayerStream::locate(const Pose& q) {
         r.nextMove = size_t(j);
         r.position = q;
     } else if (size_t(j) + 1 < moves.size() &&
-               distToSegment(q, pj, moves[j + 1].target) <= kOnPathMm) {
+               distToSegment(q, pj, moves[j + 1].target) <= onPathMm) {
         r.nextMove = size_t(j) + 1;
         r.position = q;
     } else {

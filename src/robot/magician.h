@@ -47,6 +47,11 @@ struct DriverOptions {
     ToolOffset tool;                ///< end-effector offset set at connect (mm)
     double accelerationMmS2 = 200;  ///< PTP Cartesian acceleration for the job
     double transitSpeedMmS = 20;    ///< moves the driver adds between planned points
+    /// How far off its target a move may end and still count as reached, on top of GetPose's
+    /// float32 rounding (mm): the arm's repeatability as its pose shows it (0: the reported
+    /// pose is the target, as a stepper arm's is; the simulator's pose noise when it has one).
+    /// The job runner's "reached this point" and "stopped on this segment" checks allow it.
+    double poseToleranceMm = 0;
 };
 
 struct DeviceInfo {

@@ -70,6 +70,16 @@ uint8_t planAlarm(ReachFailure f, bool moving) {
     }
 }
 
+// A standard normal deviate from the generator (Box–Muller): the library's
+// std::normal_distribution is not specified bit for bit, and a seed must give the same errors
+// on every platform.
+double standardNormal(std::mt19937_64& g) {
+    constexpr double kTwoPi = 6.283185307179586;
+    const double u1 = (double(g() >> 11) + 1.0) * 0x1.0p-53;  // (0, 1]
+    const double u2 = double(g() >> 11) * 0x1.0p-53;          // [0, 1)
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(kTwoPi * u2);
+}
+
 Pose lerp(const Pose& a, const Pose& b, double t) {
     return Pose{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z),
                 a.r + t * (b.r - a.r)};
@@ -117,12 +127,20 @@ struct SimulatedMagician::Motion {
     uint8_t alarmAtEnd = 0xFF;
 };
 
+double poseNoiseSigmaMm(double repeatabilityMm) {
+    // ISO 9283: RP = l̄ + 3·s_l. For an isotropic Gaussian of per-axis σ the distance l is
+    // Maxwell distributed: l̄ = 2σ√(2/π), s_l = σ√(3 − 8/π).
+    const double pi = 3.141592653589793;
+    return repeatabilityMm / (2 * std::sqrt(2 / pi) + 3 * std::sqrt(3 - 8 / pi));
+}
+
 SimulatedMagician::SimulatedMagician(SimulatorOptions options)
     : options_(std::move(options)),
       parser_(protocol::kMaxFirmwareLen),
       joints_(options_.powerUpJoints),
       io_(21, 0),
-      nextIndex_(options_.firstIndex) {
+      nextIndex_(options_.firstIndex),
+      noise_(options_.noiseSeed) {
     alarms_.set(protocol::alarm::kReset);
     coordinate_ = {100, 100, 200, 200};
     for (int i = 0; i < 4; ++i) {
@@ -422,6 +440,17 @@ void SimulatedMagician::raise(uint8_t code) {
     if (options_.pauseOnAlarm) running_ = false;
 }
 
+Pose SimulatedMagician::perturbed(const Pose& target) {
+    const double bound = options_.poseNoiseMm;
+    if (!(bound > 0)) return target;
+    const double sigma = poseNoiseSigmaMm(bound);
+    double e[3];
+    do {
+        for (double& v : e) v = sigma * standardNormal(noise_);
+    } while (e[0] * e[0] + e[1] * e[1] + e[2] * e[2] > bound * bound);
+    return Pose{target.x + e[0], target.y + e[1], target.z + e[2], target.r};
+}
+
 void SimulatedMagician::startNext() {
     assert(!active_ && !queue_.empty());
     using namespace protocol;
@@ -453,21 +482,29 @@ void SimulatedMagician::startNext() {
                 refuse(alarm::kPlanMotionType);  // JUMP and the incremental modes
                 break;
             }
-            const Reach goal = checkReach(m->target, a);
+            Reach goal = checkReach(m->target, a);
             if (!goal.ok()) {
                 refuse(planAlarm(goal.failure, false));
                 break;
             }
+            Pose end = m->target;
+            if (options_.poseNoiseMm > 0) {
+                const Pose off = perturbed(m->target);
+                if (const Reach r = checkReach(off, a); r.ok()) {
+                    goal = r;
+                    end = off;
+                }
+            }
             m->qTo = goal.joints;
             if (c.mode == PtpMode::MovlXyz || c.mode == PtpMode::MovlAngle) {
                 m->kind = Motion::Cartesian;
-                m->to = m->target;
-                const SegmentReach path = checkSegment(p0, m->target, a, kPathCheckStepMm);
+                m->to = end;
+                const SegmentReach path = checkSegment(p0, end, a, kPathCheckStepMm);
                 if (!path.reach.ok()) {
                     // Stop at the last checked point inside the workspace.
                     const double steps =
-                        std::max(1.0, std::ceil(distanceMm(p0, m->target) / kPathCheckStepMm));
-                    m->to = lerp(p0, m->target, std::max(0.0, path.t - 1.0 / steps));
+                        std::max(1.0, std::ceil(distanceMm(p0, end) / kPathCheckStepMm));
+                    m->to = lerp(p0, end, std::max(0.0, path.t - 1.0 / steps));
                     m->qTo = checkReach(m->to, a).joints;
                     m->alarmAtEnd = planAlarm(path.reach.failure, true);
                 }
@@ -506,11 +543,13 @@ void SimulatedMagician::startNext() {
         }
         case Command::HomeCmd: {
             m->target = Pose{home_.x, home_.y, home_.z, home_.r};
-            const Reach goal = checkReach(m->target, a);
+            Reach goal = checkReach(m->target, a);
             if (!goal.ok()) {
                 refuse(planAlarm(goal.failure, false));
                 break;
             }
+            if (options_.poseNoiseMm > 0)
+                if (const Reach r = checkReach(perturbed(m->target), a); r.ok()) goal = r;
             m->kind = Motion::Joint;
             m->qTo = goal.joints;
             const double d = std::max({std::abs(m->qTo.j1 - q0.j1), std::abs(m->qTo.j2 - q0.j2),

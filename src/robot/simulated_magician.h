@@ -20,13 +20,17 @@
 //    the queue pauses while an alarm is active; power-up: reset alarm set, queue stopped;
 //  - injects faults: requests lost on the way in; dropped, corrupted, late, duplicated
 //    replies; stray frames; a link that
-//    drops after N frames (and optionally returns), text (GRBL) firmware, silence, slow homing.
+//    drops after N frames (and optionally returns), text (GRBL) firmware, silence, slow homing;
+//  - optionally an arm that is only as repeatable as a real one: every move (PTP and HOME)
+//    really ends off its target by a seeded random error, and GetPose reports where it ended
+//    (SimulatorOptions::poseNoiseMm).
 // Time is whatever the caller passes in (seconds); nothing here reads a clock.
 
 #include <cstdint>
 #include <deque>
 #include <memory>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -63,7 +67,20 @@ struct SimulatorOptions {
     std::string deviceName = "Dobot";
     protocol::DeviceVersion version{3, 5, 0};
     SimulatorFaults faults;
+    /// Position repeatability of the simulated arm as ISO 9283 states it, mm: RP = l̄ + 3·s_l,
+    /// l the distance of a reached position from its target (the Magician's data sheet: 0.2).
+    /// 0 (the default): every move ends exactly on its target. Otherwise each move ends at its
+    /// target plus an isotropic Gaussian error of per-axis σ = RP / (2√(2/π) + 3√(3 − 8/π)) =
+    /// RP / 3.6161 (l then follows the Maxwell distribution, whose l̄ + 3·s_l is RP), drawn again
+    /// when longer than RP (0.45 % of draws), so no reached pose is more than RP off; a target
+    /// whose perturbed position is out of reach is reached exactly. The arm really moves there
+    /// (the path and the pose both), as a real arm ends off its target and not its read-out.
+    double poseNoiseMm = 0;
+    uint64_t noiseSeed = 1;  ///< the same seed gives the same errors for the same moves
 };
+
+/// The per-axis standard deviation of the simulator's pose noise for repeatability RP (mm).
+double poseNoiseSigmaMm(double repeatabilityMm);
 
 class SimulatedMagician {
   public:
@@ -72,7 +89,8 @@ class SimulatedMagician {
         uint64_t index = 0;
         uint8_t id = 0;
         Pose target;   ///< for PTP and HOME: the commanded target (tool tip)
-        Pose reached;  ///< pose when it finished (equals target unless stopped or alarmed)
+        Pose reached;  ///< pose when it finished (the target, off by the pose noise if any,
+                       ///< unless stopped or alarmed)
         double finishedAt = 0;
         bool aborted = false;              ///< ended by ForceStop or Clear
         uint8_t alarm = 0xFF;              ///< alarm code it raised, 0xFF for none
@@ -131,6 +149,9 @@ class SimulatedMagician {
     JointAngles jointsAt(double t) const;
     ArmModel arm() const;
     void raise(uint8_t code);
+    /// Where a move to `target` really ends: the target plus the pose noise (see
+    /// SimulatorOptions::poseNoiseMm); the target itself when the noise is off.
+    Pose perturbed(const Pose& target);
 
     SimulatorOptions options_;
     FrameParser parser_;
@@ -166,6 +187,7 @@ class SimulatedMagician {
     std::vector<Executed> executed_;
     std::vector<Stall> stalls_;
     Stats stats_;
+    std::mt19937_64 noise_;  ///< the pose noise's generator, seeded with noiseSeed
 };
 
 }  // namespace vp::robot

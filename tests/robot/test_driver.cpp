@@ -32,24 +32,30 @@ struct Rig {
 };
 
 // Checks the simulator's execution log against the plan: every planned point executed
-// exactly once and in order, each within 0.01 mm of the plan; the only other moves are the
-// two re-entry moves (above the stop position, down to it) of each resume.
+// exactly once and in order, each within `withinMm` of the plan (0.01 mm; the pose noise of
+// a noisy simulated arm); the only other moves are the two re-entry moves (above the stop
+// position, down to it) of each resume. A move the stop cut short within `withinMm` of its
+// point on a noisy arm counts as executed, as the runner takes it (DriverOptions::
+// poseToleranceMm): the arm stopped as close to it as it ever gets.
 void expectExecutedExactlyOnce(const SimulatedMagician& sim, const CheckedJob& job,
-                               const std::vector<SentMove>& sent, int resumes) {
+                               const std::vector<SentMove>& sent, int resumes,
+                               double withinMm = 0.01) {
     std::map<uint64_t, const SentMove*> byIndex;
     for (const SentMove& m : sent) {
         ASSERT_TRUE(byIndex.emplace(m.index, &m).second) << "index " << m.index << " twice";
     }
     const auto& moves = job.layers.at(0).moves;
+    const bool noisy = sim.options().poseNoiseMm > 0;
     size_t next = 0, extras = 0, aborted = 0;
     double worst = 0;
     for (const SimulatedMagician::Executed& e : sim.executed()) {
         if (e.id != uint8_t(protocol::Command::PtpCmd)) continue;
-        if (e.aborted) {
+        const auto it = byIndex.find(e.index);
+        if (e.aborted && !(noisy && it != byIndex.end() &&
+                           dist(e.reached, moves[it->second->move].target) <= withinMm)) {
             ++aborted;
             continue;
         }
-        const auto it = byIndex.find(e.index);
         if (it == byIndex.end()) {
             ++extras;
             continue;
@@ -61,7 +67,7 @@ void expectExecutedExactlyOnce(const SimulatedMagician& sim, const CheckedJob& j
     EXPECT_EQ(next, moves.size()) << "planned points executed";
     EXPECT_EQ(extras, size_t(2 * resumes)) << "moves that are not planned points";
     EXPECT_LE(aborted, size_t(resumes));
-    EXPECT_LT(worst, 0.01) << "mm from the plan";
+    EXPECT_LT(worst, withinMm) << "mm from the plan";
 }
 
 CheckedJob checked(int points) {
@@ -272,6 +278,49 @@ TEST(Driver, EmergencyStopFromTheProgressCallbackThenResume) {
     std::vector<SentMove> sent = first.sent;
     sent.insert(sent.end(), second.sent.begin(), second.sent.end());
     expectExecutedExactlyOnce(rig.sim, job, sent, 1);
+}
+
+// An arm only as repeatable as the Magician (simulated pose noise 0.2 mm): the runner counts a
+// point reached within that much and finds the stopped arm on its segment, so a stop in the
+// middle resumes with nothing skipped or repeated (a point the stop cut short within the noise
+// of it counts as reached); without the allowance it cannot tell where the arm stopped and
+// refuses to resume.
+TEST(Driver, PoseNoiseWithinTheToleranceStopsAndResumesLikeAnExactArm) {
+    SimulatorOptions o;
+    o.poseNoiseMm = 0.2;
+    o.noiseSeed = 3;
+    DriverOptions d;
+    d.poseToleranceMm = 0.2;
+    Rig rig(o, d);
+    const CheckedJob job = checked(2000);
+    rig.robot.connect();
+    rig.robot.home();
+    const JobReport first =
+        runJob(rig.robot, job, [&](const Progress& p) { return p.pointsDone < 700; });
+    ASSERT_EQ(first.reason, StopReason::Stopped) << first.message;
+    ASSERT_TRUE(first.resume) << first.message;
+    rig.robot.connect();
+    const JobReport second = resumeJob(rig.robot, job, *first.resume);
+    ASSERT_EQ(second.reason, StopReason::Completed) << second.message;
+    EXPECT_GT(second.endPoseErrorMm, 0.0) << "the arm ends off the last point";
+    EXPECT_LE(second.endPoseErrorMm, 0.2 + 1e-4);
+    std::vector<SentMove> sent = first.sent;
+    sent.insert(sent.end(), second.sent.begin(), second.sent.end());
+    expectExecutedExactlyOnce(rig.sim, job, sent, 1, 0.2 + 1e-9);
+    double offMax = 0;
+    for (const SimulatedMagician::Executed& e : rig.sim.executed())
+        if (e.id == uint8_t(protocol::Command::PtpCmd) && !e.aborted)
+            offMax = std::max(offMax, dist(e.reached, e.target));
+    EXPECT_GT(offMax, 0.1) << "the noise was on";
+
+    Rig exact(o);  // the same noisy arm, no allowance
+    exact.robot.connect();
+    exact.robot.home();
+    const JobReport refused =
+        runJob(exact.robot, job, [&](const Progress& p) { return p.pointsDone < 700; });
+    ASSERT_EQ(refused.reason, StopReason::Stopped) << refused.message;
+    EXPECT_FALSE(refused.resume);
+    EXPECT_NE(refused.message.find("off the planned path"), std::string::npos) << refused.message;
 }
 
 TEST(Driver, StopMidSegmentResumesOnTheRestOfThatSegment) {

@@ -200,3 +200,93 @@ TEST(Simulator, SpindleOutputAndTextFirmware) {
     const auto out = grbl.takeOutput(1);
     EXPECT_NE(std::string(out.begin(), out.end()).find("Grbl"), std::string::npos);
 }
+
+namespace {
+
+struct Landing {
+    Pose target, reached, reported;
+};
+
+// N moves, each from the last one's end to the next of a 5 × 5 × 4 grid of targets (2 mm
+// apart), waited out; what each move reached (the log) and what GetPose said then.
+std::vector<Landing> landings(const SimulatorOptions& o, int n) {
+    Bench b(o);
+    double t = 0;
+    b.send(makeFrame(Command::QueueStartExec, kCtrlSet), t);
+    std::vector<Landing> out;
+    for (int i = 0; i < n; ++i) {
+        const Pose target{226 + 2.0 * (i % 5), -4 + 2.0 * (i / 5 % 5), 2.0 * (i / 25 % 4), 0};
+        b.queue(movl(target.x, target.y, target.z), t);
+        t += i == 0 ? 5.0 : 1.0;  // a 2–10 mm move at 100 mm/s, 200 mm/s² takes < 0.5 s
+        b.collect(t);
+        const PoseState s = decodePoseState(b.get(Command::Pose, t));
+        EXPECT_EQ(b.sim.currentIndex(), uint64_t(i + 1));
+        out.push_back({target, b.sim.executed().back().reached, Pose{s.x, s.y, s.z, s.r}});
+    }
+    return out;
+}
+
+}  // namespace
+
+// The seeded pose noise: every move really ends off its target (the arm stands there, GetPose
+// reports it), by no more than the set repeatability, with the distribution's figures, the
+// same errors for the same seed and none when it is off.
+TEST(Simulator, PoseNoiseHasTheStatedRepeatabilityAndRepeatsForTheSameSeed) {
+    SimulatorOptions o;
+    o.poseNoiseMm = 0.2;
+    o.noiseSeed = 7;
+    const int n = 2000;
+    const std::vector<Landing> a = landings(o, n);
+    const double sigma = poseNoiseSigmaMm(0.2);
+    EXPECT_NEAR(sigma, 0.2 / 3.6161, 1e-4);
+    double sum = 0, sum2 = 0, worst = 0;
+    double axis[3] = {0, 0, 0}, axis2[3] = {0, 0, 0};
+    for (const Landing& l : a) {
+        const double e[3] = {l.reached.x - l.target.x, l.reached.y - l.target.y,
+                             l.reached.z - l.target.z};
+        const double d = std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
+        sum += d;
+        sum2 += d * d;
+        worst = std::max(worst, d);
+        for (int k = 0; k < 3; ++k) {
+            axis[k] += e[k];
+            axis2[k] += e[k] * e[k];
+        }
+        // GetPose (float32) reports where the arm is.
+        EXPECT_NEAR(l.reported.x, l.reached.x, 1e-4);
+        EXPECT_NEAR(l.reported.y, l.reached.y, 1e-4);
+        EXPECT_NEAR(l.reported.z, l.reached.z, 1e-4);
+    }
+    const double mean = sum / n;
+    const double s = std::sqrt((sum2 - n * mean * mean) / (n - 1));
+    EXPECT_LE(worst, 0.2 + 1e-9) << "no pose farther off than the repeatability";
+    EXPECT_GT(worst, 0.15) << "the bound is reached now and then";
+    // Maxwell: l̄ = 2σ√(2/π) = 0.0883 mm, s_l = σ√(3 − 8/π) = 0.0372 mm for 0.2 mm; the redraws
+    // beyond 0.2 mm lower both a little (l̄ by < 1 %, s_l by ~2 %). The standard error of l̄
+    // over 2000 moves is 0.0008 mm.
+    EXPECT_NEAR(mean, 1.5958 * sigma, 0.03 * 1.5958 * sigma) << "mean distance, mm";
+    EXPECT_NEAR(s, 0.6734 * sigma, 0.06 * 0.6734 * sigma) << "s of the distance, mm";
+    EXPECT_NEAR(mean + 3 * s, 0.2, 0.2 * 0.05) << "ISO 9283 RP = l̄ + 3·s_l, mm";
+    for (int k = 0; k < 3; ++k) {
+        EXPECT_NEAR(axis[k] / n, 0.0, 4 * sigma / std::sqrt(n)) << "axis " << k << " unbiased";
+        EXPECT_NEAR(std::sqrt(axis2[k] / n), sigma, 0.06 * sigma) << "axis " << k << " σ";
+    }
+
+    const std::vector<Landing> again = landings(o, 200);
+    for (size_t i = 0; i < again.size(); ++i) {
+        EXPECT_EQ(again[i].reached.x, a[i].reached.x) << "move " << i + 1;
+        EXPECT_EQ(again[i].reached.y, a[i].reached.y) << "move " << i + 1;
+        EXPECT_EQ(again[i].reached.z, a[i].reached.z) << "move " << i + 1;
+    }
+    o.noiseSeed = 8;
+    const std::vector<Landing> other = landings(o, 20);
+    int differ = 0;
+    for (size_t i = 0; i < other.size(); ++i) differ += other[i].reached.x != a[i].reached.x;
+    EXPECT_EQ(differ, 20) << "another seed, other errors";
+    o.poseNoiseMm = 0;
+    for (const Landing& l : landings(o, 20)) {
+        EXPECT_NEAR(l.reached.x, l.target.x, 1e-9);
+        EXPECT_NEAR(l.reached.y, l.target.y, 1e-9);
+        EXPECT_NEAR(l.reached.z, l.target.z, 1e-9);
+    }
+}
