@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "args.h"
 #include "commands.h"
@@ -34,9 +35,12 @@ using namespace vp::robot;
 using nlohmann::json;
 
 const std::set<std::string> kFaultOptions = {
-    "--lose-every",      "--drop-every",      "--corrupt-every", "--delay-every",
-    "--delay",           "--duplicate-every", "--stray-every",   "--disconnect-after",
-    "--reconnect-after", "--queue",           "--latency",       "--homing-extra"};
+    "--lose-every",      "--drop-every",   "--corrupt-every",    "--delay-every",     "--delay",
+    "--duplicate-every", "--stray-every",  "--disconnect-after", "--reconnect-after", "--queue",
+    "--latency",         "--homing-extra", "--pose-noise",       "--noise-seed"};
+
+// The largest simulated repeatability: five times the Magician's 0.2 mm is no Magician.
+constexpr double kMaxPoseNoiseMm = 1.0;
 
 std::set<std::string> with(std::set<std::string> a, const std::set<std::string>& b) {
     a.insert(b.begin(), b.end());
@@ -67,6 +71,14 @@ SimulatorOptions simulatorOptions(const Args& args) {
     o.queueCapacity = size_t(args.integer("--queue", int(o.queueCapacity)));
     o.replyLatency = args.number("--latency", o.replyLatency * 1000) / 1000;
     if (o.queueCapacity < 4) throw UsageError("--queue must be at least 4");
+    o.poseNoiseMm = args.number("--pose-noise", 0);
+    if (!(o.poseNoiseMm >= 0 && o.poseNoiseMm <= kMaxPoseNoiseMm))
+        throw UsageError(
+            "--pose-noise must be between 0 and 1 mm (the Magician's repeatability "
+            "is 0.2 mm)");
+    const int seed = args.integer("--noise-seed", int(o.noiseSeed));
+    if (seed < 0) throw UsageError("--noise-seed must not be negative");
+    o.noiseSeed = uint64_t(seed);
     return o;
 }
 
@@ -146,8 +158,12 @@ int runSimulate(const std::vector<std::string>& argv) {
     const double scale = args.number("--time-scale", 1.0);
     if (!(scale > 0)) throw UsageError("--time-scale must be positive");
     const double seconds = args.number("--seconds", 0);
-    PseudoTerminalSimulator sim(simulatorOptions(args), scale);
+    const SimulatorOptions options = simulatorOptions(args);
+    PseudoTerminalSimulator sim(options, scale);
     std::cout << sim.devicePath() << std::endl;
+    if (options.poseNoiseMm > 0)
+        std::cerr << "simulated robot, simulated noise ±" << std::fixed << std::setprecision(2)
+                  << options.poseNoiseMm << " mm (seed " << options.noiseSeed << ")" << std::endl;
     // Serve until killed, the --seconds limit, or stdin closing when stdin is a pipe or a
     // terminal (so `robot simulate < /dev/null &` keeps serving).
     struct stat st {};
@@ -162,6 +178,16 @@ int runSimulate(const std::vector<std::string>& argv) {
         },
         watchStdin ? STDIN_FILENO : -1);
     return 0;
+}
+
+// The label of everything the simulated arm executed or measured.
+std::string simulatedText(const SimulatedMagician& sim) {
+    std::ostringstream s;
+    s << " (simulated robot";
+    if (sim.options().poseNoiseMm > 0)
+        s << ", simulated noise ±" << std::fixed << std::setprecision(2)
+          << sim.options().poseNoiseMm << " mm";
+    return s.str() + ")";
 }
 
 double simulatedPoseError(const SimulatedMagician& sim, const CheckedJob& job,
@@ -250,6 +276,8 @@ int runSend(const std::vector<std::string>& argv) {
         if (*layer < 0) throw UsageError("--layer counts from 1");
     }
     const int resumeAttempts = args.integer("--resume-attempts", 0);
+    if (!simulate && (args.value("--pose-noise") || args.value("--noise-seed")))
+        throw UsageError("--pose-noise and --noise-seed are the simulated arm's: use --simulate");
 
     // The gate runs on the whole job before any port is opened.
     const CheckedJob checked = checkJob(job, limits, layer);
@@ -259,6 +287,8 @@ int runSend(const std::vector<std::string>& argv) {
     if (simulate) {
         sim = std::make_unique<SimulatedMagician>(simulatorOptions(args));
         link = std::make_unique<SimulatedPort>(*sim);
+        // The runner's reached checks allow the arm's simulated repeatability.
+        options.poseToleranceMm = sim->options().poseNoiseMm;
     } else {
         link = std::make_unique<SerialPort>(*args.value("--port"));
     }
@@ -268,8 +298,8 @@ int runSend(const std::vector<std::string>& argv) {
     if (!json)
         std::cerr << "connected: " << info.name << " " << int(info.version.major) << "."
                   << int(info.version.minor) << "." << int(info.version.revision) << " on "
-                  << link->name() << ", " << checked.points() << " points in "
-                  << checked.layers.size() << " layer(s)"
+                  << link->name() << (sim ? simulatedText(*sim) : "") << ", " << checked.points()
+                  << " points in " << checked.layers.size() << " layer(s)"
                   << (checked.cappedPasses ? ", speeds capped" : "") << "\n";
     if (!args.flag("--no-home")) robot.home();
     int lastShown = -1;
@@ -302,6 +332,9 @@ int runSend(const std::vector<std::string>& argv) {
     const bool completed = total.reason == StopReason::Completed;
     if (json) {
         nlohmann::json j;
+        // What the figures are of: a simulated arm's are no accuracy of the real one.
+        j["simulated"] = bool(sim);
+        if (sim) j["pose_noise_mm"] = sim->options().poseNoiseMm;
         j["points_sent"] = total.pointsSent;
         j["points_executed"] = total.pointsExecuted;
         j["alarms"] = alarmNames(total.alarms);
@@ -322,7 +355,8 @@ int runSend(const std::vector<std::string>& argv) {
         std::cout << std::fixed << std::setprecision(4) << stopReasonName(total.reason) << ": "
                   << total.pointsExecuted << " of " << total.pointsSent
                   << " points sent executed in " << std::setprecision(1) << total.seconds
-                  << " s, max pose error " << std::setprecision(4) << poseError << " mm\n";
+                  << " s, max pose error " << std::setprecision(4) << poseError << " mm"
+                  << (sim ? simulatedText(*sim) : "") << "\n";
         if (!completed) std::cout << total.message << "\n";
     }
     if (!completed) {

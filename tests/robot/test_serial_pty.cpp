@@ -149,6 +149,9 @@ TEST(SerialPty, PoseAndLayerThroughLibserialport) {
     EXPECT_TRUE(r["alarms"].empty());
     EXPECT_LT(r["max_pose_error_mm"].get<double>(), 0.01);
     EXPECT_LE(r["max_in_flight"].get<int>(), 30);
+    // Through a port the command cannot tell a simulator from an arm: it reports a real one.
+    EXPECT_EQ(r["simulated"], false) << out;
+    EXPECT_FALSE(r.contains("pose_noise_mm")) << out;
 }
 
 TEST(SerialPty, LostLinkOverTheSerialPortStopsAndResumes) {
@@ -189,6 +192,8 @@ TEST(SerialPty, CommandLineSendSimulatedAndRefusals) {
     EXPECT_EQ(r["queue_overflows"], 0);
     EXPECT_LT(r["max_pose_error_mm"].get<double>(), 0.01);
     EXPECT_GT(r["seconds"].get<double>(), 10.0);  // simulated cutting time
+    EXPECT_EQ(r["simulated"], true) << out;
+    EXPECT_EQ(r["pose_noise_mm"], 0.0) << out;
 
     Job model = test::layerJob(100);
     model.frame = "model";
@@ -198,4 +203,48 @@ TEST(SerialPty, CommandLineSendSimulatedAndRefusals) {
               std::string::npos);
     EXPECT_NE(runCli("robot send " + traj).find("give exactly one of --port DEV and --simulate"),
               std::string::npos);
+}
+
+// `--pose-noise`: the simulated arm ends every move off its point by at most the noise, the
+// figures say they are the simulated robot's, the same seed gives the same run, the runner
+// still resumes after a lost link, and a noise beyond the arm's or on a real port is refused.
+TEST(SerialPty, PoseNoiseOnTheSimulatedArmIsLabelledBoundedAndReproducible) {
+    const std::string traj = writeJob(test::layerJob(600), "noise_traj.json");
+    const std::string send = "robot send " + traj + " --simulate --pose-noise 0.2 --noise-seed 11";
+    const std::string out = runCli(send + " --json");
+    const nlohmann::json r = lastJson(out);
+    EXPECT_EQ(r["completed"], true) << out;
+    EXPECT_EQ(r["points_executed"], 640) << out;
+    EXPECT_EQ(r["simulated"], true) << out;
+    EXPECT_EQ(r["pose_noise_mm"], 0.2) << out;
+    const double worst = r["max_pose_error_mm"].get<double>();
+    EXPECT_GT(worst, 0.1) << "640 moves of σ = 0.055 mm per axis";
+    EXPECT_LE(worst, 0.2 + 1e-9);
+    const nlohmann::json again = lastJson(runCli(send + " --json"));
+    EXPECT_EQ(again["max_pose_error_mm"], r["max_pose_error_mm"]) << "the same seed";
+    EXPECT_EQ(again["seconds"], r["seconds"]);
+    const nlohmann::json other = lastJson(
+        runCli("robot send " + traj + " --simulate --pose-noise 0.2 --noise-seed 12 --json"));
+    EXPECT_NE(other["max_pose_error_mm"], r["max_pose_error_mm"]) << "another seed";
+
+    const std::string text = runCli(send);
+    EXPECT_NE(text.find("(simulated robot, simulated noise ±0.20 mm)"), std::string::npos) << text;
+    const std::string lost = runCli(send +
+                                    " --disconnect-after 400 --reconnect-after 2"
+                                    " --resume-attempts 1 --json");
+    const nlohmann::json l = lastJson(lost);
+    EXPECT_EQ(l["completed"], true) << lost;
+    EXPECT_EQ(l["resumes"], 1) << lost;
+    EXPECT_EQ(l["points_executed"], 640) << lost;
+
+    EXPECT_NE(runCli("robot send " + traj + " --simulate --pose-noise 1.5")
+                  .find("--pose-noise must be between 0 and 1 mm"),
+              std::string::npos);
+    EXPECT_NE(runCli("robot send " + traj + " --port /dev/null --pose-noise 0.2")
+                  .find("--pose-noise and --noise-seed are the simulated arm's: use --simulate"),
+              std::string::npos);
+    const std::string served =
+        runCli("robot simulate --pose-noise 0.25 --noise-seed 4 --seconds 0.3 < /dev/null");
+    EXPECT_NE(served.find("simulated robot, simulated noise ±0.25 mm (seed 4)"), std::string::npos)
+        << served;
 }
