@@ -4,6 +4,7 @@
 // plan's layers and the robot's calibration.
 
 #include <QDockWidget>
+#include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
 
@@ -73,6 +74,9 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
     connect(robot_, &RobotPanel::registrationChanged, this,
             [this] { measure_->setRegistration(robot_->registration()); });
     connect(robot_, &RobotPanel::tableEdited, this, &MainWindow::calibrationEdited);
+    // How a layer run ended, in the status bar too (with "simulated robot" when it was).
+    connect(robot_, &RobotPanel::layerRunEnded, this,
+            [this] { statusBar()->showMessage(robot_->message().section('\n', 0, 0), 10000); });
     robot_->setSurfacePicker([this](std::function<void(const Vec3&)> picked) {
         viewport_->pickSurfacePoint(std::move(picked));
     });

@@ -97,6 +97,23 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     simSpeed_->setToolTip(tr("How much faster than real time the simulated robot runs"));
     simRow->addWidget(simSpeed_);
     linkColumn->addLayout(simRow);
+    auto* noiseRow = new QHBoxLayout;
+    noiseRow->addWidget(new QLabel(tr("Simulated noise"), link));
+    simNoise_ = new QDoubleSpinBox(link);
+    simNoise_->setObjectName("simulatedPoseNoise");
+    simNoise_->setRange(0, 1);
+    simNoise_->setSingleStep(0.05);
+    simNoise_->setDecimals(2);
+    simNoise_->setPrefix(tr("± "));
+    simNoise_->setSuffix(tr(" mm"));
+    simNoise_->setSpecialValueText(tr("off"));
+    simNoise_->setValue(0);
+    simNoise_->setToolTip(
+        tr("Repeatability of the simulated robot (ISO 9283; the Magician's is 0.2 mm): every "
+           "move ends off its target by a random error up to this, so the Measure step's "
+           "statistics mean something. Off: the simulated robot goes exactly where it is sent."));
+    noiseRow->addWidget(simNoise_);
+    linkColumn->addLayout(noiseRow);
     // Two buttons a row: the step's dock is narrow (30 % of the window).
     auto* connectGrid = new QGridLayout;
     connect_ = new QPushButton(tr("Connect"), link);
@@ -109,6 +126,7 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     connectGrid->addWidget(readPose, 1, 0);
     linkColumn->addLayout(connectGrid);
     device_ = new QLabel(tr("not connected"), link);
+    device_->setObjectName("robotDevice");
     device_->setWordWrap(true);
     linkColumn->addWidget(device_);
     column->addWidget(link);
@@ -247,6 +265,7 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     jobColumn->addWidget(progress_);
     current_ = new QLabel(job);
     current_->setObjectName("currentPoint");
+    current_->setWordWrap(true);
     jobColumn->addWidget(current_);
     auto* jobRow = new QHBoxLayout;
     continue_ = new QPushButton(tr("Continue"), job);
@@ -314,6 +333,16 @@ void RobotPanel::setSimulationSpeed(double timeScale) {
     simSpeed_->setValue(timeScale);
 }
 
+void RobotPanel::setSimulatedPoseNoise(double mm, uint64_t seed) {
+    simNoise_->setValue(mm);
+    noiseSeed_ = seed;
+}
+
+QString RobotPanel::runLabel() const {
+    const std::string label = poseSourceLabel(runSource_);
+    return label.empty() ? QString() : tr(" on the %1").arg(QString::fromStdString(label));
+}
+
 void RobotPanel::setBusy(bool busy) {
     busy_ = busy;
     updateButtons();
@@ -370,9 +399,12 @@ bool RobotPanel::connectRobot() {
     try {
         const std::string device =
             port_->currentIndex() == 0
-                ? session_->connectSimulated(simSpeed_->value())
+                ? session_->connectSimulated(simSpeed_->value(), simNoise_->value(), noiseSeed_)
                 : session_->connectSerial(port_->currentText().toStdString());
-        device_->setText(tr("Connected: %1").arg(QString::fromStdString(device)));
+        const std::string label = poseSourceLabel(session_->source());
+        device_->setText(
+            tr("Connected: %1").arg(QString::fromStdString(device)) +
+            (label.empty() ? QString() : tr(" — %1").arg(QString::fromStdString(label))));
         setMessage(tr("Connected. Home the robot before it moves."));
     } catch (const std::exception& e) {
         setMessage(tr("Connecting failed.\n%1").arg(userMessage(e)));
@@ -399,7 +431,10 @@ void RobotPanel::showPose() {
     if (busy_ || !session_->connected()) return;
     session_->rearm();
     try {
-        device_->setText(tr("Pose %1").arg(poseText(session_->pose())));
+        const std::string label = poseSourceLabel(session_->source());
+        device_->setText(
+            tr("Pose %1").arg(poseText(session_->pose())) +
+            (label.empty() ? QString() : tr(" — %1").arg(QString::fromStdString(label))));
     } catch (const std::exception& e) {
         setMessage(tr("Reading the pose failed.\n%1").arg(userMessage(e)));
     }
@@ -712,7 +747,8 @@ robot::ProgressCallback RobotPanel::progressCallback(int layer) {
                                       .arg(queuePos_ + 1)
                                       .arg(queue_.size())
                                       .arg(done)
-                                      .arg(total));
+                                      .arg(total) +
+                                  runLabel());
                 emit progressed(layer, done, total);
             },
             Qt::QueuedConnection);
@@ -727,13 +763,16 @@ void RobotPanel::startLayer(bool resuming) {
     const std::optional<robot::ResumePoint> from =
         resuming ? lastReport_->resume : std::optional<robot::ResumePoint>();
     const robot::ProgressCallback progress = progressCallback(layer);
+    runSource_ = session_->source();
     session_->rearm();
     setBusy(true);
     current_->setText(
-        tr("Layer %1 (%2 of %3): starting").arg(layer + 1).arg(queuePos_ + 1).arg(queue_.size()));
-    setMessage(resuming
-                   ? tr("Resuming layer %1 from point %2...").arg(layer + 1).arg(from->nextMove + 1)
-                   : tr("Cutting layer %1...").arg(layer + 1));
+        tr("Layer %1 (%2 of %3): starting").arg(layer + 1).arg(queuePos_ + 1).arg(queue_.size()) +
+        runLabel());
+    setMessage((resuming
+                    ? tr("Resuming layer %1 from point %2").arg(layer + 1).arg(from->nextMove + 1)
+                    : tr("Cutting layer %1").arg(layer + 1)) +
+               runLabel() + "...");
     keep(runInBackground(
         this,
         [this, layer, report, home, from, progress] {
@@ -770,18 +809,22 @@ void RobotPanel::layerEnded(std::exception_ptr error, const robot::JobReport& re
         ++queuePos_;
         if (queuePos_ < queue_.size()) {
             waiting_ = true;
-            setMessage(tr("Layer %1 done. Inspect the tooth, then press Continue for layer %2.")
+            setMessage(tr("Layer %1 done%2. Inspect the tooth, then press Continue for layer %3.")
                            .arg(layer + 1)
+                           .arg(runLabel())
                            .arg(queue_[queuePos_] + 1));
         } else {
-            setMessage(
-                tr("All %1 layers done: %2 points executed.").arg(layersDone_).arg(executed_));
+            setMessage(tr("All %1 layers done%2: %3 points executed.")
+                           .arg(layersDone_)
+                           .arg(runLabel())
+                           .arg(executed_));
         }
     } else {
         const long last = report.lastLayer == layer ? report.lastExecutedMove : -1;
-        QString text = tr("Layer %1 stopped (%2): %3\nLast executed point: %4 of %5.")
+        QString text = tr("Layer %1 stopped (%2)%3: %4\nLast executed point: %5 of %6.")
                            .arg(layer + 1)
                            .arg(robot::stopReasonName(report.reason))
+                           .arg(runLabel())
                            .arg(QString::fromStdString(report.message))
                            .arg(last + 1)
                            .arg(total);

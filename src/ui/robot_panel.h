@@ -73,6 +73,9 @@ class RobotPanel : public QWidget {
     /// "Simulated robot" or a port name from the list.
     void choosePort(const QString& name);
     void setSimulationSpeed(double timeScale);
+    /// The simulated arm's pose noise for the next connect (SimulatorOptions::poseNoiseMm,
+    /// mm; 0: off, the default) and its seed.
+    void setSimulatedPoseNoise(double mm, uint64_t seed = 1);
     bool connectRobot();
     bool homeRobot();
     /// Calibration pairs: model point and robot point, mm. setPairs (a project opened) drops
@@ -114,6 +117,8 @@ class RobotPanel : public QWidget {
     const std::vector<robot::SentMove>& sentMoves() const { return sent_; }
     /// Layers finished since the last Send.
     int layersCompleted() const { return layersDone_; }
+    /// What ran the layers of the last Send (a real arm before any Send).
+    const PoseSource& runSource() const { return runSource_; }
     const QString& message() const { return messageText_; }
     /// When the emergency stop was last pressed, on the link's clock (RobotSession::linkTime).
     double lastStopTime() const { return stopTime_; }
@@ -157,6 +162,8 @@ class RobotPanel : public QWidget {
     void editTable(const QString& what, const std::function<void()>& change);
     void recordEdit(const QString& what);
     void showPose();
+    /// " (simulated robot…)" after the run's texts when the last Send ran on the simulator.
+    QString runLabel() const;
     void keep(QFuture<std::exception_ptr> future);
 
     std::shared_ptr<RobotSession> session_ = std::make_shared<RobotSession>();
@@ -176,12 +183,15 @@ class RobotPanel : public QWidget {
     size_t executed_ = 0;
     std::vector<robot::SentMove> sent_;
     int layersDone_ = 0;
+    PoseSource runSource_;
+    uint64_t noiseSeed_ = 1;
     QString messageText_;
     double stopTime_ = 0;
     std::vector<QFuture<std::exception_ptr>> futures_;
 
     QComboBox* port_;
     QDoubleSpinBox* simSpeed_;
+    QDoubleSpinBox* simNoise_;
     QPushButton* connect_;
     QPushButton* home_;
     QLabel* device_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
 #include <sstream>
 #include <thread>
 
@@ -98,6 +99,19 @@ class PacedSimulatedLink : public robot::Transport {
     mutable std::mutex mutex_;
 };
 
+}  // namespace
+
+std::string poseSourceLabel(const PoseSource& source) {
+    if (!source.simulated) return {};
+    if (!(source.poseNoiseMm > 0)) return "simulated robot";
+    std::ostringstream s;
+    s << "simulated robot (simulated noise ±" << std::fixed << std::setprecision(2)
+      << source.poseNoiseMm << " mm)";
+    return s.str();
+}
+
+namespace {
+
 std::string deviceText(const robot::DeviceInfo& info, const std::string& link) {
     std::ostringstream s;
     s << info.name << " " << int(info.version.major) << "." << int(info.version.minor) << "."
@@ -149,17 +163,28 @@ std::string RobotSession::connectSerial(const std::string& port) {
     return deviceText(info, port);
 }
 
-std::string RobotSession::connectSimulated(double timeScale) {
+std::string RobotSession::connectSimulated(double timeScale, double poseNoiseMm,
+                                           uint64_t noiseSeed) {
     disconnect();
-    auto simulator = std::make_unique<robot::SimulatedMagician>();
+    robot::SimulatorOptions arm;
+    arm.poseNoiseMm = std::max(0.0, poseNoiseMm);
+    arm.noiseSeed = noiseSeed;
+    auto simulator = std::make_unique<robot::SimulatedMagician>(arm);
     auto link = std::make_unique<PacedSimulatedLink>(*simulator, std::max(1.0, timeScale));
-    auto driver = std::make_unique<robot::Magician>(*link, options_);
+    robot::DriverOptions options = options_;
+    options.poseToleranceMm = arm.poseNoiseMm;
+    auto driver = std::make_unique<robot::Magician>(*link, options);
     const robot::DeviceInfo info = driver->connect();
     std::lock_guard<std::mutex> lock(stopMutex_);
     simulator_ = std::move(simulator);
     link_ = std::move(link);
     robot_ = std::move(driver);
     return deviceText(info, "the simulated Magician");
+}
+
+PoseSource RobotSession::source() const {
+    if (!simulator_) return {};
+    return {true, simulator_->options().poseNoiseMm};
 }
 
 void RobotSession::disconnect() {

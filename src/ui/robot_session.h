@@ -38,6 +38,18 @@ class SimulatedMagician;
 
 namespace vp {
 
+/// What a pose was read from: a real arm, or the simulated Magician and its pose noise (a
+/// measurement on it is no accuracy of the real arm).
+struct PoseSource {
+    bool simulated = false;
+    double poseNoiseMm = 0;  ///< the simulator's repeatability (SimulatorOptions::poseNoiseMm)
+    bool operator==(const PoseSource& o) const {
+        return simulated == o.simulated && poseNoiseMm == o.poseNoiseMm;
+    }
+};
+/// "simulated robot", "simulated robot (simulated noise ±0.20 mm)", or "" for a real arm.
+std::string poseSourceLabel(const PoseSource& source);
+
 class RobotSession {
   public:
     /// `options` go to the driver at every connect; their tool offset is the one the driver
@@ -55,12 +67,16 @@ class RobotSession {
     /// \throw robot::RobotError (LinkError, ProtocolError); the session stays disconnected.
     std::string connectSerial(const std::string& port);
     /// A simulated Magician whose simulated time runs `timeScale` times faster than the wall
-    /// clock (1: real time). \pre timeScale ≥ 1.
-    std::string connectSimulated(double timeScale);
+    /// clock (1: real time), with the pose noise `poseNoiseMm` (SimulatorOptions; 0: off) from
+    /// `noiseSeed`; the driver's reached checks then allow that noise
+    /// (DriverOptions::poseToleranceMm). \pre timeScale ≥ 1, poseNoiseMm ≥ 0.
+    std::string connectSimulated(double timeScale, double poseNoiseMm = 0, uint64_t noiseSeed = 1);
     /// \pre !busy().
     void disconnect();
     bool connected() const { return robot_ != nullptr; }
     bool simulated() const { return simulator_ != nullptr; }
+    /// What the poses read now come from (a real arm when not connected).
+    PoseSource source() const;
     bool busy() const { return busy_; }
     /// The simulated arm, null on a serial port (tests read what it executed).
     const robot::SimulatedMagician* simulator() const { return simulator_.get(); }
