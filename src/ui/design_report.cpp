@@ -1,5 +1,6 @@
 #include "design_report.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "base64.h"
@@ -80,25 +81,70 @@ std::string planTable(const std::vector<ReportPlanLayer>& plan) {
     return html + "</table>\n";
 }
 
-std::string accuracyTable(const AccuracyReport& accuracy) {
-    std::string html = "<h2 id=\"accuracy\">Accuracy of the feature points</h2>\n<p>" +
-                       escape(fixed(100.0 * accuracy.confidence, 0)) +
-                       " % confidence intervals x̄ ± k1·s (mm).</p>\n<table>\n";
-    html += headerRow(
-        {"Point", "n", "Axis", "Mean (mm)", "s (mm)", "ε (mm)", "RSD (%)", "Interval (mm)"});
+// A warning paragraph, in a style the PDF's rich-text engine also draws.
+std::string warning(const std::string& id, const std::string& text) {
+    return "<p class=\"simulated\" id=\"" + id + "\" style=\"color:#b00000\"><b>" + escape(text) +
+           "</b></p>\n";
+}
+
+std::string accuracyTable(const AccuracyReport& accuracy, const std::vector<std::string>& sources) {
+    std::string html = "<h2 id=\"accuracy\">Accuracy of the feature points</h2>\n";
+    const std::string note = simulatedMeasurementNote(sources);
+    if (!note.empty()) html += warning("accuracy-simulated", note);
+    html += "<p>" + escape(fixed(100.0 * accuracy.confidence, 0)) +
+            " % confidence intervals x̄ ± k1·s (mm).</p>\n<table>\n";
+    // A column only when the points differ: one source is said once, in the note.
+    const bool perPoint = !note.empty() && sources.size() == accuracy.points.size() &&
+                          std::any_of(sources.begin(), sources.end(),
+                                      [&](const std::string& s) { return s != sources.front(); });
+    html += perPoint ? headerRow({"Point", "n", "Axis", "Mean (mm)", "s (mm)", "ε (mm)", "RSD (%)",
+                                  "Interval (mm)", "Measured on"})
+                     : headerRow({"Point", "n", "Axis", "Mean (mm)", "s (mm)", "ε (mm)", "RSD (%)",
+                                  "Interval (mm)"});
     const char* const axes[] = {"x", "y", "z"};
-    for (const PointStatistics& p : accuracy.points)
+    for (std::size_t i = 0; i < accuracy.points.size(); ++i) {
+        const PointStatistics& p = accuracy.points[i];
         for (int k = 0; k < 3; ++k) {
             const AxisStatistics& a = p.axes[k];
             html += "<tr>" + cell(k == 0 ? p.point : "") + cell(k == 0 ? std::to_string(p.n) : "") +
                     cell(axes[k]) + cell(fixed(a.mean, 3)) + cell(fixed(a.s, 3)) +
                     cell(fixed(a.epsilon, 3)) + cell(a.rsdPercent ? fixed(*a.rsdPercent, 2) : "—") +
-                    cell("[" + fixed(a.ciLow, 3) + ", " + fixed(a.ciHigh, 3) + "]") + "</tr>\n";
+                    cell("[" + fixed(a.ciLow, 3) + ", " + fixed(a.ciHigh, 3) + "]") +
+                    (perPoint ? cell(k == 0 ? sources[i] : "") : "") + "</tr>\n";
         }
+    }
+    return html + "</table>\n";
+}
+
+std::string runTable(const ReportRun& run) {
+    std::string html = "<h2 id=\"run\">Robot run</h2>\n";
+    if (!run.simulated.empty())
+        html += warning("run-simulated",
+                        "Run on the " + run.simulated + " — nothing was cut by the real arm.");
+    html += "<table>\n<tr><th>Robot</th>" +
+            cell(run.simulated.empty() ? "Dobot Magician" : run.simulated) + "</tr>\n";
+    html += "<tr><th>Layers completed</th>" +
+            cell(std::to_string(run.layersCompleted) + " of " + std::to_string(run.layersSent)) +
+            "</tr>\n";
+    html += "<tr><th>Points executed</th>" + cell(std::to_string(run.pointsExecuted)) + "</tr>\n";
+    if (!run.lastStop.empty())
+        html += "<tr><th>Last layer run</th>" + cell(run.lastStop) + "</tr>\n";
     return html + "</table>\n";
 }
 
 }  // namespace
+
+std::string simulatedMeasurementNote(const std::vector<std::string>& sources) {
+    std::size_t simulated = 0;
+    for (const std::string& s : sources) simulated += !s.empty();
+    if (simulated == 0) return {};
+    if (simulated == sources.size() &&
+        std::all_of(sources.begin(), sources.end(),
+                    [&](const std::string& s) { return s == sources.front(); }))
+        return "Measured on the " + sources.front() + " — not an accuracy of the real arm.";
+    return "The points whose \"Measured on\" names the simulated robot were measured on it — "
+           "not an accuracy of the real arm.";
+}
 
 std::string reportImageName(std::size_t k) {
     return "view" + std::to_string(k) + ".png";
@@ -135,8 +181,9 @@ std::string designReportHtml(const DesignReport& report, ReportImages images) {
     }
     if (!report.layers.empty()) html += layerChecks(report.layers);
     if (!report.plan.empty()) html += planTable(report.plan);
+    if (report.run) html += runTable(*report.run);
     if (report.accuracy && !report.accuracy->points.empty())
-        html += accuracyTable(*report.accuracy);
+        html += accuracyTable(*report.accuracy, report.accuracySources);
     return html + "</body>\n</html>\n";
 }
 

@@ -4,7 +4,9 @@
 // views of the design, its parameters, the checks of every prepared layer (faces, closed,
 // self-intersections, removed volume, depth accuracy: the core's LayerReport), and, when the
 // plan and measure steps have results, the bur path per layer and the accuracy table of the
-// feature points (SPEC.md §15, the core's AccuracyReport). A section without data is left out.
+// feature points (SPEC.md §15, the core's AccuracyReport), and the record of the run on the
+// robot. A section without data is left out. Points measured and runs made on the simulated
+// robot say so next to their table: they are no accuracy, and no cut, of the real arm.
 
 #include <optional>
 #include <string>
@@ -37,6 +39,15 @@ struct ReportPlanLayer {
     double maxOvercutMm = 0.0;
 };
 
+/// The layers sent to the robot by the last Send.
+struct ReportRun {
+    std::string simulated;  ///< poseSourceLabel of what ran them; empty: the real arm
+    int layersSent = 0;
+    int layersCompleted = 0;
+    std::size_t pointsExecuted = 0;
+    std::string lastStop;  ///< how the last layer run ended (stopReasonName)
+};
+
 struct DesignReport {
     std::string title;      ///< the scan's name
     std::string createdAt;  ///< date and time, as shown
@@ -45,7 +56,18 @@ struct DesignReport {
     std::vector<LayerReport> layers;         ///< the prepared layers' checks; empty: no section
     std::vector<ReportPlanLayer> plan;       ///< empty: no plan section
     std::optional<AccuracyReport> accuracy;  ///< unset: no accuracy section
+    /// Per point of `accuracy` (same order, or empty: all from a real arm): where its
+    /// measurements came from when any came from the simulated robot (MeasurePanel::
+    /// pointSources, e.g. "simulated robot (simulated noise ±0.20 mm)"), empty for a real arm.
+    std::vector<std::string> accuracySources;
+    std::optional<ReportRun> run;  ///< unset: nothing was sent, no run section
 };
+
+/// The note over an accuracy table whose points were measured (some) on the simulated robot,
+/// `sources` as DesignReport::accuracySources: "Measured on the simulated robot (…) — not an
+/// accuracy of the real arm." when all were, with the points named in a "measured on" column
+/// when some were; empty when none was.
+std::string simulatedMeasurementNote(const std::vector<std::string>& sources);
 
 /// How the HTML refers to the images: embedded as PNG data (a file that stands alone), or by
 /// the names reportImageName(k) for a renderer that is given them (the PDF writer).

@@ -719,6 +719,17 @@ bool MainWindow::exportReport(const QString& path) {
             report.layers.push_back(design_->report(layer));
         report.plan = reportPlan();
         report.accuracy = measure_->report();
+        report.accuracySources = measure_->pointSources();
+        if (!robot_->sentMoves().empty()) {
+            ReportRun run;
+            run.simulated = poseSourceLabel(robot_->runSource());
+            run.layersSent = int(robot_->layersToSend().size());
+            run.layersCompleted = robot_->layersCompleted();
+            run.pointsExecuted = robot_->pointsExecuted();
+            if (robot_->lastReport())
+                run.lastStop = robot::stopReasonName(robot_->lastReport()->reason);
+            report.run = run;
+        }
         if (QFileInfo(path).suffix().compare("pdf", Qt::CaseInsensitive) == 0)
             writeDesignReportPdf(path.toStdString(), report);
         else

@@ -13,6 +13,7 @@
 #include <cmath>
 
 #include "background_task.h"
+#include "design_report.h"
 #include "robot_session.h"
 #include "trajectory/feature_points.h"
 #include "trajectory/trajectory_io.h"
@@ -57,6 +58,8 @@ QTableWidgetItem* cell(const QString& text) {
 QString mm(double v) {
     return QString::number(v, 'f', 4);
 }
+
+constexpr int kSourceColumn = 8;
 
 }  // namespace
 
@@ -111,14 +114,22 @@ MeasurePanel::MeasurePanel(std::shared_ptr<RobotSession> session, QWidget* paren
     connect(clear, &QPushButton::clicked, this, &MeasurePanel::clearMeasurements);
     robotButtons_ = {move, record, all};
 
+    source_ = new QLabel(this);
+    source_->setObjectName("measureSource");
+    source_->setWordWrap(true);
+    source_->setStyleSheet("QLabel { color: rgb(176, 0, 0); font-weight: bold; }");
+    source_->hide();
+    column->addWidget(source_);
     summary_ = new QLabel(this);
     summary_->setObjectName("accuracySummary");
     summary_->setWordWrap(true);
     column->addWidget(summary_);
-    accuracy_ = new QTableWidget(0, 8, this);
+    accuracy_ = new QTableWidget(0, 9, this);
     accuracy_->setObjectName("accuracyTable");
     accuracy_->setHorizontalHeaderLabels({tr("point"), tr("axis"), tr("mean mm"), tr("s mm"),
-                                          tr("ε mm"), tr("RSD %"), tr("CI low"), tr("CI high")});
+                                          tr("ε mm"), tr("RSD %"), tr("CI low"), tr("CI high"),
+                                          tr("measured on")});
+    accuracy_->setColumnHidden(kSourceColumn, true);
     accuracy_->verticalHeader()->hide();
     accuracy_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     accuracy_->setMinimumHeight(160);
@@ -236,6 +247,7 @@ bool MeasurePanel::recordPose(int row) {
         const robot::Pose p = session_->pose();
         const Vec3 model = registration_->modelToRobot.inverse().apply(Vec3(p.x, p.y, p.z));
         measured_.push_back({features_[size_t(row)].name, model, 0});
+        sources_.push_back(session_->source());
     } catch (const std::exception& e) {
         setMessage(tr("Reading the pose failed.\n%1").arg(userMessage(e)));
         return false;
@@ -256,6 +268,7 @@ bool MeasurePanel::measureAll() {
     for (size_t k = 0; k < features_.size(); ++k)
         targets.push_back({features_[k].name, *robotTarget(int(k)), 0});
     auto poses = std::make_shared<std::vector<NamedPoint>>();
+    const PoseSource source = session_->source();
     setBusy(true);
     setMessage(tr("Measuring %1 points %2 times...").arg(targets.size()).arg(repetitions()));
     futures_.push_back(runInBackground(
@@ -268,12 +281,14 @@ bool MeasurePanel::measureAll() {
                     poses->push_back({t.name, Vec3(p.x, p.y, p.z), 0});
                 }
         },
-        [this, poses](std::exception_ptr e) {
+        [this, poses, source](std::exception_ptr e) {
             setBusy(false);
             // What was recorded before a fault still counts.
             const RigidTransform toModel = registration_->modelToRobot.inverse();
-            for (const NamedPoint& p : *poses)
+            for (const NamedPoint& p : *poses) {
                 measured_.push_back({p.name, toModel.apply(p.position), 0});
+                sources_.push_back(source);
+            }
             fillPoints();
             if (e) {
                 setMessage(tr("Measuring stopped after %1 poses.\n%2")
@@ -289,6 +304,7 @@ bool MeasurePanel::measureAll() {
 
 void MeasurePanel::clearMeasurements() {
     measured_.clear();
+    sources_.clear();
     report_.reset();
     fillPoints();
     fillAccuracy();
@@ -304,10 +320,35 @@ bool MeasurePanel::analyse() {
         return false;
     }
     fillAccuracy();
+    const std::string note = simulatedMeasurementNote(pointSources());
     setMessage(tr("Accuracy of %1 points from %2 poses.")
                    .arg(report_->points.size())
-                   .arg(measured_.size()));
+                   .arg(measured_.size()) +
+               (note.empty() ? QString() : "\n" + QString::fromStdString(note)));
     return true;
+}
+
+std::string MeasurePanel::pointSource(const std::string& point) const {
+    std::vector<std::string> labels;
+    bool simulated = false;
+    for (size_t k = 0; k < measured_.size(); ++k) {
+        if (measured_[k].name != point) continue;
+        simulated |= sources_[k].simulated;
+        const std::string label =
+            sources_[k].simulated ? poseSourceLabel(sources_[k]) : std::string("robot");
+        if (std::find(labels.begin(), labels.end(), label) == labels.end()) labels.push_back(label);
+    }
+    if (!simulated) return {};
+    std::string joined;
+    for (const std::string& l : labels) joined += (joined.empty() ? "" : " and ") + l;
+    return joined;
+}
+
+std::vector<std::string> MeasurePanel::pointSources() const {
+    std::vector<std::string> out;
+    if (report_)
+        for (const PointStatistics& p : report_->points) out.push_back(pointSource(p.point));
+    return out;
 }
 
 void MeasurePanel::fillPoints() {
@@ -326,11 +367,20 @@ void MeasurePanel::fillAccuracy() {
     accuracy_->setRowCount(0);
     if (!report_) {
         summary_->clear();
+        source_->clear();
+        source_->hide();
+        accuracy_->setColumnHidden(kSourceColumn, true);
         return;
     }
+    const std::vector<std::string> sources = pointSources();
+    const std::string note = simulatedMeasurementNote(sources);
+    source_->setText(QString::fromStdString(note));
+    source_->setVisible(!note.empty());
+    accuracy_->setColumnHidden(kSourceColumn, note.empty());
     const char* axes[] = {"x", "y", "z"};
-    for (const PointStatistics& p : report_->points)
+    for (size_t k = 0; k < report_->points.size(); ++k)
         for (int a = 0; a < 3; ++a) {
+            const PointStatistics& p = report_->points[k];
             const AxisStatistics& s = p.axes[size_t(a)];
             const int row = accuracy_->rowCount();
             accuracy_->insertRow(row);
@@ -344,6 +394,7 @@ void MeasurePanel::fillAccuracy() {
                 cell(s.rsdPercent ? QString::number(*s.rsdPercent, 'f', 4) : QStringLiteral("—")));
             accuracy_->setItem(row, 6, cell(mm(s.ciLow)));
             accuracy_->setItem(row, 7, cell(mm(s.ciHigh)));
+            accuracy_->setItem(row, kSourceColumn, cell(QString::fromStdString(sources[k])));
         }
     QString text = report_->k1 ? tr("k1 = %1 (%2 % one-sided, n = %3)")
                                      .arg(*report_->k1, 0, 'f', 3)

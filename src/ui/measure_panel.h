@@ -3,7 +3,9 @@
 // feature_points.h), the robot's pose recorded at each, n times, and the accuracy table of the
 // core (accuracy.h): per point and axis the mean, s, ε, RSD and the interval x̄ ± k1·s, with
 // k1 and the ranges over all points. Poses are carried into the model frame by the
-// calibration, so the table is in the tooth's axes like the feature points.
+// calibration, so the table is in the tooth's axes like the feature points. Each measurement
+// keeps what it was read from (RobotSession::source): a point measured on the simulated robot
+// says so in the table and above it, as no accuracy of the real arm.
 
 #include <QFuture>
 #include <QWidget>
@@ -14,6 +16,7 @@
 
 #include "preparation_plan.h"
 #include "robot/job.h"
+#include "robot_session.h"
 #include "trajectory/accuracy.h"
 #include "trajectory/point_table.h"
 #include "trajectory/rigid_registration.h"
@@ -25,8 +28,6 @@ class QSpinBox;
 class QTableWidget;
 
 namespace vp {
-
-class RobotSession;
 
 class MeasurePanel : public QWidget {
     Q_OBJECT
@@ -55,6 +56,12 @@ class MeasurePanel : public QWidget {
     void clearMeasurements();
     /// The measurements so far, model frame.
     const std::vector<NamedPoint>& measurements() const { return measured_; }
+    /// What each of measurements() was read from, in the same order.
+    const std::vector<PoseSource>& measurementSources() const { return sources_; }
+    /// Per point of report() (same order): poseSourceLabel of its measurements when any came
+    /// from the simulated robot (several joined by " and ", "robot" standing for a real arm's
+    /// among them), empty when all came from a real arm (DesignReport::accuracySources).
+    std::vector<std::string> pointSources() const;
     /// analyseAccuracy on the measurements; the table shows it.
     bool analyse();
     const std::optional<AccuracyReport>& report() const { return report_; }
@@ -68,6 +75,7 @@ class MeasurePanel : public QWidget {
     void setMessage(const QString& message);
     void fillPoints();
     void fillAccuracy();
+    std::string pointSource(const std::string& point) const;
     void setBusy(bool busy);
     std::optional<Vec3> robotTarget(int row);
     /// Where the measurement's moves may go, robot frame: the planned path's region (see the
@@ -79,6 +87,7 @@ class MeasurePanel : public QWidget {
     std::optional<Registration> registration_;
     std::vector<NamedPoint> features_;
     std::vector<NamedPoint> measured_;
+    std::vector<PoseSource> sources_;
     std::optional<AccuracyReport> report_;
     bool busy_ = false;
     QString messageText_;
@@ -88,6 +97,7 @@ class MeasurePanel : public QWidget {
     QSpinBox* repetitions_;
     QTableWidget* points_;
     QTableWidget* accuracy_;
+    QLabel* source_;
     QLabel* summary_;
     QLabel* message_;
     std::vector<QWidget*> robotButtons_;

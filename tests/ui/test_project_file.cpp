@@ -295,3 +295,73 @@ TEST(DesignReport, HoldsItsSectionsEscapedAndLeavesOutThoseWithoutData) {
 }
 
 }  // namespace vp::test
+
+namespace vp::test {
+
+// Measurements from the simulated robot carry their label into the report, per point: a table
+// measured only on it says so above it; a mixed one names the simulated points in a column;
+// one from a real arm has no label at all. A run on the simulated robot says nothing was cut.
+TEST(DesignReport, SimulatedMeasurementsAndRunsAreLabelledPerPoint) {
+    DesignReport report;
+    report.title = "scan";
+    AccuracyReport accuracy;
+    for (const char* name : {"A", "B", "C"}) {
+        PointStatistics p;
+        p.point = name;
+        p.n = 5;
+        accuracy.points.push_back(p);
+    }
+    report.accuracy = accuracy;
+    const std::string noisy = "simulated robot (simulated noise ±0.20 mm)";
+    const std::string note =
+        "Measured on the simulated robot (simulated noise ±0.20 mm) — not an accuracy of the "
+        "real arm.";
+
+    std::string html = designReportHtml(report);  // a real arm's: no sources given
+    EXPECT_EQ(html.find("simulated"), std::string::npos);
+    EXPECT_EQ(html.find("Measured on"), std::string::npos);
+    report.accuracySources = {"", "", ""};
+    EXPECT_EQ(designReportHtml(report), html) << "empty sources: a real arm's";
+    EXPECT_EQ(simulatedMeasurementNote(report.accuracySources), "");
+
+    report.accuracySources = {noisy, noisy, noisy};
+    EXPECT_EQ(simulatedMeasurementNote(report.accuracySources), note);
+    html = designReportHtml(report);
+    const size_t table = html.find("id=\"accuracy\"");
+    const size_t label = html.find(note);
+    ASSERT_NE(label, std::string::npos) << html;
+    EXPECT_GT(label, table) << "in the accuracy section";
+    EXPECT_LT(label, html.find("<table>", table)) << "above its table";
+    EXPECT_EQ(html.find("<th>Measured on</th>"), std::string::npos) << "said once, in the note";
+    EXPECT_NE(html.find("<td>A</td><td>5</td><td>x</td>"), std::string::npos);
+
+    report.accuracySources = {noisy, "", "simulated robot and robot"};
+    html = designReportHtml(report);
+    EXPECT_EQ(html.find(note), std::string::npos) << "not every point was simulated";
+    EXPECT_NE(html.find("The points whose &quot;Measured on&quot; names the simulated robot were "
+                        "measured on it — not an accuracy of the real arm."),
+              std::string::npos)
+        << html;
+    const size_t b = html.find("<td>B</td>");
+    ASSERT_NE(b, std::string::npos);
+    EXPECT_EQ(html.substr(html.find("<td>", html.find("[", b)), 15), "<td></td></tr>\n")
+        << "B came from a real arm: no label";
+    EXPECT_NE(html.find("<th>Measured on</th>"), std::string::npos);
+    EXPECT_NE(html.find("<td>" + noisy + "</td></tr>"), std::string::npos);
+    EXPECT_NE(html.find("<td>simulated robot and robot</td>"), std::string::npos);
+
+    EXPECT_EQ(html.find("id=\"run\""), std::string::npos) << "nothing sent, no run record";
+    report.run = ReportRun{"simulated robot", 2, 1, 1234, "Stopped"};
+    html = designReportHtml(report);
+    EXPECT_NE(html.find("id=\"run\""), std::string::npos);
+    EXPECT_NE(html.find("Run on the simulated robot — nothing was cut by the real arm."),
+              std::string::npos);
+    EXPECT_NE(html.find("<th>Layers completed</th><td>1 of 2</td>"), std::string::npos);
+    EXPECT_NE(html.find("<th>Points executed</th><td>1234</td>"), std::string::npos);
+    report.run->simulated.clear();
+    html = designReportHtml(report);
+    EXPECT_NE(html.find("<th>Robot</th><td>Dobot Magician</td>"), std::string::npos);
+    EXPECT_EQ(html.find("nothing was cut"), std::string::npos);
+}
+
+}  // namespace vp::test
