@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev libmeshoptimizer-dev
   nlohmann-json3-dev
   xvfb xauth
+  poppler-utils  # pdftotext: the window tests read the PDF report's text
 )
 
 missing=()

@@ -8,10 +8,13 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QDoubleSpinBox>
+#include <QLabel>
 #include <QListWidget>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTest>
@@ -448,6 +451,134 @@ TEST_F(WorkflowTest, ACalibrationMoveOutOfReachIsRefusedAndNothingIsSent) {
     EXPECT_EQ(robot()->message().toStdString(), "Moving to point 2: done.");
     EXPECT_EQ(moves(), 2);
     EXPECT_LT(distance(sim->pose(), {230, 2, -40, 0}), 0.001);
+}
+
+// The simulated robot with a pose noise of the Magician's 0.2 mm repeatability: Measure all
+// gives s and ε of that order (not 0.000), every figure says it is the simulated robot's (the
+// table, the note above it, the Robot step's progress and messages, the status bar and the
+// report as HTML and PDF), and the job runner still completes a layer on the noisy arm.
+TEST_F(WorkflowTest, MeasuredOnTheSimulatedRobotWithNoiseIsLabelledAndHasItsSpread) {
+    window_->depthPanel()->setLayersMm({0.15});
+    QSignalSpy prepared(window_.get(), &MainWindow::layersPrepared);
+    ASSERT_TRUE(window_->prepareAllLayers());
+    ASSERT_TRUE(prepared.wait(60000));
+    QSignalSpy planned(plan(), &PlanPanel::planned);
+    QTest::mouseClick(plan()->planButton(), Qt::LeftButton);
+    ASSERT_TRUE(planned.wait(60000));
+    ASSERT_TRUE(plan()->currentPlan()) << plan()->message().toStdString();
+
+    auto* noise = robot()->findChild<QDoubleSpinBox*>("simulatedPoseNoise");
+    ASSERT_NE(noise, nullptr);
+    EXPECT_EQ(noise->value(), 0.0) << "off by default";
+    robot()->choosePort(QObject::tr("Simulated robot"));
+    robot()->setSimulationSpeed(500);
+    robot()->setSimulatedPoseNoise(0.2, 5);
+    ASSERT_TRUE(robot()->connectRobot()) << robot()->message().toStdString();
+    const std::string label = "simulated robot (simulated noise ±0.20 mm)";
+    const std::string device = robot()->findChild<QLabel*>("robotDevice")->text().toStdString();
+    EXPECT_NE(device.find(label), std::string::npos) << device;
+    ASSERT_TRUE(robot()->homeRobot());
+    ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 30000));
+    const std::string pose = robot()->findChild<QLabel*>("robotDevice")->text().toStdString();
+    EXPECT_EQ(pose.find("Pose ("), 0u) << pose;
+    EXPECT_NE(pose.find(" — " + label), std::string::npos) << pose;
+    robot()->setPairs(readCalibration(kCalibration));
+    ASSERT_TRUE(robot()->calibrate()) << robot()->message().toStdString();
+
+    ASSERT_TRUE(measure()->findFeaturePoints(0)) << measure()->message().toStdString();
+    measure()->setRepetitions(5);
+    QSignalSpy measuredSpy(measure(), &MeasurePanel::measured);
+    ASSERT_TRUE(measure()->measureAll()) << measure()->message().toStdString();
+    ASSERT_TRUE(measuredSpy.wait(120000)) << measure()->message().toStdString();
+    ASSERT_TRUE(measure()->report()) << measure()->message().toStdString();
+    const AccuracyReport& accuracy = *measure()->report();
+    ASSERT_EQ(accuracy.points.size(), 15u);
+    ASSERT_EQ(measure()->measurementSources().size(), 75u);
+    for (const PoseSource& s : measure()->measurementSources()) {
+        EXPECT_TRUE(s.simulated);
+        EXPECT_EQ(s.poseNoiseMm, 0.2);
+    }
+    // Per axis the noise has σ = 0.2 / 3.6161 = 0.0553 mm (in any frame: it is isotropic).
+    // Over 15 points × 3 axes × 4 degrees of freedom the pooled s is within ±15 % of it
+    // (2.3 standard errors); ε = |x̄ − x| has E[ε²] = σ²/5 (the calibration is exact).
+    const double sigma = robot::poseNoiseSigmaMm(0.2);
+    double s2 = 0, e2 = 0, eMax = 0;
+    for (const PointStatistics& p : accuracy.points)
+        for (const AxisStatistics& a : p.axes) {
+            s2 += a.s * a.s;
+            e2 += a.epsilon * a.epsilon;
+            eMax = std::max(eMax, a.epsilon);
+        }
+    const double pooledS = std::sqrt(s2 / 45), rmsEpsilon = std::sqrt(e2 / 45);
+    EXPECT_NEAR(pooledS, sigma, 0.15 * sigma) << "mm";
+    EXPECT_NEAR(rmsEpsilon, sigma / std::sqrt(5.0), 0.35 * sigma / std::sqrt(5.0)) << "mm";
+    EXPECT_GT(eMax, 0.02) << "mm";
+    EXPECT_LE(eMax, 0.2) << "no mean is farther off than the noise's bound";
+
+    // The table and the note above it say whose figures these are.
+    const std::string note = "Measured on the " + label + " — not an accuracy of the real arm.";
+    auto* source = measure()->findChild<QLabel*>("measureSource");
+    ASSERT_NE(source, nullptr);
+    EXPECT_FALSE(source->isHidden());
+    EXPECT_EQ(source->text().toStdString(), note);
+    auto* table = measure()->findChild<QTableWidget*>("accuracyTable");
+    ASSERT_NE(table, nullptr);
+    ASSERT_EQ(table->rowCount(), 45);
+    EXPECT_FALSE(table->isColumnHidden(8));
+    EXPECT_EQ(table->horizontalHeaderItem(8)->text().toStdString(), "measured on");
+    for (int row = 0; row < table->rowCount(); ++row)
+        EXPECT_EQ(table->item(row, 8)->text().toStdString(), label) << "row " << row;
+    EXPECT_NE(measure()->message().toStdString().find(note), std::string::npos)
+        << measure()->message().toStdString();
+
+    // A layer on the noisy arm: the runner counts its points reached and completes it, and the
+    // progress, the message and the status bar name the simulated robot.
+    ASSERT_TRUE(robot()->checkPath());
+    ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 60000));
+    ASSERT_TRUE(robot()->jobReady()) << robot()->message().toStdString();
+    QSignalSpy ended(robot(), &RobotPanel::layerRunEnded);
+    std::string progress;
+    QObject::connect(robot(), &RobotPanel::progressed, robot(), [&](int, qulonglong, qulonglong) {
+        progress = robot()->currentLabel()->text().toStdString();
+    });
+    ASSERT_TRUE(robot()->sendLayers());
+    ASSERT_TRUE(ended.wait(120000));
+    ASSERT_EQ(robot()->lastReport()->reason, robot::StopReason::Completed)
+        << robot()->lastReport()->message;
+    EXPECT_NE(progress.find(" on the " + label), std::string::npos) << progress;
+    const std::string done = robot()->message().toStdString();
+    EXPECT_EQ(done.find("All 1 layers done on the " + label + ": "), 0u) << done;
+    EXPECT_EQ(window_->statusBar()->currentMessage().toStdString(), done);
+    EXPECT_EQ(robot()->runSource(), (PoseSource{true, 0.2}));
+    EXPECT_GT(robot()->lastReport()->endPoseErrorMm, 0.0);
+    EXPECT_LE(robot()->lastReport()->endPoseErrorMm, 0.2 + 1e-4);
+
+    // The report: the note above the accuracy table, the table's column, the run record.
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() / "vp_simlabel";
+    std::filesystem::create_directories(dir);
+    const QString html = QString::fromStdString((dir / "report.html").string());
+    ASSERT_TRUE(window_->exportReport(html)) << window_->lastError().toStdString();
+    const std::string text = readFileBytes(html.toStdString());
+    EXPECT_NE(text.find(note), std::string::npos);
+    EXPECT_EQ(text.find("<th>Measured on</th>"), std::string::npos) << "one source: the note";
+    EXPECT_NE(text.find("Run on the " + label + " — nothing was cut by the real arm."),
+              std::string::npos);
+    EXPECT_NE(text.find("<th>Layers completed</th><td>1 of 1</td>"), std::string::npos);
+    const QString pdf = QString::fromStdString((dir / "report.pdf").string());
+    ASSERT_TRUE(window_->exportReport(pdf)) << window_->lastError().toStdString();
+    // The PDF's text as a reader sees it (pdftotext, poppler-utils: scripts/setup.sh), its
+    // line breaks joined.
+    const std::string txt = (dir / "report.txt").string();
+    ASSERT_EQ(std::system(("pdftotext -enc UTF-8 " + pdf.toStdString() + " " + txt).c_str()), 0)
+        << "pdftotext (poppler-utils) is needed: scripts/setup.sh installs it";
+    std::string words;
+    for (char c : readFileBytes(txt)) {
+        if (c == '\n' || c == '\f') c = ' ';
+        if (c != ' ' || words.empty() || words.back() != ' ') words += c;
+    }
+    for (const std::string& expected :
+         {note, "Run on the " + label + " — nothing was cut by the real arm."})
+        EXPECT_NE(words.find(expected), std::string::npos) << expected << "\n" << words;
 }
 
 // The session's tool offset, which its driver sets on the robot, is the one the job check and
