@@ -14,6 +14,7 @@ add_library(vp_design STATIC
   preparation_report.cpp
   removed_depth.cpp
   segmentation.cpp
+  tooth_number.cpp
   tooth_surface.cpp
   vertex_normals.cpp
 )

@@ -13,6 +13,7 @@ vp_add_test(test_design
   test_example_margins.cpp
   test_margin_input.cpp
   test_segmentation.cpp
+  test_tooth_number.cpp
 )
 target_link_libraries(test_design PRIVATE vp_design vp_labial_window)
 target_link_libraries(test_design PRIVATE nlohmann_json::nlohmann_json)
