@@ -79,7 +79,7 @@ ClosedCubicBSpline::ClosedCubicBSpline(const std::vector<Vec3>& points) {
         const double chord = (points[(i + 1) % n] - points[i]).norm();
         if (!(chord > 0.0)) {
             std::ostringstream msg;
-            msg << "margin points " << i << " and " << (i + 1) % n << " coincide";
+            msg << "margin points " << i + 1 << " and " << (i + 1) % n + 1 << " coincide";
             throw InvalidInputError(msg.str());
         }
         knots_[i + 1] = knots_[i] + std::sqrt(chord);  // centripetal, eq. 9.6

@@ -43,8 +43,8 @@ struct FaceWork {
 };
 
 std::string marginStretch(int span, int pointCount) {
-    return "between margin points " + std::to_string(span) + " and " +
-           std::to_string((span + 1) % pointCount);
+    return "between margin points " + std::to_string(span + 1) + " and " +
+           std::to_string((span + 1) % pointCount + 1);
 }
 
 std::string at(const Vec3& p) {
@@ -330,8 +330,8 @@ class Cutter {
             }
             const int face = commonFace(a, b);
             if (face < 0)
-                throw TopologyError("margin segment " + std::to_string(i) + " " + at(a.position) +
-                                    " – " + at(b.position) + " lies on no face");
+                throw TopologyError("margin segment " + std::to_string(i + 1) + " " +
+                                    at(a.position) + " – " + at(b.position) + " lies on no face");
             faces_[face].segments.push_back({cut.loop[i], cut.loop[(i + 1) % n], i});
         }
     }

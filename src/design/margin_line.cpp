@@ -34,10 +34,10 @@ void validateMarginPoints(const ToothSurface& surface, const std::vector<Vec3>& 
         throw InvalidInputError("the margin needs at least 3 points, got " + std::to_string(n));
     for (int i = 0; i < n; ++i) {
         if (!points[i].allFinite())
-            throw InvalidInputError("margin point " + std::to_string(i) + " is not finite");
+            throw InvalidInputError("margin point " + std::to_string(i + 1) + " is not finite");
         const double d = surface.closestPoints().closest(points[i]).distance;
         if (d > kMaxPointDistanceMm)
-            throw InvalidInputError("margin point " + std::to_string(i) + " " + at(points[i]) +
+            throw InvalidInputError("margin point " + std::to_string(i + 1) + " " + at(points[i]) +
                                     " is " + mm(d) + " mm from the surface (at most " +
                                     mm(kMaxPointDistanceMm) + " mm)");
     }
@@ -45,8 +45,8 @@ void validateMarginPoints(const ToothSurface& surface, const std::vector<Vec3>& 
         for (int j = i + 1; j < n; ++j) {
             const double d = (points[i] - points[j]).norm();
             if (d < kMinPointSpacingMm)
-                throw InvalidInputError("margin points " + std::to_string(i) + " and " +
-                                        std::to_string(j) + " are " + mm(d) +
+                throw InvalidInputError("margin points " + std::to_string(i + 1) + " and " +
+                                        std::to_string(j + 1) + " are " + mm(d) +
                                         " mm apart (at least " + mm(kMinPointSpacingMm) + " mm)");
         }
 }
@@ -87,8 +87,9 @@ class Tracer {
         if (walk(p, q, out, hitBorder)) return;
         if (depth >= kMaxSubdivisions) {
             const int i = p.point.span, j = (i + 1) % pointCount_;
-            const std::string where = "between margin points " + std::to_string(i) + " and " +
-                                      std::to_string(j) + " (near " + at(p.point.position) + ")";
+            const std::string where = "between margin points " + std::to_string(i + 1) + " and " +
+                                      std::to_string(j + 1) + " (near " + at(p.point.position) +
+                                      ")";
             if (hitBorder)
                 throw InvalidInputError("the margin crosses the open border of the scan " + where);
             throw InvalidInputError("the margin cannot be followed on the surface " + where);
@@ -339,8 +340,8 @@ MarginLine traceMarginLine(const ToothSurface& surface, const std::vector<Vec3>&
         if (border)
             throw InvalidInputError(
                 "the margin crosses the open border of the scan between margin points " +
-                std::to_string(p.span) + " and " + std::to_string((p.span + 1) % n) + " (at " +
-                at(p.position) + ")");
+                std::to_string(p.span + 1) + " and " + std::to_string((p.span + 1) % n + 1) +
+                " (at " + at(p.position) + ")");
     };
 
     // Project the samples; of consecutive projections on one face keep the first (SPEC.md §6).

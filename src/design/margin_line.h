@@ -38,10 +38,10 @@ struct MarginLine {
 /// Points within snapToleranceMm (and a tenth of the local edge length) of a vertex or an edge
 /// are moved onto it, so the cut makes no slivers.
 /// \pre samples ≥ 8, snapToleranceMm ≥ 0.
-/// \throw InvalidInputError, naming the points and distances, when: fewer than 3 points; a
-///        point is not finite or is farther than 1 mm from the surface; two points are closer
-///        than 0.05 mm; the margin reaches the scan's open border; it covers fewer than three
-///        faces; it cannot be followed on the surface between two points.
+/// \throw InvalidInputError, naming the points (counted from 1) and distances, when: fewer
+///        than 3 points; a point is not finite or is farther than 1 mm from the surface; two
+///        points are closer than 0.05 mm; the margin reaches the scan's open border; it covers
+///        fewer than three faces; it cannot be followed on the surface between two points.
 MarginLine traceMarginLine(const ToothSurface& surface, const std::vector<Vec3>& marginPoints,
                            int samples, double snapToleranceMm);
 

@@ -49,12 +49,12 @@ struct SegmentationOptions {
 
 /// Cuts `surface` along the closed margin through `marginPoints` (mm, in the order clicked)
 /// and labels the preparation area (SPEC.md §6–7).
-/// \throw InvalidInputError, naming the points and distances involved, and changing nothing,
-///        when: fewer than 3 points; a point farther than 1 mm from the surface; two points
-///        closer than 0.05 mm; the margin on the surface crosses itself; it crosses the open
-///        border of the scan; it does not split the mesh in two; the seed point is farther
-///        than 1 mm from the surface or lies on the margin; options.samples < 8; a negative
-///        snap tolerance.
+/// \throw InvalidInputError, naming the points (counted from 1) and distances involved, and
+///        changing nothing, when: fewer than 3 points; a point farther than 1 mm from the
+///        surface; two points closer than 0.05 mm; the margin on the surface crosses itself;
+///        it crosses the open border of the scan; it does not split the mesh in two; the seed
+///        point is farther than 1 mm from the surface or lies on the margin; options.samples
+///        < 8; a negative snap tolerance.
 /// \throw TopologyError when the margin runs through a degenerate (zero-area) face.
 SegmentedTooth segmentTooth(const ToothSurface& surface, const std::vector<Vec3>& marginPoints,
                             const SegmentationOptions& options = {});

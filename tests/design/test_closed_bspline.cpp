@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "design/closed_bspline.h"
 #include "mesh/errors.h"
@@ -81,10 +82,23 @@ TEST(ClosedCubicBSpline, ArcLengthSamplesAreEvenlySpaced) {
     }
 }
 
+// The message numbers the points from 1, as the window's Edit menu does.
+std::string errorOf(const std::vector<Vec3>& points) {
+    try {
+        ClosedCubicBSpline{points};
+    } catch (const InvalidInputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
 TEST(ClosedCubicBSpline, RejectsRepeatedConsecutivePoints) {
     std::vector<Vec3> points = unevenLoop();
     points.push_back(points.front());
-    EXPECT_THROW(ClosedCubicBSpline{points}, InvalidInputError);
+    EXPECT_EQ(errorOf(points), "margin points 8 and 1 coincide");
+    points = unevenLoop();
+    points.insert(points.begin() + 3, points[2]);
+    EXPECT_EQ(errorOf(points), "margin points 3 and 4 coincide");
 }
 
 }  // namespace

@@ -72,7 +72,7 @@ TEST_F(BadMargin, PointFarFromTheSurfaceIsNamedWithItsDistance) {
     char expected[64];
     std::snprintf(expected, sizeof expected, "is %.3f mm from the surface", d);
     const std::string message = errorOf(*tooth, points);
-    EXPECT_NE(message.find("margin point 3 "), std::string::npos) << message;
+    EXPECT_NE(message.find("margin point 4 "), std::string::npos) << message;
     EXPECT_NE(message.find(expected), std::string::npos) << message;
     // 0.9 mm off is accepted: the dentist's clicks need not lie exactly on the scan.
     points = window;
@@ -83,19 +83,19 @@ TEST_F(BadMargin, PointFarFromTheSurfaceIsNamedWithItsDistance) {
 TEST_F(BadMargin, NonFinitePoint) {
     std::vector<Vec3> points = window;
     points[2].y() = std::nan("");
-    EXPECT_EQ(errorOf(*tooth, points), "margin point 2 is not finite");
+    EXPECT_EQ(errorOf(*tooth, points), "margin point 3 is not finite");
 }
 
 TEST_F(BadMargin, TwoPointsTooClose) {
     std::vector<Vec3> points = window;
     points.insert(points.begin() + 5, points[4] + Vec3(0.02, 0.0, 0.0));
     EXPECT_EQ(errorOf(*tooth, points),
-              "margin points 4 and 5 are 0.020 mm apart (at least 0.050 mm)");
+              "margin points 5 and 6 are 0.020 mm apart (at least 0.050 mm)");
     // Not only neighbours: a point clicked twice anywhere in the list.
     points = window;
     points.push_back(window[1] + Vec3(0, 0, 0.01));
     EXPECT_EQ(errorOf(*tooth, points),
-              "margin points 1 and 10 are 0.010 mm apart (at least 0.050 mm)");
+              "margin points 2 and 11 are 0.010 mm apart (at least 0.050 mm)");
 }
 
 TEST_F(BadMargin, SelfCrossingMarginSaysNearWhichPoints) {
