@@ -9,8 +9,24 @@
 
 namespace vp {
 
+namespace {
+
+// The core's messages begin in lower case, as a command line's do ("margin point 4 is ..."); on
+// their own line in the window they begin with a capital. A message that begins with a file or
+// a name ("scan.stl: line 3 ...", "/dev/ttyUSB0: ...", "tooth_8.stl") keeps it as it is.
+QString sentence(QString text) {
+    const QString firstWord = text.section(' ', 0, 0);
+    const bool aName = firstWord.contains('.') || firstWord.contains('/') ||
+                       firstWord.contains('\\') || firstWord.contains('_');
+    if (!text.isEmpty() && text[0].unicode() >= 'a' && text[0].unicode() <= 'z' && !aName)
+        text[0] = text[0].toUpper();
+    return text;
+}
+
+}  // namespace
+
 QString userMessage(const std::exception& error) {
-    const QString what = QString::fromStdString(error.what());
+    const QString what = sentence(QString::fromStdString(error.what()));
     if (dynamic_cast<const IoError*>(&error))
         return QObject::tr("The file could not be read or written.\n%1").arg(what);
     if (dynamic_cast<const InvalidInputError*>(&error))
@@ -32,10 +48,10 @@ QString userMessage(const std::exception& error) {
     if (dynamic_cast<const robot::AlarmError*>(&error))
         return QObject::tr("The robot raised an alarm.\n%1").arg(what);
     if (dynamic_cast<const robot::RobotError*>(&error))
-        return QObject::tr("The robot: %1").arg(what);
+        return QObject::tr("The robot: %1").arg(QString::fromStdString(error.what()));
     if (dynamic_cast<const std::bad_alloc*>(&error))
         return QObject::tr("There is not enough memory for this scan.");
-    return QObject::tr("Unexpected error: %1").arg(what);
+    return QObject::tr("Unexpected error: %1").arg(QString::fromStdString(error.what()));
 }
 
 QString userMessage(std::exception_ptr error) {

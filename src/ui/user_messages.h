@@ -1,6 +1,7 @@
 #pragma once
 // The one place where the window turns errors of the core and of the renderer into words for
-// the dentist. Every handler in the window calls it; nothing else formats an error.
+// the dentist. Every handler in the window calls it; nothing else formats an error. The core's
+// message, lower-case as on the command line, starts its own line with a capital.
 
 #include <QString>
 #include <exception>
