@@ -52,6 +52,7 @@ add_library(vp_ui STATIC
   main_window.cpp
   pointer_readout.cpp
   main_window_workflow.cpp
+  status_line.cpp
   step_dock.cpp
   margin_points_model.cpp
   measure_panel.cpp
@@ -64,6 +65,7 @@ add_library(vp_ui STATIC
   recent_files.cpp
   render_panel.cpp
   tooth_design.cpp
+  tooth_question.cpp
   user_messages.cpp
   viewport_widget.cpp
 )

@@ -108,10 +108,10 @@ CheckPanel::CheckPanel(ViewportWidget* viewport, QWidget* parent)
     legend_->move(10, 10);
     legend_->hide();
     connect(active_, &QCheckBox::toggled, this, [this](bool on) {
-        if (!on) clear(tr("Tick the colour map to check the preparation shown."));
+        if (!on) clear(QString());
         emit activeChanged(on);
     });
-    clear(tr("Tick the colour map to check the preparation shown."));
+    clear(QString());
 }
 
 bool CheckPanel::isActive() const {
@@ -131,7 +131,8 @@ void CheckPanel::clear(const QString& why) {
     legend_->hide();
     if (viewport_->showsPreparation() && !viewport_->vertexScalars().empty())
         viewport_->setVertexScalars({}, 0.0f, 1.0f);
-    checks_->setText(why.toHtmlEscaped());
+    checks_->setText((isActive() ? why : tr("Tick the colour map to check the preparation shown."))
+                         .toHtmlEscaped());
     section_->refresh();
 }
 

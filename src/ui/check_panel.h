@@ -52,7 +52,8 @@ class CheckPanel : public QWidget {
     /// core's self-intersection check of the layer. \pre the viewport shows layer.mesh.
     void showCheck(const PreparationLayer& layer, const LayerReport& report,
                    const std::vector<double>& removedDepthMm);
-    /// No preparation to check (none shown, or it failed): map and legend go.
+    /// No preparation to check (none shown, or it failed): map and legend go. `why` is shown
+    /// while the check is ticked; unticked, the panel keeps saying how to start one.
     void clear(const QString& why);
     const DepthLegend* legend() const { return legend_; }
     CrossSectionView* crossSection() const { return section_; }

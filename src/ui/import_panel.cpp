@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "design/tooth_number.h"
 #include "mesh/adjacency.h"
 #include "user_messages.h"
 
@@ -53,6 +54,11 @@ ImportPanel::ImportPanel(QWidget* parent) : QWidget(parent) {
     scanInfo_->setWordWrap(true);
     scanInfo_->setTextFormat(Qt::RichText);
     column->addWidget(scanInfo_);
+    toothInfo_ = new QLabel(this);
+    toothInfo_->setObjectName("toothInfo");
+    toothInfo_->setWordWrap(true);
+    toothInfo_->setTextFormat(Qt::PlainText);
+    column->addWidget(toothInfo_);
 
     column->addWidget(new QLabel(tr("<b>Simplify</b> (quadric edge collapse)"), this));
     auto* form = new QFormLayout;
@@ -129,6 +135,23 @@ void ImportPanel::setScan(std::shared_ptr<const TriangleMesh> scan) {
     scan_ = std::move(scan);
     scanInfo_->setText(scan_ ? describeScan(*scan_) : QString());
     faces_->setMaximum(std::max(100, scan_ ? scan_->faceCount() : 100));
+    // An undo brings the scan before the simplification back: its result is no longer shown.
+    if (!watcher_.isRunning())
+        result_->setText(scan_ && scan_ == resultScan_.lock() ? resultText_ : QString());
+}
+
+void ImportPanel::setTooth(int fdiTooth, const QString& source) {
+    const QString name = QString::fromStdString(permanentToothName(fdiTooth));
+    QString text = tr("Tooth %1, %2, %3.").arg(fdiTooth).arg(name, source);
+    if (!isIncisor(fdiTooth))
+        text +=
+            tr("\nThis is not an incisor: the views and the preparation are made for "
+               "incisors; check the mesial view and the preparation with care.");
+    toothInfo_->setText(text);
+}
+
+QString ImportPanel::toothText() const {
+    return toothInfo_->text();
 }
 
 void ImportPanel::setTargetFaces(int faces) {
@@ -213,11 +236,13 @@ void ImportPanel::finish() {
     } else if (run.original != scan_) {
         result_->setText(tr("The scan changed meanwhile: simplify again."));
     } else {
-        result_->setText(tr("%1 → %2 triangles in %3 s; Hausdorff distance to the scan %4 mm")
-                             .arg(run.original->faceCount())
-                             .arg(run.mesh->faceCount())
-                             .arg(run.seconds, 0, 'f', 2)
-                             .arg(run.result.hausdorffMm, 0, 'f', 3));
+        resultText_ = tr("%1 → %2 triangles in %3 s; Hausdorff distance to the scan %4 mm")
+                          .arg(run.original->faceCount())
+                          .arg(run.mesh->faceCount())
+                          .arg(run.seconds, 0, 'f', 2)
+                          .arg(run.result.hausdorffMm, 0, 'f', 3);
+        resultScan_ = run.mesh;
+        result_->setText(resultText_);
         emit simplified(run.original, run.mesh);
     }
     emit simplificationEnded();

@@ -1,6 +1,7 @@
 #pragma once
 // The import step (SPEC.md §1–3): what the opened scan is (triangles, vertices, closed or open,
-// size), its simplification by quadric edge collapse to a face count or a maximum error in mm
+// size), which tooth it shows and where that came from (with a warning for a tooth that is not
+// an incisor), its simplification by quadric edge collapse to a face count or a maximum error in mm
 // on a background thread with a progress bar and Cancel, the achieved Hausdorff distance, and
 // the tooth frame's axes in the viewport. The simplified scan replaces the scan for the design
 // through one undoable command (SimplifyScanCommand).
@@ -36,7 +37,12 @@ class ImportPanel : public QWidget {
     ~ImportPanel() override;
 
     /// The scan the design uses now (opened, simplified, or back after an undo); null: none.
+    /// The last simplification's result stays shown only while its scan is the one in use.
     void setScan(std::shared_ptr<const TriangleMesh> scan);
+    /// The tooth the design is for (a permanent FDI number) and where it came from ("from the
+    /// file name (fdi21)"); a tooth that is not an incisor is warned about.
+    void setTooth(int fdiTooth, const QString& source);
+    QString toothText() const;
     const std::shared_ptr<const TriangleMesh>& scan() const { return scan_; }
 
     /// Starts simplifyMesh on the scan with the target set in the panel; false (and a
@@ -78,6 +84,7 @@ class ImportPanel : public QWidget {
 
     std::shared_ptr<const TriangleMesh> scan_;
     QLabel* scanInfo_;
+    QLabel* toothInfo_;
     QRadioButton* byFaces_;
     QRadioButton* byError_;
     QSpinBox* faces_;
@@ -86,6 +93,9 @@ class ImportPanel : public QWidget {
     QPushButton* cancel_;
     QProgressBar* progress_;
     QLabel* result_;
+    /// The scan the last simplification gave and its result text, shown again on a redo.
+    std::weak_ptr<const TriangleMesh> resultScan_;
+    QString resultText_;
     QCheckBox* frameAxes_;
     QFutureWatcher<Run> watcher_;
     QTimer progressTimer_;  ///< polls the worker's fraction: no signal crosses threads per step

@@ -3,8 +3,11 @@
 //              [--screenshot OUT.png [--size WxH]]
 // Opens FILE, a scan (or the bundled incisor scan) with the example margin beside it
 // (FILE.margin.csv) or a project (.vprep); --depth shows the preparation at MM instead of the
-// scan. Interactively it keeps the recent files and autosaves in the user's settings and
-// application data, and first offers to restore an autosave the last run left. With
+// scan. The tooth comes from the project or the scan's file name (design/tooth_number.h); where
+// the name does not give it, --tooth answers the question the window would ask, and without a
+// window (--screenshot) it must. A --tooth the file contradicts is refused. Interactively it keeps
+// the recent files and autosaves in the user's settings and application data, and first offers to
+// restore an autosave the last run left. With
 // --screenshot it waits until the window has drawn the scan, saves the window as a PNG and
 // exits (1 on any error, which goes to stderr); it then touches no settings or autosave.
 
@@ -19,9 +22,12 @@
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <QUndoStack>
 #include <iostream>
+#include <optional>
 
 #include "depth_panel.h"
+#include "design/tooth_number.h"
 #include "main_window.h"
 #include "mesh/errors.h"
 #include "tooth_views.h"
@@ -76,7 +82,9 @@ int main(int argc, char** argv) {
     parser.addHelpOption();
     parser.addPositionalArgument(
         "file", "Scan (STL, PLY, OBJ) or project (.vprep) to open; default: bundled incisor");
-    const QCommandLineOption tooth("tooth", "FDI number of the tooth (default 11).", "fdi", "11");
+    const QCommandLineOption tooth(
+        "tooth", "FDI number of the tooth (11-48), for a scan whose file name does not give it.",
+        "fdi");
     const QCommandLineOption view("view", "labial, incisal, mesial or distal.", "view", "labial");
     const QCommandLineOption screenshot("screenshot", "Save the window as PNG and exit.", "png");
     const QCommandLineOption size("size", "Window size for --screenshot (WxH).", "size",
@@ -97,9 +105,15 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
         return fail(vp::userMessage(e));
     }
-    bool toothOk = false;
-    const int fdi = parser.value(tooth).toInt(&toothOk);
-    if (!toothOk) return fail(QObject::tr("--tooth expects an FDI number such as 11"));
+    std::optional<int> fdi;
+    if (parser.isSet(tooth)) {
+        bool toothOk = false;
+        fdi = parser.value(tooth).toInt(&toothOk);
+        if (!toothOk || !vp::isPermanentFdiTooth(*fdi))
+            return fail(
+                QObject::tr("--tooth expects the FDI number of a permanent tooth "
+                            "(11-18, 21-28, 31-38, 41-48), such as 21"));
+    }
 
     vp::MainWindow window;
     const bool headless = parser.isSet(screenshot);
@@ -109,9 +123,15 @@ int main(int argc, char** argv) {
             return fail(QObject::tr("--size expects WxH, at least 320x240"));
         window.resize(wh[0].toInt(), wh[1].toInt());
         screenshotWhenDrawn(window, parser.value(screenshot));
+        // Nobody to ask: the file name or --tooth must say which tooth it is.
+        window.setToothQuestion([](const QString& fileName, const QString& why) {
+            fail(QObject::tr("the file name %1 does not say which tooth the scan shows%2; give "
+                             "it with --tooth FDI")
+                     .arg(fileName, why.isEmpty() ? QString() : QObject::tr(" (%1)").arg(why)));
+            return std::optional<int>();
+        });
     }
     // Before the window shows, errors go to stderr; a failed start exits in screenshot mode.
-    if (!window.setTooth(fdi) && headless) return 1;
     bool restored = false;
     if (!headless) {
         window.setSettingsFile(
@@ -129,7 +149,8 @@ int main(int argc, char** argv) {
         });
     }
     const bool project = QFileInfo(path).suffix().toLower() == "vprep";
-    if (!restored && !(project ? window.openProject(path) : window.openFile(path)) && headless)
+    if (!restored && !(project ? window.openProject(path, fdi) : window.openFile(path, fdi)) &&
+        headless)
         return 1;
     window.viewport()->setView(startView);
     if (parser.isSet(depth)) {
@@ -139,6 +160,8 @@ int main(int argc, char** argv) {
             return fail(QObject::tr("--depth expects a depth from 0.10 to 1.50 mm"));
         window.depthPanel()->setDepthMm(mm);
         window.depthPanel()->setShowPreparation(true);
+        // The depth asked for on the command line is the design as opened, not an edit.
+        window.undoStack()->setClean();
     }
     if (!window.showStep(parser.value(step)))
         return fail(

@@ -33,18 +33,22 @@
 #include "check_panel.h"
 #include "depth_panel.h"
 #include "design/margin_points.h"
+#include "design/tooth_number.h"
 #include "design_edits.h"
 #include "import_panel.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
+#include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 #include "plan_panel.h"
 #include "pointer_readout.h"
 #include "render_panel.h"
 #include "report_pdf.h"
 #include "robot_panel.h"
+#include "status_line.h"
 #include "step_dock.h"
 #include "tooth_design.h"
+#include "tooth_question.h"
 #include "user_messages.h"
 #include "viewport_widget.h"
 
@@ -115,7 +119,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         else if (on)
             updatePreparation();
     });
+    // The design's line gives way (cut with "…") to the pointer readout, which keeps its
+    // width and a gap before it.
+    statusLine_ = new StatusLine(this);
+    statusBar()->addWidget(statusLine_, 1);
     auto* pointer = new QLabel(this);
+    pointer->setContentsMargins(16, 0, 0, 0);
     statusBar()->addPermanentWidget(pointer);
     readout_ = new PointerReadout(viewport_, pointer, [this](const Vec3& p) {
         return design_ ? std::optional<double>(design_->removedDepthAt(p)) : std::nullopt;
@@ -194,6 +203,11 @@ void MainWindow::connectDesignHistory() {
             autosave_->discard();
         else
             autosave_->committed();
+    });
+    // Marked clean without an edit (a scan opened with its example margin): nothing unsaved.
+    connect(undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) {
+        updateTitle();
+        if (clean && !unsavedChanges_) autosave_->discard();
     });
     connect(points_, &MarginPointsModel::changed, autosave_, &Autosave::changed);
 }
@@ -274,13 +288,26 @@ void MainWindow::createActions() {
     bar->addWidget(tooth_);
 }
 
-bool MainWindow::openFile(const QString& path) {
+bool MainWindow::openFile(const QString& path, std::optional<int> fdiTooth) {
+    // The scan is read before the tooth is asked: no question about a file that cannot open.
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    std::shared_ptr<TriangleMesh> mesh;
+    std::unique_ptr<ToothDesign> design;
+    try {
+        mesh = std::make_shared<TriangleMesh>(readMesh(path.toStdString()));
+        validateMesh(*mesh);
+        design = std::make_unique<ToothDesign>(*mesh);
+    } catch (const std::exception& e) {
+        QApplication::restoreOverrideCursor();
+        reportError(tr("Opening %1").arg(QFileInfo(path).fileName()), e);
+        return false;
+    }
+    QApplication::restoreOverrideCursor();
+    const std::optional<std::pair<int, QString>> tooth = toothOfScan(path, fdiTooth);
+    if (!tooth) return false;
     QApplication::setOverrideCursor(Qt::WaitCursor);
     try {
-        auto mesh = std::make_shared<TriangleMesh>(readMesh(path.toStdString()));
-        validateMesh(*mesh);
-        auto design = std::make_unique<ToothDesign>(*mesh);
-        viewport_->setMesh(mesh, fdiTooth_);
+        viewport_->setMesh(mesh, tooth->first);
         design_ = std::move(design);
         depth_->setZoneWeights(std::nullopt);
         openedScan_ = mesh;
@@ -296,10 +323,14 @@ bool MainWindow::openFile(const QString& path) {
     embeddedScan_.clear();
     projectPath_.clear();
     unsavedChanges_ = false;
+    openedTooth_ = *tooth;
+    applyTooth(tooth->first);
     designedPoints_.clear();
     points_->reset();
     const QString margin = exampleMarginPath(path);
     if (QFileInfo::exists(margin)) loadMarginPoints(margin);
+    // The example margin is part of the design as opened: undoable, but no unsaved change.
+    undoStack()->setClean();
     recent_.add(path);
     updateTitle();
     updateStatus();
@@ -421,13 +452,41 @@ bool MainWindow::saveProject(const QString& path, bool embedScan) {
     return true;
 }
 
-bool MainWindow::openProject(const QString& path) {
-    return openProjectFile(path, false);
+bool MainWindow::openProject(const QString& path, std::optional<int> fdiTooth) {
+    return openProjectFile(path, false, fdiTooth);
+}
+
+std::optional<std::pair<int, QString>> MainWindow::toothOfScan(const QString& path,
+                                                               std::optional<int> fdiTooth) {
+    const QString fileName = QFileInfo(path).fileName();
+    const FileNameTooth named = toothFromFileName(fileName.toStdString());
+    const QString clue = QString::fromStdString(named.clue);
+    if (named.fdiTooth && fdiTooth && *fdiTooth != *named.fdiTooth) {
+        reportMessage(tr("Opening %1").arg(fileName),
+                      tr("The file name says tooth %1 (%2), but tooth %3 was given. Rename the "
+                         "file or give tooth %1.")
+                          .arg(*named.fdiTooth)
+                          .arg(clue)
+                          .arg(*fdiTooth));
+        return std::nullopt;
+    }
+    if (named.fdiTooth) return std::pair(*named.fdiTooth, tr("from the file name (%1)").arg(clue));
+    if (fdiTooth) return std::pair(*fdiTooth, tr("as given on opening (--tooth)"));
+    const QString why = QString::fromStdString(named.problem);
+    const std::optional<int> answer =
+        toothQuestion_ ? toothQuestion_(fileName, why) : askToothNumber(this, fileName, why);
+    if (!answer) {
+        statusBar()->showMessage(
+            tr("Opening %1 cancelled: the tooth it shows was not chosen.").arg(fileName), 10000);
+        return std::nullopt;
+    }
+    return std::pair(*answer, tr("as chosen on import"));
 }
 
 // Everything that can fail (reading, checking, the scan, the design on it) happens before
 // the first change to the window, so a bad project leaves the current design as it was.
-bool MainWindow::openProjectFile(const QString& path, bool fromAutosave) {
+bool MainWindow::openProjectFile(const QString& path, bool fromAutosave,
+                                 std::optional<int> fdiTooth) {
     if (layersWatcher_.isRunning()) layersWatcher_.waitForFinished();
     QApplication::setOverrideCursor(Qt::WaitCursor);
     DesignProject project;
@@ -435,6 +494,12 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave) {
     std::unique_ptr<ToothDesign> design;
     try {
         project = readProject(path.toStdString());
+        if (!isPermanentFdiTooth(project.fdiTooth))
+            throw InvalidInputError("the project's tooth " + std::to_string(project.fdiTooth) +
+                                    " is no permanent FDI tooth (11-18, 21-28, 31-38, 41-48)");
+        if (fdiTooth && *fdiTooth != project.fdiTooth)
+            throw InvalidInputError("the project is for tooth " + std::to_string(project.fdiTooth) +
+                                    ", not tooth " + std::to_string(*fdiTooth) + " as given");
         mesh = std::make_shared<TriangleMesh>(loadProjectScan(project, path.toStdString()));
         validateMesh(*mesh);
         design = std::make_unique<ToothDesign>(*mesh);
@@ -459,6 +524,8 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave) {
     design_->setFlipped(project.flipped);
     design_->setZoneWeights(project.zoneWeights);
     depth_->setZoneWeights(project.zoneWeights);
+    openedTooth_ = {project.fdiTooth,
+                    fromAutosave ? tr("from the restored design") : tr("from the project")};
     applyTooth(project.fdiTooth);
     scanPath_ = QString::fromStdString(project.scanPath);
     embeddedScan_ = std::move(project.embeddedScan);
@@ -975,6 +1042,9 @@ bool MainWindow::setTooth(int fdiTooth) {
 
 bool MainWindow::applyTooth(int fdiTooth) {
     try {
+        if (!isPermanentFdiTooth(fdiTooth))
+            throw InvalidInputError("tooth " + std::to_string(fdiTooth) +
+                                    " is no permanent FDI tooth (11-18, 21-28, 31-38, 41-48)");
         viewport_->setTooth(fdiTooth);
     } catch (const std::exception& e) {
         reportError(tr("Setting the tooth number"), e);
@@ -987,6 +1057,14 @@ bool MainWindow::applyTooth(int fdiTooth) {
     if (tooth_->findText(text) < 0) tooth_->addItem(text);
     const QSignalBlocker block(tooth_);
     tooth_->setCurrentText(text);
+    if (fdiTooth == openedTooth_.first)
+        import_->setTooth(fdiTooth, openedTooth_.second);
+    else if (openedTooth_.first > 0)
+        import_->setTooth(fdiTooth, tr("chosen in the toolbar; opened as %1, %2")
+                                        .arg(openedTooth_.first)
+                                        .arg(openedTooth_.second));
+    else
+        import_->setTooth(fdiTooth, tr("chosen in the toolbar"));
     return true;
 }
 
@@ -1010,17 +1088,22 @@ void MainWindow::reportMessage(const QString& action, const QString& message) {
 }
 
 void MainWindow::updateStatus() {
+    // The Plan step's hint follows the margin as the status bar does.
+    plan_->setMarginReady(design_ && design_->hasMargin() && marginError_.isEmpty());
     const TriangleMesh* mesh = viewport_->mesh();
     if (!mesh) return;
     QString text =
         tr("%1 triangles   %2 margin points").arg(mesh->faceCount()).arg(points_->points().size());
-    if (!marginError_.isEmpty())
-        text += tr("   Margin: %1").arg(QString(marginError_).replace('\n', ' '));
-    else if (design_ && design_->hasMargin())
+    if (!marginError_.isEmpty()) {
+        // The core's sentence, without the lead-in the message beside the point starts with.
+        const QString detail =
+            marginError_.contains('\n') ? marginError_.section('\n', 1) : marginError_;
+        text += tr("   Margin: %1").arg(QString(detail).replace('\n', ' '));
+    } else if (design_ && design_->hasMargin())
         text += tr("   Margin updated in %1 ms").arg(marginMs_, 0, 'f', 1);
     if (depth_->showPreparation())
         text += tr("   Preparation updated in %1 ms").arg(preparationMs_, 0, 'f', 1);
-    statusBar()->showMessage(text);
+    statusLine_->setFullText(text);
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event) {

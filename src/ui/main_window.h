@@ -54,8 +54,12 @@ class MainWindow : public QMainWindow {
     ~MainWindow() override;
 
     /// Opens a scan (STL, PLY, OBJ) and, when one lies beside it (SCAN.margin.csv), its
-    /// example margin; on failure keeps the current scan and reports why.
-    bool openFile(const QString& path);
+    /// example margin; on failure keeps the current scan and reports why. The tooth comes from
+    /// the file name (design/tooth_number.h); when it gives none, `fdiTooth` (the dentist's
+    /// answer given beforehand, veneerprep --tooth) or else the tooth question answers. A
+    /// `fdiTooth` the file name contradicts is refused; an unanswered question opens nothing.
+    /// The opened design (scan, tooth, example margin) is unmodified.
+    bool openFile(const QString& path, std::optional<int> fdiTooth = std::nullopt);
     /// Replaces the margin points by those of a CSV file (one undoable edit).
     bool loadMarginPoints(const QString& path);
     /// Swaps the preparation area and the other side of the margin.
@@ -67,14 +71,20 @@ class MainWindow : public QMainWindow {
     const std::vector<PreparationLayer>& preparedLayers() const { return layers_; }
     /// Writes DIR/SCAN_layerK.stl and .ply (with the regions) for every prepared layer.
     bool exportLayers(const QString& directory);
-    /// Which tooth the scan is, as an FDI number (default 11), as an undoable edit. On
-    /// failure reports why.
+    /// Which tooth the scan is, as an FDI number, as an undoable edit. On failure reports why.
     bool setTooth(int fdiTooth);
+    /// Asked when a scan's file name does not say which tooth it shows: given the file name
+    /// and why (empty: no clue at all), the tooth's FDI number, or nothing to open nothing.
+    /// Unset: the ToothQuestion dialog.
+    using ToothQuestionFn =
+        std::function<std::optional<int>(const QString& fileName, const QString& why)>;
+    void setToothQuestion(ToothQuestionFn ask) { toothQuestion_ = std::move(ask); }
 
     /// Opens a project file (.vprep): its scan and the whole design, with a fresh edit
     /// history. All of it is read and checked first: on any error the current design stays
-    /// and the message names the file and the member at fault.
-    bool openProject(const QString& path);
+    /// and the message names the file and the member at fault. A `fdiTooth` given (veneerprep
+    /// --tooth) must be the project's tooth.
+    bool openProject(const QString& path, std::optional<int> fdiTooth = std::nullopt);
     /// Saves the design as a project file, atomically; embedScan copies the scan into it.
     bool saveProject(const QString& path, bool embedScan = false);
     /// The project file the design was last opened from or saved to, empty if none.
@@ -176,7 +186,12 @@ class MainWindow : public QMainWindow {
     /// File → Save (`askPath` false: to the project's file when it has one) or Save as.
     /// \return false when nothing was saved (cancelled or failed, which is reported).
     bool saveFromMenu(bool askPath);
-    bool openProjectFile(const QString& path, bool fromAutosave);
+    bool openProjectFile(const QString& path, bool fromAutosave,
+                         std::optional<int> fdiTooth = std::nullopt);
+    /// The tooth of a scan opened from `path`, with where it came from (openFile's rules);
+    /// nothing, and a message, when it is refused or the question is not answered.
+    std::optional<std::pair<int, QString>> toothOfScan(const QString& path,
+                                                       std::optional<int> fdiTooth);
     bool applyTooth(int fdiTooth);
     void applyFlipped(bool flipped);
     void recordDepth(double depthMm);
@@ -219,6 +234,7 @@ class MainWindow : public QMainWindow {
     double marginMs_ = 0.0;
     double preparationMs_ = 0.0;
     QComboBox* tooth_ = nullptr;
+    class StatusLine* statusLine_ = nullptr;
     class QDockWidget* stepDock_ = nullptr;  ///< the Depth step's dock, the others tabbed with it
     bool docksFitted_ = false;
     QString fileName_;
@@ -234,6 +250,10 @@ class MainWindow : public QMainWindow {
     QString projectPath_;
     bool embedScan_ = false;  ///< File → Embed the scan in the project
     int fdiTooth_ = 11;
+    /// The tooth the design was opened with and where that came from (file name, question,
+    /// project), for the Import step's line about the tooth.
+    std::pair<int, QString> openedTooth_;
+    ToothQuestionFn toothQuestion_;
     /// The values the last recorded edit left, the "before" of the next one.
     double recordedDepth_ = 0.0;
     std::vector<double> recordedLayers_;

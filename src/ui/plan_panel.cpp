@@ -186,7 +186,7 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
         if (!path.isEmpty()) exportCsv(path);
     });
     column->addStretch(1);
-    setMessage(tr("Plan the bur path of the layers once the margin is drawn."));
+    setMarginReady(false);
 }
 
 // The run holds only its own copies; it must end before the panel goes.
@@ -396,6 +396,15 @@ bool PlanPanel::exportCsv(const QString& path) {
 void PlanPanel::setMessage(const QString& message) {
     messageText_ = message;
     message_->setText(message);
+    hintShown_ = false;
+}
+
+void PlanPanel::setMarginReady(bool ready) {
+    if (messageText_.isEmpty() || hintShown_) {
+        setMessage(ready ? tr("Plan the bur path of the layers listed in the Depth step.")
+                         : tr("Plan the bur path of the layers once the margin is drawn."));
+        hintShown_ = true;
+    }
 }
 
 }  // namespace vp

@@ -44,6 +44,9 @@ class PlanPanel : public QWidget {
               std::vector<double> depthsMm, std::vector<Vec3> marginPoints, bool flipped);
     /// A message instead of a plan (no margin yet ...).
     void setMessage(const QString& message);
+    /// Whether the design has a margin to plan on. Until the first plan or message the panel
+    /// shows a hint, which follows: place the margin, or plan.
+    void setMarginReady(bool ready);
     bool planning() const;
     /// Asks the running plan to stop; planned() follows with no plan.
     void cancel();
@@ -106,6 +109,7 @@ class PlanPanel : public QWidget {
     QPushButton* exportJson_;
     QPushButton* exportCsv_;
     QString messageText_;
+    bool hintShown_ = false;  ///< the message is the hint setMarginReady follows
 
     std::shared_ptr<const TriangleMesh> neighbour_;
     std::shared_ptr<const PreparationPlan> plan_;

@@ -17,9 +17,12 @@ PointerReadout::PointerReadout(ViewportWidget* viewport, QLabel* label, DepthAt 
     connect(&coalesce_, &QTimer::timeout, this, &PointerReadout::readOut);
     label_->setObjectName("pointerReadout");
     label_->setTextFormat(Qt::PlainText);
-    // Wide enough for the longest readout, so the status bar does not cut it short.
-    label_->setMinimumWidth(label_->fontMetrics().horizontalAdvance(
-        tr("x -000.000  y -000.000  z -000.000 mm   removed depth 0.000 mm")));
+    // Wide enough for the longest readout (and the label's margins), so the status bar does
+    // not cut it short.
+    const QMargins margins = label_->contentsMargins();
+    label_->setMinimumWidth(margins.left() + margins.right() +
+                            label_->fontMetrics().horizontalAdvance(tr(
+                                "x -000.000  y -000.000  z -000.000 mm   removed depth 0.000 mm")));
 }
 
 bool PointerReadout::eventFilter(QObject* watched, QEvent* event) {

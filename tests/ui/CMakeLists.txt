@@ -38,6 +38,11 @@ add_dependencies(test_ui_window veneerprep)
 
 vp_add_test(test_ui_window_steps SHOWS_WINDOWS test_window_steps.cpp)
 target_link_libraries(test_ui_window_steps PRIVATE vp_ui vp_ui_test_support Qt5::Test)
+# The tooth number: from the file name, the import question, --tooth (runs the window binary).
+vp_add_test(test_ui_window_tooth SHOWS_WINDOWS test_window_tooth.cpp)
+target_link_libraries(test_ui_window_tooth PRIVATE vp_ui Qt5::Test nlohmann_json::nlohmann_json)
+target_compile_definitions(test_ui_window_tooth PRIVATE VP_WINDOW="$<TARGET_FILE:veneerprep>")
+add_dependencies(test_ui_window_tooth veneerprep)
 vp_add_test(test_ui_workflow SHOWS_WINDOWS test_workflow.cpp)
 target_link_libraries(test_ui_workflow PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 # Project files, undo, autosave, recent files and the report (the window tests need a display).

@@ -32,6 +32,7 @@
 #include "ui/image.h"
 #include "ui/main_window.h"
 #include "ui/margin_points_model.h"
+#include "ui/status_line.h"
 #include "ui/tooth_design.h"
 #include "ui/viewport_widget.h"
 #include "window_fixture.h"
@@ -421,7 +422,9 @@ TEST_F(DesignTest, PointDraggedOffTheToothShowsAnErrorAndKeepsTheLastGoodMargin)
         nearest = std::min(nearest, QLineF(at, corner).length());
     EXPECT_LT(nearest, 30.0) << "label at " << box.x() << "," << box.y() << " point at " << at.x()
                              << "," << at.y();
-    EXPECT_TRUE(window_->statusBar()->currentMessage().contains("Margin:"));
+    EXPECT_TRUE(window_->findChild<StatusLine*>("statusLine")
+                    ->fullText()
+                    .contains("Margin: Margin point 4 ("));
     EXPECT_EQ(viewport()->marginLine(), good);
     for (QWidget* w : QApplication::topLevelWidgets())
         EXPECT_EQ(qobject_cast<QMessageBox*>(w), nullptr) << "no modal box for a margin error";

@@ -16,6 +16,7 @@
 #include <QRegularExpression>
 #include <QSignalSpy>
 #include <QSlider>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTest>
@@ -35,8 +36,10 @@
 #include "ui/import_panel.h"
 #include "ui/main_window.h"
 #include "ui/margin_points_model.h"
+#include "ui/plan_panel.h"
 #include "ui/pointer_readout.h"
 #include "ui/robot_panel.h"
+#include "ui/status_line.h"
 #include "ui/tooth_design.h"
 #include "ui/viewport_widget.h"
 #include "window_fixture.h"
@@ -184,15 +187,21 @@ TEST_F(StepsTest, SimplificationReplacesTheScanUndoablyAndReportsItsError) {
     EXPECT_LT(worst, 0.001);
     EXPECT_EQ(int(viewport()->scanRegions().size()), simplified.faceCount());
 
-    // One edit: undo brings the scan back, redo the simplification.
+    // The Check step, never ticked, still says how to start a check (nothing changed for it).
+    EXPECT_EQ(window_->checkPanel()->checksText(),
+              "Tick the colour map to check the preparation shown.");
+
+    // One edit: undo brings the scan back, redo the simplification; the result shown follows.
     ASSERT_EQ(undoStack()->count(), edits + 1);
     undoStack()->undo();
     ASSERT_NE(viewport()->mesh(), nullptr);
     EXPECT_EQ(viewport()->mesh()->positions, mesh_.positions);
     EXPECT_EQ(viewport()->mesh()->triangles, mesh_.triangles);
     EXPECT_EQ(int(viewport()->scanRegions().size()), mesh_.faceCount());
+    EXPECT_EQ(importPanel()->resultText(), "") << "the simplification was undone";
     undoStack()->redo();
     EXPECT_EQ(viewport()->mesh()->faceCount(), simplified.faceCount());
+    EXPECT_EQ(importPanel()->resultText(), result);
 }
 
 TEST_F(StepsTest, CancelledSimplificationLeavesTheScanUnchanged) {
@@ -519,6 +528,77 @@ TEST_F(StepsTest, PrepareAllLayersShowsProgressAndCancels) {
     ASSERT_TRUE(prepared.wait(60000));
     EXPECT_EQ(window_->preparedLayers().size(), 3u);
     EXPECT_EQ(highest, depth->layersProgress()->maximum());
+}
+
+// The Plan step's hint says what to do next as the margin comes and goes; a check on show says
+// when the scan it checked was replaced.
+TEST_F(StepsTest, HintsFollowTheDesign) {
+    PlanPanel* plan = window_->planPanel();
+    EXPECT_EQ(plan->message(), "Plan the bur path of the layers listed in the Depth step.");
+    MarginPointsModel* points = window_->marginPoints();
+    while (points->points().size() > 2) points->remove(0);
+    EXPECT_EQ(plan->message(), "Plan the bur path of the layers once the margin is drawn.");
+    while (undoStack()->canUndo() && points->points().size() < 10) undoStack()->undo();
+    EXPECT_EQ(plan->message(), "Plan the bur path of the layers listed in the Depth step.");
+    // A message of the step's own (here: the request refused) is not overwritten by the hint.
+    plan->setMessage("Planning cancelled.");
+    points->move(0, points->points()[0], points->points()[0]);
+    EXPECT_EQ(plan->message(), "Planning cancelled.");
+
+    window_->checkPanel()->setActive(true);
+    ASSERT_TRUE(window_->depthPanel()->showPreparation());
+    EXPECT_NE(window_->checkPanel()->checksText().indexOf("mm"), -1);
+    QSignalSpy ended(importPanel(), &ImportPanel::simplificationEnded);
+    importPanel()->setTargetFaces(8000);
+    QTest::mouseClick(importPanel()->simplifyButton(), Qt::LeftButton);
+    ASSERT_TRUE(ended.wait(60000));
+    // The check follows the new preparation once it is shown.
+    QTest::qWait(50);
+    EXPECT_FALSE(window_->checkPanel()->checksText().contains("The scan changed"));
+    EXPECT_NE(window_->checkPanel()->checksText().indexOf("mm"), -1);
+}
+
+// A long margin message and the pointer readout share the status bar: the message is cut
+// with "…" before the readout (whose text starts clear of it), whole in its tooltip; a
+// temporary message covers it and it comes back after.
+TEST_F(StepsTest, StatusBarKeepsTheMarginMessageClearOfThePointerReadout) {
+    const std::vector<Vec3> original = window_->marginPoints()->points();
+    Vec3 centre = Vec3::Zero();
+    for (const Vec3& p : mesh_.positions) centre += p;
+    centre /= mesh_.vertexCount();
+    window_->marginPoints()->setSelected(3);
+    window_->marginPoints()->preview(3, original[3] + 2.0 * (original[3] - centre).normalized());
+    ASSERT_FALSE(window_->marginError().isEmpty());
+    std::vector<int> all(mesh_.vertexCount());
+    for (int v = 0; v < mesh_.vertexCount(); ++v) all[v] = v;
+    const auto seen = visibleVertices(mesh_, all, 1);
+    ASSERT_EQ(seen.size(), 1u);
+    ASSERT_TRUE(parseReadout(hover(seen[0].first)).valid);
+    QApplication::processEvents();
+
+    auto* line = window_->findChild<StatusLine*>("statusLine");
+    auto* readout = window_->findChild<QLabel*>("pointerReadout");
+    ASSERT_NE(line, nullptr);
+    ASSERT_TRUE(line->isVisible());
+    EXPECT_TRUE(line->fullText().contains("Margin: Margin point 4 ("))
+        << line->fullText().toStdString();
+    EXPECT_EQ(line->toolTip(), line->fullText());
+    EXPECT_TRUE(line->text().endsWith(QChar(0x2026))) << line->text().toStdString();
+    const QRect lineBox(line->mapTo(window_.get(), QPoint(0, 0)), line->size());
+    const int lineTextEnd = lineBox.left() + line->contentsRect().left() +
+                            line->fontMetrics().horizontalAdvance(line->text());
+    const int readoutTextStart =
+        readout->mapTo(window_.get(), QPoint(0, 0)).x() + readout->contentsRect().left();
+    EXPECT_LE(lineBox.right(), readout->mapTo(window_.get(), QPoint(0, 0)).x());
+    EXPECT_GE(readoutTextStart - lineTextEnd, 12) << "a visible gap between message and readout";
+    // A readout is never cut: its label is as wide as its longest text.
+    EXPECT_GE(readout->contentsRect().width(),
+              readout->fontMetrics().horizontalAdvance(readout->text()));
+
+    window_->statusBar()->showMessage("Saved somewhere", 50);
+    EXPECT_FALSE(line->isVisible());
+    QTest::qWait(200);
+    EXPECT_TRUE(line->isVisible()) << "the design's line comes back after a temporary message";
 }
 
 }  // namespace vp::test
