@@ -127,6 +127,9 @@ TEST_F(BadMargin, MarginOverTheOpenBorder) {
         message.rfind("the margin crosses the open border of the scan between margin points ", 0),
         0u)
         << message;
+    // Points 8 and 9 (counted from 1, as in the window) lie past the border: the stretch into
+    // point 8 is the first to reach it.
+    EXPECT_NE(message.find(" between margin points 7 and 8 (at ("), std::string::npos) << message;
     // The same margin is fine on the closed tooth, which has no border there.
     EXPECT_NO_THROW(segmentTooth(*tooth, points));
 }
