@@ -42,9 +42,11 @@ TEST(ToothNumber, BundledScansGiveTheirTooth) {
     EXPECT_EQ(t.clue, "fdi21");
     EXPECT_TRUE(t.problem.empty());
     // Every scan in data/ names its tooth.
-    for (const auto& entry : std::filesystem::directory_iterator(VP_DATA_DIR))
-        if (entry.path().extension() == ".stl")
+    for (const auto& entry : std::filesystem::directory_iterator(VP_DATA_DIR)) {
+        if (entry.path().extension() == ".stl") {
             EXPECT_TRUE(toothOf(entry.path().string())) << entry.path();
+        }
+    }
 }
 
 TEST(ToothNumber, FdiWordJoinedOrSeparated) {

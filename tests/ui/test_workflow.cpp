@@ -363,7 +363,7 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
     const Vec3 target = far.modelToRobot.apply(measure()->featurePoints()[0].position);
     const std::string refused = measure()->message().toStdString();
     EXPECT_EQ(refused.find("The move failed."), 0u) << refused;
-    EXPECT_NE(refused.find(QString("the move to (%1, %2, %3) mm")
+    EXPECT_NE(refused.find(QString("\nThe move to (%1, %2, %3) mm")
                                .arg(target.x(), 0, 'f', 3)
                                .arg(target.y(), 0, 'f', 3)
                                .arg(target.z(), 0, 'f', 3)
@@ -435,7 +435,7 @@ TEST_F(WorkflowTest, ACalibrationMoveOutOfReachIsRefusedAndNothingIsSent) {
     ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 30000));
     const std::string refused = robot()->message().toStdString();
     EXPECT_EQ(refused.find("Moving to point 1 failed."), 0u) << refused;
-    EXPECT_NE(refused.find("the move to (330.000, 0.000, -8.000) mm"), std::string::npos)
+    EXPECT_NE(refused.find("\nThe move to (330.000, 0.000, -8.000) mm"), std::string::npos)
         << refused;
     EXPECT_NE(refused.find("leaves the workspace at "), std::string::npos) << refused;
     EXPECT_EQ(sim->executed().size(), queued) << "nothing queued";
