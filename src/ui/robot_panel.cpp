@@ -111,7 +111,8 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     simNoise_->setToolTip(
         tr("Repeatability of the simulated robot (ISO 9283; the Magician's is 0.2 mm): every "
            "move ends off its target by a random error up to this, so the Measure step's "
-           "statistics mean something. Off: the simulated robot goes exactly where it is sent."));
+           "statistics mean something. Off: the simulated robot goes exactly where it is sent. "
+           "Takes effect at Connect."));
     noiseRow->addWidget(simNoise_);
     linkColumn->addLayout(noiseRow);
     // Two buttons a row: the step's dock is narrow (30 % of the window).

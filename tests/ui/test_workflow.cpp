@@ -354,6 +354,10 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
             EXPECT_LE(a.ciLow, a.mean);
             EXPECT_GE(a.ciHigh, a.mean);
         }
+    // Without noise too, the figures say they are the simulated robot's.
+    EXPECT_EQ(measure()->findChild<QLabel*>("measureSource")->text().toStdString(),
+              "Measured on the simulated robot — not an accuracy of the real arm.");
+    EXPECT_EQ(measure()->pointSources(), std::vector<std::string>(15, "simulated robot"));
 
     // A calibration that puts the tooth 200 mm farther out: the measurement's move is refused
     // by the robot module's check, naming the point, and the arm receives nothing.
