@@ -549,6 +549,7 @@ void RobotPanel::showScan() {
         }
     }
     scan_->setText(text);
+    scan_->setVisible(!text.isEmpty());
     scan_->setStyleSheet(warn ? "QLabel { color: rgb(190, 20, 10); }" : QString());
 }
 
