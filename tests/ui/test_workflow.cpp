@@ -486,7 +486,7 @@ TEST_F(WorkflowTest, MeasuredOnTheSimulatedRobotWithNoiseIsLabelledAndHasItsSpre
     const std::string pose = robot()->findChild<QLabel*>("robotDevice")->text().toStdString();
     EXPECT_EQ(pose.find("Pose ("), 0u) << pose;
     EXPECT_NE(pose.find(" — " + label), std::string::npos) << pose;
-    robot()->setPairs(readCalibration(kCalibration));
+    robot()->setPairs(readCalibration(kCalibration).pairs);
     ASSERT_TRUE(robot()->calibrate()) << robot()->message().toStdString();
 
     ASSERT_TRUE(measure()->findFeaturePoints(0)) << measure()->message().toStdString();
