@@ -33,6 +33,7 @@
 #include "check_panel.h"
 #include "depth_panel.h"
 #include "design/margin_points.h"
+#include "design/margin_shape.h"
 #include "design_edits.h"
 #include "import_panel.h"
 #include "margin_points_model.h"
@@ -647,6 +648,7 @@ std::vector<ReportParameter> MainWindow::reportParameters(const DesignProject& p
     parameter(tr("Tooth (FDI)"), QString::number(project.fdiTooth));
     parameter(tr("Margin points"), QString::number(project.marginPoints.size()));
     if (!marginError_.isEmpty()) parameter(tr("Margin"), QString(marginError_).replace('\n', ' '));
+    for (const QString& warning : marginWarnings_) parameter(tr("Margin warning"), warning);
     parameter(tr("Preparation side"), project.flipped ? tr("flipped") : tr("as segmented"));
     parameter(tr("Depth shown"), tr("%1 mm").arg(millimetres(project.depthMm)));
     if (project.zoneWeights) {
@@ -801,11 +803,12 @@ void MainWindow::updateMargin() {
     }
     designedPoints_ = points;
     layers_.clear();  // they were for the margin before this edit
+    updateMarginWarnings();
     if (points.size() < 3) {
         design_->clearMargin();
         marginError_.clear();
         viewport_->setPointMessage(-1, QString());
-        viewport_->setMarginDesign({}, {});
+        viewport_->setMarginDesign({}, nullptr, {});
         viewport_->setPreparation(nullptr, {});
         updateStatus();
         return;
@@ -825,6 +828,16 @@ void MainWindow::updateMargin() {
         viewport_->setPointMessage(points_->selected(), marginError_);
     }
     updateStatus();
+}
+
+void MainWindow::updateMarginWarnings() {
+    marginWarnings_.clear();
+    std::vector<ViewportWidget::PointWarning> shown;
+    for (const MarginWarning& w : checkMarginShape(points_->points(), viewport_->cervicalLimit())) {
+        marginWarnings_ << QString::fromStdString(w.message);
+        shown.push_back({w.point, marginWarnings_.back()});
+    }
+    viewport_->setPointWarnings(std::move(shown));
 }
 
 bool MainWindow::prepareAllLayers() {
@@ -931,7 +944,8 @@ bool MainWindow::exportLayers(const QString& directory) {
 }
 
 void MainWindow::showMarginDesign() {
-    viewport_->setMarginDesign(design_->marginPolyline(), design_->scanRegions());
+    viewport_->setMarginDesign(design_->marginPolyline(), design_->cutScan(),
+                               design_->cutRegions());
 }
 
 void MainWindow::updatePreparation() {
@@ -983,6 +997,8 @@ bool MainWindow::applyTooth(int fdiTooth) {
         return false;
     }
     fdiTooth_ = fdiTooth;
+    updateMarginWarnings();  // the crown's length depends on the tooth
+    updateStatus();
     const QString text = QString::number(fdiTooth);
     if (tooth_->findText(text) < 0) tooth_->addItem(text);
     const QSignalBlocker block(tooth_);
@@ -1018,6 +1034,11 @@ void MainWindow::updateStatus() {
         text += tr("   Margin: %1").arg(QString(marginError_).replace('\n', ' '));
     else if (design_ && design_->hasMargin())
         text += tr("   Margin updated in %1 ms").arg(marginMs_, 0, 'f', 1);
+    if (!marginWarnings_.isEmpty())
+        text += marginWarnings_.size() == 1 ? tr("   Warning: %1").arg(marginWarnings_.front())
+                                            : tr("   %1 warnings: %2 …")
+                                                  .arg(marginWarnings_.size())
+                                                  .arg(marginWarnings_.front());
     if (depth_->showPreparation())
         text += tr("   Preparation updated in %1 ms").arg(preparationMs_, 0, 'f', 1);
     statusBar()->showMessage(text);

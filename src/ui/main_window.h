@@ -139,6 +139,8 @@ class MainWindow : public QMainWindow {
     const ToothDesign* design() const { return design_.get(); }
     /// The core's complaint about the current margin points, empty when they give a margin.
     const QString& marginError() const { return marginError_; }
+    /// Warnings about the margin points' shape (on the root, a sliver), numbering from 1.
+    const QStringList& marginWarnings() const { return marginWarnings_; }
     /// Wall-clock time of the last margin update and preparation update, ms.
     double lastMarginUpdateMs() const { return marginMs_; }
     double lastPreparationUpdateMs() const { return preparationMs_; }
@@ -163,6 +165,8 @@ class MainWindow : public QMainWindow {
     void reportMessage(const QString& action, const QString& message);
     void updateStatus();
     void updateMargin();
+    /// Checks the points' shape (checkMarginShape) and shows the warnings beside the points.
+    void updateMarginWarnings();
     void updatePreparation();
     void showMarginDesign();
     void finishPreparingLayers();
@@ -200,6 +204,7 @@ class MainWindow : public QMainWindow {
     std::vector<Vec3> designedPoints_;  ///< the points the margin was last computed for
     QTimer preparationTimer_;           ///< coalesces preparation updates while dragging
     QString marginError_;
+    QStringList marginWarnings_;  ///< checkMarginShape's messages for the points shown
     /// The background run: its layers, or what it threw.
     struct LayersRun {
         std::vector<PreparationLayer> layers;

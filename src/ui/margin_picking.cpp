@@ -1,20 +1,8 @@
 #include "margin_picking.h"
 
-#include <algorithm>
 #include <limits>
 
 namespace vp {
-
-namespace {
-
-double distanceToSegment(const ScreenPoint& p, const ScreenPoint& a, const ScreenPoint& b) {
-    const ScreenPoint ab = b - a;
-    const double length2 = ab.squaredNorm();
-    const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
-    return (a + t * ab - p).norm();
-}
-
-}  // namespace
 
 int nearestScreenPoint(const std::vector<ScreenPoint>& points, const ScreenPoint& click,
                        double tolerancePixels) {
@@ -30,16 +18,17 @@ int nearestScreenPoint(const std::vector<ScreenPoint>& points, const ScreenPoint
     return best;
 }
 
-int marginInsertionIndex(const std::vector<ScreenPoint>& points, bool closed,
-                         const ScreenPoint& click, double tolerancePixels) {
+int marginInsertionIndex(const std::vector<Vec3>& points, const Vec3& clicked) {
     const int n = static_cast<int>(points.size());
-    const int segments = closed && n > 2 ? n : n - 1;
+    if (n < 3) return n;
     int index = n;
-    double best = tolerancePixels;
-    for (int i = 0; i < segments; ++i) {
-        const double d = distanceToSegment(click, points[i], points[(i + 1) % n]);
-        if (d <= best) {
-            best = d;
+    double best = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i) {
+        const Vec3& a = points[i];
+        const Vec3& b = points[(i + 1) % n];
+        const double detour = (a - clicked).norm() + (clicked - b).norm() - (a - b).norm();
+        if (detour < best) {
+            best = detour;
             index = i + 1;
         }
     }

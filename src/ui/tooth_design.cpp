@@ -7,7 +7,7 @@
 namespace vp {
 
 ToothDesign::ToothDesign(const TriangleMesh& scan)
-    : surface_(scan), editor_(surface_), reporter_(scan), scanFaces_(scan.faceCount()) {}
+    : surface_(scan), editor_(surface_), reporter_(scan) {}
 
 ToothDesign::~ToothDesign() = default;
 
@@ -15,11 +15,13 @@ void ToothDesign::updateMargin(const std::vector<Vec3>& points) {
     editor_.update(points);
     if (flipped_) editor_.flip();
     hasMargin_ = true;
+    cutScan_ = std::make_shared<const TriangleMesh>(editor_.current().mesh);
     designer_.reset();
 }
 
 void ToothDesign::clearMargin() {
     hasMargin_ = false;
+    cutScan_.reset();
     designer_.reset();
 }
 
@@ -61,20 +63,12 @@ std::vector<Vec3> ToothDesign::marginPolyline() const {
     return line;
 }
 
-std::vector<FaceRegion> ToothDesign::scanRegions() const {
-    const SegmentedTooth& tooth = editor_.current();
+std::vector<FaceRegion> ToothDesign::cutRegions() const {
     if (!hasMargin_) return {};
-    // A scan face the margin crosses takes the side that holds most of its area, so the
-    // colours change as close to the line as whole faces allow.
-    std::vector<double> preparationShare(scanFaces_, 0.0);
-    for (size_t f = 0; f < tooth.faceLabels.size(); ++f) {
-        const double area = faceArea(tooth.mesh, int(f));
-        preparationShare[tooth.parentFace[f]] += tooth.faceLabels[f] > 0 ? area : -area;
-    }
-    std::vector<FaceRegion> regions(scanFaces_);
-    for (int f = 0; f < scanFaces_; ++f)
-        regions[f] =
-            preparationShare[f] > 0.0 ? FaceRegion::Preparation : FaceRegion::NonPreparation;
+    const std::vector<int>& labels = editor_.current().faceLabels;
+    std::vector<FaceRegion> regions(labels.size());
+    for (size_t f = 0; f < labels.size(); ++f)
+        regions[f] = labels[f] > 0 ? FaceRegion::Preparation : FaceRegion::NonPreparation;
     return regions;
 }
 

@@ -42,9 +42,12 @@ class ToothDesign {
     const SegmentedTooth& segmented() const;
     /// The margin on the surface (the cut's loop), mm, closed.
     std::vector<Vec3> marginPolyline() const;
-    /// Per face of the scan (as opened): the side of the margin it lies on. A scan face the
-    /// margin crosses takes the side holding most of its area.
-    std::vector<FaceRegion> scanRegions() const;
+    /// The scan cut along the margin (SegmentedTooth::mesh), shared for display, or nullptr
+    /// without a margin. Its faces end exactly on the margin line, so regions drawn on it follow
+    /// the line whatever the size of the scan's faces (a simplified scan's are large).
+    std::shared_ptr<const TriangleMesh> cutScan() const { return cutScan_; }
+    /// Per face of cutScan(): the side of the margin it lies on (SegmentedTooth::faceLabels).
+    std::vector<FaceRegion> cutRegions() const;
 
     /// The preparation model at depthMm for the current margin, reusing its storage; the
     /// depth-independent work is redone only after the margin changed.
@@ -67,7 +70,7 @@ class ToothDesign {
     PreparationReporter reporter_;
     PreparationOptions options_;
     PreparationLayer layer_;
-    int scanFaces_ = 0;
+    std::shared_ptr<const TriangleMesh> cutScan_;
     bool flipped_ = false;
     bool hasMargin_ = false;
 };

@@ -20,7 +20,27 @@ namespace {
 
 constexpr double kClickSlopPixels = 4.0;  // a press and release closer than this is a click
 constexpr double kGrabPixels = 9.0;       // a click this close to a point's centre grabs it
-constexpr double kInsertPixels = 8.0;     // ... this close to the margin inserts into it
+
+// Labels over the viewport: the error, the warnings and the points' numbers. They let the
+// mouse through to the viewport.
+QLabel* overlayLabel(QWidget* parent, const char* name, const char* style) {
+    auto* label = new QLabel(parent);
+    label->setObjectName(name);
+    label->setStyleSheet(style);
+    label->setAttribute(Qt::WA_TransparentForMouseEvents);
+    return label;
+}
+
+constexpr const char* kErrorStyle =
+    "QLabel { background: rgba(120, 20, 20, 215); color: white; border: 1px solid "
+    "rgb(255, 120, 110); border-radius: 4px; padding: 4px 6px; }";
+constexpr const char* kWarningStyle =
+    "QLabel { background: rgba(110, 75, 0, 215); color: white; border: 1px solid "
+    "rgb(255, 190, 60); border-radius: 4px; padding: 3px 5px; }";
+// Small and dark with a light edge: readable on the enamel, the blue and the yellow regions.
+constexpr const char* kNumberStyle =
+    "QLabel { background: rgba(25, 25, 25, 170); color: white; border-radius: 3px; "
+    "padding: 0px 3px; font-size: 8pt; }";
 
 }  // namespace
 
@@ -29,14 +49,9 @@ ViewportWidget::ViewportWidget(MarginPointsModel* points, QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(320, 240);
     connect(points_, &MarginPointsModel::changed, this, &ViewportWidget::updateOverlays);
-    messageLabel_ = new QLabel(this);
-    messageLabel_->setObjectName("pointMessage");
+    messageLabel_ = overlayLabel(this, "pointMessage", kErrorStyle);
     messageLabel_->setWordWrap(true);
     messageLabel_->setMaximumWidth(320);
-    messageLabel_->setStyleSheet(
-        "QLabel { background: rgba(120, 20, 20, 215); color: white; border: 1px solid "
-        "rgb(255, 120, 110); border-radius: 4px; padding: 4px 6px; }");
-    messageLabel_->setAttribute(Qt::WA_TransparentForMouseEvents);
     messageLabel_->hide();
 }
 
@@ -54,13 +69,15 @@ void ViewportWidget::releaseRenderer() {
 void ViewportWidget::setMesh(std::shared_ptr<const TriangleMesh> mesh, int fdiTooth) {
     const ToothFrame frame = computeToothFrame(*mesh);
     directions_ = computeToothDirections(*mesh, frame, fdiTooth);
+    cervicalLimit_ = vp::cervicalLimit(*mesh, directions_.incisal, fdiTooth);
     frameArrows_ = toothFrameArrows(*mesh, frame);
     scalars_.clear();
     fdiTooth_ = fdiTooth;
     mesh_ = std::move(mesh);
     meshUploaded_ = false;
     marginLine_.clear();
-    scanRegions_.clear();
+    cutScan_.reset();
+    marginRegions_.clear();
     preparation_.reset();
     preparationRegions_.clear();
     setPointMessage(-1, QString());
@@ -76,6 +93,7 @@ void ViewportWidget::setTooth(int fdiTooth) {
         return;
     }
     directions_ = computeToothDirections(*mesh_, computeToothFrame(*mesh_), fdiTooth);
+    cervicalLimit_ = vp::cervicalLimit(*mesh_, directions_.incisal, fdiTooth);
     fdiTooth_ = fdiTooth;
     updateOverlays();
 }
@@ -101,7 +119,7 @@ void ViewportWidget::setFrameAxesVisible(bool visible) {
 }
 
 void ViewportWidget::setVertexScalars(std::vector<float> values, float low, float high) {
-    const TriangleMesh* shown = preparation_ ? preparation_.get() : mesh_.get();
+    const TriangleMesh* shown = shownMesh();
     const size_t vertices = shown ? shown->positions.size() : 0;
     if (!values.empty() && values.size() != vertices)
         throw InvalidInputError("colour map: " + std::to_string(values.size()) +
@@ -142,12 +160,23 @@ void ViewportWidget::pickSurfacePoint(std::function<void(const Vec3&)> picked) {
 }
 
 void ViewportWidget::setMarginDesign(std::vector<Vec3> marginLine,
+                                     std::shared_ptr<const TriangleMesh> cutScan,
                                      std::vector<FaceRegion> regions) {
+    const size_t faces = cutScan ? size_t(cutScan->faceCount()) : 0;
+    if (regions.size() != faces)
+        throw InvalidInputError("margin regions: " + std::to_string(regions.size()) +
+                                " regions for a cut scan of " + std::to_string(faces) + " faces");
+    const bool newMesh = cutScan != cutScan_;
     marginLine_ = std::move(marginLine);
-    scanRegions_ = std::move(regions);
+    cutScan_ = std::move(cutScan);
+    marginRegions_ = std::move(regions);
     if (renderer_ && meshUploaded_ && !preparation_) {
+        if (newMesh) {
+            uploadMesh();
+            return;
+        }
         makeCurrent();
-        renderer_->setFaceRegions(scanRegions_);
+        renderer_->setFaceRegions(marginRegions_);
         doneCurrent();
     }
     updateOverlays();
@@ -174,31 +203,109 @@ void ViewportWidget::setPointMessage(int index, const QString& message) {
     messageLabel_->setText(message);
     messageLabel_->setVisible(!message.isEmpty());
     messageLabel_->adjustSize();
-    placePointMessage();
+    placePointLabels();
 }
 
-// Beside the point concerned: below right of it, or on the side where the label fits.
-void ViewportWidget::placePointMessage() {
-    if (pointMessage_.isEmpty()) return;
+void ViewportWidget::setPointWarnings(std::vector<PointWarning> warnings) {
+    warnings_ = std::move(warnings);
+    while (warningLabels_.size() < warnings_.size()) {
+        QLabel* label = overlayLabel(this, "pointWarning", kWarningStyle);
+        label->setWordWrap(true);
+        label->setMaximumWidth(300);
+        warningLabels_.push_back(label);
+    }
+    while (warningLabels_.size() > warnings_.size()) {
+        delete warningLabels_.back();
+        warningLabels_.pop_back();
+    }
+    for (size_t k = 0; k < warnings_.size(); ++k) {
+        warningLabels_[k]->setText(warnings_[k].text);
+        warningLabels_[k]->adjustSize();
+    }
+    placePointLabels();
+}
+
+// Beside the point concerned: below right of it (offset), or on the side where the label fits.
+void ViewportWidget::placeBeside(QLabel* label, int point, QPoint offset) {
     const std::vector<Vec3>& p = points_->points();
-    const QSize size = messageLabel_->size();
+    const QSize size = label->size();
     QPoint at(12, 12);
-    if (messagePoint_ >= 0 && messagePoint_ < int(p.size())) {
-        const QPoint point = widgetPosition(p[messagePoint_]).toPoint();
-        at = point + QPoint(14, 10);
-        if (at.x() + size.width() > width() - 4) at.setX(point.x() - 14 - size.width());
-        if (at.y() + size.height() > height() - 4) at.setY(point.y() - 10 - size.height());
+    if (point >= 0 && point < int(p.size())) {
+        const QPoint centre = widgetPosition(p[point]).toPoint();
+        at = centre + offset;
+        if (at.x() + size.width() > width() - 4) at.setX(centre.x() - offset.x() - size.width());
+        if (at.y() + size.height() > height() - 4) at.setY(centre.y() - offset.y() - size.height());
     }
     at.setX(std::clamp(at.x(), 4, std::max(4, width() - size.width() - 4)));
     at.setY(std::clamp(at.y(), 4, std::max(4, height() - size.height() - 4)));
-    if (messageLabel_->pos() != at) messageLabel_->move(at);
+    if (label->pos() != at) label->move(at);
+}
+
+void ViewportWidget::placePointMessage() {
+    if (!pointMessage_.isEmpty()) placeBeside(messageLabel_, messagePoint_, QPoint(14, 10));
+}
+
+// One number per point, "1" … "n" as the Edit menu's "add margin point N" counts them.
+void ViewportWidget::updatePointNumbers() {
+    const size_t n = points_->points().size();
+    while (numberLabels_.size() < n) {
+        QLabel* label = overlayLabel(this, "pointNumber", kNumberStyle);
+        label->setText(QString::number(numberLabels_.size() + 1));
+        label->adjustSize();
+        label->show();
+        numberLabels_.push_back(label);
+    }
+    while (numberLabels_.size() > n) {
+        delete numberLabels_.back();
+        numberLabels_.pop_back();
+    }
+}
+
+// The numbers outside the margin, each beyond its point as seen from the points' middle on
+// screen, so they cover neither the line nor the preparation area; the warnings below right
+// (where the error goes too: the error takes the place of a warning on its point).
+void ViewportWidget::placePointLabels() {
+    const std::vector<Vec3>& p = points_->points();
+    QPointF middle(0, 0);
+    for (const Vec3& q : p) middle += widgetPosition(q);
+    if (!p.empty()) middle /= double(p.size());
+    for (size_t i = 0; i < numberLabels_.size() && i < p.size(); ++i) {
+        const QPointF at = widgetPosition(p[i]);
+        const QLineF out(middle, at);
+        const QPointF direction =
+            out.length() > 1.0 ? (at - middle) / out.length() : QPointF(-0.7, -0.7);
+        const QSize size = numberLabels_[i]->size();
+        const double reach = 9.0 + 0.5 * std::max(size.width(), size.height());
+        const QPoint topLeft =
+            (at + reach * direction).toPoint() - QPoint(size.width() / 2, size.height() / 2);
+        numberLabels_[i]->move(
+            std::clamp(topLeft.x(), 2, std::max(2, width() - size.width() - 2)),
+            std::clamp(topLeft.y(), 2, std::max(2, height() - size.height() - 2)));
+    }
+    for (size_t k = 0; k < warnings_.size(); ++k) {
+        const bool givesWay = !pointMessage_.isEmpty() && warnings_[k].point == messagePoint_;
+        warningLabels_[k]->setVisible(!givesWay);
+        if (!givesWay) placeBeside(warningLabels_[k], warnings_[k].point, QPoint(14, 10));
+    }
+    placePointMessage();
+    messageLabel_->raise();
+}
+
+const TriangleMesh* ViewportWidget::shownMesh() const {
+    if (preparation_) return preparation_.get();
+    if (cutScan_) return cutScan_.get();
+    return mesh_.get();
+}
+
+const std::vector<FaceRegion>& ViewportWidget::shownRegions() const {
+    return preparation_ ? preparationRegions_ : marginRegions_;
 }
 
 void ViewportWidget::uploadMesh() {
     makeCurrent();
     try {
-        renderer_->setMesh(preparation_ ? *preparation_ : *mesh_);
-        renderer_->setFaceRegions(preparation_ ? preparationRegions_ : scanRegions_);
+        renderer_->setMesh(*shownMesh());
+        renderer_->setFaceRegions(shownRegions());
         renderer_->setVertexScalars(scalars_, scalarLow_, scalarHigh_);
         meshUploaded_ = true;
     } catch (const std::exception& e) {
@@ -209,6 +316,7 @@ void ViewportWidget::uploadMesh() {
 }
 
 void ViewportWidget::updateOverlays() {
+    updatePointNumbers();
     if (!renderer_ || !meshUploaded_) {
         update();
         return;
@@ -271,7 +379,7 @@ void ViewportWidget::paintGL() {
         emit failed(tr("Drawing the viewport"), userMessage(e));
         return;
     }
-    placePointMessage();
+    placePointLabels();
     emit frameDrawn();
 }
 
@@ -373,13 +481,8 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
         pick_ = nullptr;
         unsetCursor();
     } else if (gesture == Gesture::Pending && button_ == Qt::LeftButton) {
-        if (const auto p = surfacePointAt(pressPosition_)) {
-            const std::vector<Eigen::Vector2d> screen = projectedPoints();
-            const int index =
-                marginInsertionIndex(screen, screen.size() > 2, devicePosition(pressPosition_),
-                                     kInsertPixels * devicePixelRatioF());
-            points_->insert(index, *p);
-        }
+        if (const auto p = surfacePointAt(pressPosition_))
+            points_->insert(marginInsertionIndex(points_->points(), *p), *p);
     } else if (gesture == Gesture::Pending && button_ == Qt::RightButton) {
         const int index = nearestScreenPoint(projectedPoints(), devicePosition(pressPosition_),
                                              kGrabPixels * devicePixelRatioF());

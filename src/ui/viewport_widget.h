@@ -1,7 +1,7 @@
 #pragma once
 // The 3-D viewport of the window: draws through the same Renderer the command line uses, into
 // a QOpenGLWidget, and turns the mouse into camera moves and margin-point edits (SPEC.md §5):
-//   left click on the scan       adds a margin point (inserted into the segment it lands on)
+//   left click on the scan       adds a margin point (into the segment it lengthens least)
 //   left drag on a point         moves it along the surface
 //   right click on a point       removes it; Delete or Backspace removes the selected one
 //   left drag elsewhere          orbits; middle or right drag, or shift + left drag, pans
@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "camera.h"
+#include "design/margin_shape.h"
 #include "mesh/triangle_mesh.h"
 #include "renderer.h"
 #include "tooth_views.h"
@@ -49,9 +50,13 @@ class ViewportWidget : public QOpenGLWidget {
     void setVertexScalars(std::vector<float> values, float low, float high);
     const std::vector<float>& vertexScalars() const { return scalars_; }
     void setView(ToothView view);
-    /// The margin as the core traced it on the scan (closed, mm) and the scan's face regions
-    /// (or empty): drawn instead of the straight chords between the points.
-    void setMarginDesign(std::vector<Vec3> marginLine, std::vector<FaceRegion> regions);
+    /// The margin as the core traced it on the scan (closed, mm), drawn instead of the straight
+    /// chords between the points, and the scan cut along it with one region per face of the
+    /// cut (ToothDesign::cutScan, cutRegions), shown instead of the scan while no preparation
+    /// is: the regions' border is then the margin line itself. nullptr and empty: no margin.
+    /// \throw InvalidInputError when `regions` does not have one entry per face of `cutScan`.
+    void setMarginDesign(std::vector<Vec3> marginLine, std::shared_ptr<const TriangleMesh> cutScan,
+                         std::vector<FaceRegion> regions);
     /// Shows the preparation model instead of the scan (nullptr: the scan again); `regions`
     /// has one entry per face of `preparation`.
     void setPreparation(std::shared_ptr<const TriangleMesh> preparation,
@@ -60,7 +65,12 @@ class ViewportWidget : public QOpenGLWidget {
     const TriangleMesh* preparation() const { return preparation_.get(); }
     /// The margin line drawn (the core's), empty when the chords are drawn instead.
     const std::vector<Vec3>& marginLine() const { return marginLine_; }
-    const std::vector<FaceRegion>& scanRegions() const { return scanRegions_; }
+    /// Per face of the cut scan: the regions drawn while no preparation is shown.
+    const std::vector<FaceRegion>& marginRegions() const { return marginRegions_; }
+    /// The mesh drawn: the preparation, else the scan cut along the margin, else the scan.
+    const TriangleMesh* shownMesh() const;
+    /// The regions drawn, one per face of shownMesh() (empty: the mesh colour).
+    const std::vector<FaceRegion>& shownRegions() const;
     /// The bur path (ball-centre polylines, mm) drawn over the scan or preparation; empty
     /// hides it.
     void setBurPath(std::vector<std::vector<Vec3>> polylines);
@@ -68,6 +78,21 @@ class ViewportWidget : public QOpenGLWidget {
     /// A message next to margin point `index` (the core's error about it); empty hides it.
     void setPointMessage(int index, const QString& message);
     const QString& pointMessage() const { return pointMessage_; }
+    /// A warning about one margin point (checkMarginShape), shown next to it.
+    struct PointWarning {
+        int point;  ///< index into the margin points
+        QString text;
+    };
+    /// Replaces the warnings shown next to the points (empty: none). A warning on the point the
+    /// error message is beside gives way to it.
+    void setPointWarnings(std::vector<PointWarning> warnings);
+    const std::vector<PointWarning>& pointWarnings() const { return warnings_; }
+    /// Where the crown of the scan shown ends (cervicalLimit for its long axis and tooth number).
+    const CervicalLimit& cervicalLimit() const { return cervicalLimit_; }
+    /// The number labels beside the margin points, "1" … "n" in the points' order (as the Edit
+    /// menu counts them), one per point.
+    const std::vector<QLabel*>& pointNumbers() const { return numberLabels_; }
+    const std::vector<QLabel*>& warningLabels() const { return warningLabels_; }
 
     const Camera& camera() const { return camera_; }
     /// The camera as the user left it (pose, standard view, whether navigated since), to put
@@ -114,19 +139,27 @@ class ViewportWidget : public QOpenGLWidget {
     Eigen::Vector2d devicePosition(const QPointF& p) const;
     void releaseRenderer();
     void placePointMessage();
+    void placeBeside(QLabel* label, int point, QPoint offset);
+    void updatePointNumbers();
+    void placePointLabels();
 
     MarginPointsModel* points_;
     std::unique_ptr<Renderer> renderer_;
     std::shared_ptr<const TriangleMesh> mesh_;
     bool meshUploaded_ = false;
     std::vector<Vec3> marginLine_;
-    std::vector<FaceRegion> scanRegions_;
+    std::shared_ptr<const TriangleMesh> cutScan_;
+    std::vector<FaceRegion> marginRegions_;
     std::shared_ptr<const TriangleMesh> preparation_;
     std::vector<FaceRegion> preparationRegions_;
     std::vector<std::vector<Vec3>> burPath_;
     QLabel* messageLabel_ = nullptr;
     QString pointMessage_;
     int messagePoint_ = -1;
+    std::vector<PointWarning> warnings_;
+    std::vector<QLabel*> warningLabels_;
+    std::vector<QLabel*> numberLabels_;
+    CervicalLimit cervicalLimit_;
     ToothDirections directions_;
     int fdiTooth_ = 11;
     RenderSettings settings_;

@@ -25,6 +25,7 @@
 #include <map>
 
 #include "design/margin_points.h"
+#include "design/margin_shape.h"
 #include "image_compare.h"
 #include "mesh/mesh_io.h"
 #include "mesh_queries.h"
@@ -98,13 +99,17 @@ TEST_F(WindowTest, ClicksPutMarginPointsOnTheSurface) {
     const SurfaceDistance distance(mesh_);
     for (const QPoint& p : pixels) QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, p);
     ASSERT_EQ(points()->points().size(), pixels.size());
-    // Clicks far from the margin append, so point k came from click k.
+    // Every click gave a point where its ray meets the scan (from the fourth on, each goes into
+    // the segment it lengthens least, so the order is the line's, not the clicks').
+    for (const Vec3& point : points()->points())
+        EXPECT_LT(distance(point), 0.01) << "a point is off the surface";
     for (size_t k = 0; k < pixels.size(); ++k) {
-        const Vec3& point = points()->points()[k];
-        EXPECT_LT(distance(point), 0.01) << "point " << k << " is off the surface";
         const RayHit expected = rayThrough(pixels[k]);
         ASSERT_TRUE(expected.hit);
-        EXPECT_LT((point - expected.point).norm(), 0.01) << "point " << k;
+        double nearest = 1e9;
+        for (const Vec3& point : points()->points())
+            nearest = std::min(nearest, (point - expected.point).norm());
+        EXPECT_LT(nearest, 0.01) << "click " << k + 1;
     }
     EXPECT_EQ(points()->undoStack()->count(), int(pixels.size()));
     // The background picks nothing.
@@ -270,8 +275,8 @@ TEST_F(DesignTest, ExampleMarginGivesRegionsAndAMarginOnTheSurface) {
     ASSERT_NE(window_->design(), nullptr);
     ASSERT_TRUE(window_->design()->hasMargin());
 
-    const std::vector<FaceRegion>& regions = viewport()->scanRegions();
-    ASSERT_EQ(int(regions.size()), mesh_.faceCount());
+    const std::vector<FaceRegion>& regions = viewport()->marginRegions();
+    ASSERT_EQ(int(regions.size()), window_->design()->cutScan()->faceCount());
     const auto count = [&](FaceRegion r) { return std::count(regions.begin(), regions.end(), r); };
     EXPECT_GT(count(FaceRegion::Preparation), 100);
     EXPECT_GT(count(FaceRegion::NonPreparation), 100);
@@ -296,7 +301,7 @@ TEST_F(DesignTest, ExampleMarginGivesRegionsAndAMarginOnTheSurface) {
 
 TEST_F(DesignTest, DraggingAPointMovesTheMarginLiveAndUndoRestoresIt) {
     const std::vector<Vec3> before = viewport()->marginLine();
-    const std::vector<FaceRegion> regionsBefore = viewport()->scanRegions();
+    const std::vector<FaceRegion> regionsBefore = viewport()->marginRegions();
     const int edits = points()->undoStack()->count();
     // Point 4 dragged 15 pixels towards the middle of the margin on screen, step by step.
     QPointF middle(0, 0);
@@ -311,7 +316,7 @@ TEST_F(DesignTest, DraggingAPointMovesTheMarginLiveAndUndoRestoresIt) {
     EXPECT_TRUE(window_->marginError().isEmpty()) << window_->marginError().toStdString();
     const std::vector<Vec3> during = viewport()->marginLine();
     EXPECT_NE(during, before);
-    EXPECT_NE(viewport()->scanRegions(), regionsBefore);
+    EXPECT_NE(viewport()->marginRegions(), regionsBefore);
     EXPECT_EQ(points()->undoStack()->count(), edits);
     const SurfaceDistance distance(mesh_);
     double worst = 0.0;
@@ -321,13 +326,13 @@ TEST_F(DesignTest, DraggingAPointMovesTheMarginLiveAndUndoRestoresIt) {
     EXPECT_EQ(points()->undoStack()->count(), edits + 1);
     points()->undoStack()->undo();
     EXPECT_EQ(viewport()->marginLine(), before);
-    EXPECT_EQ(viewport()->scanRegions(), regionsBefore);
+    EXPECT_EQ(viewport()->marginRegions(), regionsBefore);
 }
 
 TEST_F(DesignTest, FewerThanThreePointsLeaveNoMarginToPrepare) {
     while (points()->points().size() > 2) points()->remove(0);
     EXPECT_TRUE(viewport()->marginLine().empty());
-    EXPECT_TRUE(viewport()->scanRegions().empty());
+    EXPECT_TRUE(viewport()->marginRegions().empty());
     EXPECT_TRUE(window_->marginError().isEmpty()) << "still placing points is no error";
     EXPECT_FALSE(window_->design()->hasMargin());
     EXPECT_FALSE(window_->prepareAllLayers());
@@ -344,19 +349,19 @@ TEST_F(DesignTest, FewerThanThreePointsLeaveNoMarginToPrepare) {
 }
 
 TEST_F(DesignTest, FlipSwapsTheRegions) {
-    const std::vector<FaceRegion> before = viewport()->scanRegions();
+    const std::vector<FaceRegion> before = viewport()->marginRegions();
     window_->flipPreparationSide();
-    const std::vector<FaceRegion>& after = viewport()->scanRegions();
+    const std::vector<FaceRegion>& after = viewport()->marginRegions();
     ASSERT_EQ(after.size(), before.size());
     int swapped = 0;
     for (size_t f = 0; f < before.size(); ++f) swapped += after[f] != before[f];
-    // Each scan face takes the side holding most of its area: all swap but exact halves.
-    EXPECT_GE(swapped, int(before.size()) - 2);
+    // Every face of the cut scan lies on one side of the margin: all swap.
+    EXPECT_EQ(swapped, int(before.size()));
     // The flip holds through later edits.
     const Vec3 p = points()->points()[0];
     points()->preview(0, p);
     points()->move(0, p, p);
-    EXPECT_EQ(viewport()->scanRegions(), after);
+    EXPECT_EQ(viewport()->marginRegions(), after);
 }
 
 TEST_F(DesignTest, DepthSliderChangesThePreparationWhichStaysClosed) {
@@ -431,6 +436,199 @@ TEST_F(DesignTest, PointDraggedOffTheToothShowsAnErrorAndKeepsTheLastGoodMargin)
     EXPECT_TRUE(window_->marginError().isEmpty());
     EXPECT_FALSE(label->isVisible());
     EXPECT_EQ(viewport()->marginLine(), good);
+}
+
+// The left central incisor (FDI 21), a CBCT scan of the whole tooth, root included, opened with
+// its example margin.
+class IncisorDesignTest : public DesignTest {
+  protected:
+    void SetUp() override {
+        DesignTest::SetUp();
+        if (IsSkipped()) return;
+        ASSERT_TRUE(window_->openFile(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi21.stl"));
+        ASSERT_TRUE(window_->setTooth(21));
+        mesh_ = *viewport()->mesh();
+        example_ = points()->points();
+        ASSERT_EQ(example_.size(), 10u);
+        ASSERT_TRUE(window_->marginError().isEmpty()) << window_->marginError().toStdString();
+        waitForFrame();
+    }
+
+    // The drawn margin's vertices from the one nearest point i to the one nearest point i + 1
+    // (the first after the last): the stretch between them.
+    std::vector<Vec3> stretch(int i) const {
+        const std::vector<Vec3>& line = viewport()->marginLine();
+        const int m = int(line.size()), n = int(example_.size());
+        const auto nearest = [&](const Vec3& p) {
+            int best = 0;
+            for (int k = 1; k < m; ++k)
+                if ((line[k] - p).norm() < (line[best] - p).norm()) best = k;
+            return best;
+        };
+        // The line runs the points' way round when, forward from point 1, it meets point 2
+        // before point 3.
+        const int p0 = nearest(example_[0]), p1 = nearest(example_[1]), p2 = nearest(example_[2]);
+        const int step = (p1 - p0 + m) % m < (p2 - p0 + m) % m ? 1 : -1;
+        const int from = nearest(example_[i]), to = nearest(example_[(i + 1) % n]);
+        std::vector<Vec3> out;
+        for (int k = from; k != to; k = (k + step + m) % m) out.push_back(line[k]);
+        out.push_back(line[to]);
+        return out;
+    }
+
+    static double chordDistance(const QPointF& p, const QPointF& a, const QPointF& b) {
+        const QPointF ab = b - a;
+        const double length2 = QPointF::dotProduct(ab, ab);
+        const double t =
+            length2 > 0 ? std::clamp(QPointF::dotProduct(p - a, ab) / length2, 0.0, 1.0) : 0.0;
+        return QLineF(p, a + t * ab).length();
+    }
+
+    // Clicks at the widget position of `p`, asserting the click lands on the scan near it.
+    void clickAt(const Vec3& p) {
+        const QPoint pixel = viewport()->widgetPosition(p).toPoint();
+        const RayHit hit = rayThrough(pixel);
+        ASSERT_TRUE(hit.hit);
+        ASSERT_LT((hit.point - p).norm(), 0.3) << "the point is hidden from the camera";
+        QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, pixel);
+    }
+
+    // Whether some corner of `label` lies within 30 pixels of point p's projection.
+    bool besidePoint(const QLabel* label, const Vec3& p) const {
+        const QPointF at = viewport()->widgetPosition(p);
+        const QRectF box = label->geometry();
+        double nearest = 1e9;
+        for (const QPointF& corner :
+             {box.topLeft(), box.topRight(), box.bottomLeft(), box.bottomRight()})
+            nearest = std::min(nearest, QLineF(at, corner).length());
+        return nearest < 30.0;
+    }
+
+    std::vector<Vec3> example_;
+};
+
+// A click on the drawn line between two points goes in between them, wherever along it and
+// however far the drawn line (the spline on the surface) bulges from the straight chord: the
+// closing stretch (last to first) as much as the others, and zoomed in, where the bulge is many
+// pixels wide. The margin then stays free of slivers.
+TEST_F(IncisorDesignTest, AClickOnTheLineInsertsBetweenItsTwoPointsTheClosingOneIncluded) {
+    const int n = int(example_.size());
+    for (const double zoom : {1.0, 0.4}) {
+        ViewportWidget::ViewState view = viewport()->viewState();
+        view.camera.zoom(zoom);
+        viewport()->setViewState(view);
+        waitForFrame();
+        int clicked = 0;
+        for (int i = 0; i < n; ++i) {
+            const int j = (i + 1) % n;
+            SCOPED_TRACE(::testing::Message()
+                         << "zoom " << zoom << ", between points " << i + 1 << " and " << j + 1);
+            // The stretch's vertex farthest from the chord on screen, beyond the 9 pixels a
+            // click grabs an end point within.
+            const QPointF a = viewport()->widgetPosition(example_[i]);
+            const QPointF b = viewport()->widgetPosition(example_[j]);
+            const QRectF inside(QPointF(20, 20), QSizeF(viewport()->size()) - QSizeF(40, 40));
+            double farthest = -1.0;
+            Vec3 on = Vec3::Zero();
+            for (const Vec3& p : stretch(i)) {
+                const QPointF at = viewport()->widgetPosition(p);
+                if (QLineF(at, a).length() < 12.0 || QLineF(at, b).length() < 12.0 ||
+                    !inside.contains(at))
+                    continue;
+                const double off = chordDistance(at, a, b);
+                if (off > farthest) farthest = off, on = p;
+            }
+            if (farthest < 0.0) continue;  // off screen or too short to click between
+            clickAt(on);
+            ++clicked;
+            ASSERT_EQ(int(points()->points().size()), n + 1);
+            const std::vector<Vec3>& now = points()->points();
+            for (int k = 0; k < n; ++k)
+                EXPECT_EQ(now[k < i + 1 ? k : k + 1], example_[k]) << "point " << k + 1 << " moved";
+            EXPECT_LT((now[i + 1] - on).norm(), 0.3);
+            EXPECT_TRUE(window_->marginError().isEmpty()) << window_->marginError().toStdString();
+            EXPECT_TRUE(window_->marginWarnings().isEmpty())
+                << window_->marginWarnings().join("\n").toStdString();
+            // No sliver: every angle between consecutive chords at least 30°.
+            for (int k = 0; k <= n; ++k) {
+                const Vec3 back = now[(k + n) % (n + 1)] - now[k];
+                const Vec3 ahead = now[(k + 1) % (n + 1)] - now[k];
+                EXPECT_GT(std::acos(back.normalized().dot(ahead.normalized())) * 180.0 / M_PI, 30.0)
+                    << "at point " << k + 1;
+            }
+            points()->undoStack()->undo();
+            ASSERT_EQ(points()->points(), example_);
+        }
+        EXPECT_GE(clicked, n / 2) << "zoom " << zoom;
+    }
+}
+
+// A click on the root, beyond the crown's cervical end, gives a warning beside the new point,
+// in the status bar and in the report; a click on the crown gives none.
+TEST_F(IncisorDesignTest, APointOnTheRootIsWarnedAboutBesideItAndOneOnTheCrownIsNot) {
+    const CervicalLimit& crown = viewport()->cervicalLimit();
+    EXPECT_EQ(crown.crownLengthMm, 10.5);
+    const auto fromTip = [&](const Vec3& p) { return crown.incisalTipMm - p.dot(crown.incisal); };
+    for (const Vec3& p : example_) EXPECT_LT(fromTip(p), 10.0);
+    EXPECT_TRUE(window_->marginWarnings().isEmpty())
+        << window_->marginWarnings().join("\n").toStdString();
+
+    // Between the cervical corners (points 8 and 9), 5 mm further up, on the root.
+    const Vec3 middle = 0.5 * (example_[7] + example_[8]);
+    const Vec3 up = middle - 5.0 * crown.incisal;
+    const QPoint pixel = viewport()->widgetPosition(up).toPoint();
+    const RayHit hit = rayThrough(pixel);
+    ASSERT_TRUE(hit.hit);
+    ASSERT_GT(fromTip(hit.point), 12.0);
+    QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, pixel);
+    ASSERT_EQ(points()->points().size(), 11u);
+    EXPECT_LT((points()->points()[8] - hit.point).norm(), 0.3) << "between points 8 and 9";
+    ASSERT_FALSE(window_->marginWarnings().isEmpty());
+    EXPECT_TRUE(window_->marginWarnings().front().startsWith("Margin point 9 is on the root"))
+        << window_->marginWarnings().front().toStdString();
+    const std::vector<QLabel*>& labels = viewport()->warningLabels();
+    ASSERT_FALSE(labels.empty());
+    EXPECT_TRUE(labels.front()->isVisible());
+    EXPECT_EQ(labels.front()->text(), window_->marginWarnings().front());
+    EXPECT_TRUE(besidePoint(labels.front(), points()->points()[8]));
+    EXPECT_TRUE(window_->statusBar()->currentMessage().contains("is on the root"))
+        << window_->statusBar()->currentMessage().toStdString();
+
+    // Undone, the warning goes; a point on the crown near the cervical side brings none.
+    points()->undoStack()->undo();
+    EXPECT_TRUE(window_->marginWarnings().isEmpty());
+    EXPECT_TRUE(viewport()->warningLabels().empty());
+    const Vec3 crownSide = middle - 0.5 * crown.incisal;
+    clickAt(crownSide);
+    ASSERT_EQ(points()->points().size(), 11u);
+    EXPECT_LT(fromTip(points()->points()[8]), crown.crownLengthMm);
+    EXPECT_TRUE(window_->marginWarnings().isEmpty())
+        << window_->marginWarnings().join("\n").toStdString();
+}
+
+// The points carry their numbers 1 … n beside them, as the Edit menu counts them, and are
+// renumbered when a point goes in between.
+TEST_F(IncisorDesignTest, ThePointsAreNumberedFromOneBesideThem) {
+    const auto expectNumbers = [&] {
+        const std::vector<Vec3>& p = points()->points();
+        const std::vector<QLabel*>& numbers = viewport()->pointNumbers();
+        ASSERT_EQ(numbers.size(), p.size());
+        for (size_t i = 0; i < p.size(); ++i) {
+            EXPECT_EQ(numbers[i]->text(), QString::number(i + 1));
+            EXPECT_TRUE(numbers[i]->isVisible());
+            EXPECT_TRUE(besidePoint(numbers[i], p[i])) << "number " << i + 1;
+        }
+    };
+    expectNumbers();
+    const std::vector<Vec3> closing = stretch(int(example_.size()) - 1);
+    clickAt(closing[closing.size() / 2]);
+    waitForFrame();
+    expectNumbers();
+    EXPECT_EQ(points()->undoStack()->undoText(), "add margin point 11");
+    points()->remove(0);
+    waitForFrame();
+    expectNumbers();
+    EXPECT_EQ(points()->undoStack()->undoText(), "remove margin point 1");
 }
 
 TEST_F(DesignTest, PreparesAllLayersInTheBackgroundAndExportsThem) {

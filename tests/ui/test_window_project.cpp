@@ -66,7 +66,7 @@ DesignState stateOf(const MainWindow& window) {
     DesignState s;
     s.points = window.marginPoints()->points();
     s.marginLine = window.viewport()->marginLine();
-    s.regions = window.viewport()->scanRegions();
+    s.regions = window.viewport()->marginRegions();
     s.layers = window.depthPanel()->layersMm();
     s.depth = window.depthPanel()->depthMm();
     s.zoneWeights = window.zoneWeights();
@@ -515,14 +515,14 @@ TEST_F(ProjectWindowTest, DepthFlipToothAndLayersUndoAndRedoInOneHistory) {
     // Flip.
     window_->flipPreparationSide();
     ASSERT_TRUE(window_->design()->flipped());
-    const std::vector<FaceRegion> flipped = window_->viewport()->scanRegions();
+    const std::vector<FaceRegion> flipped = window_->viewport()->marginRegions();
     EXPECT_NE(flipped, start.regions);
     undo->undo();
     EXPECT_FALSE(window_->design()->flipped());
-    EXPECT_EQ(window_->viewport()->scanRegions(), start.regions);
+    EXPECT_EQ(window_->viewport()->marginRegions(), start.regions);
     undo->redo();
     EXPECT_TRUE(window_->design()->flipped());
-    EXPECT_EQ(window_->viewport()->scanRegions(), flipped);
+    EXPECT_EQ(window_->viewport()->marginRegions(), flipped);
 
     // The three-zone depth profile.
     window_->setZoneWeights(std::array<double, 3>{0.5, 1.0, 0.75});

@@ -25,6 +25,7 @@
 #include <memory>
 #include <numeric>
 
+#include "design/margin_distance.h"
 #include "design/preparation.h"
 #include "mesh/adjacency.h"
 #include "mesh/hausdorff.h"
@@ -182,7 +183,8 @@ TEST_F(StepsTest, SimplificationReplacesTheScanUndoablyAndReportsItsError) {
     double worst = 0.0;
     for (const Vec3& p : viewport()->marginLine()) worst = std::max(worst, onSimplified(p));
     EXPECT_LT(worst, 0.001);
-    EXPECT_EQ(int(viewport()->scanRegions().size()), simplified.faceCount());
+    EXPECT_EQ(viewport()->shownMesh(), window_->design()->cutScan().get());
+    EXPECT_EQ(int(viewport()->marginRegions().size()), viewport()->shownMesh()->faceCount());
 
     // One edit: undo brings the scan back, redo the simplification.
     ASSERT_EQ(undoStack()->count(), edits + 1);
@@ -190,9 +192,74 @@ TEST_F(StepsTest, SimplificationReplacesTheScanUndoablyAndReportsItsError) {
     ASSERT_NE(viewport()->mesh(), nullptr);
     EXPECT_EQ(viewport()->mesh()->positions, mesh_.positions);
     EXPECT_EQ(viewport()->mesh()->triangles, mesh_.triangles);
-    EXPECT_EQ(int(viewport()->scanRegions().size()), mesh_.faceCount());
+    EXPECT_EQ(int(viewport()->marginRegions().size()), viewport()->shownMesh()->faceCount());
     undoStack()->redo();
     EXPECT_EQ(viewport()->mesh()->faceCount(), simplified.faceCount());
+}
+
+// Edges of `mesh` between a preparation face and an other-region face, by `regions`.
+static std::vector<std::pair<int, int>> regionBorder(const TriangleMesh& mesh,
+                                                     const std::vector<FaceRegion>& regions) {
+    std::vector<std::pair<int, int>> border;
+    const MeshAdjacency adjacency(mesh);
+    for (const MeshEdge& e : adjacency.edges())
+        if (e.faceCount == 2 && regions[e.face0] != regions[e.face1] &&
+            regions[e.face0] != FaceRegion::None && regions[e.face1] != FaceRegion::None)
+            border.push_back({e.v0, e.v1});
+    return border;
+}
+
+// The regions drawn after Simplify are the core's segmentation of the simplified scan: the
+// mesh shown is that scan cut along the margin, and every edge between a blue (preparation)
+// and a yellow face of it lies on the margin line.
+TEST_F(StepsTest, AfterSimplifyTheRegionsShownEndOnTheMarginLine) {
+    ASSERT_TRUE(
+        window_->openFile(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi21.stl"));  // its margin
+    ASSERT_TRUE(window_->design()->hasMargin()) << window_->marginError().toStdString();
+    QSignalSpy ended(importPanel(), &ImportPanel::simplificationEnded);
+    importPanel()->setTargetFaces(5000);
+    QTest::mouseClick(importPanel()->simplifyButton(), Qt::LeftButton);
+    ASSERT_TRUE(ended.wait(60000));
+    const TriangleMesh simplified = *viewport()->mesh();
+    ASSERT_LE(simplified.faceCount(), 5000);
+    ASSERT_TRUE(window_->design()->hasMargin()) << window_->marginError().toStdString();
+
+    const TriangleMesh* shown = viewport()->shownMesh();
+    ASSERT_NE(shown, nullptr);
+    const std::vector<FaceRegion>& regions = viewport()->shownRegions();
+    ASSERT_EQ(int(regions.size()), shown->faceCount());
+    // The simplified scan, cut: its vertices first, exactly, and the cut's on its surface.
+    ASSERT_GE(shown->vertexCount(), simplified.vertexCount());
+    EXPECT_TRUE(std::equal(simplified.positions.begin(), simplified.positions.end(),
+                           shown->positions.begin()));
+    const SurfaceDistance onSimplified(simplified);
+    double offSurface = 0.0;
+    for (const Vec3& p : shown->positions) offSurface = std::max(offSurface, onSimplified(p));
+    EXPECT_LT(offSurface, 1e-6);
+
+    const std::vector<std::pair<int, int>> border = regionBorder(*shown, regions);
+    ASSERT_GT(border.size(), 20u);
+    std::vector<Vec3> ends;
+    for (const auto& [a, b] : border)
+        ends.push_back(shown->positions[a]), ends.push_back(shown->positions[b]);
+    const std::vector<double> distance = distanceToLoops(ends, {viewport()->marginLine()}, 1.0);
+    const double worst = *std::max_element(distance.begin(), distance.end());
+    EXPECT_LE(worst, 1e-6) << "a blue/yellow border edge " << worst << " mm off the margin";
+    // Both regions are there, the preparation inside the margin on the labial face.
+    EXPECT_GT(std::count(regions.begin(), regions.end(), FaceRegion::Preparation), 50);
+    EXPECT_GT(std::count(regions.begin(), regions.end(), FaceRegion::NonPreparation), 50);
+
+    // Undo brings the full scan back, cut along its own margin.
+    undoStack()->undo();
+    EXPECT_EQ(viewport()->mesh()->faceCount(), 29124);
+    const std::vector<std::pair<int, int>> fullBorder =
+        regionBorder(*viewport()->shownMesh(), viewport()->shownRegions());
+    ends.clear();
+    for (const auto& [a, b] : fullBorder)
+        ends.push_back(viewport()->shownMesh()->positions[a]),
+            ends.push_back(viewport()->shownMesh()->positions[b]);
+    const std::vector<double> fullDistance = distanceToLoops(ends, {viewport()->marginLine()}, 1.0);
+    EXPECT_LE(*std::max_element(fullDistance.begin(), fullDistance.end()), 1e-6);
 }
 
 TEST_F(StepsTest, CancelledSimplificationLeavesTheScanUnchanged) {

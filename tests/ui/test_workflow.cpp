@@ -127,8 +127,8 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
     ASSERT_TRUE(window_->design() && window_->design()->hasMargin());
     clickOnTheMargin();
     ASSERT_TRUE(window_->marginError().isEmpty()) << window_->marginError().toStdString();
-    const std::vector<FaceRegion>& regions = viewport()->scanRegions();
-    ASSERT_EQ(int(regions.size()), mesh_.faceCount());
+    const std::vector<FaceRegion>& regions = viewport()->marginRegions();
+    ASSERT_EQ(int(regions.size()), window_->design()->cutScan()->faceCount());
     EXPECT_GT(std::count(regions.begin(), regions.end(), FaceRegion::Preparation), 100);
     EXPECT_GT(std::count(regions.begin(), regions.end(), FaceRegion::NonPreparation), 100);
 
