@@ -207,7 +207,16 @@ void ViewportWidget::setPointMessage(int index, const QString& message) {
 }
 
 void ViewportWidget::setPointWarnings(std::vector<PointWarning> warnings) {
-    warnings_ = std::move(warnings);
+    // One label per point, its warnings one below the other, so that they do not overlap.
+    warnings_.clear();
+    for (PointWarning& w : warnings) {
+        const auto same = std::find_if(warnings_.begin(), warnings_.end(),
+                                       [&](const PointWarning& v) { return v.point == w.point; });
+        if (same == warnings_.end())
+            warnings_.push_back(std::move(w));
+        else
+            same->text += "\n" + w.text;
+    }
     while (warningLabels_.size() < warnings_.size()) {
         QLabel* label = overlayLabel(this, "pointWarning", kWarningStyle);
         label->setWordWrap(true);

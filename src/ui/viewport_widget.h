@@ -83,8 +83,8 @@ class ViewportWidget : public QOpenGLWidget {
         int point;  ///< index into the margin points
         QString text;
     };
-    /// Replaces the warnings shown next to the points (empty: none). A warning on the point the
-    /// error message is beside gives way to it.
+    /// Replaces the warnings shown next to the points (empty: none): one label per point, its
+    /// warnings one a line. A warning on the point the error message is beside gives way to it.
     void setPointWarnings(std::vector<PointWarning> warnings);
     const std::vector<PointWarning>& pointWarnings() const { return warnings_; }
     /// Where the crown of the scan shown ends (cervicalLimit for its long axis and tooth number).

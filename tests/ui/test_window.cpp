@@ -586,10 +586,11 @@ TEST_F(IncisorDesignTest, APointOnTheRootIsWarnedAboutBesideItAndOneOnTheCrownIs
     ASSERT_FALSE(window_->marginWarnings().isEmpty());
     EXPECT_TRUE(window_->marginWarnings().front().startsWith("Margin point 9 is on the root"))
         << window_->marginWarnings().front().toStdString();
+    // The tongue is a sliver at its tip as well: both warnings in one label beside point 9.
     const std::vector<QLabel*>& labels = viewport()->warningLabels();
-    ASSERT_FALSE(labels.empty());
+    ASSERT_EQ(labels.size(), 1u);
     EXPECT_TRUE(labels.front()->isVisible());
-    EXPECT_EQ(labels.front()->text(), window_->marginWarnings().front());
+    EXPECT_EQ(labels.front()->text(), window_->marginWarnings().join("\n"));
     EXPECT_TRUE(besidePoint(labels.front(), points()->points()[8]));
     EXPECT_TRUE(window_->statusBar()->currentMessage().contains("is on the root"))
         << window_->statusBar()->currentMessage().toStdString();
