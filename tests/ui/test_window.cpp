@@ -605,6 +605,18 @@ TEST_F(IncisorDesignTest, APointOnTheRootIsWarnedAboutBesideItAndOneOnTheCrownIs
     EXPECT_LT(fromTip(points()->points()[8]), crown.crownLengthMm);
     EXPECT_TRUE(window_->marginWarnings().isEmpty())
         << window_->marginWarnings().join("\n").toStdString();
+
+    // The crown's length is the tooth type's: taken for an upper first premolar (8.5 mm), the
+    // cervical points of this central incisor's window lie beyond its cervical line.
+    ASSERT_TRUE(window_->setTooth(14));
+    EXPECT_EQ(viewport()->cervicalLimit().crownLengthMm, 8.5);
+    int beyond = 0;
+    for (const Vec3& p : points()->points()) beyond += fromTip(p) > 8.5;
+    ASSERT_GT(beyond, 0);
+    EXPECT_EQ(window_->marginWarnings().size(), beyond);
+    for (const QString& w : window_->marginWarnings()) EXPECT_TRUE(w.contains("is on the root"));
+    ASSERT_TRUE(window_->setTooth(21));
+    EXPECT_TRUE(window_->marginWarnings().isEmpty());
 }
 
 // The points carry their numbers 1 … n beside them, as the Edit menu counts them, and are
