@@ -8,7 +8,7 @@ PACKAGES=(
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
   libserialport-dev libosmesa6-dev libpng-dev
   libgtest-dev libgmock-dev libbenchmark-dev libmeshoptimizer-dev
-  nlohmann-json3-dev
+  nlohmann-json3-dev nettle-dev
   xvfb xauth
 )
 

@@ -1,5 +1,6 @@
 add_library(vp_mesh STATIC
   adjacency.cpp
+  checksum.cpp
   closest_point.cpp
   hausdorff.cpp
   mesh_io.cpp
@@ -13,5 +14,8 @@ add_library(vp_mesh STATIC
 )
 target_include_directories(vp_mesh PUBLIC ${PROJECT_SOURCE_DIR}/src)
 find_package(CGAL REQUIRED)
-# CGAL is used privately, in self_intersection.cpp and hausdorff.cpp only.
-target_link_libraries(vp_mesh PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+# CGAL is used privately, in self_intersection.cpp and hausdorff.cpp only; Nettle's SHA-256
+# in checksum.cpp only.
+target_link_libraries(vp_mesh PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL PkgConfig::NETTLE)

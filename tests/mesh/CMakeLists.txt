@@ -2,6 +2,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 vp_add_test(test_mesh
   test_adjacency.cpp
+  test_checksum.cpp
   test_closest_point.cpp
   test_mesh_io.cpp
   test_real_scans.cpp
