@@ -29,7 +29,7 @@ const Command kCommands[] = {
     {"plan",
      "plan MESH --margin POINTS.csv [--layers D1,D2,...] [--margin-type shoulder|chamfer] "
      "[--bur-diameter MM] [--scallop MM] [--calibration CAL.json] [--neighbour MESH2] "
-     "-o TRAJ.json [--json]",
+     "[--tool-offset X,Y,Z] -o TRAJ.json [--json]",
      vp::cli::runPlan},
     {"robot",
      "robot ports [--json] | pose --port DEV [--json] | simulate [--time-scale S] [--seconds N]"

@@ -1,10 +1,11 @@
 // veneerprep-cli plan MESH --margin POINTS.csv [--layers D1,D2,…] [--margin-type shoulder|chamfer]
 //   [--bur-diameter MM] [--scallop MM] [--calibration CAL.json] [--neighbour MESH2]
-//   -o TRAJ.json [--json]
+//   [--tool-offset X,Y,Z] -o TRAJ.json [--json]
 //
 // The preparation layers of the tooth (as `prepare` makes them, SPEC.md §8–11), the checked
 // bur path of each (SPEC.md §12–13) and, with a calibration, the path in the robot's frame,
-// every point checked against the Magician's workspace (SPEC.md §14). Writes TRAJ.json.
+// every point checked against the Magician's workspace (SPEC.md §14) for the tool offset the
+// driver will set. Writes TRAJ.json with the record of what was checked (trajectory_io.h).
 
 #include <chrono>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "design/tooth_surface.h"
 #include "mesh/mesh_io.h"
 #include "robot/kinematics.h"
+#include "robot/safety_gate.h"
 #include "trajectory/calibration.h"
 #include "trajectory/preparation_path.h"
 #include "trajectory/trajectory_io.h"
@@ -29,47 +31,20 @@ namespace vp::cli {
 
 namespace {
 
-nlohmann::json numberOrNull(double v) {
-    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+// The Magician's inverse kinematics and joint limits (reference §5) at the point, for the
+// tool tip at `tool` from the wrist.
+ReachabilityCheck magicianReach(const Vec3& tool) {
+    robot::ArmModel arm;
+    arm.tool = robot::ToolOffset{tool.x(), tool.y(), tool.z()};
+    return [arm](const Vec3& p) {
+        const robot::Reach reach = robot::checkReach({p.x(), p.y(), p.z(), 0.0}, arm);
+        return reach.ok() ? std::string() : reach.reason();
+    };
 }
 
-// The Magician's inverse kinematics and joint limits (reference §5) at the point.
-std::string magicianReach(const Vec3& p) {
-    const robot::Reach reach = robot::checkReach({p.x(), p.y(), p.z(), 0.0});
-    return reach.ok() ? std::string() : reach.reason();
-}
-
-nlohmann::json layerJson(const LayerPath& layer) {
-    const LayerPathReport& r = layer.report;
-    return {{"depth_mm", layer.depthMm},
-            {"passes", layer.passes.size()},
-            {"points", pointCount(layer)},
-            {"path_length_mm", pathLength(layer)},
-            {"estimated_seconds", estimatedSeconds(layer)},
-            {"min_clearance_mm", numberOrNull(r.minClearanceMm)},
-            {"max_fit_error_mm", r.maxFitErrorMm},
-            {"rms_fit_error_mm", r.rmsFitErrorMm},
-            {"max_surface_error_mm", r.maxSurfaceErrorMm},
-            {"rms_surface_error_mm", r.rmsSurfaceErrorMm},
-            {"scan_noise_rms_mm", r.scanNoiseRmsMm},
-            {"scan_noise_max_mm", r.scanNoiseMaxMm},
-            {"denoised_vertices", r.denoisedVertices},
-            {"control_points", {r.controlPointsU, r.controlPointsV}},
-            {"stepover_mm", r.stepoverMm},
-            {"max_gouge_mm", std::max(0.0, r.maxGougeMm)},
-            {"max_overcut_mm", r.maxOvercutMm},
-            {"margin_overcut_mm", r.marginOvercutMm},
-            {"margin_max_deviation_mm", r.marginMaxDeviationMm},
-            {"rest_passes", r.restPasses},
-            {"unreachable_vertices", r.unreachableVertices},
-            {"max_unreachable_mm", r.maxUnreachableMm},
-            {"uncovered_vertices", r.uncoveredVertices},
-            {"raw",
-             {{"max_gouge_mm", std::max(0.0, r.rawMaxGougeMm)},
-              {"max_overcut_mm", r.rawMaxOvercutMm},
-              {"uncovered_vertices", r.rawUncoveredVertices},
-              {"max_uncovered_mm", r.rawMaxUncoveredMm},
-              {"fold_kept_vertices", r.foldKeptVertices}}}};
+std::string fileName(const std::string& path) {
+    const size_t slash = path.find_last_of('/');
+    return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
 }  // namespace
@@ -77,7 +52,7 @@ nlohmann::json layerJson(const LayerPath& layer) {
 int runPlan(const CommandArgs& argv) {
     const Args args(argv,
                     {"--margin", "--layers", "--margin-type", "--bur-diameter", "--scallop",
-                     "--calibration", "--neighbour", "-o"},
+                     "--calibration", "--neighbour", "--tool-offset", "-o"},
                     {"--json"});
     const std::string meshPath = args.positional(0, "MESH");
     if (args.positionals().size() > 1)
@@ -102,6 +77,13 @@ int runPlan(const CommandArgs& argv) {
     else if (type != "shoulder")
         throw UsageError("--margin-type must be shoulder or chamfer, not '" + type + "'");
 
+    Vec3 toolOffset = Vec3::Zero();
+    if (const auto t = args.value("--tool-offset")) {
+        const std::vector<double> v = parseNumberList(*t, "--tool-offset");
+        if (v.size() != 3) throw UsageError("--tool-offset needs X,Y,Z");
+        toolOffset = Vec3(v[0], v[1], v[2]);
+    }
+
     const auto start = std::chrono::steady_clock::now();
     const TriangleMesh original = readMesh(meshPath);
     const SegmentedTooth tooth = segmentTooth(ToothSurface(original), readMarginPoints(marginPath));
@@ -114,9 +96,16 @@ int runPlan(const CommandArgs& argv) {
 
     if (neighbour) setup.neighbour = &*neighbour;
     if (calibration) setup.modelToRobot = calibration->modelToRobot;
-    setup.reachable = magicianReach;
+    setup.reachable = magicianReach(toolOffset);
     const ToolPath path = planPreparationPath(layers, setup);
-    writeTrajectory(output, path, pathEnvelope(path));
+    CheckRecord record;
+    record.scan = scanIdentity(fileName(meshPath), original);
+    record.toolOffsetMm = toolOffset;
+    record.maxSpeedMmS = robot::SafetyLimits{}.maxSpeedMmS;
+    if (calibration)
+        record.calibration =
+            CalibrationRecord{calibration->residualsMm.size(), calibration->rmsMm, std::nullopt};
+    writeTrajectory(output, path, pathEnvelope(path), record);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -124,7 +113,7 @@ int runPlan(const CommandArgs& argv) {
         nlohmann::json j;
         j["frame"] = path.robotFrame ? "robot" : "model";
         j["layers"] = nlohmann::json::array();
-        for (const LayerPath& layer : path.layers) j["layers"].push_back(layerJson(layer));
+        for (const LayerPath& layer : path.layers) j["layers"].push_back(layerChecksJson(layer));
         if (calibration)
             j["calibration"] = {{"rms_mm", calibration->rmsMm},
                                 {"residuals_mm", calibration->residualsMm}};

@@ -3,6 +3,10 @@
 //   robot pose --port DEV [--json]           identify the arm, print its pose and alarms
 //   robot simulate [options]                 a simulated Magician on a pseudo-terminal
 //   robot send TRAJ.json (--port DEV | --simulate) [--layer N] [--json] [options]
+//
+// `send` sends only the path `plan` checked: the file's "checked" record is verified
+// (robot/job.h verifyJob) before the safety gate runs; --allow-unchecked sends another one
+// for research use, with a warning.
 
 #include <unistd.h>
 
@@ -17,6 +21,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "mesh/checksum.h"
 #include "robot/errors.h"
 #include "robot/job.h"
 #include "robot/job_runner.h"
@@ -222,8 +227,8 @@ int runSend(const std::vector<std::string>& argv) {
                     with({"--port", "--layer", "--max-speed", "--tool-offset", "--spindle-eio",
                           "--acceleration", "--resume-attempts", "--time-scale"},
                          kFaultOptions),
-                    {"--simulate", "--json", "--allow-model-frame", "--no-home", "--text-firmware",
-                     "--silent"});
+                    {"--simulate", "--json", "--allow-model-frame", "--allow-unchecked",
+                     "--no-home", "--text-firmware", "--silent"});
     const std::string path = args.positional(0, "TRAJ.json");
     const bool simulate = args.flag("--simulate");
     if (simulate == bool(args.value("--port")))
@@ -251,7 +256,18 @@ int runSend(const std::vector<std::string>& argv) {
     }
     const int resumeAttempts = args.integer("--resume-attempts", 0);
 
-    // The gate runs on the whole job before any port is opened.
+    // Only the path plan checked goes to the arm; the verification and the gate run on the
+    // whole job before any port is opened.
+    bool unchecked = false;
+    try {
+        verifyJob(job, options.tool, sha256Hex, path);
+    } catch (const RobotError& e) {
+        if (!args.flag("--allow-unchecked")) throw;
+        unchecked = true;
+        std::cerr << "veneerprep-cli robot send: WARNING: sending a path that is not the one plan "
+                     "checked (--allow-unchecked, research use only): "
+                  << e.what() << "\n";
+    }
     const CheckedJob checked = checkJob(job, limits, layer);
 
     std::unique_ptr<SimulatedMagician> sim;
@@ -269,8 +285,8 @@ int runSend(const std::vector<std::string>& argv) {
         std::cerr << "connected: " << info.name << " " << int(info.version.major) << "."
                   << int(info.version.minor) << "." << int(info.version.revision) << " on "
                   << link->name() << ", " << checked.points() << " points in "
-                  << checked.layers.size() << " layer(s)"
-                  << (checked.cappedPasses ? ", speeds capped" : "") << "\n";
+                  << checked.layers.size() << " layer(s)" << (unchecked ? ", UNCHECKED" : "")
+                  << "\n";
     if (!args.flag("--no-home")) robot.home();
     int lastShown = -1;
     // On a terminal the progress line redraws in place; in a log, one line per 10 %.
@@ -308,6 +324,7 @@ int runSend(const std::vector<std::string>& argv) {
         j["seconds"] = total.seconds;
         j["max_pose_error_mm"] = poseError;
         j["completed"] = completed;
+        j["unchecked"] = unchecked;
         j["stop_reason"] = stopReasonName(total.reason);
         if (!completed) j["message"] = total.message;
         if (total.lastExecutedMove >= 0)

@@ -26,6 +26,21 @@ std::string boxText(const Envelope& e) {
     return s.str();
 }
 
+// A speed above the cap is refused, not lowered: the path was checked at the speed it names,
+// and a file that asks for more was not planned so.
+void checkSpeed(int layer, int pass, const Pass& p, double maxSpeedMmS) {
+    const bool positive = p.speedMmS > 0 && std::isfinite(p.speedMmS);
+    if (positive && p.speedMmS <= maxSpeedMmS) return;
+    std::ostringstream s;
+    s << "layer " << layer + 1 << ", pass " << pass + 1 << " (" << passKindName(p.kind)
+      << "): speed " << p.speedMmS << " mm/s ";
+    if (positive)
+        s << "is above the cap of " << maxSpeedMmS << " mm/s";
+    else
+        s << "is not positive";
+    throw SafetyError(s.str());
+}
+
 }  // namespace
 
 size_t CheckedJob::points() const {
@@ -56,17 +71,12 @@ CheckedJob checkJob(const Job& job, const SafetyLimits& limits, std::optional<in
         const auto& passes = job.layers[l].passes;
         for (int p = 0; p < int(passes.size()); ++p) {
             const Pass& pass = passes[p];
-            if (!(pass.speedMmS > 0) || !std::isfinite(pass.speedMmS))
-                throw SafetyError("layer " + std::to_string(l + 1) + ", pass " +
-                                  std::to_string(p + 1) + ": speed " +
-                                  std::to_string(pass.speedMmS) + " mm/s is not positive");
-            const double speed = std::min(pass.speedMmS, limits.maxSpeedMmS);
-            if (speed < pass.speedMmS) ++out.cappedPasses;
+            checkSpeed(l, p, pass, limits.maxSpeedMmS);
             for (int k = 0; k < int(pass.points.size()); ++k) {
                 const auto& q = pass.points[k];
                 CheckedMove m;
                 m.target = Pose{q[0], q[1], q[2], limits.toolR};
-                m.speedMmS = speed;
+                m.speedMmS = pass.speedMmS;
                 m.kind = pass.kind;
                 m.pass = p;
                 m.point = k;

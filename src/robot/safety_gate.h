@@ -4,11 +4,11 @@
 // Every planned point must be reachable (inverse kinematics of kinematics.h within the soft
 // joint limits), every straight segment between consecutive points of a layer too (sampled
 // at pathCheckStepMm), and every point must lie inside the job's allowed envelope (job.h).
-// The frame must be "robot" unless allowModelFrame. Pass speeds must be positive and are
-// capped at maxSpeedMmS. The first failure is a SafetyError naming the layer, pass, point,
-// its coordinates and the limit it breaks. Moves the driver adds at run time (the transit
-// from where the arm stands, the re-entry after a resume, a move to a touched point) are
-// checked by checkMove before they are sent.
+// The frame must be "robot" unless allowModelFrame. Pass speeds must be positive and at
+// most maxSpeedMmS (a faster pass is refused, never slowed down). The first failure is a
+// SafetyError naming the layer, pass, point, its coordinates and the limit it breaks. Moves the
+// driver adds at run time (the transit from where the arm stands, the re-entry after a resume, a
+// move to a touched point) are checked by checkMove before they are sent.
 
 #include <optional>
 #include <string>
@@ -21,7 +21,7 @@ namespace vp::robot {
 
 struct SafetyLimits {
     ArmModel arm;                  ///< links, soft limits and the tool offset set on the robot
-    double maxSpeedMmS = 25;       ///< cap on any pass speed (the study cuts at 12 mm/s)
+    double maxSpeedMmS = 25;       ///< highest pass speed allowed (the study cuts at 12 mm/s)
     double pathCheckStepMm = 1.0;  ///< spacing of the reachability samples along a segment
     bool allowModelFrame = false;  ///< send a "model"-frame job (only for dry runs in air)
     double toolR = 0;              ///< end-effector rotation held constant (deg)
@@ -30,7 +30,7 @@ struct SafetyLimits {
 /// One planned point, ready to be sent as a MOVL.
 struct CheckedMove {
     Pose target;
-    double speedMmS = 0;  ///< after the cap
+    double speedMmS = 0;  ///< the pass's, at most the cap
     PassKind kind = PassKind::Axial;
     int pass = 0, point = 0;  ///< 0-based within the layer and the pass
 };
@@ -46,7 +46,6 @@ struct CheckedJob {
     Envelope envelope;
     ArmModel arm;
     double pathCheckStepMm = 1.0;
-    int cappedPasses = 0;  ///< passes whose speed was lowered to the cap
     size_t points() const;
 };
 

@@ -29,4 +29,5 @@ add_library(vp_trajectory STATIC
   trajectory_io.cpp
 )
 target_include_directories(vp_trajectory PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(vp_trajectory PUBLIC vp_design vp_mesh Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json Boost::headers)
+# nlohmann_json is public: trajectory_io.h hands out the per-layer checks as JSON.
+target_link_libraries(vp_trajectory PUBLIC vp_design vp_mesh Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE Boost::headers)

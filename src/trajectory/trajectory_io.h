@@ -5,13 +5,40 @@
 //    "envelope": {"min": [x, y, z], "max": [x, y, z]},
 //    "layers": [{"depth_mm": 0.15,
 //                "passes": [{"kind": "approach" | "margin" | "axial" | "retract",
-//                            "speed_mm_s": 12, "points": [[x, y, z], …]}, …]}, …]}
+//                            "speed_mm_s": 12, "points": [[x, y, z], …]}, …]}, …],
+//    "checked": {…}}
 //
 // Points are ball centres in mm in the named frame, layers in order of depth. The envelope
 // is the region the robot's safety gate lets the bur move in: the axis-aligned bounding box of
 // every planned point — so it holds the approach columns up to the safe plane — grown by
 // envelopeMarginMm on every side.
+//
+// "checked" records what the plan checked, so that the robot sends only the path that was
+// checked (robot::verifyJob):
+//
+//   {"frame", "bur_diameter_mm", "max_speed_mm_s",      the path's, and the speed cap
+//    "tool_offset_mm": [x, y, z],                       the workspace check's tool offset
+//    "scan": {"name", "vertices", "faces", "sha256"},   the scan planned on (scanIdentity)
+//    "calibration": {"pairs", "rms_mm", "expected_tre_mm"} | null,
+//    "envelope_sha256",
+//    "layers": [{"depth_mm", "sha256", "checks": {…},    checks: as `plan --json` per layer
+//                "passes": [{"kind", "speed_mm_s", "points" (count), "points_sha256",
+//                            "point_digests"}, …]}, …],
+//    "sha256"}
+//
+// Digests are SHA-256 in hexadecimal over canonical texts: nlohmann::json's dump of the
+// value — object keys sorted, no spaces, every number the shortest text that reads back as
+// the same double — of JSON built from the numbers themselves (robot/job.h
+// canonicalJobText and the others). The reader builds the same text from the numbers it
+// parsed, so the digest holds for what the robot would execute, and a file re-indented or
+// written with "12" for "12.0" still verifies. A layer's digest covers its depth and passes;
+// a pass's "points_sha256" its points; "point_digests" holds the first 8 hexadecimal digits
+// of each point's digest, to name the point that changed; "sha256" covers the whole path
+// (frame, bur, envelope, every layer, pass, kind, speed and point) followed by a newline and
+// the record without its "sha256".
 
+#include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <string>
 
 #include "tool_path.h"
@@ -23,14 +50,51 @@ struct Envelope {
     Vec3 max = Vec3::Zero();
 };
 
+/// Which scan a path was planned on: its file name, size and a SHA-256 of its geometry.
+struct ScanIdentity {
+    std::string name;
+    size_t vertices = 0;
+    size_t faces = 0;
+    std::string sha256;  ///< meshChecksum (mesh/checksum.h): of the geometry, not the file
+};
+
+/// The identity of `mesh`, named `name` (its file name, without the directory).
+ScanIdentity scanIdentity(const std::string& name, const TriangleMesh& mesh);
+
+/// The calibration a robot-frame path was registered with.
+struct CalibrationRecord {
+    size_t pairs = 0;
+    double rmsMm = 0;
+    /// The expected target registration error over the preparation, mm, once it is computed
+    /// (written as null until then).
+    std::optional<double> expectedTreMm;
+};
+
+/// What the plan checked the path with, besides the path's own figures.
+struct CheckRecord {
+    ScanIdentity scan;
+    Vec3 toolOffsetMm = Vec3::Zero();              ///< the tool offset the workspace check used
+    std::optional<CalibrationRecord> calibration;  ///< none: a model-frame path
+    /// The speed cap the pass speeds are within, mm/s (the robot safety gate's, which the
+    /// callers pass: the trajectory module does not depend on the robot module).
+    double maxSpeedMmS = 25;
+};
+
 /// Bounding box of every point of every pass of every layer, grown by marginMm.
 /// \throw InvalidInputError when the path has no point.
 Envelope pathEnvelope(const ToolPath& path, double marginMm = 0.5);
 
-/// The TRAJ.json text of the path with its envelope (coordinates to 1e-6 mm).
-std::string trajectoryJson(const ToolPath& path, const Envelope& envelope);
+/// The checks' figures of one layer (its report), as `plan --json` prints them per layer.
+nlohmann::json layerChecksJson(const LayerPath& layer);
 
-/// Writes TRAJ.json atomically. \throw IoError.
-void writeTrajectory(const std::string& filePath, const ToolPath& path, const Envelope& envelope);
+/// The TRAJ.json text of the path with its envelope (coordinates to 1e-6 mm) and the record
+/// of its checks ("checked", above).
+/// \throw InvalidInputError when a pass is faster than record.maxSpeedMmS.
+std::string trajectoryJson(const ToolPath& path, const Envelope& envelope,
+                           const CheckRecord& record);
+
+/// Writes TRAJ.json atomically. \throw IoError, InvalidInputError as trajectoryJson.
+void writeTrajectory(const std::string& filePath, const ToolPath& path, const Envelope& envelope,
+                     const CheckRecord& record);
 
 }  // namespace vp

@@ -4,10 +4,12 @@
 // plan's layers and the robot's calibration.
 
 #include <QDockWidget>
+#include <QFileInfo>
 #include <QToolBar>
 #include <QToolButton>
 
 #include "depth_panel.h"
+#include "import_panel.h"
 #include "main_window.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
@@ -51,7 +53,8 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
             return;
         }
         plan_->plan(design_->segmented(), layers_, depth_->layersMm(), designedPoints_,
-                    design_->flipped());
+                    design_->flipped(), QFileInfo(fileName_).fileName().toStdString(),
+                    import_->scan());
     });
     connect(plan_, &PlanPanel::settingsEdited, this, &MainWindow::planSettingsEdited);
     connect(plan_, &PlanPanel::burPathChanged, viewport_, &ViewportWidget::setBurPath);

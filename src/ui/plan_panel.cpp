@@ -18,6 +18,7 @@
 
 #include "background_task.h"
 #include "mesh/mesh_io.h"
+#include "robot/safety_gate.h"
 #include "trajectory/trajectory_csv.h"
 #include "trajectory/trajectory_io.h"
 #include "user_messages.h"
@@ -221,7 +222,8 @@ bool PlanPanel::planning() const {
 }
 
 bool PlanPanel::plan(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
-                     std::vector<double> depthsMm, std::vector<Vec3> marginPoints, bool flipped) {
+                     std::vector<double> depthsMm, std::vector<Vec3> marginPoints, bool flipped,
+                     std::string scanName, std::shared_ptr<const TriangleMesh> scan) {
     if (planning()) return false;
     const PlanSettings s = settings();
     if (!(s.plan.scallopMm < s.plan.bur.radius())) {
@@ -244,12 +246,14 @@ bool PlanPanel::plan(const SegmentedTooth& tooth, std::vector<PreparationLayer> 
     future_ = runInBackground(
         this,
         [result = running_, tooth, prepared = std::move(prepared), depths = std::move(depthsMm), s,
-         neighbour = neighbour_, fraction = fraction_, cancel = cancelRequested_]() mutable {
+         neighbour = neighbour_, fraction = fraction_, cancel = cancelRequested_,
+         scanName = std::move(scanName), scan = std::move(scan)]() mutable {
             *result = planPreparation(tooth, std::move(prepared), depths, s, neighbour,
                                       [fraction, cancel](double done) {
                                           fraction->store(done);
                                           return !cancel->load();
                                       });
+            if (scan) result->scan = scanIdentity(scanName, *scan);
         },
         [this](std::exception_ptr error) { finish(error); });
     return true;
@@ -372,7 +376,12 @@ bool PlanPanel::loadNeighbour(const QString& path) {
 bool PlanPanel::exportJson(const QString& path) {
     if (!plan_) return false;
     try {
-        writeTrajectory(path.toStdString(), plan_->path, pathEnvelope(plan_->path));
+        // The window's plan is checked in the model frame against the bare wrist
+        // (magicianReach), without a calibration: the Robot step records its own job.
+        CheckRecord record;
+        record.scan = plan_->scan;
+        record.maxSpeedMmS = robot::SafetyLimits{}.maxSpeedMmS;
+        writeTrajectory(path.toStdString(), plan_->path, pathEnvelope(plan_->path), record);
     } catch (const std::exception& e) {
         setMessage(tr("Exporting the trajectory failed.\n%1").arg(userMessage(e)));
         return false;

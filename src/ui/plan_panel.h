@@ -39,9 +39,12 @@ class PlanPanel : public QWidget {
 
     /// Starts planning `depthsMm` on the cut tooth in the background (the depth step's
     /// `prepared` layers reused when they fit); planned() follows. `marginPoints` and
-    /// `flipped` identify the design the plan is for. False (and a message) while a run goes on.
+    /// `flipped` identify the design the plan is for; `scan` (named `scanName`) is the scan
+    /// shown, whose identity the plan records (PreparationPlan::scan). False (and a message)
+    /// while a run goes on.
     bool plan(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
-              std::vector<double> depthsMm, std::vector<Vec3> marginPoints, bool flipped);
+              std::vector<double> depthsMm, std::vector<Vec3> marginPoints, bool flipped,
+              std::string scanName, std::shared_ptr<const TriangleMesh> scan);
     /// A message instead of a plan (no margin yet ...).
     void setMessage(const QString& message);
     bool planning() const;

@@ -18,6 +18,7 @@
 #include "trajectory/layer_planning.h"
 #include "trajectory/rigid_registration.h"
 #include "trajectory/tool_path.h"
+#include "trajectory/trajectory_io.h"
 
 namespace vp {
 
@@ -39,6 +40,7 @@ struct PreparationPlan {
     PlanSettings settings;
     std::shared_ptr<const TriangleMesh> neighbour;  ///< for the clearance check, or null
     ToolPath path;                                  ///< model frame
+    ScanIdentity scan;  ///< the scan planned on, for the record in TRAJ.json
 };
 
 /// The preparation options the CLI's plan derives from its settings (bur radius, margin type).

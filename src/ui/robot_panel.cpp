@@ -587,15 +587,19 @@ bool RobotPanel::checkPath() {
         return false;
     }
     auto robotPath = std::make_shared<ToolPath>();
+    CheckRecord record;
+    record.scan = plan_->scan;
+    record.calibration =
+        CalibrationRecord{registration_->residualsMm.size(), registration_->rmsMm, std::nullopt};
     run(
         tr("Checking the path in the robot frame"),
         [plan = plan_, transform = registration_->modelToRobot, robotPath] {
             *robotPath = planInRobotFrame(*plan, transform);
         },
-        [this, robotPath] {
+        [this, robotPath, record] {
             std::vector<size_t> points;
             try {
-                points = session_->loadJob(*robotPath);
+                points = session_->loadJob(*robotPath, record);
             } catch (const std::exception& e) {
                 setMessage(tr("The path is refused.\n%1").arg(userMessage(e)));
                 return;

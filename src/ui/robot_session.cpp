@@ -5,6 +5,7 @@
 #include <sstream>
 #include <thread>
 
+#include "mesh/checksum.h"
 #include "mesh/errors.h"
 #include "robot/errors.h"
 #include "robot/point_move.h"
@@ -210,18 +211,21 @@ void RobotSession::moveTo(const Vec3& target, double approachMm,
     robot::moveToPoint(*robot_, {target.x(), target.y(), target.z(), 0.0}, approachMm, limits);
 }
 
-std::vector<size_t> RobotSession::loadJob(const ToolPath& robotPath) {
+std::vector<size_t> RobotSession::loadJob(const ToolPath& robotPath, CheckRecord record) {
     if (busy_) throw robot::RobotError("load the job: the robot is busy");
     if (!robotPath.robotFrame)
         throw robot::SafetyError("the path is in the model frame: calibrate the robot first");
-    // The same text `plan` writes and `robot send` reads, so the window sends what the command
-    // line would.
-    const std::string text = trajectoryJson(robotPath, pathEnvelope(robotPath));
-    const robot::Job job = robot::parseJob(text, "the planned path");
     // A refused path leaves no job behind: the one checked before belongs to another path.
     job_.reset();
     robot::SafetyLimits limits;
     limits.arm = arm();
+    record.toolOffsetMm = Vec3(limits.arm.tool.x, limits.arm.tool.y, limits.arm.tool.z);
+    record.maxSpeedMmS = limits.maxSpeedMmS;
+    // The same text `plan` writes and `robot send` reads and verifies, so the window sends
+    // what the command line would.
+    const std::string text = trajectoryJson(robotPath, pathEnvelope(robotPath), record);
+    const robot::Job job = robot::parseJob(text, "the planned path");
+    robot::verifyJob(job, limits.arm.tool, sha256Hex, "the planned path");
     robot::CheckedJob checked = robot::checkJob(job, limits);
     std::vector<size_t> points;
     for (const robot::CheckedLayer& layer : checked.layers) points.push_back(layer.moves.size());
@@ -234,7 +238,6 @@ robot::CheckedJob RobotSession::layerJob(int layer) const {
     // --layer` does.
     robot::CheckedJob one = *job_;
     one.layers = {job_->layers.at(size_t(layer))};
-    one.cappedPasses = 0;
     return one;
 }
 

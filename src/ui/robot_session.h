@@ -31,6 +31,7 @@
 #include "robot/safety_gate.h"
 #include "robot/serial_port.h"
 #include "trajectory/tool_path.h"
+#include "trajectory/trajectory_io.h"
 
 namespace vp::robot {
 class SimulatedMagician;
@@ -81,10 +82,13 @@ class RobotSession {
                 const std::optional<robot::Envelope>& allowed = std::nullopt);
 
     /// Loads the robot-frame path as the job: TRAJ.json text (trajectoryJson with the planner's
-    /// envelope), parsed as `robot send` reads it, and every layer through the safety gate
-    /// with arm(). \return points per layer. \throw robot::SafetyError naming the point and
-    /// the limit (the job is then dropped), InvalidInputError.
-    std::vector<size_t> loadJob(const ToolPath& robotPath);
+    /// envelope and `record`, its tool offset set to arm()'s, the one this check uses),
+    /// parsed and verified as `robot send` reads it (robot::verifyJob: a robot-frame path
+    /// needs record.calibration), and every layer through the safety gate with arm().
+    /// \return points per layer. \throw robot::SafetyError naming the point and the limit,
+    /// or the missing calibration (the job is then dropped); robot::JobFileError;
+    /// InvalidInputError.
+    std::vector<size_t> loadJob(const ToolPath& robotPath, CheckRecord record);
     bool hasJob() const { return job_.has_value(); }
     const robot::CheckedJob& job() const { return *job_; }
 

@@ -112,18 +112,52 @@ TEST(SafetyGate, ChecksTheSegmentsBetweenPoints) {
     EXPECT_NE(m.find("J3"), std::string::npos) << m;
 }
 
-TEST(SafetyGate, CapsSpeedsAndRefusesNonPositiveOnes) {
-    Job job = test::layerJob(200, 40);
+TEST(SafetyGate, RefusesSpeedsAboveTheCapAndNonPositiveOnes) {
+    Job job = test::layerJob(200, 12);  // approach and retract at 24 mm/s
     SafetyLimits limits;
-    limits.maxSpeedMmS = 15;
+    limits.maxSpeedMmS = 25;
     const CheckedJob c = checkJob(job, limits);
-    EXPECT_EQ(c.cappedPasses, 3);
-    for (const CheckedMove& m : c.layers[0].moves) EXPECT_LE(m.speedMmS, 15.0);
+    for (const CheckedMove& m : c.layers[0].moves)
+        EXPECT_EQ(m.speedMmS, job.layers[0].passes[m.pass].speedMmS) << "sent as planned";
+    // Above the cap: refused, naming the pass, its speed and the cap, not slowed down.
+    job.layers[0].passes[1].speedMmS = 500;
+    EXPECT_EQ(errorOf([&] { checkJob(job, limits); }),
+              "layer 1, pass 2 (axial): speed 500 mm/s is above the cap of 25 mm/s");
+    job.layers[0].passes[1].speedMmS = 25.001;
+    EXPECT_NE(errorOf([&] { checkJob(job, limits); }).find("speed 25.001 mm/s is above the cap"),
+              std::string::npos);
+    job.layers[0].passes[1].speedMmS = 25;
+    EXPECT_NO_THROW(checkJob(job, limits)) << "at the cap";
     job.layers[0].passes[2].speedMmS = 0;
-    EXPECT_NE(errorOf([&] { checkJob(job, limits); }).find("layer 1, pass 3: speed"),
+    EXPECT_NE(errorOf([&] { checkJob(job, limits); }).find("layer 1, pass 3 (retract): speed 0"),
               std::string::npos);
     EXPECT_NE(errorOf([&] { checkJob(job, limits, 3); }).find("layer 4 does not exist"),
               std::string::npos);
+}
+
+TEST(Job, MessagesEscapeTheFilesBytesAndNeverQuoteTheJsonLibrary) {
+    // A kind and a key garbled with a BEL byte (valid JSON: "\u0007").
+    std::string kind = kJob;
+    kind.replace(kind.find("\"margin\""), 8, "\"mar\\u0007gin\"");
+    const std::string k = errorOf([&] { parseJob(kind, "T.json"); });
+    EXPECT_NE(k.find("layer 1, pass 2: unknown kind \"mar\\x07gin\""), std::string::npos) << k;
+    EXPECT_EQ(k.find('\a'), std::string::npos) << "no raw control byte";
+    std::string key = kJob;
+    key.replace(key.find("\"speed_mm_s\": 12"), 12, "\"spe\\u0007ed\"");
+    const std::string s = errorOf([&] { parseJob(key, "T.json"); });
+    EXPECT_NE(s.find("layer 1, pass 2: \"speed_mm_s\" missing (it has \"kind\", \"points\", "
+                     "\"spe\\x07ed\")"),
+              std::string::npos)
+        << s;
+    // Bytes that are not JSON: where, not the library's message or the bytes.
+    std::string raw = kJob;
+    raw.insert(raw.find("\"frame\"") + 3, "\x07\xff");
+    const std::string r = errorOf([&] { parseJob(raw, "T.json"); });
+    EXPECT_EQ(r, "T.json: not valid JSON (at byte 5)") << r;
+    EXPECT_EQ(errorOf([] { parseJob("[1, 2", "T.json"); }), "T.json: not valid JSON (at byte 6)");
+    EXPECT_EQ(escapedText("a\x07"
+                          "b\xc3\xa9\x7f"),
+              "a\\x07b\\xc3\\xa9\\x7f");
 }
 
 TEST(SafetyGate, ExtraMovesAreCheckedToo) {

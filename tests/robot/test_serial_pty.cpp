@@ -112,6 +112,7 @@ nlohmann::json lastJson(const std::string& out) {
                                                          : out.substr(at + 1));
 }
 
+// Jobs written here carry no "checked" record: they are sent with --allow-unchecked.
 std::string writeJob(const Job& job, const std::string& name) {
     nlohmann::json j;
     j["frame"] = job.frame;
@@ -141,7 +142,8 @@ TEST(SerialPty, PoseAndLayerThroughLibserialport) {
     EXPECT_NEAR(p["j3"].get<double>(), 45, 1e-3);
     EXPECT_NEAR(p["x"].get<double>(), 282 * std::sqrt(0.5), 1e-3);
     const std::string traj = writeJob(test::layerJob(300), "pty_traj.json");
-    const std::string out = cliOnPty("robot send " + traj + " --port " + sim.path() + " --json");
+    const std::string out =
+        cliOnPty("robot send " + traj + " --port " + sim.path() + " --allow-unchecked --json");
     const nlohmann::json r = lastJson(out);
     EXPECT_EQ(r["completed"], true) << out;
     EXPECT_EQ(r["points_sent"], 340);
@@ -157,8 +159,8 @@ TEST(SerialPty, LostLinkOverTheSerialPortStopsAndResumes) {
     SimulatorProcess sim(
         {"--time-scale", "40", "--disconnect-after", "200", "--reconnect-after", "40"});
     const std::string traj = writeJob(test::layerJob(300), "pty_lost.json");
-    const std::string out =
-        cliOnPty("robot send " + traj + " --port " + sim.path() + " --resume-attempts 1 --json");
+    const std::string out = cliOnPty("robot send " + traj + " --port " + sim.path() +
+                                     " --resume-attempts 1 --allow-unchecked --json");
     const nlohmann::json r = lastJson(out);
     EXPECT_EQ(r["completed"], true) << out;
     EXPECT_EQ(r["points_executed"], 340) << out;
@@ -181,9 +183,10 @@ TEST(SerialPty, WithoutTheShimLibserialportRefusesAPseudoTerminalClearly) {
 
 TEST(SerialPty, CommandLineSendSimulatedAndRefusals) {
     const std::string traj = writeJob(test::layerJob(1000), "sim_traj.json");
-    const std::string out = runCli("robot send " + traj + " --simulate --json");
+    const std::string out = runCli("robot send " + traj + " --simulate --allow-unchecked --json");
     const nlohmann::json r = lastJson(out);
     EXPECT_EQ(r["completed"], true) << out;
+    EXPECT_EQ(r["unchecked"], true) << out;
     EXPECT_EQ(r["points_executed"], 1040);
     EXPECT_EQ(r["stalls"], 0);
     EXPECT_EQ(r["queue_overflows"], 0);
@@ -192,10 +195,15 @@ TEST(SerialPty, CommandLineSendSimulatedAndRefusals) {
 
     Job model = test::layerJob(100);
     model.frame = "model";
-    const std::string m = runCli("robot send " + writeJob(model, "model.json") + " --simulate");
+    const std::string m =
+        runCli("robot send " + writeJob(model, "model.json") + " --simulate --allow-unchecked");
     EXPECT_NE(m.find("\"model\" frame"), std::string::npos) << m;
-    EXPECT_NE(runCli("robot send " + traj + " --simulate --layer 2").find("layer 2 does not exist"),
+    EXPECT_NE(runCli("robot send " + traj + " --simulate --layer 2 --allow-unchecked")
+                  .find("layer 2 does not exist"),
               std::string::npos);
     EXPECT_NE(runCli("robot send " + traj).find("give exactly one of --port DEV and --simulate"),
+              std::string::npos);
+    // Without the option, the file without a record is refused before any port is opened.
+    EXPECT_NE(runCli("robot send " + traj + " --simulate").find("not checked by plan"),
               std::string::npos);
 }

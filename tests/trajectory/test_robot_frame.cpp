@@ -3,6 +3,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "mesh/checksum.h"
 #include "mesh/errors.h"
 #include "robot/job.h"
 #include "robot/kinematics.h"
@@ -49,7 +50,9 @@ std::string magicianReach(const Vec3& p) {
 TEST(Trajectory, JsonIsWhatTheRobotReads) {
     const ToolPath& model = capPath();
     const Envelope envelope = pathEnvelope(model);
-    const std::string text = trajectoryJson(model, envelope);
+    CheckRecord record;
+    record.scan = {"cap.stl", 10, 12, std::string(64, 'a')};
+    const std::string text = trajectoryJson(model, envelope, record);
     const nlohmann::json j = nlohmann::json::parse(text);
     EXPECT_EQ(j["frame"], "model");
     EXPECT_DOUBLE_EQ(j["bur_diameter_mm"].get<double>(), 1.2);
@@ -78,6 +81,23 @@ TEST(Trajectory, JsonIsWhatTheRobotReads) {
         for (const PathPass& pass : layer.passes)
             for (const Vec3& p : pass.points)
                 EXPECT_TRUE(job.envelope.contains({p.x(), p.y(), p.z()}));
+
+    // The record: what was checked, and digests the robot module's own canonical text of the
+    // parsed path reproduces, also once the file is re-indented.
+    const nlohmann::json& checked = j["checked"];
+    EXPECT_EQ(checked["scan"]["name"], "cap.stl");
+    EXPECT_EQ(checked["frame"], "model");
+    EXPECT_TRUE(checked["calibration"].is_null());
+    EXPECT_EQ(checked["layers"][1]["checks"]["points"].get<int>(), pointCount(model.layers[1]));
+    EXPECT_EQ(checked["layers"][0]["passes"][1]["point_digests"].get<std::string>().size(),
+              8u * 201u);
+    ASSERT_TRUE(job.record.has_value());
+    EXPECT_NO_THROW(robot::verifyJob(job, {}, sha256Hex, "TRAJ.json"));
+    EXPECT_NO_THROW(
+        robot::verifyJob(robot::parseJob(j.dump(2), "T.json"), {}, sha256Hex, "T.json"));
+    nlohmann::json path = j;
+    path.erase("checked");
+    EXPECT_EQ(robot::canonicalJobText(job), path.dump()) << "the writer's text is the reader's";
 }
 
 TEST(Trajectory, RobotFramePathPassesTheRobotsSafetyGate) {
@@ -88,7 +108,7 @@ TEST(Trajectory, RobotFramePathPassesTheRobotsSafetyGate) {
     EXPECT_TRUE(robotPath.robotFrame);
     EXPECT_TRUE(robotPath.layers[0].passes[1].points[7].isApprox(
         pose.apply(model.layers[0].passes[1].points[7])));
-    const std::string text = trajectoryJson(robotPath, pathEnvelope(robotPath));
+    const std::string text = trajectoryJson(robotPath, pathEnvelope(robotPath), {});
     const robot::CheckedJob checked = robot::checkJob(robot::parseJob(text, "TRAJ.json"), {});
     EXPECT_EQ(checked.layers.size(), 2u);
     EXPECT_EQ(static_cast<int>(checked.points()),
@@ -125,12 +145,12 @@ TEST(Trajectory, RobotFrameRefusesTiltAndUnreachablePoints) {
 TEST(Trajectory, WritesAtomically) {
     const ToolPath& model = capPath();
     const std::string path = testing::TempDir() + "traj_cap.json";
-    writeTrajectory(path, model, pathEnvelope(model, 1.0));
+    writeTrajectory(path, model, pathEnvelope(model, 1.0), {});
     const robot::Job job = robot::readJob(path);
     EXPECT_EQ(job.layers.size(), 2u);
-    EXPECT_THROW(
-        writeTrajectory(testing::TempDir() + "no/such/dir/traj.json", model, pathEnvelope(model)),
-        IoError);
+    EXPECT_THROW(writeTrajectory(testing::TempDir() + "no/such/dir/traj.json", model,
+                                 pathEnvelope(model), {}),
+                 IoError);
 }
 
 TEST(Trajectory, PlansEveryLayerInDepthOrderIntoTheRobotFrame) {

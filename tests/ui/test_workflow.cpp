@@ -23,7 +23,9 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 
+#include "mesh/checksum.h"
 #include "mesh/mesh_io.h"
 #include "mesh/region_labels.h"
 #include "mesh_queries.h"
@@ -34,6 +36,7 @@
 #include "trajectory/calibration.h"
 #include "trajectory/surface_distance.h"
 #include "trajectory/tool_path.h"
+#include "trajectory/trajectory_io.h"
 #include "ui/depth_panel.h"
 #include "ui/main_window.h"
 #include "ui/margin_points_model.h"
@@ -190,6 +193,17 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
     size_t exportedPoints = 0;
     for (const robot::Pass& pass : exported.layers[1].passes) exportedPoints += pass.points.size();
     EXPECT_EQ(int(exportedPoints), pointCount(result->path.layers[1]));
+    // With the record of what was checked, on which scan: the one the window shows.
+    EXPECT_NO_THROW(robot::verifyJob(exported, {}, sha256Hex, "traj.json"));
+    {
+        std::ifstream in(dir / "traj.json");
+        const nlohmann::json checked = nlohmann::json::parse(in)["checked"];
+        EXPECT_EQ(checked["scan"]["faces"].get<size_t>(),
+                  window_->viewport()->mesh()->triangles.size());
+        EXPECT_EQ(checked["scan"]["sha256"], scanIdentity("", *window_->viewport()->mesh()).sha256);
+        EXPECT_EQ(checked["layers"][1]["checks"]["max_gouge_mm"].get<double>(),
+                  std::max(0.0, result->path.layers[1].report.maxGougeMm));
+    }
     std::ifstream csv(dir / "traj.csv");
     int rows = 0;
     for (std::string line; std::getline(csv, line);) rows += !line.empty() && line[0] != '#';
@@ -465,9 +479,21 @@ TEST(RobotSessionTool, APathOutOfReachWithTheToolOffsetIsRefusedNamingThePoint) 
     for (double x : {170.0, 160.0, 150.0, 140.0}) pass.points.push_back(Vec3(x, 0, -60));
     layer.passes = {pass};
     path.layers = {layer};
+    CheckRecord record;
+    record.calibration = CalibrationRecord{4, 0.05, std::nullopt};
     {
         RobotSession bare;
-        EXPECT_EQ(bare.loadJob(path), std::vector<size_t>{4}) << "reachable with offset 0";
+        EXPECT_EQ(bare.loadJob(path, record), std::vector<size_t>{4}) << "reachable with offset 0";
+        // A robot-frame job needs the calibration it was registered with on record.
+        try {
+            bare.loadJob(path, CheckRecord{});
+            ADD_FAILURE() << "a robot-frame path without calibration was loaded";
+        } catch (const robot::SafetyError& e) {
+            EXPECT_NE(std::string(e.what()).find("carries no calibration record"),
+                      std::string::npos)
+                << e.what();
+        }
+        EXPECT_FALSE(bare.hasJob());
     }
     robot::DriverOptions options;
     options.tool = robot::ToolOffset{59.7, 0, 0};
@@ -482,7 +508,7 @@ TEST(RobotSessionTool, APathOutOfReachWithTheToolOffsetIsRefusedNamingThePoint) 
     const size_t executed = sim->executed().size();
     std::string refused;
     try {
-        session.loadJob(path);
+        session.loadJob(path, record);
     } catch (const robot::SafetyError& e) {
         refused = e.what();
     }
