@@ -486,7 +486,7 @@ std::vector<PointPair> RobotPanel::pairs() const {
 
 bool RobotPanel::loadCalibration(const QString& path) {
     try {
-        const std::vector<PointPair> pairs = readCalibration(path.toStdString());
+        const std::vector<PointPair> pairs = readCalibration(path.toStdString()).pairs;
         editTable(tr("load the calibration %1").arg(QFileInfo(path).fileName()),
                   [&] { fillPairs(pairs); });
     } catch (const std::exception& e) {

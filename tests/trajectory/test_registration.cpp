@@ -3,9 +3,12 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 
+#include "mesh/checksum.h"
 #include "mesh/errors.h"
+#include "mesh/mesh_io.h"
 #include "trajectory/calibration.h"
 #include "trajectory/rigid_registration.h"
 
@@ -101,7 +104,7 @@ TEST(Calibration, ReadsPairsAndNamesBadOnes) {
     const std::string good = writeTemp(
         "cal_good.json",
         R"({"pairs": [{"model": [1, 2, 3], "robot": [4, 5, 6.5]}, {"model": [0, 0, 0], "robot": [1, 1, 1]}]})");
-    const std::vector<PointPair> pairs = readCalibration(good);
+    const std::vector<PointPair> pairs = readCalibration(good).pairs;
     ASSERT_EQ(pairs.size(), 2u);
     EXPECT_EQ(pairs[0].model, Vec3(1, 2, 3));
     EXPECT_EQ(pairs[0].robot, Vec3(4, 5, 6.5));
@@ -114,15 +117,67 @@ TEST(Calibration, ReadsPairsAndNamesBadOnes) {
         }
     };
     expectMessage(writeTemp("cal_bad1.json", R"({"pairs": [{"model": [1, 2, 3]}]})"),
-                  "pair 0: missing \"robot\"");
+                  "pair 1: missing \"robot\"");
     expectMessage(
         writeTemp(
             "cal_bad2.json",
             R"({"pairs": [{"model": [1,2,3], "robot": [1,2,3]}, {"model": [1, 2], "robot": [1,2,3]}]})"),
-        "pair 1");
+        "pair 2: \"model\" must be [x, y, z]");
     expectMessage(writeTemp("cal_bad3.json", R"({"pairs": [)"), "malformed JSON");
     expectMessage(writeTemp("cal_bad4.json", R"({"points": []})"), "pairs");
     expectMessage(testing::TempDir() + "cal_missing.json", "cal_missing.json");
+    expectMessage(writeTemp("cal_huge.json", R"({"pairs": [{"model": [1e999, 0, 0]}]})"),
+                  "out of range");
+}
+
+// CAL.json carries the scan the pairs were taken on; files made before it was recorded still
+// read, with the scan unknown.
+TEST(Calibration, WritesAndReadsTheScanItWasMadeOn) {
+    const TriangleMesh scan =
+        readMesh(std::string(VP_DATA_DIR) + "/incisor_cbct_openfulljaw_p26_fdi11.stl");
+    Calibration calibration;
+    calibration.pairs = {{{1.25, 2, 3}, {4, 5, 6.5}}, {{0.1, 0.2, 0.3}, {1.0 / 3.0, 1, 1}}};
+    calibration.scan = identifyScan(scan, "incisor_cbct_openfulljaw_p26_fdi11.stl");
+    EXPECT_EQ(calibration.scan->vertices, scan.vertexCount());
+    EXPECT_EQ(calibration.scan->faces, scan.faceCount());
+    EXPECT_EQ(calibration.scan->checksum, meshChecksum(scan));
+    const std::string path = testing::TempDir() + "cal_scan.json";
+    writeCalibration(path, calibration);
+    const Calibration back = readCalibration(path);
+    ASSERT_EQ(back.pairs.size(), 2u);
+    EXPECT_EQ(back.pairs[1].robot, calibration.pairs[1].robot) << "numbers read back exactly";
+    ASSERT_TRUE(back.scan);
+    EXPECT_EQ(*back.scan, *calibration.scan);
+    const nlohmann::json j = nlohmann::json::parse(readFileBytes(path));
+    EXPECT_EQ(j["scan"]["name"], "incisor_cbct_openfulljaw_p26_fdi11.stl");
+    EXPECT_EQ(j["scan"]["vertices"], scan.vertexCount());
+
+    const Calibration old = readCalibration(std::string(VP_DATA_DIR) +
+                                            "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json");
+    EXPECT_EQ(old.pairs.size(), 5u);
+    EXPECT_FALSE(old.scan);
+
+    for (const auto& [scanText, part] : std::vector<std::pair<std::string, std::string>>{
+             {R"("scan": 3)", "scan: expected"},
+             {R"("scan": {"vertices": 3, "faces": 1, "checksum": ""})", "\"name\""},
+             {R"("scan": {"name": "a\u001b[2J.stl", "vertices": 3, "faces": 1, "checksum": ""})",
+              "\"name\" must be a file name"},
+             {R"("scan": {"name": "a.stl", "vertices": -3, "faces": 1, "checksum": ""})",
+              "\"vertices\" must be a count"},
+             {R"("scan": {"name": "a.stl", "vertices": 3, "faces": 1.5, "checksum": ""})",
+              "\"faces\" must be a count"},
+             {R"("scan": {"name": "a.stl", "vertices": 3, "faces": 1, "checksum": "12ab"})",
+              "\"checksum\" must be 64"}}) {
+        const std::string bad =
+            writeTemp("cal_bad_scan.json",
+                      R"({"pairs": [{"model": [1, 2, 3], "robot": [4, 5, 6]}], )" + scanText + "}");
+        try {
+            readCalibration(bad);
+            ADD_FAILURE() << scanText;
+        } catch (const IoError& e) {
+            EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << e.what();
+        }
+    }
 }
 
 TEST(Calibration, RefusesAFeedAxisTiltedMoreThan30Degrees) {

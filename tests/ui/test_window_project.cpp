@@ -396,7 +396,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     for (int c = 0; c < 3; ++c)
         EXPECT_EQ(table->item(1, c)->text(), QString::number(margin[c], 'f', 4)) << c;
     const std::vector<PointPair> file =
-        readCalibration(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json");
+        readCalibration(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json").pairs;
     ASSERT_TRUE(
         robot->loadCalibration(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json"));
     EXPECT_EQ(undo->count(), base + 5);

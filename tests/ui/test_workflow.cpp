@@ -220,7 +220,7 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
 
     // 5. Calibration: fewer than 3 points are refused with the core's reason; then each of
     // the example's robot points is touched and the pose recorded.
-    const std::vector<PointPair> example = readCalibration(kCalibration);
+    const std::vector<PointPair> example = readCalibration(kCalibration).pairs;
     ASSERT_GE(example.size(), 3u);
     robot()->setPairs({example[0], example[1]});
     EXPECT_FALSE(robot()->calibrate());
