@@ -5,8 +5,11 @@
 // The preparation layers of the tooth (as `prepare` makes them, SPEC.md §8–11), the checked
 // bur path of each (SPEC.md §12–13) and, with a calibration, the path in the robot's frame,
 // every point checked against the Magician's workspace (SPEC.md §14) for the tool offset the
-// driver will set. Writes TRAJ.json with the record of what was checked (trajectory_io.h).
+// driver will set; a calibration that does not fit this tooth (calibration_check.h) is refused
+// before anything is planned. Writes TRAJ.json with the record of what was checked
+// (trajectory_io.h).
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -24,6 +27,7 @@
 #include "robot/kinematics.h"
 #include "robot/safety_gate.h"
 #include "trajectory/calibration.h"
+#include "trajectory/calibration_check.h"
 #include "trajectory/preparation_path.h"
 #include "trajectory/trajectory_io.h"
 
@@ -45,6 +49,18 @@ ReachabilityCheck magicianReach(const Vec3& tool) {
 std::string fileName(const std::string& path) {
     const size_t slash = path.find_last_of('/');
     return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+nlohmann::json pointJson(const Vec3& p) {
+    return {p.x(), p.y(), p.z()};
+}
+
+// Whether CAL.json was made on this scan; nothing when there is no calibration or it does not
+// say (made before the scan was recorded).
+std::optional<bool> calibrationScanMatches(const std::optional<Calibration>& calibration,
+                                           const TriangleMesh& scan) {
+    if (!calibration || !calibration->scan) return std::nullopt;
+    return calibration->scan->sameGeometry(identifyScan(scan, calibration->scan->name));
 }
 
 }  // namespace
@@ -83,28 +99,44 @@ int runPlan(const CommandArgs& argv) {
         if (v.size() != 3) throw UsageError("--tool-offset needs X,Y,Z");
         toolOffset = Vec3(v[0], v[1], v[2]);
     }
+    const ReachabilityCheck reachable = magicianReach(toolOffset);
 
     const auto start = std::chrono::steady_clock::now();
     const TriangleMesh original = readMesh(meshPath);
-    const SegmentedTooth tooth = segmentTooth(ToothSurface(original), readMarginPoints(marginPath));
+    const ToothSurface surface(original);
+    const SegmentedTooth tooth = segmentTooth(surface, readMarginPoints(marginPath));
+    // The calibration must fit this tooth before anything is planned with it (docs/method.md
+    // §14): its model points on this scan, spread enough around the preparation area.
+    std::optional<Calibration> calibrationFile;
+    std::optional<CalibrationAssessment> calibrationCheck;
+    std::optional<Registration> calibration;
+    if (const auto path = args.value("--calibration")) {
+        calibrationFile = readCalibration(*path);
+        calibrationCheck = checkCalibration(calibrationFile->pairs, surface.closestPoints(),
+                                            preparationAreaPoints(tooth), reachable);
+        calibration = registerRigid(calibrationFile->pairs);
+    }
+    const std::optional<bool> sameScan = calibrationScanMatches(calibrationFile, original);
+    if (sameScan == false)
+        std::cerr << "warning: " << *args.value("--calibration") << " was made on "
+                  << calibrationFile->scan->name << " (" << calibrationFile->scan->vertices
+                  << " vertices, checksum " << calibrationFile->scan->checksum.substr(0, 12)
+                  << "...), not on this scan (its points lie on it within the tolerance)\n";
     const std::vector<PreparationLayer> layers = prepareLayers(tooth, depths, preparation);
     std::optional<TriangleMesh> neighbour;
     if (const auto path = args.value("--neighbour")) neighbour = readMesh(*path);
-    std::optional<Registration> calibration;
-    if (const auto path = args.value("--calibration"))
-        calibration = registerRigid(readCalibration(*path));
 
     if (neighbour) setup.neighbour = &*neighbour;
     if (calibration) setup.modelToRobot = calibration->modelToRobot;
-    setup.reachable = magicianReach(toolOffset);
+    setup.reachable = reachable;
     const ToolPath path = planPreparationPath(layers, setup);
     CheckRecord record;
-    record.scan = scanIdentity(fileName(meshPath), original);
+    record.scan = identifyScan(original, fileName(meshPath));
     record.toolOffsetMm = toolOffset;
     record.maxSpeedMmS = robot::SafetyLimits{}.maxSpeedMmS;
     if (calibration)
-        record.calibration =
-            CalibrationRecord{calibration->residualsMm.size(), calibration->rmsMm, std::nullopt};
+        record.calibration = CalibrationRecord{calibration->residualsMm.size(), calibration->rmsMm,
+                                               calibrationCheck->expectedTreMm};
     writeTrajectory(output, path, pathEnvelope(path), record);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -115,8 +147,13 @@ int runPlan(const CommandArgs& argv) {
         j["layers"] = nlohmann::json::array();
         for (const LayerPath& layer : path.layers) j["layers"].push_back(layerChecksJson(layer));
         if (calibration)
-            j["calibration"] = {{"rms_mm", calibration->rmsMm},
-                                {"residuals_mm", calibration->residualsMm}};
+            j["calibration"] = {
+                {"rms_mm", calibration->rmsMm},
+                {"residuals_mm", calibration->residualsMm},
+                {"on_scan_mm", calibrationCheck->onScanMm},
+                {"expected_tre_mm", calibrationCheck->expectedTreMm},
+                {"expected_tre_at", pointJson(calibrationCheck->worstTargetMm)},
+                {"scan_matches", sameScan ? nlohmann::json(*sameScan) : nlohmann::json()}};
         j["seconds"] = seconds;
         std::cout << j.dump() << "\n";
         return 0;
@@ -124,7 +161,11 @@ int runPlan(const CommandArgs& argv) {
     std::cout << std::fixed << std::setprecision(4);
     if (calibration)
         std::cout << "calibration RMS " << calibration->rmsMm << " mm over "
-                  << calibration->residualsMm.size() << " points\n";
+                  << calibration->residualsMm.size() << " points, on the scan within "
+                  << *std::max_element(calibrationCheck->onScanMm.begin(),
+                                       calibrationCheck->onScanMm.end())
+                  << " mm, expected registration error over the preparation area at most "
+                  << calibrationCheck->expectedTreMm << " mm\n";
     for (const LayerPath& layer : path.layers) {
         const LayerPathReport& r = layer.report;
         std::cout << "layer " << layer.depthMm << " mm  " << layer.passes.size() << " passes  "

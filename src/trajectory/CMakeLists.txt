@@ -7,6 +7,7 @@ add_library(vp_trajectory STATIC
   ball_end_bur.cpp
   bspline_basis.cpp
   calibration.cpp
+  calibration_check.cpp
   curve_fitting.cpp
   feature_points.cpp
   layer_planning.cpp

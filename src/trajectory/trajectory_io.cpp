@@ -53,7 +53,7 @@ nlohmann::json checkedRecord(const ToolPath& path, const nlohmann::json& file,
     r["scan"] = {{"name", record.scan.name},
                  {"vertices", record.scan.vertices},
                  {"faces", record.scan.faces},
-                 {"sha256", record.scan.sha256}};
+                 {"checksum", record.scan.checksum}};
     r["calibration"] = nullptr;
     if (const auto& c = record.calibration)
         r["calibration"] = {{"pairs", c->pairs},
@@ -89,10 +89,6 @@ void checkSpeeds(const ToolPath& path, double maxSpeedMmS) {
 }
 
 }  // namespace
-
-ScanIdentity scanIdentity(const std::string& name, const TriangleMesh& mesh) {
-    return {name, mesh.positions.size(), mesh.triangles.size(), meshChecksum(mesh)};
-}
 
 nlohmann::json layerChecksJson(const LayerPath& layer) {
     const LayerPathReport& r = layer.report;

@@ -18,7 +18,7 @@
 //
 //   {"frame", "bur_diameter_mm", "max_speed_mm_s",      the path's, and the speed cap
 //    "tool_offset_mm": [x, y, z],                       the workspace check's tool offset
-//    "scan": {"name", "vertices", "faces", "sha256"},   the scan planned on (scanIdentity)
+//    "scan": {"name", "vertices", "faces", "checksum"}, the scan planned on (identifyScan)
 //    "calibration": {"pairs", "rms_mm", "expected_tre_mm"} | null,
 //    "envelope_sha256",
 //    "layers": [{"depth_mm", "sha256", "checks": {…},    checks: as `plan --json` per layer
@@ -41,6 +41,7 @@
 #include <optional>
 #include <string>
 
+#include "calibration.h"
 #include "tool_path.h"
 
 namespace vp {
@@ -50,29 +51,18 @@ struct Envelope {
     Vec3 max = Vec3::Zero();
 };
 
-/// Which scan a path was planned on: its file name, size and a SHA-256 of its geometry.
-struct ScanIdentity {
-    std::string name;
-    size_t vertices = 0;
-    size_t faces = 0;
-    std::string sha256;  ///< meshChecksum (mesh/checksum.h): of the geometry, not the file
-};
-
-/// The identity of `mesh`, named `name` (its file name, without the directory).
-ScanIdentity scanIdentity(const std::string& name, const TriangleMesh& mesh);
-
 /// The calibration a robot-frame path was registered with.
 struct CalibrationRecord {
     size_t pairs = 0;
     double rmsMm = 0;
-    /// The expected target registration error over the preparation, mm, once it is computed
-    /// (written as null until then).
+    /// The largest expected target registration error over the preparation area, mm
+    /// (calibration_check.h); none: not assessed (written as null).
     std::optional<double> expectedTreMm;
 };
 
 /// What the plan checked the path with, besides the path's own figures.
 struct CheckRecord {
-    ScanIdentity scan;
+    ScanIdentity scan;  ///< the scan planned on (calibration.h: as CAL.json names it)
     Vec3 toolOffsetMm = Vec3::Zero();              ///< the tool offset the workspace check used
     std::optional<CalibrationRecord> calibration;  ///< none: a model-frame path
     /// The speed cap the pass speeds are within, mm/s (the robot safety gate's, which the

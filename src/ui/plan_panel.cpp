@@ -253,7 +253,7 @@ bool PlanPanel::plan(const SegmentedTooth& tooth, std::vector<PreparationLayer> 
                                           fraction->store(done);
                                           return !cancel->load();
                                       });
-            if (scan) result->scan = scanIdentity(scanName, *scan);
+            if (scan) result->scan = identifyScan(*scan, scanName);
         },
         [this](std::exception_ptr error) { finish(error); });
     return true;

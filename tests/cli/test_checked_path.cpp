@@ -66,11 +66,12 @@ TEST_F(CheckedPath, RecordsWhatWasCheckedAndSendsAsPlanned) {
     const json& checked = (*planned_)["checked"];
     EXPECT_EQ(checked["scan"]["name"], "incisor_cbct_openfulljaw_p26_fdi11.stl");
     EXPECT_GT(checked["scan"]["vertices"].get<int>(), 1000);
-    EXPECT_EQ(checked["scan"]["sha256"].get<std::string>().size(), 64u);
+    EXPECT_EQ(checked["scan"]["checksum"].get<std::string>().size(), 64u);
+    EXPECT_GT(checked["calibration"]["expected_tre_mm"].get<double>(), 0.0);
+    EXPECT_LE(checked["calibration"]["expected_tre_mm"].get<double>(), 0.3);
     EXPECT_EQ(checked["tool_offset_mm"], json::array({0.0, 0.0, 0.0}));
     EXPECT_GE(checked["calibration"]["pairs"].get<int>(), 3);
     EXPECT_LT(checked["calibration"]["rms_mm"].get<double>(), 0.2);
-    EXPECT_TRUE(checked["calibration"].contains("expected_tre_mm"));
     EXPECT_EQ(checked["frame"], "robot");
     ASSERT_EQ(checked["layers"].size(), 2u);
     EXPECT_LE(checked["layers"][0]["checks"]["max_gouge_mm"].get<double>(), 0.005);

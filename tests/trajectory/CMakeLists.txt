@@ -5,6 +5,7 @@ vp_add_test(test_trajectory
   test_curve_fitting.cpp
   test_surface_fitting.cpp
   test_registration.cpp
+  test_calibration_check.cpp
   test_accuracy.cpp
   test_bur_path.cpp
   test_feature_points.cpp

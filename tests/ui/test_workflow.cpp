@@ -200,7 +200,7 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
         const nlohmann::json checked = nlohmann::json::parse(in)["checked"];
         EXPECT_EQ(checked["scan"]["faces"].get<size_t>(),
                   window_->viewport()->mesh()->triangles.size());
-        EXPECT_EQ(checked["scan"]["sha256"], scanIdentity("", *window_->viewport()->mesh()).sha256);
+        EXPECT_EQ(checked["scan"]["checksum"], meshChecksum(*window_->viewport()->mesh()));
         EXPECT_EQ(checked["layers"][1]["checks"]["max_gouge_mm"].get<double>(),
                   std::max(0.0, result->path.layers[1].report.maxGougeMm));
     }
