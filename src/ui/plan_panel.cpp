@@ -75,7 +75,8 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
     scallop_->setToolTip(tr("Largest ridge left between two axial passes; study: 0.01 mm"));
     speed_ = spinBox(this, 1.0, 25.0, defaults.plan.speedMmS, 1, 1.0, tr(" mm/s"));
     speed_->setObjectName("burSpeed");
-    speed_->setToolTip(tr("Feed speed of the bur; study: 12 mm/s, the robot caps at 25 mm/s"));
+    speed_->setToolTip(
+        tr("Feed speed of the bur; study: 12 mm/s, the robot refuses a pass faster than 25 mm/s"));
     marginType_ = new QComboBox(this);
     marginType_->addItem(tr("Shoulder"), int(MarginProfile::Shoulder));
     marginType_->addItem(tr("Chamfer"), int(MarginProfile::Chamfer));
