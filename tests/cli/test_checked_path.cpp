@@ -141,6 +141,25 @@ TEST_F(CheckedPath, AWidenedEnvelopeAndAnEditedRecordAreRefused) {
         << r.err;
 }
 
+// A path planned for the driver's tool offset is sent with it, and refused without it.
+TEST_F(CheckedPath, APathPlannedForAToolOffsetIsSentWithThatOffsetOnly) {
+    const std::string traj = file("tool.json");
+    const auto plan = runCli("plan " + kScan + ".stl --margin " + kScan +
+                             ".margin.csv --layers 0.15 --calibration " + kScan +
+                             ".calibration.json --tool-offset 0,0,10 -o " + traj);
+    ASSERT_EQ(plan.status, 0) << plan.err;
+    std::ifstream in(traj);
+    EXPECT_EQ(json::parse(in)["checked"]["tool_offset_mm"], json::array({0.0, 0.0, 10.0}));
+    const auto r = runCli("robot send " + traj + " --simulate --json --tool-offset 0,0,10");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(json::parse(r.out)["completed"].get<bool>());
+    const auto bare = runCli("robot send " + traj + " --simulate");
+    EXPECT_EQ(bare.status, 1);
+    EXPECT_NE(bare.err.find("checked for the tool offset (0, 0, 10) mm, the driver sets (0, 0, 0)"),
+              std::string::npos)
+        << bare.err;
+}
+
 TEST_F(CheckedPath, AFileWithoutRecordIsRefusedUnlessSentUncheckedLoudly) {
     json j = *planned_;
     j.erase("checked");
