@@ -3,6 +3,7 @@
 // changed; --allow-unchecked sends it anyway, loudly.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -21,8 +22,9 @@ const std::string kScan = std::string(VP_DATA_DIR) + "/incisor_cbct_openfulljaw_
 class CheckedPath : public testing::Test {
   protected:
     static void SetUpTestSuite() {
+        // One folder per process: ctest runs each test in its own, side by side.
         dir_ = new std::filesystem::path(std::filesystem::temp_directory_path() /
-                                         "veneerprep-checked-path");
+                                         ("veneerprep-checked-path-" + std::to_string(getpid())));
         std::filesystem::create_directories(*dir_);
         const auto plan = runCli("plan " + kScan + ".stl --margin " + kScan +
                                  ".margin.csv --layers 0.15,0.3 --calibration " + kScan +
