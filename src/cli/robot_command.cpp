@@ -3,6 +3,10 @@
 //   robot pose --port DEV [--json]           identify the arm, print its pose and alarms
 //   robot simulate [options]                 a simulated Magician on a pseudo-terminal
 //   robot send TRAJ.json (--port DEV | --simulate) [--layer N] [--json] [options]
+//
+// `send` sends only the path `plan` checked: the file's "checked" record is verified
+// (robot/job.h verifyJob) before the safety gate runs; --allow-unchecked sends another one
+// for research use, with a warning.
 
 #include <unistd.h>
 
@@ -18,6 +22,7 @@
 
 #include "args.h"
 #include "commands.h"
+#include "mesh/checksum.h"
 #include "robot/errors.h"
 #include "robot/job.h"
 #include "robot/job_runner.h"
@@ -248,8 +253,8 @@ int runSend(const std::vector<std::string>& argv) {
                     with({"--port", "--layer", "--max-speed", "--tool-offset", "--spindle-eio",
                           "--acceleration", "--resume-attempts", "--time-scale"},
                          kFaultOptions),
-                    {"--simulate", "--json", "--allow-model-frame", "--no-home", "--text-firmware",
-                     "--silent"});
+                    {"--simulate", "--json", "--allow-model-frame", "--allow-unchecked",
+                     "--no-home", "--text-firmware", "--silent"});
     const std::string path = args.positional(0, "TRAJ.json");
     const bool simulate = args.flag("--simulate");
     if (simulate == bool(args.value("--port")))
@@ -279,7 +284,18 @@ int runSend(const std::vector<std::string>& argv) {
     if (!simulate && (args.value("--pose-noise") || args.value("--noise-seed")))
         throw UsageError("--pose-noise and --noise-seed are the simulated arm's: use --simulate");
 
-    // The gate runs on the whole job before any port is opened.
+    // Only the path plan checked goes to the arm; the verification and the gate run on the
+    // whole job before any port is opened.
+    bool unchecked = false;
+    try {
+        verifyJob(job, options.tool, sha256Hex, path);
+    } catch (const RobotError& e) {
+        if (!args.flag("--allow-unchecked")) throw;
+        unchecked = true;
+        std::cerr << "veneerprep-cli robot send: WARNING: sending a path that is not the one plan "
+                     "checked (--allow-unchecked, research use only): "
+                  << e.what() << "\n";
+    }
     const CheckedJob checked = checkJob(job, limits, layer);
 
     std::unique_ptr<SimulatedMagician> sim;
@@ -300,7 +316,7 @@ int runSend(const std::vector<std::string>& argv) {
                   << int(info.version.minor) << "." << int(info.version.revision) << " on "
                   << link->name() << (sim ? simulatedText(*sim) : "") << ", " << checked.points()
                   << " points in " << checked.layers.size() << " layer(s)"
-                  << (checked.cappedPasses ? ", speeds capped" : "") << "\n";
+                  << (unchecked ? ", UNCHECKED" : "") << "\n";
     if (!args.flag("--no-home")) robot.home();
     int lastShown = -1;
     // On a terminal the progress line redraws in place; in a log, one line per 10 %.
@@ -341,6 +357,7 @@ int runSend(const std::vector<std::string>& argv) {
         j["seconds"] = total.seconds;
         j["max_pose_error_mm"] = poseError;
         j["completed"] = completed;
+        j["unchecked"] = unchecked;
         j["stop_reason"] = stopReasonName(total.reason);
         if (!completed) j["message"] = total.message;
         if (total.lastExecutedMove >= 0)

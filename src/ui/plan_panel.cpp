@@ -18,6 +18,7 @@
 
 #include "background_task.h"
 #include "mesh/mesh_io.h"
+#include "robot/safety_gate.h"
 #include "trajectory/trajectory_csv.h"
 #include "trajectory/trajectory_io.h"
 #include "user_messages.h"
@@ -74,7 +75,8 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
     scallop_->setToolTip(tr("Largest ridge left between two axial passes; study: 0.01 mm"));
     speed_ = spinBox(this, 1.0, 25.0, defaults.plan.speedMmS, 1, 1.0, tr(" mm/s"));
     speed_->setObjectName("burSpeed");
-    speed_->setToolTip(tr("Feed speed of the bur; study: 12 mm/s, the robot caps at 25 mm/s"));
+    speed_->setToolTip(
+        tr("Feed speed of the bur; study: 12 mm/s, the robot refuses a pass faster than 25 mm/s"));
     marginType_ = new QComboBox(this);
     marginType_->addItem(tr("Shoulder"), int(MarginProfile::Shoulder));
     marginType_->addItem(tr("Chamfer"), int(MarginProfile::Chamfer));
@@ -221,7 +223,8 @@ bool PlanPanel::planning() const {
 }
 
 bool PlanPanel::plan(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
-                     std::vector<double> depthsMm, std::vector<Vec3> marginPoints, bool flipped) {
+                     std::vector<double> depthsMm, std::vector<Vec3> marginPoints, bool flipped,
+                     std::string scanName, std::shared_ptr<const TriangleMesh> scan) {
     if (planning()) return false;
     const PlanSettings s = settings();
     if (!(s.plan.scallopMm < s.plan.bur.radius())) {
@@ -244,12 +247,14 @@ bool PlanPanel::plan(const SegmentedTooth& tooth, std::vector<PreparationLayer> 
     future_ = runInBackground(
         this,
         [result = running_, tooth, prepared = std::move(prepared), depths = std::move(depthsMm), s,
-         neighbour = neighbour_, fraction = fraction_, cancel = cancelRequested_]() mutable {
+         neighbour = neighbour_, fraction = fraction_, cancel = cancelRequested_,
+         scanName = std::move(scanName), scan = std::move(scan)]() mutable {
             *result = planPreparation(tooth, std::move(prepared), depths, s, neighbour,
                                       [fraction, cancel](double done) {
                                           fraction->store(done);
                                           return !cancel->load();
                                       });
+            if (scan) result->scan = identifyScan(*scan, scanName);
         },
         [this](std::exception_ptr error) { finish(error); });
     return true;
@@ -372,7 +377,12 @@ bool PlanPanel::loadNeighbour(const QString& path) {
 bool PlanPanel::exportJson(const QString& path) {
     if (!plan_) return false;
     try {
-        writeTrajectory(path.toStdString(), plan_->path, pathEnvelope(plan_->path));
+        // The window's plan is checked in the model frame against the bare wrist
+        // (magicianReach), without a calibration: the Robot step records its own job.
+        CheckRecord record;
+        record.scan = plan_->scan;
+        record.maxSpeedMmS = robot::SafetyLimits{}.maxSpeedMmS;
+        writeTrajectory(path.toStdString(), plan_->path, pathEnvelope(plan_->path), record);
     } catch (const std::exception& e) {
         setMessage(tr("Exporting the trajectory failed.\n%1").arg(userMessage(e)));
         return false;
