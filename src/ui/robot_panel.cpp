@@ -774,8 +774,8 @@ bool RobotPanel::checkPath() {
     auto robotPath = std::make_shared<ToolPath>();
     CheckRecord record;
     record.scan = plan_->scan;
-    record.calibration = CalibrationRecord{registration_->residualsMm.size(),
-                                           registration_->rmsMm, fit.expectedTreMm};
+    record.calibration = CalibrationRecord{registration_->residualsMm.size(), registration_->rmsMm,
+                                           fit.expectedTreMm};
     run(
         tr("Checking the path in the robot frame"),
         [plan = plan_, transform = registration_->modelToRobot, robotPath] {
