@@ -218,7 +218,8 @@ TEST(SerialPty, CommandLineSendSimulatedAndRefusals) {
 // still resumes after a lost link, and a noise beyond the arm's or on a real port is refused.
 TEST(SerialPty, PoseNoiseOnTheSimulatedArmIsLabelledBoundedAndReproducible) {
     const std::string traj = writeJob(test::layerJob(600), "noise_traj.json");
-    const std::string send = "robot send " + traj + " --simulate --pose-noise 0.2 --noise-seed 11";
+    const std::string send =
+        "robot send " + traj + " --simulate --allow-unchecked --pose-noise 0.2 --noise-seed 11";
     const std::string out = runCli(send + " --json");
     const nlohmann::json r = lastJson(out);
     EXPECT_EQ(r["completed"], true) << out;
@@ -231,8 +232,9 @@ TEST(SerialPty, PoseNoiseOnTheSimulatedArmIsLabelledBoundedAndReproducible) {
     const nlohmann::json again = lastJson(runCli(send + " --json"));
     EXPECT_EQ(again["max_pose_error_mm"], r["max_pose_error_mm"]) << "the same seed";
     EXPECT_EQ(again["seconds"], r["seconds"]);
-    const nlohmann::json other = lastJson(
-        runCli("robot send " + traj + " --simulate --pose-noise 0.2 --noise-seed 12 --json"));
+    const nlohmann::json other =
+        lastJson(runCli("robot send " + traj +
+                        " --simulate --allow-unchecked --pose-noise 0.2 --noise-seed 12 --json"));
     EXPECT_NE(other["max_pose_error_mm"], r["max_pose_error_mm"]) << "another seed";
 
     const std::string text = runCli(send);
@@ -245,10 +247,10 @@ TEST(SerialPty, PoseNoiseOnTheSimulatedArmIsLabelledBoundedAndReproducible) {
     EXPECT_EQ(l["resumes"], 1) << lost;
     EXPECT_EQ(l["points_executed"], 640) << lost;
 
-    EXPECT_NE(runCli("robot send " + traj + " --simulate --pose-noise 1.5")
+    EXPECT_NE(runCli("robot send " + traj + " --simulate --allow-unchecked --pose-noise 1.5")
                   .find("--pose-noise must be between 0 and 1 mm"),
               std::string::npos);
-    EXPECT_NE(runCli("robot send " + traj + " --port /dev/null --pose-noise 0.2")
+    EXPECT_NE(runCli("robot send " + traj + " --port /dev/null --allow-unchecked --pose-noise 0.2")
                   .find("--pose-noise and --noise-seed are the simulated arm's: use --simulate"),
               std::string::npos);
     const std::string served =

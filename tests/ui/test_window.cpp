@@ -595,8 +595,8 @@ TEST_F(IncisorDesignTest, APointOnTheRootIsWarnedAboutBesideItAndOneOnTheCrownIs
     EXPECT_TRUE(labels.front()->isVisible());
     EXPECT_EQ(labels.front()->text(), window_->marginWarnings().join("\n"));
     EXPECT_TRUE(besidePoint(labels.front(), points()->points()[8]));
-    EXPECT_TRUE(window_->statusBar()->currentMessage().contains("is on the root"))
-        << window_->statusBar()->currentMessage().toStdString();
+    const QString status = window_->findChild<StatusLine*>("statusLine")->fullText();
+    EXPECT_TRUE(status.contains("is on the root")) << status.toStdString();
 
     // Undone, the warning goes; a point on the crown near the cervical side brings none.
     points()->undoStack()->undo();
