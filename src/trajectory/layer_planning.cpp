@@ -91,8 +91,9 @@ std::vector<Vec3> straightMove(const Vec3& a, const Vec3& b, double spacing) {
 std::string describePoint(double depth, size_t pass, PassKind kind, int point, const Vec3& p) {
     std::ostringstream s;
     s.precision(3);
-    s << std::fixed << "layer " << depth << " mm, pass " << pass << " (" << passKindName(kind)
-      << "), point " << point << " (" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+    // Passes and points counted from 1, as the dentist and TRAJ.json's readers count them.
+    s << std::fixed << "layer " << depth << " mm, pass " << pass + 1 << " (" << passKindName(kind)
+      << "), point " << point + 1 << " (" << p.x() << ", " << p.y() << ", " << p.z() << ")";
     return s.str();
 }
 

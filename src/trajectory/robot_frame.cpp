@@ -26,9 +26,10 @@ ToolPath toRobotFrame(const ToolPath& modelPath, const RigidTransform& modelToRo
                 if (why.empty()) continue;
                 std::ostringstream s;
                 s.precision(3);
-                s << std::fixed << "layer " << out.layers[l].depthMm << " mm, pass " << i << " ("
-                  << passKindName(pass.kind) << "), point " << k << " (" << p.x() << ", " << p.y()
-                  << ", " << p.z() << ") in the robot frame is unreachable: " << why;
+                s << std::fixed << "layer " << out.layers[l].depthMm << " mm, pass " << i + 1
+                  << " (" << passKindName(pass.kind) << "), point " << k + 1 << " (" << p.x()
+                  << ", " << p.y() << ", " << p.z()
+                  << ") in the robot frame is unreachable: " << why;
                 throw InvalidInputError(s.str());
             }
         }

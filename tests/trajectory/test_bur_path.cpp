@@ -221,7 +221,7 @@ TEST(LayerPlanning, RefusesAWallTheBallWouldCutTooDeep) {
         const std::string what = e.what();
         EXPECT_NE(what.find("past the margin wall"), std::string::npos) << what;
         // Already the plunge onto the margin pass's first point would: the error names it.
-        EXPECT_NE(what.find("pass 0 (approach), point "), std::string::npos) << what;
+        EXPECT_NE(what.find("pass 1 (approach), point "), std::string::npos) << what;
     }
 }
 
@@ -260,7 +260,7 @@ TEST(LayerPlanning, ShankClearanceOfAnOverhangingNeighbour) {
         FAIL() << "no error";
     } catch (const InvalidInputError& e) {
         const std::string what = e.what();
-        EXPECT_NE(what.find("pass 0 (approach), point 0 "), std::string::npos) << what;
+        EXPECT_NE(what.find("pass 1 (approach), point 1 "), std::string::npos) << what;
         EXPECT_NE(what.find("the shank touches the neighbouring tooth"), std::string::npos) << what;
     }
     // Raised 20 mm above the top, the plate is clear of the shank's top on the safe plane by

@@ -135,7 +135,7 @@ TEST(Trajectory, RobotFrameRefusesTiltAndUnreachablePoints) {
         FAIL() << "no error";
     } catch (const InvalidInputError& e) {
         const std::string what = e.what();
-        EXPECT_NE(what.find("layer 0.150 mm, pass 0 (approach), point 0"), std::string::npos)
+        EXPECT_NE(what.find("layer 0.150 mm, pass 1 (approach), point 1"), std::string::npos)
             << what;
         EXPECT_NE(what.find("unreachable"), std::string::npos) << what;
     }
