@@ -1,4 +1,4 @@
-// The whole margin update after one control point moves (SPEC.md §6–7): B-spline fit and
+// The whole margin update after one control point moves (docs/method.md §6–7): B-spline fit and
 // arc-length sampling, projection, plane walk, cut, breadth-first labelling. A dragged point
 // must follow at 60 Hz, so the update should take under 16 ms on the 28k-face scan.
 // The update goes through MarginEditor, which reuses its storage as the window does.

@@ -1,4 +1,4 @@
-// Quadric simplification benchmark (issue: the acceptance measure of our simplifier).
+// Quadric simplification benchmark (docs/method.md §2: the acceptance measure of our simplifier).
 //
 //   simplify_bench [MESH] [--faces N] [--methods ours,meshopt,cgal-gh,cgal-lt]
 //

@@ -1,4 +1,4 @@
-// Bur path planning speed (issue "Bur path planning"): the NURBS surface fit of a labial
+// Bur path planning speed (docs/method.md §12–13): the NURBS surface fit of a labial
 // window's vertices and the whole planned and checked layer, on the bundled scans and the
 // dense 456k-face scan; then the study's three layers of the real preparations (shoulder and
 // chamfer margin) planned with planPreparationPath, the call of `plan` and the window. No peer:

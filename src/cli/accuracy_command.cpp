@@ -1,5 +1,5 @@
 // veneerprep-cli accuracy --theoretical FEATURES.csv --measured MEAS.csv [--confidence P]
-// [--json]: the accuracy statistics of measured feature points (SPEC.md §15).
+// [--json]: the accuracy statistics of measured feature points (docs/method.md §15).
 
 #include <cstdio>
 #include <iostream>

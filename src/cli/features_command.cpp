@@ -1,6 +1,6 @@
 // veneerprep-cli features PREP_LAYER.ply -o FEATURES.csv [--cervical X,Y,Z] [--json]:
 // the depth points A–F and flatness points I–IX of a labelled preparation layer
-// (SPEC.md §15), written as point,x,y,z rows.
+// (docs/method.md §15), written as point,x,y,z rows.
 
 #include <cstdio>
 #include <iostream>

@@ -73,7 +73,7 @@ HeadlessScene::HeadlessScene(const std::string& meshPath, const Args& args)
     if (const auto path = args.value("--points"))
         renderer_.setPickedPoints(readMarginPoints(*path));
     if (const auto path = args.value("--polyline")) {
-        // The margin is a closed loop (SPEC.md §6), written without repeating its start.
+        // The margin is a closed loop (docs/method.md §6), written without repeating its start.
         std::vector<Vec3> line = readMarginPoints(*path);
         if (line.size() > 2 && line.front() == line.back()) line.pop_back();
         renderer_.setMarginLine(line, true);

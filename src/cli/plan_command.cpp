@@ -2,9 +2,9 @@
 //   [--bur-diameter MM] [--scallop MM] [--calibration CAL.json] [--neighbour MESH2]
 //   [--tool-offset X,Y,Z] -o TRAJ.json [--json]
 //
-// The preparation layers of the tooth (as `prepare` makes them, SPEC.md §8–11), the checked
-// bur path of each (SPEC.md §12–13) and, with a calibration, the path in the robot's frame,
-// every point checked against the Magician's workspace (SPEC.md §14) for the tool offset the
+// The preparation layers of the tooth (as `prepare` makes them, docs/method.md §8–11), the checked
+// bur path of each (docs/method.md §12–13) and, with a calibration, the path in the robot's frame,
+// every point checked against the Magician's workspace (docs/method.md §14) for the tool offset the
 // driver will set; a calibration that does not fit this tooth (calibration_check.h) is refused
 // before anything is planned. Writes TRAJ.json with the record of what was checked
 // (trajectory_io.h).
@@ -35,8 +35,8 @@ namespace vp::cli {
 
 namespace {
 
-// The Magician's inverse kinematics and joint limits (reference §5) at the point, for the
-// tool tip at `tool` from the wrist.
+// The Magician's inverse kinematics and joint limits (docs/robot-protocol.md §5) at the point, for
+// the tool tip at `tool` from the wrist.
 ReachabilityCheck magicianReach(const Vec3& tool) {
     robot::ArmModel arm;
     arm.tool = robot::ToolOffset{tool.x(), tool.y(), tool.z()};

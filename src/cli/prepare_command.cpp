@@ -1,4 +1,5 @@
-// veneerprep-cli prepare: the layered preparation models of a segmented tooth (SPEC.md §8–11).
+// veneerprep-cli prepare: the layered preparation models of a segmented tooth (docs/method.md
+// §8–11).
 //
 //   prepare MESH (--margin POINTS.csv | --regions REGIONS.ply) [--depth MM | --layers D1,D2,…]
 //           [--profile C,M,I] [--margin-type shoulder|chamfer] [--bur-diameter MM]
@@ -111,7 +112,7 @@ int runPrepare(const CommandArgs& argv) {
     const PreparationReporter reporter(original);
     SegmentedTooth tooth;
     if (marginPath) {
-        // The same segmentation `segment` runs (SPEC.md §6–7), then the preparation on it.
+        // The same segmentation `segment` runs (docs/method.md §6–7), then the preparation on it.
         tooth = segmentTooth(ToothSurface(original), readMarginPoints(*marginPath));
     } else {
         std::vector<int> labels;

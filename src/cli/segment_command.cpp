@@ -1,7 +1,7 @@
 // veneerprep-cli segment MESH --margin POINTS.csv [--samples N] [--seed X,Y,Z] [-o REGIONS.ply]
 //                [--margin-out LINE.csv] [--json]
 // Traces the closed margin through the dentist's points on the scan, cuts the scan along it and
-// labels the preparation area (SPEC.md §6–7).
+// labels the preparation area (docs/method.md §6–7).
 
 #include <algorithm>
 #include <chrono>

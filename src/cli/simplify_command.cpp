@@ -1,5 +1,5 @@
 // veneerprep-cli simplify IN -o OUT (--faces N | --max-error MM) [--json]: quadric edge
-// collapse of a scan (SPEC.md §2) and the Hausdorff distance it reached.
+// collapse of a scan (docs/method.md §2) and the Hausdorff distance it reached.
 
 #include <chrono>
 #include <iomanip>

@@ -1,7 +1,7 @@
 #pragma once
 // The margin curve: a closed (periodic) cubic B-spline interpolating the dentist's points in
-// the order given (SPEC.md §6). Centripetal parameters (The NURBS Book, eq. 9.6) with the knots
-// at the parameters, so the curve passes through every point and stays tame where clicks are
+// the order given (docs/method.md §6). Centripetal parameters (The NURBS Book, eq. 9.6) with the
+// knots at the parameters, so the curve passes through every point and stays tame where clicks are
 // unevenly spaced; interpolation solves the cyclic tridiagonal system of eq. 9.8 for a
 // periodic knot vector. Positions in mm.
 

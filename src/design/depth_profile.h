@@ -1,6 +1,6 @@
 #pragma once
 // How deep the preparation goes where: the three-zone depth profile along the tooth axis and
-// the margin profile a round bur leaves (SPEC.md §8, issue "Preparation mesh"). Depths in mm.
+// the margin profile a round bur leaves (docs/method.md §8, §16). Depths in mm.
 
 #include <array>
 

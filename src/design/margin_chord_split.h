@@ -1,5 +1,5 @@
 #pragma once
-// Border repair (a) of SPEC.md §9: the narrow triangles the cut leaves along the margin.
+// Border repair (a) of docs/method.md §9: the narrow triangles the cut leaves along the margin.
 
 #include <vector>
 

@@ -1,6 +1,6 @@
 #pragma once
-// Cutting the scan along the margin polyline (SPEC.md §7): every face the polyline crosses or
-// touches is re-triangulated so that the polyline runs along mesh edges. Each such face is
+// Cutting the scan along the margin polyline (docs/method.md §7): every face the polyline crosses
+// or touches is re-triangulated so that the polyline runs along mesh edges. Each such face is
 // triangulated in its own plane as a small constrained Delaunay triangulation of its corners,
 // the polyline points on its edges and inside it, with the polyline's segments as constraints:
 // this covers the study's cases (a face holding a projection point, with its two cut points on

@@ -1,6 +1,6 @@
 #pragma once
 // Distance from points of the preparation area to the margin, for the chamfer profile and the
-// finishing-line band (SPEC.md §11).
+// finishing-line band (docs/method.md §11).
 
 #include <vector>
 

@@ -204,8 +204,8 @@ class Tracer {
         return shared;
     }
 
-    // SPEC.md §6: follow the plane through p and q that contains the normal of p's face, face
-    // by face through the edges it crosses, until a face holding q is reached. A vertex on the
+    // docs/method.md §6: follow the plane through p and q that contains the normal of p's face,
+    // face by face through the edges it crosses, until a face holding q is reached. A vertex on the
     // plane counts as lying on its positive side, so every crossed face has exactly two
     // crossed edges and the walk is well defined even through vertices.
     bool walk(const Projection& p, const Projection& q, std::vector<SurfacePoint>& out,
@@ -344,7 +344,8 @@ MarginLine traceMarginLine(const ToothSurface& surface, const std::vector<Vec3>&
                 " (at " + at(p.position) + ")");
     };
 
-    // Project the samples; of consecutive projections on one face keep the first (SPEC.md §6).
+    // Project the samples; of consecutive projections on one face keep the first (docs/method.md
+    // §6).
     std::vector<Projection> projections;
     projections.reserve(samples);
     for (const double t : curve.arcLengthParameters(samples)) {

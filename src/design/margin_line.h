@@ -1,5 +1,5 @@
 #pragma once
-// The margin on the surface (SPEC.md §6): the closed B-spline through the dentist's points,
+// The margin on the surface (docs/method.md §6): the closed B-spline through the dentist's points,
 // sampled evenly by arc length, each sample projected to its exact closest point on the scan,
 // consecutive projections on one face merged, and consecutive projections joined across the
 // faces between them by the construction plane — the plane through `pre` and `next` that

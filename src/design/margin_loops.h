@@ -1,6 +1,6 @@
 #pragma once
 // The margin of a segmented tooth read back from its face labels: the closed vertex loops
-// that separate the preparation area from the rest (SPEC.md §7).
+// that separate the preparation area from the rest (docs/method.md §7).
 
 #include <vector>
 

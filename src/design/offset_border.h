@@ -1,5 +1,5 @@
 #pragma once
-// Border repair (b) and (c) of SPEC.md §9: foldback correction and smoothing of the offset
+// Border repair (b) and (c) of docs/method.md §9: foldback correction and smoothing of the offset
 // border, the loop of offset vertices that the margin wall joins to the margin.
 
 #include <vector>
@@ -9,7 +9,7 @@
 namespace vp {
 
 /// Indices i of the foldback points of the offset border: (b_i − b_{i−1})·(b_{i+1} − b_i) < 0
-/// (SPEC.md §9 b) where the margin itself runs smoothly, turning by less than 45° at m_i.
+/// (docs/method.md §9 b) where the margin itself runs smoothly, turning by less than 45° at m_i.
 /// The criterion presumes a smooth margin; at a sharper corner of the margin (one drawn along
 /// mesh edges zigzags) a border turning back is the margin's own corner, not a fold, and
 /// moving it would cut the corner across the faces next to it.
@@ -29,7 +29,7 @@ struct BorderRepairResult {
     int remaining = 0;       ///< foldbacks left after the last round and smoothing
 };
 
-/// Repairs the offset border in place (SPEC.md §9 b, c):
+/// Repairs the offset border in place (docs/method.md §9 b, c):
 /// (b) each foldback point moves to the midpoint of its neighbours; then the change is spread
 ///     over the loop: the border before the correction is parameterised by cumulative arc
 ///     length (its points mapped to the unit circle by angle 2π·s/L), and every vertex is put

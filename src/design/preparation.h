@@ -1,6 +1,6 @@
 #pragma once
 // The preparation model: the segmented tooth with its preparation area offset inward by the
-// depth, the offset border repaired and the margin wall stitched in (SPEC.md §8–11).
+// depth, the offset border repaired and the margin wall stitched in (docs/method.md §8–11).
 //
 // PreparationDesigner does the depth-independent work once (narrow-triangle split, margin
 // loops, vertex normals, distances to the margin, the zone coordinate) so a depth change only
@@ -24,13 +24,13 @@ constexpr double kMinDepthMm = 0.1;
 constexpr double kMaxDepthMm = 1.5;
 /// Shallowest zone of a three-zone profile, mm (a layer's zones scale with its depth).
 constexpr double kMinZoneDepthMm = 0.05;
-/// The study's cumulative layers, mm (SPEC.md §8).
+/// The study's cumulative layers, mm (docs/method.md §8).
 inline const std::vector<double> kStudyLayersMm{0.15, 0.30, 0.45};
 /// Depth accuracy is measured on offset vertices farther than this from the margin, mm (the
 /// wall and the repaired border next to it are not a parallel offset).
 constexpr double kDepthStatisticsMarginMm = 0.5;
 
-/// Face labels of a preparation model, for trajectory planning (SPEC.md §11).
+/// Face labels of a preparation model, for trajectory planning (docs/method.md §11).
 enum class PreparationRegion : int {
     Untouched = 0,      ///< non-preparation area, exactly as scanned
     Axial = 1,          ///< preparation area beyond the finishing-line band
@@ -92,7 +92,7 @@ class PreparationDesigner {
     PreparationDesigner(PreparationDesigner&&) noexcept;
     PreparationDesigner& operator=(PreparationDesigner&&) noexcept;
 
-    /// Builds the preparation model for depthMm (SPEC.md §8–10) into `layer`, reusing its
+    /// Builds the preparation model for depthMm (docs/method.md §8–10) into `layer`, reusing its
     /// storage. The finishing-line band is max(depthMm, finishingBandMm) wide (§11).
     /// Vertices of the non-preparation area keep their indices and exact positions.
     /// \throw InvalidInputError when depthMm is outside [kMinDepthMm, kMaxDepthMm] or a zone
@@ -107,7 +107,7 @@ class PreparationDesigner {
     double normalSmoothingRadiusMm() const;
     /// Preparation faces whose offset by foldFreeDepthMm still folds (> 60° turn).
     int foldedFacesAtFoldFreeDepth() const;
-    /// Narrow margin triangles split (SPEC.md §9 a).
+    /// Narrow margin triangles split (docs/method.md §9 a).
     int chordsSplit() const;
     /// Area of the preparation area, mm².
     double preparationAreaMm2() const;
@@ -120,7 +120,7 @@ class PreparationDesigner {
 };
 
 /// The core call of the command line and the window: one checked preparation model per
-/// cumulative depth (SPEC.md §8 layers; each deeper than the one before). The finishing-line
+/// cumulative depth (docs/method.md §8 layers; each deeper than the one before). The finishing-line
 /// band of every layer is as wide as the deepest layer. Every layer is checked for
 /// self-intersections among the faces it moved or added and their neighbours; when one
 /// self-intersects, the normal field is smoothed further and all layers are rebuilt.

@@ -1,6 +1,6 @@
 #pragma once
 // What a preparation layer achieved, measured against the original scan: removed volume,
-// depth accuracy and wall height (issue "Preparation mesh", Report per layer).
+// depth accuracy and wall height (docs/method.md §23).
 
 #include <memory>
 #include <optional>

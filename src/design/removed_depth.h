@@ -1,9 +1,9 @@
 #pragma once
 // How much the preparation removes, point by point: the distance from the preparation model to
-// the original scan surface (SPEC.md §8; the Check step's colour map and the pointer readout).
-// A vertex the offset moved by d along its normal lies d from the scan where the surface is
-// smooth on the scale of d; the untouched region lies on the scan (0 mm).
-// Queries are read-only: the tree may serve several threads.
+// the original scan surface (docs/method.md §8; the Check step's colour map and the pointer
+// readout). A vertex the offset moved by d along its normal lies d from the scan where the surface
+// is smooth on the scale of d; the untouched region lies on the scan (0 mm). Queries are read-only:
+// the tree may serve several threads.
 
 #include <vector>
 

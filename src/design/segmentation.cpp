@@ -104,7 +104,7 @@ void checkOptions(const ToothSurface& surface, const SegmentationOptions& option
 const char* const kNotSplit =
     "the margin does not split the mesh in two: its two sides are connected around it";
 
-// SPEC.md §7: breadth-first search from the faces on both sides of the margin, never across
+// docs/method.md §7: breadth-first search from the faces on both sides of the margin, never across
 // it. The two searches advance in turn, so the first to run out has found the smaller side
 // in about twice its size; the rest of the margin's connected part is the other side.
 // Returns the side found completely; sideOf holds it for that side's faces.

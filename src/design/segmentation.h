@@ -1,6 +1,6 @@
 #pragma once
 // The scan split along the dentist's margin into the preparation area and the rest
-// (SPEC.md §6–7): closed B-spline through the picked points, exact projection, the margin
+// (docs/method.md §6–7): closed B-spline through the picked points, exact projection, the margin
 // polyline on the surface, the cut along it, and the breadth-first labelling of the two sides.
 
 #include <memory>
@@ -36,7 +36,7 @@ struct SegmentedTooth {
 };
 
 struct SegmentationOptions {
-    /// B-spline samples projected onto the surface (SPEC.md §6; the study used 200). ≥ 8.
+    /// B-spline samples projected onto the surface (docs/method.md §6; the study used 200). ≥ 8.
     int samples = 200;
     /// A point inside the intended preparation area (mm, within 1 mm of the surface). Without
     /// it the preparation area is the side that does not hold the scan's open border, and on a
@@ -48,7 +48,7 @@ struct SegmentationOptions {
 };
 
 /// Cuts `surface` along the closed margin through `marginPoints` (mm, in the order clicked)
-/// and labels the preparation area (SPEC.md §6–7).
+/// and labels the preparation area (docs/method.md §6–7).
 /// \throw InvalidInputError, naming the points (counted from 1) and distances involved, and
 ///        changing nothing, when: fewer than 3 points; a point farther than 1 mm from the
 ///        surface; two points closer than 0.05 mm; the margin on the surface crosses itself;
@@ -59,8 +59,8 @@ struct SegmentationOptions {
 SegmentedTooth segmentTooth(const ToothSurface& surface, const std::vector<Vec3>& marginPoints,
                             const SegmentationOptions& options = {});
 
-/// Live margin editing (SPEC.md §5: the curve updates at once while a point is dragged): keeps
-/// the last good segmentation and reuses all working storage between updates, so an update
+/// Live margin editing (docs/method.md §5: the curve updates at once while a point is dragged):
+/// keeps the last good segmentation and reuses all working storage between updates, so an update
 /// allocates nothing large once the sizes settle. Not thread-safe; one editor per window.
 class MarginEditor {
   public:

@@ -1,5 +1,5 @@
 #pragma once
-// A scan prepared once for repeated margin edits (SPEC.md §5–7): its connectivity, the exact
+// A scan prepared once for repeated margin edits (docs/method.md §5–7): its connectivity, the exact
 // closest-point tree, face normals and neighbours in flat arrays. Built in O(n log n); after
 // that every margin update reads it only, so a dragged point costs no rebuild.
 

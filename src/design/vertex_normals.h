@@ -1,5 +1,5 @@
 #pragma once
-// Vertex normals of a triangle mesh for the offset of the preparation area (SPEC.md §8).
+// Vertex normals of a triangle mesh for the offset of the preparation area (docs/method.md §8).
 
 #include <vector>
 
@@ -8,7 +8,7 @@
 
 namespace vp {
 
-/// Unit vertex normals weighted by face area and inner angle, SPEC.md §8 eq. 4:
+/// Unit vertex normals weighted by face area and inner angle, docs/method.md §8 eq. 4:
 /// N_v = normalize( Σ_f A_f · γ_f · N_f ) over the faces f incident to v, with A_f the face
 /// area (mm²), γ_f the face's inner angle at v (rad) and N_f its unit normal.
 /// A vertex whose incident faces are all degenerate gets the zero vector.

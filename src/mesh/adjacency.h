@@ -1,5 +1,5 @@
 #pragma once
-// Connectivity of an indexed triangle mesh: the one-rings the method walks (SPEC.md §1),
+// Connectivity of an indexed triangle mesh: the one-rings the method walks (docs/method.md §1),
 // edges with their faces, boundary loops. Built once in O(n) from flat arrays; read-only after.
 
 #include <vector>

@@ -2,7 +2,7 @@
 // Exact closest point on a triangle mesh: a bounding-volume hierarchy of axis-aligned boxes
 // over the triangles, searched nearest-box-first with pruning, and the exact point–triangle
 // distance by Voronoi regions (Ericson, Real-Time Collision Detection, §5.1.5). Used for the
-// margin projection (SPEC.md §6), Hausdorff distances and depth statistics.
+// margin projection (docs/method.md §6), Hausdorff distances and depth statistics.
 
 #include <vector>
 

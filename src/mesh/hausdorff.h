@@ -1,6 +1,6 @@
 #pragma once
 // Sampled symmetric Hausdorff distance between two triangle meshes, in mm: how far the
-// simplified tooth strays from the scan (SPEC.md §2, "report the achieved error").
+// simplified tooth strays from the scan (docs/method.md §2, "report the achieved error").
 //
 // Each surface is sampled at its vertices and on a barycentric grid over every face whose
 // longest edge exceeds the sample spacing; every sample's distance to the other surface is

@@ -1,6 +1,6 @@
 #pragma once
 // Reading and writing meshes: STL (binary and ASCII), PLY (ASCII, binary little and big
-// endian), OBJ (triangles and polygons, fan-triangulated). SPEC.md §1.
+// endian), OBJ (triangles and polygons, fan-triangulated). docs/method.md §1.
 //
 // Every reader checks its input before it allocates by it and throws IoError naming the file
 // and the byte offset or line of the problem: empty or truncated files, counts larger than the

@@ -1,13 +1,13 @@
 #pragma once
-// The face labels of a preparation layer (SPEC.md §10–11), kept as the per-face `label`
+// The face labels of a preparation layer (docs/method.md §10–11), kept as the per-face `label`
 // property of the layer's PLY (see writePly / readMesh). The preparation writes them; the
 // feature points and the bur path planning read them.
 
 namespace vp {
 
 enum class RegionLabel : int {
-    Untouched = 0,          ///< non-preparation area: the original surface, left as it was
-    AxialArea = 1,          ///< preparation floor inside the finishing-line band (SPEC.md §11)
+    Untouched = 0,  ///< non-preparation area: the original surface, left as it was
+    AxialArea = 1,  ///< preparation floor inside the finishing-line band (docs/method.md §11)
     FinishingLineBand = 2,  ///< preparation floor along the margin, as wide as the largest depth
     MarginWall = 3,         ///< the stitched wall (shoulder) between offset border and margin
 };

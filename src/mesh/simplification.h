@@ -1,6 +1,6 @@
 #pragma once
-// Quadric-error-metric edge collapse (SPEC.md §2): reduces a scan to a target face count or to a
-// maximum geometric error in mm, keeping the tooth's shape, and reports the error it reached.
+// Quadric-error-metric edge collapse (docs/method.md §2): reduces a scan to a target face count or
+// to a maximum geometric error in mm, keeping the tooth's shape, and reports the error it reached.
 //
 // Method: M. Garland, P. Heckbert, "Surface simplification using quadric error metrics",
 // SIGGRAPH 1997. Every vertex carries the area-weighted sum of the plane quadrics of its faces

@@ -1,5 +1,5 @@
 #pragma once
-// The tooth frame by principal component analysis of the vertex positions (SPEC.md §3).
+// The tooth frame by principal component analysis of the vertex positions (docs/method.md §3).
 
 #include <Eigen/Core>
 

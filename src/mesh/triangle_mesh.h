@@ -1,5 +1,5 @@
 #pragma once
-// The indexed triangle mesh every algorithm works on (SPEC.md §1).
+// The indexed triangle mesh every algorithm works on (docs/method.md §1).
 // Positions are in millimetres; triangles are counter-clockwise seen from outside.
 
 #include <Eigen/Core>

@@ -1,6 +1,6 @@
 #pragma once
 // Welding a triangle soup (STL repeats every vertex per triangle) into an indexed mesh
-// (SPEC.md §1).
+// (docs/method.md §1).
 
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Resynchronising stream parser for Dobot frames (reference §2.3).
+// Resynchronising stream parser for Dobot frames (docs/robot-protocol.md §2.3).
 //
 // Bytes go in as they arrive, in chunks of any size; whole, checksum-valid frames come out in
 // order. It looks for AA AA, takes LEN (2 <= LEN <= maxLen, else the first sync byte is

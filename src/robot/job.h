@@ -1,5 +1,5 @@
 #pragma once
-// A cutting job as the trajectory planner writes it (TRAJ.json, issue "Bur path planning"):
+// A cutting job as the trajectory planner writes it (TRAJ.json, docs/method.md §14):
 //
 //   {"frame": "robot" | "model", "bur_diameter_mm": 1.2,
 //    "envelope": {"min": [x, y, z], "max": [x, y, z]},            (optional)

@@ -1,5 +1,6 @@
 #pragma once
-// Dobot Magician kinematics and workspace (reference §5), as the firmware computes them.
+// Dobot Magician kinematics and workspace (docs/robot-protocol.md §5), as the firmware computes
+// them.
 //
 // Frames: origin at the meeting of the J1 (base) and J2 (shoulder) axes, x forward, z up,
 // joints positive counter-clockwise. J2 is the rear arm's angle from vertical, J3 the
@@ -8,7 +9,8 @@
 // documented home J = (0, 45, 45, 0) -> x = 259.10, z = -8.49 with a 59.7 mm tool).
 //   FK: h = L1 sin J2 + L2 cos J3 + xB,  z = L1 cos J2 - L2 sin J3 - zB,
 //       x = h cos J1 - yB sin J1,        y = h sin J1 + yB cos J1,       r = J1 + J4.
-//   IK: the inverse of the above (reference §5), failing when the wrist is out of reach
+//   IK: the inverse of the above (docs/robot-protocol.md §5), failing when the wrist is out of
+//   reach
 //       (|acos argument| > 1), on or behind the base axis, or beyond a joint limit.
 // Poses are the tool tip for the end-effector offset (xB, yB, zB) set on the robot; the tool
 // axis stays vertical. Units: mm and degrees throughout.
@@ -38,7 +40,7 @@ struct ToolOffset {
 
 /// Soft joint limits in degrees. Defaults: the Magician specification (J1 ±90, J2 0..85,
 /// J3 -10..95, J4 ±90) and the parallelogram angle 90 + J2 - J3 within the firmware's
-/// 36..155 (reference §5; the conservative table the simulator also keeps).
+/// 36..155 (docs/robot-protocol.md §5; the conservative table the simulator also keeps).
 struct JointLimits {
     double min[4] = {-90, 0, -10, -90};
     double max[4] = {90, 85, 95, 90};

@@ -1,6 +1,6 @@
 #pragma once
 // A move of the bur onto one point outside a job: the calibration's touch-off on a tooth point,
-// the measurement of a feature point (SPEC.md §14, §15), a jog to a typed point. From
+// the measurement of a feature point (docs/method.md §14, §15), a jog to a typed point. From
 // `approachMm` straight above the point (robot +z), then straight down onto it, as MOVLs at
 // the driver's transit speed.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Dobot Magician binary protocol codec (shared/reference/dobot-protocol.md §2–§3).
+// Dobot Magician binary protocol codec (docs/robot-protocol.md §2–§3).
 //
 // Frame: AA AA LEN ID CTRL PARAMS[LEN-2] CHECKSUM, where LEN = 2 + |PARAMS| and
 // CHECKSUM = (uint8)(0 - (ID + CTRL + sum(PARAMS))) (§2.1). PARAMS are packed little-endian

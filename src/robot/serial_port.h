@@ -1,6 +1,6 @@
 #pragma once
-// libserialport backend of Transport (reference §1): 115200 8N1, no flow control, DTR and RTS
-// driven low right after opening (on some boards they reset the STM32 into its bootloader),
+// libserialport backend of Transport (docs/robot-protocol.md §1): 115200 8N1, no flow control, DTR
+// and RTS driven low right after opening (on some boards they reset the STM32 into its bootloader),
 // both buffers flushed and a short settling wait. Devices without modem lines (a
 // pseudo-terminal) are accepted: only the DTR/RTS calls may fail on them. libserialport 0.1
 // itself refuses a pseudo-terminal (no /sys/class/tty entry, no TIOCMGET); the serial tests

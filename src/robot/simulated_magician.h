@@ -1,6 +1,6 @@
 #pragma once
 // A simulated Dobot Magician that behaves like its firmware as the reference describes it
-// (shared/reference/dobot-protocol.md §7, modelled on Dobot's own virtual firmware):
+// (docs/robot-protocol.md §7, modelled on Dobot's own virtual firmware):
 //  - parses the byte stream (any chunking, resynchronises), answers exactly one reply per
 //    valid frame, same id and ctrl echoed, and nothing for a bad checksum, bad LEN or an
 //    unknown id;

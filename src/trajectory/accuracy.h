@@ -1,5 +1,5 @@
 #pragma once
-// Accuracy analysis of the feature points (SPEC.md §15): per point and axis, from n repeated
+// Accuracy analysis of the feature points (docs/method.md §15): per point and axis, from n repeated
 // measurements, the mean x̄, the sample standard deviation s (n − 1 in the denominator), the
 // fixed-point error ε = |x̄ − x_theoretical|, the relative standard deviation
 // RSD = s / |x̄| × 100 % and the interval [x̄ − k1·s, x̄ + k1·s], with k1 the one-sided

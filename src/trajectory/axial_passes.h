@@ -1,6 +1,6 @@
 #pragma once
-// The axial passes (SPEC.md §13): isoparametric curves along u of the NURBS surface fitted to
-// the axial area, in alternating direction, each clipped to the area's footprint in the
+// The axial passes (docs/method.md §13): isoparametric curves along u of the NURBS surface fitted
+// to the axial area, in alternating direction, each clipped to the area's footprint in the
 // parameter plane, spaced in v for a maximum scallop height and sampled for the path speed.
 
 #include <vector>

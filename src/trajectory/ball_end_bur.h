@@ -1,5 +1,5 @@
 #pragma once
-// The ball-ended (round) bur and the relations the path spacing follows (SPEC.md §12–13).
+// The ball-ended (round) bur and the relations the path spacing follows (docs/method.md §12–13).
 
 #include <vector>
 
@@ -33,7 +33,7 @@ double pointSpacingForSpeed(double speedMmS, double timeStepS);
 /// The ball centre touching the floor near `estimate`: the point at distance R from the floor
 /// on the outer side, by the fixed point c ← q(c) + R·(c − q(c)) / |c − q(c)| with q the
 /// closest floor point (the pseudo-normal at q when c is on or below the floor). Moving the
-/// centre out along the surface normal by R (SPEC.md §12) is the first step; the iteration
+/// centre out along the surface normal by R (docs/method.md §12) is the first step; the iteration
 /// makes the distance to the designed floor exactly R, whatever smooth surface gave the
 /// estimate.
 Vec3 placeBallOnFloor(const SurfaceDistance& floor, const Vec3& estimate, double ballRadiusMm);

@@ -1,6 +1,6 @@
 #pragma once
-// The feature points of a preparation layer for the accuracy analysis (SPEC.md §15), found on
-// a layer mesh whose faces carry the region labels of mesh/region_labels.h.
+// The feature points of a preparation layer for the accuracy analysis (docs/method.md §15), found
+// on a layer mesh whose faces carry the region labels of mesh/region_labels.h.
 //
 // Frame: f is the feed axis (preparationFeedAxis), L the long axis of the window (the
 // largest principal axis of the floor's vertices, signed toward the cervical side), T = −f × L

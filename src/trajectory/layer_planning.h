@@ -1,6 +1,6 @@
 #pragma once
-// The bur path of one preparation layer (SPEC.md §11–13): from a layer mesh whose faces carry
-// the region labels of mesh/region_labels.h to the checked ball-centre path: approach from a
+// The bur path of one preparation layer (docs/method.md §11–13): from a layer mesh whose faces
+// carry the region labels of mesh/region_labels.h to the checked ball-centre path: approach from a
 // safe height along the feed axis, the margin pass, the axial passes, retract.
 
 #include <vector>
@@ -26,7 +26,7 @@ struct PlanOptions {
 };
 
 /// The direction the bur feeds into the tooth: the smallest principal axis of the
-/// preparation floor's vertices (SPEC.md §3, on the area being cut), signed against the
+/// preparation floor's vertices (docs/method.md §3, on the area being cut), signed against the
 /// floor's mean outward normal.
 /// \throw InvalidInputError when no face carries a floor label.
 Vec3 preparationFeedAxis(const TriangleMesh& layer, const std::vector<int>& labels);

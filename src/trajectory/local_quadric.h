@@ -5,7 +5,7 @@
 // in moving least squares: Alexa et al., "Computing and rendering point set surfaces", IEEE
 // TVCG 2003, with a quadric instead of their weighted polynomial). A smooth tooth is a
 // quadric at that scale, so the residual of a point is its noise; the planner plans and
-// checks on these points, not on the noisy ones (issue "Bur path planning": the dense scan's
+// checks on these points, not on the noisy ones (docs/method.md §17: the dense scan's
 // 5 µm noise alone exceeds 0.01 mm at single vertices and leaves pits no ball follows).
 
 #include <vector>

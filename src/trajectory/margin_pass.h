@@ -1,7 +1,7 @@
 #pragma once
-// The margin (finishing-line) pass (SPEC.md §12): the outer contour of the finishing-line band,
-// offset toward the tooth centre by 1/6 of the bur diameter on the floor, resampled, fitted by
-// a closed least-squares cubic B-spline and sampled at 200 points; the ball centre touches the
+// The margin (finishing-line) pass (docs/method.md §12): the outer contour of the finishing-line
+// band, offset toward the tooth centre by 1/6 of the bur diameter on the floor, resampled, fitted
+// by a closed least-squares cubic B-spline and sampled at 200 points; the ball centre touches the
 // floor at each sample. Placed so, the ball reaches 1/3 of its diameter past the contour.
 
 #include <vector>

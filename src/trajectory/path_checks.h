@@ -1,8 +1,8 @@
 #pragma once
-// The checks a bur path passes before it is accepted (issue: gouge, overcut, clearance,
-// coverage). The bur is a ball of radius R whose centre sweeps the path's segments, with a
-// shank of the same radius above it; both are modelled as balls along their axis, which
-// contain the true shapes (the answers err on the safe side).
+// The checks a bur path passes before it is accepted (docs/method.md §18: gouge,
+// overcut, clearance, coverage). The bur is a ball of radius R whose centre sweeps the path's
+// segments, with a shank of the same radius above it; both are modelled as balls along their axis,
+// which contain the true shapes (the answers err on the safe side).
 
 #include <vector>
 

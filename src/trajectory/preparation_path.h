@@ -1,5 +1,5 @@
 #pragma once
-// The bur path of a designed preparation (SPEC.md §11–14): the one call behind
+// The bur path of a designed preparation (docs/method.md §11–14): the one call behind
 // `veneerprep-cli plan` and the window's plan panel. The layers come from prepareLayers
 // (design/preparation.h); each carries its mesh (outer region + wall + offset preparation
 // area) and its region labels, which is all the planner needs of the tooth.

@@ -1,6 +1,6 @@
 #pragma once
 // Rest passes: ball positions for the axial vertices the margin and axial passes leave
-// uncut by more than the scallop height (rest machining; issue "Bur path planning", coverage).
+// uncut by more than the scallop height (rest machining; docs/method.md §19).
 // Where the floor is a groove as tight as the ball — the chamfer a ball-ended bur leaves along
 // the margin — the isoparametric passes' balls crowd into the groove's centre line, and on a
 // faceted floor the facets' chords lie closer to that line than the vertices (by the sagitta

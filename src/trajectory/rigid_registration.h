@@ -1,5 +1,5 @@
 #pragma once
-// Rigid registration of the model to the robot frame from point pairs (SPEC.md §14):
+// Rigid registration of the model to the robot frame from point pairs (docs/method.md §14):
 // the least-squares rotation and translation by the Kabsch / SVD method (Kabsch 1976;
 // Arun, Huang & Blostein 1987, with the reflection fix of Umeyama 1991).
 

@@ -1,8 +1,8 @@
 #pragma once
-// Carrying the planned path into the robot's frame (SPEC.md §14): the calibration's rigid
+// Carrying the planned path into the robot's frame (docs/method.md §14): the calibration's rigid
 // transform, the pose check of the vertical tool, and the robot's workspace check at every
 // point. The workspace itself (Dobot Magician inverse kinematics and joint limits,
-// reference/dobot-protocol.md §5) belongs to the robot module; this module takes it as a
+// docs/robot-protocol.md §5) belongs to the robot module; this module takes it as a
 // callback, so it does not depend on it.
 
 #include <functional>

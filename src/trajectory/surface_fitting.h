@@ -1,5 +1,5 @@
 #pragma once
-// Least-squares NURBS surface approximation of scattered points (SPEC.md §13), after
+// Least-squares NURBS surface approximation of scattered points (docs/method.md §13), after
 // Piegl & Tiller, "The NURBS Book" §9.4 generalised to scattered data:
 //  - parameters: project each point onto the points' PCA plane (largest-variance axis = u) and
 //    scale the bounding rectangle of the projections to [0, 1]²;

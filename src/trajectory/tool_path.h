@@ -1,5 +1,6 @@
 #pragma once
-// The bur path of a preparation: per layer the passes the ball centre follows (SPEC.md §12–14).
+// The bur path of a preparation: per layer the passes the ball centre follows (docs/method.md
+// §12–14).
 
 #include <string>
 #include <vector>

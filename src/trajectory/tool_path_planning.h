@@ -1,5 +1,5 @@
 #pragma once
-// The whole bur path of a preparation (SPEC.md §12–14): every layer planned and checked
+// The whole bur path of a preparation (docs/method.md §12–14): every layer planned and checked
 // (planLayer), in order of depth, and carried into the robot's frame when a calibration is
 // given. The core of `veneerprep-cli plan` and of the window's "send to robot".
 

@@ -1,5 +1,5 @@
 #pragma once
-// The bur path as a table (issue "whole design workflow", export): one row per ball-centre
+// The bur path as a table (the Plan step's export): one row per ball-centre
 // point, for a spreadsheet or another controller,
 //
 //   layer,depth_mm,pass,kind,point,x,y,z,speed_mm_s

@@ -1,5 +1,5 @@
 #pragma once
-// TRAJ.json, the file the robot runs (issue "Bur path planning"; read by src/robot/job.h):
+// TRAJ.json, the file the robot runs (docs/method.md §14; read by src/robot/job.h):
 //
 //   {"frame": "model" | "robot", "bur_diameter_mm": 1.2,
 //    "envelope": {"min": [x, y, z], "max": [x, y, z]},

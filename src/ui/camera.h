@@ -1,5 +1,5 @@
 #pragma once
-// The viewport camera (SPEC.md §5): a world→camera rigid transform [R T] and a perspective
+// The viewport camera (docs/method.md §5): a world→camera rigid transform [R T] and a perspective
 // projection with focal length f, in double precision. Orbit, pan and zoom for the mouse,
 // fitting to a set of points, and the projection/unprojection that picking inverts.
 //
@@ -70,7 +70,7 @@ class Camera {
     /// Pixel coordinates (x, y) and window depth of a world point.
     Vec3 project(const Vec3& world) const;
     /// The world point at pixel coordinates (x, y) and window depth z ∈ [0, 1]: the inverse of
-    /// projection × view applied to normalised device coordinates (SPEC.md §5).
+    /// projection × view applied to normalised device coordinates (docs/method.md §5).
     Vec3 unproject(double x, double y, double windowDepth) const;
     /// Ray through pixel coordinates (x, y): origin at the eye, unit direction.
     void pixelRay(double x, double y, Vec3& origin, Vec3& direction) const;

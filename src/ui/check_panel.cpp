@@ -157,7 +157,7 @@ void CheckPanel::showCheck(const PreparationLayer& layer, const LayerReport& rep
     const QString volume = report.removedVolumeMm3
                                ? tr("%1 mm³").arg(*report.removedVolumeMm3, 0, 'f', 2)
                                : tr("— (the scan is open)");
-    const double tolerance = 0.02;  // the study scanner's precision, SPEC.md §1
+    const double tolerance = 0.02;  // the study scanner's precision, docs/method.md §1
     checks_->setText(
         tr("<b>Check of the preparation at %1 mm</b><br>Removed volume: %2<br>Deepest cut: "
            "%3 mm<br>%4<br>%5<br>%6<br>%7<br>%8")

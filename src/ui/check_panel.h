@@ -1,5 +1,5 @@
 #pragma once
-// The check step (SPEC.md §8–11, issue "Check"): the removed depth over the prepared tooth as
+// The check step (docs/method.md §8–11, §23): the removed depth over the prepared tooth as
 // a colour map with its legend in mm, the removed volume, and the preparation's checks — closed,
 // manifold, consistently oriented, self-intersections and depth accuracy from the core's
 // report; and a cross-section along a line dragged over the viewport (cross_section_view.h).

@@ -1,5 +1,5 @@
 #pragma once
-// The depth step (SPEC.md §8): the depth of the preparation shown, by slider or spin box
+// The depth step (docs/method.md §8): the depth of the preparation shown, by slider or spin box
 // (0.10–1.50 mm, the core's range), the cumulative layers (default the study's 0.15 / 0.30 /
 // 0.45 mm, editable), and the core's report of the preparation shown: removed volume, depth
 // accuracy, closedness.

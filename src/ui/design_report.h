@@ -4,7 +4,7 @@
 // views of the design, its parameters, the checks of every prepared layer (faces, closed,
 // self-intersections, removed volume, depth accuracy: the core's LayerReport), and, when the
 // plan and measure steps have results, the bur path per layer and the accuracy table of the
-// feature points (SPEC.md §15, the core's AccuracyReport), and the record of the run on the
+// feature points (docs/method.md §15, the core's AccuracyReport), and the record of the run on the
 // robot. A section without data is left out. Points measured and runs made on the simulated
 // robot say so next to their table: they are no accuracy, and no cut, of the real arm.
 

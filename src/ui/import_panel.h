@@ -1,8 +1,8 @@
 #pragma once
-// The import step (SPEC.md §1–3): what the opened scan is (triangles, vertices, closed or open,
-// size), which tooth it shows and where that came from (with a warning for a tooth that is not
-// an incisor), its simplification by quadric edge collapse to a face count or a maximum error in mm
-// on a background thread with a progress bar and Cancel, the achieved Hausdorff distance, and
+// The import step (docs/method.md §1–3): what the opened scan is (triangles, vertices, closed or
+// open, size), which tooth it shows and where that came from (with a warning for a tooth that is
+// not an incisor), its simplification by quadric edge collapse to a face count or a maximum error
+// in mm on a background thread with a progress bar and Cancel, the achieved Hausdorff distance, and
 // the tooth frame's axes in the viewport. The simplified scan replaces the scan for the design
 // through one undoable command (SimplifyScanCommand).
 

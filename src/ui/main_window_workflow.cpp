@@ -1,4 +1,4 @@
-// The window's plan, robot and measure steps (SPEC.md §12–15): their docks and how they hang
+// The window's plan, robot and measure steps (docs/method.md §12–15): their docks and how they hang
 // together with the design — the plan is made for the current margin and layers and dropped
 // when the margin changes; the robot step checks its calibration against the open scan and the
 // current preparation area and sends the current plan; the measure step uses the plan's layers

@@ -1,6 +1,6 @@
 #pragma once
-// Decisions of margin editing (SPEC.md §5): which picked point a click grabs (in screen space,
-// pixel coordinates of the points' projections, Camera::project), and where a newly clicked
+// Decisions of margin editing (docs/method.md §5): which picked point a click grabs (in screen
+// space, pixel coordinates of the points' projections, Camera::project), and where a newly clicked
 // point goes in the margin's order (on the scan, mm).
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 #pragma once
-// The margin points the dentist clicks on the scan (SPEC.md §5), with undo and redo: every
+// The margin points the dentist clicks on the scan (docs/method.md §5), with undo and redo: every
 // insertion, move and removal is one command on the undo stack.
 
 #include <QObject>

@@ -1,5 +1,5 @@
 #pragma once
-// The measure step (SPEC.md §15): the feature points A–F and I–IX of a planned layer (core
+// The measure step (docs/method.md §15): the feature points A–F and I–IX of a planned layer (core
 // feature_points.h), the robot's pose recorded at each, n times, and the accuracy table of the
 // core (accuracy.h): per point and axis the mean, s, ε, RSD and the interval x̄ ± k1·s, with
 // k1 and the ranges over all points. Poses are carried into the model frame by the

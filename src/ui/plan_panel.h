@@ -1,6 +1,6 @@
 #pragma once
-// The plan step (SPEC.md §12–13): bur diameter, scallop height, speed and margin type; "Plan"
-// runs the core's planning of every layer on a background thread (preparation_plan.h), with
+// The plan step (docs/method.md §12–13): bur diameter, scallop height, speed and margin type;
+// "Plan" runs the core's planning of every layer on a background thread (preparation_plan.h), with
 // its progress and a Cancel button; per
 // layer the passes, points, path length, estimated time and the checks (gouge, overcut,
 // neighbour clearance, surface fit) with pass or fail; the bur path of the chosen layer drawn

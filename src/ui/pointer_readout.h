@@ -1,8 +1,8 @@
 #pragma once
-// The status bar's readout of what lies under the pointer (issue "Around it"): the surface
+// The status bar's readout of what lies under the pointer (docs/method.md §5): the surface
 // position in mm in the scan's (model) frame when over the scan, and over the preparation the
 // local removed depth too. The point comes from the viewport's depth-buffer unprojection
-// (SPEC.md §5), the same as a click: the picking pass is rendered once per camera or mesh
+// (docs/method.md §5), the same as a click: the picking pass is rendered once per camera or mesh
 // change and each move then reads back one pixel, so the readout costs no full pick per move.
 // Moves are coalesced (one readout per pass of the event loop) and skipped while a button is
 // held, when the camera may be moving.

@@ -1,5 +1,5 @@
 #pragma once
-// The plan step of the window (SPEC.md §12–14), on top of the same core calls as
+// The plan step of the window (docs/method.md §12–14), on top of the same core calls as
 // `veneerprep-cli plan`: the prepared layers (prepared again when the bur or the margin type
 // differ from those the depth step used), planPreparationPath in the model frame for the
 // drawing, and, once the robot is calibrated, planPreparationPath again with the calibration

@@ -1,5 +1,5 @@
 #pragma once
-// The rendering panel (SPEC.md §4): mesh colour, transparency, light position, ambient and
+// The rendering panel (docs/method.md §4): mesh colour, transparency, light position, ambient and
 // specular levels, antialiasing and the feed-axis arrow, all applied live.
 
 #include <QWidget>

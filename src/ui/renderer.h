@@ -1,5 +1,5 @@
 #pragma once
-// The viewport renderer (SPEC.md §4, §5): draws a scan with Phong lighting, its per-face
+// The viewport renderer (docs/method.md §4, §5): draws a scan with Phong lighting, its per-face
 // regions and the design overlays, and picks world points from the depth buffer.
 //
 // OpenGL 3.3 core, shaders from resources/shaders. The renderer does not care who made the
@@ -36,7 +36,7 @@
 
 namespace vp {
 
-/// A face's region as the preparation design labels it (SPEC.md §7).
+/// A face's region as the preparation design labels it (docs/method.md §7).
 enum class FaceRegion : std::uint8_t { None = 0, Preparation = 1, NonPreparation = 2 };
 
 using Rgb = Eigen::Vector3f;  ///< display (sRGB) colour, components 0 … 1

@@ -1,5 +1,5 @@
 #pragma once
-// The robot step (SPEC.md §14): choose the serial port (libserialport, through the robot
+// The robot step (docs/method.md §14): choose the serial port (libserialport, through the robot
 // module) or the simulated Magician, connect and home; calibrate by touching ≥ 3 points of the
 // tooth with the bur (model point, robot pose) and registering them (residuals shown, fewer
 // than 3 or collinear points refused with the core's message, and so is a calibration that does

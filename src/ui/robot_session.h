@@ -1,5 +1,5 @@
 #pragma once
-// The window's connection to the Dobot Magician (SPEC.md §14), on the robot module: a serial
+// The window's connection to the Dobot Magician (docs/method.md §14), on the robot module: a serial
 // port (libserialport, robot/serial_port.h) or the simulated Magician, paced to wall time so
 // the dentist sees the arm move; homing, moves to touched points for the calibration and the
 // measurement (robot::moveToPoint, checked by the safety gate as the job's transits are); and

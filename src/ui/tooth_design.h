@@ -1,5 +1,5 @@
 #pragma once
-// The design the window edits, on top of the core (SPEC.md §5–11): the scan prepared once
+// The design the window edits, on top of the core (docs/method.md §5–11): the scan prepared once
 // (ToothSurface), the live margin (MarginEditor) and the live preparation at the chosen depth
 // (PreparationDesigner, measured by PreparationReporter). It only calls the core and keeps
 // the last good results; errors come back as exceptions for the window to show.

@@ -1,6 +1,6 @@
 #pragma once
 // Anatomical directions and the standard views (labial, incisal, mesial, distal) of an
-// anterior tooth, derived from its PCA frame (SPEC.md §3), whose axis signs are arbitrary.
+// anterior tooth, derived from its PCA frame (docs/method.md §3), whose axis signs are arbitrary.
 //
 // How the signs are chosen (all lengths in mm):
 // - incisal: of the two ends of the long axis (largest-variance PCA axis), the one whose last
@@ -59,12 +59,12 @@ ViewPose standardView(const ToothDirections& directions, ToothView view);
 void applyStandardView(Camera& camera, const TriangleMesh& mesh, const ToothDirections& directions,
                        ToothView view);
 
-/// The feed-axis arrow (SPEC.md §3): along the labio-lingual axis through the crown centre,
+/// The feed-axis arrow (docs/method.md §3): along the labio-lingual axis through the crown centre,
 /// pointing in the feed direction (towards the tooth), its head 0.4 mm outside the most
 /// labial vertex and its shaft 6 mm long.
 Arrow feedAxisArrow(const ToothDirections& directions);
 
-/// The tooth frame's principal axes (SPEC.md §3) as three arrows from the centroid, largest
+/// The tooth frame's principal axes (docs/method.md §3) as three arrows from the centroid, largest
 /// variance first, each reaching 1.5 mm past the mesh's farthest vertex along it so that it
 /// shows out of an opaque tooth. \pre frame = computeToothFrame(mesh).
 std::vector<Arrow> toothFrameArrows(const TriangleMesh& mesh, const ToothFrame& frame);

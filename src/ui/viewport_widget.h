@@ -1,6 +1,7 @@
 #pragma once
 // The 3-D viewport of the window: draws through the same Renderer the command line uses, into
-// a QOpenGLWidget, and turns the mouse into camera moves and margin-point edits (SPEC.md §5):
+// a QOpenGLWidget, and turns the mouse into camera moves and margin-point edits (docs/method.md
+// §5):
 //   left click on the scan       adds a margin point (into the segment it lengthens least)
 //   left drag on a point         moves it along the surface
 //   right click on a point       removes it; Delete or Backspace removes the selected one

@@ -87,7 +87,7 @@ TEST_F(CheckedPath, RecordsWhatWasCheckedAndSendsAsPlanned) {
     EXPECT_EQ(r.err.find("WARNING"), std::string::npos) << r.err;
 }
 
-// The case: a margin point moved 0.3 mm into the tooth stays inside the envelope (the
+// The case that matters: a margin point moved 0.3 mm into the tooth stays inside the envelope (the
 // safety gate alone would cut it), but it is not the point that was checked.
 TEST_F(CheckedPath, AMovedMarginPointIsRefusedNamingLayerPassAndPoint) {
     json j = *planned_;

@@ -1,6 +1,7 @@
 #pragma once
-// The dense 456k-face scan lives only in ../shared/data (too large to ship in data/); the tests
-// that need it skip, naming the path, where it is absent.
+// The dense 456k-face scan is too large to ship in data/: it is read from the directory CMake's
+// VENEERPREP_SHARED_DATA_DIR names; the tests that need it skip, naming the path, where it is
+// absent.
 
 #include <fstream>
 #include <string>

@@ -211,7 +211,7 @@ std::string scanName(const ::testing::TestParamInfo<ScanCase>& info) {
 INSTANTIATE_TEST_SUITE_P(Scans, RealScan, ::testing::Values(kFdi11, kFdi21, kCrown), scanName);
 INSTANTIATE_TEST_SUITE_P(Scans, ClosedScan, ::testing::Values(kFdi11, kFdi21), scanName);
 
-// The example margins shipped in data/, segmented as the application does (SPEC.md §6–7):
+// The example margins shipped in data/, segmented as the application does (docs/method.md §6–7):
 // smooth margins through the faces, with the cut's narrow triangles along them.
 struct MarginFixture {
     TriangleMesh scan;

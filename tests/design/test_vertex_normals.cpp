@@ -10,7 +10,7 @@ namespace {
 
 TEST(VertexNormals, CubeCornersPointAlongTheDiagonalWhateverTheTriangulation) {
     // The faces' diagonals pass through some corners and not others: area weights alone
-    // would tilt those normals, area × inner angle (SPEC.md §8 eq. 4) does not.
+    // would tilt those normals, area × inner angle (docs/method.md §8 eq. 4) does not.
     const TriangleMesh cube = test::unitCube();
     const std::vector<Vec3> normals = angleAreaWeightedNormals(cube);
     for (int v = 0; v < cube.vertexCount(); ++v) {

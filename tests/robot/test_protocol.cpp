@@ -1,4 +1,4 @@
-// Every worked example of shared/reference/dobot-protocol.md §2.4, encoded and decoded byte
+// Every worked example of docs/robot-protocol.md §2.4, encoded and decoded byte
 // for byte.
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Quadric edge collapse (SPEC.md §2) on the bundled scans and on analytic meshes: topology,
+// Quadric edge collapse (docs/method.md §2) on the bundled scans and on analytic meshes: topology,
 // orientation, self-intersections, distance to the input, borders, stopping rules, cancellation.
 
 #include <gtest/gtest.h>

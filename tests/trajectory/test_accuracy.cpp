@@ -120,7 +120,7 @@ TEST(PointTable, RoundTripsAndNamesBadLines) {
 
 using test::runCli;
 
-TEST(AccuracyCommand, PrintsTheJsonTheIssueSpecifies) {
+TEST(AccuracyCommand, PrintsTheJsonDocsCliDescribes) {
     const std::string theoretical =
         writeTemp("acc_theoretical.csv", "point,x,y,z\nA,10.0,5.2,0.05\nB,1,1,1\n");
     const std::string measured = writeTemp(

@@ -23,10 +23,10 @@ namespace {
 // scan's margin points.
 class DenseScanPlan : public testing::TestWithParam<MarginProfile> {};
 
-// The checks on the scanned surface (the noise removed, scanned_layer.h), with the raw
-// layer's figures within the noise: no gouge; every axial vertex of the scanned surface within
-// R + scallop of the swept ball (brute force on every fifth one); the fit within 0.01 mm of
-// the scanned surface; the study's overcut on a shoulder, ~0 on a chamfer.
+// The path checks (docs/method.md §18) on the scanned surface (the noise removed, scanned_layer.h),
+// with the raw layer's figures within the noise: no gouge; every axial vertex of the scanned
+// surface within R + scallop of the swept ball (brute force on every fifth one); the fit within
+// 0.01 mm of the scanned surface; the study's overcut on a shoulder, ~0 on a chamfer.
 TEST_P(DenseScanPlan, CoversTheScannedSurfaceWithoutGougeAndKeepsTheMargin) {
     if (!test::haveDenseScan()) GTEST_SKIP() << test::kDenseScan << " is absent";
     const bool chamfer = GetParam() == MarginProfile::Chamfer;

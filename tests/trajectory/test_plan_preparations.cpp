@@ -53,10 +53,10 @@ struct ScanProfile {
 
 class PreparedScanPlan : public testing::TestWithParam<ScanProfile> {};
 
-// The checks on the study's layers of real preparations: no gouge; every axial vertex
-// within R + scallop of the swept ball (brute force over every cutting segment), unless no
-// ball within the gouge tolerance reaches it; the fit within 0.01 mm; the margin pass where
-// its target contour puts the ball; the overcut of the study's placement on a shoulder, ~0 on
+// The path checks (docs/method.md §18) on the study's layers of real preparations: no gouge; every
+// axial vertex within R + scallop of the swept ball (brute force over every cutting segment),
+// unless no ball within the gouge tolerance reaches it; the fit within 0.01 mm; the margin pass
+// where its target contour puts the ball; the overcut of the study's placement on a shoulder, ~0 on
 // a chamfer.
 TEST_P(PreparedScanPlan, CoversTheAxialAreaWithoutGougeAndKeepsTheMargin) {
     const ScanProfile c = GetParam();

@@ -1,4 +1,4 @@
-// The camera's projection, unprojection, framing and mouse navigation (SPEC.md §5).
+// The camera's projection, unprojection, framing and mouse navigation (docs/method.md §5).
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// Depth-buffer picking (SPEC.md §5) against a CPU ray cast through the same pixel centre, at
+// Depth-buffer picking (docs/method.md §5) against a CPU ray cast through the same pixel centre, at
 // 1024 x 768 in the standard views of the bundled scans.
 
 #include <gtest/gtest.h>
