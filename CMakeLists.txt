@@ -38,6 +38,8 @@ add_subdirectory(src/robot)
 add_subdirectory(src/ui)
 add_subdirectory(src/cli)
 
+include(cmake/packaging.cmake)
+
 if(VENEERPREP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -76,5 +76,6 @@ target_link_libraries(vp_ui PUBLIC vp_render vp_design vp_trajectory vp_robot Qt
 
 add_executable(veneerprep main.cpp)
 target_link_libraries(veneerprep PRIVATE vp_ui)
-target_compile_definitions(veneerprep PRIVATE
-  VP_BUNDLED_SCAN="${VENEERPREP_DATA_DIR}/incisor_cbct_openfulljaw_p26_fdi11.stl")
+target_compile_definitions(veneerprep PRIVATE VP_DATA_DIR="${VENEERPREP_DATA_DIR}"
+  VP_BUNDLED_SCAN_NAME="incisor_cbct_openfulljaw_p26_fdi11.stl")
+install(TARGETS veneerprep RUNTIME DESTINATION bin)

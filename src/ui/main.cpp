@@ -36,6 +36,15 @@
 
 namespace {
 
+// The bundled incisor scan: in the source tree's data/ when run from a build, else in the
+// installed package's data folder beside the executable's prefix (bin/../share/veneerprep/data).
+QString bundledScan() {
+    const QString built = QString::fromUtf8(VP_DATA_DIR "/" VP_BUNDLED_SCAN_NAME);
+    if (QFileInfo::exists(built)) return built;
+    return QCoreApplication::applicationDirPath() +
+           QString::fromUtf8("/../share/veneerprep/data/" VP_BUNDLED_SCAN_NAME);
+}
+
 int fail(const QString& message) {
     std::cerr << "veneerprep: " << message.toStdString() << "\n";
     return 1;
@@ -98,7 +107,7 @@ int main(int argc, char** argv) {
     parser.process(app);
 
     const QStringList files = parser.positionalArguments();
-    const QString path = files.isEmpty() ? QString(VP_BUNDLED_SCAN) : files.front();
+    const QString path = files.isEmpty() ? bundledScan() : files.front();
     vp::ToothView startView;
     try {
         startView = vp::parseToothView(parser.value(view).toStdString());
