@@ -21,11 +21,12 @@ set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_VENDOR "VeneerPrep")
 set(CPACK_PACKAGE_CONTACT ${VENEERPREP_MAINTAINER})
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "design veneer tooth preparations and plan the robot's bur path")
-set(CPACK_PACKAGE_DESCRIPTION
-    "VeneerPrep is a dental CAD application: on a 3-D scan of an incisor the dentist marks the "
-    "margin, chooses the preparation's depth, checks it and plans the layered cutting path that "
-    "a Dobot Magician robot arm holding the dental handpiece follows. It ships the window "
-    "(veneerprep), a command-line tool for the same steps (veneerprep-cli) and sample scans.")
+string(CONCAT CPACK_PACKAGE_DESCRIPTION
+    "VeneerPrep is a dental CAD application: on a 3-D scan of an incisor the dentist\n"
+    "marks the margin, chooses the preparation's depth, checks it and plans the layered\n"
+    "cutting path that a Dobot Magician robot arm holding the dental handpiece follows.\n"
+    "It ships the window (veneerprep), a command-line tool for the same steps\n"
+    "(veneerprep-cli) and sample scans.")
 set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
 set(CPACK_PACKAGE_INSTALL_DIRECTORY veneerprep)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)

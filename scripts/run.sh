@@ -12,7 +12,8 @@ scan="$root/data/incisor_cbct_openfulljaw_p26_fdi11.stl"
 window_scan="${1:-$scan}"
 
 "$root/scripts/setup.sh"
-"$root/scripts/build.sh"
+# Only the two programs it runs: the tests and benchmarks are scripts/test.sh's to build.
+VENEERPREP_TARGETS="veneerprep veneerprep-cli" "$root/scripts/build.sh"
 
 cli="$build/src/cli/veneerprep-cli"
 margin="${scan%.stl}.margin.csv"
