@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# check_package.sh BUILD_DIR: packs the existing build with CPack into a temporary folder,
+# check_package.sh BUILD_DIR [CPACK]: packs the existing build with CPack into a temporary folder,
 # unpacks the .deb and checks that it holds what an installed VeneerPrep needs (both programs,
 # the sample data, the desktop entry, the icon, the project file type, the shared-library
 # dependencies), then runs the unpacked veneerprep-cli on the unpacked sample scan and margin.
 # Any missing piece fails with a message naming it.
 set -euo pipefail
 build="$1"
+cpack="${2:-cpack}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
@@ -14,7 +15,7 @@ fail() {
   exit 1
 }
 
-cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/out" >"$work/cpack.log" 2>&1 ||
+"$cpack" -G DEB --config "$build/CPackConfig.cmake" -B "$work/out" >"$work/cpack.log" 2>&1 ||
   { cat "$work/cpack.log" >&2; fail "cpack could not build the package"; }
 mapfile -t debs < <(find "$work/out" -maxdepth 1 -name 'veneerprep_*.deb')
 ((${#debs[@]} == 1)) || fail "expected one veneerprep_*.deb in the cpack output, found ${#debs[@]}"
