@@ -11,7 +11,7 @@ PACKAGES=(
   nlohmann-json3-dev nettle-dev
   xvfb xauth
   poppler-utils  # pdftotext: the window tests read the PDF report's text
-  dpkg-dev desktop-file-utils  # the Debian package: dpkg-shlibdeps, desktop-file-validate
+  dpkg-dev desktop-file-utils shared-mime-info  # the Debian package and its check
 )
 
 missing=()

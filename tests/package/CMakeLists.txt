@@ -3,6 +3,7 @@
 find_program(DESKTOP_FILE_VALIDATE desktop-file-validate REQUIRED)
 find_program(DPKG_DEB dpkg-deb REQUIRED)
 find_program(DPKG_SHLIBDEPS dpkg-shlibdeps REQUIRED)
+find_program(UPDATE_MIME_DATABASE update-mime-database REQUIRED)
 add_test(NAME package_deb COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_package.sh ${PROJECT_BINARY_DIR}
                                   ${CMAKE_CPACK_COMMAND})
 set_tests_properties(package_deb PROPERTIES TIMEOUT 60 LABELS package)

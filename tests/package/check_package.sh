@@ -55,6 +55,12 @@ grep -q '<mime-type type="application/x-veneerprep-project">' \
   "$root/usr/share/mime/packages/veneerprep.xml" || fail "the MIME XML lacks the project type"
 grep -q '<glob pattern="\*.vprep"/>' "$root/usr/share/mime/packages/veneerprep.xml" ||
   fail "the MIME XML does not match *.vprep"
+# The freedesktop database compiles the type and maps *.vprep to it.
+mkdir -p "$work/mime/packages"
+cp "$root/usr/share/mime/packages/veneerprep.xml" "$work/mime/packages/"
+update-mime-database "$work/mime" >/dev/null 2>&1 || fail "update-mime-database rejects veneerprep.xml"
+grep -q '^[0-9]*:application/x-veneerprep-project:\*\.vprep$' "$work/mime/globs2" ||
+  fail "the compiled MIME database does not map *.vprep to application/x-veneerprep-project"
 grep -q '<svg' "$root/usr/share/icons/hicolor/scalable/apps/veneerprep.svg" ||
   fail "the icon is not an SVG"
 
