@@ -27,8 +27,6 @@ string(CONCAT CPACK_PACKAGE_DESCRIPTION
     "cutting path that a Dobot Magician robot arm holding the dental handpiece follows.\n"
     "It ships the window (veneerprep), a command-line tool for the same steps\n"
     "(veneerprep-cli) and sample scans.")
-set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
-set(CPACK_PACKAGE_INSTALL_DIRECTORY veneerprep)
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_STRIP_FILES ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
