@@ -12,7 +12,7 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/veneerprep-mime.xml DESTINATION sh
         RENAME veneerprep.xml)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/copyright DESTINATION share/doc/veneerprep)
 
-set(VENEERPREP_MAINTAINER "VeneerPrep maintainers <maintainers@users.noreply.veneerprep.example>"
+set(VENEERPREP_MAINTAINER "VeneerPrep maintainers <maintainers@veneerprep.invalid>"
     CACHE STRING "The Debian package's Maintainer field")
 
 set(CPACK_GENERATOR DEB)
