@@ -25,7 +25,7 @@ mkdir -p "$out"
 "$cli" plan "$scan" --margin "$margin" --calibration "${scan%.stl}.calibration.json" \
   -o "$out/trajectory.json"
 "$cli" robot send "$out/trajectory.json" --simulate
-"$cli" render "$out/regions.ply" --polyline "$out/margin_line.csv" -o "$out/design.png"
+"$cli" render "$out/regions.ply" --tooth 11 --polyline "$out/margin_line.csv" -o "$out/design.png"
 echo "wrote to $out:"
 ls -1 "$out"
 if [ -n "${DISPLAY:-}" ]; then

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "design/margin_points.h"
+#include "design/tooth_number.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 #include "mesh/tooth_frame.h"
@@ -31,6 +32,27 @@ std::set<std::string> sceneFlags(std::set<std::string> own) {
     return own;
 }
 
+namespace {
+
+// The tooth the views are named for: --tooth, else the file name (design/tooth_number.h), never
+// a silent default — the quadrant decides which side is mesial and which way is up.
+int toothOf(const std::string& meshPath, const Args& args) {
+    const FileNameTooth named = toothFromFileName(meshPath);
+    if (const auto given = args.value("--tooth")) {
+        const int tooth = args.integer("--tooth", 0);
+        if (named.fdiTooth && *named.fdiTooth != tooth)
+            throw UsageError("--tooth " + *given + " contradicts the file name (" + named.clue +
+                             " is tooth " + std::to_string(*named.fdiTooth) + ")");
+        return tooth;
+    }
+    if (named.fdiTooth) return *named.fdiTooth;
+    throw UsageError("the file name does not say which tooth this is" +
+                     (named.problem.empty() ? std::string() : " (" + named.problem + ")") +
+                     ": give it with --tooth FDI");
+}
+
+}  // namespace
+
 HeadlessScene::HeadlessScene(const std::string& meshPath, const Args& args)
     : renderer_(OffscreenContext::procAddress()) {
     const int width = pixels(args, "--width", 1024), height = pixels(args, "--height", 768);
@@ -43,7 +65,6 @@ HeadlessScene::HeadlessScene(const std::string& meshPath, const Args& args)
     } catch (const InvalidInputError& e) {
         throw UsageError(std::string("--view: ") + e.what());
     }
-    const int tooth = args.integer("--tooth", 11);
     const double transparency = args.number("--transparency", 0.0);
     if (transparency < 0.0 || transparency > 1.0)
         throw UsageError("--transparency must be between 0 and 1");
@@ -51,6 +72,7 @@ HeadlessScene::HeadlessScene(const std::string& meshPath, const Args& args)
     std::vector<int> labels;
     const TriangleMesh mesh = readMesh(meshPath, {}, &labels);
     validateMesh(mesh);
+    const int tooth = toothOf(meshPath, args);
     const ToothFrame frame = computeToothFrame(mesh);
     ToothDirections directions;
     try {

@@ -88,7 +88,7 @@ TEST(CliRender, ShowsTheRegionsAndMarginOfASegmentedScan) {
                    " --margin-out " + line);
     ASSERT_EQ(r.status, 0) << r.out;
     r = cli("render " + regions + " -o " + out + " --polyline " + line +
-            " --width 400 --height 300");
+            " --width 400 --height 300 --tooth 11");
     ASSERT_EQ(r.status, 0) << r.out;
     const RgbaImage image = readPng(out);
     int blue = 0, yellow = 0, green = 0;
@@ -113,7 +113,7 @@ TEST(CliRender, PositiveLabelsArePreparationAndNegativeOnesAreRefused) {
         if (mesh.corner(f, 0).y() < 2.0) labels[f] = 1 + f % 3;  // the labial side (−y)
     const std::string ply = temp("vp_cli_parts.ply"), out = temp("vp_cli_parts.png");
     writePly(ply, mesh, &labels);
-    CliRun r = cli("render " + ply + " -o " + out + " --width 320 --height 240");
+    CliRun r = cli("render " + ply + " -o " + out + " --width 320 --height 240 --tooth 11");
     ASSERT_EQ(r.status, 0) << r.out;
     const RgbaImage image = readPng(out);
     int blue = 0;
@@ -124,11 +124,33 @@ TEST(CliRender, PositiveLabelsArePreparationAndNegativeOnesAreRefused) {
     labels[7] = -1;
     writePly(ply, mesh, &labels);
     std::filesystem::remove(out);
-    r = cli("render " + ply + " -o " + out);
+    r = cli("render " + ply + " -o " + out + " --tooth 11");
     EXPECT_EQ(r.status, 1);
     EXPECT_NE(r.out.find("face 7 has the negative label -1"), std::string::npos) << r.out;
     EXPECT_FALSE(std::filesystem::exists(out));
     std::filesystem::remove(ply);
+}
+
+// The views are named for the tooth: from --tooth or the file name, never a silent default;
+// a --tooth the file name contradicts is refused.
+TEST(CliRender, TheToothComesFromTheFileNameOrTooth) {
+    const std::string copy = temp("vp_cli_unnamed.stl"), out = temp("vp_cli_unnamed.png");
+    std::filesystem::copy_file(scan(), copy, std::filesystem::copy_options::overwrite_existing);
+    CliRun r = cli("render " + copy + " -o " + out + " --width 160 --height 120");
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find("does not say which tooth this is: give it with --tooth FDI"),
+              std::string::npos)
+        << r.out;
+    EXPECT_FALSE(std::filesystem::exists(out));
+    r = cli("render " + copy + " -o " + out + " --width 160 --height 120 --tooth 11");
+    EXPECT_EQ(r.status, 0) << r.out;
+    EXPECT_TRUE(std::filesystem::exists(out));
+    r = cli("render " + scan() + " -o " + out + " --width 160 --height 120 --tooth 21");
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find("--tooth 21 contradicts the file name (fdi11 is tooth 11)"),
+              std::string::npos)
+        << r.out;
+    for (const std::string& f : {copy, out}) std::filesystem::remove(f);
 }
 
 TEST(CliPick, JsonPointLiesOnTheScanAndBackgroundMisses) {
