@@ -60,11 +60,7 @@ class CalibrationWindowTest : public ::testing::Test {
 
     void SetUp() override {
         if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
-        dir_ = fs::path(testing::TempDir()) /
-               ("vp_calibration_" +
-                std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = freshTestDirectory("vp_calibration_");
         window_ = std::make_unique<MainWindow>();
         window_->setSettingsFile(path("settings.ini"));
         ASSERT_TRUE(showAndWaitForFrame(*window_, QSize(1100, 750)));

@@ -98,11 +98,7 @@ class ProjectWindowTest : public ::testing::Test {
 
     void SetUp() override {
         if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
-        dir_ = fs::path(testing::TempDir()) /
-               ("vp_project_" +
-                std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = freshTestDirectory("vp_project_");
         window_ = newWindow();
         ASSERT_TRUE(window_->openFile(kBundledScan));  // with its example margin
         ASSERT_TRUE(window_->design()->hasMargin());

@@ -60,11 +60,7 @@ class ToothTest : public ::testing::Test {
 
     void SetUp() override {
         if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
-        dir_ = fs::path(testing::TempDir()) /
-               ("vp_tooth_" +
-                std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = freshTestDirectory("vp_tooth_");
         window_ = std::make_unique<MainWindow>();
         window_->resize(1000, 700);
         // Counts the questions; a test that expects one answers it.

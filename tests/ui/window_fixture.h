@@ -13,6 +13,8 @@
 #include <QSurfaceFormat>
 #include <QTest>
 #include <cstdlib>
+#include <filesystem>
+#include <string>
 
 #include "mesh/adjacency.h"
 #include "mesh/triangle_mesh.h"
@@ -32,6 +34,16 @@ inline const char* const kNoDisplay =
     "no X display: the window tests need one (scripts/test.sh runs them under xvfb-run)";
 
 /// The test program's QApplication, made on the first call (null without a display).
+/// An empty folder of its own for the running test: TempDir/PREFIX_TESTNAME, made anew.
+inline std::filesystem::path freshTestDirectory(const std::string& prefix) {
+    const std::filesystem::path dir =
+        std::filesystem::path(testing::TempDir()) /
+        (prefix + testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir;
+}
+
 inline QApplication* windowApplication() {
     static QApplication* app = []() -> QApplication* {
         if (!haveDisplay()) return nullptr;
