@@ -124,6 +124,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     // width and a gap before it.
     statusLine_ = new StatusLine(this);
     statusBar()->addWidget(statusLine_, 1);
+    // QStatusBar hides its normal widgets under a temporary message only when they are visible
+    // then: a message shown before the window (a project's refused calibration at open) would
+    // be drawn over the line. The line hides itself while any message lasts.
+    connect(statusBar(), &QStatusBar::messageChanged, statusLine_,
+            [this](const QString& message) { statusLine_->setVisible(message.isEmpty()); });
     auto* pointer = new QLabel(this);
     pointer->setContentsMargins(16, 0, 0, 0);
     statusBar()->addPermanentWidget(pointer);

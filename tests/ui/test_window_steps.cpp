@@ -628,6 +628,20 @@ TEST_F(StepsTest, HintsFollowTheDesign) {
 // A long margin message and the pointer readout share the status bar: the message is cut
 // with "…" before the readout (whose text starts clear of it), whole in its tooltip; a
 // temporary message covers it and it comes back after.
+// A message posted while the window is not shown (a project's refused calibration at open) is
+// not drawn over the design's line: the line gives way while the message lasts.
+TEST_F(StepsTest, AMessagePostedBeforeTheWindowShowsCoversTheDesignLine) {
+    auto* line = window_->findChild<StatusLine*>("statusLine");
+    ASSERT_NE(line, nullptr);
+    window_->hide();
+    window_->statusBar()->showMessage("Checking the project's calibration failed.");
+    window_->show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+    EXPECT_FALSE(line->isVisible()) << "the line under the message";
+    window_->statusBar()->clearMessage();
+    EXPECT_TRUE(line->isVisible());
+}
+
 TEST_F(StepsTest, StatusBarKeepsTheMarginMessageClearOfThePointerReadout) {
     const std::vector<Vec3> original = window_->marginPoints()->points();
     Vec3 centre = Vec3::Zero();
