@@ -6,26 +6,33 @@
 
 namespace vp {
 
-ToothFrame computeToothFrame(const TriangleMesh& mesh) {
-    const int n = mesh.vertexCount();
-    if (n < 3) throw InvalidInputError("tooth frame needs at least 3 vertices");
-    ToothFrame frame;
-    frame.centroid = Vec3::Zero();
-    for (const Vec3& p : mesh.positions) frame.centroid += p;
-    frame.centroid /= n;
+PrincipalAxes principalAxes(const std::vector<Vec3>& points) {
+    const double n = static_cast<double>(points.size());
+    PrincipalAxes pca;
+    for (const Vec3& p : points) pca.centroid += p;
+    pca.centroid /= n;
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for (const Vec3& p : mesh.positions) {
-        const Vec3 d = p - frame.centroid;
+    for (const Vec3& p : points) {
+        const Vec3 d = p - pca.centroid;
         covariance += d * d.transpose();
     }
     covariance /= n;
-
     // Eigen returns eigenvalues in increasing order; reverse to decreasing.
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
     for (int i = 0; i < 3; ++i) {
-        frame.eigenvalues[i] = solver.eigenvalues()[2 - i];
-        frame.axes.col(i) = solver.eigenvectors().col(2 - i);
+        pca.variances[i] = solver.eigenvalues()[2 - i];
+        pca.axes.col(i) = solver.eigenvectors().col(2 - i);
     }
+    return pca;
+}
+
+ToothFrame computeToothFrame(const TriangleMesh& mesh) {
+    if (mesh.vertexCount() < 3) throw InvalidInputError("tooth frame needs at least 3 vertices");
+    const PrincipalAxes pca = principalAxes(mesh.positions);
+    ToothFrame frame;
+    frame.centroid = pca.centroid;
+    frame.axes = pca.axes;
+    frame.eigenvalues = pca.variances;
     for (int i = 0; i < 2; ++i) {
         Eigen::Index largest;
         frame.axes.col(i).cwiseAbs().maxCoeff(&largest);

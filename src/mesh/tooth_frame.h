@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 #include "triangle_mesh.h"
 
 namespace vp {
@@ -15,6 +17,17 @@ struct ToothFrame {
     /// Its sign is not meaningful from PCA alone; see computeToothFrame.
     Vec3 feedAxis() const { return axes.col(2); }
 };
+
+/// Principal component analysis of a point set (mm): the centroid, and the covariance's
+/// unit eigenvectors as columns with their variances (mm²), by decreasing variance. Shared by
+/// the tooth frame, the registration's spread check and the calibration's expected error.
+struct PrincipalAxes {
+    Vec3 centroid = Vec3::Zero();
+    Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+    Vec3 variances = Vec3::Zero();
+};
+/// \pre points is not empty.
+PrincipalAxes principalAxes(const std::vector<Vec3>& points);
 
 /// PCA of the vertex positions: covariance matrix and its eigen-decomposition.
 /// The axes form a right-handed frame; each of the first two is signed so that its

@@ -1,6 +1,6 @@
 #include "calibration_check.h"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -9,6 +9,7 @@
 #include "design/segmentation.h"
 #include "mesh/closest_point.h"
 #include "mesh/errors.h"
+#include "mesh/tooth_frame.h"
 
 namespace vp {
 
@@ -24,18 +25,14 @@ struct FiducialAxes {
     bool collinear = false;
 };
 
-FiducialAxes principalAxes(const std::vector<Vec3>& points) {
+FiducialAxes fiducialAxes(const std::vector<Vec3>& points) {
+    const PrincipalAxes pca = principalAxes(points);
     FiducialAxes f;
-    for (const Vec3& p : points) f.centroid += p;
-    f.centroid /= double(points.size());
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for (const Vec3& p : points) covariance += (p - f.centroid) * (p - f.centroid).transpose();
-    covariance /= double(points.size());
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
-    f.axes = eigen.eigenvectors();
+    f.centroid = pca.centroid;
+    f.axes = pca.axes;
     // The squared distance from axis k is the squared length less the part along the axis:
     // on average trace − λₖ.
-    const Vec3 lambda = eigen.eigenvalues().cwiseMax(0.0);
+    const Vec3 lambda = pca.variances.cwiseMax(0.0);
     for (int k = 0; k < 3; ++k) f.meanSquaredDistanceMm2[k] = lambda.sum() - lambda[k];
     f.collinear = !(f.meanSquaredDistanceMm2.minCoeff() > 1e-12 * lambda.sum());
     return f;
@@ -73,7 +70,7 @@ double expectedTargetErrorMm(const std::vector<Vec3>& modelPoints, const Vec3& t
     if (modelPoints.size() < 3)
         throw InvalidInputError("calibration: " + std::to_string(modelPoints.size()) +
                                 " point pairs, need at least 3");
-    return expectedError(principalAxes(modelPoints), modelPoints.size(), target, fiducialErrorMm);
+    return expectedError(fiducialAxes(modelPoints), modelPoints.size(), target, fiducialErrorMm);
 }
 
 std::vector<Vec3> preparationAreaPoints(const SegmentedTooth& tooth) {
@@ -111,7 +108,7 @@ CalibrationAssessment assessCalibration(const std::vector<PointPair>& pairs,
         out.onScanMm.push_back(scan.closest(pairs[k].model).distance);
         out.unreachable.push_back(reachable(pairs[k].robot));
     }
-    const FiducialAxes axes = principalAxes(model);
+    const FiducialAxes axes = fiducialAxes(model);
     for (const Vec3& target : preparationPointsMm) {
         const double tre = expectedError(axes, model.size(), target, options.fiducialErrorMm);
         if (tre > out.expectedTreMm) {

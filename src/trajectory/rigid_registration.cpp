@@ -1,11 +1,11 @@
 #include "rigid_registration.h"
 
-#include <Eigen/Eigenvalues>
 #include <Eigen/SVD>
 #include <cmath>
 #include <string>
 
 #include "mesh/errors.h"
+#include "mesh/tooth_frame.h"
 
 namespace vp {
 
@@ -13,12 +13,9 @@ namespace {
 
 // RMS distance of the points from their best-fit line: the root of the sum of the two
 // smaller covariance eigenvalues.
-double spreadFromLine(const std::vector<Vec3>& points, const Vec3& centroid) {
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for (const Vec3& p : points) covariance += (p - centroid) * (p - centroid).transpose();
-    covariance /= static_cast<double>(points.size());
-    const Vec3 lambda = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance).eigenvalues();
-    return std::sqrt(std::max(0.0, lambda(0) + lambda(1)));
+double spreadFromLine(const std::vector<Vec3>& points) {
+    const Vec3 variances = principalAxes(points).variances;
+    return std::sqrt(std::max(0.0, variances[1] + variances[2]));
 }
 
 }  // namespace
@@ -33,7 +30,7 @@ Registration registerRigid(const std::vector<PointPair>& pairs,
     Vec3 cm = Vec3::Zero(), cr = Vec3::Zero();
     for (int k = 0; k < count; ++k) {
         if (!pairs[k].model.allFinite() || !pairs[k].robot.allFinite())
-            throw InvalidInputError("registration: pair " + std::to_string(k) +
+            throw InvalidInputError("registration: pair " + std::to_string(k + 1) +
                                     " has a non-finite coordinate");
         model[k] = pairs[k].model;
         robot[k] = pairs[k].robot;
@@ -42,7 +39,7 @@ Registration registerRigid(const std::vector<PointPair>& pairs,
     }
     cm /= count;
     cr /= count;
-    const double modelSpread = spreadFromLine(model, cm), robotSpread = spreadFromLine(robot, cr);
+    const double modelSpread = spreadFromLine(model), robotSpread = spreadFromLine(robot);
     if (modelSpread < options.minSpreadMm || robotSpread < options.minSpreadMm)
         throw InvalidInputError(
             "registration: the points are (nearly) collinear: RMS distance from their line " +
