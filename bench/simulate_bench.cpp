@@ -1,19 +1,25 @@
-// The cut simulation (docs/method.md §24–25) on the bundled fdi11 scan: the study's three layers
-// at 0.01 mm, a changed last layer alone, and, for the first layer's margin pass, the tooth minus
-// its swept volume by CGAL's exact corefinement and by OpenVDB's level sets next to ours; then
-// the material model's peak memory on the dense 456k-face scan.
+// The cut simulation (docs/method.md §24–25, §35–36) on the bundled fdi11 scan: the study's three
+// layers at 0.01 mm, a changed last layer alone, the cut preview's scrub steps, and, for the first
+// layer's margin pass, the tooth minus its swept volume by CGAL's exact corefinement and by
+// OpenVDB's level sets next to ours; then, in a process of its own, the peak memory of the three
+// layers on the dense 456k-face scan. Wall seconds with the process's CPU seconds beside them
+// (two threads: CPU up to twice the wall when the cores are free).
 //
-//   simulate_bench [--resolution MM] [--no-vdb] [--no-dense]
+//   simulate_bench [--resolution MM] [--no-vdb] [--no-dense] [--dense-only]
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "bench_data.h"
 #include "design/margin_points.h"
@@ -23,8 +29,10 @@
 #include "simulate_peers.h"
 #include "trajectory/preparation_path.h"
 #include "verify/cut_deviation.h"
+#include "verify/cut_preview.h"
 #include "verify/marching_tetrahedra.h"
 #include "verify/material_model.h"
+#include "verify/parallel_for.h"
 
 namespace {
 
@@ -33,6 +41,27 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+double cpuSeconds() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
+           1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+}
+
+// Wall and CPU seconds since a start.
+struct Timer {
+    Clock::time_point wall = Clock::now();
+    double cpu = cpuSeconds();
+    double wallS() const { return since(wall); }
+    double cpuS() const { return cpuSeconds() - cpu; }
+};
+
+std::string wallCpu(const Timer& t) {
+    std::ostringstream out;
+    out << std::fixed << std::setprecision(3) << t.wallS() << " s (CPU " << t.cpuS() << " s)";
+    return out.str();
 }
 
 double peakRssMb() {
@@ -74,11 +103,82 @@ TriangleMesh sweptMesh(const SweptBur& bur, double spacing) {
     });
 }
 
+struct Study {
+    TriangleMesh scan;
+    std::vector<PreparationLayer> layers;
+    ToolPath path;
+    Vec3 up;
+};
+
+Study planStudy() {
+    Study s;
+    s.scan = readMesh(bench::bundledScan());
+    const SegmentedTooth tooth =
+        segmentTooth(ToothSurface(s.scan), readMarginPoints(bench::exampleMargin()));
+    s.layers = prepareLayers(tooth, kStudyLayersMm, {});
+    s.path = planPreparationPath(s.layers, {});
+    s.up = -preparationFeedAxis(s.layers.front().mesh, s.layers.front().regions);
+    return s;
+}
+
+// The dense scan's three layers cut and meshed in a process of their own, so that its peak
+// memory is the simulation's alone. The dense scan is the subdivided fdi11 in its frame: the
+// same path cuts it.
+int denseOnly(const MaterialOptions& options) {
+    const Study study = planStudy();
+    const TriangleMesh denseScan = readMesh(bench::denseScan());
+    const double before = peakRssMb();
+    const Timer t;
+    MaterialModel model(denseScan, options);
+    std::shared_ptr<const CutState> state = MaterialModel::uncut();
+    for (const LayerPath& layer : study.path.layers) {
+        state = model.cut(state, std::make_shared<SweptBur>(layer, BallEndBur{}, study.up));
+        model.removedVolume(*MaterialModel::uncut(), *state);
+        model.predictedTooth(*state);
+    }
+    std::cout << "  dense scan (" << denseScan.faceCount() << " faces): three layers cut, "
+              << "measured and meshed in " << wallCpu(t) << ", peak RSS " << peakRssMb() << " MB ("
+              << before << " MB before the model; target < 1500 MB)\n";
+    return 0;
+}
+
+double percentileOf(std::vector<double> v, double q) {
+    std::sort(v.begin(), v.end());
+    return v[static_cast<size_t>(std::ceil(q * v.size())) - 1];
+}
+
+// Scrubbing the preview: `steps` equal steps forward over the layer, the same back, and jumps
+// between far points; per kind the mean and the worst step, ms.
+void scrub(CutPreview& preview, int steps) {
+    const int n = preview.pointCount();
+    const auto run = [&](const char* what, const std::vector<int>& targets) {
+        std::vector<double> ms;
+        size_t faces = 0;
+        for (const int k : targets) {
+            const Timer t;
+            faces = std::max(faces, preview.seek(k).changed.triangles.size());
+            ms.push_back(1e3 * t.wallS());
+        }
+        double mean = 0.0;
+        for (const double v : ms) mean += v / ms.size();
+        std::cout << "    " << what << ": mean " << mean << " ms, p95 " << percentileOf(ms, 0.95)
+                  << " ms, worst " << *std::max_element(ms.begin(), ms.end())
+                  << " ms (changed region up to " << faces << " faces; target < 30 ms)\n";
+    };
+    std::vector<int> forward, backward, jumps;
+    for (int i = 1; i <= steps; ++i) forward.push_back(i * n / steps);
+    for (int i = steps - 1; i >= 0; --i) backward.push_back(i * n / steps);
+    for (int i = 0; i < 10; ++i) jumps.push_back(i % 2 ? n * (i + 1) / 11 : n - n * i / 11);
+    run("forward steps", forward);
+    run("backward steps", backward);
+    run("jumps", jumps);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     double resolution = 0.01;
-    bool vdb = true, dense = true;
+    bool vdb = true, dense = true, onlyDense = false;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--resolution") && i + 1 < argc)
             resolution = std::atof(argv[++i]);
@@ -86,59 +186,72 @@ int main(int argc, char** argv) {
             vdb = false;
         else if (!std::strcmp(argv[i], "--no-dense"))
             dense = false;
+        else if (!std::strcmp(argv[i], "--dense-only"))
+            onlyDense = true;
     }
     std::cout << std::fixed << std::setprecision(3);
-    const TriangleMesh scan = readMesh(bench::bundledScan());
-    const SegmentedTooth tooth =
-        segmentTooth(ToothSurface(scan), readMarginPoints(bench::exampleMargin()));
-    const std::vector<PreparationLayer> layers = prepareLayers(tooth, kStudyLayersMm, {});
-    const ToolPath path = planPreparationPath(layers, {});
-    const Vec3 up = -preparationFeedAxis(layers.front().mesh, layers.front().regions);
-    const BallEndBur bur;
-
-    // Ours: the tooth's model, then per layer the cut, the predicted tooth and the deviation.
     MaterialOptions options;
     options.resolutionMm = resolution;
-    auto start = Clock::now();
+    if (onlyDense) return denseOnly(options);
+    const Study study = planStudy();
+    const TriangleMesh& scan = study.scan;
+    const std::vector<PreparationLayer>& layers = study.layers;
+    const ToolPath& path = study.path;
+    const Vec3& up = study.up;
+    const BallEndBur bur;
+
+    // Ours: the tooth's model, then per layer the cut from the layer before, its removed
+    // volume, the predicted tooth and the deviation.
+    const Timer all;
     MaterialModel model(scan, options);
     std::vector<std::shared_ptr<const CutState>> states{MaterialModel::uncut()};
     std::cout << "simulate_bench: fdi11, " << scan.faceCount() << " faces, resolution "
-              << resolution << " mm\n";
+              << resolution << " mm, " << simulationThreads() << " threads\n";
+    const auto simulateLayer = [&](const std::shared_ptr<const CutState>& from,
+                                   const LayerPath& layerPath, const PreparationLayer& design) {
+        Timer t;
+        auto state = model.cut(from, std::make_shared<SweptBur>(layerPath, bur, up));
+        std::cout << "cut " << wallCpu(t);
+        t = Timer();
+        const double removed = model.removedVolume(*MaterialModel::uncut(), *state);
+        std::cout << ", volume " << wallCpu(t);
+        t = Timer();
+        const TriangleMesh cut = model.predictedTooth(*state);
+        std::cout << ", mesh " << wallCpu(t) << " (" << cut.faceCount() << " faces)";
+        t = Timer();
+        const LayerDeviation d = measureDeviation(model, *state, design, 0.02);
+        std::cout << ", deviation " << wallCpu(t) << "; removed " << removed
+                  << " mm3, margin overcut " << d.marginOvercutMaxMm << " mm\n";
+        return state;
+    };
     for (size_t k = 0; k < path.layers.size(); ++k) {
-        const auto layerStart = Clock::now();
-        states.push_back(
-            model.cut(states.back(), std::make_shared<SweptBur>(path.layers[k], bur, up)));
-        const double cutS = since(layerStart);
-        const TriangleMesh cut = model.predictedTooth(*states.back());
-        const double meshS = since(layerStart) - cutS;
-        const LayerDeviation d = measureDeviation(model, *states.back(), layers[k], 0.02);
-        std::cout << "  layer " << path.layers[k].depthMm << " mm: cut " << cutS << " s, mesh "
-                  << meshS << " s (" << cut.faceCount() << " faces), deviation "
-                  << since(layerStart) - cutS - meshS << " s; removed "
-                  << model.removedVolume(*states.front(), *states.back()) << " mm3, margin overcut "
-                  << d.marginOvercutMaxMm << " mm\n";
+        std::cout << "  layer " << path.layers[k].depthMm << " mm: ";
+        states.push_back(simulateLayer(states.back(), path.layers[k], layers[k]));
     }
-    std::cout << "  three layers with the tooth's model: " << since(start) << " s (target < 5 s)\n";
+    std::cout << "  three layers with the tooth's model: " << wallCpu(all) << " (target < 5 s)\n";
 
     // A changed last layer: planned with a finer scallop, cut from the second layer's state.
     PathPlanSetup finer;
     finer.options.scallopMm = 0.008;
     const ToolPath changed = planPreparationPath({layers.back()}, finer);
-    start = Clock::now();
-    const auto again =
-        model.cut(states[2], std::make_shared<SweptBur>(changed.layers.front(), bur, up));
-    const double changedCut = since(start);
-    model.predictedTooth(*again);
-    const double changedMesh = since(start) - changedCut;
-    measureDeviation(model, *again, layers.back(), 0.02);
-    std::cout << "  changed last layer alone: " << since(start) << " s (cut " << changedCut
-              << " s, mesh " << changedMesh << " s; target < 1 s)\n";
+    const Timer again;
+    std::cout << "  changed last layer alone: ";
+    simulateLayer(states[2], changed.layers.front(), layers.back());
+    std::cout << "    in all " << wallCpu(again) << " (target < 1 s)\n";
+
+    // The preview of the last layer from the second layer's state.
+    const Timer previewStart;
+    CutPreview preview(model, states[2], path.layers.back(), bur, up);
+    std::cout << "  cut preview of the last layer (" << preview.pointCount() << " points, "
+              << preview.before().faceCount() << " faces before it): prepared in "
+              << wallCpu(previewStart) << "\n";
+    scrub(preview, 200);
 
     // The first layer's margin pass alone, ours and the peers.
     const auto margin = std::find_if(path.layers[0].passes.begin(), path.layers[0].passes.end(),
                                      [](const PathPass& p) { return p.kind == PassKind::Margin; });
     const SweptBur marginSweep(margin->points, bur.radius(), up, 0.0);
-    start = Clock::now();
+    auto start = Clock::now();
     const auto marginState =
         model.cut(MaterialModel::uncut(), std::make_shared<SweptBur>(marginSweep));
     const double oursRemoved = model.removedVolume(*MaterialModel::uncut(), *marginState);
@@ -160,21 +273,12 @@ int main(int argc, char** argv) {
                   << " faces)  ours/OpenVDB time " << std::setprecision(3) << oursS / v.seconds
                   << "\n";
     }
-    std::cout << "  peak RSS so far " << peakRssMb() << " MB\n";
+    std::cout << "  peak RSS so far " << peakRssMb() << " MB\n" << std::flush;
 
     if (dense) {
-        // The dense scan is the subdivided fdi11 in its frame: the same path cuts it.
-        const TriangleMesh denseScan = readMesh(bench::denseScan());
-        start = Clock::now();
-        MaterialModel denseModel(denseScan, options);
-        std::shared_ptr<const CutState> state = MaterialModel::uncut();
-        for (const LayerPath& layer : path.layers) {
-            state = denseModel.cut(state, std::make_shared<SweptBur>(layer, bur, up));
-            denseModel.predictedTooth(*state);
-        }
-        std::cout << "  dense scan (" << denseScan.faceCount() << " faces): three layers cut and "
-                  << "meshed in " << since(start) << " s, peak RSS " << peakRssMb()
-                  << " MB (target < 1500 MB)\n";
+        const std::string self =
+            std::string(argv[0]) + " --dense-only --resolution " + std::to_string(resolution);
+        if (std::system(self.c_str()) != 0) std::cout << "  dense scan: the run failed\n";
     }
     return 0;
 }

@@ -2,7 +2,9 @@
 // The surface {f = 0} of a function sampled on a lattice, as a triangle mesh (docs/method.md
 // §24.4): every cube cut into the six tetrahedra around its main diagonal (Kuhn), and in each
 // tetrahedron the plane piece through the crossings on its edges, found by linear
-// interpolation of the node values.
+// interpolation of the node values. The lattice can also be meshed chunk by chunk
+// (docs/method.md §35.1): each chunk's patch depends only on its own node values, and patches
+// joined on their shared lattice edges give the same mesh as one pass over all cubes.
 
 #include <array>
 #include <cstdint>
@@ -24,5 +26,26 @@ using LatticeIndex = std::array<std::int32_t, 3>;
 /// \pre spacingMm > 0; cells without repeats.
 TriangleMesh marchingTetrahedra(const std::vector<LatticeIndex>& cells, double spacingMm,
                                 const std::function<double(const LatticeIndex&)>& value);
+
+/// The part of the lattice surface inside one chunk of n³ cubes.
+struct SurfacePatch {
+    std::vector<Vec3> positions;
+    std::vector<Triangle> triangles;
+    /// Per vertex: the key of the lattice edge it lies on when that edge lies on the chunk's
+    /// boundary (a neighbouring chunk may have the same vertex), else kInnerEdge.
+    std::vector<std::uint64_t> boundaryEdge;
+    static constexpr std::uint64_t kInnerEdge = ~std::uint64_t{0};
+};
+
+/// Meshes the cubes with lowest corners low + [0, n)³. `values` holds f at the (n + 1)³ nodes
+/// low + [0, n]³, x fastest. `edgeVertex` is scratch of 7 (n + 1)³ entries, all −1 on entry
+/// and on return. The same orientation and clamping as marchingTetrahedra.
+/// \pre 1 ≤ n ≤ 64; spacingMm > 0.
+void marchChunk(const LatticeIndex& low, int n, const float* values, double spacingMm,
+                std::vector<int>& edgeVertex, SurfacePatch& out);
+
+/// One mesh of the patches, the vertices of a boundary edge merged: closed and manifold when
+/// the patches cover every cube the surface crosses, each cube once.
+TriangleMesh joinPatches(const std::vector<const SurfacePatch*>& patches);
 
 }  // namespace vp

@@ -5,8 +5,8 @@
 #include <limits>
 #include <unordered_set>
 
-#include "marching_tetrahedra.h"
 #include "mesh/errors.h"
+#include "parallel_for.h"
 #include "trajectory/surface_distance.h"
 
 namespace vp {
@@ -16,6 +16,8 @@ namespace {
 using Node = std::array<std::int32_t, 3>;
 constexpr int kBlock = 8;  // nodes per block edge
 constexpr int kTopCell = 64;
+constexpr int kChunk = 8;  // mesh cells per chunk edge
+constexpr int kChunkNodes = (kChunk + 1) * (kChunk + 1) * (kChunk + 1);
 const double kSqrt3 = std::sqrt(3.0);
 
 int floorDiv(int a, int b) {
@@ -34,6 +36,13 @@ Node blockOf(const Node& n) {
     return {floorDiv(n[0], kBlock), floorDiv(n[1], kBlock), floorDiv(n[2], kBlock)};
 }
 
+Node unpack(std::uint64_t key) {
+    Node b;
+    for (int a = 0; a < 3; ++a)
+        b[a] = static_cast<int>((key >> (21 * a)) & ((1 << 21) - 1)) - (1 << 20);
+    return b;
+}
+
 int localIndex(const Node& n, const Node& b) {
     return (n[0] - kBlock * b[0]) + kBlock * (n[1] - kBlock * b[1]) +
            kBlock * kBlock * (n[2] - kBlock * b[2]);
@@ -50,7 +59,16 @@ std::shared_ptr<const CutState::Block> sweptThroughBlock(float band) {
 
 struct MaterialModel::ToothBlock {
     enum class Kind { Outside, Inside, Surface } kind = Kind::Surface;
+    double centreDistance = 0.0;  ///< the scan's signed distance at the block's centre, mm
     std::unique_ptr<std::array<float, 512>> nodes;  ///< Surface: NaN until computed
+};
+
+/// The scan's distance at the (kChunk + 1)³ mesh nodes of a chunk, x fastest, clamped to
+/// ±limit; or, where the whole chunk lies farther than that, one value for all.
+struct MaterialModel::ChunkTooth {
+    std::unique_ptr<float[]> nodes;
+    float everywhere = 0.0f;
+    float at(int i) const { return nodes ? nodes[i] : everywhere; }
 };
 
 MaterialModel::MaterialModel(const TriangleMesh& tooth, const MaterialOptions& options)
@@ -63,9 +81,11 @@ MaterialModel::MaterialModel(const TriangleMesh& tooth, const MaterialOptions& o
     band_ = std::max(4.0 * h_, 1.8 * meshStep_ * h_);
     validateMesh(tooth_);
     distance_ = std::make_unique<SurfaceDistance>(tooth_);
-    std::unordered_set<std::uint64_t> blocks;
-    const double grow = band_ + kSqrt3 * meshStep_ * h_;
-    const double blockMm = kBlock * h_;
+    threads_ = simulationThreads();
+    // Every cube the scan crosses has a point of the scan on an edge: its chunk overlaps that
+    // face's box, grown by a cell for the cubes whose lowest corner lies just outside.
+    std::unordered_set<std::uint64_t> chunks;
+    const double cellMm = meshStep_ * h_, chunkMm = kChunk * cellMm;
     for (int f = 0; f < tooth_.faceCount(); ++f) {
         Vec3 lo = tooth_.corner(f, 0), hi = lo;
         for (int k = 1; k < 3; ++k) {
@@ -74,14 +94,15 @@ MaterialModel::MaterialModel(const TriangleMesh& tooth, const MaterialOptions& o
         }
         Node a, b;
         for (int i = 0; i < 3; ++i) {
-            a[i] = static_cast<int>(std::floor((lo[i] - grow) / blockMm));
-            b[i] = static_cast<int>(std::floor((hi[i] + grow) / blockMm));
+            a[i] = static_cast<int>(std::floor((lo[i] - cellMm) / chunkMm));
+            b[i] = static_cast<int>(std::floor((hi[i] + cellMm) / chunkMm));
         }
         for (int z = a[2]; z <= b[2]; ++z)
             for (int y = a[1]; y <= b[1]; ++y)
-                for (int x = a[0]; x <= b[0]; ++x) blocks.insert(pack({x, y, z}));
+                for (int x = a[0]; x <= b[0]; ++x) chunks.insert(pack({x, y, z}));
     }
-    surfaceBlocks_.assign(blocks.begin(), blocks.end());
+    scanChunks_.assign(chunks.begin(), chunks.end());
+    std::sort(scanChunks_.begin(), scanChunks_.end());
 }
 
 MaterialModel::~MaterialModel() = default;
@@ -95,21 +116,23 @@ double MaterialModel::toothDistance(const Vec3& p) const {
 }
 
 MaterialModel::ToothBlock& MaterialModel::toothBlock(std::uint64_t key, const Node& block) {
-    auto found = toothBlocks_.find(key);
-    if (found != toothBlocks_.end()) return *found->second;
+    {
+        const std::lock_guard<std::mutex> lock(toothBlocksMutex_);
+        auto found = toothBlocks_.find(key);
+        if (found != toothBlocks_.end()) return *found->second;
+    }
+    // Classified outside the lock: the distance query is the slow part.
     auto made = std::make_unique<ToothBlock>();
     const Vec3 centre =
         h_ * (Vec3(block[0], block[1], block[2]) * kBlock + Vec3::Constant(0.5 * (kBlock - 1)));
     const double reach = 0.5 * (kBlock - 1) * h_ * kSqrt3 + band_;
     const double d = toothDistance(centre);
+    made->centreDistance = d;
     if (d > reach)
         made->kind = ToothBlock::Kind::Outside;
     else if (d < -reach)
         made->kind = ToothBlock::Kind::Inside;
-    else {
-        made->nodes = std::make_unique<std::array<float, 512>>();
-        made->nodes->fill(std::numeric_limits<float>::quiet_NaN());
-    }
+    const std::lock_guard<std::mutex> lock(toothBlocksMutex_);
     return *toothBlocks_.emplace(key, std::move(made)).first->second;
 }
 
@@ -118,6 +141,10 @@ float MaterialModel::toothNode(const Node& node) {
     ToothBlock& block = toothBlock(pack(b), b);
     if (block.kind == ToothBlock::Kind::Outside) return static_cast<float>(band_);
     if (block.kind == ToothBlock::Kind::Inside) return static_cast<float>(-band_);
+    if (!block.nodes) {
+        block.nodes = std::make_unique<std::array<float, 512>>();
+        block.nodes->fill(std::numeric_limits<float>::quiet_NaN());
+    }
     float& v = (*block.nodes)[localIndex(node, b)];
     if (std::isnan(v)) v = static_cast<float>(toothDistance(h_ * Vec3(node[0], node[1], node[2])));
     return v;
@@ -135,6 +162,7 @@ float MaterialModel::nodeValue(const CutState& state, const Node& node) {
 std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const CutState>& before,
                                                    std::shared_ptr<const SweptBur> sweep) {
     auto after = std::make_shared<CutState>(*before);
+    after->changed.clear();
     after->sweeps.push_back(sweep);
     const SweptBur& bur = *sweep;
     const double R = bur.radiusMm();
@@ -149,18 +177,23 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
     // Cells are culled from the top down (docs/method.md §24.2): a cell of half-diagonal r
     // around centre c matters only where the tooth is within r + band of c and some move's
     // swept surface too; a move stays a candidate in it only while its lower bound d(c) − r
-    // is below both the band and the nearest move's upper bound.
+    // is below both the band and the nearest move's upper bound. The top cells are shared out
+    // to two threads; each block lies in one top cell, so each is written once
+    // (docs/method.md §35.4).
+    using Written = std::vector<std::pair<std::uint64_t, std::shared_ptr<const CutState::Block>>>;
+    std::vector<Written> written(threads_);
     std::vector<int> all(bur.moves().size());
     for (size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
     const auto centreOf = [&](const Node& low, int size) {
         return Vec3(h_ * (Vec3(low[0], low[1], low[2]) + Vec3::Constant(0.5 * (size - 1))));
     };
-    const auto markSwept = [&](const Node& low, int size, auto&& self) -> void {
+    const auto markSwept = [&](const Node& low, int size, Written& out, auto&& self) -> void {
         if (size == kBlock) {
             const Node b = blockOf(low);
             const std::uint64_t key = pack(b);
             if (toothBlock(key, b).kind == ToothBlock::Kind::Outside) return;
-            after->blocks[key] = full;
+            const auto old = before->blocks.find(key);
+            if (old == before->blocks.end() || old->second != full) out.emplace_back(key, full);
             return;
         }
         const double r = 0.5 * (size - 1) * h_ * kSqrt3;
@@ -169,10 +202,10 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
         for (int c = 0; c < 8; ++c)
             self(Node{low[0] + (c & 1) * half, low[1] + (c >> 1 & 1) * half,
                       low[2] + (c >> 2 & 1) * half},
-                 half, self);
+                 half, out, self);
     };
     const auto visit = [&](const Node& low, int size, const std::vector<int>& candidates,
-                           auto&& self) -> void {
+                           Written& out, auto&& self) -> void {
         const Vec3 c = centreOf(low, size);
         const double r = 0.5 * (size - 1) * h_ * kSqrt3;
         if (size > kBlock && toothDistance(c) > r + band_) return;
@@ -188,47 +221,69 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
         }
         if (nearest - r > band_) return;
         if (nearest + r < -band_) {
-            markSwept(low, size, markSwept);
+            markSwept(low, size, out, markSwept);
             return;
         }
-        std::vector<int> kept;
-        for (size_t i = 0; i < candidates.size(); ++i)
-            if (d[i] - r <= band_ && d[i] - r <= nearest + r) kept.push_back(candidates[i]);
         if (size > kBlock) {
+            std::vector<int> kept;
+            for (size_t i = 0; i < candidates.size(); ++i)
+                if (d[i] - r <= band_ && d[i] - r <= nearest + r) kept.push_back(candidates[i]);
             const int half = size / 2;
             for (int k = 0; k < 8; ++k)
                 self(Node{low[0] + (k & 1) * half, low[1] + (k >> 1 & 1) * half,
                           low[2] + (k >> 2 & 1) * half},
-                     half, kept, self);
+                     half, kept, out, self);
             return;
         }
+        // The block's nodes: the moves nearest the centre first, so that the search at a node
+        // p stops at the first move whose bound d(c) − |p − c| is no better than the best.
+        std::vector<std::pair<double, int>> kept;
+        for (size_t i = 0; i < candidates.size(); ++i)
+            if (d[i] - r <= band_ && d[i] - r <= nearest + r)
+                kept.emplace_back(d[i] + R, candidates[i]);
+        std::sort(kept.begin(), kept.end());
         const Node b = blockOf(low);
         const std::uint64_t key = pack(b);
-        const auto old = after->blocks.find(key);
-        if (old != after->blocks.end() && old->second == full) return;
+        const auto old = before->blocks.find(key);
+        if (old != before->blocks.end() && old->second == full) return;
         auto block = std::make_shared<CutState::Block>();
         bool changed = false;
+        const double clampAbove = R + band_, clampBelow = R - band_;
         for (int z = 0; z < kBlock; ++z)
             for (int y = 0; y < kBlock; ++y)
                 for (int x = 0; x < kBlock; ++x) {
                     const Vec3 p = h_ * Vec3(low[0] + x, low[1] + y, low[2] + z);
-                    double best = std::numeric_limits<double>::infinity();
-                    for (const int m : kept) best = std::min(best, bur.axisDistance(m, p));
+                    const double offCentre = (p - c).norm();
+                    double best = clampAbove;
+                    for (const auto& [bound, m] : kept) {
+                        if (bound - offCentre >= best) break;
+                        best = std::min(best, bur.axisDistance(m, p));
+                        if (best <= clampBelow) break;
+                    }
                     const int i = x + kBlock * (y + kBlock * z);
                     float v = static_cast<float>(std::clamp(best - R, -band_, band_));
-                    if (old != after->blocks.end()) v = std::min(v, (*old->second)[i]);
+                    if (old != before->blocks.end()) v = std::min(v, (*old->second)[i]);
                     changed = changed || v < band;
                     (*block)[i] = v;
                 }
-        if (changed) after->blocks[key] = std::move(block);
+        if (changed) out.emplace_back(key, std::move(block));
     };
     const auto lowCell = [&](double mm) {
         return floorDiv(static_cast<int>(std::floor(mm / h_)), kTopCell);
     };
+    std::vector<Node> tops;
     for (int z = lowCell(box.min.z()); z <= lowCell(box.max.z()); ++z)
         for (int y = lowCell(box.min.y()); y <= lowCell(box.max.y()); ++y)
             for (int x = lowCell(box.min.x()); x <= lowCell(box.max.x()); ++x)
-                visit(Node{x * kTopCell, y * kTopCell, z * kTopCell}, kTopCell, all, visit);
+                tops.push_back(Node{x * kTopCell, y * kTopCell, z * kTopCell});
+    parallelFor(static_cast<int>(tops.size()), threads_, 1,
+                [&](int i, int thread) { visit(tops[i], kTopCell, all, written[thread], visit); });
+    for (Written& w : written)
+        for (auto& [key, block] : w) {
+            after->blocks[key] = std::move(block);
+            after->changed.push_back(key);
+        }
+    std::sort(after->changed.begin(), after->changed.end());
     return after;
 }
 
@@ -253,53 +308,223 @@ double MaterialModel::value(const CutState& state, const Vec3& p) {
 
 double MaterialModel::removedVolume(const CutState& before, const CutState& after) {
     const auto theta = [&](double f) { return std::clamp(0.5 - f / h_, 0.0, 1.0); };
-    const double band = band_;
+    const double band = band_, half = 0.5 * h_;
+    const double blockReach = 0.5 * (kBlock - 1) * h_ * kSqrt3;
     double nodes = 0.0;
+    std::pair<std::uint64_t, ChunkTooth*> cached{0, nullptr};
     for (const auto& [key, block] : after.blocks) {
         const auto old = before.blocks.find(key);
         if (old != before.blocks.end() && old->second == block) continue;
-        // Recover the block's lowest node from its key.
-        Node b;
-        for (int a = 0; a < 3; ++a)
-            b[a] = static_cast<int>((key >> (21 * a)) & ((1 << 21) - 1)) - (1 << 20);
+        const Node b = unpack(key);
+        const ToothBlock& tooth = toothBlock(key, b);
+        // The scan's distance at every node of the block lies within reach of the centre's.
+        const double toothLow = tooth.kind == ToothBlock::Kind::Surface
+                                    ? tooth.centreDistance - blockReach
+                                    : (tooth.kind == ToothBlock::Kind::Inside ? -band : band);
+        const double toothHigh =
+            tooth.kind == ToothBlock::Kind::Surface ? tooth.centreDistance + blockReach : toothLow;
         for (int i = 0; i < 512; ++i) {
             const double sweptAfter = (*block)[i];
             const double sweptBefore = old == before.blocks.end() ? band : (*old->second)[i];
             if (sweptAfter == sweptBefore) continue;
-            const Node n{kBlock * b[0] + i % kBlock, kBlock * b[1] + i / kBlock % kBlock,
-                         kBlock * b[2] + i / (kBlock * kBlock)};
-            if (-sweptBefore >= 0.5 * h_) continue;  // already air before: nothing to remove
-            const double tooth = toothNode(n);
-            nodes += theta(std::max(tooth, -sweptBefore)) - theta(std::max(tooth, -sweptAfter));
+            if (-sweptBefore >= half) continue;  // already air before: nothing to remove
+            // θ(max(t, −D)) without t where its bounds decide it (docs/method.md §35.3),
+            // else t from the mesh nodes' exact distances, interpolated.
+            const double fb = -sweptBefore, fa = -sweptAfter;
+            double t = toothLow;
+            if (toothHigh > std::min(fa, fb) && std::max(toothLow, std::min(fa, fb)) < half) {
+                const Node n{kBlock * b[0] + i % kBlock, kBlock * b[1] + i / kBlock % kBlock,
+                             kBlock * b[2] + i / (kBlock * kBlock)};
+                t = interpolatedTooth(n, cached);
+            }
+            nodes += theta(std::max(t, fb)) - theta(std::max(t, fa));
         }
     }
     return nodes * h_ * h_ * h_;
 }
 
-TriangleMesh MaterialModel::predictedTooth(const CutState& state) {
-    std::unordered_set<std::uint64_t> blocks(surfaceBlocks_.begin(), surfaceBlocks_.end());
-    for (const auto& entry : state.blocks) blocks.insert(entry.first);
-    std::unordered_set<std::uint64_t> cellKeys;
-    std::vector<LatticeIndex> cells;
+double MaterialModel::interpolatedTooth(const Node& node,
+                                        std::pair<std::uint64_t, ChunkTooth*>& cached) {
     const int m = meshStep_;
+    Node cell, chunk;
+    double w[3];
+    for (int a = 0; a < 3; ++a) {
+        cell[a] = floorDiv(node[a], m);
+        w[a] = double(node[a] - m * cell[a]) / m;
+        chunk[a] = floorDiv(cell[a], kChunk);
+    }
+    const std::uint64_t key = pack(chunk);
+    if (!cached.second || cached.first != key) cached = {key, chunkTeeth({key}).front()};
+    const int row = kChunk + 1;
+    const int base = (cell[0] - kChunk * chunk[0]) + row * (cell[1] - kChunk * chunk[1]) +
+                     row * row * (cell[2] - kChunk * chunk[2]);
+    double sum = 0.0;
+    for (int c = 0; c < 8; ++c) {
+        const int dx = c & 1, dy = c >> 1 & 1, dz = c >> 2 & 1;
+        sum += cached.second->at(base + dx + row * dy + row * row * dz) * (dx ? w[0] : 1 - w[0]) *
+               (dy ? w[1] : 1 - w[1]) * (dz ? w[2] : 1 - w[2]);
+    }
+    return sum;
+}
+
+void MaterialModel::fillChunkTooth(const Node& chunk, ChunkTooth& out) const {
+    // Exact within the lattice's band plus a mesh cell's diagonal, so that the mesh nodes and
+    // the nodes interpolated from them are exact where it matters (docs/method.md §35.2);
+    // sub-cubes farther from the scan than that are filled with ±limit from their centre.
+    const double cellMm = meshStep_ * h_;
+    const double limit = band_ + kSqrt3 * cellMm;
+    const int row = kChunk + 1;
+    const Node low{kChunk * chunk[0], kChunk * chunk[1], kChunk * chunk[2]};
+    const auto at = [&](int x, int y, int z) -> Vec3 {
+        return cellMm * Vec3(low[0] + x, low[1] + y, low[2] + z);
+    };
+    const double whole = toothDistance(at(kChunk / 2, kChunk / 2, kChunk / 2));
+    if (std::abs(whole) > 0.5 * kChunk * cellMm * kSqrt3 + limit) {
+        out.everywhere = static_cast<float>(whole > 0.0 ? limit : -limit);
+        return;
+    }
+    out.nodes = std::make_unique<float[]>(kChunkNodes);
+    float* v = out.nodes.get();
+    std::fill(v, v + kChunkNodes, std::numeric_limits<float>::quiet_NaN());
+    const auto fill = [&](int x0, int y0, int z0, int size, auto&& self) -> void {
+        if (size > 1) {
+            const int h = size / 2;
+            const double d = toothDistance(at(x0 + h, y0 + h, z0 + h));
+            if (std::abs(d) > 0.5 * size * cellMm * kSqrt3 + limit) {
+                const float clamp = static_cast<float>(d > 0.0 ? limit : -limit);
+                for (int z = z0; z <= z0 + size; ++z)
+                    for (int y = y0; y <= y0 + size; ++y)
+                        for (int x = x0; x <= x0 + size; ++x) {
+                            float& n = v[x + row * (y + row * z)];
+                            if (std::isnan(n)) n = clamp;
+                        }
+                return;
+            }
+            for (int c = 0; c < 8; ++c)
+                self(x0 + (c & 1) * h, y0 + (c >> 1 & 1) * h, z0 + (c >> 2 & 1) * h, h, self);
+            return;
+        }
+        for (int c = 0; c < 8; ++c) {
+            const int x = x0 + (c & 1), y = y0 + (c >> 1 & 1), z = z0 + (c >> 2 & 1);
+            float& n = v[x + row * (y + row * z)];
+            if (std::isnan(n))
+                n = static_cast<float>(std::clamp(toothDistance(at(x, y, z)), -limit, limit));
+        }
+    };
+    fill(0, 0, 0, kChunk, fill);
+}
+
+std::vector<MaterialModel::ChunkTooth*> MaterialModel::chunkTeeth(
+    const std::vector<std::uint64_t>& chunks) {
+    std::vector<ChunkTooth*> out(chunks.size());
+    std::vector<int> missing;
+    for (size_t i = 0; i < chunks.size(); ++i) {
+        auto [found, fresh] = chunkTooth_.emplace(chunks[i], nullptr);
+        if (fresh) {
+            found->second = std::make_unique<ChunkTooth>();
+            missing.push_back(static_cast<int>(i));
+        }
+        out[i] = found->second.get();
+    }
+    // The map is not touched while the threads fill the new entries.
+    parallelFor(static_cast<int>(missing.size()), threads_, 4,
+                [&](int i, int) { fillChunkTooth(unpack(chunks[missing[i]]), *out[missing[i]]); });
+    return out;
+}
+
+std::vector<std::uint64_t> MaterialModel::chunksOf(const std::vector<std::uint64_t>& blocks) const {
+    const int m = meshStep_;
+    std::vector<std::uint64_t> out;
     for (const std::uint64_t key : blocks) {
-        Node b;
-        for (int a = 0; a < 3; ++a)
-            b[a] = static_cast<int>((key >> (21 * a)) & ((1 << 21) - 1)) - (1 << 20);
-        // The cubes with a corner in this block: lowest corners from one cube below it.
+        const Node b = unpack(key);
+        // The mesh nodes in the block, and the cubes that have one of them as a corner.
         Node lo, hi;
         for (int a = 0; a < 3; ++a) {
-            lo[a] = floorDiv(kBlock * b[a], m) - 1;
-            hi[a] = floorDiv(kBlock * b[a] + kBlock - 1, m);
+            lo[a] = floorDiv(floorDiv(kBlock * b[a] + m - 1, m) - 1, kChunk);
+            hi[a] = floorDiv(floorDiv(kBlock * b[a] + kBlock - 1, m), kChunk);
         }
         for (int z = lo[2]; z <= hi[2]; ++z)
             for (int y = lo[1]; y <= hi[1]; ++y)
-                for (int x = lo[0]; x <= hi[0]; ++x)
-                    if (cellKeys.insert(pack({x, y, z})).second) cells.push_back({x, y, z});
+                for (int x = lo[0]; x <= hi[0]; ++x) out.push_back(pack({x, y, z}));
     }
-    return marchingTetrahedra(cells, h_ * m, [&](const LatticeIndex& c) {
-        return static_cast<double>(nodeValue(state, {m * c[0], m * c[1], m * c[2]}));
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+std::vector<std::shared_ptr<const SurfacePatch>> MaterialModel::meshChunks(
+    const CutState& state, const std::vector<std::uint64_t>& chunks) {
+    const std::vector<ChunkTooth*> teeth = chunkTeeth(chunks);
+    std::vector<std::shared_ptr<const SurfacePatch>> out(chunks.size());
+    const int m = meshStep_, row = kChunk + 1;
+    struct Scratch {
+        std::vector<float> values = std::vector<float>(kChunkNodes);
+        std::vector<int> edgeVertex = std::vector<int>(7 * kChunkNodes, -1);
+        std::vector<const CutState::Block*> blocks;
+    };
+    std::vector<Scratch> scratch(threads_);
+    const float band = static_cast<float>(band_);
+    parallelFor(static_cast<int>(chunks.size()), threads_, 8, [&](int i, int thread) {
+        Scratch& s = scratch[thread];
+        const Node chunk = unpack(chunks[i]);
+        const Node low{kChunk * chunk[0], kChunk * chunk[1], kChunk * chunk[2]};
+        // The lattice blocks under the chunk's nodes, looked up once (f = max(t, −D)).
+        Node b0, b1;
+        for (int a = 0; a < 3; ++a) {
+            b0[a] = floorDiv(m * low[a], kBlock);
+            b1[a] = floorDiv(m * (low[a] + kChunk), kBlock);
+        }
+        const int nx = b1[0] - b0[0] + 1, ny = b1[1] - b0[1] + 1;
+        s.blocks.assign(static_cast<size_t>(nx) * ny * (b1[2] - b0[2] + 1), nullptr);
+        if (!state.blocks.empty())
+            for (int z = b0[2]; z <= b1[2]; ++z)
+                for (int y = b0[1]; y <= b1[1]; ++y)
+                    for (int x = b0[0]; x <= b1[0]; ++x) {
+                        const auto found = state.blocks.find(pack({x, y, z}));
+                        if (found != state.blocks.end())
+                            s.blocks[(x - b0[0]) + nx * ((y - b0[1]) + ny * (z - b0[2]))] =
+                                found->second.get();
+                    }
+        for (int z = 0; z < row; ++z)
+            for (int y = 0; y < row; ++y)
+                for (int x = 0; x < row; ++x) {
+                    const int i3 = x + row * (y + row * z);
+                    const Node n{m * (low[0] + x), m * (low[1] + y), m * (low[2] + z)};
+                    const Node b = blockOf(n);
+                    const CutState::Block* block =
+                        s.blocks[(b[0] - b0[0]) + nx * ((b[1] - b0[1]) + ny * (b[2] - b0[2]))];
+                    const float swept = block ? (*block)[localIndex(n, b)] : band;
+                    s.values[i3] = std::max(teeth[i]->at(i3), -swept);
+                }
+        auto patch = std::make_shared<SurfacePatch>();
+        marchChunk(low, kChunk, s.values.data(), m * h_, s.edgeVertex, *patch);
+        out[i] = std::move(patch);
     });
+    return out;
+}
+
+const ToothChunks& MaterialModel::uncutChunks() {
+    if (uncut_.keys.empty()) {
+        uncut_.patches = meshChunks(CutState{}, scanChunks_);
+        uncut_.keys = scanChunks_;
+    }
+    return uncut_;
+}
+
+TriangleMesh MaterialModel::predictedTooth(const CutState& state) {
+    std::vector<std::uint64_t> blocks;
+    blocks.reserve(state.blocks.size());
+    for (const auto& entry : state.blocks) blocks.push_back(entry.first);
+    const std::vector<std::uint64_t> dirty = chunksOf(blocks);
+    const std::vector<std::shared_ptr<const SurfacePatch>> cut = meshChunks(state, dirty);
+    const ToothChunks& uncut = uncutChunks();
+    std::vector<const SurfacePatch*> patches;
+    patches.reserve(uncut.keys.size() + dirty.size());
+    for (size_t i = 0; i < uncut.keys.size(); ++i)
+        if (!std::binary_search(dirty.begin(), dirty.end(), uncut.keys[i]))
+            patches.push_back(uncut.patches[i].get());
+    for (const auto& p : cut) patches.push_back(p.get());
+    return joinPatches(patches);
 }
 
 }  // namespace vp

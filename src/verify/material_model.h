@@ -9,9 +9,11 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <unordered_map>
 #include <vector>
 
+#include "marching_tetrahedra.h"
 #include "mesh/triangle_mesh.h"
 #include "swept_bur.h"
 
@@ -33,6 +35,15 @@ struct CutState {
     using Block = std::array<float, 512>;
     std::unordered_map<std::uint64_t, std::shared_ptr<const Block>> blocks;
     std::vector<std::shared_ptr<const SweptBur>> sweeps;  ///< in order
+    /// The blocks the cut that made this state wrote (empty for the uncut state), sorted.
+    std::vector<std::uint64_t> changed;
+};
+
+/// The predicted tooth's mesh in chunks of 8³ mesh cells (docs/method.md §35.1): chunk keys,
+/// sorted, and the patch of each.
+struct ToothChunks {
+    std::vector<std::uint64_t> keys;
+    std::vector<std::shared_ptr<const SurfacePatch>> patches;
 };
 
 class MaterialModel {
@@ -64,14 +75,31 @@ class MaterialModel {
     /// Volume of material in `before` that `after` no longer has, mm³ (node sums of a ramp
     /// one node wide, exact for a plane, docs/method.md §24.3).
     double removedVolume(const CutState& before, const CutState& after);
-    /// The predicted tooth: closed, manifold, outward, free of self-intersections.
+    /// The predicted tooth: closed, manifold, outward, free of self-intersections. The uncut
+    /// tooth's chunks are meshed once; a state re-meshes only the chunks its blocks reach
+    /// (docs/method.md §35.1).
     TriangleMesh predictedTooth(const CutState& state);
+
+    /// The mesh chunks whose nodes lie in the given lattice blocks (keys as in
+    /// CutState::blocks): the only chunks whose patch a change of those blocks can change.
+    /// Sorted, without repeats.
+    std::vector<std::uint64_t> chunksOf(const std::vector<std::uint64_t>& blocks) const;
+    /// The patches of `chunks` in `state`, meshed on two threads.
+    std::vector<std::shared_ptr<const SurfacePatch>> meshChunks(
+        const CutState& state, const std::vector<std::uint64_t>& chunks);
+    /// The uncut tooth's chunks (every chunk the scan passes through) and their patches.
+    const ToothChunks& uncutChunks();
 
   private:
     struct ToothBlock;
+    struct ChunkTooth;
     float nodeValue(const CutState& state, const std::array<std::int32_t, 3>& node);
     float toothNode(const std::array<std::int32_t, 3>& node);
     ToothBlock& toothBlock(std::uint64_t key, const std::array<std::int32_t, 3>& block);
+    void fillChunkTooth(const std::array<std::int32_t, 3>& chunk, ChunkTooth& out) const;
+    std::vector<ChunkTooth*> chunkTeeth(const std::vector<std::uint64_t>& chunks);
+    double interpolatedTooth(const std::array<std::int32_t, 3>& node,
+                             std::pair<std::uint64_t, ChunkTooth*>& cached);
 
     double h_;
     int meshStep_;
@@ -79,7 +107,13 @@ class MaterialModel {
     TriangleMesh tooth_;
     std::unique_ptr<SurfaceDistance> distance_;
     std::unordered_map<std::uint64_t, std::unique_ptr<ToothBlock>> toothBlocks_;
-    std::vector<std::uint64_t> surfaceBlocks_;  ///< blocks the scan passes through (for meshing)
+    std::mutex toothBlocksMutex_;  ///< the cut classifies blocks from two threads
+    /// The scan's distance at the mesh nodes of each chunk (exact within the band of the
+    /// lattice plus a mesh cell's diagonal, docs/method.md §35.2), computed once.
+    std::unordered_map<std::uint64_t, std::unique_ptr<ChunkTooth>> chunkTooth_;
+    std::vector<std::uint64_t> scanChunks_;  ///< chunks the scan passes through, sorted
+    ToothChunks uncut_;                      ///< their patches, meshed on first use
+    int threads_;
 };
 
 }  // namespace vp

@@ -61,6 +61,54 @@ void SweptBur::finish() {
         throw InvalidInputError("the shank length must not be negative");
     if (!up_.allFinite() || std::abs(up_.norm() - 1.0) > 1e-6)
         throw InvalidInputError("the shank direction must be a unit vector");
+    bucketMoves();
+}
+
+void SweptBur::bucketMoves() {
+    across_[0] = up_.unitOrthogonal();
+    across_[1] = up_.cross(across_[0]);
+    double lo[2] = {std::numeric_limits<double>::infinity(),
+                    std::numeric_limits<double>::infinity()};
+    double hi[2] = {-lo[0], -lo[1]};
+    for (const BurMove& m : moves_)
+        for (int a = 0; a < 2; ++a)
+            for (const Vec3* p : {&m.from, &m.to}) {
+                lo[a] = std::min(lo[a], p->dot(across_[a]));
+                hi[a] = std::max(hi[a], p->dot(across_[a]));
+            }
+    // About four cells per move at most, and no cell smaller than 0.25 mm.
+    const double extent = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+    cellMm_ = std::max(0.25, extent / std::sqrt(4.0 * moves_.size() + 1.0));
+    columns_ = static_cast<int>((hi[0] - lo[0]) / cellMm_) + 1;
+    rows_ = static_cast<int>((hi[1] - lo[1]) / cellMm_) + 1;
+    originMm_[0] = lo[0];
+    originMm_[1] = lo[1];
+    const auto cellRange = [&](const BurMove& m, int* c0, int* c1) {
+        for (int a = 0; a < 2; ++a) {
+            const double u = m.from.dot(across_[a]), v = m.to.dot(across_[a]);
+            const int limit = (a == 0 ? columns_ : rows_) - 1;
+            c0[a] =
+                std::clamp(static_cast<int>((std::min(u, v) - originMm_[a]) / cellMm_), 0, limit);
+            c1[a] =
+                std::clamp(static_cast<int>((std::max(u, v) - originMm_[a]) / cellMm_), 0, limit);
+        }
+    };
+    cellStart_.assign(static_cast<size_t>(columns_) * rows_ + 1, 0);
+    for (const BurMove& m : moves_) {
+        int c0[2], c1[2];
+        cellRange(m, c0, c1);
+        for (int y = c0[1]; y <= c1[1]; ++y)
+            for (int x = c0[0]; x <= c1[0]; ++x) ++cellStart_[x + columns_ * y + 1];
+    }
+    for (size_t c = 1; c < cellStart_.size(); ++c) cellStart_[c] += cellStart_[c - 1];
+    cellMoves_.resize(cellStart_.back());
+    std::vector<int> fill(cellStart_.begin(), cellStart_.end() - 1);
+    for (int i = 0; i < static_cast<int>(moves_.size()); ++i) {
+        int c0[2], c1[2];
+        cellRange(moves_[i], c0, c1);
+        for (int y = c0[1]; y <= c1[1]; ++y)
+            for (int x = c0[0]; x <= c1[0]; ++x) cellMoves_[fill[x + columns_ * y]++] = i;
+    }
 }
 
 double SweptBur::axisDistance(int move, const Vec3& p) const {
@@ -77,9 +125,25 @@ double SweptBur::axisDistance(int move, const Vec3& p) const {
 }
 
 double SweptBur::signedDistance(const Vec3& p) const {
+    // Rings of cells about p's shadow: a move not met within ring k lies at least k cells
+    // away across `up`, so at least k · cell from p.
+    int centre[2];
+    for (int a = 0; a < 2; ++a)
+        centre[a] = static_cast<int>(std::floor((p.dot(across_[a]) - originMm_[a]) / cellMm_));
+    const int farthest = std::max({std::abs(centre[0]), std::abs(centre[0] - columns_ + 1),
+                                   std::abs(centre[1]), std::abs(centre[1] - rows_ + 1)});
     double best = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < static_cast<int>(moves_.size()); ++i)
-        best = std::min(best, axisDistance(i, p));
+    for (int k = 0; k <= farthest && best > (k - 1) * cellMm_; ++k)
+        for (int y = centre[1] - k; y <= centre[1] + k; ++y) {
+            if (y < 0 || y >= rows_) continue;
+            const bool edgeRow = y == centre[1] - k || y == centre[1] + k;
+            for (int x = centre[0] - k; x <= centre[0] + k; x += edgeRow ? 1 : 2 * std::max(k, 1)) {
+                if (x < 0 || x >= columns_) continue;
+                const int c = x + columns_ * y;
+                for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i)
+                    best = std::min(best, axisDistance(cellMoves_[i], p));
+            }
+        }
     return best - radius_;
 }
 

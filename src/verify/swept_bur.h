@@ -38,18 +38,27 @@ class SweptBur {
     /// Distance from p to the axis set swept by move i (segment when there is no shank, else
     /// the parallelogram), mm: the signed distance from the swept volume is this minus R.
     double axisDistance(int move, const Vec3& p) const;
-    /// Signed distance of p from the whole swept volume (negative inside), mm; by brute force,
-    /// for tests and single points.
+    /// Signed distance of p from the whole swept volume (negative inside), mm, exact: the
+    /// moves searched from the nearest cells of a grid across `up` outward
+    /// (docs/method.md §35.3).
     double signedDistance(const Vec3& p) const;
     /// Axis-aligned bounds of the swept volume (axis set grown by R).
     BoundingBox bounds() const;
 
   private:
     void finish();
+    void bucketMoves();
     std::vector<BurMove> moves_;
     double radius_ = 0.6;
     Vec3 up_ = Vec3::UnitZ();
     double shankMm_ = 0.0;
+    // The moves' ball-centre segments seen along `up` (the shank's parallelogram has the same
+    // shadow), bucketed in square cells: a lower bound of every move's distance.
+    Vec3 across_[2];
+    double cellMm_ = 0.25;
+    double originMm_[2] = {0.0, 0.0};
+    int columns_ = 1, rows_ = 1;
+    std::vector<int> cellStart_, cellMoves_;  ///< moves of cell c: [start[c], start[c + 1])
 };
 
 }  // namespace vp
