@@ -6,6 +6,7 @@ add_library(vp_verify STATIC
   marching_tetrahedra.cpp
   cut_deviation.cpp
   cut_preview.cpp
+  block_map.cpp
   material_model.cpp
   swept_bur.cpp
 )

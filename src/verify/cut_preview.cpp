@@ -50,7 +50,8 @@ CutPreview::CutPreview(MaterialModel& model, std::shared_ptr<const CutState> bef
 
     // The tooth before the layer, each face tagged with its chunk.
     std::vector<std::uint64_t> cutBlocks;
-    for (const auto& entry : before_state_->blocks) cutBlocks.push_back(entry.first);
+    before_state_->blocks.forEach(
+        [&](std::uint64_t key, const auto&) { cutBlocks.push_back(key); });
     const std::vector<std::uint64_t> dirty = model_.chunksOf(cutBlocks);
     const std::vector<std::shared_ptr<const SurfacePatch>> cut =
         model_.meshChunks(*before_state_, dirty);

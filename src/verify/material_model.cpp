@@ -153,9 +153,8 @@ float MaterialModel::toothNode(const Node& node) {
 float MaterialModel::nodeValue(const CutState& state, const Node& node) {
     const float tooth = toothNode(node);
     const Node b = blockOf(node);
-    const auto found = state.blocks.find(pack(b));
-    const float swept = found == state.blocks.end() ? static_cast<float>(band_)
-                                                    : (*found->second)[localIndex(node, b)];
+    const CutState::Block* found = state.blocks.find(pack(b));
+    const float swept = found ? (*found)[localIndex(node, b)] : static_cast<float>(band_);
     return std::max(tooth, -swept);
 }
 
@@ -192,8 +191,7 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
             const Node b = blockOf(low);
             const std::uint64_t key = pack(b);
             if (toothBlock(key, b).kind == ToothBlock::Kind::Outside) return;
-            const auto old = before->blocks.find(key);
-            if (old == before->blocks.end() || old->second != full) out.emplace_back(key, full);
+            if (before->blocks.find(key) != full.get()) out.emplace_back(key, full);
             return;
         }
         const double r = 0.5 * (size - 1) * h_ * kSqrt3;
@@ -244,8 +242,8 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
         std::sort(kept.begin(), kept.end());
         const Node b = blockOf(low);
         const std::uint64_t key = pack(b);
-        const auto old = before->blocks.find(key);
-        if (old != before->blocks.end() && old->second == full) return;
+        const CutState::Block* old = before->blocks.find(key);
+        if (old == full.get()) return;
         auto block = std::make_shared<CutState::Block>();
         bool changed = false;
         const double clampAbove = R + band_, clampBelow = R - band_;
@@ -262,7 +260,7 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
                     }
                     const int i = x + kBlock * (y + kBlock * z);
                     float v = static_cast<float>(std::clamp(best - R, -band_, band_));
-                    if (old != before->blocks.end()) v = std::min(v, (*old->second)[i]);
+                    if (old) v = std::min(v, (*old)[i]);
                     changed = changed || v < band;
                     (*block)[i] = v;
                 }
@@ -280,7 +278,7 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
                 [&](int i, int thread) { visit(tops[i], kTopCell, all, written[thread], visit); });
     for (Written& w : written)
         for (auto& [key, block] : w) {
-            after->blocks[key] = std::move(block);
+            after->blocks.set(key, std::move(block));
             after->changed.push_back(key);
         }
     std::sort(after->changed.begin(), after->changed.end());
@@ -312,34 +310,35 @@ double MaterialModel::removedVolume(const CutState& before, const CutState& afte
     const double blockReach = 0.5 * (kBlock - 1) * h_ * kSqrt3;
     double nodes = 0.0;
     std::pair<std::uint64_t, ChunkTooth*> cached{0, nullptr};
-    for (const auto& [key, block] : after.blocks) {
-        const auto old = before.blocks.find(key);
-        if (old != before.blocks.end() && old->second == block) continue;
-        const Node b = unpack(key);
-        const ToothBlock& tooth = toothBlock(key, b);
-        // The scan's distance at every node of the block lies within reach of the centre's.
-        const double toothLow = tooth.kind == ToothBlock::Kind::Surface
-                                    ? tooth.centreDistance - blockReach
-                                    : (tooth.kind == ToothBlock::Kind::Inside ? -band : band);
-        const double toothHigh =
-            tooth.kind == ToothBlock::Kind::Surface ? tooth.centreDistance + blockReach : toothLow;
-        for (int i = 0; i < 512; ++i) {
-            const double sweptAfter = (*block)[i];
-            const double sweptBefore = old == before.blocks.end() ? band : (*old->second)[i];
-            if (sweptAfter == sweptBefore) continue;
-            if (-sweptBefore >= half) continue;  // already air before: nothing to remove
-            // θ(max(t, −D)) without t where its bounds decide it (docs/method.md §35.3),
-            // else t from the mesh nodes' exact distances, interpolated.
-            const double fb = -sweptBefore, fa = -sweptAfter;
-            double t = toothLow;
-            if (toothHigh > std::min(fa, fb) && std::max(toothLow, std::min(fa, fb)) < half) {
-                const Node n{kBlock * b[0] + i % kBlock, kBlock * b[1] + i / kBlock % kBlock,
-                             kBlock * b[2] + i / (kBlock * kBlock)};
-                t = interpolatedTooth(n, cached);
+    after.blocks.forEachChangedFrom(
+        before.blocks,
+        [&](std::uint64_t key, const CutState::Block* block, const CutState::Block* old) {
+            const Node b = unpack(key);
+            const ToothBlock& tooth = toothBlock(key, b);
+            // The scan's distance at every node of the block lies within reach of the centre's.
+            const double toothLow = tooth.kind == ToothBlock::Kind::Surface
+                                        ? tooth.centreDistance - blockReach
+                                        : (tooth.kind == ToothBlock::Kind::Inside ? -band : band);
+            const double toothHigh = tooth.kind == ToothBlock::Kind::Surface
+                                         ? tooth.centreDistance + blockReach
+                                         : toothLow;
+            for (int i = 0; i < 512; ++i) {
+                const double sweptAfter = (*block)[i];
+                const double sweptBefore = old ? (*old)[i] : band;
+                if (sweptAfter == sweptBefore) continue;
+                if (-sweptBefore >= half) continue;  // already air before: nothing to remove
+                // θ(max(t, −D)) without t where its bounds decide it (docs/method.md §35.3),
+                // else t from the mesh nodes' exact distances, interpolated.
+                const double fb = -sweptBefore, fa = -sweptAfter;
+                double t = toothLow;
+                if (toothHigh > std::min(fa, fb) && std::max(toothLow, std::min(fa, fb)) < half) {
+                    const Node n{kBlock * b[0] + i % kBlock, kBlock * b[1] + i / kBlock % kBlock,
+                                 kBlock * b[2] + i / (kBlock * kBlock)};
+                    t = interpolatedTooth(n, cached);
+                }
+                nodes += theta(std::max(t, fb)) - theta(std::max(t, fa));
             }
-            nodes += theta(std::max(t, fb)) - theta(std::max(t, fa));
-        }
-    }
+        });
     return nodes * h_ * h_ * h_;
 }
 
@@ -480,10 +479,8 @@ std::vector<std::shared_ptr<const SurfacePatch>> MaterialModel::meshChunks(
             for (int z = b0[2]; z <= b1[2]; ++z)
                 for (int y = b0[1]; y <= b1[1]; ++y)
                     for (int x = b0[0]; x <= b1[0]; ++x) {
-                        const auto found = state.blocks.find(pack({x, y, z}));
-                        if (found != state.blocks.end())
-                            s.blocks[(x - b0[0]) + nx * ((y - b0[1]) + ny * (z - b0[2]))] =
-                                found->second.get();
+                        s.blocks[(x - b0[0]) + nx * ((y - b0[1]) + ny * (z - b0[2]))] =
+                            state.blocks.find(pack({x, y, z}));
                     }
         for (int z = 0; z < row; ++z)
             for (int y = 0; y < row; ++y)
@@ -514,7 +511,7 @@ const ToothChunks& MaterialModel::uncutChunks() {
 TriangleMesh MaterialModel::predictedTooth(const CutState& state) {
     std::vector<std::uint64_t> blocks;
     blocks.reserve(state.blocks.size());
-    for (const auto& entry : state.blocks) blocks.push_back(entry.first);
+    state.blocks.forEach([&](std::uint64_t key, const auto&) { blocks.push_back(key); });
     const std::vector<std::uint64_t> dirty = chunksOf(blocks);
     const std::vector<std::shared_ptr<const SurfacePatch>> cut = meshChunks(state, dirty);
     const ToothChunks& uncut = uncutChunks();

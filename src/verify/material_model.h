@@ -13,6 +13,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "block_map.h"
 #include "marching_tetrahedra.h"
 #include "mesh/triangle_mesh.h"
 #include "swept_bur.h"
@@ -30,10 +31,11 @@ struct MaterialOptions {
 };
 
 /// What has been cut: the swept distance per node where it is within the band, shared
-/// between states block by block (a cut copies only the blocks it changes).
+/// between states block by block (a cut copies only the blocks it changes, and the pages of
+/// the block table they lie in).
 struct CutState {
-    using Block = std::array<float, 512>;
-    std::unordered_map<std::uint64_t, std::shared_ptr<const Block>> blocks;
+    using Block = BlockMap::Block;
+    BlockMap blocks;
     std::vector<std::shared_ptr<const SweptBur>> sweeps;  ///< in order
     /// The blocks the cut that made this state wrote (empty for the uncut state), sorted.
     std::vector<std::uint64_t> changed;
