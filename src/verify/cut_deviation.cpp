@@ -106,23 +106,36 @@ void marginProfile(MaterialModel& model, const CutState& state, const Preparatio
     out.marginOvercutMm.assign(margin.size(), 0.0);
     if (margin.empty()) return;
     constexpr double kReachMm = 1.0, kSpacingMm = 0.02;
-    const auto nearestMargin = [&](const Vec3& p, double* distance) {
-        int best = 0;
+    // The margin vertices that can be nearest to some point of a face: within the nearest
+    // one's distance from the face's centroid plus twice the face's reach from it.
+    std::vector<int> near;
+    const auto nearestOf = [&](const Vec3& p, const std::vector<int>& among, double* distance) {
+        int best = among.front();
         double bestSq = std::numeric_limits<double>::infinity();
-        for (size_t i = 0; i < margin.size(); ++i) {
+        for (const int i : among) {
             const double sq = (out.marginPoints[i] - p).squaredNorm();
-            if (sq < bestSq) bestSq = sq, best = static_cast<int>(i);
+            if (sq < bestSq) bestSq = sq, best = i;
         }
         *distance = std::sqrt(bestSq);
         return best;
     };
+    std::vector<int> all(margin.size());
+    for (size_t i = 0; i < margin.size(); ++i) all[i] = static_cast<int>(i);
     for (int f = 0; f < mesh.faceCount(); ++f) {
         const bool wall = labels[f] == toInt(PreparationRegion::MarginWall);
         if (!wall && labels[f] != untouched) continue;
         const Vec3 &a = mesh.corner(f, 0), &b = mesh.corner(f, 1), &c = mesh.corner(f, 2);
+        const Vec3 centroid = (a + b + c) / 3.0;
         double reach;
-        nearestMargin((a + b + c) / 3.0, &reach);
+        nearestOf(centroid, all, &reach);
         if (!wall && reach > kReachMm) continue;
+        const double faceReach =
+            std::sqrt(std::max({(a - centroid).squaredNorm(), (b - centroid).squaredNorm(),
+                                (c - centroid).squaredNorm()}));
+        near.clear();
+        for (const int i : all)
+            if ((out.marginPoints[i] - centroid).norm() <= reach + 2.0 * faceReach + 1e-9)
+                near.push_back(i);
         const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
         const int steps = std::max(1, static_cast<int>(std::ceil(longest / kSpacingMm)));
         for (int i = 0; i <= steps; ++i)
@@ -131,7 +144,7 @@ void marginProfile(MaterialModel& model, const CutState& state, const Preparatio
                 const double past = model.value(state, p);
                 if (past <= 0.0) continue;
                 double distance;
-                const int m = nearestMargin(p, &distance);
+                const int m = nearestOf(p, near, &distance);
                 out.marginOvercutMm[m] = std::max(out.marginOvercutMm[m], past);
             }
     }

@@ -290,6 +290,17 @@ double MaterialModel::value(const CutState& state, const Vec3& p) {
     const Node base{static_cast<int>(std::floor(q.x())), static_cast<int>(std::floor(q.y())),
                     static_cast<int>(std::floor(q.z()))};
     const Vec3 t = q - Vec3(base[0], base[1], base[2]);
+    // Where no cut came within the band of the eight nodes, the sweeps lie farther than the
+    // band less a node diagonal: f is the scan's distance itself wherever that is nearer
+    // (docs/method.md §35.3).
+    bool cutNear = false;
+    for (int c = 0; c < 8 && !cutNear; ++c)
+        cutNear = state.blocks.find(pack(blockOf({base[0] + (c & 1), base[1] + (c >> 1 & 1),
+                                                  base[2] + (c >> 2 & 1)}))) != nullptr;
+    if (!cutNear) {
+        const double tooth = toothDistance(p);
+        if (tooth >= -(band_ - kSqrt3 * h_)) return tooth;
+    }
     double sum = 0.0;
     bool inBand = true;
     for (int c = 0; c < 8 && inBand; ++c) {
