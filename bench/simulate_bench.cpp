@@ -132,8 +132,9 @@ int denseOnly(const MaterialOptions& options) {
     MaterialModel model(denseScan, options);
     std::shared_ptr<const CutState> state = MaterialModel::uncut();
     for (const LayerPath& layer : study.path.layers) {
-        state = model.cut(state, std::make_shared<SweptBur>(layer, BallEndBur{}, study.up));
-        model.removedVolume(*MaterialModel::uncut(), *state);
+        const auto before = state;
+        state = model.cut(before, std::make_shared<SweptBur>(layer, BallEndBur{}, study.up));
+        model.removedVolume(*before, *state);
         model.predictedTooth(*state);
     }
     std::cout << "  dense scan (" << denseScan.faceCount() << " faces): three layers cut, "
@@ -152,17 +153,22 @@ double percentileOf(std::vector<double> v, double q) {
 void scrub(CutPreview& preview, int steps) {
     const int n = preview.pointCount();
     const auto run = [&](const char* what, const std::vector<int>& targets) {
-        std::vector<double> ms;
+        std::vector<double> ms, cpuMs;
         size_t faces = 0;
         for (const int k : targets) {
             const Timer t;
             faces = std::max(faces, preview.seek(k).changed.triangles.size());
             ms.push_back(1e3 * t.wallS());
+            cpuMs.push_back(1e3 * t.cpuS());
         }
-        double mean = 0.0;
-        for (const double v : ms) mean += v / ms.size();
-        std::cout << "    " << what << ": mean " << mean << " ms, p95 " << percentileOf(ms, 0.95)
-                  << " ms, worst " << *std::max_element(ms.begin(), ms.end())
+        double mean = 0.0, cpuMean = 0.0;
+        for (size_t i = 0; i < ms.size(); ++i) {
+            mean += ms[i] / ms.size();
+            cpuMean += cpuMs[i] / ms.size();
+        }
+        std::cout << "    " << what << ": mean " << mean << " ms (CPU " << cpuMean << " ms), p95 "
+                  << percentileOf(ms, 0.95) << " ms (CPU " << percentileOf(cpuMs, 0.95)
+                  << " ms), worst " << *std::max_element(ms.begin(), ms.end())
                   << " ms (changed region up to " << faces << " faces; target < 30 ms)\n";
     };
     std::vector<int> forward, backward, jumps;
@@ -213,14 +219,14 @@ int main(int argc, char** argv) {
         auto state = model.cut(from, std::make_shared<SweptBur>(layerPath, bur, up));
         std::cout << "cut " << wallCpu(t);
         t = Timer();
-        const double removed = model.removedVolume(*MaterialModel::uncut(), *state);
+        const double removed = model.removedVolume(*from, *state);
         std::cout << ", volume " << wallCpu(t);
         t = Timer();
         const TriangleMesh cut = model.predictedTooth(*state);
         std::cout << ", mesh " << wallCpu(t) << " (" << cut.faceCount() << " faces)";
         t = Timer();
         const LayerDeviation d = measureDeviation(model, *state, design, 0.02);
-        std::cout << ", deviation " << wallCpu(t) << "; removed " << removed
+        std::cout << ", deviation " << wallCpu(t) << "; removed by the layer " << removed
                   << " mm3, margin overcut " << d.marginOvercutMaxMm << " mm\n";
         return state;
     };

@@ -166,9 +166,12 @@ int runSimulateCut(const CommandArgs& argv) {
         } catch (const InvalidInputError& e) {
             throw InvalidInputError("layer " + std::to_string(k + 1) + ": " + e.what());
         }
+        const std::shared_ptr<const CutState> before = state;
         state = model.cut(state, sweep);
         Result r;
-        r.removedMm3 = model.removedVolume(*MaterialModel::uncut(), *state);
+        // The layers' removals add up: only the new layer's blocks are summed.
+        r.removedMm3 = (results.empty() ? 0.0 : results.back().removedMm3) +
+                       model.removedVolume(*before, *state);
         r.cut = model.predictedTooth(*state);
         r.deviation = measureDeviation(model, *state, layers[k], tolerance);
         r.seconds = secondsSince(layerStart);

@@ -38,7 +38,7 @@ class CutPreview {
     /// naming its pass and point, a bad radius or shank direction), or when checkpointEvery
     /// is below 1.
     CutPreview(MaterialModel& model, std::shared_ptr<const CutState> before, const LayerPath& layer,
-               const BallEndBur& bur, const Vec3& up, int checkpointEvery = 32);
+               const BallEndBur& bur, const Vec3& up, int checkpointEvery = 8);
 
     int pointCount() const { return static_cast<int>(points_.size()); }
 

@@ -259,9 +259,12 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
                         if (best <= clampBelow) break;
                     }
                     const int i = x + kBlock * (y + kBlock * z);
-                    float v = static_cast<float>(std::clamp(best - R, -band_, band_));
-                    if (old) v = std::min(v, (*old)[i]);
-                    changed = changed || v < band;
+                    // Kept only where the sweep comes nearer than before: a block it passes
+                    // without change stays shared, and no chunk of it is meshed again.
+                    const float was = old ? (*old)[i] : band;
+                    const float v =
+                        std::min(was, static_cast<float>(std::clamp(best - R, -band_, band_)));
+                    changed = changed || v < was;
                     (*block)[i] = v;
                 }
         if (changed) out.emplace_back(key, std::move(block));
