@@ -132,7 +132,7 @@ void CutPreview::remesh(const std::vector<std::uint64_t>& dirty,
     patches_ = std::move(patches);
     std::vector<const SurfacePatch*> parts;
     for (const auto& p : patches_) parts.push_back(p.get());
-    frame_.changed = joinPatches(parts);
+    joinPatches(parts, frame_.changed);
     frame_.chunks = patchKeys_;
 }
 

@@ -150,27 +150,44 @@ void marchChunk(const LatticeIndex& low, int n, const float* values, double spac
 
 TriangleMesh joinPatches(const std::vector<const SurfacePatch*>& patches) {
     TriangleMesh mesh;
+    joinPatches(patches, mesh);
+    return mesh;
+}
+
+void joinPatches(const std::vector<const SurfacePatch*>& patches, TriangleMesh& mesh) {
     size_t vertices = 0, faces = 0, shared = 0;
     for (const SurfacePatch* p : patches) {
         vertices += p->positions.size();
         faces += p->triangles.size();
         for (const std::uint64_t key : p->boundaryEdge) shared += key != SurfacePatch::kInnerEdge;
     }
+    mesh.positions.clear();
+    mesh.triangles.clear();
     mesh.positions.reserve(vertices);
     mesh.triangles.reserve(faces);
-    std::unordered_map<std::uint64_t, int> vertexOfEdge;
-    vertexOfEdge.reserve(shared);
+    // The boundary vertices by edge key in one open-addressed table (linear probing), at most
+    // half full: no allocation per vertex.
+    size_t capacity = 16;
+    while (capacity < 2 * shared) capacity *= 2;
+    std::vector<std::pair<std::uint64_t, int>> table(capacity, {SurfacePatch::kInnerEdge, -1});
+    const auto slotOf = [&](std::uint64_t key) {
+        size_t slot = (key * 0x9E3779B97F4A7C15ull >> 20) & (capacity - 1);
+        while (table[slot].first != key && table[slot].first != SurfacePatch::kInnerEdge)
+            slot = (slot + 1) & (capacity - 1);
+        return slot;
+    };
     std::vector<int> global;
     for (const SurfacePatch* p : patches) {
         global.resize(p->positions.size());
         for (size_t v = 0; v < p->positions.size(); ++v) {
             const std::uint64_t key = p->boundaryEdge[v];
             if (key != SurfacePatch::kInnerEdge) {
-                const auto [found, fresh] = vertexOfEdge.emplace(key, mesh.vertexCount());
-                if (!fresh) {
-                    global[v] = found->second;
+                auto& entry = table[slotOf(key)];
+                if (entry.second >= 0) {
+                    global[v] = entry.second;
                     continue;
                 }
+                entry = {key, mesh.vertexCount()};
             }
             global[v] = mesh.vertexCount();
             mesh.positions.push_back(p->positions[v]);
@@ -178,7 +195,6 @@ TriangleMesh joinPatches(const std::vector<const SurfacePatch*>& patches) {
         for (const Triangle& t : p->triangles)
             mesh.triangles.push_back({global[t[0]], global[t[1]], global[t[2]]});
     }
-    return mesh;
 }
 
 }  // namespace vp

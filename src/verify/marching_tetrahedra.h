@@ -47,5 +47,7 @@ void marchChunk(const LatticeIndex& low, int n, const float* values, double spac
 /// One mesh of the patches, the vertices of a boundary edge merged: closed and manifold when
 /// the patches cover every cube the surface crosses, each cube once.
 TriangleMesh joinPatches(const std::vector<const SurfacePatch*>& patches);
+/// The same into `mesh`, reusing its storage.
+void joinPatches(const std::vector<const SurfacePatch*>& patches, TriangleMesh& mesh);
 
 }  // namespace vp

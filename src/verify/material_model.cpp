@@ -381,11 +381,12 @@ double MaterialModel::interpolatedTooth(const Node& node,
 }
 
 void MaterialModel::fillChunkTooth(const Node& chunk, ChunkTooth& out) const {
-    // Exact within the lattice's band plus a mesh cell's diagonal, so that the mesh nodes and
-    // the nodes interpolated from them are exact where it matters (docs/method.md §35.2);
-    // sub-cubes farther from the scan than that are filled with ±limit from their centre.
+    // Exact within the lattice's band plus one node: the mesh needs the band, and a lattice
+    // node within the removal's ramp (h/2) has its mesh cell's corners within h/2 + √3 · cell,
+    // which the band plus h exceeds (docs/method.md §35.2). Sub-cubes farther from the scan
+    // than that are filled with ±limit from their centre.
     const double cellMm = meshStep_ * h_;
-    const double limit = band_ + kSqrt3 * cellMm;
+    const double limit = band_ + h_;
     const int row = kChunk + 1;
     const Node low{kChunk * chunk[0], kChunk * chunk[1], kChunk * chunk[2]};
     const auto at = [&](int x, int y, int z) -> Vec3 {

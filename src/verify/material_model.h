@@ -110,8 +110,8 @@ class MaterialModel {
     std::unique_ptr<SurfaceDistance> distance_;
     std::unordered_map<std::uint64_t, std::unique_ptr<ToothBlock>> toothBlocks_;
     std::mutex toothBlocksMutex_;  ///< the cut classifies blocks from two threads
-    /// The scan's distance at the mesh nodes of each chunk (exact within the band of the
-    /// lattice plus a mesh cell's diagonal, docs/method.md §35.2), computed once.
+    /// The scan's distance at the mesh nodes of each chunk (exact within the band plus one
+    /// lattice node, docs/method.md §35.2), computed once.
     std::unordered_map<std::uint64_t, std::unique_ptr<ChunkTooth>> chunkTooth_;
     std::vector<std::uint64_t> scanChunks_;  ///< chunks the scan passes through, sorted
     ToothChunks uncut_;                      ///< their patches, meshed on first use
