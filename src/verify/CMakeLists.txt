@@ -5,6 +5,8 @@ add_library(vp_verify STATIC
   cut_deviation.cpp
   material_model.cpp
   swept_bur.cpp
+  surface_patch.cpp
+  scan_registration.cpp
 )
 target_include_directories(vp_verify PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vp_verify PUBLIC vp_trajectory vp_design vp_mesh Eigen3::Eigen)
