@@ -537,6 +537,37 @@ std::vector<Vec3> bandOuterContour(const TriangleMesh& layer, const std::vector<
     return loop;
 }
 
+void checkLayerPasses(LayerPath& path, const TriangleMesh& layer, const std::vector<int>& labels,
+                      const Vec3& feedAxis, const Vec3& up, const PlanOptions& o,
+                      const TriangleMesh* neighbour) {
+    checkOptions(o);
+    validateMesh(layer);
+    if (static_cast<int>(labels.size()) != layer.faceCount())
+        throw InvalidInputError("check: " + std::to_string(labels.size()) + " face labels for " +
+                                std::to_string(layer.faceCount()) + " faces");
+    const std::vector<int> floorFaces = facesWhere(labels, isPreparationFloor);
+    const std::vector<int> outsideFaces =
+        facesWhere(labels, [](int l) { return !isPreparationFloor(l); });
+    if (floorFaces.empty()) throw InvalidInputError("check: the layer has no floor faces");
+    const SurfaceDistance floor(layer, floorFaces);
+    std::optional<SurfaceDistance> outside, other;
+    if (!outsideFaces.empty()) outside.emplace(layer, outsideFaces);
+    if (neighbour) {
+        validateMesh(*neighbour);
+        other.emplace(*neighbour);
+    }
+    const Surroundings s{floor,          outside ? &*outside : nullptr, other ? &*other : nullptr,
+                         o.bur.radius(), o.bur.diameterMm / 3.0,        -feedAxis.normalized(),
+                         up.normalized()};
+    path.report.maxGougeMm = -INFINITY;
+    path.report.minClearanceMm = other ? INFINITY : NAN;
+    path.report.maxOvercutMm = 0.0;
+    for (size_t i = 0; i < path.passes.size(); ++i) {
+        checkSweptBall(path, i, s, o);
+        checkShank(path, i, s, o);
+    }
+}
+
 LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, double depthMm,
                     const Vec3& feedAxis, const Vec3& up, const PlanOptions& o,
                     const TriangleMesh* neighbour, const ProgressCallback& progress) {

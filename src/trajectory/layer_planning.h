@@ -54,6 +54,17 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
                     const Vec3& feedAxis, const Vec3& up, const PlanOptions& options,
                     const TriangleMesh* neighbour = nullptr, const ProgressCallback& progress = {});
 
+/// The checks planLayer runs on every pass of `path`, for a path made elsewhere (a touch-up
+/// over what a cut left, docs/method.md §39): the swept ball never more than gougeToleranceMm
+/// below the floor (axial area and band) of `layer`, ball and shank never more than 1/3 of the
+/// bur diameter past its wall and untouched surface, never touching the neighbour (when given),
+/// the shank never below the floor. Fills the report's maxGougeMm, maxOvercutMm and
+/// minClearanceMm. 	hrow InvalidInputError naming the layer, pass and point of a failed check,
+/// or on labels that do not match the layer.
+void checkLayerPasses(LayerPath& path, const TriangleMesh& layer, const std::vector<int>& labels,
+                      const Vec3& feedAxis, const Vec3& up, const PlanOptions& options,
+                      const TriangleMesh* neighbour = nullptr);
+
 /// The outer contour of the finishing-line band: the loop of band edges whose other face is
 /// not floor (wall, untouched, or none), running with the band faces' orientation.
 /// \throw TopologyError when these edges do not form exactly one simple closed loop.

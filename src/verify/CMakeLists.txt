@@ -1,12 +1,16 @@
 # The cut simulation: the tooth's material model, the bur's removal along the path and the
-# deviation of the result from the design (docs/method.md §24–25). Above trajectory; no Qt.
+# deviation of the result from the design (docs/method.md §24–25); the scan of the cut tooth,
+# registered, measured against the design and touched up (§37–39). Above trajectory; no Qt.
 add_library(vp_verify STATIC
   marching_tetrahedra.cpp
   cut_deviation.cpp
   material_model.cpp
   swept_bur.cpp
   surface_patch.cpp
+  deviation_statistics.cpp
   scan_registration.cpp
+  after_cut_deviation.cpp
+  touch_up.cpp
 )
 target_include_directories(vp_verify PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(vp_verify PUBLIC vp_trajectory vp_design vp_mesh Eigen3::Eigen)

@@ -5,23 +5,10 @@
 #include <vector>
 
 #include "design/preparation.h"
+#include "deviation_statistics.h"
 #include "material_model.h"
 
 namespace vp {
-
-/// A connected patch of designed faces beyond the tolerance on one side.
-struct DeviationIsland {
-    Vec3 centroid = Vec3::Zero();  ///< area-weighted, mm
-    double areaMm2 = 0.0;
-    double maxMm = 0.0;  ///< the largest |deviation| at its vertices
-};
-
-/// Residual (material left above the design) or overcut figures of a set of vertices, mm.
-struct DeviationFigures {
-    double maxMm = 0.0;
-    double p95Mm = 0.0;    ///< 95th percentile (nearest rank)
-    double areaMm2 = 0.0;  ///< faces whose corners' mean is beyond the tolerance
-};
 
 struct LayerDeviation {
     /// Per vertex of the designed layer: positive where material is left above it, negative

@@ -16,6 +16,7 @@
 #include "design/tooth_surface.h"
 #include "design/vertex_normals.h"
 #include "mesh/mesh_io.h"
+#include "mesh/region_labels.h"
 #include "verify/scan_registration.h"
 
 namespace vp::test {
@@ -113,6 +114,60 @@ inline RigidTransform randomMotion(double angleDeg, unsigned seed) {
 inline TriangleMesh moved(TriangleMesh mesh, const RigidTransform& T) {
     for (Vec3& p : mesh.positions) p = T.apply(p);
     return mesh;
+}
+
+/// The axial-area vertex of the layer nearest to `near`.
+inline Vec3 axialVertexNear(const PreparationLayer& layer, const Vec3& near) {
+    Vec3 best = Vec3::Constant(INFINITY);
+    for (int f = 0; f < layer.mesh.faceCount(); ++f) {
+        if (layer.regions[f] != toInt(PreparationRegion::Axial)) continue;
+        for (const int v : layer.mesh.triangles[f])
+            if ((layer.mesh.positions[v] - near).norm() < (best - near).norm())
+                best = layer.mesh.positions[v];
+    }
+    return best;
+}
+
+/// The layer's vertices within radiusMm of `centre` moved out along their normals by heightMm
+/// (negative: in), the full height within 0.6 of the radius, falling off as a cosine beyond:
+/// material left (or cut deeper) in a known place by a known amount.
+inline void raise(TriangleMesh& mesh, const Vec3& centre, double radiusMm, double heightMm) {
+    const std::vector<Vec3> normals = angleAreaWeightedNormals(mesh);
+    for (int v = 0; v < mesh.vertexCount(); ++v) {
+        const double r = (mesh.positions[v] - centre).norm() / radiusMm;
+        if (r >= 1.0) continue;
+        const double w = r <= 0.6 ? 1.0 : 0.5 * (1.0 + std::cos(M_PI * (r - 0.6) / 0.4));
+        mesh.positions[v] += w * heightMm * normals[v];
+    }
+}
+
+/// Where the tests leave material and cut too deep on the fdi11 layer: a bump of 0.08 mm and
+/// radius 1 mm on the middle of the axial area, a dip of 0.05 mm and radius 0.8 mm 4 mm
+/// incisally of it.
+struct BumpAndDip {
+    Vec3 bump, dip;
+    double bumpRadiusMm = 1.0, bumpMm = 0.08, dipRadiusMm = 0.8, dipMm = 0.05;
+};
+
+inline BumpAndDip bumpAndDip(const PreparationLayer& layer) {
+    Vec3 centre = Vec3::Zero();
+    int n = 0;
+    for (int f = 0; f < layer.mesh.faceCount(); ++f)
+        if (layer.regions[f] == toInt(PreparationRegion::Axial))
+            for (int k = 0; k < 3; ++k, ++n) centre += layer.mesh.corner(f, k);
+    centre /= n;
+    BumpAndDip out;
+    out.bump = axialVertexNear(layer, centre + Vec3(0.0, 0.0, 1.5));
+    out.dip = axialVertexNear(layer, centre + Vec3(0.0, 0.0, -2.5));
+    return out;
+}
+
+/// The layer's crown with the bump and the dip, every face split in four.
+inline TriangleMesh crownWithBumpAndDip(const PreparationLayer& layer, const BumpAndDip& b) {
+    TriangleMesh mesh = layer.mesh;
+    raise(mesh, b.bump, b.bumpRadiusMm, b.bumpMm);
+    raise(mesh, b.dip, b.dipRadiusMm, -b.dipMm);
+    return subdivided(crownOf(mesh));
 }
 
 /// Angle of R₁ᵀR₂, degrees.

@@ -1,0 +1,62 @@
+// The deviation of a registered scan of the cut tooth from the designed layer (docs/method.md
+// §38): a scan with material left and cut too deep in known places, moved by a known motion and
+// registered back, shows both at their place with their height.
+
+#include "verify/after_cut_deviation.h"
+
+#include <gtest/gtest.h>
+
+#include "after_cut_scans.h"
+#include "mesh/errors.h"
+
+namespace vp {
+namespace {
+
+using namespace vp::test;
+
+TEST(AfterCutDeviation, MaterialLeftAndCutTooDeepAreFoundWhereTheyAre) {
+    const Design& d = fdi11Design();
+    const BumpAndDip b = bumpAndDip(d.layer);
+    const RigidTransform motion = randomMotion(150.0, 11);
+    const TriangleMesh scan = moved(crownWithBumpAndDip(d.layer, b), motion);
+    const ScanRegistration r = registerAfterScan(scan, d.target());
+    const TriangleMesh registered = moved(scan, r.scanToDesign);
+    const AfterCutDeviation m = measureAfterCut(registered, d.layer, 0.02);
+    ASSERT_EQ(m.residualIslands.size(), 1u);
+    EXPECT_LE((m.residualIslands[0].centroid - b.bump).norm(), 0.6);
+    EXPECT_NEAR(m.residualIslands[0].maxMm, b.bumpMm, 0.01);
+    EXPECT_NEAR(m.residual.maxMm, b.bumpMm, 0.01);
+    ASSERT_EQ(m.overcutIslands.size(), 1u);
+    EXPECT_LE((m.overcutIslands[0].centroid - b.dip).norm(), 0.6);
+    EXPECT_NEAR(m.overcutIslands[0].maxMm, b.dipMm, 0.01);
+    EXPECT_NEAR(m.overcut.maxMm, b.dipMm, 0.01);
+    // The islands' areas: the discs where the raised profile exceeds the tolerance, within
+    // the faces' resolution.
+    const auto disc = [](double radius, double height) {
+        const double r = radius * (0.6 + 0.4 / M_PI * std::acos(2.0 * 0.02 / height - 1.0));
+        return M_PI * r * r;
+    };
+    EXPECT_NEAR(m.residualIslands[0].areaMm2, disc(b.bumpRadiusMm, b.bumpMm), 0.5);
+    EXPECT_NEAR(m.overcutIslands[0].areaMm2, disc(b.dipRadiusMm, b.dipMm), 0.4);
+    EXPECT_NEAR(m.residual.areaMm2, m.residualIslands[0].areaMm2, 1e-9);
+}
+
+TEST(AfterCutDeviation, ScanAtTheDesignIsWithinTheTolerance) {
+    const Design& d = fdi11Design();
+    TriangleMesh scan = subdivided(crownOf(d.layer.mesh));
+    addNoise(scan, 0.003, 12);
+    const AfterCutDeviation m = measureAfterCut(scan, d.layer, 0.02);
+    EXPECT_TRUE(m.residualIslands.empty());
+    EXPECT_TRUE(m.overcutIslands.empty());
+    EXPECT_LT(m.residual.maxMm, 0.02);
+    EXPECT_LT(m.overcut.maxMm, 0.02);
+    EXPECT_EQ(m.deviationMm.size(), scan.positions.size());
+}
+
+TEST(AfterCutDeviation, BadToleranceIsRefused) {
+    const Design& d = fdi11Design();
+    EXPECT_THROW(measureAfterCut(crownOf(d.layer.mesh), d.layer, 0.0), InvalidInputError);
+}
+
+}  // namespace
+}  // namespace vp
