@@ -6,6 +6,7 @@ add_library(vp_verify STATIC
   cut_deviation.cpp
   material_model.cpp
   swept_bur.cpp
+  after_scan_import.cpp
   surface_patch.cpp
   deviation_statistics.cpp
   scan_registration.cpp
