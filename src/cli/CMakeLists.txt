@@ -4,7 +4,9 @@ add_executable(veneerprep-cli
   accuracy_command.cpp
   args.cpp
   check_command.cpp
+  compare_command.cpp
   design_options.cpp
+  deviation_json.cpp
   features_command.cpp
   headless_scene.cpp
   info_command.cpp

@@ -23,5 +23,6 @@ int runProposeMargin(const CommandArgs& args);
 int runUndercuts(const CommandArgs& args);
 int runCheck(const CommandArgs& args);
 int runSimulateCut(const CommandArgs& args);
+int runCompare(const CommandArgs& args);
 
 }  // namespace vp::cli

@@ -54,6 +54,13 @@ const Command kCommands[] = {
      "[--trajectory TRAJ.json [--calibration CAL.json]] [--resolution MM] [--tolerance MM] "
      "-o PREFIX [--json]",
      vp::cli::runSimulateCut},
+    {"compare",
+     "compare AFTER_SCAN --scan MESH --margin POINTS.csv [--layers D1,D2,... --layer K | "
+     "--depth MM] [--profile C,M,I] [--margin-type shoulder|chamfer] [--bur-diameter MM] "
+     "[--scallop MM] [--speed MM_S] [--pairs PAIRS.json] [--tolerance MM] [--predicted CUT.stl] "
+     "[-o DEVIATION.ply] [--touch-up TRAJ.json [--calibration CAL.json] [--tool-offset X,Y,Z]] "
+     "[--neighbour MESH2] [--json]",
+     vp::cli::runCompare},
     {"pick", "pick MESH --pixel X,Y [--width W --height H] [--view VIEW] [--tooth FDI] [--json]",
      vp::cli::runPick},
     {"propose-margin",

@@ -26,6 +26,7 @@
 #include "design/segmentation.h"
 #include "design/tooth_surface.h"
 #include "design_options.h"
+#include "deviation_json.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 #include "robot/job.h"
@@ -43,18 +44,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-nlohmann::json pointJson(const Vec3& p) {
-    return {p.x(), p.y(), p.z()};
-}
-
-nlohmann::json islandsJson(const std::vector<DeviationIsland>& islands) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const DeviationIsland& i : islands)
-        list.push_back(
-            {{"centroid", pointJson(i.centroid)}, {"area_mm2", i.areaMm2}, {"max_mm", i.maxMm}});
-    return list;
 }
 
 nlohmann::json figuresJson(const DeviationFigures& f) {

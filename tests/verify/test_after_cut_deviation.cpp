@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "after_cut_scans.h"
 #include "mesh/errors.h"
 
@@ -51,6 +53,30 @@ TEST(AfterCutDeviation, ScanAtTheDesignIsWithinTheTolerance) {
     EXPECT_LT(m.residual.maxMm, 0.02);
     EXPECT_LT(m.overcut.maxMm, 0.02);
     EXPECT_EQ(m.deviationMm.size(), scan.positions.size());
+}
+
+// When the cut left what the simulation predicted, the prediction read at the scan's places is
+// the measured map: here the predicted tooth is the layer with the bump and the dip (closed),
+// the scan its crown.
+TEST(AfterCutDeviation, PredictionAtTheScanMatchesWhatTheScanShows) {
+    const Design& d = fdi11Design();
+    const BumpAndDip b = bumpAndDip(d.layer);
+    TriangleMesh predictedTooth = d.layer.mesh;
+    raise(predictedTooth, b.bump, b.bumpRadiusMm, b.bumpMm);
+    raise(predictedTooth, b.dip, b.dipRadiusMm, -b.dipMm);
+    const TriangleMesh scan = crownWithBumpAndDip(d.layer, b);
+    const AfterCutDeviation m = measureAfterCut(scan, d.layer, 0.02);
+    const std::vector<double> predicted = predictedAtScan(scan, d.layer, predictedTooth);
+    ASSERT_EQ(predicted.size(), m.deviationMm.size());
+    std::vector<double> difference;
+    for (size_t v = 0; v < predicted.size(); ++v)
+        difference.push_back(std::abs(predicted[v] - m.deviationMm[v]));
+    std::sort(difference.begin(), difference.end());
+    EXPECT_LE(difference[difference.size() * 99 / 100], 0.002);
+    EXPECT_LE(difference.back(), 0.01);
+    // And it is not trivially zero: the bump and the dip are in it.
+    EXPECT_NEAR(*std::max_element(predicted.begin(), predicted.end()), b.bumpMm, 0.005);
+    EXPECT_NEAR(*std::min_element(predicted.begin(), predicted.end()), -b.dipMm, 0.005);
 }
 
 TEST(AfterCutDeviation, BadToleranceIsRefused) {
