@@ -166,7 +166,7 @@ int runCompare(const CommandArgs& argv) {
     if (const auto pairs = args.value("--pairs"))
         registrationOptions.start = startFromPairs(readCalibration(*pairs).pairs);
     const ScanRegistration fit = registerAfterScan(after.mesh, target, registrationOptions);
-    TriangleMesh registered = after.mesh;
+    TriangleMesh registered = fit.facesInward ? turnedInsideOut(after.mesh) : after.mesh;
     for (Vec3& p : registered.positions) p = fit.scanToDesign.apply(p);
     const AfterCutDeviation deviation = measureAfterCut(registered, design, tolerance);
     std::optional<std::vector<double>> predicted;

@@ -246,18 +246,34 @@ std::vector<int> untouchedFaces(const SegmentedTooth& tooth, double bandMm) {
     return out;
 }
 
+TriangleMesh turnedInsideOut(TriangleMesh mesh) {
+    for (Triangle& t : mesh.triangles) std::swap(t[1], t[2]);
+    return mesh;
+}
+
 RigidTransform startFromPairs(const std::vector<PointPair>& pairs) {
     return registerRigid(pairs).modelToRobot.inverse();
 }
 
 ScanRegistration registerAfterScan(const TriangleMesh& afterScan, const RegistrationTarget& target,
                                    const ScanRegistrationOptions& options) {
-    const std::vector<Sample> all = vertexSamples(afterScan);
+    ScanRegistration out;
+    std::vector<Sample> all = vertexSamples(afterScan);
     if (all.size() < 3)
         throw InvalidInputError("the scan of the cut tooth has fewer than 3 vertices with area");
+    // A crown's surface is a cap round its centroid: outward normals point away from it on
+    // the whole. A scan written the other way round has its normals turned here, and the
+    // caller is told to turn its faces.
+    Vec3 centroid = Vec3::Zero();
+    double area = 0.0, outward = 0.0;
+    for (const Sample& s : all) centroid += s.areaMm2 * s.point, area += s.areaMm2;
+    centroid /= area;
+    for (const Sample& s : all) outward += s.areaMm2 * s.normal.dot(s.point - centroid);
+    out.facesInward = outward < 0.0;
+    if (out.facesInward)
+        for (Sample& s : all) s.normal = -s.normal;
     const TriangleMesh& tooth = *target.tooth;
     const SurfacePatch whole(tooth), untouched(tooth, target.untouchedFaces);
-    ScanRegistration out;
     // Global: every candidate refined coarsely on the whole tooth (the cut is within a
     // millimetre of it), the one that pairs the most area kept.
     std::vector<RigidTransform> starts;

@@ -38,7 +38,13 @@ struct ScanRegistration {
     /// deepest layer and more) and not over its open border.
     double preparationCoverage = 0.0;
     int candidatesTried = 0;  ///< starting poses the global search refined
+    /// The after-scan's faces turn inward (clockwise seen from outside): turn them before
+    /// measuring (turnedInsideOut).
+    bool facesInward = false;
 };
+
+/// The mesh with every face's orientation reversed.
+TriangleMesh turnedInsideOut(TriangleMesh mesh);
 
 /// The surface of `tooth` the after-scan is fitted onto, and the preparation area it must
 /// cover: faces of `tooth.mesh`.

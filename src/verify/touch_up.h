@@ -33,7 +33,8 @@ struct TouchUp {
     int unreachable = 0;
 };
 
-/// Plans the touch-up of `design` from the registered scan (design frame). Floor vertices the
+/// Plans the touch-up of `design` from the registered scan (design frame, faces outward:
+/// ScanRegistration::facesInward says when to turn them). Floor vertices the
 /// scan does not cover (beside its open border) are not touched.
 /// \pre validateMesh passes for both; design.regions has one label per face.
 /// \throw InvalidInputError on bad options, or naming the pass and point of a failed check

@@ -50,6 +50,7 @@ void expectRecovered(double angleDeg, unsigned seed) {
     EXPECT_GT(r.overlapMm2, 20.0);
     EXPECT_GT(r.inlierFraction, 0.2);
     EXPECT_GE(r.preparationCoverage, 0.99);
+    EXPECT_FALSE(r.facesInward);
     std::cout << angleDeg << "°: " << seconds << " s, RMS " << r.rmsMm << " mm, inliers "
               << r.inlierFraction << ", overlap " << r.overlapMm2 << " mm², " << r.candidatesTried
               << " candidates\n";
@@ -65,6 +66,18 @@ TEST(ScanRegistration, LargeMotionIsRecovered) {
 
 TEST(ScanRegistration, UpsideDownScanIsRecovered) {
     expectRecovered(175.0, 3);
+}
+
+// A scan written with its faces turned inward registers the same, and says so.
+TEST(ScanRegistration, ScanWithInwardFacesIsRecoveredAndTold) {
+    const Design& d = fdi11Design();
+    const RigidTransform motion = randomMotion(120.0, 6);
+    const TriangleMesh scan = moved(turnedInsideOut(afterScanAtDesign(d, 6)), motion);
+    const ScanRegistration r = registerAfterScan(scan, d.target());
+    EXPECT_TRUE(r.facesInward);
+    EXPECT_LE(angleBetween(r.scanToDesign.rotation, motion.inverse().rotation), 0.1);
+    EXPECT_LE(largestMismatchMm(scan, r.scanToDesign, motion.inverse()), 0.01);
+    EXPECT_LT(r.rmsMm, 0.015);
 }
 
 // The other central incisor, cropped and moved the same way: nothing fits within the limits.
