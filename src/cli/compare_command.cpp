@@ -110,6 +110,135 @@ TouchUpFile touchUpFile(const TouchUp& touchUp, const std::optional<Calibration>
     return out;
 }
 
+// What compare found, for its JSON and its text.
+struct Comparison {
+    const AfterScan& after;
+    ScanRegistration fit;
+    double bandMm = 0.0;
+    double depthMm = 0.0;
+    double toleranceMm = 0.0;
+    AfterCutDeviation deviation;
+    /// The prediction read with the same figures at the same places, and measured − predicted.
+    std::optional<AfterCutDeviation> predicted;
+    double differenceRmsMm = 0.0, differenceMaxMm = 0.0;
+    std::optional<TouchUp> touchUp;
+    std::optional<TouchUpFile> touchUpOut;
+    std::optional<std::string> touchUpPath, mapPath;
+    double seconds = 0.0;
+};
+
+void comparePrediction(const TriangleMesh& registered, const std::vector<double>& predicted,
+                       Comparison& c) {
+    c.predicted = c.deviation;
+    c.predicted->deviationMm = predicted;
+    c.predicted->residual =
+        residualFigures(registered, c.deviation.regions, predicted, c.toleranceMm,
+                        [](int label) { return label != toInt(PreparationRegion::Untouched); });
+    c.predicted->overcut = overcutFigures(registered, predicted, c.toleranceMm);
+    double sum = 0.0;
+    for (size_t v = 0; v < predicted.size(); ++v) {
+        const double e = c.deviation.deviationMm[v] - predicted[v];
+        sum += e * e;
+        c.differenceMaxMm = std::max(c.differenceMaxMm, std::abs(e));
+    }
+    c.differenceRmsMm = std::sqrt(sum / static_cast<double>(predicted.size()));
+}
+
+std::string touchUpStatus(const Comparison& c) {
+    if (c.touchUpOut) return "written";
+    return c.touchUp->residualPoints.empty() ? "nothing to do" : "out of reach";
+}
+
+nlohmann::json comparisonJson(const Comparison& c) {
+    const AfterScanFaults& faults = c.after.faults;
+    nlohmann::json j;
+    j["scan"] = {{"vertices", c.after.mesh.vertexCount()},
+                 {"faces", c.after.mesh.faceCount()},
+                 {"nonmanifold_edges", faults.nonManifoldEdges},
+                 {"nonmanifold_vertices", faults.nonManifoldVertices},
+                 {"degenerate_faces", faults.degenerateFaces},
+                 {"boundary_loops", faults.boundaryLoops},
+                 {"self_intersecting_faces", faults.selfIntersectingFaces < 0
+                                                 ? nlohmann::json()
+                                                 : nlohmann::json(faults.selfIntersectingFaces)}};
+    j["registration"] = {{"transform", transformJson(c.fit.scanToDesign)},
+                         {"rms_mm", c.fit.rmsMm},
+                         {"inlier_fraction", c.fit.inlierFraction},
+                         {"overlap_mm2", c.fit.overlapMm2},
+                         {"preparation_coverage", c.fit.preparationCoverage},
+                         {"band_mm", c.bandMm},
+                         {"faces_inward", c.fit.facesInward}};
+    j["depth_mm"] = c.depthMm;
+    j["deviation"] = figuresJson(c.deviation);
+    j["residual_regions"] = islandsJson(c.deviation.residualIslands);
+    j["overcut_regions"] = islandsJson(c.deviation.overcutIslands);
+    j["predicted"] = nullptr;
+    if (c.predicted) {
+        j["predicted"] = figuresJson(*c.predicted);
+        j["predicted"]["difference_rms_mm"] = c.differenceRmsMm;
+        j["predicted"]["difference_max_mm"] = c.differenceMaxMm;
+    }
+    j["touch_up"] = nullptr;
+    j["touch_up_status"] = c.touchUp ? nlohmann::json(touchUpStatus(c)) : nlohmann::json();
+    if (c.touchUpOut) {
+        const LayerPath& layer = c.touchUpOut->path.layers.front();
+        j["touch_up"] = {{"passes", layer.passes.size()},
+                         {"points", pointCount(layer)},
+                         {"path_length_mm", pathLength(layer)},
+                         {"levels", c.touchUp->levels},
+                         {"frame", c.touchUpOut->path.robotFrame ? "robot" : "model"}};
+    }
+    j["seconds"] = c.seconds;
+    return j;
+}
+
+void printComparison(const Comparison& c) {
+    const AfterScanFaults& faults = c.after.faults;
+    const AfterCutDeviation& d = c.deviation;
+    std::cout << std::fixed << std::setprecision(4);
+    std::cout << "scan " << c.after.mesh.vertexCount() << " vertices, " << c.after.mesh.faceCount()
+              << " faces";
+    if (faults.nonManifoldEdges || faults.nonManifoldVertices || faults.degenerateFaces ||
+        faults.selfIntersectingFaces != 0)
+        std::cout << "  (kept as they are: " << faults.nonManifoldEdges << " non-manifold edges, "
+                  << faults.nonManifoldVertices << " non-manifold vertices, "
+                  << faults.degenerateFaces << " degenerate faces, "
+                  << (faults.selfIntersectingFaces < 0
+                          ? std::string("self-intersections not checked")
+                          : std::to_string(faults.selfIntersectingFaces) +
+                                " self-intersecting faces")
+                  << ")";
+    if (c.fit.facesInward) std::cout << "; its faces turned inward, turned back";
+    std::cout << "\nregistered: RMS " << c.fit.rmsMm << " mm over " << std::setprecision(1)
+              << c.fit.overlapMm2 << " mm2 of untouched surface (" << 100.0 * c.fit.inlierFraction
+              << " % of the scan), preparation area covered " << 100.0 * c.fit.preparationCoverage
+              << " %" << std::setprecision(4) << "\nlayer " << c.depthMm << " mm: residual max "
+              << d.residual.maxMm << " mm  p95 " << d.residual.p95Mm << " mm  above "
+              << c.toleranceMm << " mm on " << d.residual.areaMm2 << " mm2 in "
+              << d.residualIslands.size() << " regions\n  overcut max " << d.overcut.maxMm
+              << " mm  p95 " << d.overcut.p95Mm << " mm  on " << d.overcut.areaMm2 << " mm2 in "
+              << d.overcutIslands.size() << " regions\n";
+    if (c.predicted)
+        std::cout << "  predicted: residual max " << c.predicted->residual.maxMm
+                  << " mm  overcut max " << c.predicted->overcut.maxMm
+                  << " mm  measured - predicted RMS " << c.differenceRmsMm << " mm, max "
+                  << c.differenceMaxMm << " mm\n";
+    if (c.touchUpOut) {
+        const LayerPath& layer = c.touchUpOut->path.layers.front();
+        std::cout << "touch-up: " << layer.passes.size() << " passes  " << pointCount(layer)
+                  << " points in " << c.touchUp->levels << " level(s), wrote " << *c.touchUpPath
+                  << "\n";
+    } else if (c.touchUp && c.touchUp->residualPoints.empty()) {
+        std::cout << "touch-up: nothing to do (no material left above " << c.toleranceMm
+                  << " mm); nothing written\n";
+    } else if (c.touchUp) {
+        std::cout << "touch-up: nothing the ball can reach (" << c.touchUp->unreachable
+                  << " floor vertices in a groove tighter than the bur); nothing written\n";
+    }
+    if (c.mapPath) std::cout << "wrote " << *c.mapPath << "\n";
+    std::cout << "seconds " << std::setprecision(2) << c.seconds << "\n";
+}
+
 }  // namespace
 
 int runCompare(const CommandArgs& argv) {
@@ -209,112 +338,13 @@ int runCompare(const CommandArgs& argv) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-    const AfterScanFaults& faults = after.faults;
-    std::optional<AfterCutDeviation> predictedFigures;
-    if (predicted) {
-        // The prediction read with the same figures at the same places.
-        predictedFigures = deviation;
-        predictedFigures->deviationMm = *predicted;
-        predictedFigures->residual =
-            residualFigures(registered, deviation.regions, *predicted, tolerance,
-                            [](int label) { return label != toInt(PreparationRegion::Untouched); });
-        predictedFigures->overcut = overcutFigures(registered, *predicted, tolerance);
-    }
-    double differenceRms = 0.0, differenceMax = 0.0;
-    if (predicted) {
-        for (size_t v = 0; v < predicted->size(); ++v) {
-            const double e = deviation.deviationMm[v] - (*predicted)[v];
-            differenceRms += e * e;
-            differenceMax = std::max(differenceMax, std::abs(e));
-        }
-        differenceRms = std::sqrt(differenceRms / static_cast<double>(predicted->size()));
-    }
-    if (args.flag("--json")) {
-        nlohmann::json j;
-        j["scan"] = {
-            {"vertices", after.mesh.vertexCount()},
-            {"faces", after.mesh.faceCount()},
-            {"nonmanifold_edges", faults.nonManifoldEdges},
-            {"nonmanifold_vertices", faults.nonManifoldVertices},
-            {"degenerate_faces", faults.degenerateFaces},
-            {"boundary_loops", faults.boundaryLoops},
-            {"self_intersecting_faces", faults.selfIntersectingFaces < 0
-                                            ? nlohmann::json()
-                                            : nlohmann::json(faults.selfIntersectingFaces)}};
-        j["registration"] = {
-            {"transform", transformJson(fit.scanToDesign)},    {"rms_mm", fit.rmsMm},
-            {"inlier_fraction", fit.inlierFraction},           {"overlap_mm2", fit.overlapMm2},
-            {"preparation_coverage", fit.preparationCoverage}, {"band_mm", bandMm}};
-        j["depth_mm"] = design.depthMm;
-        j["deviation"] = figuresJson(deviation);
-        j["residual_regions"] = islandsJson(deviation.residualIslands);
-        j["overcut_regions"] = islandsJson(deviation.overcutIslands);
-        j["predicted"] = nullptr;
-        if (predictedFigures) {
-            j["predicted"] = figuresJson(*predictedFigures);
-            j["predicted"]["difference_rms_mm"] = differenceRms;
-            j["predicted"]["difference_max_mm"] = differenceMax;
-        }
-        j["touch_up"] = nullptr;
-        j["touch_up_status"] = nullptr;
-        if (touchUp)
-            j["touch_up_status"] = touchUpOut                        ? "written"
-                                   : touchUp->residualPoints.empty() ? "nothing to do"
-                                                                     : "out of reach";
-        if (touchUpOut) {
-            const LayerPath& layer = touchUpOut->path.layers.front();
-            j["touch_up"] = {{"passes", layer.passes.size()},
-                             {"points", pointCount(layer)},
-                             {"path_length_mm", pathLength(layer)},
-                             {"levels", touchUp->levels},
-                             {"frame", touchUpOut->path.robotFrame ? "robot" : "model"}};
-        }
-        j["seconds"] = seconds;
-        std::cout << j.dump() << "\n";
-        return 0;
-    }
-    std::cout << std::fixed << std::setprecision(4);
-    std::cout << "scan " << after.mesh.vertexCount() << " vertices, " << after.mesh.faceCount()
-              << " faces";
-    if (faults.nonManifoldEdges || faults.nonManifoldVertices || faults.degenerateFaces ||
-        faults.selfIntersectingFaces != 0)
-        std::cout << "  (kept as they are: " << faults.nonManifoldEdges << " non-manifold edges, "
-                  << faults.nonManifoldVertices << " non-manifold vertices, "
-                  << faults.degenerateFaces << " degenerate faces, "
-                  << (faults.selfIntersectingFaces < 0
-                          ? std::string("self-intersections not checked")
-                          : std::to_string(faults.selfIntersectingFaces) +
-                                " self-intersecting faces")
-                  << ")";
-    std::cout << "\nregistered: RMS " << fit.rmsMm << " mm over " << std::setprecision(1)
-              << fit.overlapMm2 << " mm2 of untouched surface (" << 100.0 * fit.inlierFraction
-              << " % of the scan), preparation area covered " << 100.0 * fit.preparationCoverage
-              << " %" << std::setprecision(4) << "\nlayer " << design.depthMm
-              << " mm: residual max " << deviation.residual.maxMm << " mm  p95 "
-              << deviation.residual.p95Mm << " mm  above " << tolerance << " mm on "
-              << deviation.residual.areaMm2 << " mm2 in " << deviation.residualIslands.size()
-              << " regions\n  overcut max " << deviation.overcut.maxMm << " mm  p95 "
-              << deviation.overcut.p95Mm << " mm  on " << deviation.overcut.areaMm2 << " mm2 in "
-              << deviation.overcutIslands.size() << " regions\n";
-    if (predictedFigures)
-        std::cout << "  predicted: residual max " << predictedFigures->residual.maxMm
-                  << " mm  overcut max " << predictedFigures->overcut.maxMm
-                  << " mm  measured - predicted RMS " << differenceRms << " mm, max "
-                  << differenceMax << " mm\n";
-    if (touchUpPath) {
-        if (touchUpOut)
-            std::cout << "touch-up: " << touchUpOut->path.layers.front().passes.size()
-                      << " passes  " << pointCount(touchUpOut->path.layers.front()) << " points in "
-                      << touchUp->levels << " level(s), wrote " << *touchUpPath << "\n";
-        else if (touchUp->residualPoints.empty())
-            std::cout << "touch-up: nothing to do (no material left above " << tolerance
-                      << " mm); nothing written\n";
-        else
-            std::cout << "touch-up: nothing the ball can reach (" << touchUp->unreachable
-                      << " floor vertices in a groove tighter than the bur); nothing written\n";
-    }
-    if (const auto out = args.value("-o")) std::cout << "wrote " << *out << "\n";
-    std::cout << "seconds " << std::setprecision(2) << seconds << "\n";
+    Comparison c{after, fit, bandMm,  design.depthMm, tolerance,   deviation,        std::nullopt,
+                 0.0,   0.0, touchUp, touchUpOut,     touchUpPath, args.value("-o"), seconds};
+    if (predicted) comparePrediction(registered, *predicted, c);
+    if (args.flag("--json"))
+        std::cout << comparisonJson(c).dump() << "\n";
+    else
+        printComparison(c);
     return 0;
 }
 

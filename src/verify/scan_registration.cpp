@@ -224,6 +224,73 @@ double preparationCoverage(const TriangleMesh& afterScan, const RigidTransform& 
     return total > 0.0 ? covered / total : 0.0;
 }
 
+// A crown's surface is a cap round its centroid: outward normals point away from it on the
+// whole. The normals of a scan written the other way round are turned; true then.
+bool turnIfInward(std::vector<Sample>& samples) {
+    Vec3 centroid = Vec3::Zero();
+    double area = 0.0, outward = 0.0;
+    for (const Sample& s : samples) centroid += s.areaMm2 * s.point, area += s.areaMm2;
+    centroid /= area;
+    for (const Sample& s : samples) outward += s.areaMm2 * s.normal.dot(s.point - centroid);
+    if (outward >= 0.0) return false;
+    for (Sample& s : samples) s.normal = -s.normal;
+    return true;
+}
+
+Vec3 areaCentroid(const TriangleMesh& mesh, const std::vector<int>& faces) {
+    Vec3 centre = Vec3::Zero();
+    double area = 0.0;
+    for (const int f : faces) {
+        const double a = faceArea(mesh, f);
+        centre += a * (mesh.corner(f, 0) + mesh.corner(f, 1) + mesh.corner(f, 2)) / 3.0;
+        area += a;
+    }
+    return area > 0.0 ? Vec3(centre / area) : centre;
+}
+
+// RMS, inlier fraction and overlap over every vertex of the after-scan: the inliers are the
+// vertices within inlierDistance of the untouched surface, not beside its border, normals
+// agreeing.
+void measureFit(const std::vector<Sample>& all, const SurfacePatch& untouched,
+                double inlierDistanceMm, ScanRegistration& out) {
+    const RigidTransform& T = out.scanToDesign;
+    double inlierArea = 0.0, totalArea = 0.0, sumSquared = 0.0;
+    for (const Sample& s : all) {
+        totalArea += s.areaMm2;
+        const PatchPoint m = untouched.closest(T.apply(s.point));
+        if (m.onBorder || m.distanceMm > inlierDistanceMm) continue;
+        if ((T.rotation * s.normal).dot(m.normal) < kMinNormalCosine) continue;
+        inlierArea += s.areaMm2;
+        sumSquared += s.areaMm2 * m.distanceMm * m.distanceMm;
+    }
+    out.overlapMm2 = inlierArea;
+    out.inlierFraction = totalArea > 0.0 ? inlierArea / totalArea : 0.0;
+    out.rmsMm = inlierArea > 0.0 ? std::sqrt(sumSquared / inlierArea) : INFINITY;
+}
+
+// The refusal of a fit beyond the limits, naming the figure, its limit and all three figures.
+void refuseUnfit(const ScanRegistration& fit, const ScanRegistrationOptions& options) {
+    const std::string figures = " (fit: RMS " + mm(fit.rmsMm) + " mm over " +
+                                mm(fit.overlapMm2, 1) +
+                                " mm² of untouched surface, preparation area covered " +
+                                mm(100.0 * fit.preparationCoverage, 1) + " %)";
+    const std::string unfit = "the scan of the cut tooth does not fit the tooth's scan: ";
+    if (fit.overlapMm2 < options.minOverlapMm2)
+        throw InvalidInputError(unfit + "it overlaps the untouched surface on " +
+                                mm(fit.overlapMm2, 1) + " mm², at least " +
+                                mm(options.minOverlapMm2, 1) + " mm² needed" + figures);
+    if (fit.rmsMm > options.maxRmsMm)
+        throw InvalidInputError(unfit + "RMS " + mm(fit.rmsMm) +
+                                " mm over the untouched surface, at most " + mm(options.maxRmsMm) +
+                                " mm allowed" + figures);
+    if (fit.preparationCoverage < options.minCoverage)
+        throw InvalidInputError(
+            "the scan of the cut tooth leaves the preparation area uncovered: " +
+            mm(100.0 * (1.0 - fit.preparationCoverage), 1) + " % of it has no scan within " +
+            mm(kCoverageReachMm, 1) + " mm, at most " + mm(100.0 * (1.0 - options.minCoverage), 1) +
+            " % allowed" + figures);
+}
+
 }  // namespace
 
 std::vector<int> untouchedFaces(const SegmentedTooth& tooth, double bandMm) {
@@ -261,35 +328,15 @@ ScanRegistration registerAfterScan(const TriangleMesh& afterScan, const Registra
     std::vector<Sample> all = vertexSamples(afterScan);
     if (all.size() < 3)
         throw InvalidInputError("the scan of the cut tooth has fewer than 3 vertices with area");
-    // A crown's surface is a cap round its centroid: outward normals point away from it on
-    // the whole. A scan written the other way round has its normals turned here, and the
-    // caller is told to turn its faces.
-    Vec3 centroid = Vec3::Zero();
-    double area = 0.0, outward = 0.0;
-    for (const Sample& s : all) centroid += s.areaMm2 * s.point, area += s.areaMm2;
-    centroid /= area;
-    for (const Sample& s : all) outward += s.areaMm2 * s.normal.dot(s.point - centroid);
-    out.facesInward = outward < 0.0;
-    if (out.facesInward)
-        for (Sample& s : all) s.normal = -s.normal;
+    out.facesInward = turnIfInward(all);
     const TriangleMesh& tooth = *target.tooth;
     const SurfacePatch whole(tooth), untouched(tooth, target.untouchedFaces);
     // Global: every candidate refined coarsely on the whole tooth (the cut is within a
     // millimetre of it), the one that pairs the most area kept.
-    std::vector<RigidTransform> starts;
-    if (options.start) {
-        starts.push_back(*options.start);
-    } else {
-        Vec3 centre = Vec3::Zero();
-        double area = 0.0;
-        for (const int f : target.preparationFaces) {
-            const double a = faceArea(tooth, f);
-            centre += a * (tooth.corner(f, 0) + tooth.corner(f, 1) + tooth.corner(f, 2)) / 3.0;
-            area += a;
-        }
-        if (area > 0.0) centre /= area;
-        starts = candidatePoses(all, vertexSamples(tooth), centre);
-    }
+    const std::vector<RigidTransform> starts =
+        options.start ? std::vector<RigidTransform>{*options.start}
+                      : candidatePoses(all, vertexSamples(tooth),
+                                       areaCentroid(tooth, target.preparationFaces));
     const std::vector<Sample> coarse = subset(all, kCoarseSamples);
     Fit best;
     for (const RigidTransform& start : starts) {
@@ -299,44 +346,13 @@ ScanRegistration registerAfterScan(const TriangleMesh& afterScan, const Registra
         ++out.candidatesTried;
     }
     // Fine: on the untouched surface only.
-    const Fit fine = icp(untouched, subset(all, kFineSamples), best.T, kFineIterations,
-                         kFineStartCutoffMm, kFineMinCutoffMm);
-    out.scanToDesign = fine.T;
-    // The figures over every vertex of the after-scan.
-    double inlierArea = 0.0, totalArea = 0.0, sumSquared = 0.0;
-    for (const Sample& s : all) {
-        totalArea += s.areaMm2;
-        const Vec3 p = fine.T.apply(s.point);
-        const PatchPoint m = untouched.closest(p);
-        if (m.onBorder || m.distanceMm > options.inlierDistanceMm) continue;
-        if ((fine.T.rotation * s.normal).dot(m.normal) < kMinNormalCosine) continue;
-        inlierArea += s.areaMm2;
-        sumSquared += s.areaMm2 * m.distanceMm * m.distanceMm;
-    }
-    out.overlapMm2 = inlierArea;
-    out.inlierFraction = totalArea > 0.0 ? inlierArea / totalArea : 0.0;
-    out.rmsMm = inlierArea > 0.0 ? std::sqrt(sumSquared / inlierArea) : INFINITY;
+    out.scanToDesign = icp(untouched, subset(all, kFineSamples), best.T, kFineIterations,
+                           kFineStartCutoffMm, kFineMinCutoffMm)
+                           .T;
+    measureFit(all, untouched, options.inlierDistanceMm, out);
     out.preparationCoverage =
-        preparationCoverage(afterScan, fine.T, tooth, target.preparationFaces);
-    const std::string figures = " (RMS " + mm(out.rmsMm) + " mm over " + mm(out.overlapMm2, 1) +
-                                " mm² of untouched surface, preparation area covered " +
-                                mm(100.0 * out.preparationCoverage, 1) + " %)";
-    if (out.overlapMm2 < options.minOverlapMm2)
-        throw InvalidInputError(
-            "the scan of the cut tooth does not fit the tooth's scan: it overlaps the untouched "
-            "surface on " +
-            mm(out.overlapMm2, 1) + " mm², at least " + mm(options.minOverlapMm2, 1) +
-            " mm² needed" + figures);
-    if (out.rmsMm > options.maxRmsMm)
-        throw InvalidInputError("the scan of the cut tooth does not fit the tooth's scan: RMS " +
-                                mm(out.rmsMm) + " mm over the untouched surface, at most " +
-                                mm(options.maxRmsMm) + " mm allowed" + figures);
-    if (out.preparationCoverage < options.minCoverage)
-        throw InvalidInputError(
-            "the scan of the cut tooth leaves the preparation area uncovered: " +
-            mm(100.0 * (1.0 - out.preparationCoverage), 1) + " % of it has no scan within " +
-            mm(kCoverageReachMm, 1) + " mm, at most " + mm(100.0 * (1.0 - options.minCoverage), 1) +
-            " % allowed" + figures);
+        preparationCoverage(afterScan, out.scanToDesign, tooth, target.preparationFaces);
+    refuseUnfit(out, options);
     return out;
 }
 

@@ -22,19 +22,10 @@ std::vector<Vec3> straightMove(const Vec3& a, const Vec3& b, double spacing) {
     return out;
 }
 
-}  // namespace
-
-TouchUp planTouchUp(const PreparationLayer& design, const TriangleMesh& scan, const Vec3& feedAxis,
-                    const Vec3& up, const TouchUpOptions& o) {
-    if (!(o.toleranceMm > 0.0) || !std::isfinite(o.toleranceMm) || !(o.stepDownMm > 0.0) ||
-        !std::isfinite(o.stepDownMm))
-        throw InvalidInputError("touch-up: the tolerance and the step down must be positive");
-    if (static_cast<int>(design.regions.size()) != design.mesh.faceCount())
-        throw InvalidInputError("touch-up: the layer's region labels do not match its faces");
-    validateMesh(scan);
-    TouchUp out;
-    out.layer.depthMm = design.depthMm;
-    // Material left above each floor vertex: how far inside the measured surface it lies.
+// The designed floor's faces; the floor vertices with more than the tolerance left above
+// them (how far inside the measured surface they lie), into `out`.
+std::vector<int> materialLeft(const PreparationLayer& design, const TriangleMesh& scan,
+                              double toleranceMm, TouchUp& out) {
     std::vector<int> floorFaces;
     std::vector<char> onFloor(design.mesh.vertexCount(), 0);
     for (int f = 0; f < design.mesh.faceCount(); ++f) {
@@ -47,10 +38,26 @@ TouchUp planTouchUp(const PreparationLayer& design, const TriangleMesh& scan, co
     for (int v = 0; v < design.mesh.vertexCount(); ++v) {
         if (!onFloor[v]) continue;
         const PatchPoint m = measured.closest(design.mesh.positions[v]);
-        if (m.onBorder || -m.signedDistanceMm <= o.toleranceMm) continue;
+        if (m.onBorder || -m.signedDistanceMm <= toleranceMm) continue;
         out.residualPoints.push_back(design.mesh.positions[v]);
         out.residualMm.push_back(-m.signedDistanceMm);
     }
+    return floorFaces;
+}
+
+}  // namespace
+
+TouchUp planTouchUp(const PreparationLayer& design, const TriangleMesh& scan, const Vec3& feedAxis,
+                    const Vec3& up, const TouchUpOptions& o) {
+    if (!(o.toleranceMm > 0.0) || !std::isfinite(o.toleranceMm) || !(o.stepDownMm > 0.0) ||
+        !std::isfinite(o.stepDownMm))
+        throw InvalidInputError("touch-up: the tolerance and the step down must be positive");
+    if (static_cast<int>(design.regions.size()) != design.mesh.faceCount())
+        throw InvalidInputError("touch-up: the layer's region labels do not match its faces");
+    validateMesh(scan);
+    TouchUp out;
+    out.layer.depthMm = design.depthMm;
+    const std::vector<int> floorFaces = materialLeft(design, scan, o.toleranceMm, out);
     if (out.residualPoints.empty()) return out;  // nothing to do
 
     const double R = o.plan.bur.radius();
