@@ -10,7 +10,9 @@ add_library(vp_app STATIC
   calibration_table.cpp
   design_document.cpp
   design_report.cpp
+  edit_history.cpp
   layer_preparation.cpp
+  margin_point_list.cpp
   preparation_plan.cpp
   project_file.cpp
   report_contents.cpp

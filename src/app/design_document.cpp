@@ -156,6 +156,7 @@ std::optional<DesignProject> DesignDocument::project(const DesignSettings& setti
 void DesignDocument::saved(const std::string& path) {
     projectPath_ = path;
     unsavedChanges_ = false;
+    history_.setClean();
 }
 
 }  // namespace vp

@@ -1,11 +1,11 @@
 #pragma once
-// The design document the window edits (docs/method.md §5–11), beside its edit history: the
-// scan and where it came from (a file, or bytes embedded in a project; once simplified, the
-// simplified scan, kept in a project as PLY), the project file it was opened from or saved to,
-// the tooth, the layers of the last "Prepare all layers" and whether anything is unsaved that
-// the edit history does not show. Scans and projects are read with every check done before the
-// document changes, so a refused file leaves the design as it was. The DesignProject that
-// saving, the autosave and the report use is assembled here. Qt-free.
+// The design document the window edits (docs/method.md §5–11) with its edit history and its
+// margin points: the scan and where it came from (a file, or bytes embedded in a project; once
+// simplified, the simplified scan, kept in a project as PLY), the project file it was opened from
+// or saved to, the tooth, the layers of the last "Prepare all layers" and whether anything is
+// unsaved. Scans and projects are read with every check done before the document changes, so a
+// refused file leaves the design as it was. The DesignProject that saving, the autosave and the
+// report use is assembled here. Qt-free.
 
 #include <memory>
 #include <optional>
@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "edit_history.h"
+#include "margin_point_list.h"
 #include "project_file.h"
 #include "tooth_design.h"
 
@@ -46,6 +48,10 @@ void requirePermanentTooth(int fdiTooth);
 
 class DesignDocument {
   public:
+    DesignDocument() = default;
+    DesignDocument(const DesignDocument&) = delete;
+    DesignDocument& operator=(const DesignDocument&) = delete;
+
     /// Reads a scan (readMesh), checks it (validateMesh) and prepares its design.
     /// \throw IoError, InvalidInputError, TopologyError.
     static OpenedScan readScan(const std::string& path);
@@ -81,6 +87,14 @@ class DesignDocument {
     /// The name the window's title shows: the project's file, else the scan's.
     std::string titleName() const;
 
+    /// The design's one edit history: margin points, depth, profile, layers, side, tooth, the
+    /// simplification, the Plan step's settings and the calibration table.
+    EditHistory& history() { return history_; }
+    const EditHistory& history() const { return history_; }
+    /// The dentist's margin points, edited through the history.
+    MarginPointList& marginPoints() { return marginPoints_; }
+    const MarginPointList& marginPoints() const { return marginPoints_; }
+
     int fdiTooth() const { return fdiTooth_; }
     /// \pre requirePermanentTooth(fdiTooth) passed.
     void setTooth(int fdiTooth) { fdiTooth_ = fdiTooth; }
@@ -100,14 +114,17 @@ class DesignDocument {
     /// A change the edit history does not show (a restored design, calibration pairs set
     /// from outside the Robot step, a change undone past the saved state).
     void markChanged() { unsavedChanges_ = true; }
-    /// The design was saved as `path` (absolute): it is the project's file, nothing unsaved.
+    /// The design was saved as `path` (absolute): it is the project's file, nothing unsaved,
+    /// the history's clean state.
     void saved(const std::string& path);
-    /// Whether closing would lose work: a design with unsaved changes or edits after the
-    /// history's clean state.
-    bool modified(bool historyClean) const { return design_ && (unsavedChanges_ || !historyClean); }
+    /// Whether closing would lose work (the title's mark): a design with unsaved changes or
+    /// edits after the history's clean state.
+    bool modified() const { return design_ && (unsavedChanges_ || !history_.isClean()); }
     bool unsavedChanges() const { return unsavedChanges_; }
 
   private:
+    EditHistory history_;
+    MarginPointList marginPoints_{history_};
     std::unique_ptr<ToothDesign> design_;
     std::shared_ptr<const TriangleMesh> scan_;
     std::shared_ptr<const TriangleMesh> openedScan_;

@@ -248,20 +248,4 @@ void ImportPanel::finish() {
     emit simplificationEnded();
 }
 
-SimplifyScanCommand::SimplifyScanCommand(std::shared_ptr<const TriangleMesh> original,
-                                         std::shared_ptr<const TriangleMesh> simplified,
-                                         Apply apply)
-    : QUndoCommand(QObject::tr("Simplify the scan to %1 triangles").arg(simplified->faceCount())),
-      original_(std::move(original)),
-      simplified_(std::move(simplified)),
-      apply_(std::move(apply)) {}
-
-void SimplifyScanCommand::undo() {
-    apply_(original_);
-}
-
-void SimplifyScanCommand::redo() {
-    apply_(simplified_);
-}
-
 }  // namespace vp

@@ -4,11 +4,10 @@
 // not an incisor), its simplification by quadric edge collapse to a face count or a maximum error
 // in mm on a background thread with a progress bar and Cancel, the achieved Hausdorff distance, and
 // the tooth frame's axes in the viewport. The simplified scan replaces the scan for the design
-// through one undoable command (SimplifyScanCommand).
+// as one edit in the design's history (the window records it).
 
 #include <QFutureWatcher>
 #include <QTimer>
-#include <QUndoCommand>
 #include <QWidget>
 #include <atomic>
 #include <exception>
@@ -101,21 +100,6 @@ class ImportPanel : public QWidget {
     QTimer progressTimer_;  ///< polls the worker's fraction: no signal crosses threads per step
     std::atomic<double> fraction_{0.0};
     std::atomic<bool> cancelRequested_{false};
-};
-
-/// Replacing the design's scan by its simplification, undoable: redo applies `simplified`,
-/// undo applies `original`, through the window's `apply`.
-class SimplifyScanCommand : public QUndoCommand {
-  public:
-    using Apply = std::function<void(std::shared_ptr<const TriangleMesh>)>;
-    SimplifyScanCommand(std::shared_ptr<const TriangleMesh> original,
-                        std::shared_ptr<const TriangleMesh> simplified, Apply apply);
-    void undo() override;
-    void redo() override;
-
-  private:
-    std::shared_ptr<const TriangleMesh> original_, simplified_;
-    Apply apply_;
 };
 
 }  // namespace vp

@@ -22,7 +22,6 @@
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTimer>
-#include <QUndoStack>
 #include <iostream>
 #include <optional>
 
@@ -170,7 +169,7 @@ int main(int argc, char** argv) {
         window.depthPanel()->setDepthMm(mm);
         window.depthPanel()->setShowPreparation(true);
         // The depth asked for on the command line is the design as opened, not an edit.
-        window.undoStack()->setClean();
+        window.editHistory()->setClean();
     }
     if (!window.showStep(parser.value(step)))
         return fail(

@@ -18,7 +18,6 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
-#include <QUndoStack>
 #include <iostream>
 #include <memory>
 
@@ -29,7 +28,6 @@
 #include "design/margin_points.h"
 #include "design/margin_shape.h"
 #include "design/tooth_number.h"
-#include "design_edits.h"
 #include "import_panel.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
@@ -52,12 +50,12 @@ namespace vp {
 MainWindow::~MainWindow() {
     layerRun_.cancel();
     layerRun_.wait();
-    // The edit history clears as it goes: no edit, nothing to autosave or discard.
-    undoStack()->disconnect(this);
+    // The document's history outlives nothing of the window's.
+    document_.history().setChanged({});
 }
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-    points_ = new MarginPointsModel(this);
+    points_ = new MarginPointsModel(document_.marginPoints(), this);
     viewport_ = new ViewportWidget(points_, this);
     setCentralWidget(viewport_);
     // One tab per step, in the order of the workflow, so that the window still fits a small
@@ -76,9 +74,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(import_, &ImportPanel::frameAxesToggled, viewport_,
             &ViewportWidget::setFrameAxesVisible);
     connect(import_, &ImportPanel::simplified, this, [this](auto original, auto simplified) {
-        points_->undoStack()->push(new SimplifyScanCommand(
-            std::move(original), std::move(simplified),
-            [this](std::shared_ptr<const TriangleMesh> scan) { replaceScan(std::move(scan)); }));
+        replaceScan(simplified);
+        recordEdit<std::shared_ptr<const TriangleMesh>>(
+            tr("Simplify the scan to %1 triangles").arg(simplified->faceCount()),
+            std::move(original), simplified,
+            [this](const std::shared_ptr<const TriangleMesh>& scan) { replaceScan(scan); });
     });
     connect(check_, &CheckPanel::activeChanged, this, [this](bool on) {
         if (on && !depth_->showPreparation())
@@ -171,18 +171,7 @@ void MainWindow::connectDesignHistory() {
         statusBar()->showMessage(tr("Autosave failed: %1").arg(QString(message).replace('\n', ' ')),
                                  10000);
     });
-    connect(undoStack(), &QUndoStack::indexChanged, this, [this] {
-        updateTitle();
-        if (undoStack()->isClean() && !document_.unsavedChanges())
-            autosave_->discard();
-        else
-            autosave_->committed();
-    });
-    // Marked clean without an edit (a scan opened with its example margin): nothing unsaved.
-    connect(undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) {
-        updateTitle();
-        if (clean && !document_.unsavedChanges()) autosave_->discard();
-    });
+    document_.history().setChanged([this] { historyChanged(); });
     connect(points_, &MarginPointsModel::changed, autosave_, &Autosave::changed);
 }
 
@@ -211,14 +200,17 @@ void MainWindow::createActions() {
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = undoStack()->createUndoAction(this, tr("&Undo"));
-    undo->setShortcut(QKeySequence::Undo);
-    undo->setIcon(QIcon::fromTheme("edit-undo", style()->standardIcon(QStyle::SP_ArrowBack)));
-    QAction* redo = undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
-    redo->setIcon(QIcon::fromTheme("edit-redo", style()->standardIcon(QStyle::SP_ArrowForward)));
-    edit->addAction(undo);
-    edit->addAction(redo);
+    undo_ = edit->addAction(tr("&Undo"), this, [this] {
+        if (editHistory()->canUndo()) editHistory()->undo();
+    });
+    undo_->setShortcut(QKeySequence::Undo);
+    undo_->setIcon(QIcon::fromTheme("edit-undo", style()->standardIcon(QStyle::SP_ArrowBack)));
+    redo_ = edit->addAction(tr("&Redo"), this, [this] {
+        if (editHistory()->canRedo()) editHistory()->redo();
+    });
+    redo_->setShortcut(QKeySequence::Redo);
+    redo_->setIcon(QIcon::fromTheme("edit-redo", style()->standardIcon(QStyle::SP_ArrowForward)));
+    updateEditActions();
     edit->addSeparator();
     QAction* remove =
         edit->addAction(tr("&Delete margin point"), points_, &MarginPointsModel::removeSelected);
@@ -247,8 +239,8 @@ void MainWindow::createActions() {
         bar->addAction(a);
     }
     bar->addSeparator();
-    bar->addAction(undo);
-    bar->addAction(redo);
+    bar->addAction(undo_);
+    bar->addAction(redo_);
     bar->addAction(flip);
     bar->addSeparator();
     bar->addWidget(new QLabel(tr(" Tooth (FDI) "), this));
@@ -260,10 +252,6 @@ void MainWindow::createActions() {
     connect(tooth_, &QComboBox::currentTextChanged, this,
             [this](const QString& text) { setTooth(text.toInt()); });
     bar->addWidget(tooth_);
-}
-
-QUndoStack* MainWindow::undoStack() const {
-    return points_->undoStack();
 }
 
 void MainWindow::reportError(const QString& action, const std::exception& error) {

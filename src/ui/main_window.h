@@ -28,7 +28,6 @@
 
 class QComboBox;
 class QMenu;
-class QUndoStack;
 
 namespace vp {
 
@@ -92,8 +91,9 @@ class MainWindow : public QMainWindow {
     QString projectPath() const;
     /// The design as a project file would hold it; nothing before a scan is open.
     std::optional<DesignProject> currentProject() const;
-    /// The design's one edit history: margin points, depth, profile, layers, side, tooth.
-    QUndoStack* undoStack() const;
+    /// The design's one edit history (the document's): margin points, depth, profile, layers,
+    /// side, tooth, simplification, plan settings, calibration table.
+    EditHistory* editHistory() { return &document_.history(); }
     /// The plan step's bur, scallop, speed and margin profile (PlanPanel's settings).
     PlanSettings planSettings() const;
     void setPlanSettings(const PlanSettings& plan);
@@ -207,6 +207,17 @@ class MainWindow : public QMainWindow {
     void recordDepth(double depthMm);
     void recordLayers();
     void updateTitle();
+    /// The history changed: Edit → Undo and Redo name their edits, the title marks unsaved
+    /// work, the autosave follows.
+    void historyChanged();
+    void updateEditActions();
+    /// Records an edit the window has already applied (EditHistory::push).
+    template <typename T>
+    void recordEdit(const QString& label, T before, T after, typename ValueEdit<T>::Apply apply,
+                    int gesture = 0) {
+        document_.history().push(std::make_unique<ValueEdit<T>>(
+            label.toStdString(), std::move(before), std::move(after), std::move(apply), gesture));
+    }
     void markChanged();
     void planSettingsEdited(const PlanSettings& before);
     void calibrationEdited(const CalibrationTable& before, const QString& what);
@@ -255,6 +266,8 @@ class MainWindow : public QMainWindow {
     Autosave* autosave_ = nullptr;
     RecentFiles recent_;
     QMenu* recentMenu_ = nullptr;
+    QAction* undo_ = nullptr;
+    QAction* redo_ = nullptr;
 };
 
 }  // namespace vp

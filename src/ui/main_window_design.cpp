@@ -4,13 +4,13 @@
 
 #include "main_window.h"
 
+#include <QAction>
 #include <QComboBox>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QScopedValueRollback>
 #include <QSlider>
 #include <QStatusBar>
-#include <QUndoStack>
 #include <memory>
 
 #include "app/tooth_design.h"
@@ -20,7 +20,6 @@
 #include "design/margin_points.h"
 #include "design/margin_shape.h"
 #include "design/tooth_number.h"
-#include "design_edits.h"
 #include "import_panel.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
@@ -62,21 +61,19 @@ void MainWindow::setPlanSettings(const PlanSettings& plan) {
 
 // The dentist's edit of a plan setting, already shown by the panel: one undoable edit.
 void MainWindow::planSettingsEdited(const PlanSettings& before) {
-    undoStack()->push(new DesignEdit<PlanSettings>(
-        DesignEditKind::PlanSettings, tr("plan settings"), before, plan_->settings(),
-        [this](const PlanSettings& s) { setPlanSettings(s); }));
+    recordEdit<PlanSettings>(tr("plan settings"), before, plan_->settings(),
+                             [this](const PlanSettings& s) { setPlanSettings(s); });
     markChanged();
 }
 
 // The dentist's edit of the calibration table or a Calibrate, already shown by the panel: one
 // undoable edit, which restores the registration and residuals the table had.
 void MainWindow::calibrationEdited(const CalibrationTable& before, const QString& what) {
-    undoStack()->push(new DesignEdit<CalibrationTable>(DesignEditKind::Calibration, what, before,
-                                                       robot_->table(),
-                                                       [this](const CalibrationTable& table) {
-                                                           robot_->setTable(table);
-                                                           markChanged();
-                                                       }));
+    recordEdit<CalibrationTable>(what, before, robot_->table(),
+                                 [this](const CalibrationTable& table) {
+                                     robot_->setTable(table);
+                                     markChanged();
+                                 });
     markChanged();
 }
 
@@ -98,9 +95,8 @@ void MainWindow::setZoneWeights(const std::optional<std::array<double, 3>>& weig
         if (depth_->showPreparation()) preparationTimer_.start();
     };
     apply(weights);
-    undoStack()->push(new DesignEdit<std::optional<std::array<double, 3>>>(
-        DesignEditKind::Profile, weights ? tr("three-zone depth profile") : tr("uniform depth"),
-        before, weights, apply));
+    recordEdit<std::optional<std::array<double, 3>>>(
+        weights ? tr("three-zone depth profile") : tr("uniform depth"), before, weights, apply);
 }
 
 void MainWindow::setCalibrationPairs(const std::vector<PointPair>& pairs) {
@@ -125,9 +121,8 @@ void MainWindow::recordDepth(double depthMm) {
         depth_->setDepthMm(depth);
         recordedDepth_ = depth;
     };
-    undoStack()->push(new DesignEdit<double>(
-        DesignEditKind::Depth, tr("depth %1 mm").arg(millimetres(depthMm)), before, depthMm, apply,
-        depth_->slider()->isSliderDown() ? depthGesture_ : 0));
+    recordEdit<double>(tr("depth %1 mm").arg(millimetres(depthMm)), before, depthMm, apply,
+                       depth_->slider()->isSliderDown() ? depthGesture_ : 0);
 }
 
 void MainWindow::recordLayers() {
@@ -137,19 +132,40 @@ void MainWindow::recordLayers() {
     recordedLayers_ = layers;
     QStringList text;
     for (double depth : layers) text << millimetres(depth);
-    undoStack()->push(new DesignEdit<std::vector<double>>(
-        DesignEditKind::Layers, tr("layers %1 mm").arg(text.join(" / ")), before, layers,
-        [this](const std::vector<double>& depths) {
-            const QScopedValueRollback<bool> applying(applyingEdit_, true);
-            depth_->setLayersMm(depths);
-            recordedLayers_ = depths;
-        }));
+    recordEdit<std::vector<double>>(tr("layers %1 mm").arg(text.join(" / ")), before, layers,
+                                    [this](const std::vector<double>& depths) {
+                                        const QScopedValueRollback<bool> applying(applyingEdit_,
+                                                                                  true);
+                                        depth_->setLayersMm(depths);
+                                        recordedLayers_ = depths;
+                                    });
 }
 
 void MainWindow::updateTitle() {
     const QString name = QString::fromStdString(document_.titleName());
     setWindowTitle(name.isEmpty() ? tr("VeneerPrep") : tr("%1[*] – VeneerPrep").arg(name));
-    setWindowModified(document_.modified(undoStack()->isClean()));
+    setWindowModified(document_.modified());
+}
+
+void MainWindow::historyChanged() {
+    updateEditActions();
+    updateTitle();
+    if (document_.history().isClean() && !document_.unsavedChanges())
+        autosave_->discard();
+    else
+        autosave_->committed();
+}
+
+void MainWindow::updateEditActions() {
+    const EditHistory& history = document_.history();
+    undo_->setEnabled(history.canUndo());
+    undo_->setText(history.canUndo()
+                       ? tr("&Undo %1").arg(QString::fromStdString(history.undoLabel()))
+                       : tr("&Undo"));
+    redo_->setEnabled(history.canRedo());
+    redo_->setText(history.canRedo()
+                       ? tr("&Redo %1").arg(QString::fromStdString(history.redoLabel()))
+                       : tr("&Redo"));
 }
 
 void MainWindow::flipPreparationSide() {
@@ -160,9 +176,8 @@ void MainWindow::flipPreparationSide() {
     }
     const bool before = currentDesign()->flipped();
     applyFlipped(!before);
-    undoStack()->push(new DesignEdit<bool>(DesignEditKind::Side, tr("flip the preparation side"),
-                                           before, !before,
-                                           [this](bool flipped) { applyFlipped(flipped); }));
+    recordEdit<bool>(tr("flip the preparation side"), before, !before,
+                     [this](bool flipped) { applyFlipped(flipped); });
 }
 
 void MainWindow::applyFlipped(bool flipped) {
@@ -325,12 +340,10 @@ bool MainWindow::setTooth(int fdiTooth) {
     const int before = document_.fdiTooth();
     if (!applyTooth(fdiTooth)) return false;
     if (fdiTooth != before && !applyingEdit_)
-        undoStack()->push(new DesignEdit<int>(DesignEditKind::Tooth, tr("tooth %1").arg(fdiTooth),
-                                              before, fdiTooth, [this](int tooth) {
-                                                  const QScopedValueRollback<bool> applying(
-                                                      applyingEdit_, true);
-                                                  applyTooth(tooth);
-                                              }));
+        recordEdit<int>(tr("tooth %1").arg(fdiTooth), before, fdiTooth, [this](int tooth) {
+            const QScopedValueRollback<bool> applying(applyingEdit_, true);
+            applyTooth(tooth);
+        });
     return true;
 }
 

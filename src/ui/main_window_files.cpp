@@ -20,7 +20,6 @@
 #include <QScopedValueRollback>
 #include <QSlider>
 #include <QStatusBar>
-#include <QUndoStack>
 #include <memory>
 
 #include "app/report_contents.h"
@@ -31,7 +30,6 @@
 #include "design/margin_points.h"
 #include "design/margin_shape.h"
 #include "design/tooth_number.h"
-#include "design_edits.h"
 #include "import_panel.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
@@ -104,7 +102,7 @@ bool MainWindow::openFile(const QString& path, std::optional<int> fdiTooth) {
     const QString margin = exampleMarginPath(path);
     if (QFileInfo::exists(margin)) loadMarginPoints(margin);
     // The example margin is part of the design as opened: undoable, but no unsaved change.
-    undoStack()->setClean();
+    editHistory()->setClean();
     recent_.add(path);
     updateTitle();
     updateStatus();
@@ -204,7 +202,6 @@ bool MainWindow::saveProject(const QString& path, bool embedScan) {
         return false;
     }
     document_.saved(QFileInfo(path).absoluteFilePath().toStdString());
-    undoStack()->setClean();
     autosave_->discard();
     recent_.add(path);
     updateTitle();
@@ -289,7 +286,7 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave,
         project.calibration, project.calibrationScan,
         {CalibrationOrigin::Kind::Project, QFileInfo(projectFile).fileName().toStdString()});
     points_->replaceAll(project.marginPoints);
-    undoStack()->clear();
+    editHistory()->clear();
     if (!fromAutosave) recent_.add(path);
     updateTitle();
     updateStatus();

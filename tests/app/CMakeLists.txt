@@ -1,13 +1,14 @@
 # The application model's tests, without a display, one file per class: project files and the
-# report's HTML (test_project_file), the design document, the layer run, the report's contents,
-# the calibration table and the sending of layers on the simulated robot (test_robot_run).
+# report's HTML (test_project_file), the design document, its edit history, the layer run, the
+# report's contents, the calibration table and the sending of layers on the simulated robot (test_robot_run).
 find_package(nlohmann_json 3 REQUIRED)
 
 vp_add_test(test_app_project test_project_file.cpp)
 target_link_libraries(test_app_project PRIVATE vp_app nlohmann_json::nlohmann_json)
 
 vp_add_test(test_app_model test_autosave_files.cpp test_calibration_table.cpp
-  test_design_document.cpp test_layer_preparation.cpp test_report_contents.cpp)
+  test_design_document.cpp test_edit_history.cpp test_layer_preparation.cpp
+  test_report_contents.cpp)
 target_link_libraries(test_app_model PRIVATE vp_app)
 
 vp_add_test(test_app_robot_run test_robot_run.cpp)

@@ -48,8 +48,11 @@ TEST(DesignDocument, OpensAScanAndAssemblesItsProject) {
     EXPECT_EQ(document.scan()->faceCount(), faces);
     EXPECT_EQ(document.shownScanName(), "incisor_cbct_openfulljaw_p26_fdi11.stl");
     EXPECT_EQ(document.titleName(), "incisor_cbct_openfulljaw_p26_fdi11.stl");
-    EXPECT_FALSE(document.modified(true));
-    EXPECT_TRUE(document.modified(false));  // edits after the history's clean state
+    EXPECT_FALSE(document.modified());
+    document.marginPoints().insert(0, Vec3(1, 2, 3));
+    EXPECT_TRUE(document.modified());  // an edit after the history's clean state
+    document.history().undo();
+    EXPECT_FALSE(document.modified());
 
     document.setTooth(21);
     const std::optional<DesignProject> project = document.project(settings());
@@ -86,16 +89,16 @@ TEST(DesignDocument, ReadsAProjectBackAndRefusesAnotherTooth) {
     document.saved(path);
     EXPECT_EQ(document.projectPath(), path);
     EXPECT_EQ(document.titleName(), "design.vprep");
-    EXPECT_FALSE(document.modified(true));
+    EXPECT_FALSE(document.modified());
     document.markChanged();
-    EXPECT_TRUE(document.modified(true));
+    EXPECT_TRUE(document.modified());
 
     OpenedProject opened = DesignDocument::readProject(path, 11);
     EXPECT_EQ(opened.project.marginPoints.size(), settings().marginPoints.size());
     DesignDocument reopened;
     reopened.openProject(opened, path, false);
     EXPECT_EQ(reopened.projectPath(), path);
-    EXPECT_FALSE(reopened.modified(true));
+    EXPECT_FALSE(reopened.modified());
     EXPECT_EQ(reopened.scan()->faceCount(), document.scan()->faceCount());
     EXPECT_EQ(opened.project.layersMm, settings().layersMm);  // left for the window's steps
 
@@ -120,7 +123,7 @@ TEST(DesignDocument, ARestoredAutosaveIsUnsavedAndBelongsToItsProject) {
     DesignDocument restored;
     restored.openProject(opened, autosave, true);
     EXPECT_EQ(restored.projectPath(), project.savedAs);
-    EXPECT_TRUE(restored.modified(true));
+    EXPECT_TRUE(restored.modified());
 }
 
 // Once simplified, the design is on the simplified scan: the project carries it as PLY bytes

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QMessageBox>
 #include <QMouseEvent>
@@ -12,7 +13,6 @@
 #include <QSurfaceFormat>
 #include <QTest>
 #include <QTimer>
-#include <QUndoStack>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -112,7 +112,7 @@ TEST_F(WindowTest, ClicksPutMarginPointsOnTheSurface) {
             nearest = std::min(nearest, (point - expected.point).norm());
         EXPECT_LT(nearest, 0.01) << "click " << k + 1;
     }
-    EXPECT_EQ(points()->undoStack()->count(), int(pixels.size()));
+    EXPECT_EQ(window_->editHistory()->count(), int(pixels.size()));
     // The background picks nothing.
     QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, QPoint(5, 5));
     EXPECT_EQ(points()->points().size(), pixels.size());
@@ -132,11 +132,51 @@ TEST_F(WindowTest, DraggedPointStaysOnTheSurfaceAndUndoes) {
     const RayHit expected = rayThrough(pixels[1]);
     ASSERT_TRUE(expected.hit);
     EXPECT_LT((after - expected.point).norm(), 0.01);
-    EXPECT_EQ(points()->undoStack()->count(), 2);  // add, move
-    points()->undoStack()->undo();
+    EXPECT_EQ(window_->editHistory()->count(), 2);  // add, move
+    window_->editHistory()->undo();
     EXPECT_EQ(points()->points()[0], before);
-    points()->undoStack()->redo();
+    window_->editHistory()->redo();
     EXPECT_EQ(points()->points()[0], after);
+}
+
+// Edit → Undo and Redo name the edit they apply, and run the document's history; the title
+// marks unsaved work until the design is back where it was opened.
+TEST_F(WindowTest, EditMenuNamesTheEditAndTheTitleMarksUnsavedWork) {
+    QAction* undo = nullptr;
+    QAction* redo = nullptr;
+    for (QAction* action : window_->findChildren<QAction*>()) {
+        if (action->shortcut() == QKeySequence(QKeySequence::Undo)) undo = action;
+        if (action->shortcut() == QKeySequence(QKeySequence::Redo)) redo = action;
+    }
+    ASSERT_NE(undo, nullptr);
+    ASSERT_NE(redo, nullptr);
+    window_->editHistory()->setClean();  // the example margin dropped: start from here
+    EXPECT_FALSE(window_->isWindowModified());
+    const std::vector<QPoint> pixels = surfacePixels(2, 60.0);
+    ASSERT_EQ(pixels.size(), 2u);
+    QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, pixels[0]);
+    EXPECT_EQ(undo->text(), "&Undo add margin point 1");
+    EXPECT_TRUE(undo->isEnabled());
+    EXPECT_FALSE(redo->isEnabled());
+    EXPECT_TRUE(window_->isWindowModified());
+    EXPECT_TRUE(window_->windowTitle().contains("[*]"));
+    // Two drags of the point, one after the other: one edit.
+    drag(viewport()->widgetPosition(points()->points()[0]).toPoint(), pixels[1]);
+    drag(viewport()->widgetPosition(points()->points()[0]).toPoint(), pixels[0]);
+    EXPECT_EQ(window_->editHistory()->count(), 1) << "dragged back where it was added";
+    drag(viewport()->widgetPosition(points()->points()[0]).toPoint(), pixels[1]);
+    EXPECT_EQ(undo->text(), "&Undo move margin point 1");
+    undo->trigger();
+    EXPECT_EQ(undo->text(), "&Undo add margin point 1");
+    EXPECT_EQ(redo->text(), "&Redo move margin point 1");
+    undo->trigger();
+    EXPECT_TRUE(points()->points().empty());
+    EXPECT_FALSE(undo->isEnabled());
+    EXPECT_EQ(undo->text(), "&Undo");
+    EXPECT_FALSE(window_->isWindowModified()) << "back at the clean state";
+    redo->trigger();
+    EXPECT_EQ(points()->points().size(), 1u);
+    EXPECT_TRUE(window_->isWindowModified());
 }
 
 TEST_F(WindowTest, RightClickAndDeleteRemovePointsAndUndoRestoresThem) {
@@ -156,8 +196,8 @@ TEST_F(WindowTest, RightClickAndDeleteRemovePointsAndUndoRestoresThem) {
     QTest::keyClick(viewport(), Qt::Key_Delete);
     ASSERT_EQ(points()->points().size(), 1u);
     EXPECT_EQ(points()->points()[0], original[2]);
-    points()->undoStack()->undo();
-    points()->undoStack()->undo();
+    window_->editHistory()->undo();
+    window_->editHistory()->undo();
     EXPECT_EQ(points()->points(), original);
 }
 
@@ -303,7 +343,7 @@ TEST_F(DesignTest, ExampleMarginGivesRegionsAndAMarginOnTheSurface) {
 TEST_F(DesignTest, DraggingAPointMovesTheMarginLiveAndUndoRestoresIt) {
     const std::vector<Vec3> before = viewport()->marginLine();
     const std::vector<FaceRegion> regionsBefore = viewport()->marginRegions();
-    const int edits = points()->undoStack()->count();
+    const int edits = window_->editHistory()->count();
     // Point 4 dragged 15 pixels towards the middle of the margin on screen, step by step.
     QPointF middle(0, 0);
     for (const Vec3& p : points()->points()) middle += viewport()->widgetPosition(p);
@@ -318,14 +358,14 @@ TEST_F(DesignTest, DraggingAPointMovesTheMarginLiveAndUndoRestoresIt) {
     const std::vector<Vec3> during = viewport()->marginLine();
     EXPECT_NE(during, before);
     EXPECT_NE(viewport()->marginRegions(), regionsBefore);
-    EXPECT_EQ(points()->undoStack()->count(), edits);
+    EXPECT_EQ(window_->editHistory()->count(), edits);
     const SurfaceDistance distance(mesh_);
     double worst = 0.0;
     for (const Vec3& p : during) worst = std::max(worst, distance(p));
     EXPECT_LT(worst, 0.001);
     QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::NoModifier, to);
-    EXPECT_EQ(points()->undoStack()->count(), edits + 1);
-    points()->undoStack()->undo();
+    EXPECT_EQ(window_->editHistory()->count(), edits + 1);
+    window_->editHistory()->undo();
     EXPECT_EQ(viewport()->marginLine(), before);
     EXPECT_EQ(viewport()->marginRegions(), regionsBefore);
 }
@@ -340,8 +380,8 @@ TEST_F(DesignTest, FewerThanThreePointsLeaveNoMarginToPrepare) {
     window_->depthPanel()->setShowPreparation(true);
     EXPECT_EQ(viewport()->preparation(), nullptr);
     // Undo brings the margin back.
-    while (points()->undoStack()->canUndo() && points()->points().size() < 10)
-        points()->undoStack()->undo();
+    while (window_->editHistory()->canUndo() && points()->points().size() < 10)
+        window_->editHistory()->undo();
     EXPECT_TRUE(window_->design()->hasMargin());
     EXPECT_FALSE(viewport()->marginLine().empty());
     // The preparation follows on the next turn of the event loop (updates are coalesced).
@@ -559,7 +599,7 @@ TEST_F(IncisorDesignTest, AClickOnTheLineInsertsBetweenItsTwoPointsTheClosingOne
                 EXPECT_GT(std::acos(back.normalized().dot(ahead.normalized())) * 180.0 / M_PI, 30.0)
                     << "at point " << k + 1;
             }
-            points()->undoStack()->undo();
+            window_->editHistory()->undo();
             ASSERT_EQ(points()->points(), example_);
         }
         EXPECT_GE(clicked, n / 2) << "zoom " << zoom;
@@ -599,7 +639,7 @@ TEST_F(IncisorDesignTest, APointOnTheRootIsWarnedAboutBesideItAndOneOnTheCrownIs
     EXPECT_TRUE(status.contains("is on the root")) << status.toStdString();
 
     // Undone, the warning goes; a point on the crown near the cervical side brings none.
-    points()->undoStack()->undo();
+    window_->editHistory()->undo();
     EXPECT_TRUE(window_->marginWarnings().isEmpty());
     EXPECT_TRUE(viewport()->warningLabels().empty());
     const Vec3 crownSide = middle - 0.5 * crown.incisal;
@@ -640,11 +680,11 @@ TEST_F(IncisorDesignTest, ThePointsAreNumberedFromOneBesideThem) {
     clickAt(closing[closing.size() / 2]);
     waitForFrame();
     expectNumbers();
-    EXPECT_EQ(points()->undoStack()->undoText(), "add margin point 11");
+    EXPECT_EQ(window_->editHistory()->undoLabel(), "add margin point 11");
     points()->remove(0);
     waitForFrame();
     expectNumbers();
-    EXPECT_EQ(points()->undoStack()->undoText(), "remove margin point 1");
+    EXPECT_EQ(window_->editHistory()->undoLabel(), "remove margin point 1");
 }
 
 TEST_F(DesignTest, PreparesAllLayersInTheBackgroundAndExportsThem) {

@@ -14,7 +14,6 @@
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTest>
-#include <QUndoStack>
 #include <filesystem>
 #include <memory>
 
@@ -195,9 +194,9 @@ TEST_F(CalibrationWindowTest, TheScanOfTheCalibrationIsSavedInCalJsonAndTheProje
     ASSERT_TRUE(written.scan);
     EXPECT_EQ(*written.scan, open);
     // Undo brings back the table as loaded, scan unknown.
-    window_->undoStack()->undo();
+    window_->editHistory()->undo();
     EXPECT_FALSE(robot()->calibrationScan());
-    window_->undoStack()->redo();
+    window_->editHistory()->redo();
 
     ASSERT_TRUE(window_->saveProject(path("design.vprep")));
     auto reopened = std::make_unique<MainWindow>();

@@ -17,7 +17,6 @@
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTest>
-#include <QUndoStack>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -184,7 +183,7 @@ TEST_F(ProjectWindowTest, ProjectRoundTripRestoresAnIdenticalDesign) {
     ASSERT_TRUE(window_->saveProject(path("design.vprep")));
     EXPECT_FALSE(window_->isWindowModified());
     EXPECT_EQ(window_->projectPath(), path("design.vprep"));
-    EXPECT_TRUE(window_->undoStack()->isClean());
+    EXPECT_TRUE(window_->editHistory()->isClean());
 
     // The scan is stored relative to the project.
     const nlohmann::json json =
@@ -194,7 +193,7 @@ TEST_F(ProjectWindowTest, ProjectRoundTripRestoresAnIdenticalDesign) {
     auto reopened = newWindow();
     ASSERT_TRUE(reopened->openProject(path("design.vprep"))) << reopened->lastError().toStdString();
     expectSameState(saved, stateOf(*reopened));
-    EXPECT_EQ(reopened->undoStack()->count(), 0) << "a fresh edit history";
+    EXPECT_EQ(reopened->editHistory()->count(), 0) << "a fresh edit history";
     EXPECT_FALSE(reopened->isWindowModified());
     EXPECT_EQ(reopened->viewport()->mesh()->positions, window_->viewport()->mesh()->positions);
 
@@ -237,7 +236,7 @@ TEST_F(ProjectWindowTest, ASimplifiedScanGoesIntoTheProject) {
     EXPECT_EQ(reopened->viewport()->mesh()->triangles, simplified.triangles);
     expectSameState(saved, stateOf(*reopened));
     // Undoing the simplification makes the project refer to the scan file again.
-    window_->undoStack()->undo();
+    window_->editHistory()->undo();
     ASSERT_EQ(window_->viewport()->mesh()->faceCount(), faces);
     EXPECT_FALSE(window_->currentProject()->scanPath.empty());
 }
@@ -247,7 +246,7 @@ TEST_F(ProjectWindowTest, CorruptProjectIsReportedAndTheCurrentDesignStays) {
     const std::string good = readFileBytes((dir_ / "good.vprep").string());
     editEveryField();
     const DesignState before = stateOf(*window_);
-    const int edits = window_->undoStack()->count();
+    const int edits = window_->editHistory()->count();
     const auto withText = [&](const std::string& from, const std::string& to) {
         std::string text = good;
         const size_t at = text.find(from);
@@ -277,7 +276,7 @@ TEST_F(ProjectWindowTest, CorruptProjectIsReportedAndTheCurrentDesignStays) {
         EXPECT_TRUE(error.contains(QString::fromStdString(c.expected))) << error.toStdString();
         closeMessageBoxes();
         expectSameState(before, stateOf(*window_));
-        EXPECT_EQ(window_->undoStack()->count(), edits) << "the edit history stays too";
+        EXPECT_EQ(window_->editHistory()->count(), edits) << "the edit history stays too";
         EXPECT_EQ(window_->projectPath(), path("good.vprep"));
     }
 }
@@ -286,7 +285,7 @@ TEST_F(ProjectWindowTest, CorruptProjectIsReportedAndTheCurrentDesignStays) {
 // undone and redone in the same history; setting them from a project records nothing.
 TEST_F(ProjectWindowTest, PlanSettingsEditedInThePanelUndoAndRedo) {
     show(*window_);
-    QUndoStack* undo = window_->undoStack();
+    EditHistory* undo = window_->editHistory();
     const int base = undo->count();
     auto* diameter = window_->findChild<QDoubleSpinBox*>("burDiameter");
     auto* speed = window_->findChild<QDoubleSpinBox*>("burSpeed");
@@ -325,7 +324,7 @@ const std::vector<PointPair> kFourCalibrationPairs = {
 // it (its residuals shown), and each marks the project modified.
 TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     show(*window_);
-    QUndoStack* undo = window_->undoStack();
+    EditHistory* undo = window_->editHistory();
     RobotPanel* robot = window_->robotPanel();
     auto* table = robot->findChild<QTableWidget*>("calibrationPairs");
     auto* add = robot->findChild<QPushButton*>("addCalibrationPoint");
@@ -340,7 +339,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     ASSERT_FALSE(window_->isWindowModified());
     ASSERT_TRUE(robot->calibrate());
     EXPECT_EQ(undo->count(), base + 1) << "Calibrate is one edit";
-    EXPECT_EQ(undo->undoText(), "calibrate on 4 points");
+    EXPECT_EQ(undo->undoLabel(), "calibrate on 4 points");
     QStringList residuals;
     for (int row = 0; row < 4; ++row) residuals << table->item(row, 6)->text();
     EXPECT_NE(residuals[3], "0.0000");
@@ -351,7 +350,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     QSignalSpy registrationChanged(robot, &RobotPanel::registrationChanged);
     table->item(1, 3)->setText("234.6871");
     EXPECT_EQ(undo->count(), base + 2);
-    EXPECT_EQ(undo->undoText(), "calibration point 2 robot x");
+    EXPECT_EQ(undo->undoLabel(), "calibration point 2 robot x");
     EXPECT_TRUE(window_->isWindowModified());
     EXPECT_FALSE(robot->registration());
     EXPECT_EQ(registrationChanged.count(), 1);
@@ -377,13 +376,13 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     QTest::mouseClick(add, Qt::LeftButton);
     EXPECT_EQ(table->rowCount(), 5);
     EXPECT_EQ(undo->count(), base + 2) << "the undone cell edit is replaced";
-    EXPECT_EQ(undo->undoText(), "add calibration point 5");
+    EXPECT_EQ(undo->undoLabel(), "add calibration point 5");
     for (int c = 0; c < 6; ++c) EXPECT_EQ(table->item(4, c)->text(), "0.0000");
     EXPECT_FALSE(robot->registration());
     table->selectRow(0);
     QTest::mouseClick(remove, Qt::LeftButton);
     EXPECT_EQ(undo->count(), base + 3);
-    EXPECT_EQ(undo->undoText(), "remove calibration point 1");
+    EXPECT_EQ(undo->undoLabel(), "remove calibration point 1");
     ASSERT_EQ(window_->calibrationPairs().size(), 4u);
     EXPECT_EQ(window_->calibrationPairs()[0].robot, start[1].robot);
     undo->undo();
@@ -420,7 +419,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     table->selectRow(1);
     QTest::mouseClick(useMargin, Qt::LeftButton);
     EXPECT_EQ(undo->count(), base + 4);
-    EXPECT_EQ(undo->undoText(), "calibration point 2 from the margin point");
+    EXPECT_EQ(undo->undoLabel(), "calibration point 2 from the margin point");
     for (int c = 0; c < 3; ++c)
         EXPECT_EQ(table->item(1, c)->text(), QString::number(margin[c], 'f', 4)) << c;
     const std::vector<PointPair> file =
@@ -428,7 +427,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
     ASSERT_TRUE(
         robot->loadCalibration(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json"));
     EXPECT_EQ(undo->count(), base + 5);
-    EXPECT_EQ(undo->undoText(),
+    EXPECT_EQ(undo->undoLabel(),
               "load the calibration incisor_cbct_openfulljaw_p26_fdi11.calibration.json");
     EXPECT_EQ(table->rowCount(), int(file.size()));
     undo->undo();
@@ -443,7 +442,7 @@ TEST_F(ProjectWindowTest, CalibrationTableEditsUndoAndRedo) {
 // residuals Calibrate computed, exactly.
 TEST_F(ProjectWindowTest, CalibrateIsOneUndoStep) {
     show(*window_);
-    QUndoStack* undo = window_->undoStack();
+    EditHistory* undo = window_->editHistory();
     RobotPanel* robot = window_->robotPanel();
     auto* table = robot->findChild<QTableWidget*>("calibrationPairs");
     auto* calibrate = robot->findChild<QPushButton*>("calibrate");
@@ -456,7 +455,7 @@ TEST_F(ProjectWindowTest, CalibrateIsOneUndoStep) {
 
     table->item(3, 3)->setText("230.6907");
     ASSERT_EQ(undo->count(), base + 1);
-    EXPECT_EQ(undo->undoText(), "calibration point 4 robot x");
+    EXPECT_EQ(undo->undoLabel(), "calibration point 4 robot x");
     std::vector<PointPair> edited = start;
     edited[3].robot = Vec3(230.6907, 1.7228, -12.5679);
     const Registration expected = registerRigid(edited);
@@ -464,7 +463,7 @@ TEST_F(ProjectWindowTest, CalibrateIsOneUndoStep) {
 
     QTest::mouseClick(calibrate, Qt::LeftButton);
     EXPECT_EQ(undo->count(), base + 2);
-    EXPECT_EQ(undo->undoText(), "calibrate on 4 points");
+    EXPECT_EQ(undo->undoLabel(), "calibrate on 4 points");
     ASSERT_TRUE(robot->registration());
     EXPECT_EQ(robot->registration()->residualsMm, expected.residualsMm);
     EXPECT_EQ(registrationChanged.count(), 1);
@@ -491,7 +490,7 @@ TEST_F(ProjectWindowTest, CalibrateIsOneUndoStep) {
     for (int row = 0; row < 4; ++row) EXPECT_EQ(table->item(row, 6), nullptr) << row;
     EXPECT_EQ(result->text(), "4 points: calibrate.");
     EXPECT_EQ(table->item(3, 3)->text(), "230.6907") << "the edit stays";
-    EXPECT_EQ(undo->redoText(), "calibrate on 4 points");
+    EXPECT_EQ(undo->redoLabel(), "calibrate on 4 points");
     undo->undo();
     EXPECT_EQ(table->item(3, 3)->text(), "230.4907");
     EXPECT_FALSE(robot->registration());
@@ -517,8 +516,7 @@ TEST_F(ProjectWindowTest, CalibrateIsOneUndoStep) {
 
 TEST_F(ProjectWindowTest, DepthFlipToothAndLayersUndoAndRedoInOneHistory) {
     show(*window_);
-    QUndoStack* undo = window_->undoStack();
-    EXPECT_EQ(undo, window_->marginPoints()->undoStack()) << "one history for the design";
+    EditHistory* undo = window_->editHistory();
     DepthPanel* depth = window_->depthPanel();
     const DesignState start = stateOf(*window_);
     const int base = undo->count();

@@ -20,7 +20,6 @@
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTest>
-#include <QUndoStack>
 #include <algorithm>
 #include <cstdlib>
 #include <memory>
@@ -87,7 +86,7 @@ class StepsTest : public ::testing::Test {
 
     ViewportWidget* viewport() const { return window_->viewport(); }
     ImportPanel* importPanel() const { return window_->importPanel(); }
-    QUndoStack* undoStack() const { return window_->marginPoints()->undoStack(); }
+    EditHistory* undoStack() const { return window_->editHistory(); }
 
     void waitForFrame() {
         QSignalSpy drawn(viewport(), &ViewportWidget::frameDrawn);
@@ -460,7 +459,7 @@ TEST_F(StepsTest, CalibrationModelPointIsPickedOnTheTooth) {
     const QString pickedX = pairs->item(0, 0)->text();
     EXPECT_EQ(pickedX, QString::number(picked.x(), 'f', 4));
     EXPECT_EQ(undoStack()->count(), edits + 1) << "the cancelled pick recorded nothing";
-    EXPECT_EQ(undoStack()->undoText(), "calibration point 1 picked on the tooth");
+    EXPECT_EQ(undoStack()->undoLabel(), "calibration point 1 picked on the tooth");
     EXPECT_TRUE(window_->isWindowModified());
     undoStack()->undo();
     for (int c = 0; c < 3; ++c) EXPECT_EQ(pairs->item(0, c)->text(), "0.0000") << "column " << c;

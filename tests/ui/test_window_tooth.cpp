@@ -14,7 +14,6 @@
 #include <QPushButton>
 #include <QStatusBar>
 #include <QTimer>
-#include <QUndoStack>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -134,14 +133,14 @@ TEST_F(ToothTest, AFreshlyOpenedScanWithItsExampleMarginIsNotModified) {
     ASSERT_TRUE(window_->openFile(QString::fromStdString(kScan21 + ".stl")));
     ASSERT_TRUE(window_->design()->hasMargin());
     EXPECT_FALSE(window_->isWindowModified());
-    EXPECT_TRUE(window_->undoStack()->isClean());
+    EXPECT_TRUE(window_->editHistory()->isClean());
     EXPECT_TRUE(window_->windowTitle().startsWith("incisor_cbct_openfulljaw_p26_fdi21.stl"))
         << window_->windowTitle().toStdString();
     // The example margin can still be undone, which is a change.
-    ASSERT_TRUE(window_->undoStack()->canUndo());
-    window_->undoStack()->undo();
+    ASSERT_TRUE(window_->editHistory()->canUndo());
+    window_->editHistory()->undo();
     EXPECT_TRUE(window_->isWindowModified());
-    window_->undoStack()->redo();
+    window_->editHistory()->redo();
     EXPECT_FALSE(window_->isWindowModified());
     // A tooth chosen in the toolbar is an edit.
     toothBox()->setCurrentText("22");
@@ -149,7 +148,7 @@ TEST_F(ToothTest, AFreshlyOpenedScanWithItsExampleMarginIsNotModified) {
     EXPECT_EQ(window_->importPanel()->toothText(),
               "Tooth 22, upper left lateral incisor, chosen in the toolbar; opened as 21, from "
               "the file name (fdi21).");
-    window_->undoStack()->undo();
+    window_->editHistory()->undo();
     EXPECT_FALSE(window_->isWindowModified());
     EXPECT_EQ(window_->importPanel()->toothText(),
               "Tooth 21, upper left central incisor, from the file name (fdi21).");

@@ -308,7 +308,7 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
     EXPECT_FALSE(robot()->continueWithNextLayer());
     EXPECT_EQ(robot()->message().toStdString(),
               "The plan or the calibration changed: check the path in the robot frame again.");
-    window_->undoStack()->undo();
+    window_->editHistory()->undo();
     EXPECT_EQ(table->item(0, 3)->text(), robotX);
     ASSERT_TRUE(robot()->registration()) << "the undo restores the calibration";
     EXPECT_FALSE(robot()->continueWithNextLayer()) << "but the path is to be checked again";
