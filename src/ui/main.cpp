@@ -99,9 +99,10 @@ int main(int argc, char** argv) {
                                   "1280x800");
     const QCommandLineOption depth("depth", "Show the preparation at this depth (0.10-1.50 mm).",
                                    "mm");
-    const QCommandLineOption step(
-        "step", "The step in front: import, depth, check, plan, robot, measure, rendering.", "step",
-        "depth");
+    const QCommandLineOption step("step",
+                                  "The step shown: import, margin, depth, check, plan, robot, "
+                                  "measure, rendering (default: the first that needs work).",
+                                  "step");
     parser.addOptions({tooth, view, depth, step, screenshot, size});
     parser.process(app);
 
@@ -171,9 +172,9 @@ int main(int argc, char** argv) {
         // The depth asked for on the command line is the design as opened, not an edit.
         window.editHistory()->setClean();
     }
-    if (!window.showStep(parser.value(step)))
+    if (parser.isSet(step) && !window.showStep(parser.value(step)))
         return fail(
-            QObject::tr("--step expects import, depth, check, plan, robot, measure or "
+            QObject::tr("--step expects import, margin, depth, check, plan, robot, measure or "
                         "rendering"));
     window.show();
     return app.exec();

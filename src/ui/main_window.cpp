@@ -14,6 +14,7 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QSlider>
 #include <QStatusBar>
 #include <QStyle>
@@ -29,6 +30,7 @@
 #include "design/margin_shape.h"
 #include "design/tooth_number.h"
 #include "import_panel.h"
+#include "margin_panel.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
 #include "mesh/errors.h"
@@ -58,17 +60,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     points_ = new MarginPointsModel(document_.marginPoints(), this);
     viewport_ = new ViewportWidget(points_, this);
     setCentralWidget(viewport_);
-    // One tab per step, in the order of the workflow, so that the window still fits a small
-    // screen (800 x 600): import, depth, check (import_panel.h, check_panel.h), then plan, robot
-    // and measure (main_window_workflow.cpp), and the rendering settings last.
+    // The steps in the order of the workflow, each in reach in the step list on the left:
+    // import, margin, depth, check (import_panel.h, margin_panel.h, depth_panel.h,
+    // check_panel.h), then plan, robot and measure (main_window_workflow.cpp), and apart from
+    // them the rendering settings; the chosen step's panel on the right of the model.
+    createStepColumns();
     import_ = new ImportPanel(this);
-    QDockWidget* importDock = addStepDock(this, tr("Import"), "import", import_);
+    addStep(tr("Import"), "import", scrolledPanel(import_, this));
+    margin_ = new MarginPanel(this);
+    addStep(tr("Margin"), "margin", scrolledPanel(margin_, this));
+    connect(margin_, &MarginPanel::flipRequested, this, &MainWindow::flipPreparationSide);
+    connect(margin_, &MarginPanel::loadRequested, this, &MainWindow::chooseMarginFile);
     depth_ = new DepthPanel(this);
-    stepDock_ = addStepDock(this, tr("Depth"), "depth", depth_, importDock);
+    addStep(tr("Depth"), "depth", scrolledPanel(depth_, this));
     check_ = new CheckPanel(viewport_, this);
-    QDockWidget* checkDock = addStepDock(this, tr("Check"), "check", check_, stepDock_);
+    addStep(tr("Check"), "check", scrolledPanel(check_, this));
+    createWorkflowSteps();
     panel_ = new RenderPanel(viewport_->settings(), this);
-    addStepDock(this, tr("Rendering"), "rendering", panel_, createWorkflowSteps(checkDock));
+    addStep(tr("Rendering"), "rendering", scrolledPanel(panel_, this), false);
     connect(panel_, &RenderPanel::settingsChanged, viewport_, &ViewportWidget::setSettings);
     connect(panel_, &RenderPanel::feedAxisToggled, viewport_, &ViewportWidget::setFeedAxisVisible);
     connect(import_, &ImportPanel::frameAxesToggled, viewport_,
@@ -109,7 +118,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         if (layerRun_.ready()) finishPreparingLayers();
     });
     connect(depth_, &DepthPanel::cancelLayersRequested, this, [this] { layerRun_.cancel(); });
-    stepDock_->raise();
+    showStep("import");
     connect(viewport_, &ViewportWidget::failed, this, &MainWindow::reportMessage);
     connect(points_, &MarginPointsModel::changed, this, &MainWindow::updateMargin);
     preparationTimer_.setSingleShot(true);
@@ -136,19 +145,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     updateStatus();
 }
 
-bool MainWindow::showStep(const QString& name) {
-    auto* dock = findChild<QDockWidget*>(name, Qt::FindDirectChildrenOnly);
-    if (!dock) return false;
-    dock->raise();
-    return true;
-}
-
 // The docks take their share of the window once it has its size (--size, the screen's).
 void MainWindow::showEvent(QShowEvent* event) {
     QMainWindow::showEvent(event);
     if (docksFitted_) return;
     docksFitted_ = true;
-    fitStepDocks(this, stepDock_, 0.3, 260, 460);
+    fitPanelColumn();
 }
 
 // One edit history for the design, and the autosave that follows it.
@@ -185,12 +187,7 @@ void MainWindow::createActions() {
     });
     open->setShortcut(QKeySequence::Open);
     createProjectActions(file);
-    file->addAction(tr("Load &margin points..."), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(
-            this, tr("Load margin points"), QFileInfo(fileName()).absolutePath(),
-            tr("Margin points (*.csv);;All files (*)"));
-        if (!path.isEmpty()) loadMarginPoints(path);
-    });
+    file->addAction(tr("Load &margin points..."), this, &MainWindow::chooseMarginFile);
     file->addAction(tr("&Export layers..."), this, [this] {
         const QString dir = QFileDialog::getExistingDirectory(
             this, tr("Export the prepared layers to"), QFileInfo(fileName()).absolutePath());
@@ -273,7 +270,16 @@ void MainWindow::reportMessage(const QString& action, const QString& message) {
     emit errorReported(lastError_);
 }
 
+void MainWindow::chooseMarginFile() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load margin points"),
+                                                      QFileInfo(fileName()).absolutePath(),
+                                                      tr("Margin points (*.csv);;All files (*)"));
+    if (!path.isEmpty()) loadMarginPoints(path);
+}
+
 void MainWindow::updateStatus() {
+    margin_->setMargin(static_cast<int>(points_->points().size()), marginError_, marginWarnings_);
+    updateStepStates();
     // The Plan step's hint follows the margin as the status bar does.
     plan_->setMarginReady(currentDesign() && currentDesign()->hasMargin() &&
                           marginError_.isEmpty());

@@ -34,6 +34,8 @@ namespace vp {
 struct CalibrationTable;
 
 class CheckPanel;
+class MarginPanel;
+class StepList;
 class Autosave;
 class DepthPanel;
 class ImportPanel;
@@ -133,9 +135,13 @@ class MainWindow : public QMainWindow {
     /// made for this design and the accuracy table of the measurements, when there are any.
     bool exportReport(const QString& path);
 
-    /// Brings a step's tab to the front: import, depth, check, plan, robot, measure or
-    /// rendering. False for any other name.
+    /// Shows a step's panel beside the model and marks it in the step list: import, margin,
+    /// depth, check, plan, robot, measure or rendering. False for any other name.
     bool showStep(const QString& name);
+    QString currentStep() const;
+    /// The step list (each step's state); a scan or project opened shows the first step that
+    /// is not done.
+    StepList* stepList() const;
 
     ViewportWidget* viewport() const { return viewport_; }
     MarginPointsModel* marginPoints() const { return points_; }
@@ -172,6 +178,8 @@ class MainWindow : public QMainWindow {
 
   private:
     void createActions();
+    /// File → Load margin points and the Margin step's button: asks for the CSV file.
+    void chooseMarginFile();
     void reportError(const QString& action, const std::exception& error);
     void reportMessage(const QString& action, const QString& message);
     void updateStatus();
@@ -188,9 +196,16 @@ class MainWindow : public QMainWindow {
     QString fileName() const;
     /// Makes `scan` the design's scan (a simplification or its undo); the margin points stay.
     void replaceScan(std::shared_ptr<const TriangleMesh> scan);
-    /// Adds the plan, robot and measure steps (main_window_workflow.cpp) tabbed after
-    /// `tabWith`; returns the last of their docks.
-    class QDockWidget* createWorkflowSteps(class QDockWidget* tabWith);
+    /// Adds the plan, robot and measure steps (main_window_workflow.cpp).
+    void createWorkflowSteps();
+    /// The step list and the column of the steps' panels (main_window_steps.cpp).
+    void createStepColumns();
+    /// Appends a step: `page` (named `name`) in the panel column, its button in the list.
+    void addStep(const QString& title, const char* name, QWidget* page, bool hasState = true);
+    void updateStepStates();
+    QString firstStepNeedingWork() const;
+    void showFirstStepNeedingWork();
+    void fitPanelColumn();
     void connectDesignHistory();
     void createProjectActions(QMenu* file);
     /// File → Save (`askPath` false: to the project's file when it has one) or Save as.
@@ -249,7 +264,11 @@ class MainWindow : public QMainWindow {
     double preparationMs_ = 0.0;
     QComboBox* tooth_ = nullptr;
     class StatusLine* statusLine_ = nullptr;
-    class QDockWidget* stepDock_ = nullptr;  ///< the Depth step's dock, the others tabbed with it
+    class QDockWidget* stepDock_ = nullptr;      ///< the chosen step's panel, right of the model
+    class QDockWidget* stepListDock_ = nullptr;  ///< the step list, left of the model
+    class QStackedWidget* stepPages_ = nullptr;
+    StepList* steps_ = nullptr;
+    MarginPanel* margin_ = nullptr;
     bool docksFitted_ = false;
     QString lastError_;
     bool embedScan_ = false;  ///< File → Embed the scan in the project

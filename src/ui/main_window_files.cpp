@@ -106,6 +106,7 @@ bool MainWindow::openFile(const QString& path, std::optional<int> fdiTooth) {
     recent_.add(path);
     updateTitle();
     updateStatus();
+    showFirstStepNeedingWork();
     return true;
 }
 
@@ -290,6 +291,7 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave,
     if (!fromAutosave) recent_.add(path);
     updateTitle();
     updateStatus();
+    showFirstStepNeedingWork();
     // On the margin just drawn: a calibration that does not fit stays in the table, where
     // Calibrate refuses it until it is corrected.
     const QString calibration = robot_->checkTableFits();

@@ -6,9 +6,11 @@
 
 #include <QDockWidget>
 #include <QFileInfo>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
+#include <QVBoxLayout>
 
 #include "app/preparation_plan.h"
 #include "app/tooth_design.h"
@@ -25,17 +27,26 @@
 
 namespace vp {
 
-QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
+void MainWindow::createWorkflowSteps() {
     plan_ = new PlanPanel(this);
     robot_ = new RobotPanel(this);
     measure_ = new MeasurePanel(robot_->sharedSession(), this);
-    // Tabbed after the design steps, in the order of the workflow.
-    QDockWidget* previous = tabWith;
-    for (auto [panel, title, name] :
-         {std::tuple<QWidget*, QString, const char*>{plan_, tr("Plan"), "plan"},
-          {robot_, tr("Robot"), "robot"},
-          {measure_, tr("Measure"), "measure"}})
-        previous = addStepDock(this, title, name, panel, previous);
+    // After the design steps, in the order of the workflow.
+    addStep(tr("Plan"), "plan", scrolledPanel(plan_, this));
+    // The Robot step scrolls its parts above the status, which stays in sight.
+    auto* robotPage = new QWidget(this);
+    auto* robotColumn = new QVBoxLayout(robotPage);
+    robotColumn->setContentsMargins(0, 0, 0, 0);
+    robotColumn->setSpacing(0);
+    robotColumn->addWidget(scrolledPanel(robot_, robotPage), 1);
+    robotColumn->addWidget(robot_->statusBox());
+    robot_->statusBox()->setContentsMargins(9, 0, 9, 6);
+    addStep(tr("Robot"), "robot", robotPage);
+    addStep(tr("Measure"), "measure", scrolledPanel(measure_, this));
+    connect(plan_, &PlanPanel::planned, this, &MainWindow::updateStepStates);
+    connect(robot_, &RobotPanel::layerRunEnded, this, &MainWindow::updateStepStates);
+    connect(robot_, &RobotPanel::busyChanged, this, &MainWindow::updateStepStates);
+    connect(measure_, &MeasurePanel::measured, this, &MainWindow::updateStepStates);
 
     // The emergency stop stays in sight whichever step is in front.
     QToolBar* bar = addToolBar(tr("Robot"));
@@ -99,7 +110,6 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
         if (selected < 0 || selected >= int(points_->points().size())) return std::nullopt;
         return points_->points()[size_t(selected)];
     });
-    return previous;
 }
 
 }  // namespace vp

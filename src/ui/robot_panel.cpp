@@ -42,14 +42,20 @@ QString poseText(const robot::Pose& p) {
 
 RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     auto* column = new QVBoxLayout(this);
-    stop_ = new QPushButton(tr("EMERGENCY STOP"), this);
+    // What must stay in sight while the arm moves: the emergency stop, the buttons that start
+    // and go on, where the run is, and its last message. The window pins it under the step's
+    // scrolling part (statusBox()); it is not in the panel's own layout.
+    status_ = new QWidget(this);
+    status_->setObjectName("robotStatus");
+    auto* statusColumn = new QVBoxLayout(status_);
+    statusColumn->setContentsMargins(0, 4, 0, 0);
+    stop_ = new QPushButton(tr("EMERGENCY STOP"), status_);
     stop_->setObjectName("emergencyStop");
     stop_->setMinimumHeight(40);
     stop_->setStyleSheet(
         "QPushButton { background: rgb(200, 25, 20); color: white; font-weight: bold; }");
     stop_->setToolTip(tr("Stops the robot at once: force-stop, queue cleared, spindle off"));
     connect(stop_, &QPushButton::clicked, this, &RobotPanel::emergencyStop);
-    column->addWidget(stop_);
     stopAction_ = new QAction(tr("EMERGENCY STOP"), this);
     stopAction_->setObjectName("emergencyStopAction");
     stopAction_->setShortcut(QKeySequence(Qt::Key_Escape));
@@ -130,38 +136,39 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     layers_->setObjectName("sendLayers");
     layers_->setMaximumHeight(80);
     jobColumn->addWidget(layers_);
-    send_ = new QPushButton(tr("Send layers to robot"), job);
+    column->addWidget(job);
+    send_ = new QPushButton(tr("Send layers to robot"), status_);
     send_->setObjectName("sendLayers");
     send_->setMinimumHeight(32);
-    jobColumn->addWidget(send_);
-    progress_ = new QProgressBar(job);
-    progress_->setRange(0, 1);
-    progress_->setValue(0);
-    jobColumn->addWidget(progress_);
-    current_ = new QLabel(job);
-    current_->setObjectName("currentPoint");
-    current_->setWordWrap(true);
-    jobColumn->addWidget(current_);
+    statusColumn->addWidget(send_);
     auto* jobRow = new QHBoxLayout;
-    continue_ = new QPushButton(tr("Continue"), job);
+    continue_ = new QPushButton(tr("Continue"), status_);
     continue_->setObjectName("continueLayers");
     continue_->setToolTip(tr("Cut the next layer after inspecting the tooth"));
-    resume_ = new QPushButton(tr("Resume"), job);
+    resume_ = new QPushButton(tr("Resume"), status_);
     resume_->setObjectName("resume");
     jobRow->addWidget(continue_);
     jobRow->addWidget(resume_);
-    jobColumn->addLayout(jobRow);
-    column->addWidget(job);
+    statusColumn->addLayout(jobRow);
+    progress_ = new QProgressBar(status_);
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    statusColumn->addWidget(progress_);
+    current_ = new QLabel(status_);
+    current_->setObjectName("currentPoint");
+    current_->setWordWrap(true);
+    statusColumn->addWidget(current_);
+    statusColumn->addWidget(stop_);
     connect(check_, &QPushButton::clicked, this, &RobotPanel::checkPath);
     connect(send_, &QPushButton::clicked, this, &RobotPanel::sendLayers);
     connect(continue_, &QPushButton::clicked, this, &RobotPanel::continueWithNextLayer);
     connect(resume_, &QPushButton::clicked, this, &RobotPanel::resume);
 
-    message_ = new QLabel(this);
+    message_ = new QLabel(status_);
     message_->setObjectName("robotMessage");
     message_->setWordWrap(true);
     message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    column->addWidget(message_);
+    statusColumn->insertWidget(statusColumn->count() - 1, message_);
     column->addStretch(1);
     robotButtons_.insert(robotButtons_.end(),
                          {connect_, home_, readPose, check_, send_, continue_, resume_});

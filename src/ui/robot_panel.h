@@ -151,6 +151,10 @@ class RobotPanel : public QWidget {
     QPushButton* stopButton() const { return stop_; }
     QProgressBar* progressBar() const { return progress_; }
     QLabel* currentLabel() const { return current_; }
+    /// The emergency stop, Send, Continue and Resume, the progress, the current layer and
+    /// point and the last message, in one box that is not in the panel's layout: the window
+    /// places it under the scrolling part of the step, always in sight.
+    QWidget* statusBox() const { return status_; }
 
   signals:
     void busyChanged(bool busy);
@@ -233,6 +237,7 @@ class RobotPanel : public QWidget {
     QPushButton* resume_;
     QPushButton* stop_;
     QAction* stopAction_;
+    QWidget* status_;
     QProgressBar* progress_;
     QLabel* current_;
     QLabel* message_;

@@ -54,8 +54,11 @@ QGroupBox* RobotPanel::createCalibrationGroup() {
     calColumn->addWidget(scan_);
     pairs_ = new QTableWidget(0, 7, cal);
     pairs_->setObjectName("calibrationPairs");
-    pairs_->setHorizontalHeaderLabels({tr("model x"), tr("model y"), tr("model z"), tr("robot x"),
-                                       tr("robot y"), tr("robot z"), tr("residual")});
+    // Headers on two lines, so that every column is as narrow as its numbers and the table
+    // fits the step's column.
+    pairs_->setHorizontalHeaderLabels({tr("model\nx"), tr("model\ny"), tr("model\nz"),
+                                       tr("robot\nx"), tr("robot\ny"), tr("robot\nz"),
+                                       tr("residual\nmm")});
     pairs_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     pairs_->setSelectionBehavior(QAbstractItemView::SelectRows);
     pairs_->setMinimumHeight(110);
@@ -168,7 +171,7 @@ QGroupBox* RobotPanel::createCalibrationGroup() {
         const QTableWidgetItem* header = pairs_->horizontalHeaderItem(item->column());
         recordEdit(tr("calibration point %1 %2")
                        .arg(item->row() + 1)
-                       .arg(header ? header->text() : QString()));
+                       .arg(header ? header->text().replace('\n', ' ') : QString()));
     });
     robotButtons_.insert(robotButtons_.end(), {moveTo, record});
     return cal;

@@ -3,35 +3,32 @@
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QScrollArea>
-#include <QTabBar>
 #include <algorithm>
 
 namespace vp {
 
-QDockWidget* addStepDock(QMainWindow* window, const QString& title, const char* name,
-                         QWidget* panel, QDockWidget* tabWith) {
-    auto* scroll = new QScrollArea(window);
-    scroll->setWidget(panel);
-    scroll->setWidgetResizable(true);
-    scroll->setFrameShape(QFrame::NoFrame);
+QDockWidget* addSideDock(QMainWindow* window, const QString& title, const char* name,
+                         QWidget* content, Qt::DockWidgetArea area) {
     auto* dock = new QDockWidget(title, window);
     dock->setObjectName(name);
-    dock->setWidget(scroll);
-    dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-    window->addDockWidget(Qt::RightDockWidgetArea, dock);
-    window->setTabPosition(Qt::RightDockWidgetArea, QTabWidget::North);
-    if (tabWith) window->tabifyDockWidget(tabWith, dock);
+    dock->setWidget(content);
+    dock->setFeatures(QDockWidget::NoDockWidgetFeatures);
+    window->addDockWidget(area, dock);
     return dock;
 }
 
-void fitStepDocks(QMainWindow* window, QDockWidget* dock, double share, int minimum, int maximum) {
+QScrollArea* scrolledPanel(QWidget* panel, QWidget* parent) {
+    auto* scroll = new QScrollArea(parent);
+    scroll->setWidget(panel);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
+    return scroll;
+}
+
+void fitStepDock(QMainWindow* window, QDockWidget* dock, double share, int minimum, int maximum) {
     const int width = std::clamp(static_cast<int>(share * window->width()), minimum, maximum);
     window->resizeDocks({dock}, {width}, Qt::Horizontal);
-    // The steps' names in full (scrolling the tab bar when narrow) rather than elided to "Pl...".
-    for (QTabBar* tabs : window->findChildren<QTabBar*>(QString(), Qt::FindDirectChildrenOnly)) {
-        tabs->setElideMode(Qt::ElideNone);
-        tabs->setUsesScrollButtons(true);
-    }
 }
 
 }  // namespace vp

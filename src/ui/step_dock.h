@@ -1,23 +1,28 @@
 #pragma once
-// The window's step panels sit in docks on the right, tabbed, each in a scroll area so that a
-// wide or tall panel never forces the dock wider than the share of the window it is given.
+// The window's two side columns: the step list on the left and the chosen step's panel on the
+// right of the model, each in a fixed dock; a step's panel sits in a scroll area so that a tall
+// panel scrolls inside its column and never forces it wider than its share of the window.
 
 #include <QString>
+#include <Qt>
 
 class QDockWidget;
 class QMainWindow;
+class QScrollArea;
 class QWidget;
 
 namespace vp {
 
-/// Adds `panel` in a scrolled dock named `name` (for saveState) to the right of `window`,
-/// tabbed behind `tabWith` when given.
-QDockWidget* addStepDock(QMainWindow* window, const QString& title, const char* name,
-                         QWidget* panel, QDockWidget* tabWith = nullptr);
+/// Adds `content` in a dock named `name` (for saveState) titled `title` in `area` of
+/// `window`; the dock can be neither closed, moved nor floated, so the steps stay in reach.
+QDockWidget* addSideDock(QMainWindow* window, const QString& title, const char* name,
+                         QWidget* content, Qt::DockWidgetArea area);
 
-/// Gives the right dock area `share` of the window's width, within [minimum, maximum] pixels,
-/// and shows the steps' tab names unelided.
-/// \pre `dock` was added by addStepDock and the window has its final size.
-void fitStepDocks(QMainWindow* window, QDockWidget* dock, double share, int minimum, int maximum);
+/// `panel` in a frameless scroll area that scrolls vertically and fits the panel's width.
+QScrollArea* scrolledPanel(QWidget* panel, QWidget* parent);
+
+/// Gives `dock` `share` of the window's width, within [minimum, maximum] pixels.
+/// \pre `dock` was added by addSideDock and the window has its final size.
+void fitStepDock(QMainWindow* window, QDockWidget* dock, double share, int minimum, int maximum);
 
 }  // namespace vp

@@ -27,6 +27,9 @@ target_link_libraries(test_ui_window PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 target_compile_definitions(test_ui_window PRIVATE VP_WINDOW="$<TARGET_FILE:veneerprep>")
 add_dependencies(test_ui_window veneerprep)
 
+# The step list, the step the window opens on, the Robot step's status, the Plan step's limits.
+vp_add_test(test_ui_window_layout SHOWS_WINDOWS test_window_layout.cpp)
+target_link_libraries(test_ui_window_layout PRIVATE vp_ui Qt5::Test)
 vp_add_test(test_ui_window_steps SHOWS_WINDOWS test_window_steps.cpp)
 target_link_libraries(test_ui_window_steps PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 # The tooth number: from the file name, the import question, --tooth (runs the window binary).

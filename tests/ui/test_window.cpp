@@ -256,7 +256,7 @@ TEST_F(WindowTest, ScreenshotModeSavesTheDrawnWindow) {
 // on the bundled scan with its example margin and the preparation at 0.30 mm, compared with
 // tests/ui/reference/window_STEP.png above the status bar (which shows timings).
 TEST_F(WindowTest, EachStepMatchesItsReferenceScreenshot) {
-    for (const char* step : {"import", "depth", "check", "plan", "robot", "measure"}) {
+    for (const char* step : {"import", "margin", "depth", "check", "plan", "robot", "measure"}) {
         const std::string out = testing::TempDir() + "/vp_window_" + step + ".png";
         std::filesystem::remove(out);
         const std::string command = std::string(VP_WINDOW) + " " + kBundledScan +

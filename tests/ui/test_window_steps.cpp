@@ -153,6 +153,7 @@ TEST_F(StepsTest, SimplificationReplacesTheScanUndoablyAndReportsItsError) {
     const TriangleMesh* original = viewport()->mesh();
     const int edits = undoStack()->count();
     QSignalSpy ended(importPanel(), &ImportPanel::simplificationEnded);
+    ASSERT_TRUE(window_->showStep("import"));
     importPanel()->setTargetFaces(4000);
     QTest::mouseClick(importPanel()->simplifyButton(), Qt::LeftButton);
     EXPECT_FALSE(importPanel()->simplifyButton()->isEnabled());
