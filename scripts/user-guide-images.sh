@@ -59,11 +59,11 @@ shot() {
   echo "wrote docs/images/$name.png"
 }
 shot step_import "$scan" --step import
-shot step_margin "$scan" --step depth
+shot step_margin "$scan" --step margin
 shot step_depth "$scan" --depth 0.3 --step depth
 shot step_check "$scan" --depth 0.3 --step check
 shot step_plan "$scan" --depth 0.3 --step plan
-shot step_margin_warning "$work/margin_on_root.vprep" --step depth
+shot step_margin_warning "$work/margin_on_root.vprep" --step margin
 shot step_robot "$work/calibrated.vprep" --step robot
 shot step_measure "$work/calibrated.vprep" --step measure
 shot step_rendering "$scan" --view mesial --step rendering
