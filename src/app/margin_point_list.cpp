@@ -88,23 +88,23 @@ void MarginPointList::setSelected(int index) {
 void MarginPointList::insert(int index, const Vec3& p) {
     assert(index >= 0 && index <= static_cast<int>(points_.size()));
     insertAt(index, p);
-    history_.push(std::make_unique<MarginPointEdit>(*this, MarginPointEdit::Kind::Insert, index,
-                                                    p, p));
+    history_.push(
+        std::make_unique<MarginPointEdit>(*this, MarginPointEdit::Kind::Insert, index, p, p));
 }
 
 void MarginPointList::move(int index, const Vec3& from, const Vec3& to) {
     assert(index >= 0 && index < static_cast<int>(points_.size()));
     set(index, to);
-    history_.push(std::make_unique<MarginPointEdit>(*this, MarginPointEdit::Kind::Move, index,
-                                                    from, to));
+    history_.push(
+        std::make_unique<MarginPointEdit>(*this, MarginPointEdit::Kind::Move, index, from, to));
 }
 
 void MarginPointList::remove(int index) {
     assert(index >= 0 && index < static_cast<int>(points_.size()));
     const Vec3 p = points_[size_t(index)];
     eraseAt(index);
-    history_.push(std::make_unique<MarginPointEdit>(*this, MarginPointEdit::Kind::Remove, index,
-                                                    p, p));
+    history_.push(
+        std::make_unique<MarginPointEdit>(*this, MarginPointEdit::Kind::Remove, index, p, p));
 }
 
 void MarginPointList::removeSelected() {

@@ -114,11 +114,10 @@ TEST(EditHistory, AnEditRecordedDuringAnUndoIsPartOfIt) {
     EditHistory history;
     DepthSetting depth{history};
     double echoes = 0.0;
-    history.push(std::make_unique<ValueEdit<double>>(
-        "echo", 0.0, 1.0, [&](const double& v) {
-            echoes = v;
-            depth.set(0.9);  // a widget that reports the value set as an edit of its own
-        }));
+    history.push(std::make_unique<ValueEdit<double>>("echo", 0.0, 1.0, [&](const double& v) {
+        echoes = v;
+        depth.set(0.9);  // a widget that reports the value set as an edit of its own
+    }));
     history.undo();
     EXPECT_EQ(echoes, 0.0);
     EXPECT_EQ(history.count(), 1);
