@@ -14,11 +14,11 @@
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScrollArea>
 #include <QSlider>
 #include <QStatusBar>
 #include <QStyle>
 #include <QToolBar>
-#include <QUndoStack>
 #include <iostream>
 #include <memory>
 
@@ -29,8 +29,8 @@
 #include "design/margin_points.h"
 #include "design/margin_shape.h"
 #include "design/tooth_number.h"
-#include "design_edits.h"
 #include "import_panel.h"
+#include "margin_panel.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
 #include "mesh/errors.h"
@@ -52,33 +52,42 @@ namespace vp {
 MainWindow::~MainWindow() {
     layerRun_.cancel();
     layerRun_.wait();
-    // The edit history clears as it goes: no edit, nothing to autosave or discard.
-    undoStack()->disconnect(this);
+    // The document's history outlives nothing of the window's.
+    document_.history().setChanged({});
 }
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-    points_ = new MarginPointsModel(this);
+    points_ = new MarginPointsModel(document_.marginPoints(), this);
     viewport_ = new ViewportWidget(points_, this);
     setCentralWidget(viewport_);
-    // One tab per step, in the order of the workflow, so that the window still fits a small
-    // screen (800 x 600): import, depth, check (import_panel.h, check_panel.h), then plan, robot
-    // and measure (main_window_workflow.cpp), and the rendering settings last.
+    // The steps in the order of the workflow, each in reach in the step list on the left:
+    // import, margin, depth, check (import_panel.h, margin_panel.h, depth_panel.h,
+    // check_panel.h), then plan, robot and measure (main_window_workflow.cpp), and apart from
+    // them the rendering settings; the chosen step's panel on the right of the model.
+    createStepColumns();
     import_ = new ImportPanel(this);
-    QDockWidget* importDock = addStepDock(this, tr("Import"), "import", import_);
+    addStep(tr("Import"), "import", scrolledPanel(import_, this));
+    margin_ = new MarginPanel(this);
+    addStep(tr("Margin"), "margin", scrolledPanel(margin_, this));
+    connect(margin_, &MarginPanel::flipRequested, this, &MainWindow::flipPreparationSide);
+    connect(margin_, &MarginPanel::loadRequested, this, &MainWindow::chooseMarginFile);
     depth_ = new DepthPanel(this);
-    stepDock_ = addStepDock(this, tr("Depth"), "depth", depth_, importDock);
+    addStep(tr("Depth"), "depth", scrolledPanel(depth_, this));
     check_ = new CheckPanel(viewport_, this);
-    QDockWidget* checkDock = addStepDock(this, tr("Check"), "check", check_, stepDock_);
+    addStep(tr("Check"), "check", scrolledPanel(check_, this));
+    createWorkflowSteps();
     panel_ = new RenderPanel(viewport_->settings(), this);
-    addStepDock(this, tr("Rendering"), "rendering", panel_, createWorkflowSteps(checkDock));
+    addStep(tr("Rendering"), "rendering", scrolledPanel(panel_, this), false);
     connect(panel_, &RenderPanel::settingsChanged, viewport_, &ViewportWidget::setSettings);
     connect(panel_, &RenderPanel::feedAxisToggled, viewport_, &ViewportWidget::setFeedAxisVisible);
     connect(import_, &ImportPanel::frameAxesToggled, viewport_,
             &ViewportWidget::setFrameAxesVisible);
     connect(import_, &ImportPanel::simplified, this, [this](auto original, auto simplified) {
-        points_->undoStack()->push(new SimplifyScanCommand(
-            std::move(original), std::move(simplified),
-            [this](std::shared_ptr<const TriangleMesh> scan) { replaceScan(std::move(scan)); }));
+        replaceScan(simplified);
+        recordEdit<std::shared_ptr<const TriangleMesh>>(
+            tr("Simplify the scan to %1 triangles").arg(simplified->faceCount()),
+            std::move(original), simplified,
+            [this](const std::shared_ptr<const TriangleMesh>& scan) { replaceScan(scan); });
     });
     connect(check_, &CheckPanel::activeChanged, this, [this](bool on) {
         if (on && !depth_->showPreparation())
@@ -109,7 +118,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         if (layerRun_.ready()) finishPreparingLayers();
     });
     connect(depth_, &DepthPanel::cancelLayersRequested, this, [this] { layerRun_.cancel(); });
-    stepDock_->raise();
+    showStep("import");
     connect(viewport_, &ViewportWidget::failed, this, &MainWindow::reportMessage);
     connect(points_, &MarginPointsModel::changed, this, &MainWindow::updateMargin);
     preparationTimer_.setSingleShot(true);
@@ -136,19 +145,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     updateStatus();
 }
 
-bool MainWindow::showStep(const QString& name) {
-    auto* dock = findChild<QDockWidget*>(name, Qt::FindDirectChildrenOnly);
-    if (!dock) return false;
-    dock->raise();
-    return true;
-}
-
 // The docks take their share of the window once it has its size (--size, the screen's).
 void MainWindow::showEvent(QShowEvent* event) {
     QMainWindow::showEvent(event);
     if (docksFitted_) return;
     docksFitted_ = true;
-    fitStepDocks(this, stepDock_, 0.3, 260, 460);
+    fitPanelColumn();
 }
 
 // One edit history for the design, and the autosave that follows it.
@@ -171,18 +173,7 @@ void MainWindow::connectDesignHistory() {
         statusBar()->showMessage(tr("Autosave failed: %1").arg(QString(message).replace('\n', ' ')),
                                  10000);
     });
-    connect(undoStack(), &QUndoStack::indexChanged, this, [this] {
-        updateTitle();
-        if (undoStack()->isClean() && !document_.unsavedChanges())
-            autosave_->discard();
-        else
-            autosave_->committed();
-    });
-    // Marked clean without an edit (a scan opened with its example margin): nothing unsaved.
-    connect(undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) {
-        updateTitle();
-        if (clean && !document_.unsavedChanges()) autosave_->discard();
-    });
+    document_.history().setChanged([this] { historyChanged(); });
     connect(points_, &MarginPointsModel::changed, autosave_, &Autosave::changed);
 }
 
@@ -196,12 +187,7 @@ void MainWindow::createActions() {
     });
     open->setShortcut(QKeySequence::Open);
     createProjectActions(file);
-    file->addAction(tr("Load &margin points..."), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(
-            this, tr("Load margin points"), QFileInfo(fileName()).absolutePath(),
-            tr("Margin points (*.csv);;All files (*)"));
-        if (!path.isEmpty()) loadMarginPoints(path);
-    });
+    file->addAction(tr("Load &margin points..."), this, &MainWindow::chooseMarginFile);
     file->addAction(tr("&Export layers..."), this, [this] {
         const QString dir = QFileDialog::getExistingDirectory(
             this, tr("Export the prepared layers to"), QFileInfo(fileName()).absolutePath());
@@ -211,14 +197,17 @@ void MainWindow::createActions() {
     file->addAction(tr("&Quit"), this, &QWidget::close)->setShortcut(QKeySequence::Quit);
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    QAction* undo = undoStack()->createUndoAction(this, tr("&Undo"));
-    undo->setShortcut(QKeySequence::Undo);
-    undo->setIcon(QIcon::fromTheme("edit-undo", style()->standardIcon(QStyle::SP_ArrowBack)));
-    QAction* redo = undoStack()->createRedoAction(this, tr("&Redo"));
-    redo->setShortcut(QKeySequence::Redo);
-    redo->setIcon(QIcon::fromTheme("edit-redo", style()->standardIcon(QStyle::SP_ArrowForward)));
-    edit->addAction(undo);
-    edit->addAction(redo);
+    undo_ = edit->addAction(tr("&Undo"), this, [this] {
+        if (editHistory()->canUndo()) editHistory()->undo();
+    });
+    undo_->setShortcut(QKeySequence::Undo);
+    undo_->setIcon(QIcon::fromTheme("edit-undo", style()->standardIcon(QStyle::SP_ArrowBack)));
+    redo_ = edit->addAction(tr("&Redo"), this, [this] {
+        if (editHistory()->canRedo()) editHistory()->redo();
+    });
+    redo_->setShortcut(QKeySequence::Redo);
+    redo_->setIcon(QIcon::fromTheme("edit-redo", style()->standardIcon(QStyle::SP_ArrowForward)));
+    updateEditActions();
     edit->addSeparator();
     QAction* remove =
         edit->addAction(tr("&Delete margin point"), points_, &MarginPointsModel::removeSelected);
@@ -247,8 +236,8 @@ void MainWindow::createActions() {
         bar->addAction(a);
     }
     bar->addSeparator();
-    bar->addAction(undo);
-    bar->addAction(redo);
+    bar->addAction(undo_);
+    bar->addAction(redo_);
     bar->addAction(flip);
     bar->addSeparator();
     bar->addWidget(new QLabel(tr(" Tooth (FDI) "), this));
@@ -260,10 +249,6 @@ void MainWindow::createActions() {
     connect(tooth_, &QComboBox::currentTextChanged, this,
             [this](const QString& text) { setTooth(text.toInt()); });
     bar->addWidget(tooth_);
-}
-
-QUndoStack* MainWindow::undoStack() const {
-    return points_->undoStack();
 }
 
 void MainWindow::reportError(const QString& action, const std::exception& error) {
@@ -285,7 +270,16 @@ void MainWindow::reportMessage(const QString& action, const QString& message) {
     emit errorReported(lastError_);
 }
 
+void MainWindow::chooseMarginFile() {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load margin points"),
+                                                      QFileInfo(fileName()).absolutePath(),
+                                                      tr("Margin points (*.csv);;All files (*)"));
+    if (!path.isEmpty()) loadMarginPoints(path);
+}
+
 void MainWindow::updateStatus() {
+    margin_->setMargin(static_cast<int>(points_->points().size()), marginError_, marginWarnings_);
+    updateStepStates();
     // The Plan step's hint follows the margin as the status bar does.
     plan_->setMarginReady(currentDesign() && currentDesign()->hasMargin() &&
                           marginError_.isEmpty());

@@ -28,13 +28,14 @@
 
 class QComboBox;
 class QMenu;
-class QUndoStack;
 
 namespace vp {
 
 struct CalibrationTable;
 
 class CheckPanel;
+class MarginPanel;
+class StepList;
 class Autosave;
 class DepthPanel;
 class ImportPanel;
@@ -92,8 +93,9 @@ class MainWindow : public QMainWindow {
     QString projectPath() const;
     /// The design as a project file would hold it; nothing before a scan is open.
     std::optional<DesignProject> currentProject() const;
-    /// The design's one edit history: margin points, depth, profile, layers, side, tooth.
-    QUndoStack* undoStack() const;
+    /// The design's one edit history (the document's): margin points, depth, profile, layers,
+    /// side, tooth, simplification, plan settings, calibration table.
+    EditHistory* editHistory() { return &document_.history(); }
     /// The plan step's bur, scallop, speed and margin profile (PlanPanel's settings).
     PlanSettings planSettings() const;
     void setPlanSettings(const PlanSettings& plan);
@@ -133,9 +135,13 @@ class MainWindow : public QMainWindow {
     /// made for this design and the accuracy table of the measurements, when there are any.
     bool exportReport(const QString& path);
 
-    /// Brings a step's tab to the front: import, depth, check, plan, robot, measure or
-    /// rendering. False for any other name.
+    /// Shows a step's panel beside the model and marks it in the step list: import, margin,
+    /// depth, check, plan, robot, measure or rendering. False for any other name.
     bool showStep(const QString& name);
+    QString currentStep() const;
+    /// The step list (each step's state); a scan or project opened shows the first step that
+    /// is not done.
+    StepList* stepList() const;
 
     ViewportWidget* viewport() const { return viewport_; }
     MarginPointsModel* marginPoints() const { return points_; }
@@ -172,6 +178,8 @@ class MainWindow : public QMainWindow {
 
   private:
     void createActions();
+    /// File → Load margin points and the Margin step's button: asks for the CSV file.
+    void chooseMarginFile();
     void reportError(const QString& action, const std::exception& error);
     void reportMessage(const QString& action, const QString& message);
     void updateStatus();
@@ -188,9 +196,16 @@ class MainWindow : public QMainWindow {
     QString fileName() const;
     /// Makes `scan` the design's scan (a simplification or its undo); the margin points stay.
     void replaceScan(std::shared_ptr<const TriangleMesh> scan);
-    /// Adds the plan, robot and measure steps (main_window_workflow.cpp) tabbed after
-    /// `tabWith`; returns the last of their docks.
-    class QDockWidget* createWorkflowSteps(class QDockWidget* tabWith);
+    /// Adds the plan, robot and measure steps (main_window_workflow.cpp).
+    void createWorkflowSteps();
+    /// The step list and the column of the steps' panels (main_window_steps.cpp).
+    void createStepColumns();
+    /// Appends a step: `page` (named `name`) in the panel column, its button in the list.
+    void addStep(const QString& title, const char* name, QWidget* page, bool hasState = true);
+    void updateStepStates();
+    QString firstStepNeedingWork() const;
+    void showFirstStepNeedingWork();
+    void fitPanelColumn();
     void connectDesignHistory();
     void createProjectActions(QMenu* file);
     /// File → Save (`askPath` false: to the project's file when it has one) or Save as.
@@ -207,6 +222,17 @@ class MainWindow : public QMainWindow {
     void recordDepth(double depthMm);
     void recordLayers();
     void updateTitle();
+    /// The history changed: Edit → Undo and Redo name their edits, the title marks unsaved
+    /// work, the autosave follows.
+    void historyChanged();
+    void updateEditActions();
+    /// Records an edit the window has already applied (EditHistory::push).
+    template <typename T>
+    void recordEdit(const QString& label, T before, T after, typename ValueEdit<T>::Apply apply,
+                    int gesture = 0) {
+        document_.history().push(std::make_unique<ValueEdit<T>>(
+            label.toStdString(), std::move(before), std::move(after), std::move(apply), gesture));
+    }
     void markChanged();
     void planSettingsEdited(const PlanSettings& before);
     void calibrationEdited(const CalibrationTable& before, const QString& what);
@@ -238,7 +264,11 @@ class MainWindow : public QMainWindow {
     double preparationMs_ = 0.0;
     QComboBox* tooth_ = nullptr;
     class StatusLine* statusLine_ = nullptr;
-    class QDockWidget* stepDock_ = nullptr;  ///< the Depth step's dock, the others tabbed with it
+    class QDockWidget* stepDock_ = nullptr;      ///< the chosen step's panel, right of the model
+    class QDockWidget* stepListDock_ = nullptr;  ///< the step list, left of the model
+    class QStackedWidget* stepPages_ = nullptr;
+    StepList* steps_ = nullptr;
+    MarginPanel* margin_ = nullptr;
     bool docksFitted_ = false;
     QString lastError_;
     bool embedScan_ = false;  ///< File → Embed the scan in the project
@@ -255,6 +285,8 @@ class MainWindow : public QMainWindow {
     Autosave* autosave_ = nullptr;
     RecentFiles recent_;
     QMenu* recentMenu_ = nullptr;
+    QAction* undo_ = nullptr;
+    QAction* redo_ = nullptr;
 };
 
 }  // namespace vp
