@@ -15,6 +15,7 @@ add_library(vp_app STATIC
   project_file.cpp
   report_contents.cpp
   robot_run.cpp
+  run_record.cpp
   robot_session.cpp
   tooth_design.cpp
 )

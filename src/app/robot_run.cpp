@@ -29,6 +29,13 @@ RunStart RobotRun::send(const std::vector<int>& layers) {
     sent_.clear();
     layersDone_ = 0;
     lastReport_.reset();
+    RunRecord sent;
+    sent.startedUtc = clock_();
+    sent.simulated = session_->source().simulated;
+    sent.robot = sent.simulated ? poseSourceLabel(session_->source()) : "Dobot Magician";
+    for (int layer : layers)
+        sent.layersMm.push_back(layerEvent(RunEventKind::Started, layer).depthMm);
+    records_.push_back(std::move(sent));
     return start(false);
 }
 
@@ -72,7 +79,27 @@ RunStart RobotRun::start(bool resuming) {
     runSource_ = session_->source();
     session_->rearm();  // the dentist starts something new after a stop
     running_ = true;
+    RunEvent event =
+        layerEvent(resuming ? RunEventKind::Resumed : RunEventKind::Started, s.layer.layer);
+    if (resuming) event.point = s.layer.from->nextMove + 1;
+    record(std::move(event));
     return s;
+}
+
+RunEvent RobotRun::layerEvent(RunEventKind kind, int layer) const {
+    RunEvent event;
+    event.kind = kind;
+    event.layer = layer;
+    if (session_->hasJob() && layer >= 0 && size_t(layer) < session_->job().layers.size())
+        event.depthMm = session_->job().layers[size_t(layer)].depthMm;
+    return event;
+}
+
+void RobotRun::record(RunEvent event) {
+    if (records_.empty()) return;
+    event.timeUtc = clock_();
+    records_.back().events.push_back(std::move(event));
+    if (recordChanged_) recordChanged_();
 }
 
 robot::JobReport RobotRun::execute(const LayerStart& start,
@@ -90,9 +117,31 @@ LayerOutcome RobotRun::finish(const LayerStart& start, std::exception_ptr error,
         // Nothing of the layer was sent (a refused transit, a failed homing) or the driver
         // failed outside the stream: no resume point to offer.
         lastReport_.reset();
+        RunEvent failed = layerEvent(RunEventKind::Failed, start.layer);
+        try {
+            std::rethrow_exception(error);
+        } catch (const std::exception& e) {
+            failed.detail = e.what();
+        } catch (...) {
+            failed.detail = "an unknown error";
+        }
+        record(std::move(failed));
         return LayerOutcome::Failed;
     }
     lastReport_ = report;
+    const bool completed = report.reason == robot::StopReason::Completed;
+    RunEvent ended =
+        layerEvent(completed ? RunEventKind::Completed : RunEventKind::Stopped, start.layer);
+    ended.pointsExecuted = report.pointsExecuted;
+    ended.armSeconds = report.seconds;
+    if (completed) {
+        ended.point = session_->hasJob() ? session_->job().layers[size_t(start.layer)].moves.size()
+                                         : report.pointsExecuted;
+    } else {
+        ended.point = report.lastExecutedMove >= 0 ? size_t(report.lastExecutedMove + 1) : 0;
+        ended.detail = robot::stopReasonName(report.reason);
+    }
+    record(std::move(ended));
     executed_ += report.pointsExecuted;
     sent_.insert(sent_.end(), report.sent.begin(), report.sent.end());
     if (report.reason != robot::StopReason::Completed) return LayerOutcome::Stopped;
@@ -106,6 +155,10 @@ LayerOutcome RobotRun::finish(const LayerStart& start, std::exception_ptr error,
 bool RobotRun::emergencyStop() {
     stopTime_ = session_->linkTime();
     const bool ok = session_->emergencyStop();
+    // Recorded when a Send is under way (a layer runs, waits for Continue or can resume);
+    // a stop of a calibration or measuring move is no event of a run.
+    if (running_ || waiting_ || canResume())
+        record(layerEvent(RunEventKind::EmergencyStop, running_ ? queue_[queuePos_] : -1));
     waiting_ = false;
     if (!running_) queue_.clear();  // no further layers after a stop between layers
     return ok;

@@ -15,6 +15,10 @@
 //   layers it also ends the Send, so neither Continue nor Resume sends anything after it;
 // - a resume sends the layer's points from the resume point on: none twice, none skipped.
 //
+// Every Send is recorded as it goes (run_record.h): a record at the Send, an event at every
+// start, resume, end of a layer run and emergency stop during the Send; setRecordChanged's
+// callback hears each, so the window can autosave the record before the next event.
+//
 // Threads: everything but execute() runs on the thread that owns the run (the window's);
 // execute() runs a started layer on a worker and touches only the session, whose
 // emergencyStop may come from any thread meanwhile. Qt-free.
@@ -28,6 +32,7 @@
 
 #include "robot/job_runner.h"
 #include "robot_session.h"
+#include "run_record.h"
 
 namespace vp {
 
@@ -145,10 +150,23 @@ class RobotRun {
     /// When the emergency stop was last pressed, on the link's clock (RobotSession::linkTime).
     double lastStopTime() const { return stopTime_; }
 
+    /// Every Send recorded so far, oldest first (those of a reopened project, then this run's).
+    const std::vector<RunRecord>& records() const { return records_; }
+    /// The records of a reopened project; later Sends follow them.
+    void setRecords(std::vector<RunRecord> records) { records_ = std::move(records); }
+    /// Called after every change of records().
+    void setRecordChanged(std::function<void()> changed) { recordChanged_ = std::move(changed); }
+    /// The clock of the record's times (utcNow unless set).
+    void setClock(std::function<std::string()> clock) { clock_ = std::move(clock); }
+
   private:
     /// Why the rest of the job may not go out (PlanChanged drops the job); None when it may.
     RunRefusal checkStillHolds();
     RunStart start(bool resuming);
+    /// Adds `event` (its time set from the clock) to the current Send's record.
+    void record(RunEvent event);
+    /// An event of layer `layer` (0-based) with its depth.
+    RunEvent layerEvent(RunEventKind kind, int layer) const;
 
     std::shared_ptr<RobotSession> session_;
     std::function<bool()> planIsCurrent_;
@@ -164,6 +182,9 @@ class RobotRun {
     int layersDone_ = 0;
     PoseSource runSource_;
     double stopTime_ = 0;
+    std::vector<RunRecord> records_;
+    std::function<void()> recordChanged_;
+    std::function<std::string()> clock_ = utcNow;
 };
 
 }  // namespace vp

@@ -233,6 +233,58 @@ TEST_F(RobotRunTest, EmergencyStopWhileCuttingThenResumeSendsTheRestOnce) {
     expectEachMoveOnce(1);
 }
 
+// The record of the Send (run_record.h) as the run wrote it: the start, the emergency stop, the
+// stop after point N, the resume from point N + 1, both layers completed, with their points and
+// the arm's seconds; every event heard as it happened.
+TEST_F(RobotRunTest, RecordsTheSendItsStopAndItsResumeAsTheyHappen) {
+    connect(2);
+    int clock = 0, heard = 0;
+    run_.setClock([&] { return "2026-12-20T02:00:0" + std::to_string(clock++) + "Z"; });
+    run_.setRecordChanged([&] { ++heard; });
+    const LayerRun stopped =
+        drive(run_.send({0, 1}), 30, [&] { EXPECT_TRUE(run_.emergencyStop()); });
+    ASSERT_EQ(stopped.outcome, LayerOutcome::Stopped);
+    const size_t n = stopped.report.resume->nextMove;
+    ASSERT_EQ(drive(run_.resume()).outcome, LayerOutcome::LayerDone);
+    ASSERT_EQ(drive(run_.continueWithNextLayer()).outcome, LayerOutcome::AllDone);
+
+    ASSERT_EQ(run_.records().size(), 1u);
+    const RunRecord& record = run_.records().front();
+    EXPECT_EQ(record.startedUtc, "2026-12-20T02:00:00Z");
+    EXPECT_TRUE(record.simulated);
+    EXPECT_EQ(record.robot, "simulated robot");
+    EXPECT_EQ(record.layersMm, (std::vector<double>{0.3, 0.6}));
+    using K = RunEventKind;
+    const std::vector<K> kinds = {K::Started,   K::EmergencyStop, K::Stopped,  K::Resumed,
+                                  K::Completed, K::Started,       K::Completed};
+    ASSERT_EQ(record.events.size(), kinds.size());
+    EXPECT_EQ(heard, int(kinds.size()));
+    for (size_t k = 0; k < kinds.size(); ++k) {
+        EXPECT_EQ(record.events[k].kind, kinds[k]) << "event " << k + 1;
+        EXPECT_EQ(record.events[k].timeUtc, "2026-12-20T02:00:0" + std::to_string(k + 1) + "Z");
+        EXPECT_EQ(record.events[k].layer, k < 5 ? 0 : 1) << "event " << k + 1;
+        EXPECT_DOUBLE_EQ(record.events[k].depthMm, k < 5 ? 0.3 : 0.6) << "event " << k + 1;
+    }
+    EXPECT_EQ(record.events[2].point, n);  // the last point executed, counted from 1
+    EXPECT_EQ(record.events[2].detail, "stopped");
+    EXPECT_EQ(record.events[3].point, n + 1);
+    EXPECT_EQ(record.events[4].point, movesPerLayer_[0]);
+    EXPECT_EQ(record.events[2].pointsExecuted + record.events[4].pointsExecuted, movesPerLayer_[0]);
+    EXPECT_EQ(record.pointsExecuted(), movesPerLayer_[0] + movesPerLayer_[1]);
+    EXPECT_GT(record.events[4].armSeconds, 0.0);
+    EXPECT_EQ(record.count(K::Stopped), 1);
+    EXPECT_EQ(record.count(K::Resumed), 1);
+    EXPECT_EQ(record.count(K::Completed), 2);
+
+    // A stop outside a Send (no layer runs, none waits or can resume) is no event of it; the
+    // next Send gets a record of its own.
+    EXPECT_TRUE(run_.emergencyStop());
+    EXPECT_EQ(run_.records().front().events.size(), kinds.size());
+    drive(run_.send({1}));
+    ASSERT_EQ(run_.records().size(), 2u);
+    EXPECT_EQ(run_.records().back().layersMm, (std::vector<double>{0.6}));
+}
+
 // The stop during the pause between layers ends the Send: neither Continue nor Resume sends.
 TEST_F(RobotRunTest, EmergencyStopWhileWaitingEndsTheSend) {
     connect(2);
