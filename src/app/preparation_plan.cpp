@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "mesh/checksum.h"
 #include "robot/kinematics.h"
 #include "robot/layer_time.h"
 #include "trajectory/preparation_path.h"
@@ -101,6 +102,18 @@ std::vector<std::vector<Vec3>> passPolylines(const LayerPath& layer) {
         out.push_back(std::move(line));
     }
     return out;
+}
+
+}  // namespace vp
+
+namespace vp {
+
+std::string planDigest(const PreparationPlan& plan) {
+    CheckRecord record;
+    record.scan = plan.scan;
+    // The record's speed cap is the robot file's check; a digest is taken of any plan.
+    record.maxSpeedMmS = std::numeric_limits<double>::infinity();
+    return sha256Hex(trajectoryJson(plan.path, pathEnvelope(plan.path), record));
 }
 
 }  // namespace vp

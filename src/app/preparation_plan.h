@@ -86,6 +86,12 @@ struct PathCheck {
 /// to the neighbouring tooth ≥ 0, surface fit error ≤ maxFitErrorMm.
 std::vector<PathCheck> layerChecks(const LayerPath& layer, const PlanOptions& options);
 
+/// SHA-256 of the plan's model-frame TRAJ.json text (trajectoryJson, coordinates to 1e-6 mm,
+/// with the scan it was planned on): equal digests, the same path. What a project keeps of its
+/// plan, to show the plan made again on opening identical (project_file.h).
+/// \throw InvalidInputError when the plan has no point.
+std::string planDigest(const PreparationPlan& plan);
+
 /// The layer's passes as polylines, for the viewport.
 std::vector<std::vector<Vec3>> passPolylines(const LayerPath& layer);
 

@@ -81,6 +81,13 @@ class Reader {
         return value.get<std::string>();
     }
 
+    /// A whole number in [0, high].
+    long long count(const json& value, const std::string& where, double high) const {
+        if (!value.is_number_unsigned() && !value.is_number_integer())
+            fail(where, "expected a whole number, got " + describe(value));
+        return (long long)number(value, where, 0, high);
+    }
+
     bool boolean(const json& value, const std::string& where) const {
         if (!value.is_boolean()) fail(where, "expected true or false, got " + describe(value));
         return value.get<bool>();
@@ -216,7 +223,155 @@ void parsePlanAndCalibration(const Reader& in, const json& root, DesignProject& 
         project.savedAs = in.string(*savedAs, "/savedAs");
 }
 
+void parseCase(const Reader& in, const json& root, DesignProject& project) {
+    const json* fields = in.optionalMember(root, "case");
+    if (!fields) return;
+    if (!fields->is_object()) in.fail("/case", "expected an object");
+    CaseFields& c = project.caseFields;
+    for (const auto& [key, field] : {std::pair<const char*, std::string*>{"patient", &c.patient},
+                                     {"patientId", &c.patientId},
+                                     {"dentist", &c.dentist},
+                                     {"reference", &c.reference},
+                                     {"notes", &c.notes}})
+        if (const json* value = in.optionalMember(*fields, key))
+            *field = in.string(*value, std::string("/case/") + key);
+}
+
+std::vector<NamedPoint> parseNamedPoints(const Reader& in, const json& points,
+                                         const std::string& where) {
+    std::vector<NamedPoint> named;
+    const json& list = in.array(points, where, kMaxPoints);
+    for (size_t k = 0; k < list.size(); ++k) {
+        const std::string at = where + "/" + std::to_string(k);
+        named.push_back({in.string(in.member(list[k], at, "point"), at + "/point"),
+                         in.point(in.member(list[k], at, "model"), at + "/model"), 0});
+    }
+    return named;
+}
+
+void parseMeasurements(const Reader& in, const json& root, DesignProject& project) {
+    const json* m = in.optionalMember(root, "measurements");
+    if (!m) return;
+    const std::string where = "/measurements";
+    MeasurementRecord& record = project.measurements;
+    record.layer = int(in.count(in.member(*m, where, "layer"), where + "/layer", kMaxLayers - 1));
+    record.repetitions =
+        int(in.count(in.member(*m, where, "repetitions"), where + "/repetitions", 1000));
+    record.featurePoints =
+        parseNamedPoints(in, in.member(*m, where, "featurePoints"), where + "/featurePoints");
+    const json& poses = in.member(*m, where, "poses");
+    record.poses = parseNamedPoints(in, poses, where + "/poses");
+    for (size_t k = 0; k < poses.size(); ++k) {
+        const std::string at = where + "/poses/" + std::to_string(k);
+        const bool known =
+            std::any_of(record.featurePoints.begin(), record.featurePoints.end(),
+                        [&](const NamedPoint& f) { return f.name == record.poses[k].name; });
+        if (!known)
+            in.fail(at + "/point",
+                    "the point \"" + record.poses[k].name + "\" is none of the feature points");
+        PoseSource source;
+        source.simulated = in.boolean(in.member(poses[k], at, "simulated"), at + "/simulated");
+        source.poseNoiseMm =
+            in.number(in.member(poses[k], at, "poseNoiseMm"), at + "/poseNoiseMm", 0, 100);
+        record.sources.push_back(source);
+    }
+}
+
+RunEvent parseRunEvent(const Reader& in, const json& e, const std::string& at) {
+    RunEvent event;
+    const std::string name = in.string(in.member(e, at, "event"), at + "/event");
+    const std::optional<RunEventKind> kind = runEventKind(name);
+    if (!kind) in.fail(at + "/event", "unknown run event \"" + name + "\"");
+    event.kind = *kind;
+    event.timeUtc = in.string(in.member(e, at, "time"), at + "/time");
+    const json& layer = in.member(e, at, "layer");
+    event.layer = layer.is_number_integer() && layer.get<long long>() == -1
+                      ? -1
+                      : int(in.count(layer, at + "/layer", kMaxLayers - 1));
+    event.depthMm = in.number(in.member(e, at, "depthMm"), at + "/depthMm", 0, kMaxDepthMm);
+    event.point = size_t(in.count(in.member(e, at, "point"), at + "/point", 1e9));
+    event.pointsExecuted =
+        size_t(in.count(in.member(e, at, "pointsExecuted"), at + "/pointsExecuted", 1e9));
+    event.armSeconds = in.number(in.member(e, at, "armSeconds"), at + "/armSeconds", 0, 1e7);
+    event.detail = in.string(in.member(e, at, "detail"), at + "/detail");
+    return event;
+}
+
+void parseRuns(const Reader& in, const json& root, DesignProject& project) {
+    const json* runs = in.optionalMember(root, "runs");
+    if (!runs) return;
+    const json& list = in.array(*runs, "/runs", kMaxPoints);
+    for (size_t r = 0; r < list.size(); ++r) {
+        const std::string at = "/runs/" + std::to_string(r);
+        RunRecord run;
+        run.startedUtc = in.string(in.member(list[r], at, "started"), at + "/started");
+        run.simulated = in.boolean(in.member(list[r], at, "simulated"), at + "/simulated");
+        run.robot = in.string(in.member(list[r], at, "robot"), at + "/robot");
+        const json& layers =
+            in.array(in.member(list[r], at, "layersMm"), at + "/layersMm", kMaxLayers);
+        for (size_t k = 0; k < layers.size(); ++k)
+            run.layersMm.push_back(in.number(layers[k], at + "/layersMm/" + std::to_string(k),
+                                             kMinDepthMm, kMaxDepthMm));
+        const json& events = in.array(in.member(list[r], at, "events"), at + "/events", kMaxPoints);
+        for (size_t k = 0; k < events.size(); ++k)
+            run.events.push_back(parseRunEvent(in, events[k], at + "/events/" + std::to_string(k)));
+        project.runs.push_back(std::move(run));
+    }
+}
+
+json namedPoints(const std::vector<NamedPoint>& points) {
+    json list = json::array();
+    for (const NamedPoint& p : points)
+        list.push_back({{"point", p.name}, {"model", point(p.position)}});
+    return list;
+}
+
+json measurementsJson(const MeasurementRecord& m) {
+    json poses = namedPoints(m.poses);
+    for (size_t k = 0; k < m.poses.size(); ++k) {
+        const PoseSource source = k < m.sources.size() ? m.sources[k] : PoseSource{};
+        poses[k]["simulated"] = source.simulated;
+        poses[k]["poseNoiseMm"] = source.poseNoiseMm;
+    }
+    return {{"layer", m.layer},
+            {"repetitions", m.repetitions},
+            {"featurePoints", namedPoints(m.featurePoints)},
+            {"poses", poses}};
+}
+
+json runsJson(const std::vector<RunRecord>& runs) {
+    json list = json::array();
+    for (const RunRecord& run : runs) {
+        json events = json::array();
+        for (const RunEvent& e : run.events)
+            events.push_back({{"event", runEventName(e.kind)},
+                              {"time", e.timeUtc},
+                              {"layer", e.layer},
+                              {"depthMm", e.depthMm},
+                              {"point", e.point},
+                              {"pointsExecuted", e.pointsExecuted},
+                              {"armSeconds", e.armSeconds},
+                              {"detail", e.detail}});
+        list.push_back({{"started", run.startedUtc},
+                        {"simulated", run.simulated},
+                        {"robot", run.robot},
+                        {"layersMm", run.layersMm},
+                        {"events", events}});
+    }
+    return list;
+}
+
 }  // namespace
+
+bool CaseFields::empty() const {
+    return patient.empty() && patientId.empty() && dentist.empty() && reference.empty() &&
+           notes.empty();
+}
+
+bool CaseFields::operator==(const CaseFields& o) const {
+    return patient == o.patient && patientId == o.patientId && dentist == o.dentist &&
+           reference == o.reference && notes == o.notes;
+}
 
 std::string projectToJson(const DesignProject& project, const std::string& projectPath,
                           bool embedScan) {
@@ -265,6 +420,18 @@ std::string projectToJson(const DesignProject& project, const std::string& proje
                                        {"vertices", scan->vertices},
                                        {"faces", scan->faces},
                                        {"checksum", scan->checksum}};
+    if (!project.caseFields.empty()) {
+        const CaseFields& c = project.caseFields;
+        root["case"] = {{"patient", c.patient},
+                        {"patientId", c.patientId},
+                        {"dentist", c.dentist},
+                        {"reference", c.reference},
+                        {"notes", c.notes}};
+    }
+    if (!project.planSha256.empty()) root["planSha256"] = project.planSha256;
+    if (!project.measurements.empty())
+        root["measurements"] = measurementsJson(project.measurements);
+    if (!project.runs.empty()) root["runs"] = runsJson(project.runs);
     if (!project.savedAs.empty()) root["savedAs"] = project.savedAs;
     std::string text = root.dump(1) + "\n";
     if (embedded.empty()) return text;
@@ -299,14 +466,22 @@ DesignProject parseProject(std::string_view text, const std::string& projectPath
         in.fail("/format", std::string("not a VeneerPrep project (expected \"format\": \"") +
                                kFormatName + "\")");
     const json& version = in.member(root, "", "version");
-    if (!version.is_number_integer() || version.get<long long>() != DesignProject::kFormatVersion)
+    if (!version.is_number_integer() ||
+        version.get<long long>() < DesignProject::kOldestFormatVersion ||
+        version.get<long long>() > DesignProject::kFormatVersion)
         in.fail("/version", "format version " + version.dump() +
-                                " is not supported (this VeneerPrep reads version " +
+                                " is not supported (this VeneerPrep reads versions " +
+                                std::to_string(DesignProject::kOldestFormatVersion) + " to " +
                                 std::to_string(DesignProject::kFormatVersion) + ")");
     DesignProject project;
     parseScan(in, in.member(root, "", "scan"), projectPath, project);
     parseDesign(in, root, project);
     parsePlanAndCalibration(in, root, project);
+    parseCase(in, root, project);
+    if (const json* digest = in.optionalMember(root, "planSha256"))
+        project.planSha256 = in.string(*digest, "/planSha256");
+    parseMeasurements(in, root, project);
+    parseRuns(in, root, project);
     return project;
 }
 

@@ -15,7 +15,22 @@
 //  "calibration": {"pairs": [{"model": [x, y, z], "robot": [x, y, z]}, ...],
 //                  "scan": {"name": "scan.stl", "vertices": V, "faces": F, "checksum": "..."}},
 //                 (scan optional: the scan the pairs were made on, as in CAL.json)
+//  "case": {"patient": "...", "patientId": "...", "dentist": "...", "reference": "...",
+//           "notes": "..."},                                            (version 2, optional)
+//  "planSha256": "...",       (version 2, optional: planDigest of the plan made when saved)
+//  "measurements": {"layer": 0, "repetitions": 5,                       (version 2, optional)
+//                   "featurePoints": [{"point": "A", "model": [x, y, z]}, ...],
+//                   "poses": [{"point": "A", "model": [x, y, z], "simulated": false,
+//                              "poseNoiseMm": 0}, ...]},
+//  "runs": [{"started": "2026-12-20T02:10:05Z", "simulated": true,      (version 2, optional)
+//            "robot": "simulated robot", "layersMm": [0.15, 0.30],
+//            "events": [{"event": "started" | "resumed" | "completed" | "stopped" | "failed"
+//                                 | "emergency stop",
+//                        "time": "...", "layer": 0, "depthMm": 0.15, "point": 0,
+//                        "pointsExecuted": 0, "armSeconds": 0, "detail": ""}, ...]}, ...],
 //  "savedAs": "/abs/path.vprep"}   (autosaves only: the project the design belongs to)
+//
+// Version 1 files (without the members marked version 2) still open.
 //
 // Numbers are written in the shortest form that reads back to the same double, so a saved
 // design reopens bit for bit. Lengths in mm.
@@ -29,13 +44,40 @@
 #include "design/preparation.h"
 #include "mesh/triangle_mesh.h"
 #include "preparation_plan.h"
+#include "robot_session.h"
+#include "run_record.h"
 #include "trajectory/calibration.h"
+#include "trajectory/point_table.h"
 #include "trajectory/rigid_registration.h"
 
 namespace vp {
 
+/// The case as the dentist fills it in for the report's header; every field may be empty.
+struct CaseFields {
+    std::string patient;    ///< the patient's name
+    std::string patientId;  ///< the practice's patient number
+    std::string dentist;
+    std::string reference;  ///< the case's reference (order, laboratory number)
+    std::string notes;
+    bool empty() const;
+    bool operator==(const CaseFields& o) const;
+    bool operator!=(const CaseFields& o) const { return !(*this == o); }
+};
+
+/// The Measure step's work: the feature points of one plan layer and the robot's poses
+/// recorded at them, both in the model frame, each pose with what it was read from.
+struct MeasurementRecord {
+    int layer = 0;  ///< 0-based plan layer whose feature points these are
+    int repetitions = 5;
+    std::vector<NamedPoint> featurePoints;
+    std::vector<NamedPoint> poses;
+    std::vector<PoseSource> sources;  ///< per pose
+    bool empty() const { return featurePoints.empty() && poses.empty(); }
+};
+
 struct DesignProject {
-    static constexpr int kFormatVersion = 1;
+    static constexpr int kFormatVersion = 2;
+    static constexpr int kOldestFormatVersion = 1;  ///< the oldest version still read
 
     /// The scan file, absolute; empty when the scan only exists embedded.
     std::string scanPath;
@@ -55,6 +97,11 @@ struct DesignProject {
     std::vector<PointPair> calibration;
     /// The scan the calibration's pairs were made on (calibration.h); unset: unknown.
     std::optional<ScanIdentity> calibrationScan;
+    CaseFields caseFields;
+    /// planDigest of the plan made for the design when it was saved; empty: none was.
+    std::string planSha256;
+    MeasurementRecord measurements;
+    std::vector<RunRecord> runs;  ///< every Send, oldest first
     /// The project file an autosave belongs to, absolute; empty otherwise.
     std::string savedAs;
 };
@@ -72,7 +119,8 @@ void writeProject(const std::string& path, const DesignProject& project, bool em
 /// pointer such as /margin/points/3/1) and what is wrong: malformed JSON, another format or
 /// version, a missing or mistyped member, a non-finite or out-of-range number (coordinates
 /// beyond ±10 m, depths outside the core's range, a bad FDI number), bad base64, a
-/// calibration scan that is not {name, vertices, faces, checksum of 64 hexadecimal digits}.
+/// calibration scan that is not {name, vertices, faces, checksum of 64 hexadecimal digits},
+/// a measurement of a point that is not among the feature points, an unknown run event.
 DesignProject parseProject(std::string_view text, const std::string& projectPath);
 /// readFileBytes + parseProject. \throw IoError.
 DesignProject readProject(const std::string& path);

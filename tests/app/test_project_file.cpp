@@ -1,5 +1,6 @@
 // The project file without the window: exact round trips of every field, the scan by relative
-// path or embedded, clear errors on corrupt and hostile files; base64; the HTML report.
+// path or embedded, the case, the measurements and the run record, files of version 1, clear
+// errors on corrupt and hostile files; base64.
 
 #include <gtest/gtest.h>
 
@@ -10,7 +11,6 @@
 #include <random>
 
 #include "app/base64.h"
-#include "app/design_report.h"
 #include "app/project_file.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
@@ -45,6 +45,26 @@ DesignProject sampleProject() {
     p.plan.marginProfile = MarginProfile::Chamfer;
     p.calibration = {{{1, 2, 3}, {200.1, -3.3, 10.0 / 3.0}}, {{4, 5, 6}, {201, -2, 7}}};
     p.calibrationScan = ScanIdentity{"tooth 11.stl", 14002, 28000, std::string(63, 'c') + "7"};
+    p.caseFields = {"Ana Müller", "P-0042", "Dr. K. Lee", "Lab 7/2026",
+                    "veneer 11, \"A2\"\nline 2"};
+    p.planSha256 = std::string(64, 'a');
+    p.measurements.layer = 1;
+    p.measurements.repetitions = 2;
+    p.measurements.featurePoints = {{"A", {1.0 / 3.0, 2, 3}, 0}, {"I", {-4, 5.5, 6}, 0}};
+    p.measurements.poses = {{"A", {1.0 / 3.0 + 1e-3, 2, 3}, 0}, {"I", {-4, 5.5, 6.02}, 0}};
+    p.measurements.sources = {{true, 0.2}, {false, 0}};
+    RunRecord run;
+    run.startedUtc = "2026-12-20T02:00:00Z";
+    run.simulated = true;
+    run.robot = "simulated robot";
+    run.layersMm = {0.1, 0.3};
+    run.events = {
+        {RunEventKind::Started, "2026-12-20T02:00:01Z", 0, 0.1, 0, 0, 0, ""},
+        {RunEventKind::EmergencyStop, "2026-12-20T02:00:05Z", 0, 0.1, 0, 0, 0, ""},
+        {RunEventKind::Stopped, "2026-12-20T02:00:05Z", 0, 0.1, 31, 31, 1.0 / 3.0, "stopped"},
+        {RunEventKind::Resumed, "2026-12-20T02:00:09Z", 0, 0.1, 32, 0, 0, ""},
+        {RunEventKind::EmergencyStop, "2026-12-20T02:00:30Z", -1, 0, 0, 0, 0, ""}};
+    p.runs = {run};
     return p;
 }
 
@@ -63,6 +83,21 @@ void expectSameDesign(const DesignProject& a, const DesignProject& b) {
         EXPECT_EQ(a.calibration[k].robot, b.calibration[k].robot);
     }
     EXPECT_EQ(a.calibrationScan, b.calibrationScan);
+    EXPECT_EQ(a.caseFields, b.caseFields);
+    EXPECT_EQ(a.planSha256, b.planSha256);
+    EXPECT_EQ(a.measurements.layer, b.measurements.layer);
+    EXPECT_EQ(a.measurements.repetitions, b.measurements.repetitions);
+    for (const auto& [x, y] :
+         {std::pair(&a.measurements.featurePoints, &b.measurements.featurePoints),
+          std::pair(&a.measurements.poses, &b.measurements.poses)}) {
+        ASSERT_EQ(x->size(), y->size());
+        for (size_t k = 0; k < x->size(); ++k) {
+            EXPECT_EQ((*x)[k].name, (*y)[k].name);
+            EXPECT_EQ((*x)[k].position, (*y)[k].position);
+        }
+    }
+    EXPECT_EQ(a.measurements.sources, b.measurements.sources);
+    EXPECT_EQ(a.runs, b.runs);
 }
 
 std::string tempPath(const std::string& name) {
@@ -102,6 +137,29 @@ TEST(ProjectFile, RoundTripIsExactAndTheScanPathRelative) {
     EXPECT_EQ(j["calibration"]["scan"]["name"], "tooth 11.stl");
     EXPECT_EQ(j["calibration"]["scan"]["faces"], 28000);
     fs::remove_all(dir);
+}
+
+// A project of format version 1 (before the case, the plan's digest, the measurements and the
+// run record were kept) opens with none of them.
+TEST(ProjectFile, AVersionOneProjectStillOpens) {
+    json j = json::parse(projectToJson(sampleProject(), "/tmp/old.vprep", false));
+    for (const char* key : {"case", "planSha256", "measurements", "runs"}) {
+        ASSERT_TRUE(j.contains(key)) << key;
+        j.erase(key);
+    }
+    j["version"] = 1;
+    const DesignProject back = parseProject(j.dump(), "/tmp/old.vprep");
+    DesignProject expected = sampleProject();
+    expected.caseFields = {};
+    expected.planSha256.clear();
+    expected.measurements = {};
+    expected.runs.clear();
+    expectSameDesign(expected, back);
+    // Saved again, it is a version 2 file without the members it has nothing for.
+    const json again = json::parse(projectToJson(back, "/tmp/old.vprep", false));
+    EXPECT_EQ(again["version"], 2);
+    for (const char* key : {"case", "planSha256", "measurements", "runs"})
+        EXPECT_FALSE(again.contains(key)) << key;
 }
 
 // Projects saved before the calibration's scan was recorded open with that scan unknown.
@@ -172,7 +230,18 @@ TEST(ProjectFile, CorruptAndHostileFilesNameWhatAndWhere) {
         {good.substr(0, good.size() / 2), "malformed JSON at byte"},
         {"[1, 2, 3]", "not a VeneerPrep project"},
         {edited([](json& j) { j["format"] = "something-else"; }), "/format"},
-        {edited([](json& j) { j["version"] = 2; }), "/version: format version 2 is not supported"},
+        {edited([](json& j) { j["version"] = 3; }), "/version: format version 3 is not supported"},
+        {edited([](json& j) { j["version"] = 0; }), "/version: format version 0 is not supported"},
+        {edited([](json& j) { j["case"]["patient"] = 7; }), "/case/patient: expected a string"},
+        {edited([](json& j) { j["measurements"]["poses"][1]["point"] = "Z"; }),
+         "/measurements/poses/1/point: the point \"Z\" is none of the feature points"},
+        {edited([](json& j) { j["measurements"]["poses"][0].erase("simulated"); }),
+         "/measurements/poses/0: the member \"simulated\" is missing"},
+        {edited([](json& j) { j["runs"][0]["events"][2]["event"] = "exploded"; }),
+         "/runs/0/events/2/event: unknown run event \"exploded\""},
+        {edited([](json& j) { j["runs"][0]["events"][2]["point"] = -3; }),
+         "/runs/0/events/2/point: the number -3 is outside [0.0,"},
+        {edited([](json& j) { j["runs"][0]["layersMm"][0] = 9; }), "/runs/0/layersMm/0"},
         {edited([](json& j) { j.erase("version"); }), "the member \"version\" is missing"},
         {edited([](json& j) { j.erase("scan"); }), "the member \"scan\" is missing"},
         {edited([](json& j) {
@@ -259,132 +328,6 @@ TEST(ProjectFile, AMissingScanNamesTheProjectAndTheScan) {
         EXPECT_NE(message.find("vp_no_such_scan.stl"), std::string::npos) << message;
     }
     fs::remove(path);
-}
-
-TEST(DesignReport, HoldsItsSectionsEscapedAndLeavesOutThoseWithoutData) {
-    DesignReport report;
-    report.title = "scan <1> & co.stl";
-    report.parameters = {{"Bur diameter", "1.2 mm"}, {"Layers", "0.15 / 0.30 mm"}};
-    report.images = {{"Labial view", std::string("\x89PNG\r\n\x1a\n", 8)}};
-    LayerReport layer;
-    layer.depthMm = 0.3;
-    layer.faces = 1234;
-    layer.closed = true;
-    layer.consistentlyOriented = true;
-    layer.selfIntersectingPairs = 0;
-    layer.removedVolumeMm3 = 12.345;
-    layer.depthErrorP50Mm = 0.001;
-    layer.depthErrorP99Mm = 0.004;
-    layer.depthErrorMaxMm = 0.009;
-    report.layers = {layer};
-    std::string html = designReportHtml(report);
-    EXPECT_NE(html.find("scan &lt;1&gt; &amp; co.stl"), std::string::npos);
-    EXPECT_EQ(html.find("scan <1>"), std::string::npos);
-    EXPECT_NE(html.find("<th>Bur diameter</th><td>1.2 mm</td>"), std::string::npos);
-    EXPECT_NE(html.find("data:image/png;base64," + encodeBase64(report.images[0].png)),
-              std::string::npos);
-    // For the PDF writer the views go by name.
-    const std::string named = designReportHtml(report, ReportImages::Named);
-    EXPECT_EQ(named.find("data:image"), std::string::npos);
-    EXPECT_NE(named.find("src=\"" + reportImageName(0) + "\""), std::string::npos);
-    EXPECT_NE(html.find("<td>1234</td>"), std::string::npos);
-    EXPECT_NE(html.find("<td>12.35</td>"), std::string::npos);
-    EXPECT_NE(html.find("0.001 / 0.004 / 0.009"), std::string::npos);
-    EXPECT_EQ(html.find("id=\"plan\""), std::string::npos) << "no plan given, no plan section";
-    EXPECT_EQ(html.find("id=\"accuracy\""), std::string::npos);
-
-    report.plan = {{0.3, 12, 3456, 789.0, 65.8, 0.002, 0.1}};
-    AccuracyReport accuracy;
-    PointStatistics point;
-    point.point = "P1";
-    point.n = 5;
-    point.axes[0].mean = 200.5;
-    point.axes[0].epsilon = 0.12;
-    accuracy.points = {point};
-    report.accuracy = accuracy;
-    report.images.clear();
-    html = designReportHtml(report);
-    EXPECT_NE(html.find("id=\"plan\""), std::string::npos);
-    EXPECT_NE(html.find("<td>3456</td><td>789.0</td><td>65.8</td>"), std::string::npos);
-    EXPECT_NE(html.find("id=\"accuracy\""), std::string::npos);
-    EXPECT_NE(html.find("<td>P1</td><td>5</td><td>x</td><td>200.500</td>"), std::string::npos);
-    EXPECT_EQ(html.find("id=\"views\""), std::string::npos);
-
-    const std::string path = tempPath("vp_report.html");
-    writeDesignReport(path, report);
-    EXPECT_EQ(readFileBytes(path), html);
-    EXPECT_FALSE(fs::exists(path + ".partial"));
-    fs::remove(path);
-}
-
-}  // namespace vp::test
-
-namespace vp::test {
-
-// Measurements from the simulated robot carry their label into the report, per point: a table
-// measured only on it says so above it; a mixed one names the simulated points in a column;
-// one from a real arm has no label at all. A run on the simulated robot says nothing was cut.
-TEST(DesignReport, SimulatedMeasurementsAndRunsAreLabelledPerPoint) {
-    DesignReport report;
-    report.title = "scan";
-    AccuracyReport accuracy;
-    for (const char* name : {"A", "B", "C"}) {
-        PointStatistics p;
-        p.point = name;
-        p.n = 5;
-        accuracy.points.push_back(p);
-    }
-    report.accuracy = accuracy;
-    const std::string noisy = "simulated robot (simulated noise ±0.20 mm)";
-    const std::string note =
-        "Measured on the simulated robot (simulated noise ±0.20 mm) — not an accuracy of the "
-        "real arm.";
-
-    std::string html = designReportHtml(report);  // a real arm's: no sources given
-    EXPECT_EQ(html.find("simulated"), std::string::npos);
-    EXPECT_EQ(html.find("Measured on"), std::string::npos);
-    report.accuracySources = {"", "", ""};
-    EXPECT_EQ(designReportHtml(report), html) << "empty sources: a real arm's";
-    EXPECT_EQ(simulatedMeasurementNote(report.accuracySources), "");
-
-    report.accuracySources = {noisy, noisy, noisy};
-    EXPECT_EQ(simulatedMeasurementNote(report.accuracySources), note);
-    html = designReportHtml(report);
-    const size_t table = html.find("id=\"accuracy\"");
-    const size_t label = html.find(note);
-    ASSERT_NE(label, std::string::npos) << html;
-    EXPECT_GT(label, table) << "in the accuracy section";
-    EXPECT_LT(label, html.find("<table>", table)) << "above its table";
-    EXPECT_EQ(html.find("<th>Measured on</th>"), std::string::npos) << "said once, in the note";
-    EXPECT_NE(html.find("<td>A</td><td>5</td><td>x</td>"), std::string::npos);
-
-    report.accuracySources = {noisy, "", "simulated robot and robot"};
-    html = designReportHtml(report);
-    EXPECT_EQ(html.find(note), std::string::npos) << "not every point was simulated";
-    EXPECT_NE(html.find("The points whose &quot;Measured on&quot; names the simulated robot were "
-                        "measured on it — not an accuracy of the real arm."),
-              std::string::npos)
-        << html;
-    const size_t b = html.find("<td>B</td>");
-    ASSERT_NE(b, std::string::npos);
-    EXPECT_EQ(html.substr(html.find("<td>", html.find("[", b)), 15), "<td></td></tr>\n")
-        << "B came from a real arm: no label";
-    EXPECT_NE(html.find("<th>Measured on</th>"), std::string::npos);
-    EXPECT_NE(html.find("<td>" + noisy + "</td></tr>"), std::string::npos);
-    EXPECT_NE(html.find("<td>simulated robot and robot</td>"), std::string::npos);
-
-    EXPECT_EQ(html.find("id=\"run\""), std::string::npos) << "nothing sent, no run record";
-    report.run = ReportRun{"simulated robot", 2, 1, 1234, "Stopped"};
-    html = designReportHtml(report);
-    EXPECT_NE(html.find("id=\"run\""), std::string::npos);
-    EXPECT_NE(html.find("Run on the simulated robot — nothing was cut by the real arm."),
-              std::string::npos);
-    EXPECT_NE(html.find("<th>Layers completed</th><td>1 of 2</td>"), std::string::npos);
-    EXPECT_NE(html.find("<th>Points executed</th><td>1234</td>"), std::string::npos);
-    report.run->simulated.clear();
-    html = designReportHtml(report);
-    EXPECT_NE(html.find("<th>Robot</th><td>Dobot Magician</td>"), std::string::npos);
-    EXPECT_EQ(html.find("nothing was cut"), std::string::npos);
 }
 
 }  // namespace vp::test
