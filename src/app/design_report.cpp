@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <functional>
 
 #include "base64.h"
 #include "mesh/mesh_io.h"
@@ -9,6 +10,8 @@
 namespace vp {
 
 namespace {
+
+constexpr const char* kNoBreakSpace = "\xC2\xA0";
 
 std::string escape(const std::string& text) {
     std::string out;
@@ -27,6 +30,9 @@ std::string escape(const std::string& text) {
             case '"':
                 out += "&quot;";
                 break;
+            case '\n':
+                out += "<br>";
+                break;
             default:
                 out += c;
         }
@@ -40,45 +46,37 @@ std::string fixed(double value, int decimals) {
     return text;
 }
 
+// A cell of words, which may wrap between them.
 std::string cell(const std::string& text) {
     return "<td>" + escape(text) + "</td>";
 }
 
+// A cell of figures: its spaces do not break, nor does the cell (a number never wraps).
+std::string number(const std::string& text) {
+    std::string kept;
+    for (char c : escape(text)) kept += c == ' ' ? std::string(kNoBreakSpace) : std::string(1, c);
+    return "<td class=\"n\" style=\"white-space:nowrap\" align=\"right\">" + kept + "</td>";
+}
+
+std::string number(int value) {
+    return number(std::to_string(value));
+}
+
+std::string passMark(bool passed) {
+    return passed ? "<td class=\"pass\">pass</td>"
+                  : "<td class=\"fail\" style=\"color:#b00000\"><b>FAILS</b></td>";
+}
+
+// A header row, repeated on every page a table runs over (thead).
 std::string headerRow(std::initializer_list<const char*> names) {
-    std::string row = "<tr>";
+    std::string row = "<thead><tr>";
     for (const char* name : names) row += std::string("<th>") + name + "</th>";
-    return row + "</tr>\n";
+    return row + "</tr></thead>\n";
 }
 
-std::string layerChecks(const std::vector<LayerReport>& layers) {
-    std::string html = "<h2 id=\"layers\">Layer checks</h2>\n<table>\n";
-    html += headerRow({"Depth (mm)", "Faces", "Closed", "Consistently oriented",
-                       "Self-intersecting pairs", "Removed volume (mm³)",
-                       "Depth error median / 99% / max (mm)", "Depth samples", "Wall height (mm)"});
-    for (const LayerReport& r : layers) {
-        html += "<tr>" + cell(fixed(r.depthMm, 2)) + cell(std::to_string(r.faces)) +
-                cell(r.closed ? "yes" : "NO") + cell(r.consistentlyOriented ? "yes" : "NO") +
-                cell(r.selfIntersectingPairs < 0 ? "not checked"
-                                                 : std::to_string(r.selfIntersectingPairs)) +
-                cell(r.removedVolumeMm3 ? fixed(*r.removedVolumeMm3, 2) : "— (open scan)") +
-                cell(fixed(r.depthErrorP50Mm, 3) + " / " + fixed(r.depthErrorP99Mm, 3) + " / " +
-                     fixed(r.depthErrorMaxMm, 3)) +
-                cell(std::to_string(r.depthSamples)) +
-                cell(fixed(r.wallHeightMinMm, 2) + "–" + fixed(r.wallHeightMaxMm, 2)) + "</tr>\n";
-    }
-    return html + "</table>\n";
-}
-
-std::string planTable(const std::vector<ReportPlanLayer>& plan) {
-    std::string html = "<h2 id=\"plan\">Bur path</h2>\n<table>\n";
-    html += headerRow({"Depth (mm)", "Passes", "Points", "Length (mm)", "Estimated time (s)",
-                       "Deepest gouge (mm)", "Largest overcut (mm)"});
-    for (const ReportPlanLayer& layer : plan)
-        html += "<tr>" + cell(fixed(layer.depthMm, 2)) + cell(std::to_string(layer.passes)) +
-                cell(std::to_string(layer.points)) + cell(fixed(layer.pathLengthMm, 1)) +
-                cell(fixed(layer.estimatedSeconds, 1)) + cell(fixed(layer.maxGougeMm, 3)) +
-                cell(fixed(layer.maxOvercutMm, 3)) + "</tr>\n";
-    return html + "</table>\n";
+std::string openTable(const std::string& id = {}) {
+    return "<table" + (id.empty() ? std::string() : " id=\"" + id + "\"") +
+           " border=\"1\" cellspacing=\"0\" cellpadding=\"3\">\n";
 }
 
 // A warning paragraph, in a style the PDF's rich-text engine also draws.
@@ -87,12 +85,216 @@ std::string warning(const std::string& id, const std::string& text) {
            "</b></p>\n";
 }
 
-std::string accuracyTable(const AccuracyReport& accuracy, const std::vector<std::string>& sources) {
-    std::string html = "<h2 id=\"accuracy\">Accuracy of the feature points</h2>\n";
+// Name and value rows.
+std::string nameValueTable(const std::vector<ReportParameter>& rows, const std::string& id = {}) {
+    std::string html = openTable(id);
+    for (const ReportParameter& p : rows)
+        html += "<tr><th>" + escape(p.name) + "</th>" + cell(p.value) + "</tr>\n";
+    return html + "</table>\n";
+}
+
+std::string headerSection(const DesignReport& report, ReportImages, double) {
+    std::string html = "<h1>VeneerPrep design: " + escape(report.title) + "</h1>\n";
+    if (report.header.empty())
+        return html + (report.createdAt.empty() ? "" : "<p>" + escape(report.createdAt) + "</p>\n");
+    // Two fields to a row, as on a case form.
+    html +=
+        "<table id=\"case\" class=\"case\" border=\"1\" cellspacing=\"0\" cellpadding=\"3\" "
+        "width=\"100%\">\n";
+    for (std::size_t k = 0; k < report.header.size(); k += 2) {
+        html += "<tr>";
+        for (std::size_t j = k; j < k + 2; ++j)
+            html += j < report.header.size() ? "<th>" + escape(report.header[j].name) + "</th>" +
+                                                   cell(report.header[j].value)
+                                             : std::string("<th></th><td></td>");
+        html += "</tr>\n";
+    }
+    return html + "</table>\n";
+}
+
+std::string viewsSection(const DesignReport& report, ReportImages images, double width) {
+    if (report.images.empty()) return {};
+    std::string html =
+        "<h2 id=\"views\">Views</h2>\n<table class=\"views\" width=\"100%\" "
+        "cellspacing=\"0\" cellpadding=\"4\">\n<tr>";
+    for (std::size_t k = 0; k < report.images.size(); ++k) {
+        const ReportImage& image = report.images[k];
+        if (k > 0 && k % 2 == 0) html += "</tr>\n<tr>";
+        const std::string source =
+            images == ReportImages::Embedded
+                ? "data:image/png;base64," + encodeBase64(image.png) + "\" style=\"width:100%"
+                : reportImageName(k) + "\"" +
+                      (width > 0 ? " width=\"" + fixed(width, 0) + "\"" : std::string()) +
+                      " class=\"named";
+        const std::string caption =
+            image.caption + (image.scaleBarMm > 0 ? " · scale bar " + fixed(image.scaleBarMm, 0) +
+                                                        " mm (at the tooth's centre)"
+                                                  : std::string());
+        html += "<td width=\"50%\" align=\"center\"><img alt=\"" + escape(image.caption) +
+                "\" src=\"" + source + "\"><p class=\"caption\">" + escape(caption) + "</p></td>";
+    }
+    return html + "</tr>\n</table>\n";
+}
+
+std::string parametersSection(const DesignReport& report, ReportImages, double) {
+    if (report.parameters.empty()) return {};
+    return "<h2 id=\"parameters\">Parameters</h2>\n" + nameValueTable(report.parameters);
+}
+
+std::string layersSection(const DesignReport& report, ReportImages, double) {
+    if (report.layers.empty()) return {};
+    std::string html =
+        "<h2 id=\"layers\">Layer checks</h2>\n<p>Limits: every layer closed and "
+        "consistently oriented, without self-intersecting face pairs; the 99th "
+        "percentile of the depth error at most " +
+        fixed(report.depthToleranceMm, 3) + " mm (the study scanner's precision).</p>\n" +
+        openTable("layer-checks");
+    html += headerRow({"Depth (mm)", "Faces", "Closed", "Oriented", "Intersecting face pairs",
+                       "Removed volume (mm³)", "Wall height (mm)", "Result"});
+    for (const LayerReport& r : report.layers) {
+        const bool passed = r.closed && r.consistentlyOriented && r.selfIntersectingPairs <= 0;
+        html +=
+            "<tr>" + number(fixed(r.depthMm, 2)) + number(r.faces) + cell(r.closed ? "yes" : "NO") +
+            cell(r.consistentlyOriented ? "yes" : "NO") +
+            (r.selfIntersectingPairs < 0 ? cell("not checked") : number(r.selfIntersectingPairs)) +
+            (r.removedVolumeMm3 ? number(fixed(*r.removedVolumeMm3, 2)) : cell("— (open scan)")) +
+            number(fixed(r.wallHeightMinMm, 2) + "–" + fixed(r.wallHeightMaxMm, 2)) +
+            passMark(passed) + "</tr>\n";
+    }
+    html += "</table>\n" + openTable("depth-accuracy");
+    html += headerRow({"Depth (mm)", "Depth error median (mm)", "99 % (mm)", "Max (mm)",
+                       "Limit of the 99 % (mm)", "Samples", "Result"});
+    for (const LayerReport& r : report.layers)
+        html += "<tr>" + number(fixed(r.depthMm, 2)) + number(fixed(r.depthErrorP50Mm, 3)) +
+                number(fixed(r.depthErrorP99Mm, 3)) + number(fixed(r.depthErrorMaxMm, 3)) +
+                number("≤ " + fixed(report.depthToleranceMm, 3)) + number(r.depthSamples) +
+                passMark(r.depthErrorP99Mm <= report.depthToleranceMm) + "</tr>\n";
+    return html + "</table>\n";
+}
+
+std::string planSection(const DesignReport& report, ReportImages, double) {
+    if (report.plan.empty()) return {};
+    std::string html = "<h2 id=\"plan\">Bur path</h2>\n" + openTable("bur-path");
+    html += headerRow({"Depth (mm)", "Passes", "Points", "Length (mm)", "Estimated time (s)"});
+    for (const ReportPlanLayer& layer : report.plan)
+        html += "<tr>" + number(fixed(layer.depthMm, 2)) + number(layer.passes) +
+                number(layer.points) + number(fixed(layer.pathLengthMm, 1)) +
+                number(fixed(layer.estimatedSeconds, 1)) + "</tr>\n";
+    html += "</table>\n<h3 id=\"path-checks\">Checks of the bur path</h3>\n" +
+            openTable("path-check-table");
+    html += headerRow({"Depth (mm)", "Check", "Value", "Limit", "Result"});
+    for (const ReportPlanLayer& layer : report.plan)
+        for (std::size_t k = 0; k < layer.checks.size(); ++k) {
+            const ReportCheck& c = layer.checks[k];
+            html += "<tr>" + (k == 0 ? number(fixed(layer.depthMm, 2)) : cell("")) + cell(c.name) +
+                    number(c.value) + number(c.limit) + passMark(c.passed) + "</tr>\n";
+        }
+    return html + "</table>\n";
+}
+
+std::string calibrationSection(const DesignReport& report, ReportImages, double) {
+    if (!report.calibration) return {};
+    const ReportCalibration& c = *report.calibration;
+    std::vector<ReportParameter> rows = {{"Point pairs", std::to_string(c.pairs)}};
+    if (c.rmsMm) {
+        rows.push_back({"RMS of the rigid fit", fixed(*c.rmsMm, 3) + " mm"});
+        rows.push_back({"Largest residual", fixed(c.maxResidualMm.value_or(0), 3) + " mm"});
+    } else {
+        rows.push_back({"Rigid fit", c.noFit});
+    }
+    rows.push_back({"Made on the scan", c.scan});
+    rows.push_back({"Belongs to", c.scanRelation});
+    return "<h2 id=\"calibration\">Calibration</h2>\n" + nameValueTable(rows, "calibration-table") +
+           "<p>The registration to the robot is made again (Calibrate in the Robot step) each "
+           "time the tooth is fixed to the robot: these pairs record the last one.</p>\n";
+}
+
+std::string seconds(double s) {
+    return fixed(s, 1);
+}
+
+std::string runSection(const DesignReport& report, ReportImages, double) {
+    if (report.runs.empty()) return {};
+    std::string html = "<h2 id=\"run\">Robot runs</h2>\n";
+    for (std::size_t r = 0; r < report.runs.size(); ++r) {
+        const RunRecord& run = report.runs[r];
+        html += "<h3>Send " + std::to_string(r + 1) + " of " + std::to_string(report.runs.size()) +
+                ", " + escape(run.startedUtc) + "</h3>\n";
+        if (run.simulated)
+            html += warning("run-simulated",
+                            "Run on the " + run.robot + " — nothing was cut by the real arm.");
+        std::string layers;
+        for (double depth : run.layersMm) layers += (layers.empty() ? "" : " / ") + fixed(depth, 2);
+        const int completed = run.count(RunEventKind::Completed);
+        const std::vector<ReportParameter> summary = {
+            {"Robot", run.simulated ? run.robot : run.robot + " (real arm)"},
+            {"Layers sent", layers + " mm"},
+            {"Layers completed",
+             std::to_string(completed) + " of " + std::to_string(run.layersMm.size())},
+            {"Emergency stops", std::to_string(run.count(RunEventKind::EmergencyStop))},
+            {"Stops / resumes", std::to_string(run.count(RunEventKind::Stopped)) + " / " +
+                                    std::to_string(run.count(RunEventKind::Resumed))},
+            {"Points executed", std::to_string(run.pointsExecuted())},
+            {"Arm time", seconds(run.armSeconds()) + " s"},
+            {"Started / last event (UTC)", run.startedUtc + " / " + run.endedUtc()}};
+        html += nameValueTable(summary, "run-" + std::to_string(r + 1));
+        html += openTable("run-events-" + std::to_string(r + 1));
+        html += headerRow({"Time (UTC)", "Event", "Layer (mm)", "Point", "Points executed",
+                           "Arm time (s)", "Detail"});
+        for (const RunEvent& e : run.events) {
+            const bool ended = e.kind == RunEventKind::Completed || e.kind == RunEventKind::Stopped;
+            html += "<tr>" + number(e.timeUtc) + cell(runEventName(e.kind)) +
+                    (e.layer < 0 ? cell("between layers") : number(fixed(e.depthMm, 2))) +
+                    (e.point > 0 ? number(std::to_string(e.point)) : cell("")) +
+                    (ended ? number(std::to_string(e.pointsExecuted)) : cell("")) +
+                    (ended ? number(seconds(e.armSeconds)) : cell("")) + cell(e.detail) + "</tr>\n";
+        }
+        html += "</table>\n";
+    }
+    return html;
+}
+
+// What measured the points: the real arm, the simulated robot, or both. A point's source
+// names "robot" among its labels for a real arm's poses (MeasurePanel::pointSources).
+std::string measuringRobot(const std::vector<std::string>& sources) {
+    bool real = sources.empty(), simulated = false, oneSimulator = true;
+    for (const std::string& s : sources) {
+        if (s.empty()) {
+            real = true;
+            continue;
+        }
+        simulated = true;
+        oneSimulator &= s == sources.front();
+        for (std::size_t at = 0, end; at <= s.size(); at = end + 5) {
+            end = std::min(s.find(" and ", at), s.size());
+            real |= s.compare(at, end - at, "robot") == 0;
+        }
+    }
+    const std::string arm = "the Dobot Magician (real arm)";
+    if (!simulated) return arm;
+    if (!real) return "the " + (oneSimulator ? sources.front() : std::string("simulated robot"));
+    return arm + " and the simulated robot";
+}
+
+std::string accuracySection(const DesignReport& report, ReportImages, double) {
+    if (!report.accuracy || report.accuracy->points.empty()) return {};
+    const AccuracyReport& accuracy = *report.accuracy;
+    const std::vector<std::string>& sources = report.accuracySources;
+    const bool allSimulated =
+        !sources.empty() && std::none_of(sources.begin(), sources.end(),
+                                         [](const std::string& s) { return s.empty(); });
+    // A table of the simulator is its pose noise played back: headed as such, never as an
+    // accuracy of the arm.
+    std::string html = allSimulated ? "<h2 id=\"accuracy\">Repeatability on the simulated robot "
+                                      "(not an accuracy)</h2>\n"
+                                    : "<h2 id=\"accuracy\">Accuracy of the feature points</h2>\n";
     const std::string note = simulatedMeasurementNote(sources);
     if (!note.empty()) html += warning("accuracy-simulated", note);
-    html += "<p>" + escape(fixed(100.0 * accuracy.confidence, 0)) +
-            " % confidence intervals x̄ ± k1·s (mm).</p>\n<table>\n";
+    int n = 0;
+    for (const PointStatistics& p : accuracy.points) n = std::max(n, p.n);
+    html += "<p>Measured with " + escape(measuringRobot(sources)) + ", n = " + std::to_string(n) +
+            " poses per point; " + fixed(100.0 * accuracy.confidence, 0) +
+            " % confidence intervals x̄ ± k1·s (mm).</p>\n" + openTable("accuracy-table");
     // A column only when the points differ: one source is said once, in the note.
     const bool perPoint = !note.empty() && sources.size() == accuracy.points.size() &&
                           std::any_of(sources.begin(), sources.end(),
@@ -106,30 +308,25 @@ std::string accuracyTable(const AccuracyReport& accuracy, const std::vector<std:
         const PointStatistics& p = accuracy.points[i];
         for (int k = 0; k < 3; ++k) {
             const AxisStatistics& a = p.axes[k];
-            html += "<tr>" + cell(k == 0 ? p.point : "") + cell(k == 0 ? std::to_string(p.n) : "") +
-                    cell(axes[k]) + cell(fixed(a.mean, 3)) + cell(fixed(a.s, 3)) +
-                    cell(fixed(a.epsilon, 3)) + cell(a.rsdPercent ? fixed(*a.rsdPercent, 2) : "—") +
-                    cell("[" + fixed(a.ciLow, 3) + ", " + fixed(a.ciHigh, 3) + "]") +
+            html += "<tr>" + cell(k == 0 ? p.point : "") + (k == 0 ? number(p.n) : cell("")) +
+                    cell(axes[k]) + number(fixed(a.mean, 3)) + number(fixed(a.s, 3)) +
+                    number(fixed(a.epsilon, 3)) +
+                    number(a.rsdPercent ? fixed(*a.rsdPercent, 2) : "—") +
+                    number("[" + fixed(a.ciLow, 3) + ", " + fixed(a.ciHigh, 3) + "]") +
                     (perPoint ? cell(k == 0 ? sources[i] : "") : "") + "</tr>\n";
         }
     }
     return html + "</table>\n";
 }
 
-std::string runTable(const ReportRun& run) {
-    std::string html = "<h2 id=\"run\">Robot run</h2>\n";
-    if (!run.simulated.empty())
-        html += warning("run-simulated",
-                        "Run on the " + run.simulated + " — nothing was cut by the real arm.");
-    html += "<table>\n<tr><th>Robot</th>" +
-            cell(run.simulated.empty() ? "Dobot Magician" : run.simulated) + "</tr>\n";
-    html += "<tr><th>Layers completed</th>" +
-            cell(std::to_string(run.layersCompleted) + " of " + std::to_string(run.layersSent)) +
-            "</tr>\n";
-    html += "<tr><th>Points executed</th>" + cell(std::to_string(run.pointsExecuted)) + "</tr>\n";
-    if (!run.lastStop.empty())
-        html += "<tr><th>Last layer run</th>" + cell(run.lastStop) + "</tr>\n";
-    return html + "</table>\n";
+using Section = std::function<std::string(const DesignReport&, ReportImages, double)>;
+
+// The report's sections in order; each returns nothing when it has no data.
+const std::vector<Section>& sections() {
+    static const std::vector<Section> all = {headerSection, viewsSection,   parametersSection,
+                                             layersSection, planSection,    calibrationSection,
+                                             runSection,    accuracySection};
+    return all;
 }
 
 }  // namespace
@@ -146,44 +343,37 @@ std::string simulatedMeasurementNote(const std::vector<std::string>& sources) {
            "not an accuracy of the real arm.";
 }
 
+std::string reportPageHeader(const DesignReport& report) {
+    std::string line;
+    for (const ReportParameter& field : report.header)
+        if (!field.value.empty() && field.name != "Notes")
+            line += (line.empty() ? "" : " · ") + field.value;
+    return line.empty() ? "VeneerPrep design: " + report.title : line;
+}
+
 std::string reportImageName(std::size_t k) {
     return "view" + std::to_string(k) + ".png";
 }
 
-std::string designReportHtml(const DesignReport& report, ReportImages images) {
+std::string designReportHtml(const DesignReport& report, ReportImages images,
+                             double namedImageWidth) {
+    // A browser centres the page and sizes the views; Qt's rich-text engine (the PDF) is given
+    // the text width and the views' width and takes no body margin or automatic one.
+    const std::string page = images == ReportImages::Embedded
+                                 ? "body{font-family:sans-serif;font-size:10pt;max-width:180mm;"
+                                   "margin:1em auto}"
+                                 : "body{font-size:9pt}";
     std::string html =
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
         "VeneerPrep design: " +
-        escape(report.title) +
-        "</title>\n<style>body{font-family:sans-serif;margin:2em}table{border-collapse:"
-        "collapse;margin-bottom:1.5em}td,th{border:1px solid #999;padding:2px 8px;text-align:"
-        "right}th{background:#eee}figure{display:inline-block;margin:0 1em 1em 0}"
-        "img{max-width:560px;border:1px solid #999}</style>\n</head>\n<body>\n";
-    html += "<h1>VeneerPrep design: " + escape(report.title) + "</h1>\n";
-    if (!report.createdAt.empty()) html += "<p>" + escape(report.createdAt) + "</p>\n";
-    if (!report.images.empty()) {
-        html += "<h2 id=\"views\">Views</h2>\n";
-        for (std::size_t k = 0; k < report.images.size(); ++k) {
-            const ReportImage& image = report.images[k];
-            // A renderer of named images lays them out by their width attribute.
-            const std::string source = images == ReportImages::Embedded
-                                           ? "data:image/png;base64," + encodeBase64(image.png)
-                                           : reportImageName(k) + "\" width=\"300";
-            html += "<figure><img alt=\"" + escape(image.caption) + "\" src=\"" + source +
-                    "\"><figcaption>" + escape(image.caption) + "</figcaption></figure>\n";
-        }
-    }
-    if (!report.parameters.empty()) {
-        html += "<h2 id=\"parameters\">Parameters</h2>\n<table>\n";
-        for (const ReportParameter& p : report.parameters)
-            html += "<tr><th>" + escape(p.name) + "</th>" + cell(p.value) + "</tr>\n";
-        html += "</table>\n";
-    }
-    if (!report.layers.empty()) html += layerChecks(report.layers);
-    if (!report.plan.empty()) html += planTable(report.plan);
-    if (report.run) html += runTable(*report.run);
-    if (report.accuracy && !report.accuracy->points.empty())
-        html += accuracyTable(*report.accuracy, report.accuracySources);
+        escape(report.title) + "</title>\n<style>@page{size:A4;margin:15mm}" + page +
+        "table{border-collapse:collapse;margin:0 0 1em 0}"
+        "td,th{border:1px solid #999;padding:2px 6px;text-align:left;vertical-align:top}"
+        "th{background:#eee;font-weight:bold}td.n{text-align:right;white-space:nowrap}"
+        "table.views td{border:none;text-align:center}img{border:1px solid #999}"
+        "p.caption{margin:2px 0 0 0;font-size:9pt}h1{font-size:16pt}h2{font-size:13pt;"
+        "margin:1.2em 0 0.4em 0}h3{font-size:11pt}</style>\n</head>\n<body>\n";
+    for (const Section& section : sections()) html += section(report, images, namedImageWidth);
     return html + "</body>\n</html>\n";
 }
 

@@ -1,18 +1,32 @@
 #pragma once
-// The design report: one self-contained HTML file (images embedded as PNG data; as PDF see
-// report_pdf.h) with the
-// views of the design, its parameters, the checks of every prepared layer (faces, closed,
-// self-intersections, removed volume, depth accuracy: the core's LayerReport), and, when the
-// plan and measure steps have results, the bur path per layer and the accuracy table of the
-// feature points (docs/method.md §15, the core's AccuracyReport), and the record of the run on the
-// robot. A section without data is left out. Points measured and runs made on the simulated
-// robot say so next to their table: they are no accuracy, and no cut, of the real arm.
+// The design report a dentist files with the case: one self-contained HTML file (images
+// embedded as PNG data; as PDF, A4, see ui/report_pdf.h), in sections, each left out without
+// data:
+//
+//   header       the case fields the dentist filled in, the tooth and the date
+//   views        the labial and incisal views, large, each with its scale bar (mm)
+//   parameters   the design's settings with their units
+//   layers       the checks of every prepared layer (the core's LayerReport) with their limits
+//   plan         the bur path per layer and its checks (gouge, overcut, clearance, fit) against
+//                their limits (preparation_plan.h layerChecks)
+//   calibration  the point pairs: how many, the RMS of their rigid fit, the scan they were
+//                made on
+//   runs         every Send to the robot (run_record.h): the layers sent, stops, resumes,
+//                times, on the real arm or the simulated robot
+//   accuracy     only when measured: the feature points' table (docs/method.md §15, the core's
+//                AccuracyReport) with n and the robot named
+//
+// Runs made and points measured on the simulated robot say so next to their table: they are
+// no cut, and no accuracy, of the real arm; a table measured only on the simulated robot is
+// headed as the simulator's repeatability, never as an accuracy. Table headers break between
+// words only and numbers never break (non-breaking spaces, `white-space: nowrap`). Qt-free.
 
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "design/preparation_report.h"
+#include "run_record.h"
 #include "trajectory/accuracy.h"
 
 namespace vp {
@@ -20,6 +34,9 @@ namespace vp {
 struct ReportImage {
     std::string caption;
     std::string png;  ///< the PNG file's bytes
+    /// The length of the scale bar drawn in the image, mm in the plane through the tooth's
+    /// centre facing the viewer; 0: the image has none.
+    double scaleBarMm = 0;
 };
 
 struct ReportParameter {
@@ -27,8 +44,16 @@ struct ReportParameter {
     std::string value;  ///< with its unit
 };
 
+/// One check against its limit, as the report prints it.
+struct ReportCheck {
+    std::string name;
+    std::string value;  ///< with its unit; "not measured" when it was not
+    std::string limit;  ///< e.g. "≤ 0.400 mm"
+    bool passed = true;
+};
+
 /// The bur path of one layer, as the plan step gives it (pathLength, estimatedSeconds,
-/// pointCount and the LayerPathReport of the trajectory module).
+/// pointCount, and layerChecks on the LayerPathReport of the trajectory module).
 struct ReportPlanLayer {
     double depthMm = 0.0;
     int passes = 0;
@@ -37,30 +62,37 @@ struct ReportPlanLayer {
     double estimatedSeconds = 0.0;
     double maxGougeMm = 0.0;
     double maxOvercutMm = 0.0;
+    std::vector<ReportCheck> checks;
 };
 
-/// The layers sent to the robot by the last Send.
-struct ReportRun {
-    std::string simulated;  ///< poseSourceLabel of what ran them; empty: the real arm
-    int layersSent = 0;
-    int layersCompleted = 0;
-    std::size_t pointsExecuted = 0;
-    std::string lastStop;  ///< how the last layer run ended (stopReasonName)
+/// The calibration's point pairs as the report shows them.
+struct ReportCalibration {
+    std::size_t pairs = 0;
+    std::optional<double> rmsMm;          ///< of the pairs' rigid fit; unset: no fit
+    std::optional<double> maxResidualMm;  ///< of the same fit
+    std::string noFit;         ///< why there is no fit (fewer than 3 pairs, collinear points)
+    std::string scan;          ///< the scan the pairs were made on, named and counted; or "unknown"
+    std::string scanRelation;  ///< "the scan of this design", "another scan", "unknown"
 };
 
 struct DesignReport {
     std::string title;      ///< the scan's name
     std::string createdAt;  ///< date and time, as shown
+    /// The case (patient, patient ID, dentist, case reference, notes), the tooth and the date:
+    /// the report's first lines, and on every PDF page the header line reportPageHeader.
+    std::vector<ReportParameter> header;
     std::vector<ReportParameter> parameters;
     std::vector<ReportImage> images;
-    std::vector<LayerReport> layers;         ///< the prepared layers' checks; empty: no section
-    std::vector<ReportPlanLayer> plan;       ///< empty: no plan section
-    std::optional<AccuracyReport> accuracy;  ///< unset: no accuracy section
+    std::vector<LayerReport> layers;  ///< the prepared layers' checks; empty: no section
+    double depthToleranceMm = kDepthToleranceMm;   ///< the 99th-percentile depth error's limit
+    std::vector<ReportPlanLayer> plan;             ///< empty: no plan section
+    std::optional<ReportCalibration> calibration;  ///< unset: no pairs, no section
+    std::vector<RunRecord> runs;                   ///< empty: nothing was sent, no section
+    std::optional<AccuracyReport> accuracy;        ///< unset or no point: no section
     /// Per point of `accuracy` (same order, or empty: all from a real arm): where its
     /// measurements came from when any came from the simulated robot (MeasurePanel::
     /// pointSources, e.g. "simulated robot (simulated noise ±0.20 mm)"), empty for a real arm.
     std::vector<std::string> accuracySources;
-    std::optional<ReportRun> run;  ///< unset: nothing was sent, no run section
 };
 
 /// The note over an accuracy table whose points were measured (some) on the simulated robot,
@@ -69,14 +101,20 @@ struct DesignReport {
 /// when some were; empty when none was.
 std::string simulatedMeasurementNote(const std::vector<std::string>& sources);
 
+/// The line at the top of every PDF page: the header's values joined by " · "
+/// ("Ana Müller · P-0042 · tooth 11 · 2026-12-20").
+std::string reportPageHeader(const DesignReport& report);
+
 /// How the HTML refers to the images: embedded as PNG data (a file that stands alone), or by
 /// the names reportImageName(k) for a renderer that is given them (the PDF writer).
 enum class ReportImages { Embedded, Named };
 std::string reportImageName(std::size_t k);
 
-/// The report as HTML 5 text (every string escaped).
+/// The report as HTML 5 text (every string escaped). With named images each is given the
+/// width `namedImageWidth` (the renderer's units; 0: its own size), two to a row.
 std::string designReportHtml(const DesignReport& report,
-                             ReportImages images = ReportImages::Embedded);
+                             ReportImages images = ReportImages::Embedded,
+                             double namedImageWidth = 0);
 /// Writes designReportHtml atomically (temporary file, then rename). \throw IoError.
 void writeDesignReport(const std::string& path, const DesignReport& report);
 

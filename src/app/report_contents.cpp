@@ -1,6 +1,7 @@
 #include "report_contents.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 namespace vp {
@@ -21,12 +22,30 @@ std::string number(double value) {
     return text;
 }
 
+std::string fixedMm(double mm, int decimals) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*f", decimals, mm);
+    return text;
+}
+
 std::string oneLine(std::string text) {
     std::replace(text.begin(), text.end(), '\n', ' ');
     return text;
 }
 
 }  // namespace
+
+std::vector<ReportParameter> reportHeader(const CaseFields& fields, int fdiTooth,
+                                          const std::string& date) {
+    std::vector<ReportParameter> header = {{"Patient", fields.patient},
+                                           {"Patient ID", fields.patientId},
+                                           {"Dentist", fields.dentist},
+                                           {"Case reference", fields.reference},
+                                           {"Tooth (FDI)", std::to_string(fdiTooth)},
+                                           {"Date", date}};
+    if (!fields.notes.empty()) header.push_back({"Notes", fields.notes});
+    return header;
+}
 
 std::vector<ReportParameter> reportParameters(const DesignProject& project,
                                               const ReportContext& context) {
@@ -66,21 +85,55 @@ std::vector<ReportParameter> reportParameters(const DesignProject& project,
 
 std::vector<ReportPlanLayer> reportPlan(const PreparationPlan& plan) {
     std::vector<ReportPlanLayer> rows;
-    for (const LayerPath& layer : plan.path.layers)
-        rows.push_back({layer.depthMm, int(layer.passes.size()), pointCount(layer),
-                        pathLength(layer), estimatedSeconds(layer), layer.report.maxGougeMm,
-                        layer.report.maxOvercutMm});
+    for (const LayerPath& layer : plan.path.layers) {
+        ReportPlanLayer row{layer.depthMm,
+                            int(layer.passes.size()),
+                            pointCount(layer),
+                            pathLength(layer),
+                            estimatedSeconds(layer),
+                            layer.report.maxGougeMm,
+                            layer.report.maxOvercutMm,
+                            {}};
+        for (const PathCheck& check : layerChecks(layer, plan.settings.plan))
+            row.checks.push_back(
+                {check.name, check.measured() ? fixedMm(check.valueMm, 3) + " mm" : "not measured",
+                 std::string(check.atMost ? "≤ " : "≥ ") + fixedMm(check.limitMm, 3) + " mm",
+                 check.passed()});
+        rows.push_back(std::move(row));
+    }
     return rows;
 }
 
-ReportRun reportRun(const RobotRun& run, int layersSent) {
-    ReportRun record;
-    record.simulated = poseSourceLabel(run.runSource());
-    record.layersSent = layersSent;
-    record.layersCompleted = run.layersCompleted();
-    record.pointsExecuted = run.pointsExecuted();
-    if (run.lastReport()) record.lastStop = robot::stopReasonName(run.lastReport()->reason);
-    return record;
+ReportCalibration reportCalibration(const std::vector<PointPair>& pairs,
+                                    const std::optional<ScanIdentity>& madeOn,
+                                    const ScanIdentity& openScan) {
+    ReportCalibration c;
+    c.pairs = pairs.size();
+    try {
+        const Registration fit = registerRigid(pairs);
+        c.rmsMm = fit.rmsMm;
+        c.maxResidualMm = fit.maxResidualMm;
+    } catch (const std::exception& e) {
+        c.noFit = e.what();
+    }
+    if (!madeOn) {
+        c.scan = "unknown";
+        c.scanRelation = "unknown (the pairs do not say which scan they were made on)";
+        return c;
+    }
+    c.scan = madeOn->name + " (" + std::to_string(madeOn->vertices) + " vertices, " +
+             std::to_string(madeOn->faces) + " faces, checksum " + madeOn->checksum.substr(0, 12) +
+             "…)";
+    c.scanRelation = madeOn->sameGeometry(openScan) ? "the scan of this design" : "another scan";
+    return c;
+}
+
+double scaleBarMm(double mmPerPixel, int imageWidthPx) {
+    const double quarterMm = 0.25 * imageWidthPx * mmPerPixel;
+    double bar = 1;
+    for (double mm : {2.0, 5.0, 10.0, 20.0, 50.0})
+        if (mm <= quarterMm) bar = mm;
+    return bar;
 }
 
 }  // namespace vp

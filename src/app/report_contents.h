@@ -1,8 +1,9 @@
 #pragma once
 // What the design report (design_report.h) shows of the design, assembled from the application
-// model: the parameters with their units, the bur path per layer of a plan made for the
-// design, and the record of the layers sent to the robot. The window adds the views it draws.
-// Qt-free.
+// model: the header of the case, the parameters with their units, the bur path per layer of a
+// plan made for the design with its checks and limits, and the calibration's pairs; the runs
+// are RobotRun::records() as they are. The window adds the views it draws, with the scale
+// bar's length from scaleBarMm. Qt-free.
 
 #include <string>
 #include <vector>
@@ -10,7 +11,6 @@
 #include "design_report.h"
 #include "preparation_plan.h"
 #include "project_file.h"
-#include "robot_run.h"
 
 namespace vp {
 
@@ -23,13 +23,25 @@ struct ReportContext {
     std::vector<std::string> marginWarnings;  ///< checkMarginShape's messages
 };
 
+/// The header of the case: patient, patient ID, dentist, case reference, tooth (FDI), date,
+/// then the notes when there are any. Fields left empty stay empty (a blank on the form).
+std::vector<ReportParameter> reportHeader(const CaseFields& fields, int fdiTooth,
+                                          const std::string& date);
 /// The design's parameters as the report lists them, with their units (mm, mm/s).
 std::vector<ReportParameter> reportParameters(const DesignProject& project,
                                               const ReportContext& context);
-/// The bur path per layer of `plan` (pathLength, estimatedSeconds, pointCount, the checks).
+/// The bur path per layer of `plan` (pathLength, estimatedSeconds, pointCount) and its checks
+/// against their limits (layerChecks).
 std::vector<ReportPlanLayer> reportPlan(const PreparationPlan& plan);
-/// The record of the last Send as the run left it (`layersSent`: the layers the dentist chose
-/// for it); the window adds it to the report once anything was sent.
-ReportRun reportRun(const RobotRun& run, int layersSent);
+/// The calibration's pairs: their count, the RMS and largest residual of their rigid fit
+/// (registerRigid; when there is none, why), the scan they were made on (unset: unknown) and
+/// whether that is `openScan`.
+ReportCalibration reportCalibration(const std::vector<PointPair>& pairs,
+                                    const std::optional<ScanIdentity>& madeOn,
+                                    const ScanIdentity& openScan);
+/// The scale bar for an image of `imageWidthPx` pixels at `mmPerPixel`: the longest of 1, 2,
+/// 5, 10, 20 and 50 mm that spans at most a quarter of the image (at least 1 mm).
+/// \pre mmPerPixel > 0, imageWidthPx > 0.
+double scaleBarMm(double mmPerPixel, int imageWidthPx);
 
 }  // namespace vp

@@ -13,6 +13,10 @@ namespace vp {
 
 class ClosestPointTree;
 
+/// The limit of a layer's 99th-percentile depth error, mm: the study scanner's precision
+/// (docs/method.md §1); the Check step and the report mark a layer beyond it.
+constexpr double kDepthToleranceMm = 0.02;
+
 struct LayerReport {
     double depthMm = 0.0;
     int faces = 0;

@@ -6,6 +6,7 @@ add_library(vp_ui STATIC
   import_panel.cpp
   autosave.cpp
   report_pdf.cpp
+  case_fields_dialog.cpp
   main_window.cpp
   pointer_readout.cpp
   main_window_design.cpp

@@ -157,7 +157,6 @@ void CheckPanel::showCheck(const PreparationLayer& layer, const LayerReport& rep
     const QString volume = report.removedVolumeMm3
                                ? tr("%1 mm³").arg(*report.removedVolumeMm3, 0, 'f', 2)
                                : tr("— (the scan is open)");
-    const double tolerance = 0.02;  // the study scanner's precision, docs/method.md §1
     checks_->setText(
         tr("<b>Check of the preparation at %1 mm</b><br>Removed volume: %2<br>Deepest cut: "
            "%3 mm<br>%4<br>%5<br>%6<br>%7<br>%8")
@@ -174,7 +173,7 @@ void CheckPanel::showCheck(const PreparationLayer& layer, const LayerReport& rep
                                                        : tr("inconsistent orientation")))
             .arg(mark(selfIntersections_ == 0,
                       tr("%1 self-intersecting face pairs").arg(selfIntersections_)))
-            .arg(mark(report.depthErrorP99Mm <= tolerance,
+            .arg(mark(report.depthErrorP99Mm <= kDepthToleranceMm,
                       tr("depth error median %1, 99th percentile %2, max %3 mm (%4 vertices "
                          "beyond %5 mm of the margin)")
                           .arg(report.depthErrorP50Mm, 0, 'f', 3)

@@ -132,6 +132,13 @@ class MainWindow : public QMainWindow {
     /// incisal views, the parameters, each prepared layer's checks, the bur path of a plan
     /// made for this design and the accuracy table of the measurements, when there are any.
     bool exportReport(const QString& path);
+    /// The case as the dentist filled it in (patient, patient ID, dentist, case reference,
+    /// notes): the report's header, kept in the project.
+    const CaseFields& caseFields() const { return caseFields_; }
+    /// Sets them: an unsaved change, autosaved at once.
+    void setCaseFields(const CaseFields& fields);
+    /// Asks for them in the case form; false when cancelled.
+    bool editCaseFields();
 
     /// Brings a step's tab to the front: import, depth, check, plan, robot, measure or
     /// rendering. False for any other name.
@@ -216,6 +223,10 @@ class MainWindow : public QMainWindow {
     void showScanToRobotStep();
     std::vector<ReportImage> reportViews();
     std::vector<ReportPlanLayer> reportPlanRows() const;
+    /// Plans the design (the Plan step's Plan), or says in the Plan step what is missing.
+    void requestPlan();
+    /// After a plan of a reopened project: whether it is the saved one, and its measurements.
+    void comparePlanWithSaved();
 
     MarginPointsModel* points_;
     ViewportWidget* viewport_;
@@ -255,6 +266,10 @@ class MainWindow : public QMainWindow {
     Autosave* autosave_ = nullptr;
     RecentFiles recent_;
     QMenu* recentMenu_ = nullptr;
+    CaseFields caseFields_;
+    /// Of the reopened project, until the plan made again on opening is compared with it.
+    std::string savedPlanSha256_;
+    MeasurementRecord savedMeasurements_;
 };
 
 }  // namespace vp

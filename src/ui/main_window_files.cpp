@@ -16,16 +16,19 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPainter>
 #include <QSaveFile>
 #include <QScopedValueRollback>
 #include <QSlider>
 #include <QStatusBar>
 #include <QUndoStack>
+#include <cmath>
 #include <memory>
 
 #include "app/report_contents.h"
 #include "app/tooth_design.h"
 #include "autosave.h"
+#include "case_fields_dialog.h"
 #include "check_panel.h"
 #include "depth_panel.h"
 #include "design/margin_points.h"
@@ -101,6 +104,11 @@ bool MainWindow::openFile(const QString& path, std::optional<int> fdiTooth) {
     applyTooth(tooth->first);
     designedPoints_.clear();
     points_->reset();
+    // A new scan is a new case: no case fields, runs or saved plan of another.
+    caseFields_ = {};
+    robot_->setRunRecords({});
+    savedPlanSha256_.clear();
+    savedMeasurements_ = {};
     const QString margin = exampleMarginPath(path);
     if (QFileInfo::exists(margin)) loadMarginPoints(margin);
     // The example margin is part of the design as opened: undoable, but no unsaved change.
@@ -145,7 +153,11 @@ void MainWindow::createProjectActions(QMenu* file) {
             tr("PNG images (*.png)"));
         if (!path.isEmpty()) saveScreenshot(path);
     });
+    file->addAction(tr("Case &details..."), this, [this] { editCaseFields(); })
+        ->setToolTip(tr("The patient, dentist and case reference the report is headed with"));
     file->addAction(tr("Export &report..."), this, [this] {
+        // A report to file names its patient: asked for first when not given yet.
+        if (caseFields_.patient.empty() && !editCaseFields()) return;
         QString filter;
         QString path = QFileDialog::getSaveFileName(
             this, tr("Export the design report"),
@@ -159,8 +171,60 @@ void MainWindow::createProjectActions(QMenu* file) {
 }
 
 std::optional<DesignProject> MainWindow::currentProject() const {
-    return document_.project({points_->points(), depth_->depthMm(), depth_->layersMm(),
-                              plan_->settings(), robot_->pairs(), robot_->calibrationScan()});
+    std::optional<DesignProject> project =
+        document_.project({points_->points(), depth_->depthMm(), depth_->layersMm(),
+                           plan_->settings(), robot_->pairs(), robot_->calibrationScan()});
+    if (!project) return project;
+    project->caseFields = caseFields_;
+    project->runs = robot_->layerRun().records();
+    const std::shared_ptr<const PreparationPlan> plan = plan_->currentPlan();
+    if (plan && design() && plan_->isPlanFor(designedPoints_, design()->flipped())) {
+        project->planSha256 = planDigest(*plan);
+        project->measurements = measure_->record();
+    } else {
+        // Not planned again yet since the project was opened: what it holds stays.
+        project->planSha256 = savedPlanSha256_;
+        project->measurements = savedMeasurements_;
+    }
+    return project;
+}
+
+void MainWindow::setCaseFields(const CaseFields& fields) {
+    if (fields == caseFields_) return;
+    caseFields_ = fields;
+    markChanged();
+}
+
+bool MainWindow::editCaseFields() {
+    const std::optional<CaseFields> fields = askCaseFields(this, caseFields_);
+    if (!fields) return false;
+    setCaseFields(*fields);
+    return true;
+}
+
+// A reopened project's plan is made again (a function of the design the project holds) and
+// compared with the saved one by its digest (docs/method.md §42).
+void MainWindow::comparePlanWithSaved() {
+    if (savedPlanSha256_.empty()) return;
+    const std::shared_ptr<const PreparationPlan> plan = plan_->currentPlan();
+    if (!plan) return;
+    const std::string digest = planDigest(*plan);
+    const QString shortDigest = QString::fromStdString(savedPlanSha256_.substr(0, 12));
+    if (digest == savedPlanSha256_) {
+        plan_->setMessage(tr("Planned again on opening the project: identical to the saved plan "
+                             "(SHA-256 %1…).")
+                              .arg(shortDigest));
+        measure_->restore(savedMeasurements_);
+    } else {
+        plan_->setMessage(
+            tr("Planned again on opening the project: NOT the saved plan (SHA-256 %1… saved, %2… "
+               "now). Check the plan before sending it; the %3 measurements of the saved plan "
+               "are not shown.")
+                .arg(shortDigest, QString::fromStdString(digest.substr(0, 12)))
+                .arg(savedMeasurements_.poses.size()));
+    }
+    savedPlanSha256_.clear();
+    savedMeasurements_ = {};
 }
 
 QString MainWindow::fileName() const {
@@ -288,7 +352,14 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave,
     robot_->setPairs(
         project.calibration, project.calibrationScan,
         {CalibrationOrigin::Kind::Project, QFileInfo(projectFile).fileName().toStdString()});
+    robot_->setRunRecords(project.runs);
+    caseFields_ = project.caseFields;
     points_->replaceAll(project.marginPoints);
+    // The measurements show at once; the plan they were made on is made again below and
+    // compared with the saved one (comparePlanWithSaved), which shows them again when equal.
+    savedPlanSha256_ = project.planSha256;
+    savedMeasurements_ = project.measurements;
+    measure_->restore(project.measurements);
     undoStack()->clear();
     if (!fromAutosave) recent_.add(path);
     updateTitle();
@@ -299,6 +370,7 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave,
     if (!calibration.isEmpty())
         reportMessage(tr("Checking the project's calibration on %1").arg(shownScanName()),
                       calibration);
+    if (!savedPlanSha256_.empty()) requestPlan();
     return true;
 }
 
@@ -359,21 +431,54 @@ std::vector<ReportPlanLayer> MainWindow::reportPlanRows() const {
     return reportPlan(*plan);
 }
 
+namespace {
+
+// Draws a scale bar of `barMm` at `mmPerPixel` in the image's lower left corner, on a white
+// ground so it reads on any colour.
+void drawScaleBar(QImage& image, double mmPerPixel, double barMm) {
+    QPainter painter(&image);
+    painter.setRenderHint(QPainter::Antialiasing);
+    const double length = barMm / mmPerPixel;
+    const double unit = std::max(1.0, image.height() / 60.0);
+    QFont font = painter.font();
+    font.setPixelSize(int(std::lround(2.6 * unit)));
+    font.setBold(true);
+    painter.setFont(font);
+    const QString label = QString("%1 mm").arg(barMm, 0, 'f', 0);
+    const QRectF ground(2 * unit, image.height() - 8 * unit, length + 4 * unit, 6 * unit);
+    painter.fillRect(ground, QColor(255, 255, 255, 220));
+    const QPointF left(ground.left() + 2 * unit, ground.bottom() - 1.5 * unit);
+    painter.fillRect(QRectF(left.x(), left.y() - unit, length, unit), Qt::black);
+    for (double x : {left.x(), left.x() + length - unit * 0.5})
+        painter.fillRect(QRectF(x, left.y() - 2 * unit, unit * 0.5, 2 * unit), Qt::black);
+    painter.setPen(Qt::black);
+    painter.drawText(QRectF(left.x(), ground.top(), length, 3 * unit), Qt::AlignCenter, label);
+}
+
+}  // namespace
+
 // The labial and incisal views as the viewport draws them (margin, regions, the preparation
-// when shown); the viewport's camera is put back as the user left it.
+// when shown), each with a scale bar for the plane through the view's centre; the viewport's
+// camera is put back as the user left it.
 std::vector<ReportImage> MainWindow::reportViews() {
     const ViewportWidget::ViewState userView = viewport_->viewState();
     std::vector<ReportImage> images;
     for (const auto& [view, caption] : {std::pair(ToothView::Incisal, tr("Incisal view")),
                                         std::pair(ToothView::Labial, tr("Labial view"))}) {
         viewport_->setView(view);
-        const QImage image = viewport_->grabFramebuffer();
+        QImage image = viewport_->grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+        if (image.isNull()) continue;
+        // The perspective's scale at the target's distance, in the grabbed image's pixels.
+        const Camera& camera = viewport_->camera();
+        const double mmPerPixel = camera.distance() / camera.focalLengthPixels() *
+                                  double(camera.height()) / double(image.height());
+        const double barMm = scaleBarMm(mmPerPixel, image.width());
+        drawScaleBar(image, mmPerPixel, barMm);
         QByteArray png;
         QBuffer buffer(&png);
-        if (image.isNull() || !buffer.open(QIODevice::WriteOnly) || !image.save(&buffer, "PNG"))
-            continue;
+        if (!buffer.open(QIODevice::WriteOnly) || !image.save(&buffer, "PNG")) continue;
         images.insert(images.begin(),
-                      {caption.toStdString(), std::string(png.constData(), png.size())});
+                      {caption.toStdString(), std::string(png.constData(), png.size()), barMm});
     }
     viewport_->setViewState(userView);
     return images;
@@ -389,7 +494,10 @@ bool MainWindow::exportReport(const QString& path) {
         const DesignProject project = *currentProject();
         DesignReport report;
         report.title = project.scanName;
-        report.createdAt = QDateTime::currentDateTime().toString(Qt::ISODate).toStdString();
+        const QDateTime now = QDateTime::currentDateTime();
+        report.createdAt = now.toString(Qt::ISODate).toStdString();
+        report.header = reportHeader(caseFields_, project.fdiTooth,
+                                     now.toString("yyyy-MM-dd HH:mm").toStdString());
         ReportContext context{fileName().toStdString(),
                               viewport_->mesh()->faceCount(),
                               document_.projectPath(),
@@ -402,10 +510,13 @@ bool MainWindow::exportReport(const QString& path) {
         for (const PreparationLayer& layer : document_.layers())
             report.layers.push_back(currentDesign()->report(layer));
         report.plan = reportPlanRows();
+        if (!project.calibration.empty())
+            report.calibration =
+                reportCalibration(project.calibration, project.calibrationScan,
+                                  identifyScan(*import_->scan(), shownScanName().toStdString()));
+        report.runs = project.runs;
         report.accuracy = measure_->report();
         report.accuracySources = measure_->pointSources();
-        if (!robot_->sentMoves().empty())
-            report.run = reportRun(robot_->layerRun(), int(robot_->layersToSend().size()));
         if (QFileInfo(path).suffix().compare("pdf", Qt::CaseInsensitive) == 0)
             writeDesignReportPdf(path.toStdString(), report);
         else

@@ -46,20 +46,7 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
             "QToolButton { background: rgb(200, 25, 20); color: white; "
             "font-weight: bold; padding: 4px 10px; }");
 
-    connect(plan_, &PlanPanel::planRequested, this, [this] {
-        if (!currentDesign() || !currentDesign()->hasMargin()) {
-            plan_->setMessage(tr("The plan needs a margin: place at least 3 points."));
-            return;
-        }
-        if (!marginError_.isEmpty()) {
-            plan_->setMessage(
-                tr("The margin points do not give a margin yet:\n%1").arg(marginError_));
-            return;
-        }
-        plan_->plan(currentDesign()->segmented(), document_.layers(), depth_->layersMm(),
-                    designedPoints_, currentDesign()->flipped(),
-                    QFileInfo(fileName()).fileName().toStdString(), import_->scan());
-    });
+    connect(plan_, &PlanPanel::planRequested, this, &MainWindow::requestPlan);
     connect(plan_, &PlanPanel::settingsEdited, this, &MainWindow::planSettingsEdited);
     connect(plan_, &PlanPanel::burPathChanged, viewport_, &ViewportWidget::setBurPath);
     connect(plan_, &PlanPanel::layerShown, this, [this](double depthMm) {
@@ -76,7 +63,10 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
     connect(plan_, &PlanPanel::planned, this, [this, planIsCurrent] {
         robot_->setPlan(plan_->currentPlan(), planIsCurrent);
         measure_->setPlan(plan_->currentPlan());
+        comparePlanWithSaved();
     });
+    // Each event of a run is autosaved at once: a crash mid-run loses none of its record.
+    connect(robot_, &RobotPanel::runRecorded, this, &MainWindow::markChanged);
     connect(robot_, &RobotPanel::registrationChanged, this,
             [this] { measure_->setRegistration(robot_->registration()); });
     connect(robot_, &RobotPanel::tableEdited, this, &MainWindow::calibrationEdited);
@@ -100,6 +90,20 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
         return points_->points()[size_t(selected)];
     });
     return previous;
+}
+
+void MainWindow::requestPlan() {
+    if (!currentDesign() || !currentDesign()->hasMargin()) {
+        plan_->setMessage(tr("The plan needs a margin: place at least 3 points."));
+        return;
+    }
+    if (!marginError_.isEmpty()) {
+        plan_->setMessage(tr("The margin points do not give a margin yet:\n%1").arg(marginError_));
+        return;
+    }
+    plan_->plan(currentDesign()->segmented(), document_.layers(), depth_->layersMm(),
+                designedPoints_, currentDesign()->flipped(),
+                QFileInfo(fileName()).fileName().toStdString(), import_->scan());
 }
 
 }  // namespace vp

@@ -170,6 +170,7 @@ bool MeasurePanel::findFeaturePoints(int layer) {
         return false;
     }
     layer_->setCurrentIndex(layer);
+    featuresLayer_ = layer;
     clearMeasurements();
     setMessage(tr("%1 feature points on the %2 mm layer.")
                    .arg(features_.size())
@@ -320,6 +321,34 @@ bool MeasurePanel::analyse() {
                    .arg(measured_.size()) +
                (note.empty() ? QString() : "\n" + QString::fromStdString(note)));
     return true;
+}
+
+MeasurementRecord MeasurePanel::record() const {
+    return {featuresLayer_, repetitions(), features_, measured_, sources_};
+}
+
+void MeasurePanel::restore(const MeasurementRecord& record) {
+    features_ = record.featurePoints;
+    featuresLayer_ = record.layer;
+    if (record.layer < layer_->count()) layer_->setCurrentIndex(record.layer);
+    repetitions_->setValue(record.repetitions);
+    measured_ = record.poses;
+    sources_ = record.sources;
+    sources_.resize(measured_.size());
+    report_.reset();
+    fillPoints();
+    fillAccuracy();
+    if (measured_.empty()) {
+        setMessage(features_.empty()
+                       ? QString()
+                       : tr("%1 feature points restored from the project.").arg(features_.size()));
+        return;
+    }
+    if (analyse())
+        setMessage(tr("%1 measurements of %2 feature points restored from the project.\n%3")
+                       .arg(measured_.size())
+                       .arg(features_.size())
+                       .arg(messageText_));
 }
 
 std::string MeasurePanel::pointSource(const std::string& point) const {

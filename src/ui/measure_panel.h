@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/preparation_plan.h"
+#include "app/project_file.h"
 #include "app/robot_session.h"
 #include "robot/job.h"
 #include "trajectory/accuracy.h"
@@ -62,6 +63,12 @@ class MeasurePanel : public QWidget {
     /// from the simulated robot (several joined by " and ", "robot" standing for a real arm's
     /// among them), empty when all came from a real arm (DesignReport::accuracySources).
     std::vector<std::string> pointSources() const;
+    /// The feature points, the layer they are of, n and the measurements, for the project.
+    MeasurementRecord record() const;
+    /// Shows the measurements of a reopened project (their plan's feature points, poses and
+    /// sources) and their accuracy table. Call after setPlan and setRegistration, which clear
+    /// measurements. A record of no point clears.
+    void restore(const MeasurementRecord& record);
     /// analyseAccuracy on the measurements; the table shows it.
     bool analyse();
     const std::optional<AccuracyReport>& report() const { return report_; }
@@ -86,6 +93,7 @@ class MeasurePanel : public QWidget {
     std::shared_ptr<const PreparationPlan> plan_;
     std::optional<Registration> registration_;
     std::vector<NamedPoint> features_;
+    int featuresLayer_ = 0;  ///< the plan layer features_ are of
     std::vector<NamedPoint> measured_;
     std::vector<PoseSource> sources_;
     std::optional<AccuracyReport> report_;

@@ -168,6 +168,7 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     refreshPorts();
     updateButtons();
     showScan();
+    run_.setRecordChanged([this] { emit runRecorded(); });
 }
 
 // The worker uses the session: stop the arm and let the worker end before the session goes.

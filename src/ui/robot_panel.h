@@ -131,6 +131,8 @@ class RobotPanel : public QWidget {
     /// The sending of layers this step drives and shows (its state: the last report, the
     /// points executed and sent, the layers completed, what ran them).
     const RobotRun& layerRun() const { return run_; }
+    /// The run record of a reopened project (RobotRun::setRecords); later Sends follow it.
+    void setRunRecords(std::vector<RunRecord> records) { run_.setRecords(std::move(records)); }
     /// The last layer run's report; empty before one ended.
     const std::optional<robot::JobReport>& lastReport() const { return run_.lastReport(); }
     /// Planned points executed over every layer and resume since the last Send.
@@ -164,6 +166,8 @@ class RobotPanel : public QWidget {
     void tableEdited(const CalibrationTable& before, const QString& what);
     /// A layer run ended (completed or not): lastReport() holds it.
     void layerRunEnded();
+    /// An event was added to the run record (layerRun().records()), as it happened.
+    void runRecorded();
     /// Progress of the running layer (on the window's thread).
     void progressed(int layer, qulonglong pointsDone, qulonglong pointsTotal);
 

@@ -243,7 +243,15 @@ void RobotPanel::showRegistration() {
         const QSignalBlocker block(pairs_);
         for (int row = 0; row < pairs_->rowCount(); ++row)
             delete pairs_->takeItem(row, kResidualColumn);
-        calibration_->setText(tr("%1 points: calibrate.").arg(pairs_->rowCount()));
+        // A project keeps the pairs, not their registration: on purpose (docs/method.md §42).
+        calibration_->setText(
+            recorded_.origin.kind == CalibrationOrigin::Kind::Project && pairs_->rowCount() > 0
+                ? tr("%1 points from the project; the registration is not kept: since they were "
+                     "touched the tooth and the robot have moved, and the old registration "
+                     "would guide the bur to the wrong place. Touch the points again (Record "
+                     "pose) and press Calibrate.")
+                      .arg(pairs_->rowCount())
+                : tr("%1 points: calibrate.").arg(pairs_->rowCount()));
         return;
     }
     fillResiduals();

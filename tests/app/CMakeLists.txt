@@ -1,9 +1,9 @@
-# The application model's tests, without a display, one file per class: project files and the
-# report's HTML (test_project_file), the design document, the layer run, the report's contents,
+# The application model's tests, without a display, one file per class: project files
+# (test_project_file), the report's HTML (test_design_report), the design document, the layer run, the report's contents,
 # the calibration table and the sending of layers on the simulated robot (test_robot_run).
 find_package(nlohmann_json 3 REQUIRED)
 
-vp_add_test(test_app_project test_project_file.cpp)
+vp_add_test(test_app_project test_project_file.cpp test_design_report.cpp)
 target_link_libraries(test_app_project PRIVATE vp_app nlohmann_json::nlohmann_json)
 
 vp_add_test(test_app_model test_autosave_files.cpp test_calibration_table.cpp

@@ -1,8 +1,10 @@
 // What the design report shows of the design (app/report_contents.h): the parameters with
-// their units, the bur path rows of a plan, the record of a Send on the simulated robot.
+// their units, the case's header, the bur path rows of a plan with its checks, the calibration's
+// fit, the scale bar of a view.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -93,17 +95,65 @@ TEST(ReportContents, GivesTheBurPathOfEachLayer) {
     EXPECT_DOUBLE_EQ(rows[1].estimatedSeconds, 60.0);
     EXPECT_DOUBLE_EQ(rows[0].maxGougeMm, 0.002);
     EXPECT_DOUBLE_EQ(rows[1].maxOvercutMm, 0.06);
+    // Each check with its limit: the overcut against a third of the bur's diameter.
+    const auto overcut = std::find_if(rows[1].checks.begin(), rows[1].checks.end(),
+                                      [](const ReportCheck& c) { return c.name == "overcut"; });
+    ASSERT_NE(overcut, rows[1].checks.end());
+    EXPECT_EQ(overcut->value, "0.060 mm");
+    EXPECT_EQ(overcut->limit, "≤ 0.400 mm");
+    EXPECT_TRUE(overcut->passed);
 }
 
-TEST(ReportContents, RecordsASendAsTheRunLeftIt) {
-    auto session = std::make_shared<RobotSession>();
-    RobotRun run(session);
-    const ReportRun record = reportRun(run, 3);
-    EXPECT_EQ(record.layersSent, 3);
-    EXPECT_EQ(record.layersCompleted, 0);
-    EXPECT_EQ(record.pointsExecuted, 0u);
-    EXPECT_TRUE(record.simulated.empty());  // a real arm before any Send
-    EXPECT_TRUE(record.lastStop.empty());
+TEST(ReportContents, HeadsTheReportWithTheCaseTheToothAndTheDate) {
+    CaseFields fields{"Ana Müller", "P-0042", "", "Lab 7", ""};
+    std::vector<ReportParameter> header = reportHeader(fields, 21, "2026-12-20 02:10");
+    ASSERT_EQ(header.size(), 6u) << "no notes, no notes line";
+    const auto h = byName(header);
+    EXPECT_EQ(h.at("Patient"), "Ana Müller");
+    EXPECT_EQ(h.at("Patient ID"), "P-0042");
+    EXPECT_EQ(h.at("Dentist"), "") << "a blank on the form";
+    EXPECT_EQ(h.at("Case reference"), "Lab 7");
+    EXPECT_EQ(h.at("Tooth (FDI)"), "21");
+    EXPECT_EQ(h.at("Date"), "2026-12-20 02:10");
+    fields.notes = "thin enamel";
+    header = reportHeader(fields, 21, "");
+    EXPECT_EQ(header.back().name, "Notes");
+}
+
+// The pairs' rigid fit: four pairs moved by a rotation and a translation, one robot point off
+// by 0.1 mm along z, give the fit's RMS and largest residual; the scan is named and compared.
+TEST(ReportContents, GivesTheCalibrationsFitAndItsScan) {
+    const std::vector<Vec3> model = {{0, 0, 0}, {10, 0, 0}, {0, 8, 0}, {0, 0, 6}};
+    std::vector<PointPair> pairs;
+    for (const Vec3& m : model) pairs.push_back({m, Vec3(200 - m.y(), m.x(), -40 + m.z())});
+    pairs[3].robot.z() += 0.1;
+    const ScanIdentity scan{"tooth.stl", 10, 16, std::string(64, 'a')};
+    ReportCalibration c = reportCalibration(pairs, scan, scan);
+    EXPECT_EQ(c.pairs, 4u);
+    ASSERT_TRUE(c.rmsMm);
+    const Registration fit = registerRigid(pairs);
+    EXPECT_DOUBLE_EQ(*c.rmsMm, fit.rmsMm);
+    EXPECT_GT(*c.rmsMm, 0.01);
+    EXPECT_LT(*c.rmsMm, 0.1);
+    EXPECT_DOUBLE_EQ(*c.maxResidualMm, fit.maxResidualMm);
+    EXPECT_EQ(c.scan, "tooth.stl (10 vertices, 16 faces, checksum aaaaaaaaaaaa…)");
+    EXPECT_EQ(c.scanRelation, "the scan of this design");
+    ScanIdentity other = scan;
+    other.checksum = std::string(64, 'b');
+    EXPECT_EQ(reportCalibration(pairs, scan, other).scanRelation, "another scan");
+    c = reportCalibration({pairs[0], pairs[1]}, std::nullopt, scan);
+    EXPECT_FALSE(c.rmsMm);
+    EXPECT_NE(c.noFit.find("3"), std::string::npos) << c.noFit;
+    EXPECT_EQ(c.scan, "unknown");
+}
+
+TEST(ReportContents, ChoosesAScaleBarOfAtMostAQuarterOfTheImage) {
+    // 800 pixels at 0.02 mm: 16 mm wide, a quarter is 4 mm: the bar is 2 mm.
+    EXPECT_DOUBLE_EQ(scaleBarMm(0.02, 800), 2.0);
+    EXPECT_DOUBLE_EQ(scaleBarMm(0.05, 800), 10.0);  // a quarter of 40 mm
+    EXPECT_DOUBLE_EQ(scaleBarMm(0.001, 800), 1.0);  // never below 1 mm
+    for (double mmPerPixel : {0.01, 0.03, 0.07, 0.2})
+        EXPECT_LE(scaleBarMm(mmPerPixel, 640) / mmPerPixel, 640 / 4.0 + 1e-9);
 }
 
 }  // namespace

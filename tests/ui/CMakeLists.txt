@@ -21,7 +21,13 @@ target_link_libraries(test_ui_render PRIVATE vp_render_osmesa vp_ui_test_support
                                              nlohmann_json::nlohmann_json)
 add_dependencies(test_ui_render veneerprep-cli)
 
-find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+find_package(Qt5 5.15 REQUIRED COMPONENTS Gui Test)
+# The report's PDF pages read back through poppler (pdftotext, pdfimages, pdftoppm); headless.
+add_library(vp_pdf_layout STATIC pdf_layout.cpp)
+target_link_libraries(vp_pdf_layout PUBLIC Qt5::Gui GTest::gtest)
+target_include_directories(vp_pdf_layout PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+vp_add_test(test_ui_report_pdf test_report_pdf.cpp)
+target_link_libraries(test_ui_report_pdf PRIVATE vp_ui vp_pdf_layout)
 vp_add_test(test_ui_window SHOWS_WINDOWS test_window.cpp image_compare.cpp)
 target_link_libraries(test_ui_window PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 target_compile_definitions(test_ui_window PRIVATE VP_WINDOW="$<TARGET_FILE:veneerprep>")
@@ -40,3 +46,6 @@ target_link_libraries(test_ui_workflow PRIVATE vp_ui vp_ui_test_support Qt5::Tes
 # calibration (the window tests need a display; the project file itself: tests/app).
 vp_add_test(test_ui_project SHOWS_WINDOWS test_window_project.cpp test_window_calibration.cpp)
 target_link_libraries(test_ui_project PRIVATE vp_ui Qt5::Test nlohmann_json::nlohmann_json)
+# The record a project keeps (plan, calibration, measurements, runs) and its report's pages.
+vp_add_test(test_ui_record SHOWS_WINDOWS test_window_record.cpp)
+target_link_libraries(test_ui_record PRIVATE vp_ui vp_pdf_layout Qt5::Test)

@@ -818,12 +818,13 @@ TEST_F(ProjectWindowTest, ScreenshotAndReportShowTheDesign) {
         EXPECT_NE(html.find(expected), std::string::npos) << expected;
     EXPECT_EQ(html.find("id=\"plan\""), std::string::npos) << "no plan, no bur path table";
     EXPECT_EQ(html.find("id=\"accuracy\""), std::string::npos) << "no measurements, no table";
-    // One row per layer, each closed and free of self-intersections.
-    for (const char* depth : {"<tr><td>0.15</td>", "<tr><td>0.30</td>", "<tr><td>0.45</td>"}) {
-        const size_t row = html.find(depth, html.find("id=\"layers\""));
+    // One row per layer, each closed and consistently oriented (after its depth and faces).
+    const std::string figure = "<td class=\"n\" style=\"white-space:nowrap\" align=\"right\">";
+    for (const char* depth : {"0.15", "0.30", "0.45"}) {
+        const size_t row = html.find("<tr>" + figure + depth + "</td>", html.find("id=\"layers\""));
         ASSERT_NE(row, std::string::npos) << depth;
-        EXPECT_EQ(html.compare(html.find("</td>", row + 14) + 5, 24, "<td>yes</td><td>yes</td>"), 0)
-            << html.substr(row, 200);
+        const size_t faces = html.find("</td>", html.find("</td>", row) + 5) + 5;
+        EXPECT_EQ(html.compare(faces, 24, "<td>yes</td><td>yes</td>"), 0) << html.substr(row, 300);
     }
     // Two PNG views of the viewport's size, showing the blue preparation area.
     size_t at = 0;

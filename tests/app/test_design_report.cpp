@@ -1,0 +1,273 @@
+// The design report's HTML (app/design_report.h): its sections escaped and left out without
+// data, the case header, figures that do not break, the checks against their limits, the
+// calibration, every robot run, and the simulated robot's runs and measurements labelled as
+// such, never as an accuracy of the real arm.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "app/base64.h"
+#include "app/design_report.h"
+#include "mesh/mesh_io.h"
+
+namespace vp::test {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kNbsp = "\xC2\xA0";
+const std::string kNumber = "<td class=\"n\" style=\"white-space:nowrap\" align=\"right\">";
+
+std::string tempPath(const std::string& name) {
+    return (fs::path(testing::TempDir()) / name).string();
+}
+
+std::string numberCell(const std::string& text) {
+    return kNumber + text + "</td>";
+}
+
+LayerReport sampleLayer() {
+    LayerReport layer;
+    layer.depthMm = 0.3;
+    layer.faces = 1234;
+    layer.closed = true;
+    layer.consistentlyOriented = true;
+    layer.selfIntersectingPairs = 0;
+    layer.removedVolumeMm3 = 12.345;
+    layer.depthErrorP50Mm = 0.001;
+    layer.depthErrorP99Mm = 0.004;
+    layer.depthErrorMaxMm = 0.009;
+    return layer;
+}
+
+AccuracyReport threePoints() {
+    AccuracyReport accuracy;
+    for (const char* name : {"A", "B", "C"}) {
+        PointStatistics p;
+        p.point = name;
+        p.n = 5;
+        accuracy.points.push_back(p);
+    }
+    return accuracy;
+}
+
+}  // namespace
+
+TEST(DesignReport, HoldsItsSectionsEscapedAndLeavesOutThoseWithoutData) {
+    DesignReport report;
+    report.title = "scan <1> & co.stl";
+    report.parameters = {{"Bur diameter", "1.2 mm"}, {"Layers", "0.15 / 0.30 mm"}};
+    report.images = {{"Labial view", std::string("\x89PNG\r\n\x1a\n", 8), 5}};
+    report.layers = {sampleLayer()};
+    std::string html = designReportHtml(report);
+    EXPECT_NE(html.find("scan &lt;1&gt; &amp; co.stl"), std::string::npos);
+    EXPECT_EQ(html.find("scan <1>"), std::string::npos);
+    EXPECT_NE(html.find("<th>Bur diameter</th><td>1.2 mm</td>"), std::string::npos);
+    EXPECT_NE(html.find("data:image/png;base64," + encodeBase64(report.images[0].png)),
+              std::string::npos);
+    EXPECT_NE(html.find("Labial view · scale bar 5 mm (at the tooth's centre)"), std::string::npos);
+    // For the PDF writer the views go by name, at the width it asks for.
+    const std::string named = designReportHtml(report, ReportImages::Named, 1000);
+    EXPECT_EQ(named.find("data:image"), std::string::npos);
+    EXPECT_NE(named.find("src=\"" + reportImageName(0) + "\" width=\"1000\""), std::string::npos);
+    EXPECT_NE(html.find(numberCell("1234")), std::string::npos);
+    EXPECT_NE(html.find(numberCell("12.35")), std::string::npos);
+    // Each check against its limit: the depth error's 99th percentile within 0.020 mm.
+    EXPECT_NE(
+        html.find(numberCell("0.004") + numberCell("0.009") + numberCell("≤" + kNbsp + "0.020")),
+        std::string::npos);
+    EXPECT_NE(html.find("<td class=\"pass\">pass</td>"), std::string::npos);
+    EXPECT_EQ(html.find("FAILS"), std::string::npos);
+    for (const char* absent :
+         {"id=\"plan\"", "id=\"accuracy\"", "id=\"calibration\"", "id=\"run\"", "id=\"case\""})
+        EXPECT_EQ(html.find(absent), std::string::npos) << absent << ": no data, no section";
+
+    ReportPlanLayer layer{0.3, 12, 3456, 789.0, 65.8, 0.002, 0.1, {}};
+    layer.checks = {{"gouge", "0.002 mm", "≤ 0.010 mm", true},
+                    {"overcut", "0.450 mm", "≤ 0.400 mm", false}};
+    report.plan = {layer};
+    AccuracyReport accuracy;
+    PointStatistics point;
+    point.point = "P1";
+    point.n = 5;
+    point.axes[0].mean = 200.5;
+    point.axes[0].epsilon = 0.12;
+    accuracy.points = {point};
+    report.accuracy = accuracy;
+    report.images.clear();
+    html = designReportHtml(report);
+    EXPECT_NE(html.find("id=\"plan\""), std::string::npos);
+    EXPECT_NE(html.find(numberCell("3456") + numberCell("789.0") + numberCell("65.8")),
+              std::string::npos);
+    EXPECT_NE(html.find("<td>overcut</td>" + numberCell("0.450" + kNbsp + "mm") +
+                        numberCell("≤" + kNbsp + "0.400" + kNbsp + "mm") +
+                        "<td class=\"fail\" style=\"color:#b00000\"><b>FAILS</b></td>"),
+              std::string::npos);
+    EXPECT_NE(html.find("<h2 id=\"accuracy\">Accuracy of the feature points</h2>"),
+              std::string::npos);
+    EXPECT_NE(html.find("Measured with the Dobot Magician (real arm), n = 5 poses per point"),
+              std::string::npos);
+    EXPECT_NE(html.find("<td>P1</td>" + numberCell("5") + "<td>x</td>" + numberCell("200.500")),
+              std::string::npos);
+    EXPECT_EQ(html.find("id=\"views\""), std::string::npos);
+
+    const std::string path = tempPath("vp_report.html");
+    writeDesignReport(path, report);
+    EXPECT_EQ(readFileBytes(path), html);
+    EXPECT_FALSE(fs::exists(path + ".partial"));
+    fs::remove(path);
+}
+
+// Table headers repeat on every page (thead); a figure's spaces do not break; a header is
+// words that may wrap between them, never inside.
+TEST(DesignReport, TablesKeepTheirHeadersAndFiguresWhole) {
+    DesignReport report;
+    report.layers = {sampleLayer()};
+    const std::string html = designReportHtml(report);
+    EXPECT_NE(html.find("<thead><tr><th>Depth (mm)</th><th>Faces</th>"), std::string::npos);
+    EXPECT_NE(html.find(numberCell("0.00–0.00")), std::string::npos);
+    // No number cell holds a breaking space.
+    for (size_t at = 0; (at = html.find(kNumber, at)) != std::string::npos; ++at) {
+        const size_t begin = at + kNumber.size();
+        const std::string text = html.substr(begin, html.find("</td>", begin) - begin);
+        EXPECT_EQ(text.find(' '), std::string::npos) << text;
+    }
+}
+
+TEST(DesignReport, HeadsThePagesWithTheCase) {
+    DesignReport report;
+    report.title = "scan.stl";
+    report.header = {{"Patient", "Ana <Müller>"}, {"Patient ID", "P-0042"}, {"Dentist", ""},
+                     {"Tooth (FDI)", "11"},       {"Date", "2026-12-20"},   {"Notes", "a\nb"}};
+    const std::string html = designReportHtml(report);
+    EXPECT_NE(html.find("<table id=\"case\""), std::string::npos);
+    EXPECT_NE(
+        html.find("<th>Patient</th><td>Ana &lt;Müller&gt;</td><th>Patient ID</th><td>P-0042</td>"),
+        std::string::npos);
+    EXPECT_NE(html.find("<td>a<br>b</td>"), std::string::npos) << "the notes' lines kept";
+    EXPECT_LT(html.find("id=\"case\""), html.find("</h1>") + 200) << "under the title";
+    // The PDF's line on every page: the values given, the empty dentist and the notes left out.
+    EXPECT_EQ(reportPageHeader(report), "Ana <Müller> · P-0042 · 11 · 2026-12-20");
+    report.header.clear();
+    EXPECT_EQ(reportPageHeader(report), "VeneerPrep design: scan.stl");
+}
+
+TEST(DesignReport, ShowsTheCalibrationWithItsFitAndScan) {
+    DesignReport report;
+    report.calibration = ReportCalibration{4,
+                                           0.0523,
+                                           0.081,
+                                           "",
+                                           "tooth.stl (10 vertices, 16 faces, checksum "
+                                           "abcdef012345…)",
+                                           "the scan of this design"};
+    std::string html = designReportHtml(report);
+    for (const char* expected :
+         {"<th>Point pairs</th><td>4</td>", "<th>RMS of the rigid fit</th><td>0.052 mm</td>",
+          "<th>Largest residual</th><td>0.081 mm</td>",
+          "<th>Belongs to</th><td>the scan of this design</td>", "Calibrate in the Robot step"})
+        EXPECT_NE(html.find(expected), std::string::npos) << expected;
+    report.calibration = ReportCalibration{2, {}, {}, "needs 3 pairs", "unknown", "unknown"};
+    html = designReportHtml(report);
+    EXPECT_NE(html.find("<th>Rigid fit</th><td>needs 3 pairs</td>"), std::string::npos);
+    EXPECT_EQ(html.find("RMS"), std::string::npos);
+}
+
+// Every Send with its events; one on the simulated robot says nothing was cut.
+TEST(DesignReport, RecordsEveryRunWithItsStopsAndResumes) {
+    RunRecord run;
+    run.startedUtc = "2026-12-20T02:00:00Z";
+    run.simulated = true;
+    run.robot = "simulated robot";
+    run.layersMm = {0.15, 0.3};
+    run.events = {{RunEventKind::Started, "2026-12-20T02:00:01Z", 0, 0.15, 0, 0, 0, ""},
+                  {RunEventKind::EmergencyStop, "2026-12-20T02:00:05Z", 0, 0.15, 0, 0, 0, ""},
+                  {RunEventKind::Stopped, "2026-12-20T02:00:05Z", 0, 0.15, 31, 31, 4.25, "stopped"},
+                  {RunEventKind::Resumed, "2026-12-20T02:00:09Z", 0, 0.15, 32, 0, 0, ""},
+                  {RunEventKind::Completed, "2026-12-20T02:00:30Z", 0, 0.15, 80, 49, 6.5, ""}};
+    RunRecord real = run;
+    real.simulated = false;
+    real.robot = "Dobot Magician";
+    real.startedUtc = "2026-12-20T03:00:00Z";
+    DesignReport report;
+    report.runs = {run, real};
+    const std::string html = designReportHtml(report);
+    const size_t second = html.find("<h3>Send 2 of 2");
+    ASSERT_NE(html.find("<h3>Send 1 of 2, 2026-12-20T02:00:00Z</h3>"), std::string::npos);
+    ASSERT_NE(second, std::string::npos);
+    const size_t warning =
+        html.find("Run on the simulated robot — nothing was cut by the real arm.");
+    EXPECT_LT(warning, second);
+    EXPECT_EQ(html.find("nothing was cut", second), std::string::npos) << "the real arm's run";
+    for (const std::string& expected :
+         {std::string("<th>Layers sent</th><td>0.15 / 0.30 mm</td>"),
+          std::string("<th>Layers completed</th><td>1 of 2</td>"),
+          std::string("<th>Emergency stops</th><td>1</td>"),
+          std::string("<th>Stops / resumes</th><td>1 / 1</td>"),
+          std::string("<th>Points executed</th><td>80</td>"),
+          std::string("<th>Arm time</th><td>10.8 s</td>"),
+          "<td>stopped</td>" + numberCell("0.15") + numberCell("31") + numberCell("31") +
+              numberCell("4.2") + "<td>stopped</td>",
+          "<td>resumed</td>" + numberCell("0.15") + numberCell("32"),
+          std::string("<th>Robot</th><td>Dobot Magician (real arm)</td>")})
+        EXPECT_NE(html.find(expected), std::string::npos) << expected;
+}
+
+// Measurements from the simulated robot carry their label into the report, per point: a table
+// measured only on it is headed as its repeatability and says so above it; a mixed one names
+// the simulated points in a column; one from a real arm has no label at all.
+TEST(DesignReport, SimulatedMeasurementsAreNeverAnAccuracy) {
+    DesignReport report;
+    report.title = "scan";
+    report.accuracy = threePoints();
+    const std::string noisy = "simulated robot (simulated noise ±0.20 mm)";
+    const std::string note =
+        "Measured on the simulated robot (simulated noise ±0.20 mm) — not an accuracy of the "
+        "real arm.";
+
+    std::string html = designReportHtml(report);  // a real arm's: no sources given
+    EXPECT_EQ(html.find("simulated"), std::string::npos);
+    EXPECT_EQ(html.find("Measured on<"), std::string::npos);
+    report.accuracySources = {"", "", ""};
+    EXPECT_EQ(designReportHtml(report), html) << "empty sources: a real arm's";
+    EXPECT_EQ(simulatedMeasurementNote(report.accuracySources), "");
+
+    report.accuracySources = {noisy, noisy, noisy};
+    EXPECT_EQ(simulatedMeasurementNote(report.accuracySources), note);
+    html = designReportHtml(report);
+    EXPECT_EQ(html.find("Accuracy of the feature points"), std::string::npos)
+        << "a simulated table is never headed as an accuracy";
+    const size_t table = html.find(
+        "<h2 id=\"accuracy\">Repeatability on the simulated robot (not an accuracy)</h2>");
+    const size_t label = html.find(note);
+    ASSERT_NE(table, std::string::npos) << html;
+    ASSERT_NE(label, std::string::npos) << html;
+    EXPECT_GT(label, table) << "in the accuracy section";
+    EXPECT_LT(label, html.find("<table", table)) << "above its table";
+    EXPECT_NE(html.find("Measured with the " + noisy + ", n = 5"), std::string::npos);
+    EXPECT_EQ(html.find("<th>Measured on</th>"), std::string::npos) << "said once, in the note";
+    EXPECT_NE(html.find("<td>A</td>" + numberCell("5") + "<td>x</td>"), std::string::npos);
+
+    report.accuracySources = {noisy, "", "simulated robot and robot"};
+    html = designReportHtml(report);
+    EXPECT_EQ(html.find(note), std::string::npos) << "not every point was simulated";
+    EXPECT_NE(html.find("The points whose &quot;Measured on&quot; names the simulated robot were "
+                        "measured on it — not an accuracy of the real arm."),
+              std::string::npos)
+        << html;
+    EXPECT_NE(
+        html.find("Measured with the Dobot Magician (real arm) and the simulated robot, n = 5"),
+        std::string::npos)
+        << html;
+    const size_t b = html.find("<td>B</td>");
+    ASSERT_NE(b, std::string::npos);
+    EXPECT_EQ(html.substr(html.find("</td>", html.find("[", b)) + 5, 15), "<td></td></tr>\n")
+        << "B came from a real arm: no label";
+    EXPECT_NE(html.find("<th>Measured on</th>"), std::string::npos);
+    EXPECT_NE(html.find("<td>" + noisy + "</td></tr>"), std::string::npos);
+    EXPECT_NE(html.find("<td>simulated robot and robot</td>"), std::string::npos);
+}
+
+}  // namespace vp::test
