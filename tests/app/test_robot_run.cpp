@@ -1,8 +1,8 @@
 // The Robot step's sending of layers (app/robot_run.h) on the simulated Magician, without a
 // display: the emergency stop and a lost link in every phase of a run, the resume from the
-// point the runner located, a Send started again, the pause between layers and a whole job of
-// three layers. Every test checks the points the robot was actually sent (JobReport::sent) and
-// what the simulated arm executed.
+// point the runner located, a Send started again, the pause between layers, a whole job of
+// three layers, and the run's record as the report shows it. Every test checks the points the
+// robot was actually sent (JobReport::sent) and what the simulated arm executed.
 
 #include <gtest/gtest.h>
 
@@ -13,6 +13,7 @@
 #include <set>
 #include <vector>
 
+#include "app/design_report.h"
 #include "app/robot_run.h"
 #include "robot/simulated_magician.h"
 #include "trajectory/tool_path.h"
@@ -275,6 +276,21 @@ TEST_F(RobotRunTest, RecordsTheSendItsStopAndItsResumeAsTheyHappen) {
     EXPECT_EQ(record.count(K::Stopped), 1);
     EXPECT_EQ(record.count(K::Resumed), 1);
     EXPECT_EQ(record.count(K::Completed), 2);
+
+    // The report shows the record as the run wrote it, labelled as the simulated robot's.
+    DesignReport report;
+    report.runs = run_.records();
+    const std::string html = designReportHtml(report);
+    const std::string figure = "<td class=\"n\" style=\"white-space:nowrap\" align=\"right\">";
+    for (const std::string& expected :
+         {std::string("Run on the simulated robot — nothing was cut by the real arm."),
+          std::string("<th>Layers completed</th><td>2 of 2</td>"),
+          std::string("<th>Emergency stops</th><td>1</td>"),
+          std::string("<th>Stops / resumes</th><td>1 / 1</td>"),
+          "<th>Points executed</th><td>" + std::to_string(record.pointsExecuted()) + "</td>",
+          "<td>stopped</td>" + figure + "0.30</td>" + figure + std::to_string(n) + "</td>",
+          "<td>resumed</td>" + figure + "0.30</td>" + figure + std::to_string(n + 1) + "</td>"})
+        EXPECT_NE(html.find(expected), std::string::npos) << expected;
 
     // A stop outside a Send (no layer runs, none waits or can resume) is no event of it; the
     // next Send gets a record of its own.

@@ -261,7 +261,7 @@ TEST_F(ProjectWindowTest, CorruptProjectIsReportedAndTheCurrentDesignStays) {
         std::string name, text, expected;
     } cases[] = {
         {"truncated.vprep", good.substr(0, good.size() - 40), "malformed JSON at byte"},
-        {"version.vprep", withText("\"version\": 1", "\"version\": 99"), "/version"},
+        {"version.vprep", withText("\"version\": 2", "\"version\": 99"), "/version"},
         {"scan.vprep", withText("\"path\": \"", "\"path\": \"gone/"), "/scan/path"},
         {"nan.vprep", nan, "malformed JSON at byte"},
         {"huge.vprep", withText("\"fdi\": 11", "\"fdi\": 1e300"), "/tooth/fdi"},
