@@ -1,8 +1,8 @@
 // The Robot step's sending of layers (app/robot_run.h) on the simulated Magician, without a
 // display: the emergency stop and a lost link in every phase of a run, the resume from the
-// point the runner located, a Send started again, the pause between layers and a whole job of
-// three layers. Every test checks the points the robot was actually sent (JobReport::sent) and
-// what the simulated arm executed.
+// point the runner located, a Send started again, the pause between layers, a whole job of
+// three layers, and the run's record as the report shows it. Every test checks the points the
+// robot was actually sent (JobReport::sent) and what the simulated arm executed.
 
 #include <gtest/gtest.h>
 
@@ -13,6 +13,7 @@
 #include <set>
 #include <vector>
 
+#include "app/design_report.h"
 #include "app/robot_run.h"
 #include "robot/simulated_magician.h"
 #include "trajectory/tool_path.h"
@@ -231,6 +232,73 @@ TEST_F(RobotRunTest, EmergencyStopWhileCuttingThenResumeSendsTheRestOnce) {
     EXPECT_EQ(run_.pointsExecuted(), movesPerLayer_[0]);
     EXPECT_EQ(drive(run_.continueWithNextLayer()).outcome, LayerOutcome::AllDone);
     expectEachMoveOnce(1);
+}
+
+// The record of the Send (run_record.h) as the run wrote it: the start, the emergency stop, the
+// stop after point N, the resume from point N + 1, both layers completed, with their points and
+// the arm's seconds; every event heard as it happened.
+TEST_F(RobotRunTest, RecordsTheSendItsStopAndItsResumeAsTheyHappen) {
+    connect(2);
+    int clock = 0, heard = 0;
+    run_.setClock([&] { return "2026-12-20T02:00:0" + std::to_string(clock++) + "Z"; });
+    run_.setRecordChanged([&] { ++heard; });
+    const LayerRun stopped =
+        drive(run_.send({0, 1}), 30, [&] { EXPECT_TRUE(run_.emergencyStop()); });
+    ASSERT_EQ(stopped.outcome, LayerOutcome::Stopped);
+    const size_t n = stopped.report.resume->nextMove;
+    ASSERT_EQ(drive(run_.resume()).outcome, LayerOutcome::LayerDone);
+    ASSERT_EQ(drive(run_.continueWithNextLayer()).outcome, LayerOutcome::AllDone);
+
+    ASSERT_EQ(run_.records().size(), 1u);
+    const RunRecord& record = run_.records().front();
+    EXPECT_EQ(record.startedUtc, "2026-12-20T02:00:00Z");
+    EXPECT_TRUE(record.simulated);
+    EXPECT_EQ(record.robot, "simulated robot");
+    EXPECT_EQ(record.layersMm, (std::vector<double>{0.3, 0.6}));
+    using K = RunEventKind;
+    const std::vector<K> kinds = {K::Started,   K::EmergencyStop, K::Stopped,  K::Resumed,
+                                  K::Completed, K::Started,       K::Completed};
+    ASSERT_EQ(record.events.size(), kinds.size());
+    EXPECT_EQ(heard, int(kinds.size()));
+    for (size_t k = 0; k < kinds.size(); ++k) {
+        EXPECT_EQ(record.events[k].kind, kinds[k]) << "event " << k + 1;
+        EXPECT_EQ(record.events[k].timeUtc, "2026-12-20T02:00:0" + std::to_string(k + 1) + "Z");
+        EXPECT_EQ(record.events[k].layer, k < 5 ? 0 : 1) << "event " << k + 1;
+        EXPECT_DOUBLE_EQ(record.events[k].depthMm, k < 5 ? 0.3 : 0.6) << "event " << k + 1;
+    }
+    EXPECT_EQ(record.events[2].point, n);  // the last point executed, counted from 1
+    EXPECT_EQ(record.events[2].detail, "stopped");
+    EXPECT_EQ(record.events[3].point, n + 1);
+    EXPECT_EQ(record.events[4].point, movesPerLayer_[0]);
+    EXPECT_EQ(record.events[2].pointsExecuted + record.events[4].pointsExecuted, movesPerLayer_[0]);
+    EXPECT_EQ(record.pointsExecuted(), movesPerLayer_[0] + movesPerLayer_[1]);
+    EXPECT_GT(record.events[4].armSeconds, 0.0);
+    EXPECT_EQ(record.count(K::Stopped), 1);
+    EXPECT_EQ(record.count(K::Resumed), 1);
+    EXPECT_EQ(record.count(K::Completed), 2);
+
+    // The report shows the record as the run wrote it, labelled as the simulated robot's.
+    DesignReport report;
+    report.runs = run_.records();
+    const std::string html = designReportHtml(report);
+    const std::string figure = "<td class=\"n\" style=\"white-space:nowrap\" align=\"right\">";
+    for (const std::string& expected :
+         {std::string("Run on the simulated robot — nothing was cut by the real arm."),
+          std::string("<th>Layers completed</th><td>2 of 2</td>"),
+          std::string("<th>Emergency stops</th><td>1</td>"),
+          std::string("<th>Stops / resumes</th><td>1 / 1</td>"),
+          "<th>Points executed</th><td>" + std::to_string(record.pointsExecuted()) + "</td>",
+          "<td>stopped</td>" + figure + "0.30</td>" + figure + std::to_string(n) + "</td>",
+          "<td>resumed</td>" + figure + "0.30</td>" + figure + std::to_string(n + 1) + "</td>"})
+        EXPECT_NE(html.find(expected), std::string::npos) << expected;
+
+    // A stop outside a Send (no layer runs, none waits or can resume) is no event of it; the
+    // next Send gets a record of its own.
+    EXPECT_TRUE(run_.emergencyStop());
+    EXPECT_EQ(run_.records().front().events.size(), kinds.size());
+    drive(run_.send({1}));
+    ASSERT_EQ(run_.records().size(), 2u);
+    EXPECT_EQ(run_.records().back().layersMm, (std::vector<double>{0.6}));
 }
 
 // The stop during the pause between layers ends the Send: neither Continue nor Resume sends.
