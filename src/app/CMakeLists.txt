@@ -8,8 +8,10 @@ add_library(vp_app STATIC
   autosave_files.cpp
   base64.cpp
   calibration_table.cpp
+  cut_simulation.cpp
   design_document.cpp
   design_report.cpp
+  layer_cut_preview.cpp
   layer_preparation.cpp
   preparation_plan.cpp
   project_file.cpp
@@ -20,5 +22,5 @@ add_library(vp_app STATIC
 )
 target_include_directories(vp_app PUBLIC ${PROJECT_SOURCE_DIR}/src
                                   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vp_app PUBLIC vp_design vp_trajectory vp_robot
+target_link_libraries(vp_app PUBLIC vp_design vp_trajectory vp_robot vp_verify
                              PRIVATE nlohmann_json::nlohmann_json)

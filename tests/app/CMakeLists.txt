@@ -1,6 +1,7 @@
 # The application model's tests, without a display, one file per class: project files and the
 # report's HTML (test_project_file), the design document, the layer run, the report's contents,
-# the calibration table and the sending of layers on the simulated robot (test_robot_run).
+# the calibration table, the sending of layers on the simulated robot (test_robot_run) and the
+# cut simulation of a plan (test_app_cut_simulation).
 find_package(nlohmann_json 3 REQUIRED)
 
 vp_add_test(test_app_project test_project_file.cpp)
@@ -12,3 +13,6 @@ target_link_libraries(test_app_model PRIVATE vp_app)
 
 vp_add_test(test_app_robot_run test_robot_run.cpp)
 target_link_libraries(test_app_robot_run PRIVATE vp_app)
+
+vp_add_test(test_app_cut_simulation test_cut_simulation.cpp)
+target_link_libraries(test_app_cut_simulation PRIVATE vp_app)

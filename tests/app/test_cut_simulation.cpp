@@ -1,0 +1,206 @@
+// The cut simulation of a plan off the caller's thread (app/cut_simulation.h) on the bundled
+// fdi11 scan with its example margin, at a coarse 0.05 mm lattice: the same figures as the
+// material model driven directly, the progress, a cancel, the layers a re-run keeps, and the
+// verdict on a path forced past the margin.
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "app/cut_simulation.h"
+#include "app/layer_cut_preview.h"
+#include "app/tooth_design.h"
+#include "design/margin_points.h"
+#include "mesh/errors.h"
+#include "mesh/mesh_io.h"
+#include "verify/swept_bur.h"
+
+namespace vp {
+namespace {
+
+const std::string kScan = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl";
+const std::string kMargin = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.margin.csv";
+
+CutSimulationOptions coarse() {
+    CutSimulationOptions options;
+    options.resolutionMm = 0.05;
+    return options;
+}
+
+class CutSimulationTest : public ::testing::Test {
+  protected:
+    // One plan of the study's first two layers for every test: planning is the slow part.
+    static void SetUpTestSuite() {
+        scan_ = new std::shared_ptr<const TriangleMesh>(
+            std::make_shared<const TriangleMesh>(readMesh(kScan)));
+        ToothDesign design(**scan_);
+        design.updateMargin(readMarginPoints(kMargin));
+        plan_ = new std::shared_ptr<const PreparationPlan>(std::make_shared<const PreparationPlan>(
+            planPreparation(design.segmented(), {}, {0.15, 0.30}, PlanSettings())));
+        run_ = new CutSimulation;
+        run_->start(*plan_, *scan_, coarse());
+        EXPECT_TRUE(run_->running());
+        result_ = new std::shared_ptr<const CutSimulationResult>(
+            std::make_shared<const CutSimulationResult>(finished(*run_)));
+    }
+    static void TearDownTestSuite() {
+        delete result_;
+        delete run_;
+        delete scan_;
+        delete plan_;
+    }
+    static CutSimulationResult finished(CutSimulation& run) {
+        const auto start = std::chrono::steady_clock::now();
+        while (!run.ready()) {
+            EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::minutes(5));
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+        return run.take();
+    }
+    static std::shared_ptr<const TriangleMesh>* scan_;
+    static std::shared_ptr<const PreparationPlan>* plan_;
+    static CutSimulation* run_;  ///< the run that simulated the plan, and its result
+    static std::shared_ptr<const CutSimulationResult>* result_;
+};
+
+std::shared_ptr<const TriangleMesh>* CutSimulationTest::scan_ = nullptr;
+std::shared_ptr<const PreparationPlan>* CutSimulationTest::plan_ = nullptr;
+CutSimulation* CutSimulationTest::run_ = nullptr;
+std::shared_ptr<const CutSimulationResult>* CutSimulationTest::result_ = nullptr;
+
+TEST_F(CutSimulationTest, GivesTheMaterialModelsFiguresPerLayer) {
+    const CutSimulationResult& result = **result_;
+    ASSERT_FALSE(result.error);
+    EXPECT_DOUBLE_EQ(run_->fraction(), 1.0);
+    ASSERT_EQ(result.layers.size(), 2u);
+    EXPECT_EQ(result.plan, *plan_);
+
+    // The same work done at once on the whole layer (the run cuts it in chunks).
+    const PreparationPlan& plan = **plan_;
+    MaterialOptions material;
+    material.resolutionMm = 0.05;
+    MaterialModel model(**scan_, material);
+    // The mesh's own error at its 0.2 mm spacing cancels against the uncut tooth's mesh.
+    const double uncutMeshVolume = signedVolume(model.predictedTooth(*MaterialModel::uncut()));
+    const auto once =
+        model.cut(MaterialModel::uncut(),
+                  std::make_shared<SweptBur>(plan.path.layers[0], plan.settings.plan.bur,
+                                             shankDirection(plan)));
+    const LayerDeviation direct = measureDeviation(model, *once, plan.layers[0], 0.02);
+    const SimulatedLayer& first = result.layers[0];
+    EXPECT_NEAR(first.removedVolumeMm3, model.removedVolume(*MaterialModel::uncut(), *once), 1e-9);
+    EXPECT_NEAR(first.deviation.marginOvercutMaxMm, direct.marginOvercutMaxMm, 1e-6);
+    EXPECT_NEAR(first.deviation.residual.maxMm, direct.residual.maxMm, 1e-6);
+    EXPECT_NEAR(first.deviation.overcut.p95Mm, direct.overcut.p95Mm, 1e-6);
+    ASSERT_EQ(first.deviation.deviationMm.size(), direct.deviationMm.size());
+
+    for (const SimulatedLayer& layer : result.layers) {
+        EXPECT_FALSE(layer.reused);
+        EXPECT_GT(layer.seconds, 0.0);
+        // The predicted tooth is a closed mesh whose volume lost is the removed volume.
+        ASSERT_TRUE(layer.predictedTooth);
+        validateMesh(*layer.predictedTooth);
+        const double lost = uncutMeshVolume - signedVolume(*layer.predictedTooth);
+        EXPECT_NEAR(lost, layer.removedVolumeMm3, 0.03 * layer.removedVolumeMm3);
+        // Within 15 % of the designed volume (the ball rounds the shoulder, cuts past it).
+        EXPECT_NEAR(layer.removedVolumeMm3, layer.designRemovedVolumeMm3,
+                    0.15 * layer.designRemovedVolumeMm3);
+        // The study's shoulder: 0.10 / 0.23 mm past the margin at 0.15 / 0.30 mm.
+        EXPECT_GT(layer.deviation.marginOvercutMaxMm, 0.05);
+        EXPECT_LT(layer.deviation.marginOvercutMaxMm, marginOvercutLimitMm(plan.settings.plan));
+    }
+    EXPECT_GT(result.layers[1].deviation.marginOvercutMaxMm,
+              result.layers[0].deviation.marginOvercutMaxMm + 0.08);
+    EXPECT_GT(result.layers[1].removedVolumeMm3, 1.5 * result.layers[0].removedVolumeMm3);
+    EXPECT_TRUE(simulationVerdict(result).passed) << simulationVerdict(result).figure;
+}
+
+TEST_F(CutSimulationTest, ARerunKeepsTheLayersBeforeTheFirstChangedOne) {
+    CutSimulation& run = *run_;
+    const std::shared_ptr<const CutSimulationResult> before = *result_;
+    ASSERT_FALSE(before->error);
+    const std::shared_ptr<MaterialModel> model = run.model();
+    ASSERT_TRUE(model);
+
+    // The second layer's margin pass pushed 0.5 mm into the tooth along the feed axis.
+    auto changed = std::make_shared<PreparationPlan>(**plan_);
+    const Vec3 into = -shankDirection(*changed);
+    for (PathPass& pass : changed->path.layers[1].passes)
+        if (pass.kind == PassKind::Margin)
+            for (Vec3& p : pass.points) p += 0.5 * into;
+    run.start(changed, *scan_, coarse(), before);
+    const CutSimulationResult after = finished(run);
+    ASSERT_FALSE(after.error);
+    ASSERT_EQ(after.layers.size(), 2u);
+    EXPECT_EQ(run.model(), model);  // the tooth's model is not made again
+    EXPECT_TRUE(after.layers[0].reused);
+    EXPECT_EQ(after.layers[0].state, before->layers[0].state);
+    EXPECT_FALSE(after.layers[1].reused);
+    EXPECT_GT(after.layers[1].deviation.marginOvercutMaxMm,
+              before->layers[1].deviation.marginOvercutMaxMm + 0.3);
+
+    // Past the limit: the verdict names the figure, the layer and the limit.
+    const SimulationVerdict verdict = simulationVerdict(after);
+    EXPECT_FALSE(verdict.passed);
+    EXPECT_NE(verdict.figure.find("cut past the margin"), std::string::npos) << verdict.figure;
+    EXPECT_NE(verdict.figure.find("layer 0.30 mm"), std::string::npos) << verdict.figure;
+    EXPECT_NE(verdict.figure.find("limit 0.400 mm"), std::string::npos) << verdict.figure;
+
+    // Another resolution is another model: nothing is kept.
+    CutSimulationOptions finer = coarse();
+    finer.resolutionMm = 0.04;
+    run.start(changed, *scan_, finer, std::make_shared<const CutSimulationResult>(after));
+    run.cancel();
+    const CutSimulationResult cancelled = finished(run);
+    EXPECT_NE(run.model(), model);
+    ASSERT_TRUE(cancelled.error);
+    EXPECT_THROW(std::rethrow_exception(cancelled.error), CancelledError);
+}
+
+TEST_F(CutSimulationTest, APreviewCutsThePathUpToAnyPoint) {
+    const PreparationPlan& plan = **plan_;
+    const CutSimulationResult& result = **result_;
+    MaterialOptions material;
+    material.resolutionMm = 0.05;
+    auto model = std::make_shared<MaterialModel>(**scan_, material);
+    // The second layer from the state the first left.
+    LayerCutPreview preview(model, result.layers[0].state, plan.path.layers[1],
+                            plan.settings.plan.bur, shankDirection(plan), 100);
+    const int n = preview.pointCount();
+    ASSERT_EQ(n, pointCount(plan.path.layers[1]));
+    EXPECT_EQ(preview.centre(n - 1), plan.path.layers[1].passes.back().points.back());
+    EXPECT_EQ(preview.passOf(n - 1), int(plan.path.layers[1].passes.size()) - 1);
+    const auto removed = [&](int i) {
+        return model->removedVolume(*MaterialModel::uncut(), *preview.stateAt(i));
+    };
+    // At the last point the whole layer is cut: the run's figure.
+    EXPECT_NEAR(removed(n - 1), result.layers[1].removedVolumeMm3, 1e-9);
+    // Going back and forth: less at an earlier point, the same again at a later one.
+    const double half = removed(n / 2), quarter = removed(n / 4);
+    EXPECT_GT(quarter, result.layers[0].removedVolumeMm3);
+    EXPECT_LT(quarter, half);
+    EXPECT_LT(half, result.layers[1].removedVolumeMm3);
+    EXPECT_NEAR(removed(n / 2), half, 1e-9);
+    validateMesh(preview.toothAt(n / 2));
+    EXPECT_THROW(LayerCutPreview(model, MaterialModel::uncut(), LayerPath(), plan.settings.plan.bur,
+                                 shankDirection(plan)),
+                 InvalidInputError);
+}
+
+TEST_F(CutSimulationTest, ABadPointIsNamedByLayerPassAndPoint) {
+    auto broken = std::make_shared<PreparationPlan>(**plan_);
+    broken->path.layers[1].passes[2].points[4].x() = std::nan("");
+    CutSimulation run;
+    run.start(broken, *scan_, coarse());
+    const CutSimulationResult result = finished(run);
+    ASSERT_TRUE(result.error);
+    try {
+        std::rethrow_exception(result.error);
+    } catch (const InvalidInputError& e) {
+        EXPECT_STREQ(e.what(), "layer 2: pass 3, point 5: coordinate not finite");
+    }
+}
+
+}  // namespace
+}  // namespace vp
