@@ -11,7 +11,6 @@ add_library(vp_app STATIC
   cut_simulation.cpp
   design_document.cpp
   design_report.cpp
-  layer_cut_preview.cpp
   layer_preparation.cpp
   preparation_plan.cpp
   project_file.cpp

@@ -44,6 +44,10 @@ std::vector<FaceRegion> faceRegions(const std::vector<int>& labels);
 
 using Rgb = Eigen::Vector3f;  ///< display (sRGB) colour, components 0 … 1
 
+/// The colour ramp of a scalar map (colour_ramp.h): sequential (blue, cyan, green, yellow, red:
+/// the removed depth) or diverging (blue, white, red: the simulated cut's deviation).
+enum class ColourRampKind : std::uint8_t { Sequential, Diverging };
+
 struct RenderSettings {
     Rgb meshColour{0.94f, 0.91f, 0.83f};  ///< enamel
     float transparency = 0.0f;            ///< 0 opaque … 1 invisible
@@ -127,11 +131,12 @@ class Renderer {
     /// The tooth frame's three axes as arrows (colours frameAxisColours), or none (empty).
     /// \throw InvalidInputError unless 0 or 3 arrows are given.
     void setFrameAxes(const std::vector<Arrow>& axes);
-    /// A colour map over the mesh: one value per vertex, drawn through colourRamp() with
+    /// A colour map over the mesh: one value per vertex, drawn through the ramp `kind` with
     /// `low` at its blue end and `high` at its red end, instead of the mesh and region colours;
     /// empty values go back to them. setMesh clears it. Uploads 4 bytes per vertex.
     /// \throw InvalidInputError when the size differs from the vertex count or low ≥ high.
-    void setVertexScalars(const std::vector<float>& values, float low, float high);
+    void setVertexScalars(const std::vector<float>& values, float low, float high,
+                          ColourRampKind kind = ColourRampKind::Sequential);
     void setSettings(const RenderSettings& settings);
     const RenderSettings& settings() const;
 

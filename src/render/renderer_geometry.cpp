@@ -175,7 +175,8 @@ void Renderer::setFaceRegions(const std::vector<FaceRegion>& regions) {
     d.stats.meshBytesUploaded += regions.size();
 }
 
-void Renderer::setVertexScalars(const std::vector<float>& values, float low, float high) {
+void Renderer::setVertexScalars(const std::vector<float>& values, float low, float high,
+                                ColourRampKind kind) {
     Impl& d = *impl_;
     const int vertices = d.mesh.count > 0 ? d.meshVertices : 0;
     if (!values.empty() && static_cast<int>(values.size()) != vertices)
@@ -188,6 +189,7 @@ void Renderer::setVertexScalars(const std::vector<float>& values, float low, flo
     d.showScalars = !values.empty();
     if (d.showScalars) {
         d.scalarRange = Eigen::Vector2f(low, high);
+        d.scalarRamp = kind;
         d.gl.BindBuffer(GL_ARRAY_BUFFER, d.scalarBuffer);
         d.gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(values.size() * sizeof(float)), values.data(),
                         GL_DYNAMIC_DRAW);

@@ -85,6 +85,7 @@ struct Renderer::Impl {
     GLuint scalarBuffer = 0;
     bool showScalars = false;
     Eigen::Vector2f scalarRange{0.0f, 1.0f};
+    ColourRampKind scalarRamp = ColourRampKind::Sequential;
 
     // Overlays, kept on the CPU too so they can be re-uploaded around a new origin.
     Geometry sphere, arrowGeometry, margin, burPath, empty;

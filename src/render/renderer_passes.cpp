@@ -54,7 +54,7 @@ void Renderer::Impl::drawMesh(const gl::Program& p, const Camera& camera, bool p
         p.set("peelLayer", peel ? 1 : 0);
         p.set("showScalars", showScalars ? 1 : 0);
         p.set("scalarRange", scalarRange);
-        p.set("rampColours", colourRampStops().data(), kColourRampStops);
+        p.set("rampColours", colourRampStops(scalarRamp).data(), kColourRampStops);
         gl.ActiveTexture(GL_TEXTURE0 + kRegionUnit);
         gl.BindTexture(GL_TEXTURE_BUFFER, regionTexture);
     }

@@ -19,6 +19,7 @@ add_library(vp_ui STATIC
   plan_panel.cpp
   robot_panel.cpp
   robot_panel_calibration.cpp
+  simulated_cut_panel.cpp
   depth_panel.cpp
   recent_files.cpp
   render_panel.cpp

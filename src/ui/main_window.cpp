@@ -40,6 +40,7 @@
 #include "render_panel.h"
 #include "report_pdf.h"
 #include "robot_panel.h"
+#include "simulated_cut_panel.h"
 #include "status_line.h"
 #include "step_dock.h"
 #include "tooth_question.h"
@@ -68,7 +69,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     depth_ = new DepthPanel(this);
     stepDock_ = addStepDock(this, tr("Depth"), "depth", depth_, importDock);
     check_ = new CheckPanel(viewport_, this);
-    QDockWidget* checkDock = addStepDock(this, tr("Check"), "check", check_, stepDock_);
+    simulation_ = new SimulatedCutPanel(viewport_, check_, this);
+    QDockWidget* checkDock =
+        addStepDock(this, tr("Check"), "check", checkStepColumn(check_, simulation_), stepDock_);
     panel_ = new RenderPanel(viewport_->settings(), this);
     addStepDock(this, tr("Rendering"), "rendering", panel_, createWorkflowSteps(checkDock));
     connect(panel_, &RenderPanel::settingsChanged, viewport_, &ViewportWidget::setSettings);

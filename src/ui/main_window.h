@@ -43,6 +43,7 @@ class MarginPointsModel;
 class MeasurePanel;
 class PlanPanel;
 class RobotPanel;
+class SimulatedCutPanel;
 class RenderPanel;
 class ToothDesign;
 class ViewportWidget;
@@ -142,6 +143,7 @@ class MainWindow : public QMainWindow {
     DepthPanel* depthPanel() const { return depth_; }
     ImportPanel* importPanel() const { return import_; }
     CheckPanel* checkPanel() const { return check_; }
+    SimulatedCutPanel* simulatedCutPanel() const { return simulation_; }
     PointerReadout* pointerReadout() const { return readout_; }
     PlanPanel* planPanel() const { return plan_; }
     RobotPanel* robotPanel() const { return robot_; }
@@ -191,6 +193,7 @@ class MainWindow : public QMainWindow {
     /// Adds the plan, robot and measure steps (main_window_workflow.cpp) tabbed after
     /// `tabWith`; returns the last of their docks.
     class QDockWidget* createWorkflowSteps(class QDockWidget* tabWith);
+    void connectSimulatedCut();
     void connectDesignHistory();
     void createProjectActions(QMenu* file);
     /// File → Save (`askPath` false: to the project's file when it has one) or Save as.
@@ -233,6 +236,7 @@ class MainWindow : public QMainWindow {
     QTimer layersProgressTimer_;  ///< shows its progress and picks up its end
     ImportPanel* import_;
     CheckPanel* check_;
+    SimulatedCutPanel* simulation_;
     PointerReadout* readout_;
     double marginMs_ = 0.0;
     double preparationMs_ = 0.0;

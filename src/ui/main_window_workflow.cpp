@@ -19,6 +19,7 @@
 #include "measure_panel.h"
 #include "plan_panel.h"
 #include "robot_panel.h"
+#include "simulated_cut_panel.h"
 #include "step_dock.h"
 #include "trajectory/calibration_check.h"
 #include "viewport_widget.h"
@@ -76,7 +77,9 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
     connect(plan_, &PlanPanel::planned, this, [this, planIsCurrent] {
         robot_->setPlan(plan_->currentPlan(), planIsCurrent);
         measure_->setPlan(plan_->currentPlan());
+        simulation_->setPlan(plan_->currentPlan(), document_.scan());
     });
+    connectSimulatedCut();
     connect(robot_, &RobotPanel::registrationChanged, this,
             [this] { measure_->setRegistration(robot_->registration()); });
     connect(robot_, &RobotPanel::tableEdited, this, &MainWindow::calibrationEdited);
@@ -100,6 +103,24 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
         return points_->points()[size_t(selected)];
     });
     return previous;
+}
+
+// The simulated cut's verdict marks the Plan and Robot steps and gates the sending; the value
+// under the pointer goes to the status bar.
+void MainWindow::connectSimulatedCut() {
+    connect(simulation_, &SimulatedCutPanel::simulated, this, [this] {
+        plan_->simulationMark()->setVerdict(simulation_->verdict());
+        robot_->simulationMark()->setVerdict(simulation_->verdict());
+    });
+    connect(simulation_, &SimulatedCutPanel::statusMessage, this,
+            [this](const QString& text) { statusBar()->showMessage(text, 4000); });
+    connect(simulation_, &SimulatedCutPanel::viewReleased, this, [this] {
+        if (depth_->showPreparation())
+            updatePreparation();
+        else
+            viewport_->setPreparation(nullptr, {});
+    });
+    robot_->setSendConfirmation([this] { return simulation_->confirmSend(); });
 }
 
 }  // namespace vp

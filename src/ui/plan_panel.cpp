@@ -19,6 +19,7 @@
 #include "background_task.h"
 #include "mesh/mesh_io.h"
 #include "robot/safety_gate.h"
+#include "simulated_cut_panel.h"
 #include "table_cells.h"
 #include "trajectory/trajectory_csv.h"
 #include "trajectory/trajectory_io.h"
@@ -162,6 +163,7 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
     message_->setWordWrap(true);
     message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     column->addWidget(message_);
+    column->addWidget(simulationMark_ = new SimulationMark(this));
 
     auto* exports = new QHBoxLayout;
     exportJson_ = new QPushButton(tr("Export TRAJ.json..."), this);

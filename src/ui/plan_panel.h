@@ -28,6 +28,8 @@ class QTableWidget;
 
 namespace vp {
 
+class SimulationMark;
+
 class PlanPanel : public QWidget {
     Q_OBJECT
 
@@ -76,6 +78,8 @@ class PlanPanel : public QWidget {
     QPushButton* cancelButton() const { return cancel_; }
     QTableWidget* layerTable() const { return table_; }
     const QString& message() const { return messageText_; }
+    /// The line about the plan's simulated cut (simulated_cut_panel.h).
+    SimulationMark* simulationMark() const { return simulationMark_; }
 
   signals:
     void planRequested();
@@ -112,6 +116,7 @@ class PlanPanel : public QWidget {
     QCheckBox* showPath_;
     QTableWidget* table_;
     QLabel* message_;
+    SimulationMark* simulationMark_;
     QPushButton* exportJson_;
     QPushButton* exportCsv_;
     QString messageText_;

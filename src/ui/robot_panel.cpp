@@ -22,6 +22,7 @@
 #include "background_task.h"
 #include "mesh/errors.h"
 #include "robot/errors.h"
+#include "simulated_cut_panel.h"
 #include "trajectory/calibration.h"
 #include "user_messages.h"
 
@@ -134,6 +135,7 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     send_->setObjectName("sendLayers");
     send_->setMinimumHeight(32);
     jobColumn->addWidget(send_);
+    jobColumn->addWidget(simulationMark_ = new SimulationMark(job));
     progress_ = new QProgressBar(job);
     progress_->setRange(0, 1);
     progress_->setValue(0);
@@ -395,7 +397,7 @@ std::vector<int> RobotPanel::layersToSend() const {
 }
 
 bool RobotPanel::sendLayers() {
-    if (busy_) return false;
+    if (busy_ || (confirmSend_ && !confirmSend_())) return false;
     return started(run_.send(layersToSend()), true);
 }
 

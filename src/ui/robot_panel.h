@@ -44,6 +44,8 @@ class QTableWidget;
 
 namespace vp {
 
+class SimulationMark;
+
 class RobotPanel : public QWidget {
     Q_OBJECT
 
@@ -59,6 +61,10 @@ class RobotPanel : public QWidget {
 
     /// The plan to send (null: none); `isCurrent` tells whether it still fits the design.
     void setPlan(std::shared_ptr<const PreparationPlan> plan, std::function<bool()> isCurrent);
+    /// Asked before "Send layers to robot" sends anything; false sends nothing.
+    void setSendConfirmation(std::function<bool()> confirm) { confirmSend_ = std::move(confirm); }
+    /// The line about the plan's simulated cut (simulated_cut_panel.h).
+    SimulationMark* simulationMark() const { return simulationMark_; }
     /// How the pairs are checked against the open tooth (assessCalibration on its scan and its
     /// preparation area); nothing when there is no margin to check them over.
     using CalibrationChecker =
@@ -206,6 +212,8 @@ class RobotPanel : public QWidget {
     RobotRun run_{session_};
     std::shared_ptr<const PreparationPlan> plan_;
     std::function<bool()> planIsCurrent_;
+    std::function<bool()> confirmSend_;
+    SimulationMark* simulationMark_;
     std::function<std::optional<Vec3>()> modelPoint_;
     SurfacePicker picker_;
     CalibrationChecker checker_;

@@ -118,7 +118,8 @@ void ViewportWidget::setFrameAxesVisible(bool visible) {
     updateOverlays();
 }
 
-void ViewportWidget::setVertexScalars(std::vector<float> values, float low, float high) {
+void ViewportWidget::setVertexScalars(std::vector<float> values, float low, float high,
+                                      ColourRampKind kind) {
     const TriangleMesh* shown = shownMesh();
     const size_t vertices = shown ? shown->positions.size() : 0;
     if (!values.empty() && values.size() != vertices)
@@ -127,9 +128,10 @@ void ViewportWidget::setVertexScalars(std::vector<float> values, float low, floa
     scalars_ = std::move(values);
     scalarLow_ = low;
     scalarHigh_ = high;
+    scalarRamp_ = kind;
     if (renderer_ && meshUploaded_) {
         makeCurrent();
-        renderer_->setVertexScalars(scalars_, scalarLow_, scalarHigh_);
+        renderer_->setVertexScalars(scalars_, scalarLow_, scalarHigh_, scalarRamp_);
         doneCurrent();
     }
     update();
@@ -315,7 +317,7 @@ void ViewportWidget::uploadMesh() {
     try {
         renderer_->setMesh(*shownMesh());
         renderer_->setFaceRegions(shownRegions());
-        renderer_->setVertexScalars(scalars_, scalarLow_, scalarHigh_);
+        renderer_->setVertexScalars(scalars_, scalarLow_, scalarHigh_, scalarRamp_);
         meshUploaded_ = true;
     } catch (const std::exception& e) {
         emit failed(tr("Showing the scan"), userMessage(e));

@@ -48,7 +48,8 @@ class ViewportWidget : public QOpenGLWidget {
     /// A colour map over the mesh drawn (the preparation when shown): one value per vertex,
     /// `low` … `high` across the ramp (Renderer::setVertexScalars); empty values remove it. A
     /// new mesh or preparation drops it. \throw InvalidInputError on a size mismatch.
-    void setVertexScalars(std::vector<float> values, float low, float high);
+    void setVertexScalars(std::vector<float> values, float low, float high,
+                          ColourRampKind kind = ColourRampKind::Sequential);
     const std::vector<float>& vertexScalars() const { return scalars_; }
     void setView(ToothView view);
     /// The margin as the core traced it on the scan (closed, mm), drawn instead of the straight
@@ -169,6 +170,7 @@ class ViewportWidget : public QOpenGLWidget {
     std::vector<Arrow> frameArrows_;
     std::vector<float> scalars_;
     float scalarLow_ = 0.0f, scalarHigh_ = 1.0f;
+    ColourRampKind scalarRamp_ = ColourRampKind::Sequential;
     Camera camera_;
     ToothView view_ = ToothView::Labial;
     bool cameraMoved_ = false;  ///< navigated since the last standard view: keep it on resize

@@ -9,7 +9,6 @@
 #include <thread>
 
 #include "app/cut_simulation.h"
-#include "app/layer_cut_preview.h"
 #include "app/tooth_design.h"
 #include "design/margin_points.h"
 #include "mesh/errors.h"
@@ -156,36 +155,6 @@ TEST_F(CutSimulationTest, ARerunKeepsTheLayersBeforeTheFirstChangedOne) {
     EXPECT_NE(run.model(), model);
     ASSERT_TRUE(cancelled.error);
     EXPECT_THROW(std::rethrow_exception(cancelled.error), CancelledError);
-}
-
-TEST_F(CutSimulationTest, APreviewCutsThePathUpToAnyPoint) {
-    const PreparationPlan& plan = **plan_;
-    const CutSimulationResult& result = **result_;
-    MaterialOptions material;
-    material.resolutionMm = 0.05;
-    auto model = std::make_shared<MaterialModel>(**scan_, material);
-    // The second layer from the state the first left.
-    LayerCutPreview preview(model, result.layers[0].state, plan.path.layers[1],
-                            plan.settings.plan.bur, shankDirection(plan), 100);
-    const int n = preview.pointCount();
-    ASSERT_EQ(n, pointCount(plan.path.layers[1]));
-    EXPECT_EQ(preview.centre(n - 1), plan.path.layers[1].passes.back().points.back());
-    EXPECT_EQ(preview.passOf(n - 1), int(plan.path.layers[1].passes.size()) - 1);
-    const auto removed = [&](int i) {
-        return model->removedVolume(*MaterialModel::uncut(), *preview.stateAt(i));
-    };
-    // At the last point the whole layer is cut: the run's figure.
-    EXPECT_NEAR(removed(n - 1), result.layers[1].removedVolumeMm3, 1e-9);
-    // Going back and forth: less at an earlier point, the same again at a later one.
-    const double half = removed(n / 2), quarter = removed(n / 4);
-    EXPECT_GT(quarter, result.layers[0].removedVolumeMm3);
-    EXPECT_LT(quarter, half);
-    EXPECT_LT(half, result.layers[1].removedVolumeMm3);
-    EXPECT_NEAR(removed(n / 2), half, 1e-9);
-    validateMesh(preview.toothAt(n / 2));
-    EXPECT_THROW(LayerCutPreview(model, MaterialModel::uncut(), LayerPath(), plan.settings.plan.bur,
-                                 shankDirection(plan)),
-                 InvalidInputError);
 }
 
 TEST_F(CutSimulationTest, ABadPointIsNamedByLayerPassAndPoint) {

@@ -89,6 +89,39 @@ TEST_F(GlTest, ColourMapShowsTheRampColourOfEachSeenVertex) {
     EXPECT_GE(agree, checked * 95 / 100);
 }
 
+// The diverging ramp (the simulated cut's deviation): blue at the low end, white in the middle
+// (the three channels within a few percent of each other however it is shaded), red at the high
+// end.
+TEST_F(GlTest, DivergingColourMapShowsBlueWhiteAndRed) {
+    const MappedScan s = mappedScan(renderer());
+    renderer().setVertexScalars(s.values, s.low, s.high, ColourRampKind::Diverging);
+    renderer().render(s.camera);
+    const RgbaImage image = renderer().readImage();
+    int checked[3] = {0, 0, 0}, agree[3] = {0, 0, 0};
+    for (int v = 0; v < s.mesh.vertexCount(); v += 13) {
+        const double t = (s.values[v] - s.low) / (s.high - s.low);
+        const int kind = t < 0.08 ? 0 : std::abs(t - 0.5) < 0.03 ? 1 : t > 0.96 ? 2 : -1;
+        if (kind < 0) continue;
+        const Vec3 q = s.camera.project(s.mesh.positions[v]);
+        if (q.x() < 1 || q.y() < 1 || q.x() > kWidth - 2 || q.y() > kHeight - 2) continue;
+        Vec3 o, d;
+        s.camera.pixelRay(std::floor(q.x()) + 0.5, std::floor(q.y()) + 0.5, o, d);
+        const RayHit hit = castRay(s.mesh, o, d);
+        if (!hit.hit || (hit.point - s.mesh.positions[v]).norm() > 0.05) continue;
+        const std::uint8_t* p = image.pixel(int(q.x()), int(q.y()));
+        const int r = p[0], g = p[1], b = p[2];
+        ++checked[kind];
+        const bool blue = b > r + 30 && b > g, red = r > g + 60 && r > b + 60;
+        const bool white = std::max({r, g, b}) - std::min({r, g, b}) < 0.08 * std::max({r, g, b});
+        agree[kind] += kind == 0 ? blue : kind == 1 ? white : red;
+    }
+    for (int kind = 0; kind < 3; ++kind) {
+        EXPECT_GT(checked[kind], 5) << "stop " << kind;
+        EXPECT_GE(agree[kind], checked[kind] * 9 / 10) << "stop " << kind;
+    }
+    EXPECT_NEAR(colourRamp(0.5, ColourRampKind::Diverging).minCoeff(), 0.97f, 1e-6);
+}
+
 TEST_F(GlTest, ColourMapRefusesValuesThatDoNotFitTheMesh) {
     const MappedScan s = mappedScan(renderer());
     EXPECT_THROW(renderer().setVertexScalars(std::vector<float>(10, 0.0f), 0.0f, 1.0f),
