@@ -81,6 +81,39 @@ std::string planTable(const std::vector<ReportPlanLayer>& plan) {
     return html + "</table>\n";
 }
 
+// The simulated cut per layer (docs/method.md §33) against the planner's limits.
+std::string simulatedCutTable(const ReportSimulation& simulation) {
+    std::string html =
+        "<h2 id=\"simulation\">Simulated cut</h2>\n<p>" +
+        escape("Model " + fixed(simulation.resolutionMm, 3) + " mm, tolerance " +
+               fixed(simulation.toleranceMm, 3) + " mm; limits: past the margin " +
+               fixed(simulation.marginOvercutLimitMm, 3) + " mm, below the floor " +
+               fixed(simulation.floorOvercutLimitMm, 3) + " mm. ") +
+        (simulation.passed
+             ? std::string("Within the limits.")
+             : "<b style=\"color:#b00000\">FAILED: " + escape(simulation.verdict) + "</b>") +
+        "</p>\n<table>\n";
+    html += headerRow(
+        {"Depth (mm)", "Removed / designed (mm³)", "Material left max / p95 (mm), area (mm²)",
+         "Cut past the design max / p95 (mm), area (mm²)", "Past the margin max (mm) at x, y, z",
+         "Below the floor (mm)", "Islands left / cut past"});
+    for (const ReportSimulatedLayer& l : simulation.layers) {
+        const auto& at = l.marginOvercutAt;
+        html += "<tr>" + cell(fixed(l.depthMm, 2)) +
+                cell(fixed(l.removedVolumeMm3, 2) + " / " + fixed(l.designRemovedVolumeMm3, 2)) +
+                cell(fixed(l.residualMaxMm, 3) + " / " + fixed(l.residualP95Mm, 3) + ", " +
+                     fixed(l.residualAreaMm2, 2)) +
+                cell(fixed(l.overcutMaxMm, 3) + " / " + fixed(l.overcutP95Mm, 3) + ", " +
+                     fixed(l.overcutAreaMm2, 2)) +
+                cell(fixed(l.marginOvercutMaxMm, 3) + " at " + fixed(at[0], 2) + ", " +
+                     fixed(at[1], 2) + ", " + fixed(at[2], 2)) +
+                cell(fixed(l.floorOvercutMm, 3)) +
+                cell(std::to_string(l.residualIslands) + " / " + std::to_string(l.overcutIslands)) +
+                "</tr>\n";
+    }
+    return html + "</table>\n";
+}
+
 // A warning paragraph, in a style the PDF's rich-text engine also draws.
 std::string warning(const std::string& id, const std::string& text) {
     return "<p class=\"simulated\" id=\"" + id + "\" style=\"color:#b00000\"><b>" + escape(text) +
@@ -181,6 +214,7 @@ std::string designReportHtml(const DesignReport& report, ReportImages images) {
     }
     if (!report.layers.empty()) html += layerChecks(report.layers);
     if (!report.plan.empty()) html += planTable(report.plan);
+    if (report.simulation) html += simulatedCutTable(*report.simulation);
     if (report.run) html += runTable(*report.run);
     if (report.accuracy && !report.accuracy->points.empty())
         html += accuracyTable(*report.accuracy, report.accuracySources);

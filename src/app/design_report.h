@@ -8,6 +8,7 @@
 // robot. A section without data is left out. Points measured and runs made on the simulated
 // robot say so next to their table: they are no accuracy, and no cut, of the real arm.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,30 @@ struct ReportPlanLayer {
     double maxOvercutMm = 0.0;
 };
 
+/// One layer of the plan's simulated cut (docs/method.md §25, §33), as the Check step shows it.
+struct ReportSimulatedLayer {
+    double depthMm = 0.0;
+    double removedVolumeMm3 = 0.0;
+    double designRemovedVolumeMm3 = 0.0;
+    double residualMaxMm = 0.0, residualP95Mm = 0.0, residualAreaMm2 = 0.0;
+    double overcutMaxMm = 0.0, overcutP95Mm = 0.0, overcutAreaMm2 = 0.0;
+    double marginOvercutMaxMm = 0.0;
+    std::array<double, 3> marginOvercutAt{};  ///< where it lies, mm (model frame)
+    double floorOvercutMm = 0.0;              ///< below the designed floor (gouge)
+    int residualIslands = 0, overcutIslands = 0;
+};
+
+/// The plan's simulated cut: per layer its figures, the limits and the verdict.
+struct ReportSimulation {
+    double resolutionMm = 0.0;
+    double toleranceMm = 0.0;
+    double marginOvercutLimitMm = 0.0;
+    double floorOvercutLimitMm = 0.0;
+    std::vector<ReportSimulatedLayer> layers;
+    bool passed = true;
+    std::string verdict;  ///< the failing figure with its limit; empty when it passed
+};
+
 /// The layers sent to the robot by the last Send.
 struct ReportRun {
     std::string simulated;  ///< poseSourceLabel of what ran them; empty: the real arm
@@ -53,8 +78,10 @@ struct DesignReport {
     std::string createdAt;  ///< date and time, as shown
     std::vector<ReportParameter> parameters;
     std::vector<ReportImage> images;
-    std::vector<LayerReport> layers;         ///< the prepared layers' checks; empty: no section
-    std::vector<ReportPlanLayer> plan;       ///< empty: no plan section
+    std::vector<LayerReport> layers;    ///< the prepared layers' checks; empty: no section
+    std::vector<ReportPlanLayer> plan;  ///< empty: no plan section
+    /// The plan's simulated cut (its maps are among the images); unset: no section.
+    std::optional<ReportSimulation> simulation;
     std::optional<AccuracyReport> accuracy;  ///< unset: no accuracy section
     /// Per point of `accuracy` (same order, or empty: all from a real arm): where its
     /// measurements came from when any came from the simulated robot (MeasurePanel::

@@ -73,6 +73,40 @@ std::vector<ReportPlanLayer> reportPlan(const PreparationPlan& plan) {
     return rows;
 }
 
+ReportSimulation reportSimulation(const CutSimulationResult& result) {
+    ReportSimulation out;
+    out.resolutionMm = result.options.resolutionMm;
+    out.toleranceMm = result.options.toleranceMm;
+    if (result.plan) {
+        out.marginOvercutLimitMm = marginOvercutLimitMm(result.plan->settings.plan);
+        out.floorOvercutLimitMm = floorOvercutLimitMm(result.plan->settings.plan, result.options);
+    }
+    const SimulationVerdict verdict = simulationVerdict(result);
+    out.passed = verdict.passed;
+    out.verdict = verdict.figure;
+    for (const SimulatedLayer& layer : result.layers) {
+        const LayerDeviation& d = layer.deviation;
+        ReportSimulatedLayer row;
+        row.depthMm = layer.depthMm;
+        row.removedVolumeMm3 = layer.removedVolumeMm3;
+        row.designRemovedVolumeMm3 = layer.designRemovedVolumeMm3;
+        row.residualMaxMm = d.residual.maxMm;
+        row.residualP95Mm = d.residual.p95Mm;
+        row.residualAreaMm2 = d.residual.areaMm2;
+        row.overcutMaxMm = d.overcut.maxMm;
+        row.overcutP95Mm = d.overcut.p95Mm;
+        row.overcutAreaMm2 = d.overcut.areaMm2;
+        row.marginOvercutMaxMm = d.marginOvercutMaxMm;
+        row.marginOvercutAt = {d.marginOvercutWorstAt.x(), d.marginOvercutWorstAt.y(),
+                               d.marginOvercutWorstAt.z()};
+        row.floorOvercutMm = layer.floorOvercutMm;
+        row.residualIslands = int(d.residualIslands.size());
+        row.overcutIslands = int(d.overcutIslands.size());
+        out.layers.push_back(row);
+    }
+    return out;
+}
+
 ReportRun reportRun(const RobotRun& run, int layersSent) {
     ReportRun record;
     record.simulated = poseSourceLabel(run.runSource());

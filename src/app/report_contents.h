@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cut_simulation.h"
 #include "design_report.h"
 #include "preparation_plan.h"
 #include "project_file.h"
@@ -28,6 +29,8 @@ std::vector<ReportParameter> reportParameters(const DesignProject& project,
                                               const ReportContext& context);
 /// The bur path per layer of `plan` (pathLength, estimatedSeconds, pointCount, the checks).
 std::vector<ReportPlanLayer> reportPlan(const PreparationPlan& plan);
+/// The simulated cut of a plan (simulationVerdict, its limits and each layer's figures).
+ReportSimulation reportSimulation(const CutSimulationResult& result);
 /// The record of the last Send as the run left it (`layersSent`: the layers the dentist chose
 /// for it); the window adds it to the report once anything was sent.
 ReportRun reportRun(const RobotRun& run, int layersSent);

@@ -42,6 +42,7 @@
 #include "render_panel.h"
 #include "report_pdf.h"
 #include "robot_panel.h"
+#include "simulated_cut_panel.h"
 #include "status_line.h"
 #include "step_dock.h"
 #include "tooth_question.h"
@@ -402,6 +403,10 @@ bool MainWindow::exportReport(const QString& path) {
         for (const PreparationLayer& layer : document_.layers())
             report.layers.push_back(currentDesign()->report(layer));
         report.plan = reportPlanRows();
+        if (const CutSimulationResult* simulated = simulation_->result()) {
+            report.simulation = reportSimulation(*simulated);
+            for (ReportImage& map : simulation_->reportMaps()) report.images.push_back(map);
+        }
         report.accuracy = measure_->report();
         report.accuracySources = measure_->pointSources();
         if (!robot_->sentMoves().empty())

@@ -1,5 +1,6 @@
 #include "simulated_cut_panel.h"
 
+#include <QBuffer>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
@@ -471,6 +472,42 @@ bool SimulatedCutPanel::confirmSend() {
     return QMessageBox::warning(this, tr("Send layers to robot"), text,
                                 QMessageBox::Yes | QMessageBox::No,
                                 QMessageBox::No) == QMessageBox::Yes;
+}
+
+std::vector<ReportImage> SimulatedCutPanel::reportMaps() {
+    std::vector<ReportImage> maps;
+    const CutSimulationResult* r = result();
+    if (!r) return maps;
+    const ViewportWidget::ViewState view = viewport_->viewState();
+    const int layer = layer_->currentIndex();
+    const bool map = map_->isChecked(), predicted = predicted_->isChecked();
+    const bool depthMap = check_->isActive();
+    predicted_->setChecked(false);
+    map_->setChecked(true);
+    viewport_->setView(ToothView::Labial);
+    for (int k = 0; k < int(r->layers.size()); ++k) {
+        layer_->setCurrentIndex(k);
+        QImage image = viewport_->grabFramebuffer();
+        if (image.isNull()) continue;
+        QPainter painter(&image);
+        legend_->render(&painter, QPoint(10, 10));
+        painter.end();
+        QByteArray png;
+        QBuffer buffer(&png);
+        if (!buffer.open(QIODevice::WriteOnly) || !image.save(&buffer, "PNG")) continue;
+        maps.push_back({tr("Simulated cut at %1 mm: blue material left, white on the design "
+                           "(±%2 mm), red overcut")
+                            .arg(r->layers[size_t(k)].depthMm, 0, 'f', 2)
+                            .arg(r->options.toleranceMm, 0, 'f', 2)
+                            .toStdString(),
+                        std::string(png.constData(), size_t(png.size()))});
+    }
+    layer_->setCurrentIndex(layer);
+    predicted_->setChecked(predicted);
+    map_->setChecked(map);
+    if (depthMap) check_->setActive(true);
+    viewport_->setViewState(view);
+    return maps;
 }
 
 QString SimulatedCutPanel::figuresText() const {

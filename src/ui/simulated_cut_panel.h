@@ -20,6 +20,7 @@
 #include <optional>
 
 #include "app/cut_simulation.h"
+#include "app/design_report.h"
 #include "mesh/closest_point.h"
 #include "verify/cut_preview.h"
 
@@ -131,6 +132,10 @@ class SimulatedCutPanel : public QWidget {
     bool confirmSend();
     /// What asks that question (the text given); unset, a Yes / No message box.
     void setSendQuestion(std::function<bool(const QString& text)> ask) { ask_ = std::move(ask); }
+
+    /// The deviation map of every simulated layer in the labial view with its legend, for the
+    /// report; the viewport is given back as it was.
+    std::vector<ReportImage> reportMaps();
 
     QString figuresText() const;
     const QString& message() const { return messageText_; }

@@ -1,5 +1,6 @@
 // What the design report shows of the design (app/report_contents.h): the parameters with
-// their units, the bur path rows of a plan, the record of a Send on the simulated robot.
+// their units, the bur path rows of a plan, the simulated cut per layer, the record of a Send
+// on the simulated robot.
 
 #include <gtest/gtest.h>
 
@@ -93,6 +94,49 @@ TEST(ReportContents, GivesTheBurPathOfEachLayer) {
     EXPECT_DOUBLE_EQ(rows[1].estimatedSeconds, 60.0);
     EXPECT_DOUBLE_EQ(rows[0].maxGougeMm, 0.002);
     EXPECT_DOUBLE_EQ(rows[1].maxOvercutMm, 0.06);
+}
+
+TEST(ReportContents, CarriesTheSimulatedCutOfEachLayerWithItsVerdict) {
+    auto plan = std::make_shared<PreparationPlan>();
+    plan->settings.plan.bur.diameterMm = 1.2;
+    CutSimulationResult result;
+    result.plan = plan;
+    result.options.resolutionMm = 0.02;
+    for (const double depth : {0.15, 0.30}) {
+        SimulatedLayer layer;
+        layer.depthMm = depth;
+        layer.removedVolumeMm3 = 20.0 * depth;
+        layer.designRemovedVolumeMm3 = 18.0 * depth;
+        layer.deviation.residual = {0.026, 0.012, 0.5};
+        layer.deviation.overcut = {0.151, 0.033, 10.5};
+        layer.deviation.marginOvercutMaxMm = depth == 0.15 ? 0.151 : 0.52;  // past the limit
+        layer.deviation.marginOvercutWorstAt = Vec3(49.55, 1.27, 64.37);
+        layer.deviation.overcutIslands.resize(2);
+        layer.floorOvercutMm = 0.004;
+        result.layers.push_back(layer);
+    }
+    const ReportSimulation simulation = reportSimulation(result);
+    ASSERT_EQ(simulation.layers.size(), 2u);
+    EXPECT_DOUBLE_EQ(simulation.marginOvercutLimitMm, 0.4);
+    EXPECT_DOUBLE_EQ(simulation.floorOvercutLimitMm, 0.025);
+    EXPECT_FALSE(simulation.passed);
+    EXPECT_EQ(simulation.verdict, "cut past the margin 0.520 mm at layer 0.30 mm (limit 0.400 mm)");
+    EXPECT_DOUBLE_EQ(simulation.layers[1].removedVolumeMm3, 6.0);
+    EXPECT_EQ(simulation.layers[0].overcutIslands, 2);
+    EXPECT_DOUBLE_EQ(simulation.layers[0].marginOvercutAt[2], 64.37);
+
+    DesignReport report;
+    report.title = "fdi11";
+    EXPECT_EQ(designReportHtml(report).find("Simulated cut"), std::string::npos);
+    report.simulation = simulation;
+    const std::string html = designReportHtml(report);
+    EXPECT_NE(html.find("<h2 id=\"simulation\">Simulated cut</h2>"), std::string::npos);
+    EXPECT_NE(html.find("FAILED: cut past the margin 0.520 mm at layer 0.30 mm (limit 0.400 mm)"),
+              std::string::npos);
+    EXPECT_NE(html.find("<td>0.30</td><td>6.00 / 5.40</td><td>0.026 / 0.012, 0.50</td>"),
+              std::string::npos)
+        << html;
+    EXPECT_NE(html.find("<td>0.151 at 49.55, 1.27, 64.37</td>"), std::string::npos);
 }
 
 TEST(ReportContents, RecordsASendAsTheRunLeftIt) {

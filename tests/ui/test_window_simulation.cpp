@@ -17,7 +17,10 @@
 #include <QToolButton>
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
 #include <memory>
 
 #include "app/cut_simulation.h"
@@ -169,6 +172,19 @@ TEST_F(SimulationWindowTest, ShowsTheDeviationMapWithItsLegendFiguresAndPreview)
     simulation()->playButton()->click();
     // Off: the window's own preparation again.
     simulation()->setMapShown(false);
+    EXPECT_NE(viewport()->preparation(), &design.mesh);
+
+    // The report carries the figures and the map, and leaves the view as it was.
+    const std::filesystem::path dir = freshTestDirectory("simulation_");
+    const QString report = QString::fromStdString((dir / "report.html").string());
+    ASSERT_TRUE(window_->exportReport(report));
+    std::ifstream in(report.toStdString());
+    const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(html.find("<h2 id=\"simulation\">Simulated cut</h2>"), std::string::npos);
+    EXPECT_NE(html.find("alt=\"Simulated cut at 0.15 mm: blue material left"), std::string::npos);
+    EXPECT_NE(html.find("<td>" + QString::number(dev.marginOvercutMaxMm, 'f', 3).toStdString()),
+              std::string::npos);
+    EXPECT_FALSE(simulation()->mapShown());
     EXPECT_NE(viewport()->preparation(), &design.mesh);
 }
 
