@@ -100,23 +100,45 @@ SimulationVerdict simulationVerdict(const CutSimulationResult& result) {
     const PlanOptions& options = result.plan->settings.plan;
     const double marginLimit = marginOvercutLimitMm(options);
     const double floorLimit = floorOvercutLimitMm(options, result.options);
+    const auto hold = [&](const char* name, double value, double limit, double depthMm) {
+        verdict.valueMm = value;
+        verdict.limitMm = limit;
+        verdict.what = std::string(name) + " at layer " + millimetres(depthMm);
+        verdict.figure = std::string(name) + " " + millimetres3(value) + " at layer " +
+                         millimetres(depthMm) + " (limit " + millimetres3(limit) + ")";
+    };
+    verdict.limitMm = marginLimit;
     for (const SimulatedLayer& layer : result.layers) {
-        const std::string at = " at layer " + millimetres(layer.depthMm);
-        if (layer.deviation.marginOvercutMaxMm > marginLimit) {
+        const double margin = layer.deviation.marginOvercutMaxMm;
+        if (margin > marginLimit || layer.floorOvercutMm > floorLimit) {
             verdict.passed = false;
-            verdict.figure = "cut past the margin " +
-                             millimetres3(layer.deviation.marginOvercutMaxMm) + at + " (limit " +
-                             millimetres3(marginLimit) + ")";
+            if (margin > marginLimit)
+                hold("cut past the margin", margin, marginLimit, layer.depthMm);
+            else
+                hold("gouge below the floor", layer.floorOvercutMm, floorLimit, layer.depthMm);
             return verdict;
         }
-        if (layer.floorOvercutMm > floorLimit) {
-            verdict.passed = false;
-            verdict.figure = "gouge below the floor " + millimetres3(layer.floorOvercutMm) + at +
-                             " (limit " + millimetres3(floorLimit) + ")";
-            return verdict;
-        }
+        if (margin >= verdict.valueMm)
+            hold("cut past the margin", margin, marginLimit, layer.depthMm);
     }
     return verdict;
+}
+
+SimulatedCutFigures simulatedCutFigures(const CutSimulationResult& result) {
+    const SimulationVerdict v = simulationVerdict(result);
+    return {v.passed, v.valueMm, v.limitMm,
+            v.what + (v.passed ? ", within the planner's limit (a third of the bur's diameter)"
+                               : ": past the planner's limit")};
+}
+
+CutSimulationResult simulatePlan(std::shared_ptr<const PreparationPlan> plan,
+                                 std::shared_ptr<const TriangleMesh> scan,
+                                 const CutSimulationOptions& options) {
+    CutSimulation run;
+    run.start(std::move(plan), std::move(scan), options);
+    CutSimulationResult result = run.take();
+    if (result.error) std::rethrow_exception(result.error);
+    return result;
 }
 
 CutSimulation::~CutSimulation() {

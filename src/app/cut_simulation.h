@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "preparation_plan.h"
+#include "trajectory/design_scorecard.h"
 #include "verify/cut_deviation.h"
 #include "verify/material_model.h"
 
@@ -65,12 +66,26 @@ Vec3 shankDirection(const PreparationPlan& plan);
 /// simulation's tolerance.
 struct SimulationVerdict {
     bool passed = true;
-    std::string figure;  ///< e.g. "cut past the margin 0.52 mm at layer 0.45 mm (limit 0.40 mm)"
+    /// The figure held to its limit, the failing one, else the largest cut past the margin:
+    /// in words, e.g. "cut past the margin 0.520 mm at layer 0.45 mm (limit 0.400 mm)" (empty
+    /// before any layer), its value and limit, and what it is without them.
+    std::string figure;
+    double valueMm = 0.0;
+    double limitMm = 0.0;
+    std::string what;  ///< the figure's name and layer, without the values
 };
 SimulationVerdict simulationVerdict(const CutSimulationResult& result);
+/// The verdict as the scorecard's `simulated_cut` line takes it (design_scorecard.h).
+SimulatedCutFigures simulatedCutFigures(const CutSimulationResult& result);
 /// The limits simulationVerdict holds a plan's simulation to, mm.
 double marginOvercutLimitMm(const PlanOptions& options);
 double floorOvercutLimitMm(const PlanOptions& options, const CutSimulationOptions& simulation);
+
+/// The simulation on the caller's thread, as a run does it. \throw what the run would hold
+/// as its error (InvalidInputError naming the layer, pass and point; TopologyError).
+CutSimulationResult simulatePlan(std::shared_ptr<const PreparationPlan> plan,
+                                 std::shared_ptr<const TriangleMesh> scan,
+                                 const CutSimulationOptions& options);
 
 class CutSimulation {
   public:

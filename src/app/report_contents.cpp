@@ -83,7 +83,7 @@ ReportSimulation reportSimulation(const CutSimulationResult& result) {
     }
     const SimulationVerdict verdict = simulationVerdict(result);
     out.passed = verdict.passed;
-    out.verdict = verdict.figure;
+    if (!verdict.passed) out.verdict = verdict.figure;
     for (const SimulatedLayer& layer : result.layers) {
         const LayerDeviation& d = layer.deviation;
         ReportSimulatedLayer row;

@@ -1,14 +1,17 @@
 // veneerprep-cli check MESH --margin POINTS.csv [--depth MM | --layers D1,D2,…] [--profile C,M,I]
 //                [--margin-type shoulder|chamfer] [--bur-diameter MM] [--scallop MM]
 //                [--neighbour MESH2] [--insertion X,Y,Z] [--material NAME] [--enamel C,M,I]
-//                [--enamel-reserve MM] [--json]
+//                [--enamel-reserve MM] [--simulate [--resolution MM]] [--json]
 // The design's scorecard (docs/method.md §29): the layers are prepared and planned as `prepare`
-// and `plan` do, then every line is checked. Exit status 0 when no line fails, 3 when one does.
+// and `plan` do, then every line is checked; with --simulate the plan's cut is simulated too
+// and its verdict is the `simulated_cut` line (§33). Exit status 0 when no line fails, 3 when one
+// does.
 
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/cut_simulation.h"
 #include "args.h"
 #include "commands.h"
 #include "design/margin_points.h"
@@ -23,11 +26,11 @@
 namespace vp::cli {
 
 int runCheck(const CommandArgs& argv) {
-    const Args args(
-        argv,
-        {"--margin", "--depth", "--layers", "--profile", "--margin-type", "--bur-diameter",
-         "--scallop", "--neighbour", "--insertion", "--material", "--enamel", "--enamel-reserve"},
-        {"--json"});
+    const Args args(argv,
+                    {"--margin", "--depth", "--layers", "--profile", "--margin-type",
+                     "--bur-diameter", "--scallop", "--neighbour", "--insertion", "--material",
+                     "--enamel", "--enamel-reserve", "--resolution"},
+                    {"--json", "--simulate"});
     const std::string meshPath = args.onlyPositional("MESH");
     ScorecardInputs in;
     in.marginPoints = readMarginPoints(args.required("--margin"));
@@ -55,7 +58,15 @@ int runCheck(const CommandArgs& argv) {
         insertion = Vec3(v[0], v[1], v[2]).normalized();
     }
 
-    const ToothSurface surface(readMesh(meshPath));
+    CutSimulationOptions simulation;
+    simulation.resolutionMm = args.number("--resolution", simulation.resolutionMm);
+    if (args.value("--resolution") && !args.flag("--simulate"))
+        throw UsageError("--resolution is the simulation's: give --simulate too");
+    if (!(simulation.resolutionMm >= 0.002 && simulation.resolutionMm <= 0.1))
+        throw UsageError("--resolution must be 0.002 to 0.1 mm");
+
+    const auto scan = std::make_shared<const TriangleMesh>(readMesh(meshPath));
+    const ToothSurface surface(*scan);
     const SegmentedTooth tooth = segmentTooth(surface, in.marginPoints);
     const std::vector<PreparationLayer> layers = prepareLayers(tooth, depths, preparation);
     std::optional<TriangleMesh> neighbour;
@@ -75,6 +86,13 @@ int runCheck(const CommandArgs& argv) {
     in.plan = plan ? &*plan : nullptr;
     in.insertion =
         insertion ? *insertion : preparationFeedAxis(layers.back().mesh, layers.back().regions);
+    if (plan && args.flag("--simulate")) {
+        auto planned = std::make_shared<PreparationPlan>();
+        planned->layers = layers;
+        planned->settings.plan = in.planOptions;
+        planned->path = *plan;
+        in.simulatedCut = simulatedCutFigures(simulatePlan(planned, scan, simulation));
+    }
     const Scorecard card = designScorecard(in);
 
     if (args.flag("--json")) {

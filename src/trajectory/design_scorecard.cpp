@@ -264,6 +264,9 @@ Scorecard designScorecard(const ScorecardInputs& in) {
     undercutLine(in, card.lines);
     enamelLine(in, card.lines);
     planLines(in, card.lines);
+    if (const auto& s = in.simulatedCut)
+        card.lines.push_back({"simulated_cut", s->passed ? CheckStatus::Pass : CheckStatus::Fail,
+                              s->valueMm, s->limitMm, "mm", s->note});
     return card;
 }
 

@@ -48,6 +48,17 @@ const std::vector<MaterialPreset>& materialPresets();
 /// \throw InvalidInputError naming the presets when there is none of that name.
 const MaterialPreset& materialPreset(const std::string& name);
 
+/// The plan's simulated cut (docs/method.md §33) as figures: this module does not depend on the
+/// simulation, whose verdict (app/cut_simulation.h simulatedCutFigures) fills them in.
+struct SimulatedCutFigures {
+    bool passed = true;
+    double valueMm = 0.0;  ///< the figure held to its limit: the failing one, else the cut
+                           ///< past the margin, the largest over the layers
+    double limitMm = 0.0;
+    std::string
+        note;  ///< what the figure is and where, e.g. "cut past the margin at layer 0.45 mm"
+};
+
 struct ScorecardInputs {
     const ToothSurface* scan = nullptr;  ///< the scan the design is on
     std::vector<Vec3> marginPoints;      ///< the dentist's control points
@@ -61,9 +72,11 @@ struct ScorecardInputs {
     MaterialPreset material;
     EnamelModel enamel;
     double enamelReserveMm = kDefaultEnamelReserveMm;
+    std::optional<SimulatedCutFigures> simulatedCut;  ///< unset: no `simulated_cut` line
 };
 
-/// The scorecard of a design (docs/method.md §29). The simulated cut is not part of it yet.
+/// The scorecard of a design (docs/method.md §29); the simulated cut's line when its figures
+/// are given (§33).
 /// \pre scan, tooth and layers are set, layers not empty.
 /// \throw InvalidInputError when the insertion direction is not a unit vector.
 Scorecard designScorecard(const ScorecardInputs& inputs);

@@ -113,6 +113,12 @@ TEST_F(CutSimulationTest, GivesTheMaterialModelsFiguresPerLayer) {
               result.layers[0].deviation.marginOvercutMaxMm + 0.08);
     EXPECT_GT(result.layers[1].removedVolumeMm3, 1.5 * result.layers[0].removedVolumeMm3);
     EXPECT_TRUE(simulationVerdict(result).passed) << simulationVerdict(result).figure;
+    // The scorecard's line: the largest cut past the margin against its limit.
+    const SimulatedCutFigures line = simulatedCutFigures(result);
+    EXPECT_TRUE(line.passed);
+    EXPECT_DOUBLE_EQ(line.valueMm, result.layers[1].deviation.marginOvercutMaxMm);
+    EXPECT_DOUBLE_EQ(line.limitMm, 0.4);
+    EXPECT_EQ(line.note.find("cut past the margin at layer 0.30 mm"), 0u) << line.note;
 }
 
 TEST_F(CutSimulationTest, ARerunKeepsTheLayersBeforeTheFirstChangedOne) {
@@ -145,6 +151,9 @@ TEST_F(CutSimulationTest, ARerunKeepsTheLayersBeforeTheFirstChangedOne) {
     EXPECT_NE(verdict.figure.find("cut past the margin"), std::string::npos) << verdict.figure;
     EXPECT_NE(verdict.figure.find("layer 0.30 mm"), std::string::npos) << verdict.figure;
     EXPECT_NE(verdict.figure.find("limit 0.400 mm"), std::string::npos) << verdict.figure;
+    const SimulatedCutFigures line = simulatedCutFigures(after);
+    EXPECT_FALSE(line.passed);
+    EXPECT_DOUBLE_EQ(line.valueMm, after.layers[1].deviation.marginOvercutMaxMm);
 
     // Another resolution is another model: nothing is kept.
     CutSimulationOptions finer = coarse();

@@ -193,5 +193,28 @@ TEST(CheckCommand, ScorecardLinesAndExitStatus) {
     EXPECT_NE(text.find("feldspathic, lithium-disilicate"), std::string::npos) << text;
 }
 
+TEST(CheckCommand, SimulatesTheCutWhenAsked) {
+    const test::CliResult r = test::runCli("check " + kScan + " --margin " + kMargin +
+                                           " --layers 0.15 --simulate --resolution 0.05 --json");
+    EXPECT_EQ(r.status, 3) << r.err;  // 0.15 mm is under the feldspathic 0.3 mm
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j.at("lines").size(), 13u);
+    const nlohmann::json& line = j["lines"].back();
+    EXPECT_EQ(line.at("check"), "simulated_cut");
+    EXPECT_EQ(line.at("status"), "pass");
+    // The shoulder's margin pass cuts about 0.15 mm past the margin at 0.15 mm (§25).
+    EXPECT_GT(line.at("value").get<double>(), 0.08);
+    EXPECT_LT(line.at("value").get<double>(), 0.25);
+    EXPECT_NEAR(line.at("limit").get<double>(), 0.4, 1e-12);
+    EXPECT_NE(line.at("note").get<std::string>().find("cut past the margin at layer 0.15 mm"),
+              std::string::npos);
+    int status = 0;
+    const std::string text =
+        test::runCli("check " + kScan + " --margin " + kMargin + " --resolution 0.05", &status);
+    EXPECT_EQ(status, 2);
+    EXPECT_NE(text.find("--resolution is the simulation's: give --simulate too"), std::string::npos)
+        << text;
+}
+
 }  // namespace
 }  // namespace vp

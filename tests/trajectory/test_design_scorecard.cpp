@@ -114,6 +114,26 @@ TEST(DesignScorecard, ShallowLayersKeepTheEnamel) {
     // 0.25 mm is under the feldspathic 0.3 mm.
     EXPECT_EQ(lines.at("depth_middle").status, CheckStatus::Fail);
     EXPECT_NEAR(lines.at("depth_middle").value, 0.25, 1e-9);
+    EXPECT_EQ(lines.count("simulated_cut"), 0u);  // no simulation: no line
+}
+
+TEST(DesignScorecard, TheSimulatedCutIsTheLastLine) {
+    const Design design({0.15, 0.30});
+    ScorecardInputs in = design.inputs();
+    in.simulatedCut = SimulatedCutFigures{true, 0.24, 0.4, "cut past the margin at layer 0.30 mm"};
+    Scorecard card = designScorecard(in);
+    const ScorecardLine& line = card.lines.back();
+    EXPECT_EQ(line.check, "simulated_cut");
+    EXPECT_EQ(line.status, CheckStatus::Pass);
+    EXPECT_DOUBLE_EQ(line.value, 0.24);
+    EXPECT_DOUBLE_EQ(line.limit, 0.4);
+    EXPECT_EQ(line.unit, "mm");
+    EXPECT_EQ(line.note, "cut past the margin at layer 0.30 mm");
+    EXPECT_NE(card.overall(), CheckStatus::Fail);  // the incisal distance warns (§29)
+    in.simulatedCut = SimulatedCutFigures{false, 0.52, 0.4, "cut past the margin at layer 0.30 mm"};
+    card = designScorecard(in);
+    EXPECT_EQ(card.lines.back().status, CheckStatus::Fail);
+    EXPECT_EQ(card.overall(), CheckStatus::Fail);
 }
 
 }  // namespace
