@@ -206,6 +206,8 @@ SimulatedCutPanel::SimulatedCutPanel(ViewportWidget* viewport, CheckPanel* check
     message_ = new QLabel(this);
     message_->setObjectName("simulationMessage");
     message_->setWordWrap(true);
+    messageText_ = tr("Plan the bur path (Plan step) to simulate its cut.");
+    message_->setText(messageText_);
     column->addWidget(message_);
 
     auto* form = new QFormLayout;
