@@ -192,6 +192,42 @@ std::string planSection(const DesignReport& report, ReportImages, double) {
     return html + "</table>\n";
 }
 
+// The simulated cut per layer (docs/method.md §33) against the planner's limits.
+std::string simulationSection(const DesignReport& report, ReportImages, double) {
+    if (!report.simulation) return {};
+    const ReportSimulation& simulation = *report.simulation;
+    std::string html =
+        "<h2 id=\"simulation\">Simulated cut</h2>\n<p>" +
+        escape("Model " + fixed(simulation.resolutionMm, 3) + " mm, tolerance " +
+               fixed(simulation.toleranceMm, 3) + " mm; limits: past the margin " +
+               fixed(simulation.marginOvercutLimitMm, 3) + " mm, below the floor " +
+               fixed(simulation.floorOvercutLimitMm, 3) + " mm. ") +
+        (simulation.passed
+             ? std::string("Within the limits.")
+             : "<b style=\"color:#b00000\">FAILED: " + escape(simulation.verdict) + "</b>") +
+        "</p>\n" + openTable("simulated-cut");
+    html += headerRow(
+        {"Depth (mm)", "Removed / designed (mm³)", "Material left max / p95 (mm), area (mm²)",
+         "Cut past the design max / p95 (mm), area (mm²)", "Past the margin max (mm) at x, y, z",
+         "Below the floor (mm)", "Islands left / cut past"});
+    for (const ReportSimulatedLayer& l : simulation.layers) {
+        const auto& at = l.marginOvercutAt;
+        html +=
+            "<tr>" + number(fixed(l.depthMm, 2)) +
+            number(fixed(l.removedVolumeMm3, 2) + " / " + fixed(l.designRemovedVolumeMm3, 2)) +
+            number(fixed(l.residualMaxMm, 3) + " / " + fixed(l.residualP95Mm, 3) + ", " +
+                   fixed(l.residualAreaMm2, 2)) +
+            number(fixed(l.overcutMaxMm, 3) + " / " + fixed(l.overcutP95Mm, 3) + ", " +
+                   fixed(l.overcutAreaMm2, 2)) +
+            number(fixed(l.marginOvercutMaxMm, 3) + " at " + fixed(at[0], 2) + ", " +
+                   fixed(at[1], 2) + ", " + fixed(at[2], 2)) +
+            number(fixed(l.floorOvercutMm, 3)) +
+            number(std::to_string(l.residualIslands) + " / " + std::to_string(l.overcutIslands)) +
+            "</tr>\n";
+    }
+    return html + "</table>\n";
+}
+
 std::string calibrationSection(const DesignReport& report, ReportImages, double) {
     if (!report.calibration) return {};
     const ReportCalibration& c = *report.calibration;
@@ -323,9 +359,9 @@ using Section = std::function<std::string(const DesignReport&, ReportImages, dou
 
 // The report's sections in order; each returns nothing when it has no data.
 const std::vector<Section>& sections() {
-    static const std::vector<Section> all = {headerSection, viewsSection,   parametersSection,
-                                             layersSection, planSection,    calibrationSection,
-                                             runSection,    accuracySection};
+    static const std::vector<Section> all = {headerSection,      viewsSection, parametersSection,
+                                             layersSection,      planSection,  simulationSection,
+                                             calibrationSection, runSection,   accuracySection};
     return all;
 }
 

@@ -21,6 +21,7 @@
 // headed as the simulator's repeatability, never as an accuracy. Table headers break between
 // words only and numbers never break (non-breaking spaces, `white-space: nowrap`). Qt-free.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -75,6 +76,30 @@ struct ReportCalibration {
     std::string scanRelation;  ///< "the scan of this design", "another scan", "unknown"
 };
 
+/// One layer of the plan's simulated cut (docs/method.md §25, §33), as the Check step shows it.
+struct ReportSimulatedLayer {
+    double depthMm = 0.0;
+    double removedVolumeMm3 = 0.0;
+    double designRemovedVolumeMm3 = 0.0;
+    double residualMaxMm = 0.0, residualP95Mm = 0.0, residualAreaMm2 = 0.0;
+    double overcutMaxMm = 0.0, overcutP95Mm = 0.0, overcutAreaMm2 = 0.0;
+    double marginOvercutMaxMm = 0.0;
+    std::array<double, 3> marginOvercutAt{};  ///< where it lies, mm (model frame)
+    double floorOvercutMm = 0.0;              ///< below the designed floor (gouge)
+    int residualIslands = 0, overcutIslands = 0;
+};
+
+/// The plan's simulated cut: per layer its figures, the limits and the verdict.
+struct ReportSimulation {
+    double resolutionMm = 0.0;
+    double toleranceMm = 0.0;
+    double marginOvercutLimitMm = 0.0;
+    double floorOvercutLimitMm = 0.0;
+    std::vector<ReportSimulatedLayer> layers;
+    bool passed = true;
+    std::string verdict;  ///< the failing figure with its limit; empty when it passed
+};
+
 struct DesignReport {
     std::string title;      ///< the scan's name
     std::string createdAt;  ///< date and time, as shown
@@ -87,6 +112,8 @@ struct DesignReport {
     double depthToleranceMm = kDepthToleranceMm;   ///< the 99th-percentile depth error's limit
     std::vector<ReportPlanLayer> plan;             ///< empty: no plan section
     std::optional<ReportCalibration> calibration;  ///< unset: no pairs, no section
+    /// The plan's simulated cut (its maps are among the images); unset: no section.
+    std::optional<ReportSimulation> simulation;
     std::vector<RunRecord> runs;                   ///< empty: nothing was sent, no section
     std::optional<AccuracyReport> accuracy;        ///< unset or no point: no section
     /// Per point of `accuracy` (same order, or empty: all from a real arm): where its

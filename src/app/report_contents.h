@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "cut_simulation.h"
 #include "design_report.h"
 #include "preparation_plan.h"
 #include "project_file.h"
@@ -43,5 +44,7 @@ ReportCalibration reportCalibration(const std::vector<PointPair>& pairs,
 /// 5, 10, 20 and 50 mm that spans at most a quarter of the image (at least 1 mm).
 /// \pre mmPerPixel > 0, imageWidthPx > 0.
 double scaleBarMm(double mmPerPixel, int imageWidthPx);
+/// The simulated cut of a plan (simulationVerdict, its limits and each layer's figures).
+ReportSimulation reportSimulation(const CutSimulationResult& result);
 
 }  // namespace vp

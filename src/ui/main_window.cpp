@@ -40,6 +40,7 @@
 #include "render_panel.h"
 #include "report_pdf.h"
 #include "robot_panel.h"
+#include "simulated_cut_panel.h"
 #include "status_line.h"
 #include "step_dock.h"
 #include "tooth_question.h"
@@ -74,7 +75,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     depth_ = new DepthPanel(this);
     addStep(tr("Depth"), "depth", scrolledPanel(depth_, this));
     check_ = new CheckPanel(viewport_, this);
-    addStep(tr("Check"), "check", scrolledPanel(check_, this));
+    simulation_ = new SimulatedCutPanel(viewport_, check_, this);
+    addStep(tr("Check"), "check", scrolledPanel(checkStepColumn(check_, simulation_), this));
     createWorkflowSteps();
     panel_ = new RenderPanel(viewport_->settings(), this);
     addStep(tr("Rendering"), "rendering", scrolledPanel(panel_, this), false);

@@ -43,6 +43,7 @@
 #include "render_panel.h"
 #include "report_pdf.h"
 #include "robot_panel.h"
+#include "simulated_cut_panel.h"
 #include "status_line.h"
 #include "step_dock.h"
 #include "tooth_question.h"
@@ -514,6 +515,10 @@ bool MainWindow::exportReport(const QString& path) {
                 reportCalibration(project.calibration, project.calibrationScan,
                                   identifyScan(*import_->scan(), shownScanName().toStdString()));
         report.runs = project.runs;
+        if (const CutSimulationResult* simulated = simulation_->result()) {
+            report.simulation = reportSimulation(*simulated);
+            for (ReportImage& map : simulation_->reportMaps()) report.images.push_back(map);
+        }
         report.accuracy = measure_->report();
         report.accuracySources = measure_->pointSources();
         if (QFileInfo(path).suffix().compare("pdf", Qt::CaseInsensitive) == 0)

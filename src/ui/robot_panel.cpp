@@ -22,6 +22,7 @@
 #include "background_task.h"
 #include "mesh/errors.h"
 #include "robot/errors.h"
+#include "simulated_cut_panel.h"
 #include "trajectory/calibration.h"
 #include "user_messages.h"
 
@@ -141,6 +142,7 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     send_->setObjectName("sendLayers");
     send_->setMinimumHeight(32);
     statusColumn->addWidget(send_);
+    statusColumn->addWidget(simulationMark_ = new SimulationMark(status_));
     auto* jobRow = new QHBoxLayout;
     continue_ = new QPushButton(tr("Continue"), status_);
     continue_->setObjectName("continueLayers");
@@ -403,7 +405,7 @@ std::vector<int> RobotPanel::layersToSend() const {
 }
 
 bool RobotPanel::sendLayers() {
-    if (busy_) return false;
+    if (busy_ || (confirmSend_ && !confirmSend_())) return false;
     return started(run_.send(layersToSend()), true);
 }
 
