@@ -46,14 +46,7 @@ int runCheck(const CommandArgs& argv) {
         in.enamel.thirdsMm = {v[0], v[1], v[2]};
     }
     in.enamelReserveMm = args.number("--enamel-reserve", in.enamelReserveMm);
-    std::optional<Vec3> insertion;
-    if (const auto t = args.value("--insertion")) {
-        const std::vector<double> v = parseNumberList(*t, "--insertion");
-        if (v.size() != 3) throw UsageError("--insertion needs three numbers X,Y,Z");
-        if (!(Vec3(v[0], v[1], v[2]).norm() > 1e-9))
-            throw UsageError("--insertion must not be zero");
-        insertion = Vec3(v[0], v[1], v[2]).normalized();
-    }
+    const std::optional<Vec3> insertion = in.planOptions.insertion;
 
     const ToothSurface surface(readMesh(meshPath));
     const SegmentedTooth tooth = segmentTooth(surface, in.marginPoints);

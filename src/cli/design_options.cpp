@@ -36,7 +36,18 @@ PlanOptions parsePlanOptions(const Args& args, const PreparationOptions& prepara
     plan.speedMmS = args.number("--speed", plan.speedMmS);
     if (!(plan.speedMmS > 0.0) || !std::isfinite(plan.speedMmS))
         throw UsageError("--speed must be positive");
+    plan.insertion = parseInsertion(args);
     return plan;
+}
+
+std::optional<Vec3> parseInsertion(const Args& args) {
+    const auto text = args.value("--insertion");
+    if (!text) return std::nullopt;
+    const std::vector<double> v = parseNumberList(*text, "--insertion");
+    if (v.size() != 3) throw UsageError("--insertion needs three numbers X,Y,Z");
+    const Vec3 insertion(v[0], v[1], v[2]);
+    if (!(insertion.norm() > 1e-9)) throw UsageError("--insertion must not be zero");
+    return insertion.normalized();
 }
 
 std::vector<double> parseDepths(const Args& args) {

@@ -29,7 +29,7 @@ const Command kCommands[] = {
     {"plan",
      "plan MESH --margin POINTS.csv [--layers D1,D2,...] [--margin-type shoulder|chamfer] "
      "[--bur-diameter MM] [--scallop MM] [--calibration CAL.json] [--neighbour MESH2] "
-     "[--tool-offset X,Y,Z] -o TRAJ.json [--json]",
+     "[--tool-offset X,Y,Z] [--insertion X,Y,Z] -o TRAJ.json [--json]",
      vp::cli::runPlan},
     {"robot",
      "robot ports [--json] | pose --port DEV [--json] | simulate [--time-scale S] [--seconds N]"
@@ -51,7 +51,8 @@ const Command kCommands[] = {
     {"simulate",
      "simulate MESH --margin POINTS.csv [--layers D1,D2,...] [--profile C,M,I] "
      "[--margin-type shoulder|chamfer] [--bur-diameter MM] [--scallop MM] [--speed MM_S] "
-     "[--trajectory TRAJ.json [--calibration CAL.json]] [--resolution MM] [--tolerance MM] "
+     "[--insertion X,Y,Z] [--trajectory TRAJ.json [--calibration CAL.json]] [--resolution MM] "
+     "[--tolerance MM] "
      "-o PREFIX [--json]",
      vp::cli::runSimulateCut},
     {"pick", "pick MESH --pixel X,Y [--width W --height H] [--view VIEW] [--tooth FDI] [--json]",

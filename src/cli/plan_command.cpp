@@ -1,6 +1,6 @@
 // veneerprep-cli plan MESH --margin POINTS.csv [--layers D1,D2,…] [--margin-type shoulder|chamfer]
 //   [--bur-diameter MM] [--scallop MM] [--calibration CAL.json] [--neighbour MESH2]
-//   [--tool-offset X,Y,Z] -o TRAJ.json [--json]
+//   [--tool-offset X,Y,Z] [--insertion X,Y,Z] -o TRAJ.json [--json]
 //
 // The preparation layers of the tooth (as `prepare` makes them, docs/method.md §8–11), the checked
 // bur path of each (docs/method.md §12–13) and, with a calibration, the path in the robot's frame,
@@ -59,7 +59,7 @@ std::optional<bool> calibrationScanMatches(const std::optional<Calibration>& cal
 int runPlan(const CommandArgs& argv) {
     const Args args(argv,
                     {"--margin", "--layers", "--margin-type", "--bur-diameter", "--scallop",
-                     "--calibration", "--neighbour", "--tool-offset", "-o"},
+                     "--calibration", "--neighbour", "--tool-offset", "--insertion", "-o"},
                     {"--json"});
     const std::string meshPath = args.onlyPositional("MESH");
     const std::string marginPath = args.required("--margin");

@@ -98,11 +98,11 @@ ToolPath pathFromFile(const std::string& path, const std::optional<std::string>&
 }  // namespace
 
 int runSimulateCut(const CommandArgs& argv) {
-    const Args args(
-        argv,
-        {"--margin", "--layers", "--profile", "--margin-type", "--bur-diameter", "--scallop",
-         "--speed", "--trajectory", "--calibration", "--resolution", "--tolerance", "-o"},
-        {"--json"});
+    const Args args(argv,
+                    {"--margin", "--layers", "--profile", "--margin-type", "--bur-diameter",
+                     "--scallop", "--speed", "--insertion", "--trajectory", "--calibration",
+                     "--resolution", "--tolerance", "-o"},
+                    {"--json"});
     const std::string meshPath = args.onlyPositional("MESH");
     const std::string marginPath = args.required("--margin");
     const std::string prefix = args.required("-o");
@@ -118,6 +118,9 @@ int runSimulateCut(const CommandArgs& argv) {
     if (!(tolerance > 0.0) || !std::isfinite(tolerance))
         throw UsageError("--tolerance must be positive");
     const auto trajectoryPath = args.value("--trajectory");
+    if (args.value("--insertion") && trajectoryPath)
+        throw UsageError("--insertion sets how a path is planned; " + *trajectoryPath +
+                         " is planned already");
     if (args.value("--calibration") && !trajectoryPath)
         throw UsageError("--calibration maps a --trajectory file back; give --trajectory too");
 

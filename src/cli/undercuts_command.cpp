@@ -35,14 +35,7 @@ int runUndercuts(const CommandArgs& argv) {
     const PreparationOptions preparation = parsePreparationOptions(args);
     UndercutOptions options;
     options.bandMm = args.number("--band", options.bandMm);
-    std::optional<Vec3> insertion;
-    if (const auto text = args.value("--insertion")) {
-        const std::vector<double> v = parseNumberList(*text, "--insertion");
-        if (v.size() != 3) throw UsageError("--insertion needs three numbers X,Y,Z");
-        insertion = Vec3(v[0], v[1], v[2]);
-        if (!(insertion->norm() > 1e-9)) throw UsageError("--insertion must not be zero");
-        *insertion = insertion->normalized();
-    }
+    const std::optional<Vec3> insertion = parseInsertion(args);
 
     const ToothSurface surface(readMesh(meshPath));
     const SegmentedTooth tooth = segmentTooth(surface, readMarginPoints(marginPath));

@@ -180,6 +180,31 @@ void checkOptions(const PlanOptions& o) {
             "clearance and tolerances must be positive, margin samples at least 8");
 }
 
+// The direction toward the safe plane: against the insertion direction when one is given, which
+// must lean less than kMaxInsertionTiltDeg from the feed axis, so that the moves along it still
+// leave the tooth on the side the bur cuts from (docs/method.md §31); else against the feed.
+constexpr double kMaxInsertionTiltDeg = 60.0;
+constexpr double kPi = 3.14159265358979323846;
+
+Vec3 liftDirection(const Vec3& feedAxis, const PlanOptions& o) {
+    const Vec3 feed = feedAxis.normalized();
+    if (!o.insertion) return -feed;
+    if (!o.insertion->allFinite() || !(o.insertion->norm() > 1e-9))
+        throw InvalidInputError("plan: the insertion direction must be a finite, non-zero vector");
+    const Vec3 insertion = o.insertion->normalized();
+    const double tiltDeg =
+        std::atan2(insertion.cross(feed).norm(), insertion.dot(feed)) * 180.0 / kPi;
+    if (tiltDeg > kMaxInsertionTiltDeg) {
+        std::ostringstream s;
+        s.precision(1);
+        s << std::fixed << "plan: the insertion direction leans " << tiltDeg
+          << "° from the bur's feed axis, more than the " << kMaxInsertionTiltDeg
+          << "° the approach along it allows";
+        throw InvalidInputError(s.str());
+    }
+    return -insertion;
+}
+
 // The surfaces the bur meets on a layer, and the bur.
 struct Surroundings {
     const SurfaceDistance& floor;
@@ -187,7 +212,7 @@ struct Surroundings {
     const SurfaceDistance* neighbour;  ///< the neighbouring tooth, or none
     double R;
     double allowedOvercut;  ///< 1/3 of the bur diameter
-    Vec3 lift;              ///< −feed: toward the safe plane
+    Vec3 lift;              ///< −insertion (−feed without one): toward the safe plane
     Vec3 shankUp;
     /// When the scanned surface moved vertices: every swept ball of the floor and outside
     /// checks, measured again on the raw layer (measureOnRawLayer).
@@ -201,7 +226,8 @@ std::vector<PathPass> assemblePasses(const TriangleMesh& layer, const MarginPass
                                      const AxialPasses& axial, const Surroundings& s,
                                      const PlanOptions& o) {
     const double spacing = pointSpacingForSpeed(o.speedMmS, o.timeStepS);
-    // The safe plane lies safeClearance above the highest point of the tooth along −feed.
+    // The safe plane lies safeClearance above the highest point of the tooth along the lift;
+    // the moves to and from it run along the lift (docs/method.md §31).
     double top = -INFINITY;
     for (const Vec3& p : layer.positions) top = std::max(top, s.lift.dot(p));
     top += o.safeClearanceMm;
@@ -576,7 +602,7 @@ LayerPath planLayer(const TriangleMesh& layer, const std::vector<int>& labels, d
     const bool probed = change.movedCount > 0;
     const Surroundings s{
         floor,           outside ? &*outside : nullptr,   other ? &*other : nullptr,
-        o.bur.radius(),  o.bur.diameterMm / 3.0,          -feedAxis.normalized(),
+        o.bur.radius(),  o.bur.diameterMm / 3.0,          liftDirection(feedAxis, o),
         up.normalized(), probed ? &floorProbes : nullptr, &outsideProbes};
 
     LayerPath path;

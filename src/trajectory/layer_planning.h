@@ -1,8 +1,10 @@
 #pragma once
 // The bur path of one preparation layer (docs/method.md §11–13): from a layer mesh whose faces
 // carry the region labels of mesh/region_labels.h to the checked ball-centre path: approach from a
-// safe height along the feed axis, the margin pass, the axial passes, retract.
+// safe height along the feed axis (or the insertion direction), the margin pass, the axial
+// passes, retract.
 
+#include <optional>
 #include <vector>
 
 #include "ball_end_bur.h"
@@ -23,6 +25,9 @@ struct PlanOptions {
     int controlPointsV = 19;
     double maxFitErrorMm = 0.01;
     double gougeToleranceMm = 0.005;
+    /// The veneer's insertion direction (unit, into the tooth, docs/method.md §31): the approach
+    /// and retract moves run along it, the safe plane across it. Unset: the feed axis.
+    std::optional<Vec3> insertion;
 };
 
 /// The direction the bur feeds into the tooth: the smallest principal axis of the

@@ -17,6 +17,7 @@ vp_add_test(test_trajectory
   test_layer_time_estimate.cpp
   test_robot_frame.cpp
   test_design_scorecard.cpp
+  test_insertion_approach.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_trajectory PRIVATE vp_trajectory nlohmann_json::nlohmann_json)
