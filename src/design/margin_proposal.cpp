@@ -327,6 +327,237 @@ Crown findCrown(const ToothSurface& surface) {
     return crown;
 }
 
+namespace {
+
+// The crown as the proposal searches it: its frame with the labial side decided, heights along
+// +incisal from the centroid, and the mesio-distal middle and half-width of the crown.
+struct ProposalFrame {
+    CrownFrame frame;
+    double cervicalLevel = 0.0;
+    double xMid = 0.0;
+    double halfWidth = 0.0;
+};
+
+InvalidInputError tooShort(double crownLengthMm, const MarginProposalOptions& o, double windowMm) {
+    return InvalidInputError(
+        "propose margin: the crown is too short for the distances: " + mm(crownLengthMm) +
+        " from the cervical line to the incisal edge leaves " + mm(std::max(0.0, windowMm)) +
+        " between a cervical part " + mm(o.cervicalOffsetMm) +
+        " above the cervical line and an incisal part " + mm(o.incisalOffsetMm) +
+        " below the incisal edge, less than " + mm(kMinWindowMm));
+}
+
+// Extent of the crown (cervical of nothing below the cervical level) along `across`.
+std::pair<double, double> crownExtent(const TriangleMesh& mesh, const CrownFrame& frame,
+                                      double cervicalLevel, const Vec3& across) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const Vec3& p : mesh.positions) {
+        if ((p - frame.c).dot(frame.incisal) < cervicalLevel) continue;
+        lo = std::min(lo, (p - frame.c).dot(across));
+        hi = std::max(hi, (p - frame.c).dot(across));
+    }
+    return {lo, hi};
+}
+
+// Labial side: the side whose surface bulges (the labial face is convex, the palatal one holds
+// the concave fossa); the click decides when the shape does not. Turns `pf` to face labially;
+// true when the click decided.
+bool faceLabially(const ToothSurface& surface, const RayCaster& caster,
+                  const std::vector<Vec3>& normals, double crownLengthMm,
+                  const MarginProposalOptions& options, ProposalFrame& pf) {
+    const TriangleMesh& mesh = surface.mesh();
+    const CrownFrame& frame = pf.frame;
+    const double yLo = pf.cervicalLevel + 0.3 * crownLengthMm;
+    const double yHi = pf.cervicalLevel + 0.85 * crownLengthMm;
+    const CrownFrame other{frame.c, -frame.proximal, frame.incisal, -frame.labial};
+    const double w = 0.6 * pf.halfWidth;
+    const double plus =
+        bulge(LabialSurface(mesh, caster, normals, frame), frame, pf.xMid, w, yLo, yHi);
+    const double minus =
+        bulge(LabialSurface(mesh, caster, normals, other), other, -pf.xMid, w, yLo, yHi);
+    const bool shapeTells = std::abs(plus - minus) >= kMinBulgeDifferenceMm;
+    bool flip = minus > plus;
+    bool fromClick = false;
+    if (options.click) {
+        const double off = surface.closestPoints().closest(*options.click).distance;
+        if (off > kClickToleranceMm)
+            throw InvalidInputError("propose margin: the click " + point(*options.click) + " is " +
+                                    mm(off) + " from the scan, more than " + mm(kClickToleranceMm));
+        const bool clickFlip = (*options.click - frame.c).dot(frame.labial) < 0.0;
+        if (shapeTells && clickFlip != flip)
+            throw InvalidInputError("propose margin: the click " + point(*options.click) +
+                                    " lies on the palatal side (the concave one); click on the "
+                                    "labial face");
+        flip = clickFlip;
+        fromClick = !shapeTells;
+    } else if (!shapeTells) {
+        throw InvalidInputError(
+            "propose margin: the shape does not tell the labial face from the palatal one; "
+            "click on the labial face");
+    }
+    if (flip) {
+        pf.frame = other;
+        pf.xMid = -pf.xMid;
+    }
+    return fromClick;
+}
+
+// The incisal edge (the tip of the section at each column across the crown) and the cervical
+// line (the scan's border, or the labial surface at the constriction level).
+void traceLandmarks(const TriangleMesh& mesh, const LabialSurface& labial, const ProposalFrame& pf,
+                    const std::vector<Vec3>& border, ProposedMargin& out) {
+    const CrownFrame& frame = pf.frame;
+    const double from = std::ceil((pf.xMid - pf.halfWidth) / 0.1) * 0.1;
+    for (double x = from; x <= pf.xMid + pf.halfWidth; x += 0.1) {
+        std::optional<Vec3> top;
+        planeSection(mesh, frame.c, frame.proximal, x, [&](const Vec3& q) {
+            if (!top || (q - frame.c).dot(frame.incisal) > (*top - frame.c).dot(frame.incisal))
+                top = q;
+        });
+        if (top) out.incisalEdge.push_back(*top);
+    }
+    if (!border.empty()) {
+        out.cervicalLine = border;
+    } else {
+        for (double x = pf.xMid - pf.halfWidth; x <= pf.xMid + pf.halfWidth; x += 0.1)
+            if (const auto s = labial.at(x, pf.cervicalLevel)) out.cervicalLine.push_back(s->point);
+    }
+    if (out.incisalEdge.size() < 2 || out.cervicalLine.size() < 2)
+        throw InvalidInputError("propose margin: no labial face found across the crown");
+}
+
+// Where each part of the margin lies on the labial surface, column by column (x across the
+// crown) or height by height (y along the long axis), in the crown frame.
+class WindowSearch {
+  public:
+    WindowSearch(const LabialSurface& labial, const ProposalFrame& pf, const ProposedMargin& out,
+                 const MarginProposalOptions& options)
+        : labial_(labial),
+          pf_(pf),
+          out_(out),
+          options_(options),
+          limit_(static_cast<int>(out.crownLengthMm / kStepMm) + 1) {}
+
+    // Incisal part at column x: the offset below the edge along the long axis. The edge is a
+    // rounded ridge whose highest point wanders across its thickness, so the height is what is
+    // measured, not the distance to that point (docs/method.md §26).
+    std::optional<Vec3> incisalAt(double x) const {
+        const CrownFrame& f = pf_.frame;
+        const auto edge = edgeHeightAt(out_, x + f.c.dot(f.proximal));
+        if (!edge) return std::nullopt;
+        const auto s = labial_.at(x, *edge - f.c.dot(f.incisal) - options_.incisalOffsetMm);
+        if (!s) return std::nullopt;
+        return s->point;
+    }
+
+    // Cervical part at column x: down from the middle of the crown until the distance to the
+    // cervical line falls to the offset.
+    std::optional<Vec3> cervicalAt(double x) const {
+        const auto f = [&](double y) -> std::optional<double> {
+            const auto s = labial_.at(x, y);
+            if (!s) return std::nullopt;
+            return options_.cervicalOffsetMm - distanceToPolyline(s->point, out_.cervicalLine);
+        };
+        const double start = pf_.cervicalLevel + 0.5 * out_.crownLengthMm;
+        const auto yHit = findCrossing(f, start, -kStepMm, limit_);
+        if (!yHit) return std::nullopt;
+        return labial_.at(x, *yHit)->point;
+    }
+
+    // The proximal limits at height y: where the turn of the normal from labial reaches the set
+    // angle on either side (along −, + frame.proximal).
+    std::pair<double, double> limits(double y, const char* where) const {
+        const auto left = proximalAt(y, -1.0), right = proximalAt(y, 1.0);
+        if (!left || !right || *right - *left < kMinWindowMm)
+            throw InvalidInputError(std::string("propose margin: no labial face found at the ") +
+                                    where + ": the surface does not turn " +
+                                    std::to_string(static_cast<int>(options_.proximalTurnDeg)) +
+                                    "° from labial on both sides at least " + mm(kMinWindowMm) +
+                                    " apart");
+        return {*left, *right};
+    }
+
+    const LabialSurface& labial() const { return labial_; }
+
+  private:
+    std::optional<double> proximalAt(double y, double side) const {
+        const auto f = [&](double x) -> std::optional<double> {
+            const auto s = labial_.at(x, y);
+            if (!s) return std::nullopt;
+            return s->turnDeg - options_.proximalTurnDeg;
+        };
+        return findCrossing(f, pf_.xMid, side * kStepMm,
+                            static_cast<int>(pf_.halfWidth / kStepMm) + 1);
+    }
+
+    const LabialSurface& labial_;
+    const ProposalFrame& pf_;
+    const ProposedMargin& out_;
+    const MarginProposalOptions& options_;
+    int limit_;
+};
+
+// The 14 control points round the window between the heights yCer and yInc of its cervical and
+// incisal parts: 6 incisal from corner to corner, 2 proximal, 4 cervical, 2 proximal.
+void placePoints(const WindowSearch& search, double yInc, double yCer, ProposedMargin& out) {
+    const auto [incL, incR] = search.limits(yInc, "incisal part");
+    const auto [cerL, cerR] = search.limits(yCer, "cervical part");
+    const double fractions[4] = {0.2, 0.4, 0.6, 0.8};
+    // The incisal part runs from corner to corner: the incisal angles are rounded, and a curve
+    // through inner points only would bulge toward the edge there.
+    const double incisalFractions[6] = {0.04, 0.22, 0.41, 0.59, 0.78, 0.96};
+    const auto add = [&](const Vec3& p, MarginPart part, double value) {
+        out.points.push_back(p);
+        out.parts.push_back(part);
+        out.measured.push_back(value);
+    };
+    for (double f : incisalFractions) {
+        const auto p = search.incisalAt(incL + f * (incR - incL));
+        if (!p)
+            throw InvalidInputError("propose margin: no labial face found along the incisal part");
+        add(*p, MarginPart::Incisal, distanceBelowIncisalEdge(out, *p).value_or(0.0));
+    }
+    const double heights[2] = {yCer + 2.0 * (yInc - yCer) / 3.0, yCer + (yInc - yCer) / 3.0};
+    std::pair<double, double> proximalLimits[2];
+    for (int k = 0; k < 2; ++k) {
+        proximalLimits[k] = search.limits(heights[k], "proximal parts");
+        const auto s = search.labial().at(proximalLimits[k].second, heights[k]);
+        add(s->point, MarginPart::Proximal, s->turnDeg);
+    }
+    for (int k = 3; k >= 0; --k) {
+        const auto p = search.cervicalAt(cerL + fractions[k] * (cerR - cerL));
+        if (!p)
+            throw InvalidInputError("propose margin: no labial face found along the cervical part");
+        add(*p, MarginPart::Cervical, distanceToPolyline(*p, out.cervicalLine));
+    }
+    for (int k = 1; k >= 0; --k) {
+        const auto s = search.labial().at(proximalLimits[k].first, heights[k]);
+        add(s->point, MarginPart::Proximal, s->turnDeg);
+    }
+}
+
+// The click must lie inside the proposed window; the message says by how much it does not.
+void checkClickInside(const WindowSearch& search, const CrownFrame& frame, const Vec3& click,
+                      double yInc, double yCer) {
+    const Vec3 q = frame.local(click);
+    const auto [left, right] = search.limits(std::clamp(q.y(), yCer, yInc), "click's height");
+    std::string where;
+    if (q.y() > yInc)
+        where = mm(q.y() - yInc) + " incisal of its incisal part";
+    else if (q.y() < yCer)
+        where = mm(yCer - q.y()) + " cervical of its cervical part";
+    else if (q.x() < left)
+        where = mm(left - q.x()) + " beyond one proximal part";
+    else if (q.x() > right)
+        where = mm(q.x() - right) + " beyond the other proximal part";
+    if (!where.empty())
+        throw InvalidInputError("propose margin: the click " + point(click) +
+                                " lies outside the proposed window, " + where +
+                                "; click inside the labial face or change the distances");
+}
+
+}  // namespace
+
 ProposedMargin proposeMargin(const ToothSurface& surface, const MarginProposalOptions& options) {
     checkOptions(options);
     const TriangleMesh& mesh = surface.mesh();
@@ -339,204 +570,43 @@ ProposedMargin proposeMargin(const ToothSurface& surface, const MarginProposalOp
     const ToothFrame tf = computeToothFrame(mesh);
     ProposedMargin out;
     out.cervicalSource = crown.source;
-    const std::vector<Vec3> border = longestBorderLoop(surface);
-    CrownFrame frame{tf.centroid, Vec3::Zero(), crown.incisal, tf.axes.col(2)};
-    // Heights along the long axis from the centroid.
-    const double tip = crown.incisalHeightMm - frame.c.dot(frame.incisal);
-    const double cervicalLevel = crown.cervicalHeightMm - frame.c.dot(frame.incisal);
-    out.crownLengthMm = tip - cervicalLevel;
-    const auto tooShort = [&](double windowMm) {
-        return InvalidInputError(
-            "propose margin: the crown is too short for the distances: " + mm(out.crownLengthMm) +
-            " from the cervical line to the incisal edge leaves " + mm(std::max(0.0, windowMm)) +
-            " between a cervical part " + mm(options.cervicalOffsetMm) +
-            " above the cervical line and an incisal part " + mm(options.incisalOffsetMm) +
-            " below the incisal edge, less than " + mm(kMinWindowMm));
-    };
-    if (out.crownLengthMm - options.cervicalOffsetMm - options.incisalOffsetMm < kMinWindowMm)
-        throw tooShort(out.crownLengthMm - options.cervicalOffsetMm - options.incisalOffsetMm);
-
-    // Mesio-distal middle and width of the crown.
+    ProposalFrame pf;
+    pf.frame = CrownFrame{tf.centroid, Vec3::Zero(), crown.incisal, tf.axes.col(2)};
+    pf.frame.proximal = pf.frame.labial.cross(pf.frame.incisal);
+    pf.cervicalLevel = crown.cervicalHeightMm - tf.centroid.dot(crown.incisal);
+    // As heights from the centroid, the search's own (the same figure up to rounding).
+    out.crownLengthMm = crown.incisalHeightMm - tf.centroid.dot(crown.incisal) - pf.cervicalLevel;
+    const double window = out.crownLengthMm - options.cervicalOffsetMm - options.incisalOffsetMm;
+    if (window < kMinWindowMm) throw tooShort(out.crownLengthMm, options, window);
     const Vec3 across = tf.axes.col(1);
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (const Vec3& p : mesh.positions) {
-        if ((p - frame.c).dot(frame.incisal) < cervicalLevel) continue;
-        lo = std::min(lo, (p - frame.c).dot(across));
-        hi = std::max(hi, (p - frame.c).dot(across));
-    }
+    const auto [lo, hi] = crownExtent(mesh, pf.frame, pf.cervicalLevel, across);
+    pf.halfWidth = 0.5 * (hi - lo);
+    pf.xMid = (pf.frame.proximal.dot(across) > 0.0 ? 1.0 : -1.0) * 0.5 * (lo + hi);
 
-    // Labial side: the side whose surface bulges (the labial face is convex, the palatal one
-    // holds the concave fossa); the click decides when the shape does not.
-    frame.proximal = frame.labial.cross(frame.incisal);
     const RayCaster caster(mesh);
     const std::vector<Vec3> normals = angleAreaWeightedNormals(mesh);
-    const double halfWidth = 0.5 * (hi - lo);
-    double xMid = (frame.proximal.dot(across) > 0.0 ? 1.0 : -1.0) * 0.5 * (lo + hi);
-    const double yLo = cervicalLevel + 0.3 * out.crownLengthMm;
-    const double yHi = cervicalLevel + 0.85 * out.crownLengthMm;
-    const CrownFrame other{frame.c, -frame.proximal, frame.incisal, -frame.labial};
-    const double plus =
-        bulge(LabialSurface(mesh, caster, normals, frame), frame, xMid, 0.6 * halfWidth, yLo, yHi);
-    const double minus =
-        bulge(LabialSurface(mesh, caster, normals, other), other, -xMid, 0.6 * halfWidth, yLo, yHi);
-    const bool shapeTells = std::abs(plus - minus) >= kMinBulgeDifferenceMm;
-    bool flip = minus > plus;
-    if (options.click) {
-        const double off = surface.closestPoints().closest(*options.click).distance;
-        if (off > kClickToleranceMm)
-            throw InvalidInputError("propose margin: the click " + point(*options.click) + " is " +
-                                    mm(off) + " from the scan, more than " + mm(kClickToleranceMm));
-        const bool clickFlip = (*options.click - frame.c).dot(frame.labial) < 0.0;
-        if (shapeTells && clickFlip != flip)
-            throw InvalidInputError("propose margin: the click " + point(*options.click) +
-                                    " lies on the palatal side (the concave one); click on the "
-                                    "labial face");
-        flip = clickFlip;
-        out.labialFromClick = !shapeTells;
-    } else if (!shapeTells) {
-        throw InvalidInputError(
-            "propose margin: the shape does not tell the labial face from the palatal one; "
-            "click on the labial face");
-    }
-    if (flip) {
-        frame = other;
-        xMid = -xMid;
-    }
-    out.labial = frame.labial;
-    out.incisal = frame.incisal;
-    out.proximal = frame.proximal;
-
-    const LabialSurface labial(mesh, caster, normals, frame);
-    if (!labial.at(xMid, cervicalLevel + 0.5 * out.crownLengthMm))
+    out.labialFromClick = faceLabially(surface, caster, normals, out.crownLengthMm, options, pf);
+    out.labial = pf.frame.labial;
+    out.incisal = pf.frame.incisal;
+    out.proximal = pf.frame.proximal;
+    const LabialSurface labial(mesh, caster, normals, pf.frame);
+    if (!labial.at(pf.xMid, pf.cervicalLevel + 0.5 * out.crownLengthMm))
         throw InvalidInputError(
             "propose margin: no labial face found in front of the crown's "
             "middle");
+    traceLandmarks(mesh, labial, pf, longestBorderLoop(surface), out);
 
-    // The incisal edge: the tip of the section at each column across the crown.
-    for (double x = std::ceil((xMid - halfWidth) / 0.1) * 0.1; x <= xMid + halfWidth; x += 0.1) {
-        std::optional<Vec3> top;
-        planeSection(mesh, frame.c, frame.proximal, x, [&](const Vec3& q) {
-            if (!top || (q - frame.c).dot(frame.incisal) > (*top - frame.c).dot(frame.incisal))
-                top = q;
-        });
-        if (top) out.incisalEdge.push_back(*top);
-    }
-    // The cervical line: the scan's border, or the labial surface at the constriction level.
-    if (!border.empty()) {
-        out.cervicalLine = border;
-    } else {
-        for (double x = xMid - halfWidth; x <= xMid + halfWidth; x += 0.1)
-            if (const auto s = labial.at(x, cervicalLevel)) out.cervicalLine.push_back(s->point);
-    }
-    if (out.incisalEdge.size() < 2 || out.cervicalLine.size() < 2)
-        throw InvalidInputError("propose margin: no labial face found across the crown");
-
-    const auto yOf = [&](const Vec3& p) { return frame.local(p).y(); };
-    const int limit = static_cast<int>(out.crownLengthMm / kStepMm) + 1;
-    // Incisal part at column x: the offset below the edge along the long axis. The edge is a
-    // rounded ridge whose highest point wanders across its thickness, so the height is what is
-    // measured, not the distance to that point (docs/method.md §26).
-    const auto incisalAt = [&](double x) -> std::optional<Vec3> {
-        const auto edge = edgeHeightAt(out, x + frame.c.dot(frame.proximal));
-        if (!edge) return std::nullopt;
-        const auto s = labial.at(x, *edge - frame.c.dot(frame.incisal) - options.incisalOffsetMm);
-        if (!s) return std::nullopt;
-        return s->point;
-    };
-    // Cervical part at column x: down from the middle of the crown until the distance to the
-    // cervical line falls to the offset.
-    const auto cervicalAt = [&](double x) -> std::optional<Vec3> {
-        const auto f = [&](double y) -> std::optional<double> {
-            const auto s = labial.at(x, y);
-            if (!s) return std::nullopt;
-            return options.cervicalOffsetMm - distanceToPolyline(s->point, out.cervicalLine);
-        };
-        const auto yHit = findCrossing(f, cervicalLevel + 0.5 * out.crownLengthMm, -kStepMm, limit);
-        if (!yHit) return std::nullopt;
-        return labial.at(x, *yHit)->point;
-    };
-    // Proximal limit at height y toward side (±1 along frame.proximal): the turn of the
-    // normal from labial reaches the set angle.
-    const auto proximalAt = [&](double y, double side) -> std::optional<double> {
-        const auto f = [&](double x) -> std::optional<double> {
-            const auto s = labial.at(x, y);
-            if (!s) return std::nullopt;
-            return s->turnDeg - options.proximalTurnDeg;
-        };
-        return findCrossing(f, xMid, side * kStepMm, static_cast<int>(halfWidth / kStepMm) + 1);
-    };
-
-    const auto incisalMid = incisalAt(xMid);
-    const auto cervicalMid = cervicalAt(xMid);
+    const WindowSearch search(labial, pf, out, options);
+    const auto incisalMid = search.incisalAt(pf.xMid);
+    const auto cervicalMid = search.cervicalAt(pf.xMid);
     if (!incisalMid || !cervicalMid)
         throw InvalidInputError(
             "propose margin: no labial face found between the cervical line "
             "and the incisal edge");
-    const double yInc = yOf(*incisalMid), yCer = yOf(*cervicalMid);
-    if (yInc - yCer < kMinWindowMm) throw tooShort(yInc - yCer);
-
-    const auto limits = [&](double y, const char* where) {
-        const auto left = proximalAt(y, -1.0), right = proximalAt(y, 1.0);
-        if (!left || !right || *right - *left < kMinWindowMm)
-            throw InvalidInputError(std::string("propose margin: no labial face found at the ") +
-                                    where + ": the surface does not turn " +
-                                    std::to_string(static_cast<int>(options.proximalTurnDeg)) +
-                                    "° from labial on both sides at least " + mm(kMinWindowMm) +
-                                    " apart");
-        return std::pair<double, double>(*left, *right);
-    };
-    const auto [incL, incR] = limits(yInc, "incisal part");
-    const auto [cerL, cerR] = limits(yCer, "cervical part");
-    const double fractions[4] = {0.2, 0.4, 0.6, 0.8};
-    // The incisal part runs from corner to corner: the incisal angles are rounded, and a curve
-    // through inner points only would bulge toward the edge there.
-    const double incisalFractions[6] = {0.04, 0.22, 0.41, 0.59, 0.78, 0.96};
-    const auto add = [&](const Vec3& p, MarginPart part, double value) {
-        out.points.push_back(p);
-        out.parts.push_back(part);
-        out.measured.push_back(value);
-    };
-    for (double f : incisalFractions) {
-        const auto p = incisalAt(incL + f * (incR - incL));
-        if (!p)
-            throw InvalidInputError("propose margin: no labial face found along the incisal part");
-        add(*p, MarginPart::Incisal, distanceBelowIncisalEdge(out, *p).value_or(0.0));
-    }
-    const double heights[2] = {yCer + 2.0 * (yInc - yCer) / 3.0, yCer + (yInc - yCer) / 3.0};
-    std::pair<double, double> proximalLimits[2];
-    for (int k = 0; k < 2; ++k) {
-        proximalLimits[k] = limits(heights[k], "proximal parts");
-        const auto s = labial.at(proximalLimits[k].second, heights[k]);
-        add(s->point, MarginPart::Proximal, s->turnDeg);
-    }
-    for (int k = 3; k >= 0; --k) {
-        const auto p = cervicalAt(cerL + fractions[k] * (cerR - cerL));
-        if (!p)
-            throw InvalidInputError("propose margin: no labial face found along the cervical part");
-        add(*p, MarginPart::Cervical, distanceToPolyline(*p, out.cervicalLine));
-    }
-    for (int k = 1; k >= 0; --k) {
-        const auto s = labial.at(proximalLimits[k].first, heights[k]);
-        add(s->point, MarginPart::Proximal, s->turnDeg);
-    }
-
-    if (options.click) {
-        const Vec3 q = frame.local(*options.click);
-        const auto [left, right] = limits(std::clamp(q.y(), yCer, yInc), "click's height");
-        std::string where;
-        if (q.y() > yInc)
-            where = mm(q.y() - yInc) + " incisal of its incisal part";
-        else if (q.y() < yCer)
-            where = mm(yCer - q.y()) + " cervical of its cervical part";
-        else if (q.x() < left)
-            where = mm(left - q.x()) + " beyond one proximal part";
-        else if (q.x() > right)
-            where = mm(q.x() - right) + " beyond the other proximal part";
-        if (!where.empty())
-            throw InvalidInputError("propose margin: the click " + point(*options.click) +
-                                    " lies outside the proposed window, " + where +
-                                    "; click inside the labial face or change the distances");
-    }
+    const double yInc = pf.frame.local(*incisalMid).y(), yCer = pf.frame.local(*cervicalMid).y();
+    if (yInc - yCer < kMinWindowMm) throw tooShort(out.crownLengthMm, options, yInc - yCer);
+    placePoints(search, yInc, yCer, out);
+    if (options.click) checkClickInside(search, pf.frame, *options.click, yInc, yCer);
     return out;
 }
 
