@@ -216,6 +216,20 @@ void parsePlanAndCalibration(const Reader& in, const json& root, DesignProject& 
         project.savedAs = in.string(*savedAs, "/savedAs");
 }
 
+// The insertion axis's tilts (docs/method.md §31), each within ±kMaxInsertionTiltDeg;
+// absent (a project of an older VeneerPrep): the feed direction.
+void parseInsertion(const Reader& in, const json& root, DesignProject& project) {
+    project.insertion = {};
+    const json* insertion = in.optionalMember(root, "insertion");
+    if (!insertion) return;
+    project.insertion.mesialDeg =
+        in.number(in.member(*insertion, "/insertion", "mesialDeg"), "/insertion/mesialDeg",
+                  -kMaxInsertionTiltDeg, kMaxInsertionTiltDeg);
+    project.insertion.incisalDeg =
+        in.number(in.member(*insertion, "/insertion", "incisalDeg"), "/insertion/incisalDeg",
+                  -kMaxInsertionTiltDeg, kMaxInsertionTiltDeg);
+}
+
 }  // namespace
 
 std::string projectToJson(const DesignProject& project, const std::string& projectPath,
@@ -250,6 +264,9 @@ std::string projectToJson(const DesignProject& project, const std::string& proje
     root["margin"] = {{"points", points}, {"flipped", project.flipped}};
     root["depth"]["shownMm"] = project.depthMm;
     if (project.zoneWeights) root["depth"]["zoneWeights"] = *project.zoneWeights;
+    if (!project.insertion.isFeed())
+        root["insertion"] = {{"mesialDeg", project.insertion.mesialDeg},
+                             {"incisalDeg", project.insertion.incisalDeg}};
     root["layersMm"] = project.layersMm;
     root["plan"] = {
         {"burDiameterMm", project.plan.plan.bur.diameterMm},
@@ -307,6 +324,7 @@ DesignProject parseProject(std::string_view text, const std::string& projectPath
     parseScan(in, in.member(root, "", "scan"), projectPath, project);
     parseDesign(in, root, project);
     parsePlanAndCalibration(in, root, project);
+    parseInsertion(in, root, project);
     return project;
 }
 

@@ -2,7 +2,8 @@
 // The design saved as a project file (.vprep): JSON with a format version holding the scan
 // (its path, relative to the project file when it can be, or an embedded base64 copy of the
 // scan file), the margin points, the preparation side, the tooth, the depth shown and its
-// three-zone profile, the layers, the bur path parameters and the calibration pairs.
+// three-zone profile, the layers, the insertion axis, the bur path parameters and the
+// calibration pairs.
 //
 // {"format": "veneerprep-project", "version": 1,
 //  "scan": {"path": "scan.stl", "name": "scan.stl"}
@@ -11,6 +12,7 @@
 //  "margin": {"points": [[x, y, z], ...], "flipped": false},
 //  "depth": {"shownMm": 0.15, "zoneWeights": [cervical, middle, incisal]},   (weights optional)
 //  "layersMm": [0.15, 0.30, 0.45],
+//  "insertion": {"mesialDeg": 0, "incisalDeg": 0},   (optional: absent, the feed direction)
 //  "plan": {"burDiameterMm": 1.2, "scallopMm": 0.01, "speedMmS": 12, "margin": "shoulder"},
 //  "calibration": {"pairs": [{"model": [x, y, z], "robot": [x, y, z]}, ...],
 //                  "scan": {"name": "scan.stl", "vertices": V, "faces": F, "checksum": "..."}},
@@ -26,6 +28,7 @@
 #include <string_view>
 #include <vector>
 
+#include "design/insertion_axis.h"
 #include "design/preparation.h"
 #include "mesh/triangle_mesh.h"
 #include "preparation_plan.h"
@@ -50,6 +53,8 @@ struct DesignProject {
     /// Relative depths of the cervical, middle and incisal thirds; unset: uniform depth.
     std::optional<std::array<double, 3>> zoneWeights;
     std::vector<double> layersMm = kStudyLayersMm;
+    /// The veneer's insertion axis as tilts from the feed direction (docs/method.md §31).
+    InsertionTilt insertion;
     /// The plan step's bur, scallop, speed and margin profile.
     PlanSettings plan;
     std::vector<PointPair> calibration;
@@ -71,7 +76,8 @@ void writeProject(const std::string& path, const DesignProject& project, bool em
 /// \throw IoError naming projectPath and the JSON byte offset or the member (as a JSON
 /// pointer such as /margin/points/3/1) and what is wrong: malformed JSON, another format or
 /// version, a missing or mistyped member, a non-finite or out-of-range number (coordinates
-/// beyond ±10 m, depths outside the core's range, a bad FDI number), bad base64, a
+/// beyond ±10 m, depths outside the core's range, a bad FDI number, an insertion tilt beyond
+/// ±kMaxInsertionTiltDeg), bad base64, a
 /// calibration scan that is not {name, vertices, faces, checksum of 64 hexadecimal digits}.
 DesignProject parseProject(std::string_view text, const std::string& projectPath);
 /// readFileBytes + parseProject. \throw IoError.

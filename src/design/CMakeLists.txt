@@ -3,6 +3,7 @@ add_library(vp_design STATIC
   cross_section.cpp
   depth_profile.cpp
   enamel_reserve.cpp
+  insertion_axis.cpp
   margin_chord_split.cpp
   margin_cut.cpp
   margin_distance.cpp

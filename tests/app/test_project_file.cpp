@@ -39,6 +39,7 @@ DesignProject sampleProject() {
     p.depthMm = 0.37;
     p.zoneWeights = std::array<double, 3>{0.5, 0.75, 1.0 / 3.0};
     p.layersMm = {0.1, 0.2 + 0.1, 0.45};
+    p.insertion = {-12.0 / 7.0, 45.0 + 1.0 / 3.0};
     p.plan.plan.bur.diameterMm = 1.4;
     p.plan.plan.scallopMm = 0.015;
     p.plan.plan.speedMmS = 9.5;
@@ -56,6 +57,7 @@ void expectSameDesign(const DesignProject& a, const DesignProject& b) {
     EXPECT_EQ(a.depthMm, b.depthMm);
     EXPECT_EQ(a.zoneWeights, b.zoneWeights);
     EXPECT_EQ(a.layersMm, b.layersMm);
+    EXPECT_TRUE(a.insertion == b.insertion) << "insertion tilts";
     EXPECT_TRUE(a.plan == b.plan) << "bur, scallop, speed and margin profile";
     ASSERT_EQ(a.calibration.size(), b.calibration.size());
     for (size_t k = 0; k < a.calibration.size(); ++k) {
@@ -113,6 +115,17 @@ TEST(ProjectFile, ACalibrationWithoutItsScanReadsAsUnknown) {
     EXPECT_FALSE(back.calibrationScan);
     EXPECT_FALSE(
         json::parse(projectToJson(back, "/tmp/old.vprep", false))["calibration"].contains("scan"));
+}
+
+// Projects saved before the insertion axis was kept open with the feed direction; a design on
+// the feed direction writes no insertion member, so it reads as an older VeneerPrep wrote it.
+TEST(ProjectFile, AProjectWithoutAnInsertionAxisOpensOnTheFeedDirection) {
+    json j = json::parse(projectToJson(sampleProject(), "/tmp/old.vprep", false));
+    EXPECT_EQ(j["insertion"]["incisalDeg"], 45.0 + 1.0 / 3.0);
+    j.erase("insertion");
+    const DesignProject back = parseProject(j.dump(), "/tmp/old.vprep");
+    EXPECT_TRUE(back.insertion.isFeed());
+    EXPECT_FALSE(json::parse(projectToJson(back, "/tmp/old.vprep", false)).contains("insertion"));
 }
 
 TEST(ProjectFile, EmbeddedScanTravelsWithTheProject) {
@@ -197,6 +210,10 @@ TEST(ProjectFile, CorruptAndHostileFilesNameWhatAndWhere) {
          "/margin/points/4/0: the number 1e+300 is outside [-10000.0, 10000.0]"},
         {edited([](json& j) { j["margin"]["points"] = "many"; }),
          "/margin/points: expected an array"},
+        {edited([](json& j) { j["insertion"]["mesialDeg"] = 75; }),
+         "/insertion/mesialDeg: the number 75 is outside [-60.0, 60.0]"},
+        {edited([](json& j) { j["insertion"].erase("incisalDeg"); }),
+         "the member \"incisalDeg\" is missing"},
         {edited([](json& j) { j["margin"]["flipped"] = 1; }),
          "/margin/flipped: expected true or false"},
         {edited([](json& j) { j["tooth"]["fdi"] = 19; }), "/tooth/fdi: FDI tooth number 19"},

@@ -27,6 +27,7 @@ vp_add_test(test_preparation
   scan_fixtures.cpp
   test_depth_profile.cpp
   test_enamel_reserve.cpp
+  test_insertion_axis.cpp
   test_margin_distance.cpp
   test_margin_loops.cpp
   test_offset_border.cpp
