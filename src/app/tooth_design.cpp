@@ -2,6 +2,7 @@
 
 #include <cassert>
 
+#include "design/enamel_reserve.h"
 #include "design/removed_depth.h"
 
 namespace vp {
@@ -43,6 +44,12 @@ void ToothDesign::setFlipped(bool flipped) {
 
 void ToothDesign::setZoneWeights(const std::optional<std::array<double, 3>>& weights) {
     options_.zoneWeights = weights;
+    designer_.reset();
+}
+
+void ToothDesign::setDepthByEnamel(const std::optional<double>& reserveMm) {
+    options_.depthLimitMm =
+        reserveMm ? depthByEnamel(findCrown(surface_), EnamelModel{}, *reserveMm) : nullptr;
     designer_.reset();
 }
 

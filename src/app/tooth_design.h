@@ -36,9 +36,16 @@ class ToothDesign {
     /// The three-zone depth profile of the preparation (PreparationOptions::zoneWeights);
     /// unset: uniform depth.
     void setZoneWeights(const std::optional<std::array<double, 3>>& weights);
+    /// Depth by enamel (docs/method.md §28): each point cut no deeper than the default enamel
+    /// model less `reserveMm` (PreparationOptions::depthLimitMm); unset: no limit.
+    /// \throw InvalidInputError when the crown cannot be found (findCrown) or the reserve leaves
+    ///        no cut; the design then keeps its profile.
+    void setDepthByEnamel(const std::optional<double>& reserveMm);
     const PreparationOptions& preparationOptions() const { return options_; }
     bool hasMargin() const;
     const SegmentedTooth& segmented() const;
+    /// The scan the design is on, prepared for the core (a proposed margin is made on it).
+    const ToothSurface& surface() const { return surface_; }
     /// Closest points on the scan as opened (a calibration's model points are checked on it).
     const ClosestPointTree& scanClosestPoints() const { return surface_.closestPoints(); }
     /// The margin on the surface (the cut's loop), mm, closed.

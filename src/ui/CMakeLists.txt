@@ -10,10 +10,13 @@ add_library(vp_ui STATIC
   pointer_readout.cpp
   main_window_design.cpp
   main_window_files.cpp
+  main_window_guidance.cpp
   main_window_workflow.cpp
   status_line.cpp
   step_dock.cpp
   table_cells.cpp
+  guidance_panel.cpp
+  margin_panel.cpp
   margin_points_model.cpp
   measure_panel.cpp
   plan_panel.cpp

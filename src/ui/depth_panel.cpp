@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "design/enamel_reserve.h"
 #include "design/preparation.h"
 
 namespace vp {
@@ -92,8 +93,39 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent) {
     column->addLayout(zoneGrid);
     connect(profile_, &QCheckBox::toggled, this, [this](bool on) {
         for (QDoubleSpinBox* zone : zones_) zone->setEnabled(on);
+        if (on) enamel_->setChecked(false);
         emit profileEdited(zoneWeights());
     });
+
+    // Depth by enamel (docs/method.md §28): instead of the zones, each point is cut no deeper
+    // than the enamel model leaves the reserve.
+    auto* enamelRow = new QHBoxLayout;
+    enamel_ = new QCheckBox(tr("Depth by enamel, keep"), this);
+    enamel_->setObjectName("enamelProfile");
+    enamel_->setToolTip(
+        tr("Cut each point no deeper than the labial enamel there (model 0.35 / 0.90 / 1.20 mm "
+           "in the cervical / middle / incisal third) less the reserve, so no dentin is "
+           "exposed; replaces the depth by zone"));
+    reserve_ = new QDoubleSpinBox(this);
+    reserve_->setObjectName("enamelReserve");
+    reserve_->setRange(0.0, 0.3);
+    reserve_->setDecimals(2);
+    reserve_->setSingleStep(0.05);
+    reserve_->setSuffix(tr(" mm"));
+    reserve_->setValue(kDefaultEnamelReserveMm);
+    reserve_->setKeyboardTracking(false);
+    reserve_->setEnabled(false);
+    enamelRow->addWidget(enamel_);
+    enamelRow->addWidget(reserve_);
+    enamelRow->addStretch(1);
+    column->addLayout(enamelRow);
+    connect(enamel_, &QCheckBox::toggled, this, [this](bool on) {
+        reserve_->setEnabled(on);
+        if (on) profile_->setChecked(false);
+        emit enamelProfileEdited(enamelReserveMm());
+    });
+    connect(reserve_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [this] { emit enamelProfileEdited(enamelReserveMm()); });
 
     column->addWidget(new QLabel(tr("Layers (cumulative depth, mm)"), this));
     layers_ = new QListWidget(this);
@@ -171,6 +203,18 @@ bool DepthPanel::showPreparation() const {
 
 void DepthPanel::setShowPreparation(bool show) {
     show_->setChecked(show);
+}
+
+std::optional<double> DepthPanel::enamelReserveMm() const {
+    if (!enamel_->isChecked()) return std::nullopt;
+    return reserve_->value();
+}
+
+void DepthPanel::setEnamelReserveMm(const std::optional<double>& reserveMm) {
+    const QSignalBlocker blockEnamel(enamel_), blockReserve(reserve_);
+    enamel_->setChecked(reserveMm.has_value());
+    reserve_->setEnabled(reserveMm.has_value());
+    if (reserveMm) reserve_->setValue(*reserveMm);
 }
 
 std::optional<std::array<double, 3>> DepthPanel::zoneWeights() const {

@@ -1,7 +1,8 @@
 #pragma once
 // The depth step (docs/method.md §8): the depth of the preparation shown, by slider or spin box
 // (0.10–1.50 mm, the core's range), the cumulative layers (default the study's 0.15 / 0.30 /
-// 0.45 mm, editable), and the core's report of the preparation shown: removed volume, depth
+// 0.45 mm, editable), the depth profile (uniform, three zones or depth by enamel), and the core's
+// report of the preparation shown: removed volume, depth
 // accuracy, closedness.
 
 #include <QWidget>
@@ -41,6 +42,10 @@ class DepthPanel : public QWidget {
     std::optional<std::array<double, 3>> zoneWeights() const;
     /// Shows a profile without emitting profileEdited.
     void setZoneWeights(const std::optional<std::array<double, 3>>& weights);
+    /// Depth by enamel (docs/method.md §28): the enamel reserve kept, unset when off.
+    std::optional<double> enamelReserveMm() const;
+    /// Shows it without emitting enamelProfileEdited.
+    void setEnamelReserveMm(const std::optional<double>& reserveMm);
 
     /// Shows the report of the preparation drawn, or a message why there is none.
     void setReport(const LayerReport& report);
@@ -68,6 +73,9 @@ class DepthPanel : public QWidget {
     /// The dentist switched the three-zone profile on or off or changed a zone's depth (not
     /// sent by setZoneWeights).
     void profileEdited(std::optional<std::array<double, 3>> weights);
+    /// The dentist switched depth by enamel on or off or changed its reserve (not sent by
+    /// setEnamelReserveMm).
+    void enamelProfileEdited(std::optional<double> reserveMm);
 
   private:
     void addLayer();
@@ -79,6 +87,8 @@ class DepthPanel : public QWidget {
     QListWidget* layers_;
     QCheckBox* profile_;
     std::array<QDoubleSpinBox*, 3> zones_;
+    QCheckBox* enamel_;
+    QDoubleSpinBox* reserve_;
     QLabel* report_;
     QPushButton* prepare_;
     QPushButton* cancel_;

@@ -23,11 +23,13 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QUndoStack>
+#include <functional>
 #include <iostream>
 #include <optional>
 
 #include "depth_panel.h"
 #include "design/tooth_number.h"
+#include "guidance_panel.h"
 #include "main_window.h"
 #include "mesh/errors.h"
 #include "render/tooth_views.h"
@@ -51,13 +53,26 @@ int fail(const QString& message) {
 }
 
 // Saves the window once the viewport has drawn, then quits with 0 (or 1 if saving failed).
+// Runs `grab` once the check step's guidance has been worked out (at once when it is idle), after
+// the viewport has drawn what it left.
+void grabWhenGuided(vp::MainWindow& window, std::function<void()> grab) {
+    if (!window.guidancePanel()->busy()) {
+        QTimer::singleShot(0, &window, std::move(grab));
+        return;
+    }
+    QTimer::singleShot(100, &window, [&window, grab = std::move(grab)]() mutable {
+        if (!window.guidancePanel()->busy()) window.viewport()->repaint();
+        grabWhenGuided(window, std::move(grab));
+    });
+}
+
 void screenshotWhenDrawn(vp::MainWindow& window, const QString& out) {
     auto* done = new bool(false);
     QObject::connect(
         window.viewport(), &vp::ViewportWidget::frameDrawn, &window, [&window, out, done] {
             if (*done) return;
             *done = true;
-            QTimer::singleShot(0, &window, [&window, out] {
+            grabWhenGuided(window, [&window, out] {
                 const QImage image = window.grab().toImage();
                 QSaveFile file(out);
                 const bool ok =
@@ -101,8 +116,8 @@ int main(int argc, char** argv) {
     const QCommandLineOption depth("depth", "Show the preparation at this depth (0.10-1.50 mm).",
                                    "mm");
     const QCommandLineOption step(
-        "step", "The step in front: import, depth, check, plan, robot, measure, rendering.", "step",
-        "depth");
+        "step", "The step in front: import, margin, depth, check, plan, robot, measure, rendering.",
+        "step", "depth");
     parser.addOptions({tooth, view, depth, step, screenshot, size});
     parser.process(app);
 
@@ -174,7 +189,7 @@ int main(int argc, char** argv) {
     }
     if (!window.showStep(parser.value(step)))
         return fail(
-            QObject::tr("--step expects import, depth, check, plan, robot, measure or "
+            QObject::tr("--step expects import, margin, depth, check, plan, robot, measure or "
                         "rendering"));
     window.show();
     return app.exec();

@@ -31,6 +31,7 @@
 #include "design/tooth_number.h"
 #include "design_edits.h"
 #include "import_panel.h"
+#include "margin_panel.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
 #include "mesh/errors.h"
@@ -61,16 +62,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     viewport_ = new ViewportWidget(points_, this);
     setCentralWidget(viewport_);
     // One tab per step, in the order of the workflow, so that the window still fits a small
-    // screen (800 x 600): import, depth, check (import_panel.h, check_panel.h), then plan, robot
-    // and measure (main_window_workflow.cpp), and the rendering settings last.
+    // screen (800 x 600): import, margin (margin_panel.h), depth, check (import_panel.h,
+    // check_panel.h), then plan, robot and measure (main_window_workflow.cpp), and the rendering
+    // settings last.
     import_ = new ImportPanel(this);
     QDockWidget* importDock = addStepDock(this, tr("Import"), "import", import_);
+    margin_ = new MarginPanel(points_, viewport_, this);
+    margin_->setSurfaceSource(
+        [this] { return currentDesign() ? &currentDesign()->surface() : nullptr; });
+    QDockWidget* marginDock = addStepDock(this, tr("Margin"), "margin", margin_, importDock);
     depth_ = new DepthPanel(this);
-    stepDock_ = addStepDock(this, tr("Depth"), "depth", depth_, importDock);
+    stepDock_ = addStepDock(this, tr("Depth"), "depth", depth_, marginDock);
     check_ = new CheckPanel(viewport_, this);
-    QDockWidget* checkDock = addStepDock(this, tr("Check"), "check", check_, stepDock_);
+    QDockWidget* checkDock = addStepDock(this, tr("Check"), "check", createGuidance(), stepDock_);
     panel_ = new RenderPanel(viewport_->settings(), this);
     addStepDock(this, tr("Rendering"), "rendering", panel_, createWorkflowSteps(checkDock));
+    connectGuidance();
     connect(panel_, &RenderPanel::settingsChanged, viewport_, &ViewportWidget::setSettings);
     connect(panel_, &RenderPanel::feedAxisToggled, viewport_, &ViewportWidget::setFeedAxisVisible);
     connect(import_, &ImportPanel::frameAxesToggled, viewport_,
@@ -127,6 +134,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         } else {
             viewport_->setPreparation(nullptr, {});
             check_->clear(tr("Show the preparation (Depth step) to check it."));
+            showGuidance(nullptr);
         }
     });
     createActions();

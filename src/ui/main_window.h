@@ -37,8 +37,10 @@ struct CalibrationTable;
 class CheckPanel;
 class Autosave;
 class DepthPanel;
+class GuidancePanel;
 class ImportPanel;
 class PointerReadout;
+class MarginPanel;
 class MarginPointsModel;
 class MeasurePanel;
 class PlanPanel;
@@ -133,15 +135,17 @@ class MainWindow : public QMainWindow {
     /// made for this design and the accuracy table of the measurements, when there are any.
     bool exportReport(const QString& path);
 
-    /// Brings a step's tab to the front: import, depth, check, plan, robot, measure or
+    /// Brings a step's tab to the front: import, margin, depth, check, plan, robot, measure or
     /// rendering. False for any other name.
     bool showStep(const QString& name);
 
     ViewportWidget* viewport() const { return viewport_; }
     MarginPointsModel* marginPoints() const { return points_; }
+    MarginPanel* marginPanel() const { return margin_; }
     DepthPanel* depthPanel() const { return depth_; }
     ImportPanel* importPanel() const { return import_; }
     CheckPanel* checkPanel() const { return check_; }
+    GuidancePanel* guidancePanel() const { return guidance_; }
     PointerReadout* pointerReadout() const { return readout_; }
     PlanPanel* planPanel() const { return plan_; }
     RobotPanel* robotPanel() const { return robot_; }
@@ -192,6 +196,13 @@ class MainWindow : public QMainWindow {
     /// `tabWith`; returns the last of their docks.
     class QDockWidget* createWorkflowSteps(class QDockWidget* tabWith);
     void connectDesignHistory();
+    /// The guidance panel (main_window_guidance.cpp) and the check step's widget holding the
+    /// check above it. \pre check_ and depth_ exist.
+    QWidget* createGuidance();
+    /// Joins the guidance and the plan step. \pre createGuidance and createWorkflowSteps ran.
+    void connectGuidance();
+    /// Feeds the guidance the layer shown (null: none).
+    void showGuidance(const PreparationLayer* shown);
     void createProjectActions(QMenu* file);
     /// File → Save (`askPath` false: to the project's file when it has one) or Save as.
     /// \return false when nothing was saved (cancelled or failed, which is reported).
@@ -218,6 +229,7 @@ class MainWindow : public QMainWindow {
     std::vector<ReportPlanLayer> reportPlanRows() const;
 
     MarginPointsModel* points_;
+    MarginPanel* margin_;
     ViewportWidget* viewport_;
     RenderPanel* panel_;
     DepthPanel* depth_;
@@ -233,6 +245,7 @@ class MainWindow : public QMainWindow {
     QTimer layersProgressTimer_;  ///< shows its progress and picks up its end
     ImportPanel* import_;
     CheckPanel* check_;
+    GuidancePanel* guidance_ = nullptr;
     PointerReadout* readout_;
     double marginMs_ = 0.0;
     double preparationMs_ = 0.0;

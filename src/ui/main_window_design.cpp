@@ -191,6 +191,7 @@ void MainWindow::updateMargin() {
         viewport_->setPointMessage(-1, QString());
         viewport_->setMarginDesign({}, nullptr, {});
         viewport_->setPreparation(nullptr, {});
+        showGuidance(nullptr);
         updateStatus();
         return;
     }
@@ -251,6 +252,7 @@ void MainWindow::replaceScan(std::shared_ptr<const TriangleMesh> scan) {
         auto design = std::make_unique<ToothDesign>(*scan);
         design->setFlipped(this->currentDesign()->flipped());
         design->setZoneWeights(this->currentDesign()->preparationOptions().zoneWeights);
+        design->setDepthByEnamel(depth_->enamelReserveMm());
         viewport_->setMesh(scan, tooth_->currentText().toInt());
         document_.replaceScan(scan, std::move(design));
     } catch (const std::exception& e) {
@@ -301,6 +303,7 @@ void MainWindow::updatePreparation() {
         depth_->setMessage(tr("The preparation needs a margin: place at least 3 points."));
         viewport_->setPreparation(nullptr, {});
         check_->clear(tr("The preparation needs a margin: place at least 3 points."));
+        showGuidance(nullptr);
         return;
     }
     QElapsedTimer timer;
@@ -312,10 +315,12 @@ void MainWindow::updatePreparation() {
         const LayerReport report = currentDesign()->report();
         depth_->setReport(report);
         if (check_->isActive()) check_->showCheck(layer, report, currentDesign()->removedDepthMm());
+        showGuidance(&layer);
     } catch (const std::exception& e) {
         depth_->setMessage(userMessage(e));
         viewport_->setPreparation(nullptr, {});
         check_->clear(userMessage(e));
+        showGuidance(nullptr);
     }
     preparationMs_ = elapsedMs(timer);
     updateStatus();

@@ -32,6 +32,7 @@
 #include "design/margin_shape.h"
 #include "design/tooth_number.h"
 #include "design_edits.h"
+#include "guidance_panel.h"
 #include "import_panel.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
@@ -94,6 +95,8 @@ bool MainWindow::openFile(const QString& path, std::optional<int> fdiTooth) {
     document_.openScan(std::move(scan), path.toStdString(),
                        QFileInfo(path).absoluteFilePath().toStdString());
     depth_->setZoneWeights(std::nullopt);
+    depth_->setEnamelReserveMm(std::nullopt);
+    guidance_->setInsertionTilt({});
     import_->setScan(document_.scan());
     QApplication::restoreOverrideCursor();
     showScanToRobotStep();
@@ -159,8 +162,11 @@ void MainWindow::createProjectActions(QMenu* file) {
 }
 
 std::optional<DesignProject> MainWindow::currentProject() const {
-    return document_.project({points_->points(), depth_->depthMm(), depth_->layersMm(),
-                              plan_->settings(), robot_->pairs(), robot_->calibrationScan()});
+    std::optional<DesignProject> project =
+        document_.project({points_->points(), depth_->depthMm(), depth_->layersMm(),
+                           plan_->settings(), robot_->pairs(), robot_->calibrationScan()});
+    if (project) project->insertion = guidance_->insertionTilt();
+    return project;
 }
 
 QString MainWindow::fileName() const {
@@ -271,6 +277,8 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave,
     document_.openProject(opened, QFileInfo(path).absoluteFilePath().toStdString(), fromAutosave);
     import_->setScan(document_.scan());
     depth_->setZoneWeights(project.zoneWeights);
+    depth_->setEnamelReserveMm(std::nullopt);
+    guidance_->setInsertionTilt(project.insertion);
     openedTooth_ = {project.fdiTooth,
                     fromAutosave ? tr("from the restored design") : tr("from the project")};
     applyTooth(project.fdiTooth);

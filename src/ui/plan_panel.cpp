@@ -196,6 +196,7 @@ PlanSettings PlanPanel::settings() const {
     s.plan.bur.diameterMm = diameter_->value();
     s.plan.scallopMm = scallop_->value();
     s.plan.speedMmS = speed_->value();
+    s.plan.insertion = insertion_;
     s.marginProfile = static_cast<MarginProfile>(marginType_->currentData().toInt());
     return s;
 }

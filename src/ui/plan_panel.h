@@ -14,6 +14,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "app/preparation_plan.h"
@@ -37,6 +38,9 @@ class PlanPanel : public QWidget {
 
     PlanSettings settings() const;
     void setSettings(const PlanSettings& settings);
+    /// The direction the plan's approach and retract moves follow (PlanOptions::insertion, the
+    /// design's insertion axis); nothing: the feed axis.
+    void setInsertion(const std::optional<Vec3>& insertion) { insertion_ = insertion; }
 
     /// Starts planning `depthsMm` on the cut tooth in the background (the depth step's
     /// `prepared` layers reused when they fit); planned() follows. `marginPoints` and
@@ -118,6 +122,7 @@ class PlanPanel : public QWidget {
     bool hintShown_ = false;  ///< the message is the hint setMarginReady follows
 
     std::shared_ptr<const TriangleMesh> neighbour_;
+    std::optional<Vec3> insertion_;
     std::shared_ptr<const PreparationPlan> plan_;
     std::vector<Vec3> planPoints_;
     bool planFlipped_ = false;

@@ -113,6 +113,17 @@ void ViewportWidget::setFeedAxisVisible(bool visible) {
     updateOverlays();
 }
 
+void ViewportWidget::setInsertionArrow(const std::optional<Vec3>& insertion) {
+    insertion_ = insertion;
+    updateOverlays();
+}
+
+Arrow ViewportWidget::insertionArrow() const {
+    Arrow arrow = feedAxisArrow(directions_);
+    if (insertion_) arrow.tail = arrow.head - (arrow.tail - arrow.head).norm() * *insertion_;
+    return arrow;
+}
+
 void ViewportWidget::setFrameAxesVisible(bool visible) {
     frameAxesVisible_ = visible;
     updateOverlays();
@@ -339,7 +350,7 @@ void ViewportWidget::updateOverlays() {
     else
         renderer_->setMarginLine(marginLine_, true);
     renderer_->setBurPath(burPath_);
-    renderer_->setFeedAxis(feedAxisVisible_ ? std::optional<Arrow>(feedAxisArrow(directions_))
+    renderer_->setFeedAxis(feedAxisVisible_ ? std::optional<Arrow>(insertionArrow())
                                             : std::nullopt);
     renderer_->setFrameAxes(frameAxesVisible_ ? frameArrows_ : std::vector<Arrow>{});
     doneCurrent();

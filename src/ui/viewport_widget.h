@@ -42,6 +42,13 @@ class ViewportWidget : public QOpenGLWidget {
     void setSettings(const RenderSettings& settings);
     const RenderSettings& settings() const { return settings_; }
     void setFeedAxisVisible(bool visible);
+    /// Draws the feed-axis arrow along the veneer's insertion direction (unit, into the tooth)
+    /// instead, its head where the feed arrow's is; nothing: along the feed axis again.
+    void setInsertionArrow(const std::optional<Vec3>& insertion);
+    /// The arrow drawn for the feed axis or the insertion direction (feed arrow visible or not).
+    Arrow insertionArrow() const;
+    /// The tooth's directions (labial, incisal, mesial) from its frame and FDI number.
+    const ToothDirections& directions() const { return directions_; }
     /// Draws the tooth frame's principal axes (toothFrameArrows) from the scan's centroid.
     void setFrameAxesVisible(bool visible);
     bool frameAxesVisible() const { return frameAxesVisible_; }
@@ -165,6 +172,7 @@ class ViewportWidget : public QOpenGLWidget {
     int fdiTooth_ = 11;
     RenderSettings settings_;
     bool feedAxisVisible_ = true;
+    std::optional<Vec3> insertion_;  ///< the insertion arrow's direction, when it replaces the feed
     bool frameAxesVisible_ = false;
     std::vector<Arrow> frameArrows_;
     std::vector<float> scalars_;

@@ -40,3 +40,7 @@ target_link_libraries(test_ui_workflow PRIVATE vp_ui vp_ui_test_support Qt5::Tes
 # calibration (the window tests need a display; the project file itself: tests/app).
 vp_add_test(test_ui_project SHOWS_WINDOWS test_window_project.cpp test_window_calibration.cpp)
 target_link_libraries(test_ui_project PRIVATE vp_ui Qt5::Test nlohmann_json::nlohmann_json)
+# The margin step's proposal and the check step's guidance (insertion axis, undercuts, enamel,
+# scorecard).
+vp_add_test(test_ui_guidance SHOWS_WINDOWS test_window_guidance.cpp)
+target_link_libraries(test_ui_guidance PRIVATE vp_ui Qt5::Test nlohmann_json::nlohmann_json)

@@ -1,0 +1,240 @@
+// The margin step's proposal and the check step's guidance in the window, driven with QTest under
+// an X server (xvfb-run) on the bundled fdi11 scan: a proposed margin replaces the points as one
+// undoable edit and the scorecard follows a dragged point; the insertion axis's tilts (and its
+// dragged arrow) change the undercuts, which match the core's; the axis is kept in the project;
+// depth by enamel keeps the dentin covered. Without a display every test is skipped.
+
+#include <gtest/gtest.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QPushButton>
+#include <QTest>
+#include <QUndoStack>
+#include <cmath>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "app/tooth_design.h"
+#include "design/insertion_axis.h"
+#include "design/margin_proposal.h"
+#include "design/tooth_surface.h"
+#include "design/undercuts.h"
+#include "mesh/mesh_io.h"
+#include "trajectory/layer_planning.h"
+#include "ui/check_panel.h"
+#include "ui/depth_panel.h"
+#include "ui/guidance_panel.h"
+#include "ui/main_window.h"
+#include "ui/margin_panel.h"
+#include "ui/margin_points_model.h"
+#include "window_fixture.h"
+
+namespace vp::test {
+
+namespace {
+
+const ScorecardLine* line(const Scorecard& card, const std::string& key) {
+    for (const ScorecardLine& l : card.lines)
+        if (l.check == key) return &l;
+    return nullptr;
+}
+
+}  // namespace
+
+class GuidanceTest : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() { windowApplication(); }
+
+    void SetUp() override {
+        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
+        window_ = std::make_unique<MainWindow>();
+        window_->setCloseQuestion([] { return MainWindow::CloseChoice::Discard; });
+        ASSERT_TRUE(window_->openFile(kBundledScan));  // with its example margin
+        ASSERT_TRUE(showAndWaitForFrame(*window_, QSize(1280, 800)));
+        window_->depthPanel()->setDepthMm(0.45);
+        window_->depthPanel()->setShowPreparation(true);
+    }
+
+    void TearDown() override { window_.reset(); }
+
+    GuidancePanel* guidance() const { return window_->guidancePanel(); }
+    QUndoStack* undoStack() const { return window_->undoStack(); }
+
+    // The guidance worked out for the design shown now.
+    ::testing::AssertionResult waitForGuidance() {
+        QTest::qWait(50);  // the preparation's update posts the guidance's
+        if (!QTest::qWaitFor([&] { return !guidance()->busy() && guidance()->scorecard(); },
+                             120000))
+            return ::testing::AssertionFailure()
+                   << "no guidance: " << guidance()->undercutText().toStdString();
+        return ::testing::AssertionSuccess();
+    }
+
+    std::unique_ptr<MainWindow> window_;
+};
+
+TEST_F(GuidanceTest, AProposedMarginIsOneUndoableEditAndTheScorecardFollowsADraggedPoint) {
+    ASSERT_TRUE(waitForGuidance());
+    const std::vector<Vec3> example = window_->marginPoints()->points();
+    MarginPanel* margin = window_->marginPanel();
+    auto* cervical = margin->findChild<QDoubleSpinBox*>("cervicalOffset");
+    ASSERT_TRUE(cervical);
+    EXPECT_DOUBLE_EQ(cervical->value(), 0.5);
+    EXPECT_DOUBLE_EQ(margin->findChild<QDoubleSpinBox*>("incisalOffset")->value(), 1.0);
+    EXPECT_DOUBLE_EQ(margin->findChild<QDoubleSpinBox*>("proximalTurn")->value(), 30.0);
+    cervical->setValue(0.8);
+    QTest::mouseClick(margin->proposeButton(), Qt::LeftButton);
+    // The core's proposal with the distances shown, as one edit.
+    MarginProposalOptions options;
+    options.cervicalOffsetMm = 0.8;
+    const ProposedMargin expected = proposeMargin(ToothSurface(readMesh(kBundledScan)), options);
+    EXPECT_EQ(window_->marginPoints()->points(), expected.points);
+    EXPECT_TRUE(margin->message().startsWith("Proposed 14 points"))
+        << margin->message().toStdString();
+    undoStack()->undo();
+    EXPECT_EQ(window_->marginPoints()->points(), example);
+    undoStack()->redo();
+    ASSERT_EQ(window_->marginPoints()->points(), expected.points);
+
+    ASSERT_TRUE(waitForGuidance());
+    const ScorecardLine* before = line(*guidance()->scorecard(), "cervical_line_distance");
+    ASSERT_TRUE(before);
+    const double beforeMm = before->value;
+    EXPECT_NEAR(beforeMm, 0.8, 0.1) << "the proposal keeps its cervical offset";
+    EXPECT_NE(guidance()->scorecardText().indexOf("Cervical line"), -1);
+
+    // Drag the middle cervical point 0.5 mm toward the root on the screen.
+    const int point = 8;
+    ASSERT_EQ(expected.parts[point], MarginPart::Cervical);
+    const Vec3 p = expected.points[point];
+    const QPoint from = window_->viewport()->widgetPosition(p).toPoint();
+    const QPoint to = window_->viewport()->widgetPosition(p - 0.5 * expected.incisal).toPoint();
+    leftDrag(window_->viewport(), from, to);
+    ASSERT_NE(window_->marginPoints()->points()[point], p) << "the drag moved the point";
+    ASSERT_TRUE(waitForGuidance());
+    const double afterMm = line(*guidance()->scorecard(), "cervical_line_distance")->value;
+    EXPECT_LT(afterMm, beforeMm - 0.2) << "the dragged point runs nearer the cervical line";
+    EXPECT_EQ(undoStack()->undoText(), "move margin point 9");
+}
+
+TEST_F(GuidanceTest, AFailedProposalSaysWhyAndKeepsThePoints) {
+    const std::vector<Vec3> example = window_->marginPoints()->points();
+    MarginPanel* margin = window_->marginPanel();
+    margin->findChild<QDoubleSpinBox*>("cervicalOffset")->setValue(5.0);
+    margin->findChild<QDoubleSpinBox*>("incisalOffset")->setValue(5.0);
+    EXPECT_FALSE(margin->propose());
+    EXPECT_NE(margin->message().indexOf("crown is too short for the distances"), -1)
+        << margin->message().toStdString();
+    EXPECT_EQ(window_->marginPoints()->points(), example);
+}
+
+TEST_F(GuidanceTest, TheInsertionTiltsChangeTheUndercutsAsTheCoreFindsThem) {
+    ASSERT_TRUE(waitForGuidance());
+    ASSERT_TRUE(guidance()->undercuts());
+    EXPECT_EQ(guidance()->undercuts()->undercutVertices, 0) << "none along the feed direction";
+    EXPECT_NE(guidance()->undercutText().indexOf("none"), -1);
+    EXPECT_EQ(line(*guidance()->scorecard(), "undercuts")->status, CheckStatus::Pass);
+
+    guidance()->findChild<QDoubleSpinBox*>("insertionIncisal")->setValue(45.0);
+    ASSERT_TRUE(waitForGuidance());
+    const UndercutMap& shown = *guidance()->undercuts();
+    EXPECT_GT(shown.undercutVertices, 20);
+    EXPECT_GT(shown.undercutAreaMm2, 0.1);
+    EXPECT_GT(shown.undercutMaxMm, 0.01);
+    EXPECT_EQ(line(*guidance()->scorecard(), "undercuts")->status, CheckStatus::Fail);
+    // 45° from the feed axis of the layer shown, toward the incisal edge; the core's map on it.
+    ToothDesign design(*window_->viewport()->mesh());
+    design.updateMargin(window_->marginPoints()->points());
+    const PreparationLayer& layer = design.preparation(0.45);
+    const Vec3 feed = preparationFeedAxis(layer.mesh, layer.regions);
+    const Vec3 insertion = *guidance()->insertion();
+    EXPECT_NEAR(std::acos(std::clamp(insertion.dot(feed), -1.0, 1.0)) * 180.0 / M_PI, 45.0, 1e-6);
+    EXPECT_LT(insertion.dot(window_->viewport()->directions().incisal), 0.0)
+        << "the veneer comes from the incisal side: it moves cervically";
+    const UndercutMap core = undercutMap(layer.mesh, layer.regions, insertion);
+    EXPECT_EQ(shown.undercutVertices, core.undercutVertices);
+    EXPECT_DOUBLE_EQ(shown.undercutMaxMm, core.undercutMaxMm);
+
+    // The map of it over the prepared tooth, in place of the removed-depth map.
+    window_->checkPanel()->setActive(true);
+    guidance()->setMap(GuidanceMap::Undercuts);
+    EXPECT_FALSE(window_->checkPanel()->isActive());
+    ASSERT_TRUE(waitForGuidance());
+    const std::vector<float>& scalars = window_->viewport()->vertexScalars();
+    ASSERT_EQ(scalars.size(), core.undercutMm.size());
+    for (size_t v = 0; v < scalars.size(); ++v)
+        ASSERT_FLOAT_EQ(scalars[v], float(core.undercutMm[v])) << "vertex " << v;
+    auto* legend = window_->viewport()->findChild<QWidget*>("guidanceLegend");
+    ASSERT_TRUE(legend);
+    EXPECT_TRUE(legend->isVisible());
+    // Back on the feed direction: none again.
+    QTest::mouseClick(guidance()->findChild<QPushButton*>("insertionReset"), Qt::LeftButton);
+    ASSERT_TRUE(waitForGuidance());
+    EXPECT_EQ(guidance()->undercuts()->undercutVertices, 0);
+}
+
+TEST_F(GuidanceTest, DraggingTheArrowTiltsTheInsertionAxis) {
+    ASSERT_TRUE(waitForGuidance());
+    ViewportWidget* viewport = window_->viewport();
+    guidance()->dragArrowBox()->setChecked(true);
+    const Arrow arrow = viewport->insertionArrow();
+    // Where the tail of an axis tilted 25° toward incisal is drawn (the tilts' frame on the
+    // layer shown, as the core gives it): the pointer drags the tail there.
+    ToothDesign design(*viewport->mesh());
+    design.updateMargin(window_->marginPoints()->points());
+    const PreparationLayer& layer = design.preparation(0.45);
+    const InsertionFrame frame =
+        insertionFrame(preparationFeedAxis(layer.mesh, layer.regions),
+                       viewport->directions().incisal, viewport->directions().mesial);
+    const double length = (arrow.tail - arrow.head).norm();
+    const Vec3 wanted = arrow.head - length * insertionDirection(frame, {0.0, 25.0});
+    const QPoint grab = viewport->widgetPosition(arrow.tail).toPoint();
+    const QPoint pulled = viewport->widgetPosition(wanted).toPoint();
+    const std::vector<Vec3> points = window_->marginPoints()->points();
+    leftDrag(viewport, grab, pulled);
+    EXPECT_EQ(window_->marginPoints()->points(), points) << "the drag moved no margin point";
+    // The tail follows the pointer on the sphere it sweeps about the head (to within the pixel
+    // the pointer rounds to, about 0.05 mm here, and the spin boxes' 0.1°).
+    const InsertionTilt tilt = guidance()->insertionTilt();
+    EXPECT_NEAR(tilt.incisalDeg, 25.0, 1.0);
+    EXPECT_NEAR(tilt.mesialDeg, 0.0, 1.0);
+    EXPECT_GT((viewport->insertionArrow().tail - arrow.tail).norm(), 0.5);
+}
+
+TEST_F(GuidanceTest, TheInsertionAxisIsKeptInTheProject) {
+    const std::filesystem::path dir = freshTestDirectory("vp_guidance_");
+    const std::string plain = (dir / "feed.vprep").string();
+    ASSERT_TRUE(window_->saveProject(QString::fromStdString(plain)));
+    EXPECT_FALSE(nlohmann::json::parse(readFileBytes(plain)).contains("insertion"));
+
+    guidance()->findChild<QDoubleSpinBox*>("insertionMesial")->setValue(-10.0);
+    guidance()->findChild<QDoubleSpinBox*>("insertionIncisal")->setValue(22.5);
+    const std::string tilted = (dir / "tilted.vprep").string();
+    ASSERT_TRUE(window_->saveProject(QString::fromStdString(tilted)));
+
+    MainWindow reopened;
+    reopened.setCloseQuestion([] { return MainWindow::CloseChoice::Discard; });
+    ASSERT_TRUE(reopened.openProject(QString::fromStdString(tilted)))
+        << reopened.lastError().toStdString();
+    EXPECT_TRUE(reopened.guidancePanel()->insertionTilt() == (InsertionTilt{-10.0, 22.5}));
+    ASSERT_TRUE(reopened.openProject(QString::fromStdString(plain)));
+    EXPECT_TRUE(reopened.guidancePanel()->insertionTilt().isFeed());
+}
+
+TEST_F(GuidanceTest, DepthByEnamelKeepsTheDentinCovered) {
+    ASSERT_TRUE(waitForGuidance());
+    ASSERT_TRUE(guidance()->enamel());
+    // The study's uniform 0.45 mm reaches dentin cervically (docs/method.md §28).
+    EXPECT_GT(guidance()->enamel()->exposedAreaMm2, 1.0);
+    EXPECT_EQ(line(*guidance()->scorecard(), "enamel")->status, CheckStatus::Fail);
+    window_->depthPanel()->findChild<QCheckBox*>("enamelProfile")->setChecked(true);
+    ASSERT_TRUE(waitForGuidance());
+    EXPECT_EQ(guidance()->enamel()->exposedAreaMm2, 0.0);
+    EXPECT_EQ(guidance()->enamel()->warningAreaMm2, 0.0);
+    EXPECT_GT(guidance()->enamel()->minRemainingMm, 0.1 - 0.006);
+    EXPECT_NE(line(*guidance()->scorecard(), "enamel")->status, CheckStatus::Fail);
+}
+
+}  // namespace vp::test
