@@ -261,8 +261,10 @@ GuidancePanel::GuidancePanel(ViewportWidget* viewport, QWidget* parent)
     auto* mapRow = new QHBoxLayout;
     map_ = new QComboBox(enamel);
     map_->setObjectName("guidanceMap");
+    map_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    map_->setMinimumContentsLength(10);
     map_->addItem(tr("none"), int(GuidanceMap::None));
-    map_->addItem(tr("undercuts along the insertion axis"), int(GuidanceMap::Undercuts));
+    map_->addItem(tr("undercuts"), int(GuidanceMap::Undercuts));
     map_->addItem(tr("enamel left"), int(GuidanceMap::Enamel));
     mapRow->addWidget(new QLabel(tr("Colour map"), enamel));
     mapRow->addWidget(map_, 1);
@@ -278,6 +280,8 @@ GuidancePanel::GuidancePanel(ViewportWidget* viewport, QWidget* parent)
     auto* materialRow = new QHBoxLayout;
     material_ = new QComboBox(card);
     material_->setObjectName("scorecardMaterial");
+    material_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    material_->setMinimumContentsLength(10);
     for (const MaterialPreset& m : materialPresets())
         material_->addItem(
             tr("%1 (%2 mm)").arg(QString::fromStdString(m.name)).arg(m.minThicknessMm, 0, 'f', 1),
@@ -302,7 +306,9 @@ GuidancePanel::GuidancePanel(ViewportWidget* viewport, QWidget* parent)
     cardTable_->setSelectionMode(QAbstractItemView::NoSelection);
     // All lines in sight: the step's own scroll area scrolls, not the table.
     cardTable_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    cardTable_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    // Narrow steps scroll the table sideways rather than widen the step past its dock.
+    cardTable_->setMinimumWidth(0);
+    cardTable_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     cardColumn->addWidget(cardTable_, 1);
     column->addWidget(card, 1);
     connect(material_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] {
