@@ -22,11 +22,13 @@
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <functional>
 #include <iostream>
 #include <optional>
 
 #include "depth_panel.h"
 #include "design/tooth_number.h"
+#include "guidance_panel.h"
 #include "main_window.h"
 #include "mesh/errors.h"
 #include "render/tooth_views.h"
@@ -50,13 +52,26 @@ int fail(const QString& message) {
 }
 
 // Saves the window once the viewport has drawn, then quits with 0 (or 1 if saving failed).
+// Runs `grab` once the check step's guidance has been worked out (at once when it is idle), after
+// the viewport has drawn what it left.
+void grabWhenGuided(vp::MainWindow& window, std::function<void()> grab) {
+    if (!window.guidancePanel()->busy()) {
+        QTimer::singleShot(0, &window, std::move(grab));
+        return;
+    }
+    QTimer::singleShot(100, &window, [&window, grab = std::move(grab)]() mutable {
+        if (!window.guidancePanel()->busy()) window.viewport()->repaint();
+        grabWhenGuided(window, std::move(grab));
+    });
+}
+
 void screenshotWhenDrawn(vp::MainWindow& window, const QString& out) {
     auto* done = new bool(false);
     QObject::connect(
         window.viewport(), &vp::ViewportWidget::frameDrawn, &window, [&window, out, done] {
             if (*done) return;
             *done = true;
-            QTimer::singleShot(0, &window, [&window, out] {
+            grabWhenGuided(window, [&window, out] {
                 const QImage image = window.grab().toImage();
                 QSaveFile file(out);
                 const bool ok =

@@ -31,6 +31,7 @@
 #include "design/tooth_number.h"
 #include "import_panel.h"
 #include "margin_panel.h"
+#include "margin_proposal_panel.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
 #include "mesh/errors.h"
@@ -62,22 +63,27 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     viewport_ = new ViewportWidget(points_, this);
     setCentralWidget(viewport_);
     // The steps in the order of the workflow, each in reach in the step list on the left:
-    // import, margin, depth, check (import_panel.h, margin_panel.h, depth_panel.h,
-    // check_panel.h), then plan, robot and measure (main_window_workflow.cpp), and apart from
-    // them the rendering settings; the chosen step's panel on the right of the model.
+    // import, margin (its points' status and the proposal), depth, check (its checks, the
+    // guidance and the simulated cut), then plan, robot and measure (main_window_workflow.cpp),
+    // and apart from them the rendering settings; the chosen step's panel on the right of the
+    // model.
     createStepColumns();
     import_ = new ImportPanel(this);
     addStep(tr("Import"), "import", scrolledPanel(import_, this));
     margin_ = new MarginPanel(this);
-    addStep(tr("Margin"), "margin", scrolledPanel(margin_, this));
+    proposal_ = new MarginProposalPanel(points_, viewport_, this);
+    proposal_->setSurfaceSource(
+        [this] { return currentDesign() ? &currentDesign()->surface() : nullptr; });
+    addStep(tr("Margin"), "margin", scrolledPanel(stackedPanels(margin_, proposal_), this));
     connect(margin_, &MarginPanel::flipRequested, this, &MainWindow::flipPreparationSide);
     connect(margin_, &MarginPanel::loadRequested, this, &MainWindow::chooseMarginFile);
     depth_ = new DepthPanel(this);
     addStep(tr("Depth"), "depth", scrolledPanel(depth_, this));
     check_ = new CheckPanel(viewport_, this);
     simulation_ = new SimulatedCutPanel(viewport_, check_, this);
-    addStep(tr("Check"), "check", scrolledPanel(checkStepColumn(check_, simulation_), this));
+    addStep(tr("Check"), "check", scrolledPanel(stackedPanels(createGuidance(), simulation_), this));
     createWorkflowSteps();
+    connectGuidance();
     panel_ = new RenderPanel(viewport_->settings(), this);
     addStep(tr("Rendering"), "rendering", scrolledPanel(panel_, this), false);
     connect(panel_, &RenderPanel::settingsChanged, viewport_, &ViewportWidget::setSettings);
@@ -138,6 +144,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         } else {
             viewport_->setPreparation(nullptr, {});
             check_->clear(tr("Show the preparation (Depth step) to check it."));
+            showGuidance(nullptr);
         }
     });
     createActions();

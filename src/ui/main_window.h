@@ -38,8 +38,10 @@ class MarginPanel;
 class StepList;
 class Autosave;
 class DepthPanel;
+class GuidancePanel;
 class ImportPanel;
 class PointerReadout;
+class MarginProposalPanel;
 class MarginPointsModel;
 class MeasurePanel;
 class PlanPanel;
@@ -153,10 +155,13 @@ class MainWindow : public QMainWindow {
 
     ViewportWidget* viewport() const { return viewport_; }
     MarginPointsModel* marginPoints() const { return points_; }
+    MarginPanel* marginPanel() const { return margin_; }
+    MarginProposalPanel* marginProposalPanel() const { return proposal_; }
     DepthPanel* depthPanel() const { return depth_; }
     ImportPanel* importPanel() const { return import_; }
     CheckPanel* checkPanel() const { return check_; }
     SimulatedCutPanel* simulatedCutPanel() const { return simulation_; }
+    GuidancePanel* guidancePanel() const { return guidance_; }
     PointerReadout* pointerReadout() const { return readout_; }
     PlanPanel* planPanel() const { return plan_; }
     RobotPanel* robotPanel() const { return robot_; }
@@ -217,6 +222,13 @@ class MainWindow : public QMainWindow {
     void fitPanelColumn();
     void connectSimulatedCut();
     void connectDesignHistory();
+    /// The guidance panel (main_window_guidance.cpp) and the check step's widget holding the
+    /// check above it. \pre check_ and depth_ exist.
+    QWidget* createGuidance();
+    /// Joins the guidance and the plan step. \pre createGuidance and createWorkflowSteps ran.
+    void connectGuidance();
+    /// Feeds the guidance the layer shown (null: none).
+    void showGuidance(const PreparationLayer* shown);
     void createProjectActions(QMenu* file);
     /// File → Save (`askPath` false: to the project's file when it has one) or Save as.
     /// \return false when nothing was saved (cancelled or failed, which is reported).
@@ -274,6 +286,7 @@ class MainWindow : public QMainWindow {
     ImportPanel* import_;
     CheckPanel* check_;
     SimulatedCutPanel* simulation_;
+    GuidancePanel* guidance_ = nullptr;
     PointerReadout* readout_;
     double marginMs_ = 0.0;
     double preparationMs_ = 0.0;
@@ -284,6 +297,7 @@ class MainWindow : public QMainWindow {
     class QStackedWidget* stepPages_ = nullptr;
     StepList* steps_ = nullptr;
     MarginPanel* margin_ = nullptr;
+    MarginProposalPanel* proposal_ = nullptr;
     bool docksFitted_ = false;
     QString lastError_;
     bool embedScan_ = false;  ///< File → Embed the scan in the project

@@ -33,6 +33,7 @@
 #include "design/margin_points.h"
 #include "design/margin_shape.h"
 #include "design/tooth_number.h"
+#include "guidance_panel.h"
 #include "import_panel.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
@@ -96,6 +97,8 @@ bool MainWindow::openFile(const QString& path, std::optional<int> fdiTooth) {
     document_.openScan(std::move(scan), path.toStdString(),
                        QFileInfo(path).absoluteFilePath().toStdString());
     depth_->setZoneWeights(std::nullopt);
+    depth_->setEnamelReserveMm(std::nullopt);
+    guidance_->setInsertionTilt({});
     import_->setScan(document_.scan());
     QApplication::restoreOverrideCursor();
     showScanToRobotStep();
@@ -177,6 +180,7 @@ std::optional<DesignProject> MainWindow::currentProject() const {
     if (!project) return project;
     project->caseFields = caseFields_;
     project->runs = robot_->layerRun().records();
+    project->insertion = guidance_->insertionTilt();
     const std::shared_ptr<const PreparationPlan> plan = plan_->currentPlan();
     if (plan && design() && plan_->isPlanFor(designedPoints_, design()->flipped())) {
         project->planSha256 = planDigest(*plan);
@@ -334,6 +338,8 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave,
     document_.openProject(opened, QFileInfo(path).absoluteFilePath().toStdString(), fromAutosave);
     import_->setScan(document_.scan());
     depth_->setZoneWeights(project.zoneWeights);
+    depth_->setEnamelReserveMm(std::nullopt);
+    guidance_->setInsertionTilt(project.insertion);
     openedTooth_ = {project.fdiTooth,
                     fromAutosave ? tr("from the restored design") : tr("from the project")};
     applyTooth(project.fdiTooth);

@@ -163,16 +163,6 @@ void SimulationMark::setVerdict(const std::optional<SimulationVerdict>& verdict)
                       : "QLabel { background: rgb(200, 235, 200); color: rgb(20, 80, 30); }");
 }
 
-QWidget* checkStepColumn(QWidget* check, QWidget* simulation) {
-    auto* column = new QWidget(check->parentWidget());
-    auto* layout = new QVBoxLayout(column);
-    layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(check);
-    layout->addWidget(simulation);
-    layout->addStretch(1);
-    return column;
-}
-
 SimulatedCutPanel::SimulatedCutPanel(ViewportWidget* viewport, CheckPanel* check, QWidget* parent)
     : QWidget(parent), viewport_(viewport), check_(check) {
     setObjectName("simulatedCutPanel");

@@ -81,8 +81,6 @@ class SimulationMark : public QLabel {
     bool failed_ = false;
 };
 
-/// The Check step's column: the removed-depth check with the simulated cut under it.
-QWidget* checkStepColumn(QWidget* check, QWidget* simulation);
 
 class SimulatedCutPanel : public QWidget {
     Q_OBJECT

@@ -3,6 +3,7 @@
 #include <QDockWidget>
 #include <QMainWindow>
 #include <QScrollArea>
+#include <QVBoxLayout>
 #include <algorithm>
 
 namespace vp {
@@ -29,6 +30,16 @@ QScrollArea* scrolledPanel(QWidget* panel, QWidget* parent) {
 void fitStepDock(QMainWindow* window, QDockWidget* dock, double share, int minimum, int maximum) {
     const int width = std::clamp(static_cast<int>(share * window->width()), minimum, maximum);
     window->resizeDocks({dock}, {width}, Qt::Horizontal);
+}
+
+QWidget* stackedPanels(QWidget* top, QWidget* below) {
+    auto* column = new QWidget(top->parentWidget());
+    auto* layout = new QVBoxLayout(column);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(top);
+    layout->addWidget(below);
+    layout->addStretch(1);
+    return column;
 }
 
 }  // namespace vp

@@ -21,6 +21,10 @@ QDockWidget* addSideDock(QMainWindow* window, const QString& title, const char* 
 /// `panel` in a frameless scroll area that scrolls vertically and fits the panel's width.
 QScrollArea* scrolledPanel(QWidget* panel, QWidget* parent);
 
+/// One step's page of two panels: `top` with `below` under it (e.g. the Check step's checks
+/// with the simulated cut), the rest of the column left empty.
+QWidget* stackedPanels(QWidget* top, QWidget* below);
+
 /// Gives `dock` `share` of the window's width, within [minimum, maximum] pixels.
 /// \pre `dock` was added by addSideDock and the window has its final size.
 void fitStepDock(QMainWindow* window, QDockWidget* dock, double share, int minimum, int maximum);

@@ -55,3 +55,7 @@ target_link_libraries(test_ui_record PRIVATE vp_ui vp_pdf_layout Qt5::Test)
 # The Check step's simulated cut: the map, figures and preview, the marks and the send question.
 vp_add_test(test_ui_window_simulation SHOWS_WINDOWS test_window_simulation.cpp)
 target_link_libraries(test_ui_window_simulation PRIVATE vp_ui Qt5::Test)
+# The margin step's proposal and the check step's guidance (insertion axis, undercuts, enamel,
+# scorecard).
+vp_add_test(test_ui_guidance SHOWS_WINDOWS test_window_guidance.cpp)
+target_link_libraries(test_ui_guidance PRIVATE vp_ui Qt5::Test nlohmann_json::nlohmann_json)
