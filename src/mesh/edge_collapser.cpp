@@ -33,6 +33,7 @@ EdgeCollapser::EdgeCollapser(const TriangleMesh& mesh, const SimplifyOptions& op
     : cosMaxNormalChange_(std::cos(options.maxNormalChangeDeg * M_PI / 180.0)),
       minQuality_(options.minTriangleQuality),
       borderWeight_(options.boundaryWeight),
+      keepInputVertices_(options.keepInputVertices),
       maxErrorMm_(options.maxErrorMm > 0.0 ? options.maxErrorMm : kInfinity),
       borderToleranceMm_(std::min(options.borderToleranceMm, maxErrorMm_)) {
     const int nv = mesh.vertexCount();

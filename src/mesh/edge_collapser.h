@@ -60,6 +60,7 @@ class EdgeCollapser {
         const Vec3 edge = pos(v) - eu.p;
         const bool borderU = has(u, kBorder), borderV = has(v, kBorder);
         if (borderU || borderV) return endpointPlacement(q, edge, borderU, borderV, maxErrorMm_);
+        if (keepInputVertices_) return endpointPlacement(q, edge, true, true, maxErrorMm_);
         return optimalPlacement(q, edge, maxErrorMm_);
     }
     bool chordFollowsBorder(int from, int to) const;
@@ -95,8 +96,9 @@ class EdgeCollapser {
     double cosMaxNormalChange_;
     double minQuality_;
     double borderWeight_;
-    double maxErrorMm_;  // collapses whose error distance exceeds this are not considered
-    Vec3 origin_;        // positions are kept relative to the bounding-box centre for precision
+    bool keepInputVertices_;  // subset placement: a collapse keeps one end where it is
+    double maxErrorMm_;       // collapses whose error distance exceeds this are not considered
+    Vec3 origin_;  // positions are kept relative to the bounding-box centre for precision
 
     Vec3 pos(int v) const { return vertex_[v].position(); }
     int& faceCount(int v) { return vertex_[v].faceCount; }

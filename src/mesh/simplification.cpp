@@ -89,6 +89,19 @@ void checkOptions(const SimplifyOptions& o) {
              std::to_string(o.boundaryWeight));
 }
 
+// The input vertex of each result vertex when every result vertex is an input vertex at its
+// exact position: replayCollapses keeps the input order, so the result's vertices are a
+// subsequence of the input's, matched in one walk.
+std::vector<int> inputVertices(const TriangleMesh& input, const TriangleMesh& result) {
+    std::vector<int> index(result.positions.size());
+    int i = 0;
+    for (size_t j = 0; j < result.positions.size(); ++j) {
+        while (input.positions[i] != result.positions[j]) ++i;
+        index[j] = i++;
+    }
+    return index;
+}
+
 }  // namespace
 
 SimplifyResult simplifyMesh(const TriangleMesh& mesh, const SimplifyOptions& options) {
@@ -109,6 +122,7 @@ SimplifyResult simplifyMesh(const TriangleMesh& mesh, const SimplifyOptions& opt
     if (!measure) {
         result.collapses = static_cast<int>(count);
         result.quadricErrorMm = largestError(log, count);
+        if (options.keepInputVertices) result.inputVertex = inputVertices(mesh, result.mesh);
         return result;
     }
     const HausdorffMeter meter(mesh);
@@ -135,6 +149,7 @@ SimplifyResult simplifyMesh(const TriangleMesh& mesh, const SimplifyOptions& opt
     result.collapses = static_cast<int>(count);
     result.quadricErrorMm = largestError(log, count);
     result.hausdorffMm = distance;
+    if (options.keepInputVertices) result.inputVertex = inputVertices(mesh, result.mesh);
     return result;
 }
 

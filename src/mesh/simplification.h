@@ -38,6 +38,12 @@ struct SimplifyOptions {
     /// Open borders keep their input vertices and may only be shortened by chords that pass
     /// within this distance (mm) of the input border vertices they replace.
     double borderToleranceMm = 0.01;
+    /// Subset placement (Garland & Heckbert 1997, §4): every collapse keeps one of its two
+    /// vertices where it is, so the result's vertices are input vertices at their exact
+    /// positions (SimplifyResult::inputVertex) and a copy drawn over the input's vertex buffer
+    /// needs only its triangles (docs/method.md §40). The error is somewhat larger than with
+    /// the optimal placement for the same face count.
+    bool keepInputVertices = false;
     /// Whether to measure the result's Hausdorff distance (always done with maxErrorMm).
     bool measureHausdorff = true;
     /// Called with the fraction done; returning false stops the work with CancelledError.
@@ -53,6 +59,9 @@ struct SimplifyResult {
     /// Sampled symmetric Hausdorff distance between result and input (mm; see hausdorff.h);
     /// negative when not measured.
     double hausdorffMm = -1.0;
+    /// With keepInputVertices: per vertex of `mesh`, the input vertex it is (ascending);
+    /// empty otherwise.
+    std::vector<int> inputVertex;
 };
 
 /// Simplifies `mesh` by quadric edge collapse to options.targetFaces faces and/or to the

@@ -231,6 +231,27 @@ TEST(SimplifyStop, FaceTargetAndBoundTogetherStopAtTheFirst) {
     EXPECT_LE(r.hausdorffMm, 0.05);
 }
 
+TEST(SimplifySubset, KeptVerticesAreInputVerticesAtTheirPositions) {
+    const TriangleMesh& input = scan(kClosed11);
+    SimplifyOptions options;
+    options.targetFaces = 4000;
+    options.keepInputVertices = true;
+    const SimplifyResult r = simplifyMesh(input, options);
+    EXPECT_LE(r.mesh.faceCount(), 4000);
+    ASSERT_EQ(r.inputVertex.size(), r.mesh.positions.size());
+    for (size_t v = 0; v < r.inputVertex.size(); ++v) {
+        ASSERT_EQ(r.mesh.positions[v], input.positions[r.inputVertex[v]]) << "vertex " << v;
+        if (v > 0) {
+            ASSERT_LT(r.inputVertex[v - 1], r.inputVertex[v]);
+        }
+    }
+    expectSound(input, r.mesh);
+    // Subset placement costs some accuracy against the optimal placement, not much.
+    const SimplifyResult optimal = simplifyTo(input, 4000);
+    EXPECT_LT(r.hausdorffMm, 2.0 * optimal.hausdorffMm + 0.01);
+    EXPECT_TRUE(simplifyTo(input, 4000).inputVertex.empty());
+}
+
 TEST(SimplifyProgress, ReportsRisingFractionsAndCancels) {
     const TriangleMesh& input = scan(kClosed11);
     std::vector<double> seen;
