@@ -1,9 +1,13 @@
-// The window's live updates on the bundled 28k-face scan, end to end as the dentist sees them:
-// a dragged margin point (the core's MarginEditor, the regions and the margin line handed to
-// the viewport, the frame drawn) and a moved depth slider (PreparationDesigner, the report,
-// the preparation uploaded, the frame drawn). The peer is the core call alone on the same
+// The window's live updates, end to end as the dentist sees them, on the bundled 28k-face scan
+// and the dense 456k-face scan: a dragged margin point (the core's MarginEditor, the regions and
+// the margin line handed to the viewport, the frame drawn) and a moved depth slider
+// (PreparationDesigner, the report, the preparation's moved vertices uploaded, the frame drawn).
+// Each is timed at rest (the full mesh, 4x multisampling: a step made in one go) and in
+// interaction (the viewport told the view moves, as its drag and the slider do: the interaction
+// copy, no multisampling; docs/method.md §40). The peer is the core call alone on the same
 // input, so the ratio is what the window adds. Needs an X display (run under xvfb-run).
-// Usage: window_update_bench [SCAN] (default: the bundled incisor with its example margin).
+// Usage: window_update_bench [SCAN...] (default: the bundled incisor and the dense scan, with
+// the bundled scan's example margin, which fits both).
 
 #include <QApplication>
 #include <QSignalSpy>
@@ -13,8 +17,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <string>
 #include <vector>
 
+#include "bench_data.h"
 #include "design/preparation.h"
 #include "design/segmentation.h"
 #include "design/tooth_surface.h"
@@ -41,8 +47,121 @@ double timedFrame(vp::ViewportWidget* viewport, const std::function<void()>& cha
     QSignalSpy drawn(viewport, &vp::ViewportWidget::frameDrawn);
     const auto start = Clock::now();
     change();
-    if (drawn.isEmpty() && !drawn.wait(10000)) std::abort();
+    if (drawn.isEmpty() && !drawn.wait(60000)) std::abort();
     return ms(start);
+}
+
+// Waits until the viewport has drawn at rest again.
+void waitForRest(vp::ViewportWidget* viewport) {
+    QSignalSpy drawn(viewport, &vp::ViewportWidget::frameDrawn);
+    while (viewport->interacting() || viewport->renderStats().lastFrameMoving)
+        if (!drawn.wait(60000)) std::abort();
+}
+
+struct Timings {
+    std::vector<double> core, update, rest, moving;
+    int restFaces = 0, movingFaces = 0;
+};
+
+void printRow(const char* name, const Timings& t) {
+    const double core = median(t.core), rest = median(t.rest), moving = median(t.moving);
+    std::printf("| %-22s | %8.2f | %8.2f | %9.1f | %9.1f | %6.2f | %d / %d\n", name, core,
+                median(t.update), rest, moving, moving / rest, t.restFaces, t.movingFaces);
+}
+
+bool benchScan(const QString& scan) {
+    vp::MainWindow window;
+    if (!window.openFile(scan, 11)) return false;
+    if (window.marginPoints()->points().size() < 3 &&
+        !window.loadMarginPoints(QString::fromStdString(vp::bench::exampleMargin())))
+        return false;
+    window.resize(1280, 800);
+    vp::ViewportWidget* viewport = window.viewport();
+    QSignalSpy first(viewport, &vp::ViewportWidget::frameDrawn);
+    window.show();
+    if (!first.wait(60000)) return false;
+    const vp::TriangleMesh& mesh = *viewport->mesh();
+    const bool dense = mesh.faceCount() >= 2 * vp::kInteractionFaces;
+    QSignalSpy ready(viewport, &vp::ViewportWidget::interactionDetailReady);
+    const auto simplifyStart = Clock::now();
+    if (dense && viewport->interactionFaces() == 0 && !ready.wait(120000)) return false;
+    const double scanCopyMs = dense ? ms(simplifyStart) : 0.0;
+
+    const vp::ToothSurface surface(mesh);
+    vp::MarginEditor editor(surface);
+    const std::vector<vp::Vec3> base = window.marginPoints()->points();
+    const int steps = dense ? 10 : 30;
+    // Point 3 dragged back and forth along the surface in 0.05 mm steps.
+    std::vector<std::vector<vp::Vec3>> drags;
+    for (int step = 0; step < steps; ++step) {
+        std::vector<vp::Vec3> points = base;
+        const double offset = 0.05 * (step % 20 < 10 ? step % 20 : 20 - step % 20);
+        points[3] =
+            surface.closestPoints().closest(points[3] + vp::Vec3(offset, 0, 0.5 * offset)).point;
+        drags.push_back(points);
+    }
+    Timings margin;
+    vp::MarginPointsModel* model = window.marginPoints();
+    model->setSelected(3);
+    for (bool moving : {false, true}) {
+        for (const auto& points : drags) {
+            auto start = Clock::now();
+            editor.update(points);
+            if (!moving) margin.core.push_back(ms(start));
+            (moving ? margin.moving : margin.rest).push_back(timedFrame(viewport, [&] {
+                if (moving) viewport->beginInteraction();
+                model->preview(3, points[3]);
+            }));
+            if (!moving) margin.update.push_back(window.lastMarginUpdateMs());
+            (moving ? margin.movingFaces : margin.restFaces) =
+                viewport->renderStats().lastFrameFaces;
+        }
+        waitForRest(viewport);
+    }
+    if (!window.marginError().isEmpty()) return false;
+
+    vp::DepthPanel* depth = window.depthPanel();
+    depth->setShowPreparation(true);
+    QSignalSpy preparationReady(viewport, &vp::ViewportWidget::interactionDetailReady);
+    if (dense && !preparationReady.wait(120000)) return false;
+    waitForRest(viewport);
+    const vp::PreparationDesigner designer(editor.current());
+    vp::PreparationLayer layer;
+    Timings depthStep;
+    std::size_t movedBytes = 0;
+    for (bool moving : {false, true}) {
+        for (int step = 0; step < steps; ++step) {
+            const double mm = (moving ? 0.50 : 0.20) + 0.01 * step;  // every step moves it
+            auto start = Clock::now();
+            designer.update(mm, layer);
+            if (!moving) depthStep.core.push_back(ms(start));
+            (moving ? depthStep.moving : depthStep.rest).push_back(timedFrame(viewport, [&] {
+                if (moving) viewport->beginInteraction();
+                depth->setDepthMm(mm);
+            }));
+            if (!moving) depthStep.update.push_back(window.lastPreparationUpdateMs());
+            (moving ? depthStep.movingFaces : depthStep.restFaces) =
+                viewport->renderStats().lastFrameFaces;
+            movedBytes = viewport->renderStats().lastMovedBytes;
+        }
+        waitForRest(viewport);
+    }
+    std::printf("window_update_bench on %s (%d faces, %d vertices), %d steps, medians in ms\n",
+                qPrintable(scan), mesh.faceCount(), mesh.vertexCount(), steps);
+    if (dense)
+        std::printf("interaction copy of the scan: %d faces, ready %.1f s after the first frame\n",
+                    viewport->interactionFaces(), scanCopyMs / 1e3);
+    std::printf("a depth step uploaded %zu bytes of vertices (the whole mesh: %zu)\n", movedBytes,
+                size_t(viewport->preparation()->vertexCount()) * 6 * sizeof(float));
+    std::printf("| %-22s | %8s | %8s | %9s | %9s | %6s | faces drawn\n", "update", "core", "window",
+                "at rest", "moving", "ratio");
+    std::printf(
+        "|------------------------|----------|----------|-----------|-----------|--------|\n");
+    printRow("margin point dragged", margin);
+    printRow("depth slider moved", depthStep);
+    std::printf("\n");
+    std::fflush(stdout);
+    return true;
 }
 
 }  // namespace
@@ -57,60 +176,16 @@ int main(int argc, char** argv) {
     format.setProfile(QSurfaceFormat::CoreProfile);
     QSurfaceFormat::setDefaultFormat(format);
     QApplication app(argc, argv);
-    const QString scan = argc > 1 ? argv[1] : VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl";
-    vp::MainWindow window;
-    if (!window.openFile(scan) || window.marginPoints()->points().size() < 3) return 1;
-    window.resize(1280, 800);
-    QSignalSpy first(window.viewport(), &vp::ViewportWidget::frameDrawn);
-    window.show();
-    if (!first.wait(20000)) return 1;
-
-    const vp::TriangleMesh& mesh = *window.viewport()->mesh();
-    const vp::ToothSurface surface(mesh);
-    vp::MarginEditor editor(surface);
-    const std::vector<vp::Vec3> base = window.marginPoints()->points();
-    const int steps = 30;
-    // Point 3 dragged back and forth along the surface in 0.05 mm steps.
-    std::vector<std::vector<vp::Vec3>> drags;
-    for (int step = 0; step < steps; ++step) {
-        std::vector<vp::Vec3> points = base;
-        const double offset = 0.05 * (step % 20 < 10 ? step % 20 : 20 - step % 20);
-        points[3] =
-            surface.closestPoints().closest(points[3] + vp::Vec3(offset, 0, 0.5 * offset)).point;
-        drags.push_back(points);
-    }
-    std::vector<double> core, update, frame;
-    vp::MarginPointsModel* model = window.marginPoints();
-    model->setSelected(3);
-    for (const auto& points : drags) {
-        auto start = Clock::now();
-        editor.update(points);
-        core.push_back(ms(start));
-        frame.push_back(timedFrame(window.viewport(), [&] { model->preview(3, points[3]); }));
-        update.push_back(window.lastMarginUpdateMs());
-    }
-    if (!window.marginError().isEmpty()) return 1;
-
-    vp::DepthPanel* depth = window.depthPanel();
-    depth->setShowPreparation(true);
-    const vp::PreparationDesigner designer(editor.current());
-    vp::PreparationLayer layer;
-    std::vector<double> coreDepth, depthUpdate, depthFrame;
-    for (int step = 0; step < steps; ++step) {
-        const double mm = 0.20 + 0.01 * step;  // every step moves the slider (from 0.15)
-        auto start = Clock::now();
-        designer.update(mm, layer);
-        coreDepth.push_back(ms(start));
-        depthFrame.push_back(timedFrame(window.viewport(), [&] { depth->setDepthMm(mm); }));
-        depthUpdate.push_back(window.lastPreparationUpdateMs());
-    }
-    std::printf("window_update_bench on %s (%d faces), %d steps, medians in ms\n", qPrintable(scan),
-                mesh.faceCount(), steps);
-    std::printf("%-28s %10s %14s %16s %8s\n", "update", "core", "window update", "to frame drawn",
-                "ratio");
-    std::printf("%-28s %10.2f %14.2f %16.2f %8.2f\n", "margin point dragged", median(core),
-                median(update), median(frame), median(frame) / median(core));
-    std::printf("%-28s %10.2f %14.2f %16.2f %8.2f\n", "depth slider moved", median(coreDepth),
-                median(depthUpdate), median(depthFrame), median(depthFrame) / median(coreDepth));
+    QStringList scans;
+    for (int i = 1; i < argc; ++i) scans << argv[i];
+    if (scans.isEmpty())
+        scans << QString::fromStdString(vp::bench::bundledScan())
+              << QString::fromStdString(vp::bench::denseScan());
+    for (const QString& scan : scans)
+        if (!benchScan(scan)) {
+            std::fprintf(stderr, "window_update_bench: %s could not be benched\n",
+                         qPrintable(scan));
+            return 1;
+        }
     return 0;
 }

@@ -4,6 +4,9 @@
 layout(location = 0) in vec3 position;  // this end of the segment, from the mesh origin
 layout(location = 1) in vec3 other;     // the segment's other end
 layout(location = 2) in float side;     // −1 or +1 across the segment
+layout(location = 3) in float distanceMm;  // along the polyline from its first point
+
+out float alongMm;
 
 uniform mat4 modelView;
 uniform mat4 projection;
@@ -27,4 +30,5 @@ void main() {
     vec2 offsetPixels = (side * across - along) * 0.5 * widthPixels;
     a.xy += offsetPixels / halfViewport * a.w;
     gl_Position = a;
+    alongMm = distanceMm;
 }

@@ -7,8 +7,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 
 set(shader_dir ${PROJECT_SOURCE_DIR}/resources/shaders)
 set(shaders background.frag composite.frag face_index.geom fullscreen.vert lighting.glsl line.frag
-            line.vert
-            mesh.frag mesh.vert peel_blend.frag pick.frag solid.frag solid.vert)
+            line.vert moving_lighting.geom moving_mesh.frag
+            mesh.frag mesh.vert peel_blend.frag pick.frag solid.frag solid.vert surface_colour.glsl)
 list(TRANSFORM shaders PREPEND ${shader_dir}/ OUTPUT_VARIABLE shader_files)
 list(JOIN shaders "," shaders_joined)
 add_custom_command(
@@ -26,10 +26,12 @@ add_library(vp_render STATIC
   gl_functions.cpp
   gl_program.cpp
   image.cpp
+  interaction_detail.cpp
   margin_picking.cpp
   overlay_shapes.cpp
   renderer.cpp
   renderer_geometry.cpp
+  renderer_interaction.cpp
   renderer_passes.cpp
   renderer_picking.cpp
   renderer_targets.cpp

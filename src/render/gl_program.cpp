@@ -52,13 +52,20 @@ GLuint compile(const Functions& gl, GLenum stage, const std::vector<const char*>
 
 Program::Program(const Functions& gl, const char* vertexFile,
                  std::initializer_list<const char*> fragmentFiles, const char* geometryFile)
+    : Program(gl, vertexFile, fragmentFiles,
+              geometryFile ? std::initializer_list<const char*>{geometryFile}
+                           : std::initializer_list<const char*>{}) {}
+
+Program::Program(const Functions& gl, const char* vertexFile,
+                 std::initializer_list<const char*> fragmentFiles,
+                 std::initializer_list<const char*> geometryFiles)
     : gl_(gl) {
-    const bool geometry = geometryFile != nullptr;
+    const bool geometry = geometryFiles.size() > 0;
     std::vector<GLuint> shaders;
     try {
         shaders.push_back(compile(gl, GL_VERTEX_SHADER, {vertexFile}, geometry));
         shaders.push_back(compile(gl, GL_FRAGMENT_SHADER, fragmentFiles, geometry));
-        if (geometry) shaders.push_back(compile(gl, GL_GEOMETRY_SHADER, {geometryFile}, true));
+        if (geometry) shaders.push_back(compile(gl, GL_GEOMETRY_SHADER, geometryFiles, true));
     } catch (...) {
         for (GLuint s : shaders) gl.DeleteShader(s);
         throw;

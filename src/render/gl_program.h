@@ -16,6 +16,10 @@ class Program {
     /// \throw RenderError naming the file and quoting the driver's log.
     Program(const Functions& gl, const char* vertexFile,
             std::initializer_list<const char*> fragmentFiles, const char* geometryFile = nullptr);
+    /// The same with a geometry stage of several files (e.g. lighting.glsl before its own).
+    Program(const Functions& gl, const char* vertexFile,
+            std::initializer_list<const char*> fragmentFiles,
+            std::initializer_list<const char*> geometryFiles);
     ~Program();
     Program(const Program&) = delete;
     Program& operator=(const Program&) = delete;

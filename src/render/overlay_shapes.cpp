@@ -110,20 +110,22 @@ void appendRibbon(std::vector<float>& out, const std::vector<Vec3>& polyline, bo
                   const Vec3& origin) {
     const int n = static_cast<int>(polyline.size());
     const int segments = closed && n > 2 ? n : n - 1;
+    double along = 0.0;
     for (int i = 0; i < segments; ++i) {
         const Vec3 p = polyline[i] - origin, q = polyline[(i + 1) % n] - origin;
         if (p == q) continue;
+        const float atP = float(along), atQ = float(along += (q - p).norm());
         // Corners: p on both sides, then q on both sides (seen from q, "sides" swap).
         const struct {
             const Vec3* at;
             const Vec3* other;
-            float side;
-        } corners[6] = {{&p, &q, -1}, {&p, &q, 1},  {&q, &p, -1},
-                        {&p, &q, -1}, {&q, &p, -1}, {&q, &p, 1}};
+            float side, along;
+        } corners[6] = {{&p, &q, -1, atP}, {&p, &q, 1, atP},  {&q, &p, -1, atQ},
+                        {&p, &q, -1, atP}, {&q, &p, -1, atQ}, {&q, &p, 1, atQ}};
         for (const auto& c : corners)
             out.insert(out.end(),
                        {float(c.at->x()), float(c.at->y()), float(c.at->z()), float(c.other->x()),
-                        float(c.other->y()), float(c.other->z()), c.side});
+                        float(c.other->y()), float(c.other->z()), c.side, c.along});
     }
 }
 

@@ -24,8 +24,9 @@ ShapeMesh unitSphere(int subdivisions);
 /// long ending at the head. \pre tail ≠ head, radiusMm > 0.
 ShapeMesh arrowShape(const Vec3& tail, const Vec3& head, double radiusMm, const Vec3& origin);
 
-/// Floats per ribbon vertex: this end (3), other end (3), side (1).
-constexpr int kRibbonFloats = 7;
+/// Floats per ribbon vertex: this end (3), other end (3), side (1), and the distance along the
+/// polyline from its first point to this end (1, mm), which dashes count.
+constexpr int kRibbonFloats = 8;
 /// Appends six ribbon vertices (two triangles) per segment of the polyline, joining the last
 /// point to the first when `closed`. Repeated consecutive points make no segment.
 void appendRibbon(std::vector<float>& out, const std::vector<Vec3>& polyline, bool closed,

@@ -22,16 +22,21 @@ void grow(BoundingBox& box, const Vec3& p, double pad = 0.0) {
 
 Renderer::Impl::Impl(const ProcAddress& getProcAddress)
     : gl(gl::loadFunctions(getProcAddress)),
-      meshProgram(gl, "mesh.vert", {"lighting.glsl", "mesh.frag"}, "face_index.geom"),
+      meshProgram(gl, "mesh.vert", {"lighting.glsl", "surface_colour.glsl", "mesh.frag"},
+                  "face_index.geom"),
+      movingProgram(gl, "mesh.vert", {"moving_mesh.frag"},
+                    {"lighting.glsl", "surface_colour.glsl", "moving_lighting.geom"}),
       pickProgram(gl, "mesh.vert", {"pick.frag"}, "face_index.geom"),
       solidProgram(gl, "solid.vert", {"lighting.glsl", "solid.frag"}),
       lineProgram(gl, "line.vert", {"line.frag"}),
       backgroundProgram(gl, "fullscreen.vert", {"background.frag"}),
       peelBlendProgram(gl, "fullscreen.vert", {"peel_blend.frag"}),
       compositeProgram(gl, "fullscreen.vert", {"composite.frag"}) {
-    meshProgram.use();
-    meshProgram.set("faceRegions", kRegionUnit);
-    meshProgram.set("peeledDepth", kPeeledDepthUnit);
+    for (const gl::Program* p : {&meshProgram, &movingProgram}) {
+        p->use();
+        p->set("faceRegions", kRegionUnit);
+        p->set("peeledDepth", kPeeledDepthUnit);
+    }
     peelBlendProgram.use();
     peelBlendProgram.set("layer", kLayerUnit);
     compositeProgram.use();
@@ -43,16 +48,8 @@ Renderer::Impl::Impl(const ProcAddress& getProcAddress)
 
     gl.GenVertexArrays(1, &empty.vao);
     gl.GenQueries(1, &query);
-    // The region texture always has storage, so the sampler is complete even with no regions.
-    gl.GenBuffers(1, &regionBuffer);
-    gl.BindBuffer(GL_TEXTURE_BUFFER, regionBuffer);
-    const std::uint8_t none = 0;
-    gl.BufferData(GL_TEXTURE_BUFFER, 1, &none, GL_STATIC_DRAW);
-    gl.GenTextures(1, &regionTexture);
-    gl.BindTexture(GL_TEXTURE_BUFFER, regionTexture);
-    gl.TexBuffer(GL_TEXTURE_BUFFER, GL_R8UI, regionBuffer);
-    gl.BindTexture(GL_TEXTURE_BUFFER, 0);
-    gl.BindBuffer(GL_TEXTURE_BUFFER, 0);
+    createRegionTexture(regionBuffer, regionTexture);
+    createRegionTexture(interactionRegionBuffer, interactionRegionTexture);
 
     createShapeGeometry(sphere, unitSphere(kSphereSubdivisions));
     gl.GenBuffers(1, &sphere.instanceBuffer);
@@ -69,20 +66,45 @@ Renderer::Impl::Impl(const ProcAddress& getProcAddress)
     gl.GenBuffers(1, &scalarBuffer);
     createRibbonGeometry(margin);
     createRibbonGeometry(burPath);
+    for (Geometry& g : styledPath) createRibbonGeometry(g);
+    createShapeGeometry(burBall, unitSphere(kSphereSubdivisions));
+    gl.GenBuffers(1, &burBall.instanceBuffer);
+    gl.GenVertexArrays(1, &burShank.vao);
+    gl.GenBuffers(1, &burShank.vertices);
+    gl.GenBuffers(1, &burShank.indices);
+    gl.GenBuffers(1, &burShank.instanceBuffer);
+}
+
+// The region texture always has storage, so the sampler is complete even with no regions.
+void Renderer::Impl::createRegionTexture(GLuint& buffer, GLuint& tex) {
+    gl.GenBuffers(1, &buffer);
+    gl.BindBuffer(GL_TEXTURE_BUFFER, buffer);
+    const std::uint8_t none = 0;
+    gl.BufferData(GL_TEXTURE_BUFFER, 1, &none, GL_STATIC_DRAW);
+    gl.GenTextures(1, &tex);
+    gl.BindTexture(GL_TEXTURE_BUFFER, tex);
+    gl.TexBuffer(GL_TEXTURE_BUFFER, GL_R8UI, buffer);
+    gl.BindTexture(GL_TEXTURE_BUFFER, 0);
+    gl.BindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 
 Renderer::Impl::~Impl() {
     deleteTargets(displayFbos, displayTextures, displayRenderbuffers);
     deleteTargets(transparencyFbos, transparencyTextures, transparencyRenderbuffers);
     deleteTargets(pickFbos, pickTextures, pickRenderbuffers);
+    gl.DeleteVertexArrays(1, &interaction.vao);  // its vertex buffer is the mesh's
+    gl.DeleteBuffers(1, &interaction.indices);
     for (Geometry* g : {&mesh, &sphere, &arrowGeometry, &frameGeometry[0], &frameGeometry[1],
-                        &frameGeometry[2], &margin, &burPath, &empty}) {
+                        &frameGeometry[2], &margin, &burPath, &empty, &styledPath[0],
+                        &styledPath[1], &styledPath[2], &styledPath[3], &burBall, &burShank}) {
         gl.DeleteVertexArrays(1, &g->vao);
         const GLuint buffers[] = {g->vertices, g->indices, g->instanceBuffer};
         gl.DeleteBuffers(3, buffers);
     }
-    gl.DeleteTextures(1, &regionTexture);
-    gl.DeleteBuffers(1, &regionBuffer);
+    const GLuint regionTextures[] = {regionTexture, interactionRegionTexture};
+    const GLuint regionBuffers[] = {regionBuffer, interactionRegionBuffer};
+    gl.DeleteTextures(2, regionTextures);
+    gl.DeleteBuffers(2, regionBuffers);
     gl.DeleteBuffers(1, &scalarBuffer);
     gl.DeleteQueries(1, &query);
 }
@@ -124,6 +146,16 @@ void Renderer::setBurPath(const std::vector<std::vector<Vec3>>& polylines) {
     impl_->uploadRibbon(impl_->burPath, polylines, false);
 }
 
+void Renderer::setStyledBurPath(const std::vector<StyledPath>& paths) {
+    impl_->styledPaths = paths;
+    impl_->uploadStyledPaths();
+}
+
+void Renderer::setBur(const std::optional<BurShape>& bur) {
+    impl_->bur = bur;
+    impl_->uploadBur();
+}
+
 void Renderer::setFeedAxis(const std::optional<Arrow>& arrow) {
     impl_->arrow = arrow;
     impl_->uploadArrow();
@@ -135,16 +167,19 @@ void Renderer::setSettings(const RenderSettings& s) {
                                   s.highlightedPointColour != d.settings.highlightedPointColour ||
                                   s.pointRadiusMm != d.settings.pointRadiusMm;
     bool arrowChanged = s.feedAxisColour != d.settings.feedAxisColour;
+    const bool burChanged = s.burColour != d.settings.burColour;
     for (int k = 0; k < 3; ++k)
         arrowChanged |= s.frameAxisColours[k] != d.settings.frameAxisColours[k];
     d.settings = s;
     d.settings.transparency = std::clamp(s.transparency, 0.0f, 1.0f);
     d.settings.maxTransparentLayers = std::max(1, s.maxTransparentLayers);
+    d.settings.movingTransparentLayers = std::max(1, s.movingTransparentLayers);
     if (instancesChanged) d.uploadPoints();
     if (arrowChanged) {
         d.uploadArrow();
         d.uploadFrameAxes();
     }
+    if (burChanged) d.uploadBur();
 }
 
 const RenderSettings& Renderer::settings() const {
@@ -158,6 +193,9 @@ BoundingBox Renderer::sceneBox() const {
     for (const Vec3& p : d.marginPoints) grow(box, p);
     for (const auto& line : d.burPolylines)
         for (const Vec3& p : line) grow(box, p);
+    for (const StyledPath& path : d.styledPaths)
+        for (const Vec3& p : path.points) grow(box, p);
+    if (d.bur) grow(box, d.bur->ballCentre, d.bur->radiusMm);
     if (d.arrow) {
         grow(box, d.arrow->tail, 2.5 * d.arrow->radiusMm);
         grow(box, d.arrow->head, 2.5 * d.arrow->radiusMm);
@@ -173,7 +211,7 @@ void Renderer::render(const Camera& camera) {
     Impl& d = *impl_;
     const gl::Functions& gl = d.gl;
     d.ensureDisplayTargets(camera.width(), camera.height());
-    gl.BindFramebuffer(GL_FRAMEBUFFER, d.msFbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, d.sceneFbo());
     gl.Viewport(0, 0, d.width, d.height);
     gl.Disable(GL_CULL_FACE);
     gl.Disable(GL_SCISSOR_TEST);  // it would clip the blits too
@@ -186,7 +224,7 @@ void Renderer::render(const Camera& camera) {
 
     const bool meshVisible = d.mesh.count > 0 && d.settings.transparency < 1.0f;
     const bool meshOpaque = meshVisible && d.settings.transparency <= 0.0f;
-    if (meshOpaque) d.drawMesh(d.meshProgram, camera, false);
+    if (meshOpaque) d.drawMesh(d.surfaceProgram(), camera, false);
     d.drawSolids(camera);
     if (meshOpaque) d.drawLines(camera, true);
     d.drawLines(camera, false);
@@ -194,7 +232,7 @@ void Renderer::render(const Camera& camera) {
     d.stats.lastTransparentLayers = 0;
     if (meshVisible && !meshOpaque) {
         d.drawTransparentMesh(camera);
-    } else {
+    } else if (d.sceneFbo() != d.directFbo) {
         gl.BindFramebuffer(GL_READ_FRAMEBUFFER, d.msFbo);
         gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, d.finalFbo);
         gl.BlitFramebuffer(0, 0, d.width, d.height, 0, 0, d.width, d.height, GL_COLOR_BUFFER_BIT,
@@ -205,6 +243,10 @@ void Renderer::render(const Camera& camera) {
     gl.Disable(GL_DEPTH_TEST);
     gl.BindFramebuffer(GL_FRAMEBUFFER, 0);
     ++d.stats.framesRendered;
+    d.stats.lastFrameMoving = d.movingView();
+    d.stats.lastFrameSamples = d.sceneFbo() == d.directFbo ? 1 : d.samples;
+    d.stats.lastFrameFaces =
+        meshVisible ? (d.drawsInteractionCopy() ? d.interaction.count : d.mesh.count) / 3 : 0;
 }
 
 void Renderer::present(unsigned framebuffer) {

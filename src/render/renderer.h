@@ -19,6 +19,12 @@
 // (softpipe draws nothing when a fragment shader reads gl_PrimitiveID without one) and which
 // costs no measurable time on llvmpipe.
 //
+// While the view moves (setMoving: the camera turns, a margin point is dragged, the depth slider
+// slides) frames draw a simplified copy of the mesh over the same vertex buffer
+// (setInteractionMesh, interaction_detail.h), into a single-sampled target, and peel fewer
+// transparent layers (docs/method.md §40); overlays and picking stay exact. moveVertices
+// re-uploads only the vertices that moved.
+//
 // Every call needs the context current; the Renderer must be destroyed while it still is.
 
 #include <Eigen/Core>
@@ -43,6 +49,26 @@ enum class FaceRegion : std::uint8_t { None = 0, Preparation = 1, NonPreparation
 std::vector<FaceRegion> faceRegions(const std::vector<int>& labels);
 
 using Rgb = Eigen::Vector3f;  ///< display (sRGB) colour, components 0 … 1
+
+/// How a stretch of the bur path is drawn (docs/method.md §41): the cutting passes (margin and
+/// axial), the links between them along the floor, the moves through the air (approach,
+/// retract, transits above the tooth), and what the robot has done of the layer.
+enum class PathStyle : std::uint8_t { Cutting = 0, FloorLink = 1, AirMove = 2, Done = 3 };
+constexpr int kPathStyles = 4;
+
+/// A polyline of the bur path in one style (ball-centre or contact points, mm).
+struct StyledPath {
+    PathStyle style = PathStyle::Cutting;
+    std::vector<Vec3> points;
+};
+
+/// The bur where the robot holds it: its ball's centre and radius and the direction from the
+/// ball up the shank (unit), in the model frame.
+struct BurShape {
+    Vec3 ballCentre = Vec3::Zero();
+    Vec3 shankAxis = Vec3::UnitZ();
+    double radiusMm = 0.6;
+};
 
 struct RenderSettings {
     Rgb meshColour{0.94f, 0.91f, 0.83f};  ///< enamel
@@ -76,6 +102,19 @@ struct RenderSettings {
     /// 4× multisampling of the colour pass. Nearly free on a GPU; a software rasteriser
     /// (llvmpipe) pays about 2.5× per frame for it on a dense scan.
     bool antialiasing = true;
+    /// The bur path's styles, by PathStyle: colour, dash period along the path (0: solid;
+    /// drawn along the first half of each period) and width.
+    Rgb pathColours[kPathStyles] = {
+        {0.10f, 0.78f, 0.95f}, {1.0f, 0.80f, 0.10f}, {0.95f, 0.35f, 0.85f}, {0.50f, 0.20f, 0.70f}};
+    float pathDashMm[kPathStyles] = {0.0f, 0.30f, 0.80f, 0.0f};
+    float pathWidthPixels[kPathStyles] = {2.0f, 1.5f, 1.5f, 2.5f};
+    Rgb burColour{0.80f, 0.80f, 0.84f};  ///< the bur on the model (steel)
+    /// Depth layers peeled for a transparent mesh while the view moves (docs/method.md §40).
+    int movingTransparentLayers = 2;
+    /// While the view moves (Renderer::setMoving), draw with the moving view's level of detail:
+    /// the interaction copy when there is one, no multisampling, the light evaluated at the
+    /// triangles' corners, at most movingTransparentLayers. Off: every frame as at rest.
+    bool simplifyWhileMoving = true;
 };
 
 /// The feed-axis arrow: shaft from tail to head, which carries the cone.
@@ -96,8 +135,12 @@ struct RenderStats {
     std::size_t overlayBytesUploaded = 0;  ///< points, lines, arrow
     int framesRendered = 0;
     int pickPassesRendered = 0;
-    int lastTransparentLayers = 0;  ///< depth layers the last frame peeled
-    int samples = 0;                ///< multisampling of the colour pass
+    int lastTransparentLayers = 0;   ///< depth layers the last frame peeled
+    int samples = 0;                 ///< multisampling of the colour pass
+    int lastFrameFaces = 0;          ///< triangles of the mesh (or its copy) the last frame drew
+    bool lastFrameMoving = false;    ///< the last frame was drawn as the view moved
+    int lastFrameSamples = 0;        ///< multisampling of the last frame's colour pass (1: none)
+    std::size_t lastMovedBytes = 0;  ///< what the last moveVertices uploaded
 };
 
 class Renderer {
@@ -121,8 +164,13 @@ class Renderer {
     void setPickedPoints(const std::vector<Vec3>& points, int highlighted = -1);
     /// The margin line (green), joined in order and back to the start when `closed`.
     void setMarginLine(const std::vector<Vec3>& points, bool closed);
-    /// A set of open polylines (the bur path).
+    /// A set of open polylines (the bur path), drawn in burPathColour.
     void setBurPath(const std::vector<std::vector<Vec3>>& polylines);
+    /// The bur path in styles (pathColours, pathDashMm, pathWidthPixels), drawn besides
+    /// setBurPath's lines; empty hides it.
+    void setStyledBurPath(const std::vector<StyledPath>& paths);
+    /// The bur as a ball and its shank in burColour, or none.
+    void setBur(const std::optional<BurShape>& bur);
     void setFeedAxis(const std::optional<Arrow>& arrow);
     /// The tooth frame's three axes as arrows (colours frameAxisColours), or none (empty).
     /// \throw InvalidInputError unless 0 or 3 arrows are given.
@@ -132,6 +180,28 @@ class Renderer {
     /// empty values go back to them. setMesh clears it. Uploads 4 bytes per vertex.
     /// \throw InvalidInputError when the size differs from the vertex count or low ≥ high.
     void setVertexScalars(const std::vector<float>& values, float low, float high);
+    /// A simplified copy of the mesh set (makeInteractionDetail), drawn instead of it while
+    /// moving: triangles over the mesh's own vertices, and one region per triangle (empty: the
+    /// mesh colour). Empty triangles remove it; setMesh removes it. Uploads 12 bytes per
+    /// triangle and one per region. \throw InvalidInputError on an index outside the mesh's
+    /// vertices or a region count other than the triangle count.
+    void setInteractionMesh(const std::vector<Triangle>& triangles,
+                            const std::vector<FaceRegion>& regions);
+    /// New regions for the interaction copy alone (interactionRegions), while the mesh drawn at
+    /// rest waits to be set. \throw InvalidInputError when the count is not the copy's.
+    void setInteractionRegions(const std::vector<FaceRegion>& regions);
+    int interactionFaces() const;
+    /// Frames from now on are drawn as the view moves (true) or at rest (false): moving, with
+    /// the level of detail settings().simplifyWhileMoving describes. Picking always renders
+    /// the full mesh.
+    void setMoving(bool moving);
+    bool moving() const;
+    /// The mesh set, its vertices moved: when `mesh` has the same triangles and vertex count,
+    /// recomputes the normals and uploads only the runs of vertices whose position or normal
+    /// changed (glBufferSubData), keeping the regions, the colour map and the interaction copy,
+    /// and returns true. Otherwise changes nothing and returns false (call setMesh).
+    /// \pre validateMesh(mesh) passes.
+    bool moveVertices(const TriangleMesh& mesh);
     void setSettings(const RenderSettings& settings);
     const RenderSettings& settings() const;
 

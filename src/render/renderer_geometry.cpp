@@ -44,6 +44,9 @@ void Renderer::Impl::createRibbonGeometry(Geometry& g) {
     gl.EnableVertexAttribArray(2);
     gl.VertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
                            reinterpret_cast<const void*>(6 * sizeof(float)));
+    gl.EnableVertexAttribArray(3);
+    gl.VertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride,
+                           reinterpret_cast<const void*>(7 * sizeof(float)));
     gl.BindVertexArray(0);
 }
 
@@ -88,6 +91,34 @@ void Renderer::Impl::uploadFrameAxes() {
                          settings.frameAxisColours[k]);
 }
 
+void Renderer::Impl::uploadStyledPaths() {
+    for (int k = 0; k < kPathStyles; ++k) {
+        std::vector<std::vector<Vec3>> lines;
+        for (const StyledPath& path : styledPaths)
+            if (static_cast<int>(path.style) == k) lines.push_back(path.points);
+        uploadRibbon(styledPath[k], lines, false);
+    }
+}
+
+// The ball, and a shank from the ball's top up its axis that narrows to the ball like a bur's
+// neck (an arrow pointing at the ball).
+void Renderer::Impl::uploadBur() {
+    if (!bur) {
+        burBall.instances = 0;
+        burShank.count = 0;
+        return;
+    }
+    const Rgb& c = settings.burColour;
+    const Vec3 p = bur->ballCentre - origin;
+    uploadInstances(burBall, {float(p.x()), float(p.y()), float(p.z()), float(bur->radiusMm), c.x(),
+                              c.y(), c.z()});
+    constexpr double kShankLengthMm = 12.0, kShankRadii = 0.3;
+    const Vec3 top = bur->ballCentre + bur->radiusMm * bur->shankAxis;
+    uploadArrowShape(burShank,
+                     Arrow{top + kShankLengthMm * bur->shankAxis, top, kShankRadii * bur->radiusMm},
+                     c);
+}
+
 void Renderer::Impl::uploadArrowShape(Geometry& g, const std::optional<Arrow>& a, const Rgb& c) {
     if (!a) {
         g.count = 0;
@@ -112,10 +143,7 @@ void Renderer::Impl::uploadRibbon(Geometry& g, const std::vector<std::vector<Vec
     stats.overlayBytesUploaded += data.size() * sizeof(float);
 }
 
-void Renderer::setMesh(const TriangleMesh& m) {
-    Impl& d = *impl_;
-    d.meshBox = boundingBox(m);
-    d.origin = 0.5 * (d.meshBox.min + d.meshBox.max);
+std::vector<float> Renderer::Impl::vertexData(const TriangleMesh& m) const {
     // Area-weighted vertex normals: the sum of the unnormalised face normals around a vertex.
     std::vector<Vec3> normals(m.positions.size(), Vec3::Zero());
     for (int f = 0; f < m.faceCount(); ++f) {
@@ -124,7 +152,7 @@ void Renderer::setMesh(const TriangleMesh& m) {
     }
     std::vector<float> vertices(6 * m.positions.size());
     for (size_t i = 0; i < m.positions.size(); ++i) {
-        const Vec3 p = m.positions[i] - d.origin;
+        const Vec3 p = m.positions[i] - origin;
         const double length = normals[i].norm();
         const Vec3 n = length > 0.0 ? Vec3(normals[i] / length) : Vec3::UnitZ();
         for (int k = 0; k < 3; ++k) {
@@ -132,8 +160,18 @@ void Renderer::setMesh(const TriangleMesh& m) {
             vertices[6 * i + 3 + k] = float(n[k]);
         }
     }
+    return vertices;
+}
+
+void Renderer::setMesh(const TriangleMesh& m) {
+    Impl& d = *impl_;
+    d.meshBox = boundingBox(m);
+    d.origin = 0.5 * (d.meshBox.min + d.meshBox.max);
+    d.meshVertexData = d.vertexData(m);
+    d.meshTriangles = m.triangles;
+    d.interaction.count = 0;  // the copy was of the mesh before
     ShapeMesh shape;
-    shape.vertices = std::move(vertices);
+    shape.vertices = d.meshVertexData;
     shape.indices.resize(3 * m.triangles.size());
     for (size_t f = 0; f < m.triangles.size(); ++f)
         for (int k = 0; k < 3; ++k) shape.indices[3 * f + k] = std::uint32_t(m.triangles[f][k]);
@@ -155,24 +193,31 @@ void Renderer::setMesh(const TriangleMesh& m) {
     d.uploadFrameAxes();
     d.uploadRibbon(d.margin, {d.marginPoints}, d.marginClosed);
     d.uploadRibbon(d.burPath, d.burPolylines, false);
+    d.uploadStyledPaths();
+    d.uploadBur();
+}
+
+void Renderer::Impl::uploadRegions(GLuint buffer, const std::vector<FaceRegion>& regions, int faces,
+                                   const char* what) {
+    if (!regions.empty() && static_cast<int>(regions.size()) != faces)
+        throw InvalidInputError(std::string(what) + ": " + std::to_string(regions.size()) +
+                                " regions for a mesh of " + std::to_string(faces) + " faces");
+    for (size_t f = 0; f < regions.size(); ++f)
+        if (static_cast<int>(regions[f]) > static_cast<int>(FaceRegion::NonPreparation))
+            throw InvalidInputError(std::string(what) + ": face " + std::to_string(f + 1) +
+                                    " has unknown region " +
+                                    std::to_string(static_cast<int>(regions[f])));
+    if (regions.empty()) return;
+    gl.BindBuffer(GL_TEXTURE_BUFFER, buffer);
+    gl.BufferData(GL_TEXTURE_BUFFER, GLsizeiptr(regions.size()), regions.data(), GL_DYNAMIC_DRAW);
+    gl.BindBuffer(GL_TEXTURE_BUFFER, 0);
+    stats.meshBytesUploaded += regions.size();
 }
 
 void Renderer::setFaceRegions(const std::vector<FaceRegion>& regions) {
     Impl& d = *impl_;
-    if (!regions.empty() && static_cast<int>(regions.size()) != d.meshFaces)
-        throw InvalidInputError("face regions: " + std::to_string(regions.size()) +
-                                " regions for a mesh of " + std::to_string(d.meshFaces) + " faces");
-    for (size_t f = 0; f < regions.size(); ++f)
-        if (static_cast<int>(regions[f]) > static_cast<int>(FaceRegion::NonPreparation))
-            throw InvalidInputError("face regions: face " + std::to_string(f) +
-                                    " has unknown region " +
-                                    std::to_string(static_cast<int>(regions[f])));
+    d.uploadRegions(d.regionBuffer, regions, d.meshFaces, "face regions");
     d.showRegions = !regions.empty();
-    if (!d.showRegions) return;
-    d.gl.BindBuffer(GL_TEXTURE_BUFFER, d.regionBuffer);
-    d.gl.BufferData(GL_TEXTURE_BUFFER, GLsizeiptr(regions.size()), regions.data(), GL_DYNAMIC_DRAW);
-    d.gl.BindBuffer(GL_TEXTURE_BUFFER, 0);
-    d.stats.meshBytesUploaded += regions.size();
 }
 
 void Renderer::setVertexScalars(const std::vector<float>& values, float low, float high) {
@@ -184,21 +229,31 @@ void Renderer::setVertexScalars(const std::vector<float>& values, float low, flo
     if (!values.empty() && !(low < high))
         throw InvalidInputError("colour map: the range " + std::to_string(low) + " – " +
                                 std::to_string(high) + " is empty");
-    d.gl.BindVertexArray(d.mesh.vao);
     d.showScalars = !values.empty();
     if (d.showScalars) {
         d.scalarRange = Eigen::Vector2f(low, high);
         d.gl.BindBuffer(GL_ARRAY_BUFFER, d.scalarBuffer);
         d.gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(values.size() * sizeof(float)), values.data(),
                         GL_DYNAMIC_DRAW);
-        d.gl.EnableVertexAttribArray(2);
-        d.gl.VertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
         d.gl.BindBuffer(GL_ARRAY_BUFFER, 0);
         d.stats.meshBytesUploaded += values.size() * sizeof(float);
-    } else {
-        d.gl.DisableVertexAttribArray(2);
     }
-    d.gl.BindVertexArray(0);
+    d.bindScalars(d.mesh.vao);
+    if (d.interaction.vao) d.bindScalars(d.interaction.vao);
+}
+
+// Attribute 2 of `vao`: the colour map's values when one is shown, else the constant 0.
+void Renderer::Impl::bindScalars(GLuint vao) {
+    gl.BindVertexArray(vao);
+    if (showScalars) {
+        gl.BindBuffer(GL_ARRAY_BUFFER, scalarBuffer);
+        gl.EnableVertexAttribArray(2);
+        gl.VertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, sizeof(float), nullptr);
+        gl.BindBuffer(GL_ARRAY_BUFFER, 0);
+    } else {
+        gl.DisableVertexAttribArray(2);
+    }
+    gl.BindVertexArray(0);
 }
 
 }  // namespace vp

@@ -2,7 +2,8 @@
 // The renderer's state behind Renderer (renderer.h), shared by its .cpp files, one per concern:
 // renderer.cpp (lifetime, overlays, settings, the frame), renderer_targets.cpp (framebuffers),
 // renderer_geometry.cpp (mesh and overlay buffers), renderer_passes.cpp (the opaque passes),
-// renderer_transparency.cpp (depth peeling) and renderer_picking.cpp (picking and read-back).
+// renderer_transparency.cpp (depth peeling), renderer_picking.cpp (picking and read-back) and
+// renderer_interaction.cpp (the moving view's copy and the moved vertices).
 // Internal to src/render.
 
 #include <optional>
@@ -36,6 +37,7 @@ struct Renderer::Impl {
     /// is complete (checkFramebuffer with `name`). The framebuffer stays bound.
     void attachTextures(GLuint fbo, GLuint colour, GLuint depth, const char* name);
     void checkMemory(const char* what);
+    void createRegionTexture(GLuint& buffer, GLuint& texture);
     void ensureDisplayTargets(int w, int h);
     void ensureTransparencyTargets(int w, int h);
     void ensurePickTargets(int w, int h);
@@ -44,16 +46,32 @@ struct Renderer::Impl {
     void createShapeGeometry(Geometry& g, const ShapeMesh& shape);
     void createRibbonGeometry(Geometry& g);
     void uploadInstances(Geometry& g, const std::vector<float>& data);
+    void bindScalars(GLuint vao);
+    /// Uploads per-triangle regions into `buffer` (a texture buffer). \throw InvalidInputError
+    /// (prefixed by `what`) when the count is not `faces` or a region is unknown.
+    void uploadRegions(GLuint buffer, const std::vector<FaceRegion>& regions, int faces,
+                       const char* what);
     void uploadPoints();
     void uploadArrow();
     void uploadArrowShape(Geometry& g, const std::optional<Arrow>& a, const Rgb& colour);
     void uploadFrameAxes();
+    void uploadStyledPaths();
+    void uploadBur();
     void uploadRibbon(Geometry& g, const std::vector<std::vector<Vec3>>& polylines, bool closed);
 
     // Passes.
     void setLighting(const gl::Program& p, const Camera& camera) const;
     void drawBackground();
+    void drawBackgroundPass();
     void drawMesh(const gl::Program& p, const Camera& camera, bool peel);
+    /// Vertices (position, normal) as the mesh's vertex buffer holds them, around `origin`.
+    std::vector<float> vertexData(const TriangleMesh& m) const;
+    /// Frames drawn with the moving view's level of detail (docs/method.md §40).
+    bool movingView() const { return moving && settings.simplifyWhileMoving; }
+    bool drawsInteractionCopy() const { return movingView() && interaction.count > 0; }
+    /// The surface's shading: per pixel at rest, at the corners while moving.
+    const gl::Program& surfaceProgram() const { return movingView() ? movingProgram : meshProgram; }
+    GLuint sceneFbo() const { return movingView() || samples == 0 ? directFbo : msFbo; }
     void drawSolids(const Camera& camera);
     void drawLines(const Camera& camera, bool hiddenPart);
     void drawTransparentMesh(const Camera& camera);
@@ -68,8 +86,8 @@ struct Renderer::Impl {
     }
 
     gl::Functions gl;
-    gl::Program meshProgram, pickProgram, solidProgram, lineProgram, backgroundProgram,
-        peelBlendProgram, compositeProgram;
+    gl::Program meshProgram, movingProgram, pickProgram, solidProgram, lineProgram,
+        backgroundProgram, peelBlendProgram, compositeProgram;
     RenderSettings settings;
     RenderStats stats;
 
@@ -82,6 +100,13 @@ struct Renderer::Impl {
     Vec3 origin = Vec3::Zero();
     GLuint regionBuffer = 0, regionTexture = 0;
     bool showRegions = false;
+    std::vector<float> meshVertexData;  // as uploaded, to find what moveVertices changes
+    std::vector<Triangle> meshTriangles;
+    // The interaction copy: its own triangles and regions over the mesh's vertex buffer.
+    Geometry interaction;
+    GLuint interactionRegionBuffer = 0, interactionRegionTexture = 0;
+    bool showInteractionRegions = false;
+    bool moving = false;
     GLuint scalarBuffer = 0;
     bool showScalars = false;
     Eigen::Vector2f scalarRange{0.0f, 1.0f};
@@ -96,12 +121,18 @@ struct Renderer::Impl {
     std::vector<Vec3> marginPoints;
     bool marginClosed = false;
     std::vector<std::vector<Vec3>> burPolylines;
+    Geometry styledPath[kPathStyles];
+    std::vector<StyledPath> styledPaths;
+    Geometry burBall, burShank;
+    std::optional<BurShape> bur;
     GLuint query = 0;
 
     // Framebuffers in three groups, each created at the size it was last needed at.
     int width = 0, height = 0, samples = 0;
     GLint maxSamples = 0;
-    GLuint msFbo = 0, finalFbo = 0, finalColour = 0;
+    GLuint msFbo = 0, finalFbo = 0, finalColour = 0, directFbo = 0, backgroundFbo = 0;
+    bool backgroundValid = false;
+    Rgb backgroundTop = Rgb::Zero(), backgroundBottom = Rgb::Zero();
     std::vector<GLuint> displayFbos, displayTextures, displayRenderbuffers;
     int transparencyWidth = 0, transparencyHeight = 0;
     GLuint opaqueFbo = 0, opaqueColour = 0, peelFbo[2] = {0, 0}, peelColour = 0,

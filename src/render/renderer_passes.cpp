@@ -1,6 +1,8 @@
 #include "renderer_impl.h"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include "colour_ramp.h"
 
@@ -27,7 +29,28 @@ void Renderer::Impl::drawFullscreen(const gl::Program& p) {
     gl.DrawArrays(GL_TRIANGLES, 0, 3);
 }
 
+// The single-sampled target copies the gradient drawn once at its size and colours: the
+// moving view saves a full-screen pass per frame (docs/method.md §40).
 void Renderer::Impl::drawBackground() {
+    if (sceneFbo() != directFbo) {
+        drawBackgroundPass();
+        return;
+    }
+    if (backgroundTop != settings.backgroundTop || backgroundBottom != settings.backgroundBottom ||
+        !backgroundValid) {
+        gl.BindFramebuffer(GL_FRAMEBUFFER, backgroundFbo);
+        drawBackgroundPass();
+        backgroundTop = settings.backgroundTop;
+        backgroundBottom = settings.backgroundBottom;
+        backgroundValid = true;
+    }
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, backgroundFbo);
+    gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, directFbo);
+    gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, directFbo);
+}
+
+void Renderer::Impl::drawBackgroundPass() {
     gl.Disable(GL_DEPTH_TEST);
     gl.DepthMask(GL_FALSE);
     backgroundProgram.use();
@@ -43,11 +66,13 @@ void Renderer::Impl::drawMesh(const gl::Program& p, const Camera& camera, bool p
     p.use();
     p.set("modelView", Eigen::Matrix4f(mv.cast<float>()));
     p.set("modelViewProjection", Eigen::Matrix4f((camera.projectionMatrix() * mv).cast<float>()));
-    if (&p == &meshProgram) {
+    // The pick pass always renders the full mesh: picking stays exact while moving.
+    const bool copy = &p != &pickProgram && drawsInteractionCopy();
+    if (&p != &pickProgram) {
         setLighting(p, camera);
         p.set("meshColour", settings.meshColour);
         p.set("opacity", 1.0f - settings.transparency);
-        p.set("showRegions", showRegions ? 1 : 0);
+        p.set("showRegions", (copy ? showInteractionRegions : showRegions) ? 1 : 0);
         const Rgb regionColours[3] = {settings.meshColour, settings.preparationColour,
                                       settings.nonPreparationColour};
         p.set("regionColours", regionColours, 3);
@@ -56,10 +81,11 @@ void Renderer::Impl::drawMesh(const gl::Program& p, const Camera& camera, bool p
         p.set("scalarRange", scalarRange);
         p.set("rampColours", colourRampStops().data(), kColourRampStops);
         gl.ActiveTexture(GL_TEXTURE0 + kRegionUnit);
-        gl.BindTexture(GL_TEXTURE_BUFFER, regionTexture);
+        gl.BindTexture(GL_TEXTURE_BUFFER, copy ? interactionRegionTexture : regionTexture);
     }
-    gl.BindVertexArray(mesh.vao);
-    gl.DrawElements(GL_TRIANGLES, mesh.count, GL_UNSIGNED_INT, nullptr);
+    const Geometry& g = copy ? interaction : mesh;
+    gl.BindVertexArray(g.vao);
+    gl.DrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
 }
 
 void Renderer::Impl::drawSolids(const Camera& camera) {
@@ -68,8 +94,8 @@ void Renderer::Impl::drawSolids(const Camera& camera) {
     solidProgram.set("modelView", Eigen::Matrix4f(mv.cast<float>()));
     solidProgram.set("projection", Eigen::Matrix4f(camera.projectionMatrix().cast<float>()));
     setLighting(solidProgram, camera);
-    for (const Geometry* g :
-         {&sphere, &arrowGeometry, &frameGeometry[0], &frameGeometry[1], &frameGeometry[2]}) {
+    for (const Geometry* g : {&sphere, &arrowGeometry, &frameGeometry[0], &frameGeometry[1],
+                              &frameGeometry[2], &burBall, &burShank}) {
         if (g->count == 0 || g->instances == 0) continue;
         gl.BindVertexArray(g->vao);
         gl.DrawElementsInstanced(GL_TRIANGLES, g->count, GL_UNSIGNED_INT, nullptr, g->instances);
@@ -77,7 +103,9 @@ void Renderer::Impl::drawSolids(const Camera& camera) {
 }
 
 void Renderer::Impl::drawLines(const Camera& camera, bool hiddenPart) {
-    if (margin.count == 0 && burPath.count == 0) return;
+    const bool anyPath = std::any_of(std::begin(styledPath), std::end(styledPath),
+                                     [](const Geometry& g) { return g.count > 0; });
+    if (margin.count == 0 && burPath.count == 0 && !anyPath) return;
     lineProgram.use();
     lineProgram.set("modelView", Eigen::Matrix4f(modelView(camera).cast<float>()));
     lineProgram.set("projection", Eigen::Matrix4f(camera.projectionMatrix().cast<float>()));
@@ -91,17 +119,27 @@ void Renderer::Impl::drawLines(const Camera& camera, bool hiddenPart) {
         gl.Enable(GL_BLEND);
         gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     }
+    // The path's styles first, the margin last: on top where they meet.
     const struct {
         const Geometry* g;
         const Rgb* colour;
-        float width;
-    } lines[] = {{&burPath, &settings.burPathColour, settings.burPathWidthPixels},
-                 {&margin, &settings.marginColour, settings.marginWidthPixels}};
+        float width, dashMm;
+    } lines[] = {{&burPath, &settings.burPathColour, settings.burPathWidthPixels, 0.0f},
+                 {&styledPath[0], &settings.pathColours[0], settings.pathWidthPixels[0],
+                  settings.pathDashMm[0]},
+                 {&styledPath[1], &settings.pathColours[1], settings.pathWidthPixels[1],
+                  settings.pathDashMm[1]},
+                 {&styledPath[2], &settings.pathColours[2], settings.pathWidthPixels[2],
+                  settings.pathDashMm[2]},
+                 {&styledPath[3], &settings.pathColours[3], settings.pathWidthPixels[3],
+                  settings.pathDashMm[3]},
+                 {&margin, &settings.marginColour, settings.marginWidthPixels, 0.0f}};
     for (const auto& l : lines) {
         if (l.g->count == 0) continue;
         lineProgram.set("lineColour",
                         Eigen::Vector4f(l.colour->x(), l.colour->y(), l.colour->z(), alpha));
         lineProgram.set("widthPixels", l.width);
+        lineProgram.set("dashMm", l.dashMm);
         gl.BindVertexArray(l.g->vao);
         gl.DrawArrays(GL_TRIANGLES, 0, l.g->count);
     }

@@ -90,8 +90,24 @@ void Renderer::Impl::ensureDisplayTargets(int w, int h) {
     finalColour = texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h);
     gl.GenFramebuffers(1, &finalFbo);
     attachTextures(finalFbo, finalColour, 0, "image");
-    displayFbos = {msFbo, finalFbo};
-    displayTextures = {finalColour};
+    // The moving view draws straight into the image, with a depth buffer of one sample.
+    GLuint directDepth = 0;
+    gl.GenRenderbuffers(1, &directDepth);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, directDepth);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, w, h);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, 0);
+    displayRenderbuffers.push_back(directDepth);
+    gl.GenFramebuffers(1, &directFbo);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, directFbo);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, finalColour, 0);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, directDepth);
+    checkFramebuffer("single-sampled colour");
+    const GLuint background = texture(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, w, h);
+    gl.GenFramebuffers(1, &backgroundFbo);
+    attachTextures(backgroundFbo, background, 0, "background");
+    backgroundValid = false;
+    displayFbos = {msFbo, finalFbo, directFbo, backgroundFbo};
+    displayTextures = {finalColour, background};
     checkMemory("the viewport image");
 }
 

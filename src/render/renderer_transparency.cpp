@@ -1,5 +1,7 @@
 #include "renderer_impl.h"
 
+#include <algorithm>
+
 namespace vp {
 
 // Front-to-back depth peeling (Everitt, "Interactive order-independent transparency", 2001):
@@ -8,7 +10,7 @@ namespace vp {
 void Renderer::Impl::drawTransparentMesh(const Camera& camera) {
     ensureTransparencyTargets(width, height);
     // The opaque scene drawn so far (background, overlays): colour and depth, one sample.
-    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, msFbo);
+    gl.BindFramebuffer(GL_READ_FRAMEBUFFER, sceneFbo());
     gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, opaqueFbo);
     gl.BlitFramebuffer(0, 0, width, height, 0, 0, width, height,
                        GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
@@ -17,7 +19,12 @@ void Renderer::Impl::drawTransparentMesh(const Camera& camera) {
     gl.ClearBufferfv(GL_COLOR, 0, clearAccumulation);
 
     int layers = 0;
-    for (int k = 0; k < settings.maxTransparentLayers; ++k) {
+    // Moving, the nearest layers only: a tooth seen through shows its front and back walls,
+    // which two layers hold; the inner ones return at rest (docs/method.md §40).
+    const int maxLayers =
+        movingView() ? std::min(settings.movingTransparentLayers, settings.maxTransparentLayers)
+                     : settings.maxTransparentLayers;
+    for (int k = 0; k < maxLayers; ++k) {
         const int cur = k % 2;
         gl.BindFramebuffer(GL_READ_FRAMEBUFFER, opaqueFbo);
         gl.BindFramebuffer(GL_DRAW_FRAMEBUFFER, peelFbo[cur]);
@@ -29,7 +36,7 @@ void Renderer::Impl::drawTransparentMesh(const Camera& camera) {
         gl.ActiveTexture(GL_TEXTURE0 + kPeeledDepthUnit);
         gl.BindTexture(GL_TEXTURE_2D, peelDepth[1 - cur]);
         gl.BeginQuery(GL_ANY_SAMPLES_PASSED, query);
-        drawMesh(meshProgram, camera, k > 0);
+        drawMesh(surfaceProgram(), camera, k > 0);
         gl.EndQuery(GL_ANY_SAMPLES_PASSED);
         GLuint anyPassed = 0;
         gl.GetQueryObjectuiv(query, GL_QUERY_RESULT, &anyPassed);

@@ -24,6 +24,8 @@ add_library(vp_ui STATIC
   render_panel.cpp
   tooth_question.cpp
   user_messages.cpp
+  path_display.cpp
+  path_legend.cpp
   viewport_widget.cpp
 )
 set_target_properties(vp_ui PROPERTIES AUTOMOC ON)

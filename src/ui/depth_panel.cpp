@@ -60,6 +60,7 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent) {
     });
     connect(spin_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
             [this](double value) { slider_->setValue(hundredths(value)); });
+    connect(slider_, &QSlider::sliderMoved, this, &DepthPanel::sliding);
     connect(show_, &QCheckBox::toggled, this, &DepthPanel::showPreparationToggled);
 
     // Three-zone profile: enamel is thinner cervically, so the dentist may cut the cervical

@@ -60,6 +60,8 @@ class DepthPanel : public QWidget {
 
   signals:
     void depthChanged(double depthMm);
+    /// The dentist drags the depth slider (sent before each depthChanged of the drag).
+    void sliding();
     void showPreparationToggled(bool show);
     void prepareLayersRequested();
     void cancelLayersRequested();

@@ -73,6 +73,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     addStepDock(this, tr("Rendering"), "rendering", panel_, createWorkflowSteps(checkDock));
     connect(panel_, &RenderPanel::settingsChanged, viewport_, &ViewportWidget::setSettings);
     connect(panel_, &RenderPanel::feedAxisToggled, viewport_, &ViewportWidget::setFeedAxisVisible);
+    connect(panel_, &RenderPanel::contactTrackToggled, viewport_, &ViewportWidget::setContactTrack);
     connect(import_, &ImportPanel::frameAxesToggled, viewport_,
             &ViewportWidget::setFrameAxesVisible);
     connect(import_, &ImportPanel::simplified, this, [this](auto original, auto simplified) {
@@ -115,6 +116,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     preparationTimer_.setSingleShot(true);
     preparationTimer_.setInterval(0);
     connect(&preparationTimer_, &QTimer::timeout, this, &MainWindow::updatePreparation);
+    connect(depth_, &DepthPanel::sliding, viewport_, &ViewportWidget::beginInteraction);
     connect(depth_, &DepthPanel::depthChanged, this, [this](double depthMm) {
         recordDepth(depthMm);
         if (depth_->showPreparation()) updatePreparation();

@@ -17,6 +17,7 @@
 #include "main_window.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
+#include "path_display.h"
 #include "plan_panel.h"
 #include "robot_panel.h"
 #include "step_dock.h"
@@ -61,7 +62,7 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
                     QFileInfo(fileName()).fileName().toStdString(), import_->scan());
     });
     connect(plan_, &PlanPanel::settingsEdited, this, &MainWindow::planSettingsEdited);
-    connect(plan_, &PlanPanel::burPathChanged, viewport_, &ViewportWidget::setBurPath);
+    connect(plan_, &PlanPanel::layerPathShown, viewport_, &ViewportWidget::setToolPath);
     connect(plan_, &PlanPanel::layerShown, this, [this](double depthMm) {
         depth_->setDepthMm(depthMm);
         depth_->setShowPreparation(true);
@@ -76,6 +77,25 @@ QDockWidget* MainWindow::createWorkflowSteps(QDockWidget* tabWith) {
     connect(plan_, &PlanPanel::planned, this, [this, planIsCurrent] {
         robot_->setPlan(plan_->currentPlan(), planIsCurrent);
         measure_->setPlan(plan_->currentPlan());
+    });
+    // During a Send: the layer running drawn with the part done in the Done style, and the bur
+    // on the model at the last point the robot reports executed (docs/method.md §41).
+    connect(robot_, &RobotPanel::progressed, this, [this](int layer, qulonglong done, qulonglong) {
+        const std::shared_ptr<const PreparationPlan> plan = plan_->currentPlan();
+        if (!plan || layer < 0 || layer >= int(plan->path.layers.size())) return;
+        const LayerPath& path = plan->path.layers[layer];
+        const LayerPath& shown = viewport_->toolPath();
+        if (shown.depthMm != path.depthMm || shown.passes.size() != path.passes.size())
+            viewport_->setToolPath(path);
+        viewport_->setPointsDone(done);
+        const std::optional<Vec3> at = done > 0 ? layerPoint(path, done - 1) : std::nullopt;
+        if (!at) return;
+        // The shank stands along the robot's z axis, carried into the model frame.
+        const Vec3 axis =
+            robot_->registration()
+                ? robot_->registration()->modelToRobot.inverse().applyToDirection(Vec3::UnitZ())
+                : Vec3::UnitZ();
+        viewport_->setBur(BurShape{*at, axis, plan->settings.plan.bur.radius()});
     });
     connect(robot_, &RobotPanel::registrationChanged, this,
             [this] { measure_->setRegistration(robot_->registration()); });

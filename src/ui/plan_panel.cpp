@@ -347,10 +347,10 @@ int PlanPanel::shownLayer() const {
 void PlanPanel::emitBurPath() {
     const int k = layer_->currentIndex();
     if (!plan_ || !showPath_->isChecked() || k < 0 || k >= int(plan_->path.layers.size())) {
-        emit burPathChanged({});
+        emit layerPathShown(LayerPath{});
         return;
     }
-    emit burPathChanged(passPolylines(plan_->path.layers[k]));
+    emit layerPathShown(plan_->path.layers[k]);
     emit layerShown(plan_->path.layers[k].depthMm);
 }
 

@@ -84,8 +84,8 @@ class PlanPanel : public QWidget {
     void settingsEdited(const PlanSettings& before);
     /// A run ended, or the plan was dropped: currentPlan() is the new state.
     void planned();
-    /// The polylines to draw (empty: none).
-    void burPathChanged(const std::vector<std::vector<Vec3>>& polylines);
+    /// The layer whose path is drawn, with its passes' kinds (no passes: none).
+    void layerPathShown(const vp::LayerPath& layer);
     /// The layer whose path is drawn now, by its depth (for the preparation shown under it).
     void layerShown(double depthMm);
 

@@ -50,6 +50,23 @@ RenderPanel::RenderPanel(const RenderSettings& initial, QWidget* parent)
     antialiasing_->setChecked(initial.antialiasing);
     connect(antialiasing_, &QCheckBox::toggled, this, &RenderPanel::apply);
     form->addRow(antialiasing_);
+    // docs/method.md §40: a simplified copy without multisampling while the view moves.
+    simplify_ = new QCheckBox(tr("Faster drawing while the view moves"), this);
+    simplify_->setObjectName("simplifyWhileMoving");
+    simplify_->setToolTip(
+        tr("While you turn the view, drag a point or slide the depth, draw a "
+           "simplified copy of the model without smoothing; the full model "
+           "returns as soon as you stop."));
+    simplify_->setChecked(initial.simplifyWhileMoving);
+    connect(simplify_, &QCheckBox::toggled, this, &RenderPanel::apply);
+    form->addRow(simplify_);
+    auto* contact = new QCheckBox(tr("Bur path on the surface (contact track)"), this);
+    contact->setObjectName("contactTrack");
+    contact->setToolTip(
+        tr("Draw the cutting passes where the ball touches the tooth instead of "
+           "at the ball's centre, one radius above it."));
+    connect(contact, &QCheckBox::toggled, this, &RenderPanel::contactTrackToggled);
+    form->addRow(contact);
     auto* feedAxis = new QCheckBox(tr("Feed axis arrow"), this);
     feedAxis->setChecked(true);
     connect(feedAxis, &QCheckBox::toggled, this, &RenderPanel::feedAxisToggled);
@@ -91,6 +108,7 @@ void RenderPanel::apply() {
     settings_.ambient = ambient_->value() / 100.0f;
     settings_.specular = specular_->value() / 100.0f;
     settings_.antialiasing = antialiasing_->isChecked();
+    settings_.simplifyWhileMoving = simplify_->isChecked();
     emit settingsChanged(settings_);
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The rendering panel (docs/method.md §4): mesh colour, transparency, light position, ambient and
-// specular levels, antialiasing and the feed-axis arrow, all applied live.
+// specular levels, antialiasing, the moving view's level of detail, the bur path's contact track
+// and the feed-axis arrow, all applied live.
 
 #include <QWidget>
 
@@ -23,6 +24,8 @@ class RenderPanel : public QWidget {
   signals:
     void settingsChanged(const RenderSettings& settings);
     void feedAxisToggled(bool visible);
+    /// Draw the cutting passes at the ball's contact on the surface (true) or its centre.
+    void contactTrackToggled(bool onSurface);
 
   private:
     QSlider* addSlider(QFormLayout* form, const QString& label, int min, int max, int value);
@@ -32,7 +35,7 @@ class RenderPanel : public QWidget {
     RenderSettings settings_;
     QPushButton* colour_;
     QSlider *transparency_, *lightX_, *lightY_, *lightZ_, *ambient_, *specular_;
-    QCheckBox* antialiasing_;
+    QCheckBox *antialiasing_, *simplify_;
 };
 
 }  // namespace vp

@@ -4,13 +4,18 @@
 #include <QLabel>
 #include <QMouseEvent>
 #include <QOpenGLContext>
+#include <QTimer>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
 
+#include "app/preparation_plan.h"
+#include "background_task.h"
 #include "margin_points_model.h"
 #include "mesh/errors.h"
 #include "mesh/tooth_frame.h"
+#include "path_display.h"
+#include "path_legend.h"
 #include "render/margin_picking.h"
 #include "user_messages.h"
 
@@ -53,10 +58,100 @@ ViewportWidget::ViewportWidget(MarginPointsModel* points, QWidget* parent)
     messageLabel_->setWordWrap(true);
     messageLabel_->setMaximumWidth(320);
     messageLabel_->hide();
+    legend_ = new PathLegend(this);
+    legend_->setStyles(settings_);
+    legend_->hide();
+    restTimer_ = new QTimer(this);
+    restTimer_->setSingleShot(true);
+    restTimer_->setInterval(kRestMs);
+    connect(restTimer_, &QTimer::timeout, this, &ViewportWidget::settle);
 }
 
 ViewportWidget::~ViewportWidget() {
+    if (cancelDetails_) *cancelDetails_ = true;
     releaseRenderer();
+}
+
+void ViewportWidget::beginInteraction() {
+    interacting_ = true;
+    if (renderer_) renderer_->setMoving(true);
+    restTimer_->start();
+    update();
+}
+
+// The view rests: the full mesh with multisampling, uploaded now if a drag held it back.
+void ViewportWidget::settle() {
+    interacting_ = false;
+    if (renderer_) renderer_->setMoving(false);
+    if (uploadPending_ && renderer_)
+        uploadMesh();
+    else
+        update();
+}
+
+int ViewportWidget::interactionFaces() const {
+    return renderer_ ? renderer_->interactionFaces() : 0;
+}
+
+RenderStats ViewportWidget::renderStats() const {
+    return renderer_ ? renderer_->stats() : RenderStats{};
+}
+
+bool ViewportWidget::extendsScan(const TriangleMesh& m) const {
+    return mesh_ && m.positions.size() >= mesh_->positions.size() &&
+           std::equal(mesh_->positions.begin(), mesh_->positions.end(), m.positions.begin());
+}
+
+// The copy is made on a pool thread from a shared copy of the mesh; a newer scan or preparation
+// cancels it through its progress callback.
+void ViewportWidget::startInteractionDetail(std::shared_ptr<const TriangleMesh> mesh,
+                                            bool preparation) {
+    if (!mesh || mesh->faceCount() < 2 * kInteractionFaces) return;
+    auto cancel = cancelDetails_;
+    auto detail = std::make_shared<InteractionDetail>();
+    runInBackground(
+        this,
+        [mesh, cancel, detail] {
+            *detail = makeInteractionDetail(*mesh, kInteractionFaces,
+                                            [cancel](double) { return !*cancel; });
+        },
+        [this, mesh, cancel, detail, preparation](std::exception_ptr error) {
+            if (error || *cancel) return;  // cancelled, or no copy: the full mesh is drawn
+            if (preparation) {
+                preparationDetail_ = detail;
+                preparationDetailSource_ = mesh;
+            } else {
+                scanDetail_ = detail;
+            }
+            applyInteractionDetail();
+            emit interactionDetailReady();
+        });
+}
+
+// The copy for the mesh uploaded: the preparation's when it has the triangles the copy was made
+// from, else the scan's over a mesh that keeps the scan's vertices first.
+void ViewportWidget::applyInteractionDetail() {
+    if (!renderer_ || !meshUploaded_ || uploadPending_) return;
+    const TriangleMesh& shown = *shownMesh();
+    const InteractionDetail* detail = nullptr;
+    if (preparation_) {
+        if (preparationDetail_ && preparationDetailSource_->triangles == preparation_->triangles)
+            detail = preparationDetail_.get();
+    } else if (scanDetail_ && extendsScan(shown)) {
+        detail = scanDetail_.get();
+    }
+    makeCurrent();
+    try {
+        if (detail)
+            renderer_->setInteractionMesh(
+                detail->triangles, interactionRegions(shown, shownRegions(), detail->triangles));
+        else
+            renderer_->setInteractionMesh({}, {});
+    } catch (const std::exception& e) {
+        emit failed(tr("Showing the scan"), userMessage(e));
+    }
+    doneCurrent();
+    update();
 }
 
 void ViewportWidget::releaseRenderer() {
@@ -75,6 +170,12 @@ void ViewportWidget::setMesh(std::shared_ptr<const TriangleMesh> mesh, int fdiTo
     fdiTooth_ = fdiTooth;
     mesh_ = std::move(mesh);
     meshUploaded_ = false;
+    if (cancelDetails_) *cancelDetails_ = true;
+    cancelDetails_ = std::make_shared<std::atomic<bool>>(false);
+    scanDetail_.reset();
+    preparationDetail_.reset();
+    preparationDetailSource_.reset();
+    startInteractionDetail(mesh_, false);
     marginLine_.clear();
     cutScan_.reset();
     marginRegions_.clear();
@@ -100,6 +201,7 @@ void ViewportWidget::setTooth(int fdiTooth) {
 
 void ViewportWidget::setSettings(const RenderSettings& settings) {
     settings_ = settings;
+    legend_->setStyles(settings_);
     if (renderer_) {
         makeCurrent();
         renderer_->setSettings(settings_);
@@ -171,6 +273,18 @@ void ViewportWidget::setMarginDesign(std::vector<Vec3> marginLine,
     cutScan_ = std::move(cutScan);
     marginRegions_ = std::move(regions);
     if (renderer_ && meshUploaded_ && !preparation_) {
+        // Dragged: the scan's copy takes the new regions; the cut scan, the same surface with
+        // the margin's vertices added, is uploaded when the view rests.
+        if (newMesh && interacting_ && scanDetail_ && renderer_->interactionFaces() > 0 &&
+            cutScan_ && extendsScan(*cutScan_)) {
+            makeCurrent();
+            renderer_->setInteractionRegions(
+                interactionRegions(*cutScan_, marginRegions_, scanDetail_->triangles));
+            doneCurrent();
+            uploadPending_ = true;
+            updateOverlays();
+            return;
+        }
         if (newMesh) {
             uploadMesh();
             return;
@@ -185,16 +299,97 @@ void ViewportWidget::setMarginDesign(std::vector<Vec3> marginLine,
 void ViewportWidget::setPreparation(std::shared_ptr<const TriangleMesh> preparation,
                                     std::vector<FaceRegion> regions) {
     const bool wasShown = preparation_ != nullptr;
+    const bool sameRegions = regions == preparationRegions_;
+    std::shared_ptr<const TriangleMesh> before = std::move(preparation_);
     preparation_ = std::move(preparation);
     preparationRegions_ = std::move(regions);
     if (preparation_ || wasShown) scalars_.clear();
+    if (renderer_ && meshUploaded_ && !uploadPending_ && before && preparation_) {
+        // A depth change moves the preparation area's vertices: upload only those.
+        makeCurrent();
+        const bool moved = renderer_->moveVertices(*preparation_);
+        if (moved) {
+            renderer_->setVertexScalars({}, 0.0f, 1.0f);
+            if (!sameRegions) renderer_->setFaceRegions(preparationRegions_);
+        }
+        doneCurrent();
+        if (moved) {
+            if (!sameRegions) applyInteractionDetail();
+            if (contactTrack_ && !toolPath_.passes.empty()) updateToolPath();
+            updateOverlays();
+            return;
+        }
+    }
+    if (preparation_ && !(preparationDetailSource_ &&
+                          preparationDetailSource_->triangles == preparation_->triangles)) {
+        preparationDetail_.reset();
+        preparationDetailSource_.reset();
+        startInteractionDetail(preparation_, true);
+    }
     if (renderer_ && (preparation_ || wasShown)) uploadMesh();
+    if (contactTrack_ && !toolPath_.passes.empty()) updateToolPath();
     update();
 }
 
 void ViewportWidget::setBurPath(std::vector<std::vector<Vec3>> polylines) {
+    toolPath_ = LayerPath{};
+    styledPath_.clear();
+    legend_->hide();
     burPath_ = std::move(polylines);
     updateOverlays();
+}
+
+void ViewportWidget::setToolPath(LayerPath layer) {
+    toolPath_ = std::move(layer);
+    burPath_ =
+        toolPath_.passes.empty() ? std::vector<std::vector<Vec3>>{} : passPolylines(toolPath_);
+    pointsDone_ = 0;
+    if (toolPath_.passes.empty()) bur_.reset();
+    updateToolPath();
+}
+
+void ViewportWidget::setContactTrack(bool onSurface) {
+    contactTrack_ = onSurface;
+    updateToolPath();
+}
+
+void ViewportWidget::setPointsDone(std::size_t pointsDone) {
+    pointsDone_ = pointsDone;
+    updateToolPath();
+}
+
+void ViewportWidget::setBur(std::optional<BurShape> bur) {
+    bur_ = bur;
+    updateOverlays();
+}
+
+// The styled path, its cutting points on the surface shown when asked (the closest points on
+// it, from a tree built once per mesh), and the legend.
+void ViewportWidget::updateToolPath() {
+    PathPlacement place;
+    const TriangleMesh* surface = shownMesh();
+    if (contactTrack_ && surface && !toolPath_.passes.empty()) {
+        const std::shared_ptr<const TriangleMesh> shown = preparation_ ? preparation_
+                                                          : cutScan_   ? cutScan_
+                                                                       : mesh_;
+        if (shown != contactMesh_) {
+            contactTree_ = std::make_unique<ClosestPointTree>(*shown);
+            contactMesh_ = shown;
+        }
+        place = [tree = contactTree_.get()](const Vec3& centre) {
+            return tree->closest(centre).point;
+        };
+    }
+    styledPath_ = styledLayerPath(toolPath_, pointsDone_, place);
+    legend_->setShowsDone(pointsDone_ > 0);
+    legend_->setVisible(!toolPath_.passes.empty());
+    placeLegend();
+    updateOverlays();
+}
+
+void ViewportWidget::placeLegend() {
+    legend_->move(8, height() - legend_->height() - 8);
+    legend_->raise();
 }
 
 void ViewportWidget::setPointMessage(int index, const QString& message) {
@@ -311,6 +506,7 @@ const std::vector<FaceRegion>& ViewportWidget::shownRegions() const {
 }
 
 void ViewportWidget::uploadMesh() {
+    uploadPending_ = false;
     makeCurrent();
     try {
         renderer_->setMesh(*shownMesh());
@@ -321,6 +517,7 @@ void ViewportWidget::uploadMesh() {
         emit failed(tr("Showing the scan"), userMessage(e));
     }
     doneCurrent();
+    applyInteractionDetail();
     updateOverlays();
 }
 
@@ -338,7 +535,10 @@ void ViewportWidget::updateOverlays() {
         renderer_->setMarginLine(p, false);
     else
         renderer_->setMarginLine(marginLine_, true);
-    renderer_->setBurPath(burPath_);
+    // A tool path draws in its styles; bare polylines (setBurPath) in the one bur path colour.
+    renderer_->setBurPath(toolPath_.passes.empty() ? burPath_ : std::vector<std::vector<Vec3>>{});
+    renderer_->setStyledBurPath(styledPath_);
+    renderer_->setBur(bur_);
     renderer_->setFeedAxis(feedAxisVisible_ ? std::optional<Arrow>(feedAxisArrow(directions_))
                                             : std::nullopt);
     renderer_->setFrameAxes(frameAxesVisible_ ? frameArrows_ : std::vector<Arrow>{});
@@ -360,6 +560,7 @@ void ViewportWidget::initializeGL() {
         renderer_ = std::make_unique<Renderer>(
             [c](const char* name) { return reinterpret_cast<void*>(c->getProcAddress(name)); });
         renderer_->setSettings(settings_);
+        renderer_->setMoving(interacting_);
     } catch (const std::exception& e) {
         renderer_.reset();
         emit failed(tr("Starting the viewport"), userMessage(e));
@@ -370,6 +571,7 @@ void ViewportWidget::initializeGL() {
 
 void ViewportWidget::resizeGL(int, int) {
     updateCameraSize();
+    placeLegend();
     // Until the dentist moves the camera, the standard view stays fitted to the window.
     if (mesh_ && !cameraMoved_) applyStandardView(camera_, *mesh_, directions_, view_);
 }
@@ -452,16 +654,19 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
     }
     switch (gesture_) {
         case Gesture::Orbit:
+            beginInteraction();
             camera_.orbit(delta.x(), delta.y());
             cameraMoved_ = true;
             break;
         case Gesture::Pan:
+            beginInteraction();
             camera_.pan(delta.x(), delta.y());
             cameraMoved_ = true;
             break;
         case Gesture::MovePoint:
             // The point follows the cursor over the surface; off the scan it waits.
             if (const auto p = surfacePointAt(position)) {
+                beginInteraction();
                 points_->preview(dragIndex_, *p);
                 dragMoved_ = true;
             }
@@ -501,6 +706,7 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
 }
 
 void ViewportWidget::wheelEvent(QWheelEvent* event) {
+    beginInteraction();
     camera_.zoom(std::pow(0.9, event->angleDelta().y() / 120.0));
     cameraMoved_ = true;
     update();

@@ -8,24 +8,37 @@
 //   left drag elsewhere          orbits; middle or right drag, or shift + left drag, pans
 //   wheel                        zooms
 // Positions in the public functions are widget coordinates (logical pixels).
+//
+// While the view moves (a gesture, a dragged point, a sliding depth: beginInteraction) frames
+// draw the interaction level of detail (docs/method.md §40): a simplified copy of the scan, made
+// in the background when the scan is set, and of each preparation of new triangles, without
+// multisampling; the full mesh returns kRestMs after the last movement. A scan cut along a
+// dragged margin is uploaded only then, and a preparation moved by a depth change uploads only
+// its moved vertices.
 
 #include <QOpenGLWidget>
 #include <QPointF>
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <optional>
 
 #include "design/margin_shape.h"
+#include "mesh/closest_point.h"
 #include "mesh/triangle_mesh.h"
 #include "render/camera.h"
+#include "render/interaction_detail.h"
 #include "render/renderer.h"
 #include "render/tooth_views.h"
+#include "trajectory/tool_path.h"
 
 class QLabel;
+class QTimer;
 
 namespace vp {
 
 class MarginPointsModel;
+class PathLegend;
 
 class ViewportWidget : public QOpenGLWidget {
     Q_OBJECT
@@ -76,6 +89,25 @@ class ViewportWidget : public QOpenGLWidget {
     /// hides it.
     void setBurPath(std::vector<std::vector<Vec3>> polylines);
     const std::vector<std::vector<Vec3>>& burPath() const { return burPath_; }
+    /// A layer's bur path, drawn in styles with a legend (styledLayerPath, docs/method.md
+    /// §41); a layer without passes hides it. burPath() gives its passes' polylines.
+    void setToolPath(LayerPath layer);
+    const LayerPath& toolPath() const { return toolPath_; }
+    /// Draws the cutting passes where the ball touches the surface shown (its closest point to
+    /// the ball centre) instead of at the ball centre, one radius above it.
+    void setContactTrack(bool onSurface);
+    bool contactTrack() const { return contactTrack_; }
+    /// The robot has played the first `pointsDone` points of the layer (0: none; drawn in the
+    /// Done style).
+    void setPointsDone(std::size_t pointsDone);
+    std::size_t pointsDone() const { return pointsDone_; }
+    /// The bur where the robot holds it, in the model frame, or none.
+    void setBur(std::optional<BurShape> bur);
+    const std::optional<BurShape>& bur() const { return bur_; }
+    /// The styled polylines drawn for the tool path.
+    const std::vector<StyledPath>& styledPath() const { return styledPath_; }
+    /// The legend of the path's styles (shown with a tool path).
+    const PathLegend* pathLegend() const { return legend_; }
     /// A message next to margin point `index` (the core's error about it); empty hides it.
     void setPointMessage(int index, const QString& message);
     const QString& pointMessage() const { return pointMessage_; }
@@ -114,9 +146,24 @@ class ViewportWidget : public QOpenGLWidget {
     void pickSurfacePoint(std::function<void(const Vec3&)> picked);
     bool picking() const { return static_cast<bool>(pick_); }
 
+    /// How long after the last movement the full mesh with multisampling returns, ms.
+    static constexpr int kRestMs = 150;
+    /// The view moves (a margin point dragged, the depth slider sliding; the viewport's own
+    /// gestures call it too): frames draw the interaction level of detail until kRestMs pass
+    /// without another call.
+    void beginInteraction();
+    /// Whether frames are drawn as moving now.
+    bool interacting() const { return interacting_; }
+    /// Faces of the interaction copy for the mesh shown (0: none yet, or the mesh is small).
+    int interactionFaces() const;
+    /// The renderer's counters (frames, uploads, the last frame's faces and samples).
+    RenderStats renderStats() const;
+
   signals:
     /// A frame was drawn and shown.
     void frameDrawn();
+    /// A simplified copy for the moving view is ready for the scan or the preparation shown.
+    void interactionDetailReady();
     /// Drawing failed; `message` comes from userMessage().
     void failed(const QString& action, const QString& message);
 
@@ -143,6 +190,13 @@ class ViewportWidget : public QOpenGLWidget {
     void placeBeside(QLabel* label, int point, QPoint offset);
     void updatePointNumbers();
     void placePointLabels();
+    void settle();
+    void updateToolPath();
+    void placeLegend();
+    void startInteractionDetail(std::shared_ptr<const TriangleMesh> mesh, bool preparation);
+    void applyInteractionDetail();
+    /// Whether the first vertices of `mesh` are the scan's (the scan cut along the margin).
+    bool extendsScan(const TriangleMesh& mesh) const;
 
     MarginPointsModel* points_;
     std::unique_ptr<Renderer> renderer_;
@@ -180,6 +234,23 @@ class ViewportWidget : public QOpenGLWidget {
     std::function<void(const Vec3&)> pick_;  ///< armed by pickSurfacePoint
     Vec3 dragFrom_ = Vec3::Zero();
     bool dragMoved_ = false;
+
+    LayerPath toolPath_;
+    bool contactTrack_ = false;
+    std::size_t pointsDone_ = 0;
+    std::optional<BurShape> bur_;
+    std::vector<StyledPath> styledPath_;
+    std::shared_ptr<const TriangleMesh> contactMesh_;  ///< what contactTree_ was built on
+    std::unique_ptr<ClosestPointTree> contactTree_;
+    PathLegend* legend_ = nullptr;
+
+    QTimer* restTimer_ = nullptr;
+    bool interacting_ = false;
+    bool uploadPending_ = false;  ///< the mesh shown waits for the view to rest to be uploaded
+    std::shared_ptr<const InteractionDetail> scanDetail_;
+    std::shared_ptr<const InteractionDetail> preparationDetail_;
+    std::shared_ptr<const TriangleMesh> preparationDetailSource_;  ///< what it was made from
+    std::shared_ptr<std::atomic<bool>> cancelDetails_;  ///< set: the copies being made are stale
 };
 
 }  // namespace vp

@@ -13,6 +13,7 @@ vp_add_test(test_ui_render
   scenes.cpp
   test_cli_render.cpp
   test_colour_map.cpp
+  test_interaction_detail.cpp
   test_picking.cpp
   test_screenshots.cpp
   test_transparency.cpp
@@ -22,7 +23,7 @@ target_link_libraries(test_ui_render PRIVATE vp_render_osmesa vp_ui_test_support
 add_dependencies(test_ui_render veneerprep-cli)
 
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-vp_add_test(test_ui_window SHOWS_WINDOWS test_window.cpp image_compare.cpp)
+vp_add_test(test_ui_window SHOWS_WINDOWS test_window.cpp test_window_path.cpp image_compare.cpp)
 target_link_libraries(test_ui_window PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 target_compile_definitions(test_ui_window PRIVATE VP_WINDOW="$<TARGET_FILE:veneerprep>")
 add_dependencies(test_ui_window veneerprep)

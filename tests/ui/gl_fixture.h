@@ -26,6 +26,7 @@ class GlTest : public ::testing::Test {
     void SetUp() override {
         context_->makeCurrent();
         renderer_->setSettings(RenderSettings{});
+        renderer_->setMoving(false);
         renderer_->setPickedPoints({});
         renderer_->setMarginLine({}, false);
         renderer_->setBurPath({});
