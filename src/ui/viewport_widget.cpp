@@ -229,7 +229,7 @@ void ViewportWidget::setVertexScalars(std::vector<float> values, float low, floa
     scalars_ = std::move(values);
     scalarLow_ = low;
     scalarHigh_ = high;
-    if (renderer_ && meshUploaded_) {
+    if (renderer_ && meshUploaded_ && !uploadPending_) {
         makeCurrent();
         renderer_->setVertexScalars(scalars_, scalarLow_, scalarHigh_);
         doneCurrent();
@@ -275,7 +275,8 @@ void ViewportWidget::setMarginDesign(std::vector<Vec3> marginLine,
     if (renderer_ && meshUploaded_ && !preparation_) {
         // Dragged: the scan's copy takes the new regions; the cut scan, the same surface with
         // the margin's vertices added, is uploaded when the view rests.
-        if (newMesh && interacting_ && scanDetail_ && renderer_->interactionFaces() > 0 &&
+        const bool changed = newMesh || uploadPending_;  // what is uploaded is not cutScan_
+        if (changed && interacting_ && scanDetail_ && renderer_->interactionFaces() > 0 &&
             cutScan_ && extendsScan(*cutScan_)) {
             makeCurrent();
             renderer_->setInteractionRegions(
@@ -285,7 +286,7 @@ void ViewportWidget::setMarginDesign(std::vector<Vec3> marginLine,
             updateOverlays();
             return;
         }
-        if (newMesh) {
+        if (changed) {
             uploadMesh();
             return;
         }
