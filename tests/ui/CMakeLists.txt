@@ -13,6 +13,7 @@ vp_add_test(test_ui_render
   scenes.cpp
   test_cli_render.cpp
   test_colour_map.cpp
+  test_interaction_detail.cpp
   test_picking.cpp
   test_screenshots.cpp
   test_transparency.cpp
@@ -28,7 +29,7 @@ target_link_libraries(vp_pdf_layout PUBLIC Qt5::Gui GTest::gtest)
 target_include_directories(vp_pdf_layout PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 vp_add_test(test_ui_report_pdf test_report_pdf.cpp)
 target_link_libraries(test_ui_report_pdf PRIVATE vp_ui vp_pdf_layout)
-vp_add_test(test_ui_window SHOWS_WINDOWS test_window.cpp image_compare.cpp)
+vp_add_test(test_ui_window SHOWS_WINDOWS test_window.cpp test_window_path.cpp image_compare.cpp)
 target_link_libraries(test_ui_window PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 target_compile_definitions(test_ui_window PRIVATE VP_WINDOW="$<TARGET_FILE:veneerprep>")
 add_dependencies(test_ui_window veneerprep)
