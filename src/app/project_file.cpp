@@ -359,6 +359,8 @@ json runsJson(const std::vector<RunRecord>& runs) {
                         {"events", events}});
     }
     return list;
+}
+
 // The insertion axis's tilts (docs/method.md §31), each within ±kMaxInsertionTiltDeg;
 // absent (a project of an older VeneerPrep): the feed direction.
 void parseInsertion(const Reader& in, const json& root, DesignProject& project) {

@@ -2,6 +2,7 @@
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets Concurrent)
 add_library(vp_ui STATIC
   check_panel.cpp
+  colour_legend.cpp
   cross_section_view.cpp
   import_panel.cpp
   autosave.cpp
@@ -20,6 +21,7 @@ add_library(vp_ui STATIC
   table_cells.cpp
   guidance_panel.cpp
   margin_panel.cpp
+  margin_proposal_panel.cpp
   margin_points_model.cpp
   measure_panel.cpp
   plan_panel.cpp

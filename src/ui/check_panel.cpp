@@ -2,26 +2,17 @@
 
 #include <QCheckBox>
 #include <QLabel>
-#include <QLinearGradient>
-#include <QPainter>
 #include <QVBoxLayout>
 #include <algorithm>
 
 #include "cross_section_view.h"
 #include "design/preparation_check.h"
 #include "mesh/adjacency.h"
-#include "render/colour_ramp.h"
 #include "viewport_widget.h"
 
 namespace vp {
 
 namespace {
-
-constexpr int kRampWidth = 16, kRampHeight = 150, kMargin = 8;
-
-QColor toQColor(const Rgb& c) {
-    return QColor::fromRgbF(c.x(), c.y(), c.z());
-}
 
 QString mark(bool good, const QString& text) {
     return QString("<font color=%1>%2 %3</font>")
@@ -30,49 +21,13 @@ QString mark(bool good, const QString& text) {
 
 }  // namespace
 
-DepthLegend::DepthLegend(QWidget* parent) : QWidget(parent) {
-    setObjectName("depthLegend");
-    setAttribute(Qt::WA_TransparentForMouseEvents);
-    resize(sizeHint());
+DepthLegend::DepthLegend(QWidget* parent) : ColourLegend("depthLegend", parent) {
+    setRange(0.0, high_);
 }
 
 void DepthLegend::setRange(double lowMm, double highMm) {
-    low_ = lowMm;
     high_ = highMm;
-    update();
-}
-
-QSize DepthLegend::sizeHint() const {
-    const QFontMetrics m(font());
-    const int labels = kMargin * 2 + kRampWidth + 7 + m.horizontalAdvance("0.000 mm");
-    return {std::max(labels, kMargin * 2 + m.horizontalAdvance(tr("Removed depth"))),
-            kMargin * 2 + kRampHeight + m.height() * 2};
-}
-
-// The ramp upright, high values on top, labelled at its five stops.
-void DepthLegend::paintEvent(QPaintEvent*) {
-    QPainter painter(this);
-    painter.setRenderHint(QPainter::Antialiasing);
-    painter.setPen(Qt::NoPen);
-    painter.setBrush(QColor(20, 22, 26, 190));
-    painter.drawRoundedRect(rect(), 5, 5);
-    const QFontMetrics m(font());
-    const int top = kMargin + m.height() + m.height() / 2;  // room for the title and a label
-    const QRect ramp(kMargin, top, kRampWidth, kRampHeight);
-    QLinearGradient gradient(ramp.bottomLeft(), ramp.topLeft());
-    const auto& stops = colourRampStops();
-    for (int k = 0; k < kColourRampStops; ++k)
-        gradient.setColorAt(double(k) / (kColourRampStops - 1), toQColor(stops[k]));
-    painter.fillRect(ramp, gradient);
-    painter.setPen(Qt::white);
-    painter.drawText(QPoint(kMargin, kMargin + m.ascent()), tr("Removed depth"));
-    for (int k = 0; k < kColourRampStops; ++k) {
-        const double t = double(k) / (kColourRampStops - 1);
-        const int y = ramp.bottom() - int(t * (kRampHeight - 1));
-        painter.drawLine(ramp.right() + 1, y, ramp.right() + 4, y);
-        painter.drawText(QPoint(ramp.right() + 7, y + m.ascent() / 2 - 1),
-                         tr("%1 mm").arg(low_ + t * (high_ - low_), 0, 'f', 3));
-    }
+    setContents(tr("Removed depth"), ColourRampKind::Sequential, evenLabelsMm(lowMm, highMm));
 }
 
 CheckPanel::CheckPanel(ViewportWidget* viewport, QWidget* parent)

@@ -9,6 +9,8 @@
 #include <QWidget>
 #include <vector>
 
+#include "colour_legend.h"
+
 #include "design/preparation.h"
 #include "design/preparation_report.h"
 
@@ -20,21 +22,17 @@ namespace vp {
 class CrossSectionView;
 class ViewportWidget;
 
-/// The colour map's legend: the ramp with its values in mm, drawn over the viewport.
-class DepthLegend : public QWidget {
+/// The removed-depth map's legend: the ramp with its values in mm, drawn over the viewport.
+class DepthLegend : public ColourLegend {
     Q_OBJECT
 
   public:
     explicit DepthLegend(QWidget* parent = nullptr);
     void setRange(double lowMm, double highMm);
     double highMm() const { return high_; }
-    QSize sizeHint() const override;
-
-  protected:
-    void paintEvent(class QPaintEvent* event) override;
 
   private:
-    double low_ = 0.0, high_ = 1.0;
+    double high_ = 1.0;
 };
 
 class CheckPanel : public QWidget {

@@ -9,9 +9,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QLinearGradient>
 #include <QMouseEvent>
-#include <QPainter>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
@@ -19,10 +17,10 @@
 #include <cmath>
 
 #include "background_task.h"
+#include "colour_legend.h"
 #include "design/margin_proposal.h"
 #include "design/tooth_surface.h"
 #include "mesh/errors.h"
-#include "render/colour_ramp.h"
 #include "table_cells.h"
 #include "trajectory/layer_planning.h"
 #include "user_messages.h"
@@ -104,59 +102,6 @@ QString enamelSentence(const EnamelReport& r, double depthMm) {
 }
 
 }  // namespace
-
-/// The guidance map's legend over the viewport: the colour ramp with its values in mm, the
-/// ramp's red end where the finding is worst.
-class GuidanceLegend : public QWidget {
-  public:
-    explicit GuidanceLegend(QWidget* parent) : QWidget(parent) {
-        setObjectName("guidanceLegend");
-        setAttribute(Qt::WA_TransparentForMouseEvents);
-    }
-    /// Values from `bottomMm` (blue) to `topMm` (red).
-    void set(const QString& title, double bottomMm, double topMm) {
-        title_ = title;
-        bottom_ = bottomMm;
-        top_ = topMm;
-        const QFontMetrics m(font());
-        resize(std::max(kMargin * 2 + kRamp + 7 + m.horizontalAdvance("-0.000 mm"),
-                        kMargin * 2 + m.horizontalAdvance(title_)),
-               kMargin * 2 + kRampHeight + m.height() * 2);
-        update();
-    }
-    const QString& title() const { return title_; }
-
-  protected:
-    void paintEvent(QPaintEvent*) override {
-        QPainter painter(this);
-        painter.setRenderHint(QPainter::Antialiasing);
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(QColor(20, 22, 26, 190));
-        painter.drawRoundedRect(rect(), 5, 5);
-        const QFontMetrics m(font());
-        const QRect ramp(kMargin, kMargin + m.height() + m.height() / 2, kRamp, kRampHeight);
-        QLinearGradient gradient(ramp.bottomLeft(), ramp.topLeft());
-        const auto& stops = colourRampStops();
-        for (int k = 0; k < kColourRampStops; ++k)
-            gradient.setColorAt(double(k) / (kColourRampStops - 1),
-                                QColor::fromRgbF(stops[k].x(), stops[k].y(), stops[k].z()));
-        painter.fillRect(ramp, gradient);
-        painter.setPen(Qt::white);
-        painter.drawText(QPoint(kMargin, kMargin + m.ascent()), title_);
-        for (int k = 0; k < kColourRampStops; ++k) {
-            const double t = double(k) / (kColourRampStops - 1);
-            const int y = ramp.bottom() - int(t * (kRampHeight - 1));
-            painter.drawLine(ramp.right() + 1, y, ramp.right() + 4, y);
-            painter.drawText(QPoint(ramp.right() + 7, y + m.ascent() / 2 - 1),
-                             millimetres(bottom_ + t * (top_ - bottom_), 3));
-        }
-    }
-
-  private:
-    static constexpr int kRamp = 16, kRampHeight = 150, kMargin = 8;
-    QString title_;
-    double bottom_ = 0.0, top_ = 1.0;
-};
 
 struct GuidancePanel::Result {
     int generation = 0;
@@ -315,7 +260,7 @@ GuidancePanel::GuidancePanel(ViewportWidget* viewport, QWidget* parent)
         if (design_) pause_.start();
     });
 
-    legend_ = new GuidanceLegend(viewport_);
+    legend_ = new ColourLegend("guidanceLegend", viewport_);
     legend_->hide();
     pause_.setSingleShot(true);
     pause_.setInterval(kPauseMs);
@@ -558,14 +503,16 @@ void GuidancePanel::showMap() {
         viewport_->setVertexScalars(
             std::vector<float>(undercuts_->undercutMm.begin(), undercuts_->undercutMm.end()), 0.0f,
             float(high));
-        legend_->set(tr("Undercut block-out"), 0.0, high);
+        legend_->setContents(tr("Undercut block-out"), ColourRampKind::Sequential,
+                             evenLabelsMm(0.0, high));
     } else if (chosen == GuidanceMap::Enamel && fits && enamel_) {
         // Reversed, so that the ramp's red end is where the enamel is gone.
         std::vector<float> values;
         for (double r : enamel_->remainingMm) values.push_back(float(-r));
         viewport_->setVertexScalars(std::move(values), float(-kEnamelMapHighMm),
                                     float(-kEnamelMapLowMm));
-        legend_->set(tr("Enamel left"), kEnamelMapHighMm, kEnamelMapLowMm);
+        legend_->setContents(tr("Enamel left"), ColourRampKind::Sequential,
+                             evenLabelsMm(kEnamelMapHighMm, kEnamelMapLowMm));
     } else {
         if (legend_->isVisible() && shown && !viewport_->vertexScalars().empty())
             viewport_->setVertexScalars({}, 0.0f, 1.0f);

@@ -49,7 +49,7 @@ struct GuidanceDesign {
 /// The colour map the guidance draws over the prepared tooth.
 enum class GuidanceMap { None, Undercuts, Enamel };
 
-class GuidanceLegend;
+class ColourLegend;
 
 class GuidancePanel : public QWidget {
     Q_OBJECT
@@ -119,7 +119,7 @@ class GuidancePanel : public QWidget {
     QComboBox* material_;
     QLabel* cardTitle_;
     QTableWidget* cardTable_;
-    GuidanceLegend* legend_;
+    ColourLegend* legend_;
     QTimer pause_;
     std::optional<GuidanceDesign> design_;
     std::optional<InsertionFrame> frame_;          ///< the tilts' frame on the layer shown

@@ -39,12 +39,13 @@ QString cervicalSourceText(CervicalLineSource source) {
 
 }  // namespace
 
-MarginProposalPanel::MarginProposalPanel(MarginPointsModel* points, ViewportWidget* viewport, QWidget* parent)
+MarginProposalPanel::MarginProposalPanel(MarginPointsModel* points, ViewportWidget* viewport,
+                                         QWidget* parent)
     : QWidget(parent), points_(points), viewport_(viewport) {
     auto* column = new QVBoxLayout(this);
     auto* hint = new QLabel(
-        tr("Click on the scan to add margin points, drag a point to move it, right-click it to "
-           "remove it. Or let VeneerPrep propose a margin on the labial face:"),
+        tr("Or let VeneerPrep propose a margin on the labial face, a set distance from the "
+           "cervical line, the proximal line angles and the incisal edge:"),
         this);
     hint->setWordWrap(true);
     column->addWidget(hint);

@@ -7,7 +7,6 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QLinearGradient>
 #include <QMessageBox>
 #include <QMouseEvent>
 #include <QPainter>
@@ -21,7 +20,6 @@
 
 #include "check_panel.h"
 #include "mesh/errors.h"
-#include "render/colour_ramp.h"
 #include "render/overlay_shapes.h"
 #include "user_messages.h"
 #include "viewport_widget.h"
@@ -29,12 +27,6 @@
 namespace vp {
 
 namespace {
-
-constexpr int kRampWidth = 16, kRampHeight = 150, kMargin = 8;
-
-QColor toQColor(const Rgb& c) {
-    return QColor::fromRgbF(c.x(), c.y(), c.z());
-}
 
 QString mark(bool good, const QString& text) {
     return QString("<font color=%1>%2 %3</font>")
@@ -91,58 +83,17 @@ float DeviationScale::mapped(double deviationMm) const {
     return float(deviationMm > 0.0 ? -beyond : beyond);
 }
 
-DeviationLegend::DeviationLegend(QWidget* parent) : QWidget(parent) {
-    setObjectName("deviationLegend");
-    setAttribute(Qt::WA_TransparentForMouseEvents);
-    resize(sizeHint());
+DeviationLegend::DeviationLegend(QWidget* parent) : ColourLegend("deviationLegend", parent) {
+    setScale(scale_);
 }
 
 void DeviationLegend::setScale(const DeviationScale& scale) {
     scale_ = scale;
-    resize(sizeHint());
-    update();
-}
-
-QStringList DeviationLegend::labels() const {
     const double s = scale_.saturationMm, t = scale_.toleranceMm, mid = 0.5 * (s + t);
-    return {tr("%1 mm overcut").arg(s, 0, 'f', 2), tr("%1 mm").arg(mid, 0, 'f', 2),
-            tr("±%1 mm on the design").arg(t, 0, 'f', 2), tr("%1 mm").arg(mid, 0, 'f', 2),
-            tr("%1 mm left").arg(s, 0, 'f', 2)};
-}
-
-QSize DeviationLegend::sizeHint() const {
-    const QFontMetrics m(font());
-    int widest = m.horizontalAdvance(tr("Simulated cut"));
-    for (const QString& label : labels())
-        widest = std::max(widest, kRampWidth + 7 + m.horizontalAdvance(label));
-    return {kMargin * 2 + widest, kMargin * 2 + kRampHeight + m.height() * 2};
-}
-
-// Upright, the cut past the design (red) on top, the material left (blue) at the bottom, as
-// the removed-depth legend puts deeper on top.
-void DeviationLegend::paintEvent(QPaintEvent*) {
-    QPainter painter(this);
-    painter.setRenderHint(QPainter::Antialiasing);
-    painter.setPen(Qt::NoPen);
-    painter.setBrush(QColor(20, 22, 26, 190));
-    painter.drawRoundedRect(rect(), 5, 5);
-    const QFontMetrics m(font());
-    const int top = kMargin + m.height() + m.height() / 2;
-    const QRect ramp(kMargin, top, kRampWidth, kRampHeight);
-    QLinearGradient gradient(ramp.bottomLeft(), ramp.topLeft());
-    const auto& stops = colourRampStops(ColourRampKind::Diverging);
-    for (int k = 0; k < kColourRampStops; ++k)
-        gradient.setColorAt(double(k) / (kColourRampStops - 1), toQColor(stops[k]));
-    painter.fillRect(ramp, gradient);
-    painter.setPen(Qt::white);
-    painter.drawText(QPoint(kMargin, kMargin + m.ascent()), tr("Simulated cut"));
-    const QStringList text = labels();
-    for (int k = 0; k < kColourRampStops; ++k) {
-        const double t = double(k) / (kColourRampStops - 1);
-        const int y = ramp.top() + int(t * (kRampHeight - 1));
-        painter.drawLine(ramp.right() + 1, y, ramp.right() + 4, y);
-        painter.drawText(QPoint(ramp.right() + 7, y + m.ascent() / 2 - 1), text[k]);
-    }
+    setContents(tr("Simulated cut"), ColourRampKind::Diverging,
+                {tr("%1 mm overcut").arg(s, 0, 'f', 2), tr("%1 mm").arg(mid, 0, 'f', 2),
+                 tr("±%1 mm on the design").arg(t, 0, 'f', 2), tr("%1 mm").arg(mid, 0, 'f', 2),
+                 tr("%1 mm left").arg(s, 0, 'f', 2)});
 }
 
 SimulationMark::SimulationMark(QWidget* parent) : QLabel(parent) {

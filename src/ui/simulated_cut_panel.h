@@ -21,6 +21,7 @@
 
 #include "app/cut_simulation.h"
 #include "app/design_report.h"
+#include "colour_legend.h"
 #include "mesh/closest_point.h"
 #include "verify/cut_preview.h"
 
@@ -49,19 +50,15 @@ struct DeviationScale {
 };
 
 /// The diverging map's legend, drawn over the viewport: the ramp with the deviations in mm.
-class DeviationLegend : public QWidget {
+/// Its labels run from the cut past the design (red, top) to the material left (blue, bottom),
+/// as the removed-depth legend puts deeper on top.
+class DeviationLegend : public ColourLegend {
     Q_OBJECT
 
   public:
     explicit DeviationLegend(QWidget* parent = nullptr);
     void setScale(const DeviationScale& scale);
     const DeviationScale& scale() const { return scale_; }
-    QSize sizeHint() const override;
-    /// The labels as drawn, top (cut past) to bottom (material left).
-    QStringList labels() const;
-
-  protected:
-    void paintEvent(class QPaintEvent* event) override;
 
   private:
     DeviationScale scale_;
@@ -80,7 +77,6 @@ class SimulationMark : public QLabel {
   private:
     bool failed_ = false;
 };
-
 
 class SimulatedCutPanel : public QWidget {
     Q_OBJECT

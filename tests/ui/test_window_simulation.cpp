@@ -182,7 +182,9 @@ TEST_F(SimulationWindowTest, ShowsTheDeviationMapWithItsLegendFiguresAndPreview)
     const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_NE(html.find("<h2 id=\"simulation\">Simulated cut</h2>"), std::string::npos);
     EXPECT_NE(html.find("alt=\"Simulated cut at 0.15 mm: blue material left"), std::string::npos);
-    EXPECT_NE(html.find("<td>" + QString::number(dev.marginOvercutMaxMm, 'f', 3).toStdString()),
+    // The figure in its cell, followed by a no-break space: numbers never wrap.
+    EXPECT_NE(html.find(">" + QString::number(dev.marginOvercutMaxMm, 'f', 3).toStdString() +
+                        "\u00a0at\u00a0"),
               std::string::npos);
     EXPECT_FALSE(simulation()->mapShown());
     EXPECT_NE(viewport()->preparation(), &design.mesh);
