@@ -114,8 +114,8 @@ struct DesignReport {
     std::optional<ReportCalibration> calibration;  ///< unset: no pairs, no section
     /// The plan's simulated cut (its maps are among the images); unset: no section.
     std::optional<ReportSimulation> simulation;
-    std::vector<RunRecord> runs;                   ///< empty: nothing was sent, no section
-    std::optional<AccuracyReport> accuracy;        ///< unset or no point: no section
+    std::vector<RunRecord> runs;             ///< empty: nothing was sent, no section
+    std::optional<AccuracyReport> accuracy;  ///< unset or no point: no section
     /// Per point of `accuracy` (same order, or empty: all from a real arm): where its
     /// measurements came from when any came from the simulated robot (MeasurePanel::
     /// pointSources, e.g. "simulated robot (simulated noise ±0.20 mm)"), empty for a real arm.

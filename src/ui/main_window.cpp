@@ -31,8 +31,8 @@
 #include "design/tooth_number.h"
 #include "import_panel.h"
 #include "margin_panel.h"
-#include "margin_proposal_panel.h"
 #include "margin_points_model.h"
+#include "margin_proposal_panel.h"
 #include "measure_panel.h"
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
@@ -81,7 +81,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     addStep(tr("Depth"), "depth", scrolledPanel(depth_, this));
     check_ = new CheckPanel(viewport_, this);
     simulation_ = new SimulatedCutPanel(viewport_, check_, this);
-    addStep(tr("Check"), "check", scrolledPanel(stackedPanels(createGuidance(), simulation_), this));
+    addStep(tr("Check"), "check",
+            scrolledPanel(stackedPanels(createGuidance(), simulation_), this));
     createWorkflowSteps();
     connectGuidance();
     panel_ = new RenderPanel(viewport_->settings(), this);

@@ -27,7 +27,8 @@ class MarginProposalPanel : public QWidget {
 
   public:
     /// Proposals replace `points`; a click for one is picked in `viewport`.
-    MarginProposalPanel(MarginPointsModel* points, ViewportWidget* viewport, QWidget* parent = nullptr);
+    MarginProposalPanel(MarginPointsModel* points, ViewportWidget* viewport,
+                        QWidget* parent = nullptr);
 
     /// Where the scan the proposal is made on comes from: null before a scan is open.
     void setSurfaceSource(std::function<const ToothSurface*()> surface) {

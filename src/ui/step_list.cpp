@@ -79,7 +79,8 @@ StepList::StepList(QWidget* parent) : QWidget(parent), group_(new QButtonGroup(t
         "QPushButton { text-align: left; padding: 4px 6px; border: 1px solid transparent;"
         " border-radius: 3px; }"
         "QPushButton:hover { border-color: palette(mid); }"
-        "QPushButton:checked { background: palette(highlight); color: palette(highlighted-text); }");
+        "QPushButton:checked { background: palette(highlight); color: palette(highlighted-text); "
+        "}");
 }
 
 void StepList::addStep(const QString& name, const QString& title, bool hasState) {
@@ -109,8 +110,7 @@ void StepList::setState(const QString& name, StepState state, const QString& why
         if (step.name == name) {
             step.state = state;
             show(step);
-            step.button->setToolTip(why.isEmpty() ? QString()
-                                                  : tr("%1: %2").arg(step.title, why));
+            step.button->setToolTip(why.isEmpty() ? QString() : tr("%1: %2").arg(step.title, why));
             return;
         }
     assert(false && "no such step");

@@ -27,8 +27,8 @@
 #include "ui/depth_panel.h"
 #include "ui/guidance_panel.h"
 #include "ui/main_window.h"
-#include "ui/margin_proposal_panel.h"
 #include "ui/margin_points_model.h"
+#include "ui/margin_proposal_panel.h"
 #include "window_fixture.h"
 
 namespace vp::test {
