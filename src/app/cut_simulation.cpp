@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cassert>
 #include <chrono>
-#include <cstdio>
 #include <utility>
 
 #include "mesh/errors.h"
 #include "mesh/region_labels.h"
+#include "number_text.h"
 #include "verify/swept_bur.h"
 
 namespace vp {
@@ -67,18 +67,6 @@ double floorOvercut(const PreparationLayer& design, const std::vector<double>& d
     return deepest;
 }
 
-std::string millimetres(double mm) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f mm", mm);
-    return text;
-}
-
-std::string millimetres3(double mm) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f mm", mm);
-    return text;
-}
-
 }  // namespace
 
 Vec3 shankDirection(const PreparationPlan& plan) {
@@ -103,9 +91,9 @@ SimulationVerdict simulationVerdict(const CutSimulationResult& result) {
     const auto hold = [&](const char* name, double value, double limit, double depthMm) {
         verdict.valueMm = value;
         verdict.limitMm = limit;
-        verdict.what = std::string(name) + " at layer " + millimetres(depthMm);
-        verdict.figure = std::string(name) + " " + millimetres3(value) + " at layer " +
-                         millimetres(depthMm) + " (limit " + millimetres3(limit) + ")";
+        verdict.what = std::string(name) + " at layer " + millimetreText(depthMm, 2);
+        verdict.figure = std::string(name) + " " + millimetreText(value, 3) + " at layer " +
+                         millimetreText(depthMm, 2) + " (limit " + millimetreText(limit, 3) + ")";
     };
     verdict.limitMm = marginLimit;
     for (const SimulatedLayer& layer : result.layers) {

@@ -1,11 +1,11 @@
 #include "design_report.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <functional>
 
 #include "base64.h"
 #include "mesh/mesh_io.h"
+#include "number_text.h"
 
 namespace vp {
 
@@ -38,12 +38,6 @@ std::string escape(const std::string& text) {
         }
     }
     return out;
-}
-
-std::string fixed(double value, int decimals) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, value);
-    return text;
 }
 
 // A cell of words, which may wrap between them.
@@ -124,12 +118,13 @@ std::string viewsSection(const DesignReport& report, ReportImages images, double
             images == ReportImages::Embedded
                 ? "data:image/png;base64," + encodeBase64(image.png) + "\" style=\"width:100%"
                 : reportImageName(k) + "\"" +
-                      (width > 0 ? " width=\"" + fixed(width, 0) + "\"" : std::string()) +
+                      (width > 0 ? " width=\"" + fixedText(width, 0) + "\"" : std::string()) +
                       " class=\"named";
         const std::string caption =
-            image.caption + (image.scaleBarMm > 0 ? " · scale bar " + fixed(image.scaleBarMm, 0) +
-                                                        " mm (at the tooth's centre)"
-                                                  : std::string());
+            image.caption +
+            (image.scaleBarMm > 0
+                 ? " · scale bar " + fixedText(image.scaleBarMm, 0) + " mm (at the tooth's centre)"
+                 : std::string());
         html += "<td width=\"50%\" align=\"center\"><img alt=\"" + escape(image.caption) +
                 "\" src=\"" + source + "\"><p class=\"caption\">" + escape(caption) + "</p></td>";
     }
@@ -147,27 +142,28 @@ std::string layersSection(const DesignReport& report, ReportImages, double) {
         "<h2 id=\"layers\">Layer checks</h2>\n<p>Limits: every layer closed and "
         "consistently oriented, without self-intersecting face pairs; the 99th "
         "percentile of the depth error at most " +
-        fixed(report.depthToleranceMm, 3) + " mm (the study scanner's precision).</p>\n" +
+        fixedText(report.depthToleranceMm, 3) + " mm (the study scanner's precision).</p>\n" +
         openTable("layer-checks");
     html += headerRow({"Depth (mm)", "Faces", "Closed", "Oriented", "Intersecting face pairs",
                        "Removed volume (mm³)", "Wall height (mm)", "Result"});
     for (const LayerReport& r : report.layers) {
         const bool passed = r.closed && r.consistentlyOriented && r.selfIntersectingPairs <= 0;
         html +=
-            "<tr>" + number(fixed(r.depthMm, 2)) + number(r.faces) + cell(r.closed ? "yes" : "NO") +
-            cell(r.consistentlyOriented ? "yes" : "NO") +
+            "<tr>" + number(fixedText(r.depthMm, 2)) + number(r.faces) +
+            cell(r.closed ? "yes" : "NO") + cell(r.consistentlyOriented ? "yes" : "NO") +
             (r.selfIntersectingPairs < 0 ? cell("not checked") : number(r.selfIntersectingPairs)) +
-            (r.removedVolumeMm3 ? number(fixed(*r.removedVolumeMm3, 2)) : cell("— (open scan)")) +
-            number(fixed(r.wallHeightMinMm, 2) + "–" + fixed(r.wallHeightMaxMm, 2)) +
+            (r.removedVolumeMm3 ? number(fixedText(*r.removedVolumeMm3, 2))
+                                : cell("— (open scan)")) +
+            number(fixedText(r.wallHeightMinMm, 2) + "–" + fixedText(r.wallHeightMaxMm, 2)) +
             passMark(passed) + "</tr>\n";
     }
     html += "</table>\n" + openTable("depth-accuracy");
     html += headerRow({"Depth (mm)", "Depth error median (mm)", "99 % (mm)", "Max (mm)",
                        "Limit of the 99 % (mm)", "Samples", "Result"});
     for (const LayerReport& r : report.layers)
-        html += "<tr>" + number(fixed(r.depthMm, 2)) + number(fixed(r.depthErrorP50Mm, 3)) +
-                number(fixed(r.depthErrorP99Mm, 3)) + number(fixed(r.depthErrorMaxMm, 3)) +
-                number("≤ " + fixed(report.depthToleranceMm, 3)) + number(r.depthSamples) +
+        html += "<tr>" + number(fixedText(r.depthMm, 2)) + number(fixedText(r.depthErrorP50Mm, 3)) +
+                number(fixedText(r.depthErrorP99Mm, 3)) + number(fixedText(r.depthErrorMaxMm, 3)) +
+                number("≤ " + fixedText(report.depthToleranceMm, 3)) + number(r.depthSamples) +
                 passMark(r.depthErrorP99Mm <= report.depthToleranceMm) + "</tr>\n";
     return html + "</table>\n";
 }
@@ -177,17 +173,18 @@ std::string planSection(const DesignReport& report, ReportImages, double) {
     std::string html = "<h2 id=\"plan\">Bur path</h2>\n" + openTable("bur-path");
     html += headerRow({"Depth (mm)", "Passes", "Points", "Length (mm)", "Estimated time (s)"});
     for (const ReportPlanLayer& layer : report.plan)
-        html += "<tr>" + number(fixed(layer.depthMm, 2)) + number(layer.passes) +
-                number(layer.points) + number(fixed(layer.pathLengthMm, 1)) +
-                number(fixed(layer.estimatedSeconds, 1)) + "</tr>\n";
+        html += "<tr>" + number(fixedText(layer.depthMm, 2)) + number(layer.passes) +
+                number(layer.points) + number(fixedText(layer.pathLengthMm, 1)) +
+                number(fixedText(layer.estimatedSeconds, 1)) + "</tr>\n";
     html += "</table>\n<h3 id=\"path-checks\">Checks of the bur path</h3>\n" +
             openTable("path-check-table");
     html += headerRow({"Depth (mm)", "Check", "Value", "Limit", "Result"});
     for (const ReportPlanLayer& layer : report.plan)
         for (std::size_t k = 0; k < layer.checks.size(); ++k) {
             const ReportCheck& c = layer.checks[k];
-            html += "<tr>" + (k == 0 ? number(fixed(layer.depthMm, 2)) : cell("")) + cell(c.name) +
-                    number(c.value) + number(c.limit) + passMark(c.passed) + "</tr>\n";
+            html += "<tr>" + (k == 0 ? number(fixedText(layer.depthMm, 2)) : cell("")) +
+                    cell(c.name) + number(c.value) + number(c.limit) + passMark(c.passed) +
+                    "</tr>\n";
         }
     return html + "</table>\n";
 }
@@ -198,10 +195,10 @@ std::string simulationSection(const DesignReport& report, ReportImages, double) 
     const ReportSimulation& simulation = *report.simulation;
     std::string html =
         "<h2 id=\"simulation\">Simulated cut</h2>\n<p>" +
-        escape("Model " + fixed(simulation.resolutionMm, 3) + " mm, tolerance " +
-               fixed(simulation.toleranceMm, 3) + " mm; limits: past the margin " +
-               fixed(simulation.marginOvercutLimitMm, 3) + " mm, below the floor " +
-               fixed(simulation.floorOvercutLimitMm, 3) + " mm. ") +
+        escape("Model " + fixedText(simulation.resolutionMm, 3) + " mm, tolerance " +
+               fixedText(simulation.toleranceMm, 3) + " mm; limits: past the margin " +
+               fixedText(simulation.marginOvercutLimitMm, 3) + " mm, below the floor " +
+               fixedText(simulation.floorOvercutLimitMm, 3) + " mm. ") +
         (simulation.passed
              ? std::string("Within the limits.")
              : "<b style=\"color:#b00000\">FAILED: " + escape(simulation.verdict) + "</b>") +
@@ -213,15 +210,16 @@ std::string simulationSection(const DesignReport& report, ReportImages, double) 
     for (const ReportSimulatedLayer& l : simulation.layers) {
         const auto& at = l.marginOvercutAt;
         html +=
-            "<tr>" + number(fixed(l.depthMm, 2)) +
-            number(fixed(l.removedVolumeMm3, 2) + " / " + fixed(l.designRemovedVolumeMm3, 2)) +
-            number(fixed(l.residualMaxMm, 3) + " / " + fixed(l.residualP95Mm, 3) + ", " +
-                   fixed(l.residualAreaMm2, 2)) +
-            number(fixed(l.overcutMaxMm, 3) + " / " + fixed(l.overcutP95Mm, 3) + ", " +
-                   fixed(l.overcutAreaMm2, 2)) +
-            number(fixed(l.marginOvercutMaxMm, 3) + " at " + fixed(at[0], 2) + ", " +
-                   fixed(at[1], 2) + ", " + fixed(at[2], 2)) +
-            number(fixed(l.floorOvercutMm, 3)) +
+            "<tr>" + number(fixedText(l.depthMm, 2)) +
+            number(fixedText(l.removedVolumeMm3, 2) + " / " +
+                   fixedText(l.designRemovedVolumeMm3, 2)) +
+            number(fixedText(l.residualMaxMm, 3) + " / " + fixedText(l.residualP95Mm, 3) + ", " +
+                   fixedText(l.residualAreaMm2, 2)) +
+            number(fixedText(l.overcutMaxMm, 3) + " / " + fixedText(l.overcutP95Mm, 3) + ", " +
+                   fixedText(l.overcutAreaMm2, 2)) +
+            number(fixedText(l.marginOvercutMaxMm, 3) + " at " + fixedText(at[0], 2) + ", " +
+                   fixedText(at[1], 2) + ", " + fixedText(at[2], 2)) +
+            number(fixedText(l.floorOvercutMm, 3)) +
             number(std::to_string(l.residualIslands) + " / " + std::to_string(l.overcutIslands)) +
             "</tr>\n";
     }
@@ -233,8 +231,8 @@ std::string calibrationSection(const DesignReport& report, ReportImages, double)
     const ReportCalibration& c = *report.calibration;
     std::vector<ReportParameter> rows = {{"Point pairs", std::to_string(c.pairs)}};
     if (c.rmsMm) {
-        rows.push_back({"RMS of the rigid fit", fixed(*c.rmsMm, 3) + " mm"});
-        rows.push_back({"Largest residual", fixed(c.maxResidualMm.value_or(0), 3) + " mm"});
+        rows.push_back({"RMS of the rigid fit", fixedText(*c.rmsMm, 3) + " mm"});
+        rows.push_back({"Largest residual", fixedText(c.maxResidualMm.value_or(0), 3) + " mm"});
     } else {
         rows.push_back({"Rigid fit", c.noFit});
     }
@@ -246,7 +244,7 @@ std::string calibrationSection(const DesignReport& report, ReportImages, double)
 }
 
 std::string seconds(double s) {
-    return fixed(s, 1);
+    return fixedText(s, 1);
 }
 
 std::string runSection(const DesignReport& report, ReportImages, double) {
@@ -260,7 +258,8 @@ std::string runSection(const DesignReport& report, ReportImages, double) {
             html += warning("run-simulated",
                             "Run on the " + run.robot + " — nothing was cut by the real arm.");
         std::string layers;
-        for (double depth : run.layersMm) layers += (layers.empty() ? "" : " / ") + fixed(depth, 2);
+        for (double depth : run.layersMm)
+            layers += (layers.empty() ? "" : " / ") + fixedText(depth, 2);
         const int completed = run.count(RunEventKind::Completed);
         const std::vector<ReportParameter> summary = {
             {"Robot", run.simulated ? run.robot : run.robot + " (real arm)"},
@@ -280,7 +279,7 @@ std::string runSection(const DesignReport& report, ReportImages, double) {
         for (const RunEvent& e : run.events) {
             const bool ended = e.kind == RunEventKind::Completed || e.kind == RunEventKind::Stopped;
             html += "<tr>" + number(e.timeUtc) + cell(runEventName(e.kind)) +
-                    (e.layer < 0 ? cell("between layers") : number(fixed(e.depthMm, 2))) +
+                    (e.layer < 0 ? cell("between layers") : number(fixedText(e.depthMm, 2))) +
                     (e.point > 0 ? number(std::to_string(e.point)) : cell("")) +
                     (ended ? number(std::to_string(e.pointsExecuted)) : cell("")) +
                     (ended ? number(seconds(e.armSeconds)) : cell("")) + cell(e.detail) + "</tr>\n";
@@ -329,7 +328,7 @@ std::string accuracySection(const DesignReport& report, ReportImages, double) {
     int n = 0;
     for (const PointStatistics& p : accuracy.points) n = std::max(n, p.n);
     html += "<p>Measured with " + escape(measuringRobot(sources)) + ", n = " + std::to_string(n) +
-            " poses per point; " + fixed(100.0 * accuracy.confidence, 0) +
+            " poses per point; " + fixedText(100.0 * accuracy.confidence, 0) +
             " % confidence intervals x̄ ± k1·s (mm).</p>\n" + openTable("accuracy-table");
     // A column only when the points differ: one source is said once, in the note.
     const bool perPoint = !note.empty() && sources.size() == accuracy.points.size() &&
@@ -345,10 +344,10 @@ std::string accuracySection(const DesignReport& report, ReportImages, double) {
         for (int k = 0; k < 3; ++k) {
             const AxisStatistics& a = p.axes[k];
             html += "<tr>" + cell(k == 0 ? p.point : "") + (k == 0 ? number(p.n) : cell("")) +
-                    cell(axes[k]) + number(fixed(a.mean, 3)) + number(fixed(a.s, 3)) +
-                    number(fixed(a.epsilon, 3)) +
-                    number(a.rsdPercent ? fixed(*a.rsdPercent, 2) : "—") +
-                    number("[" + fixed(a.ciLow, 3) + ", " + fixed(a.ciHigh, 3) + "]") +
+                    cell(axes[k]) + number(fixedText(a.mean, 3)) + number(fixedText(a.s, 3)) +
+                    number(fixedText(a.epsilon, 3)) +
+                    number(a.rsdPercent ? fixedText(*a.rsdPercent, 2) : "—") +
+                    number("[" + fixedText(a.ciLow, 3) + ", " + fixedText(a.ciHigh, 3) + "]") +
                     (perPoint ? cell(k == 0 ? sources[i] : "") : "") + "</tr>\n";
         }
     }

@@ -4,27 +4,16 @@
 #include <cmath>
 #include <cstdio>
 
+#include "number_text.h"
+
 namespace vp {
 
 namespace {
-
-// A length as the Depth step shows it: two decimals.
-std::string millimetres(double mm) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f", mm);
-    return text;
-}
 
 // A setting as the dentist typed it: up to six significant digits.
 std::string number(double value) {
     char text[32];
     std::snprintf(text, sizeof text, "%g", value);
-    return text;
-}
-
-std::string fixedMm(double mm, int decimals) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.*f", decimals, mm);
     return text;
 }
 
@@ -61,7 +50,7 @@ std::vector<ReportParameter> reportParameters(const DesignProject& project,
     if (!context.marginError.empty()) parameter("Margin", oneLine(context.marginError));
     for (const std::string& warning : context.marginWarnings) parameter("Margin warning", warning);
     parameter("Preparation side", project.flipped ? "flipped" : "as segmented");
-    parameter("Depth shown", millimetres(project.depthMm) + " mm");
+    parameter("Depth shown", fixedText(project.depthMm, 2) + " mm");
     if (project.zoneWeights) {
         const auto& w = *project.zoneWeights;
         parameter("Depth profile (cervical / middle / incisal)",
@@ -71,7 +60,7 @@ std::vector<ReportParameter> reportParameters(const DesignProject& project,
     }
     std::string layers;
     for (double depth : project.layersMm)
-        layers += (layers.empty() ? "" : " / ") + millimetres(depth);
+        layers += (layers.empty() ? "" : " / ") + fixedText(depth, 2);
     parameter("Layers", layers + " mm");
     parameter("Bur diameter", number(project.plan.plan.bur.diameterMm) + " mm");
     parameter("Scallop height", number(project.plan.plan.scallopMm) + " mm");
@@ -96,8 +85,9 @@ std::vector<ReportPlanLayer> reportPlan(const PreparationPlan& plan) {
                             {}};
         for (const PathCheck& check : layerChecks(layer, plan.settings.plan))
             row.checks.push_back(
-                {check.name, check.measured() ? fixedMm(check.valueMm, 3) + " mm" : "not measured",
-                 std::string(check.atMost ? "≤ " : "≥ ") + fixedMm(check.limitMm, 3) + " mm",
+                {check.name,
+                 check.measured() ? fixedText(check.valueMm, 3) + " mm" : "not measured",
+                 std::string(check.atMost ? "≤ " : "≥ ") + fixedText(check.limitMm, 3) + " mm",
                  check.passed()});
         rows.push_back(std::move(row));
     }

@@ -1,0 +1,22 @@
+#pragma once
+// Numbers as the report and the app's messages write them: a decimal point whatever the user's
+// locale, a fixed count of decimals so that the figures of a table line up.
+
+#include <cstdio>
+#include <string>
+
+namespace vp {
+
+/// `value` with `decimals` digits after the point ("0.150"). \pre 0 ≤ decimals ≤ 17.
+inline std::string fixedText(double value, int decimals) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    return text;
+}
+
+/// A length in mm with `decimals` digits after the point ("0.150 mm").
+inline std::string millimetreText(double mm, int decimals) {
+    return fixedText(mm, decimals) + " mm";
+}
+
+}  // namespace vp
