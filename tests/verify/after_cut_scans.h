@@ -18,6 +18,7 @@
 #include "mesh/mesh_io.h"
 #include "mesh/region_labels.h"
 #include "verify/scan_registration.h"
+#include "verify/surface_patch.h"
 
 namespace vp::test {
 
@@ -53,23 +54,13 @@ inline const Design& fdi11Design(double depthMm = 0.3) {
 inline TriangleMesh crownOf(const TriangleMesh& mesh, double lengthMm = 10.0, double fromMm = 0.0) {
     double incisal = INFINITY;
     for (const Vec3& p : mesh.positions) incisal = std::min(incisal, p.z());
-    TriangleMesh out;
-    std::vector<int> index(mesh.vertexCount(), -1);
+    std::vector<int> kept;
     for (int f = 0; f < mesh.faceCount(); ++f) {
         const Vec3 c = (mesh.corner(f, 0) + mesh.corner(f, 1) + mesh.corner(f, 2)) / 3.0;
-        if (c.z() > incisal + lengthMm || c.z() < incisal + fromMm) continue;
-        Triangle t;
-        for (int k = 0; k < 3; ++k) {
-            int& v = index[mesh.triangles[f][k]];
-            if (v < 0) {
-                v = out.vertexCount();
-                out.positions.push_back(mesh.positions[mesh.triangles[f][k]]);
-            }
-            t[k] = v;
-        }
-        out.triangles.push_back(t);
+        if (c.z() <= incisal + lengthMm && c.z() >= incisal + fromMm) kept.push_back(f);
     }
-    return out;
+    if (kept.empty()) return {};
+    return SurfacePatch(mesh, kept).mesh();  // the kept faces over their own vertices
 }
 
 /// Every face split in four at its edges' midpoints: the same surface, other vertices.
