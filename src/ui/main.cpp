@@ -20,6 +20,7 @@
 #include <QSaveFile>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <functional>
@@ -51,7 +52,6 @@ int fail(const QString& message) {
     return 1;
 }
 
-// Saves the window once the viewport has drawn, then quits with 0 (or 1 if saving failed).
 // Runs `grab` once the check step's guidance has been worked out (at once when it is idle), after
 // the viewport has drawn what it left.
 void grabWhenGuided(vp::MainWindow& window, std::function<void()> grab) {
@@ -65,6 +65,30 @@ void grabWhenGuided(vp::MainWindow& window, std::function<void()> grab) {
     });
 }
 
+// The window above its status bar (whose timings change from run to run).
+QImage windowAboveStatusBar(vp::MainWindow& window) {
+    const QImage image = window.grab().toImage();
+    return image.copy(0, 0, image.width(), window.statusBar()->geometry().top());
+}
+
+// Runs `save` with the window's picture once two pictures 100 ms apart agree: a label whose text
+// just changed re-wraps and the panels re-lay themselves out over a few turns of the event loop,
+// the later ones on a busy machine, and a picture taken in between shows a layout no user sees
+// for long. Gives up waiting after 5 s and saves what there is.
+void saveWhenSettled(vp::MainWindow& window, std::function<void(const QImage&)> save,
+                     QImage previous = QImage(), int triesLeft = 50) {
+    QTimer::singleShot(100, &window,
+                       [&window, save = std::move(save), previous, triesLeft]() mutable {
+                           const QImage now = windowAboveStatusBar(window);
+                           if (now == previous || triesLeft == 0) {
+                               save(window.grab().toImage());
+                               return;
+                           }
+                           saveWhenSettled(window, std::move(save), now, triesLeft - 1);
+                       });
+}
+
+// Saves the window once the viewport has drawn, then quits with 0 (or 1 if saving failed).
 void screenshotWhenDrawn(vp::MainWindow& window, const QString& out) {
     auto* done = new bool(false);
     QObject::connect(
@@ -72,12 +96,13 @@ void screenshotWhenDrawn(vp::MainWindow& window, const QString& out) {
             if (*done) return;
             *done = true;
             grabWhenGuided(window, [&window, out] {
-                const QImage image = window.grab().toImage();
-                QSaveFile file(out);
-                const bool ok =
-                    file.open(QIODevice::WriteOnly) && image.save(&file, "PNG") && file.commit();
-                if (!ok) fail(QObject::tr("cannot write %1: %2").arg(out, file.errorString()));
-                QApplication::exit(ok ? 0 : 1);
+                saveWhenSettled(window, [out](const QImage& image) {
+                    QSaveFile file(out);
+                    const bool ok = file.open(QIODevice::WriteOnly) && image.save(&file, "PNG") &&
+                                    file.commit();
+                    if (!ok) fail(QObject::tr("cannot write %1: %2").arg(out, file.errorString()));
+                    QApplication::exit(ok ? 0 : 1);
+                });
             });
         });
     QObject::connect(&window, &vp::MainWindow::errorReported, &window,
