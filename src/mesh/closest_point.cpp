@@ -185,7 +185,15 @@ ClosestPointTree::ClosestPointTree(const TriangleMesh& mesh) {
 }
 
 ClosestPoint ClosestPointTree::closest(const Vec3& q) const {
-    double best2 = kInf;
+    return search(q, kInf);
+}
+
+ClosestPoint ClosestPointTree::closestWithin(const Vec3& q, double maxDistance) const {
+    return search(q, maxDistance * maxDistance);
+}
+
+// Nearest-box-first search that prunes every box at or beyond best2 from the start.
+ClosestPoint ClosestPointTree::search(const Vec3& q, double best2) const {
     int bestTriangle = -1;
     Vec3 bestPoint = Vec3::Zero(), bestBary = Vec3::Zero();
     struct Entry {
@@ -227,6 +235,10 @@ ClosestPoint ClosestPointTree::closest(const Vec3& q) const {
         node = stack[--top].node;
     }
     ClosestPoint r;
+    if (bestTriangle < 0) {
+        r.distance = kInf;
+        return r;
+    }
     r.face = faces_[bestTriangle];
     r.point = bestPoint;
     r.barycentric = bestBary;

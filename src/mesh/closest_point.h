@@ -36,6 +36,9 @@ class ClosestPointTree {
 
     /// The true closest point of the mesh to q (ties go to either face).
     ClosestPoint closest(const Vec3& q) const;
+    /// The closest point when it lies nearer than maxDistance, else face −1 and an infinite
+    /// distance: boxes beyond it are never opened, so a far query costs little.
+    ClosestPoint closestWithin(const Vec3& q, double maxDistance) const;
 
     int faceCount() const { return static_cast<int>(faces_.size()); }
 
@@ -47,6 +50,7 @@ class ClosestPointTree {
         int child[2];  ///< ≥ 0: inner node; < 0: leaf, ~child = first << 3 | count
     };
     struct Builder;
+    ClosestPoint search(const Vec3& q, double best2) const;
 
     std::vector<Node> nodes_;    ///< nodes_[0] is the root
     std::vector<Vec3> corners_;  ///< a, b, c of each triangle, in leaf order

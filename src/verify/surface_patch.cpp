@@ -56,7 +56,16 @@ SurfacePatch::SurfacePatch(const TriangleMesh& mesh, const std::vector<int>& fac
 }
 
 PatchPoint SurfacePatch::closest(const Vec3& query) const {
-    const ClosestPoint c = tree_.closest(query);
+    return pointOf(query, tree_.closest(query));
+}
+
+std::optional<PatchPoint> SurfacePatch::closestWithin(const Vec3& query, double maxMm) const {
+    const ClosestPoint c = tree_.closestWithin(query, maxMm);
+    if (c.face < 0) return std::nullopt;
+    return pointOf(query, c);
+}
+
+PatchPoint SurfacePatch::pointOf(const Vec3& query, const ClosestPoint& c) const {
     PatchPoint out;
     out.point = c.point;
     out.normal = normals_[c.face];

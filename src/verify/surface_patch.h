@@ -5,6 +5,7 @@
 // not pair it and the coverage and the residual do not count it.
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "mesh/closest_point.h"
@@ -29,9 +30,13 @@ class SurfacePatch {
     SurfacePatch(const TriangleMesh& mesh, const std::vector<int>& faces = {});
 
     PatchPoint closest(const Vec3& query) const;
+    /// The closest point when it lies nearer than maxMm, else none; cheaper for far queries.
+    std::optional<PatchPoint> closestWithin(const Vec3& query, double maxMm) const;
     const TriangleMesh& mesh() const { return patch_; }  ///< the patch's own compact mesh
 
   private:
+    PatchPoint pointOf(const Vec3& query, const ClosestPoint& c) const;
+
     std::vector<int> sourceFace_;  ///< filled while patch_ is built: declared before it
     TriangleMesh patch_;
     std::vector<Vec3> normals_;

@@ -61,7 +61,8 @@ TEST(ClosestPointTree, SingleTriangleAndTwoTriangles) {
     EXPECT_DOUBLE_EQ(r.distance, 1.5);
 }
 
-// Random queries near the surface (vertices displaced by up to ±3 mm) and in the box around it.
+// Random queries near the surface (vertices displaced by up to ±3 mm) and in the box around it,
+// also within 1 mm.
 void expectTreeEqualsBruteForce(const std::string& path, int queries) {
     SCOPED_TRACE(path);
     const TriangleMesh mesh = readMesh(path);
@@ -93,6 +94,10 @@ void expectTreeEqualsBruteForce(const std::string& path, int queries) {
                                  fast.barycentric[2] * mesh.corner(fast.face, 2);
         ASSERT_LE((fromWeights - fast.point).norm(), 1e-9);
         ASSERT_NEAR((fast.point - q).norm(), fast.distance, 1e-12);
+        // Within a limit: the same point when nearer, none when farther.
+        const ClosestPoint within = tree.closestWithin(q, 1.0);
+        if (slow.distance < 1.0 - 1e-9) ASSERT_NEAR(within.distance, slow.distance, 1e-9);
+        if (slow.distance > 1.0 + 1e-9) ASSERT_EQ(within.face, -1) << "query " << i;
     }
     EXPECT_LE(worst, 1e-9);
 }
