@@ -5,26 +5,35 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <random>
 #include <sstream>
 
 #include "design/margin_distance.h"
 #include "mesh/errors.h"
 #include "mesh/tooth_frame.h"
+#include "parallel_for.h"
 #include "surface_patch.h"
 
 namespace vp {
 
 namespace {
 
-// Sample counts and schedules of docs/method.md §37.
+// Sample counts and schedules of docs/method.md §37 and §45.
 constexpr int kCoarseSamples = 500;
 constexpr int kCoarseIterations = 30;
+constexpr int kScreenIterations = 5;  // every candidate; then the kKeptCandidates best
+constexpr int kKeptCandidates = 4;    // to kCoarseIterations
 constexpr double kCoarseStartCutoffMm = 3.0, kCoarseMinCutoffMm = 0.3;
 constexpr int kFineSamples = 5000;
 constexpr int kFineIterations = 60;
 constexpr double kFineStartCutoffMm = 0.5, kFineMinCutoffMm = 0.1;
+constexpr int kFinalIterations = 20;  // on every vertex, from the fine fit
+// A step that moves no sample farther ends the ICP: the coarse fit only has to find the
+// basin, the fine fits converge to well below the noise.
+constexpr double kCoarseConvergedMm = 1e-3, kFineConvergedMm = 1e-5, kFinalConvergedMm = 1e-4;
 constexpr double kMinNormalCosine = 0.7;  // about 45°
+constexpr int kBlockSamples = 256;        // closest points sought per block of work
 constexpr double kCoverageReachMm = 2.0;
 
 // A vertex of the after-scan with its share of the area and its normal.
@@ -79,30 +88,56 @@ struct Pairing {
     std::vector<double> residualsMm;
 };
 
-// One point-to-plane Gauss–Newton step (Chen & Medioni 1992; linearised rotation) over the
-// samples paired within `cutoff`: pairs whose closest point lies on the patch's border, or
-// whose normals differ by more than about 45°, are left out.
-RigidTransform pointToPlaneStep(const SurfacePatch& target, const std::vector<Sample>& samples,
-                                const RigidTransform& T, double cutoffMm, Pairing& pairing) {
+// The normal equations of one point-to-plane step over a block of samples.
+struct Sums {
     Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
-    pairing = {};
-    for (const Sample& s : samples) {
-        const Vec3 p = T.apply(s.point);
-        const PatchPoint m = target.closest(p);
-        if (m.onBorder || m.distanceMm > cutoffMm) continue;
-        if ((T.rotation * s.normal).dot(m.normal) < kMinNormalCosine) continue;
-        const double r = (p - m.point).dot(m.normal);
-        Eigen::Matrix<double, 6, 1> a;
-        a << p.cross(m.normal), m.normal;
-        A += s.areaMm2 * a * a.transpose();
-        b -= s.areaMm2 * r * a;
-        pairing.areaMm2 += s.areaMm2;
-        pairing.sumSquaredMm2 += s.areaMm2 * m.distanceMm * m.distanceMm;
-        pairing.residualsMm.push_back(std::abs(r));
+    Pairing pairing;
+};
+
+void addPair(const SurfacePatch& target, const Sample& s, const RigidTransform& T, double cutoffMm,
+             Sums& sums) {
+    const Vec3 p = T.apply(s.point);
+    const std::optional<PatchPoint> found = target.closestWithin(p, cutoffMm);
+    if (!found || found->onBorder) return;
+    const PatchPoint& m = *found;
+    if ((T.rotation * s.normal).dot(m.normal) < kMinNormalCosine) return;
+    const double r = (p - m.point).dot(m.normal);
+    Eigen::Matrix<double, 6, 1> a;
+    a << p.cross(m.normal), m.normal;
+    sums.A += s.areaMm2 * a * a.transpose();
+    sums.b -= s.areaMm2 * r * a;
+    sums.pairing.areaMm2 += s.areaMm2;
+    sums.pairing.sumSquaredMm2 += s.areaMm2 * m.distanceMm * m.distanceMm;
+    sums.pairing.residualsMm.push_back(std::abs(r));
+}
+
+// One point-to-plane Gauss–Newton step (Chen & Medioni 1992; linearised rotation) over the
+// samples paired within `cutoff`: pairs whose closest point lies on the patch's border, or
+// whose normals differ by more than about 45°, are left out. The closest points are sought on
+// two threads in fixed blocks summed in order, so the result does not depend on the timing.
+RigidTransform pointToPlaneStep(const SurfacePatch& target, const std::vector<Sample>& samples,
+                                const RigidTransform& T, double cutoffMm, Pairing& pairing) {
+    const int n = static_cast<int>(samples.size());
+    const int blocks = (n + kBlockSamples - 1) / kBlockSamples;
+    std::vector<Sums> partial(blocks);
+    parallelFor(blocks, simulationThreads(), 1, [&](int block, int) {
+        const int end = std::min(n, (block + 1) * kBlockSamples);
+        for (int i = block * kBlockSamples; i < end; ++i)
+            addPair(target, samples[i], T, cutoffMm, partial[block]);
+    });
+    Sums sums;
+    for (const Sums& p : partial) {
+        sums.A += p.A;
+        sums.b += p.b;
+        sums.pairing.areaMm2 += p.pairing.areaMm2;
+        sums.pairing.sumSquaredMm2 += p.pairing.sumSquaredMm2;
+        sums.pairing.residualsMm.insert(sums.pairing.residualsMm.end(),
+                                        p.pairing.residualsMm.begin(), p.pairing.residualsMm.end());
     }
+    pairing = std::move(sums.pairing);
     if (pairing.residualsMm.size() < 6) return {};
-    const Eigen::Matrix<double, 6, 1> x = A.ldlt().solve(b);
+    const Eigen::Matrix<double, 6, 1> x = sums.A.ldlt().solve(sums.b);
     if (!x.allFinite()) return {};
     const Vec3 omega = x.head<3>();
     RigidTransform step;
@@ -122,23 +157,27 @@ struct Fit {
     RigidTransform T;
     double pairedAreaMm2 = 0.0;  // at the last cutoff
     double rmsMm = 0.0;
+    double cutoffMm = 0.0;  // the last
 };
 
 // Trimmed ICP: the cutoff shrinks to three robust standard deviations of the residuals
-// (1.4826 × median), never below minCutoff, never growing.
+// (1.4826 × median), never below minCutoff, never growing. It ends when a step moves the scan
+// by less than convergedMm at its farthest sample, or after `iterations`.
 Fit icp(const SurfacePatch& target, const std::vector<Sample>& samples, RigidTransform T,
-        int iterations, double cutoffMm, double minCutoffMm) {
+        int iterations, double cutoffMm, double minCutoffMm, double convergedMm) {
     Pairing pairing;
     for (int it = 0; it < iterations; ++it) {
         const RigidTransform step = pointToPlaneStep(target, samples, T, cutoffMm, pairing);
         if (pairing.residualsMm.size() < 6) break;
         T = compose(step, T);
+        double reachMm = 0.0;  // of the samples from the origin the step turns about
+        for (const Sample& s : samples) reachMm = std::max(reachMm, T.apply(s.point).norm());
         cutoffMm =
             std::max(minCutoffMm, std::min(cutoffMm, 3.0 * 1.4826 * median(pairing.residualsMm)));
         const double angle = Eigen::AngleAxisd(step.rotation).angle();
-        if (angle < 1e-7 && step.translation.norm() < 1e-7) break;
+        if (angle * reachMm + step.translation.norm() < convergedMm) break;
     }
-    Fit fit{T, pairing.areaMm2, 0.0};
+    Fit fit{T, pairing.areaMm2, 0.0, cutoffMm};
     if (pairing.areaMm2 > 0.0) fit.rmsMm = std::sqrt(pairing.sumSquaredMm2 / pairing.areaMm2);
     return fit;
 }
@@ -217,9 +256,9 @@ double preparationCoverage(const TriangleMesh& afterScan, const RigidTransform& 
     for (const int f : faces) {
         const double area = faceArea(tooth, f);
         const Vec3 c = (tooth.corner(f, 0) + tooth.corner(f, 1) + tooth.corner(f, 2)) / 3.0;
-        const PatchPoint m = scan.closest(c);
+        const std::optional<PatchPoint> m = scan.closestWithin(c, kCoverageReachMm);
         total += area;
-        if (!m.onBorder && m.distanceMm <= kCoverageReachMm) covered += area;
+        if (m && !m->onBorder) covered += area;
     }
     return total > 0.0 ? covered / total : 0.0;
 }
@@ -257,11 +296,12 @@ void measureFit(const std::vector<Sample>& all, const SurfacePatch& untouched,
     double inlierArea = 0.0, totalArea = 0.0, sumSquared = 0.0;
     for (const Sample& s : all) {
         totalArea += s.areaMm2;
-        const PatchPoint m = untouched.closest(T.apply(s.point));
-        if (m.onBorder || m.distanceMm > inlierDistanceMm) continue;
-        if ((T.rotation * s.normal).dot(m.normal) < kMinNormalCosine) continue;
+        const std::optional<PatchPoint> m =
+            untouched.closestWithin(T.apply(s.point), inlierDistanceMm);
+        if (!m || m->onBorder) continue;
+        if ((T.rotation * s.normal).dot(m->normal) < kMinNormalCosine) continue;
         inlierArea += s.areaMm2;
-        sumSquared += s.areaMm2 * m.distanceMm * m.distanceMm;
+        sumSquared += s.areaMm2 * m->distanceMm * m->distanceMm;
     }
     out.overlapMm2 = inlierArea;
     out.inlierFraction = totalArea > 0.0 ? inlierArea / totalArea : 0.0;
@@ -332,22 +372,32 @@ ScanRegistration registerAfterScan(const TriangleMesh& afterScan, const Registra
     const TriangleMesh& tooth = *target.tooth;
     const SurfacePatch whole(tooth), untouched(tooth, target.untouchedFaces);
     // Global: every candidate refined coarsely on the whole tooth (the cut is within a
-    // millimetre of it), the one that pairs the most area kept.
+    // millimetre of it) for a few iterations, the few that pair the most area then to the end,
+    // the one of them that pairs the most area kept.
     const std::vector<RigidTransform> starts =
         options.start ? std::vector<RigidTransform>{*options.start}
                       : candidatePoses(all, vertexSamples(tooth),
                                        areaCentroid(tooth, target.preparationFaces));
     const std::vector<Sample> coarse = subset(all, kCoarseSamples);
-    Fit best;
+    std::vector<Fit> screened;
     for (const RigidTransform& start : starts) {
-        const Fit fit =
-            icp(whole, coarse, start, kCoarseIterations, kCoarseStartCutoffMm, kCoarseMinCutoffMm);
-        if (fit.pairedAreaMm2 > best.pairedAreaMm2) best = fit;
+        screened.push_back(icp(whole, coarse, start, kScreenIterations, kCoarseStartCutoffMm,
+                               kCoarseMinCutoffMm, kCoarseConvergedMm));
         ++out.candidatesTried;
     }
-    // Fine: on the untouched surface only.
-    out.scanToDesign = icp(untouched, subset(all, kFineSamples), best.T, kFineIterations,
-                           kFineStartCutoffMm, kFineMinCutoffMm)
+    std::sort(screened.begin(), screened.end(),
+              [](const Fit& a, const Fit& b) { return a.pairedAreaMm2 > b.pairedAreaMm2; });
+    Fit best;
+    for (size_t k = 0; k < std::min<size_t>(kKeptCandidates, screened.size()); ++k) {
+        const Fit fit = icp(whole, coarse, screened[k].T, kCoarseIterations - kScreenIterations,
+                            screened[k].cutoffMm, kCoarseMinCutoffMm, kCoarseConvergedMm);
+        if (fit.pairedAreaMm2 > best.pairedAreaMm2) best = fit;
+    }
+    // Fine: on the untouched surface only, on a subset to convergence, then on every vertex.
+    const Fit fine = icp(untouched, subset(all, kFineSamples), best.T, kFineIterations,
+                         kFineStartCutoffMm, kFineMinCutoffMm, kFineConvergedMm);
+    out.scanToDesign = icp(untouched, all, fine.T, kFinalIterations, fine.cutoffMm,
+                           kFineMinCutoffMm, kFinalConvergedMm)
                            .T;
     measureFit(all, untouched, options.inlierDistanceMm, out);
     out.preparationCoverage =
