@@ -58,3 +58,13 @@ find_library(TBB_LIBRARY tbb REQUIRED)
 vp_add_bench(simulate_bench simulate_bench.cpp simulate_bench_cgal.cpp simulate_bench_vdb.cpp)
 target_include_directories(simulate_bench SYSTEM PRIVATE ${OPENVDB_INCLUDE_DIR})
 target_link_libraries(simulate_bench PRIVATE vp_verify CGAL::CGAL ${OPENVDB_LIBRARY} ${TBB_LIBRARY})
+# Registration of the scan of the cut tooth against Open3D's FPFH + RANSAC + ICP (Open3D in its
+# own TU and in this target alone); the after-scan is made as the verify tests make it.
+# Its CMake file accepts only an exact version: the version is checked here instead.
+find_package(Open3D REQUIRED)
+if(Open3D_VERSION VERSION_LESS 0.16)
+  message(FATAL_ERROR "compare_bench needs Open3D 0.16 or later, found ${Open3D_VERSION}")
+endif()
+vp_add_bench(compare_bench compare_bench.cpp compare_bench_open3d.cpp)
+target_include_directories(compare_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/verify)
+target_link_libraries(compare_bench PRIVATE vp_verify Open3D::Open3D)

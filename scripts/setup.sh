@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev libmeshoptimizer-dev
   nlohmann-json3-dev nettle-dev
   libopenvdb-dev  # the cut simulation benchmark's OpenVDB peer
+  libopen3d-dev  # the scan registration benchmark's Open3D peer
   xvfb xauth
   poppler-utils  # pdftotext: the window tests read the PDF report's text
   dpkg-dev desktop-file-utils shared-mime-info  # the Debian package and its check
