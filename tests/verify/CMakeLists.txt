@@ -9,6 +9,8 @@ vp_add_test(test_verify
   test_touch_up.cpp
   test_after_scan_import.cpp
   test_compare_command.cpp
+  test_simulate_then_compare.cpp
+  simulated_cut.cpp
 )
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(test_verify PRIVATE vp_verify nlohmann_json::nlohmann_json)
