@@ -12,6 +12,7 @@ add_library(vp_design STATIC
   margin_points.cpp
   margin_proposal.cpp
   margin_shape.cpp
+  margin_wall_angle.cpp
   offset_border.cpp
   preparation.cpp
   preparation_check.cpp

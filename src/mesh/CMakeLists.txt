@@ -11,6 +11,7 @@ add_library(vp_mesh STATIC
   mesh_parsing.cpp
   mesh_report.cpp
   obj_io.cpp
+  geodesic_distance.cpp
   ply_io.cpp
   ray_cast.cpp
   segment_distance.cpp

@@ -30,6 +30,7 @@ vp_add_test(test_preparation
   test_insertion_axis.cpp
   test_margin_distance.cpp
   test_margin_loops.cpp
+  test_margin_wall_angle.cpp
   test_offset_border.cpp
   test_prepare_cli.cpp
   test_preparation.cpp
