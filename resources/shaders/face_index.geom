@@ -14,6 +14,8 @@ out float scalarValue;
 void main() {
     for (int k = 0; k < 3; ++k) {
         gl_Position = gl_in[k].gl_Position;
+        gl_ClipDistance[0] = gl_in[k].gl_ClipDistance[0];  // the clip planes, as mesh.vert set them
+        gl_ClipDistance[1] = gl_in[k].gl_ClipDistance[1];
         viewPosition = vertexViewPosition[k];
         viewNormal = vertexViewNormal[k];
         scalarValue = vertexScalar[k];

@@ -6,6 +6,8 @@ layout(location = 2) in float scalar;  // per-vertex value of a colour map (0 wh
 
 uniform mat4 modelView;
 uniform mat4 modelViewProjection;
+// Clip planes (Renderer::setClipPlanes) in the mesh's coordinates: kept where dot(plane, p) ≥ 0.
+uniform vec4 clipPlanes[2];
 
 #ifdef FACE_INDEX_STAGE
 out vec3 vertexViewPosition;
@@ -29,4 +31,6 @@ void main() {
     viewNormal = mat3(modelView) * normal;
     scalarValue = scalar;
     gl_Position = modelViewProjection * vec4(position, 1.0);
+    gl_ClipDistance[0] = dot(clipPlanes[0], vec4(position, 1.0));
+    gl_ClipDistance[1] = dot(clipPlanes[1], vec4(position, 1.0));
 }

@@ -24,6 +24,8 @@ void main() {
         litColour = vec4(toDisplay(lit),
                          surfaceAlpha(opacity, vertexViewPosition[k], vertexViewNormal[k]));
         gl_Position = gl_in[k].gl_Position;
+        gl_ClipDistance[0] = gl_in[k].gl_ClipDistance[0];  // the clip planes, as mesh.vert set them
+        gl_ClipDistance[1] = gl_in[k].gl_ClipDistance[1];
         gl_PrimitiveID = gl_PrimitiveIDIn;
         EmitVertex();
     }

@@ -60,6 +60,8 @@ class ToothDesign {
     /// depth-independent work is redone only after the margin changed.
     /// \throw as PreparationDesigner. \pre hasMargin().
     const PreparationLayer& preparation(double depthMm);
+    /// The last preparation() (empty before the first). It changes with the next call.
+    const PreparationLayer& lastPreparation() const { return layer_; }
     /// Removed volume and depth accuracy of the last preparation().
     LayerReport report() const;
     /// Per vertex of the last preparation(): its distance to the scan as opened, mm

@@ -66,6 +66,7 @@ Renderer::Impl::Impl(const ProcAddress& getProcAddress)
     gl.GenBuffers(1, &scalarBuffer);
     createRibbonGeometry(margin);
     createRibbonGeometry(burPath);
+    createRibbonGeometry(markLines);
     for (Geometry& g : styledPath) createRibbonGeometry(g);
     createShapeGeometry(burBall, unitSphere(kSphereSubdivisions));
     gl.GenBuffers(1, &burBall.instanceBuffer);
@@ -94,9 +95,10 @@ Renderer::Impl::~Impl() {
     deleteTargets(pickFbos, pickTextures, pickRenderbuffers);
     gl.DeleteVertexArrays(1, &interaction.vao);  // its vertex buffer is the mesh's
     gl.DeleteBuffers(1, &interaction.indices);
-    for (Geometry* g : {&mesh, &sphere, &arrowGeometry, &frameGeometry[0], &frameGeometry[1],
-                        &frameGeometry[2], &margin, &burPath, &empty, &styledPath[0],
-                        &styledPath[1], &styledPath[2], &styledPath[3], &burBall, &burShank}) {
+    for (Geometry* g :
+         {&mesh, &sphere, &arrowGeometry, &frameGeometry[0], &frameGeometry[1], &frameGeometry[2],
+          &margin, &burPath, &empty, &styledPath[0], &styledPath[1], &styledPath[2], &styledPath[3],
+          &burBall, &burShank, &markLines}) {
         gl.DeleteVertexArrays(1, &g->vao);
         const GLuint buffers[] = {g->vertices, g->indices, g->instanceBuffer};
         gl.DeleteBuffers(3, buffers);
@@ -161,6 +163,28 @@ void Renderer::setFeedAxis(const std::optional<Arrow>& arrow) {
     impl_->uploadArrow();
 }
 
+void Renderer::setMarks(const std::vector<Mark>& marks) {
+    impl_->marks = marks;
+    impl_->uploadPoints();
+}
+
+void Renderer::setMarkLines(const std::vector<std::vector<Vec3>>& polylines) {
+    impl_->markPolylines = polylines;
+    impl_->uploadRibbon(impl_->markLines, polylines, false);
+}
+
+void Renderer::setClipPlanes(const std::vector<ClipPlane>& planes) {
+    if (planes.size() > size_t(kMaxClipPlanes))
+        throw InvalidInputError("clip planes: " + std::to_string(planes.size()) +
+                                " given, at most " + std::to_string(kMaxClipPlanes) + " drawn");
+    for (size_t k = 0; k < planes.size(); ++k)
+        if (std::abs(planes[k].normal.norm() - 1.0) > 1e-6)
+            throw InvalidInputError("clip plane " + std::to_string(k + 1) +
+                                    ": the normal is not a unit vector");
+    impl_->clipPlanes = planes;
+    impl_->pickValid = false;  // the picking pass saw the mesh clipped otherwise
+}
+
 void Renderer::setSettings(const RenderSettings& s) {
     Impl& d = *impl_;
     const bool instancesChanged = s.pointColour != d.settings.pointColour ||
@@ -168,6 +192,7 @@ void Renderer::setSettings(const RenderSettings& s) {
                                   s.pointRadiusMm != d.settings.pointRadiusMm;
     bool arrowChanged = s.feedAxisColour != d.settings.feedAxisColour;
     const bool burChanged = s.burColour != d.settings.burColour;
+    // The marks' colours are their own; the picked points' come from the settings.
     for (int k = 0; k < 3; ++k)
         arrowChanged |= s.frameAxisColours[k] != d.settings.frameAxisColours[k];
     d.settings = s;
@@ -196,6 +221,9 @@ BoundingBox Renderer::sceneBox() const {
     for (const StyledPath& path : d.styledPaths)
         for (const Vec3& p : path.points) grow(box, p);
     if (d.bur) grow(box, d.bur->ballCentre, d.bur->radiusMm);
+    for (const Mark& m : d.marks) grow(box, m.position, m.radiusMm);
+    for (const auto& line : d.markPolylines)
+        for (const Vec3& p : line) grow(box, p);
     if (d.arrow) {
         grow(box, d.arrow->tail, 2.5 * d.arrow->radiusMm);
         grow(box, d.arrow->head, 2.5 * d.arrow->radiusMm);

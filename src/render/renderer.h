@@ -112,7 +112,9 @@ struct RenderSettings {
         {0.10f, 0.78f, 0.95f}, {1.0f, 0.80f, 0.10f}, {0.95f, 0.35f, 0.85f}, {0.50f, 0.20f, 0.70f}};
     float pathDashMm[kPathStyles] = {0.0f, 0.30f, 0.80f, 0.0f};
     float pathWidthPixels[kPathStyles] = {2.0f, 1.5f, 1.5f, 2.5f};
-    Rgb burColour{0.80f, 0.80f, 0.84f};  ///< the bur on the model (steel)
+    Rgb burColour{0.80f, 0.80f, 0.84f};      ///< the bur on the model (steel)
+    Rgb markLineColour{1.0f, 0.95f, 0.35f};  ///< measured paths and the section on the model
+    float markLineWidthPixels = 2.5f;
     /// Depth layers peeled for a transparent mesh while the view moves (docs/method.md §40).
     int movingTransparentLayers = 2;
     /// While the view moves (Renderer::setMoving), draw with the moving view's level of detail:
@@ -120,6 +122,22 @@ struct RenderSettings {
     /// triangles' corners, at most movingTransparentLayers. Off: every frame as at rest.
     bool simplifyWhileMoving = true;
 };
+
+/// A mark on the model drawn as a sphere (a measured point, a feature point), in its own colour.
+struct Mark {
+    Vec3 position = Vec3::Zero();
+    Rgb colour{1.0f, 1.0f, 1.0f};
+    double radiusMm = 0.2;
+};
+
+/// A plane that hides the part of the mesh on its negative side: kept where
+/// normal · x ≥ offsetMm (normal unit, x in mm).
+struct ClipPlane {
+    Vec3 normal = Vec3::UnitZ();
+    double offsetMm = 0.0;
+};
+/// The clip planes the renderer applies at once.
+constexpr int kMaxClipPlanes = 2;
 
 /// The feed-axis arrow: shaft from tail to head, which carries the cone.
 struct Arrow {
@@ -176,6 +194,15 @@ class Renderer {
     /// The bur as a ball and its shank in burColour, or none.
     void setBur(const std::optional<BurShape>& bur);
     void setFeedAxis(const std::optional<Arrow>& arrow);
+    /// Marks drawn as spheres besides the picked points (their own colours and radii).
+    void setMarks(const std::vector<Mark>& marks);
+    /// Open polylines on the model in markLineColour (a measured path, the section's outline);
+    /// empty hides them.
+    void setMarkLines(const std::vector<std::vector<Vec3>>& polylines);
+    /// Hides the mesh beyond each plane (ClipPlane), in the frame and in picking; the overlays
+    /// are not clipped. Empty: the whole mesh. \throw InvalidInputError on more than
+    /// kMaxClipPlanes planes or a normal that is not unit.
+    void setClipPlanes(const std::vector<ClipPlane>& planes);
     /// The tooth frame's three axes as arrows (colours frameAxisColours), or none (empty).
     /// \throw InvalidInputError unless 0 or 3 arrows are given.
     void setFrameAxes(const std::vector<Arrow>& axes);

@@ -77,6 +77,11 @@ void Renderer::Impl::uploadPoints() {
         data.insert(data.end(), {float(p.x()), float(p.y()), float(p.z()),
                                  float(settings.pointRadiusMm), c.x(), c.y(), c.z()});
     }
+    for (const Mark& m : marks) {
+        const Vec3 p = m.position - origin;
+        data.insert(data.end(), {float(p.x()), float(p.y()), float(p.z()), float(m.radiusMm),
+                                 m.colour.x(), m.colour.y(), m.colour.z()});
+    }
     uploadInstances(sphere, data);
 }
 
@@ -193,6 +198,7 @@ void Renderer::setMesh(const TriangleMesh& m) {
     d.uploadFrameAxes();
     d.uploadRibbon(d.margin, {d.marginPoints}, d.marginClosed);
     d.uploadRibbon(d.burPath, d.burPolylines, false);
+    d.uploadRibbon(d.markLines, d.markPolylines, false);
     d.uploadStyledPaths();
     d.uploadBur();
 }

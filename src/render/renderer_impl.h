@@ -126,6 +126,10 @@ struct Renderer::Impl {
     std::vector<StyledPath> styledPaths;
     Geometry burBall, burShank;
     std::optional<BurShape> bur;
+    std::vector<Mark> marks;  // drawn with the points' spheres
+    Geometry markLines;
+    std::vector<std::vector<Vec3>> markPolylines;
+    std::vector<ClipPlane> clipPlanes;
     GLuint query = 0;
 
     // Framebuffers in three groups, each created at the size it was last needed at.

@@ -83,9 +83,22 @@ void Renderer::Impl::drawMesh(const gl::Program& p, const Camera& camera, bool p
         gl.ActiveTexture(GL_TEXTURE0 + kRegionUnit);
         gl.BindTexture(GL_TEXTURE_BUFFER, copy ? interactionRegionTexture : regionTexture);
     }
+    // Clip planes in the mesh's own coordinates (around `origin`); an unused one keeps all.
+    Eigen::Vector4f planes[kMaxClipPlanes];
+    for (int k = 0; k < kMaxClipPlanes; ++k) {
+        planes[k] = Eigen::Vector4f(0.0f, 0.0f, 0.0f, 1.0f);
+        if (k >= static_cast<int>(clipPlanes.size())) continue;
+        const ClipPlane& c = clipPlanes[k];
+        planes[k] << c.normal.cast<float>(), float(c.normal.dot(origin) - c.offsetMm);
+        gl.Enable(GL_CLIP_DISTANCE0 + k);
+    }
+    p.set("clipPlanes[0]", planes[0]);
+    p.set("clipPlanes[1]", planes[1]);
+    static_assert(kMaxClipPlanes == 2, "one uniform per plane");
     const Geometry& g = copy ? interaction : mesh;
     gl.BindVertexArray(g.vao);
     gl.DrawElements(GL_TRIANGLES, g.count, GL_UNSIGNED_INT, nullptr);
+    for (int k = 0; k < kMaxClipPlanes; ++k) gl.Disable(GL_CLIP_DISTANCE0 + k);
 }
 
 void Renderer::Impl::drawSolids(const Camera& camera) {
@@ -105,7 +118,7 @@ void Renderer::Impl::drawSolids(const Camera& camera) {
 void Renderer::Impl::drawLines(const Camera& camera, bool hiddenPart) {
     const bool anyPath = std::any_of(std::begin(styledPath), std::end(styledPath),
                                      [](const Geometry& g) { return g.count > 0; });
-    if (margin.count == 0 && burPath.count == 0 && !anyPath) return;
+    if (margin.count == 0 && burPath.count == 0 && markLines.count == 0 && !anyPath) return;
     lineProgram.use();
     lineProgram.set("modelView", Eigen::Matrix4f(modelView(camera).cast<float>()));
     lineProgram.set("projection", Eigen::Matrix4f(camera.projectionMatrix().cast<float>()));
@@ -119,7 +132,7 @@ void Renderer::Impl::drawLines(const Camera& camera, bool hiddenPart) {
         gl.Enable(GL_BLEND);
         gl.BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     }
-    // The path's styles first, the margin last: on top where they meet.
+    // The path's styles first, the margin and the measured marks last: on top where they meet.
     const struct {
         const Geometry* g;
         const Rgb* colour;
@@ -133,7 +146,8 @@ void Renderer::Impl::drawLines(const Camera& camera, bool hiddenPart) {
                   settings.pathDashMm[2]},
                  {&styledPath[3], &settings.pathColours[3], settings.pathWidthPixels[3],
                   settings.pathDashMm[3]},
-                 {&margin, &settings.marginColour, settings.marginWidthPixels, 0.0f}};
+                 {&margin, &settings.marginColour, settings.marginWidthPixels, 0.0f},
+                 {&markLines, &settings.markLineColour, settings.markLineWidthPixels, 0.0f}};
     for (const auto& l : lines) {
         if (l.g->count == 0) continue;
         lineProgram.set("lineColour",

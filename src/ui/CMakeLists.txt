@@ -24,6 +24,7 @@ add_library(vp_ui STATIC
   margin_proposal_panel.cpp
   margin_points_model.cpp
   measure_panel.cpp
+  measure_tools.cpp
   plan_panel.cpp
   robot_panel.cpp
   robot_panel_calibration.cpp
@@ -36,6 +37,7 @@ add_library(vp_ui STATIC
   path_display.cpp
   path_legend.cpp
   viewport_widget.cpp
+  viewport_annotations.cpp
 )
 set_target_properties(vp_ui PROPERTIES AUTOMOC ON)
 find_package(nlohmann_json 3 REQUIRED)

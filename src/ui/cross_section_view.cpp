@@ -1,5 +1,6 @@
 #include "cross_section_view.h"
 
+#include <QFontMetrics>
 #include <QMouseEvent>
 #include <QPainter>
 #include <algorithm>
@@ -12,7 +13,7 @@ namespace vp {
 
 namespace {
 
-// The dragged line, drawn over the viewport from `from` to `to` (widget coordinates).
+// The line being dragged, drawn over the viewport from `from` to `to` (widget coordinates).
 class SectionLine : public QWidget {
   public:
     explicit SectionLine(QWidget* parent) : QWidget(parent) {
@@ -44,9 +45,9 @@ class SectionLine : public QWidget {
 
 }  // namespace
 
-CrossSectionView::CrossSectionView(ViewportWidget* viewport, QWidget* parent)
+CrossSectionView::CrossSectionView(ViewportWidget* viewport, QWidget* parent, const QString& name)
     : QWidget(parent), viewport_(viewport), line_(new SectionLine(viewport)) {
-    setObjectName("crossSection");
+    setObjectName(name);
     setMinimumHeight(160);
     viewport_->installEventFilter(this);
 }
@@ -55,6 +56,12 @@ void CrossSectionView::setArmed(bool armed) {
     armed_ = armed;
     dragFrom_.reset();
     if (!armed_) line_->hide();
+    setShownOnModel(armed);
+}
+
+void CrossSectionView::setShownOnModel(bool shown) {
+    shownOnModel_ = shown;
+    showOnModel();
 }
 
 bool CrossSectionView::eventFilter(QObject* watched, QEvent* event) {
@@ -71,7 +78,8 @@ bool CrossSectionView::eventFilter(QObject* watched, QEvent* event) {
             return true;
         case QEvent::MouseButtonRelease:
             if (mouse->button() != Qt::LeftButton || !dragFrom_) break;
-            static_cast<SectionLine*>(line_)->setLine(*dragFrom_, mouse->localPos());
+            // The outline on the model takes the dragged line's place: it turns with the model.
+            line_->hide();
             cut(*dragFrom_, mouse->localPos());
             dragFrom_.reset();
             return true;
@@ -88,14 +96,36 @@ bool CrossSectionView::cut(const QPointF& a, const QPointF& b) {
     viewport_->camera().pixelRay(b.x() * ratio, b.y() * ratio, eye, db);
     const Vec3 n = da.cross(db);
     if (n.norm() < 1e-4) return false;  // under a few pixels apart
-    origin_ = eye;
-    normal_ = n.normalized();
-    along_ = (db - da).normalized();
-    away_ = normal_.cross(along_);
-    if (away_.dot(da) < 0.0) away_ = -away_;
+    return setPlane(eye, n);
+}
+
+bool CrossSectionView::setPlane(const Vec3& origin, const Vec3& normal) {
+    if (!(normal.norm() > 0.0)) return false;
+    origin_ = origin;
+    normal_ = normal.normalized();
+    orientAxes();
     hasCut_ = true;
     refresh();
     return true;
+}
+
+// Up the picture: the incisal direction in the plane, or the labial one in a section across
+// the long axis; across it the other tooth direction lying most in the plane, pointing to it.
+void CrossSectionView::orientAxes() {
+    const ToothDirections& d = viewport_->directions();
+    const QString palatal = d.maxillary ? tr("palatal") : tr("lingual");
+    const auto inPlane = [&](const Vec3& v) { return Vec3(v - v.dot(normal_) * normal_); };
+    const bool acrossLongAxis = inPlane(d.incisal).norm() < 0.5;  // over 60° from the axis
+    up_ = (acrossLongAxis ? inPlane(d.labial) : inPlane(d.incisal)).normalized();
+    across_ = up_.cross(normal_).normalized();
+    const bool labialAcross =
+        !acrossLongAxis && std::abs(across_.dot(d.labial)) > std::abs(across_.dot(d.mesial));
+    const Vec3& named = labialAcross ? d.labial : d.mesial;
+    if (across_.dot(named) < 0.0) across_ = -across_;
+    names_[0] = acrossLongAxis ? tr("labial") : tr("incisal");
+    names_[1] = acrossLongAxis ? palatal : tr("cervical");
+    names_[2] = labialAcross ? tr("labial") : tr("mesial");
+    names_[3] = labialAcross ? palatal : tr("distal");
 }
 
 void CrossSectionView::refresh() {
@@ -105,11 +135,29 @@ void CrossSectionView::refresh() {
     preparation_ = viewport_->preparation()
                        ? planeSection(*viewport_->preparation(), origin_, normal_)
                        : std::vector<Vec3>{};
+    showOnModel();
     update();
 }
 
-// Both profiles in the plane's axes (along the line, away from the eye), fitted to the widget
-// with one scale for both axes so depths read true.
+// The scan's outline in the plane and, at its ends along the picture's axes, their names.
+void CrossSectionView::showOnModel() {
+    ViewportWidget::Annotations a;
+    if (shownOnModel_ && hasCut_ && !scan_.empty()) {
+        for (size_t k = 0; k + 1 < scan_.size(); k += 2)
+            a.lines.push_back({scan_[k], scan_[k + 1]});
+        const Vec3 axes[4] = {up_, -up_, across_, -across_};
+        for (int k = 0; k < 4; ++k) {
+            const auto end = std::max_element(
+                scan_.begin(), scan_.end(),
+                [&](const Vec3& p, const Vec3& q) { return p.dot(axes[k]) < q.dot(axes[k]); });
+            a.labels.push_back({*end, names_[k], false});
+        }
+    }
+    viewport_->setAnnotations(objectName(), std::move(a));
+}
+
+// Both profiles in the plane's axes (across, up), fitted to the widget with one scale for both
+// axes so depths read true; each end named by its tooth direction.
 void CrossSectionView::paintEvent(QPaintEvent*) {
     QPainter painter(this);
     painter.fillRect(rect(), QColor(28, 30, 34));
@@ -117,12 +165,12 @@ void CrossSectionView::paintEvent(QPaintEvent*) {
     painter.setPen(QColor(200, 200, 200));
     if (scan_.empty() && preparation_.empty()) {
         painter.drawText(rect().adjusted(8, 8, -8, -8), Qt::AlignCenter | Qt::TextWordWrap,
-                         hasCut_ ? tr("The line misses the tooth.")
+                         hasCut_ ? tr("The plane misses the tooth.")
                                  : tr("Drag a line over the tooth to see its cross-section."));
         return;
     }
     const auto planar = [&](const Vec3& p) {
-        return Eigen::Vector2d((p - origin_).dot(along_), (p - origin_).dot(away_));
+        return Eigen::Vector2d((p - origin_).dot(across_), (p - origin_).dot(up_));
     };
     Eigen::Vector2d lo = Eigen::Vector2d::Constant(1e300), hi = -lo;
     for (const auto* set : {&scan_, &preparation_})
@@ -130,12 +178,16 @@ void CrossSectionView::paintEvent(QPaintEvent*) {
             lo = lo.cwiseMin(planar(p));
             hi = hi.cwiseMax(planar(p));
         }
-    const double margin = 10.0;
-    const double scale = std::min((width() - 2 * margin) / std::max(hi.x() - lo.x(), 1e-6),
-                                  (height() - 2 * margin - 16) / std::max(hi.y() - lo.y(), 1e-6));
+    const QFontMetrics metrics(font());
+    const double side = metrics.horizontalAdvance(names_[3]) + 8.0,
+                 otherSide = metrics.horizontalAdvance(names_[2]) + 8.0;
+    const double top = metrics.height() + 6.0, bottomSpace = 2.0 * metrics.height() + 12.0;
+    const double scale = std::min((width() - side - otherSide) / std::max(hi.x() - lo.x(), 1e-6),
+                                  (height() - top - bottomSpace) / std::max(hi.y() - lo.y(), 1e-6));
+    const double left = side + 0.5 * (width() - side - otherSide - scale * (hi.x() - lo.x()));
     const auto screen = [&](const Vec3& p) {
-        const Eigen::Vector2d q = (planar(p) - lo) * scale;
-        return QPointF(margin + q.x(), margin + q.y());
+        const Eigen::Vector2d q = planar(p);
+        return QPointF(left + (q.x() - lo.x()) * scale, top + (hi.y() - q.y()) * scale);
     };
     const struct {
         const std::vector<Vec3>* segments;
@@ -146,8 +198,17 @@ void CrossSectionView::paintEvent(QPaintEvent*) {
         for (size_t k = 0; k + 1 < profile.segments->size(); k += 2)
             painter.drawLine(screen((*profile.segments)[k]), screen((*profile.segments)[k + 1]));
     }
+    // The directions at the picture's four ends.
+    painter.setPen(QColor(255, 242, 120));
+    const double middleY = top + 0.5 * scale * (hi.y() - lo.y());
+    const double bottomY = top + scale * (hi.y() - lo.y());
+    painter.drawText(QRectF(0, 2, width(), top), Qt::AlignHCenter | Qt::AlignTop, names_[0]);
+    painter.drawText(QRectF(0, bottomY + 2, width(), metrics.height() + 4), Qt::AlignHCenter,
+                     names_[1]);
+    painter.drawText(QPointF(width() - otherSide + 4, middleY), names_[2]);
+    painter.drawText(QPointF(4, middleY), names_[3]);
     // 1 mm scale bar and the key.
-    const double bottom = height() - 8.0;
+    const double bottom = height() - 8.0, margin = 10.0;
     painter.setPen(QPen(Qt::white, 2.0));
     painter.drawLine(QPointF(margin, bottom), QPointF(margin + scale, bottom));
     painter.drawText(QPointF(margin + scale + 6, bottom + 4), tr("1 mm"));

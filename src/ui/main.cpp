@@ -1,6 +1,7 @@
 // veneerprep: the VeneerPrep window.
 //   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--depth MM] [--step STEP]
 //              [--screenshot OUT.png [--size WxH]]
+//              [--measure-distance X1,Y1,Z1,X2,Y2,Z2] [--crown-only] [--section PLANE[,MM]]
 // Opens FILE, a scan (or the bundled incisor scan) with the example margin beside it
 // (FILE.margin.csv) or a project (.vprep); --depth shows the preparation at MM instead of the
 // scan. The tooth comes from the project or the scan's file name (design/tooth_number.h); where
@@ -9,7 +10,9 @@
 // the recent files and autosaves in the user's settings and application data, and first offers to
 // restore an autosave the last run left. With
 // --screenshot it waits until the window has drawn the scan, saves the window as a PNG and
-// exits (1 on any error, which goes to stderr); it then touches no settings or autosave.
+// exits (1 on any error, which goes to stderr); it then touches no settings or autosave. The
+// Measure step's tools can be set up from the command line (a distance, the crown alone, a
+// section), for its pictures.
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -31,6 +34,7 @@
 #include "design/tooth_number.h"
 #include "guidance_panel.h"
 #include "main_window.h"
+#include "measure_tools.h"
 #include "mesh/errors.h"
 #include "render/tooth_views.h"
 #include "user_messages.h"
@@ -113,6 +117,37 @@ void screenshotWhenDrawn(vp::MainWindow& window, const QString& out) {
     });
 }
 
+// The Measure step's tools asked for on the command line (shown in the Measure step); an error
+// message on a malformed value, empty when all were applied.
+QString applyMeasureOptions(vp::MainWindow& window, const QString& distance, bool crownOnly,
+                            const QString& section) {
+    vp::MeasureTools* tools = window.measureTools();
+    if (!section.isEmpty()) {
+        const QStringList parts = section.split(',');
+        const QStringList kinds{"labial-palatal", "mesial-distal", "across"};
+        bool offsetOk = true;
+        const double offsetMm = parts.size() == 2 ? parts[1].toDouble(&offsetOk) : 0.0;
+        const int kind = kinds.indexOf(parts[0]);
+        if (kind < 0 || parts.size() > 2 || !offsetOk)
+            return QObject::tr(
+                "--section expects labial-palatal, mesial-distal or across, optionally followed "
+                "by ,MM");
+        tools->setSection(static_cast<vp::MeasureTools::Section>(kind + 1), offsetMm);
+    }
+    if (crownOnly) tools->setCrownOnly(true);
+    if (!distance.isEmpty()) {
+        const QStringList values = distance.split(',');
+        double v[6] = {};
+        bool ok = values.size() == 6;
+        for (int k = 0; ok && k < 6; ++k) v[k] = values[k].toDouble(&ok);
+        if (!ok)
+            return QObject::tr("--measure-distance expects six numbers x1,y1,z1,x2,y2,z2 (mm)");
+        if (!tools->measureDistance({v[0], v[1], v[2]}, {v[3], v[4], v[5]}))
+            return QObject::tr("--measure-distance: %1").arg(tools->message());
+    }
+    return QString();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -143,7 +178,18 @@ int main(int argc, char** argv) {
                                   "The step shown: import, margin, depth, check, plan, robot, "
                                   "measure, rendering (default: the first that needs work).",
                                   "step");
-    parser.addOptions({tooth, view, depth, step, screenshot, size});
+    const QCommandLineOption distance(
+        "measure-distance",
+        "Measure the distance between two points (x1,y1,z1,x2,y2,z2 in mm, moved onto the "
+        "surface shown) in the Measure step.",
+        "points");
+    const QCommandLineOption crownOnly("crown-only", "Hide the root (the Measure step's clip).");
+    const QCommandLineOption section(
+        "section",
+        "The Measure step's section: labial-palatal, mesial-distal or across, optionally "
+        "followed by ,MM (moved along its normal).",
+        "plane");
+    parser.addOptions({tooth, view, depth, step, screenshot, size, distance, crownOnly, section});
     parser.process(app);
 
     const QStringList files = parser.positionalArguments();
@@ -216,6 +262,11 @@ int main(int argc, char** argv) {
         return fail(
             QObject::tr("--step expects import, margin, depth, check, plan, robot, measure or "
                         "rendering"));
+    if (const QString error = applyMeasureOptions(
+            window, parser.isSet(distance) ? parser.value(distance) : QString(),
+            parser.isSet(crownOnly), parser.isSet(section) ? parser.value(section) : QString());
+        !error.isEmpty())
+        return fail(error);
     window.show();
     return app.exec();
 }

@@ -44,6 +44,7 @@ class PointerReadout;
 class MarginProposalPanel;
 class MarginPointsModel;
 class MeasurePanel;
+class MeasureTools;
 class PlanPanel;
 class RobotPanel;
 class SimulatedCutPanel;
@@ -166,6 +167,8 @@ class MainWindow : public QMainWindow {
     PlanPanel* planPanel() const { return plan_; }
     RobotPanel* robotPanel() const { return robot_; }
     MeasurePanel* measurePanel() const { return measure_; }
+    /// The Measure step's tools on the model (distance, depth, wall angle, clip, section).
+    MeasureTools* measureTools() const { return measureTools_; }
     /// The design on the open scan; null before a scan is open.
     const ToothDesign* design() const { return document_.design(); }
     /// The core's complaint about the current margin points, empty when they give a margin.
@@ -276,6 +279,7 @@ class MainWindow : public QMainWindow {
     PlanPanel* plan_ = nullptr;
     RobotPanel* robot_ = nullptr;
     MeasurePanel* measure_ = nullptr;
+    MeasureTools* measureTools_ = nullptr;
     DesignDocument document_;           ///< the scan, its design, the project file, the layers
     std::vector<Vec3> designedPoints_;  ///< the points the margin was last computed for
     QTimer preparationTimer_;           ///< coalesces preparation updates while dragging

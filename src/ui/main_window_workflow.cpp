@@ -7,6 +7,7 @@
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QScrollArea>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QToolBar>
 #include <QToolButton>
@@ -19,6 +20,7 @@
 #include "main_window.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
+#include "measure_tools.h"
 #include "path_display.h"
 #include "plan_panel.h"
 #include "robot_panel.h"
@@ -44,7 +46,32 @@ void MainWindow::createWorkflowSteps() {
     robotColumn->addWidget(robot_->statusBox());
     robot_->statusBox()->setContentsMargins(9, 0, 9, 6);
     addStep(tr("Robot"), "robot", robotPage);
-    addStep(tr("Measure"), "measure", scrolledPanel(measure_, this));
+    // The tools on the model above the accuracy measurement's feature points.
+    measureTools_ = new MeasureTools(
+        viewport_,
+        [this](const Vec3& p) {
+            return currentDesign() ? std::optional<double>(currentDesign()->removedDepthAt(p))
+                                   : std::nullopt;
+        },
+        [this]() -> const PreparationLayer* {
+            if (!currentDesign() || !viewport_->preparation()) return nullptr;
+            const PreparationLayer& shown = currentDesign()->lastPreparation();
+            return shown.mesh.triangles == viewport_->preparation()->triangles ? &shown : nullptr;
+        },
+        this);
+    measure_->setViewport(viewport_);
+    auto* measurePage = new QWidget(this);
+    auto* measureColumn = new QVBoxLayout(measurePage);
+    measureColumn->setContentsMargins(0, 0, 0, 0);
+    measureColumn->addWidget(measureTools_);
+    measureColumn->addWidget(measure_, 1);
+    addStep(tr("Measure"), "measure", scrolledPanel(measurePage, this));
+    // The tools draw and clip only while their step is in front.
+    connect(stepPages_, &QStackedWidget::currentChanged, this, [this] {
+        const bool measuring = stepPages_->currentWidget()->objectName() == "measure";
+        measureTools_->setActive(measuring);
+        measure_->setFeaturePointsShown(measuring);
+    });
     connect(plan_, &PlanPanel::planned, this, &MainWindow::updateStepStates);
     connect(robot_, &RobotPanel::layerRunEnded, this, &MainWindow::updateStepStates);
     connect(robot_, &RobotPanel::busyChanged, this, &MainWindow::updateStepStates);

@@ -19,6 +19,7 @@
 #include "trajectory/feature_points.h"
 #include "trajectory/trajectory_io.h"
 #include "user_messages.h"
+#include "viewport_widget.h"
 
 namespace vp {
 
@@ -148,6 +149,7 @@ void MeasurePanel::setPlan(std::shared_ptr<const PreparationPlan> plan) {
             layer_->addItem(tr("%1 mm").arg(layer.depthMm, 0, 'f', 2));
     features_.clear();
     clearMeasurements();
+    fillPoints();
 }
 
 void MeasurePanel::setRegistration(const std::optional<Registration>& registration) {
@@ -374,6 +376,48 @@ std::vector<std::string> MeasurePanel::pointSources() const {
     return out;
 }
 
+void MeasurePanel::setViewport(ViewportWidget* viewport) {
+    viewport_ = viewport;
+    connect(points_, &QTableWidget::itemSelectionChanged, this, &MeasurePanel::showFeaturePoints,
+            Qt::UniqueConnection);
+    showFeaturePoints();
+}
+
+void MeasurePanel::setFeaturePointsShown(bool shown) {
+    featuresShown_ = shown;
+    showFeaturePoints();
+}
+
+void MeasurePanel::chooseFeaturePoint(int row) {
+    if (row < 0 || row >= points_->rowCount())
+        points_->clearSelection();
+    else
+        points_->selectRow(row);
+    showFeaturePoints();
+}
+
+int MeasurePanel::chosenFeaturePoint() const {
+    const QList<QTableWidgetSelectionRange> ranges = points_->selectedRanges();
+    return ranges.isEmpty() ? -1 : ranges.front().topRow();
+}
+
+// Violet marks named as in the table; the chosen one larger and orange, its name highlighted.
+void MeasurePanel::showFeaturePoints() {
+    if (!viewport_) return;
+    ViewportWidget::Annotations a;
+    const int chosen = chosenFeaturePoint();
+    if (featuresShown_)
+        for (int row = 0; row < int(features_.size()); ++row) {
+            const bool isChosen = row == chosen;
+            const NamedPoint& p = features_[size_t(row)];
+            a.marks.push_back({p.position,
+                               isChosen ? Rgb(1.0f, 0.55f, 0.10f) : Rgb(0.62f, 0.35f, 0.95f),
+                               isChosen ? 0.32 : 0.2});
+            a.labels.push_back({p.position, QString::fromStdString(p.name), isChosen});
+        }
+    viewport_->setAnnotations("featurePoints", std::move(a));
+}
+
 void MeasurePanel::fillPoints() {
     points_->setRowCount(int(features_.size()));
     for (int row = 0; row < int(features_.size()); ++row) {
@@ -384,6 +428,7 @@ void MeasurePanel::fillPoints() {
         for (int c = 0; c < 3; ++c) points_->setItem(row, 1 + c, resultCell(mm(p.position[c])));
         points_->setItem(row, 4, resultCell(QString::number(count)));
     }
+    showFeaturePoints();
 }
 
 void MeasurePanel::fillAccuracy() {

@@ -5,7 +5,8 @@
 // k1 and the ranges over all points. Poses are carried into the model frame by the
 // calibration, so the table is in the tooth's axes like the feature points. Each measurement
 // keeps what it was read from (RobotSession::source): a point measured on the simulated robot
-// says so in the table and above it, as no accuracy of the real arm.
+// says so in the table and above it, as no accuracy of the real arm. The feature points are drawn
+// on the tooth in the viewport, each with its name, the table's chosen row highlighted.
 
 #include <QFuture>
 #include <QWidget>
@@ -30,6 +31,8 @@ class QTableWidget;
 
 namespace vp {
 
+class ViewportWidget;
+
 class MeasurePanel : public QWidget {
     Q_OBJECT
 
@@ -43,6 +46,14 @@ class MeasurePanel : public QWidget {
     /// The feature points of plan layer `layer` (0-based). False and a message on failure.
     bool findFeaturePoints(int layer);
     const std::vector<NamedPoint>& featurePoints() const { return features_; }
+    /// Draws the feature points on `viewport`'s model (while shown: setFeaturePointsShown).
+    void setViewport(ViewportWidget* viewport);
+    /// Whether the feature points are drawn (the Measure step in front).
+    void setFeaturePointsShown(bool shown);
+    /// Chooses row `row` of the feature points (−1: none); the viewport highlights it.
+    void chooseFeaturePoint(int row);
+    /// The chosen row, −1 when none.
+    int chosenFeaturePoint() const;
     void setRepetitions(int n);
     int repetitions() const;
 
@@ -81,6 +92,7 @@ class MeasurePanel : public QWidget {
   private:
     void setMessage(const QString& message);
     void fillPoints();
+    void showFeaturePoints();
     void fillAccuracy();
     std::string pointSource(const std::string& point) const;
     void setBusy(bool busy);
@@ -90,6 +102,8 @@ class MeasurePanel : public QWidget {
     std::optional<robot::Envelope> allowedEnvelope();
 
     std::shared_ptr<RobotSession> session_;
+    ViewportWidget* viewport_ = nullptr;
+    bool featuresShown_ = false;
     std::shared_ptr<const PreparationPlan> plan_;
     std::optional<Registration> registration_;
     std::vector<NamedPoint> features_;

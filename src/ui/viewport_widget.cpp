@@ -507,6 +507,7 @@ void ViewportWidget::placePointLabels() {
     }
     placePointMessage();
     messageLabel_->raise();
+    placeAnnotationLabels();
 }
 
 const TriangleMesh* ViewportWidget::shownMesh() const {
@@ -557,6 +558,7 @@ void ViewportWidget::updateOverlays() {
                                             : std::nullopt);
     renderer_->setFrameAxes(frameAxesVisible_ ? frameArrows_ : std::vector<Arrow>{});
     doneCurrent();
+    uploadAnnotations();
     update();
 }
 

@@ -18,6 +18,7 @@
 
 #include <QOpenGLWidget>
 #include <QPointF>
+#include <QString>
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -135,6 +136,31 @@ class ViewportWidget : public QOpenGLWidget {
     const std::vector<QLabel*>& pointNumbers() const { return numberLabels_; }
     const std::vector<QLabel*>& warningLabels() const { return warningLabels_; }
 
+    /// What a tool draws on the model (viewport_annotations.cpp): marks, lines on the surface
+    /// and labels beside points, all in the model frame, so they stay on the model as the view
+    /// turns.
+    struct Annotations {
+        struct Label {
+            Vec3 at = Vec3::Zero();  ///< the point labelled, mm
+            QString text;
+            bool highlighted = false;  ///< drawn in the highlight style (the chosen row)
+        };
+        std::vector<Mark> marks;
+        std::vector<std::vector<Vec3>> lines;
+        std::vector<Label> labels;
+    };
+    /// Replaces what tool `owner` draws (empty annotations: nothing); the tools' sets are drawn
+    /// together.
+    void setAnnotations(const QString& owner, Annotations annotations);
+    /// What `owner` draws now (empty when nothing).
+    Annotations annotations(const QString& owner) const;
+    /// The labels drawn, one per annotation label, in the owners' order.
+    const std::vector<QLabel*>& annotationLabels() const { return annotationLabels_; }
+    /// Planes hiding the mesh beyond them (Renderer::setClipPlanes; at most kMaxClipPlanes), in
+    /// the frame and in picking. \throw InvalidInputError as the renderer.
+    void setClipPlanes(std::vector<ClipPlane> planes);
+    const std::vector<ClipPlane>& clipPlanes() const { return clipPlanes_; }
+
     const Camera& camera() const { return camera_; }
     /// The camera as the user left it (pose, standard view, whether navigated since), to put
     /// back after drawing other views (the report's).
@@ -198,6 +224,9 @@ class ViewportWidget : public QOpenGLWidget {
     void placeBeside(QLabel* label, int point, QPoint offset);
     void updatePointNumbers();
     void placePointLabels();
+    void uploadAnnotations();
+    void updateAnnotationLabels();
+    void placeAnnotationLabels();
     void settle();
     void updateToolPath();
     void placeLegend();
@@ -253,6 +282,9 @@ class ViewportWidget : public QOpenGLWidget {
     std::shared_ptr<const TriangleMesh> contactMesh_;  ///< what contactTree_ was built on
     std::unique_ptr<ClosestPointTree> contactTree_;
     PathLegend* legend_ = nullptr;
+    std::vector<std::pair<QString, Annotations>> annotations_;  ///< by owner, in first-set order
+    std::vector<QLabel*> annotationLabels_;
+    std::vector<ClipPlane> clipPlanes_;
 
     QTimer* restTimer_ = nullptr;
     bool interacting_ = false;

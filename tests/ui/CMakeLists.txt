@@ -60,3 +60,6 @@ target_link_libraries(test_ui_window_simulation PRIVATE vp_ui Qt5::Test)
 # scorecard).
 vp_add_test(test_ui_guidance SHOWS_WINDOWS test_window_guidance.cpp)
 target_link_libraries(test_ui_guidance PRIVATE vp_ui Qt5::Test nlohmann_json::nlohmann_json)
+# The Measure step's tools on the model: distance, depth, wall angle, clip, section, feature points.
+vp_add_test(test_ui_measure_tools SHOWS_WINDOWS test_ui_measure_tools.cpp)
+target_link_libraries(test_ui_measure_tools PRIVATE vp_ui vp_ui_test_support Qt5::Test)
