@@ -66,4 +66,10 @@ shot step_plan "$scan" --depth 0.3 --step plan
 shot step_margin_warning "$work/margin_on_root.vprep" --step margin
 shot step_robot "$work/calibrated.vprep" --step robot
 shot step_measure "$work/calibrated.vprep" --step measure
+# The Measure step's tools: the crown alone, a labio-palatal section 0.5 mm mesial of the crown's
+# centre, and the distance from margin point 4 (incisal) to margin point 8 (cervical).
+shot step_measure_tools "$scan" --depth 0.3 --step measure --crown-only \
+  --section labial-palatal,0.5 --measure-distance "$(points_of "$margin" | awk -F'[][]' '{
+      split($8, a, ", "); split($16, b, ", ")
+      printf "%s,%s,%s,%s,%s,%s", a[1], a[2], a[3], b[1], b[2], b[3] }')"
 shot step_rendering "$scan" --view mesial --step rendering

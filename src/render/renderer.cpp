@@ -163,12 +163,19 @@ void Renderer::setFeedAxis(const std::optional<Arrow>& arrow) {
     impl_->uploadArrow();
 }
 
+// The viewport sets the tools' marks with every overlay update: unchanged ones upload nothing.
 void Renderer::setMarks(const std::vector<Mark>& marks) {
+    const auto same = [](const Mark& a, const Mark& b) {
+        return a.position == b.position && a.colour == b.colour && a.radiusMm == b.radiusMm;
+    };
+    if (std::equal(marks.begin(), marks.end(), impl_->marks.begin(), impl_->marks.end(), same))
+        return;
     impl_->marks = marks;
     impl_->uploadPoints();
 }
 
 void Renderer::setMarkLines(const std::vector<std::vector<Vec3>>& polylines) {
+    if (polylines == impl_->markPolylines) return;
     impl_->markPolylines = polylines;
     impl_->uploadRibbon(impl_->markLines, polylines, false);
 }
@@ -181,6 +188,12 @@ void Renderer::setClipPlanes(const std::vector<ClipPlane>& planes) {
         if (std::abs(planes[k].normal.norm() - 1.0) > 1e-6)
             throw InvalidInputError("clip plane " + std::to_string(k + 1) +
                                     ": the normal is not a unit vector");
+    const auto same = [](const ClipPlane& a, const ClipPlane& b) {
+        return a.normal == b.normal && a.offsetMm == b.offsetMm;
+    };
+    if (std::equal(planes.begin(), planes.end(), impl_->clipPlanes.begin(), impl_->clipPlanes.end(),
+                   same))
+        return;
     impl_->clipPlanes = planes;
     impl_->pickValid = false;  // the picking pass saw the mesh clipped otherwise
 }

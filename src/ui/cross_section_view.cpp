@@ -109,7 +109,8 @@ bool CrossSectionView::setPlane(const Vec3& origin, const Vec3& normal) {
     return true;
 }
 
-// Up the picture: the incisal direction in the plane, or the labial one in a section across
+// Up the picture: the incisal direction in the plane (the cervical one on an upper tooth, which
+// the standard views show crown down, as in the mouth), or the labial one in a section across
 // the long axis; across it the other tooth direction lying most in the plane, pointing to it.
 void CrossSectionView::orientAxes() {
     const ToothDirections& d = viewport_->directions();
@@ -124,16 +125,29 @@ void CrossSectionView::orientAxes() {
     if (across_.dot(named) < 0.0) across_ = -across_;
     names_[0] = acrossLongAxis ? tr("labial") : tr("incisal");
     names_[1] = acrossLongAxis ? palatal : tr("cervical");
+    if (!acrossLongAxis && d.maxillary) {
+        up_ = -up_;
+        std::swap(names_[0], names_[1]);
+    }
     names_[2] = labialAcross ? tr("labial") : tr("mesial");
     names_[3] = labialAcross ? palatal : tr("distal");
 }
 
+// The segments a clip plane hides (the root, with the crown alone shown) are left out of both
+// the picture and the outline.
 void CrossSectionView::refresh() {
     if (!hasCut_) return;
-    scan_ = viewport_->mesh() ? planeSection(*viewport_->mesh(), origin_, normal_)
+    const auto shown = [&](std::vector<Vec3> segments) {
+        std::vector<Vec3> kept;
+        for (size_t k = 0; k + 1 < segments.size(); k += 2)
+            if (!viewport_->clippedAway(segments[k]) && !viewport_->clippedAway(segments[k + 1]))
+                kept.insert(kept.end(), {segments[k], segments[k + 1]});
+        return kept;
+    };
+    scan_ = viewport_->mesh() ? shown(planeSection(*viewport_->mesh(), origin_, normal_))
                               : std::vector<Vec3>{};
     preparation_ = viewport_->preparation()
-                       ? planeSection(*viewport_->preparation(), origin_, normal_)
+                       ? shown(planeSection(*viewport_->preparation(), origin_, normal_))
                        : std::vector<Vec3>{};
     showOnModel();
     update();

@@ -336,7 +336,9 @@ void MeasureTools::updateClipPlanes() {
         const Vec3 at = sectionOrigin_ + offsetMm_ * sectionNormal_;
         planes.push_back({-sectionNormal_, -sectionNormal_.dot(at)});
     }
-    if (active_) viewport_->setClipPlanes(planes);
+    if (!active_) return;
+    viewport_->setClipPlanes(planes);
+    sectionView_->refresh();  // the section of what is shown
 }
 
 void MeasureTools::setActive(bool active) {

@@ -21,10 +21,7 @@ constexpr const char* kHighlightedLabelStyle =
     "QLabel { background: rgba(200, 90, 10, 230); color: white; border-radius: 3px; "
     "padding: 1px 4px; font-size: 9pt; font-weight: bold; }";
 
-bool clippedAway(const Vec3& p, const std::vector<ClipPlane>& planes) {
-    return std::any_of(planes.begin(), planes.end(),
-                       [&](const ClipPlane& c) { return c.normal.dot(p) < c.offsetMm; });
-}
+constexpr double kOnPlaneMm = 1e-3;
 
 }  // namespace
 
@@ -56,13 +53,33 @@ void ViewportWidget::setClipPlanes(std::vector<ClipPlane> planes) {
     update();
 }
 
+bool ViewportWidget::clippedAway(const Vec3& p) const {
+    return std::any_of(clipPlanes_.begin(), clipPlanes_.end(), [&](const ClipPlane& c) {
+        return c.normal.dot(p) < c.offsetMm - kOnPlaneMm;
+    });
+}
+
+// What lies beyond a clip plane goes with the mesh there: marks left out, lines broken into
+// the runs of points kept.
 void ViewportWidget::uploadAnnotations() {
     if (!renderer_ || !meshUploaded_) return;
     std::vector<Mark> marks;
     std::vector<std::vector<Vec3>> lines;
     for (const auto& entry : annotations_) {
-        marks.insert(marks.end(), entry.second.marks.begin(), entry.second.marks.end());
-        lines.insert(lines.end(), entry.second.lines.begin(), entry.second.lines.end());
+        for (const Mark& m : entry.second.marks)
+            if (!clippedAway(m.position)) marks.push_back(m);
+        for (const std::vector<Vec3>& line : entry.second.lines) {
+            std::vector<Vec3> run;
+            for (const Vec3& p : line) {
+                if (!clippedAway(p)) {
+                    run.push_back(p);
+                    continue;
+                }
+                if (run.size() > 1) lines.push_back(run);
+                run.clear();
+            }
+            if (run.size() > 1) lines.push_back(std::move(run));
+        }
     }
     makeCurrent();
     try {
@@ -111,7 +128,7 @@ void ViewportWidget::placeAnnotationLabels() {
             const QPoint at = widgetPosition(l.at).toPoint() + QPoint(8, -8 - label->height());
             label->move(std::clamp(at.x(), 2, std::max(2, width() - label->width() - 2)),
                         std::clamp(at.y(), 2, std::max(2, height() - label->height() - 2)));
-            label->setVisible(!clippedAway(l.at, clipPlanes_));
+            label->setVisible(!clippedAway(l.at));
             label->raise();
         }
 }

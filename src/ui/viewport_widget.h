@@ -160,6 +160,9 @@ class ViewportWidget : public QOpenGLWidget {
     /// the frame and in picking. \throw InvalidInputError as the renderer.
     void setClipPlanes(std::vector<ClipPlane> planes);
     const std::vector<ClipPlane>& clipPlanes() const { return clipPlanes_; }
+    /// Whether a clip plane hides model point p (more than 1 µm beyond it, so a point on a
+    /// plane stays). The annotations' marks, lines and labels there are hidden with the mesh.
+    bool clippedAway(const Vec3& p) const;
 
     const Camera& camera() const { return camera_; }
     /// The camera as the user left it (pose, standard view, whether navigated since), to put

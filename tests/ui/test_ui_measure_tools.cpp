@@ -277,7 +277,8 @@ TEST_F(MeasureToolsTest, CrownOnlyHidesTheRoot) {
 
 // The labio-palatal section through the crown: its outline on the model lies in the plane and
 // stays the same model points when the view turns, drawn where they project in both views;
-// named incisal / cervical and labial / palatal; clipped at, the mesial part is hidden.
+// named incisal / cervical and labial / palatal; clipped at, the mesial part is hidden; with the
+// crown alone, the outline keeps to the crown.
 TEST_F(MeasureToolsTest, SectionPlaneStaysFixedInTheModelWhenTheViewTurns) {
     tools_->setSection(MeasureTools::Section::LabioPalatal, 0.5);
     CrossSectionView* section = tools_->sectionView();
@@ -286,8 +287,11 @@ TEST_F(MeasureToolsTest, SectionPlaneStaysFixedInTheModelWhenTheViewTurns) {
     EXPECT_NEAR(
         (section->planePoint() - viewport()->directions().crownCentre).dot(section->planeNormal()),
         0.5, 1e-9);
-    EXPECT_EQ(section->upName(), "incisal");
-    EXPECT_EQ(section->downName(), "cervical");
+    // An upper tooth, shown crown down as in the mouth: cervical up.
+    EXPECT_EQ(section->upName(), "cervical");
+    EXPECT_EQ(section->downName(), "incisal");
+    EXPECT_GT(section->upAxis().dot(-viewport()->directions().incisal), 0.9);
+    EXPECT_GT(section->acrossAxis().dot(viewport()->directions().labial), 0.9);
     EXPECT_EQ(section->acrossName(), "labial");
     EXPECT_EQ(section->acrossOppositeName(), "palatal");
     const ViewportWidget::Annotations outline = viewport()->annotations("measureSection");
@@ -350,6 +354,15 @@ TEST_F(MeasureToolsTest, SectionPlaneStaysFixedInTheModelWhenTheViewTurns) {
     for (const QPoint& p : mesialPixels)
         if (const auto hit = viewport()->surfacePointAt(p)) stillMesial += (*hit - o).dot(n) > 1e-6;
     EXPECT_EQ(stillMesial, 0);
+
+    const CervicalLimit& crown = viewport()->cervicalLimit();
+    tools_->setCrownOnly(true);
+    const auto crownOutline = viewport()->annotations("measureSection");
+    ASSERT_GT(crownOutline.lines.size(), 10u);
+    EXPECT_LT(crownOutline.lines.size(), outline.lines.size());
+    for (const auto& segment : crownOutline.lines)
+        for (const Vec3& p : segment)
+            EXPECT_GE(p.dot(crown.incisal), crown.incisalTipMm - crown.crownLengthMm - 1e-3);
 }
 
 // The Check step's dragged section: once dragged, the line on the screen gives way to the
