@@ -73,12 +73,13 @@ MeasureTools::MeasureTools(ViewportWidget* viewport, DepthAt depthAt, LayerShown
         button->setToolTip(tr(t.tip));
         const Tool tool = t.tool;
         connect(button, &QPushButton::clicked, this, [this, tool] { startTool(tool); });
-        buttons->addWidget(button, 0, k++);
+        buttons->addWidget(button, k / 2, k % 2);  // two columns: the step's panel is narrow
+        ++k;
     }
     auto* clear = new QPushButton(tr("Clear"), onModel);
     clear->setObjectName("clearMeasurements");
     connect(clear, &QPushButton::clicked, this, &MeasureTools::clearMeasurements);
-    buttons->addWidget(clear, 0, k);
+    buttons->addWidget(clear, k / 2, k % 2);
     measureColumn->addLayout(buttons);
     message_ = new QLabel(onModel);
     message_->setObjectName("measureMessage");
