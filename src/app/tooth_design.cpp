@@ -74,11 +74,15 @@ const PreparationLayer& ToothDesign::preparation(double depthMm) {
     assert(hasMargin());
     if (!designer_) designer_ = std::make_unique<PreparationDesigner>(editor_.current(), options_);
     designer_->update(depthMm, layer_);
+    if (layer_.mesh.triangles != topologyTriangles_) {
+        topology_ = layerTopology(layer_.mesh);
+        topologyTriangles_ = layer_.mesh.triangles;
+    }
     return layer_;
 }
 
 LayerReport ToothDesign::report() const {
-    return reporter_.report(layer_);
+    return reporter_.report(layer_, topology_);
 }
 
 std::vector<double> ToothDesign::removedDepthMm() const {

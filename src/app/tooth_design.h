@@ -77,6 +77,10 @@ class ToothDesign {
     PreparationReporter reporter_;
     PreparationOptions options_;
     PreparationLayer layer_;
+    /// The topology of layer_'s triangles, and the triangles it is for: a depth change keeps
+    /// them, so its report does not walk the mesh's edges again.
+    LayerTopology topology_;
+    std::vector<Triangle> topologyTriangles_;
     std::shared_ptr<const TriangleMesh> cutScan_;
     bool flipped_ = false;
     bool hasMargin_ = false;

@@ -34,13 +34,22 @@ double PreparationReporter::distanceToOriginal(const Vec3& p) const {
     return tree_->closest(p).distance;
 }
 
+LayerTopology layerTopology(const TriangleMesh& mesh) {
+    const MeshAdjacency adjacency(mesh);
+    return {adjacency.isClosed(), adjacency.isConsistentlyOriented()};
+}
+
 LayerReport PreparationReporter::report(const PreparationLayer& layer) const {
+    return report(layer, layerTopology(layer.mesh));
+}
+
+LayerReport PreparationReporter::report(const PreparationLayer& layer,
+                                        const LayerTopology& topology) const {
     LayerReport r;
     r.depthMm = layer.depthMm;
     r.faces = layer.mesh.faceCount();
-    const MeshAdjacency adjacency(layer.mesh);
-    r.closed = adjacency.isClosed();
-    r.consistentlyOriented = adjacency.isConsistentlyOriented();
+    r.closed = topology.closed;
+    r.consistentlyOriented = topology.consistentlyOriented;
     r.selfIntersectingPairs = layer.selfIntersectingPairs;
     if (r.closed && originalClosed_)
         r.removedVolumeMm3 = originalVolume_ - signedVolume(layer.mesh);

@@ -37,6 +37,17 @@ struct LayerReport {
     double normalSmoothingRadiusMm = 0.0;
 };
 
+/// What a layer's report takes from its triangles alone, not from where its vertices are: the
+/// same for every depth of one margin, whose depth changes only move vertices.
+struct LayerTopology {
+    bool closed = false;  ///< every edge has exactly two faces
+    bool consistentlyOriented = false;
+};
+
+/// The topology of a layer's mesh (MeshAdjacency). \pre every index of mesh.triangles is a
+/// vertex of mesh.
+LayerTopology layerTopology(const TriangleMesh& mesh);
+
 /// Measures layers against the original scan. Holds the exact closest-point tree of the scan
 /// (ClosestPointTree), built once, for distances from the offset vertices to its surface.
 class PreparationReporter {
@@ -50,6 +61,9 @@ class PreparationReporter {
     /// The original surface's closest-point tree (for removedDepthPerVertex).
     const ClosestPointTree& originalTree() const { return *tree_; }
     LayerReport report(const PreparationLayer& layer) const;
+    /// The same report with the layer's topology already known (layerTopology of a mesh with
+    /// the same triangles): a depth change need not walk the mesh's edges again.
+    LayerReport report(const PreparationLayer& layer, const LayerTopology& topology) const;
 
   private:
     std::unique_ptr<ClosestPointTree> tree_;
