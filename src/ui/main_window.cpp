@@ -135,6 +135,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     preparationTimer_.setInterval(0);
     connect(&preparationTimer_, &QTimer::timeout, this, &MainWindow::updatePreparation);
     connect(depth_, &DepthPanel::sliding, viewport_, &ViewportWidget::beginInteraction);
+    connect(viewport_, &ViewportWidget::rested, this, [this] {
+        if (preparationFiguresPending_ && depth_->showPreparation()) updatePreparation();
+    });
     connect(depth_, &DepthPanel::depthChanged, this, [this](double depthMm) {
         recordDepth(depthMm);
         if (depth_->showPreparation()) updatePreparation();

@@ -201,6 +201,9 @@ class MainWindow : public QMainWindow {
     /// Checks the points' shape (checkMarginShape) and shows the warnings beside the points.
     void updateMarginWarnings();
     void updatePreparation();
+    /// The figures of the preparation shown (the report, the check, the guidance), which wait
+    /// while the view moves (docs/method.md §40). \pre the preparation was just updated.
+    void showPreparationFigures(const PreparationLayer& layer);
     void showMarginDesign();
     void finishPreparingLayers();
     /// What a layer run started now would be for (the margin points, side and profile).
@@ -290,6 +293,7 @@ class MainWindow : public QMainWindow {
     PointerReadout* readout_;
     double marginMs_ = 0.0;
     double preparationMs_ = 0.0;
+    bool preparationFiguresPending_ = false;  ///< the view moved: they follow when it rests
     QComboBox* tooth_ = nullptr;
     class StatusLine* statusLine_ = nullptr;
     class QDockWidget* stepDock_ = nullptr;      ///< the chosen step's panel, right of the model

@@ -327,10 +327,10 @@ void MainWindow::updatePreparation() {
         const PreparationLayer& layer = currentDesign()->preparation(depth_->depthMm());
         viewport_->setPreparation(std::make_shared<TriangleMesh>(layer.mesh),
                                   faceRegions(layer.regions));
-        const LayerReport report = currentDesign()->report();
-        depth_->setReport(report);
-        if (check_->isActive()) check_->showCheck(layer, report, currentDesign()->removedDepthMm());
-        showGuidance(&layer);
+        // While the slider slides the model follows each step; the figures, measured against
+        // the scan, follow once it rests (docs/method.md §40).
+        preparationFiguresPending_ = viewport_->interacting();
+        if (!preparationFiguresPending_) showPreparationFigures(layer);
     } catch (const std::exception& e) {
         depth_->setMessage(userMessage(e));
         viewport_->setPreparation(nullptr, {});
@@ -339,6 +339,13 @@ void MainWindow::updatePreparation() {
     }
     preparationMs_ = elapsedMs(timer);
     updateStatus();
+}
+
+void MainWindow::showPreparationFigures(const PreparationLayer& layer) {
+    const LayerReport report = currentDesign()->report();
+    depth_->setReport(report);
+    if (check_->isActive()) check_->showCheck(layer, report, currentDesign()->removedDepthMm());
+    showGuidance(&layer);
 }
 
 bool MainWindow::setTooth(int fdiTooth) {

@@ -87,6 +87,7 @@ void ViewportWidget::settle() {
         uploadMesh();
     else
         update();
+    emit rested();
 }
 
 int ViewportWidget::interactionFaces() const {
@@ -152,6 +153,19 @@ void ViewportWidget::applyInteractionDetail() {
     }
     doneCurrent();
     update();
+}
+
+void ViewportWidget::updateInteractionRegions() {
+    const bool copyKept = preparationDetail_ && renderer_->interactionFaces() > 0 &&
+                          preparationDetailSource_->triangles == preparation_->triangles;
+    if (!copyKept) {
+        applyInteractionDetail();
+        return;
+    }
+    makeCurrent();
+    renderer_->setInteractionRegions(
+        interactionRegions(*preparation_, preparationRegions_, preparationDetail_->triangles));
+    doneCurrent();
 }
 
 void ViewportWidget::releaseRenderer() {
@@ -328,7 +342,7 @@ void ViewportWidget::setPreparation(std::shared_ptr<const TriangleMesh> preparat
         }
         doneCurrent();
         if (moved) {
-            if (!sameRegions) applyInteractionDetail();
+            if (!sameRegions) updateInteractionRegions();
             if (contactTrack_ && !toolPath_.passes.empty()) updateToolPath();
             updateOverlays();
             return;

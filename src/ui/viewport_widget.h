@@ -172,6 +172,8 @@ class ViewportWidget : public QOpenGLWidget {
     void frameDrawn();
     /// A simplified copy for the moving view is ready for the scan or the preparation shown.
     void interactionDetailReady();
+    /// The view rests again: kRestMs passed without a movement (what waited for it may follow).
+    void rested();
     /// Drawing failed; `message` comes from userMessage().
     void failed(const QString& action, const QString& message);
 
@@ -203,6 +205,8 @@ class ViewportWidget : public QOpenGLWidget {
     void placeLegend();
     void startInteractionDetail(std::shared_ptr<const TriangleMesh> mesh, bool preparation);
     void applyInteractionDetail();
+    /// The preparation's regions changed with its triangles kept: the copy's regions follow.
+    void updateInteractionRegions();
     /// Whether the first vertices of `mesh` are the scan's (the scan cut along the margin).
     bool extendsScan(const TriangleMesh& mesh) const;
 
