@@ -36,6 +36,10 @@ add_library(vp_ui STATIC
   path_display.cpp
   path_legend.cpp
   viewport_widget.cpp
+  viewport_widget_detail.cpp
+  viewport_widget_labels.cpp
+  viewport_widget_mouse.cpp
+  viewport_widget_path.cpp
 )
 set_target_properties(vp_ui PROPERTIES AUTOMOC ON)
 find_package(nlohmann_json 3 REQUIRED)

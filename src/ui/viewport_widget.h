@@ -194,6 +194,7 @@ class ViewportWidget : public QOpenGLWidget {
     std::vector<Eigen::Vector2d> projectedPoints() const;
     Eigen::Vector2d devicePosition(const QPointF& p) const;
     void releaseRenderer();
+    void createPointMessage();
     void placePointMessage();
     void placeBeside(QLabel* label, int point, QPoint offset);
     void updatePointNumbers();
