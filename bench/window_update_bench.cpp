@@ -4,7 +4,9 @@
 // (PreparationDesigner, the report, the preparation's moved vertices uploaded, the frame drawn).
 // Each is timed at rest (the full mesh, 4x multisampling: a step made in one go) and in
 // interaction (the viewport told the view moves, as its drag and the slider do: the interaction
-// copy, no multisampling; docs/method.md §40). The peer is the core call alone on the same
+// copy, no multisampling, and the depth's figures, measured against the scan, left for when the
+// view rests; docs/method.md §40). The update the window makes once the slider rests, with
+// those figures, is printed too. The peer is the core call alone on the same
 // input, so the ratio is what the window adds. Needs an X display (run under xvfb-run).
 // Usage: window_update_bench [SCAN...] (default: the bundled incisor and the dense scan, with
 // the bundled scan's example margin, which fits both).
@@ -129,6 +131,7 @@ bool benchScan(const QString& scan) {
     vp::PreparationLayer layer;
     Timings depthStep;
     std::size_t movedBytes = 0;
+    double restedUpdateMs = 0.0;
     for (bool moving : {false, true}) {
         for (int step = 0; step < steps; ++step) {
             const double mm = (moving ? 0.50 : 0.20) + 0.01 * step;  // every step moves it
@@ -145,6 +148,7 @@ bool benchScan(const QString& scan) {
             movedBytes = viewport->renderStats().lastMovedBytes;
         }
         waitForRest(viewport);
+        if (moving) restedUpdateMs = window.lastPreparationUpdateMs();
     }
     std::printf("window_update_bench on %s (%d faces, %d vertices), %d steps, medians in ms\n",
                 qPrintable(scan), mesh.faceCount(), mesh.vertexCount(), steps);
@@ -159,7 +163,9 @@ bool benchScan(const QString& scan) {
         "|------------------------|----------|----------|-----------|-----------|--------|\n");
     printRow("margin point dragged", margin);
     printRow("depth slider moved", depthStep);
-    std::printf("\n");
+    std::printf("once the slider rests the window updates the preparation with its figures in "
+                "%.1f ms\n\n",
+                restedUpdateMs);
     std::fflush(stdout);
     return true;
 }
