@@ -163,9 +163,10 @@ bool benchScan(const QString& scan) {
         "|------------------------|----------|----------|-----------|-----------|--------|\n");
     printRow("margin point dragged", margin);
     printRow("depth slider moved", depthStep);
-    std::printf("once the slider rests the window updates the preparation with its figures in "
-                "%.1f ms\n\n",
-                restedUpdateMs);
+    std::printf(
+        "once the slider rests the window updates the preparation with its figures in "
+        "%.1f ms\n\n",
+        restedUpdateMs);
     std::fflush(stdout);
     return true;
 }
