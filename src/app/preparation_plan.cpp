@@ -27,32 +27,46 @@ bool sameDepths(const std::vector<PreparationLayer>& layers, const std::vector<d
 
 }  // namespace
 
-PreparationOptions preparationOptions(const PlanSettings& settings) {
-    PreparationOptions options;
+PreparationOptions preparationOptions(const PlanSettings& settings,
+                                      const PreparationOptions& design) {
+    PreparationOptions options = design;
     options.burRadiusMm = settings.plan.bur.radius();
     options.marginProfile = settings.marginProfile;
     return options;
 }
 
-PreparationPlan planPreparation(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
-                                const std::vector<double>& depthsMm, const PlanSettings& settings,
-                                std::shared_ptr<const TriangleMesh> neighbour,
-                                const ProgressCallback& progress) {
-    const PreparationOptions options = preparationOptions(settings);
-    const PreparationOptions depthStep;
-    const bool reuse = options.burRadiusMm == depthStep.burRadiusMm &&
-                       options.marginProfile == depthStep.marginProfile &&
-                       sameDepths(prepared, depthsMm);
-    PreparationPlan plan;
-    plan.layers = reuse ? std::move(prepared)
-                        : prepareLayers(tooth, depthsMm, options, stage(progress, 0.0, 0.5));
-    plan.settings = settings;
-    plan.neighbour = std::move(neighbour);
+namespace {
+
+// The one call both the model-frame and the robot-frame plans go through.
+ToolPath planPath(const std::vector<PreparationLayer>& layers, const PlanSettings& settings,
+                  const TriangleMesh* neighbour, const PlanPlacement& placement,
+                  const ProgressCallback& progress) {
     PathPlanSetup setup;
     setup.options = settings.plan;
-    setup.neighbour = plan.neighbour.get();
+    setup.neighbour = neighbour;
+    setup.modelToRobot = placement.modelToRobot;
+    setup.reachable = placement.reachable;
     setup.layerSeconds = robot::layerSeconds;
-    plan.path = planPreparationPath(plan.layers, setup, stage(progress, reuse ? 0.0 : 0.5, 1.0));
+    return planPreparationPath(layers, setup, progress);
+}
+
+}  // namespace
+
+PreparationPlan planPreparation(const SegmentedTooth& tooth, PlanRequest request,
+                                const ProgressCallback& progress) {
+    const PreparationOptions options = preparationOptions(request.settings, request.design);
+    const bool reuse = !request.prepared.empty() &&
+                       options.burRadiusMm == request.design.burRadiusMm &&
+                       options.marginProfile == request.design.marginProfile &&
+                       sameDepths(request.prepared, request.depthsMm);
+    PreparationPlan plan;
+    plan.layers = reuse
+                      ? std::move(request.prepared)
+                      : prepareLayers(tooth, request.depthsMm, options, stage(progress, 0.0, 0.5));
+    plan.settings = request.settings;
+    plan.neighbour = std::move(request.neighbour);
+    plan.path = planPath(plan.layers, plan.settings, plan.neighbour.get(), request.placement,
+                         stage(progress, reuse ? 0.0 : 0.5, 1.0));
     return plan;
 }
 
@@ -66,13 +80,8 @@ ReachabilityCheck magicianReach(const Vec3& toolOffsetMm) {
 }
 
 ToolPath planInRobotFrame(const PreparationPlan& plan, const RigidTransform& modelToRobot) {
-    PathPlanSetup setup;
-    setup.options = plan.settings.plan;
-    setup.neighbour = plan.neighbour.get();
-    setup.modelToRobot = modelToRobot;
-    setup.reachable = magicianReach();
-    setup.layerSeconds = robot::layerSeconds;
-    return planPreparationPath(plan.layers, setup);
+    return planPath(plan.layers, plan.settings, plan.neighbour.get(),
+                    PlanPlacement{modelToRobot, magicianReach()}, {});
 }
 
 bool PathCheck::measured() const {

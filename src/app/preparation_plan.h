@@ -1,11 +1,11 @@
 #pragma once
-// The plan step of the window (docs/method.md §12–14), on top of the same core calls as
-// `veneerprep-cli plan`: the prepared layers (prepared again when the bur or the margin type
-// differ from those the depth step used), planPreparationPath in the model frame for the
-// drawing, and, once the robot is calibrated, planPreparationPath again with the calibration
-// and the Magician's workspace check, which gives the robot-frame path the robot is sent; both
-// estimate each layer's time with the Magician's motion model (robot/layer_time.h,
-// docs/method.md §30).
+// The planning run of the window's Plan step and of `veneerprep-cli plan`, `simulate` and
+// `check` (docs/method.md §12–14): the prepared layers (prepared again when the bur or the margin
+// type differ from those they were prepared with), planPreparationPath on them, in the model
+// frame or, with a calibration, in the robot frame with every point checked against the arm's
+// workspace; each layer's time estimated with the Magician's motion model (robot/layer_time.h,
+// docs/method.md §30). Once the robot is calibrated the window plans the same layers again in the
+// robot frame (planInRobotFrame): the path the robot is sent.
 // Qt-free: the window runs these on a background thread.
 
 #include <memory>
@@ -42,22 +42,44 @@ struct PreparationPlan {
     std::vector<PreparationLayer> layers;  ///< in order of depth
     PlanSettings settings;
     std::shared_ptr<const TriangleMesh> neighbour;  ///< for the clearance check, or null
-    ToolPath path;                                  ///< model frame
+    ToolPath path;      ///< model frame, or robot frame when planned with a calibration
     ScanIdentity scan;  ///< the scan planned on, for the record in TRAJ.json
 };
 
-/// The preparation options the CLI's plan derives from its settings (bur radius, margin type).
-PreparationOptions preparationOptions(const PlanSettings& settings);
+/// The options the layers of a plan are prepared with: the design's (its zone weights, depth
+/// limit, long axis), with the settings' bur radius and margin type.
+PreparationOptions preparationOptions(const PlanSettings& settings,
+                                      const PreparationOptions& design = {});
 
-/// Plans every layer of `depthsMm`. `prepared` (the depth step's layers, made with the default
-/// PreparationOptions) is used as it is when the settings ask for those options and the
-/// depths match; otherwise the layers are prepared again with preparationOptions(settings).
-/// `progress` hears the fraction done (preparing, then planning); false cancels.
+/// Where a plan's path is planned (docs/method.md §14).
+struct PlanPlacement {
+    /// The calibration: the path is planned in the robot frame. Unset: the model frame.
+    std::optional<RigidTransform> modelToRobot;
+    /// Whether the arm reaches a point of the robot-frame path (magicianReach); needed with a
+    /// calibration.
+    ReachabilityCheck reachable;
+};
+
+/// What a planning run is given besides the tooth.
+struct PlanRequest {
+    std::vector<double> depthsMm;  ///< the layers' depths, increasing
+    PlanSettings settings;
+    PreparationOptions design;  ///< what the layers are prepared with (preparationOptions)
+    /// Layers prepared already (the depth step's) with `design`: used as they are when the
+    /// settings' bur radius and margin type are the design's and their depths are depthsMm;
+    /// otherwise, or when empty, the layers are prepared with preparationOptions(settings, design).
+    std::vector<PreparationLayer> prepared;
+    std::shared_ptr<const TriangleMesh> neighbour;  ///< for the clearance check, or null
+    PlanPlacement placement;
+};
+
+/// Plans every layer of the request. `progress` hears the fraction done (preparing, then
+/// planning); false cancels. The plan's path is in the robot frame when the placement has a
+/// calibration.
 /// \throw what prepareLayers and planPreparationPath throw (InvalidInputError naming the
-/// failed check, pass and point; TopologyError; SolverError; CancelledError).
-PreparationPlan planPreparation(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
-                                const std::vector<double>& depthsMm, const PlanSettings& settings,
-                                std::shared_ptr<const TriangleMesh> neighbour = nullptr,
+/// failed check, pass and point, or the point the arm cannot reach; TopologyError;
+/// SolverError; CancelledError).
+PreparationPlan planPreparation(const SegmentedTooth& tooth, PlanRequest request,
                                 const ProgressCallback& progress = {});
 
 /// The Dobot Magician's inverse kinematics and joint limits (robot/kinematics.h,
@@ -66,9 +88,10 @@ PreparationPlan planPreparation(const SegmentedTooth& tooth, std::vector<Prepara
 /// window's Robot step use.
 ReachabilityCheck magicianReach(const Vec3& toolOffsetMm = Vec3::Zero());
 
-/// The plan's path in the robot frame: planPreparationPath on the same layers and settings
-/// with the calibration and magicianReach(). \throw InvalidInputError when the calibration tilts
-/// the feed axis too far or naming the layer, pass and point the robot cannot reach.
+/// The plan's path in the robot frame: planPreparationPath on the same layers, settings and
+/// neighbour as planPreparation plans them, with the calibration and magicianReach().
+/// \throw InvalidInputError when the calibration tilts the feed axis too far or naming the
+/// layer, pass and point the robot cannot reach.
 ToolPath planInRobotFrame(const PreparationPlan& plan, const RigidTransform& modelToRobot);
 
 /// One check of a planned layer: the value the core measured against its limit.

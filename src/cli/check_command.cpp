@@ -21,7 +21,6 @@
 #include "mesh/errors.h"
 #include "mesh/mesh_io.h"
 #include "trajectory/design_scorecard.h"
-#include "trajectory/preparation_path.h"
 
 namespace vp::cli {
 
@@ -62,30 +61,28 @@ int runCheck(const CommandArgs& argv) {
     const ToothSurface surface(*scan);
     const SegmentedTooth tooth = segmentTooth(surface, in.marginPoints);
     const std::vector<PreparationLayer> layers = prepareLayers(tooth, depths, preparation);
-    std::optional<TriangleMesh> neighbour;
-    if (const auto path = args.value("--neighbour")) neighbour = readMesh(*path);
-    PathPlanSetup setup;
-    setup.options = in.planOptions;
-    if (neighbour) setup.neighbour = &*neighbour;
-    std::optional<ToolPath> plan;
+    // Planned on these layers by the same run as `plan` and the window's Plan step.
+    PlanRequest request;
+    request.depthsMm = depths;
+    request.settings = {in.planOptions, preparation.marginProfile};
+    request.design = preparation;
+    request.prepared = layers;
+    if (const auto path = args.value("--neighbour"))
+        request.neighbour = std::make_shared<const TriangleMesh>(readMesh(*path));
+    std::shared_ptr<const PreparationPlan> plan;
     try {
-        plan = planPreparationPath(layers, setup);
+        plan = std::make_shared<const PreparationPlan>(planPreparation(tooth, std::move(request)));
     } catch (const Error& e) {
         in.planError = e.what();  // a failed check of the plan is a failed line, not an error
     }
     in.scan = &surface;
     in.tooth = &tooth;
     in.layers = &layers;
-    in.plan = plan ? &*plan : nullptr;
+    in.plan = plan ? &plan->path : nullptr;
     in.insertion =
         insertion ? *insertion : preparationFeedAxis(layers.back().mesh, layers.back().regions);
-    if (plan && args.flag("--simulate")) {
-        auto planned = std::make_shared<PreparationPlan>();
-        planned->layers = layers;
-        planned->settings.plan = in.planOptions;
-        planned->path = *plan;
-        in.simulatedCut = simulatedCutFigures(simulatePlan(planned, scan, simulation));
-    }
+    if (plan && args.flag("--simulate"))
+        in.simulatedCut = simulatedCutFigures(simulatePlan(plan, scan, simulation));
     const Scorecard card = designScorecard(in);
 
     if (args.flag("--json")) {

@@ -21,16 +21,13 @@
 #include "args.h"
 #include "commands.h"
 #include "design/margin_points.h"
-#include "design/preparation.h"
 #include "design/segmentation.h"
 #include "design/tooth_surface.h"
 #include "design_options.h"
 #include "mesh/mesh_io.h"
-#include "robot/layer_time.h"
 #include "robot/safety_gate.h"
 #include "trajectory/calibration.h"
 #include "trajectory/calibration_check.h"
-#include "trajectory/preparation_path.h"
 #include "trajectory/trajectory_io.h"
 
 namespace vp::cli {
@@ -64,12 +61,13 @@ int runPlan(const CommandArgs& argv) {
     const std::string meshPath = args.onlyPositional("MESH");
     const std::string marginPath = args.required("--margin");
     const std::string output = args.required("-o");
-    const std::vector<double> depths = args.value("--layers")
-                                           ? parseNumberList(*args.value("--layers"), "--layers")
-                                           : kStudyLayersMm;
-    const PreparationOptions preparation = parsePreparationOptions(args);
-    PathPlanSetup setup;
-    setup.options = parsePlanOptions(args, preparation);
+    // The layers are prepared and planned by the same run as the window's Plan step.
+    PlanRequest request;
+    request.depthsMm = args.value("--layers") ? parseNumberList(*args.value("--layers"), "--layers")
+                                              : kStudyLayersMm;
+    request.design = parsePreparationOptions(args);
+    request.settings.plan = parsePlanOptions(args, request.design);
+    request.settings.marginProfile = request.design.marginProfile;
 
     Vec3 toolOffset = Vec3::Zero();
     if (const auto t = args.value("--tool-offset")) {
@@ -100,15 +98,11 @@ int runPlan(const CommandArgs& argv) {
                   << calibrationFile->scan->name << " (" << calibrationFile->scan->vertices
                   << " vertices, checksum " << calibrationFile->scan->checksum.substr(0, 12)
                   << "...), not on this scan (its points lie on it within the tolerance)\n";
-    const std::vector<PreparationLayer> layers = prepareLayers(tooth, depths, preparation);
-    std::optional<TriangleMesh> neighbour;
-    if (const auto path = args.value("--neighbour")) neighbour = readMesh(*path);
-
-    if (neighbour) setup.neighbour = &*neighbour;
-    if (calibration) setup.modelToRobot = calibration->modelToRobot;
-    setup.reachable = reachable;
-    setup.layerSeconds = robot::layerSeconds;  // docs/method.md §30
-    const ToolPath path = planPreparationPath(layers, setup);
+    if (const auto path = args.value("--neighbour"))
+        request.neighbour = std::make_shared<const TriangleMesh>(readMesh(*path));
+    if (calibration) request.placement.modelToRobot = calibration->modelToRobot;
+    request.placement.reachable = reachable;
+    const ToolPath path = planPreparation(tooth, std::move(request)).path;
     CheckRecord record;
     record.scan = identifyScan(original, fileName(meshPath));
     record.toolOffsetMm = toolOffset;

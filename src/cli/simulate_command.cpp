@@ -19,6 +19,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "app/preparation_plan.h"
 #include "args.h"
 #include "commands.h"
 #include "design/margin_points.h"
@@ -31,7 +32,6 @@
 #include "mesh/mesh_io.h"
 #include "robot/job.h"
 #include "trajectory/calibration.h"
-#include "trajectory/preparation_path.h"
 #include "trajectory/robot_frame.h"
 #include "verify/cut_deviation.h"
 #include "verify/material_model.h"
@@ -96,9 +96,7 @@ int runSimulateCut(const CommandArgs& argv) {
     const std::string marginPath = args.required("--margin");
     const std::string prefix = args.required("-o");
     const PreparationOptions preparation = parsePreparationOptions(args);
-    PathPlanSetup setup;
-    setup.options = parsePlanOptions(args, preparation);
-    const PlanOptions& plan = setup.options;
+    const PlanOptions plan = parsePlanOptions(args, preparation);
     MaterialOptions material;
     material.resolutionMm = args.number("--resolution", material.resolutionMm);
     if (!(material.resolutionMm >= 0.002 && material.resolutionMm <= 0.1))
@@ -131,13 +129,21 @@ int runSimulateCut(const CommandArgs& argv) {
             throw UsageError("--layers differs from the depths of " + *trajectoryPath);
         depths = fileDepths;
     }
-    const std::vector<PreparationLayer> layers = prepareLayers(tooth, depths, preparation);
-    const Vec3 feed = preparationFeedAxis(layers.front().mesh, layers.front().regions);
-    if (trajectoryPath)
+    std::vector<PreparationLayer> layers;
+    if (trajectoryPath) {
+        layers = prepareLayers(tooth, depths, preparation);
+        const Vec3 feed = preparationFeedAxis(layers.front().mesh, layers.front().regions);
         path = pathFromFile(*trajectoryPath, args.value("--calibration"), -feed, &up);
-    else {
-        path = planPreparationPath(layers, setup);
-        up = -feed;
+    } else {
+        // Prepared and planned by the same run as `plan` and the window's Plan step.
+        PlanRequest request;
+        request.depthsMm = depths;
+        request.settings = {plan, preparation.marginProfile};
+        request.design = preparation;
+        PreparationPlan planned = planPreparation(tooth, std::move(request));
+        layers = std::move(planned.layers);
+        path = std::move(planned.path);
+        up = -preparationFeedAxis(layers.front().mesh, layers.front().regions);
     }
 
     MaterialModel model(original, material);

@@ -246,11 +246,15 @@ bool PlanPanel::plan(const SegmentedTooth& tooth, std::vector<PreparationLayer> 
         [result = running_, tooth, prepared = std::move(prepared), depths = std::move(depthsMm), s,
          neighbour = neighbour_, fraction = fraction_, cancel = cancelRequested_,
          scanName = std::move(scanName), scan = std::move(scan)]() mutable {
-            *result = planPreparation(tooth, std::move(prepared), depths, s, neighbour,
-                                      [fraction, cancel](double done) {
-                                          fraction->store(done);
-                                          return !cancel->load();
-                                      });
+            PlanRequest request;
+            request.depthsMm = std::move(depths);
+            request.settings = s;
+            request.prepared = std::move(prepared);
+            request.neighbour = std::move(neighbour);
+            *result = planPreparation(tooth, std::move(request), [fraction, cancel](double done) {
+                fraction->store(done);
+                return !cancel->load();
+            });
             if (scan) result->scan = identifyScan(*scan, scanName);
         },
         [this](std::exception_ptr error) { finish(error); });

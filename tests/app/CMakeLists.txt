@@ -1,7 +1,8 @@
 # The application model's tests, without a display, one file per class: project files
 # (test_project_file), the report's HTML (test_design_report), the design document, its edit
 # history, the layer run, the report's contents, the calibration table, the sending of layers on
-# the simulated robot (test_robot_run) and the cut simulation of a plan (test_app_cut_simulation).
+# the simulated robot (test_robot_run), the cut simulation of a plan (test_app_cut_simulation) and
+# the planning run the window and the CLI share (test_app_preparation_plan).
 find_package(nlohmann_json 3 REQUIRED)
 
 vp_add_test(test_app_project test_project_file.cpp test_design_report.cpp)
@@ -17,3 +18,6 @@ target_link_libraries(test_app_robot_run PRIVATE vp_app)
 
 vp_add_test(test_app_cut_simulation test_cut_simulation.cpp)
 target_link_libraries(test_app_cut_simulation PRIVATE vp_app)
+
+vp_add_test(test_app_preparation_plan test_preparation_plan.cpp)
+target_link_libraries(test_app_preparation_plan PRIVATE vp_app)

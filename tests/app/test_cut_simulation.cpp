@@ -27,6 +27,13 @@ CutSimulationOptions coarse() {
     return options;
 }
 
+// The window's plan of two layers with the Plan step's default settings.
+PlanRequest twoLayers() {
+    PlanRequest request;
+    request.depthsMm = {0.15, 0.30};
+    return request;
+}
+
 class CutSimulationTest : public ::testing::Test {
   protected:
     // One plan of the study's first two layers for every test: planning is the slow part.
@@ -36,7 +43,7 @@ class CutSimulationTest : public ::testing::Test {
         ToothDesign design(**scan_);
         design.updateMargin(readMarginPoints(kMargin));
         plan_ = new std::shared_ptr<const PreparationPlan>(std::make_shared<const PreparationPlan>(
-            planPreparation(design.segmented(), {}, {0.15, 0.30}, PlanSettings())));
+            planPreparation(design.segmented(), twoLayers())));
         run_ = new CutSimulation;
         run_->start(*plan_, *scan_, coarse());
         EXPECT_TRUE(run_->running());
