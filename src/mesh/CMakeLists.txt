@@ -6,6 +6,7 @@ add_library(vp_mesh STATIC
   collapse_quadric.cpp
   collapse_queue.cpp
   edge_collapser.cpp
+  face_vertices.cpp
   hausdorff.cpp
   mesh_io.cpp
   mesh_parsing.cpp

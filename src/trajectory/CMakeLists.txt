@@ -17,6 +17,7 @@ add_library(vp_trajectory STATIC
   nurbs_surface.cpp
   path_checks.cpp
   point_table.cpp
+  raw_layer_figures.cpp
   rest_pass.cpp
   scanned_layer.cpp
   preparation_path.cpp

@@ -5,6 +5,7 @@ vp_add_test(test_mesh
   test_bspline_basis.cpp
   test_checksum.cpp
   test_closest_point.cpp
+  test_face_vertices.cpp
   test_mesh_io.cpp
   test_ray_cast.cpp
   test_real_scans.cpp
