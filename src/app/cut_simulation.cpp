@@ -5,9 +5,9 @@
 #include <chrono>
 #include <utility>
 
+#include "design/number_text.h"
 #include "mesh/errors.h"
 #include "mesh/region_labels.h"
-#include "number_text.h"
 #include "verify/swept_bur.h"
 
 namespace vp {

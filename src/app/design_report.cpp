@@ -4,8 +4,8 @@
 #include <functional>
 
 #include "base64.h"
+#include "design/number_text.h"
 #include "mesh/mesh_io.h"
-#include "number_text.h"
 
 namespace vp {
 

@@ -2,20 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
-#include "number_text.h"
+#include "design/number_text.h"
 
 namespace vp {
 
 namespace {
-
-// A setting as the dentist typed it: up to six significant digits.
-std::string number(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", value);
-    return text;
-}
 
 std::string oneLine(std::string text) {
     std::replace(text.begin(), text.end(), '\n', ' ');
@@ -53,8 +45,9 @@ std::vector<ReportParameter> reportParameters(const DesignProject& project,
     parameter("Depth shown", fixedText(project.depthMm, 2) + " mm");
     if (project.zoneWeights) {
         const auto& w = *project.zoneWeights;
-        parameter("Depth profile (cervical / middle / incisal)",
-                  number(w[0]) + " / " + number(w[1]) + " / " + number(w[2]));
+        parameter(
+            "Depth profile (cervical / middle / incisal)",
+            significantText(w[0]) + " / " + significantText(w[1]) + " / " + significantText(w[2]));
     } else {
         parameter("Depth profile", "uniform");
     }
@@ -62,9 +55,9 @@ std::vector<ReportParameter> reportParameters(const DesignProject& project,
     for (double depth : project.layersMm)
         layers += (layers.empty() ? "" : " / ") + fixedText(depth, 2);
     parameter("Layers", layers + " mm");
-    parameter("Bur diameter", number(project.plan.plan.bur.diameterMm) + " mm");
-    parameter("Scallop height", number(project.plan.plan.scallopMm) + " mm");
-    parameter("Speed", number(project.plan.plan.speedMmS) + " mm/s");
+    parameter("Bur diameter", significantText(project.plan.plan.bur.diameterMm) + " mm");
+    parameter("Scallop height", significantText(project.plan.plan.scallopMm) + " mm");
+    parameter("Speed", significantText(project.plan.plan.speedMmS) + " mm/s");
     parameter("Margin profile",
               project.plan.marginProfile == MarginProfile::Chamfer ? "chamfer" : "shoulder");
     if (!project.calibration.empty())

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "closed_bspline.h"
 #include "mesh/errors.h"
+#include "number_text.h"
 #include "tooth_surface.h"
 
 namespace vp {
@@ -18,14 +18,9 @@ constexpr double kMinPointSpacingMm = 0.05;
 // A failed plane walk is retried on the two halves of its stretch of curve, this deep at most.
 constexpr int kMaxSubdivisions = 12;
 
-std::string mm(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f", value);
-    return text;
-}
-
 std::string at(const Vec3& p) {
-    return "(" + mm(p.x()) + ", " + mm(p.y()) + ", " + mm(p.z()) + ")";
+    return "(" + fixedText(p.x(), 3) + ", " + fixedText(p.y(), 3) + ", " + fixedText(p.z(), 3) +
+           ")";
 }
 
 void validateMarginPoints(const ToothSurface& surface, const std::vector<Vec3>& points) {
@@ -38,16 +33,17 @@ void validateMarginPoints(const ToothSurface& surface, const std::vector<Vec3>& 
         const double d = surface.closestPoints().closest(points[i]).distance;
         if (d > kMaxPointDistanceMm)
             throw InvalidInputError("margin point " + std::to_string(i + 1) + " " + at(points[i]) +
-                                    " is " + mm(d) + " mm from the surface (at most " +
-                                    mm(kMaxPointDistanceMm) + " mm)");
+                                    " is " + fixedText(d, 3) + " mm from the surface (at most " +
+                                    fixedText(kMaxPointDistanceMm, 3) + " mm)");
     }
     for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j) {
             const double d = (points[i] - points[j]).norm();
             if (d < kMinPointSpacingMm)
                 throw InvalidInputError("margin points " + std::to_string(i + 1) + " and " +
-                                        std::to_string(j + 1) + " are " + mm(d) +
-                                        " mm apart (at least " + mm(kMinPointSpacingMm) + " mm)");
+                                        std::to_string(j + 1) + " are " + fixedText(d, 3) +
+                                        " mm apart (at least " + fixedText(kMinPointSpacingMm, 3) +
+                                        " mm)");
         }
 }
 

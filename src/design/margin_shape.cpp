@@ -2,28 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "mesh/errors.h"
+#include "number_text.h"
 
 namespace vp {
 
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::string millimetres(double mm) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f", mm);
-    return text;
-}
-
-std::string degrees(double deg) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.0f", deg);
-    return text;
-}
 
 }  // namespace
 
@@ -66,10 +54,10 @@ std::vector<MarginWarning> checkMarginShape(const std::vector<Vec3>& points,
         if (beyond <= 0.0) continue;
         warnings.push_back(
             {MarginWarning::Kind::OnRoot, i, beyond,
-             "Margin point " + std::to_string(i + 1) + " is on the root: " + millimetres(fromTip) +
-                 " mm from the incisal edge along the long axis, " + millimetres(beyond) +
+             "Margin point " + std::to_string(i + 1) + " is on the root: " + fixedText(fromTip, 1) +
+                 " mm from the incisal edge along the long axis, " + fixedText(beyond, 1) +
                  " mm beyond the cervical line (a crown of this tooth is " +
-                 millimetres(crown.crownLengthMm) + " mm long)."});
+                 fixedText(crown.crownLengthMm, 1) + " mm long)."});
     }
     if (n < 3) return warnings;
     for (int i = 0; i < n; ++i) {
@@ -82,9 +70,9 @@ std::vector<MarginWarning> checkMarginShape(const std::vector<Vec3>& points,
         if (angleDeg >= limits.minInteriorAngleDeg) continue;
         warnings.push_back({MarginWarning::Kind::Sliver, i, angleDeg,
                             "The margin turns back at point " + std::to_string(i + 1) + ": " +
-                                degrees(angleDeg) + "° between its sides (a sliver; the bur " +
-                                "follows no turn under " + degrees(limits.minInteriorAngleDeg) +
-                                "°)."});
+                                fixedText(angleDeg, 0) + "° between its sides (a sliver; the bur " +
+                                "follows no turn under " +
+                                fixedText(limits.minInteriorAngleDeg, 0) + "°)."});
     }
     return warnings;
 }

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "margin_cut.h"
 #include "margin_line.h"
 #include "mesh/errors.h"
 #include "mesh/segment_distance.h"
+#include "number_text.h"
 #include "tooth_surface.h"
 
 namespace vp {
@@ -17,12 +17,6 @@ namespace {
 
 constexpr double kMaxSeedDistanceMm = 1.0;
 constexpr double kSeedOnMarginMm = 1e-6;
-
-std::string mm(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3f", value);
-    return text;
-}
 
 // One step of a breadth-first search on side `side`: expands the face at queue[head]. Returns
 // false when it reaches a face of the other side, i.e. the margin does not separate them.
@@ -95,8 +89,9 @@ void checkOptions(const ToothSurface& surface, const SegmentationOptions& option
     if (!options.seedPoint->allFinite()) throw InvalidInputError("the seed point is not finite");
     const double d = surface.closestPoints().closest(*options.seedPoint).distance;
     if (d > kMaxSeedDistanceMm)
-        throw InvalidInputError("the seed point is " + mm(d) + " mm from the surface (at most " +
-                                mm(kMaxSeedDistanceMm) + " mm)");
+        throw InvalidInputError("the seed point is " + fixedText(d, 3) +
+                                " mm from the surface (at most " +
+                                fixedText(kMaxSeedDistanceMm, 3) + " mm)");
 }
 
 const char* const kNotSplit =

@@ -51,28 +51,25 @@ Renderer::Impl::Impl(const ProcAddress& getProcAddress)
     createRegionTexture(regionBuffer, regionTexture);
     createRegionTexture(interactionRegionBuffer, interactionRegionTexture);
 
-    createShapeGeometry(sphere, unitSphere(kSphereSubdivisions));
-    gl.GenBuffers(1, &sphere.instanceBuffer);
-    gl.GenVertexArrays(1, &arrowGeometry.vao);
-    gl.GenBuffers(1, &arrowGeometry.vertices);
-    gl.GenBuffers(1, &arrowGeometry.indices);
-    gl.GenBuffers(1, &arrowGeometry.instanceBuffer);
-    for (Geometry& g : frameGeometry) {
+    // The names of a shape drawn once per instance whose mesh is uploaded when it is first drawn
+    // (the arrows, the frame axes, the bur's shank).
+    const auto createInstancedGeometry = [this](Geometry& g) {
         gl.GenVertexArrays(1, &g.vao);
         gl.GenBuffers(1, &g.vertices);
         gl.GenBuffers(1, &g.indices);
         gl.GenBuffers(1, &g.instanceBuffer);
-    }
+    };
+    createShapeGeometry(sphere, unitSphere(kSphereSubdivisions));
+    gl.GenBuffers(1, &sphere.instanceBuffer);
+    createInstancedGeometry(arrowGeometry);
+    for (Geometry& g : frameGeometry) createInstancedGeometry(g);
     gl.GenBuffers(1, &scalarBuffer);
     createRibbonGeometry(margin);
     createRibbonGeometry(burPath);
     for (Geometry& g : styledPath) createRibbonGeometry(g);
     createShapeGeometry(burBall, unitSphere(kSphereSubdivisions));
     gl.GenBuffers(1, &burBall.instanceBuffer);
-    gl.GenVertexArrays(1, &burShank.vao);
-    gl.GenBuffers(1, &burShank.vertices);
-    gl.GenBuffers(1, &burShank.indices);
-    gl.GenBuffers(1, &burShank.instanceBuffer);
+    createInstancedGeometry(burShank);
 }
 
 // The region texture always has storage, so the sampler is complete even with no regions.
