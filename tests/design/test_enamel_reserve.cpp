@@ -73,13 +73,34 @@ Hand handReport(const PreparationLayer& layer, const TriangleMesh& scan, const C
     return hand;
 }
 
-TEST(EnamelReserve, ShallowLayerKeepsEnamelStudyDepthExposesDentinCervicallyOnly) {
-    const std::string stem = "incisor_cbct_openfulljaw_p26_fdi11";
-    const TriangleMesh scan = test::loadScan(stem + ".stl");
-    const ToothSurface surface(scan);
-    const Crown crown = findCrown(surface);
-    const SegmentedTooth tooth = segmentTooth(
-        surface, readMarginPoints(std::string(VP_DATA_DIR) + "/" + stem + ".margin.csv"));
+// The bundled FDI 11 scan, its crown and the tooth cut along its example margin, made once for
+// the tests on it.
+class EnamelReserve : public ::testing::Test {
+  protected:
+    struct Case {
+        TriangleMesh scan;
+        Crown crown;
+        SegmentedTooth tooth;
+    };
+    // Made on first use; a scan that does not load fails the test that asked for it.
+    static const Case& bundled() {
+        static const Case c = [] {
+            const std::string stem = "incisor_cbct_openfulljaw_p26_fdi11";
+            const TriangleMesh scan = test::loadScan(stem + ".stl");
+            const ToothSurface surface(scan);
+            return Case{scan, findCrown(surface),
+                        segmentTooth(surface, readMarginPoints(std::string(VP_DATA_DIR) + "/" +
+                                                               stem + ".margin.csv"))};
+        }();
+        return c;
+    }
+
+    const TriangleMesh& scan = bundled().scan;
+    const Crown& crown = bundled().crown;
+    const SegmentedTooth& tooth = bundled().tooth;
+};
+
+TEST_F(EnamelReserve, ShallowLayerKeepsEnamelStudyDepthExposesDentinCervicallyOnly) {
     const ClosestPointTree tree(scan);
     for (double depth : {0.25, 0.45}) {
         SCOPED_TRACE(depth);
@@ -105,13 +126,7 @@ TEST(EnamelReserve, ShallowLayerKeepsEnamelStudyDepthExposesDentinCervicallyOnly
     }
 }
 
-TEST(EnamelReserve, DepthByEnamelKeepsTheReserveEverywhere) {
-    const std::string stem = "incisor_cbct_openfulljaw_p26_fdi11";
-    const TriangleMesh scan = test::loadScan(stem + ".stl");
-    const ToothSurface surface(scan);
-    const Crown crown = findCrown(surface);
-    const SegmentedTooth tooth = segmentTooth(
-        surface, readMarginPoints(std::string(VP_DATA_DIR) + "/" + stem + ".margin.csv"));
+TEST_F(EnamelReserve, DepthByEnamelKeepsTheReserveEverywhere) {
     PreparationOptions options;
     options.depthLimitMm = depthByEnamel(crown, EnamelModel{}, 0.1);
     const std::vector<PreparationLayer> layers = prepareLayers(tooth, {0.30, 0.45}, options);

@@ -5,6 +5,12 @@
 
 namespace vp::test {
 
+RayHit rayThroughPixel(const TriangleMesh& mesh, const Camera& camera, double x, double y) {
+    Vec3 origin, direction;
+    camera.pixelRay(std::floor(x) + 0.5, std::floor(y) + 0.5, origin, direction);
+    return castRay(mesh, origin, direction);
+}
+
 std::vector<char> coverage(const TriangleMesh& mesh, const Camera& camera) {
     const int w = camera.width(), h = camera.height();
     std::vector<char> mask(size_t(w) * h, 0);

@@ -1,6 +1,7 @@
 #pragma once
 // Reference geometry for the viewport tests: the nearest ray–mesh intersection (the shared
-// brute-force ray cast), the distance from a point to a mesh and a CPU rasteriser's coverage.
+// brute-force ray cast, and through a pixel), the distance from a point to a mesh and a CPU
+// rasteriser's coverage.
 
 #include <vector>
 
@@ -21,6 +22,10 @@ class SurfaceDistance {
   private:
     ClosestPointTree tree_;
 };
+
+/// The nearest hit of the ray through the centre of the device pixel that (x, y) (device
+/// pixels) falls in, as `camera` casts it.
+RayHit rayThroughPixel(const TriangleMesh& mesh, const Camera& camera, double x, double y);
 
 /// Which pixel centres the mesh covers as `camera` sees it: a CPU rasteriser (edge functions
 /// over each projected triangle's bounding box), row-major, top row first.

@@ -40,25 +40,15 @@
 
 namespace vp::test {
 
-class WindowTest : public ::testing::Test {
+class WindowTest : public BundledScanWindowTest {
   protected:
-    static void SetUpTestSuite() { windowApplication(); }
-
-    void SetUp() override {
-        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
-        window_ = std::make_unique<MainWindow>();
-        ASSERT_TRUE(window_->openFile(kBundledScan));
+    QSize windowSize() const override { return QSize(1000, 700); }
+    void beforeShow() override {
         // The bundled scan opens with its example margin; the picking tests start without.
         if (!keepExampleMargin()) points()->reset();
         mesh_ = *window_->viewport()->mesh();
-        ASSERT_TRUE(showAndWaitForFrame(*window_, QSize(1000, 700)));
     }
-
-    void TearDown() override { window_.reset(); }
     virtual bool keepExampleMargin() const { return false; }
-
-    ViewportWidget* viewport() const { return window_->viewport(); }
-    MarginPointsModel* points() const { return window_->marginPoints(); }
 
     // Widget positions over the scan: projections of vertices the camera sees directly,
     // spread over the tooth; `count` of them, each at least `spacing` pixels from the others.
@@ -82,15 +72,11 @@ class WindowTest : public ::testing::Test {
     // The CPU ray through the centre of the device pixel a widget position falls in.
     RayHit rayThrough(const QPoint& p) const {
         const double ratio = viewport()->devicePixelRatioF();
-        Vec3 origin, direction;
-        viewport()->camera().pixelRay(std::floor(p.x() * ratio) + 0.5,
-                                      std::floor(p.y() * ratio) + 0.5, origin, direction);
-        return castRay(mesh_, origin, direction);
+        return rayThroughPixel(mesh_, viewport()->camera(), p.x() * ratio, p.y() * ratio);
     }
 
     void drag(const QPoint& from, const QPoint& to) { leftDrag(viewport(), from, to); }
 
-    std::unique_ptr<MainWindow> window_;
     TriangleMesh mesh_;
 };
 

@@ -42,21 +42,14 @@ bool colourNear(const QImage& image, QPoint p, const Rgb& wanted, int radius = 2
 
 }  // namespace
 
-class WindowPathTest : public ::testing::Test {
+class WindowPathTest : public BundledScanWindowTest {
   protected:
-    static void SetUpTestSuite() { windowApplication(); }
-
     void SetUp() override {
-        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
-        window_ = std::make_unique<MainWindow>();
-        ASSERT_TRUE(window_->openFile(kBundledScan));
-        ASSERT_TRUE(showAndWaitForFrame(*window_, QSize(1280, 800)));
+        BundledScanWindowTest::SetUp();
+        if (setUpStopped()) return;
         ASSERT_FALSE(viewport()->marginLine().empty());
         layer_ = layerAlongTheMargin();
     }
-    void TearDown() override { window_.reset(); }
-
-    ViewportWidget* viewport() const { return window_->viewport(); }
 
     // A layer's path over the labial face: a margin pass along part of the margin and an axial
     // pass beside it, one ball radius above the scan, joined on the floor, with an approach
@@ -107,7 +100,6 @@ class WindowPathTest : public ::testing::Test {
         return viewport()->mapTo(window_.get(), viewport()->widgetPosition(p).toPoint());
     }
 
-    std::unique_ptr<MainWindow> window_;
     LayerPath layer_;
 };
 

@@ -33,16 +33,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kCalibration = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json";
-
-bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
-    for (int waited = 0; waited < timeoutMs; waited += 10) {
-        if (done()) return true;
-        QTest::qWait(10);
-    }
-    return done();
-}
-
 void expectSameMeasurements(const MeasurementRecord& a, const MeasurementRecord& b) {
     EXPECT_EQ(a.layer, b.layer);
     EXPECT_EQ(a.repetitions, b.repetitions);

@@ -35,26 +35,12 @@
 #include "window_fixture.h"
 
 namespace vp::test {
-namespace {
 
-bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
-    for (int waited = 0; waited < timeoutMs; waited += 10) {
-        if (done()) return true;
-        QTest::qWait(10);
-    }
-    return done();
-}
-
-}  // namespace
-
-class SimulationWindowTest : public ::testing::Test {
+class SimulationWindowTest : public BundledScanWindowTest {
   protected:
-    static void SetUpTestSuite() { windowApplication(); }
     void SetUp() override {
-        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
-        window_ = std::make_unique<MainWindow>();
-        ASSERT_TRUE(window_->openFile(kBundledScan));
-        ASSERT_TRUE(showAndWaitForFrame(*window_, QSize(1280, 800)));
+        BundledScanWindowTest::SetUp();
+        if (setUpStopped()) return;
         window_->depthPanel()->setLayersMm({0.15});
         QSignalSpy planned(plan(), &PlanPanel::planned);
         plan()->planButton()->click();
@@ -63,7 +49,6 @@ class SimulationWindowTest : public ::testing::Test {
         window_->showStep("check");
         simulation()->setResolutionMm(0.05);
     }
-    void TearDown() override { window_.reset(); }
     // Simulates the plan the panel has and waits for the result.
     void simulate() {
         QSignalSpy done(simulation(), &SimulatedCutPanel::simulated);
@@ -72,11 +57,7 @@ class SimulationWindowTest : public ::testing::Test {
         ASSERT_TRUE(waitUntil([&] { return simulation()->result() != nullptr; }, 120000))
             << simulation()->message().toStdString();
     }
-    ViewportWidget* viewport() const { return window_->viewport(); }
-    PlanPanel* plan() const { return window_->planPanel(); }
-    RobotPanel* robot() const { return window_->robotPanel(); }
     SimulatedCutPanel* simulation() const { return window_->simulatedCutPanel(); }
-    std::unique_ptr<MainWindow> window_;
 };
 
 TEST_F(SimulationWindowTest, ShowsTheDeviationMapWithItsLegendFiguresAndPreview) {

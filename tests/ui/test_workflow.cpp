@@ -54,17 +54,6 @@ namespace vp::test {
 
 namespace {
 
-const char* const kCalibration = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json";
-
-// Runs the event loop until `done` or the timeout; true when done.
-bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
-    for (int waited = 0; waited < timeoutMs; waited += 10) {
-        if (done()) return true;
-        QTest::qWait(10);
-    }
-    return done();
-}
-
 double distance(const robot::Pose& a, const robot::Pose& b) {
     return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) +
                      (a.z - b.z) * (a.z - b.z));
@@ -72,32 +61,16 @@ double distance(const robot::Pose& a, const robot::Pose& b) {
 
 }  // namespace
 
-class WorkflowTest : public ::testing::Test {
+class WorkflowTest : public BundledScanWindowTest {
   protected:
-    static void SetUpTestSuite() { windowApplication(); }
+    QSize windowSize() const override { return QSize(1200, 800); }
+    void beforeShow() override { mesh_ = *window_->viewport()->mesh(); }
 
-    void SetUp() override {
-        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
-        window_ = std::make_unique<MainWindow>();
-        ASSERT_TRUE(window_->openFile(kBundledScan));
-        mesh_ = *window_->viewport()->mesh();
-        ASSERT_TRUE(showAndWaitForFrame(*window_, QSize(1200, 800)));
-    }
-
-    void TearDown() override { window_.reset(); }
-
-    ViewportWidget* viewport() const { return window_->viewport(); }
-    MarginPointsModel* points() const { return window_->marginPoints(); }
-    PlanPanel* plan() const { return window_->planPanel(); }
-    RobotPanel* robot() const { return window_->robotPanel(); }
     MeasurePanel* measure() const { return window_->measurePanel(); }
 
     RayHit rayThrough(const QPoint& p) const {
         const double ratio = viewport()->devicePixelRatioF();
-        Vec3 origin, direction;
-        viewport()->camera().pixelRay(std::floor(p.x() * ratio) + 0.5,
-                                      std::floor(p.y() * ratio) + 0.5, origin, direction);
-        return castRay(mesh_, origin, direction);
+        return rayThroughPixel(mesh_, viewport()->camera(), p.x() * ratio, p.y() * ratio);
     }
 
     // Adds a margin point by a click on the drawn margin, away from the other points.
@@ -124,7 +97,6 @@ class WorkflowTest : public ::testing::Test {
         FAIL() << "no visible stretch of the margin to click on";
     }
 
-    std::unique_ptr<MainWindow> window_;
     TriangleMesh mesh_;
 };
 

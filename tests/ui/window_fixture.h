@@ -14,6 +14,8 @@
 #include <QTest>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <string>
 
 #include "mesh/adjacency.h"
@@ -24,6 +26,9 @@
 namespace vp::test {
 
 inline const char* const kBundledScan = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl";
+/// The bundled scan's calibration pairs (CAL.json).
+inline const char* const kCalibration =
+    VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json";
 
 inline bool haveDisplay() {
     const char* display = std::getenv("DISPLAY");
@@ -94,6 +99,45 @@ inline void leftDrag(QWidget* widget, const QPoint& from, const QPoint& to) {
     QTest::mousePress(widget, Qt::LeftButton, Qt::NoModifier, from);
     moveHoldingLeft(widget, from, to, 6);
     QTest::mouseRelease(widget, Qt::LeftButton, Qt::NoModifier, to);
+}
+
+/// A test with the bundled scan open (its example margin in place) in a window of windowSize()
+/// that is shown and has drawn: a derived SetUp calls this one first and returns when it
+/// skipped or failed (IsSkipped(), HasFatalFailure()).
+class BundledScanWindowTest : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() { windowApplication(); }
+
+    void SetUp() override {
+        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
+        window_ = std::make_unique<MainWindow>();
+        ASSERT_TRUE(window_->openFile(kBundledScan));
+        beforeShow();
+        ASSERT_TRUE(showAndWaitForFrame(*window_, windowSize()));
+    }
+    void TearDown() override { window_.reset(); }
+    /// Whether SetUp stopped: no display, or a failed step.
+    bool setUpStopped() const { return IsSkipped() || HasFatalFailure(); }
+
+    virtual QSize windowSize() const { return QSize(1280, 800); }
+    /// Runs between opening the scan and showing the window.
+    virtual void beforeShow() {}
+
+    ViewportWidget* viewport() const { return window_->viewport(); }
+    MarginPointsModel* points() const { return window_->marginPoints(); }
+    PlanPanel* plan() const { return window_->planPanel(); }
+    RobotPanel* robot() const { return window_->robotPanel(); }
+
+    std::unique_ptr<MainWindow> window_;
+};
+
+/// Runs the event loop until `done` or `timeoutMs` pass; true when done.
+inline bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
+    for (int waited = 0; waited < timeoutMs; waited += 10) {
+        if (done()) return true;
+        QTest::qWait(10);
+    }
+    return done();
 }
 
 /// A non-empty mesh whose every edge has exactly two faces (MeshAdjacency::isClosed).
