@@ -64,10 +64,11 @@ TEST(PreparationPlan, CalibratedRunPlansTheModelPathInTheRobotFrame) {
     const ToolPath again = planInRobotFrame(model, modelToRobot);
     EXPECT_TRUE(again.robotFrame);
     EXPECT_EQ(largestGap(robot.path, again, RigidTransform{}), 0.0);
-    // Each layer's time is estimated with the arm's motion model, the same in either frame.
+    // Each layer's time is estimated with the arm's motion model, the same in either frame (to
+    // the rounding of the transformed points).
     EXPECT_GT(robot.path.layers[0].report.estimatedSeconds, 1.0);
-    EXPECT_DOUBLE_EQ(robot.path.layers[0].report.estimatedSeconds,
-                     model.path.layers[0].report.estimatedSeconds);
+    EXPECT_NEAR(robot.path.layers[0].report.estimatedSeconds,
+                model.path.layers[0].report.estimatedSeconds, 1e-6);
 }
 
 TEST(PreparationPlan, AWorkspaceThatRefusesAPointStopsTheRunNamingIt) {
