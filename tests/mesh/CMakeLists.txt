@@ -6,6 +6,7 @@ vp_add_test(test_mesh
   test_checksum.cpp
   test_closest_point.cpp
   test_geodesic_distance.cpp
+  test_face_vertices.cpp
   test_mesh_io.cpp
   test_ray_cast.cpp
   test_real_scans.cpp
