@@ -70,6 +70,14 @@ OpenedProject DesignDocument::readProject(const std::string& path, std::optional
     validateMesh(*mesh);
     opened.scan.design = std::make_unique<ToothDesign>(*mesh);
     opened.scan.mesh = std::move(mesh);
+    try {
+        opened.scan.design->setEnamelModel(project.enamel);
+        opened.scan.design->setDepthByEnamel(project.depthByEnamelMm);
+    } catch (const InvalidInputError& e) {
+        throw IoError(path, std::string("/depth/byEnamelReserveMm: depth by enamel cannot be "
+                                        "applied to the scan: ") +
+                                e.what());
+    }
     return opened;
 }
 
@@ -146,6 +154,8 @@ std::optional<DesignProject> DesignDocument::project(const DesignSettings& setti
     project.flipped = design_->flipped();
     project.depthMm = settings.depthMm;
     project.zoneWeights = design_->preparationOptions().zoneWeights;
+    project.depthByEnamelMm = design_->depthByEnamelMm();
+    project.enamel = design_->enamelModel();
     project.layersMm = settings.layersMm;
     project.plan = settings.plan;
     project.calibration = settings.calibration;

@@ -56,7 +56,8 @@ class DesignDocument {
     /// \throw IoError, InvalidInputError, TopologyError.
     static OpenedScan readScan(const std::string& path);
     /// Reads a project (readProject), checks its tooth (a permanent FDI tooth; `fdiTooth`
-    /// when given), loads and checks its scan and prepares its design.
+    /// when given), loads and checks its scan and prepares its design with the project's
+    /// enamel model and depth by enamel.
     /// \throw IoError naming the file and the member at fault, InvalidInputError.
     static OpenedProject readProject(const std::string& path, std::optional<int> fdiTooth = {});
 

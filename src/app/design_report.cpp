@@ -168,6 +168,31 @@ std::string layersSection(const DesignReport& report, ReportImages, double) {
     return html + "</table>\n";
 }
 
+// A scorecard line's status: pass, a warning in amber, a failure in red (docs/method.md §29).
+std::string statusMark(const std::string& status) {
+    if (status == "pass") return "<td class=\"pass\">pass</td>";
+    if (status == "warning")
+        return "<td class=\"warning\" style=\"color:#a06000\"><b>warning</b></td>";
+    return "<td class=\"fail\" style=\"color:#b00000\"><b>FAILS</b></td>";
+}
+
+std::string guidanceSection(const DesignReport& report, ReportImages, double) {
+    if (!report.guidance) return {};
+    const ReportGuidance& g = *report.guidance;
+    std::string html = "<h2 id=\"guidance\">Clinical guidance</h2>\n<h3>Insertion axis</h3>\n" +
+                       nameValueTable(g.insertion, "insertion-axis") + "<h3>Enamel</h3>\n" +
+                       nameValueTable(g.enamel, "enamel") +
+                       "<h3 id=\"scorecard-title\">Scorecard</h3>\n<p>" + escape(g.scorecardTitle) +
+                       "</p>\n<p>Material: " + escape(g.material) + "</p>\n";
+    if (g.scorecard.empty()) return html;
+    html += openTable("scorecard");
+    html += headerRow({"Check", "Result", "Figure", "Limit", "What it is"});
+    for (const ReportScorecardLine& l : g.scorecard)
+        html += "<tr>" + cell(l.check) + statusMark(l.status) + number(l.value) + number(l.limit) +
+                cell(l.note) + "</tr>\n";
+    return html + "</table>\n";
+}
+
 std::string planSection(const DesignReport& report, ReportImages, double) {
     if (report.plan.empty()) return {};
     std::string html = "<h2 id=\"plan\">Bur path</h2>\n" + openTable("bur-path");
@@ -358,9 +383,9 @@ using Section = std::function<std::string(const DesignReport&, ReportImages, dou
 
 // The report's sections in order; each returns nothing when it has no data.
 const std::vector<Section>& sections() {
-    static const std::vector<Section> all = {headerSection,      viewsSection, parametersSection,
-                                             layersSection,      planSection,  simulationSection,
-                                             calibrationSection, runSection,   accuracySection};
+    static const std::vector<Section> all = {
+        headerSection, viewsSection,      parametersSection,  layersSection, guidanceSection,
+        planSection,   simulationSection, calibrationSection, runSection,    accuracySection};
     return all;
 }
 

@@ -7,6 +7,10 @@
 //   views        the labial and incisal views, large, each with its scale bar (mm)
 //   parameters   the design's settings with their units
 //   layers       the checks of every prepared layer (the core's LayerReport) with their limits
+//   guidance     the clinical guidance of the Check step: the insertion axis (its tilts, the
+//                undercuts along it), the enamel (the model, depth by enamel, the enamel left)
+//                and the scorecard for the material chosen, each line pass / warning / fail
+//                with its figure and limit (docs/method.md §28–§29, §31)
 //   plan         the bur path per layer and its checks (gouge, overcut, clearance, fit) against
 //                their limits (preparation_plan.h layerChecks)
 //   calibration  the point pairs: how many, the RMS of their rigid fit, the scan they were
@@ -100,6 +104,26 @@ struct ReportSimulation {
     std::string verdict;  ///< the failing figure with its limit; empty when it passed
 };
 
+/// One line of the design's scorecard (trajectory/design_scorecard.h) as the report prints it.
+struct ReportScorecardLine {
+    std::string check;   ///< in the dentist's words ("Margin smooth")
+    std::string status;  ///< "pass", "warning" or "fail"
+    std::string value;   ///< the figure, with its unit
+    std::string limit;   ///< the limit it is held against, with its unit
+    std::string note;    ///< what the figure is
+};
+
+/// The Check step's guidance: the settings and figures as name and value rows, the scorecard.
+struct ReportGuidance {
+    std::vector<ReportParameter> insertion;  ///< the axis's tilts, direction and undercuts
+    std::vector<ReportParameter> enamel;     ///< the model, depth by enamel, the enamel left
+    std::string material;                    ///< the preset, its minimum thickness and source
+    /// The layer the scorecard checks and its overall status, or why there is no scorecard.
+    std::string scorecardTitle;
+    std::string overall;  ///< "pass", "warning" or "fail"; empty: no scorecard
+    std::vector<ReportScorecardLine> scorecard;
+};
+
 struct DesignReport {
     std::string title;      ///< the scan's name
     std::string createdAt;  ///< date and time, as shown
@@ -110,6 +134,7 @@ struct DesignReport {
     std::vector<ReportImage> images;
     std::vector<LayerReport> layers;  ///< the prepared layers' checks; empty: no section
     double depthToleranceMm = kDepthToleranceMm;   ///< the 99th-percentile depth error's limit
+    std::optional<ReportGuidance> guidance;        ///< unset: no guidance section
     std::vector<ReportPlanLayer> plan;             ///< empty: no plan section
     std::optional<ReportCalibration> calibration;  ///< unset: no pairs, no section
     /// The plan's simulated cut (its maps are among the images); unset: no section.

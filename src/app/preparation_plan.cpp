@@ -27,21 +27,22 @@ bool sameDepths(const std::vector<PreparationLayer>& layers, const std::vector<d
 
 }  // namespace
 
-PreparationOptions preparationOptions(const PlanSettings& settings) {
-    PreparationOptions options;
+PreparationOptions preparationOptions(const PreparationOptions& design,
+                                      const PlanSettings& settings) {
+    PreparationOptions options = design;
     options.burRadiusMm = settings.plan.bur.radius();
     options.marginProfile = settings.marginProfile;
     return options;
 }
 
-PreparationPlan planPreparation(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
+PreparationPlan planPreparation(const SegmentedTooth& tooth, const PreparationOptions& design,
+                                std::vector<PreparationLayer> prepared,
                                 const std::vector<double>& depthsMm, const PlanSettings& settings,
                                 std::shared_ptr<const TriangleMesh> neighbour,
                                 const ProgressCallback& progress) {
-    const PreparationOptions options = preparationOptions(settings);
-    const PreparationOptions depthStep;
-    const bool reuse = options.burRadiusMm == depthStep.burRadiusMm &&
-                       options.marginProfile == depthStep.marginProfile &&
+    const PreparationOptions options = preparationOptions(design, settings);
+    const bool reuse = options.burRadiusMm == design.burRadiusMm &&
+                       options.marginProfile == design.marginProfile &&
                        sameDepths(prepared, depthsMm);
     PreparationPlan plan;
     plan.layers = reuse ? std::move(prepared)

@@ -1,12 +1,12 @@
 #pragma once
 // The plan step of the window (docs/method.md §12–14), on top of the same core calls as
-// `veneerprep-cli plan`: the prepared layers (prepared again when the bur or the margin type
-// differ from those the depth step used), planPreparationPath in the model frame for the
-// drawing, and, once the robot is calibrated, planPreparationPath again with the calibration
-// and the Magician's workspace check, which gives the robot-frame path the robot is sent; both
-// estimate each layer's time with the Magician's motion model (robot/layer_time.h,
-// docs/method.md §30).
-// Qt-free: the window runs these on a background thread.
+// `veneerprep-cli plan`: the design's prepared layers (prepared again, with the design's depth
+// profile, when the bur or the margin type differ from those the depth step used),
+// planPreparationPath in the model frame for the drawing, and, once the robot is calibrated,
+// planPreparationPath again with the calibration and the Magician's workspace check, which gives
+// the robot-frame path the robot is sent; both estimate each layer's time with the Magician's
+// motion model (robot/layer_time.h, docs/method.md §30). Qt-free: the window runs these on a
+// background thread.
 
 #include <memory>
 #include <optional>
@@ -46,16 +46,20 @@ struct PreparationPlan {
     ScanIdentity scan;  ///< the scan planned on, for the record in TRAJ.json
 };
 
-/// The preparation options the CLI's plan derives from its settings (bur radius, margin type).
-PreparationOptions preparationOptions(const PlanSettings& settings);
+/// The design's preparation options (its depth profile, depth by enamel, axis) with the plan's
+/// bur radius and margin type: what the plan's layers are prepared with.
+PreparationOptions preparationOptions(const PreparationOptions& design,
+                                      const PlanSettings& settings);
 
-/// Plans every layer of `depthsMm`. `prepared` (the depth step's layers, made with the default
-/// PreparationOptions) is used as it is when the settings ask for those options and the
-/// depths match; otherwise the layers are prepared again with preparationOptions(settings).
+/// Plans every layer of `depthsMm`, each prepared exactly as the design prepares it: with
+/// preparationOptions(design, settings). `prepared` (the depth step's layers, made with
+/// `design`) is used as it is when the settings' bur and margin type are the design's and the
+/// depths match; otherwise the layers are prepared again.
 /// `progress` hears the fraction done (preparing, then planning); false cancels.
 /// \throw what prepareLayers and planPreparationPath throw (InvalidInputError naming the
 /// failed check, pass and point; TopologyError; SolverError; CancelledError).
-PreparationPlan planPreparation(const SegmentedTooth& tooth, std::vector<PreparationLayer> prepared,
+PreparationPlan planPreparation(const SegmentedTooth& tooth, const PreparationOptions& design,
+                                std::vector<PreparationLayer> prepared,
                                 const std::vector<double>& depthsMm, const PlanSettings& settings,
                                 std::shared_ptr<const TriangleMesh> neighbour = nullptr,
                                 const ProgressCallback& progress = {});

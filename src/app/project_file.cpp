@@ -167,6 +167,13 @@ void parseDesign(const Reader& in, const json& root, DesignProject& project) {
             zones[k] = in.number(w[k], "/depth/zoneWeights/" + std::to_string(k), 1e-3, 1e3);
         project.zoneWeights = zones;
     }
+    project.depthByEnamelMm.reset();
+    if (const json* reserve = in.optionalMember(depth, "byEnamelReserveMm")) {
+        if (project.zoneWeights)
+            in.fail("/depth/byEnamelReserveMm",
+                    "depth by enamel and the three-zone profile (zoneWeights) exclude each other");
+        project.depthByEnamelMm = in.number(*reserve, "/depth/byEnamelReserveMm", 0.0, 1.0);
+    }
 
     const json& layers = in.array(in.member(root, "", "layersMm"), "/layersMm", kMaxLayers);
     if (layers.empty()) in.fail("/layersMm", "a design has at least one layer");
@@ -375,6 +382,35 @@ void parseInsertion(const Reader& in, const json& root, DesignProject& project) 
                   -kMaxInsertionTiltDeg, kMaxInsertionTiltDeg);
 }
 
+// The enamel model (docs/method.md §28) and the scorecard's material (§29); absent (a project
+// of an older VeneerPrep): the defaults.
+void parseGuidance(const Reader& in, const json& root, DesignProject& project) {
+    project.enamel = {};
+    if (const json* enamel = in.optionalMember(root, "enamel")) {
+        const json& thirds =
+            in.array(in.member(*enamel, "/enamel", "thirdsMm"), "/enamel/thirdsMm", 3);
+        if (thirds.size() != 3)
+            in.fail("/enamel/thirdsMm", "expected three thicknesses [cervical, middle, incisal]");
+        for (int k = 0; k < 3; ++k) {
+            const std::string where = "/enamel/thirdsMm/" + std::to_string(k);
+            project.enamel.thirdsMm[k] = in.number(thirds[k], where, 0.0, 3.0);
+            if (project.enamel.thirdsMm[k] <= 0.0)
+                in.fail(where, "an enamel thickness must be above 0 mm");
+        }
+    }
+    project.material = materialPresets().front().name;
+    if (const json* material = in.optionalMember(root, "material")) {
+        project.material = in.string(*material, "/material");
+        std::string names;
+        for (const MaterialPreset& m : materialPresets()) {
+            if (m.name == project.material) return;
+            names += (names.empty() ? "" : ", ") + m.name;
+        }
+        in.fail("/material",
+                "no material preset " + material->dump() + " (the presets are " + names + ")");
+    }
+}
+
 }  // namespace
 
 bool CaseFields::empty() const {
@@ -419,6 +455,9 @@ std::string projectToJson(const DesignProject& project, const std::string& proje
     root["margin"] = {{"points", points}, {"flipped", project.flipped}};
     root["depth"]["shownMm"] = project.depthMm;
     if (project.zoneWeights) root["depth"]["zoneWeights"] = *project.zoneWeights;
+    if (project.depthByEnamelMm) root["depth"]["byEnamelReserveMm"] = *project.depthByEnamelMm;
+    root["enamel"]["thirdsMm"] = project.enamel.thirdsMm;
+    root["material"] = project.material;
     if (!project.insertion.isFeed())
         root["insertion"] = {{"mesialDeg", project.insertion.mesialDeg},
                              {"incisalDeg", project.insertion.incisalDeg}};
@@ -500,6 +539,7 @@ DesignProject parseProject(std::string_view text, const std::string& projectPath
     parseMeasurements(in, root, project);
     parseRuns(in, root, project);
     parseInsertion(in, root, project);
+    parseGuidance(in, root, project);
     return project;
 }
 

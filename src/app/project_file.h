@@ -10,7 +10,11 @@
 //        | {"embedded": {"name": "scan.stl", "base64": "..."}},
 //  "tooth": {"fdi": 11},
 //  "margin": {"points": [[x, y, z], ...], "flipped": false},
-//  "depth": {"shownMm": 0.15, "zoneWeights": [cervical, middle, incisal]},   (weights optional)
+//  "depth": {"shownMm": 0.15, "zoneWeights": [cervical, middle, incisal],   (weights optional)
+//            "byEnamelReserveMm": 0.1},   (optional: depth by enamel on, keeping this reserve;
+//                                          not with zoneWeights)
+//  "enamel": {"thirdsMm": [cervical, middle, incisal]},   (optional: the default enamel model)
+//  "material": "feldspathic",   (optional: the scorecard's material preset, absent: feldspathic)
 //  "layersMm": [0.15, 0.30, 0.45],
 //  "insertion": {"mesialDeg": 0, "incisalDeg": 0},   (optional: absent, the feed direction)
 //  "plan": {"burDiameterMm": 1.2, "scallopMm": 0.01, "speedMmS": 12, "margin": "shoulder"},
@@ -43,6 +47,7 @@
 #include <string_view>
 #include <vector>
 
+#include "design/enamel_reserve.h"
 #include "design/insertion_axis.h"
 #include "design/preparation.h"
 #include "mesh/triangle_mesh.h"
@@ -50,6 +55,7 @@
 #include "robot_session.h"
 #include "run_record.h"
 #include "trajectory/calibration.h"
+#include "trajectory/design_scorecard.h"
 #include "trajectory/point_table.h"
 #include "trajectory/rigid_registration.h"
 
@@ -95,6 +101,12 @@ struct DesignProject {
     /// Relative depths of the cervical, middle and incisal thirds; unset: uniform depth.
     std::optional<std::array<double, 3>> zoneWeights;
     std::vector<double> layersMm = kStudyLayersMm;
+    /// Depth by enamel's reserve, mm (docs/method.md §28); unset: off.
+    std::optional<double> depthByEnamelMm;
+    /// The labial enamel's thickness model the enamel figures and depth by enamel use (§28).
+    EnamelModel enamel;
+    /// The material preset the scorecard holds the depths against (materialPresets(), §29).
+    std::string material = materialPresets().front().name;
     /// The veneer's insertion axis as tilts from the feed direction (docs/method.md §31).
     InsertionTilt insertion;
     /// The plan step's bur, scallop, speed and margin profile.
@@ -124,9 +136,10 @@ void writeProject(const std::string& path, const DesignProject& project, bool em
 /// pointer such as /margin/points/3/1) and what is wrong: malformed JSON, another format or
 /// version, a missing or mistyped member, a non-finite or out-of-range number (coordinates
 /// beyond ±10 m, depths outside the core's range, a bad FDI number, an insertion tilt beyond
-/// ±kMaxInsertionTiltDeg), bad base64, a calibration scan that is not {name, vertices, faces,
-/// checksum of 64 hexadecimal digits}, a measurement of a point that is not among the feature
-/// points, an unknown run event.
+/// ±kMaxInsertionTiltDeg, an enamel thickness outside (0, 3] mm or reserve outside [0, 1] mm),
+/// depth by enamel with a three-zone profile, a material that is no preset, bad base64, a
+/// calibration scan that is not {name, vertices, faces, checksum of 64 hexadecimal digits}, a
+/// measurement of a point that is not among the feature points, an unknown run event.
 DesignProject parseProject(std::string_view text, const std::string& projectPath);
 /// readFileBytes + parseProject. \throw IoError.
 DesignProject readProject(const std::string& path);

@@ -55,6 +55,9 @@ std::vector<ReportParameter> reportParameters(const DesignProject& project,
         const auto& w = *project.zoneWeights;
         parameter("Depth profile (cervical / middle / incisal)",
                   number(w[0]) + " / " + number(w[1]) + " / " + number(w[2]));
+    } else if (project.depthByEnamelMm) {
+        parameter("Depth profile",
+                  "by enamel, keeping " + fixedText(*project.depthByEnamelMm, 2) + " mm of enamel");
     } else {
         parameter("Depth profile", "uniform");
     }
@@ -124,6 +127,109 @@ double scaleBarMm(double mmPerPixel, int imageWidthPx) {
     for (double mm : {2.0, 5.0, 10.0, 20.0, 50.0})
         if (mm <= quarterMm) bar = mm;
     return bar;
+}
+
+std::string scorecardCheckName(const std::string& key) {
+    static const std::vector<std::pair<const char*, const char*>> names{
+        {"margin_smooth", "Margin smooth"},
+        {"incisal_edge_distance", "Margin to the incisal edge"},
+        {"cervical_line_distance", "Margin to the cervical line"},
+        {"depth_cervical", "Depth, cervical third"},
+        {"depth_middle", "Depth, middle third"},
+        {"depth_incisal", "Depth, incisal third"},
+        {"undercuts", "Undercuts along the insertion axis"},
+        {"enamel", "Enamel kept"},
+        {"plan", "Bur path"},
+        {"plan_gouge", "Bur path gouge"},
+        {"plan_overcut", "Bur path overcut"},
+        {"plan_fit", "Bur path surface fit"},
+        {"plan_coverage", "Bur path coverage"},
+        {"simulated_cut", "Simulated cut"},
+    };
+    for (const auto& [k, name] : names)
+        if (key == k) return name;
+    return key;
+}
+
+namespace {
+
+// A scorecard figure in its unit, with the decimals the window shows.
+std::string scorecardFigure(double value, const std::string& unit) {
+    const int decimals = unit == "mm" ? 3 : unit == "mm²" ? 2 : unit == "°" ? 1 : 0;
+    return fixedText(value, decimals) + (unit.empty() ? "" : " " + unit);
+}
+
+std::string thicknesses(const EnamelModel& model) {
+    return fixedText(model.thirdsMm[0], 2) + " / " + fixedText(model.thirdsMm[1], 2) + " / " +
+           fixedText(model.thirdsMm[2], 2) + " mm";
+}
+
+std::vector<ReportParameter> insertionRows(const DesignProject& project, const GuidanceFigures& f) {
+    const InsertionTilt& t = project.insertion;
+    std::vector<ReportParameter> rows = {
+        {"Tilt from the feed direction (toward mesial / toward incisal)",
+         fixedText(t.mesialDeg, 1) + "° / " + fixedText(t.incisalDeg, 1) + "°" +
+             (t.isFeed() ? " (the feed direction)" : "")}};
+    if (f.insertion)
+        rows.push_back({"Insertion direction (model frame, into the tooth)",
+                        fixedText(f.insertion->x(), 3) + ", " + fixedText(f.insertion->y(), 3) +
+                            ", " + fixedText(f.insertion->z(), 3)});
+    if (!f.undercuts) {
+        rows.push_back({"Undercuts", "not worked out: " + f.missing});
+        return rows;
+    }
+    const UndercutMap& u = *f.undercuts;
+    const std::string layer = "Undercuts of the " + fixedText(f.shownDepthMm, 2) + " mm layer";
+    rows.push_back({layer + ": area", fixedText(u.undercutAreaMm2, 2) + " mm²"});
+    rows.push_back({layer + ": largest block-out", millimetreText(u.undercutMaxMm, 3)});
+    rows.push_back({layer + ": vertices", std::to_string(u.undercutVertices) + " of " +
+                                              std::to_string(u.examinedVertices) + " examined"});
+    return rows;
+}
+
+std::vector<ReportParameter> enamelRows(const DesignProject& project, const GuidanceFigures& f) {
+    std::vector<ReportParameter> rows = {
+        {"Enamel model (cervical / middle / incisal third)", thicknesses(project.enamel)},
+        {"Depth by enamel", project.depthByEnamelMm
+                                ? "on, keeping " + millimetreText(*project.depthByEnamelMm, 2)
+                                : std::string("off")}};
+    if (!f.enamel) {
+        rows.push_back({"Enamel left", "not worked out: " + f.missing});
+        return rows;
+    }
+    const EnamelReport& e = *f.enamel;
+    const std::string layer = "the " + fixedText(f.shownDepthMm, 2) + " mm layer";
+    rows.push_back({"Least enamel left by " + layer,
+                    e.minRemainingMm < 0
+                        ? "none: cuts " + millimetreText(-e.minRemainingMm, 3) + " into dentin"
+                        : millimetreText(e.minRemainingMm, 3)});
+    rows.push_back({"Dentin exposed by " + layer, fixedText(e.exposedAreaMm2, 2) + " mm²"});
+    rows.push_back({"Under the " + millimetreText(kDefaultEnamelReserveMm, 2) + " reserve",
+                    fixedText(e.warningAreaMm2, 2) + " mm²"});
+    return rows;
+}
+
+}  // namespace
+
+ReportGuidance reportGuidance(const DesignProject& project, const GuidanceFigures& figures) {
+    ReportGuidance g;
+    g.insertion = insertionRows(project, figures);
+    g.enamel = enamelRows(project, figures);
+    const MaterialPreset& material = materialPreset(project.material);
+    g.material = material.name + ", at least " + millimetreText(material.minThicknessMm, 2) +
+                 " thick (" + material.source + ")";
+    if (!figures.scorecard) {
+        g.scorecardTitle = "Not worked out: " + figures.missing;
+        return g;
+    }
+    g.overall = checkStatusName(figures.scorecard->overall());
+    g.scorecardTitle = "Overall " + g.overall + ", for the " +
+                       fixedText(figures.checkedDepthMm, 2) + " mm layer (the deepest).";
+    for (const ScorecardLine& l : figures.scorecard->lines)
+        g.scorecard.push_back({scorecardCheckName(l.check), checkStatusName(l.status),
+                               scorecardFigure(l.value, l.unit), scorecardFigure(l.limit, l.unit),
+                               l.note});
+    return g;
 }
 
 ReportSimulation reportSimulation(const CutSimulationResult& result) {

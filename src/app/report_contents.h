@@ -9,9 +9,12 @@
 #include <vector>
 
 #include "cut_simulation.h"
+#include "design/enamel_reserve.h"
+#include "design/undercuts.h"
 #include "design_report.h"
 #include "preparation_plan.h"
 #include "project_file.h"
+#include "trajectory/design_scorecard.h"
 
 namespace vp {
 
@@ -44,6 +47,23 @@ ReportCalibration reportCalibration(const std::vector<PointPair>& pairs,
 /// 5, 10, 20 and 50 mm that spans at most a quarter of the image (at least 1 mm).
 /// \pre mmPerPixel > 0, imageWidthPx > 0.
 double scaleBarMm(double mmPerPixel, int imageWidthPx);
+/// What the Check step worked out for the design (guidance_panel.h): each null when it was not.
+struct GuidanceFigures {
+    const Scorecard* scorecard = nullptr;
+    double checkedDepthMm = 0.0;  ///< the layer the scorecard checks (the deepest)
+    const UndercutMap* undercuts = nullptr;
+    const EnamelReport* enamel = nullptr;
+    double shownDepthMm = 0.0;      ///< the layer the undercuts and the enamel left are of
+    std::optional<Vec3> insertion;  ///< the unit insertion direction, model frame
+    std::string missing;  ///< why there are no figures (no preparation shown ...); empty: none
+};
+/// The guidance section (docs/method.md §28–§29, §31): the project's insertion tilts, enamel
+/// model, depth by enamel and material with the figures worked out for them, the scorecard's
+/// lines with their figures and limits in their units (mm to 3 decimals, mm² to 2, ° to 1).
+/// \throw InvalidInputError when the project's material is no preset.
+ReportGuidance reportGuidance(const DesignProject& project, const GuidanceFigures& figures);
+/// The scorecard's check keys (design_scorecard.h) in the dentist's words.
+std::string scorecardCheckName(const std::string& key);
 /// The simulated cut of a plan (simulationVerdict, its limits and each layer's figures).
 ReportSimulation reportSimulation(const CutSimulationResult& result);
 

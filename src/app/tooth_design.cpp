@@ -2,7 +2,6 @@
 
 #include <cassert>
 
-#include "design/enamel_reserve.h"
 #include "design/removed_depth.h"
 
 namespace vp {
@@ -49,7 +48,16 @@ void ToothDesign::setZoneWeights(const std::optional<std::array<double, 3>>& wei
 
 void ToothDesign::setDepthByEnamel(const std::optional<double>& reserveMm) {
     options_.depthLimitMm =
-        reserveMm ? depthByEnamel(findCrown(surface_), EnamelModel{}, *reserveMm) : nullptr;
+        reserveMm ? depthByEnamel(findCrown(surface_), enamel_, *reserveMm) : nullptr;
+    enamelReserveMm_ = reserveMm;
+    designer_.reset();
+}
+
+void ToothDesign::setEnamelModel(const EnamelModel& model) {
+    validateEnamelModel(model);
+    if (enamelReserveMm_)
+        options_.depthLimitMm = depthByEnamel(findCrown(surface_), model, *enamelReserveMm_);
+    enamel_ = model;
     designer_.reset();
 }
 

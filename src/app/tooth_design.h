@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "design/enamel_reserve.h"
 #include "design/preparation.h"
 #include "design/preparation_report.h"
 #include "design/segmentation.h"
@@ -36,11 +37,19 @@ class ToothDesign {
     /// The three-zone depth profile of the preparation (PreparationOptions::zoneWeights);
     /// unset: uniform depth.
     void setZoneWeights(const std::optional<std::array<double, 3>>& weights);
-    /// Depth by enamel (docs/method.md §28): each point cut no deeper than the default enamel
-    /// model less `reserveMm` (PreparationOptions::depthLimitMm); unset: no limit.
+    /// Depth by enamel (docs/method.md §28): each point cut no deeper than the enamel model
+    /// less `reserveMm` (PreparationOptions::depthLimitMm); unset: no limit.
     /// \throw InvalidInputError when the crown cannot be found (findCrown) or the reserve leaves
     ///        no cut; the design then keeps its profile.
     void setDepthByEnamel(const std::optional<double>& reserveMm);
+    /// The reserve depth by enamel keeps, mm; unset: off.
+    const std::optional<double>& depthByEnamelMm() const { return enamelReserveMm_; }
+    /// The labial enamel's thickness model (docs/method.md §28), which depth by enamel and the
+    /// enamel left follow. \throw InvalidInputError on a thickness outside (0, 3] mm, or when
+    ///        depth by enamel is on and the model then leaves no cut; the design then keeps its
+    ///        model.
+    void setEnamelModel(const EnamelModel& model);
+    const EnamelModel& enamelModel() const { return enamel_; }
     const PreparationOptions& preparationOptions() const { return options_; }
     bool hasMargin() const;
     const SegmentedTooth& segmented() const;
@@ -76,6 +85,8 @@ class ToothDesign {
     std::unique_ptr<PreparationDesigner> designer_;
     PreparationReporter reporter_;
     PreparationOptions options_;
+    EnamelModel enamel_;
+    std::optional<double> enamelReserveMm_;
     PreparationLayer layer_;
     std::shared_ptr<const TriangleMesh> cutScan_;
     bool flipped_ = false;

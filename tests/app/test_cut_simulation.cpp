@@ -36,7 +36,8 @@ class CutSimulationTest : public ::testing::Test {
         ToothDesign design(**scan_);
         design.updateMargin(readMarginPoints(kMargin));
         plan_ = new std::shared_ptr<const PreparationPlan>(std::make_shared<const PreparationPlan>(
-            planPreparation(design.segmented(), {}, {0.15, 0.30}, PlanSettings())));
+            planPreparation(design.segmented(), design.preparationOptions(), {}, {0.15, 0.30},
+                            PlanSettings())));
         run_ = new CutSimulation;
         run_->start(*plan_, *scan_, coarse());
         EXPECT_TRUE(run_->running());

@@ -1,7 +1,7 @@
 // The design report's HTML (app/design_report.h): its sections escaped and left out without
 // data, the case header, figures that do not break, the checks against their limits, the
-// calibration, every robot run, and the simulated robot's runs and measurements labelled as
-// such, never as an accuracy of the real arm.
+// calibration, every robot run, the simulated robot's runs and measurements labelled as
+// such, never as an accuracy of the real arm, and the guidance with its scorecard.
 
 #include <gtest/gtest.h>
 
@@ -134,6 +134,49 @@ TEST(DesignReport, TablesKeepTheirHeadersAndFiguresWhole) {
         const std::string text = html.substr(begin, html.find("</td>", begin) - begin);
         EXPECT_EQ(text.find(' '), std::string::npos) << text;
     }
+}
+
+// The guidance section: the axis's and the enamel's rows, the material, and one row per
+// scorecard line with its result marked (a warning in amber, a failure in red), its figure and
+// limit unbroken, after the layer checks and before the bur path.
+TEST(DesignReport, ShowsTheGuidanceWithEachScorecardLine) {
+    DesignReport report;
+    EXPECT_EQ(designReportHtml(report).find("id=\"guidance\""), std::string::npos);
+    report.layers = {sampleLayer()};
+    report.plan = {ReportPlanLayer{0.3, 4, 100, 50.0, 12.0, 0.001, 0.2, {}}};
+    report.guidance = ReportGuidance{
+        {{"Tilt from the feed direction (toward mesial / toward incisal)", "0.0° / 45.0°"}},
+        {{"Enamel model (cervical / middle / incisal third)", "0.35 / 0.90 / 1.20 mm"}},
+        "feldspathic, at least 0.30 mm thick (clinical convention)",
+        "Overall fail, for the 0.45 mm layer (the deepest).",
+        "fail",
+        {{"Margin smooth", "pass", "12.3 °", "30.0 °", "largest turn"},
+         {"Enamel kept", "warning", "0.050 mm", "0.100 mm", "least enamel <left>"},
+         {"Undercuts along the insertion axis", "fail", "1.23 mm²", "0.00 mm²", "block-out"}}};
+    const std::string html = designReportHtml(report);
+    const size_t guidance = html.find("<h2 id=\"guidance\">Clinical guidance</h2>");
+    ASSERT_NE(guidance, std::string::npos);
+    EXPECT_LT(html.find("id=\"layers\""), guidance);
+    EXPECT_GT(html.find("id=\"plan\""), guidance);
+    EXPECT_NE(html.find("<th>Tilt from the feed direction (toward mesial / toward "
+                        "incisal)</th><td>0.0° / 45.0°</td>"),
+              std::string::npos);
+    EXPECT_NE(html.find("<p>Material: feldspathic, at least 0.30 mm thick"), std::string::npos);
+    EXPECT_NE(html.find("<p>Overall fail, for the 0.45 mm layer (the deepest).</p>"),
+              std::string::npos);
+    EXPECT_NE(html.find("<tr><td>Margin smooth</td><td class=\"pass\">pass</td>" +
+                        numberCell("12.3" + kNbsp + "°") + numberCell("30.0" + kNbsp + "°") +
+                        "<td>largest turn</td></tr>"),
+              std::string::npos);
+    EXPECT_NE(html.find("<tr><td>Enamel kept</td><td class=\"warning\" "
+                        "style=\"color:#a06000\"><b>warning</b></td>" +
+                        numberCell("0.050" + kNbsp + "mm") + numberCell("0.100" + kNbsp + "mm") +
+                        "<td>least enamel &lt;left&gt;</td></tr>"),
+              std::string::npos);
+    EXPECT_NE(html.find("<tr><td>Undercuts along the insertion axis</td><td class=\"fail\" "
+                        "style=\"color:#b00000\"><b>FAILS</b></td>" +
+                        numberCell("1.23" + kNbsp + "mm²")),
+              std::string::npos);
 }
 
 TEST(DesignReport, HeadsThePagesWithTheCase) {

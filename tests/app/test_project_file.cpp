@@ -78,6 +78,9 @@ void expectSameDesign(const DesignProject& a, const DesignProject& b) {
     EXPECT_EQ(a.zoneWeights, b.zoneWeights);
     EXPECT_EQ(a.layersMm, b.layersMm);
     EXPECT_TRUE(a.insertion == b.insertion) << "insertion tilts";
+    EXPECT_EQ(a.depthByEnamelMm, b.depthByEnamelMm);
+    EXPECT_EQ(a.enamel.thirdsMm, b.enamel.thirdsMm);
+    EXPECT_EQ(a.material, b.material);
     EXPECT_TRUE(a.plan == b.plan) << "bur, scallop, speed and margin profile";
     ASSERT_EQ(a.calibration.size(), b.calibration.size());
     for (size_t k = 0; k < a.calibration.size(); ++k) {
@@ -186,6 +189,32 @@ TEST(ProjectFile, AProjectWithoutAnInsertionAxisOpensOnTheFeedDirection) {
     EXPECT_FALSE(json::parse(projectToJson(back, "/tmp/old.vprep", false)).contains("insertion"));
 }
 
+// Depth by enamel with its reserve, the enamel model and the scorecard's material are kept bit
+// for bit; a project saved before they were kept opens with depth by enamel off, the default
+// model (0.35 / 0.90 / 1.20 mm) and the first preset (feldspathic).
+TEST(ProjectFile, DepthByEnamelTheEnamelModelAndTheMaterialRoundTrip) {
+    DesignProject project = sampleProject();
+    project.zoneWeights.reset();  // depth by enamel replaces the three zones
+    project.depthByEnamelMm = 0.1 + 0.05;
+    project.enamel.thirdsMm = {0.3 + 1.0 / 3.0 * 0.1, 0.85, 1.0 / 0.8};
+    project.material = "lithium-disilicate";
+    const std::string text = projectToJson(project, "/tmp/enamel.vprep", false);
+    const json j = json::parse(text);
+    EXPECT_EQ(j["depth"]["byEnamelReserveMm"], 0.1 + 0.05);
+    EXPECT_EQ(j["enamel"]["thirdsMm"][2], 1.0 / 0.8);
+    EXPECT_EQ(j["material"], "lithium-disilicate");
+    expectSameDesign(project, parseProject(text, "/tmp/enamel.vprep"));
+
+    json old = j;
+    old["depth"].erase("byEnamelReserveMm");
+    old.erase("enamel");
+    old.erase("material");
+    const DesignProject back = parseProject(old.dump(), "/tmp/old.vprep");
+    EXPECT_FALSE(back.depthByEnamelMm);
+    EXPECT_EQ(back.enamel.thirdsMm, (std::array<double, 3>{0.35, 0.90, 1.20}));
+    EXPECT_EQ(back.material, "feldspathic");
+}
+
 TEST(ProjectFile, EmbeddedScanTravelsWithTheProject) {
     DesignProject project = sampleProject();
     const std::string path = tempPath("vp_project_embedded.vprep");
@@ -281,6 +310,24 @@ TEST(ProjectFile, CorruptAndHostileFilesNameWhatAndWhere) {
          "/margin/points: expected an array"},
         {edited([](json& j) { j["insertion"]["mesialDeg"] = 75; }),
          "/insertion/mesialDeg: the number 75 is outside [-60.0, 60.0]"},
+        {edited([](json& j) {
+             j["enamel"]["thirdsMm"] = {0.3, 0.0, 1.2};
+         }),
+         "/enamel/thirdsMm/1: an enamel thickness must be above 0 mm"},
+        {edited([](json& j) { j["enamel"]["thirdsMm"][2] = 4.5; }),
+         "/enamel/thirdsMm/2: the number 4.5 is outside [0.0, 3.0]"},
+        {edited([](json& j) { j["enamel"].erase("thirdsMm"); }),
+         "/enamel: the member \"thirdsMm\" is missing"},
+        {edited([](json& j) { j["material"] = "glass\n"; }),
+         "/material: no material preset \"glass\\n\" (the presets are feldspathic, "
+         "lithium-disilicate)"},
+        {edited([](json& j) { j["depth"]["byEnamelReserveMm"] = 0.1; }),
+         "/depth/byEnamelReserveMm: depth by enamel and the three-zone profile"},
+        {edited([](json& j) {
+             j["depth"].erase("zoneWeights");
+             j["depth"]["byEnamelReserveMm"] = 1.5;
+         }),
+         "/depth/byEnamelReserveMm: the number 1.5 is outside [0.0, 1.0]"},
         {edited([](json& j) { j["insertion"].erase("incisalDeg"); }),
          "the member \"incisalDeg\" is missing"},
         {edited([](json& j) { j["margin"]["flipped"] = 1; }),

@@ -1,6 +1,7 @@
 // What the design report shows of the design (app/report_contents.h): the parameters with
 // their units, the case's header, the bur path rows of a plan with its checks, the calibration's
-// fit, the scale bar of a view, the simulated cut per layer.
+// fit, the scale bar of a view, the simulated cut per layer, the guidance (insertion axis,
+// enamel, scorecard).
 
 #include <gtest/gtest.h>
 
@@ -199,6 +200,85 @@ TEST(ReportContents, CarriesTheSimulatedCutOfEachLayerWithItsVerdict) {
     EXPECT_NE(html.find("0.026" + nb + "/" + nb + "0.012," + nb + "0.50</td>"), std::string::npos);
     EXPECT_NE(html.find("0.151" + nb + "at" + nb + "49.55," + nb + "1.27," + nb + "64.37</td>"),
               std::string::npos);
+}
+
+// The guidance section: the insertion axis's tilts and undercuts, the enamel model, depth by
+// enamel and the enamel left, the material named with its minimum thickness and source, every
+// scorecard line with its status, figure and limit in its unit.
+TEST(ReportContents, GivesTheGuidanceWithTheInsertionAxisTheEnamelAndTheScorecard) {
+    DesignProject project;
+    project.insertion = {-10.0, 22.5};
+    project.enamel.thirdsMm = {0.4, 0.9, 1.25};
+    project.depthByEnamelMm = 0.15;
+    project.material = "lithium-disilicate";
+    Scorecard card;
+    card.lines = {{"margin_smooth", CheckStatus::Pass, 12.345, 30.0, "°", "largest turn"},
+                  {"depth_cervical", CheckStatus::Warning, 0.2876, 0.5, "mm", "thinnest veneer"},
+                  {"undercuts", CheckStatus::Fail, 1.2345, 0.0, "mm²", "block-out needed"},
+                  {"plan_coverage", CheckStatus::Pass, 0.0, 0.0, "vertices", "uncovered"}};
+    UndercutMap undercuts;
+    undercuts.undercutAreaMm2 = 1.2345;
+    undercuts.undercutMaxMm = 0.08765;
+    undercuts.undercutVertices = 57;
+    undercuts.examinedVertices = 4321;
+    EnamelReport enamel;
+    enamel.exposedAreaMm2 = 3.214;
+    enamel.warningAreaMm2 = 5.678;
+    enamel.minRemainingMm = -0.1234;
+    GuidanceFigures figures;
+    figures.scorecard = &card;
+    figures.checkedDepthMm = 0.45;
+    figures.undercuts = &undercuts;
+    figures.enamel = &enamel;
+    figures.shownDepthMm = 0.3;
+    figures.insertion = Vec3(0.0, -0.9239, 0.3827);
+    const ReportGuidance g = reportGuidance(project, figures);
+
+    const auto axis = byName(g.insertion);
+    EXPECT_EQ(axis.at("Tilt from the feed direction (toward mesial / toward incisal)"),
+              "-10.0° / 22.5°");
+    EXPECT_EQ(axis.at("Insertion direction (model frame, into the tooth)"), "0.000, -0.924, 0.383");
+    EXPECT_EQ(axis.at("Undercuts of the 0.30 mm layer: area"), "1.23 mm²");
+    EXPECT_EQ(axis.at("Undercuts of the 0.30 mm layer: largest block-out"), "0.088 mm");
+    EXPECT_EQ(axis.at("Undercuts of the 0.30 mm layer: vertices"), "57 of 4321 examined");
+    const auto e = byName(g.enamel);
+    EXPECT_EQ(e.at("Enamel model (cervical / middle / incisal third)"), "0.40 / 0.90 / 1.25 mm");
+    EXPECT_EQ(e.at("Depth by enamel"), "on, keeping 0.15 mm");
+    EXPECT_EQ(e.at("Least enamel left by the 0.30 mm layer"), "none: cuts 0.123 mm into dentin");
+    EXPECT_EQ(e.at("Dentin exposed by the 0.30 mm layer"), "3.21 mm²");
+    EXPECT_EQ(e.at("Under the 0.10 mm reserve"), "5.68 mm²");
+    EXPECT_EQ(
+        g.material.rfind("lithium-disilicate, at least 0.50 mm thick (clinical convention", 0), 0u)
+        << g.material;
+    EXPECT_EQ(g.overall, "fail");
+    EXPECT_EQ(g.scorecardTitle, "Overall fail, for the 0.45 mm layer (the deepest).");
+    ASSERT_EQ(g.scorecard.size(), 4u);
+    const auto expectLine = [&](size_t k, const char* check, const char* status, const char* value,
+                                const char* limit) {
+        EXPECT_EQ(g.scorecard[k].check, check);
+        EXPECT_EQ(g.scorecard[k].status, status);
+        EXPECT_EQ(g.scorecard[k].value, value);
+        EXPECT_EQ(g.scorecard[k].limit, limit);
+    };
+    expectLine(0, "Margin smooth", "pass", "12.3 °", "30.0 °");
+    expectLine(1, "Depth, cervical third", "warning", "0.288 mm", "0.500 mm");
+    expectLine(2, "Undercuts along the insertion axis", "fail", "1.23 mm²", "0.00 mm²");
+    expectLine(3, "Bur path coverage", "pass", "0 vertices", "0 vertices");
+    EXPECT_EQ(g.scorecard[1].note, "thinnest veneer");
+
+    // Without the Check step's figures the settings stay, and the report says why.
+    GuidanceFigures none;
+    none.missing = "Show the preparation (Depth step) for the guidance.";
+    const ReportGuidance bare = reportGuidance(project, none);
+    EXPECT_TRUE(bare.scorecard.empty());
+    EXPECT_EQ(bare.overall, "");
+    EXPECT_EQ(bare.scorecardTitle,
+              "Not worked out: Show the preparation (Depth step) for the guidance.");
+    EXPECT_EQ(byName(bare.insertion).at("Undercuts"),
+              "not worked out: Show the preparation (Depth step) for the guidance.");
+    EXPECT_EQ(byName(bare.enamel).at("Depth by enamel"), "on, keeping 0.15 mm");
+    EXPECT_EQ(byName(reportParameters(project, {"scan.stl", 10, "", "", {}})).at("Depth profile"),
+              "by enamel, keeping 0.15 mm of enamel");
 }
 
 }  // namespace
