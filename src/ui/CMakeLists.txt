@@ -19,6 +19,7 @@ add_library(vp_ui STATIC
   step_dock.cpp
   step_list.cpp
   table_cells.cpp
+  edit_gesture.cpp
   guidance_panel.cpp
   margin_panel.cpp
   margin_proposal_panel.cpp

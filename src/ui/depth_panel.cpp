@@ -104,12 +104,12 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent) {
     enamel_ = new QCheckBox(tr("Depth by enamel, keep"), this);
     enamel_->setObjectName("enamelProfile");
     enamel_->setToolTip(
-        tr("Cut each point no deeper than the labial enamel there (model 0.35 / 0.90 / 1.20 mm "
-           "in the cervical / middle / incisal third) less the reserve, so no dentin is "
-           "exposed; replaces the depth by zone"));
+        tr("Cut each point no deeper than the labial enamel there (the enamel model of the "
+           "Check step, by default 0.35 / 0.90 / 1.20 mm in the cervical / middle / incisal "
+           "third) less the reserve, so no dentin is exposed; replaces the depth by zone"));
     reserve_ = new QDoubleSpinBox(this);
     reserve_->setObjectName("enamelReserve");
-    reserve_->setRange(0.0, 0.3);
+    reserve_->setRange(0.0, 1.0);  // the core's range; the enamel model limits it further
     reserve_->setDecimals(2);
     reserve_->setSingleStep(0.05);
     reserve_->setSuffix(tr(" mm"));

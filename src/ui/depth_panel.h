@@ -46,6 +46,8 @@ class DepthPanel : public QWidget {
     std::optional<double> enamelReserveMm() const;
     /// Shows it without emitting enamelProfileEdited.
     void setEnamelReserveMm(const std::optional<double>& reserveMm);
+    /// The spin box of depth by enamel's reserve (its drags are one edit).
+    QDoubleSpinBox* enamelReserveBox() const { return reserve_; }
 
     /// Shows the report of the preparation drawn, or a message why there is none.
     void setReport(const LayerReport& report);

@@ -4,6 +4,7 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -86,7 +87,7 @@ QString millimetres(double mm, int digits = 2) {
 }
 
 // What the layer leaves of the enamel, in the dentist's words.
-QString enamelSentence(const EnamelReport& r, double depthMm) {
+QString enamelSentence(const EnamelReport& r, double depthMm, const EnamelModel& model) {
     const QString least = r.minRemainingMm < 0.0
                               ? QObject::tr("The %1 layer cuts up to %2 into dentin")
                                     .arg(millimetres(depthMm), millimetres(-r.minRemainingMm, 3))
@@ -94,11 +95,14 @@ QString enamelSentence(const EnamelReport& r, double depthMm) {
                                     .arg(millimetres(depthMm), millimetres(r.minRemainingMm, 3));
     return QObject::tr(
                "%1: dentin exposed over %2 mm², under the %3 reserve over %4 mm² (enamel "
-               "model 0.35 / 0.90 / 1.20 mm in the cervical / middle / incisal third).")
+               "model %5 / %6 / %7 mm in the cervical / middle / incisal third).")
         .arg(least)
         .arg(r.exposedAreaMm2, 0, 'f', 2)
         .arg(millimetres(kDefaultEnamelReserveMm))
-        .arg(r.warningAreaMm2, 0, 'f', 2);
+        .arg(r.warningAreaMm2, 0, 'f', 2)
+        .arg(model.thirdsMm[0], 0, 'f', 2)
+        .arg(model.thirdsMm[1], 0, 'f', 2)
+        .arg(model.thirdsMm[2], 0, 'f', 2);
 }
 
 }  // namespace
@@ -139,13 +143,17 @@ Scorecard workOutScorecard(const GuidanceDesign& d, const ToothSurface& surface,
     in.planOptions = d.plan ? d.plan->settings.plan : d.planOptions;
     in.insertion = insertion;
     in.material = material;
+    in.enamel = d.enamel;
     return designScorecard(in);
 }
 
 }  // namespace
 
 GuidancePanel::GuidancePanel(ViewportWidget* viewport, QWidget* parent)
-    : QWidget(parent), viewport_(viewport) {
+    : QWidget(parent),
+      viewport_(viewport),
+      tiltGesture_(new EditGesture(this)),
+      enamelGesture_(new EditGesture(this)) {
     setObjectName("guidance");
     auto* column = new QVBoxLayout(this);
     column->setContentsMargins(0, 0, 0, 0);
@@ -163,6 +171,7 @@ GuidancePanel::GuidancePanel(ViewportWidget* viewport, QWidget* parent)
         box->setToolTip(tip);
         connect(box, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
                 [this] { tiltEdited(); });
+        tiltGesture_->watch(box);
         return box;
     };
     mesial_ = tiltBox("insertionMesial",
@@ -193,8 +202,9 @@ GuidancePanel::GuidancePanel(ViewportWidget* viewport, QWidget* parent)
     column->addWidget(axis);
     connect(reset, &QPushButton::clicked, this, [this] {
         if (insertionTilt().isFeed()) return;
+        const InsertionTilt before = shownTilt_;
         setInsertionTilt({});
-        tiltEdited();
+        emit insertionEdited(before, 0);
     });
 
     auto* enamel = new QGroupBox(tr("Enamel left"), this);
@@ -203,6 +213,35 @@ GuidancePanel::GuidancePanel(ViewportWidget* viewport, QWidget* parent)
     enamelLabel_->setObjectName("enamelFigures");
     enamelLabel_->setWordWrap(true);
     enamelColumn->addWidget(enamelLabel_);
+    // The enamel model (docs/method.md §28): the defaults are the literature's means; a
+    // dentist who measured this tooth's enamel (a CBCT) sets its own.
+    auto* modelRow = new QHBoxLayout;
+    modelRow->addWidget(new QLabel(tr("Model"), enamel));
+    const char* const thirdNames[3] = {"enamelCervical", "enamelMiddle", "enamelIncisal"};
+    const QString thirdTips[3] = {tr("Labial enamel thickness at the centre of the cervical third"),
+                                  tr("Labial enamel thickness at the centre of the middle third"),
+                                  tr("Labial enamel thickness at the centre of the incisal third")};
+    for (int k = 0; k < 3; ++k) {
+        auto* box = new QDoubleSpinBox(enamel);
+        box->setObjectName(thirdNames[k]);
+        box->setRange(0.05, 3.0);
+        box->setDecimals(2);
+        box->setSingleStep(0.05);
+        box->setSuffix(tr(" mm"));
+        box->setKeyboardTracking(false);
+        box->setValue(EnamelModel{}.thirdsMm[size_t(k)]);
+        box->setToolTip(thirdTips[k]);
+        enamelGesture_->watch(box);
+        connect(box, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this, [this] {
+            const EnamelModel before = shownEnamel_;
+            shownEnamel_ = enamelModel();
+            emit enamelModelEdited(before, enamelGesture_->current());
+        });
+        thirds_[size_t(k)] = box;
+        modelRow->addWidget(box);
+    }
+    modelRow->addStretch(1);
+    enamelColumn->addLayout(modelRow);
     auto* mapRow = new QHBoxLayout;
     map_ = new QComboBox(enamel);
     map_->setObjectName("guidanceMap");
@@ -256,8 +295,12 @@ GuidancePanel::GuidancePanel(ViewportWidget* viewport, QWidget* parent)
     cardTable_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     cardColumn->addWidget(cardTable_, 1);
     column->addWidget(card, 1);
+    shownMaterial_ = material();
     connect(material_, QOverload<int>::of(&QComboBox::currentIndexChanged), this, [this] {
+        const std::string before = shownMaterial_;
+        shownMaterial_ = material();
         if (design_) pause_.start();
+        emit materialEdited(before);
     });
 
     legend_ = new ColourLegend("guidanceLegend", viewport_);
@@ -307,13 +350,20 @@ void GuidancePanel::clear(const QString& why) {
     enamel_.reset();
     card_.reset();
     viewport_->setInsertionArrow(std::nullopt);
-    undercutLabel_->setText(why);
-    enamelLabel_->setText(why);
-    cardTitle_->setText(why);
+    showWhy(why);
     cardTitle_->setStyleSheet(QString());
     cardTable_->setRowCount(0);
     showMap();
     emit updated();
+}
+
+// Why there is no guidance, said once, above the parts it holds for all of them.
+void GuidancePanel::showWhy(const QString& why) {
+    undercutLabel_->setText(why);
+    enamelLabel_->clear();
+    enamelLabel_->hide();
+    cardTitle_->clear();
+    cardTitle_->hide();
 }
 
 InsertionTilt GuidancePanel::insertionTilt() const {
@@ -326,6 +376,7 @@ void GuidancePanel::setInsertionTilt(const InsertionTilt& tilt) {
         mesial_->setValue(tilt.mesialDeg);
         incisal_->setValue(tilt.incisalDeg);
     }
+    shownTilt_ = insertionTilt();
     if (frame_) {
         insertion_ = insertionDirection(*frame_, insertionTilt());
         viewport_->setInsertionArrow(insertion_);
@@ -334,8 +385,23 @@ void GuidancePanel::setInsertionTilt(const InsertionTilt& tilt) {
 }
 
 void GuidancePanel::tiltEdited() {
+    const InsertionTilt before = shownTilt_;
     setInsertionTilt(insertionTilt());
-    emit insertionEdited();
+    emit insertionEdited(before, tiltGesture_->current());
+}
+
+EnamelModel GuidancePanel::enamelModel() const {
+    EnamelModel model;
+    for (size_t k = 0; k < 3; ++k) model.thirdsMm[k] = thirds_[k]->value();
+    return model;
+}
+
+void GuidancePanel::setEnamelModel(const EnamelModel& model) {
+    for (size_t k = 0; k < 3; ++k) {
+        const QSignalBlocker block(thirds_[k]);
+        thirds_[k]->setValue(model.thirdsMm[k]);
+    }
+    shownEnamel_ = enamelModel();
 }
 
 GuidanceMap GuidancePanel::map() const {
@@ -350,13 +416,28 @@ std::string GuidancePanel::material() const {
     return material_->currentData().toString().toStdString();
 }
 
-void GuidancePanel::setMaterial(const std::string& name) {
+bool GuidancePanel::setMaterial(const std::string& name) {
     const int index = material_->findData(QString::fromStdString(name));
-    if (index >= 0) material_->setCurrentIndex(index);
+    if (index < 0) return false;
+    {
+        const QSignalBlocker block(material_);
+        material_->setCurrentIndex(index);
+    }
+    shownMaterial_ = material();
+    if (design_) pause_.start();
+    return true;
 }
 
 bool GuidancePanel::busy() const {
     return running_ || pending_ || pause_.isActive();
+}
+
+bool GuidancePanel::waitUntilWorkedOut(int timeoutMs) {
+    QElapsedTimer waited;
+    waited.start();
+    while (busy() && waited.elapsed() < timeoutMs)
+        QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents, 20);
+    return !busy();
 }
 
 QString GuidancePanel::undercutText() const {
@@ -400,7 +481,7 @@ void GuidancePanel::start() {
             result->undercuts = undercutMap(design.shown.mesh, design.shown.regions, insertion);
             try {
                 result->enamel = enamelReserve(design.shown, surface.closestPoints(),
-                                               findCrown(surface), EnamelModel{});
+                                               findCrown(surface), design.enamel);
             } catch (const std::exception& e) {
                 result->enamelError = e.what();
             }
@@ -431,7 +512,8 @@ void GuidancePanel::finish(const std::shared_ptr<Result>& result, std::exception
             undercuts_.reset();
             enamel_.reset();
             card_.reset();
-            undercutLabel_->setText(tr("No guidance: %1").arg(userMessage(error)));
+            showWhy(tr("No guidance: %1").arg(userMessage(error)));
+            cardTable_->setRowCount(0);
         } else {
             undercuts_ = result->undercuts;
             enamel_ = result->enamel;
@@ -452,10 +534,12 @@ void GuidancePanel::finish(const std::shared_ptr<Result>& result, std::exception
                           .arg(u.examinedVertices)
                           .arg(u.undercutAreaMm2, 0, 'f', 2)
                           .arg(millimetres(u.undercutMaxMm, 3)));
-            enamelLabel_->setText(enamel_ ? enamelSentence(*enamel_, shownDepthMm_)
+            enamelLabel_->setText(enamel_ ? enamelSentence(*enamel_, shownDepthMm_, design_->enamel)
                                           : tr("Enamel not assessed: %1").arg(enamelError_));
+            enamelLabel_->show();
+            cardTitle_->show();
+            showScorecard();
         }
-        showScorecard();
         showMap();
     }
     emit updated();
@@ -541,6 +625,7 @@ bool GuidancePanel::eventFilter(QObject* watched, QEvent* event) {
             const QPointF off = p - t * d;
             if (std::hypot(off.x(), off.y()) > kArrowGrabPixels) break;
             dragging_ = true;
+            tiltGesture_->begin();
             return true;
         }
         case QEvent::MouseMove:
@@ -551,6 +636,7 @@ bool GuidancePanel::eventFilter(QObject* watched, QEvent* event) {
             if (!dragging_ || mouse->button() != Qt::LeftButton) break;
             dragging_ = false;
             dragArrowTo(mouse->localPos());
+            tiltGesture_->end();
             return true;
         default:
             break;
@@ -581,8 +667,10 @@ bool GuidancePanel::dragArrowTo(const QPointF& position) {
     }
     tilt.mesialDeg = std::clamp(tilt.mesialDeg, -kMaxInsertionTiltDeg, kMaxInsertionTiltDeg);
     tilt.incisalDeg = std::clamp(tilt.incisalDeg, -kMaxInsertionTiltDeg, kMaxInsertionTiltDeg);
+    if (tilt == insertionTilt()) return true;
+    const InsertionTilt before = shownTilt_;
     setInsertionTilt(tilt);
-    emit insertionEdited();
+    emit insertionEdited(before, tiltGesture_->current());
     return true;
 }
 

@@ -229,6 +229,21 @@ class MainWindow : public QMainWindow {
     void connectGuidance();
     /// Feeds the guidance the layer shown (null: none).
     void showGuidance(const PreparationLayer* shown);
+    /// Records depth by enamel, the enamel model, the material and the insertion axis as
+    /// undoable edits (main_window_guidance.cpp).
+    void connectGuidanceEdits();
+    /// Sets the design's depth by enamel or enamel model (an edit, its undo or redo): the panels,
+    /// the preparation and the guidance follow, the layers and the plan made with the profile
+    /// before go. \throw InvalidInputError as ToothDesign.
+    void applyDepthByEnamel(const std::optional<double>& reserveMm);
+    void applyEnamelModel(const EnamelModel& model);
+    /// The layers and a plan for them go; the preparation shown follows the design's profile.
+    void designProfileChanged();
+    /// Sets the insertion axis (an edit, its undo or redo): the guidance and the plan follow.
+    void applyInsertionTilt(const InsertionTilt& tilt);
+    /// The report's guidance section for `project` with the Check step's figures, waited for
+    /// while they are being worked out. \throw InvalidInputError as reportGuidance.
+    ReportGuidance reportGuidanceSection(const DesignProject& project);
     void createProjectActions(QMenu* file);
     /// File → Save (`askPath` false: to the project's file when it has one) or Save as.
     /// \return false when nothing was saved (cancelled or failed, which is reported).

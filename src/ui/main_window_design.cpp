@@ -92,6 +92,8 @@ void MainWindow::setZoneWeights(const std::optional<std::array<double, 3>>& weig
         currentDesign()->setZoneWeights(w);
         depth_->setZoneWeights(w);
         document_.clearLayers();
+        if (plan_ && plan_->currentPlan())
+            plan_->forget(tr("The depth profile changed: plan again."));
         if (depth_->showPreparation()) preparationTimer_.start();
     };
     apply(weights);
@@ -267,7 +269,8 @@ void MainWindow::replaceScan(std::shared_ptr<const TriangleMesh> scan) {
         auto design = std::make_unique<ToothDesign>(*scan);
         design->setFlipped(this->currentDesign()->flipped());
         design->setZoneWeights(this->currentDesign()->preparationOptions().zoneWeights);
-        design->setDepthByEnamel(depth_->enamelReserveMm());
+        design->setEnamelModel(this->currentDesign()->enamelModel());
+        design->setDepthByEnamel(this->currentDesign()->depthByEnamelMm());
         viewport_->setMesh(scan, tooth_->currentText().toInt());
         document_.replaceScan(scan, std::move(design));
     } catch (const std::exception& e) {

@@ -99,6 +99,8 @@ bool MainWindow::openFile(const QString& path, std::optional<int> fdiTooth) {
     depth_->setZoneWeights(std::nullopt);
     depth_->setEnamelReserveMm(std::nullopt);
     guidance_->setInsertionTilt({});
+    guidance_->setEnamelModel({});
+    guidance_->setMaterial(DesignProject().material);
     import_->setScan(document_.scan());
     QApplication::restoreOverrideCursor();
     showScanToRobotStep();
@@ -181,6 +183,7 @@ std::optional<DesignProject> MainWindow::currentProject() const {
     project->caseFields = caseFields_;
     project->runs = robot_->layerRun().records();
     project->insertion = guidance_->insertionTilt();
+    project->material = guidance_->material();
     const std::shared_ptr<const PreparationPlan> plan = plan_->currentPlan();
     if (plan && design() && plan_->isPlanFor(designedPoints_, design()->flipped())) {
         project->planSha256 = planDigest(*plan);
@@ -338,8 +341,10 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave,
     document_.openProject(opened, QFileInfo(path).absoluteFilePath().toStdString(), fromAutosave);
     import_->setScan(document_.scan());
     depth_->setZoneWeights(project.zoneWeights);
-    depth_->setEnamelReserveMm(std::nullopt);
+    depth_->setEnamelReserveMm(project.depthByEnamelMm);
     guidance_->setInsertionTilt(project.insertion);
+    guidance_->setEnamelModel(project.enamel);
+    guidance_->setMaterial(project.material);
     openedTooth_ = {project.fdiTooth,
                     fromAutosave ? tr("from the restored design") : tr("from the project")};
     applyTooth(project.fdiTooth);
@@ -515,6 +520,7 @@ bool MainWindow::exportReport(const QString& path) {
         report.images = reportViews();
         for (const PreparationLayer& layer : document_.layers())
             report.layers.push_back(currentDesign()->report(layer));
+        report.guidance = reportGuidanceSection(project);
         report.plan = reportPlanRows();
         if (!project.calibration.empty())
             report.calibration =

@@ -134,6 +134,7 @@ void MainWindow::requestPlan() {
         plan_->setMessage(tr("The margin points do not give a margin yet:\n%1").arg(marginError_));
         return;
     }
+    plan_->setPreparationOptions(currentDesign()->preparationOptions());
     plan_->plan(currentDesign()->segmented(), document_.layers(), depth_->layersMm(),
                 designedPoints_, currentDesign()->flipped(),
                 QFileInfo(fileName()).fileName().toStdString(), import_->scan());

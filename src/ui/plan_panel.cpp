@@ -244,9 +244,9 @@ bool PlanPanel::plan(const SegmentedTooth& tooth, std::vector<PreparationLayer> 
     future_ = runInBackground(
         this,
         [result = running_, tooth, prepared = std::move(prepared), depths = std::move(depthsMm), s,
-         neighbour = neighbour_, fraction = fraction_, cancel = cancelRequested_,
+         design = design_, neighbour = neighbour_, fraction = fraction_, cancel = cancelRequested_,
          scanName = std::move(scanName), scan = std::move(scan)]() mutable {
-            *result = planPreparation(tooth, std::move(prepared), depths, s, neighbour,
+            *result = planPreparation(tooth, design, std::move(prepared), depths, s, neighbour,
                                       [fraction, cancel](double done) {
                                           fraction->store(done);
                                           return !cancel->load();

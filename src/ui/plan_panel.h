@@ -43,6 +43,9 @@ class PlanPanel : public QWidget {
     /// The direction the plan's approach and retract moves follow (PlanOptions::insertion, the
     /// design's insertion axis); nothing: the feed axis.
     void setInsertion(const std::optional<Vec3>& insertion) { insertion_ = insertion; }
+    /// The design's preparation options (depth profile, depth by enamel) the next plan's layers
+    /// are prepared with, the Depth and Check steps' (preparation_plan.h planPreparation).
+    void setPreparationOptions(const PreparationOptions& design) { design_ = design; }
 
     /// Starts planning `depthsMm` on the cut tooth in the background (the depth step's
     /// `prepared` layers reused when they fit); planned() follows. `marginPoints` and
@@ -128,6 +131,7 @@ class PlanPanel : public QWidget {
 
     std::shared_ptr<const TriangleMesh> neighbour_;
     std::optional<Vec3> insertion_;
+    PreparationOptions design_;
     std::shared_ptr<const PreparationPlan> plan_;
     std::vector<Vec3> planPoints_;
     bool planFlipped_ = false;

@@ -9,6 +9,7 @@
 #include <QGuiApplication>
 #include <QPainter>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "mesh/errors.h"
@@ -105,6 +106,17 @@ DesignReport fullReport() {
                        {"surface fit", "0.012 mm", "≤ 0.020 mm", true}};
         report.plan.push_back(plan);
     }
+    report.guidance = ReportGuidance{
+        {{"Tilt from the feed direction (toward mesial / toward incisal)", "-10.0° / 22.5°"},
+         {"Undercuts of the 0.45 mm layer: area", "1.23 mm²"}},
+        {{"Enamel model (cervical / middle / incisal third)", "0.35 / 0.90 / 1.20 mm"},
+         {"Dentin exposed by the 0.45 mm layer", "3.21 mm²"}},
+        "feldspathic, at least 0.30 mm thick (clinical convention)",
+        "Overall warning, for the 0.45 mm layer (the deepest).",
+        "warning",
+        {{"Margin smooth", "pass", "12.3 °", "30.0 °", "largest turn between samples"},
+         {"Depth, cervical third", "warning", "0.288 mm", "0.300 mm", "thinnest part"},
+         {"Undercuts along the insertion axis", "fail", "1.23 mm²", "0.00 mm²", "block-out"}}};
     report.calibration = ReportCalibration{
         6,
         0.0523,
@@ -181,6 +193,38 @@ TEST_F(ReportPdf, PagesAreA4HeadedByTheCaseAndNumbered) {
         EXPECT_NEAR(image.width(), 210 / 25.4 * 50, 1.5);
         EXPECT_NEAR(image.height(), 297 / 25.4 * 50, 1.5);
     }
+}
+
+// The guidance is in the PDF as it is in the HTML: the insertion axis, the enamel, the material
+// and each scorecard line with its status, figure and limit on one line.
+TEST_F(ReportPdf, HoldsTheGuidanceWithEachScorecardLineAndItsFigures) {
+    writeDesignReportPdf(path_, fullReport());
+    // The words as lines across the page: a table's row is one line, its cells left to right.
+    std::string text;
+    for (PdfPage page : pdfPages(path_)) {
+        std::sort(page.words.begin(), page.words.end(),
+                  [](const PdfWord& a, const PdfWord& b) { return a.yMin < b.yMin; });
+        for (size_t begin = 0, end; begin < page.words.size(); begin = end) {
+            for (end = begin + 1;
+                 end < page.words.size() && page.words[end].yMin - page.words[begin].yMin < 2;
+                 ++end) {
+            }
+            std::sort(page.words.begin() + long(begin), page.words.begin() + long(end),
+                      [](const PdfWord& a, const PdfWord& b) { return a.xMin < b.xMin; });
+            for (size_t k = begin; k < end; ++k)
+                text += (k > begin ? " " : "") + page.words[k].text;
+            text += "\n";
+        }
+    }
+    // The figures' spaces do not break (U+00A0): read as spaces.
+    for (size_t at; (at = text.find("\xC2\xA0")) != std::string::npos;) text.replace(at, 2, " ");
+    for (const char* expected :
+         {"Clinical guidance", "Insertion axis", "-10.0° / 22.5°", "Enamel",
+          "0.35 / 0.90 / 1.20 mm", "Material: feldspathic, at least 0.30 mm thick",
+          "Overall warning, for the 0.45 mm layer", "Margin smooth pass 12.3 ° 30.0 °",
+          "Depth, cervical third warning 0.288 mm 0.300 mm",
+          "Undercuts along the insertion axis FAILS 1.23 mm² 0.00 mm²"})
+        EXPECT_NE(text.find(expected), std::string::npos) << expected << " in\n" << text;
 }
 
 TEST_F(ReportPdf, HeadersBreakBetweenWordsAndFiguresNever) {

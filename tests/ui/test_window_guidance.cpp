@@ -2,7 +2,9 @@
 // an X server (xvfb-run) on the bundled fdi11 scan: a proposed margin replaces the points as one
 // undoable edit and the scorecard follows a dragged point; the insertion axis's tilts (and its
 // dragged arrow) change the undercuts, which match the core's; the axis is kept in the project;
-// depth by enamel keeps the dentin covered. Without a display every test is skipped.
+// depth by enamel keeps the dentin covered; the insertion axis, the enamel model, the material
+// and depth by enamel are undoable edits (a spin-box drag one edit) and kept in the project; the
+// Plan step prepares the design's layers. Without a display every test is skipped.
 
 #include <gtest/gtest.h>
 
@@ -10,12 +12,15 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QTest>
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
 
 #include "app/edit_history.h"
+#include "app/number_text.h"
+#include "app/report_contents.h"
 #include "app/tooth_design.h"
 #include "design/insertion_axis.h"
 #include "design/margin_proposal.h"
@@ -29,6 +34,7 @@
 #include "ui/main_window.h"
 #include "ui/margin_points_model.h"
 #include "ui/margin_proposal_panel.h"
+#include "ui/plan_panel.h"
 #include "window_fixture.h"
 
 namespace vp::test {
@@ -235,6 +241,185 @@ TEST_F(GuidanceTest, DepthByEnamelKeepsTheDentinCovered) {
     EXPECT_EQ(guidance()->enamel()->warningAreaMm2, 0.0);
     EXPECT_GT(guidance()->enamel()->minRemainingMm, 0.1 - 0.006);
     EXPECT_NE(line(*guidance()->scorecard(), "enamel")->status, CheckStatus::Fail);
+}
+
+// Each guidance edit is one undoable edit, and undo brings back the widgets, the design and the
+// figures of the maps.
+TEST_F(GuidanceTest, TheInsertionAxisTheEnamelModelAndTheMaterialAreUndoable) {
+    ASSERT_TRUE(window_->showStep("check"));
+    ASSERT_TRUE(waitForGuidance());
+    const UndercutMap feedUndercuts = *guidance()->undercuts();
+    const double feedExposedMm2 = guidance()->enamel()->exposedAreaMm2;
+    auto* incisal = guidance()->findChild<QDoubleSpinBox*>("insertionIncisal");
+    incisal->setValue(45.0);
+    EXPECT_EQ(undoStack()->undoLabel(), "insertion axis 0.0° / 45.0°");
+    ASSERT_TRUE(waitForGuidance());
+    EXPECT_GT(guidance()->undercuts()->undercutVertices, feedUndercuts.undercutVertices);
+    undoStack()->undo();
+    EXPECT_TRUE(guidance()->insertionTilt().isFeed());
+    EXPECT_DOUBLE_EQ(incisal->value(), 0.0);
+    ASSERT_TRUE(waitForGuidance());
+    EXPECT_EQ(guidance()->undercuts()->undercutMm, feedUndercuts.undercutMm);
+    undoStack()->redo();
+    EXPECT_DOUBLE_EQ(incisal->value(), 45.0);
+    undoStack()->undo();
+
+    // The mouse held on the spin box's up arrow steps it again and again: one edit.
+    const int edits = undoStack()->index();
+    const QPoint upArrow(incisal->width() - 4, incisal->height() / 4);
+    QTest::mousePress(incisal, Qt::LeftButton, {}, upArrow);
+    QTest::qWait(1200);
+    QTest::mouseRelease(incisal, Qt::LeftButton, {}, upArrow);
+    ASSERT_GE(incisal->value(), 15.0) << "the arrow repeated its step";
+    EXPECT_EQ(undoStack()->index(), edits + 1);
+    EXPECT_EQ(undoStack()->count(), edits + 1) << "one edit, the undone ones dropped";
+    undoStack()->undo();
+    EXPECT_DOUBLE_EQ(incisal->value(), 0.0);
+
+    // The enamel model: thicker cervical enamel, less dentin exposed by the 0.45 mm layer.
+    auto* cervical = guidance()->findChild<QDoubleSpinBox*>("enamelCervical");
+    ASSERT_TRUE(cervical);
+    EXPECT_DOUBLE_EQ(cervical->value(), 0.35);
+    cervical->setValue(0.6);
+    EXPECT_EQ(undoStack()->undoLabel(), "enamel model 0.60 / 0.90 / 1.20 mm");
+    EXPECT_DOUBLE_EQ(window_->design()->enamelModel().thirdsMm[0], 0.6);
+    ASSERT_TRUE(waitForGuidance());
+    EXPECT_LT(guidance()->enamel()->exposedAreaMm2, feedExposedMm2 - 1.0);
+    EXPECT_NE(guidance()->enamelText().indexOf("0.60 / 0.90 / 1.20 mm"), -1)
+        << guidance()->enamelText().toStdString();
+    undoStack()->undo();
+    EXPECT_DOUBLE_EQ(cervical->value(), 0.35);
+    EXPECT_DOUBLE_EQ(window_->design()->enamelModel().thirdsMm[0], 0.35);
+    ASSERT_TRUE(waitForGuidance());
+    EXPECT_EQ(guidance()->enamel()->exposedAreaMm2, feedExposedMm2);
+
+    // The material: the depth lines are held against its minimum thickness.
+    auto* material = guidance()->findChild<QComboBox*>("scorecardMaterial");
+    material->setCurrentIndex(material->findData("lithium-disilicate"));
+    EXPECT_EQ(undoStack()->undoLabel(), "material lithium-disilicate");
+    ASSERT_TRUE(waitForGuidance());
+    EXPECT_DOUBLE_EQ(line(*guidance()->scorecard(), "depth_middle")->limit, 0.5);
+    undoStack()->undo();
+    EXPECT_EQ(guidance()->material(), "feldspathic");
+    ASSERT_TRUE(waitForGuidance());
+    EXPECT_DOUBLE_EQ(line(*guidance()->scorecard(), "depth_middle")->limit, 0.3);
+
+    // Depth by enamel.
+    auto* byEnamel = window_->depthPanel()->findChild<QCheckBox*>("enamelProfile");
+    byEnamel->setChecked(true);
+    EXPECT_EQ(undoStack()->undoLabel(), "depth by enamel, keep 0.10 mm");
+    EXPECT_EQ(window_->design()->depthByEnamelMm(), 0.1);
+    undoStack()->undo();
+    EXPECT_FALSE(byEnamel->isChecked());
+    EXPECT_FALSE(window_->design()->depthByEnamelMm());
+    EXPECT_FALSE(window_->design()->preparationOptions().depthLimitMm);
+    undoStack()->redo();
+    EXPECT_TRUE(byEnamel->isChecked());
+    EXPECT_TRUE(window_->design()->preparationOptions().depthLimitMm);
+}
+
+TEST_F(GuidanceTest, DepthByEnamelTheEnamelModelAndTheMaterialAreKeptInTheProject) {
+    window_->depthPanel()->findChild<QCheckBox*>("enamelProfile")->setChecked(true);
+    window_->depthPanel()->enamelReserveBox()->setValue(0.15);
+    guidance()->findChild<QDoubleSpinBox*>("enamelCervical")->setValue(0.45);
+    auto* material = guidance()->findChild<QComboBox*>("scorecardMaterial");
+    material->setCurrentIndex(material->findData("lithium-disilicate"));
+    const std::filesystem::path dir = freshTestDirectory("vp_guidance_");
+    const std::string path = (dir / "enamel.vprep").string();
+    ASSERT_TRUE(window_->saveProject(QString::fromStdString(path)));
+
+    MainWindow reopened;
+    reopened.setCloseQuestion([] { return MainWindow::CloseChoice::Discard; });
+    ASSERT_TRUE(reopened.openProject(QString::fromStdString(path)))
+        << reopened.lastError().toStdString();
+    ASSERT_TRUE(reopened.design()->hasMargin());
+    EXPECT_EQ(reopened.design()->depthByEnamelMm(), 0.15);
+    EXPECT_EQ(reopened.depthPanel()->enamelReserveMm(), 0.15);
+    EXPECT_TRUE(reopened.design()->preparationOptions().depthLimitMm);
+    const std::array<double, 3> thirds{0.45, 0.90, 1.20};
+    EXPECT_EQ(reopened.design()->enamelModel().thirdsMm, thirds);
+    EXPECT_EQ(reopened.guidancePanel()->enamelModel().thirdsMm, thirds);
+    EXPECT_EQ(reopened.guidancePanel()->material(), "lithium-disilicate");
+    EXPECT_FALSE(reopened.editHistory()->canUndo()) << "a project opens with a fresh history";
+    // The same depth limit: the layer reopened is the layer saved.
+    const PreparationLayer saved = prepareLayers(window_->design()->segmented(), {0.45},
+                                                 window_->design()->preparationOptions())
+                                       .front();
+    const PreparationLayer again = prepareLayers(reopened.design()->segmented(), {0.45},
+                                                 reopened.design()->preparationOptions())
+                                       .front();
+    EXPECT_EQ(again.targetDepthMm, saved.targetDepthMm);
+}
+
+// The Plan step plans the layers the design prepares: with depth by enamel on (and no "Prepare
+// all layers" first), the planned layer is cut to the enamel as the Depth step's is.
+TEST_F(GuidanceTest, ThePlanStepPlansTheDesignsLayers) {
+    window_->depthPanel()->findChild<QCheckBox*>("enamelProfile")->setChecked(true);
+    window_->depthPanel()->setLayersMm({0.45});
+    PlanPanel* plan = window_->planPanel();
+    QSignalSpy planned(plan, &PlanPanel::planned);
+    QTest::mouseClick(plan->planButton(), Qt::LeftButton);
+    ASSERT_TRUE(planned.wait(120000));
+    ASSERT_TRUE(plan->currentPlan()) << plan->message().toStdString();
+    const PreparationLayer& layer = plan->currentPlan()->layers.front();
+    const PreparationLayer designed = prepareLayers(window_->design()->segmented(), {0.45},
+                                                    window_->design()->preparationOptions())
+                                          .front();
+    ASSERT_EQ(layer.targetDepthMm.size(), designed.targetDepthMm.size());
+    // The most cervical offset vertex: there the enamel model holds the cut back.
+    const Vec3 incisal = window_->viewport()->directions().incisal;
+    size_t cervical = 0;
+    for (size_t k = 0; k < designed.offsetVertices.size(); ++k)
+        if (designed.mesh.positions[designed.offsetVertices[k]].dot(incisal) <
+            designed.mesh.positions[designed.offsetVertices[cervical]].dot(incisal))
+            cervical = k;
+    EXPECT_LT(designed.targetDepthMm[cervical], 0.45 - 0.1);
+    EXPECT_EQ(layer.targetDepthMm[cervical], designed.targetDepthMm[cervical]);
+    EXPECT_EQ(layer.targetDepthMm, designed.targetDepthMm);
+
+    // Another depth profile: the plan made for the one before goes.
+    window_->depthPanel()->findChild<QCheckBox*>("enamelProfile")->setChecked(false);
+    EXPECT_FALSE(plan->currentPlan());
+}
+
+// The report holds what the Check step shows: the axis's tilts and undercuts, the enamel left
+// and every scorecard line with its figure, for the material named.
+TEST_F(GuidanceTest, TheReportHoldsTheInsertionAxisTheEnamelAndTheScorecard) {
+    guidance()->findChild<QDoubleSpinBox*>("insertionIncisal")->setValue(20.0);
+    auto* material = guidance()->findChild<QComboBox*>("scorecardMaterial");
+    material->setCurrentIndex(material->findData("lithium-disilicate"));
+    ASSERT_TRUE(waitForGuidance());
+    const std::string html = (freshTestDirectory("vp_guidance_report_") / "report.html").string();
+    ASSERT_TRUE(window_->exportReport(QString::fromStdString(html)))
+        << window_->lastError().toStdString();
+    std::string text = readFileBytes(html);
+    for (size_t at; (at = text.find("\xC2\xA0")) != std::string::npos;) text.replace(at, 2, " ");
+    const auto has = [&](const std::string& part) {
+        EXPECT_NE(text.find(part), std::string::npos) << part;
+    };
+    has("<h2 id=\"guidance\">Clinical guidance</h2>");
+    has("<td>0.0° / 20.0°</td>");
+    has("Undercuts of the 0.45 mm layer: area</th><td>" +
+        fixedText(guidance()->undercuts()->undercutAreaMm2, 2) + " mm²</td>");
+    has("Dentin exposed by the 0.45 mm layer</th><td>" +
+        fixedText(guidance()->enamel()->exposedAreaMm2, 2) + " mm²</td>");
+    has("<p>Material: lithium-disilicate, at least 0.50 mm thick");
+    const Scorecard& card = *guidance()->scorecard();
+    has(std::string("<p>Overall ") + checkStatusName(card.overall()) +
+        ", for the 0.45 mm layer (the deepest).</p>");
+    for (const ScorecardLine& l : card.lines) {
+        const std::string row = "<tr><td>" + scorecardCheckName(l.check) + "</td>";
+        const size_t at = text.find(row);
+        ASSERT_NE(at, std::string::npos) << row;
+        const std::string shown = text.substr(at, text.find("</tr>", at) - at);
+        EXPECT_NE(shown.find(l.status == CheckStatus::Fail ? "FAILS" : checkStatusName(l.status)),
+                  std::string::npos)
+            << shown;
+        if (l.unit == "mm") {
+            EXPECT_NE(shown.find(fixedText(l.value, 3) + " mm"), std::string::npos) << shown;
+        }
+    }
+    EXPECT_EQ(line(card, "depth_middle")->limit, 0.5);
 }
 
 }  // namespace vp::test
