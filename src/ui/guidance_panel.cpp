@@ -215,8 +215,11 @@ GuidancePanel::GuidancePanel(ViewportWidget* viewport, QWidget* parent)
     enamelColumn->addWidget(enamelLabel_);
     // The enamel model (docs/method.md §28): the defaults are the literature's means; a
     // dentist who measured this tooth's enamel (a CBCT) sets its own.
+    // Its own line under its label, so that the step stays as narrow as its dock.
+    auto* modelLabel = new QLabel(tr("Enamel model (cervical / middle / incisal third)"), enamel);
+    modelLabel->setWordWrap(true);
+    enamelColumn->addWidget(modelLabel);
     auto* modelRow = new QHBoxLayout;
-    modelRow->addWidget(new QLabel(tr("Model"), enamel));
     const char* const thirdNames[3] = {"enamelCervical", "enamelMiddle", "enamelIncisal"};
     const QString thirdTips[3] = {tr("Labial enamel thickness at the centre of the cervical third"),
                                   tr("Labial enamel thickness at the centre of the middle third"),
@@ -364,6 +367,7 @@ void GuidancePanel::showWhy(const QString& why) {
     enamelLabel_->hide();
     cardTitle_->clear();
     cardTitle_->hide();
+    cardTable_->hide();
 }
 
 InsertionTilt GuidancePanel::insertionTilt() const {
@@ -547,6 +551,7 @@ void GuidancePanel::finish(const std::shared_ptr<Result>& result, std::exception
 
 void GuidancePanel::showScorecard() {
     cardTable_->setRowCount(0);
+    cardTable_->setVisible(card_.has_value());
     if (!card_) {
         cardTitle_->setText(tr("No scorecard: %1").arg(cardError_));
         return;

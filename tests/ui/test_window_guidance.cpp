@@ -389,9 +389,15 @@ TEST_F(GuidanceTest, TheReportHoldsTheInsertionAxisTheEnamelAndTheScorecard) {
     auto* material = guidance()->findChild<QComboBox*>("scorecardMaterial");
     material->setCurrentIndex(material->findData("lithium-disilicate"));
     ASSERT_TRUE(waitForGuidance());
-    const std::string html = (freshTestDirectory("vp_guidance_report_") / "report.html").string();
+    const std::filesystem::path dir = freshTestDirectory("vp_guidance_report_");
+    const std::string html = (dir / "report.html").string();
     ASSERT_TRUE(window_->exportReport(QString::fromStdString(html)))
         << window_->lastError().toStdString();
+    // The PDF is made from the same HTML (test_report_pdf reads the section back from a PDF).
+    const std::string pdf = (dir / "report.pdf").string();
+    ASSERT_TRUE(window_->exportReport(QString::fromStdString(pdf)))
+        << window_->lastError().toStdString();
+    EXPECT_GT(std::filesystem::file_size(pdf), 10000u);
     std::string text = readFileBytes(html);
     for (size_t at; (at = text.find("\xC2\xA0")) != std::string::npos;) text.replace(at, 2, " ");
     const auto has = [&](const std::string& part) {
