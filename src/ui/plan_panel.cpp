@@ -244,11 +244,12 @@ bool PlanPanel::plan(const SegmentedTooth& tooth, std::vector<PreparationLayer> 
     future_ = runInBackground(
         this,
         [result = running_, tooth, prepared = std::move(prepared), depths = std::move(depthsMm), s,
-         neighbour = neighbour_, fraction = fraction_, cancel = cancelRequested_,
+         design = design_, neighbour = neighbour_, fraction = fraction_, cancel = cancelRequested_,
          scanName = std::move(scanName), scan = std::move(scan)]() mutable {
             PlanRequest request;
             request.depthsMm = std::move(depths);
             request.settings = s;
+            request.design = design;
             request.prepared = std::move(prepared);
             request.neighbour = std::move(neighbour);
             *result = planPreparation(tooth, std::move(request), [fraction, cancel](double done) {

@@ -28,9 +28,10 @@ CutSimulationOptions coarse() {
 }
 
 // The window's plan of two layers with the Plan step's default settings.
-PlanRequest twoLayers() {
+PlanRequest twoLayers(const PreparationOptions& design) {
     PlanRequest request;
     request.depthsMm = {0.15, 0.30};
+    request.design = design;
     return request;
 }
 
@@ -43,7 +44,7 @@ class CutSimulationTest : public ::testing::Test {
         ToothDesign design(**scan_);
         design.updateMargin(readMarginPoints(kMargin));
         plan_ = new std::shared_ptr<const PreparationPlan>(std::make_shared<const PreparationPlan>(
-            planPreparation(design.segmented(), twoLayers())));
+            planPreparation(design.segmented(), twoLayers(design.preparationOptions()))));
         run_ = new CutSimulation;
         run_->start(*plan_, *scan_, coarse());
         EXPECT_TRUE(run_->running());

@@ -3,13 +3,17 @@
 // path planInRobotFrame gives for the same layers, every point the model-frame plan's carried
 // by the calibration; a workspace that refuses a point stops it naming the layer, pass and
 // point; the depth step's layers are used as they are only when they were prepared with the
-// settings' bur and margin type, otherwise they are prepared again with the design's zones.
+// settings' bur and margin type, otherwise they are prepared again with the design's zones; the
+// plan's layers are the design's, its depth by enamel kept.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "app/preparation_plan.h"
+#include "app/tooth_design.h"
 #include "design/margin_points.h"
 #include "design/segmentation.h"
 #include "design/tooth_surface.h"
@@ -111,6 +115,50 @@ TEST(PreparationPlan, DepthStepLayersAreUsedOnlyWhenPreparedWithTheSettingsMargi
     ASSERT_TRUE(expected.zoneWeights);
     EXPECT_EQ(other.layers[0].mesh.positions,
               prepareLayers(bundledTooth(), request.depthsMm, expected)[0].mesh.positions);
+}
+
+// The largest difference of the depth asked at the offset vertices, mm.
+double largestTargetDifferenceMm(const PreparationLayer& a, const PreparationLayer& b) {
+    EXPECT_EQ(a.offsetVertices, b.offsetVertices);
+    double largest = 0.0;
+    for (size_t k = 0; k < a.targetDepthMm.size() && k < b.targetDepthMm.size(); ++k)
+        largest = std::max(largest, std::abs(a.targetDepthMm[k] - b.targetDepthMm[k]));
+    return largest;
+}
+
+TEST(PreparationPlan, ThePlansLayersAreTheDesignsWithDepthByEnamel) {
+    ToothDesign design(readMesh(kStem + ".stl"));
+    design.updateMargin(readMarginPoints(kStem + ".margin.csv"));
+    design.setDepthByEnamel(0.1);
+    const PreparationOptions& options = design.preparationOptions();
+    const std::vector<double> depths{0.45};
+    const PreparationLayer designed = prepareLayers(design.segmented(), depths, options).front();
+    // Cervically the enamel model (0.35 mm) less the reserve holds the 0.45 mm layer back.
+    const double shallowestMm =
+        *std::min_element(designed.targetDepthMm.begin(), designed.targetDepthMm.end());
+    ASSERT_LT(shallowestMm, 0.35 - 0.1 + 1e-9);
+
+    // No depth step layers: the plan prepares them, with the design's options.
+    PlanRequest request;
+    request.depthsMm = depths;
+    request.design = options;
+    const PreparationPlan plan = planPreparation(design.segmented(), request);
+    ASSERT_EQ(plan.layers.size(), 1u);
+    EXPECT_EQ(largestTargetDifferenceMm(plan.layers.front(), designed), 0.0);
+    EXPECT_EQ(plan.layers.front().mesh.positions, designed.mesh.positions);
+    ASSERT_EQ(plan.path.layers.size(), 1u);
+
+    // Another margin type: prepared again for it, still cut to the enamel.
+    PlanRequest chamfer = request;
+    chamfer.settings.marginProfile = MarginProfile::Chamfer;
+    chamfer.prepared = {designed};
+    PreparationOptions chamfered = options;
+    chamfered.marginProfile = MarginProfile::Chamfer;
+    const PreparationLayer designedChamfer =
+        prepareLayers(design.segmented(), depths, chamfered).front();
+    const PreparationPlan chamferPlan = planPreparation(design.segmented(), chamfer);
+    EXPECT_EQ(largestTargetDifferenceMm(chamferPlan.layers.front(), designedChamfer), 0.0);
+    EXPECT_EQ(chamferPlan.layers.front().mesh.positions, designedChamfer.mesh.positions);
 }
 
 }  // namespace
