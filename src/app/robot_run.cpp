@@ -29,6 +29,7 @@ RunStart RobotRun::send(const std::vector<int>& layers) {
     sent_.clear();
     layersDone_ = 0;
     lastReport_.reset();
+    interrupted_ = false;
     RunRecord sent;
     sent.startedUtc = clock_();
     sent.simulated = session_->source().simulated;
@@ -69,13 +70,34 @@ RunStart RobotRun::resume() {
     return start(true);
 }
 
+bool RobotRun::canRestart() const {
+    return !running_ && !waiting_ && interrupted_ && queuePos_ < queue_.size() &&
+           (!lastReport_ || lastReport_->robotStopped);
+}
+
+std::optional<int> RobotRun::interruptedLayer() const {
+    if (!canResume() && !canRestart()) return std::nullopt;
+    return queue_[queuePos_];
+}
+
+RunStart RobotRun::restartLayer() {
+    if (running_) return {RunRefusal::Busy, {}};
+    if (!canRestart()) return {RunRefusal::NotInterrupted, {}};
+    if (const RunRefusal r = checkStillHolds(); r != RunRefusal::None) return {r, {}};
+    return start(false);
+}
+
 RunStart RobotRun::start(bool resuming) {
     RunStart s;
     s.layer.layer = queue_[queuePos_];
     s.layer.position = queuePos_;
     s.layer.layersInSend = queue_.size();
     if (resuming) s.layer.from = lastReport_->resume;
-    s.layer.home = !homed_;
+    // A resume homes after reconnecting and re-enters from above the stop position
+    // (robot::resumeJob); any other start from where a layer stopped homes first, so that its
+    // transit to the first point starts clear of the tooth (docs/method.md §48).
+    s.layer.home = !homed_ || (!resuming && standsWhereStopped_);
+    interrupted_ = false;
     runSource_ = session_->source();
     session_->rearm();  // the dentist starts something new after a stop
     running_ = true;
@@ -113,6 +135,10 @@ LayerOutcome RobotRun::finish(const LayerStart& start, std::exception_ptr error,
                               const robot::JobReport& report) {
     running_ = false;
     if (start.home && !error) homed_ = true;
+    // Nothing may have moved (a refused transit), but homing or the first moves may have:
+    // the next start homes first either way.
+    standsWhereStopped_ = error || report.reason != robot::StopReason::Completed;
+    interrupted_ = standsWhereStopped_;
     if (error) {
         // Nothing of the layer was sent (a refused transit, a failed homing) or the driver
         // failed outside the stream: no resume point to offer.

@@ -10,7 +10,12 @@
 //   the robot frame (jobChecked), or when the plan no longer fits the design (which also drops
 //   the checked job);
 // - Continue only while waiting after a finished layer, Resume only after a layer that
-//   stopped with a resume point; both only while the check still holds;
+//   stopped with a resume point, Start again only after a layer that stopped or failed before
+//   its end with the robot known to be stopped; all only while the check still holds;
+// - after a layer stopped the arm stands where it stopped, maybe in the cut: any start but a
+//   resume homes first unless the dentist homed it since (a straight transit from there to
+//   the layer's first point could cross the tooth); a resume re-enters from above the stop
+//   position itself (robot::resumeJob, docs/method.md §22.3, §48);
 // - the emergency stop is passed to the session at once (RobotSession::emergencyStop); between
 //   layers it also ends the Send, so neither Continue nor Resume sends anything after it;
 // - a resume sends the layer's points from the resume point on: none twice, none skipped.
@@ -39,13 +44,14 @@ namespace vp {
 /// Why a start (Send, Continue, Resume) was refused; None: it started.
 enum class RunRefusal {
     None,
-    Busy,          ///< a layer runs
-    NotConnected,  ///< no robot
-    NotChecked,    ///< no path checked in the robot frame, or the plan or calibration changed
-    PlanChanged,   ///< the design changed after planning (the checked job is dropped)
-    NoLayers,      ///< no layer chosen
-    NotWaiting,    ///< Continue without a finished layer and one to follow
-    NoResumePoint  ///< Resume without a stopped layer that can go on
+    Busy,           ///< a layer runs
+    NotConnected,   ///< no robot
+    NotChecked,     ///< no path checked in the robot frame, or the plan or calibration changed
+    PlanChanged,    ///< the design changed after planning (the checked job is dropped)
+    NoLayers,       ///< no layer chosen
+    NotWaiting,     ///< Continue without a finished layer and one to follow
+    NoResumePoint,  ///< Resume without a stopped layer that can go on
+    NotInterrupted  ///< Start again without a layer of the Send that stopped before its end
 };
 
 /// Where a run stands.
@@ -63,7 +69,8 @@ struct LayerStart {
     size_t position = 0;                     ///< 0-based within the Send
     size_t layersInSend = 0;                 ///< how many layers the Send has
     std::optional<robot::ResumePoint> from;  ///< set: resume from here
-    bool home = false;                       ///< home the robot first (not homed since connect)
+    /// Home the robot first: not homed since connecting, or it stands where a layer stopped.
+    bool home = false;
 };
 
 /// The outcome of a start: refused (why), or started (the layer to run).
@@ -101,9 +108,15 @@ class RobotRun {
     /// A robot was connected (not homed yet) or the link was closed (which also ends the pause
     /// between layers).
     void linkChanged();
-    /// The robot was homed outside a layer run.
-    void setHomed() { homed_ = true; }
+    /// The robot was homed outside a layer run (it no longer stands where a layer stopped).
+    void setHomed() {
+        homed_ = true;
+        standsWhereStopped_ = false;
+    }
+    /// Homed since connecting, and not moved off HOME by a layer since.
     bool homed() const { return homed_; }
+    /// The arm stands where a layer stopped or failed (not homed since).
+    bool standsWhereStopped() const { return standsWhereStopped_; }
 
     /// Starts a Send of `layers` (0-based, in this order): counters reset, the first layer
     /// started. Refused (Busy, Waiting counts as Busy: NotWaiting is Continue's) as above.
@@ -112,6 +125,9 @@ class RobotRun {
     RunStart continueWithNextLayer();
     /// Starts the stopped layer again from its resume point (JobReport::resume).
     RunStart resume();
+    /// Starts the layer that stopped or failed before its end again from its first point,
+    /// homing first unless homed since the stop (LayerStart::home).
+    RunStart restartLayer();
 
     /// Runs a started layer to its end or a stop: homes first when start.home, then
     /// RobotSession::runLayer or resumeLayer. Any thread; touches only the session.
@@ -133,6 +149,11 @@ class RobotRun {
     bool waitingToContinue() const { return waiting_; }
     /// Whether resume() would start (the check aside).
     bool canResume() const;
+    /// Whether restartLayer() would start (the check aside).
+    bool canRestart() const;
+    /// The layer (0-based) Resume or Start again would run: the one of the Send that stopped
+    /// or failed before its end; unset when there is none.
+    std::optional<int> interruptedLayer() const;
     /// The layer Continue starts, when waiting.
     std::optional<int> nextLayer() const;
     /// The last layer run's report; empty before one ended and after one failed.
@@ -172,6 +193,8 @@ class RobotRun {
     std::function<bool()> planIsCurrent_;
     bool jobChecked_ = false;
     bool homed_ = false;
+    bool standsWhereStopped_ = false;
+    bool interrupted_ = false;  ///< the layer at queuePos_ stopped or failed before its end
     bool running_ = false;
     bool waiting_ = false;
     std::vector<int> queue_;  ///< layers of this Send, in order

@@ -4,12 +4,12 @@
 // current preparation area and sends the current plan; the measure step uses the plan's layers
 // and the robot's calibration.
 
+#include <QAbstractButton>
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QToolBar>
-#include <QToolButton>
 #include <QVBoxLayout>
 
 #include "app/preparation_plan.h"
@@ -19,7 +19,6 @@
 #include "main_window.h"
 #include "margin_points_model.h"
 #include "measure_panel.h"
-#include "path_display.h"
 #include "plan_panel.h"
 #include "robot_panel.h"
 #include "simulated_cut_panel.h"
@@ -50,14 +49,13 @@ void MainWindow::createWorkflowSteps() {
     connect(robot_, &RobotPanel::busyChanged, this, &MainWindow::updateStepStates);
     connect(measure_, &MeasurePanel::measured, this, &MainWindow::updateStepStates);
 
-    // The emergency stop stays in sight whichever step is in front.
+    // The one emergency stop stays in sight whichever step is in front: a toolbar that
+    // cannot be moved or hidden.
     QToolBar* bar = addToolBar(tr("Robot"));
     bar->setObjectName("robotToolBar");
-    bar->addAction(robot_->emergencyStopAction());
-    bar->widgetForAction(robot_->emergencyStopAction())
-        ->setStyleSheet(
-            "QToolButton { background: rgb(200, 25, 20); color: white; "
-            "font-weight: bold; padding: 4px 10px; }");
+    bar->setMovable(false);
+    bar->toggleViewAction()->setVisible(false);
+    bar->addWidget(robot_->stopButton());
 
     connect(plan_, &PlanPanel::planRequested, this, &MainWindow::requestPlan);
     connect(plan_, &PlanPanel::settingsEdited, this, &MainWindow::planSettingsEdited);
@@ -80,7 +78,7 @@ void MainWindow::createWorkflowSteps() {
         simulation_->setPlan(plan_->currentPlan(), document_.scan());
     });
     // During a Send: the layer running drawn with the part done in the Done style, and the bur
-    // on the model at the last point the robot reports executed (docs/method.md §41).
+    // on the model where the arm is read back (docs/method.md §41, §48).
     connect(robot_, &RobotPanel::progressed, this, [this](int layer, qulonglong done, qulonglong) {
         const std::shared_ptr<const PreparationPlan> plan = plan_->currentPlan();
         if (!plan || layer < 0 || layer >= int(plan->path.layers.size())) return;
@@ -89,7 +87,7 @@ void MainWindow::createWorkflowSteps() {
         if (shown.depthMm != path.depthMm || shown.passes.size() != path.passes.size())
             viewport_->setToolPath(path);
         viewport_->setPointsDone(done);
-        const std::optional<Vec3> at = done > 0 ? layerPoint(path, done - 1) : std::nullopt;
+        const std::optional<Vec3> at = robot_->armInModel();
         if (!at) return;
         // The shank stands along the robot's z axis, carried into the model frame.
         const Vec3 axis =

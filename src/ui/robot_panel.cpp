@@ -15,6 +15,7 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <chrono>
@@ -43,25 +44,32 @@ QString poseText(const robot::Pose& p) {
 
 RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     auto* column = new QVBoxLayout(this);
-    // What must stay in sight while the arm moves: the emergency stop, the buttons that start
-    // and go on, where the run is, and its last message. The window pins it under the step's
-    // scrolling part (statusBox()); it is not in the panel's own layout.
+    // What must stay in sight while the arm moves: the buttons that start and go on, where
+    // the run is, and its last message. The window pins it under the step's scrolling part
+    // (statusBox()); it is not in the panel's own layout.
     status_ = new QWidget(this);
     status_->setObjectName("robotStatus");
     auto* statusColumn = new QVBoxLayout(status_);
     statusColumn->setContentsMargins(0, 4, 0, 0);
-    stop_ = new QPushButton(tr("EMERGENCY STOP"), status_);
-    stop_->setObjectName("emergencyStop");
-    stop_->setMinimumHeight(40);
-    stop_->setStyleSheet(
-        "QPushButton { background: rgb(200, 25, 20); color: white; font-weight: bold; }");
-    stop_->setToolTip(tr("Stops the robot at once: force-stop, queue cleared, spindle off"));
-    connect(stop_, &QPushButton::clicked, this, &RobotPanel::emergencyStop);
+    // One emergency stop, and one only, so there is no doubt which to press: the window shows
+    // it on every step (the Measure step moves the arm too); Esc triggers it from anywhere.
     stopAction_ = new QAction(tr("EMERGENCY STOP"), this);
     stopAction_->setObjectName("emergencyStopAction");
     stopAction_->setShortcut(QKeySequence(Qt::Key_Escape));
     stopAction_->setShortcutContext(Qt::ApplicationShortcut);
+    stopAction_->setToolTip(
+        tr("Stops the robot at once: force-stop, queue cleared, spindle off (Esc)"));
     connect(stopAction_, &QAction::triggered, this, &RobotPanel::emergencyStop);
+    auto* stop = new QToolButton(this);
+    stop->setDefaultAction(stopAction_);
+    stop->setObjectName("emergencyStop");
+    stop->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    stop->setMinimumSize(190, 40);
+    stop->setStyleSheet(
+        "QToolButton { background: rgb(200, 25, 20); color: white; font-weight: bold; "
+        "font-size: 15px; border: 2px solid rgb(120, 10, 5); border-radius: 4px; "
+        "padding: 4px 14px; } QToolButton:pressed { background: rgb(150, 15, 10); }");
+    stop_ = stop;
 
     // Connection.
     auto* link = new QGroupBox(tr("Robot"), this);
@@ -149,8 +157,16 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     continue_->setToolTip(tr("Cut the next layer after inspecting the tooth"));
     resume_ = new QPushButton(tr("Resume"), status_);
     resume_->setObjectName("resume");
+    resume_->setToolTip(
+        tr("Go on from the next point: home, above the stop position, straight down into the "
+           "cut"));
+    restart_ = new QPushButton(tr("Start again"), status_);
+    restart_->setObjectName("restartLayer");
+    restart_->setToolTip(tr("Cut the stopped layer again from its first point, homing first"));
+    // Continue after a finished layer, or the two ways on after a stop: never both.
     jobRow->addWidget(continue_);
     jobRow->addWidget(resume_);
+    jobRow->addWidget(restart_);
     statusColumn->addLayout(jobRow);
     progress_ = new QProgressBar(status_);
     progress_->setRange(0, 1);
@@ -160,20 +176,20 @@ RobotPanel::RobotPanel(QWidget* parent) : QWidget(parent) {
     current_->setObjectName("currentPoint");
     current_->setWordWrap(true);
     statusColumn->addWidget(current_);
-    statusColumn->addWidget(stop_);
     connect(check_, &QPushButton::clicked, this, &RobotPanel::checkPath);
     connect(send_, &QPushButton::clicked, this, &RobotPanel::sendLayers);
     connect(continue_, &QPushButton::clicked, this, &RobotPanel::continueWithNextLayer);
     connect(resume_, &QPushButton::clicked, this, &RobotPanel::resume);
+    connect(restart_, &QPushButton::clicked, this, &RobotPanel::restartLayer);
 
     message_ = new QLabel(status_);
     message_->setObjectName("robotMessage");
     message_->setWordWrap(true);
     message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    statusColumn->insertWidget(statusColumn->count() - 1, message_);
+    statusColumn->addWidget(message_);
     column->addStretch(1);
     robotButtons_.insert(robotButtons_.end(),
-                         {connect_, home_, readPose, check_, send_, continue_, resume_});
+                         {connect_, home_, readPose, check_, send_, continue_, resume_, restart_});
     refreshPorts();
     updateButtons();
     showScan();
@@ -239,15 +255,26 @@ void RobotPanel::setBusy(bool busy) {
 
 void RobotPanel::updateButtons() {
     for (QWidget* w : robotButtons_) w->setEnabled(!busy_);
+    // After a stop: which point Resume goes on from and which layer either runs.
+    const std::optional<int> stoppedLayer = run_.interruptedLayer();
+    continue_->setVisible(!stoppedLayer);
+    resume_->setVisible(stoppedLayer.has_value());
+    restart_->setVisible(stoppedLayer.has_value());
+    if (stoppedLayer) {
+        resume_->setText(run_.canResume() ? tr("Resume layer %1 from point %2")
+                                                .arg(*stoppedLayer + 1)
+                                                .arg(run_.lastReport()->resume->nextMove + 1)
+                                          : tr("Resume"));
+        restart_->setText(tr("Start layer %1 again").arg(*stoppedLayer + 1));
+    }
     if (busy_) return;
     const bool connected = session_->connected();
     home_->setEnabled(connected);
     check_->setEnabled(plan_ && registration_);
     send_->setEnabled(connected && jobReady() && !run_.waitingToContinue());
     continue_->setEnabled(connected && run_.waitingToContinue() && jobReady());
-    resume_->setEnabled(connected && jobReady() && run_.lastReport() &&
-                        run_.lastReport()->resume.has_value() &&
-                        run_.lastReport()->reason != robot::StopReason::Completed);
+    resume_->setEnabled(connected && jobReady() && run_.canResume());
+    restart_->setEnabled(connected && jobReady() && run_.canRestart());
     connect_->setText(connected ? tr("Disconnect") : tr("Connect"));
 }
 
@@ -311,6 +338,11 @@ bool RobotPanel::homeRobot() {
         [this] {
             run_.setHomed();
             showPose();
+            QString text = tr("The robot is homed.");
+            if (const std::optional<int> layer = run_.interruptedLayer())
+                text +=
+                    tr(" Layer %1 stays where it stopped: %2").arg(*layer + 1).arg(nextAfterStop());
+            setMessage(text);
         });
     return true;
 }
@@ -321,7 +353,8 @@ void RobotPanel::showPose() {
     try {
         const std::string label = poseSourceLabel(session_->source());
         device_->setText(
-            tr("Pose %1").arg(poseText(session_->pose())) +
+            (run_.homed() && !run_.standsWhereStopped() ? tr("Homed: pose %1") : tr("Pose %1"))
+                .arg(poseText(session_->pose())) +
             (label.empty() ? QString() : tr(" — %1").arg(QString::fromStdString(label))));
     } catch (const std::exception& e) {
         setMessage(tr("Reading the pose failed.\n%1").arg(userMessage(e)));
@@ -406,6 +439,7 @@ std::vector<int> RobotPanel::layersToSend() const {
 
 bool RobotPanel::sendLayers() {
     if (busy_ || (confirmSend_ && !confirmSend_())) return false;
+    armPose_.reset();  // the bur shows where the arm is in this Send
     return started(run_.send(layersToSend()), true);
 }
 
@@ -417,6 +451,16 @@ bool RobotPanel::continueWithNextLayer() {
 bool RobotPanel::resume() {
     if (busy_) return false;
     return started(run_.resume(), false);
+}
+
+bool RobotPanel::restartLayer() {
+    if (busy_) return false;
+    return started(run_.restartLayer(), false);
+}
+
+std::optional<Vec3> RobotPanel::armInModel() const {
+    if (!armPose_ || !registration_) return std::nullopt;
+    return registration_->modelToRobot.inverse().apply(Vec3(armPose_->x, armPose_->y, armPose_->z));
 }
 
 bool RobotPanel::started(const RunStart& start, bool sending) {
@@ -442,6 +486,7 @@ bool RobotPanel::started(const RunStart& start, bool sending) {
         case RunRefusal::Busy:
         case RunRefusal::NotWaiting:
         case RunRefusal::NoResumePoint:
+        case RunRefusal::NotInterrupted:
             break;
     }
     updateButtons();
@@ -458,7 +503,8 @@ robot::ProgressCallback RobotPanel::progressCallback(const LayerStart& start) {
         *last = now;
         QMetaObject::invokeMethod(
             this,
-            [this, start, done = p.pointsDone, total = p.pointsTotal] {
+            [this, start, done = p.pointsDone, total = p.pointsTotal, pose = p.pose] {
+                if (pose) armPose_ = pose;
                 progress_->setRange(0, int(total));
                 progress_->setValue(int(done));
                 current_->setText(tr("Layer %1 (%2 of %3): point %4 of %5")
@@ -485,11 +531,16 @@ void RobotPanel::startLayer(const LayerStart& start) {
                           .arg(start.position + 1)
                           .arg(start.layersInSend) +
                       runLabel());
-    setMessage(
-        (start.from
-             ? tr("Resuming layer %1 from point %2").arg(layer + 1).arg(start.from->nextMove + 1)
-             : tr("Cutting layer %1").arg(layer + 1)) +
-        runLabel() + "...");
+    QString what;
+    if (start.from)
+        what = tr("Resuming layer %1 from point %2, entering from above the stop position")
+                   .arg(layer + 1)
+                   .arg(start.from->nextMove + 1);
+    else if (start.home)
+        what = tr("Homing, then cutting layer %1 from point 1").arg(layer + 1);
+    else
+        what = tr("Cutting layer %1 from point 1").arg(layer + 1);
+    setMessage(what + runLabel() + "...");
     keep(runInBackground(
         this, [this, start, report, progress] { *report = run_.execute(start, progress); },
         [this, start, report](std::exception_ptr error) { layerEnded(start, error, *report); }));
@@ -503,7 +554,8 @@ void RobotPanel::layerEnded(const LayerStart& start, std::exception_ptr error,
     const size_t total = session_->job().layers[size_t(layer)].moves.size();
     switch (outcome) {
         case LayerOutcome::Failed:
-            setMessage(tr("Layer %1 could not run.\n%2").arg(layer + 1).arg(userMessage(error)));
+            setMessage(tr("Layer %1 could not run.\n%2").arg(layer + 1).arg(userMessage(error)) +
+                       (run_.canRestart() ? "\n" + nextAfterStop() : QString()));
             break;
         case LayerOutcome::LayerDone:
         case LayerOutcome::AllDone:
@@ -526,6 +578,7 @@ void RobotPanel::layerEnded(const LayerStart& start, std::exception_ptr error,
             break;
     }
     updateButtons();
+    if (!error) showArmAtRest(start, report, total);
     emit layerRunEnded();
 }
 
@@ -538,17 +591,46 @@ void RobotPanel::showStop(int layer, const robot::JobReport& report, size_t tota
                        .arg(QString::fromStdString(report.message))
                        .arg(last + 1)
                        .arg(total);
-    if (report.resume) {
-        resume_->setText(tr("Resume from point %1").arg(report.resume->nextMove + 1));
-        text += tr("\nCheck the tooth and the robot, then resume from point %1.")
-                    .arg(report.resume->nextMove + 1);
-    } else {
-        resume_->setText(tr("Resume"));
-        text += tr("\nNo safe resume point: home the robot and check the tooth.");
-    }
+    if (!report.resume) text += tr("\nNo safe resume point on the planned path.");
+    const QString next = nextAfterStop();
+    if (!next.isEmpty()) text += tr("\nCheck the tooth and the robot. ") + next;
     if (!report.robotStopped)
         text += tr("\nThe robot's state is unknown: switch it off at the power switch.");
     setMessage(text);
+}
+
+// The arm comes to rest after the last poll read it (a stop's deceleration, the layer's last
+// move): the bur is drawn where it rests.
+void RobotPanel::showArmAtRest(const LayerStart& start, const robot::JobReport& report,
+                               size_t total) {
+    if (!session_->connected()) return;
+    try {
+        armPose_ = session_->pose();
+    } catch (const std::exception&) {
+        return;  // the link is gone: the bur stays where the arm was last read
+    }
+    const bool completed = report.reason == robot::StopReason::Completed;
+    const long last = report.lastLayer == start.layer ? report.lastExecutedMove : -1;
+    emit progressed(start.layer, completed ? total : size_t(last + 1), total);
+}
+
+QString RobotPanel::nextAfterStop() const {
+    const std::optional<int> layer = run_.interruptedLayer();
+    if (!layer) return QString();
+    const QString again =
+        tr("start layer %1 again from point 1 (%2)")
+            .arg(*layer + 1)
+            .arg(run_.standsWhereStopped() ? tr("homing first") : tr("from HOME"));
+    const QString resume =
+        run_.canResume()
+            ? tr("Resume layer %1 from point %2 (homing, then down into the cut from above the "
+                 "stop position)")
+                  .arg(*layer + 1)
+                  .arg(run_.lastReport()->resume->nextMove + 1)
+            : QString();
+    if (!run_.canRestart()) return resume + ".";
+    if (resume.isEmpty()) return tr("You can %1.").arg(again);
+    return tr("%1, or %2.").arg(resume, again);
 }
 
 void RobotPanel::emergencyStop() {

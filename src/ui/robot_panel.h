@@ -12,8 +12,10 @@
 // worker thread through the core job runner, with the progress, the current layer and point,
 // a pause after each layer for the dentist to inspect (Continue, once the check still holds
 // after any change of the plan or the table), and the emergency stop, always visible, which
-// stops the stream at once. A fault says what happened and offers "Resume from point N". The
-// sending itself, with its safety rules, is app/robot_run.h; the step drives and shows it.
+// stops the stream at once. A stop or fault says what happened and in which layer, and offers
+// "Resume layer L from point N" and "Start layer L again"; homing says the arm is homed. During
+// a Send the arm's read-back pose is kept for the window's bur (armInModel). The sending
+// itself, with its safety rules, is app/robot_run.h; the step drives and shows it.
 
 #include <QFuture>
 #include <QWidget>
@@ -32,6 +34,7 @@
 #include "trajectory/calibration_check.h"
 #include "trajectory/rigid_registration.h"
 
+class QAbstractButton;
 class QAction;
 class QComboBox;
 class QDoubleSpinBox;
@@ -56,7 +59,7 @@ class RobotPanel : public QWidget {
     RobotSession& session() { return *session_; }
     /// Shared with the measure step.
     std::shared_ptr<RobotSession> sharedSession() const { return session_; }
-    /// The toolbar's emergency stop (the panel shows its own button too).
+    /// The emergency stop's action (Esc, from any step), which stopButton() shows.
     QAction* emergencyStopAction() const { return stopAction_; }
 
     /// The plan to send (null: none); `isCurrent` tells whether it still fits the design.
@@ -129,6 +132,8 @@ class RobotPanel : public QWidget {
     bool sendLayers();
     bool continueWithNextLayer();
     bool resume();
+    /// Starts the stopped layer again from its first point (RobotRun::restartLayer).
+    bool restartLayer();
     void emergencyStop();
 
     bool busy() const { return busy_; }
@@ -152,15 +157,22 @@ class RobotPanel : public QWidget {
     const QString& message() const { return messageText_; }
     /// When the emergency stop was last pressed, on the link's clock (RobotSession::linkTime).
     double lastStopTime() const { return run_.lastStopTime(); }
+    /// Where the arm was last read during the Send (GetPose, the bur's ball centre) carried into
+    /// the model frame through the calibration, the registration's inverse (docs/method.md
+    /// §48); unset before the first read of a Send or without a registration.
+    std::optional<Vec3> armInModel() const;
 
     QPushButton* sendButton() const { return send_; }
     QPushButton* continueButton() const { return continue_; }
     QPushButton* resumeButton() const { return resume_; }
-    QPushButton* stopButton() const { return stop_; }
+    QPushButton* restartButton() const { return restart_; }
+    /// The one emergency stop: not in the panel's layout; the window keeps it in sight on
+    /// every step (its toolbar), since the Measure step moves the arm too.
+    QAbstractButton* stopButton() const { return stop_; }
     QProgressBar* progressBar() const { return progress_; }
     QLabel* currentLabel() const { return current_; }
-    /// The emergency stop, Send, Continue and Resume, the progress, the current layer and
-    /// point and the last message, in one box that is not in the panel's layout: the window
+    /// Send, Continue, Resume and Start again, the progress, the current layer and point and
+    /// the last message, in one box that is not in the panel's layout: the window
     /// places it under the scrolling part of the step, always in sight.
     QWidget* statusBox() const { return status_; }
 
@@ -178,7 +190,8 @@ class RobotPanel : public QWidget {
     void layerRunEnded();
     /// An event was added to the run record (layerRun().records()), as it happened.
     void runRecorded();
-    /// Progress of the running layer (on the window's thread).
+    /// Progress of the running layer (on the window's thread), and once more where the arm
+    /// rests after it (armInModel() then holds the pose read).
     void progressed(int layer, qulonglong pointsDone, qulonglong pointsTotal);
 
   private:
@@ -196,6 +209,11 @@ class RobotPanel : public QWidget {
                     const robot::JobReport& report);
     /// How a stopped layer ended and what the dentist can do next.
     void showStop(int layer, const robot::JobReport& report, size_t total);
+    /// What the dentist can do about the interrupted layer (Resume, Start again), or "".
+    QString nextAfterStop() const;
+    /// Reads the pose where the arm rests after a layer run and reports the run's last
+    /// progress with it (the bur drawn there).
+    void showArmAtRest(const LayerStart& start, const robot::JobReport& report, size_t total);
     robot::ProgressCallback progressCallback(const LayerStart& start);
     void fillResiduals();
     void fillPairs(const std::vector<PointPair>& pairs);
@@ -231,6 +249,7 @@ class RobotPanel : public QWidget {
     bool busy_ = false;          ///< any robot work: homing, a move, the check, a layer
     uint64_t noiseSeed_ = 1;
     QString messageText_;
+    std::optional<robot::Pose> armPose_;  ///< read back during the Send, robot frame
     std::vector<QFuture<std::exception_ptr>> futures_;
 
     QComboBox* port_;
@@ -247,7 +266,8 @@ class RobotPanel : public QWidget {
     QPushButton* send_;
     QPushButton* continue_;
     QPushButton* resume_;
-    QPushButton* stop_;
+    QPushButton* restart_;
+    QAbstractButton* stop_;
     QAction* stopAction_;
     QWidget* status_;
     QProgressBar* progress_;

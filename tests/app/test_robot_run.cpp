@@ -1,8 +1,9 @@
 // The Robot step's sending of layers (app/robot_run.h) on the simulated Magician, without a
 // display: the emergency stop and a lost link in every phase of a run, the resume from the
-// point the runner located, a Send started again, the pause between layers, a whole job of
-// three layers, and the run's record as the report shows it. Every test checks the points the
-// robot was actually sent (JobReport::sent) and what the simulated arm executed.
+// point the runner located, the stopped layer started again, a Send started again, the pause
+// between layers, a whole job of three layers, and the run's record as the report shows it. Every
+// test checks the points the robot was actually sent (JobReport::sent) and what the simulated arm
+// executed.
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@
 
 #include "app/design_report.h"
 #include "app/robot_run.h"
+#include "robot/protocol.h"
 #include "robot/simulated_magician.h"
 #include "trajectory/tool_path.h"
 #include "trajectory/trajectory_io.h"
@@ -492,6 +494,172 @@ TEST_F(RobotRunTest, ReconnectedAfterAStopResumesFromTheSamePoint) {
     for (size_t k = sentBefore; k < sent_[0].size(); ++k)
         EXPECT_TRUE(once.insert(sent_[0][k]).second) << "point " << sent_[0][k] + 1;
     EXPECT_EQ(once.size(), movesPerLayer_[0]);
+}
+
+}  // namespace
+}  // namespace vp
+
+namespace vp {
+namespace {
+
+// What the simulated arm executed from entry `from` of its log on: HOME and PTP moves, not
+// aborted by a stop.
+std::vector<robot::SimulatedMagician::Executed> movesFrom(const robot::SimulatedMagician& sim,
+                                                          size_t from) {
+    std::vector<robot::SimulatedMagician::Executed> out;
+    for (size_t k = from; k < sim.executed().size(); ++k) {
+        const auto& e = sim.executed()[k];
+        if (!e.aborted && (e.id == uint8_t(robot::protocol::Command::HomeCmd) ||
+                           e.id == uint8_t(robot::protocol::Command::PtpCmd)))
+            out.push_back(e);
+    }
+    return out;
+}
+
+bool isHome(const robot::SimulatedMagician::Executed& e) {
+    return e.id == uint8_t(robot::protocol::Command::HomeCmd);
+}
+
+// Where a Send of two layers is stopped, for the stop-then-go-on test.
+enum class StopAt { BeforeSend, Homing, Cutting, Waiting, Done };
+
+const char* stopAtName(StopAt at) {
+    constexpr const char* kNames[] = {"before the Send", "while homing", "while cutting",
+                                      "in the pause", "after the last layer"};
+    return kNames[int(at)];
+}
+
+class StopThenGoOnTest : public RobotRunTest {
+  protected:
+    /// Connects anew and stops a Send of layers 1 and 2 `at`.
+    void stopAt(StopAt at) {
+        sent_.clear();
+        session_ = std::make_shared<RobotSession>();
+        run_ = RobotRun(session_);
+        connect(2);
+        switch (at) {
+            case StopAt::BeforeSend:
+                EXPECT_TRUE(run_.emergencyStop());
+                break;
+            case StopAt::Homing: {  // the stop reaches the session as the first layer starts
+                const RunStart first = run_.send({0, 1});
+                ASSERT_TRUE(first.layer.home);
+                EXPECT_TRUE(run_.emergencyStop());
+                const LayerRun failed = drive(first);
+                EXPECT_EQ(failed.outcome, LayerOutcome::Failed);
+                EXPECT_NE(failed.error.find("emergency stop"), std::string::npos) << failed.error;
+                break;
+            }
+            case StopAt::Cutting:
+                EXPECT_EQ(drive(run_.send({0, 1}), 30, [&] { EXPECT_TRUE(run_.emergencyStop()); })
+                              .outcome,
+                          LayerOutcome::Stopped);
+                break;
+            case StopAt::Waiting:
+                EXPECT_EQ(drive(run_.send({0, 1})).outcome, LayerOutcome::LayerDone);
+                EXPECT_TRUE(run_.emergencyStop());
+                break;
+            case StopAt::Done:
+                EXPECT_EQ(drive(run_.send({0, 1})).outcome, LayerOutcome::LayerDone);
+                EXPECT_EQ(drive(run_.continueWithNextLayer()).outcome, LayerOutcome::AllDone);
+                EXPECT_TRUE(run_.emergencyStop());
+                break;
+        }
+    }
+};
+
+// The emergency stop in each phase of a Send, then what the run offers: Resume from point N
+// (stopped while cutting, where the runner located a point) and Start again (stopped inside a
+// layer, homing or cutting), naming layer 1; nothing where no layer stopped before its end. Each
+// offer taken homes first and sends every point of the layer once: Resume the rest from point
+// N + 1, Start again all of them from point 1; then layer 2 waits for Continue as usual.
+TEST_F(StopThenGoOnTest, OffersResumeOrStartAgainOnlyForALayerStoppedBeforeItsEnd) {
+    for (const StopAt at :
+         {StopAt::BeforeSend, StopAt::Homing, StopAt::Cutting, StopAt::Waiting, StopAt::Done})
+        for (const bool again : {false, true}) {
+            SCOPED_TRACE(std::string(stopAtName(at)) + (again ? ", start again" : ", resume"));
+            stopAt(at);
+            const bool inLayer = at == StopAt::Homing || at == StopAt::Cutting;
+            EXPECT_EQ(run_.canRestart(), inLayer);
+            EXPECT_EQ(run_.canResume(), at == StopAt::Cutting);
+            EXPECT_EQ(run_.interruptedLayer(), inLayer ? std::optional<int>(0) : std::nullopt);
+            EXPECT_EQ(run_.continueWithNextLayer().refusal, RunRefusal::NotWaiting);
+            if (!inLayer) {
+                EXPECT_EQ(run_.restartLayer().refusal, RunRefusal::NotInterrupted);
+                EXPECT_EQ(run_.resume().refusal, RunRefusal::NoResumePoint);
+                continue;
+            }
+            if (!again && at == StopAt::Homing) {
+                EXPECT_EQ(run_.resume().refusal, RunRefusal::NoResumePoint);
+                continue;
+            }
+            const size_t n = again ? 0 : run_.lastReport()->resume->nextMove;
+            const size_t sentBefore = sent_[0].size();
+            const size_t logBefore = session_->simulator()->executed().size();
+            const RunStart go = again ? run_.restartLayer() : run_.resume();
+            ASSERT_TRUE(go.started()) << int(go.refusal);
+            EXPECT_EQ(go.layer.layer, 0);
+            EXPECT_EQ(go.layer.from.has_value(), !again);
+            if (again) {
+                EXPECT_TRUE(go.layer.home) << "the arm stands where it stopped";
+            }
+            ASSERT_EQ(drive(go).outcome, LayerOutcome::LayerDone);
+            const auto moves = movesFrom(*session_->simulator(), logBefore);
+            ASSERT_FALSE(moves.empty());
+            EXPECT_TRUE(isHome(moves.front())) << "homed before anything else moves";
+            EXPECT_EQ(std::count_if(moves.begin(), moves.end(), isHome), 1) << "homed once";
+            const std::vector<size_t> sentNow(sent_[0].begin() + long(sentBefore), sent_[0].end());
+            ASSERT_EQ(sentNow.size(), movesPerLayer_[0] - n);
+            for (size_t k = 0; k < sentNow.size(); ++k) ASSERT_EQ(sentNow[k], n + k);
+            EXPECT_TRUE(run_.waitingToContinue());
+            EXPECT_FALSE(run_.interruptedLayer());
+            EXPECT_EQ(run_.restartLayer().refusal, RunRefusal::NotInterrupted);
+            EXPECT_EQ(drive(run_.continueWithNextLayer()).outcome, LayerOutcome::AllDone);
+            expectEachMoveOnce(1);
+        }
+}
+
+// The dentist homes the arm after the stop. Resume is still offered and re-enters safely: from
+// HOME straight up to above the stop position at the envelope's top, straight down onto it,
+// then on with point N + 1. Start again then needs no second homing: from HOME to point 1.
+TEST_F(StopThenGoOnTest, AfterHomingResumeReentersFromAboveAndStartAgainGoesFromHome) {
+    for (const bool again : {false, true}) {
+        SCOPED_TRACE(again ? "start again" : "resume");
+        stopAt(StopAt::Cutting);
+        ASSERT_TRUE(run_.standsWhereStopped());
+        session_->rearm();  // the dentist presses Home: something new after the stop
+        session_->home();
+        run_.setHomed();
+        EXPECT_TRUE(run_.homed());
+        EXPECT_FALSE(run_.standsWhereStopped());
+        ASSERT_TRUE(run_.canResume());
+        ASSERT_TRUE(run_.canRestart());
+        const robot::ResumePoint at = *run_.lastReport()->resume;
+        const double top = session_->job().envelope.max[2];
+        const size_t logBefore = session_->simulator()->executed().size();
+        const RunStart go = again ? run_.restartLayer() : run_.resume();
+        ASSERT_TRUE(go.started());
+        EXPECT_FALSE(go.layer.home) << "homed by the dentist";
+        ASSERT_EQ(drive(go).outcome, LayerOutcome::LayerDone);
+        const auto moves = movesFrom(*session_->simulator(), logBefore);
+        const robot::CheckedLayer& layer = session_->job().layers[0];
+        if (again) {
+            ASSERT_GE(moves.size(), layer.moves.size());
+            EXPECT_FALSE(isHome(moves.front()));
+            EXPECT_LT(robot::distanceMm(moves.front().target, layer.moves.front().target), 1e-3);
+            continue;
+        }
+        // resumeJob homes after reconnecting, then: above the stop position, onto it, point N+1.
+        ASSERT_GE(moves.size(), 4u);
+        EXPECT_TRUE(isHome(moves[0]));
+        EXPECT_NEAR(moves[1].target.x, at.position.x, 1e-3);
+        EXPECT_NEAR(moves[1].target.y, at.position.y, 1e-3);
+        EXPECT_NEAR(moves[1].target.z, std::max(top, at.position.z), 1e-3);
+        for (const robot::CheckedMove& m : layer.moves)
+            EXPECT_GE(moves[1].target.z, m.target.z - 1e-3) << "above every point of the layer";
+        EXPECT_LT(robot::distanceMm(moves[2].target, at.position), 1e-3);
+        EXPECT_LT(robot::distanceMm(moves[3].target, layer.moves[at.nextMove].target), 1e-3);
+    }
 }
 
 }  // namespace
