@@ -37,12 +37,13 @@ std::string deviceText(const robot::DeviceInfo& info, const std::string& link) {
 // One robot operation at a time; the second is refused instead of interleaving its commands.
 class RobotSession::Busy {
   public:
-    Busy(RobotSession& session, const char* what) : session_(session) {
+    /// `afterStop`: allowed after the emergency stop too (a read that moves nothing).
+    Busy(RobotSession& session, const char* what, bool afterStop = false) : session_(session) {
         if (!session.robot_) throw robot::RobotError(std::string(what) + ": no robot connected");
         if (session.busy_.exchange(true))
             throw robot::RobotError(std::string(what) +
                                     ": the robot is busy with another operation");
-        if (session.stopped_) {
+        if (session.stopped_ && !afterStop) {
             session.busy_ = false;
             throw robot::RobotError(std::string(what) + ": refused after the emergency stop");
         }
@@ -130,6 +131,11 @@ robot::ArmModel RobotSession::arm() const {
 
 robot::Pose RobotSession::pose() {
     const Busy busy(*this, "read the pose");
+    return robot_->state().pose;
+}
+
+robot::Pose RobotSession::restingPose() {
+    const Busy busy(*this, "read the pose", true);
     return robot_->state().pose;
 }
 

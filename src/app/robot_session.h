@@ -88,7 +88,13 @@ class RobotSession {
 
     /// HOME, checked by the driver. \throw robot::RobotError.
     void home();
+    /// Where the arm is (GetPose, the tool tip). Refused after the emergency stop until
+    /// rearm(), like every robot call: a sequence that reads poses (the measurement) ends at
+    /// the stop. \throw robot::RobotError.
     robot::Pose pose();
+    /// The same, also after the emergency stop: where the arm came to rest after a layer run,
+    /// for the window's bur. Moves nothing. \throw robot::RobotError.
+    robot::Pose restingPose();
     /// Moves the tool tip onto `target` (robot frame, mm), from `approachMm` above it when
     /// positive: robot::moveToPoint, every leg through the safety gate's checkMove (the arm
     /// with the driver's tool offset, the point and its approach inside `allowed` when given)

@@ -19,6 +19,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 
 #include "background_task.h"
 #include "mesh/errors.h"
@@ -494,31 +495,54 @@ bool RobotPanel::started(const RunStart& start, bool sending) {
 }
 
 robot::ProgressCallback RobotPanel::progressCallback(const LayerStart& start) {
-    // Called on the worker at every poll that saw progress: a few updates per frame at most.
-    auto last = std::make_shared<std::chrono::steady_clock::time_point>();
-    return [this, start, last](const robot::Progress& p) {
+    // Called on the worker at every poll that saw progress. The window is told of the latest
+    // progress only, at most one update waiting at a time: a window slowed down by drawing
+    // (or a loaded machine) skips stale updates instead of falling behind the arm, so the
+    // bur and the stop act on where the arm is now.
+    struct Latest {
+        std::mutex mutex;
+        robot::Progress progress;
+        bool waiting = false;
+        std::chrono::steady_clock::time_point sent;
+    };
+    auto latest = std::make_shared<Latest>();
+    return [this, start, latest](const robot::Progress& p) {
         const auto now = std::chrono::steady_clock::now();
-        if (now - *last < std::chrono::milliseconds(30) && p.pointsDone != p.pointsTotal)
+        std::lock_guard<std::mutex> lock(latest->mutex);
+        latest->progress = p;
+        if (latest->waiting ||
+            (now - latest->sent < std::chrono::milliseconds(30) && p.pointsDone != p.pointsTotal))
             return true;
-        *last = now;
+        latest->waiting = true;
+        latest->sent = now;
         QMetaObject::invokeMethod(
             this,
-            [this, start, done = p.pointsDone, total = p.pointsTotal, pose = p.pose] {
-                if (pose) armPose_ = pose;
-                progress_->setRange(0, int(total));
-                progress_->setValue(int(done));
-                current_->setText(tr("Layer %1 (%2 of %3): point %4 of %5")
-                                      .arg(start.layer + 1)
-                                      .arg(start.position + 1)
-                                      .arg(start.layersInSend)
-                                      .arg(done)
-                                      .arg(total) +
-                                  runLabel());
-                emit progressed(start.layer, done, total);
+            [this, start, latest] {
+                robot::Progress q;
+                {
+                    std::lock_guard<std::mutex> lock(latest->mutex);
+                    q = latest->progress;
+                    latest->waiting = false;
+                }
+                showProgress(start, q);
             },
             Qt::QueuedConnection);
         return true;
     };
+}
+
+void RobotPanel::showProgress(const LayerStart& start, const robot::Progress& p) {
+    if (p.pose) armPose_ = p.pose;
+    progress_->setRange(0, int(p.pointsTotal));
+    progress_->setValue(int(p.pointsDone));
+    current_->setText(tr("Layer %1 (%2 of %3): point %4 of %5")
+                          .arg(start.layer + 1)
+                          .arg(start.position + 1)
+                          .arg(start.layersInSend)
+                          .arg(p.pointsDone)
+                          .arg(p.pointsTotal) +
+                      runLabel());
+    emit progressed(start.layer, p.pointsDone, p.pointsTotal);
 }
 
 void RobotPanel::startLayer(const LayerStart& start) {
@@ -605,7 +629,7 @@ void RobotPanel::showArmAtRest(const LayerStart& start, const robot::JobReport& 
                                size_t total) {
     if (!session_->connected()) return;
     try {
-        armPose_ = session_->pose();
+        armPose_ = session_->restingPose();
     } catch (const std::exception&) {
         return;  // the link is gone: the bur stays where the arm was last read
     }

@@ -215,6 +215,8 @@ class RobotPanel : public QWidget {
     /// progress with it (the bur drawn there).
     void showArmAtRest(const LayerStart& start, const robot::JobReport& report, size_t total);
     robot::ProgressCallback progressCallback(const LayerStart& start);
+    /// The progress bar, the current layer and point, the arm's pose and progressed().
+    void showProgress(const LayerStart& start, const robot::Progress& p);
     void fillResiduals();
     void fillPairs(const std::vector<PointPair>& pairs);
     void showRegistration();

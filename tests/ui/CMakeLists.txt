@@ -53,6 +53,9 @@ target_link_libraries(test_ui_project PRIVATE vp_ui Qt5::Test nlohmann_json::nlo
 # The record a project keeps (plan, calibration, measurements, runs) and its report's pages.
 vp_add_test(test_ui_record SHOWS_WINDOWS test_window_record.cpp)
 target_link_libraries(test_ui_record PRIVATE vp_ui vp_pdf_layout Qt5::Test)
+# The Robot step on the simulated robot: after a stop, homing, the bur at the read-back pose.
+vp_add_test(test_ui_robot SHOWS_WINDOWS test_window_robot.cpp)
+target_link_libraries(test_ui_robot PRIVATE vp_ui Qt5::Test)
 # The Check step's simulated cut: the map, figures and preview, the marks and the send question.
 vp_add_test(test_ui_window_simulation SHOWS_WINDOWS test_window_simulation.cpp)
 target_link_libraries(test_ui_window_simulation PRIVATE vp_ui Qt5::Test)
