@@ -8,6 +8,7 @@ add_library(vp_app STATIC
   autosave_files.cpp
   base64.cpp
   calibration_table.cpp
+  check_standing.cpp
   cut_simulation.cpp
   design_document.cpp
   design_report.cpp

@@ -16,6 +16,7 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "app/check_standing.h"
 #include "background_task.h"
 #include "mesh/mesh_io.h"
 #include "robot/safety_gate.h"
@@ -29,7 +30,10 @@ namespace vp {
 
 namespace {
 
-enum Column { Depth, Passes, Points, Length, Time, Gouge, Overcut, Clearance, Fit, Checks, Count };
+// The layers' key figures, narrow enough for the step's dock; the checks of the layer shown,
+// each with its limit, in a table of their own below.
+enum Column { Depth, Passes, Points, Length, Time, Checks, Count };
+enum CheckColumn { CheckName, CheckFigure, CheckCount };
 
 QDoubleSpinBox* spinBox(QWidget* parent, double min, double max, double value, int decimals,
                         double step, const QString& suffix) {
@@ -42,17 +46,48 @@ QDoubleSpinBox* spinBox(QWidget* parent, double min, double max, double value, i
     return box;
 }
 
-QTableWidgetItem* checkCell(const PathCheck& check) {
-    const QString text =
-        check.measured() ? QString::number(check.valueMm, 'f', 4) : QObject::tr("— (no neighbour)");
+// Green well within the limit, amber within 10 % of it, red beyond (docs/method.md §48).
+void colourByStanding(QTableWidgetItem* item, LimitStanding standing) {
+    switch (standing) {
+        case LimitStanding::WellWithin:
+            item->setBackground(QColor(200, 235, 200));
+            break;
+        case LimitStanding::NearLimit:
+            item->setBackground(QColor(250, 220, 150));
+            break;
+        case LimitStanding::Beyond:
+            item->setBackground(QColor(245, 190, 180));
+            break;
+        case LimitStanding::NotMeasured:
+            break;
+    }
+}
+
+QString standingText(LimitStanding standing) {
+    switch (standing) {
+        case LimitStanding::WellWithin:
+            return QObject::tr("pass");
+        case LimitStanding::NearLimit:
+            return QObject::tr("pass, near limit");
+        case LimitStanding::Beyond:
+            return QObject::tr("FAIL");
+        case LimitStanding::NotMeasured:
+            break;
+    }
+    return QObject::tr("not measured");
+}
+
+QTableWidgetItem* checkCell(const PathCheck& check, LimitStanding standing) {
+    QString text = QString::fromStdString(figureWithLimit(check));
+    if (!check.measured() && check.name == "neighbour clearance")
+        text = QObject::tr("— (no neighbour)");
     QTableWidgetItem* item = resultCell(text);
     item->setToolTip(QObject::tr("%1: %2, limit %3 %4 mm")
                          .arg(QString::fromStdString(check.name))
-                         .arg(check.passed() ? QObject::tr("pass") : QObject::tr("FAIL"))
+                         .arg(standingText(standing))
                          .arg(check.atMost ? "≤" : "≥")
                          .arg(check.limitMm, 0, 'f', 4));
-    if (check.measured())
-        item->setBackground(check.passed() ? QColor(200, 235, 200) : QColor(245, 190, 180));
+    colourByStanding(item, standing);
     return item;
 }
 
@@ -146,17 +181,32 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
     table_ = new QTableWidget(0, Count, this);
     table_->setObjectName("planLayers");
     table_->setHorizontalHeaderLabels({tr("Depth\nmm"), tr("Passes"), tr("Points"),
-                                       tr("Length\nmm"), tr("Time\ns"), tr("Gouge\nmm"),
-                                       tr("Overcut\nmm"), tr("Clearance\nmm"), tr("Fit error\nmm"),
-                                       tr("Checks")});
+                                       tr("Length\nmm"), tr("Time\ns"), tr("Checks")});
     table_->verticalHeader()->hide();
+    // The columns share the dock's width: no sideways scrolling (the figures are short, the
+    // checks' status takes what is left).
+    table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(Checks, QHeaderView::Stretch);
+    table_->horizontalHeader()->setMinimumSectionSize(20);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    table_->setMinimumHeight(120);
+    table_->setMinimumHeight(100);
     connect(table_, &QTableWidget::currentCellChanged, this, [this](int row) {
         if (row >= 0) showLayer(row);
     });
     column->addWidget(table_);
+    checksTitle_ = new QLabel(this);
+    column->addWidget(checksTitle_);
+    checks_ = new QTableWidget(0, CheckCount, this);
+    checks_->setObjectName("planChecks");
+    checks_->setHorizontalHeaderLabels({tr("Check"), tr("Measured (limit)")});
+    checks_->verticalHeader()->hide();
+    checks_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    checks_->setVerticalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    checks_->horizontalHeader()->setSectionResizeMode(CheckName, QHeaderView::ResizeToContents);
+    checks_->horizontalHeader()->setSectionResizeMode(CheckFigure, QHeaderView::Stretch);
+    checks_->setSelectionMode(QAbstractItemView::NoSelection);
+    column->addWidget(checks_);
 
     message_ = new QLabel(this);
     message_->setObjectName("planMessage");
@@ -185,6 +235,7 @@ PlanPanel::PlanPanel(QWidget* parent) : QWidget(parent) {
     });
     column->addStretch(1);
     setMarginReady(false);
+    fillChecks();
 }
 
 // The run holds only its own copies; it must end before the panel goes.
@@ -310,6 +361,7 @@ void PlanPanel::fillTable() {
     const QSignalBlocker blockLayer(layer_);
     table_->setRowCount(0);
     layer_->clear();
+    fillChecks();
     exportJson_->setEnabled(plan_ != nullptr);
     exportCsv_->setEnabled(plan_ != nullptr);
     if (!plan_) return;
@@ -317,24 +369,49 @@ void PlanPanel::fillTable() {
     table_->setRowCount(int(layers.size()));
     for (int row = 0; row < int(layers.size()); ++row) {
         const LayerPath& layer = layers[row];
-        const std::vector<PathCheck> checks = layerChecks(layer, plan_->settings.plan);
-        bool passed = true;
-        for (const PathCheck& c : checks) passed &= c.passed();
+        LimitStanding standing = LimitStanding::NotMeasured;
+        for (const PathCheck& c : layerChecks(layer, plan_->settings.plan))
+            standing = worse(standing, limitStanding(c, plan_->settings.plan.bur.radius()));
         table_->setItem(row, Depth, resultCell(QString::number(layer.depthMm, 'f', 2)));
         table_->setItem(row, Passes, resultCell(QString::number(layer.passes.size())));
         table_->setItem(row, Points, resultCell(QString::number(pointCount(layer))));
         table_->setItem(row, Length, resultCell(QString::number(pathLength(layer), 'f', 1)));
         table_->setItem(row, Time, resultCell(QString::number(estimatedSeconds(layer), 'f', 1)));
-        table_->setItem(row, Gouge, checkCell(checks[0]));
-        table_->setItem(row, Overcut, checkCell(checks[1]));
-        table_->setItem(row, Clearance, checkCell(checks[2]));
-        table_->setItem(row, Fit, checkCell(checks[3]));
-        QTableWidgetItem* status = resultCell(passed ? tr("pass") : tr("FAIL"));
-        status->setBackground(passed ? QColor(200, 235, 200) : QColor(245, 190, 180));
+        QTableWidgetItem* status = resultCell(standingText(standing));
+        status->setTextAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+        colourByStanding(status, standing);
         table_->setItem(row, Checks, status);
         layer_->addItem(tr("%1 mm").arg(layer.depthMm, 0, 'f', 2));
     }
     layer_->setCurrentIndex(0);
+    fillChecks();
+}
+
+void PlanPanel::fillChecks() {
+    const int k = layer_->currentIndex();
+    checks_->setRowCount(0);
+    if (!plan_ || k < 0 || k >= int(plan_->path.layers.size())) {
+        checksTitle_->setText(tr("Checks of the layer shown: plan first."));
+        checks_->setFixedHeight(checks_->horizontalHeader()->sizeHint().height() + 4);
+        return;
+    }
+    const LayerPath& layer = plan_->path.layers[size_t(k)];
+    checksTitle_->setText(
+        tr("Checks of layer %1 (%2 mm)").arg(k + 1).arg(layer.depthMm, 0, 'f', 2));
+    const std::vector<PathCheck> checks = layerChecks(layer, plan_->settings.plan);
+    checks_->setRowCount(int(checks.size()));
+    for (int row = 0; row < int(checks.size()); ++row) {
+        const PathCheck& c = checks[size_t(row)];
+        auto* name = resultCell(QString::fromStdString(c.name));
+        name->setTextAlignment(Qt::AlignLeft | Qt::AlignVCenter);
+        checks_->setItem(row, CheckName, name);
+        checks_->setItem(row, CheckFigure,
+                         checkCell(c, limitStanding(c, plan_->settings.plan.bur.radius())));
+    }
+    // Every check in sight: the table is as tall as its rows.
+    int height = checks_->horizontalHeader()->sizeHint().height() + 2 * checks_->frameWidth();
+    for (int row = 0; row < checks_->rowCount(); ++row) height += checks_->rowHeight(row);
+    checks_->setFixedHeight(height);
 }
 
 void PlanPanel::showLayer(int layer) {
@@ -348,6 +425,7 @@ int PlanPanel::shownLayer() const {
 }
 
 void PlanPanel::emitBurPath() {
+    fillChecks();
     const int k = layer_->currentIndex();
     if (!plan_ || !showPath_->isChecked() || k < 0 || k >= int(plan_->path.layers.size())) {
         emit layerPathShown(LayerPath{});

@@ -2,10 +2,11 @@
 // The plan step (docs/method.md §12–13): bur diameter, scallop height, speed and margin type;
 // "Plan" runs the core's planning of every layer on a background thread (preparation_plan.h), with
 // its progress and a Cancel button; per
-// layer the passes, points, path length, estimated time and the checks (gouge, overcut,
-// neighbour clearance, surface fit) with pass or fail; the bur path of the chosen layer drawn
-// over the preparation; export of the trajectory as TRAJ.json (as `veneerprep-cli plan`
-// writes it) and as CSV. Errors of the core show in the panel.
+// layer the passes, points, path length, estimated time and how its checks stand; the checks
+// of the layer shown (gouge, overcut, neighbour clearance, surface fit), each figure beside its
+// limit, coloured against it (app/check_standing.h); no table scrolls sideways; the bur path of the
+// chosen layer drawn over the preparation; export of the trajectory as TRAJ.json (as
+// `veneerprep-cli plan` writes it) and as CSV. Errors of the core show in the panel.
 
 #include <QFuture>
 #include <QTimer>
@@ -81,6 +82,8 @@ class PlanPanel : public QWidget {
     QPushButton* planButton() const { return planButton_; }
     QPushButton* cancelButton() const { return cancel_; }
     QTableWidget* layerTable() const { return table_; }
+    /// The checks of the layer shown: name, figure with its limit.
+    QTableWidget* checkTable() const { return checks_; }
     const QString& message() const { return messageText_; }
     /// The line about the plan's simulated cut (simulated_cut_panel.h).
     SimulationMark* simulationMark() const { return simulationMark_; }
@@ -100,6 +103,8 @@ class PlanPanel : public QWidget {
   private:
     void finish(std::exception_ptr error);
     void fillTable();
+    /// The checks of the layer shown.
+    void fillChecks();
     void emitBurPath();
     /// Runs `write` (which writes the plan to `path`) and says what came of it.
     bool exportPlan(const QString& path, const std::function<void()>& write);
@@ -119,6 +124,8 @@ class PlanPanel : public QWidget {
     QComboBox* layer_;
     QCheckBox* showPath_;
     QTableWidget* table_;
+    QLabel* checksTitle_;
+    QTableWidget* checks_;
     QLabel* message_;
     SimulationMark* simulationMark_;
     QPushButton* exportJson_;

@@ -1,21 +1,33 @@
 // The window's layout under an X server (xvfb-run): the step list with every step in reach and
 // its panel fully in the window at 1280 × 800 and 1024 × 768, the step the window opens on (the
-// first that needs work), the Robot step's status always in sight, and the Plan step's figures
-// beside their limits. Without a display every test is skipped.
+// first that needs work), the Robot step's status always in sight with the one emergency stop,
+// and the Plan step's tables without sideways scrolling, their figures beside their limits. Without
+// a display every test is skipped.
 
 #include <gtest/gtest.h>
 
+#include <QAbstractButton>
+#include <QAction>
+#include <QHeaderView>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QScrollArea>
 #include <QScrollBar>
+#include <QSignalSpy>
+#include <QTableWidget>
 #include <QTest>
 #include <filesystem>
+#include <map>
 #include <memory>
 
+#include "app/check_standing.h"
+#include "app/number_text.h"
+#include "ui/depth_panel.h"
 #include "ui/main_window.h"
 #include "ui/margin_points_model.h"
+#include "ui/plan_panel.h"
 #include "ui/robot_panel.h"
 #include "ui/step_list.h"
 #include "window_fixture.h"
@@ -129,6 +141,103 @@ TEST_P(LayoutTest, TheRobotStatusStaysInSight) {
     ASSERT_NE(message, nullptr);
     EXPECT_TRUE(robot->statusBox()->isAncestorOf(message));
     EXPECT_TRUE(robot->statusBox()->isAncestorOf(robot->currentLabel()));
+}
+
+// One emergency stop, no doubt which: a single visible button says EMERGENCY STOP, on every
+// step, whole in the window, and pressing it stops (Esc too).
+TEST_P(LayoutTest, OneEmergencyStopInSightOnEveryStep) {
+    ASSERT_TRUE(window_->openFile(kBundledScan));
+    ASSERT_TRUE(showAndWaitForFrame(*window_, GetParam()));
+    RobotPanel* robot = window_->robotPanel();
+    for (const QString& step : window_->stepList()->steps()) {
+        SCOPED_TRACE(step.toStdString());
+        ASSERT_TRUE(window_->showStep(step));
+        QApplication::processEvents();
+        int shown = 0;
+        for (QAbstractButton* button : window_->findChildren<QAbstractButton*>())
+            shown += button->isVisible() && button->text().contains("EMERGENCY STOP");
+        EXPECT_EQ(shown, 1);
+        EXPECT_TRUE(fullyShown(robot->stopButton(), window_.get()));
+        EXPECT_GE(robot->stopButton()->height(), 40);
+    }
+    QTest::mouseClick(robot->stopButton(), Qt::LeftButton);
+    EXPECT_EQ(robot->message().toStdString(), "EMERGENCY STOP: no robot is connected.");
+    robot->emergencyStopAction()->trigger();
+    EXPECT_EQ(robot->message().toStdString(), "EMERGENCY STOP: no robot is connected.");
+}
+
+// The Plan step at 1280 × 800 with a plan: the layers' key columns and the checks of the layer
+// shown fit their column, no table scrolls sideways; every check's figure stands beside its
+// limit, coloured against it (green well within, amber within 10 % of it, red beyond).
+TEST(PlanTableTest, KeyColumnsFitAndEachFigureShowsItsLimitInItsColour) {
+    windowApplication();
+    if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
+    MainWindow window;
+    ASSERT_TRUE(window.openFile(kBundledScan));
+    ASSERT_TRUE(showAndWaitForFrame(window, QSize(1280, 800)));
+    window.depthPanel()->setLayersMm({0.15, 0.3});
+    ASSERT_TRUE(window.showStep("plan"));
+    PlanPanel* plan = window.planPanel();
+    QSignalSpy planned(plan, &PlanPanel::planned);
+    QTest::mouseClick(plan->planButton(), Qt::LeftButton);
+    ASSERT_TRUE(planned.wait(60000));
+    ASSERT_TRUE(plan->currentPlan()) << plan->message().toStdString();
+    QTest::qWait(100);  // the tables' new contents laid out
+    const PlanOptions& options = plan->currentPlan()->settings.plan;
+    for (QTableWidget* table : {plan->layerTable(), plan->checkTable()}) {
+        SCOPED_TRACE(table->objectName().toStdString());
+        EXPECT_EQ(table->horizontalScrollBar()->maximum(), 0) << "scrolls sideways";
+        EXPECT_LE(table->horizontalHeader()->length(), table->viewport()->width());
+        EXPECT_TRUE(fullyShown(table, &window));
+    }
+    auto* scroll = qobject_cast<QScrollArea*>(plan->parentWidget()->parentWidget());
+    ASSERT_NE(scroll, nullptr) << "the panel scrolls";
+    EXPECT_FALSE(scroll->horizontalScrollBar()->isVisible())
+        << "the panel is wider than its column";
+    const QRegularExpression withLimit(
+        "^-?[0-9]+\\.[0-9]{2,3} mm \\(limit (≥ )?[0-9]+\\.[0-9]{2,3}\\)$");
+    const std::map<LimitStanding, QColor> colours = {
+        {LimitStanding::WellWithin, QColor(200, 235, 200)},
+        {LimitStanding::NearLimit, QColor(250, 220, 150)},
+        {LimitStanding::Beyond, QColor(245, 190, 180)}};
+    for (int layer = 0; layer < 2; ++layer) {
+        plan->showLayer(layer);
+        const std::vector<PathCheck> checks =
+            layerChecks(plan->currentPlan()->path.layers[size_t(layer)], options);
+        QTableWidget* table = plan->checkTable();
+        ASSERT_EQ(table->rowCount(), int(checks.size()));
+        LimitStanding worst = LimitStanding::NotMeasured;
+        for (int row = 0; row < table->rowCount(); ++row) {
+            const PathCheck& check = checks[size_t(row)];
+            SCOPED_TRACE(check.name);
+            EXPECT_EQ(table->item(row, 0)->text().toStdString(), check.name);
+            const QTableWidgetItem* cell = table->item(row, 1);
+            const std::string text = cell->text().toStdString();
+            if (!check.measured()) {
+                EXPECT_EQ(text, "— (no neighbour)");
+                continue;
+            }
+            EXPECT_TRUE(withLimit.match(cell->text()).hasMatch()) << text;
+            const int decimals = check.limitMm >= 0.1 ? 2 : 3;
+            EXPECT_TRUE(cell->text().endsWith(
+                QString::fromStdString(std::string("(limit ") + (check.atMost ? "" : "≥ ") +
+                                       fixedText(check.limitMm, decimals) + ")")))
+                << text;
+            const LimitStanding standing = limitStanding(check, options.bur.radius());
+            worst = worse(worst, standing);
+            EXPECT_EQ(cell->background().color(), colours.at(standing)) << text;
+        }
+        const QTableWidgetItem* summary =
+            plan->layerTable()->item(layer, plan->layerTable()->columnCount() - 1);
+        EXPECT_EQ(summary->background().color(), colours.at(worst));
+        EXPECT_EQ(summary->text().toStdString(), worst == LimitStanding::WellWithin ? "pass"
+                                                 : worst == LimitStanding::NearLimit
+                                                     ? "pass, near limit"
+                                                     : "FAIL");
+    }
+    // The overcut of the bundled plan passes: its limit is a third of the 1.2 mm bur.
+    const QString overcut = plan->checkTable()->item(1, 1)->text();
+    EXPECT_TRUE(overcut.endsWith("(limit 0.40)")) << overcut.toStdString();
 }
 
 INSTANTIATE_TEST_SUITE_P(ScreenSizes, LayoutTest,

@@ -167,7 +167,9 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
         EXPECT_GT(pathLength(layer), 50.0);
         for (const PathCheck& check : layerChecks(layer, result->settings.plan))
             EXPECT_TRUE(check.passed()) << check.name << " " << check.valueMm;
-        EXPECT_EQ(plan()->layerTable()->item(int(k), 9)->text().toStdString(), "pass");
+        const int checks = plan()->layerTable()->columnCount() - 1;
+        EXPECT_EQ(plan()->layerTable()->horizontalHeaderItem(checks)->text(), "Checks");
+        EXPECT_EQ(plan()->layerTable()->item(int(k), checks)->text().left(4), "pass");
         // The ball never sinks into the floor it cuts by more than the gouge tolerance.
         std::vector<int> floor;
         for (size_t f = 0; f < result->layers[k].regions.size(); ++f)
@@ -285,7 +287,7 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
     ASSERT_TRUE(stopped.resume);
     EXPECT_TRUE(robot()->resumeButton()->isEnabled());
     EXPECT_EQ(robot()->resumeButton()->text().toStdString(),
-              "Resume from point " + std::to_string(stopped.resume->nextMove + 1));
+              "Resume layer 1 from point " + std::to_string(stopped.resume->nextMove + 1));
 
     // Resume finishes layer 1; then the window waits for the dentist before layer 2.
     QTest::mouseClick(robot()->resumeButton(), Qt::LeftButton);
