@@ -62,8 +62,8 @@ shot step_import "$scan" --step import
 shot step_margin "$scan" --step margin
 shot step_depth "$scan" --depth 0.3 --step depth
 shot step_check "$scan" --depth 0.3 --step check
-shot step_plan "$scan" --depth 0.3 --step plan
+shot step_plan "$scan" --depth 0.3 --step plan --plan
 shot step_margin_warning "$work/margin_on_root.vprep" --step margin
-shot step_robot "$work/calibrated.vprep" --step robot
+shot step_robot "$work/calibrated.vprep" --step robot --plan
 shot step_measure "$work/calibrated.vprep" --step measure
 shot step_rendering "$scan" --view mesial --step rendering

@@ -1,5 +1,5 @@
 // veneerprep: the VeneerPrep window.
-//   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--depth MM] [--step STEP]
+//   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--depth MM] [--step STEP] [--plan]
 //              [--screenshot OUT.png [--size WxH]]
 // Opens FILE, a scan (or the bundled incisor scan) with the example margin beside it
 // (FILE.margin.csv) or a project (.vprep); --depth shows the preparation at MM instead of the
@@ -7,9 +7,10 @@
 // the name does not give it, --tooth answers the question the window would ask, and without a
 // window (--screenshot) it must. A --tooth the file contradicts is refused. Interactively it keeps
 // the recent files and autosaves in the user's settings and application data, and first offers to
-// restore an autosave the last run left. With
-// --screenshot it waits until the window has drawn the scan, saves the window as a PNG and
-// exits (1 on any error, which goes to stderr); it then touches no settings or autosave.
+// restore an autosave the last run left. --plan plans the bur path of the layers on opening, as
+// the Plan step's button does. With --screenshot it waits until the window has drawn the scan
+// (and the plan asked for has been made), saves the window as a PNG and exits (1 on any error,
+// a failed plan included, which goes to stderr); it then touches no settings or autosave.
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -17,6 +18,7 @@
 #include <QImage>
 #include <QLocale>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSaveFile>
 #include <QSettings>
 #include <QStandardPaths>
@@ -32,7 +34,9 @@
 #include "guidance_panel.h"
 #include "main_window.h"
 #include "mesh/errors.h"
+#include "plan_panel.h"
 #include "render/tooth_views.h"
+#include "simulated_cut_panel.h"
 #include "user_messages.h"
 #include "viewport_widget.h"
 
@@ -52,15 +56,22 @@ int fail(const QString& message) {
     return 1;
 }
 
-// Runs `grab` once the check step's guidance has been worked out (at once when it is idle), after
-// the viewport has drawn what it left.
+// Whether the window still works out something it will show: the check step's guidance, a plan
+// or its simulated cut.
+bool stillWorking(vp::MainWindow& window) {
+    return window.guidancePanel()->busy() || window.planPanel()->planning() ||
+           window.simulatedCutPanel()->simulating();
+}
+
+// Runs `grab` once the check step's guidance has been worked out and the plan asked for made (at
+// once when idle), after the viewport has drawn what they left.
 void grabWhenGuided(vp::MainWindow& window, std::function<void()> grab) {
-    if (!window.guidancePanel()->busy()) {
+    if (!stillWorking(window)) {
         QTimer::singleShot(0, &window, std::move(grab));
         return;
     }
     QTimer::singleShot(100, &window, [&window, grab = std::move(grab)]() mutable {
-        if (!window.guidancePanel()->busy()) window.viewport()->repaint();
+        if (!stillWorking(window)) window.viewport()->repaint();
         grabWhenGuided(window, std::move(grab));
     });
 }
@@ -143,7 +154,9 @@ int main(int argc, char** argv) {
                                   "The step shown: import, margin, depth, check, plan, robot, "
                                   "measure, rendering (default: the first that needs work).",
                                   "step");
-    parser.addOptions({tooth, view, depth, step, screenshot, size});
+    const QCommandLineOption planFirst(
+        "plan", "Plan the bur path of the layers on opening (as the Plan step's Plan button).");
+    parser.addOptions({tooth, view, depth, step, planFirst, screenshot, size});
     parser.process(app);
 
     const QStringList files = parser.positionalArguments();
@@ -216,6 +229,18 @@ int main(int argc, char** argv) {
         return fail(
             QObject::tr("--step expects import, margin, depth, check, plan, robot, measure or "
                         "rendering"));
+    if (parser.isSet(planFirst)) {
+        vp::PlanPanel* plan = window.planPanel();
+        plan->planButton()->click();
+        if (!plan->planning() && headless)
+            return fail(QObject::tr("--plan: %1").arg(plan->message()));
+        if (headless)
+            QObject::connect(plan, &vp::PlanPanel::planned, &window, [plan] {
+                if (plan->currentPlan()) return;
+                fail(QObject::tr("--plan: %1").arg(plan->message()));
+                QApplication::exit(1);
+            });
+    }
     window.show();
     return app.exec();
 }

@@ -253,14 +253,17 @@ TEST_F(WindowTest, ScreenshotModeSavesTheDrawnWindow) {
 }
 
 // Each step of the workflow in front, as README.md shows it: the window saved by --screenshot
-// on the bundled scan with its example margin and the preparation at 0.30 mm, compared with
+// on the bundled scan with its example margin and the preparation at 0.30 mm (the Plan and
+// Robot steps planned), compared with
 // tests/ui/reference/window_STEP.png above the status bar (which shows timings).
 TEST_F(WindowTest, EachStepMatchesItsReferenceScreenshot) {
     for (const char* step : {"import", "margin", "depth", "check", "plan", "robot", "measure"}) {
         const std::string out = testing::TempDir() + "/vp_window_" + step + ".png";
         std::filesystem::remove(out);
+        // The Plan and Robot steps with the plan made (--plan), the path drawn.
+        const bool planned = std::string(step) == "plan" || std::string(step) == "robot";
         const std::string command = std::string(VP_WINDOW) + " " + kBundledScan +
-                                    " --depth 0.3 --step " + step +
+                                    " --depth 0.3 --step " + step + (planned ? " --plan" : "") +
                                     " --size 1024x640 --screenshot " + out;
         ASSERT_EQ(std::system(command.c_str()), 0) << command;
         RgbaImage image = readPng(out);
