@@ -199,14 +199,29 @@ class RobotSession::Streaming {
     RobotSession& session_;
 };
 
+// The callback runs on the runner's thread between its requests, so the pose is read there:
+// where the arm is between its points, for the window's bur (docs/method.md §48). A failed read
+// leaves it unset; the runner meets the lost link at its next request.
+robot::ProgressCallback RobotSession::withPose(const robot::ProgressCallback& progress) {
+    return [this, progress](const robot::Progress& p) {
+        if (stopped_) return false;
+        if (!progress) return true;
+        robot::Progress read = p;
+        try {
+            read.pose = robot_->state().pose;
+        } catch (const robot::RobotError&) {
+            read.pose.reset();
+        }
+        return !stopped_ && progress(read);
+    };
+}
+
 robot::JobReport RobotSession::runLayer(int layer, const robot::ProgressCallback& progress) {
     const Busy busy(*this, "send the layer");
     if (!job_) throw robot::RobotError("send the layer: no checked job");
     const robot::CheckedJob one = layerJob(layer);
     const Streaming streaming(*this);
-    return robot::runJob(*robot_, one, [this, &progress](const robot::Progress& p) {
-        return !stopped_ && (!progress || progress(p));
-    });
+    return robot::runJob(*robot_, one, withPose(progress));
 }
 
 robot::JobReport RobotSession::resumeLayer(int layer, const robot::ResumePoint& from,
@@ -219,9 +234,7 @@ robot::JobReport RobotSession::resumeLayer(int layer, const robot::ResumePoint& 
     inLayer.layer = 0;  // the index into the one-layer job
     if (stopped_) throw robot::RobotError("resume: refused after the emergency stop");
     const Streaming streaming(*this);
-    return robot::resumeJob(*robot_, one, inLayer, [this, &progress](const robot::Progress& p) {
-        return !stopped_ && (!progress || progress(p));
-    });
+    return robot::resumeJob(*robot_, one, inLayer, withPose(progress));
 }
 
 double RobotSession::linkTime() {

@@ -137,6 +137,8 @@ class RobotSession {
     class Busy;
     class Streaming;
     robot::CheckedJob layerJob(int layer) const;
+    /// `progress` with the arm's pose read (Progress::pose), declining once stopped.
+    robot::ProgressCallback withPose(const robot::ProgressCallback& progress);
 
     robot::DriverOptions options_;
     std::unique_ptr<robot::SimulatedMagician> simulator_;

@@ -239,8 +239,6 @@ void LayerStream::poll() {
         p.layerCount = int(job_.layers.size());
         p.pointsTotal = layer_.moves.size();
         p.pointsDone = lastMove_ >= 0 ? size_t(lastMove_ + 1) : first_;
-        // Where the arm is between its points, for the window's bur (docs/method.md §48).
-        p.pose = robot_.state().pose;
         if (!progress_(p)) robot_.requestStop();
     }
     if (done_ < sent_) {

@@ -28,12 +28,12 @@ struct Progress {
     int layer = 0;  ///< 1-based
     int layerCount = 0;
     size_t pointsDone = 0, pointsTotal = 0;  ///< within the layer
-    /// Where the arm is (GetPose, tool tip, robot frame), read at the poll that saw the
-    /// progress; unset in the call made before anything is sent.
+    /// Where the arm is (GetPose, tool tip, robot frame): left unset by the runner, set by a
+    /// caller whose callback reads it (the window's session, for its bur).
     std::optional<Pose> pose;
 };
-/// Called once before anything is sent and then on every poll that saw progress (which then
-/// also reads the pose); return false to stop the job (emergency stop).
+/// Called once before anything is sent and then on every poll that saw progress, on the
+/// runner's thread between its requests; return false to stop the job (emergency stop).
 using ProgressCallback = std::function<bool(const Progress&)>;
 
 enum class StopReason { Completed, Stopped, Alarm, LinkLost, RobotStalled };
