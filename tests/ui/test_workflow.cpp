@@ -221,7 +221,7 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
     ASSERT_TRUE(robot()->session().simulated());
     ASSERT_TRUE(robot()->homeRobot());
     ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 30000));
-    EXPECT_EQ(robot()->message().toStdString(), "Homing: done.");
+    EXPECT_EQ(robot()->message().toStdString(), "The robot is homed.");
 
     // 5. Calibration: fewer than 3 points are refused with the core's reason; then each of
     // the example's robot points is touched and the pose recorded.
@@ -510,7 +510,7 @@ TEST_F(WorkflowTest, MeasuredOnTheSimulatedRobotWithNoiseIsLabelledAndHasItsSpre
     ASSERT_TRUE(robot()->homeRobot());
     ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 30000));
     const std::string pose = robot()->findChild<QLabel*>("robotDevice")->text().toStdString();
-    EXPECT_EQ(pose.find("Pose ("), 0u) << pose;
+    EXPECT_EQ(pose.find("Homed: pose ("), 0u) << pose;
     EXPECT_NE(pose.find(" — " + label), std::string::npos) << pose;
     robot()->setPairs(readCalibration(kCalibration).pairs);
     ASSERT_TRUE(robot()->calibrate()) << robot()->message().toStdString();
