@@ -62,9 +62,9 @@ shot step_import "$scan" --step import
 shot step_margin "$scan" --step margin
 shot step_depth "$scan" --depth 0.3 --step depth
 shot step_check "$scan" --depth 0.3 --step check
-shot step_plan "$scan" --depth 0.3 --step plan
+shot step_plan "$scan" --depth 0.3 --step plan --plan
 shot step_margin_warning "$work/margin_on_root.vprep" --step margin
-shot step_robot "$work/calibrated.vprep" --step robot
+shot step_robot "$work/calibrated.vprep" --step robot --plan
 shot step_measure "$work/calibrated.vprep" --step measure
 # The Measure step's tools: the crown alone, a labio-palatal section 0.5 mm mesial of the crown's
 # centre, and the distance from margin point 4 (incisal) to margin point 8 (cervical).

@@ -37,12 +37,13 @@ std::string deviceText(const robot::DeviceInfo& info, const std::string& link) {
 // One robot operation at a time; the second is refused instead of interleaving its commands.
 class RobotSession::Busy {
   public:
-    Busy(RobotSession& session, const char* what) : session_(session) {
+    /// `afterStop`: allowed after the emergency stop too (a read that moves nothing).
+    Busy(RobotSession& session, const char* what, bool afterStop = false) : session_(session) {
         if (!session.robot_) throw robot::RobotError(std::string(what) + ": no robot connected");
         if (session.busy_.exchange(true))
             throw robot::RobotError(std::string(what) +
                                     ": the robot is busy with another operation");
-        if (session.stopped_) {
+        if (session.stopped_ && !afterStop) {
             session.busy_ = false;
             throw robot::RobotError(std::string(what) + ": refused after the emergency stop");
         }
@@ -133,6 +134,11 @@ robot::Pose RobotSession::pose() {
     return robot_->state().pose;
 }
 
+robot::Pose RobotSession::restingPose() {
+    const Busy busy(*this, "read the pose", true);
+    return robot_->state().pose;
+}
+
 void RobotSession::moveTo(const Vec3& target, double approachMm,
                           const std::optional<robot::Envelope>& allowed) {
     const Busy busy(*this, "move");
@@ -193,14 +199,29 @@ class RobotSession::Streaming {
     RobotSession& session_;
 };
 
+// The callback runs on the runner's thread between its requests, so the pose is read there:
+// where the arm is between its points, for the window's bur (docs/method.md §48). A failed read
+// leaves it unset; the runner meets the lost link at its next request.
+robot::ProgressCallback RobotSession::withPose(const robot::ProgressCallback& progress) {
+    return [this, progress](const robot::Progress& p) {
+        if (stopped_) return false;
+        if (!progress) return true;
+        robot::Progress read = p;
+        try {
+            read.pose = robot_->state().pose;
+        } catch (const robot::RobotError&) {
+            read.pose.reset();
+        }
+        return !stopped_ && progress(read);
+    };
+}
+
 robot::JobReport RobotSession::runLayer(int layer, const robot::ProgressCallback& progress) {
     const Busy busy(*this, "send the layer");
     if (!job_) throw robot::RobotError("send the layer: no checked job");
     const robot::CheckedJob one = layerJob(layer);
     const Streaming streaming(*this);
-    return robot::runJob(*robot_, one, [this, &progress](const robot::Progress& p) {
-        return !stopped_ && (!progress || progress(p));
-    });
+    return robot::runJob(*robot_, one, withPose(progress));
 }
 
 robot::JobReport RobotSession::resumeLayer(int layer, const robot::ResumePoint& from,
@@ -213,9 +234,7 @@ robot::JobReport RobotSession::resumeLayer(int layer, const robot::ResumePoint& 
     inLayer.layer = 0;  // the index into the one-layer job
     if (stopped_) throw robot::RobotError("resume: refused after the emergency stop");
     const Streaming streaming(*this);
-    return robot::resumeJob(*robot_, one, inLayer, [this, &progress](const robot::Progress& p) {
-        return !stopped_ && (!progress || progress(p));
-    });
+    return robot::resumeJob(*robot_, one, inLayer, withPose(progress));
 }
 
 double RobotSession::linkTime() {

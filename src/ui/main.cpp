@@ -1,5 +1,5 @@
 // veneerprep: the VeneerPrep window.
-//   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--depth MM] [--step STEP]
+//   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--depth MM] [--step STEP] [--plan]
 //              [--screenshot OUT.png [--size WxH]]
 //              [--measure-distance X1,Y1,Z1,X2,Y2,Z2] [--crown-only] [--section PLANE[,MM]]
 // Opens FILE, a scan (or the bundled incisor scan) with the example margin beside it
@@ -8,9 +8,10 @@
 // the name does not give it, --tooth answers the question the window would ask, and without a
 // window (--screenshot) it must. A --tooth the file contradicts is refused. Interactively it keeps
 // the recent files and autosaves in the user's settings and application data, and first offers to
-// restore an autosave the last run left. With
-// --screenshot it waits until the window has drawn the scan, saves the window as a PNG and
-// exits (1 on any error, which goes to stderr); it then touches no settings or autosave. The
+// restore an autosave the last run left. --plan plans the bur path of the layers on opening, as
+// the Plan step's button does. With --screenshot it waits until the window has drawn the scan
+// (and the plan asked for has been made), saves the window as a PNG and exits (1 on any error,
+// a failed plan included, which goes to stderr); it then touches no settings or autosave. The
 // Measure step's tools can be set up from the command line (a distance, the crown alone, a
 // section), for its pictures.
 
@@ -20,6 +21,7 @@
 #include <QImage>
 #include <QLocale>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSaveFile>
 #include <QSettings>
 #include <QStandardPaths>
@@ -36,7 +38,9 @@
 #include "main_window.h"
 #include "measure_tools.h"
 #include "mesh/errors.h"
+#include "plan_panel.h"
 #include "render/tooth_views.h"
+#include "simulated_cut_panel.h"
 #include "user_messages.h"
 #include "viewport_widget.h"
 
@@ -56,15 +60,22 @@ int fail(const QString& message) {
     return 1;
 }
 
-// Runs `grab` once the check step's guidance has been worked out (at once when it is idle), after
-// the viewport has drawn what it left.
+// Whether the window still works out something it will show: the check step's guidance, a plan
+// or its simulated cut.
+bool stillWorking(vp::MainWindow& window) {
+    return window.guidancePanel()->busy() || window.planPanel()->planning() ||
+           window.simulatedCutPanel()->simulating();
+}
+
+// Runs `grab` once the check step's guidance has been worked out and the plan asked for made (at
+// once when idle), after the viewport has drawn what they left.
 void grabWhenGuided(vp::MainWindow& window, std::function<void()> grab) {
-    if (!window.guidancePanel()->busy()) {
+    if (!stillWorking(window)) {
         QTimer::singleShot(0, &window, std::move(grab));
         return;
     }
     QTimer::singleShot(100, &window, [&window, grab = std::move(grab)]() mutable {
-        if (!window.guidancePanel()->busy()) window.viewport()->repaint();
+        if (!stillWorking(window)) window.viewport()->repaint();
         grabWhenGuided(window, std::move(grab));
     });
 }
@@ -189,7 +200,10 @@ int main(int argc, char** argv) {
         "The Measure step's section: labial-palatal, mesial-distal or across, optionally "
         "followed by ,MM (moved along its normal).",
         "plane");
-    parser.addOptions({tooth, view, depth, step, screenshot, size, distance, crownOnly, section});
+    const QCommandLineOption planFirst(
+        "plan", "Plan the bur path of the layers on opening (as the Plan step's Plan button).");
+    parser.addOptions(
+        {tooth, view, depth, step, planFirst, screenshot, size, distance, crownOnly, section});
     parser.process(app);
 
     const QStringList files = parser.positionalArguments();
@@ -267,6 +281,18 @@ int main(int argc, char** argv) {
             parser.isSet(crownOnly), parser.isSet(section) ? parser.value(section) : QString());
         !error.isEmpty())
         return fail(error);
+    if (parser.isSet(planFirst)) {
+        vp::PlanPanel* plan = window.planPanel();
+        plan->planButton()->click();
+        if (!plan->planning() && headless)
+            return fail(QObject::tr("--plan: %1").arg(plan->message()));
+        if (headless)
+            QObject::connect(plan, &vp::PlanPanel::planned, &window, [plan] {
+                if (plan->currentPlan()) return;
+                fail(QObject::tr("--plan: %1").arg(plan->message()));
+                QApplication::exit(1);
+            });
+    }
     window.show();
     return app.exec();
 }

@@ -139,7 +139,9 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
         EXPECT_GT(pathLength(layer), 50.0);
         for (const PathCheck& check : layerChecks(layer, result->settings.plan))
             EXPECT_TRUE(check.passed()) << check.name << " " << check.valueMm;
-        EXPECT_EQ(plan()->layerTable()->item(int(k), 9)->text().toStdString(), "pass");
+        const int checks = plan()->layerTable()->columnCount() - 1;
+        EXPECT_EQ(plan()->layerTable()->horizontalHeaderItem(checks)->text(), "Checks");
+        EXPECT_EQ(plan()->layerTable()->item(int(k), checks)->text().left(4), "pass");
         // The ball never sinks into the floor it cuts by more than the gouge tolerance.
         std::vector<int> floor;
         for (size_t f = 0; f < result->layers[k].regions.size(); ++f)
@@ -191,7 +193,7 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
     ASSERT_TRUE(robot()->session().simulated());
     ASSERT_TRUE(robot()->homeRobot());
     ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 30000));
-    EXPECT_EQ(robot()->message().toStdString(), "Homing: done.");
+    EXPECT_EQ(robot()->message().toStdString(), "The robot is homed.");
 
     // 5. Calibration: fewer than 3 points are refused with the core's reason; then each of
     // the example's robot points is touched and the pose recorded.
@@ -257,7 +259,7 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
     ASSERT_TRUE(stopped.resume);
     EXPECT_TRUE(robot()->resumeButton()->isEnabled());
     EXPECT_EQ(robot()->resumeButton()->text().toStdString(),
-              "Resume from point " + std::to_string(stopped.resume->nextMove + 1));
+              "Resume layer 1 from point " + std::to_string(stopped.resume->nextMove + 1));
 
     // Resume finishes layer 1; then the window waits for the dentist before layer 2.
     QTest::mouseClick(robot()->resumeButton(), Qt::LeftButton);
@@ -480,7 +482,7 @@ TEST_F(WorkflowTest, MeasuredOnTheSimulatedRobotWithNoiseIsLabelledAndHasItsSpre
     ASSERT_TRUE(robot()->homeRobot());
     ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 30000));
     const std::string pose = robot()->findChild<QLabel*>("robotDevice")->text().toStdString();
-    EXPECT_EQ(pose.find("Pose ("), 0u) << pose;
+    EXPECT_EQ(pose.find("Homed: pose ("), 0u) << pose;
     EXPECT_NE(pose.find(" — " + label), std::string::npos) << pose;
     robot()->setPairs(readCalibration(kCalibration).pairs);
     ASSERT_TRUE(robot()->calibrate()) << robot()->message().toStdString();
