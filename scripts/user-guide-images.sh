@@ -65,5 +65,6 @@ shot step_check "$scan" --depth 0.3 --step check
 shot step_plan "$scan" --depth 0.3 --step plan
 shot step_margin_warning "$work/margin_on_root.vprep" --step margin
 shot step_robot "$work/calibrated.vprep" --step robot
+shot step_verify "$scan" --depth 0.3 --step verify
 shot step_measure "$work/calibrated.vprep" --step measure
 shot step_rendering "$scan" --view mesial --step rendering

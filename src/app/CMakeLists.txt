@@ -5,6 +5,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(vp_app STATIC
+  after_cut_comparison.cpp
   autosave_files.cpp
   base64.cpp
   calibration_table.cpp

@@ -226,6 +226,33 @@ std::string simulationSection(const DesignReport& report, ReportImages, double) 
     return html + "</table>\n";
 }
 
+// The scan of the cut tooth against its layer (docs/method.md §37–39).
+std::string afterCutSection(const DesignReport& report, ReportImages, double) {
+    if (!report.afterCut) return {};
+    const ReportAfterCut& a = *report.afterCut;
+    const auto percent = [](double fraction) { return fixedText(100.0 * fraction, 1) + " %"; };
+    std::vector<ReportParameter> rows = {
+        {"Scan", a.scan},
+        {"Compared with the layer", fixedText(a.depthMm, 2) + " mm"},
+        {"Fit: RMS over the inliers", fixedText(a.rmsMm, 3) + " mm"},
+        {"Fit: inliers", percent(a.inlierFraction) + " of the scan"},
+        {"Fit: overlap", fixedText(a.overlapMm2, 1) + " mm²"},
+        {"Fit: preparation area covered", percent(a.preparationCoverage)},
+        {"Material left max / p95",
+         fixedText(a.residualMaxMm, 3) + " / " + fixedText(a.residualP95Mm, 3) + " mm"},
+        {"Material left beyond " + fixedText(a.toleranceMm, 3) + " mm",
+         fixedText(a.residualAreaMm2, 2) + " mm² in " + std::to_string(a.residualRegions) +
+             " regions"},
+        {"Cut too deep max / p95",
+         fixedText(a.overcutMaxMm, 3) + " / " + fixedText(a.overcutP95Mm, 3) + " mm"},
+        {"Cut too deep beyond " + fixedText(a.toleranceMm, 3) + " mm",
+         fixedText(a.overcutAreaMm2, 2) + " mm² in " + std::to_string(a.overcutRegions) +
+             " regions"}};
+    if (!a.touchUp.empty()) rows.push_back({"Touch-up", a.touchUp});
+    return "<h2 id=\"cut-tooth\">Scan of the cut tooth</h2>\n" +
+           nameValueTable(rows, "cut-tooth-table");
+}
+
 std::string calibrationSection(const DesignReport& report, ReportImages, double) {
     if (!report.calibration) return {};
     const ReportCalibration& c = *report.calibration;
@@ -358,9 +385,9 @@ using Section = std::function<std::string(const DesignReport&, ReportImages, dou
 
 // The report's sections in order; each returns nothing when it has no data.
 const std::vector<Section>& sections() {
-    static const std::vector<Section> all = {headerSection,      viewsSection, parametersSection,
-                                             layersSection,      planSection,  simulationSection,
-                                             calibrationSection, runSection,   accuracySection};
+    static const std::vector<Section> all = {
+        headerSection,     viewsSection,    parametersSection,  layersSection, planSection,
+        simulationSection, afterCutSection, calibrationSection, runSection,    accuracySection};
     return all;
 }
 

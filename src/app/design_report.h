@@ -11,6 +11,7 @@
 //                their limits (preparation_plan.h layerChecks)
 //   calibration  the point pairs: how many, the RMS of their rigid fit, the scan they were
 //                made on
+//   cut tooth    the scan of the cut tooth against its layer: the fit and the deviation
 //   runs         every Send to the robot (run_record.h): the layers sent, stops, resumes,
 //                times, on the real arm or the simulated robot
 //   accuracy     only when measured: the feature points' table (docs/method.md §15, the core's
@@ -100,6 +101,19 @@ struct ReportSimulation {
     std::string verdict;  ///< the failing figure with its limit; empty when it passed
 };
 
+/// The scan of the cut tooth compared with a designed layer (docs/method.md §37–39), as the
+/// Verify step shows it: the fit and the deviation's figures.
+struct ReportAfterCut {
+    std::string scan;  ///< the after-scan's file name, vertices and faces
+    double depthMm = 0.0;
+    double toleranceMm = 0.0;
+    double rmsMm = 0.0, inlierFraction = 0.0, overlapMm2 = 0.0, preparationCoverage = 0.0;
+    double residualMaxMm = 0.0, residualP95Mm = 0.0, residualAreaMm2 = 0.0;
+    double overcutMaxMm = 0.0, overcutP95Mm = 0.0, overcutAreaMm2 = 0.0;
+    int residualRegions = 0, overcutRegions = 0;
+    std::string touchUp;  ///< what the touch-up came to; empty: not planned
+};
+
 struct DesignReport {
     std::string title;      ///< the scan's name
     std::string createdAt;  ///< date and time, as shown
@@ -114,6 +128,8 @@ struct DesignReport {
     std::optional<ReportCalibration> calibration;  ///< unset: no pairs, no section
     /// The plan's simulated cut (its maps are among the images); unset: no section.
     std::optional<ReportSimulation> simulation;
+    /// The scan of the cut tooth (its map is among the images); unset: no section.
+    std::optional<ReportAfterCut> afterCut;
     std::vector<RunRecord> runs;             ///< empty: nothing was sent, no section
     std::optional<AccuracyReport> accuracy;  ///< unset or no point: no section
     /// Per point of `accuracy` (same order, or empty: all from a real arm): where its

@@ -160,4 +160,28 @@ ReportSimulation reportSimulation(const CutSimulationResult& result) {
     return out;
 }
 
+ReportAfterCut reportAfterCut(const AfterCutComparison& comparison, const std::string& scanName,
+                              const std::string& touchUp) {
+    const AfterCutDeviation& d = comparison.deviation;
+    ReportAfterCut out;
+    out.scan = scanName + " (" + std::to_string(comparison.after->mesh.vertexCount()) +
+               " vertices, " + std::to_string(comparison.after->mesh.faceCount()) + " faces)";
+    out.depthMm = comparison.depthMm();
+    out.toleranceMm = comparison.request.toleranceMm;
+    out.rmsMm = comparison.fit.rmsMm;
+    out.inlierFraction = comparison.fit.inlierFraction;
+    out.overlapMm2 = comparison.fit.overlapMm2;
+    out.preparationCoverage = comparison.fit.preparationCoverage;
+    out.residualMaxMm = d.residual.maxMm;
+    out.residualP95Mm = d.residual.p95Mm;
+    out.residualAreaMm2 = d.residual.areaMm2;
+    out.overcutMaxMm = d.overcut.maxMm;
+    out.overcutP95Mm = d.overcut.p95Mm;
+    out.overcutAreaMm2 = d.overcut.areaMm2;
+    out.residualRegions = int(d.residualIslands.size());
+    out.overcutRegions = int(d.overcutIslands.size());
+    out.touchUp = touchUp;
+    return out;
+}
+
 }  // namespace vp

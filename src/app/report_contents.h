@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "after_cut_comparison.h"
 #include "cut_simulation.h"
 #include "design_report.h"
 #include "preparation_plan.h"
@@ -46,5 +47,10 @@ ReportCalibration reportCalibration(const std::vector<PointPair>& pairs,
 double scaleBarMm(double mmPerPixel, int imageWidthPx);
 /// The simulated cut of a plan (simulationVerdict, its limits and each layer's figures).
 ReportSimulation reportSimulation(const CutSimulationResult& result);
+
+/// The scan of the cut tooth compared (its fit and deviation figures), named `scanName`;
+/// `touchUp` says what its touch-up came to (empty: not planned). \pre comparison.compared().
+ReportAfterCut reportAfterCut(const AfterCutComparison& comparison, const std::string& scanName,
+                              const std::string& touchUp);
 
 }  // namespace vp

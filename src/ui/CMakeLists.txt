@@ -15,6 +15,7 @@ add_library(vp_ui STATIC
   main_window_steps.cpp
   main_window_guidance.cpp
   main_window_workflow.cpp
+  main_window_verify.cpp
   status_line.cpp
   step_dock.cpp
   step_list.cpp
@@ -35,6 +36,7 @@ add_library(vp_ui STATIC
   user_messages.cpp
   path_display.cpp
   path_legend.cpp
+  verify_panel.cpp
   viewport_widget.cpp
 )
 set_target_properties(vp_ui PROPERTIES AUTOMOC ON)

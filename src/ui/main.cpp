@@ -1,9 +1,10 @@
 // veneerprep: the VeneerPrep window.
 //   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--depth MM] [--step STEP]
-//              [--screenshot OUT.png [--size WxH]]
+//              [--after-scan MESH] [--screenshot OUT.png [--size WxH]]
 // Opens FILE, a scan (or the bundled incisor scan) with the example margin beside it
 // (FILE.margin.csv) or a project (.vprep); --depth shows the preparation at MM instead of the
-// scan. The tooth comes from the project or the scan's file name (design/tooth_number.h); where
+// scan; --after-scan plans the design and compares MESH, a scan of the cut tooth, with it in the
+// Verify step. The tooth comes from the project or the scan's file name (design/tooth_number.h); where
 // the name does not give it, --tooth answers the question the window would ask, and without a
 // window (--screenshot) it must. A --tooth the file contradicts is refused. Interactively it keeps
 // the recent files and autosaves in the user's settings and application data, and first offers to
@@ -17,6 +18,7 @@
 #include <QImage>
 #include <QLocale>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSaveFile>
 #include <QSettings>
 #include <QStandardPaths>
@@ -32,8 +34,10 @@
 #include "guidance_panel.h"
 #include "main_window.h"
 #include "mesh/errors.h"
+#include "plan_panel.h"
 #include "render/tooth_views.h"
 #include "user_messages.h"
+#include "verify_panel.h"
 #include "viewport_widget.h"
 
 namespace {
@@ -52,15 +56,18 @@ int fail(const QString& message) {
     return 1;
 }
 
+// Set while --after-scan's plan and comparison are on their way: the screenshot waits for them.
+bool awaitingComparison = false;
+
 // Runs `grab` once the check step's guidance has been worked out (at once when it is idle), after
 // the viewport has drawn what it left.
 void grabWhenGuided(vp::MainWindow& window, std::function<void()> grab) {
-    if (!window.guidancePanel()->busy()) {
+    if (!window.guidancePanel()->busy() && !awaitingComparison) {
         QTimer::singleShot(0, &window, std::move(grab));
         return;
     }
     QTimer::singleShot(100, &window, [&window, grab = std::move(grab)]() mutable {
-        if (!window.guidancePanel()->busy()) window.viewport()->repaint();
+        if (!window.guidancePanel()->busy() && !awaitingComparison) window.viewport()->repaint();
         grabWhenGuided(window, std::move(grab));
     });
 }
@@ -113,6 +120,30 @@ void screenshotWhenDrawn(vp::MainWindow& window, const QString& out) {
     });
 }
 
+// --after-scan: plans the design (the Plan step's Plan), then compares the scan of the cut tooth
+// with it in the Verify step; a plan that fails ends a screenshot run with its message.
+void compareAfterScan(vp::MainWindow& window, const QString& path, bool headless) {
+    awaitingComparison = true;
+    auto* connection = new QMetaObject::Connection;
+    *connection = QObject::connect(
+        window.planPanel(), &vp::PlanPanel::planned, &window,
+        [&window, path, headless, connection] {
+            QObject::disconnect(*connection);
+            delete connection;
+            if (!window.planPanel()->currentPlan() || !window.verifyPanel()->importScan(path)) {
+                awaitingComparison = false;
+                fail(QObject::tr("--after-scan: %1").arg(window.planPanel()->currentPlan()
+                                                             ? window.verifyPanel()->message()
+                                                             : window.planPanel()->message()));
+                if (headless) QApplication::exit(1);
+                return;
+            }
+            QObject::connect(window.verifyPanel(), &vp::VerifyPanel::compared, &window,
+                             [] { awaitingComparison = false; });
+        });
+    window.planPanel()->planButton()->click();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -141,9 +172,15 @@ int main(int argc, char** argv) {
                                    "mm");
     const QCommandLineOption step("step",
                                   "The step shown: import, margin, depth, check, plan, robot, "
-                                  "measure, rendering (default: the first that needs work).",
+                                  "verify, measure, rendering (default: the first that needs "
+                                  "work).",
                                   "step");
-    parser.addOptions({tooth, view, depth, step, screenshot, size});
+    const QCommandLineOption afterScan(
+        "after-scan",
+        "Plan the design and compare this scan of the cut tooth (STL, PLY, OBJ) with it in the "
+        "Verify step.",
+        "mesh");
+    parser.addOptions({tooth, view, depth, step, afterScan, screenshot, size});
     parser.process(app);
 
     const QStringList files = parser.positionalArguments();
@@ -214,8 +251,9 @@ int main(int argc, char** argv) {
     }
     if (parser.isSet(step) && !window.showStep(parser.value(step)))
         return fail(
-            QObject::tr("--step expects import, margin, depth, check, plan, robot, measure or "
-                        "rendering"));
+            QObject::tr("--step expects import, margin, depth, check, plan, robot, verify, measure "
+                        "or rendering"));
     window.show();
+    if (parser.isSet(afterScan)) compareAfterScan(window, parser.value(afterScan), headless);
     return app.exec();
 }

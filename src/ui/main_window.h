@@ -49,6 +49,7 @@ class RobotPanel;
 class SimulatedCutPanel;
 class RenderPanel;
 class ToothDesign;
+class VerifyPanel;
 class ViewportWidget;
 
 class MainWindow : public QMainWindow {
@@ -146,7 +147,7 @@ class MainWindow : public QMainWindow {
     bool editCaseFields();
 
     /// Shows a step's panel beside the model and marks it in the step list: import, margin,
-    /// depth, check, plan, robot, measure or rendering. False for any other name.
+    /// depth, check, plan, robot, verify, measure or rendering. False for any other name.
     bool showStep(const QString& name);
     QString currentStep() const;
     /// The step list (each step's state); a scan or project opened shows the first step that
@@ -166,6 +167,7 @@ class MainWindow : public QMainWindow {
     PlanPanel* planPanel() const { return plan_; }
     RobotPanel* robotPanel() const { return robot_; }
     MeasurePanel* measurePanel() const { return measure_; }
+    VerifyPanel* verifyPanel() const { return verify_; }
     /// The design on the open scan; null before a scan is open.
     const ToothDesign* design() const { return document_.design(); }
     /// The core's complaint about the current margin points, empty when they give a margin.
@@ -210,8 +212,12 @@ class MainWindow : public QMainWindow {
     QString fileName() const;
     /// Makes `scan` the design's scan (a simplification or its undo); the margin points stay.
     void replaceScan(std::shared_ptr<const TriangleMesh> scan);
-    /// Adds the plan, robot and measure steps (main_window_workflow.cpp).
+    /// Adds the plan, robot, verify and measure steps (main_window_workflow.cpp).
     void createWorkflowSteps();
+    /// The Verify step and how it hangs together with the plan and the Robot step
+    /// (main_window_verify.cpp). \pre plan_ and robot_ exist.
+    void createVerifyStep();
+    void updateVerifyState();
     /// The step list and the column of the steps' panels (main_window_steps.cpp).
     void createStepColumns();
     /// Appends a step: `page` (named `name`) in the panel column, its button in the list.
@@ -263,6 +269,9 @@ class MainWindow : public QMainWindow {
     /// Tells the Robot step which scan is open (its name, size and checksum).
     void showScanToRobotStep();
     std::vector<ReportImage> reportViews();
+    /// The Verify step's comparison, when there is one: its figures and map
+    /// (main_window_verify.cpp).
+    void addAfterCutToReport(DesignReport& report);
     std::vector<ReportPlanLayer> reportPlanRows() const;
     /// Plans the design (the Plan step's Plan), or says in the Plan step what is missing.
     void requestPlan();
@@ -276,6 +285,7 @@ class MainWindow : public QMainWindow {
     PlanPanel* plan_ = nullptr;
     RobotPanel* robot_ = nullptr;
     MeasurePanel* measure_ = nullptr;
+    VerifyPanel* verify_ = nullptr;
     DesignDocument document_;           ///< the scan, its design, the project file, the layers
     std::vector<Vec3> designedPoints_;  ///< the points the margin was last computed for
     QTimer preparationTimer_;           ///< coalesces preparation updates while dragging

@@ -525,6 +525,7 @@ bool MainWindow::exportReport(const QString& path) {
             report.simulation = reportSimulation(*simulated);
             for (ReportImage& map : simulation_->reportMaps()) report.images.push_back(map);
         }
+        addAfterCutToReport(report);
         report.accuracy = measure_->report();
         report.accuracySources = measure_->pointSources();
         if (QFileInfo(path).suffix().compare("pdf", Qt::CaseInsensitive) == 0)

@@ -128,6 +128,7 @@ void MainWindow::updateStepStates() {
             steps_->setState("robot", StepState::NotYet, tr("send the layers to the robot"));
             break;
     }
+    updateVerifyState();
     const bool measured = measure_->report().has_value();
     steps_->setState("measure", measured ? StepState::Done : StepState::NotYet,
                      measured ? QString() : tr("measure the feature points"));

@@ -44,6 +44,7 @@ void MainWindow::createWorkflowSteps() {
     robotColumn->addWidget(robot_->statusBox());
     robot_->statusBox()->setContentsMargins(9, 0, 9, 6);
     addStep(tr("Robot"), "robot", robotPage);
+    createVerifyStep();
     addStep(tr("Measure"), "measure", scrolledPanel(measure_, this));
     connect(plan_, &PlanPanel::planned, this, &MainWindow::updateStepStates);
     connect(robot_, &RobotPanel::layerRunEnded, this, &MainWindow::updateStepStates);

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <chrono>
 
+#include "app/after_cut_comparison.h"
 #include "background_task.h"
 #include "mesh/errors.h"
 #include "robot/errors.h"
@@ -194,6 +195,13 @@ void RobotPanel::setPlan(std::shared_ptr<const PreparationPlan> plan,
     forgetJob(plan_ ? tr("A new plan: check it in the robot frame before sending.") : QString());
 }
 
+void RobotPanel::setTouchUp(std::shared_ptr<const LayerPath> touchUp) {
+    if (touchUp == touchUp_) return;
+    touchUp_ = std::move(touchUp);
+    forgetJob(touchUp_ ? tr("A touch-up to send: check the path in the robot frame again.")
+                       : QString());
+}
+
 void RobotPanel::setModelPointSource(std::function<std::optional<Vec3>()> source) {
     modelPoint_ = std::move(source);
 }
@@ -358,8 +366,10 @@ bool RobotPanel::checkPath() {
                                            fit.expectedTreMm};
     run(
         tr("Checking the path in the robot frame"),
-        [plan = plan_, transform = registration_->modelToRobot, robotPath] {
+        [plan = plan_, touchUp = touchUp_, transform = registration_->modelToRobot, robotPath] {
             *robotPath = planInRobotFrame(*plan, transform);
+            if (touchUp)
+                robotPath->layers.push_back(touchUpInRobotFrame(*plan, *touchUp, transform));
         },
         [this, robotPath, record] {
             std::vector<size_t> points;
@@ -373,11 +383,13 @@ bool RobotPanel::checkPath() {
             layers_->clear();
             size_t total = 0;
             for (size_t k = 0; k < points.size(); ++k) {
-                auto* item = new QListWidgetItem(tr("Layer %1: %2 mm, %3 points")
-                                                     .arg(k + 1)
-                                                     .arg(robotPath->layers[k].depthMm, 0, 'f', 2)
-                                                     .arg(points[k]),
-                                                 layers_);
+                const bool touchUp = touchUp_ && k + 1 == points.size();
+                auto* item =
+                    new QListWidgetItem((touchUp ? tr("Touch-up at %2 mm: %3 points")
+                                                 : tr("Layer %1: %2 mm, %3 points").arg(k + 1))
+                                            .arg(robotPath->layers[k].depthMm, 0, 'f', 2)
+                                            .arg(points[k]),
+                                        layers_);
                 item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
                 item->setCheckState(Qt::Checked);
                 total += points[k];

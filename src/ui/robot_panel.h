@@ -61,6 +61,11 @@ class RobotPanel : public QWidget {
 
     /// The plan to send (null: none); `isCurrent` tells whether it still fits the design.
     void setPlan(std::shared_ptr<const PreparationPlan> plan, std::function<bool()> isCurrent);
+    /// The touch-up over what the scan of the cut tooth showed left (model frame; null: none):
+    /// checked with the plan's layers in the robot frame and listed after them as one more
+    /// layer to send. A new one drops the checked job.
+    void setTouchUp(std::shared_ptr<const LayerPath> touchUp);
+    const std::shared_ptr<const LayerPath>& touchUp() const { return touchUp_; }
     /// Asked before "Send layers to robot" sends anything; false sends nothing.
     void setSendConfirmation(std::function<bool()> confirm) { confirmSend_ = std::move(confirm); }
     /// The line about the plan's simulated cut (simulated_cut_panel.h).
@@ -219,6 +224,7 @@ class RobotPanel : public QWidget {
     std::shared_ptr<RobotSession> session_ = std::make_shared<RobotSession>();
     RobotRun run_{session_};
     std::shared_ptr<const PreparationPlan> plan_;
+    std::shared_ptr<const LayerPath> touchUp_;
     std::function<bool()> planIsCurrent_;
     std::function<bool()> confirmSend_;
     SimulationMark* simulationMark_;

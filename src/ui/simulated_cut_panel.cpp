@@ -83,14 +83,15 @@ float DeviationScale::mapped(double deviationMm) const {
     return float(deviationMm > 0.0 ? -beyond : beyond);
 }
 
-DeviationLegend::DeviationLegend(QWidget* parent) : ColourLegend("deviationLegend", parent) {
+DeviationLegend::DeviationLegend(QWidget* parent, const QString& title, const QString& objectName)
+    : ColourLegend(objectName, parent), title_(title.isEmpty() ? tr("Simulated cut") : title) {
     setScale(scale_);
 }
 
 void DeviationLegend::setScale(const DeviationScale& scale) {
     scale_ = scale;
     const double s = scale_.saturationMm, t = scale_.toleranceMm, mid = 0.5 * (s + t);
-    setContents(tr("Simulated cut"), ColourRampKind::Diverging,
+    setContents(title_, ColourRampKind::Diverging,
                 {tr("%1 mm overcut").arg(s, 0, 'f', 2), tr("%1 mm").arg(mid, 0, 'f', 2),
                  tr("±%1 mm on the design").arg(t, 0, 'f', 2), tr("%1 mm").arg(mid, 0, 'f', 2),
                  tr("%1 mm left").arg(s, 0, 'f', 2)});

@@ -51,17 +51,20 @@ struct DeviationScale {
 
 /// The diverging map's legend, drawn over the viewport: the ramp with the deviations in mm.
 /// Its labels run from the cut past the design (red, top) to the material left (blue, bottom),
-/// as the removed-depth legend puts deeper on top.
+/// as the removed-depth legend puts deeper on top. Titled "Simulated cut" unless told (the scan
+/// of the cut tooth's map uses it too).
 class DeviationLegend : public ColourLegend {
     Q_OBJECT
 
   public:
-    explicit DeviationLegend(QWidget* parent = nullptr);
+    explicit DeviationLegend(QWidget* parent = nullptr, const QString& title = QString(),
+                             const QString& objectName = "deviationLegend");
     void setScale(const DeviationScale& scale);
     const DeviationScale& scale() const { return scale_; }
 
   private:
     DeviationScale scale_;
+    QString title_;
 };
 
 /// The line the Plan and Robot steps show about the plan's simulated cut: hidden while there

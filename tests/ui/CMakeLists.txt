@@ -60,3 +60,8 @@ target_link_libraries(test_ui_window_simulation PRIVATE vp_ui Qt5::Test)
 # scorecard).
 vp_add_test(test_ui_guidance SHOWS_WINDOWS test_window_guidance.cpp)
 target_link_libraries(test_ui_guidance PRIVATE vp_ui Qt5::Test nlohmann_json::nlohmann_json)
+# The Verify step: the scan of the cut tooth (made from the planned layer, tests/verify's
+# after-cut scans) imported, fitted, mapped and refused; its touch-up sent on the simulated robot.
+vp_add_test(test_ui_verify SHOWS_WINDOWS test_ui_verify.cpp)
+target_link_libraries(test_ui_verify PRIVATE vp_ui Qt5::Test)
+target_include_directories(test_ui_verify PRIVATE ${PROJECT_SOURCE_DIR}/tests/verify)

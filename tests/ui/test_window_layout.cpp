@@ -58,7 +58,8 @@ TEST_P(LayoutTest, EveryStepIsInReachAndItsPanelInTheWindow) {
     ASSERT_TRUE(showAndWaitForFrame(*window_, GetParam()));
     ASSERT_EQ(window_->size(), GetParam());
     StepList* steps = window_->stepList();
-    const QStringList expected = {"import", "margin", "depth", "check", "plan", "robot", "measure"};
+    const QStringList expected = {"import", "margin", "depth",  "check",
+                                  "plan",   "robot",  "verify", "measure"};
     EXPECT_EQ(steps->steps(), expected);
     for (const QString& name : expected + QStringList{"rendering"}) {
         SCOPED_TRACE(name.toStdString());

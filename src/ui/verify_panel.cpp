@@ -1,0 +1,753 @@
+#include "verify_panel.h"
+
+#include <QBuffer>
+#include <QCheckBox>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
+
+#include "background_task.h"
+#include "mesh/errors.h"
+#include "simulated_cut_panel.h"
+#include "table_cells.h"
+#include "user_messages.h"
+#include "viewport_widget.h"
+
+namespace vp {
+
+namespace {
+
+QString mm3(double value) {
+    return QString::number(value, 'f', 3);
+}
+
+QString percent(double fraction) {
+    return QString::number(100.0 * fraction, 'f', 1);
+}
+
+QString pointText(const Vec3& p) {
+    return QString("%1, %2, %3").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2).arg(p.z(), 0, 'f', 2);
+}
+
+Vec3 centroidOf(const TriangleMesh& mesh) {
+    Vec3 sum = Vec3::Zero();
+    for (const Vec3& p : mesh.positions) sum += p;
+    return mesh.positions.empty() ? sum : Vec3(sum / double(mesh.positions.size()));
+}
+
+// The design and the registered scan as one mesh: the design in the preparation's colour, the
+// scan in the tooth's, so that where material is left the scan shows and where the bur cut
+// deeper the design does.
+std::shared_ptr<const TriangleMesh> overlayMesh(const TriangleMesh& design,
+                                                const TriangleMesh& scan,
+                                                std::vector<FaceRegion>* regions) {
+    TriangleMesh out = design;
+    const int base = out.vertexCount();
+    out.positions.insert(out.positions.end(), scan.positions.begin(), scan.positions.end());
+    for (const Triangle& t : scan.triangles)
+        out.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+    regions->assign(size_t(design.faceCount()), FaceRegion::Preparation);
+    regions->resize(out.triangles.size(), FaceRegion::None);
+    return std::make_shared<const TriangleMesh>(std::move(out));
+}
+
+// How far from the target a view of half-height r sits: Camera::fit of a cube of half-size r.
+constexpr double kFitMargin = 1.1;
+constexpr int kFlightSteps = 12;
+constexpr int kFlightStepMs = 25;
+
+}  // namespace
+
+VerifyPanel::VerifyPanel(ViewportWidget* viewport, QWidget* parent)
+    : QWidget(parent), viewport_(viewport) {
+    setObjectName("verifyPanel");
+    auto* column = new QVBoxLayout(this);
+    auto* intro = new QLabel(
+        tr("Scan the cut tooth and compare it with the design: it is fitted on the surface the "
+           "bur must not have touched, then coloured by what is left."),
+        this);
+    intro->setWordWrap(true);
+    column->addWidget(intro);
+    auto* form = new QFormLayout;
+    layer_ = new QComboBox(this);
+    layer_->setObjectName("verifyLayer");
+    layer_->setToolTip(tr("The designed layer the cut tooth is measured against"));
+    form->addRow(tr("Compare with layer"), layer_);
+    column->addLayout(form);
+    auto* row = new QHBoxLayout;
+    import_ = new QPushButton(tr("Import scan of the cut tooth…"), this);
+    import_->setObjectName("importCutScan");
+    import_->setToolTip(tr("An STL, PLY or OBJ scan of the tooth after cutting, in any frame"));
+    cancel_ = new QPushButton(tr("Cancel"), this);
+    cancel_->setObjectName("cancelComparison");
+    cancel_->setEnabled(false);
+    row->addWidget(import_);
+    row->addWidget(cancel_);
+    row->addStretch(1);
+    column->addLayout(row);
+    progress_ = new QProgressBar(this);
+    progress_->setRange(0, 100);
+    progress_->hide();
+    column->addWidget(progress_);
+    message_ = new QLabel(this);
+    message_->setObjectName("verifyMessage");
+    message_->setWordWrap(true);
+    column->addWidget(message_);
+    figures_ = new QLabel(this);
+    figures_->setObjectName("verifyFigures");
+    figures_->setWordWrap(true);
+    figures_->setTextFormat(Qt::RichText);
+    column->addWidget(figures_);
+
+    map_ = new QCheckBox(tr("Deviation map on the cut tooth"), this);
+    map_->setObjectName("verifyMap");
+    map_->setToolTip(
+        tr("Colours the registered scan by its distance to the designed layer: blue "
+           "material left, white within the tolerance, red cut too deep"));
+    overlay_ = new QCheckBox(tr("Cut tooth over the design"), this);
+    overlay_->setObjectName("verifyOverlay");
+    overlay_->setToolTip(
+        tr("Draws the registered scan (tooth colour) over the designed layer (preparation "
+           "colour): the scan shows where material is left, the design where the bur cut "
+           "deeper"));
+    column->addWidget(map_);
+    column->addWidget(overlay_);
+
+    regionTable_ = new QTableWidget(0, 4, this);
+    regionTable_->setObjectName("verifyRegions");
+    regionTable_->setHorizontalHeaderLabels(
+        {tr("Region"), tr("Max (mm)"), tr("Area (mm²)"), tr("At x, y, z (mm)")});
+    regionTable_->verticalHeader()->hide();
+    regionTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    regionTable_->setSelectionMode(QAbstractItemView::SingleSelection);
+    regionTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    regionTable_->horizontalHeader()->setStretchLastSection(true);
+    regionTable_->setToolTip(tr("Click a region to fly the camera to it"));
+    regionTable_->setMinimumHeight(90);
+    regionTable_->setMaximumHeight(150);
+    column->addWidget(regionTable_);
+
+    touchUpButton_ = new QPushButton(tr("Plan touch-up"), this);
+    touchUpButton_->setObjectName("planTouchUp");
+    touchUpButton_->setToolTip(
+        tr("A path over the material left above the tolerance only, down to the designed floor, "
+           "with the plan's bur and checks; the Robot step sends it like a layer"));
+    column->addWidget(touchUpButton_, 0, Qt::AlignLeft);
+    touchUpLabel_ = new QLabel(this);
+    touchUpLabel_->setObjectName("touchUpMessage");
+    touchUpLabel_->setWordWrap(true);
+    column->addWidget(touchUpLabel_);
+    column->addWidget(createPairsBox());
+    column->addStretch(1);
+
+    legend_ = new DeviationLegend(viewport_, tr("Cut tooth"), "cutToothLegend");
+    viewport_->installEventFilter(this);
+    hover_.setSingleShot(true);
+    hover_.setInterval(60);
+    poll_.setInterval(50);
+    flight_.setInterval(kFlightStepMs);
+
+    connect(import_, &QPushButton::clicked, this, &VerifyPanel::chooseScan);
+    connect(cancel_, &QPushButton::clicked, this, &VerifyPanel::cancel);
+    connect(&poll_, &QTimer::timeout, this, [this] {
+        progress_->setValue(int(100.0 * run_.fraction()));
+        if (run_.ready()) finish();
+    });
+    connect(map_, &QCheckBox::toggled, this, [this](bool on) {
+        if (on) overlay_->setChecked(false);
+        updateView();
+    });
+    connect(overlay_, &QCheckBox::toggled, this, [this](bool on) {
+        if (on) map_->setChecked(false);
+        updateView();
+    });
+    connect(regionTable_, &QTableWidget::cellClicked, this,
+            [this](int row, int) { flyToRegion(row); });
+    connect(touchUpButton_, &QPushButton::clicked, this, &VerifyPanel::planTouchUpPass);
+    connect(&hover_, &QTimer::timeout, this, &VerifyPanel::readPointer);
+    connect(&flight_, &QTimer::timeout, this, &VerifyPanel::flyStep);
+    setPlan(nullptr, nullptr);
+}
+
+VerifyPanel::~VerifyPanel() {
+    touchUpFuture_.waitForFinished();
+}
+
+QWidget* VerifyPanel::createPairsBox() {
+    auto* box = new QGroupBox(tr("Point pairs by hand"), this);
+    pairsBox_ = box;
+    box->setObjectName("verifyPairs");
+    auto* column = new QVBoxLayout(box);
+    auto* help = new QLabel(tr("When the automatic fit is refused: pick 3 or more points on the "
+                               "untouched surface, each on the tooth's scan and the same point "
+                               "on the cut tooth's scan, as the fit's start."),
+                            box);
+    help->setWordWrap(true);
+    column->addWidget(help);
+    pairTable_ = new QTableWidget(0, 2, box);
+    pairTable_->setObjectName("verifyPairTable");
+    pairTable_->setHorizontalHeaderLabels({tr("Tooth's scan (mm)"), tr("Cut tooth's scan (mm)")});
+    pairTable_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    pairTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    pairTable_->setSelectionMode(QAbstractItemView::SingleSelection);
+    pairTable_->setMaximumHeight(120);
+    column->addWidget(pairTable_);
+    auto* buttons = new QHBoxLayout;
+    auto* onTooth = new QPushButton(tr("Pick on tooth"), box);
+    onTooth->setObjectName("pickPairOnTooth");
+    auto* onCut = new QPushButton(tr("Pick on cut scan"), box);
+    onCut->setObjectName("pickPairOnCutScan");
+    auto* remove = new QPushButton(tr("Remove"), box);
+    remove->setObjectName("removePair");
+    fitPairs_ = new QPushButton(tr("Fit from pairs"), box);
+    fitPairs_->setObjectName("fitFromPairs");
+    for (QPushButton* b : {onTooth, onCut, remove, fitPairs_}) buttons->addWidget(b);
+    buttons->addStretch(1);
+    column->addLayout(buttons);
+    // A pick goes into the selected pair: a new one when none is selected or it is complete.
+    const auto row = [this](bool onCutScan) {
+        const int selected = pairTable_->currentRow();
+        if (selected >= 0 && selected < int(pairs_.size())) return selected;
+        if (!pairs_.empty()) {
+            const PointPair& last = pairs_.back();
+            if (onCutScan ? !last.robot.allFinite() : !last.model.allFinite())
+                return int(pairs_.size()) - 1;
+        }
+        return int(pairs_.size());
+    };
+    connect(onTooth, &QPushButton::clicked, this,
+            [this, row] { pickPairPoint(row(false), false); });
+    connect(onCut, &QPushButton::clicked, this, [this, row] { pickPairPoint(row(true), true); });
+    connect(remove, &QPushButton::clicked, this, [this] {
+        const int selected = pairTable_->currentRow();
+        if (selected < 0 || selected >= int(pairs_.size())) return;
+        pairs_.erase(pairs_.begin() + selected);
+        fillPairs();
+    });
+    connect(fitPairs_, &QPushButton::clicked, this, &VerifyPanel::fitFromPairs);
+    box->hide();
+    return box;
+}
+
+void VerifyPanel::setPlan(std::shared_ptr<const PreparationPlan> plan,
+                          std::shared_ptr<const SegmentedTooth> tooth) {
+    if (plan == plan_ && tooth == tooth_) return;
+    if (run_.running()) {
+        run_.cancel();
+        run_.take();
+        poll_.stop();
+    }
+    plan_ = std::move(plan);
+    tooth_ = std::move(tooth);
+    const bool had = accepted_ || last_;
+    accepted_.reset();
+    last_.reset();
+    scanTree_.reset();
+    pairs_.clear();
+    dropTouchUp(QString());
+    fillLayers();
+    setMessage(!plan_ ? tr("Plan the bur path (Plan step) first: the cut tooth is measured "
+                           "against the plan's layers.")
+               : had  ? tr("A new plan: import the scan of the cut tooth again.")
+                      : tr("Import the scan of the cut tooth."));
+    showFit();
+    fillRegions();
+    fillPairs();
+    updateView();
+    import_->setEnabled(plan_ != nullptr);
+    progress_->hide();
+    cancel_->setEnabled(false);
+    emit compared();
+}
+
+void VerifyPanel::fillLayers() {
+    const QSignalBlocker block(layer_);
+    layer_->clear();
+    if (plan_)
+        for (size_t k = 0; k < plan_->layers.size(); ++k)
+            layer_->addItem(tr("%1: %2 mm").arg(k + 1).arg(plan_->layers[k].depthMm, 0, 'f', 2));
+    layer_->setCurrentIndex(layer_->count() - 1);
+    layer_->setEnabled(layer_->count() > 1);
+}
+
+void VerifyPanel::setLayer(int layer) {
+    if (layer >= 0 && layer < layer_->count()) layer_->setCurrentIndex(layer);
+}
+
+int VerifyPanel::layer() const {
+    return layer_->currentIndex();
+}
+
+void VerifyPanel::setToleranceMm(double mm) {
+    toleranceMm_ = mm;
+}
+
+void VerifyPanel::chooseScan() {
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Import scan of the cut tooth"), QString(),
+        tr("Meshes (*.stl *.ply *.obj *.STL *.PLY *.OBJ);;All files (*)"));
+    if (!path.isEmpty()) importScan(path);
+}
+
+bool VerifyPanel::importScan(const QString& path, bool usePairs) {
+    if (run_.running()) return false;
+    if (!plan_ || !tooth_ || layer_->currentIndex() < 0) {
+        setMessage(
+            tr("Plan the bur path (Plan step) first: the cut tooth is measured against "
+               "the plan's layers."));
+        return false;
+    }
+    AfterCutRequest request;
+    request.afterScanPath = path.toStdString();
+    request.plan = plan_;
+    request.tooth = tooth_;
+    request.layer = layer_->currentIndex();
+    request.toleranceMm = toleranceMm_;
+    if (usePairs) request.pairs = pairs_;
+    runPath_ = path;
+    run_.start(std::move(request));
+    progress_->setValue(0);
+    progress_->show();
+    import_->setEnabled(false);
+    fitPairs_->setEnabled(false);
+    cancel_->setEnabled(true);
+    setMessage(usePairs ? tr("Fitting %1 from %2 point pairs …")
+                              .arg(QFileInfo(path).fileName())
+                              .arg(pairs_.size())
+                        : tr("Fitting %1 onto the tooth's untouched surface …")
+                              .arg(QFileInfo(path).fileName()));
+    poll_.start();
+    return true;
+}
+
+void VerifyPanel::cancel() {
+    if (run_.running()) run_.cancel();
+}
+
+void VerifyPanel::finish() {
+    poll_.stop();
+    auto done = std::make_shared<const AfterCutComparison>(run_.take());
+    progress_->hide();
+    cancel_->setEnabled(false);
+    import_->setEnabled(plan_ != nullptr);
+    const QString name = QFileInfo(runPath_).fileName();
+    last_ = done;
+    if (!done->error) {
+        accepted_ = done;
+        scanTree_.reset();
+        dropTouchUp(QString());
+        setMessage(tr("%1 fitted in %2 s and measured against layer %3 mm.")
+                       .arg(name)
+                       .arg(done->seconds, 0, 'f', 1)
+                       .arg(done->depthMm(), 0, 'f', 2));
+        pairsBox_->setVisible(!pairs_.empty());
+        if (!map_->isChecked() && !overlay_->isChecked()) map_->setChecked(true);
+    } else {
+        try {
+            std::rethrow_exception(done->error);
+        } catch (const CancelledError&) {
+            setMessage(tr("Cancelled: nothing changed."));
+        } catch (const InvalidInputError& e) {
+            setMessage(tr("The scan %1 is refused, so nothing was changed: %2. Is it a scan "
+                          "of this tooth? If so, pick 3 or more point pairs below as the fit's "
+                          "start.")
+                           .arg(name, userMessage(e)));
+            pairsBox_->show();
+        } catch (const std::exception& e) {
+            setMessage(tr("The scan %1 could not be compared, so nothing was changed: %2")
+                           .arg(name, userMessage(e)));
+        }
+    }
+    fitPairs_->setEnabled(true);
+    showFit();
+    fillRegions();
+    updateView();
+    emit compared();
+}
+
+void VerifyPanel::setMessage(const QString& text) {
+    messageText_ = text;
+    message_->setText(text);
+    message_->setStyleSheet(text.contains(tr("nothing was changed"))
+                                ? "QLabel { color: rgb(180, 30, 20); font-weight: bold; }"
+                                : QString());
+}
+
+QString VerifyPanel::figuresText() const {
+    return figures_->text();
+}
+
+void VerifyPanel::showFit() {
+    const AfterCutComparison* c = comparison();
+    touchUpButton_->setEnabled(c != nullptr && !touchUpBusy_);
+    map_->setEnabled(c != nullptr);
+    overlay_->setEnabled(c != nullptr);
+    if (!c) {
+        figures_->clear();
+        return;
+    }
+    const ScanRegistrationOptions limits;
+    const AfterScanFaults& faults = c->after->faults;
+    const AfterCutDeviation& d = c->deviation;
+    QString rows;
+    const auto row = [&rows](const QString& name, const QString& value) {
+        rows += QString("<tr><td>%1</td><td>%2</td></tr>").arg(name, value);
+    };
+    row(tr("RMS over the inliers"),
+        tr("%1 mm (limit %2)").arg(mm3(c->fit.rmsMm), mm3(limits.maxRmsMm)));
+    row(tr("Inliers"), tr("%1 % of the scan").arg(percent(c->fit.inlierFraction)));
+    row(tr("Overlap"), tr("%1 mm² (at least %2)")
+                           .arg(c->fit.overlapMm2, 0, 'f', 1)
+                           .arg(limits.minOverlapMm2, 0, 'f', 0));
+    row(tr("Preparation covered"), tr("%1 %").arg(percent(c->fit.preparationCoverage)));
+    const Eigen::AngleAxisd turn(c->fit.scanToDesign.rotation);
+    row(tr("Moved by"), tr("%1° and %2 mm")
+                            .arg(turn.angle() * 180.0 / M_PI, 0, 'f', 2)
+                            .arg(c->fit.scanToDesign.translation.norm(), 0, 'f', 2));
+    row(tr("Material left"), tr("max %1, p95 %2 mm; %3 mm² beyond %4 mm")
+                                 .arg(mm3(d.residual.maxMm), mm3(d.residual.p95Mm))
+                                 .arg(d.residual.areaMm2, 0, 'f', 2)
+                                 .arg(mm3(c->request.toleranceMm)));
+    row(tr("Cut too deep"), tr("max %1, p95 %2 mm; %3 mm²")
+                                .arg(mm3(d.overcut.maxMm), mm3(d.overcut.p95Mm))
+                                .arg(d.overcut.areaMm2, 0, 'f', 2));
+    QString notes = tr("%1 vertices, %2 faces")
+                        .arg(c->after->mesh.vertexCount())
+                        .arg(c->after->mesh.faceCount());
+    if (faults.nonManifoldEdges || faults.nonManifoldVertices || faults.degenerateFaces ||
+        faults.selfIntersectingFaces > 0)
+        notes += tr("; kept as they are: %1 non-manifold edges, %2 non-manifold vertices, %3 "
+                    "degenerate faces%4")
+                     .arg(faults.nonManifoldEdges)
+                     .arg(faults.nonManifoldVertices)
+                     .arg(faults.degenerateFaces)
+                     .arg(faults.selfIntersectingFaces > 0
+                              ? tr(", %1 self-intersecting faces").arg(faults.selfIntersectingFaces)
+                              : QString());
+    if (c->fit.facesInward) notes += tr("; its faces turned inward, turned back");
+    figures_->setText(tr("<b>Fit</b> (untouched surface, %1 mm past the margin left out)"
+                         "<table cellspacing=2>%2</table>%3")
+                          .arg(mm3(c->bandMm), rows, notes.toHtmlEscaped()));
+}
+
+void VerifyPanel::fillRegions() {
+    regionList_.clear();
+    if (const AfterCutComparison* c = comparison()) {
+        for (const DeviationIsland& island : c->deviation.residualIslands)
+            regionList_.push_back({true, island});
+        for (const DeviationIsland& island : c->deviation.overcutIslands)
+            regionList_.push_back({false, island});
+    }
+    regionTable_->setRowCount(int(regionList_.size()));
+    int residual = 0, overcut = 0;
+    for (int r = 0; r < int(regionList_.size()); ++r) {
+        const Region& region = regionList_[size_t(r)];
+        auto* name = new QTableWidgetItem(region.residual ? tr("Material left %1").arg(++residual)
+                                                          : tr("Cut too deep %1").arg(++overcut));
+        name->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
+        name->setForeground(region.residual ? QColor(30, 70, 200) : QColor(190, 30, 20));
+        regionTable_->setItem(r, 0, name);
+        regionTable_->setItem(r, 1, resultCell(mm3(region.island.maxMm)));
+        regionTable_->setItem(r, 2, resultCell(QString::number(region.island.areaMm2, 'f', 2)));
+        regionTable_->setItem(r, 3, resultCell(pointText(region.island.centroid)));
+    }
+    regionTable_->setEnabled(!regionList_.empty());
+}
+
+void VerifyPanel::flyToRegion(int row) {
+    if (row < 0 || row >= int(regionList_.size()) || !viewport_->mesh()) return;
+    const DeviationIsland& island = regionList_[size_t(row)].island;
+    const Camera& camera = viewport_->camera();
+    flyFrom_ = camera.target();
+    flyFromRadiusMm_ = camera.distance() * std::tan(0.5 * camera.fieldOfViewY()) / kFitMargin;
+    flyTo_ = island.centroid;
+    // The region with a millimetre of its surroundings, never closer than a 3 mm field.
+    flyToRadiusMm_ = std::max(1.5, std::sqrt(island.areaMm2 / M_PI) + 1.0);
+    flyStep_ = 0;
+    flight_.start();
+    if (regionTable_->currentRow() != row) regionTable_->selectRow(row);
+}
+
+void VerifyPanel::flyStep() {
+    ++flyStep_;
+    const double s = double(flyStep_) / kFlightSteps;
+    const double t = s * s * (3.0 - 2.0 * s);  // eased in and out
+    const Vec3 centre = flyFrom_ + t * (flyTo_ - flyFrom_);
+    const double radius = flyFromRadiusMm_ * std::pow(flyToRadiusMm_ / flyFromRadiusMm_, t);
+    ViewportWidget::ViewState state = viewport_->viewState();
+    const Camera& c = state.camera;
+    state.camera.fit(
+        {centre + radius * c.right(), centre - radius * c.right(), centre + radius * c.up(),
+         centre - radius * c.up(), centre + radius * c.backward(), centre - radius * c.backward()},
+        kFitMargin);
+    state.navigated = true;
+    viewport_->setViewState(state);
+    if (flyStep_ >= kFlightSteps) flight_.stop();
+}
+
+bool VerifyPanel::planTouchUpPass() {
+    const AfterCutComparison* c = comparison();
+    if (!c || touchUpBusy_) return false;
+    touchUpBusy_ = true;
+    touchUpButton_->setEnabled(false);
+    touchUpLabel_->setText(tr("Planning the touch-up …"));
+    auto planned = std::make_shared<TouchUp>();
+    const std::optional<Vec3> up = up_ ? up_() : std::nullopt;
+    touchUpFuture_ = runInBackground(
+        this, [comparison = accepted_, up, planned] { *planned = planTouchUpOf(*comparison, up); },
+        [this, comparison = accepted_, planned](std::exception_ptr error) {
+            touchUpBusy_ = false;
+            touchUpButton_->setEnabled(comparison == accepted_ && accepted_);
+            if (comparison != accepted_) return;  // a new scan or plan meanwhile
+            if (error) {
+                dropTouchUp(tr("The touch-up is refused: %1").arg(userMessage(error)));
+                return;
+            }
+            const double tol = comparison->request.toleranceMm;
+            if (planned->layer.passes.empty()) {
+                dropTouchUp(
+                    planned->residualPoints.empty()
+                        ? tr("Nothing to touch up: no material is left above %1 mm.").arg(mm3(tol))
+                        : tr("Nothing the bur can reach: the %1 floor points with material left "
+                             "lie in a groove tighter than the ball.")
+                              .arg(planned->unreachable));
+                return;
+            }
+            touchUp_ = std::make_shared<const LayerPath>(planned->layer);
+            touchUpText_ =
+                tr("Touch-up planned: %1 passes, %2 points in %3 level(s), %4 mm of path, about "
+                   "%5 s. Send it in the Robot step (Check path, then its Touch-up row).")
+                    .arg(touchUp_->passes.size())
+                    .arg(pointCount(*touchUp_))
+                    .arg(planned->levels)
+                    .arg(pathLength(*touchUp_), 0, 'f', 1)
+                    .arg(estimatedSeconds(*touchUp_), 0, 'f', 0);
+            touchUpLabel_->setText(touchUpText_);
+            emit touchUpChanged();
+        });
+    return true;
+}
+
+void VerifyPanel::dropTouchUp(const QString& why) {
+    const bool had = touchUp_ != nullptr;
+    touchUp_.reset();
+    touchUpText_ = why;
+    touchUpLabel_->setText(why);
+    if (had || !why.isEmpty()) emit touchUpChanged();
+}
+
+const ColourLegend* VerifyPanel::legend() const {
+    return legend_;
+}
+
+QString VerifyPanel::touchUpText() const {
+    return touchUpText_;
+}
+
+void VerifyPanel::setPairs(const std::vector<PointPair>& pairs) {
+    pairs_ = pairs;
+    pairsBox_->show();
+    fillPairs();
+}
+
+void VerifyPanel::fillPairs() {
+    pairTable_->setRowCount(int(pairs_.size()));
+    for (int r = 0; r < int(pairs_.size()); ++r) {
+        const PointPair& p = pairs_[size_t(r)];
+        pairTable_->setItem(r, 0, resultCell(p.model.allFinite() ? pointText(p.model) : tr("—")));
+        pairTable_->setItem(r, 1, resultCell(p.robot.allFinite() ? pointText(p.robot) : tr("—")));
+    }
+    int complete = 0;
+    for (const PointPair& p : pairs_) complete += p.model.allFinite() && p.robot.allFinite();
+    fitPairs_->setEnabled(complete >= 3 && !run_.running());
+}
+
+void VerifyPanel::pickPairPoint(int row, bool onCutScan) {
+    if (row < 0 || row > int(pairs_.size())) return;
+    const AfterCutComparison* read = last_ && last_->after ? last_.get() : nullptr;
+    if (onCutScan && !read) {
+        setMessage(tr("Import the scan of the cut tooth first, then pick on it."));
+        return;
+    }
+    if (onCutScan)
+        showCutScanForPicking();
+    else
+        releaseView();
+    setMessage(onCutScan ? tr("Click the point of pair %1 on the cut tooth's scan.").arg(row + 1)
+                         : tr("Click the point of pair %1 on the tooth's scan.").arg(row + 1));
+    viewport_->pickSurfacePoint([this, row, onCutScan](const Vec3& picked) {
+        if (row == int(pairs_.size())) pairs_.push_back({Vec3::Constant(NAN), Vec3::Constant(NAN)});
+        if (row >= int(pairs_.size())) return;
+        if (onCutScan)
+            pairs_[size_t(row)].robot = picked - pickOffset_;
+        else
+            pairs_[size_t(row)].model = picked;
+        fillPairs();
+        pairTable_->selectRow(row);
+        setMessage(tr("Pair %1: %2 picked.")
+                       .arg(row + 1)
+                       .arg(onCutScan ? tr("cut tooth's point") : tr("tooth's point")));
+        if (onCutScan) releaseView();
+        updateView();
+    });
+}
+
+bool VerifyPanel::fitFromPairs() {
+    std::vector<PointPair> complete;
+    for (const PointPair& p : pairs_)
+        if (p.model.allFinite() && p.robot.allFinite()) complete.push_back(p);
+    if (complete.size() < 3 || runPath_.isEmpty()) {
+        setMessage(tr("The fit from pairs needs the cut tooth's scan imported and 3 or more "
+                      "complete pairs (%1 now).")
+                       .arg(complete.size()));
+        return false;
+    }
+    pairs_ = complete;
+    fillPairs();
+    return importScan(runPath_, true);
+}
+
+// The cut tooth's scan as read, moved beside the tooth (centroid on centroid) so that it is in
+// view to pick on, whatever frame the scanner gave it.
+void VerifyPanel::showCutScanForPicking() {
+    const TriangleMesh& after = last_->after->mesh;
+    pickOffset_ =
+        (viewport_->mesh() ? centroidOf(*viewport_->mesh()) : Vec3::Zero()) - centroidOf(after);
+    TriangleMesh moved = after;
+    for (Vec3& p : moved.positions) p += pickOffset_;
+    legend_->hide();
+    shown_ = std::make_shared<const TriangleMesh>(std::move(moved));
+    viewport_->setPreparation(shown_, {});
+}
+
+void VerifyPanel::setMapShown(bool shown) {
+    map_->setChecked(shown);
+}
+
+bool VerifyPanel::mapShown() const {
+    return map_->isChecked();
+}
+
+void VerifyPanel::setOverlayShown(bool shown) {
+    overlay_->setChecked(shown);
+}
+
+bool VerifyPanel::overlayShown() const {
+    return overlay_->isChecked();
+}
+
+void VerifyPanel::updateView() {
+    const AfterCutComparison* c = comparison();
+    if (!c || (!map_->isChecked() && !overlay_->isChecked())) {
+        releaseView();
+        return;
+    }
+    if (overlay_->isChecked()) {
+        std::vector<FaceRegion> regions;
+        shown_ = overlayMesh(c->design().mesh, *c->registered, &regions);
+        legend_->hide();
+        viewport_->setPreparation(shown_, std::move(regions));
+        return;
+    }
+    shown_ = c->registered;
+    viewport_->setPreparation(shown_, {});
+    DeviationScale scale;
+    scale.toleranceMm = c->request.toleranceMm;
+    std::vector<float> values(c->deviation.deviationMm.size());
+    for (size_t v = 0; v < values.size(); ++v)
+        values[v] = scale.mapped(c->deviation.deviationMm[v]);
+    viewport_->setVertexScalars(std::move(values), scale.low(), scale.high(),
+                                ColourRampKind::Diverging);
+    legend_->setScale(scale);
+    legend_->move(10, 10);
+    legend_->show();
+    legend_->raise();
+}
+
+void VerifyPanel::releaseView() {
+    legend_->hide();
+    if (!shown_) return;
+    const bool ours = viewport_->preparation() == shown_.get();
+    shown_.reset();
+    if (ours) emit viewReleased();
+}
+
+std::optional<double> VerifyPanel::deviationAt(const Vec3& point) const {
+    const AfterCutComparison* c = comparison();
+    if (!c || !map_->isChecked() || shown_ != c->registered) return std::nullopt;
+    if (!scanTree_) {
+        auto* self = const_cast<VerifyPanel*>(this);
+        self->scanTree_ = std::make_unique<ClosestPointTree>(*c->registered);
+    }
+    const ClosestPoint p = scanTree_->closest(point);
+    const Triangle& t = c->registered->triangles[size_t(p.face)];
+    const std::vector<double>& d = c->deviation.deviationMm;
+    return p.barycentric[0] * d[size_t(t[0])] + p.barycentric[1] * d[size_t(t[1])] +
+           p.barycentric[2] * d[size_t(t[2])];
+}
+
+bool VerifyPanel::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == viewport_ && event->type() == QEvent::MouseMove && shown_) {
+        const auto* move = static_cast<QMouseEvent*>(event);
+        if (move->buttons() == Qt::NoButton) {
+            hoverAt_ = move->pos();
+            hover_.start();
+        }
+    }
+    return QWidget::eventFilter(watched, event);
+}
+
+void VerifyPanel::readPointer() {
+    const std::optional<Vec3> p = viewport_->surfacePointAt(hoverAt_);
+    const std::optional<double> d = p ? deviationAt(*p) : std::nullopt;
+    if (!d) return;
+    const double tol = comparison()->request.toleranceMm;
+    emit statusMessage(
+        *d > tol    ? tr("Cut tooth: %1 mm of material left above the design").arg(mm3(*d))
+        : *d < -tol ? tr("Cut tooth: %1 mm deeper than the design").arg(mm3(-*d))
+                    : tr("Cut tooth: on the design (%1 mm, within ±%2 mm)").arg(mm3(*d), mm3(tol)));
+}
+
+std::optional<ReportImage> VerifyPanel::reportMap() {
+    const AfterCutComparison* c = comparison();
+    if (!c) return std::nullopt;
+    const ViewportWidget::ViewState view = viewport_->viewState();
+    const bool map = map_->isChecked(), overlay = overlay_->isChecked();
+    map_->setChecked(true);
+    viewport_->setView(ToothView::Labial);
+    QImage image = viewport_->grabFramebuffer();
+    std::optional<ReportImage> out;
+    if (!image.isNull()) {
+        QPainter painter(&image);
+        legend_->render(&painter, QPoint(10, 10));
+        painter.end();
+        QByteArray png;
+        QBuffer buffer(&png);
+        if (buffer.open(QIODevice::WriteOnly) && image.save(&buffer, "PNG"))
+            out = ReportImage{tr("Scan of the cut tooth against the layer at %1 mm: blue material "
+                                 "left, white on the design (±%2 mm), red cut too deep")
+                                  .arg(c->depthMm(), 0, 'f', 2)
+                                  .arg(c->request.toleranceMm, 0, 'f', 2)
+                                  .toStdString(),
+                              std::string(png.constData(), size_t(png.size()))};
+    }
+    overlay_->setChecked(overlay);
+    map_->setChecked(map);
+    viewport_->setViewState(view);
+    return out;
+}
+
+}  // namespace vp

@@ -1,0 +1,336 @@
+// The Verify step in the window, driven with QTest under an X server (xvfb-run): the bundled
+// fdi11 scan with its example margin, one layer of 0.30 mm planned; the scan of the cut tooth
+// made from that planned layer itself (cropped to the crown, every face split in four, a bump
+// of 0.08 mm left and a dip of 0.05 mm cut too deep, moved by a known rigid motion), written
+// to a file and imported through the panel. The fit and its figures, the deviation map and its
+// regions, a click flying the camera to a region, the other incisor refused with nothing
+// changed, picked pairs as the fit's start, and the touch-up sent by the Robot step on the
+// simulated robot. Without a display every test is skipped.
+
+#include <gtest/gtest.h>
+
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <QTableWidget>
+#include <QTest>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <memory>
+
+#include "after_cut_scans.h"
+#include "app/after_cut_comparison.h"
+#include "ui/colour_legend.h"
+#include "mesh/mesh_io.h"
+#include "trajectory/calibration.h"
+#include "ui/depth_panel.h"
+#include "ui/main_window.h"
+#include "ui/plan_panel.h"
+#include "ui/robot_panel.h"
+#include "ui/step_list.h"
+#include "ui/verify_panel.h"
+#include "ui/viewport_widget.h"
+#include "window_fixture.h"
+
+namespace vp::test {
+namespace {
+
+bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
+    for (int waited = 0; waited < timeoutMs; waited += 10) {
+        if (done()) return true;
+        QTest::qWait(10);
+    }
+    return done();
+}
+
+// The window, planned once for every test of the file (planning takes a while).
+struct Planned {
+    std::unique_ptr<MainWindow> window;
+    std::filesystem::path dir;
+    QString afterScan;      ///< the cut tooth's scan, moved by `motion`
+    RigidTransform motion;  ///< design → after-scan
+    BumpAndDip marks;
+};
+
+Planned& planned() {
+    static Planned p;
+    return p;
+}
+
+}  // namespace
+
+class VerifyWindowTest : public ::testing::Test {
+  protected:
+    static void SetUpTestSuite() {
+        windowApplication();
+        if (!haveDisplay()) return;
+        Planned& p = planned();
+        p.window = std::make_unique<MainWindow>();
+        ASSERT_TRUE(p.window->openFile(kBundledScan));
+        ASSERT_TRUE(showAndWaitForFrame(*p.window, QSize(1280, 800)));
+        p.window->depthPanel()->setLayersMm({0.3});
+        QSignalSpy done(p.window->planPanel(), &PlanPanel::planned);
+        p.window->planPanel()->planButton()->click();
+        ASSERT_TRUE(done.wait(120000));
+        const std::shared_ptr<const PreparationPlan> plan = p.window->planPanel()->currentPlan();
+        ASSERT_TRUE(plan) << p.window->planPanel()->message().toStdString();
+        // The scan of the cut tooth from the planned layer, the truth known.
+        const PreparationLayer& layer = plan->layers.front();
+        p.marks = bumpAndDip(layer);
+        TriangleMesh scan = crownWithBumpAndDip(layer, p.marks);
+        addNoise(scan, 0.003, 11);
+        p.motion = randomMotion(35.0, 11);
+        p.dir = std::filesystem::path(testing::TempDir()) / "vp_verify_window";
+        std::filesystem::remove_all(p.dir);
+        std::filesystem::create_directories(p.dir);
+        p.afterScan = QString::fromStdString((p.dir / "cut_tooth.stl").string());
+        writeMesh(p.afterScan.toStdString(), moved(scan, p.motion));
+    }
+    static void TearDownTestSuite() { planned().window.reset(); }
+    void SetUp() override {
+        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
+        ASSERT_TRUE(window()) << "the plan failed";
+        window()->showStep("verify");
+    }
+    static MainWindow* window() { return planned().window.get(); }
+    static VerifyPanel* verify() { return window()->verifyPanel(); }
+    static RobotPanel* robot() { return window()->robotPanel(); }
+    static ViewportWidget* viewport() { return window()->viewport(); }
+    // Imports `path` through the panel and waits for the run to end.
+    static void importAndWait(const QString& path, bool usePairs = false) {
+        QSignalSpy done(verify(), &VerifyPanel::compared);
+        ASSERT_TRUE(verify()->importScan(path, usePairs)) << verify()->message().toStdString();
+        EXPECT_TRUE(verify()->comparing());
+        ASSERT_TRUE(waitUntil([] { return !verify()->comparing(); }, 60000));
+        ASSERT_FALSE(done.isEmpty());
+    }
+    // The good scan compared (once; later tests reuse it).
+    static void compared() {
+        const AfterCutComparison* c = verify()->comparison();
+        if (c && c->request.afterScanPath == planned().afterScan.toStdString() &&
+            c->request.pairs.empty())
+            return;
+        importAndWait(planned().afterScan);
+        ASSERT_TRUE(verify()->comparison()) << verify()->message().toStdString();
+    }
+};
+
+TEST_F(VerifyWindowTest, TheScanIsFittedAndItsMapNamesTheBumpAndTheDip) {
+    const auto start = std::chrono::steady_clock::now();
+    compared();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const AfterCutComparison& c = *verify()->comparison();
+    std::printf("imported, fitted and mapped in %.2f s (run %.2f s)\n", seconds, c.seconds);
+    // The motion recovered: the fit maps the after-scan back into the design's frame.
+    const RigidTransform truth = planned().motion.inverse();
+    EXPECT_LE(angleBetween(c.fit.scanToDesign.rotation, truth.rotation), 0.1);
+    EXPECT_LE((c.fit.scanToDesign.translation - truth.translation).norm(), 0.02);
+    EXPECT_LE(c.fit.rmsMm, 0.02);
+    // The figures shown are the fit's.
+    const QString figures = verify()->figuresText();
+    EXPECT_TRUE(figures.contains("<td>RMS over the inliers</td><td>" +
+                                 QString::number(c.fit.rmsMm, 'f', 3) + " mm"))
+        << figures.toStdString();
+    EXPECT_TRUE(figures.contains(QString::number(100.0 * c.fit.inlierFraction, 'f', 1) + " %"));
+    EXPECT_TRUE(figures.contains(QString::number(c.fit.overlapMm2, 'f', 1) + " mm²"));
+    const Eigen::AngleAxisd turn(c.fit.scanToDesign.rotation);
+    EXPECT_TRUE(figures.contains(QString::number(turn.angle() * 180.0 / M_PI, 'f', 2) + "°"))
+        << figures.toStdString();
+    EXPECT_EQ(window()->stepList()->state("verify"), StepState::Done);
+
+    // The map on the registered scan, with its legend.
+    ASSERT_TRUE(verify()->mapShown());
+    ASSERT_EQ(viewport()->preparation(), c.registered.get());
+    ASSERT_EQ(viewport()->vertexScalars().size(), c.registered->positions.size());
+    // Beyond the 0.02 mm tolerance, material left low on the ramp (blue), cut too deep high.
+    for (size_t v = 0; v < c.deviation.deviationMm.size(); v += 1009) {
+        const double d = c.deviation.deviationMm[v];
+        const double beyond = std::max(0.0, std::abs(d) - 0.02);
+        EXPECT_FLOAT_EQ(viewport()->vertexScalars()[v], float(d > 0.0 ? -beyond : beyond));
+    }
+    EXPECT_TRUE(verify()->legend()->isVisible());
+    EXPECT_EQ(verify()->legend()->title(), "Cut tooth");
+
+    // The regions: the bump as material left, the dip as cut too deep, where and how high.
+    const BumpAndDip& marks = planned().marks;
+    const std::vector<VerifyPanel::Region>& regions = verify()->regions();
+    ASSERT_FALSE(regions.empty());
+    ASSERT_TRUE(regions.front().residual);
+    EXPECT_LE((regions.front().island.centroid - marks.bump).norm(), 0.6);
+    EXPECT_NEAR(regions.front().island.maxMm, marks.bumpMm, 0.012);
+    const auto dip = std::find_if(regions.begin(), regions.end(),
+                                  [](const VerifyPanel::Region& r) { return !r.residual; });
+    ASSERT_NE(dip, regions.end());
+    EXPECT_LE((dip->island.centroid - marks.dip).norm(), 0.6);
+    EXPECT_NEAR(dip->island.maxMm, marks.dipMm, 0.012);
+    QTableWidget* table = verify()->regionTable();
+    ASSERT_EQ(table->rowCount(), int(regions.size()));
+    EXPECT_EQ(table->item(0, 0)->text(), "Material left 1");
+    EXPECT_EQ(table->item(0, 1)->text(), QString::number(regions.front().island.maxMm, 'f', 3));
+    EXPECT_EQ(table->item(int(dip - regions.begin()), 0)->text(), "Cut too deep 1");
+
+    // The pointer over the bump: its height in the status bar.
+    viewport()->setView(ToothView::Labial);
+    QTest::qWait(50);
+    const QPointF at = viewport()->widgetPosition(marks.bump);
+    QTest::mouseMove(viewport(), at.toPoint());
+    ASSERT_TRUE(waitUntil(
+        [] { return window()->statusBar()->currentMessage().startsWith("Cut tooth:"); }, 3000));
+    EXPECT_TRUE(window()->statusBar()->currentMessage().contains("material left"))
+        << window()->statusBar()->currentMessage().toStdString();
+
+    // The overlay instead: the design and the scan in one mesh, no map.
+    verify()->setOverlayShown(true);
+    EXPECT_FALSE(verify()->mapShown());
+    EXPECT_EQ(viewport()->preparation()->faceCount(),
+              c.design().mesh.faceCount() + c.registered->faceCount());
+    EXPECT_TRUE(viewport()->vertexScalars().empty());
+    EXPECT_FALSE(verify()->legend()->isVisible());
+    verify()->setMapShown(true);
+
+    // The report gets the figures and the map.
+    const QString report = QString::fromStdString((planned().dir / "report.html").string());
+    ASSERT_TRUE(window()->exportReport(report));
+    std::ifstream in(report.toStdString());
+    const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(html.find("<h2 id=\"cut-tooth\">Scan of the cut tooth</h2>"), std::string::npos);
+    EXPECT_NE(html.find("alt=\"Scan of the cut tooth against the layer at 0.30 mm"),
+              std::string::npos);
+    EXPECT_NE(html.find(QString::number(c.fit.rmsMm, 'f', 3).toStdString()), std::string::npos);
+    EXPECT_TRUE(verify()->mapShown()) << "the view as it was";
+}
+
+// A click on a region's row flies the camera to it: the region ends at the view's centre, in
+// a field a few millimetres wide.
+TEST_F(VerifyWindowTest, ClickingARegionFliesTheCameraToIt) {
+    compared();
+    const std::vector<VerifyPanel::Region>& regions = verify()->regions();
+    ASSERT_GE(regions.size(), 2u);
+    viewport()->setView(ToothView::Labial);
+    const double before = viewport()->camera().distance();
+    QTableWidget* table = verify()->regionTable();
+    for (int row : {0, int(regions.size()) - 1}) {
+        SCOPED_TRACE(row);
+        table->scrollToItem(table->item(row, 0));
+        const QRect cell = table->visualItemRect(table->item(row, 0));
+        QTest::mouseClick(table->viewport(), Qt::LeftButton, Qt::NoModifier, cell.center());
+        EXPECT_TRUE(verify()->flying());
+        ASSERT_TRUE(waitUntil([] { return !verify()->flying(); }, 3000));
+        const Vec3& centroid = regions[size_t(row)].island.centroid;
+        EXPECT_LT((viewport()->camera().target() - centroid).norm(), 1e-6);
+        const QPointF shown = viewport()->widgetPosition(centroid);
+        EXPECT_LT(std::hypot(shown.x() - viewport()->width() / 2.0,
+                             shown.y() - viewport()->height() / 2.0),
+                  2.0);
+        EXPECT_LT(viewport()->camera().distance(), 0.6 * before) << "closer than the whole tooth";
+    }
+}
+
+// The other incisor does not fit: refused with the figure that failed, and the comparison, its
+// map and the step's state stay as they were.
+TEST_F(VerifyWindowTest, AScanOfTheOtherIncisorIsRefusedAndNothingChanges) {
+    compared();
+    const AfterCutComparison* before = verify()->comparison();
+    const TriangleMesh* shown = viewport()->preparation();
+    importAndWait(QString::fromStdString(kFdi21 + ".stl"));
+    EXPECT_EQ(verify()->comparison(), before);
+    EXPECT_EQ(viewport()->preparation(), shown);
+    ASSERT_TRUE(verify()->lastRun());
+    EXPECT_TRUE(verify()->lastRun()->error);
+    const std::string message = verify()->message().toStdString();
+    EXPECT_NE(message.find("is refused, so nothing was changed: the scan of the cut tooth does "
+                           "not fit the tooth's scan"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("incisor_cbct_openfulljaw_p26_fdi21.stl"), std::string::npos);
+    EXPECT_NE(message.find("(fit: RMS "), std::string::npos) << "the figures: " << message;
+    EXPECT_EQ(message.find("[json"), std::string::npos);
+    EXPECT_FALSE(verify()->findChild<QWidget*>("verifyPairs")->isHidden())
+        << "the pairs are offered";
+    EXPECT_EQ(window()->stepList()->state("verify"), StepState::Done);
+}
+
+// Three pairs picked on the untouched surface (each 0.1 mm off) start the fit: the same motion
+// is recovered from them.
+TEST_F(VerifyWindowTest, PickedPairsStartTheFit) {
+    compared();
+    const AfterCutComparison& c = *verify()->comparison();
+    const SegmentedTooth& tooth = *c.request.tooth;
+    const std::vector<int> untouched = untouchedFaces(tooth, c.bandMm);
+    std::vector<PointPair> pairs;
+    for (const size_t k : {size_t(10), untouched.size() / 2, untouched.size() - 10}) {
+        const Vec3 p = tooth.mesh.corner(untouched[k], 0);
+        pairs.push_back({p, planned().motion.apply(p + Vec3(0.1, -0.05, 0.05))});
+    }
+    verify()->setPairs(pairs);
+    EXPECT_EQ(verify()->findChild<QTableWidget*>("verifyPairTable")->rowCount(), 3);
+    auto* fit = verify()->findChild<QPushButton*>("fitFromPairs");
+    ASSERT_TRUE(fit->isEnabled());
+    QSignalSpy done(verify(), &VerifyPanel::compared);
+    fit->click();
+    ASSERT_TRUE(waitUntil([] { return !verify()->comparing(); }, 60000));
+    ASSERT_TRUE(verify()->comparison()) << verify()->message().toStdString();
+    const AfterCutComparison& fromPairs = *verify()->comparison();
+    EXPECT_EQ(fromPairs.request.pairs.size(), 3u);
+    EXPECT_EQ(fromPairs.fit.candidatesTried, 1) << "only the pairs' start";
+    const RigidTransform truth = planned().motion.inverse();
+    EXPECT_LE(angleBetween(fromPairs.fit.scanToDesign.rotation, truth.rotation), 0.1);
+    EXPECT_LE((fromPairs.fit.scanToDesign.translation - truth.translation).norm(), 0.02);
+    verify()->setPairs({});
+}
+
+// Plan touch-up: a path over the bump only; the Robot step checks it with the plan's layer and
+// sends it on the simulated robot as one more layer.
+TEST_F(VerifyWindowTest, ThePlannedTouchUpIsSentByTheRobotStep) {
+    compared();
+    QSignalSpy changed(verify(), &VerifyPanel::touchUpChanged);
+    QTest::mouseClick(verify()->touchUpButton(), Qt::LeftButton);
+    ASSERT_TRUE(changed.wait(30000));
+    ASSERT_TRUE(verify()->touchUp()) << verify()->touchUpText().toStdString();
+    const LayerPath& touchUp = *verify()->touchUp();
+    const BumpAndDip& marks = planned().marks;
+    // Every cutting ball centre stands over the bump (within its radius along the floor, the
+    // centre a ball radius above it) and far from the dip.
+    const double R = window()->planPanel()->currentPlan()->settings.plan.bur.radius();
+    for (const PathPass& pass : touchUp.passes)
+        for (const Vec3& p : pass.points) {
+            if (pass.kind != PassKind::Axial && pass.kind != PassKind::Margin) continue;
+            EXPECT_LE((p - marks.bump).norm(), std::hypot(marks.bumpRadiusMm, R) + 0.05);
+            EXPECT_GE((p - marks.dip).norm(), 2.5);
+        }
+    EXPECT_TRUE(verify()->touchUpText().startsWith("Touch-up planned:"));
+    EXPECT_EQ(robot()->touchUp(), verify()->touchUp());
+
+    robot()->choosePort(QObject::tr("Simulated robot"));
+    robot()->setSimulationSpeed(500);
+    ASSERT_TRUE(robot()->connectRobot()) << robot()->message().toStdString();
+    robot()->setPairs(readCalibration(kFdi11 + ".calibration.json").pairs);
+    ASSERT_TRUE(robot()->calibrate()) << robot()->message().toStdString();
+    ASSERT_TRUE(robot()->checkPath());
+    ASSERT_TRUE(waitUntil([] { return !robot()->busy(); }, 60000));
+    ASSERT_TRUE(robot()->jobReady()) << robot()->message().toStdString();
+    const robot::CheckedJob& job = robot()->session().job();
+    ASSERT_EQ(job.layers.size(), 2u) << "the plan's layer and the touch-up";
+    EXPECT_EQ(int(job.layers[1].moves.size()), pointCount(touchUp));
+    auto* list = robot()->findChild<QListWidget*>("sendLayers");
+    ASSERT_EQ(list->count(), 2);
+    EXPECT_TRUE(list->item(1)->text().startsWith("Touch-up at 0.30 mm"))
+        << list->item(1)->text().toStdString();
+    robot()->setLayersToSend({1});
+    QSignalSpy ended(robot(), &RobotPanel::layerRunEnded);
+    ASSERT_TRUE(robot()->sendLayers()) << robot()->message().toStdString();
+    ASSERT_TRUE(ended.wait(60000));
+    ASSERT_TRUE(robot()->lastReport());
+    EXPECT_EQ(robot()->lastReport()->reason, robot::StopReason::Completed)
+        << robot()->lastReport()->message;
+    EXPECT_EQ(robot()->pointsExecuted(), size_t(pointCount(touchUp)));
+    robot()->emergencyStop();
+}
+
+}  // namespace vp::test
