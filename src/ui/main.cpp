@@ -4,8 +4,8 @@
 // Opens FILE, a scan (or the bundled incisor scan) with the example margin beside it
 // (FILE.margin.csv) or a project (.vprep); --depth shows the preparation at MM instead of the
 // scan; --after-scan plans the design and compares MESH, a scan of the cut tooth, with it in the
-// Verify step. The tooth comes from the project or the scan's file name (design/tooth_number.h); where
-// the name does not give it, --tooth answers the question the window would ask, and without a
+// Verify step. The tooth comes from the project or the scan's file name (design/tooth_number.h);
+// where the name does not give it, --tooth answers the question the window would ask, and without a
 // window (--screenshot) it must. A --tooth the file contradicts is refused. Interactively it keeps
 // the recent files and autosaves in the user's settings and application data, and first offers to
 // restore an autosave the last run left. With
@@ -132,9 +132,9 @@ void compareAfterScan(vp::MainWindow& window, const QString& path, bool headless
             delete connection;
             if (!window.planPanel()->currentPlan() || !window.verifyPanel()->importScan(path)) {
                 awaitingComparison = false;
-                fail(QObject::tr("--after-scan: %1").arg(window.planPanel()->currentPlan()
-                                                             ? window.verifyPanel()->message()
-                                                             : window.planPanel()->message()));
+                fail(QObject::tr("--after-scan: %1")
+                         .arg(window.planPanel()->currentPlan() ? window.verifyPanel()->message()
+                                                                : window.planPanel()->message()));
                 if (headless) QApplication::exit(1);
                 return;
             }
@@ -253,7 +253,8 @@ int main(int argc, char** argv) {
         return fail(
             QObject::tr("--step expects import, margin, depth, check, plan, robot, verify, measure "
                         "or rendering"));
-    window.show();
+    // Before the window shows: its first frame must find the comparison on its way.
     if (parser.isSet(afterScan)) compareAfterScan(window, parser.value(afterScan), headless);
+    window.show();
     return app.exec();
 }

@@ -66,7 +66,8 @@ std::shared_ptr<const TriangleMesh> overlayMesh(const TriangleMesh& design,
 
 // How far from the target a view of half-height r sits: Camera::fit of a cube of half-size r.
 constexpr double kFitMargin = 1.1;
-constexpr int kFlightSteps = 12;
+// The flight lasts as long however slowly the frames come.
+constexpr double kFlightMs = 300.0;
 constexpr int kFlightStepMs = 25;
 
 }  // namespace
@@ -179,7 +180,11 @@ VerifyPanel::VerifyPanel(ViewportWidget* viewport, QWidget* parent)
     connect(touchUpButton_, &QPushButton::clicked, this, &VerifyPanel::planTouchUpPass);
     connect(&hover_, &QTimer::timeout, this, &VerifyPanel::readPointer);
     connect(&flight_, &QTimer::timeout, this, &VerifyPanel::flyStep);
-    setPlan(nullptr, nullptr);
+    setMessage(
+        tr("Plan the bur path (Plan step) first: the cut tooth is measured against the "
+           "plan's layers."));
+    showFit();
+    import_->setEnabled(false);
 }
 
 VerifyPanel::~VerifyPanel() {
@@ -361,13 +366,13 @@ void VerifyPanel::finish() {
         } catch (const CancelledError&) {
             setMessage(tr("Cancelled: nothing changed."));
         } catch (const InvalidInputError& e) {
-            setMessage(tr("The scan %1 is refused, so nothing was changed: %2. Is it a scan "
+            setMessage(tr("The scan %1 is refused, so nothing was changed.\n%2\nIs it a scan "
                           "of this tooth? If so, pick 3 or more point pairs below as the fit's "
                           "start.")
                            .arg(name, userMessage(e)));
             pairsBox_->show();
         } catch (const std::exception& e) {
-            setMessage(tr("The scan %1 could not be compared, so nothing was changed: %2")
+            setMessage(tr("The scan %1 could not be compared, so nothing was changed.\n%2")
                            .arg(name, userMessage(e)));
         }
     }
@@ -476,14 +481,13 @@ void VerifyPanel::flyToRegion(int row) {
     flyTo_ = island.centroid;
     // The region with a millimetre of its surroundings, never closer than a 3 mm field.
     flyToRadiusMm_ = std::max(1.5, std::sqrt(island.areaMm2 / M_PI) + 1.0);
-    flyStep_ = 0;
+    flightClock_.start();
     flight_.start();
     if (regionTable_->currentRow() != row) regionTable_->selectRow(row);
 }
 
 void VerifyPanel::flyStep() {
-    ++flyStep_;
-    const double s = double(flyStep_) / kFlightSteps;
+    const double s = std::min(1.0, double(flightClock_.elapsed()) / kFlightMs);
     const double t = s * s * (3.0 - 2.0 * s);  // eased in and out
     const Vec3 centre = flyFrom_ + t * (flyTo_ - flyFrom_);
     const double radius = flyFromRadiusMm_ * std::pow(flyToRadiusMm_ / flyFromRadiusMm_, t);
@@ -495,7 +499,7 @@ void VerifyPanel::flyStep() {
         kFitMargin);
     state.navigated = true;
     viewport_->setViewState(state);
-    if (flyStep_ >= kFlightSteps) flight_.stop();
+    if (s >= 1.0) flight_.stop();
 }
 
 bool VerifyPanel::planTouchUpPass() {

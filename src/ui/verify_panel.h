@@ -11,6 +11,7 @@
 // automatic fit is refused, point pairs picked by hand (a point on the tooth's scan and the
 // same point on the cut tooth's scan) as the registration's start.
 
+#include <QElapsedTimer>
 #include <QFuture>
 #include <QString>
 #include <QTimer>
@@ -187,10 +188,10 @@ class VerifyPanel : public QWidget {
     QString touchUpText_;
     bool touchUpBusy_ = false;
     QFuture<std::exception_ptr> touchUpFuture_;
-    /// The camera's flight to a region: from, to (target and radius in view), step of steps.
+    /// The camera's flight to a region: from, to (target and radius in view), since when.
     Vec3 flyFrom_ = Vec3::Zero(), flyTo_ = Vec3::Zero();
     double flyFromRadiusMm_ = 0.0, flyToRadiusMm_ = 0.0;
-    int flyStep_ = 0;
+    QElapsedTimer flightClock_;
 };
 
 }  // namespace vp

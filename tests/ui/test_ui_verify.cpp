@@ -25,9 +25,9 @@
 
 #include "after_cut_scans.h"
 #include "app/after_cut_comparison.h"
-#include "ui/colour_legend.h"
 #include "mesh/mesh_io.h"
 #include "trajectory/calibration.h"
+#include "ui/colour_legend.h"
 #include "ui/depth_panel.h"
 #include "ui/main_window.h"
 #include "ui/plan_panel.h"
@@ -244,8 +244,8 @@ TEST_F(VerifyWindowTest, AScanOfTheOtherIncisorIsRefusedAndNothingChanges) {
     ASSERT_TRUE(verify()->lastRun());
     EXPECT_TRUE(verify()->lastRun()->error);
     const std::string message = verify()->message().toStdString();
-    EXPECT_NE(message.find("is refused, so nothing was changed: the scan of the cut tooth does "
-                           "not fit the tooth's scan"),
+    EXPECT_NE(message.find("is refused, so nothing was changed.\n"), std::string::npos) << message;
+    EXPECT_NE(message.find("of the cut tooth does not fit the tooth's scan: RMS"),
               std::string::npos)
         << message;
     EXPECT_NE(message.find("incisor_cbct_openfulljaw_p26_fdi21.stl"), std::string::npos);
@@ -263,11 +263,26 @@ TEST_F(VerifyWindowTest, PickedPairsStartTheFit) {
     const AfterCutComparison& c = *verify()->comparison();
     const SegmentedTooth& tooth = *c.request.tooth;
     const std::vector<int> untouched = untouchedFaces(tooth, c.bandMm);
+    // Spread out as a dentist picks them: the second farthest from the first, the third
+    // farthest from the line through both.
+    std::vector<Vec3> points{tooth.mesh.corner(untouched.front(), 0)};
+    const auto farthest = [&](const std::function<double(const Vec3&)>& distance) {
+        Vec3 best = points.front();
+        for (const int f : untouched)
+            if (distance(tooth.mesh.corner(f, 0)) > distance(best)) best = tooth.mesh.corner(f, 0);
+        return best;
+    };
+    points.push_back(farthest([&](const Vec3& p) { return (p - points[0]).norm(); }));
+    const Vec3 along = (points[1] - points[0]).normalized();
+    points.push_back(farthest([&](const Vec3& p) {
+        const Vec3 d = p - points[0];
+        return (d - d.dot(along) * along).norm();
+    }));
     std::vector<PointPair> pairs;
-    for (const size_t k : {size_t(10), untouched.size() / 2, untouched.size() - 10}) {
-        const Vec3 p = tooth.mesh.corner(untouched[k], 0);
+    for (const Vec3& p : points)
         pairs.push_back({p, planned().motion.apply(p + Vec3(0.1, -0.05, 0.05))});
-    }
+    // The pairs go with the scan imported last.
+    if (verify()->lastRun() != verify()->comparison()) importAndWait(planned().afterScan);
     verify()->setPairs(pairs);
     EXPECT_EQ(verify()->findChild<QTableWidget*>("verifyPairTable")->rowCount(), 3);
     auto* fit = verify()->findChild<QPushButton*>("fitFromPairs");
@@ -275,7 +290,9 @@ TEST_F(VerifyWindowTest, PickedPairsStartTheFit) {
     QSignalSpy done(verify(), &VerifyPanel::compared);
     fit->click();
     ASSERT_TRUE(waitUntil([] { return !verify()->comparing(); }, 60000));
-    ASSERT_TRUE(verify()->comparison()) << verify()->message().toStdString();
+    ASSERT_TRUE(verify()->lastRun() && !verify()->lastRun()->error)
+        << verify()->message().toStdString();
+    ASSERT_EQ(verify()->comparison(), verify()->lastRun());
     const AfterCutComparison& fromPairs = *verify()->comparison();
     EXPECT_EQ(fromPairs.request.pairs.size(), 3u);
     EXPECT_EQ(fromPairs.fit.candidatesTried, 1) << "only the pairs' start";
