@@ -65,9 +65,9 @@ shot step_check "$scan" --depth 0.3 --step check
 shot step_plan "$scan" --depth 0.3 --step plan
 shot step_margin_warning "$work/margin_on_root.vprep" --step margin
 shot step_robot "$work/calibrated.vprep" --step robot
-# The Verify step on a scan of the cut tooth: the tooth the simulated cut of the study's three
-# layers predicts, compared with the design as a scan would be.
-"$cli" simulate "$scan" --margin "$margin" --resolution 0.02 -o "$work/sim" >/dev/null
-shot step_verify "$scan" --step verify --after-scan "$work/sim_cut3.stl"
+# The Verify step on a scan of the tooth cut to the second layer (its designed model, 0.30 mm)
+# against the last (0.45 mm): 0.15 mm left on the preparation area.
+"$cli" prepare "$scan" --margin "$margin" --depth 0.3 -o "$work/cut" >/dev/null
+shot step_verify "$scan" --step verify --after-scan "$work/cut_layer1.stl"
 shot step_measure "$work/calibrated.vprep" --step measure
 shot step_rendering "$scan" --view mesial --step rendering

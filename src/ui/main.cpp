@@ -115,6 +115,8 @@ void screenshotWhenDrawn(vp::MainWindow& window, const QString& out) {
     QObject::connect(&window, &vp::MainWindow::errorReported, &window,
                      [] { QApplication::exit(1); });
     QTimer::singleShot(60000, &window, [] {
+        // The plan and comparison of --after-scan end on their own, with a result or a message.
+        if (awaitingComparison) return;
         fail(QObject::tr("the viewport did not draw within 60 s"));
         QApplication::exit(1);
     });

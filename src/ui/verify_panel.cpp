@@ -6,6 +6,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -38,8 +39,11 @@ QString percent(double fraction) {
     return QString::number(100.0 * fraction, 'f', 1);
 }
 
-QString pointText(const Vec3& p) {
-    return QString("%1, %2, %3").arg(p.x(), 0, 'f', 2).arg(p.y(), 0, 'f', 2).arg(p.z(), 0, 'f', 2);
+QString pointText(const Vec3& p, int decimals = 2) {
+    return QString("%1, %2, %3")
+        .arg(p.x(), 0, 'f', decimals)
+        .arg(p.y(), 0, 'f', decimals)
+        .arg(p.z(), 0, 'f', decimals);
 }
 
 Vec3 centroidOf(const TriangleMesh& mesh) {
@@ -130,7 +134,7 @@ VerifyPanel::VerifyPanel(ViewportWidget* viewport, QWidget* parent)
     regionTable_ = new QTableWidget(0, 4, this);
     regionTable_->setObjectName("verifyRegions");
     regionTable_->setHorizontalHeaderLabels(
-        {tr("Region"), tr("Max (mm)"), tr("Area (mm²)"), tr("At x, y, z (mm)")});
+        {tr("Region"), tr("Max (mm)"), tr("mm²"), tr("At x, y, z (mm)")});
     regionTable_->verticalHeader()->hide();
     regionTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
     regionTable_->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -210,7 +214,8 @@ QWidget* VerifyPanel::createPairsBox() {
     pairTable_->setSelectionMode(QAbstractItemView::SingleSelection);
     pairTable_->setMaximumHeight(120);
     column->addWidget(pairTable_);
-    auto* buttons = new QHBoxLayout;
+    // Two to a row: the step's column is narrow on a 1024 × 768 screen.
+    auto* buttons = new QGridLayout;
     auto* onTooth = new QPushButton(tr("Pick on tooth"), box);
     onTooth->setObjectName("pickPairOnTooth");
     auto* onCut = new QPushButton(tr("Pick on cut scan"), box);
@@ -219,8 +224,11 @@ QWidget* VerifyPanel::createPairsBox() {
     remove->setObjectName("removePair");
     fitPairs_ = new QPushButton(tr("Fit from pairs"), box);
     fitPairs_->setObjectName("fitFromPairs");
-    for (QPushButton* b : {onTooth, onCut, remove, fitPairs_}) buttons->addWidget(b);
-    buttons->addStretch(1);
+    buttons->addWidget(onTooth, 0, 0);
+    buttons->addWidget(onCut, 0, 1);
+    buttons->addWidget(remove, 1, 0);
+    buttons->addWidget(fitPairs_, 1, 1);
+    buttons->setColumnStretch(2, 1);
     column->addLayout(buttons);
     // A pick goes into the selected pair: a new one when none is selected or it is complete.
     const auto row = [this](bool onCutScan) {
@@ -467,7 +475,7 @@ void VerifyPanel::fillRegions() {
         regionTable_->setItem(r, 0, name);
         regionTable_->setItem(r, 1, resultCell(mm3(region.island.maxMm)));
         regionTable_->setItem(r, 2, resultCell(QString::number(region.island.areaMm2, 'f', 2)));
-        regionTable_->setItem(r, 3, resultCell(pointText(region.island.centroid)));
+        regionTable_->setItem(r, 3, resultCell(pointText(region.island.centroid, 1)));
     }
     regionTable_->setEnabled(!regionList_.empty());
 }
@@ -633,6 +641,7 @@ void VerifyPanel::showCutScanForPicking() {
     TriangleMesh moved = after;
     for (Vec3& p : moved.positions) p += pickOffset_;
     legend_->hide();
+    takeViewport();
     shown_ = std::make_shared<const TriangleMesh>(std::move(moved));
     viewport_->setPreparation(shown_, {});
 }
@@ -659,6 +668,7 @@ void VerifyPanel::updateView() {
         releaseView();
         return;
     }
+    takeViewport();
     if (overlay_->isChecked()) {
         std::vector<FaceRegion> regions;
         shown_ = overlayMesh(c->design().mesh, *c->registered, &regions);
@@ -681,11 +691,20 @@ void VerifyPanel::updateView() {
     legend_->raise();
 }
 
+// Before this panel draws on the viewport: the bur path's lines would hide the map.
+void VerifyPanel::takeViewport() {
+    if (shown_) return;
+    burPath_ = viewport_->burPath();
+    viewport_->setBurPath({});
+}
+
 void VerifyPanel::releaseView() {
     legend_->hide();
     if (!shown_) return;
     const bool ours = viewport_->preparation() == shown_.get();
     shown_.reset();
+    if (ours && viewport_->burPath().empty()) viewport_->setBurPath(std::move(burPath_));
+    burPath_.clear();
     if (ours) emit viewReleased();
 }
 

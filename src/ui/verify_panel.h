@@ -143,6 +143,7 @@ class VerifyPanel : public QWidget {
     void fillPairs();
     void updateView();
     void showCutScanForPicking();
+    void takeViewport();
     void releaseView();
     void readPointer();
     void setMessage(const QString& text);
@@ -182,6 +183,8 @@ class VerifyPanel : public QWidget {
     std::vector<Region> regionList_;
     std::unique_ptr<ClosestPointTree> scanTree_;  ///< of the registered scan, for hover
     std::shared_ptr<const TriangleMesh> shown_;   ///< what this panel put on the viewport
+    /// The bur path the viewport drew before this panel drew on it, given back after.
+    std::vector<std::vector<Vec3>> burPath_;
     std::vector<PointPair> pairs_;
     Vec3 pickOffset_ = Vec3::Zero();  ///< the cut tooth's scan is drawn moved by this to pick
     std::shared_ptr<const LayerPath> touchUp_;

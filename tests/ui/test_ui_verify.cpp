@@ -12,6 +12,8 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -254,6 +256,11 @@ TEST_F(VerifyWindowTest, AScanOfTheOtherIncisorIsRefusedAndNothingChanges) {
     EXPECT_FALSE(verify()->findChild<QWidget*>("verifyPairs")->isHidden())
         << "the pairs are offered";
     EXPECT_EQ(window()->stepList()->state("verify"), StepState::Done);
+    // The message and the pairs fit the step's column: no scrolling sideways.
+    QTest::qWait(100);
+    auto* scroll = qobject_cast<QScrollArea*>(verify()->parentWidget()->parentWidget());
+    ASSERT_NE(scroll, nullptr);
+    EXPECT_FALSE(scroll->horizontalScrollBar()->isVisible());
 }
 
 // Three pairs picked on the untouched surface (each 0.1 mm off) start the fit: the same motion
