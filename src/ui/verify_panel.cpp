@@ -100,13 +100,16 @@ VerifyPanel::VerifyPanel(ViewportWidget* viewport, QWidget* parent)
     cancel_->setObjectName("cancelComparison");
     cancel_->setEnabled(false);
     row->addWidget(import_);
-    row->addWidget(cancel_);
     row->addStretch(1);
     column->addLayout(row);
+    // The progress and Cancel under it: the column is narrow on a 1024 × 768 screen.
+    auto* progressRow = new QHBoxLayout;
     progress_ = new QProgressBar(this);
     progress_->setRange(0, 100);
     progress_->hide();
-    column->addWidget(progress_);
+    progressRow->addWidget(progress_, 1);
+    progressRow->addWidget(cancel_);
+    column->addLayout(progressRow);
     message_ = new QLabel(this);
     message_->setObjectName("verifyMessage");
     message_->setWordWrap(true);
@@ -420,11 +423,10 @@ void VerifyPanel::showFit() {
         rows += QString("<tr><td>%1</td><td>%2</td></tr>").arg(name, value);
     };
     row(tr("RMS over the inliers"),
-        tr("%1 mm (limit %2)").arg(mm3(c->fit.rmsMm), mm3(limits.maxRmsMm)));
+        tr("%1 mm (≤ %2)").arg(mm3(c->fit.rmsMm), mm3(limits.maxRmsMm)));
     row(tr("Inliers"), tr("%1 % of the scan").arg(percent(c->fit.inlierFraction)));
-    row(tr("Overlap"), tr("%1 mm² (at least %2)")
-                           .arg(c->fit.overlapMm2, 0, 'f', 1)
-                           .arg(limits.minOverlapMm2, 0, 'f', 0));
+    row(tr("Overlap"),
+        tr("%1 mm² (≥ %2)").arg(c->fit.overlapMm2, 0, 'f', 1).arg(limits.minOverlapMm2, 0, 'f', 0));
     row(tr("Preparation covered"), tr("%1 %").arg(percent(c->fit.preparationCoverage)));
     const Eigen::AngleAxisd turn(c->fit.scanToDesign.rotation);
     row(tr("Moved by"), tr("%1° and %2 mm")
