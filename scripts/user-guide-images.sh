@@ -65,6 +65,10 @@ shot step_check "$scan" --depth 0.3 --step check
 shot step_plan "$scan" --depth 0.3 --step plan --plan
 shot step_margin_warning "$work/margin_on_root.vprep" --step margin
 shot step_robot "$work/calibrated.vprep" --step robot --plan
+# The Verify step on a scan of the tooth cut to the second layer (its designed model, 0.30 mm)
+# against the last (0.45 mm): 0.15 mm left on the preparation area.
+"$cli" prepare "$scan" --margin "$margin" --depth 0.3 -o "$work/cut" >/dev/null
+shot step_verify "$scan" --step verify --after-scan "$work/cut_layer1.stl"
 shot step_measure "$work/calibrated.vprep" --step measure
 # The Measure step's tools: the crown alone, a labio-palatal section 0.5 mm mesial of the crown's
 # centre, and the distance from margin point 4 (incisal) to margin point 8 (cervical).

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "after_cut_comparison.h"
 #include "cut_simulation.h"
 #include "design/enamel_reserve.h"
 #include "design/undercuts.h"
@@ -66,5 +67,10 @@ ReportGuidance reportGuidance(const DesignProject& project, const GuidanceFigure
 std::string scorecardCheckName(const std::string& key);
 /// The simulated cut of a plan (simulationVerdict, its limits and each layer's figures).
 ReportSimulation reportSimulation(const CutSimulationResult& result);
+
+/// The scan of the cut tooth compared (its fit and deviation figures), named `scanName`;
+/// `touchUp` says what its touch-up came to (empty: not planned). \pre comparison.compared().
+ReportAfterCut reportAfterCut(const AfterCutComparison& comparison, const std::string& scanName,
+                              const std::string& touchUp);
 
 }  // namespace vp

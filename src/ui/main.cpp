@@ -1,11 +1,12 @@
 // veneerprep: the VeneerPrep window.
 //   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--depth MM] [--step STEP] [--plan]
-//              [--screenshot OUT.png [--size WxH]]
+//              [--after-scan MESH] [--screenshot OUT.png [--size WxH]]
 //              [--measure-distance X1,Y1,Z1,X2,Y2,Z2] [--crown-only] [--section PLANE[,MM]]
 // Opens FILE, a scan (or the bundled incisor scan) with the example margin beside it
 // (FILE.margin.csv) or a project (.vprep); --depth shows the preparation at MM instead of the
-// scan. The tooth comes from the project or the scan's file name (design/tooth_number.h); where
-// the name does not give it, --tooth answers the question the window would ask, and without a
+// scan; --after-scan plans the design and compares MESH, a scan of the cut tooth, with it in the
+// Verify step. The tooth comes from the project or the scan's file name (design/tooth_number.h);
+// where the name does not give it, --tooth answers the question the window would ask, and without a
 // window (--screenshot) it must. A --tooth the file contradicts is refused. Interactively it keeps
 // the recent files and autosaves in the user's settings and application data, and first offers to
 // restore an autosave the last run left. --plan plans the bur path of the layers on opening, as
@@ -42,6 +43,7 @@
 #include "render/tooth_views.h"
 #include "simulated_cut_panel.h"
 #include "user_messages.h"
+#include "verify_panel.h"
 #include "viewport_widget.h"
 
 namespace {
@@ -60,11 +62,14 @@ int fail(const QString& message) {
     return 1;
 }
 
-// Whether the window still works out something it will show: the check step's guidance, a plan
-// or its simulated cut.
+// Set while --after-scan's plan and comparison are on their way: the screenshot waits for them.
+bool awaitingComparison = false;
+
+// Whether the window still works out something it will show: the check step's guidance, a plan,
+// its simulated cut or the comparison of --after-scan.
 bool stillWorking(vp::MainWindow& window) {
     return window.guidancePanel()->busy() || window.planPanel()->planning() ||
-           window.simulatedCutPanel()->simulating();
+           window.simulatedCutPanel()->simulating() || awaitingComparison;
 }
 
 // Runs `grab` once the check step's guidance has been worked out and the plan asked for made (at
@@ -123,6 +128,8 @@ void screenshotWhenDrawn(vp::MainWindow& window, const QString& out) {
     QObject::connect(&window, &vp::MainWindow::errorReported, &window,
                      [] { QApplication::exit(1); });
     QTimer::singleShot(60000, &window, [] {
+        // The plan and comparison of --after-scan end on their own, with a result or a message.
+        if (awaitingComparison) return;
         fail(QObject::tr("the viewport did not draw within 60 s"));
         QApplication::exit(1);
     });
@@ -159,6 +166,30 @@ QString applyMeasureOptions(vp::MainWindow& window, const QString& distance, boo
     return QString();
 }
 
+// --after-scan: plans the design (the Plan step's Plan), then compares the scan of the cut tooth
+// with it in the Verify step; a plan that fails ends a screenshot run with its message.
+void compareAfterScan(vp::MainWindow& window, const QString& path, bool headless) {
+    awaitingComparison = true;
+    auto* connection = new QMetaObject::Connection;
+    *connection = QObject::connect(
+        window.planPanel(), &vp::PlanPanel::planned, &window,
+        [&window, path, headless, connection] {
+            QObject::disconnect(*connection);
+            delete connection;
+            if (!window.planPanel()->currentPlan() || !window.verifyPanel()->importScan(path)) {
+                awaitingComparison = false;
+                fail(QObject::tr("--after-scan: %1")
+                         .arg(window.planPanel()->currentPlan() ? window.verifyPanel()->message()
+                                                                : window.planPanel()->message()));
+                if (headless) QApplication::exit(1);
+                return;
+            }
+            QObject::connect(window.verifyPanel(), &vp::VerifyPanel::compared, &window,
+                             [] { awaitingComparison = false; });
+        });
+    window.planPanel()->planButton()->click();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -187,7 +218,8 @@ int main(int argc, char** argv) {
                                    "mm");
     const QCommandLineOption step("step",
                                   "The step shown: import, margin, depth, check, plan, robot, "
-                                  "measure, rendering (default: the first that needs work).",
+                                  "verify, measure, rendering (default: the first that needs "
+                                  "work).",
                                   "step");
     const QCommandLineOption distance(
         "measure-distance",
@@ -200,10 +232,15 @@ int main(int argc, char** argv) {
         "The Measure step's section: labial-palatal, mesial-distal or across, optionally "
         "followed by ,MM (moved along its normal).",
         "plane");
+    const QCommandLineOption afterScan(
+        "after-scan",
+        "Plan the design and compare this scan of the cut tooth (STL, PLY, OBJ) with it in the "
+        "Verify step.",
+        "mesh");
     const QCommandLineOption planFirst(
         "plan", "Plan the bur path of the layers on opening (as the Plan step's Plan button).");
-    parser.addOptions(
-        {tooth, view, depth, step, planFirst, screenshot, size, distance, crownOnly, section});
+    parser.addOptions({tooth, view, depth, step, planFirst, afterScan, screenshot, size, distance,
+                       crownOnly, section});
     parser.process(app);
 
     const QStringList files = parser.positionalArguments();
@@ -274,8 +311,8 @@ int main(int argc, char** argv) {
     }
     if (parser.isSet(step) && !window.showStep(parser.value(step)))
         return fail(
-            QObject::tr("--step expects import, margin, depth, check, plan, robot, measure or "
-                        "rendering"));
+            QObject::tr("--step expects import, margin, depth, check, plan, robot, verify, measure "
+                        "or rendering"));
     if (const QString error = applyMeasureOptions(
             window, parser.isSet(distance) ? parser.value(distance) : QString(),
             parser.isSet(crownOnly), parser.isSet(section) ? parser.value(section) : QString());
@@ -293,6 +330,8 @@ int main(int argc, char** argv) {
                 QApplication::exit(1);
             });
     }
+    // Before the window shows: its first frame must find the comparison on its way.
+    if (parser.isSet(afterScan)) compareAfterScan(window, parser.value(afterScan), headless);
     window.show();
     return app.exec();
 }

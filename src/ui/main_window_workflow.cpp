@@ -45,6 +45,7 @@ void MainWindow::createWorkflowSteps() {
     robotColumn->addWidget(robot_->statusBox());
     robot_->statusBox()->setContentsMargins(9, 0, 9, 6);
     addStep(tr("Robot"), "robot", robotPage);
+    createVerifyStep();
     // The tools on the model above the accuracy measurement's feature points.
     measureTools_ = new MeasureTools(
         viewport_,
