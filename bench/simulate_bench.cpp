@@ -1,9 +1,10 @@
 // The cut simulation (docs/method.md §24–25, §35–36) on the bundled fdi11 scan: the study's three
-// layers at 0.01 mm, a changed last layer alone, the cut preview's scrub steps, and, for the first
-// layer's margin pass, the tooth minus its swept volume by CGAL's exact corefinement and by
-// OpenVDB's level sets next to ours; then, in a process of its own, the peak memory of the three
-// layers on the dense 456k-face scan. Wall seconds with the process's CPU seconds beside them
-// (two threads: CPU up to twice the wall when the cores are free).
+// layers at 0.01 mm, a changed last layer alone, the cut preview's scrub steps (at 0.01 mm and at
+// the window's 0.02 mm), and, for the first layer's margin pass, the tooth minus its swept volume
+// by CGAL's exact corefinement and by OpenVDB's level sets next to ours; then, in a process of its
+// own, the peak memory of the three layers on the dense 456k-face scan. Wall seconds with the
+// process's CPU seconds beside them (two threads: CPU up to twice the wall when the cores are
+// free).
 //
 //   simulate_bench [--resolution MM] [--no-vdb] [--no-dense] [--dense-only]
 
@@ -195,7 +196,7 @@ int main(int argc, char** argv) {
         else if (!std::strcmp(argv[i], "--dense-only"))
             onlyDense = true;
     }
-    std::cout << std::fixed << std::setprecision(3);
+    std::cout << std::fixed << std::setprecision(3) << std::unitbuf;
     MaterialOptions options;
     options.resolutionMm = resolution;
     if (onlyDense) return denseOnly(options);
@@ -252,6 +253,22 @@ int main(int argc, char** argv) {
               << preview.before().faceCount() << " faces before it): prepared in "
               << wallCpu(previewStart) << "\n";
     scrub(preview, 200);
+    // The window's default lattice: the same preview on a model of 0.02 mm.
+    if (resolution != 0.02) {
+        MaterialOptions coarse = options;
+        coarse.resolutionMm = 0.02;
+        const Timer coarseStart;
+        MaterialModel coarseModel(scan, coarse);
+        std::shared_ptr<const CutState> coarseState = MaterialModel::uncut();
+        for (size_t k = 0; k + 1 < path.layers.size(); ++k)
+            coarseState =
+                coarseModel.cut(coarseState, std::make_shared<SweptBur>(path.layers[k], bur, up));
+        CutPreview coarsePreview(coarseModel, coarseState, path.layers.back(), bur, up);
+        std::cout << "  the same preview at 0.02 mm (" << coarsePreview.before().faceCount()
+                  << " faces before it): model, two layers and preview in " << wallCpu(coarseStart)
+                  << "\n";
+        scrub(coarsePreview, 200);
+    }
 
     // The first layer's margin pass alone, ours and the peers.
     const auto margin = std::find_if(path.layers[0].passes.begin(), path.layers[0].passes.end(),

@@ -6,6 +6,7 @@
 
 #include "mesh/errors.h"
 #include "mesh/region_labels.h"
+#include "parallel_for.h"
 
 namespace vp {
 
@@ -13,7 +14,8 @@ namespace {
 
 // The overcut past the margin (docs/method.md §25): the wall and the untouched faces within
 // reach of the margin sampled about every 0.02 mm, each sample's cut past the surface
-// assigned to the nearest margin vertex.
+// assigned to the nearest margin vertex. The model's values are read from two threads
+// (docs/method.md §35.3).
 void marginProfile(MaterialModel& model, const CutState& state, const PreparationLayer& design,
                    LayerDeviation& out) {
     const TriangleMesh& mesh = design.mesh;
@@ -29,9 +31,11 @@ void marginProfile(MaterialModel& model, const CutState& state, const Preparatio
     out.marginOvercutMm.assign(margin.size(), 0.0);
     if (margin.empty()) return;
     constexpr double kReachMm = 1.0, kSpacingMm = 0.02;
+    // More than twice the lattice's interpolation error (a quarter of the spacing at worst,
+    // next to a sharp edge of the cut; docs/method.md §24.6).
+    const double slackMm = 0.5 * model.resolutionMm();
     // The margin vertices that can be nearest to some point of a face: within the nearest
     // one's distance from the face's centroid plus twice the face's reach from it.
-    std::vector<int> near;
     const auto nearestOf = [&](const Vec3& p, const std::vector<int>& among, double* distance) {
         int best = among.front();
         double bestSq = std::numeric_limits<double>::infinity();
@@ -44,14 +48,20 @@ void marginProfile(MaterialModel& model, const CutState& state, const Preparatio
     };
     std::vector<int> all(margin.size());
     for (size_t i = 0; i < margin.size(); ++i) all[i] = static_cast<int>(i);
-    for (int f = 0; f < mesh.faceCount(); ++f) {
+    // The faces shared out to two threads, each with its own profile, the larger kept.
+    const int threads = simulationThreads();
+    std::vector<std::vector<double>> profiles(threads, out.marginOvercutMm);
+    std::vector<std::vector<int>> nears(threads);
+    parallelFor(mesh.faceCount(), threads, 64, [&](int f, int thread) {
         const bool wall = labels[f] == toInt(PreparationRegion::MarginWall);
-        if (!wall && labels[f] != untouched) continue;
+        if (!wall && labels[f] != untouched) return;
+        std::vector<int>& near = nears[thread];
+        std::vector<double>& profile = profiles[thread];
         const Vec3 &a = mesh.corner(f, 0), &b = mesh.corner(f, 1), &c = mesh.corner(f, 2);
         const Vec3 centroid = (a + b + c) / 3.0;
         double reach;
         nearestOf(centroid, all, &reach);
-        if (!wall && reach > kReachMm) continue;
+        if (!wall && reach > kReachMm) return;
         const double faceReach =
             std::sqrt(std::max({(a - centroid).squaredNorm(), (b - centroid).squaredNorm(),
                                 (c - centroid).squaredNorm()}));
@@ -61,16 +71,29 @@ void marginProfile(MaterialModel& model, const CutState& state, const Preparatio
                 near.push_back(i);
         const double longest = std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
         const int steps = std::max(1, static_cast<int>(std::ceil(longest / kSpacingMm)));
+        // f at the corners, measured already: f is 1-Lipschitz, so a sample p cannot exceed
+        // f(corner) + |p − corner| (plus twice the lattice's interpolation error), and is
+        // skipped where that cannot raise its margin vertex's figure (docs/method.md §35.3).
+        const Triangle& t = mesh.triangles[f];
+        const double fa = -out.deviationMm[t[0]], fb = -out.deviationMm[t[1]],
+                     fc = -out.deviationMm[t[2]];
         for (int i = 0; i <= steps; ++i)
             for (int j = 0; i + j <= steps; ++j) {
                 const Vec3 p = a + (b - a) * (double(i) / steps) + (c - a) * (double(j) / steps);
-                const double past = model.value(state, p);
-                if (past <= 0.0) continue;
+                const double bound =
+                    std::min({fa + (p - a).norm(), fb + (p - b).norm(), fc + (p - c).norm()}) +
+                    slackMm;
+                if (bound <= 0.0) continue;
                 double distance;
                 const int m = nearestOf(p, near, &distance);
-                out.marginOvercutMm[m] = std::max(out.marginOvercutMm[m], past);
+                if (bound <= profile[m]) continue;
+                const double past = model.value(state, p);
+                if (past > 0.0) profile[m] = std::max(profile[m], past);
             }
-    }
+    });
+    for (const std::vector<double>& profile : profiles)
+        for (size_t i = 0; i < profile.size(); ++i)
+            out.marginOvercutMm[i] = std::max(out.marginOvercutMm[i], profile[i]);
     const auto worst = std::max_element(out.marginOvercutMm.begin(), out.marginOvercutMm.end());
     out.marginOvercutMaxMm = *worst;
     out.marginOvercutWorstAt = out.marginPoints[worst - out.marginOvercutMm.begin()];
@@ -87,8 +110,8 @@ LayerDeviation measureDeviation(MaterialModel& model, const CutState& state,
         throw InvalidInputError("the layer's region labels do not match its faces");
     LayerDeviation out;
     out.deviationMm.resize(mesh.vertexCount());
-    for (int v = 0; v < mesh.vertexCount(); ++v)
-        out.deviationMm[v] = -model.value(state, mesh.positions[v]);
+    parallelFor(mesh.vertexCount(), simulationThreads(), 256,
+                [&](int v, int) { out.deviationMm[v] = -model.value(state, mesh.positions[v]); });
     const std::vector<double>& d = out.deviationMm;
     const auto is = [](PreparationRegion r) {
         return [r](int label) { return label == toInt(r); };

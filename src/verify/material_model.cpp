@@ -1,6 +1,7 @@
 #include "material_model.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <unordered_set>
@@ -60,7 +61,11 @@ std::shared_ptr<const CutState::Block> sweptThroughBlock(float band) {
 struct MaterialModel::ToothBlock {
     enum class Kind { Outside, Inside, Surface } kind = Kind::Surface;
     double centreDistance = 0.0;  ///< the scan's signed distance at the block's centre, mm
-    std::unique_ptr<std::array<float, 512>> nodes;  ///< Surface: NaN until computed
+    /// Surface: NaN until computed. Filled lazily from the deviation's two threads: a node two
+    /// threads compute at once gets the same value from both.
+    using Nodes = std::array<std::atomic<float>, 512>;
+    std::atomic<Nodes*> nodes{nullptr};
+    ~ToothBlock() { delete nodes.load(); }
 };
 
 /// The scan's distance at the (kChunk + 1)³ mesh nodes of a chunk, x fastest, clamped to
@@ -136,18 +141,41 @@ MaterialModel::ToothBlock& MaterialModel::toothBlock(std::uint64_t key, const No
     return *toothBlocks_.emplace(key, std::move(made)).first->second;
 }
 
+double MaterialModel::cellToothDistance(const Node& low, int size) {
+    const int level = size == kTopCell ? 0 : (size == kTopCell / 2 ? 1 : 2);
+    const std::uint64_t key =
+        pack({floorDiv(low[0], size), floorDiv(low[1], size), floorDiv(low[2], size)});
+    {
+        const std::lock_guard<std::mutex> lock(toothBlocksMutex_);
+        const auto found = cellTooth_[level].find(key);
+        if (found != cellTooth_[level].end()) return found->second;
+    }
+    const double d =
+        toothDistance(h_ * (Vec3(low[0], low[1], low[2]) + Vec3::Constant(0.5 * (size - 1))));
+    const std::lock_guard<std::mutex> lock(toothBlocksMutex_);
+    cellTooth_[level].emplace(key, d);
+    return d;
+}
+
 float MaterialModel::toothNode(const Node& node) {
     const Node b = blockOf(node);
     ToothBlock& block = toothBlock(pack(b), b);
     if (block.kind == ToothBlock::Kind::Outside) return static_cast<float>(band_);
     if (block.kind == ToothBlock::Kind::Inside) return static_cast<float>(-band_);
-    if (!block.nodes) {
-        block.nodes = std::make_unique<std::array<float, 512>>();
-        block.nodes->fill(std::numeric_limits<float>::quiet_NaN());
+    ToothBlock::Nodes* nodes = block.nodes.load(std::memory_order_acquire);
+    if (!nodes) {
+        auto made = std::make_unique<ToothBlock::Nodes>();
+        for (auto& v : *made) v.store(std::numeric_limits<float>::quiet_NaN());
+        if (block.nodes.compare_exchange_strong(nodes, made.get(), std::memory_order_acq_rel))
+            nodes = made.release();
     }
-    float& v = (*block.nodes)[localIndex(node, b)];
-    if (std::isnan(v)) v = static_cast<float>(toothDistance(h_ * Vec3(node[0], node[1], node[2])));
-    return v;
+    std::atomic<float>& v = (*nodes)[localIndex(node, b)];
+    float known = v.load(std::memory_order_relaxed);
+    if (std::isnan(known)) {
+        known = static_cast<float>(toothDistance(h_ * Vec3(node[0], node[1], node[2])));
+        v.store(known, std::memory_order_relaxed);
+    }
+    return known;
 }
 
 float MaterialModel::nodeValue(const CutState& state, const Node& node) {
@@ -195,7 +223,7 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
             return;
         }
         const double r = 0.5 * (size - 1) * h_ * kSqrt3;
-        if (toothDistance(centreOf(low, size)) > r + band_) return;
+        if (cellToothDistance(low, size) > r + band_) return;
         const int half = size / 2;
         for (int c = 0; c < 8; ++c)
             self(Node{low[0] + (c & 1) * half, low[1] + (c >> 1 & 1) * half,
@@ -206,10 +234,15 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
                            Written& out, auto&& self) -> void {
         const Vec3 c = centreOf(low, size);
         const double r = 0.5 * (size - 1) * h_ * kSqrt3;
-        if (size > kBlock && toothDistance(c) > r + band_) return;
+        if (size > kBlock && cellToothDistance(low, size) > r + band_) return;
+        // The scan's distance at a node of the block is at least toothLow − |p − c|: the cut
+        // changes f = max(t, −D) only where its distance d < −t (docs/method.md §35.4).
+        double toothLow = -band_;
         if (size == kBlock) {
             const Node b = blockOf(low);
-            if (toothBlock(pack(b), b).kind == ToothBlock::Kind::Outside) return;
+            const ToothBlock& tooth = toothBlock(pack(b), b);
+            if (tooth.kind == ToothBlock::Kind::Outside) return;
+            if (tooth.kind == ToothBlock::Kind::Surface) toothLow = tooth.centreDistance;
         }
         std::vector<double> d(candidates.size());
         double nearest = std::numeric_limits<double>::infinity();
@@ -217,7 +250,7 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
             d[i] = bur.axisDistance(candidates[i], c) - R;
             nearest = std::min(nearest, d[i]);
         }
-        if (nearest - r > band_) return;
+        if (nearest - r > band_ || nearest - r >= r - toothLow) return;
         if (nearest + r < -band_) {
             markSwept(low, size, out, markSwept);
             return;
@@ -252,7 +285,9 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
                 for (int x = 0; x < kBlock; ++x) {
                     const Vec3 p = h_ * Vec3(low[0] + x, low[1] + y, low[2] + z);
                     const double offCentre = (p - c).norm();
-                    double best = clampAbove;
+                    // Only moves nearer than R − t matter here.
+                    const double limit = std::min(clampAbove, R - (toothLow - offCentre));
+                    double best = limit;
                     for (const auto& [bound, m] : kept) {
                         if (bound - offCentre >= best) break;
                         best = std::min(best, bur.axisDistance(m, p));
@@ -263,7 +298,9 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
                     // without change stays shared, and no chunk of it is meshed again.
                     const float was = old ? (*old)[i] : band;
                     const float v =
-                        std::min(was, static_cast<float>(std::clamp(best - R, -band_, band_)));
+                        best < limit
+                            ? std::min(was, static_cast<float>(std::clamp(best - R, -band_, band_)))
+                            : was;
                     changed = changed || v < was;
                     (*block)[i] = v;
                 }
@@ -313,9 +350,13 @@ double MaterialModel::value(const CutState& state, const Vec3& p) {
         sum += v * (dx ? t.x() : 1 - t.x()) * (dy ? t.y() : 1 - t.y()) * (dz ? t.z() : 1 - t.z());
     }
     if (inBand) return sum;
-    double swept = std::numeric_limits<double>::infinity();
-    for (const auto& sweep : state.sweeps) swept = std::min(swept, sweep->signedDistance(p));
-    return std::max(toothDistance(p), -swept);
+    // Only a sweep nearer than −t changes f = max(t, −D): each search stops at that bound, and
+    // at the nearest sweep found so far, the latest layer first (docs/method.md §35.3).
+    const double tooth = toothDistance(p);
+    double swept = -tooth;
+    for (auto sweep = state.sweeps.rbegin(); sweep != state.sweeps.rend(); ++sweep)
+        swept = (*sweep)->signedDistance(p, swept);
+    return std::max(tooth, -swept);
 }
 
 double MaterialModel::removedVolume(const CutState& before, const CutState& after) {
@@ -524,18 +565,42 @@ const ToothChunks& MaterialModel::uncutChunks() {
 }
 
 TriangleMesh MaterialModel::predictedTooth(const CutState& state) {
+    // The blocks that differ from the last mesh (all of them when there is none).
+    const CutState::Meshed* last = state.meshed.get();
     std::vector<std::uint64_t> blocks;
-    blocks.reserve(state.blocks.size());
-    state.blocks.forEach([&](std::uint64_t key, const auto&) { blocks.push_back(key); });
+    if (last)
+        state.blocks.forEachChangedFrom(last->blocks, [&](std::uint64_t key, const auto&,
+                                                          const auto&) { blocks.push_back(key); });
+    else
+        state.blocks.forEach([&](std::uint64_t key, const auto&) { blocks.push_back(key); });
     const std::vector<std::uint64_t> dirty = chunksOf(blocks);
-    const std::vector<std::shared_ptr<const SurfacePatch>> cut = meshChunks(state, dirty);
+    const std::vector<std::shared_ptr<const SurfacePatch>> fresh = meshChunks(state, dirty);
+    // This state's chunks that differ from the uncut tooth: the last mesh's, the dirty ones
+    // meshed again.
+    auto meshed = std::make_shared<CutState::Meshed>();
+    meshed->blocks = state.blocks;
+    ToothChunks& cut = meshed->chunks;
+    const ToothChunks none;
+    const ToothChunks& before = last ? last->chunks : none;
+    size_t i = 0, j = 0;
+    while (i < before.keys.size() || j < dirty.size()) {
+        if (j == dirty.size() || (i < before.keys.size() && before.keys[i] < dirty[j])) {
+            cut.keys.push_back(before.keys[i]);
+            cut.patches.push_back(before.patches[i++]);
+        } else {
+            if (i < before.keys.size() && before.keys[i] == dirty[j]) ++i;
+            cut.keys.push_back(dirty[j]);
+            cut.patches.push_back(fresh[j++]);
+        }
+    }
     const ToothChunks& uncut = uncutChunks();
     std::vector<const SurfacePatch*> patches;
-    patches.reserve(uncut.keys.size() + dirty.size());
-    for (size_t i = 0; i < uncut.keys.size(); ++i)
-        if (!std::binary_search(dirty.begin(), dirty.end(), uncut.keys[i]))
-            patches.push_back(uncut.patches[i].get());
-    for (const auto& p : cut) patches.push_back(p.get());
+    patches.reserve(uncut.keys.size() + cut.keys.size());
+    for (size_t k = 0; k < uncut.keys.size(); ++k)
+        if (!std::binary_search(cut.keys.begin(), cut.keys.end(), uncut.keys[k]))
+            patches.push_back(uncut.patches[k].get());
+    for (const auto& p : cut.patches) patches.push_back(p.get());
+    state.meshed = std::move(meshed);
     return joinPatches(patches);
 }
 

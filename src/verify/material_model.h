@@ -30,6 +30,13 @@ struct MaterialOptions {
     int meshStep = 4;
 };
 
+/// The predicted tooth's mesh in chunks of 8³ mesh cells (docs/method.md §35.1): chunk keys,
+/// sorted, and the patch of each.
+struct ToothChunks {
+    std::vector<std::uint64_t> keys;
+    std::vector<std::shared_ptr<const SurfacePatch>> patches;
+};
+
 /// What has been cut: the swept distance per node where it is within the band, shared
 /// between states block by block (a cut copies only the blocks it changes, and the pages of
 /// the block table they lie in).
@@ -39,13 +46,14 @@ struct CutState {
     std::vector<std::shared_ptr<const SweptBur>> sweeps;  ///< in order
     /// The blocks the cut that made this state wrote (empty for the uncut state), sorted.
     std::vector<std::uint64_t> changed;
-};
-
-/// The predicted tooth's mesh in chunks of 8³ mesh cells (docs/method.md §35.1): chunk keys,
-/// sorted, and the patch of each.
-struct ToothChunks {
-    std::vector<std::uint64_t> keys;
-    std::vector<std::shared_ptr<const SurfacePatch>> patches;
+    /// The last mesh made of this state or of one it was cut from: the blocks it was made
+    /// from and its chunks that differ from the uncut tooth's. The next predictedTooth meshes
+    /// again only the chunks of the blocks changed since (docs/method.md §35.1).
+    struct Meshed {
+        BlockMap blocks;
+        ToothChunks chunks;
+    };
+    mutable std::shared_ptr<const Meshed> meshed;
 };
 
 class MaterialModel {
@@ -68,9 +76,9 @@ class MaterialModel {
     static std::shared_ptr<const CutState> uncut();
 
     /// f at p: trilinear interpolation of the lattice where its eight nodes are within the
-    /// band, else the exact difference of the scan's and the sweeps' distances (brute force).
-    /// Negative inside the predicted tooth; its magnitude is the distance to the predicted
-    /// surface near it, mm.
+    /// band, else the exact difference of the scan's and the sweeps' distances. Negative inside
+    /// the predicted tooth; its magnitude is the distance to the predicted surface near it, mm.
+    /// May be called from several threads at once (not while the model cuts).
     double value(const CutState& state, const Vec3& p);
     /// The scan's signed distance at p (exact), mm.
     double toothDistance(const Vec3& p) const;
@@ -78,8 +86,9 @@ class MaterialModel {
     /// one node wide, exact for a plane, docs/method.md §24.3).
     double removedVolume(const CutState& before, const CutState& after);
     /// The predicted tooth: closed, manifold, outward, free of self-intersections. The uncut
-    /// tooth's chunks are meshed once; a state re-meshes only the chunks its blocks reach
-    /// (docs/method.md §35.1).
+    /// tooth's chunks are meshed once; a state re-meshes only the chunks its blocks changed
+    /// since the last mesh of it or of a state it was cut from (docs/method.md §35.1), and
+    /// keeps its chunks for the next. Not for one state from two threads at once.
     TriangleMesh predictedTooth(const CutState& state);
 
     /// The mesh chunks whose nodes lie in the given lattice blocks (keys as in
@@ -97,6 +106,9 @@ class MaterialModel {
     struct ChunkTooth;
     float nodeValue(const CutState& state, const std::array<std::int32_t, 3>& node);
     float toothNode(const std::array<std::int32_t, 3>& node);
+    /// The scan's distance at the centre of a cell of the cut's descent (64, 32 or 16 nodes
+    /// wide, lowest node `low`), computed once per cell: every cut descends through them.
+    double cellToothDistance(const std::array<std::int32_t, 3>& low, int size);
     ToothBlock& toothBlock(std::uint64_t key, const std::array<std::int32_t, 3>& block);
     void fillChunkTooth(const std::array<std::int32_t, 3>& chunk, ChunkTooth& out) const;
     std::vector<ChunkTooth*> chunkTeeth(const std::vector<std::uint64_t>& chunks);
@@ -109,7 +121,8 @@ class MaterialModel {
     TriangleMesh tooth_;
     std::unique_ptr<SurfaceDistance> distance_;
     std::unordered_map<std::uint64_t, std::unique_ptr<ToothBlock>> toothBlocks_;
-    std::mutex toothBlocksMutex_;  ///< the cut classifies blocks from two threads
+    std::mutex toothBlocksMutex_;  ///< the cut classifies blocks and cells from two threads
+    std::unordered_map<std::uint64_t, double> cellTooth_[3];  ///< by level: 64, 32, 16 nodes
     /// The scan's distance at the mesh nodes of each chunk (exact within the band plus one
     /// lattice node, docs/method.md §35.2), computed once.
     std::unordered_map<std::uint64_t, std::unique_ptr<ChunkTooth>> chunkTooth_;

@@ -124,24 +124,41 @@ double SweptBur::axisDistance(int move, const Vec3& p) const {
     return std::min(d1, d2);
 }
 
-double SweptBur::signedDistance(const Vec3& p) const {
-    // Rings of cells about p's shadow: a move not met within ring k lies at least k cells
-    // away across `up`, so at least k · cell from p.
+double SweptBur::signedDistance(const Vec3& p, double below) const {
+    // A move bucketed in a cell lies no nearer to p than p's shadow is to that cell. The cells
+    // of p's square of half-width best are searched from p's own outward, each skipped once
+    // that bound is no better than the best found (docs/method.md §35.3).
+    double shadow[2];
     int centre[2];
-    for (int a = 0; a < 2; ++a)
-        centre[a] = static_cast<int>(std::floor((p.dot(across_[a]) - originMm_[a]) / cellMm_));
-    const int farthest = std::max({std::abs(centre[0]), std::abs(centre[0] - columns_ + 1),
-                                   std::abs(centre[1]), std::abs(centre[1] - rows_ + 1)});
-    double best = std::numeric_limits<double>::infinity();
-    for (int k = 0; k <= farthest && best > (k - 1) * cellMm_; ++k)
-        for (int y = centre[1] - k; y <= centre[1] + k; ++y) {
-            if (y < 0 || y >= rows_) continue;
+    for (int a = 0; a < 2; ++a) {
+        shadow[a] = (p.dot(across_[a]) - originMm_[a]) / cellMm_;  // in cells
+        centre[a] = static_cast<int>(std::floor(shadow[a]));
+    }
+    double best = below + radius_;
+    const auto visit = [&](int x, int y) {
+        const int c = x + columns_ * y;
+        for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i)
+            best = std::min(best, axisDistance(cellMoves_[i], p));
+    };
+    const bool inside =
+        centre[0] >= 0 && centre[0] < columns_ && centre[1] >= 0 && centre[1] < rows_;
+    if (inside) visit(centre[0], centre[1]);
+    if (!std::isfinite(best)) {
+        // Nothing in p's cell and no bound given: the nearest move's end point bounds it.
+        for (const BurMove& m : moves_) best = std::min(best, (m.from - p).norm());
+    }
+    const auto gap = [](double s, int cell) { return std::max({0.0, cell - s, s - (cell + 1)}); };
+    const int reach = static_cast<int>(std::ceil(best / cellMm_));
+    const int x0 = std::max(0, centre[0] - reach), x1 = std::min(columns_ - 1, centre[0] + reach);
+    const int y0 = std::max(0, centre[1] - reach), y1 = std::min(rows_ - 1, centre[1] + reach);
+    for (int k = 1; k <= reach; ++k)
+        for (int y = std::max(y0, centre[1] - k); y <= std::min(y1, centre[1] + k); ++y) {
             const bool edgeRow = y == centre[1] - k || y == centre[1] + k;
-            for (int x = centre[0] - k; x <= centre[0] + k; x += edgeRow ? 1 : 2 * std::max(k, 1)) {
-                if (x < 0 || x >= columns_) continue;
-                const int c = x + columns_ * y;
-                for (int i = cellStart_[c]; i < cellStart_[c + 1]; ++i)
-                    best = std::min(best, axisDistance(cellMoves_[i], p));
+            const double dy = gap(shadow[1], y);
+            for (int x = centre[0] - k; x <= centre[0] + k; x += edgeRow ? 1 : 2 * k) {
+                if (x < x0 || x > x1) continue;
+                const double dx = gap(shadow[0], x);
+                if (cellMm_ * std::sqrt(dx * dx + dy * dy) < best) visit(x, y);
             }
         }
     return best - radius_;

@@ -2,6 +2,7 @@
 // The volume a running bur sweeps along a layer's path (docs/method.md §24): ball and shank
 // moved straight from point to point through every pass and the moves between passes.
 
+#include <limits>
 #include <vector>
 
 #include "mesh/triangle_mesh.h"
@@ -40,8 +41,10 @@ class SweptBur {
     double axisDistance(int move, const Vec3& p) const;
     /// Signed distance of p from the whole swept volume (negative inside), mm, exact: the
     /// moves searched from the nearest cells of a grid across `up` outward
-    /// (docs/method.md §35.3).
-    double signedDistance(const Vec3& p) const;
+    /// (docs/method.md §35.3). Where it is not below `below`, `below` (the search stops at the
+    /// cells that cannot come nearer than that).
+    double signedDistance(const Vec3& p,
+                          double below = std::numeric_limits<double>::infinity()) const;
     /// Axis-aligned bounds of the swept volume (axis set grown by R).
     BoundingBox bounds() const;
 
