@@ -4,6 +4,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QFontMetrics>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -191,6 +192,16 @@ SimulatedCutPanel::SimulatedCutPanel(ViewportWidget* viewport, CheckPanel* check
 
     legend_ = new DeviationLegend(viewport_);
     legend_->hide();
+    worst_ = new QLabel(viewport_);
+    worst_->setObjectName("worstMarginOvercut");
+    worst_->setAttribute(Qt::WA_TransparentForMouseEvents);
+    worst_->setStyleSheet(
+        "QLabel { color: white; background: rgba(192, 32, 24, 215); padding: 1px 4px; "
+        "font-weight: bold; }");
+    worst_->hide();
+    // Every frame: the mark follows the view, and the map goes when another design took its
+    // place on the viewport.
+    connect(viewport_, &ViewportWidget::frameDrawn, this, &SimulatedCutPanel::followViewport);
 
     poll_.setInterval(50);
     connect(&poll_, &QTimer::timeout, this, [this] {
@@ -206,6 +217,7 @@ SimulatedCutPanel::SimulatedCutPanel(ViewportWidget* viewport, CheckPanel* check
     });
     connect(map_, &QCheckBox::toggled, this, [this](bool on) {
         if (on && check_->isActive()) check_->setActive(false);
+        if (on) mapDropped_ = false;
         updateView();
     });
     connect(predicted_, &QCheckBox::toggled, this, [this] { updateView(); });
@@ -265,12 +277,19 @@ void SimulatedCutPanel::setPlan(std::shared_ptr<const PreparationPlan> plan,
     if (plan == plan_ && scan == scan_) return;
     plan_ = std::move(plan);
     scan_ = std::move(scan);
+    const bool hadMap = shown_ != nullptr;
     dropPreview();
     releaseView();
     if (run_.running()) {
         run_.cancel();  // finish() starts again for the new plan
     } else if (plan_ && follow_) {
         start();
+    }
+    if (hadMap && plan_ && follow_) {
+        messageText_ =
+            tr("The plan changed: the map of the plan before is no longer shown. "
+               "Simulating the new plan's cut …");
+        message_->setText(messageText_);
     }
     if (!plan_) {
         messageText_ = tr("Plan the bur path (Plan step) to simulate its cut.");
@@ -336,6 +355,13 @@ void SimulatedCutPanel::finish() {
     if (!forPlan && plan_ && follow_) {
         start();  // the plan changed while it ran
         return;
+    }
+    if (forPlan && !done.error && mapDropped_) {
+        // The new plan's map takes the place of the one dropped.
+        mapDropped_ = false;
+        const QSignalBlocker block(map_);
+        map_->setChecked(true);
+        if (check_->isActive()) check_->setActive(false);
     }
     if (forPlan && !done.error) {
         int reused = 0;
@@ -424,6 +450,7 @@ std::vector<ReportImage> SimulatedCutPanel::reportMaps() {
     const ViewportWidget::ViewState view = viewport_->viewState();
     const int layer = layer_->currentIndex();
     const bool map = map_->isChecked(), predicted = predicted_->isChecked();
+    const bool dropped = mapDropped_;
     const bool depthMap = check_->isActive();
     predicted_->setChecked(false);
     map_->setChecked(true);
@@ -434,6 +461,8 @@ std::vector<ReportImage> SimulatedCutPanel::reportMaps() {
         if (image.isNull()) continue;
         QPainter painter(&image);
         legend_->render(&painter, QPoint(10, 10));
+        placeWorstMark();
+        if (!worst_->isHidden()) worst_->render(&painter, worst_->pos());
         painter.end();
         QByteArray png;
         QBuffer buffer(&png);
@@ -448,6 +477,7 @@ std::vector<ReportImage> SimulatedCutPanel::reportMaps() {
     layer_->setCurrentIndex(layer);
     predicted_->setChecked(predicted);
     map_->setChecked(map);
+    mapDropped_ = dropped;
     if (depthMap) check_->setActive(true);
     viewport_->setViewState(view);
     return maps;
@@ -602,6 +632,7 @@ void SimulatedCutPanel::dropPreview() {
 void SimulatedCutPanel::updateView() {
     const CutSimulationResult* r = result();
     const int k = layer_->currentIndex();
+    worst_->hide();
     if (!map_->isChecked() || !r || k < 0 || k >= int(r->layers.size())) {
         releaseView();
         return;
@@ -630,6 +661,57 @@ void SimulatedCutPanel::updateView() {
     legend_->move(10, 10);
     legend_->show();
     legend_->raise();
+    placeWorstMark();
+}
+
+// The worst cut past the margin, where the map shows it: a cross at the point with the value
+// beside it (docs/method.md §33).
+void SimulatedCutPanel::placeWorstMark() {
+    const CutSimulationResult* r = result();
+    const int k = layer_->currentIndex();
+    if (!r || k < 0 || k >= int(r->layers.size()) || !shown_ ||
+        shown_.get() != &r->plan->layers[size_t(k)].mesh) {
+        worst_->hide();
+        return;
+    }
+    const LayerDeviation& d = r->layers[size_t(k)].deviation;
+    if (!(d.marginOvercutMaxMm > r->options.toleranceMm)) {
+        worst_->hide();
+        return;
+    }
+    worst_->setText(tr("✕ %1 mm past the margin").arg(mm3(d.marginOvercutMaxMm)));
+    worst_->adjustSize();
+    // The cross's centre on the point.
+    const QPointF at = viewport_->widgetPosition(d.marginOvercutWorstAt);
+    const QFontMetrics metrics(worst_->font());
+    worst_->move(int(std::lround(at.x())) - 4 - metrics.horizontalAdvance("✕") / 2,
+                 int(std::lround(at.y())) - worst_->height() / 2);
+    worst_->show();
+    worst_->raise();
+}
+
+void SimulatedCutPanel::followViewport() {
+    if (!shown_) return;
+    if (viewport_->preparation() == shown_.get()) {
+        if (!worst_->isHidden()) placeWorstMark();
+        return;
+    }
+    // Another design took the map's place: the map is not of what the viewport shows.
+    legend_->hide();
+    worst_->hide();
+    shown_.reset();
+    if (viewport_->burPath().empty()) viewport_->setBurPath(std::move(burPath_));
+    burPath_.clear();
+    if (map_->isChecked()) {
+        mapDropped_ = true;
+        const QSignalBlocker block(map_);
+        map_->setChecked(false);
+        messageText_ =
+            tr("The design on the viewport changed: the simulated cut's map, which "
+               "was measured on the plan's design, is no longer shown. The next "
+               "plan's simulation shows its own.");
+        message_->setText(messageText_);
+    }
 }
 
 // Before this panel draws on the viewport: the bur path's lines would hide the map.
@@ -641,6 +723,7 @@ void SimulatedCutPanel::takeViewport() {
 
 void SimulatedCutPanel::releaseView() {
     legend_->hide();
+    worst_->hide();
     if (!shown_) return;
     const bool ours = viewport_->preparation() == shown_.get();
     shown_.reset();
@@ -653,7 +736,8 @@ std::optional<double> SimulatedCutPanel::deviationAt(const Vec3& point) const {
     const CutSimulationResult* r = result();
     const int k = layer_->currentIndex();
     if (!r || k < 0 || k >= int(r->layers.size()) || !shown_ ||
-        shown_.get() != &r->plan->layers[size_t(k)].mesh)
+        shown_.get() != &r->plan->layers[size_t(k)].mesh ||
+        viewport_->preparation() != shown_.get())
         return std::nullopt;
     const TriangleMesh& mesh = r->plan->layers[size_t(k)].mesh;
     if (!designTree_ || treeLayer_ != k) {

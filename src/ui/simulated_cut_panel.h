@@ -8,7 +8,9 @@
 // past the design, past the margin and where, islands), the predicted tooth instead of the
 // design, and a cut preview: a slider and play / pause showing the tooth as cut up to any
 // point of the layer's path with the ball drawn there. Once simulated, every new plan is
-// simulated again, keeping the layers that did not change.
+// simulated again, keeping the layers that did not change. The map is only ever drawn on the
+// design it was measured on: when anything else replaces that design on the viewport, the map
+// is dropped and the panel says so; the next plan's result shows its own.
 
 #include <QLabel>
 #include <QString>
@@ -134,6 +136,9 @@ class SimulatedCutPanel : public QWidget {
     QString figuresText() const;
     const QString& message() const { return messageText_; }
     const DeviationLegend* legend() const { return legend_; }
+    /// The mark at the worst cut past the margin, with its value: shown with the map when that
+    /// cut exceeds the tolerance, kept at the point's place on the viewport as the view moves.
+    const QLabel* worstMarginMark() const { return worst_; }
     QSlider* previewSlider() const { return slider_; }
     QToolButton* playButton() const { return play_; }
 
@@ -159,6 +164,8 @@ class SimulatedCutPanel : public QWidget {
     void readPointer();
     void preparePreview();
     void dropPreview();
+    void placeWorstMark();
+    void followViewport();
 
     ViewportWidget* viewport_;
     CheckPanel* check_;
@@ -175,6 +182,10 @@ class SimulatedCutPanel : public QWidget {
     QSlider* slider_;
     QLabel* position_;
     DeviationLegend* legend_;
+    QLabel* worst_;
+    /// The map gave way to another design on the viewport: the next result of a new plan shows
+    /// its map again.
+    bool mapDropped_ = false;
     QTimer poll_;
     QTimer playTimer_;
     QTimer hover_;

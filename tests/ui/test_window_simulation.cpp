@@ -3,8 +3,9 @@
 // a coarse 0.05 mm lattice. The deviation map with its legend and figures, the value under the
 // pointer, the predicted tooth, the cut preview's slider changing the tooth drawn with the ball,
 // and, on the plan with its margin pass forced 0.5 mm into the tooth, the red mark in the Plan
-// and Robot steps and the confirmation before sending that names the figure and its limit.
-// Without a display every test is skipped.
+// and Robot steps and the confirmation before sending that names the figure and its limit; the
+// mark at the worst cut past the margin, and the map dropped when the design on the viewport
+// changes, the next plan's result showing its own. Without a display every test is skipped.
 
 #include <gtest/gtest.h>
 
@@ -188,6 +189,61 @@ TEST_F(SimulationWindowTest, ShowsTheDeviationMapWithItsLegendFiguresAndPreview)
               std::string::npos);
     EXPECT_FALSE(simulation()->mapShown());
     EXPECT_NE(viewport()->preparation(), &design.mesh);
+}
+
+TEST_F(SimulationWindowTest, TheMapIsOnlyShownOnTheDesignItWasMeasuredOn) {
+    simulate();
+    simulation()->setMapShown(true);
+    const CutSimulationResult& first = *simulation()->result();
+    const LayerDeviation& dev = first.layers[0].deviation;
+    ASSERT_EQ(viewport()->preparation(), &first.plan->layers[0].mesh);
+    // The worst cut past the margin is marked where it is, with its value.
+    ASSERT_GT(dev.marginOvercutMaxMm, first.options.toleranceMm);
+    QTest::qWait(50);
+    const QLabel* worst = simulation()->worstMarginMark();
+    ASSERT_TRUE(waitUntil([&] { return worst->isVisible(); }, 3000));
+    EXPECT_TRUE(worst->text().contains(QString::number(dev.marginOvercutMaxMm, 'f', 3) + " mm"))
+        << worst->text().toStdString();
+    const QPointF at = viewport()->widgetPosition(dev.marginOvercutWorstAt);
+    EXPECT_LT(std::abs(worst->geometry().center().y() - at.y()), 3.0);
+    EXPECT_LT(std::abs(worst->geometry().left() - at.x()), 16.0);
+    // The dentist changes the design's depth: the viewport shows the new design, and the old
+    // map, its legend, mark and values under the pointer go, saying so.
+    QSignalSpy drawn(viewport(), &ViewportWidget::frameDrawn);
+    window_->depthPanel()->setDepthMm(0.25);
+    ASSERT_NE(viewport()->preparation(), &first.plan->layers[0].mesh);
+    ASSERT_TRUE(drawn.wait(5000));
+    EXPECT_FALSE(simulation()->legend()->isVisible());
+    EXPECT_FALSE(worst->isVisible());
+    EXPECT_FALSE(simulation()->mapShown());
+    EXPECT_TRUE(viewport()->vertexScalars().empty());
+    const std::optional<Vec3> under = viewport()->surfacePointAt(viewport()->rect().center());
+    ASSERT_TRUE(under);
+    EXPECT_FALSE(simulation()->deviationAt(*under)) << "no value of the old map on the new design";
+    EXPECT_TRUE(simulation()->message().contains("design on the viewport changed"))
+        << simulation()->message().toStdString();
+    // Planned again, the new plan's simulation shows its own map on its own design.
+    window_->depthPanel()->setLayersMm({0.25});
+    QSignalSpy planned(plan(), &PlanPanel::planned);
+    plan()->planButton()->click();
+    ASSERT_TRUE(planned.wait(120000));
+    ASSERT_TRUE(waitUntil(
+        [&] {
+            const CutSimulationResult* r = simulation()->result();
+            return r && r->plan == plan()->currentPlan();
+        },
+        120000))
+        << simulation()->message().toStdString();
+    const CutSimulationResult& second = *simulation()->result();
+    EXPECT_NEAR(second.layers[0].depthMm, 0.25, 1e-9);
+    EXPECT_TRUE(simulation()->mapShown());
+    ASSERT_EQ(viewport()->preparation(), &second.plan->layers[0].mesh);
+    const auto& d = second.layers[0].deviation.deviationMm;
+    ASSERT_EQ(viewport()->vertexScalars().size(), d.size());
+    const DeviationScale scale;
+    for (size_t v = 0; v < d.size(); v += 997)
+        EXPECT_FLOAT_EQ(viewport()->vertexScalars()[v], scale.mapped(d[v]));
+    EXPECT_TRUE(simulation()->legend()->isVisible());
 }
 
 TEST_F(SimulationWindowTest, APlanCutPastTheMarginIsMarkedRedAndSendingAsks) {
