@@ -285,18 +285,21 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
                 for (int x = 0; x < kBlock; ++x) {
                     const Vec3 p = h_ * Vec3(low[0] + x, low[1] + y, low[2] + z);
                     const double offCentre = (p - c).norm();
-                    // Only moves nearer than R − t matter here.
-                    const double limit = std::min(clampAbove, R - (toothLow - offCentre));
-                    double best = limit;
-                    for (const auto& [bound, m] : kept) {
-                        if (bound - offCentre >= best) break;
-                        best = std::min(best, bur.axisDistance(m, p));
-                        if (best <= clampBelow) break;
-                    }
                     const int i = x + kBlock * (y + kBlock * z);
                     // Kept only where the sweep comes nearer than before: a block it passes
                     // without change stays shared, and no chunk of it is meshed again.
                     const float was = old ? (*old)[i] : band;
+                    // Only moves nearer than R − t matter here, and than the earlier sweeps
+                    // (material already cut away needs no search).
+                    const double limit =
+                        std::min({clampAbove, R - (toothLow - offCentre), R + double(was)});
+                    double best = limit;
+                    if (best > clampBelow)
+                        for (const auto& [bound, m] : kept) {
+                            if (bound - offCentre >= best) break;
+                            best = std::min(best, bur.axisDistance(m, p));
+                            if (best <= clampBelow) break;
+                        }
                     const float v =
                         best < limit
                             ? std::min(was, static_cast<float>(std::clamp(best - R, -band_, band_)))
