@@ -53,10 +53,10 @@ CutPreview::CutPreview(MaterialModel& model, std::shared_ptr<const CutState> bef
     before_state_->blocks.forEach(
         [&](std::uint64_t key, const auto&) { cutBlocks.push_back(key); });
     const std::vector<std::uint64_t> dirty = model_.chunksOf(cutBlocks);
-    const std::vector<std::shared_ptr<const SurfacePatch>> cut =
+    const std::vector<std::shared_ptr<const ChunkSurface>> cut =
         model_.meshChunks(*before_state_, dirty);
     const ToothChunks& uncut = model_.uncutChunks();
-    std::vector<const SurfacePatch*> patches;
+    std::vector<const ChunkSurface*> patches;
     std::vector<std::uint64_t> keys;
     for (size_t i = 0; i < uncut.keys.size(); ++i)
         if (!holds(dirty, uncut.keys[i])) {
@@ -114,7 +114,7 @@ const PreviewFrame& CutPreview::seek(int point) {
 
 void CutPreview::remesh(const std::vector<std::uint64_t>& dirty,
                         std::vector<std::uint64_t> chunks) {
-    std::vector<std::shared_ptr<const SurfacePatch>> patches(chunks.size());
+    std::vector<std::shared_ptr<const ChunkSurface>> patches(chunks.size());
     std::vector<std::uint64_t> fresh;
     std::vector<size_t> freshAt;
     for (size_t i = 0; i < chunks.size(); ++i) {
@@ -130,7 +130,7 @@ void CutPreview::remesh(const std::vector<std::uint64_t>& dirty,
     for (size_t i = 0; i < fresh.size(); ++i) patches[freshAt[i]] = meshed[i];
     patchKeys_ = std::move(chunks);
     patches_ = std::move(patches);
-    std::vector<const SurfacePatch*> parts;
+    std::vector<const ChunkSurface*> parts;
     for (const auto& p : patches_) parts.push_back(p.get());
     joinPatches(parts, frame_.changed);
     frame_.chunks = patchKeys_;

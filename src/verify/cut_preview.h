@@ -79,7 +79,7 @@ class CutPreview {
     /// The chunks the frame's own piece past its checkpoint changed.
     std::vector<std::uint64_t> pieceChunks_;
     std::vector<std::uint64_t> patchKeys_;  ///< sorted
-    std::vector<std::shared_ptr<const SurfacePatch>> patches_;
+    std::vector<std::shared_ptr<const ChunkSurface>> patches_;
     PreviewFrame frame_;
 };
 

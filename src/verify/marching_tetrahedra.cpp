@@ -107,7 +107,7 @@ TriangleMesh marchingTetrahedra(const std::vector<LatticeIndex>& cells, double s
 }
 
 void marchChunk(const LatticeIndex& low, int n, const float* values, double spacingMm,
-                std::vector<int>& edgeVertex, SurfacePatch& out) {
+                std::vector<int>& edgeVertex, ChunkSurface& out) {
     out.positions.clear();
     out.triangles.clear();
     out.boundaryEdge.clear();
@@ -138,7 +138,7 @@ void marchChunk(const LatticeIndex& low, int n, const float* values, double spac
                         onBoundary = onBoundary ||
                                      (!((lo ^ hi) >> a & 1) && (local[a] == 0 || local[a] == n));
                     out.boundaryEdge.push_back(onBoundary ? edgeKey(node[lo], lo ^ hi)
-                                                          : SurfacePatch::kInnerEdge);
+                                                          : ChunkSurface::kInnerEdge);
                     return v;
                 };
                 marchCube(node, f, spacingMm, cross, [&](int a, int b, int c, const Vec3& o) {
@@ -148,18 +148,18 @@ void marchChunk(const LatticeIndex& low, int n, const float* values, double spac
     for (const int slot : used) edgeVertex[slot] = -1;
 }
 
-TriangleMesh joinPatches(const std::vector<const SurfacePatch*>& patches) {
+TriangleMesh joinPatches(const std::vector<const ChunkSurface*>& patches) {
     TriangleMesh mesh;
     joinPatches(patches, mesh);
     return mesh;
 }
 
-void joinPatches(const std::vector<const SurfacePatch*>& patches, TriangleMesh& mesh) {
+void joinPatches(const std::vector<const ChunkSurface*>& patches, TriangleMesh& mesh) {
     size_t vertices = 0, faces = 0, shared = 0;
-    for (const SurfacePatch* p : patches) {
+    for (const ChunkSurface* p : patches) {
         vertices += p->positions.size();
         faces += p->triangles.size();
-        for (const std::uint64_t key : p->boundaryEdge) shared += key != SurfacePatch::kInnerEdge;
+        for (const std::uint64_t key : p->boundaryEdge) shared += key != ChunkSurface::kInnerEdge;
     }
     mesh.positions.clear();
     mesh.triangles.clear();
@@ -169,19 +169,19 @@ void joinPatches(const std::vector<const SurfacePatch*>& patches, TriangleMesh& 
     // half full: no allocation per vertex.
     size_t capacity = 16;
     while (capacity < 2 * shared) capacity *= 2;
-    std::vector<std::pair<std::uint64_t, int>> table(capacity, {SurfacePatch::kInnerEdge, -1});
+    std::vector<std::pair<std::uint64_t, int>> table(capacity, {ChunkSurface::kInnerEdge, -1});
     const auto slotOf = [&](std::uint64_t key) {
         size_t slot = (key * 0x9E3779B97F4A7C15ull >> 20) & (capacity - 1);
-        while (table[slot].first != key && table[slot].first != SurfacePatch::kInnerEdge)
+        while (table[slot].first != key && table[slot].first != ChunkSurface::kInnerEdge)
             slot = (slot + 1) & (capacity - 1);
         return slot;
     };
     std::vector<int> global;
-    for (const SurfacePatch* p : patches) {
+    for (const ChunkSurface* p : patches) {
         global.resize(p->positions.size());
         for (size_t v = 0; v < p->positions.size(); ++v) {
             const std::uint64_t key = p->boundaryEdge[v];
-            if (key != SurfacePatch::kInnerEdge) {
+            if (key != ChunkSurface::kInnerEdge) {
                 auto& entry = table[slotOf(key)];
                 if (entry.second >= 0) {
                     global[v] = entry.second;

@@ -28,7 +28,7 @@ TriangleMesh marchingTetrahedra(const std::vector<LatticeIndex>& cells, double s
                                 const std::function<double(const LatticeIndex&)>& value);
 
 /// The part of the lattice surface inside one chunk of n³ cubes.
-struct SurfacePatch {
+struct ChunkSurface {
     std::vector<Vec3> positions;
     std::vector<Triangle> triangles;
     /// Per vertex: the key of the lattice edge it lies on when that edge lies on the chunk's
@@ -42,12 +42,12 @@ struct SurfacePatch {
 /// and on return. The same orientation and clamping as marchingTetrahedra.
 /// \pre 1 ≤ n ≤ 64; spacingMm > 0.
 void marchChunk(const LatticeIndex& low, int n, const float* values, double spacingMm,
-                std::vector<int>& edgeVertex, SurfacePatch& out);
+                std::vector<int>& edgeVertex, ChunkSurface& out);
 
 /// One mesh of the patches, the vertices of a boundary edge merged: closed and manifold when
 /// the patches cover every cube the surface crosses, each cube once.
-TriangleMesh joinPatches(const std::vector<const SurfacePatch*>& patches);
+TriangleMesh joinPatches(const std::vector<const ChunkSurface*>& patches);
 /// The same into `mesh`, reusing its storage.
-void joinPatches(const std::vector<const SurfacePatch*>& patches, TriangleMesh& mesh);
+void joinPatches(const std::vector<const ChunkSurface*>& patches, TriangleMesh& mesh);
 
 }  // namespace vp

@@ -510,10 +510,10 @@ std::vector<std::uint64_t> MaterialModel::chunksOf(const std::vector<std::uint64
     return out;
 }
 
-std::vector<std::shared_ptr<const SurfacePatch>> MaterialModel::meshChunks(
+std::vector<std::shared_ptr<const ChunkSurface>> MaterialModel::meshChunks(
     const CutState& state, const std::vector<std::uint64_t>& chunks) {
     const std::vector<ChunkTooth*> teeth = chunkTeeth(chunks);
-    std::vector<std::shared_ptr<const SurfacePatch>> out(chunks.size());
+    std::vector<std::shared_ptr<const ChunkSurface>> out(chunks.size());
     const int m = meshStep_, row = kChunk + 1;
     struct Scratch {
         std::vector<float> values = std::vector<float>(kChunkNodes);
@@ -552,7 +552,7 @@ std::vector<std::shared_ptr<const SurfacePatch>> MaterialModel::meshChunks(
                     const float swept = block ? (*block)[localIndex(n, b)] : band;
                     s.values[i3] = std::max(teeth[i]->at(i3), -swept);
                 }
-        auto patch = std::make_shared<SurfacePatch>();
+        auto patch = std::make_shared<ChunkSurface>();
         marchChunk(low, kChunk, s.values.data(), m * h_, s.edgeVertex, *patch);
         out[i] = std::move(patch);
     });
@@ -577,7 +577,7 @@ TriangleMesh MaterialModel::predictedTooth(const CutState& state) {
     else
         state.blocks.forEach([&](std::uint64_t key, const auto&) { blocks.push_back(key); });
     const std::vector<std::uint64_t> dirty = chunksOf(blocks);
-    const std::vector<std::shared_ptr<const SurfacePatch>> fresh = meshChunks(state, dirty);
+    const std::vector<std::shared_ptr<const ChunkSurface>> fresh = meshChunks(state, dirty);
     // This state's chunks that differ from the uncut tooth: the last mesh's, the dirty ones
     // meshed again.
     auto meshed = std::make_shared<CutState::Meshed>();
@@ -597,7 +597,7 @@ TriangleMesh MaterialModel::predictedTooth(const CutState& state) {
         }
     }
     const ToothChunks& uncut = uncutChunks();
-    std::vector<const SurfacePatch*> patches;
+    std::vector<const ChunkSurface*> patches;
     patches.reserve(uncut.keys.size() + cut.keys.size());
     for (size_t k = 0; k < uncut.keys.size(); ++k)
         if (!std::binary_search(cut.keys.begin(), cut.keys.end(), uncut.keys[k]))

@@ -34,7 +34,7 @@ struct MaterialOptions {
 /// sorted, and the patch of each.
 struct ToothChunks {
     std::vector<std::uint64_t> keys;
-    std::vector<std::shared_ptr<const SurfacePatch>> patches;
+    std::vector<std::shared_ptr<const ChunkSurface>> patches;
 };
 
 /// What has been cut: the swept distance per node where it is within the band, shared
@@ -96,7 +96,7 @@ class MaterialModel {
     /// Sorted, without repeats.
     std::vector<std::uint64_t> chunksOf(const std::vector<std::uint64_t>& blocks) const;
     /// The patches of `chunks` in `state`, meshed on two threads.
-    std::vector<std::shared_ptr<const SurfacePatch>> meshChunks(
+    std::vector<std::shared_ptr<const ChunkSurface>> meshChunks(
         const CutState& state, const std::vector<std::uint64_t>& chunks);
     /// The uncut tooth's chunks (every chunk the scan passes through) and their patches.
     const ToothChunks& uncutChunks();
