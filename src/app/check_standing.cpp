@@ -3,7 +3,7 @@
 #include <cassert>
 #include <cmath>
 
-#include "number_text.h"
+#include "design/number_text.h"
 
 namespace vp {
 
