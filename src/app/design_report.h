@@ -123,6 +123,8 @@ struct ReportGuidance {
     std::string scorecardTitle;
     std::string overall;  ///< "pass", "warning" or "fail"; empty: no scorecard
     std::vector<ReportScorecardLine> scorecard;
+};
+
 /// The scan of the cut tooth compared with a designed layer (docs/method.md §37–39), as the
 /// Verify step shows it: the fit and the deviation's figures.
 struct ReportAfterCut {
