@@ -1,4 +1,4 @@
-// Registration and deviation map of a scan of the cut tooth (docs/method.md §37–38, §45) next to
+// Registration and deviation map of a scan of the cut tooth (docs/method.md §37–38, §43) next to
 // Open3D 0.16's FPFH + RANSAC + point-to-plane ICP on the same inputs in the same run. The
 // after-scan is made from the bundled fdi11 scan's 0.30 mm layer as the tests make it: the
 // crown, a 0.08 mm bump and a 0.05 mm dip, every face split in four (74,520 faces), Gaussian

@@ -1,5 +1,5 @@
 #pragma once
-// How a path check's figure stands against its limit (docs/method.md §48), as the Plan step
+// How a path check's figure stands against its limit (docs/method.md §44), as the Plan step
 // colours it: well within (green), within 10 % of the limit (amber: it passes, with little to
 // spare), beyond it (red), or not measured. Qt-free.
 

@@ -95,7 +95,7 @@ RunStart RobotRun::start(bool resuming) {
     if (resuming) s.layer.from = lastReport_->resume;
     // A resume homes after reconnecting and re-enters from above the stop position
     // (robot::resumeJob); any other start from where a layer stopped homes first, so that its
-    // transit to the first point starts clear of the tooth (docs/method.md §48).
+    // transit to the first point starts clear of the tooth (docs/method.md §44).
     s.layer.home = !homed_ || (!resuming && standsWhereStopped_);
     interrupted_ = false;
     runSource_ = session_->source();

@@ -15,7 +15,7 @@
 // - after a layer stopped the arm stands where it stopped, maybe in the cut: any start but a
 //   resume homes first unless the dentist homed it since (a straight transit from there to
 //   the layer's first point could cross the tooth); a resume re-enters from above the stop
-//   position itself (robot::resumeJob, docs/method.md §22.3, §48);
+//   position itself (robot::resumeJob, docs/method.md §22.3, §44);
 // - the emergency stop is passed to the session at once (RobotSession::emergencyStop); between
 //   layers it also ends the Send, so neither Continue nor Resume sends anything after it;
 // - a resume sends the layer's points from the resume point on: none twice, none skipped.

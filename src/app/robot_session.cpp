@@ -200,7 +200,7 @@ class RobotSession::Streaming {
 };
 
 // The callback runs on the runner's thread between its requests, so the pose is read there:
-// where the arm is between its points, for the window's bur (docs/method.md §48). A failed read
+// where the arm is between its points, for the window's bur (docs/method.md §44). A failed read
 // leaves it unset; the runner meets the lost link at its next request.
 robot::ProgressCallback RobotSession::withPose(const robot::ProgressCallback& progress) {
     return [this, progress](const robot::Progress& p) {

@@ -1,5 +1,5 @@
 #pragma once
-// The angle of the margin wall at a point of the margin (docs/method.md §50): the wall a layer
+// The angle of the margin wall at a point of the margin (docs/method.md §46): the wall a layer
 // stitches between its offset border and the margin (PreparationRegion::MarginWall), measured
 // against the direction the veneer is inserted along. 0° is a wall parallel to the insertion
 // direction (a butt shoulder cut straight in); the angle grows as the wall leans towards the

@@ -1,5 +1,5 @@
 #pragma once
-// The shortest path along a triangle mesh between two points on it (docs/method.md §49): a
+// The shortest path along a triangle mesh between two points on it (docs/method.md §45): a
 // Dijkstra search over the mesh's vertices and `steinerPointsPerEdge` points spaced evenly on
 // every edge, joined by straight segments across each face (Lanthier, Maheshwari & Sack 1997).
 // Every such path lies on the surface, so its length is never below the mesh's true geodesic;

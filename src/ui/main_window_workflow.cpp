@@ -106,7 +106,7 @@ void MainWindow::createWorkflowSteps() {
         simulation_->setPlan(plan_->currentPlan(), document_.scan());
     });
     // During a Send: the layer running drawn with the part done in the Done style, and the bur
-    // on the model where the arm is read back (docs/method.md §41, §48).
+    // on the model where the arm is read back (docs/method.md §41, §44).
     connect(robot_, &RobotPanel::progressed, this, [this](int layer, qulonglong done, qulonglong) {
         const std::shared_ptr<const PreparationPlan> plan = plan_->currentPlan();
         if (!plan || layer < 0 || layer >= int(plan->path.layers.size())) return;

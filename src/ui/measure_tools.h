@@ -1,5 +1,5 @@
 #pragma once
-// The Measure step's tools on the model (docs/method.md §49–50): the distance between two
+// The Measure step's tools on the model (docs/method.md §43–46): the distance between two
 // clicked points, straight and along the surface shown (geodesic_distance.h); the removed depth
 // at a clicked point (the design's, as the colour map and the pointer readout give it); the
 // angle of the margin wall to the insertion direction at a clicked margin point

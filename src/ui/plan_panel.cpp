@@ -46,7 +46,7 @@ QDoubleSpinBox* spinBox(QWidget* parent, double min, double max, double value, i
     return box;
 }
 
-// Green well within the limit, amber within 10 % of it, red beyond (docs/method.md §48).
+// Green well within the limit, amber within 10 % of it, red beyond (docs/method.md §44).
 void colourByStanding(QTableWidgetItem* item, LimitStanding standing) {
     switch (standing) {
         case LimitStanding::WellWithin:

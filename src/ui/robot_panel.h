@@ -164,7 +164,7 @@ class RobotPanel : public QWidget {
     double lastStopTime() const { return run_.lastStopTime(); }
     /// Where the arm was last read during the Send (GetPose, the bur's ball centre) carried into
     /// the model frame through the calibration, the registration's inverse (docs/method.md
-    /// §48); unset before the first read of a Send or without a registration.
+    /// §44); unset before the first read of a Send or without a registration.
     std::optional<Vec3> armInModel() const;
 
     QPushButton* sendButton() const { return send_; }

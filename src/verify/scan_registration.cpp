@@ -19,7 +19,7 @@ namespace vp {
 
 namespace {
 
-// Sample counts and schedules of docs/method.md §37 and §45.
+// Sample counts and schedules of docs/method.md §37 and §43.
 constexpr int kCoarseSamples = 500;
 constexpr int kCoarseIterations = 30;
 constexpr int kScreenIterations = 5;  // every candidate; then the kKeptCandidates best

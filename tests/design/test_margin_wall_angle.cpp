@@ -1,4 +1,4 @@
-// The margin wall's angle to the insertion direction (docs/method.md §50): exact on a wall built
+// The margin wall's angle to the insertion direction (docs/method.md §46): exact on a wall built
 // at known tilts, and on the bundled scan's 0.30 mm layer found along the margin and nowhere
 // else, with the wall's mean plane holding the wall's own margin-to-border direction.
 

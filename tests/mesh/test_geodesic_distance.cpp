@@ -1,4 +1,4 @@
-// The geodesic distance (docs/method.md §49) against analytic geodesics: a prism's (a
+// The geodesic distance (docs/method.md §45) against analytic geodesics: a prism's (a
 // developable cylinder: unrolled, its geodesics are straight lines), a sphere's great circles,
 // and on the bundled scan against the same search with four times the points per edge.
 

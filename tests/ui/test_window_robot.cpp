@@ -2,7 +2,7 @@
 // emergency stop it offers "Resume layer L from point N" and "Start layer L again" and says
 // which; homing says the arm is homed; the one emergency stop; and during a Send the bur drawn
 // where the arm is read back, carried into the model frame through the calibration
-// (docs/method.md §48). The bundled scan, one layer of 0.15 mm planned, the example's
+// (docs/method.md §44). The bundled scan, one layer of 0.15 mm planned, the example's
 // calibration. Without a display every test is skipped.
 
 #include <gtest/gtest.h>
