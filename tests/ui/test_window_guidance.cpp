@@ -19,7 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/edit_history.h"
-#include "app/number_text.h"
+#include "design/number_text.h"
 #include "app/report_contents.h"
 #include "app/tooth_design.h"
 #include "design/insertion_axis.h"

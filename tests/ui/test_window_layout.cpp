@@ -23,7 +23,7 @@
 #include <memory>
 
 #include "app/check_standing.h"
-#include "app/number_text.h"
+#include "design/number_text.h"
 #include "ui/depth_panel.h"
 #include "ui/main_window.h"
 #include "ui/margin_points_model.h"
