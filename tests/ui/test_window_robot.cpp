@@ -27,20 +27,6 @@
 
 namespace vp::test {
 
-namespace {
-
-const char* const kCalibration = VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.calibration.json";
-
-bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
-    for (int waited = 0; waited < timeoutMs; waited += 10) {
-        if (done()) return true;
-        QTest::qWait(10);
-    }
-    return done();
-}
-
-}  // namespace
-
 class WindowRobotTest : public ::testing::Test {
   protected:
     static void SetUpTestSuite() { windowApplication(); }
