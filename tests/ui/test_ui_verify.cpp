@@ -42,14 +42,6 @@
 namespace vp::test {
 namespace {
 
-bool waitUntil(const std::function<bool()>& done, int timeoutMs) {
-    for (int waited = 0; waited < timeoutMs; waited += 10) {
-        if (done()) return true;
-        QTest::qWait(10);
-    }
-    return done();
-}
-
 // The window, planned once for every test of the file (planning takes a while).
 struct Planned {
     std::unique_ptr<MainWindow> window;
