@@ -410,10 +410,10 @@ using Section = std::function<std::string(const DesignReport&, ReportImages, dou
 
 // The report's sections in order; each returns nothing when it has no data.
 const std::vector<Section>& sections() {
-    static const std::vector<Section> all = {
-        headerSection,     viewsSection,      parametersSection,  layersSection,
-        guidanceSection,   planSection,       simulationSection,  afterCutSection,
-        calibrationSection, runSection, accuracySection};
+    static const std::vector<Section> all = {headerSection,     viewsSection,    parametersSection,
+                                             layersSection,     guidanceSection, planSection,
+                                             simulationSection, afterCutSection, calibrationSection,
+                                             runSection,        accuracySection};
     return all;
 }
 

@@ -19,11 +19,11 @@
 #include <nlohmann/json.hpp>
 
 #include "app/edit_history.h"
-#include "design/number_text.h"
 #include "app/report_contents.h"
 #include "app/tooth_design.h"
 #include "design/insertion_axis.h"
 #include "design/margin_proposal.h"
+#include "design/number_text.h"
 #include "design/tooth_surface.h"
 #include "design/undercuts.h"
 #include "mesh/mesh_io.h"
