@@ -168,8 +168,10 @@ TEST_F(MeasureToolsTest, DistanceBetweenTwoPointsOfKnownDistance) {
     QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, c - QPoint(40, 30));
     QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, c + QPoint(40, 30));
     ASSERT_EQ(tools_->measurements().size(), 1u) << tools_->message().toStdString();
-    EXPECT_LT((tools_->measurements()[0].points[0] - *first).norm(), 1e-6);
-    EXPECT_LT((tools_->measurements()[0].points[1] - *second).norm(), 1e-6);
+    // The click's point and the ray cast agree to well under a micrometre (they reach it through
+    // different single-precision arithmetic).
+    EXPECT_LT((tools_->measurements()[0].points[0] - *first).norm(), 1e-4);
+    EXPECT_LT((tools_->measurements()[0].points[1] - *second).norm(), 1e-4);
     EXPECT_NEAR(tools_->measurements()[0].straightMm, (*second - *first).norm(), 1e-6);
 }
 

@@ -119,6 +119,8 @@ TEST_F(GuidanceTest, AProposedMarginIsOneUndoableEditAndTheScorecardFollowsADrag
     const QPoint to = window_->viewport()->widgetPosition(p - 0.5 * expected.incisal).toPoint();
     leftDrag(window_->viewport(), from, to);
     ASSERT_NE(window_->marginPoints()->points()[point], p) << "the drag moved the point";
+    // The figures follow once the view rests after the drag (docs/method.md §40).
+    ASSERT_TRUE(waitUntil([&] { return !window_->viewport()->interacting(); }, 5000));
     ASSERT_TRUE(waitForGuidance());
     const double afterMm = line(*guidance()->scorecard(), "cervical_line_distance")->value;
     EXPECT_LT(afterMm, beforeMm - 0.2) << "the dragged point runs nearer the cervical line";
