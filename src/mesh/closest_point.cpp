@@ -246,4 +246,14 @@ ClosestPoint ClosestPointTree::search(const Vec3& q, double best2) const {
     return r;
 }
 
+double valueAtClosest(const TriangleMesh& mesh, const ClosestPoint& at,
+                      const std::vector<double>& perVertex) {
+    assert(at.face >= 0 && size_t(at.face) < mesh.triangles.size());
+    assert(perVertex.size() == mesh.positions.size());
+    const Triangle& t = mesh.triangles[size_t(at.face)];
+    return at.barycentric[0] * perVertex[size_t(t[0])] +
+           at.barycentric[1] * perVertex[size_t(t[1])] +
+           at.barycentric[2] * perVertex[size_t(t[2])];
+}
+
 }  // namespace vp

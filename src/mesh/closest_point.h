@@ -27,6 +27,12 @@ ClosestPoint closestPointOnTriangle(const Vec3& q, const Vec3& a, const Vec3& b,
 /// The same answer by testing every face: the reference for tests. \pre validateMesh passes.
 ClosestPoint closestPointBruteForce(const TriangleMesh& mesh, const Vec3& q);
 
+/// A per-vertex quantity of `mesh` (e.g. a deviation map, mm) at a closest point on it: the
+/// corners' values weighted by `at.barycentric` (linear over the face).
+/// \pre at.face indexes a face of mesh; perVertex.size() == mesh.positions.size().
+double valueAtClosest(const TriangleMesh& mesh, const ClosestPoint& at,
+                      const std::vector<double>& perVertex);
+
 /// Closest-point queries on a fixed mesh. Copies the triangles into leaf order at construction
 /// (O(n log n)); queries are read-only, allocate nothing and may run concurrently.
 class ClosestPointTree {

@@ -746,11 +746,8 @@ std::optional<double> SimulatedCutPanel::deviationAt(const Vec3& point) const {
         self->designTree_ = std::make_unique<ClosestPointTree>(mesh);
         self->treeLayer_ = k;
     }
-    const ClosestPoint c = designTree_->closest(point);
-    const std::vector<double>& d = r->layers[size_t(k)].deviation.deviationMm;
-    const Triangle& t = mesh.triangles[size_t(c.face)];
-    return c.barycentric[0] * d[size_t(t[0])] + c.barycentric[1] * d[size_t(t[1])] +
-           c.barycentric[2] * d[size_t(t[2])];
+    return valueAtClosest(mesh, designTree_->closest(point),
+                          r->layers[size_t(k)].deviation.deviationMm);
 }
 
 bool SimulatedCutPanel::eventFilter(QObject* watched, QEvent* event) {

@@ -717,11 +717,7 @@ std::optional<double> VerifyPanel::deviationAt(const Vec3& point) const {
         auto* self = const_cast<VerifyPanel*>(this);
         self->scanTree_ = std::make_unique<ClosestPointTree>(*c->registered);
     }
-    const ClosestPoint p = scanTree_->closest(point);
-    const Triangle& t = c->registered->triangles[size_t(p.face)];
-    const std::vector<double>& d = c->deviation.deviationMm;
-    return p.barycentric[0] * d[size_t(t[0])] + p.barycentric[1] * d[size_t(t[1])] +
-           p.barycentric[2] * d[size_t(t[2])];
+    return valueAtClosest(*c->registered, scanTree_->closest(point), c->deviation.deviationMm);
 }
 
 bool VerifyPanel::eventFilter(QObject* watched, QEvent* event) {

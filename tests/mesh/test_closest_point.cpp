@@ -115,6 +115,25 @@ TEST(ClosestPointTree, EqualsBruteForceOnOpenCrown) {
                                10000);
 }
 
+// A quantity linear in position (mm) is linear over every face, so its value at a closest point
+// read from the corners must be its value at that point, on the bundled scan.
+TEST(ValueAtClosest, ALinearQuantityIsItsValueAtThePoint) {
+    const TriangleMesh mesh = readMesh(VP_DATA_DIR "/incisor_cbct_openfulljaw_p26_fdi11.stl");
+    const Vec3 gradient(0.3, -1.2, 0.7);
+    std::vector<double> perVertex;
+    for (const Vec3& p : mesh.positions) perVertex.push_back(gradient.dot(p) + 2.0);
+    const ClosestPointTree tree(mesh);
+    std::mt19937 random(11);
+    std::uniform_int_distribution<size_t> vertex(0, mesh.positions.size() - 1);
+    std::normal_distribution<double> offsetMm(0.0, 0.5);
+    for (int k = 0; k < 500; ++k) {
+        const Vec3 q = mesh.positions[vertex(random)] +
+                       Vec3(offsetMm(random), offsetMm(random), offsetMm(random));
+        const ClosestPoint c = tree.closest(q);
+        EXPECT_NEAR(valueAtClosest(mesh, c, perVertex), gradient.dot(c.point) + 2.0, 1e-9);
+    }
+}
+
 TEST(ClosestPointTree, EqualsBruteForceOnDenseScan) {
     if (!test::haveDenseScan()) GTEST_SKIP() << "shared dense scan not found: " << test::kDenseScan;
     // 456k faces: brute force costs 0.5 M triangle tests a query, so fewer queries.
