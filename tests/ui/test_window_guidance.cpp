@@ -49,21 +49,14 @@ const ScorecardLine* line(const Scorecard& card, const std::string& key) {
 
 }  // namespace
 
-class GuidanceTest : public ::testing::Test {
+class GuidanceTest : public BundledScanWindowTest {
   protected:
-    static void SetUpTestSuite() { windowApplication(); }
-
     void SetUp() override {
-        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
-        window_ = std::make_unique<MainWindow>();
-        window_->setCloseQuestion([] { return MainWindow::CloseChoice::Discard; });
-        ASSERT_TRUE(window_->openFile(kBundledScan));  // with its example margin
-        ASSERT_TRUE(showAndWaitForFrame(*window_, QSize(1280, 800)));
+        BundledScanWindowTest::SetUp();  // with its example margin
+        if (setUpStopped()) return;
         window_->depthPanel()->setDepthMm(0.45);
         window_->depthPanel()->setShowPreparation(true);
     }
-
-    void TearDown() override { window_.reset(); }
 
     GuidancePanel* guidance() const { return window_->guidancePanel(); }
     EditHistory* undoStack() const { return window_->editHistory(); }
@@ -77,8 +70,6 @@ class GuidanceTest : public ::testing::Test {
                    << "no guidance: " << guidance()->undercutText().toStdString();
         return ::testing::AssertionSuccess();
     }
-
-    std::unique_ptr<MainWindow> window_;
 };
 
 TEST_F(GuidanceTest, AProposedMarginIsOneUndoableEditAndTheScorecardFollowsADraggedPoint) {

@@ -27,15 +27,11 @@
 
 namespace vp::test {
 
-class WindowRobotTest : public ::testing::Test {
+class WindowRobotTest : public BundledScanWindowTest {
   protected:
-    static void SetUpTestSuite() { windowApplication(); }
     void SetUp() override {
-        if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
-        window_ = std::make_unique<MainWindow>();
-        window_->setCloseQuestion([] { return MainWindow::CloseChoice::Discard; });
-        ASSERT_TRUE(window_->openFile(kBundledScan));
-        ASSERT_TRUE(showAndWaitForFrame(*window_, QSize(1280, 800)));
+        BundledScanWindowTest::SetUp();
+        if (setUpStopped()) return;
         window_->depthPanel()->setLayersMm({0.15});
         QSignalSpy planned(window_->planPanel(), &PlanPanel::planned);
         window_->planPanel()->planButton()->click();
@@ -44,8 +40,6 @@ class WindowRobotTest : public ::testing::Test {
             << window_->planPanel()->message().toStdString();
         ASSERT_TRUE(window_->showStep("robot"));
     }
-
-    RobotPanel* robot() const { return window_->robotPanel(); }
 
     /// The simulated robot at 25 times real time (pose noise `noiseMm`), calibrated on the
     /// example's pairs, the path checked in the robot frame.
@@ -68,8 +62,6 @@ class WindowRobotTest : public ::testing::Test {
         const robot::Pose p = robot()->session().simulator()->pose();
         return robot()->registration()->modelToRobot.inverse().apply(Vec3(p.x, p.y, p.z));
     }
-
-    std::unique_ptr<MainWindow> window_;
 };
 
 // Stopped a quarter of the way into layer 1: the step offers both ways on, naming the layer and

@@ -111,6 +111,7 @@ class BundledScanWindowTest : public ::testing::Test {
     void SetUp() override {
         if (!haveDisplay()) GTEST_SKIP() << kNoDisplay;
         window_ = std::make_unique<MainWindow>();
+        window_->setCloseQuestion([] { return MainWindow::CloseChoice::Discard; });
         ASSERT_TRUE(window_->openFile(kBundledScan));
         beforeShow();
         ASSERT_TRUE(showAndWaitForFrame(*window_, windowSize()));
