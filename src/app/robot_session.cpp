@@ -74,6 +74,7 @@ std::string RobotSession::connectSerial(const std::string& port) {
     std::lock_guard<std::mutex> lock(stopMutex_);
     link_ = std::move(link);
     robot_ = std::move(driver);
+    clearZ_.reset();
     return deviceText(info, port);
 }
 
@@ -94,6 +95,7 @@ std::string RobotSession::connectSimulated(double timeScale, double poseNoiseMm,
     simulator_ = std::move(simulator);
     link_ = std::move(link);
     robot_ = std::move(driver);
+    clearZ_.reset();
     return deviceText(info, "the simulated Magician");
 }
 
@@ -117,9 +119,20 @@ void RobotSession::home() {
         std::lock_guard<std::mutex> lock(stopMutex_);
         if (stopped_) throw robot::RobotError("homing was stopped by the emergency stop");
     }
+    if (clearZ_) {
+        // After work on the tooth (a layer stopped in the cut, a touched point) the bur comes
+        // out straight up before HOME's joint move (docs/method.md §47).
+        robot::MoveLimits limits;
+        limits.arm = robot_->arm();
+        robot::liftOutOfCut(*robot_, *clearZ_, limits);
+    }
     robot_->home();
     // A stop during homing force-stops HOME, which the firmware counts as finished.
     if (stopped_) throw robot::RobotError("homing was stopped by the emergency stop");
+}
+
+void RobotSession::raiseClearHeight(double zMm) {
+    clearZ_ = clearZ_ ? std::max(*clearZ_, zMm) : zMm;
 }
 
 robot::ArmModel RobotSession::arm() const {
@@ -152,6 +165,9 @@ void RobotSession::moveTo(const Vec3& target, double approachMm,
     robot::MoveLimits limits;
     limits.arm = robot_->arm();
     limits.envelope = allowed;
+    // Its approach point is where the bur is clear of the tooth again (a point without approach
+    // is a jog in free space: nothing to lift out of).
+    if (approachMm > 0) raiseClearHeight(target.z() + approachMm);
     robot::moveToPoint(*robot_, {target.x(), target.y(), target.z(), 0.0}, approachMm, limits);
 }
 
@@ -173,6 +189,7 @@ std::vector<size_t> RobotSession::loadJob(const ToolPath& robotPath, CheckRecord
     robot::CheckedJob checked = robot::checkJob(job, limits);
     std::vector<size_t> points;
     for (const robot::CheckedLayer& layer : checked.layers) points.push_back(layer.moves.size());
+    raiseClearHeight(checked.envelope.max[2]);
     job_ = std::move(checked);
     return points;
 }

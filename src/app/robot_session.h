@@ -86,7 +86,11 @@ class RobotSession {
     /// robot at connect (robot::Magician::arm), also before a robot is connected.
     robot::ArmModel arm() const;
 
-    /// HOME, checked by the driver. \throw robot::RobotError.
+    /// HOME, checked by the driver; after work on the tooth since connecting (a loaded job, a
+    /// move to a touched point with its approach) first straight up to the highest clear height
+    /// that work had (the job's envelope top, the approach point; robot::liftOutOfCut), when the
+    /// arm stands below it. \throw robot::SafetyError, nothing sent, when that lift leaves the
+    /// arm's reach; robot::RobotError.
     void home();
     /// Where the arm is (GetPose, the tool tip). Refused after the emergency stop until
     /// rearm(), like every robot call: a sequence that reads poses (the measurement) ends at
@@ -137,6 +141,7 @@ class RobotSession {
     class Busy;
     class Streaming;
     robot::CheckedJob layerJob(int layer) const;
+    void raiseClearHeight(double zMm);
     /// `progress` with the arm's pose read (Progress::pose), declining once stopped.
     robot::ProgressCallback withPose(const robot::ProgressCallback& progress);
 
@@ -145,6 +150,9 @@ class RobotSession {
     std::unique_ptr<robot::Transport> link_;
     std::unique_ptr<robot::Magician> robot_;
     std::optional<robot::CheckedJob> job_;
+    /// The height (robot z, mm) above which the bur is clear of the tooth, from the work done
+    /// since connecting; none before any.
+    std::optional<double> clearZ_;
     std::atomic<bool> busy_{false};
     std::atomic<bool> stopped_{false};
     std::atomic<bool> streaming_{false};  ///< the job runner owns the link

@@ -28,6 +28,7 @@
 #include "robot/job_runner.h"
 #include "robot/magician.h"
 #include "robot/paced_simulated_port.h"
+#include "robot/point_move.h"
 #include "robot/safety_gate.h"
 #include "robot/serial_port.h"
 #include "robot/simulated_port.h"
@@ -329,7 +330,12 @@ int runSend(const std::vector<std::string>& argv) {
                   << link->name() << (sim ? simulatedText(*sim) : "") << ", " << checked.points()
                   << " points in " << checked.layers.size() << " layer(s)"
                   << (unchecked ? ", UNCHECKED" : "") << "\n";
-    if (!args.flag("--no-home")) robot.home();
+    if (!args.flag("--no-home")) {
+        // An arm left in a cut (an earlier run stopped there) comes out straight up before
+        // HOME's joint move (docs/method.md §47).
+        liftOutOfCut(robot, checked.envelope.max[2], moveLimits(checked, false));
+        robot.home();
+    }
     int lastShown = -1;
     // On a terminal the progress line redraws in place; in a log, one line per 10 %.
     const bool terminal = isatty(STDERR_FILENO);

@@ -8,6 +8,7 @@
 #include "errors.h"
 #include "layer_time.h"
 #include "motion_model.h"
+#include "point_move.h"
 
 namespace vp::robot {
 
@@ -486,11 +487,19 @@ JobReport resumeJob(Magician& robot, const CheckedJob& job, const ResumePoint& f
     const double t0 = robot.link().now();
     if (arm(robot, job, from, progress, report)) {
         robot.clearAlarms();
-        robot.home();
+        // The arm stands where it stopped, the bur in the cut: out straight up first, HOME's
+        // joint move would drag it through the tooth (docs/method.md §47).
+        std::string doing = "lifting the bur out of the cut";
+        try {
+            liftOutOfCut(robot, job.envelope.max[2], moveLimits(job, false));
+            doing = "homing";
+            robot.home();
+        } catch (const StoppedError&) {
+        }
         if (robot.stopRequested()) {
-            // The stop force-stopped HOME, which the firmware counts as finished.
+            // The stop force-stopped the lift or HOME, which the firmware counts as finished.
             report.reason = StopReason::Stopped;
-            report.message = "stopped on request while homing";
+            report.message = "stopped on request while " + doing;
             if (!robot.stopCompleted() && !robot.emergencyStop())
                 report.message += "; part of the emergency stop did not get through";
             report.resume = from;

@@ -11,7 +11,8 @@
 // stops executing, or a lost link ends the layer with the stop sequence: force-stop, read the
 // executed index and the pose, clear the queue, spindle off; the report then says the last
 // executed point and where to resume. resumeJob continues from there after a reconnection:
-// clear alarms, home, transit above the stop position (at the envelope's top), spindle on,
+// clear alarms, lift the bur straight up out of the cut to the envelope's top (point_move.h
+// liftOutOfCut), home, transit above the stop position (at the envelope's top), spindle on,
 // straight down into the cut, and on with the next point, nothing skipped or repeated.
 
 #include <functional>
@@ -86,9 +87,10 @@ JobReport runJob(Magician& robot, const CheckedJob& job, const ProgressCallback&
 
 /// Continues a stopped job at `from` (JobReport::resume). The driver must be connected again
 /// (Magician::connect after reconnect); this re-arms the driver and asks `progress` as
-/// runJob does, then clears alarms and homes.
-/// \throw SafetyError when the re-entry moves would leave the workspace or the envelope, or
-/// the job was checked for another tool offset (as runJob).
+/// runJob does, then clears alarms, lifts out of the cut and homes.
+/// \throw SafetyError, nothing sent, when the lift out of the cut would leave the arm's
+/// workspace; when the re-entry moves would leave the workspace or the envelope; or when the
+/// job was checked for another tool offset (as runJob).
 JobReport resumeJob(Magician& robot, const CheckedJob& job, const ResumePoint& from,
                     const ProgressCallback& progress = {});
 

@@ -29,4 +29,16 @@ namespace vp::robot {
 /// StoppedError; AlarmError; RobotError when a leg does not finish in time; LinkError.
 void moveToPoint(Magician& robot, const Pose& target, double approachMm, const MoveLimits& limits);
 
+/// Lifts the tool tip straight up (robot +z) from where it stands to `clearZ`, as one MOVL at
+/// the driver's transit speed, when it stands below it; moves nothing otherwise. HOME is a
+/// joint move that does not keep the bur on a straight line: from a pose inside a cut (after a
+/// stop) it would drag the bur through the tooth, so every homing that follows work on the
+/// tooth lifts out first (docs/method.md §47). `limits` are a transit's (a job's
+/// moveLimits(job, false): the arm's reach and soft limits, no envelope: the lift leaves the
+/// cut). \return whether it moved. \pre the driver is connected.
+/// \throw SafetyError naming the lift and the limit, nothing sent (e.g. the straight line up
+/// leaves the arm's reach); StoppedError; AlarmError; RobotError when the lift does not finish
+/// in time; LinkError.
+bool liftOutOfCut(Magician& robot, double clearZ, const MoveLimits& limits);
+
 }  // namespace vp::robot

@@ -596,6 +596,8 @@ TEST_F(StopThenGoOnTest, OffersResumeOrStartAgainOnlyForALayerStoppedBeforeItsEn
             const size_t n = again ? 0 : run_.lastReport()->resume->nextMove;
             const size_t sentBefore = sent_[0].size();
             const size_t logBefore = session_->simulator()->executed().size();
+            const robot::Pose standing = session_->simulator()->pose();
+            const double top = session_->job().envelope.max[2];
             const RunStart go = again ? run_.restartLayer() : run_.resume();
             ASSERT_TRUE(go.started()) << int(go.refusal);
             EXPECT_EQ(go.layer.layer, 0);
@@ -605,8 +607,18 @@ TEST_F(StopThenGoOnTest, OffersResumeOrStartAgainOnlyForALayerStoppedBeforeItsEn
             }
             ASSERT_EQ(drive(go).outcome, LayerOutcome::LayerDone);
             const auto moves = movesFrom(*session_->simulator(), logBefore);
-            ASSERT_FALSE(moves.empty());
-            EXPECT_TRUE(isHome(moves.front())) << "homed before anything else moves";
+            ASSERT_GE(moves.size(), 2u);
+            // Out of the cut straight up first when the arm stands below the envelope's top
+            // (stopped while cutting), then homed, before anything else moves.
+            const bool inCut = standing.z < top - 1e-3;
+            if (inCut) {
+                EXPECT_FALSE(isHome(moves[0])) << "the lift comes before HOME";
+                EXPECT_NEAR(moves[0].target.x, standing.x, 1e-3);
+                EXPECT_NEAR(moves[0].target.y, standing.y, 1e-3);
+                EXPECT_NEAR(moves[0].target.z, top, 1e-3);
+            }
+            EXPECT_EQ(at == StopAt::Cutting, inCut);
+            EXPECT_TRUE(isHome(moves[inCut ? 1 : 0])) << "homed before anything else moves";
             EXPECT_EQ(std::count_if(moves.begin(), moves.end(), isHome), 1) << "homed once";
             const std::vector<size_t> sentNow(sent_[0].begin() + long(sentBefore), sent_[0].end());
             ASSERT_EQ(sentNow.size(), movesPerLayer_[0] - n);

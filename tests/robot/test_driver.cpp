@@ -17,6 +17,7 @@ using namespace vp::robot;
 namespace {
 
 constexpr int kSpindle = 4;
+constexpr double kReachedMm = 0.001;  // the job runner's "reached this point"
 
 struct Rig {
     explicit Rig(SimulatorOptions o = {}, DriverOptions d = {})
@@ -28,10 +29,11 @@ struct Rig {
 
 // Checks the simulator's execution log against the plan: every planned point executed
 // exactly once and in order, each within `withinMm` of the plan (0.01 mm; the pose noise of
-// a noisy simulated arm); the only other moves are the two re-entry moves (above the stop
-// position, down to it) of each resume. A move the stop cut short within `withinMm` of its
-// point on a noisy arm counts as executed, as the runner takes it (DriverOptions::
-// poseToleranceMm): the arm stopped as close to it as it ever gets.
+// a noisy simulated arm); the only other moves are the three of each resume: the lift out of
+// the cut before homing, then the re-entry (above the stop position, down to it). A move the
+// stop cut short counts as executed when it ended as close to its point as the runner takes for
+// reached: within kReachedMm (the float32 pose's rounding) on an exact arm, within `withinMm` on
+// a noisy one (DriverOptions::poseToleranceMm: the arm stopped as close as it ever gets).
 void expectExecutedExactlyOnce(const SimulatedMagician& sim, const CheckedJob& job,
                                const std::vector<SentMove>& sent, int resumes,
                                double withinMm = 0.01) {
@@ -46,8 +48,9 @@ void expectExecutedExactlyOnce(const SimulatedMagician& sim, const CheckedJob& j
     for (const SimulatedMagician::Executed& e : sim.executed()) {
         if (e.id != uint8_t(protocol::Command::PtpCmd)) continue;
         const auto it = byIndex.find(e.index);
-        if (e.aborted && !(noisy && it != byIndex.end() &&
-                           distanceMm(e.reached, moves[it->second->move].target) <= withinMm)) {
+        if (e.aborted &&
+            !(it != byIndex.end() && distanceMm(e.reached, moves[it->second->move].target) <=
+                                         (noisy ? withinMm : kReachedMm))) {
             ++aborted;
             continue;
         }
@@ -60,7 +63,7 @@ void expectExecutedExactlyOnce(const SimulatedMagician& sim, const CheckedJob& j
         ++next;
     }
     EXPECT_EQ(next, moves.size()) << "planned points executed";
-    EXPECT_EQ(extras, size_t(2 * resumes)) << "moves that are not planned points";
+    EXPECT_EQ(extras, size_t(3 * resumes)) << "moves that are not planned points";
     EXPECT_LE(aborted, size_t(resumes));
     EXPECT_LT(worst, withinMm) << "mm from the plan";
 }
@@ -416,4 +419,74 @@ TEST(Driver, ResumeRefusesAPointOutsideTheJob) {
     const CheckedJob job = checked(100);
     rig.robot.connect();
     EXPECT_THROW(resumeJob(rig.robot, job, ResumePoint{0, 5000, {}}), SafetyError);
+}
+
+// A resume after a stop in the cut: before HOME (a joint move that would drag the bur through
+// the tooth) the bur comes straight up from where the arm stopped to the envelope's top; only
+// then HOME, the transit above the stop position and the way down into the cut.
+TEST(Driver, ResumeLiftsTheBurStraightOutOfTheCutBeforeHoming) {
+    Rig rig;
+    const CheckedJob job = checked(2000);
+    rig.robot.connect();
+    rig.robot.home();
+    const JobReport first =
+        runJob(rig.robot, job, [&](const Progress& p) { return p.pointsDone < 700; });
+    ASSERT_EQ(first.reason, StopReason::Stopped) << first.message;
+    ASSERT_TRUE(first.resume);
+    const Pose stoppedAt = rig.sim.pose();
+    const double top = job.envelope.max[2];
+    ASSERT_LT(stoppedAt.z, top - 5) << "the bur stopped in the cut";
+    const size_t logBefore = rig.sim.executed().size();
+    rig.robot.connect();
+    const JobReport second = resumeJob(rig.robot, job, *first.resume);
+    ASSERT_EQ(second.reason, StopReason::Completed) << second.message;
+    std::vector<SimulatedMagician::Executed> moves;
+    for (size_t k = logBefore; k < rig.sim.executed().size(); ++k) {
+        const auto& e = rig.sim.executed()[k];
+        if (e.id == uint8_t(protocol::Command::PtpCmd) ||
+            e.id == uint8_t(protocol::Command::HomeCmd))
+            moves.push_back(e);
+    }
+    ASSERT_GE(moves.size(), 4u);
+    EXPECT_EQ(moves[0].id, uint8_t(protocol::Command::PtpCmd)) << "the lift comes first";
+    EXPECT_NEAR(moves[0].target.x, stoppedAt.x, 1e-3);
+    EXPECT_NEAR(moves[0].target.y, stoppedAt.y, 1e-3);
+    EXPECT_NEAR(moves[0].target.z, top, 1e-3);
+    EXPECT_FALSE(moves[0].aborted);
+    EXPECT_EQ(moves[1].id, uint8_t(protocol::Command::HomeCmd)) << "then HOME, from the top";
+    EXPECT_NEAR(moves[2].target.z, top, 1e-3) << "above the stop position";
+    EXPECT_LT(distanceMm(moves[3].target, first.resume->position), 1e-3) << "down into the cut";
+    std::vector<SentMove> sent = first.sent;
+    sent.insert(sent.end(), second.sent.begin(), second.sent.end());
+    expectExecutedExactlyOnce(rig.sim, job, sent, 1);
+}
+
+// The stop decided inside the runner's own progress callback, at many points of the layer: each
+// resume goes on from the point the stop left, with nothing skipped or repeated, however the
+// callback's moment falls against the arm's progress.
+TEST(Driver, StopsFromTheProgressCallbackAtManyPointsResumeWhereEachLeft) {
+    Rig rig;
+    const CheckedJob job = checked(1000);
+    rig.robot.connect();
+    rig.robot.home();
+    std::vector<SentMove> sent;
+    size_t stopAfter = 97;
+    JobReport r =
+        runJob(rig.robot, job, [&](const Progress& p) { return p.pointsDone < stopAfter; });
+    int resumes = 0;
+    while (r.reason == StopReason::Stopped) {
+        ASSERT_TRUE(r.resume) << r.message;
+        EXPECT_GE(r.resume->nextMove, stopAfter) << "nothing before the stop is cut again";
+        sent.insert(sent.end(), r.sent.begin(), r.sent.end());
+        stopAfter = r.resume->nextMove + 83 + 17 * size_t(resumes % 5);
+        rig.robot.connect();
+        r = resumeJob(rig.robot, job, *r.resume,
+                      [&](const Progress& p) { return p.pointsDone < stopAfter; });
+        ++resumes;
+        ASSERT_LT(resumes, 20);
+    }
+    ASSERT_EQ(r.reason, StopReason::Completed) << r.message;
+    sent.insert(sent.end(), r.sent.begin(), r.sent.end());
+    EXPECT_GE(resumes, 8);
+    expectExecutedExactlyOnce(rig.sim, job, sent, resumes);
 }

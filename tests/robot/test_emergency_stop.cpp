@@ -220,8 +220,10 @@ bool stopThenResume(const CheckedJob& job, long k, Press press, At when) {
         return true;
     }
     EXPECT_EQ(first.resume->nextMove, done.empty() ? 0 : done.back() + 1) << at;
-    // Everything the robot did until now; a resume adds the re-entry moves.
+    // Everything the robot did until now; a resume adds the lift out of the cut (when the arm
+    // stands below the envelope's top) and the re-entry moves.
     const size_t before = rig.sim.executed().size();
+    const bool lift = rig.sim.pose().z < job.envelope.max[2];
     rig.robot.connect();
     const JobReport second = resumeJob(rig.robot, job, *first.resume);
     EXPECT_EQ(second.reason, StopReason::Completed) << at << ": " << second.message;
@@ -241,7 +243,8 @@ bool stopThenResume(const CheckedJob& job, long k, Press press, At when) {
         const auto& e = rig.sim.executed()[i];
         if (e.id == uint8_t(Command::PtpCmd) && !planned.count(e.index)) ++extras;
     }
-    EXPECT_EQ(extras, first.resume->nextMove > 0 ? 2u : 0u) << at << ": re-entry moves";
+    EXPECT_EQ(extras, (lift ? 1u : 0u) + (first.resume->nextMove > 0 ? 2u : 0u))
+        << at << ": the lift and the re-entry moves";
     return true;
 }
 
@@ -333,38 +336,58 @@ TEST(EmergencyStop, ARunStartedJustAfterTheStopSendsNothing) {
     EXPECT_EQ(run.pointsExecuted, job.layers[0].moves.size());
 }
 
-TEST(EmergencyStop, StopWhileAResumeHomesEndsTheResumeThere) {
-    Rig rig;
-    rig.robot.connect();
-    rig.robot.home();
-    const CheckedJob job = smallLayer();
-    const JobReport first =
-        runJob(rig.robot, job, [](const Progress& p) { return p.pointsDone < 50; });
-    ASSERT_TRUE(first.resume) << first.message;
-    rig.robot.connect();
-    rig.link.restartCount();
-    // resumeJob first sleeps between two polls of the homing arm, outside the driver's lock:
-    // the whole stop sequence from a second thread gets in there.
-    rig.link.beforeSleep = [&](long n) {
-        if (n == 1) std::thread([&] { rig.robot.emergencyStop(); }).join();
-    };
-    const JobReport second = resumeJob(rig.robot, job, *first.resume);
-    rig.link.beforeSleep = nullptr;
-    EXPECT_EQ(second.reason, StopReason::Stopped) << second.message;
-    EXPECT_EQ(second.pointsSent, 0u);
-    EXPECT_EQ(forbiddenAfterStop(rig.link.written()), "");
-    ASSERT_TRUE(second.resume);
-    EXPECT_EQ(second.resume->nextMove, first.resume->nextMove);
-    bool homeAborted = false;
-    for (const auto& e : rig.sim.executed())
-        homeAborted |= e.id == uint8_t(Command::HomeCmd) && e.aborted;
-    EXPECT_TRUE(homeAborted) << "the stop came while homing";
-    rig.robot.connect();
-    const JobReport third = resumeJob(rig.robot, job, *second.resume);
-    EXPECT_EQ(third.reason, StopReason::Completed) << third.message;
-    std::vector<SentMove> sent = first.sent;
-    sent.insert(sent.end(), third.sent.begin(), third.sent.end());
-    EXPECT_EQ(executedPoints(rig.sim, sent).size(), job.layers[0].moves.size());
+// The stop pressed while a resume lifts the bur out of the cut, and while it then homes: each
+// ends the resume there, nothing more is sent, and the resume can be asked again.
+TEST(EmergencyStop, StopWhileAResumeLiftsOrHomesEndsTheResumeThere) {
+    for (const bool whileHoming : {false, true}) {
+        SCOPED_TRACE(whileHoming ? "while homing" : "while lifting");
+        Rig rig;
+        rig.robot.connect();
+        rig.robot.home();
+        const CheckedJob job = smallLayer();
+        const JobReport first =
+            runJob(rig.robot, job, [](const Progress& p) { return p.pointsDone < 50; });
+        ASSERT_TRUE(first.resume) << first.message;
+        rig.robot.connect();
+        rig.link.restartCount();
+        // The resume sleeps between two polls of the lifting or homing arm, outside the
+        // driver's lock: the whole stop sequence from a second thread gets in there.
+        bool pressed = false;
+        rig.link.beforeSleep = [&](long) {
+            if (pressed) return;
+            bool homeSent = false;
+            for (const Written& w : rig.link.written())
+                homeSent |= w.id == uint8_t(Command::HomeCmd);
+            if (homeSent != whileHoming) return;
+            pressed = true;
+            std::thread([&] { rig.robot.emergencyStop(); }).join();
+        };
+        const JobReport second = resumeJob(rig.robot, job, *first.resume);
+        rig.link.beforeSleep = nullptr;
+        ASSERT_TRUE(pressed);
+        EXPECT_EQ(second.reason, StopReason::Stopped) << second.message;
+        EXPECT_NE(second.message.find(whileHoming ? "while homing" : "while lifting the bur"),
+                  std::string::npos)
+            << second.message;
+        EXPECT_EQ(second.pointsSent, 0u);
+        EXPECT_EQ(forbiddenAfterStop(rig.link.written()), "");
+        ASSERT_TRUE(second.resume);
+        EXPECT_EQ(second.resume->nextMove, first.resume->nextMove);
+        bool homeAborted = false, liftAborted = false;
+        for (const auto& e : rig.sim.executed()) {
+            homeAborted |= e.id == uint8_t(Command::HomeCmd) && e.aborted;
+            liftAborted |= e.id == uint8_t(Command::PtpCmd) && e.aborted &&
+                           std::abs(e.target.z - job.envelope.max[2]) < 1e-3;
+        }
+        EXPECT_EQ(homeAborted, whileHoming);
+        EXPECT_EQ(liftAborted, !whileHoming);
+        rig.robot.connect();
+        const JobReport third = resumeJob(rig.robot, job, *second.resume);
+        EXPECT_EQ(third.reason, StopReason::Completed) << third.message;
+        std::vector<SentMove> sent = first.sent;
+        sent.insert(sent.end(), third.sent.begin(), third.sent.end());
+        EXPECT_EQ(executedPoints(rig.sim, sent).size(), job.layers[0].moves.size());
+    }
 }
 
 // A queued move whose reply is lost: the driver waits for the queue to drain before it can

@@ -253,3 +253,44 @@ TEST(PointMove, AnEmergencyStopDuringTheApproachEndsTheMoveThere) {
     EXPECT_EQ(rig.sim.queued(), 0u);
     EXPECT_EQ(rig.sim.ioLevel(4), 0) << "the spindle is off";
 }
+
+// After work on the tooth the bur leaves it straight up before any HOME: one MOVL from where
+// the arm stands to the clear height, x and y kept; an arm already at or above it is not moved.
+TEST(LiftOutOfCut, RisesStraightUpToTheClearHeightOnlyWhenBelowIt) {
+    Rig rig;
+    moveToPoint(rig.robot, {230, 2, -40, 0}, 0.0, MoveLimits{});
+    rig.port.takeFrames();
+    const size_t before = rig.sim.executed().size();
+    EXPECT_TRUE(liftOutOfCut(rig.robot, -29.0, MoveLimits{}));
+    std::vector<SimulatedMagician::Executed> moves;
+    for (size_t k = before; k < rig.sim.executed().size(); ++k)
+        if (rig.sim.executed()[k].id == uint8_t(protocol::Command::PtpCmd))
+            moves.push_back(rig.sim.executed()[k]);
+    ASSERT_EQ(moves.size(), 1u);
+    EXPECT_LT(dist(moves[0].target, {230, 2, -29, 0}), 1e-3);
+    EXPECT_FALSE(moves[0].aborted);
+    EXPECT_LT(dist(rig.sim.pose(), {230, 2, -29, 0}), 0.001);
+    rig.port.takeFrames();
+
+    EXPECT_FALSE(liftOutOfCut(rig.robot, -29.0, MoveLimits{})) << "already at the clear height";
+    EXPECT_FALSE(liftOutOfCut(rig.robot, -35.0, MoveLimits{})) << "above it";
+    EXPECT_EQ(queuedFrames(rig.port.takeFrames()), 0u);
+}
+
+// A straight line up that leaves the arm's reach is refused before anything is sent: the arm
+// stays in the cut rather than take a path nobody checked.
+TEST(LiftOutOfCut, ALineUpOutOfReachIsRefusedAndNothingIsSent) {
+    Rig rig;
+    moveToPoint(rig.robot, {230, 2, -40, 0}, 0.0, MoveLimits{});
+    rig.port.takeFrames();
+    try {
+        liftOutOfCut(rig.robot, 400.0, MoveLimits{});
+        ADD_FAILURE() << "lifted out of reach";
+    } catch (const SafetyError& e) {
+        EXPECT_NE(std::string(e.what()).find("the lift out of the cut"), std::string::npos)
+            << e.what();
+    }
+    EXPECT_THROW(liftOutOfCut(rig.robot, NAN, MoveLimits{}), SafetyError);
+    EXPECT_EQ(queuedFrames(rig.port.takeFrames()), 0u);
+    EXPECT_LT(dist(rig.sim.pose(), {230, 2, -40, 0}), 0.001);
+}

@@ -188,7 +188,9 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
 
     // 4. The simulated robot: connect and home.
     robot()->choosePort(QObject::tr("Simulated robot"));
-    robot()->setSimulationSpeed(100);
+    // 40 times real time: a layer takes ~2 s, long enough that the stop pressed from the window's
+    // thread (which may lag the arm on a loaded machine) still lands inside it.
+    robot()->setSimulationSpeed(40);
     ASSERT_TRUE(robot()->connectRobot()) << robot()->message().toStdString();
     ASSERT_TRUE(robot()->session().simulated());
     ASSERT_TRUE(robot()->homeRobot());
@@ -229,7 +231,7 @@ TEST_F(WorkflowTest, FromTheScanToTheRobotAndTheAccuracyTable) {
     const size_t firstLayer = job.layers[0].moves.size();
     QObject::connect(robot(), &RobotPanel::progressed, robot(),
                      [&](int, qulonglong done, qulonglong) {
-                         if (doneAtStop == 0 && done >= firstLayer / 3) {
+                         if (doneAtStop == 0 && done >= firstLayer / 5) {
                              doneAtStop = done;
                              QTest::mouseClick(robot()->stopButton(), Qt::LeftButton);
                          }
@@ -421,7 +423,9 @@ TEST_F(WorkflowTest, PlanningWithoutAMarginSaysSoAndSendingWithoutACheckedPathIs
 // arm's reach is refused with the point named, and the simulated robot receives no move.
 TEST_F(WorkflowTest, ACalibrationMoveOutOfReachIsRefusedAndNothingIsSent) {
     robot()->choosePort(QObject::tr("Simulated robot"));
-    robot()->setSimulationSpeed(100);
+    // 40 times real time: a layer takes ~2 s, long enough that the stop pressed from the window's
+    // thread (which may lag the arm on a loaded machine) still lands inside it.
+    robot()->setSimulationSpeed(40);
     ASSERT_TRUE(robot()->connectRobot()) << robot()->message().toStdString();
     ASSERT_TRUE(robot()->homeRobot());
     ASSERT_TRUE(waitUntil([&] { return !robot()->busy(); }, 30000));
