@@ -674,5 +674,28 @@ TEST_F(StopThenGoOnTest, AfterHomingResumeReentersFromAboveAndStartAgainGoesFrom
     }
 }
 
+// The dentist's Home after a touch-off (the bur on a tooth point, as the calibration leaves it):
+// the bur first goes straight back up to the touch's approach point, then HOME. A robot just
+// connected, with no work on the tooth yet, homes from where it stands.
+TEST(RobotSessionHome, AfterATouchOffTheBurLeavesStraightUpBeforeHoming) {
+    RobotSession session;
+    session.connectSimulated(kTimeScale);
+    size_t logBefore = session.simulator()->executed().size();
+    session.home();
+    auto moves = movesFrom(*session.simulator(), logBefore);
+    ASSERT_EQ(moves.size(), 1u);
+    EXPECT_TRUE(isHome(moves[0])) << "nothing to lift out of yet";
+
+    const Vec3 touched(230, 1, -40);
+    session.moveTo(touched, 5.0);
+    logBefore = session.simulator()->executed().size();
+    session.home();
+    moves = movesFrom(*session.simulator(), logBefore);
+    ASSERT_EQ(moves.size(), 2u);
+    EXPECT_FALSE(isHome(moves[0]));
+    EXPECT_LT(robot::distanceMm(moves[0].target, {230, 1, -35, 0}), 1e-3) << "straight up";
+    EXPECT_TRUE(isHome(moves[1]));
+}
+
 }  // namespace
 }  // namespace vp
