@@ -94,7 +94,8 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent) {
     column->addLayout(zoneGrid);
     connect(profile_, &QCheckBox::toggled, this, [this](bool on) {
         for (QDoubleSpinBox* zone : zones_) zone->setEnabled(on);
-        if (on) enamel_->setChecked(false);
+        // Unticked quietly: the zones' edit takes depth by enamel off with it (one edit).
+        if (on) setEnamelReserveMm(std::nullopt);
         emit profileEdited(zoneWeights());
     });
 
@@ -122,7 +123,8 @@ DepthPanel::DepthPanel(QWidget* parent) : QWidget(parent) {
     column->addLayout(enamelRow);
     connect(enamel_, &QCheckBox::toggled, this, [this](bool on) {
         reserve_->setEnabled(on);
-        if (on) profile_->setChecked(false);
+        // Unticked quietly: depth by enamel's edit takes the zones off with it (one edit).
+        if (on) setZoneWeights(std::nullopt);
         emit enamelProfileEdited(enamelReserveMm());
     });
     connect(reserve_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,

@@ -244,10 +244,20 @@ class MainWindow : public QMainWindow {
     /// Records depth by enamel, the enamel model, the material and the insertion axis as
     /// undoable edits (main_window_guidance.cpp).
     void connectGuidanceEdits();
-    /// Sets the design's depth by enamel or enamel model (an edit, its undo or redo): the panels,
+    /// The Depth step's profile: by zone or by enamel, one at a time (the panel unticks the
+    /// other), so that ticking one is one edit that undoes as one.
+    struct DepthProfile {
+        std::optional<std::array<double, 3>> zoneWeights;
+        std::optional<double> enamelReserveMm;
+        bool operator==(const DepthProfile& o) const {
+            return zoneWeights == o.zoneWeights && enamelReserveMm == o.enamelReserveMm;
+        }
+    };
+    DepthProfile depthProfile() const;
+    /// Sets the design's depth profile or enamel model (an edit, its undo or redo): the panels,
     /// the preparation and the guidance follow, the layers and the plan made with the profile
-    /// before go. \throw InvalidInputError as ToothDesign.
-    void applyDepthByEnamel(const std::optional<double>& reserveMm);
+    /// before go. \throw InvalidInputError as ToothDesign (nothing changed then).
+    void applyDepthProfile(const DepthProfile& profile);
     void applyEnamelModel(const EnamelModel& model);
     /// The layers and a plan for them go; the preparation shown follows the design's profile.
     void designProfileChanged();

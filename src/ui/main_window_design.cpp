@@ -87,18 +87,13 @@ std::optional<std::array<double, 3>> MainWindow::zoneWeights() const {
 
 void MainWindow::setZoneWeights(const std::optional<std::array<double, 3>>& weights) {
     if (!currentDesign() || weights == zoneWeights()) return;
-    const std::optional<std::array<double, 3>> before = zoneWeights();
-    const auto apply = [this](const std::optional<std::array<double, 3>>& w) {
-        currentDesign()->setZoneWeights(w);
-        depth_->setZoneWeights(w);
-        document_.clearLayers();
-        if (plan_ && plan_->currentPlan())
-            plan_->forget(tr("The depth profile changed: plan again."));
-        if (depth_->showPreparation()) preparationTimer_.start();
-    };
-    apply(weights);
-    recordEdit<std::optional<std::array<double, 3>>>(
-        weights ? tr("three-zone depth profile") : tr("uniform depth"), before, weights, apply);
+    const DepthProfile before = depthProfile();
+    // The zones replace depth by enamel: ticking them unticks it in the same edit.
+    const DepthProfile after{weights, weights ? std::nullopt : before.enamelReserveMm};
+    applyDepthProfile(after);
+    recordEdit<DepthProfile>(weights ? tr("three-zone depth profile") : tr("uniform depth"),
+                             before, after,
+                             [this](const DepthProfile& profile) { applyDepthProfile(profile); });
 }
 
 void MainWindow::setCalibrationPairs(const std::vector<PointPair>& pairs) {

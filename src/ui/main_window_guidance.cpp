@@ -59,26 +59,29 @@ void MainWindow::connectGuidanceEdits() {
     connect(depth_, &DepthPanel::enamelProfileEdited, this,
             [this, reserveGesture](std::optional<double> reserve) {
                 if (!currentDesign()) return;
-                const std::optional<double> before = currentDesign()->depthByEnamelMm();
+                const DepthProfile before = depthProfile();
+                // Depth by enamel replaces the zones: ticking it unticks them in the same edit.
+                const DepthProfile after{reserve ? std::nullopt : before.zoneWeights, reserve};
                 try {
-                    applyDepthByEnamel(reserve);
+                    applyDepthProfile(after);
                 } catch (const std::exception& e) {
-                    depth_->setEnamelReserveMm(before);
+                    depth_->setEnamelReserveMm(before.enamelReserveMm);
+                    depth_->setZoneWeights(before.zoneWeights);
                     reportError(tr("Depth by enamel"), e);
                     return;
                 }
-                recordEdit<std::optional<double>>(
+                recordEdit<DepthProfile>(
                     reserve ? tr("depth by enamel, keep %1 mm").arg(*reserve, 0, 'f', 2)
                             : tr("depth by enamel off"),
-                    before, reserve,
-                    [this](const std::optional<double>& r) {
+                    before, after,
+                    [this](const DepthProfile& profile) {
                         try {
-                            applyDepthByEnamel(r);
+                            applyDepthProfile(profile);
                         } catch (const std::exception& e) {
                             reportError(tr("Depth by enamel"), e);
                         }
                     },
-                    reserve && before ? reserveGesture->current() : 0);
+                    reserve && before.enamelReserveMm ? reserveGesture->current() : 0);
             });
     connect(guidance_, &GuidancePanel::enamelModelEdited, this,
             [this](const EnamelModel& before, int gesture) {
@@ -111,9 +114,16 @@ void MainWindow::connectGuidanceEdits() {
     });
 }
 
-void MainWindow::applyDepthByEnamel(const std::optional<double>& reserveMm) {
-    currentDesign()->setDepthByEnamel(reserveMm);
-    depth_->setEnamelReserveMm(reserveMm);
+MainWindow::DepthProfile MainWindow::depthProfile() const {
+    if (!design()) return {};
+    return {design()->preparationOptions().zoneWeights, design()->depthByEnamelMm()};
+}
+
+void MainWindow::applyDepthProfile(const DepthProfile& profile) {
+    currentDesign()->setDepthByEnamel(profile.enamelReserveMm);  // may refuse: nothing set yet
+    currentDesign()->setZoneWeights(profile.zoneWeights);
+    depth_->setEnamelReserveMm(profile.enamelReserveMm);
+    depth_->setZoneWeights(profile.zoneWeights);
     designProfileChanged();
 }
 

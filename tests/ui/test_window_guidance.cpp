@@ -309,6 +309,26 @@ TEST_F(GuidanceTest, TheInsertionAxisTheEnamelModelAndTheMaterialAreUndoable) {
     undoStack()->redo();
     EXPECT_TRUE(byEnamel->isChecked());
     EXPECT_TRUE(window_->design()->preparationOptions().depthLimitMm);
+
+    // Depth by enamel ticked over the zones replaces them in one edit, and undoes as one.
+    auto* byZone = window_->depthPanel()->findChild<QCheckBox*>("zoneProfile");
+    byZone->setChecked(true);
+    EXPECT_EQ(undoStack()->undoLabel(), "three-zone depth profile");
+    EXPECT_FALSE(byEnamel->isChecked());
+    EXPECT_FALSE(window_->design()->depthByEnamelMm());
+    ASSERT_TRUE(window_->design()->preparationOptions().zoneWeights);
+    const int editsBefore = undoStack()->count();
+    byEnamel->setChecked(true);
+    EXPECT_EQ(undoStack()->count(), editsBefore + 1) << "one edit";
+    EXPECT_EQ(undoStack()->undoLabel(), "depth by enamel, keep 0.10 mm");
+    EXPECT_FALSE(byZone->isChecked());
+    EXPECT_FALSE(window_->design()->preparationOptions().zoneWeights);
+    EXPECT_EQ(window_->design()->depthByEnamelMm(), 0.1);
+    undoStack()->undo();
+    EXPECT_TRUE(byZone->isChecked()) << "the zones are back with the one undo";
+    EXPECT_TRUE(window_->design()->preparationOptions().zoneWeights);
+    EXPECT_FALSE(byEnamel->isChecked());
+    EXPECT_FALSE(window_->design()->depthByEnamelMm());
 }
 
 TEST_F(GuidanceTest, DepthByEnamelTheEnamelModelAndTheMaterialAreKeptInTheProject) {
