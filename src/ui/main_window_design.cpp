@@ -91,8 +91,8 @@ void MainWindow::setZoneWeights(const std::optional<std::array<double, 3>>& weig
     // The zones replace depth by enamel: ticking them unticks it in the same edit.
     const DepthProfile after{weights, weights ? std::nullopt : before.enamelReserveMm};
     applyDepthProfile(after);
-    recordEdit<DepthProfile>(weights ? tr("three-zone depth profile") : tr("uniform depth"),
-                             before, after,
+    recordEdit<DepthProfile>(weights ? tr("three-zone depth profile") : tr("uniform depth"), before,
+                             after,
                              [this](const DepthProfile& profile) { applyDepthProfile(profile); });
 }
 
