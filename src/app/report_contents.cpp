@@ -197,7 +197,8 @@ std::vector<ReportParameter> enamelRows(const DesignProject& project, const Guid
                         ? "none: cuts " + millimetreText(-e.minRemainingMm, 3) + " into dentin"
                         : millimetreText(e.minRemainingMm, 3)});
     rows.push_back({"Dentin exposed by " + layer, fixedText(e.exposedAreaMm2, 2) + " mm²"});
-    rows.push_back({"Under the " + millimetreText(kDefaultEnamelReserveMm, 2) + " reserve",
+    const double reserveMm = project.depthByEnamelMm.value_or(kDefaultEnamelReserveMm);
+    rows.push_back({"Under the " + millimetreText(reserveMm, 2) + " reserve",
                     fixedText(e.warningAreaMm2, 2) + " mm²"});
     return rows;
 }

@@ -87,7 +87,8 @@ QString millimetres(double mm, int digits = 2) {
 }
 
 // What the layer leaves of the enamel, in the dentist's words.
-QString enamelSentence(const EnamelReport& r, double depthMm, const EnamelModel& model) {
+QString enamelSentence(const EnamelReport& r, double depthMm, const EnamelModel& model,
+                       double reserveMm) {
     const QString least = r.minRemainingMm < 0.0
                               ? QObject::tr("The %1 layer cuts up to %2 into dentin")
                                     .arg(millimetres(depthMm), millimetres(-r.minRemainingMm, 3))
@@ -98,7 +99,7 @@ QString enamelSentence(const EnamelReport& r, double depthMm, const EnamelModel&
                "model %5 / %6 / %7 mm in the cervical / middle / incisal third).")
         .arg(least)
         .arg(r.exposedAreaMm2, 0, 'f', 2)
-        .arg(millimetres(kDefaultEnamelReserveMm))
+        .arg(millimetres(reserveMm))
         .arg(r.warningAreaMm2, 0, 'f', 2)
         .arg(model.thirdsMm[0], 0, 'f', 2)
         .arg(model.thirdsMm[1], 0, 'f', 2)
@@ -144,6 +145,7 @@ Scorecard workOutScorecard(const GuidanceDesign& d, const ToothSurface& surface,
     in.insertion = insertion;
     in.material = material;
     in.enamel = d.enamel;
+    in.enamelReserveMm = d.enamelReserveMm;
     return designScorecard(in);
 }
 
@@ -484,8 +486,9 @@ void GuidancePanel::start() {
             const ToothSurface& surface = *result->surface;
             result->undercuts = undercutMap(design.shown.mesh, design.shown.regions, insertion);
             try {
-                result->enamel = enamelReserve(design.shown, surface.closestPoints(),
-                                               findCrown(surface), design.enamel);
+                result->enamel =
+                    enamelReserve(design.shown, surface.closestPoints(), findCrown(surface),
+                                  design.enamel, design.enamelReserveMm);
             } catch (const std::exception& e) {
                 result->enamelError = e.what();
             }
@@ -538,7 +541,8 @@ void GuidancePanel::finish(const std::shared_ptr<Result>& result, std::exception
                           .arg(u.examinedVertices)
                           .arg(u.undercutAreaMm2, 0, 'f', 2)
                           .arg(millimetres(u.undercutMaxMm, 3)));
-            enamelLabel_->setText(enamel_ ? enamelSentence(*enamel_, shownDepthMm_, design_->enamel)
+            enamelLabel_->setText(enamel_ ? enamelSentence(*enamel_, shownDepthMm_, design_->enamel,
+                                                           design_->enamelReserveMm)
                                           : tr("Enamel not assessed: %1").arg(enamelError_));
             enamelLabel_->show();
             cardTitle_->show();

@@ -47,6 +47,9 @@ struct GuidanceDesign {
     std::vector<double> layersMm;    ///< the design's layers; the scorecard checks the deepest
     PreparationOptions preparation;  ///< the depth profile the layers are prepared with
     EnamelModel enamel;              ///< the design's enamel model (ToothDesign::enamelModel)
+    /// The enamel a cut should leave, warned against: depth by enamel's reserve when it is on
+    /// (the dentist's choice), else kDefaultEnamelReserveMm.
+    double enamelReserveMm = kDefaultEnamelReserveMm;
     /// The Plan step's plan when it is for this design, else null.
     std::shared_ptr<const PreparationPlan> plan;
     PlanOptions planOptions;

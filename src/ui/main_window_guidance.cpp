@@ -201,6 +201,7 @@ void MainWindow::showGuidance(const PreparationLayer* shown) {
     guidance_->showDesign({document_.scan(), designedPoints_, currentDesign()->segmented(), *shown,
                            depth_->layersMm(), currentDesign()->preparationOptions(),
                            currentDesign()->enamelModel(),
+                           currentDesign()->depthByEnamelMm().value_or(kDefaultEnamelReserveMm),
                            planCurrent ? plan_->currentPlan() : nullptr, plan_->settings().plan});
     // The plan's approach follows the axis; on the feed direction the planner's own.
     plan_->setInsertion(guidance_->insertionTilt().isFeed() ? std::nullopt

@@ -246,7 +246,7 @@ TEST(ReportContents, GivesTheGuidanceWithTheInsertionAxisTheEnamelAndTheScorecar
     EXPECT_EQ(e.at("Depth by enamel"), "on, keeping 0.15 mm");
     EXPECT_EQ(e.at("Least enamel left by the 0.30 mm layer"), "none: cuts 0.123 mm into dentin");
     EXPECT_EQ(e.at("Dentin exposed by the 0.30 mm layer"), "3.21 mm²");
-    EXPECT_EQ(e.at("Under the 0.10 mm reserve"), "5.68 mm²");
+    EXPECT_EQ(e.at("Under the 0.15 mm reserve"), "5.68 mm²") << "the reserve depth by enamel keeps";
     EXPECT_EQ(
         g.material.rfind("lithium-disilicate, at least 0.50 mm thick (clinical convention", 0), 0u)
         << g.material;

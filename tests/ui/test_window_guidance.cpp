@@ -334,6 +334,11 @@ TEST_F(GuidanceTest, TheInsertionAxisTheEnamelModelAndTheMaterialAreUndoable) {
 TEST_F(GuidanceTest, DepthByEnamelTheEnamelModelAndTheMaterialAreKeptInTheProject) {
     window_->depthPanel()->findChild<QCheckBox*>("enamelProfile")->setChecked(true);
     window_->depthPanel()->enamelReserveBox()->setValue(0.15);
+    // The enamel is then warned against the reserve the dentist chose, not the default 0.10 mm.
+    ASSERT_TRUE(waitForGuidance());
+    EXPECT_DOUBLE_EQ(line(*guidance()->scorecard(), "enamel")->limit, 0.15);
+    EXPECT_TRUE(guidance()->enamelText().contains("under the 0.15 mm reserve"))
+        << guidance()->enamelText().toStdString();
     guidance()->findChild<QDoubleSpinBox*>("enamelCervical")->setValue(0.45);
     auto* material = guidance()->findChild<QComboBox*>("scorecardMaterial");
     material->setCurrentIndex(material->findData("lithium-disilicate"));
