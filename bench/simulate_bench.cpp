@@ -223,8 +223,8 @@ int main(int argc, char** argv) {
         const double removed = model.removedVolume(*from, *state);
         std::cout << ", volume " << wallCpu(t);
         t = Timer();
-        const TriangleMesh cut = model.predictedTooth(*state);
-        std::cout << ", mesh " << wallCpu(t) << " (" << cut.faceCount() << " faces)";
+        const std::shared_ptr<const TriangleMesh> cut = model.predictedToothMesh(*state);
+        std::cout << ", mesh " << wallCpu(t) << " (" << cut->faceCount() << " faces)";
         t = Timer();
         const LayerDeviation d = measureDeviation(model, *state, design, 0.02);
         std::cout << ", deviation " << wallCpu(t) << "; removed by the layer " << removed

@@ -192,6 +192,7 @@ void CutSimulation::start(std::shared_ptr<const PreparationPlan> plan,
                 const auto layerStart = Clock::now();
                 const LayerPath& path = plan->path.layers[k];
                 const std::vector<Vec3> points = layerPoints(path);
+                const std::shared_ptr<const CutState> layerFrom = cut;
                 // Chunks share their end points, so their moves are the layer's moves.
                 size_t first = 0, last = 0;
                 do {
@@ -206,9 +207,12 @@ void CutSimulation::start(std::shared_ptr<const PreparationPlan> plan,
                 SimulatedLayer layer;
                 layer.depthMm = path.depthMm;
                 layer.state = cut;
-                layer.removedVolumeMm3 = model->removedVolume(*MaterialModel::uncut(), *cut);
+                // The layers' removals add up (docs/method.md §35.3): the layer's own blocks.
+                layer.removedVolumeMm3 =
+                    (run.layers.empty() ? 0.0 : run.layers.back().removedVolumeMm3) +
+                    model->removedVolume(*layerFrom, *cut);
                 layer.designRemovedVolumeMm3 = scanVolume - signedVolume(plan->layers[k].mesh);
-                layer.predictedTooth = std::make_shared<TriangleMesh>(model->predictedTooth(*cut));
+                layer.predictedTooth = model->predictedToothMesh(*cut);
                 report(points.size() / 2);
                 layer.deviation =
                     measureDeviation(*model, *cut, plan->layers[k], options.toleranceMm);

@@ -55,7 +55,7 @@ CutPreview::CutPreview(MaterialModel& model, std::shared_ptr<const CutState> bef
     const std::vector<std::uint64_t> dirty = model_.chunksOf(cutBlocks);
     const std::vector<std::shared_ptr<const ChunkSurface>> cut =
         model_.meshChunks(*before_state_, dirty);
-    const ToothChunks& uncut = model_.uncutChunks();
+    const JoinedPatches& uncut = model_.uncutChunks();
     std::vector<const ChunkSurface*> patches;
     std::vector<std::uint64_t> keys;
     for (size_t i = 0; i < uncut.keys.size(); ++i)

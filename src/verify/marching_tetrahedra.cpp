@@ -3,6 +3,13 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "mesh/errors.h"
+#include "parallel_for.h"
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace vp {
 
 namespace {
@@ -77,6 +84,49 @@ bool crossed(const double f[8]) {
     for (int c = 0; c < 8; ++c) (f[c] < 0.0 ? anyInside : anyOutside) = true;
     return anyInside && anyOutside;
 }
+
+// Storage for n elements, on pages of 2 MB where the system lends them (docs/method.md §48): a
+// joined tooth's arrays are tens of MB, new for every state, and on 4 KB pages their first
+// touch costs thousands of page faults.
+template <class T>
+void reserveLarge(std::vector<T>& v, size_t n) {
+    v.reserve(n);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    constexpr std::uintptr_t kHuge = std::uintptr_t{1} << 21;
+    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+    const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1);
+    const std::uintptr_t last = (begin + n * sizeof(T)) & ~(kHuge - 1);
+    if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+#endif
+}
+
+// Boundary edge keys to a value in one open-addressed table (linear probing), at most half
+// full: no allocation per vertex.
+class EdgeTable {
+  public:
+    explicit EdgeTable(size_t entries) {
+        while (capacity_ < 2 * entries) capacity_ *= 2;
+        slots_.assign(capacity_, {ChunkSurface::kInnerEdge, -1});
+    }
+    /// The entry of `key`: its value is −1 when the key is not in the table yet.
+    std::pair<std::uint64_t, std::int64_t>& operator[](std::uint64_t key) {
+        size_t slot = (key * 0x9E3779B97F4A7C15ull >> 20) & (capacity_ - 1);
+        while (slots_[slot].first != key && slots_[slot].first != ChunkSurface::kInnerEdge)
+            slot = (slot + 1) & (capacity_ - 1);
+        return slots_[slot];
+    }
+    const std::pair<std::uint64_t, std::int64_t>* find(std::uint64_t key) const {
+        size_t slot = (key * 0x9E3779B97F4A7C15ull >> 20) & (capacity_ - 1);
+        while (slots_[slot].first != key && slots_[slot].first != ChunkSurface::kInnerEdge)
+            slot = (slot + 1) & (capacity_ - 1);
+        return slots_[slot].first == key ? &slots_[slot] : nullptr;
+    }
+    const std::vector<std::pair<std::uint64_t, std::int64_t>>& slots() const { return slots_; }
+
+  private:
+    size_t capacity_ = 16;
+    std::vector<std::pair<std::uint64_t, std::int64_t>> slots_;
+};
 
 }  // namespace
 
@@ -165,26 +215,16 @@ void joinPatches(const std::vector<const ChunkSurface*>& patches, TriangleMesh& 
     mesh.triangles.clear();
     mesh.positions.reserve(vertices);
     mesh.triangles.reserve(faces);
-    // The boundary vertices by edge key in one open-addressed table (linear probing), at most
-    // half full: no allocation per vertex.
-    size_t capacity = 16;
-    while (capacity < 2 * shared) capacity *= 2;
-    std::vector<std::pair<std::uint64_t, int>> table(capacity, {ChunkSurface::kInnerEdge, -1});
-    const auto slotOf = [&](std::uint64_t key) {
-        size_t slot = (key * 0x9E3779B97F4A7C15ull >> 20) & (capacity - 1);
-        while (table[slot].first != key && table[slot].first != ChunkSurface::kInnerEdge)
-            slot = (slot + 1) & (capacity - 1);
-        return slot;
-    };
+    EdgeTable table(shared);
     std::vector<int> global;
     for (const ChunkSurface* p : patches) {
         global.resize(p->positions.size());
         for (size_t v = 0; v < p->positions.size(); ++v) {
             const std::uint64_t key = p->boundaryEdge[v];
             if (key != ChunkSurface::kInnerEdge) {
-                auto& entry = table[slotOf(key)];
+                auto& entry = table[key];
                 if (entry.second >= 0) {
-                    global[v] = entry.second;
+                    global[v] = static_cast<int>(entry.second);
                     continue;
                 }
                 entry = {key, mesh.vertexCount()};
@@ -195,6 +235,158 @@ void joinPatches(const std::vector<const ChunkSurface*>& patches, TriangleMesh& 
         for (const Triangle& t : p->triangles)
             mesh.triangles.push_back({global[t[0]], global[t[1]], global[t[2]]});
     }
+}
+
+namespace {
+
+// A vertex of the join being made: own vertex `index` of new patch `patch`, or (patch −1)
+// vertex `index` of the mesh before.
+struct JoinRef {
+    int patch;
+    int index;
+};
+
+std::int64_t packRef(const JoinRef& r) {
+    return static_cast<std::int64_t>(r.patch) << 32 | static_cast<std::uint32_t>(r.index);
+}
+
+JoinRef unpackRef(std::int64_t v) {
+    return {static_cast<int>(v >> 32), static_cast<int>(v & 0xFFFFFFFF)};
+}
+
+}  // namespace
+
+JoinedPatches rejoinPatches(const JoinedPatches& before, std::vector<std::uint64_t> keys,
+                            std::vector<std::shared_ptr<const ChunkSurface>> patches) {
+    const int n = static_cast<int>(keys.size()), oldN = static_cast<int>(before.keys.size());
+    const TriangleMesh empty;
+    const TriangleMesh& was = before.mesh ? *before.mesh : empty;
+    // The patches kept from before: keptFrom[i] its index there, else −1.
+    std::vector<int> keptFrom(n, -1);
+    for (int i = 0, j = 0; i < n; ++i) {
+        while (j < oldN && before.keys[j] < keys[i]) ++j;
+        if (j < oldN && before.keys[j] == keys[i] && before.patches[j] == patches[i])
+            keptFrom[i] = j;
+    }
+    // Per vertex of the mesh before: its index in the new one; −2 while only known to be a
+    // kept patch's own vertex, −1 where no kept patch has it.
+    std::vector<int> moved(was.positions.size(), -1);
+    for (int i = 0; i < n; ++i)
+        if (keptFrom[i] >= 0)
+            std::fill(moved.begin() + before.vertexStart[keptFrom[i]],
+                      moved.begin() + before.vertexStart[keptFrom[i] + 1], -2);
+
+    // The new patches' vertices in key order: a vertex on a boundary edge is the earlier new
+    // patch's that has it, or a kept patch's, else the patch's own (docs/method.md §48).
+    size_t shared = 0;
+    for (int i = 0; i < n; ++i)
+        if (keptFrom[i] < 0)
+            for (const std::uint64_t key : patches[i]->boundaryEdge)
+                shared += key != ChunkSurface::kInnerEdge;
+    EdgeTable placed(shared);
+    std::vector<std::vector<JoinRef>> refs(n);
+    JoinedPatches out;
+    out.vertexStart.assign(n + 1, 0);
+    out.faceStart.assign(n + 1, 0);
+    for (int i = 0; i < n; ++i) {
+        const int j = keptFrom[i];
+        if (j >= 0) {
+            out.vertexStart[i + 1] = before.vertexStart[j + 1] - before.vertexStart[j];
+            out.faceStart[i + 1] = before.faceStart[j + 1] - before.faceStart[j];
+            continue;
+        }
+        const ChunkSurface& p = *patches[i];
+        std::vector<JoinRef>& r = refs[i];
+        r.resize(p.positions.size());
+        int own = 0;
+        for (size_t v = 0; v < p.positions.size(); ++v) {
+            const std::uint64_t key = p.boundaryEdge[v];
+            if (key == ChunkSurface::kInnerEdge) {
+                r[v] = {i, own++};
+                continue;
+            }
+            auto& entry = placed[key];
+            if (entry.second >= 0) {
+                r[v] = unpackRef(entry.second);
+                continue;
+            }
+            const auto old = std::lower_bound(before.boundary.begin(), before.boundary.end(), key,
+                                              [](const std::pair<std::uint64_t, int>& e,
+                                                 std::uint64_t k) { return e.first < k; });
+            if (old != before.boundary.end() && old->first == key && moved[old->second] == -2) {
+                r[v] = {-1, old->second};
+                continue;
+            }
+            r[v] = {i, own};
+            entry = {key, packRef(r[v])};
+            ++own;
+        }
+        out.vertexStart[i + 1] = own;
+        out.faceStart[i + 1] = static_cast<int>(p.triangles.size());
+    }
+    for (int i = 0; i < n; ++i) {
+        out.vertexStart[i + 1] += out.vertexStart[i];
+        out.faceStart[i + 1] += out.faceStart[i];
+    }
+    for (int i = 0; i < n; ++i)
+        if (const int j = keptFrom[i]; j >= 0)
+            for (int o = before.vertexStart[j]; o < before.vertexStart[j + 1]; ++o)
+                moved[o] = o - before.vertexStart[j] + out.vertexStart[i];
+    const auto resolve = [&](const JoinRef& r) {
+        return r.patch >= 0 ? out.vertexStart[r.patch] + r.index : moved[r.index];
+    };
+    // The boundary vertices before: a kept patch's stays, a replaced patch's is the new
+    // patch's of the same edge (a kept patch may use it), or is gone.
+    for (const auto& [key, o] : before.boundary) {
+        if (moved[o] >= 0) {
+            out.boundary.emplace_back(key, moved[o]);
+        } else if (const auto* entry = placed.find(key); entry && entry->second >= 0) {
+            moved[o] = resolve(unpackRef(entry->second));
+        }
+    }
+    std::vector<std::pair<std::uint64_t, int>> fresh;
+    for (const auto& [key, value] : placed.slots())
+        if (value >= 0) fresh.emplace_back(key, resolve(unpackRef(value)));
+    std::sort(fresh.begin(), fresh.end());
+    const size_t keptEntries = out.boundary.size();
+    out.boundary.insert(out.boundary.end(), fresh.begin(), fresh.end());
+    std::inplace_merge(out.boundary.begin(), out.boundary.begin() + long(keptEntries),
+                       out.boundary.end());
+
+    // The mesh: kept patches copied with their indices moved, new ones placed.
+    auto mesh = std::make_shared<TriangleMesh>();
+    reserveLarge(mesh->positions, out.vertexStart[n]);
+    reserveLarge(mesh->triangles, out.faceStart[n]);
+    mesh->positions.resize(out.vertexStart[n]);
+    mesh->triangles.resize(out.faceStart[n]);
+    parallelFor(n, simulationThreads(), 16, [&](int i, int) {
+        Vec3* positions = mesh->positions.data() + out.vertexStart[i];
+        Triangle* triangles = mesh->triangles.data() + out.faceStart[i];
+        if (const int j = keptFrom[i]; j >= 0) {
+            std::copy(was.positions.begin() + before.vertexStart[j],
+                      was.positions.begin() + before.vertexStart[j + 1], positions);
+            for (int f = before.faceStart[j]; f < before.faceStart[j + 1]; ++f, ++triangles)
+                for (int k = 0; k < 3; ++k) {
+                    const int v = moved[was.triangles[f][k]];
+                    if (v < 0)
+                        throw TopologyError("a kept chunk's patch shares a vertex no patch has");
+                    (*triangles)[k] = v;
+                }
+            return;
+        }
+        const ChunkSurface& p = *patches[i];
+        const std::vector<JoinRef>& r = refs[i];
+        for (size_t v = 0; v < r.size(); ++v)
+            if (r[v].patch == i) positions[r[v].index] = p.positions[v];
+        for (const Triangle& t : p.triangles) {
+            for (int k = 0; k < 3; ++k) (*triangles)[k] = resolve(r[t[k]]);
+            ++triangles;
+        }
+    });
+    out.keys = std::move(keys);
+    out.patches = std::move(patches);
+    out.mesh = std::move(mesh);
+    return out;
 }
 
 }  // namespace vp

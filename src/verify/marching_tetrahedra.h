@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "mesh/triangle_mesh.h"
@@ -49,5 +50,32 @@ void marchChunk(const LatticeIndex& low, int n, const float* values, double spac
 TriangleMesh joinPatches(const std::vector<const ChunkSurface*>& patches);
 /// The same into `mesh`, reusing its storage.
 void joinPatches(const std::vector<const ChunkSurface*>& patches, TriangleMesh& mesh);
+
+/// The patches of a set of chunks joined in the order of their keys, kept with what a join of
+/// the same set with some patches replaced or added needs to reuse the rest (docs/method.md
+/// §48): where each patch's vertices and triangles lie in the mesh, and the mesh's vertex on
+/// every boundary edge.
+struct JoinedPatches {
+    std::vector<std::uint64_t> keys;  ///< the chunks, sorted
+    std::vector<std::shared_ptr<const ChunkSurface>> patches;
+    std::shared_ptr<const TriangleMesh> mesh;
+    /// Patch i's triangles are faces [faceStart[i], faceStart[i + 1]) of the mesh; its own
+    /// vertices, in its order, vertices [vertexStart[i], vertexStart[i + 1]): those on no
+    /// boundary edge an earlier patch has.
+    std::vector<int> vertexStart{0}, faceStart{0};
+    /// (edge key, mesh vertex) of every vertex on a boundary edge, sorted by key.
+    std::vector<std::pair<std::uint64_t, int>> boundary;
+};
+
+/// The join of `patches` (chunk keys `keys`, sorted, without repeats): the mesh joinPatches
+/// gives for the patches in that order. The patches of `before` that appear again (the same
+/// chunk and the same patch object) are copied from its mesh, their indices moved; only the
+/// others' vertices are merged by edge key. The result is the same, vertex for vertex, as a
+/// join without `before`. Patches are copied on two threads.
+/// \pre every vertex on a boundary edge of a kept patch is, in `patches`, on the same
+/// patches as in `before` (a chunk's patch is kept only when the node values it shares with
+/// its neighbours are unchanged).
+JoinedPatches rejoinPatches(const JoinedPatches& before, std::vector<std::uint64_t> keys,
+                            std::vector<std::shared_ptr<const ChunkSurface>> patches);
 
 }  // namespace vp

@@ -266,47 +266,63 @@ std::shared_ptr<const CutState> MaterialModel::cut(const std::shared_ptr<const C
                      half, kept, out, self);
             return;
         }
-        // The block's nodes: the moves nearest the centre first, so that the search at a node
-        // p stops at the first move whose bound d(c) − |p − c| is no better than the best.
-        std::vector<std::pair<double, int>> kept;
-        for (size_t i = 0; i < candidates.size(); ++i)
-            if (d[i] - r <= band_ && d[i] - r <= nearest + r)
-                kept.emplace_back(d[i] + R, candidates[i]);
-        std::sort(kept.begin(), kept.end());
         const Node b = blockOf(low);
         const std::uint64_t key = pack(b);
         const CutState::Block* old = before->blocks.find(key);
         if (old == full.get()) return;
+        std::vector<int> near;
+        for (size_t i = 0; i < candidates.size(); ++i)
+            if (d[i] - r <= band_ && d[i] - r <= nearest + r) near.push_back(candidates[i]);
         auto block = std::make_shared<CutState::Block>();
         bool changed = false;
         const double clampAbove = R + band_, clampBelow = R - band_;
-        for (int z = 0; z < kBlock; ++z)
-            for (int y = 0; y < kBlock; ++y)
-                for (int x = 0; x < kBlock; ++x) {
-                    const Vec3 p = h_ * Vec3(low[0] + x, low[1] + y, low[2] + z);
-                    const double offCentre = (p - c).norm();
-                    const int i = x + kBlock * (y + kBlock * z);
-                    // Kept only where the sweep comes nearer than before: a block it passes
-                    // without change stays shared, and no chunk of it is meshed again.
-                    const float was = old ? (*old)[i] : band;
-                    // Only moves nearer than R − t matter here, and than the earlier sweeps
-                    // (material already cut away needs no search).
-                    const double limit =
-                        std::min({clampAbove, R - (toothLow - offCentre), R + double(was)});
-                    double best = limit;
-                    if (best > clampBelow)
-                        for (const auto& [bound, m] : kept) {
-                            if (bound - offCentre >= best) break;
-                            best = std::min(best, bur.axisDistance(m, p));
-                            if (best <= clampBelow) break;
-                        }
-                    const float v =
-                        best < limit
-                            ? std::min(was, static_cast<float>(std::clamp(best - R, -band_, band_)))
-                            : was;
-                    changed = changed || v < was;
-                    (*block)[i] = v;
-                }
+        // The block's nodes by octants of 4³: per octant the moves nearest its centre c first,
+        // so that the search at a node p stops at the first move whose bound d(c) − |p − c|
+        // is no better than the best; the octant's bounds are tighter than the block's
+        // (docs/method.md §48).
+        constexpr int kOctant = kBlock / 2;
+        const double octantReach = 0.5 * (kOctant - 1) * h_ * kSqrt3;
+        std::vector<std::pair<double, int>> kept;
+        for (int o = 0; o < 8; ++o) {
+            const Node octant{low[0] + (o & 1) * kOctant, low[1] + (o >> 1 & 1) * kOctant,
+                              low[2] + (o >> 2 & 1) * kOctant};
+            const Vec3 oc = centreOf(octant, kOctant);
+            kept.clear();
+            for (const int m : near) {
+                const double at = bur.axisDistance(m, oc);
+                if (at - octantReach < clampAbove) kept.emplace_back(at, m);
+            }
+            std::sort(kept.begin(), kept.end());
+            for (int z = octant[2]; z < octant[2] + kOctant; ++z)
+                for (int y = octant[1]; y < octant[1] + kOctant; ++y)
+                    for (int x = octant[0]; x < octant[0] + kOctant; ++x) {
+                        const Vec3 p = h_ * Vec3(x, y, z);
+                        const double offCentre = (p - oc).norm();
+                        const double offBlock = (p - c).norm();
+                        const int i =
+                            (x - low[0]) + kBlock * ((y - low[1]) + kBlock * (z - low[2]));
+                        // Kept only where the sweep comes nearer than before: a block it
+                        // passes without change stays shared, and no chunk of it is meshed
+                        // again.
+                        const float was = old ? (*old)[i] : band;
+                        // Only moves nearer than R − t matter here, and than the earlier
+                        // sweeps (material already cut away needs no search).
+                        const double limit =
+                            std::min({clampAbove, R - (toothLow - offBlock), R + double(was)});
+                        double best = limit;
+                        if (best > clampBelow)
+                            for (const auto& [bound, m] : kept) {
+                                if (bound - offCentre >= best) break;
+                                best = std::min(best, bur.axisDistance(m, p));
+                                if (best <= clampBelow) break;
+                            }
+                        const float v = best < limit ? std::min(was, static_cast<float>(std::clamp(
+                                                                         best - R, -band_, band_)))
+                                                     : was;
+                        changed = changed || v < was;
+                        (*block)[i] = v;
+                    }
+        }
         if (changed) out.emplace_back(key, std::move(block));
     };
     const auto lowCell = [&](double mm) {
@@ -366,42 +382,59 @@ double MaterialModel::removedVolume(const CutState& before, const CutState& afte
     const auto theta = [&](double f) { return std::clamp(0.5 - f / h_, 0.0, 1.0); };
     const double band = band_, half = 0.5 * h_;
     const double blockReach = 0.5 * (kBlock - 1) * h_ * kSqrt3;
-    double nodes = 0.0;
-    std::pair<std::uint64_t, ChunkTooth*> cached{0, nullptr};
+    struct Changed {
+        std::uint64_t key;
+        const CutState::Block* block;
+        const CutState::Block* old;
+    };
+    std::vector<Changed> changed;
     after.blocks.forEachChangedFrom(
         before.blocks,
         [&](std::uint64_t key, const CutState::Block* block, const CutState::Block* old) {
-            const Node b = unpack(key);
-            const ToothBlock& tooth = toothBlock(key, b);
-            // The scan's distance at every node of the block lies within reach of the centre's.
-            const double toothLow = tooth.kind == ToothBlock::Kind::Surface
-                                        ? tooth.centreDistance - blockReach
-                                        : (tooth.kind == ToothBlock::Kind::Inside ? -band : band);
-            const double toothHigh = tooth.kind == ToothBlock::Kind::Surface
-                                         ? tooth.centreDistance + blockReach
-                                         : toothLow;
-            for (int i = 0; i < 512; ++i) {
-                const double sweptAfter = (*block)[i];
-                const double sweptBefore = old ? (*old)[i] : band;
-                if (sweptAfter == sweptBefore) continue;
-                if (-sweptBefore >= half) continue;  // already air before: nothing to remove
-                // θ(max(t, −D)) without t where its bounds decide it (docs/method.md §35.3),
-                // else t from the mesh nodes' exact distances, interpolated.
-                const double fb = -sweptBefore, fa = -sweptAfter;
-                double t = toothLow;
-                if (toothHigh > std::min(fa, fb) && std::max(toothLow, std::min(fa, fb)) < half) {
-                    const Node n{kBlock * b[0] + i % kBlock, kBlock * b[1] + i / kBlock % kBlock,
-                                 kBlock * b[2] + i / (kBlock * kBlock)};
-                    t = interpolatedTooth(n, cached);
-                }
-                nodes += theta(std::max(t, fb)) - theta(std::max(t, fa));
-            }
+            changed.push_back({key, block, old});
         });
+    // The scan's distances at the mesh nodes of every chunk the blocks reach, computed first
+    // (the predicted tooth's mesh needs the same chunks): the blocks are then summed on two
+    // threads that only read them.
+    std::vector<std::uint64_t> keys(changed.size());
+    for (size_t i = 0; i < changed.size(); ++i) keys[i] = changed[i].key;
+    chunkTeeth(chunksOf(keys));
+    std::vector<double> sums(changed.size(), 0.0);  // per block, added in order after
+    parallelFor(static_cast<int>(changed.size()), threads_, 64, [&](int c, int) {
+        const auto [key, block, old] = changed[c];
+        const Node b = unpack(key);
+        const ToothBlock& tooth = toothBlock(key, b);
+        // The scan's distance at every node of the block lies within reach of the centre's.
+        const double toothLow = tooth.kind == ToothBlock::Kind::Surface
+                                    ? tooth.centreDistance - blockReach
+                                    : (tooth.kind == ToothBlock::Kind::Inside ? -band : band);
+        const double toothHigh =
+            tooth.kind == ToothBlock::Kind::Surface ? tooth.centreDistance + blockReach : toothLow;
+        double nodes = 0.0;
+        for (int i = 0; i < 512; ++i) {
+            const double sweptAfter = (*block)[i];
+            const double sweptBefore = old ? (*old)[i] : band;
+            if (sweptAfter == sweptBefore) continue;
+            if (-sweptBefore >= half) continue;  // already air before: nothing to remove
+            // θ(max(t, −D)) without t where its bounds decide it (docs/method.md §35.3),
+            // else t from the mesh nodes' exact distances, interpolated.
+            const double fb = -sweptBefore, fa = -sweptAfter;
+            double t = toothLow;
+            if (toothHigh > std::min(fa, fb) && std::max(toothLow, std::min(fa, fb)) < half) {
+                const Node n{kBlock * b[0] + i % kBlock, kBlock * b[1] + i / kBlock % kBlock,
+                             kBlock * b[2] + i / (kBlock * kBlock)};
+                t = interpolatedTooth(n);
+            }
+            nodes += theta(std::max(t, fb)) - theta(std::max(t, fa));
+        }
+        sums[c] = nodes;
+    });
+    double nodes = 0.0;
+    for (const double s : sums) nodes += s;
     return nodes * h_ * h_ * h_;
 }
 
-double MaterialModel::interpolatedTooth(const Node& node,
-                                        std::pair<std::uint64_t, ChunkTooth*>& cached) {
+double MaterialModel::interpolatedTooth(const Node& node) const {
     const int m = meshStep_;
     Node cell, chunk;
     double w[3];
@@ -410,15 +443,14 @@ double MaterialModel::interpolatedTooth(const Node& node,
         w[a] = double(node[a] - m * cell[a]) / m;
         chunk[a] = floorDiv(cell[a], kChunk);
     }
-    const std::uint64_t key = pack(chunk);
-    if (!cached.second || cached.first != key) cached = {key, chunkTeeth({key}).front()};
+    const ChunkTooth& tooth = *chunkTooth_.find(pack(chunk))->second;
     const int row = kChunk + 1;
     const int base = (cell[0] - kChunk * chunk[0]) + row * (cell[1] - kChunk * chunk[1]) +
                      row * row * (cell[2] - kChunk * chunk[2]);
     double sum = 0.0;
     for (int c = 0; c < 8; ++c) {
         const int dx = c & 1, dy = c >> 1 & 1, dz = c >> 2 & 1;
-        sum += cached.second->at(base + dx + row * dy + row * row * dz) * (dx ? w[0] : 1 - w[0]) *
+        sum += tooth.at(base + dx + row * dy + row * row * dz) * (dx ? w[0] : 1 - w[0]) *
                (dy ? w[1] : 1 - w[1]) * (dz ? w[2] : 1 - w[2]);
     }
     return sum;
@@ -559,15 +591,14 @@ std::vector<std::shared_ptr<const ChunkSurface>> MaterialModel::meshChunks(
     return out;
 }
 
-const ToothChunks& MaterialModel::uncutChunks() {
-    if (uncut_.keys.empty()) {
-        uncut_.patches = meshChunks(CutState{}, scanChunks_);
-        uncut_.keys = scanChunks_;
-    }
-    return uncut_;
+const JoinedPatches& MaterialModel::uncutChunks() {
+    if (!uncut_)
+        uncut_ = std::make_shared<const JoinedPatches>(
+            rejoinPatches({}, scanChunks_, meshChunks(CutState{}, scanChunks_)));
+    return *uncut_;
 }
 
-TriangleMesh MaterialModel::predictedTooth(const CutState& state) {
+std::shared_ptr<const TriangleMesh> MaterialModel::predictedToothMesh(const CutState& state) {
     // The blocks that differ from the last mesh (all of them when there is none).
     const CutState::Meshed* last = state.meshed.get();
     std::vector<std::uint64_t> blocks;
@@ -576,35 +607,42 @@ TriangleMesh MaterialModel::predictedTooth(const CutState& state) {
                                                           const auto&) { blocks.push_back(key); });
     else
         state.blocks.forEach([&](std::uint64_t key, const auto&) { blocks.push_back(key); });
-    const std::vector<std::uint64_t> dirty = chunksOf(blocks);
-    const std::vector<std::shared_ptr<const ChunkSurface>> fresh = meshChunks(state, dirty);
-    // This state's chunks that differ from the uncut tooth: the last mesh's, the dirty ones
-    // meshed again.
+    if (last && blocks.empty()) return last->joined->mesh;
     auto meshed = std::make_shared<CutState::Meshed>();
     meshed->blocks = state.blocks;
-    ToothChunks& cut = meshed->chunks;
-    const ToothChunks none;
-    const ToothChunks& before = last ? last->chunks : none;
+    if (blocks.empty()) {  // the uncut tooth
+        uncutChunks();
+        meshed->joined = uncut_;
+        state.meshed = std::move(meshed);
+        return uncut_->mesh;
+    }
+    const std::vector<std::uint64_t> dirty = chunksOf(blocks);
+    const std::vector<std::shared_ptr<const ChunkSurface>> fresh = meshChunks(state, dirty);
+
+    // The chunks of the last mesh (the uncut tooth's when there is none), the dirty ones
+    // meshed again, joined into it (docs/method.md §48).
+    if (!last) uncutChunks();
+    const std::shared_ptr<const JoinedPatches>& before = last ? last->joined : uncut_;
+    std::vector<std::uint64_t> keys;
+    std::vector<std::shared_ptr<const ChunkSurface>> patches;
+    keys.reserve(before->keys.size() + dirty.size());
+    patches.reserve(keys.capacity());
     size_t i = 0, j = 0;
-    while (i < before.keys.size() || j < dirty.size()) {
-        if (j == dirty.size() || (i < before.keys.size() && before.keys[i] < dirty[j])) {
-            cut.keys.push_back(before.keys[i]);
-            cut.patches.push_back(before.patches[i++]);
+    while (i < before->keys.size() || j < dirty.size()) {
+        if (j == dirty.size() || (i < before->keys.size() && before->keys[i] < dirty[j])) {
+            keys.push_back(before->keys[i]);
+            patches.push_back(before->patches[i++]);
         } else {
-            if (i < before.keys.size() && before.keys[i] == dirty[j]) ++i;
-            cut.keys.push_back(dirty[j]);
-            cut.patches.push_back(fresh[j++]);
+            if (i < before->keys.size() && before->keys[i] == dirty[j]) ++i;
+            keys.push_back(dirty[j]);
+            patches.push_back(fresh[j++]);
         }
     }
-    const ToothChunks& uncut = uncutChunks();
-    std::vector<const ChunkSurface*> patches;
-    patches.reserve(uncut.keys.size() + cut.keys.size());
-    for (size_t k = 0; k < uncut.keys.size(); ++k)
-        if (!std::binary_search(cut.keys.begin(), cut.keys.end(), uncut.keys[k]))
-            patches.push_back(uncut.patches[k].get());
-    for (const auto& p : cut.patches) patches.push_back(p.get());
+    meshed->joined = std::make_shared<const JoinedPatches>(
+        rejoinPatches(*before, std::move(keys), std::move(patches)));
+    std::shared_ptr<const TriangleMesh> mesh = meshed->joined->mesh;
     state.meshed = std::move(meshed);
-    return joinPatches(patches);
+    return mesh;
 }
 
 }  // namespace vp

@@ -30,13 +30,6 @@ struct MaterialOptions {
     int meshStep = 4;
 };
 
-/// The predicted tooth's mesh in chunks of 8³ mesh cells (docs/method.md §35.1): chunk keys,
-/// sorted, and the patch of each.
-struct ToothChunks {
-    std::vector<std::uint64_t> keys;
-    std::vector<std::shared_ptr<const ChunkSurface>> patches;
-};
-
 /// What has been cut: the swept distance per node where it is within the band, shared
 /// between states block by block (a cut copies only the blocks it changes, and the pages of
 /// the block table they lie in).
@@ -47,11 +40,12 @@ struct CutState {
     /// The blocks the cut that made this state wrote (empty for the uncut state), sorted.
     std::vector<std::uint64_t> changed;
     /// The last mesh made of this state or of one it was cut from: the blocks it was made
-    /// from and its chunks that differ from the uncut tooth's. The next predictedTooth meshes
-    /// again only the chunks of the blocks changed since (docs/method.md §35.1).
+    /// from and its chunks (8³ mesh cells each) joined. The next predictedTooth meshes again
+    /// only the chunks of the blocks changed since (docs/method.md §35.1) and joins them into
+    /// the rest of this mesh (§48).
     struct Meshed {
         BlockMap blocks;
-        ToothChunks chunks;
+        std::shared_ptr<const JoinedPatches> joined;
     };
     mutable std::shared_ptr<const Meshed> meshed;
 };
@@ -86,10 +80,14 @@ class MaterialModel {
     /// one node wide, exact for a plane, docs/method.md §24.3).
     double removedVolume(const CutState& before, const CutState& after);
     /// The predicted tooth: closed, manifold, outward, free of self-intersections. The uncut
-    /// tooth's chunks are meshed once; a state re-meshes only the chunks its blocks changed
-    /// since the last mesh of it or of a state it was cut from (docs/method.md §35.1), and
-    /// keeps its chunks for the next. Not for one state from two threads at once.
-    TriangleMesh predictedTooth(const CutState& state);
+    /// tooth's chunks are meshed and joined once; a state re-meshes only the chunks its blocks
+    /// changed since the last mesh of it or of a state it was cut from (docs/method.md §35.1)
+    /// and joins them into that mesh (§48), and keeps its mesh for the next. The same mesh,
+    /// vertex for vertex, whatever the states meshed before. Not for one state from two
+    /// threads at once.
+    std::shared_ptr<const TriangleMesh> predictedToothMesh(const CutState& state);
+    /// The same, copied.
+    TriangleMesh predictedTooth(const CutState& state) { return *predictedToothMesh(state); }
 
     /// The mesh chunks whose nodes lie in the given lattice blocks (keys as in
     /// CutState::blocks): the only chunks whose patch a change of those blocks can change.
@@ -98,8 +96,9 @@ class MaterialModel {
     /// The patches of `chunks` in `state`, meshed on two threads.
     std::vector<std::shared_ptr<const ChunkSurface>> meshChunks(
         const CutState& state, const std::vector<std::uint64_t>& chunks);
-    /// The uncut tooth's chunks (every chunk the scan passes through) and their patches.
-    const ToothChunks& uncutChunks();
+    /// The uncut tooth's chunks (every chunk the scan passes through, sorted), their patches
+    /// and their join.
+    const JoinedPatches& uncutChunks();
 
   private:
     struct ToothBlock;
@@ -112,8 +111,8 @@ class MaterialModel {
     ToothBlock& toothBlock(std::uint64_t key, const std::array<std::int32_t, 3>& block);
     void fillChunkTooth(const std::array<std::int32_t, 3>& chunk, ChunkTooth& out) const;
     std::vector<ChunkTooth*> chunkTeeth(const std::vector<std::uint64_t>& chunks);
-    double interpolatedTooth(const std::array<std::int32_t, 3>& node,
-                             std::pair<std::uint64_t, ChunkTooth*>& cached);
+    /// \pre the chunk of the node's mesh cell is in chunkTooth_ (chunkTeeth made it).
+    double interpolatedTooth(const std::array<std::int32_t, 3>& node) const;
 
     double h_;
     int meshStep_;
@@ -126,8 +125,8 @@ class MaterialModel {
     /// The scan's distance at the mesh nodes of each chunk (exact within the band plus one
     /// lattice node, docs/method.md §35.2), computed once.
     std::unordered_map<std::uint64_t, std::unique_ptr<ChunkTooth>> chunkTooth_;
-    std::vector<std::uint64_t> scanChunks_;  ///< chunks the scan passes through, sorted
-    ToothChunks uncut_;                      ///< their patches, meshed on first use
+    std::vector<std::uint64_t> scanChunks_;       ///< chunks the scan passes through, sorted
+    std::shared_ptr<const JoinedPatches> uncut_;  ///< their patches, meshed on first use
     int threads_;
 };
 

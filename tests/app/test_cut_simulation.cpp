@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "app/cut_simulation.h"
@@ -172,6 +174,55 @@ TEST_F(CutSimulationTest, ARerunKeepsTheLayersBeforeTheFirstChangedOne) {
     EXPECT_NE(run.model(), model);
     ASSERT_TRUE(cancelled.error);
     EXPECT_THROW(std::rethrow_exception(cancelled.error), CancelledError);
+}
+
+TEST_F(CutSimulationTest, AChangedLayerAgainGivesTheToothAndFiguresOfARunFromScratch) {
+    // The second layer's axial passes 0.03 mm deeper: simulated again from the first layer's
+    // kept state and mesh (docs/method.md §48), and from scratch on a model of its own.
+    auto changed = std::make_shared<PreparationPlan>(**plan_);
+    const Vec3 into = -shankDirection(*changed);
+    for (PathPass& pass : changed->path.layers[1].passes)
+        if (pass.kind == PassKind::Axial)
+            for (Vec3& p : pass.points) p += 0.03 * into;
+    CutSimulation run;
+    run.start(*plan_, *scan_, coarse());
+    const auto before = std::make_shared<const CutSimulationResult>(finished(run));
+    ASSERT_FALSE(before->error);
+    run.start(changed, *scan_, coarse(), before);
+    const CutSimulationResult again = finished(run);
+    const CutSimulationResult scratch = simulatePlan(changed, *scan_, coarse());
+    ASSERT_FALSE(again.error);
+    ASSERT_EQ(again.layers.size(), 2u);
+    ASSERT_EQ(scratch.layers.size(), 2u);
+    EXPECT_TRUE(again.layers[0].reused);
+    EXPECT_FALSE(again.layers[1].reused);
+    const SimulatedLayer &a = again.layers[1], &s = scratch.layers[1];
+    // The layer did change the tooth: its prediction differs from the one before.
+    EXPECT_GT(a.removedVolumeMm3, before->layers[1].removedVolumeMm3 + 0.1);
+    // The same mesh, vertex for vertex, and a solid (closed, manifold, outward).
+    ASSERT_TRUE(a.predictedTooth && s.predictedTooth);
+    EXPECT_TRUE(a.predictedTooth->positions == s.predictedTooth->positions);
+    EXPECT_TRUE(a.predictedTooth->triangles == s.predictedTooth->triangles);
+    validateMesh(*a.predictedTooth);
+    EXPECT_GT(signedVolume(*a.predictedTooth), 0.0);
+    EXPECT_NEAR(signedVolume(*a.predictedTooth), signedVolume(*s.predictedTooth), 1e-9);
+    EXPECT_NEAR(a.removedVolumeMm3, s.removedVolumeMm3, 1e-9);
+    ASSERT_EQ(a.deviation.deviationMm.size(), s.deviation.deviationMm.size());
+    double worst = 0.0;
+    for (size_t v = 0; v < a.deviation.deviationMm.size(); ++v)
+        worst = std::max(worst, std::abs(a.deviation.deviationMm[v] - s.deviation.deviationMm[v]));
+    EXPECT_LT(worst, 1e-6);
+    EXPECT_NEAR(a.deviation.marginOvercutMaxMm, s.deviation.marginOvercutMaxMm, 1e-6);
+    EXPECT_NEAR(a.deviation.residual.maxMm, s.deviation.residual.maxMm, 1e-6);
+    EXPECT_NEAR(a.deviation.residual.p95Mm, s.deviation.residual.p95Mm, 1e-6);
+    EXPECT_NEAR(a.deviation.overcut.maxMm, s.deviation.overcut.maxMm, 1e-6);
+    EXPECT_NEAR(a.floorOvercutMm, s.floorOvercutMm, 1e-6);
+    // And the mesh of the same state joined from the uncut tooth, not from the layer before.
+    CutState unmeshed = *a.state;
+    unmeshed.meshed.reset();
+    const std::shared_ptr<const TriangleMesh> fromUncut = run.model()->predictedToothMesh(unmeshed);
+    EXPECT_TRUE(fromUncut->positions == a.predictedTooth->positions);
+    EXPECT_TRUE(fromUncut->triangles == a.predictedTooth->triangles);
 }
 
 TEST_F(CutSimulationTest, ABadPointIsNamedByLayerPassAndPoint) {
