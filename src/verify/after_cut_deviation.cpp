@@ -4,9 +4,16 @@
 
 #include "mesh/errors.h"
 #include "mesh/region_labels.h"
+#include "parallel_for.h"
 #include "trajectory/surface_distance.h"
 
 namespace vp {
+
+namespace {
+
+constexpr int kChunk = 512;  // closest points sought per share of the work
+
+}  // namespace
 
 AfterCutDeviation measureAfterCut(const TriangleMesh& scan, const PreparationLayer& design,
                                   double toleranceMm) {
@@ -18,14 +25,17 @@ AfterCutDeviation measureAfterCut(const TriangleMesh& scan, const PreparationLay
     // The layer is closed and outward: its signed distance is positive above the design.
     const SurfaceDistance layer(design.mesh);
     AfterCutDeviation out;
+    // Each vertex and each face is its own query: shared out between the threads in chunks
+    // (docs/method.md §49).
     out.deviationMm.resize(scan.vertexCount());
-    for (int v = 0; v < scan.vertexCount(); ++v)
+    parallelFor(scan.vertexCount(), simulationThreads(), kChunk, [&](int v, int) {
         out.deviationMm[v] = layer.closest(scan.positions[v]).signedDistance;
+    });
     out.regions.resize(scan.faceCount());
-    for (int f = 0; f < scan.faceCount(); ++f) {
+    parallelFor(scan.faceCount(), simulationThreads(), kChunk, [&](int f, int) {
         const Vec3 c = (scan.corner(f, 0) + scan.corner(f, 1) + scan.corner(f, 2)) / 3.0;
         out.regions[f] = design.regions[layer.closest(c).face];
-    }
+    });
     const std::vector<double>& d = out.deviationMm;
     out.residual = residualFigures(scan, out.regions, d, toleranceMm, [](int label) {
         return label != toInt(PreparationRegion::Untouched);

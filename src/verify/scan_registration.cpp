@@ -19,9 +19,9 @@ namespace vp {
 
 namespace {
 
-// Sample counts and schedules of docs/method.md §37 and §43.
+// Sample counts and schedules of docs/method.md §37, §43 and §49.
 constexpr int kCoarseSamples = 500;
-constexpr int kCoarseIterations = 30;
+constexpr int kCoarseIterations = 15;
 constexpr int kScreenIterations = 5;  // every candidate; then the kKeptCandidates best
 constexpr int kKeptCandidates = 4;    // to kCoarseIterations
 constexpr double kCoarseStartCutoffMm = 3.0, kCoarseMinCutoffMm = 0.3;
@@ -30,10 +30,15 @@ constexpr int kFineIterations = 60;
 constexpr double kFineStartCutoffMm = 0.5, kFineMinCutoffMm = 0.1;
 constexpr int kFinalIterations = 20;  // on every vertex, from the fine fit
 // A step that moves no sample farther ends the ICP: the coarse fit only has to find the
-// basin, the fine fits converge to well below the noise.
-constexpr double kCoarseConvergedMm = 1e-3, kFineConvergedMm = 1e-5, kFinalConvergedMm = 1e-4;
+// basin; the fine fit on the subset converges to a tenth of a µm; on every vertex what is
+// left is the shift from the subset's optimum to the whole set's, and a step under 1 µm
+// leaves a remainder a power of ten smaller (docs/method.md §49).
+constexpr double kCoarseConvergedMm = 1e-3, kFineConvergedMm = 1e-4, kFinalConvergedMm = 1e-3;
 constexpr double kMinNormalCosine = 0.7;  // about 45°
-constexpr int kBlockSamples = 256;        // closest points sought per block of work
+// The refined candidates are compared by the area they pair within this distance: the coarse
+// cutoff's floor, so every coarse pairing finds all of it whatever its own cutoff.
+constexpr double kCloseMm = kCoarseMinCutoffMm;
+constexpr int kBlockSamples = 256;  // closest points sought per block of work
 constexpr double kCoverageReachMm = 2.0;
 
 // A vertex of the after-scan with its share of the area and its normal.
@@ -82,62 +87,104 @@ RigidTransform compose(const RigidTransform& outer, const RigidTransform& inner)
             outer.rotation * inner.translation + outer.translation};
 }
 
+// What a pairing pass found: the accepted pairs' area, squared distances and count, the
+// median of their |residual| and the area of those within kCloseMm.
 struct Pairing {
-    double areaMm2 = 0.0;  // of the accepted samples
+    double areaMm2 = 0.0;
     double sumSquaredMm2 = 0.0;
-    std::vector<double> residualsMm;
+    int count = 0;
+    double medianResidualMm = 0.0;
+    double closeAreaMm2 = 0.0;
 };
 
 // The normal equations of one point-to-plane step over a block of samples.
 struct Sums {
-    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 1> b = Eigen::Matrix<double, 6, 1>::Zero();
-    Pairing pairing;
+    Eigen::Matrix<double, 6, 6> A;
+    Eigen::Matrix<double, 6, 1> b;
+    double areaMm2, sumSquaredMm2, closeAreaMm2;
+    int count;
+    void clear() {
+        A.setZero();
+        b.setZero();
+        areaMm2 = sumSquaredMm2 = closeAreaMm2 = 0.0;
+        count = 0;
+    }
 };
 
-void addPair(const SurfacePatch& target, const Sample& s, const RigidTransform& T, double cutoffMm,
-             Sums& sums) {
-    const Vec3 p = T.apply(s.point);
-    const std::optional<PatchPoint> found = target.closestWithin(p, cutoffMm);
-    if (!found || found->onBorder) return;
-    const PatchPoint& m = *found;
-    if ((T.rotation * s.normal).dot(m.normal) < kMinNormalCosine) return;
-    const double r = (p - m.point).dot(m.normal);
-    Eigen::Matrix<double, 6, 1> a;
-    a << p.cross(m.normal), m.normal;
-    sums.A += s.areaMm2 * a * a.transpose();
-    sums.b -= s.areaMm2 * r * a;
-    sums.pairing.areaMm2 += s.areaMm2;
-    sums.pairing.sumSquaredMm2 += s.areaMm2 * m.distanceMm * m.distanceMm;
-    sums.pairing.residualsMm.push_back(std::abs(r));
+// The storage an ICP reuses from step to step, so a step allocates nothing once the sizes
+// settle: per sample its closest-point hint and its |residual| (−1 when unpaired).
+struct IcpWorkspace {
+    std::vector<int> hints;
+    std::vector<double> residualsMm;
+    std::vector<double> paired;
+    std::vector<Sums> blocks;
+    void reset(size_t samples) {
+        hints.assign(samples, -1);
+        residualsMm.assign(samples, -1.0);
+        paired.reserve(samples);
+    }
+};
+
+// The samples of one block paired with the patch under T and their sums accumulated: pairs
+// whose closest point lies on the patch's border, whose normals differ by more than about
+// 45°, or beyond the cutoff are left out.
+void pairBlock(const SurfacePatch& target, const std::vector<Sample>& samples, int begin, int end,
+               const RigidTransform& T, double cutoffMm, IcpWorkspace& ws, Sums& sums) {
+    sums.clear();
+    for (int i = begin; i < end; ++i) {
+        const Sample& s = samples[i];
+        ws.residualsMm[i] = -1.0;
+        const Vec3 p = T.apply(s.point);
+        const std::optional<PatchPoint> found = target.closestWithin(p, cutoffMm, ws.hints[i]);
+        if (!found || found->onBorder) continue;
+        const PatchPoint& m = *found;
+        if ((T.rotation * s.normal).dot(m.normal) < kMinNormalCosine) continue;
+        const double r = (p - m.point).dot(m.normal);
+        Eigen::Matrix<double, 6, 1> a;
+        a << p.cross(m.normal), m.normal;
+        sums.A.selfadjointView<Eigen::Lower>().rankUpdate(a, s.areaMm2);
+        sums.b -= s.areaMm2 * r * a;
+        sums.areaMm2 += s.areaMm2;
+        if (m.distanceMm < kCloseMm) sums.closeAreaMm2 += s.areaMm2;
+        sums.sumSquaredMm2 += s.areaMm2 * m.distanceMm * m.distanceMm;
+        ++sums.count;
+        ws.residualsMm[i] = std::abs(r);
+    }
 }
 
 // One point-to-plane Gauss–Newton step (Chen & Medioni 1992; linearised rotation) over the
-// samples paired within `cutoff`: pairs whose closest point lies on the patch's border, or
-// whose normals differ by more than about 45°, are left out. The closest points are sought on
-// two threads in fixed blocks summed in order, so the result does not depend on the timing.
+// samples paired within `cutoff`. With more than one thread the closest points are sought in
+// fixed blocks summed in order, so the result does not depend on the timing.
 RigidTransform pointToPlaneStep(const SurfacePatch& target, const std::vector<Sample>& samples,
-                                const RigidTransform& T, double cutoffMm, Pairing& pairing) {
+                                const RigidTransform& T, double cutoffMm, int threads,
+                                IcpWorkspace& ws, Pairing& pairing) {
     const int n = static_cast<int>(samples.size());
     const int blocks = (n + kBlockSamples - 1) / kBlockSamples;
-    std::vector<Sums> partial(blocks);
-    parallelFor(blocks, simulationThreads(), 1, [&](int block, int) {
-        const int end = std::min(n, (block + 1) * kBlockSamples);
-        for (int i = block * kBlockSamples; i < end; ++i)
-            addPair(target, samples[i], T, cutoffMm, partial[block]);
+    ws.blocks.resize(blocks);
+    parallelFor(blocks, threads, 1, [&](int block, int) {
+        pairBlock(target, samples, block * kBlockSamples, std::min(n, (block + 1) * kBlockSamples),
+                  T, cutoffMm, ws, ws.blocks[block]);
     });
     Sums sums;
-    for (const Sums& p : partial) {
+    sums.clear();
+    for (const Sums& p : ws.blocks) {
         sums.A += p.A;
         sums.b += p.b;
-        sums.pairing.areaMm2 += p.pairing.areaMm2;
-        sums.pairing.sumSquaredMm2 += p.pairing.sumSquaredMm2;
-        sums.pairing.residualsMm.insert(sums.pairing.residualsMm.end(),
-                                        p.pairing.residualsMm.begin(), p.pairing.residualsMm.end());
+        sums.areaMm2 += p.areaMm2;
+        sums.closeAreaMm2 += p.closeAreaMm2;
+        sums.sumSquaredMm2 += p.sumSquaredMm2;
+        sums.count += p.count;
     }
-    pairing = std::move(sums.pairing);
-    if (pairing.residualsMm.size() < 6) return {};
-    const Eigen::Matrix<double, 6, 1> x = sums.A.ldlt().solve(sums.b);
+    pairing = {sums.areaMm2, sums.sumSquaredMm2, sums.count, 0.0, sums.closeAreaMm2};
+    if (pairing.count < 6) return {};
+    ws.paired.clear();
+    for (const double r : ws.residualsMm)
+        if (r >= 0.0) ws.paired.push_back(r);
+    const size_t mid = ws.paired.size() / 2;
+    std::nth_element(ws.paired.begin(), ws.paired.begin() + mid, ws.paired.end());
+    pairing.medianResidualMm = ws.paired[mid];
+    const Eigen::Matrix<double, 6, 6> A = sums.A.selfadjointView<Eigen::Lower>();
+    const Eigen::Matrix<double, 6, 1> x = A.ldlt().solve(sums.b);
     if (!x.allFinite()) return {};
     const Vec3 omega = x.head<3>();
     RigidTransform step;
@@ -147,37 +194,43 @@ RigidTransform pointToPlaneStep(const SurfacePatch& target, const std::vector<Sa
     return step;
 }
 
-double median(std::vector<double> values) {
-    const size_t mid = values.size() / 2;
-    std::nth_element(values.begin(), values.begin() + mid, values.end());
-    return values[mid];
-}
-
 struct Fit {
     RigidTransform T;
     double pairedAreaMm2 = 0.0;  // at the last cutoff
+    double closeAreaMm2 = 0.0;   // paired within kCloseMm
     double rmsMm = 0.0;
     double cutoffMm = 0.0;  // the last
 };
 
+// How one ICP runs: at most `iterations` steps, the cutoff from cutoffMm down to minCutoffMm,
+// ended when a step moves no sample by convergedMm.
+struct IcpSchedule {
+    int iterations;
+    double cutoffMm, minCutoffMm, convergedMm;
+};
+
 // Trimmed ICP: the cutoff shrinks to three robust standard deviations of the residuals
 // (1.4826 × median), never below minCutoff, never growing. It ends when a step moves the scan
-// by less than convergedMm at its farthest sample, or after `iterations`.
+// by less than convergedMm at its farthest sample, or after the schedule's iterations.
+// The closest-point hints start empty and are left in ws for a pass over the same samples.
 Fit icp(const SurfacePatch& target, const std::vector<Sample>& samples, RigidTransform T,
-        int iterations, double cutoffMm, double minCutoffMm, double convergedMm) {
+        const IcpSchedule& schedule, int threads, IcpWorkspace& ws) {
+    ws.reset(samples.size());
     Pairing pairing;
-    for (int it = 0; it < iterations; ++it) {
-        const RigidTransform step = pointToPlaneStep(target, samples, T, cutoffMm, pairing);
-        if (pairing.residualsMm.size() < 6) break;
+    double cutoffMm = schedule.cutoffMm;
+    for (int it = 0; it < schedule.iterations; ++it) {
+        const RigidTransform step =
+            pointToPlaneStep(target, samples, T, cutoffMm, threads, ws, pairing);
+        if (pairing.count < 6) break;
         T = compose(step, T);
         double reachMm = 0.0;  // of the samples from the origin the step turns about
         for (const Sample& s : samples) reachMm = std::max(reachMm, T.apply(s.point).norm());
-        cutoffMm =
-            std::max(minCutoffMm, std::min(cutoffMm, 3.0 * 1.4826 * median(pairing.residualsMm)));
+        cutoffMm = std::max(schedule.minCutoffMm,
+                            std::min(cutoffMm, 3.0 * 1.4826 * pairing.medianResidualMm));
         const double angle = Eigen::AngleAxisd(step.rotation).angle();
-        if (angle * reachMm + step.translation.norm() < convergedMm) break;
+        if (angle * reachMm + step.translation.norm() < schedule.convergedMm) break;
     }
-    Fit fit{T, pairing.areaMm2, 0.0, cutoffMm};
+    Fit fit{T, pairing.areaMm2, pairing.closeAreaMm2, 0.0, cutoffMm};
     if (pairing.areaMm2 > 0.0) fit.rmsMm = std::sqrt(pairing.sumSquaredMm2 / pairing.areaMm2);
     return fit;
 }
@@ -245,18 +298,59 @@ std::string mm(double value, int digits = 3) {
     return s.str();
 }
 
+// The faces of `mesh` that may come within reachMm of one of `points`: every face that does
+// and a few more. The points are binned into cells reachMm wide; a face is kept when a
+// non-empty cell meets its bounding box grown by reachMm.
+std::vector<int> facesWithinReach(const TriangleMesh& mesh, const std::vector<Vec3>& points,
+                                  double reachMm) {
+    Vec3 lo = points.front(), hi = lo;
+    for (const Vec3& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const Eigen::Vector3i cells = ((hi - lo) / reachMm).cast<int>() + Eigen::Vector3i::Ones();
+    std::vector<char> occupied(size_t(cells.prod()), 0);
+    const auto cellOf = [&](const Vec3& p) {
+        return ((p - lo) / reachMm).array().floor().cast<int>().matrix().eval();
+    };
+    const auto index = [&](const Eigen::Vector3i& c) {
+        return (size_t(c.z()) * cells.y() + c.y()) * cells.x() + c.x();
+    };
+    for (const Vec3& p : points)
+        occupied[index(cellOf(p).cwiseMin(cells - Eigen::Vector3i::Ones()))] = 1;
+    std::vector<int> out;
+    for (int f = 0; f < mesh.faceCount(); ++f) {
+        const Vec3 &a = mesh.corner(f, 0), &b = mesh.corner(f, 1), &c = mesh.corner(f, 2);
+        const Eigen::Vector3i from =
+            cellOf(a.cwiseMin(b).cwiseMin(c) - Vec3::Constant(reachMm)).cwiseMax(0);
+        const Eigen::Vector3i to = cellOf(a.cwiseMax(b).cwiseMax(c) + Vec3::Constant(reachMm))
+                                       .cwiseMin(cells - Eigen::Vector3i::Ones());
+        bool near = false;
+        for (int z = from.z(); z <= to.z() && !near; ++z)
+            for (int y = from.y(); y <= to.y() && !near; ++y)
+                for (int x = from.x(); x <= to.x() && !near; ++x)
+                    near = occupied[index({x, y, z})] != 0;
+        if (near) out.push_back(f);
+    }
+    return out;
+}
+
 // Fraction of the preparation area's area over which the registered after-scan lies within
-// reach and not beside its border.
+// reach and not beside its border. Only the after-scan's faces within reach of the
+// preparation area make the patch searched (docs/method.md §49): a closest point within
+// reach lies on one of them, and an edge they share with a face left out is no nearer than
+// that face, so neither the answer nor its border flag changes.
 double preparationCoverage(const TriangleMesh& afterScan, const RigidTransform& T,
                            const TriangleMesh& tooth, const std::vector<int>& faces) {
-    TriangleMesh moved = afterScan;
-    for (Vec3& p : moved.positions) p = T.apply(p);
-    const SurfacePatch scan(moved);
+    const RigidTransform designToScan = T.inverse();
+    std::vector<Vec3> centres;  // of the preparation area's faces, in the after-scan's frame
+    for (const int f : faces)
+        centres.push_back(designToScan.apply(
+            (tooth.corner(f, 0) + tooth.corner(f, 1) + tooth.corner(f, 2)) / 3.0));
+    const std::vector<int> near = facesWithinReach(afterScan, centres, kCoverageReachMm);
+    if (near.empty()) return 0.0;
+    const SurfacePatch scan(afterScan, near);
     double covered = 0.0, total = 0.0;
-    for (const int f : faces) {
-        const double area = faceArea(tooth, f);
-        const Vec3 c = (tooth.corner(f, 0) + tooth.corner(f, 1) + tooth.corner(f, 2)) / 3.0;
-        const std::optional<PatchPoint> m = scan.closestWithin(c, kCoverageReachMm);
+    for (size_t k = 0; k < faces.size(); ++k) {
+        const double area = faceArea(tooth, faces[k]);
+        const std::optional<PatchPoint> m = scan.closestWithin(centres[k], kCoverageReachMm);
         total += area;
         if (m && !m->onBorder) covered += area;
     }
@@ -289,20 +383,29 @@ Vec3 areaCentroid(const TriangleMesh& mesh, const std::vector<int>& faces) {
 
 // RMS, inlier fraction and overlap over every vertex of the after-scan: the inliers are the
 // vertices within inlierDistance of the untouched surface, not beside its border, normals
-// agreeing.
+// agreeing. The hints are those the last ICP over the same samples left.
 void measureFit(const std::vector<Sample>& all, const SurfacePatch& untouched,
-                double inlierDistanceMm, ScanRegistration& out) {
+                double inlierDistanceMm, std::vector<int>& hints, ScanRegistration& out) {
     const RigidTransform& T = out.scanToDesign;
+    const int n = static_cast<int>(all.size());
+    const int blocks = (n + kBlockSamples - 1) / kBlockSamples;
+    std::vector<std::array<double, 3>> sums(blocks, {0.0, 0.0, 0.0});  // inlier, total, squared
+    parallelFor(blocks, simulationThreads(), 1, [&](int block, int) {
+        std::array<double, 3>& sum = sums[block];
+        for (int i = block * kBlockSamples; i < std::min(n, (block + 1) * kBlockSamples); ++i) {
+            const Sample& s = all[i];
+            sum[1] += s.areaMm2;
+            const std::optional<PatchPoint> m =
+                untouched.closestWithin(T.apply(s.point), inlierDistanceMm, hints[i]);
+            if (!m || m->onBorder) continue;
+            if ((T.rotation * s.normal).dot(m->normal) < kMinNormalCosine) continue;
+            sum[0] += s.areaMm2;
+            sum[2] += s.areaMm2 * m->distanceMm * m->distanceMm;
+        }
+    });
     double inlierArea = 0.0, totalArea = 0.0, sumSquared = 0.0;
-    for (const Sample& s : all) {
-        totalArea += s.areaMm2;
-        const std::optional<PatchPoint> m =
-            untouched.closestWithin(T.apply(s.point), inlierDistanceMm);
-        if (!m || m->onBorder) continue;
-        if ((T.rotation * s.normal).dot(m->normal) < kMinNormalCosine) continue;
-        inlierArea += s.areaMm2;
-        sumSquared += s.areaMm2 * m->distanceMm * m->distanceMm;
-    }
+    for (const std::array<double, 3>& sum : sums)
+        inlierArea += sum[0], totalArea += sum[1], sumSquared += sum[2];
     out.overlapMm2 = inlierArea;
     out.inlierFraction = totalArea > 0.0 ? inlierArea / totalArea : 0.0;
     out.rmsMm = inlierArea > 0.0 ? std::sqrt(sumSquared / inlierArea) : INFINITY;
@@ -370,36 +473,53 @@ ScanRegistration registerAfterScan(const TriangleMesh& afterScan, const Registra
         throw InvalidInputError("the scan of the cut tooth has fewer than 3 vertices with area");
     out.facesInward = turnIfInward(all);
     const TriangleMesh& tooth = *target.tooth;
-    const SurfacePatch whole(tooth), untouched(tooth, target.untouchedFaces);
+    const int threads = simulationThreads();
+    // The two patches and the candidates are independent: made side by side.
+    std::optional<SurfacePatch> whole, untouched;
+    std::vector<RigidTransform> starts;
+    parallelFor(3, threads, 1, [&](int part, int) {
+        if (part == 0) whole.emplace(tooth);
+        if (part == 1) untouched.emplace(tooth, target.untouchedFaces);
+        if (part == 2)
+            starts = options.start ? std::vector<RigidTransform>{*options.start}
+                                   : candidatePoses(all, vertexSamples(tooth),
+                                                    areaCentroid(tooth, target.preparationFaces));
+    });
     // Global: every candidate refined coarsely on the whole tooth (the cut is within a
-    // millimetre of it) for a few iterations, the few that pair the most area then to the end,
-    // the one of them that pairs the most area kept.
-    const std::vector<RigidTransform> starts =
-        options.start ? std::vector<RigidTransform>{*options.start}
-                      : candidatePoses(all, vertexSamples(tooth),
-                                       areaCentroid(tooth, target.preparationFaces));
+    // millimetre of it) for a few iterations, the few that pair the most area then further,
+    // and of these the one that pairs the most area within kCloseMm kept (docs/method.md
+    // §49). The candidates are shared out between the threads, each refined on one.
     const std::vector<Sample> coarse = subset(all, kCoarseSamples);
-    std::vector<Fit> screened;
-    for (const RigidTransform& start : starts) {
-        screened.push_back(icp(whole, coarse, start, kScreenIterations, kCoarseStartCutoffMm,
-                               kCoarseMinCutoffMm, kCoarseConvergedMm));
-        ++out.candidatesTried;
-    }
-    std::sort(screened.begin(), screened.end(),
-              [](const Fit& a, const Fit& b) { return a.pairedAreaMm2 > b.pairedAreaMm2; });
+    std::vector<IcpWorkspace> workspaces(threads);
+    const IcpSchedule screen{kScreenIterations, kCoarseStartCutoffMm, kCoarseMinCutoffMm,
+                             kCoarseConvergedMm};
+    std::vector<Fit> screened(starts.size());
+    parallelFor(static_cast<int>(starts.size()), threads, 1, [&](int k, int thread) {
+        screened[k] = icp(*whole, coarse, starts[k], screen, 1, workspaces[thread]);
+    });
+    out.candidatesTried = static_cast<int>(starts.size());
+    std::stable_sort(screened.begin(), screened.end(),
+                     [](const Fit& a, const Fit& b) { return a.pairedAreaMm2 > b.pairedAreaMm2; });
+    screened.resize(std::min<size_t>(kKeptCandidates, screened.size()));
+    std::vector<Fit> refined(screened.size());
+    parallelFor(static_cast<int>(screened.size()), threads, 1, [&](int k, int thread) {
+        const IcpSchedule rest{kCoarseIterations - kScreenIterations, screened[k].cutoffMm,
+                               kCoarseMinCutoffMm, kCoarseConvergedMm};
+        refined[k] = icp(*whole, coarse, screened[k].T, rest, 1, workspaces[thread]);
+    });
     Fit best;
-    for (size_t k = 0; k < std::min<size_t>(kKeptCandidates, screened.size()); ++k) {
-        const Fit fit = icp(whole, coarse, screened[k].T, kCoarseIterations - kScreenIterations,
-                            screened[k].cutoffMm, kCoarseMinCutoffMm, kCoarseConvergedMm);
-        if (fit.pairedAreaMm2 > best.pairedAreaMm2) best = fit;
-    }
+    for (const Fit& fit : refined)
+        if (fit.closeAreaMm2 > best.closeAreaMm2) best = fit;
     // Fine: on the untouched surface only, on a subset to convergence, then on every vertex.
-    const Fit fine = icp(untouched, subset(all, kFineSamples), best.T, kFineIterations,
-                         kFineStartCutoffMm, kFineMinCutoffMm, kFineConvergedMm);
-    out.scanToDesign = icp(untouched, all, fine.T, kFinalIterations, fine.cutoffMm,
-                           kFineMinCutoffMm, kFinalConvergedMm)
-                           .T;
-    measureFit(all, untouched, options.inlierDistanceMm, out);
+    IcpWorkspace& ws = workspaces.front();
+    const Fit fine =
+        icp(*untouched, subset(all, kFineSamples), best.T,
+            {kFineIterations, kFineStartCutoffMm, kFineMinCutoffMm, kFineConvergedMm}, threads, ws);
+    out.scanToDesign =
+        icp(*untouched, all, fine.T,
+            {kFinalIterations, fine.cutoffMm, kFineMinCutoffMm, kFinalConvergedMm}, threads, ws)
+            .T;
+    measureFit(all, *untouched, options.inlierDistanceMm, ws.hints, out);
     out.preparationCoverage =
         preparationCoverage(afterScan, out.scanToDesign, tooth, target.preparationFaces);
     refuseUnfit(out, options);

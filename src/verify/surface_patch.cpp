@@ -1,5 +1,6 @@
 #include "surface_patch.h"
 
+#include <algorithm>
 #include <string>
 
 #include "mesh/adjacency.h"
@@ -61,6 +62,22 @@ PatchPoint SurfacePatch::closest(const Vec3& query) const {
 
 std::optional<PatchPoint> SurfacePatch::closestWithin(const Vec3& query, double maxMm) const {
     const ClosestPoint c = tree_.closestWithin(query, maxMm);
+    if (c.face < 0) return std::nullopt;
+    return pointOf(query, c);
+}
+
+std::optional<PatchPoint> SurfacePatch::closestWithin(const Vec3& query, double maxMm,
+                                                      int& hint) const {
+    if (hint >= 0 && hint < patch_.faceCount()) {
+        // The tree computes the hint face's distance by the same arithmetic, so a bound a
+        // hair above it still finds that face when nothing is nearer.
+        const double hintMm = closestPointOnTriangle(query, patch_.corner(hint, 0),
+                                                     patch_.corner(hint, 1), patch_.corner(hint, 2))
+                                  .distance;
+        maxMm = std::min(maxMm, hintMm * (1.0 + 1e-12) + 1e-12);
+    }
+    const ClosestPoint c = tree_.closestWithin(query, maxMm);
+    hint = c.face;
     if (c.face < 0) return std::nullopt;
     return pointOf(query, c);
 }

@@ -32,6 +32,11 @@ class SurfacePatch {
     PatchPoint closest(const Vec3& query) const;
     /// The closest point when it lies nearer than maxMm, else none; cheaper for far queries.
     std::optional<PatchPoint> closestWithin(const Vec3& query, double maxMm) const;
+    /// The same answer (ties aside) sought from a hint: `hint` names the face a previous query
+    /// of a nearby point found (−1: none) and is set to the one this query finds. The hint's
+    /// distance bounds the search from the start, so a query near its last answer — an ICP
+    /// sample after a small step — opens few boxes (docs/method.md §49).
+    std::optional<PatchPoint> closestWithin(const Vec3& query, double maxMm, int& hint) const;
     const TriangleMesh& mesh() const { return patch_; }  ///< the patch's own compact mesh
 
   private:
