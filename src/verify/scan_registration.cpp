@@ -24,6 +24,7 @@ constexpr int kCoarseSamples = 500;
 constexpr int kCoarseIterations = 15;
 constexpr int kScreenIterations = 5;  // every candidate; then the kKeptCandidates best
 constexpr int kKeptCandidates = 4;    // to kCoarseIterations
+constexpr double kFirstCut = 0.5;     // of the most area paired after the first iteration
 constexpr double kCoarseStartCutoffMm = 3.0, kCoarseMinCutoffMm = 0.3;
 constexpr int kFineSamples = 5000;
 constexpr int kFineIterations = 60;
@@ -491,13 +492,27 @@ ScanRegistration registerAfterScan(const TriangleMesh& afterScan, const Registra
     // §49). The candidates are shared out between the threads, each refined on one.
     const std::vector<Sample> coarse = subset(all, kCoarseSamples);
     std::vector<IcpWorkspace> workspaces(threads);
-    const IcpSchedule screen{kScreenIterations, kCoarseStartCutoffMm, kCoarseMinCutoffMm,
-                             kCoarseConvergedMm};
+    // A first iteration for every candidate; those that pair under half the area the best
+    // one pairs go no further (docs/method.md §49).
     std::vector<Fit> screened(starts.size());
     parallelFor(static_cast<int>(starts.size()), threads, 1, [&](int k, int thread) {
-        screened[k] = icp(*whole, coarse, starts[k], screen, 1, workspaces[thread]);
+        screened[k] = icp(*whole, coarse, starts[k],
+                          {1, kCoarseStartCutoffMm, kCoarseMinCutoffMm, kCoarseConvergedMm}, 1,
+                          workspaces[thread]);
     });
     out.candidatesTried = static_cast<int>(starts.size());
+    double mostMm2 = 0.0;
+    for (const Fit& fit : screened) mostMm2 = std::max(mostMm2, fit.pairedAreaMm2);
+    screened.erase(
+        std::remove_if(screened.begin(), screened.end(),
+                       [&](const Fit& fit) { return fit.pairedAreaMm2 < kFirstCut * mostMm2; }),
+        screened.end());
+    parallelFor(static_cast<int>(screened.size()), threads, 1, [&](int k, int thread) {
+        screened[k] = icp(
+            *whole, coarse, screened[k].T,
+            {kScreenIterations - 1, screened[k].cutoffMm, kCoarseMinCutoffMm, kCoarseConvergedMm},
+            1, workspaces[thread]);
+    });
     std::stable_sort(screened.begin(), screened.end(),
                      [](const Fit& a, const Fit& b) { return a.pairedAreaMm2 > b.pairedAreaMm2; });
     screened.resize(std::min<size_t>(kKeptCandidates, screened.size()));
