@@ -386,12 +386,13 @@ Vec3 areaCentroid(const TriangleMesh& mesh, const std::vector<int>& faces) {
 // vertices within inlierDistance of the untouched surface, not beside its border, normals
 // agreeing. The hints are those the last ICP over the same samples left.
 void measureFit(const std::vector<Sample>& all, const SurfacePatch& untouched,
-                double inlierDistanceMm, std::vector<int>& hints, ScanRegistration& out) {
+                double inlierDistanceMm, std::vector<int>& hints, int threads,
+                ScanRegistration& out) {
     const RigidTransform& T = out.scanToDesign;
     const int n = static_cast<int>(all.size());
     const int blocks = (n + kBlockSamples - 1) / kBlockSamples;
     std::vector<std::array<double, 3>> sums(blocks, {0.0, 0.0, 0.0});  // inlier, total, squared
-    parallelFor(blocks, simulationThreads(), 1, [&](int block, int) {
+    parallelFor(blocks, threads, 1, [&](int block, int) {
         std::array<double, 3>& sum = sums[block];
         for (int i = block * kBlockSamples; i < std::min(n, (block + 1) * kBlockSamples); ++i) {
             const Sample& s = all[i];
@@ -534,9 +535,14 @@ ScanRegistration registerAfterScan(const TriangleMesh& afterScan, const Registra
         icp(*untouched, all, fine.T,
             {kFinalIterations, fine.cutoffMm, kFineMinCutoffMm, kFinalConvergedMm}, threads, ws)
             .T;
-    measureFit(all, *untouched, options.inlierDistanceMm, ws.hints, out);
-    out.preparationCoverage =
-        preparationCoverage(afterScan, out.scanToDesign, tooth, target.preparationFaces);
+    // The figures over every vertex and the coverage read the fit only: side by side.
+    parallelFor(2, threads, 1, [&](int part, int) {
+        if (part == 0)
+            measureFit(all, *untouched, options.inlierDistanceMm, ws.hints, 1, out);
+        else
+            out.preparationCoverage =
+                preparationCoverage(afterScan, out.scanToDesign, tooth, target.preparationFaces);
+    });
     refuseUnfit(out, options);
     return out;
 }
