@@ -300,34 +300,56 @@ std::string mm(double value, int digits = 3) {
 }
 
 // The faces of `mesh` that may come within reachMm of one of `points`: every face that does
-// and a few more. The points are binned into cells reachMm wide; a face is kept when a
-// non-empty cell meets its bounding box grown by reachMm.
+// and a few more. The points are binned into cells a quarter of the reach wide, and every cell
+// whose centre lies within reach + a cell's diagonal of a point's cell is marked; a face is kept
+// when a cell its bounding box meets is marked (a face point p within reach of a point q lies in
+// a cell whose centre is within |p − q| + one diagonal of the centre of q's cell).
 std::vector<int> facesWithinReach(const TriangleMesh& mesh, const std::vector<Vec3>& points,
                                   double reachMm) {
+    const double cellMm = reachMm / 4.0;
+    const double stampCells = reachMm / cellMm + std::sqrt(3.0);
+    const int stamp = static_cast<int>(std::ceil(stampCells));
     Vec3 lo = points.front(), hi = lo;
     for (const Vec3& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    const Eigen::Vector3i cells = ((hi - lo) / reachMm).cast<int>() + Eigen::Vector3i::Ones();
-    std::vector<char> occupied(size_t(cells.prod()), 0);
+    lo -= Vec3::Constant((stamp + 1) * cellMm);
+    hi += Vec3::Constant((stamp + 1) * cellMm);
+    const Eigen::Vector3i cells = ((hi - lo) / cellMm).cast<int>() + Eigen::Vector3i::Ones();
     const auto cellOf = [&](const Vec3& p) {
-        return ((p - lo) / reachMm).array().floor().cast<int>().matrix().eval();
+        return ((p - lo) / cellMm)
+            .array()
+            .floor()
+            .cast<int>()
+            .max(0)
+            .min((cells - Eigen::Vector3i::Ones()).array())
+            .matrix()
+            .eval();
     };
     const auto index = [&](const Eigen::Vector3i& c) {
         return (size_t(c.z()) * cells.y() + c.y()) * cells.x() + c.x();
     };
-    for (const Vec3& p : points)
-        occupied[index(cellOf(p).cwiseMin(cells - Eigen::Vector3i::Ones()))] = 1;
+    std::vector<char> occupied(size_t(cells.prod()), 0), marked(occupied.size(), 0);
+    for (const Vec3& p : points) occupied[index(cellOf(p))] = 1;
+    std::vector<Eigen::Vector3i> offsets;
+    for (int z = -stamp; z <= stamp; ++z)
+        for (int y = -stamp; y <= stamp; ++y)
+            for (int x = -stamp; x <= stamp; ++x)
+                if (Vec3(x, y, z).norm() <= stampCells) offsets.emplace_back(x, y, z);
+    for (int z = stamp; z < cells.z() - stamp; ++z)
+        for (int y = stamp; y < cells.y() - stamp; ++y)
+            for (int x = stamp; x < cells.x() - stamp; ++x)
+                if (occupied[index({x, y, z})])
+                    for (const Eigen::Vector3i& o : offsets)
+                        marked[index(Eigen::Vector3i(x, y, z) + o)] = 1;
     std::vector<int> out;
     for (int f = 0; f < mesh.faceCount(); ++f) {
         const Vec3 &a = mesh.corner(f, 0), &b = mesh.corner(f, 1), &c = mesh.corner(f, 2);
-        const Eigen::Vector3i from =
-            cellOf(a.cwiseMin(b).cwiseMin(c) - Vec3::Constant(reachMm)).cwiseMax(0);
-        const Eigen::Vector3i to = cellOf(a.cwiseMax(b).cwiseMax(c) + Vec3::Constant(reachMm))
-                                       .cwiseMin(cells - Eigen::Vector3i::Ones());
+        const Eigen::Vector3i from = cellOf(a.cwiseMin(b).cwiseMin(c));
+        const Eigen::Vector3i to = cellOf(a.cwiseMax(b).cwiseMax(c));
         bool near = false;
         for (int z = from.z(); z <= to.z() && !near; ++z)
             for (int y = from.y(); y <= to.y() && !near; ++y)
                 for (int x = from.x(); x <= to.x() && !near; ++x)
-                    near = occupied[index({x, y, z})] != 0;
+                    near = marked[index({x, y, z})] != 0;
         if (near) out.push_back(f);
     }
     return out;

@@ -126,5 +126,33 @@ TEST(ScanRegistration, ScanThatMissesThePreparationAreaIsRefused) {
     }
 }
 
+// The coverage searches only the after-scan's faces within reach of the preparation area
+// (docs/method.md §49): the same figure as over the whole registered scan, here for a crop that
+// leaves part of the preparation area bare.
+TEST(ScanRegistration, CoverageIsThatOfTheWholeScan) {
+    const Design& d = fdi11Design();
+    const RigidTransform motion = randomMotion(150.0, 8);
+    const TriangleMesh scan = moved(crownOf(d.layer.mesh, 10.0, 4.0), motion);
+    ScanRegistrationOptions options;
+    options.minCoverage = 0.0;
+    const ScanRegistration r = registerAfterScan(scan, d.target(), options);
+    EXPECT_LE(angleBetween(r.scanToDesign.rotation, motion.inverse().rotation), 0.1);
+    const SurfacePatch registered(moved(scan, r.scanToDesign));
+    double covered = 0.0, total = 0.0;
+    for (const int f : d.preparation) {
+        const Vec3 c =
+            (d.tooth.mesh.corner(f, 0) + d.tooth.mesh.corner(f, 1) + d.tooth.mesh.corner(f, 2)) /
+            3.0;
+        const std::optional<PatchPoint> m = registered.closestWithin(c, 2.0);
+        total += faceArea(d.tooth.mesh, f);
+        if (m && !m->onBorder) covered += faceArea(d.tooth.mesh, f);
+    }
+    std::cout << "coverage " << r.preparationCoverage << ", over the whole scan " << covered / total
+              << "\n";
+    EXPECT_GT(r.preparationCoverage, 0.2);
+    EXPECT_LT(r.preparationCoverage, 0.95);
+    EXPECT_NEAR(r.preparationCoverage, covered / total, 1e-6);
+}
+
 }  // namespace
 }  // namespace vp
