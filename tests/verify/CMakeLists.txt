@@ -5,6 +5,7 @@ vp_add_test(test_verify
   test_cut_preview.cpp
   test_simulate_command.cpp
   test_scan_registration.cpp
+  test_surface_patch.cpp
   test_after_cut_deviation.cpp
   test_touch_up.cpp
   test_after_scan_import.cpp
