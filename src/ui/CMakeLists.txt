@@ -38,6 +38,7 @@ add_library(vp_ui STATIC
   user_messages.cpp
   path_display.cpp
   path_legend.cpp
+  plane_handle.cpp
   verify_panel.cpp
   viewport_widget.cpp
   viewport_annotations.cpp

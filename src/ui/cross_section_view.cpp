@@ -153,7 +153,8 @@ void CrossSectionView::refresh() {
     update();
 }
 
-// The scan's outline in the plane and, at its ends along the picture's axes, their names.
+// The scan's outline in the plane and, at its ends along the picture's axes, their names; an
+// end facing away from the eye is behind the tooth, its name not shown (docs/method.md §51).
 void CrossSectionView::showOnModel() {
     ViewportWidget::Annotations a;
     if (shownOnModel_ && hasCut_ && !scan_.empty()) {
@@ -164,7 +165,7 @@ void CrossSectionView::showOnModel() {
             const auto end = std::max_element(
                 scan_.begin(), scan_.end(),
                 [&](const Vec3& p, const Vec3& q) { return p.dot(axes[k]) < q.dot(axes[k]); });
-            a.labels.push_back({*end, names_[k], false});
+            a.labels.push_back({*end, names_[k], false, axes[k]});  // hidden seen from behind
         }
     }
     viewport_->setAnnotations(objectName(), std::move(a));

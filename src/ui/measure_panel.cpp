@@ -97,7 +97,11 @@ MeasurePanel::MeasurePanel(std::shared_ptr<RobotSession> session, QWidget* paren
     auto* all = new QPushButton(tr("Measure all"), this);
     all->setObjectName("measureAll");
     all->setToolTip(tr("Touch every point n times with the robot and record its pose"));
-    auto* clear = new QPushButton(tr("Clear"), this);
+    auto* clear = new QPushButton(tr("Clear robot poses"), this);
+    clear->setObjectName("clearRobotPoses");
+    clear->setToolTip(
+        tr("Forgets the robot poses recorded at the feature points, and their "
+           "accuracy table"));
     buttons->addWidget(move, 0, 0);
     buttons->addWidget(record, 0, 1);
     buttons->addWidget(all, 1, 0);

@@ -27,8 +27,9 @@ namespace vp {
 namespace {
 
 const QString kOwner = QStringLiteral("measure");
-constexpr double kWallRadiusMm = 0.5;  // the wall's faces this near the click make its plane
-constexpr double kOffsetStepMm = 0.1;  // the section slider's step
+constexpr double kWallRadiusMm = 0.5;     // the wall's faces this near the click make its plane
+constexpr double kOffsetStepMm = 0.01;    // the section's offset, finer than a pixel's width
+constexpr double kOutlineMarginMm = 1.0;  // the dragged plane's outline beyond the tooth
 const Rgb kPointColour{1.0f, 0.95f, 0.35f};
 constexpr double kPointRadiusMm = 0.12;
 
@@ -76,8 +77,10 @@ MeasureTools::MeasureTools(ViewportWidget* viewport, DepthAt depthAt, LayerShown
         buttons->addWidget(button, k / 2, k % 2);  // two columns: the step's panel is narrow
         ++k;
     }
-    auto* clear = new QPushButton(tr("Clear"), onModel);
+    // Named by what it clears: the Measure step's other clear is the robot's poses.
+    auto* clear = new QPushButton(tr("Clear measurements"), onModel);
     clear->setObjectName("clearMeasurements");
+    clear->setToolTip(tr("Removes the distances, depths and wall angles drawn on the model"));
     connect(clear, &QPushButton::clicked, this, &MeasureTools::clearMeasurements);
     buttons->addWidget(clear, k / 2, k % 2);
     measureColumn->addLayout(buttons);
@@ -108,8 +111,12 @@ MeasureTools::MeasureTools(ViewportWidget* viewport, DepthAt depthAt, LayerShown
     auto* offsetRow = new QHBoxLayout;
     offset_ = new QSlider(Qt::Horizontal, clip);
     offset_->setObjectName("sectionOffset");
-    offset_->setToolTip(tr("Drag to move the section plane through the tooth"));
+    offset_->setToolTip(
+        tr("Drag to move the section plane through the tooth (or drag its grip in the view)"));
+    offset_->setSingleStep(10);  // the arrow keys: 0.1 mm
+    offset_->setPageStep(100);   // 1 mm
     offsetText_ = new QLabel(mmText(0.0), clip);
+    offsetText_->setObjectName("sectionOffsetText");
     offsetText_->setMinimumWidth(offsetText_->fontMetrics().horizontalAdvance("−10.00 mm"));
     offsetRow->addWidget(offset_, 1);
     offsetRow->addWidget(offsetText_);
@@ -305,20 +312,55 @@ void MeasureTools::setSection(Section section, double offsetMm) {
     const QSignalBlocker blockSlider(offset_), blockChoice(sectionChoice_);
     sectionChoice_->setCurrentIndex(static_cast<int>(section));
     offset_->setRange(int(std::floor(low / kOffsetStepMm)), int(std::ceil(high / kOffsetStepMm)));
-    offset_->setValue(int(std::lround(offsetMm / kOffsetStepMm)));
-    offsetMm_ = offset_->value() * kOffsetStepMm;
     const bool on = section != Section::None;
     offset_->setEnabled(on);
     clipAtSection_->setEnabled(on);
     sectionView_->setVisible(on);
+    moveSection(offsetMm);
+}
+
+// The plane at the slider's step nearest `offsetMm` within the tooth, the slider and its figure
+// following, cut and clipped again.
+void MeasureTools::moveSection(double offsetMm) {
+    const QSignalBlocker blockSlider(offset_);
+    offset_->setValue(int(std::lround(offsetMm / kOffsetStepMm)));  // clamped to the range
+    offsetMm_ = offset_->value() * kOffsetStepMm;
     offsetText_->setText(mmText(offsetMm_));
-    if (on) sectionView_->setPlane(sectionOrigin_ + offsetMm_ * sectionNormal_, sectionNormal_);
-    sectionView_->setShownOnModel(on && active_);
     updateClipPlanes();
+    sectionView_->setShownOnModel(section_ != Section::None && active_);
 }
 
 void MeasureTools::sectionFromControls() {
-    setSection(section_, offset_->value() * kOffsetStepMm);
+    moveSection(offset_->value() * kOffsetStepMm);
+}
+
+// The plane's outline: the rectangle in the plane, along the section picture's axes, around
+// what the tooth shows (the crown alone with the root hidden) seen along the normal, 1 mm
+// beyond it. It keeps its size as the plane moves.
+std::optional<DraggablePlane> MeasureTools::draggedPlane() const {
+    const TriangleMesh* mesh = viewport_->mesh();
+    if (section_ == Section::None || !sectionView_->hasCut() || !mesh) return std::nullopt;
+    const Vec3 up = sectionView_->upAxis(), across = sectionView_->acrossAxis();
+    const Vec3 at = sectionOrigin_ + offsetMm_ * sectionNormal_;
+    const CervicalLimit& crown = viewport_->cervicalLimit();
+    const double cervicalMm = crown.incisalTipMm - crown.crownLengthMm;
+    Eigen::Vector2d low = Eigen::Vector2d::Constant(1e300), high = -low;
+    for (const Vec3& p : mesh->positions) {
+        if (crownOnly_->isChecked() && p.dot(crown.incisal) < cervicalMm) continue;
+        const Eigen::Vector2d q((p - at).dot(across), (p - at).dot(up));
+        low = low.cwiseMin(q);
+        high = high.cwiseMax(q);
+    }
+    if (!(low.x() <= high.x())) return std::nullopt;
+    const Eigen::Vector2d middle = 0.5 * (low + high),
+                          half = 0.5 * (high - low) + Eigen::Vector2d::Constant(kOutlineMarginMm);
+    DraggablePlane plane;
+    plane.centre = at + middle.x() * across + middle.y() * up;
+    plane.halfWidth = half.x() * across;
+    plane.halfHeight = half.y() * up;
+    plane.normal = sectionNormal_;
+    plane.offsetMm = offsetMm_;
+    return plane;
 }
 
 void MeasureTools::setClipAtSection(bool clip) {
@@ -337,9 +379,13 @@ void MeasureTools::updateClipPlanes() {
         const Vec3 at = sectionOrigin_ + offsetMm_ * sectionNormal_;
         planes.push_back({-sectionNormal_, -sectionNormal_.dot(at)});
     }
-    if (!active_) return;
-    viewport_->setClipPlanes(planes);
-    sectionView_->refresh();  // the section of what is shown
+    if (active_) viewport_->setClipPlanes(planes);
+    // Cut after clipping: the section of what is shown.
+    if (section_ != Section::None)
+        sectionView_->setPlane(sectionOrigin_ + offsetMm_ * sectionNormal_, sectionNormal_);
+    if (active_)
+        viewport_->setDraggablePlane(draggedPlane(),
+                                     [this](double offsetMm) { moveSection(offsetMm); });
 }
 
 void MeasureTools::setActive(bool active) {
@@ -348,6 +394,7 @@ void MeasureTools::setActive(bool active) {
         viewport_->pickSurfacePoint(nullptr);
         viewport_->setAnnotations(kOwner, {});
         viewport_->setClipPlanes({});
+        viewport_->setDraggablePlane(std::nullopt, nullptr);
         sectionView_->setShownOnModel(false);
         return;
     }

@@ -6,7 +6,9 @@
 // (margin_wall_angle.h). Each result is drawn on the model, its figures in a label next to what
 // it measures, until cleared. And the clipping: the crown alone (the root beyond the cervical
 // line hidden) and a section plane fixed in the tooth's frame, moved along its normal by a
-// slider, optionally hiding the tooth in front of it, with its cross-section drawn to scale.
+// slider or by dragging its grip in the viewport (plane_handle.h, docs/method.md §51), the
+// model clipped and cut as it moves, optionally hiding the tooth in front of it, with its
+// cross-section drawn to scale.
 
 #include <QString>
 #include <QWidget>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "mesh/triangle_mesh.h"
+#include "plane_handle.h"
 #include "render/renderer.h"
 
 class QCheckBox;
@@ -77,7 +80,7 @@ class MeasureTools : public QWidget {
     /// The section plane through the crown's centre, by the normal it is taken along.
     enum class Section { None, LabioPalatal, MesioDistal, AcrossTheCrown };
     /// Shows the section `section` moved `offsetMm` along its normal (mesial, labial or
-    /// incisal); the slider follows, within the tooth's extent.
+    /// incisal); the slider follows, within the tooth's extent, in 0.01 mm steps.
     void setSection(Section section, double offsetMm = 0.0);
     Section section() const { return section_; }
     double sectionOffsetMm() const { return offsetMm_; }
@@ -93,6 +96,11 @@ class MeasureTools : public QWidget {
     void updateClipPlanes();
     void setMessage(const QString& text);
     void sectionFromControls();
+    /// Moves the section shown to `offsetMm` (the slider's step and range): the slider, the
+    /// picture, the outline on the model, the clipping and the grip follow.
+    void moveSection(double offsetMm);
+    /// The section's plane with its outline for the viewport's grip; none without a section.
+    std::optional<DraggablePlane> draggedPlane() const;
     /// The shown mesh's connectivity and closest points, made again when it changed.
     bool prepareSurface();
 

@@ -1,11 +1,14 @@
-// The viewport's tool annotations and clip planes (viewport_widget.h): the marks and lines go
-// to the renderer with the other overlays, the labels are widgets over the viewport placed
-// beside their points after every frame, like the margin points' numbers.
+// The viewport's tool annotations, clip planes and dragged plane (viewport_widget.h): the marks
+// and lines go to the renderer with the other overlays, the labels are widgets over the
+// viewport placed beside their points after every frame, like the margin points' numbers, and
+// so is the dragged plane's handle.
 
 #include <QLabel>
 #include <QVariant>
 #include <algorithm>
+#include <cmath>
 
+#include "margin_points_model.h"
 #include "mesh/errors.h"
 #include "user_messages.h"
 #include "viewport_widget.h"
@@ -22,6 +25,9 @@ constexpr const char* kHighlightedLabelStyle =
     "padding: 1px 4px; font-size: 9pt; font-weight: bold; }";
 
 constexpr double kOnPlaneMm = 1e-3;
+constexpr int kLabelGapPixels = 8;  // between a label and its point
+constexpr int kPointPixels = 6;     // a margin point's sphere covers this far around its centre
+const double kFacingAwayCos = std::cos(30.0 * M_PI / 180.0);
 
 }  // namespace
 
@@ -57,6 +63,19 @@ bool ViewportWidget::clippedAway(const Vec3& p) const {
     return std::any_of(clipPlanes_.begin(), clipPlanes_.end(), [&](const ClipPlane& c) {
         return c.normal.dot(p) < c.offsetMm - kOnPlaneMm;
     });
+}
+
+void ViewportWidget::setDraggablePlane(std::optional<DraggablePlane> plane,
+                                       std::function<void(double)> dragged) {
+    if (!planeHandle_) planeHandle_ = new PlaneHandle(this);
+    planeDragged_ = std::move(dragged);
+    if (!plane && gesture_ == Gesture::DragPlane) gesture_ = Gesture::None;
+    planeHandle_->setPlane(std::move(plane));
+    placePlaneHandle();
+}
+
+void ViewportWidget::placePlaneHandle() {
+    if (planeHandle_) planeHandle_->place(camera_, devicePixelRatioF());
 }
 
 // What lies beyond a clip plane goes with the mesh there: marks left out, lines broken into
@@ -118,19 +137,71 @@ void ViewportWidget::updateAnnotationLabels() {
     placeAnnotationLabels();
 }
 
-// Above right of the point, kept inside the viewport; hidden with its point when a clip plane
-// hides that.
+// Beside its point, on the first side where it covers no other label, margin point, point
+// number or the plane's grip (labels placed earlier keep their places); where every side does, on
+// the side it covers least. Hidden with its point when a clip plane hides that, and when its end
+// faces away from the eye (Label::facing).
 void ViewportWidget::placeAnnotationLabels() {
+    placePlaneHandle();
+    std::vector<QRect> taken;
+    for (const QLabel* number : numberLabels_)
+        if (!number->isHidden()) taken.push_back(number->geometry());
+    for (const QLabel* warning : warningLabels_)
+        if (!warning->isHidden()) taken.push_back(warning->geometry());
+    if (!messageLabel_->isHidden()) taken.push_back(messageLabel_->geometry());
+    for (const Vec3& p : points_->points())
+        taken.push_back(QRect(widgetPosition(p).toPoint() - QPoint(kPointPixels, kPointPixels),
+                              QSize(2 * kPointPixels + 1, 2 * kPointPixels + 1)));
+    if (planeHandle_ && planeHandle_->hasGrip() && !planeHandle_->isHidden()) {
+        const QPoint grip = planeHandle_->gripPosition().toPoint();
+        const int r = int(std::ceil(PlaneHandle::kGripRadiusPixels)) + 1;
+        taken.push_back(QRect(grip - QPoint(r, r), QSize(2 * r + 1, 2 * r + 1)));
+    }
+    const Vec3 eye = camera_.eye();
     size_t k = 0;
     for (const auto& entry : annotations_)
         for (const Annotations::Label& l : entry.second.labels) {
             QLabel* label = annotationLabels_[k++];
-            const QPoint at = widgetPosition(l.at).toPoint() + QPoint(8, -8 - label->height());
-            label->move(std::clamp(at.x(), 2, std::max(2, width() - label->width() - 2)),
-                        std::clamp(at.y(), 2, std::max(2, height() - label->height() - 2)));
-            label->setVisible(!clippedAway(l.at));
+            const bool behind = l.facing.squaredNorm() > 0.0 &&
+                                l.facing.dot((l.at - eye).normalized()) > kFacingAwayCos;
+            label->setVisible(!clippedAway(l.at) && !behind);
+            if (label->isHidden()) continue;
+            const QRect place = freePlace(widgetPosition(l.at).toPoint(), label->size(), taken);
+            label->move(place.topLeft());
+            taken.push_back(place);
             label->raise();
         }
+}
+
+// The sides tried, nearest first: above right (where a label reads as belonging to its point),
+// the other corners, then above, below and beside; then the same three times as far out.
+QRect ViewportWidget::freePlace(const QPoint& point, const QSize& size,
+                                const std::vector<QRect>& taken) const {
+    const int w = size.width(), h = size.height();
+    QRect best;
+    long bestCover = -1;
+    for (const int gap : {kLabelGapPixels, 3 * kLabelGapPixels}) {
+        const QPoint sides[] = {{gap, -gap - h},        {gap, gap},
+                                {-gap - w, -gap - h},   {-gap - w, gap},
+                                {-w / 2, -2 * gap - h}, {-w / 2, 2 * gap},
+                                {2 * gap, -h / 2},      {-2 * gap - w, -h / 2}};
+        for (const QPoint& side : sides) {
+            const QPoint at = point + side;
+            const QRect r(std::clamp(at.x(), 2, std::max(2, width() - w - 2)),
+                          std::clamp(at.y(), 2, std::max(2, height() - h - 2)), w, h);
+            long cover = 0;
+            for (const QRect& t : taken) {
+                const QRect both = r & t;
+                if (!both.isEmpty()) cover += long(both.width()) * both.height();
+            }
+            if (cover == 0) return r;
+            if (bestCover < 0 || cover < bestCover) {
+                bestCover = cover;
+                best = r;
+            }
+        }
+    }
+    return best;
 }
 
 }  // namespace vp

@@ -5,6 +5,7 @@
 //   left click on the scan       adds a margin point (into the segment it lengthens least)
 //   left drag on a point         moves it along the surface
 //   right click on a point       removes it; Delete or Backspace removes the selected one
+//   left drag on a plane's grip  moves the plane along its normal (setDraggablePlane)
 //   left drag elsewhere          orbits; middle or right drag, or shift + left drag, pans
 //   wheel                        zooms
 // Positions in the public functions are widget coordinates (logical pixels).
@@ -27,6 +28,7 @@
 #include "design/margin_shape.h"
 #include "mesh/closest_point.h"
 #include "mesh/triangle_mesh.h"
+#include "plane_handle.h"
 #include "render/camera.h"
 #include "render/interaction_detail.h"
 #include "render/renderer.h"
@@ -144,6 +146,10 @@ class ViewportWidget : public QOpenGLWidget {
             Vec3 at = Vec3::Zero();  ///< the point labelled, mm
             QString text;
             bool highlighted = false;  ///< drawn in the highlight style (the chosen row)
+            /// The way the labelled end faces (unit; zero: none). Seen from behind, within 30°
+            /// of the line of sight, the label is hidden: its point lies behind the model and
+            /// the opposite end's label stands where it would (a section seen edge on).
+            Vec3 facing = Vec3::Zero();
         };
         std::vector<Mark> marks;
         std::vector<std::vector<Vec3>> lines;
@@ -163,6 +169,14 @@ class ViewportWidget : public QOpenGLWidget {
     /// Whether a clip plane hides model point p (more than 1 µm beyond it, so a point on a
     /// plane stays). The annotations' marks, lines and labels there are hidden with the mesh.
     bool clippedAway(const Vec3& p) const;
+    /// A plane the user drags along its normal (plane_handle.h, docs/method.md §51): its
+    /// outline and grip drawn over the view; a left drag of the grip calls `dragged` with the
+    /// plane's offset at the press plus the movement along the normal, mm, and the owner sets
+    /// the plane again to follow. A margin point within grabbing distance is grabbed instead.
+    /// None: no handle.
+    void setDraggablePlane(std::optional<DraggablePlane> plane,
+                           std::function<void(double offsetMm)> dragged);
+    const PlaneHandle* planeHandle() const { return planeHandle_; }
 
     const Camera& camera() const { return camera_; }
     /// The camera as the user left it (pose, standard view, whether navigated since), to put
@@ -217,7 +231,7 @@ class ViewportWidget : public QOpenGLWidget {
     void keyPressEvent(QKeyEvent* event) override;
 
   private:
-    enum class Gesture { None, Pending, Orbit, Pan, MovePoint };
+    enum class Gesture { None, Pending, Orbit, Pan, MovePoint, DragPlane };
 
     void uploadMesh();
     void updateOverlays();
@@ -233,6 +247,11 @@ class ViewportWidget : public QOpenGLWidget {
     void uploadAnnotations();
     void updateAnnotationLabels();
     void placeAnnotationLabels();
+    /// Where a label of `size` beside widget point `point` covers least of `taken`.
+    QRect freePlace(const QPoint& point, const QSize& size, const std::vector<QRect>& taken) const;
+    void placePlaneHandle();
+    /// The cursor and the grip's highlight for the pointer resting at `position`.
+    void showHover(const QPointF& position);
     void settle();
     void updateToolPath();
     void placeLegend();
@@ -293,6 +312,11 @@ class ViewportWidget : public QOpenGLWidget {
     std::vector<std::pair<QString, Annotations>> annotations_;  ///< by owner, in first-set order
     std::vector<QLabel*> annotationLabels_;
     std::vector<ClipPlane> clipPlanes_;
+    PlaneHandle* planeHandle_ = nullptr;  ///< made with the first plane set
+    std::function<void(double)> planeDragged_;
+    double planeDragFromMm_ = 0.0;  ///< the plane's offset at the press
+    QPointF planeDragDirection_;
+    double planeDragPixelsPerMm_ = 1.0;
 
     QTimer* restTimer_ = nullptr;
     bool interacting_ = false;

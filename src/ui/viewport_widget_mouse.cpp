@@ -1,5 +1,6 @@
 // The mouse and keys in the viewport: camera gestures, margin points added, moved and removed,
-// one-shot surface picks; and the conversions between widget, device and world positions.
+// one-shot surface picks, the dragged plane's grip; and the conversions between widget, device
+// and world positions.
 #include <QKeyEvent>
 #include <QLineF>
 #include <QMouseEvent>
@@ -72,7 +73,29 @@ void ViewportWidget::mousePressEvent(QMouseEvent* event) {
             points_->setSelected(index);
         }
     }
+    // The plane's grip after the margin points: a point is the design, the plane a view of it.
+    if (gesture_ == Gesture::Pending && button_ == Qt::LeftButton &&
+        !(event->modifiers() & Qt::ShiftModifier) && planeHandle_ &&
+        planeHandle_->grips(pressPosition_)) {
+        gesture_ = Gesture::DragPlane;
+        planeDragFromMm_ = planeHandle_->plane()->offsetMm;
+        planeDragDirection_ = planeHandle_->dragDirection();
+        planeDragPixelsPerMm_ = planeHandle_->pixelsPerMm();
+        planeHandle_->setHighlighted(true);
+    }
     event->accept();
+}
+
+// Over the grip the cursor shows the way it moves; elsewhere the pick's cross or the arrow.
+void ViewportWidget::showHover(const QPointF& position) {
+    const bool onGrip = planeHandle_ && planeHandle_->grips(position);
+    if (planeHandle_) planeHandle_->setHighlighted(onGrip);
+    if (onGrip)
+        setCursor(planeHandle_->cursorShape());
+    else if (pick_)
+        setCursor(Qt::CrossCursor);
+    else
+        unsetCursor();
 }
 
 void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
@@ -104,7 +127,19 @@ void ViewportWidget::mouseMoveEvent(QMouseEvent* event) {
                 dragMoved_ = true;
             }
             break;
+        case Gesture::DragPlane:
+            // The plane keeps the press's scale, so the grip stays under the cursor.
+            // A copy: the owner sets the plane, and with it this function, again.
+            if (const auto dragged = planeDragged_) {
+                beginInteraction();
+                dragged(planeDragFromMm_ +
+                        QPointF::dotProduct(position - pressPosition_, planeDragDirection_) /
+                            planeDragPixelsPerMm_);
+            }
+            break;
         case Gesture::None:
+            if (!(event->buttons() & Qt::LeftButton)) showHover(position);
+            return;
         case Gesture::Pending:
             return;
     }
@@ -117,6 +152,8 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
     if (gesture == Gesture::MovePoint) {
         const Vec3 to = points_->points()[dragIndex_];
         if (dragMoved_ && to != dragFrom_) points_->move(dragIndex_, dragFrom_, to);
+    } else if (gesture == Gesture::DragPlane) {
+        showHover(event->localPos());
     } else if (gesture == Gesture::Pending && button_ == Qt::LeftButton && pick_) {
         if (const auto p = surfacePointAt(pressPosition_)) {
             const auto picked = std::move(pick_);

@@ -14,6 +14,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSlider>
 #include <QTest>
 #include <algorithm>
 #include <cmath>
@@ -69,6 +70,17 @@ int fromBackground(const QImage& image, const QPoint& p) {
     return std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) +
            std::abs(a.blue() - b.blue());
 }
+
+// How far a widget point lies from a label's rectangle (0 inside it).
+double distanceTo(const QRect& r, const QPointF& p) {
+    const double dx = std::max({r.left() - p.x(), 0.0, p.x() - r.right()});
+    const double dy = std::max({r.top() - p.y(), 0.0, p.y() - r.bottom()});
+    return std::hypot(dx, dy);
+}
+
+// A label stands beside its point: its rectangle at most 48 px from it, the farthest side tried
+// (twice three gaps of 8 px, docs/method.md §51), and a pixel's rounding.
+constexpr double kBesidePixels = 50.0;
 
 }  // namespace
 
@@ -346,7 +358,7 @@ TEST_F(MeasureToolsTest, SectionPlaneStaysFixedInTheModelWhenTheViewTurns) {
     for (size_t k = 0; k < outline.labels.size(); ++k) {
         const QLabel* label = viewport()->annotationLabels()[k];
         const QPointF p = viewport()->widgetPosition(outline.labels[k].at);
-        EXPECT_LT(QLineF(p, label->geometry().bottomLeft()).length(), 30.0) << k;
+        EXPECT_LE(distanceTo(label->geometry(), p), kBesidePixels) << k;
     }
 
     // Back in the labial view, the mesial vertices seen before are picked no more.
@@ -365,6 +377,154 @@ TEST_F(MeasureToolsTest, SectionPlaneStaysFixedInTheModelWhenTheViewTurns) {
     for (const auto& segment : crownOutline.lines)
         for (const Vec3& p : segment)
             EXPECT_GE(p.dot(crown.incisal), crown.incisalTipMm - crown.crownLengthMm - 1e-3);
+}
+
+// The section's grip, dragged in the labial view where the labio-palatal plane is seen edge on:
+// the cursor shows the way it moves over the grip; the plane moves by the mouse's movement along
+// the normal's image over its pixels per mm (read off the camera here, at the plane's centre),
+// within a pixel and a half and half the slider's step; the slider and its figure show it; the
+// tooth between the two planes, drawn before, is background after and picked no more; the
+// outline on the model lies in the new plane.
+TEST_F(MeasureToolsTest, DraggingTheSectionsGripMovesThePlaneAndClipsTheToothLive) {
+    viewport()->setView(ToothView::Labial);
+    tools_->setCrownOnly(true);
+    tools_->setSection(MeasureTools::Section::LabioPalatal, 0.0);
+    tools_->setClipAtSection(true);
+    waitForFrame();
+    const PlaneHandle* handle = viewport()->planeHandle();
+    ASSERT_TRUE(handle && handle->hasGrip() && handle->isVisible());
+    CrossSectionView* section = tools_->sectionView();
+    const Vec3 n = section->planeNormal(), centre = section->planePoint();
+    const QPointF image =
+        viewport()->widgetPosition(centre + 0.5 * n) - viewport()->widgetPosition(centre - 0.5 * n);
+    const double pixelsPerMm = std::hypot(image.x(), image.y());
+    ASSERT_GT(pixelsPerMm, 10.0) << "seen edge on, the normal lies across the screen";
+    const QPoint grip = handle->gripPosition().toPoint();
+    ASSERT_TRUE(viewport()->rect().contains(grip));
+
+    // Hover: the resize cursor along the normal's image; off the grip the arrow again.
+    QTest::mouseMove(viewport(), grip + QPoint(60, 60));
+    EXPECT_EQ(viewport()->cursor().shape(), Qt::ArrowCursor);
+    QTest::mouseMove(viewport(), grip);
+    EXPECT_EQ(viewport()->cursor().shape(), Qt::SizeHorCursor);
+
+    // 1.5 mm towards distal (against the normal): the slab the plane leaves is clipped.
+    const QPointF towards = -image / pixelsPerMm;
+    const QPoint move = (towards * 1.5 * pixelsPerMm).toPoint();
+    const double expectedMm = QPointF::dotProduct(QPointF(move), -towards) / pixelsPerMm;
+    const Vec3 slab = centre - 0.75 * n;  // between the two planes, inside the crown
+    const QPoint slabPixel = viewport()->widgetPosition(slab).toPoint();
+    const QImage before = viewport()->grabFramebuffer();
+    const auto hitBefore = viewport()->surfacePointAt(slabPixel);
+    ASSERT_TRUE(hitBefore);
+
+    QTest::mousePress(viewport(), Qt::LeftButton, Qt::NoModifier, grip);
+    moveHoldingLeft(viewport(), grip, grip + move, 8);
+    QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::NoModifier, grip + move);
+    waitForFrame();
+    const double tolerance = 1.5 / pixelsPerMm + 0.005;
+    std::printf("[drag] %.1f px per mm: moved %d,%d px, plane %.4f mm (expected %.4f ± %.4f)\n",
+                pixelsPerMm, move.x(), move.y(), tools_->sectionOffsetMm(), expectedMm, tolerance);
+    EXPECT_NEAR(tools_->sectionOffsetMm(), expectedMm, tolerance);
+    const auto* slider = tools_->findChild<QSlider*>("sectionOffset");
+    ASSERT_TRUE(slider);
+    EXPECT_NEAR(slider->value() * 0.01, tools_->sectionOffsetMm(), 1e-9);
+    const auto* figure = tools_->findChild<QLabel*>("sectionOffsetText");
+    ASSERT_TRUE(figure);
+    EXPECT_EQ(figure->text(), QString::number(tools_->sectionOffsetMm(), 'f', 2) + " mm");
+    EXPECT_TRUE(section->planePoint().isApprox(centre + tools_->sectionOffsetMm() * n, 1e-9));
+    for (const auto& segment : viewport()->annotations("measureSection").lines)
+        for (const Vec3& p : segment) EXPECT_NEAR((p - section->planePoint()).dot(n), 0.0, 1e-6);
+
+    const QImage after = viewport()->grabFramebuffer();
+    if (const auto hit = viewport()->surfacePointAt(slabPixel)) {
+        EXPECT_LE((*hit - section->planePoint()).dot(n), 1e-6) << "a pick beyond the plane";
+    }
+    // The background there: the frame with the whole tooth clipped away (the overlays stay).
+    const std::vector<ClipPlane> planes = viewport()->clipPlanes();
+    viewport()->setClipPlanes({{n, n.dot(centre) + 100.0}});
+    waitForFrame();
+    const QImage empty = viewport()->grabFramebuffer();
+    viewport()->setClipPlanes(planes);
+    const auto difference = [&](const QImage& a) {
+        const QColor p = a.pixelColor(slabPixel), q = empty.pixelColor(slabPixel);
+        return std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) +
+               std::abs(p.blue() - q.blue());
+    };
+    std::printf("[drag] the pixel between the planes: %d from the background before, %d after\n",
+                difference(before), difference(after));
+    EXPECT_GT(difference(before), 60) << "the tooth was drawn there";
+    EXPECT_LE(difference(after), 3) << "clipped: the background shows";
+}
+
+// Where the grip lies over a margin point, a press there grabs the point (the design) and the
+// drag moves it, one edit; the plane stays.
+TEST_F(MeasureToolsTest, AMarginPointUnderTheGripIsGrabbedFirst) {
+    viewport()->setView(ToothView::Labial);
+    waitForFrame();
+    const int point = 0;
+    const Vec3 p = window_->marginPoints()->points()[point];
+    double draggedTo = std::nan("");
+    DraggablePlane plane;  // a small outline about the point: the grip on it
+    plane.centre = p;
+    plane.halfWidth = 0.01 * viewport()->directions().labial;
+    plane.halfHeight = 0.01 * viewport()->directions().incisal;
+    plane.normal = viewport()->directions().mesial;
+    viewport()->setDraggablePlane(plane, [&](double mm) { draggedTo = mm; });
+    waitForFrame();
+    const PlaneHandle* handle = viewport()->planeHandle();
+    ASSERT_TRUE(handle->hasGrip());
+    const QPoint at = viewport()->widgetPosition(p).toPoint();
+    ASSERT_LT(QLineF(handle->gripPosition(), at).length(), 2.0);
+    ASSERT_TRUE(handle->grips(at));
+    leftDrag(viewport(), at, at + QPoint(0, -25));
+    EXPECT_TRUE(std::isnan(draggedTo)) << "the plane was dragged to " << draggedTo;
+    EXPECT_GT((window_->marginPoints()->points()[point] - p).norm(), 0.3) << "the point moved";
+    // Off the points the grip takes the press.
+    plane.centre = viewport()->directions().crownCentre + 6.0 * viewport()->directions().mesial;
+    viewport()->setDraggablePlane(plane, [&](double mm) { draggedTo = mm; });
+    waitForFrame();
+    ASSERT_TRUE(handle->hasGrip());
+    const QPoint grip = handle->gripPosition().toPoint();
+    leftDrag(viewport(), grip, grip + QPoint(20, 0));
+    EXPECT_FALSE(std::isnan(draggedTo));
+}
+
+// Crown only and the labio-palatal section in the labial view, where its plane is seen edge
+// on: the palatal end, behind the tooth, is not named (its label would stand on the labial
+// one); no two labels overlap, nor a label a margin point's number; from mesial, face on, all
+// four ends are named.
+TEST_F(MeasureToolsTest, SectionLabelsOverlapNeitherEachOtherNorThePointNumbers) {
+    tools_->setCrownOnly(true);
+    tools_->setSection(MeasureTools::Section::LabioPalatal, 0.5);
+    const QString names[] = {"cervical", "incisal", "labial", "palatal"};
+    const auto shownLabels = [&] {
+        std::vector<const QLabel*> shown;
+        for (const QLabel* label : viewport()->annotationLabels())
+            if (!label->isHidden()) shown.push_back(label);
+        return shown;
+    };
+    for (const ToothView view : {ToothView::Labial, ToothView::Mesial}) {
+        viewport()->setView(view);
+        waitForFrame();
+        const auto labels = viewport()->annotationLabels();
+        ASSERT_EQ(labels.size(), 4u);
+        for (size_t k = 0; k < 4; ++k) {
+            EXPECT_EQ(labels[k]->text(), names[k]);
+            const bool palatalHidden = view == ToothView::Labial && k == 3;
+            EXPECT_EQ(labels[k]->isHidden(), palatalHidden) << names[k].toStdString();
+        }
+        const auto shown = shownLabels();
+        for (size_t a = 0; a < shown.size(); ++a) {
+            for (size_t b = a + 1; b < shown.size(); ++b)
+                EXPECT_FALSE(shown[a]->geometry().intersects(shown[b]->geometry()))
+                    << shown[a]->text().toStdString() << " on " << shown[b]->text().toStdString();
+            for (const QLabel* number : viewport()->pointNumbers())
+                EXPECT_FALSE(shown[a]->geometry().intersects(number->geometry()))
+                    << shown[a]->text().toStdString() << " on point "
+                    << number->text().toStdString();
+        }
+    }
 }
 
 // The Check step's dragged section: once dragged, the line on the screen gives way to the
@@ -416,7 +576,7 @@ TEST_F(MeasureToolsTest, FeaturePointsDrawnAndTheChosenOneHighlighted) {
         EXPECT_EQ(drawn.marks[k].radiusMm > 0.3, k == 2) << k;
         const QPointF p = viewport()->widgetPosition(features[k].position);
         if (viewport()->rect().contains(p.toPoint())) {
-            EXPECT_LT(QLineF(p, labels[k]->geometry().bottomLeft()).length(), 20.0) << k;
+            EXPECT_LE(distanceTo(labels[k]->geometry(), p), kBesidePixels) << k;
         }
     }
     // The chosen point's mark is drawn orange where it projects, and when another is chosen,
