@@ -22,6 +22,7 @@ add_library(vp_app STATIC
   robot_run.cpp
   run_record.cpp
   robot_session.cpp
+  scorecard_text.cpp
   tooth_design.cpp
 )
 target_include_directories(vp_app PUBLIC ${PROJECT_SOURCE_DIR}/src

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "design/number_text.h"
+#include "scorecard_text.h"
 
 namespace vp {
 
@@ -146,12 +147,6 @@ std::string scorecardCheckName(const std::string& key) {
 
 namespace {
 
-// A scorecard figure in its unit, with the decimals the window shows.
-std::string scorecardFigure(double value, const std::string& unit) {
-    const int decimals = unit == "mm" ? 3 : unit == "mm²" ? 2 : unit == "°" ? 1 : 0;
-    return fixedText(value, decimals) + (unit.empty() ? "" : " " + unit);
-}
-
 std::string thicknesses(const EnamelModel& model) {
     return fixedText(model.thirdsMm[0], 2) + " / " + fixedText(model.thirdsMm[1], 2) + " / " +
            fixedText(model.thirdsMm[2], 2) + " mm";
@@ -220,8 +215,8 @@ ReportGuidance reportGuidance(const DesignProject& project, const GuidanceFigure
                        fixedText(figures.checkedDepthMm, 2) + " mm layer (the deepest).";
     for (const ScorecardLine& l : figures.scorecard->lines)
         g.scorecard.push_back({scorecardCheckName(l.check), checkStatusName(l.status),
-                               scorecardFigure(l.value, l.unit), scorecardFigure(l.limit, l.unit),
-                               l.note});
+                               scorecardFigureText(l.value, l.unit),
+                               scorecardFigureText(l.limit, l.unit), l.note});
     return g;
 }
 

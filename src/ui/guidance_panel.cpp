@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "app/scorecard_text.h"
 #include "background_task.h"
 #include "colour_legend.h"
 #include "design/margin_proposal.h"
@@ -74,12 +75,6 @@ QString checkName(const std::string& key) {
     for (const auto& [k, name] : names)
         if (key == k) return QCoreApplication::translate("GuidancePanel", name);
     return QString::fromStdString(key);
-}
-
-QString figure(double value, const std::string& unit) {
-    const int digits = unit == "mm" ? 3 : unit == "°" ? 1 : unit == "mm²" ? 2 : 0;
-    const QString u = QString::fromStdString(unit);
-    return QString::number(value, 'f', digits) + (u.isEmpty() ? QString() : " " + u);
 }
 
 QString millimetres(double mm, int digits = 2) {
@@ -571,8 +566,10 @@ void GuidancePanel::showScorecard() {
         status->setForeground(statusColour(l.status));
         cardTable_->setItem(r, 0, name);
         cardTable_->setItem(r, 1, status);
-        cardTable_->setItem(r, 2, resultCell(figure(l.value, l.unit)));
-        cardTable_->setItem(r, 3, resultCell(figure(l.limit, l.unit)));
+        cardTable_->setItem(
+            r, 2, resultCell(QString::fromStdString(scorecardFigureText(l.value, l.unit))));
+        cardTable_->setItem(
+            r, 3, resultCell(QString::fromStdString(scorecardFigureText(l.limit, l.unit))));
         for (int c = 0; c < 4; ++c)
             cardTable_->item(r, c)->setToolTip(QString::fromStdString(l.note));
     }

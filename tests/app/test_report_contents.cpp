@@ -215,7 +215,8 @@ TEST(ReportContents, GivesTheGuidanceWithTheInsertionAxisTheEnamelAndTheScorecar
     card.lines = {{"margin_smooth", CheckStatus::Pass, 12.345, 30.0, "°", "largest turn"},
                   {"depth_cervical", CheckStatus::Warning, 0.2876, 0.5, "mm", "thinnest veneer"},
                   {"undercuts", CheckStatus::Fail, 1.2345, 0.0, "mm²", "block-out needed"},
-                  {"plan_coverage", CheckStatus::Pass, 0.0, 0.0, "vertices", "uncovered"}};
+                  {"plan_coverage", CheckStatus::Pass, 0.0, 0.0, "vertices", "uncovered"},
+                  {"plan", CheckStatus::Fail, 0.0, 0.0, "", "not planned: no margin"}};
     UndercutMap undercuts;
     undercuts.undercutAreaMm2 = 1.2345;
     undercuts.undercutMaxMm = 0.08765;
@@ -252,7 +253,7 @@ TEST(ReportContents, GivesTheGuidanceWithTheInsertionAxisTheEnamelAndTheScorecar
         << g.material;
     EXPECT_EQ(g.overall, "fail");
     EXPECT_EQ(g.scorecardTitle, "Overall fail, for the 0.45 mm layer (the deepest).");
-    ASSERT_EQ(g.scorecard.size(), 4u);
+    ASSERT_EQ(g.scorecard.size(), 5u);
     const auto expectLine = [&](size_t k, const char* check, const char* status, const char* value,
                                 const char* limit) {
         EXPECT_EQ(g.scorecard[k].check, check);
@@ -264,6 +265,7 @@ TEST(ReportContents, GivesTheGuidanceWithTheInsertionAxisTheEnamelAndTheScorecar
     expectLine(1, "Depth, cervical third", "warning", "0.288 mm", "0.500 mm");
     expectLine(2, "Undercuts along the insertion axis", "fail", "1.23 mm²", "0.00 mm²");
     expectLine(3, "Bur path coverage", "pass", "0 vertices", "0 vertices");
+    expectLine(4, "Bur path", "fail", "\u2014", "\u2014");  // nothing planned: no figure
     EXPECT_EQ(g.scorecard[1].note, "thinnest veneer");
 
     // Without the Check step's figures the settings stay, and the report says why.

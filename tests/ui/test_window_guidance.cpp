@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -101,6 +102,12 @@ TEST_F(GuidanceTest, AProposedMarginIsOneUndoableEditAndTheScorecardFollowsADrag
     const double beforeMm = before->value;
     EXPECT_NEAR(beforeMm, 0.8, 0.1) << "the proposal keeps its cervical offset";
     EXPECT_NE(guidance()->scorecardText().indexOf("Cervical line"), -1);
+    // Nothing planned yet: the plan's line has neither figure nor limit.
+    const QStringList rows = guidance()->scorecardText().split('\n');
+    const auto plan = std::find_if(rows.begin(), rows.end(),
+                                   [](const QString& row) { return row.startsWith("Bur path  "); });
+    ASSERT_NE(plan, rows.end()) << guidance()->scorecardText().toStdString();
+    EXPECT_TRUE(plan->endsWith(QString::fromUtf8("  \u2014  \u2014"))) << plan->toStdString();
 
     // Drag the middle cervical point 0.5 mm toward the root on the screen.
     const int point = 8;
