@@ -241,6 +241,47 @@ TEST(PlanTableTest, KeyColumnsFitAndEachFigureShowsItsLimitInItsColour) {
     EXPECT_TRUE(overcut.endsWith("(limit 0.40)")) << overcut.toStdString();
 }
 
+// The Robot step's status at the smallest sizes the window is drawn at: with the longest
+// message a stop gives (its reason, the last point, resume or start again, the robot's state
+// unknown) and the current layer and point, Send, the progress, the current point and the whole
+// message are in sight; the rest of the step scrolls.
+class RobotStatusLayoutTest : public LayoutTest {};
+
+TEST_P(RobotStatusLayoutTest, TheLongestStopMessageStaysWholeInSight) {
+    ASSERT_TRUE(window_->openFile(kBundledScan));
+    ASSERT_TRUE(showAndWaitForFrame(*window_, GetParam()));
+    ASSERT_TRUE(window_->showStep("robot"));
+    RobotPanel* robot = window_->robotPanel();
+    auto* message = robot->statusBox()->findChild<QLabel*>("robotMessage");
+    ASSERT_NE(message, nullptr);
+    robot->currentLabel()->setText("Layer 2 (2 of 3): point 1234 of 2345");
+    message->setText(
+        "Layer 2 stopped (emergency stop) on the simulated robot: the emergency stop was "
+        "pressed\nLast executed point: 1234 of 2345.\nCheck the tooth and the robot. Resume "
+        "layer 2 from point 1235 (homing, then down into the cut from above the stop position), "
+        "or start layer 2 again from point 1 (homing first).\nThe robot's state is unknown: "
+        "switch it off at the power switch.");
+    QTest::qWait(100);
+    auto* scroll = qobject_cast<QScrollArea*>(robot->parentWidget()->parentWidget());
+    ASSERT_NE(scroll, nullptr) << "the panel scrolls";
+    EXPECT_GT(scroll->verticalScrollBar()->maximum(), 0) << "the rest scrolls";
+    EXPECT_TRUE(fullyShown(robot->stopButton(), window_.get()));
+    EXPECT_TRUE(fullyShown(robot->sendButton(), window_.get()));
+    EXPECT_TRUE(fullyShown(robot->progressBar(), window_.get()));
+    EXPECT_TRUE(fullyShown(robot->currentLabel(), window_.get()));
+    EXPECT_TRUE(fullyShown(message, window_.get()));
+    // The whole text: the label is as tall as its wrapped lines.
+    EXPECT_GE(message->height(), message->heightForWidth(message->width()));
+    EXPECT_GE(scroll->height(), 100) << "some of the step's parts stay in view";
+}
+
+INSTANTIATE_TEST_SUITE_P(SmallScreens, RobotStatusLayoutTest,
+                         ::testing::Values(QSize(1024, 640), QSize(1024, 768)),
+                         [](const ::testing::TestParamInfo<QSize>& size) {
+                             return std::to_string(size.param.width()) + "x" +
+                                    std::to_string(size.param.height());
+                         });
+
 INSTANTIATE_TEST_SUITE_P(ScreenSizes, LayoutTest,
                          ::testing::Values(QSize(1280, 800), QSize(1024, 768)),
                          [](const ::testing::TestParamInfo<QSize>& size) {
