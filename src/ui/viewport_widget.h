@@ -229,6 +229,7 @@ class ViewportWidget : public QOpenGLWidget {
     void mouseReleaseEvent(QMouseEvent* event) override;
     void wheelEvent(QWheelEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
+    void leaveEvent(QEvent* event) override;
 
   private:
     enum class Gesture { None, Pending, Orbit, Pan, MovePoint, DragPlane };

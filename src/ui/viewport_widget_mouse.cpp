@@ -175,6 +175,12 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event) {
     event->accept();
 }
 
+// The pointer gone, nothing is under it: the grip drawn plain again.
+void ViewportWidget::leaveEvent(QEvent* event) {
+    if (planeHandle_ && gesture_ != Gesture::DragPlane) planeHandle_->setHighlighted(false);
+    QOpenGLWidget::leaveEvent(event);
+}
+
 void ViewportWidget::wheelEvent(QWheelEvent* event) {
     beginInteraction();
     camera_.zoom(std::pow(0.9, event->angleDelta().y() / 120.0));

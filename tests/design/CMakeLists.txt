@@ -14,6 +14,7 @@ vp_add_test(test_design
   test_margin_input.cpp
   test_margin_proposal.cpp
   test_margin_shape.cpp
+  test_number_text.cpp
   test_segmentation.cpp
   test_tooth_number.cpp
 )

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <QCheckBox>
+#include <QElapsedTimer>
 #include <QImage>
 #include <QLabel>
 #include <QPushButton>
@@ -18,6 +19,7 @@
 #include <QTest>
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <queue>
 
@@ -419,9 +421,24 @@ TEST_F(MeasureToolsTest, DraggingTheSectionsGripMovesThePlaneAndClipsTheToothLiv
     ASSERT_TRUE(hitBefore);
 
     QTest::mousePress(viewport(), Qt::LeftButton, Qt::NoModifier, grip);
-    moveHoldingLeft(viewport(), grip, grip + move, 8);
+    QElapsedTimer wall;
+    wall.start();
+    const std::clock_t cpu = std::clock();
+    const int steps = 8;
+    moveHoldingLeft(viewport(), grip, grip + move, steps);
+    const double stepMs = wall.nsecsElapsed() * 1e-6 / steps,
+                 stepCpuMs = 1e3 * double(std::clock() - cpu) / CLOCKS_PER_SEC / steps;
     QTest::mouseRelease(viewport(), Qt::LeftButton, Qt::NoModifier, grip + move);
     waitForFrame();
+    // The peer: one frame drawn at rest, in the same run.
+    wall.restart();
+    const std::clock_t frameCpu = std::clock();
+    waitForFrame();
+    std::printf(
+        "[drag] one step of the drag (plane moved, cut, clipped): %.2f ms wall, %.2f ms CPU; "
+        "a frame at rest: %.2f ms wall, %.2f ms CPU\n",
+        stepMs, stepCpuMs, wall.nsecsElapsed() * 1e-6,
+        1e3 * double(std::clock() - frameCpu) / CLOCKS_PER_SEC);
     const double tolerance = 1.5 / pixelsPerMm + 0.005;
     std::printf("[drag] %.1f px per mm: moved %d,%d px, plane %.4f mm (expected %.4f ± %.4f)\n",
                 pixelsPerMm, move.x(), move.y(), tools_->sectionOffsetMm(), expectedMm, tolerance);
