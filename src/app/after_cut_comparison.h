@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "cut_simulation.h"
 #include "preparation_plan.h"
 #include "trajectory/rigid_registration.h"
 #include "verify/after_cut_deviation.h"
@@ -39,7 +40,14 @@ struct AfterCutRequest {
     /// Picked pairs ("model" on the tooth's scan, "robot" the same point on the after-scan):
     /// with 3 or more the registration starts from them instead of its global search.
     std::vector<PointPair> pairs;
+    /// A saved comparison's fit (a reopened project): the registration only refines it, and
+    /// when the refinement moves no vertex of the scan by more than kSavedFitKeptMm the saved
+    /// fit itself is kept, so the map is the saved one (docs/method.md §50).
+    std::optional<RigidTransform> savedFit;
 };
+
+/// How far the refinement of a saved fit may move the scan and the saved fit still be kept, mm.
+constexpr double kSavedFitKeptMm = 0.001;
 
 /// A finished comparison, or what refused or ended it.
 struct AfterCutComparison {
@@ -52,6 +60,10 @@ struct AfterCutComparison {
     /// The after-scan in the design's frame, faces outward (null unless the fit was accepted).
     std::shared_ptr<const TriangleMesh> registered;
     AfterCutDeviation deviation;
+    /// SHA-256 of the after-scan file's bytes (empty when it could not be read).
+    std::string afterScanSha256;
+    /// With a saved fit: the largest move of a scan vertex between it and its refinement, mm.
+    double savedFitMovedMm = 0.0;
     /// InvalidInputError when the fit is refused (the figure and its limit), IoError when the
     /// file cannot be read, CancelledError when cancelled; null when compared.
     std::exception_ptr error;
@@ -61,6 +73,53 @@ struct AfterCutComparison {
     double depthMm() const { return request.plan->layers[size_t(request.layer)].depthMm; }
     const PreparationLayer& design() const { return request.plan->layers[size_t(request.layer)]; }
 };
+
+/// What the plan's cut simulation predicted at the places of a compared scan, beside what was
+/// measured there (docs/method.md §50): what the robot did against what the plan said it would.
+struct ScanPrediction {
+    /// Per vertex of the registered scan: the simulated layer's deviation map (per designed
+    /// vertex) read at the designed point nearest to the vertex (valueAtClosest), mm.
+    std::vector<double> deviationMm;
+    /// Over the same faces and vertices as the measured figures (AfterCutDeviation).
+    DeviationFigures residual, overcut;
+    /// Per region of the comparison (its residual, then its overcut islands, in order): the
+    /// vertex of the scan where the measured deviation is largest (the one nearest to the
+    /// island's centroid among equals), and the prediction there, mm.
+    std::vector<Vec3> residualPeaks, overcutPeaks;
+    std::vector<double> residualAtPeakMm, overcutAtPeakMm;
+};
+
+/// The prediction of `simulation` at the compared scan's places. Unset when the simulation is
+/// not of the comparison's plan (another plan object) or has not simulated its layer.
+/// \pre comparison.compared().
+std::optional<ScanPrediction> predictionAtScan(const AfterCutComparison& comparison,
+                                               const CutSimulationResult& simulation);
+
+/// A comparison as a project keeps it (project_file.h, "afterCut"): which file, by its path and
+/// content, against which plan and layer, the fit and the figures (docs/method.md §50).
+struct AfterCutRecord {
+    std::string afterScanPath;    ///< absolute
+    std::string afterScanSha256;  ///< of the file's bytes
+    std::string planSha256;       ///< planDigest of the plan compared with
+    int layer = 0;                ///< 0-based, of the plan's layers
+    double depthMm = 0.0;
+    double toleranceMm = 0.02;
+    int vertices = 0, faces = 0;  ///< of the after-scan
+    RigidTransform scanToDesign;
+    double bandMm = 0.0;
+    double rmsMm = 0.0, inlierFraction = 0.0, overlapMm2 = 0.0, preparationCoverage = 0.0;
+    DeviationFigures residual, overcut;
+    std::vector<DeviationIsland> residualIslands, overcutIslands;
+};
+
+/// The record of a compared scan. \pre comparison.compared().
+AfterCutRecord recordOf(const AfterCutComparison& comparison);
+
+/// What differs between a saved record and the same scan compared again, in words ("material
+/// left max 0.081 mm saved, 0.079 mm now; …"); empty when they are equal: the file, plan,
+/// layer, tolerance, transform, deviation figures and regions exactly, the fit's figures to
+/// 0.0005 mm, 0.05 % and 0.05 mm² (their last shown digit).
+std::string recordDifference(const AfterCutRecord& saved, const AfterCutRecord& now);
 
 /// The band of a plan's layer left out of the fit: the largest margin overcut the planner
 /// reported for the layer plus kRegistrationBandBeyondOvercutMm.

@@ -251,6 +251,44 @@ std::string simulationSection(const DesignReport& report, ReportImages, double) 
     return html + "</table>\n";
 }
 
+// What the robot did against what the plan said it would do (docs/method.md §50): the figures
+// measured and predicted at the same places in two columns, and per region its measured
+// largest deviation next to the prediction at that place.
+std::string afterCutPrediction(const ReportAfterCut& a) {
+    std::string html = "<h3 id=\"cut-tooth-predicted\">Measured against the simulated cut</h3>\n";
+    if (a.predicted) {
+        const ReportAfterCut::Predicted& p = *a.predicted;
+        html +=
+            openTable("cut-tooth-predicted-table") + headerRow({"Figure", "Measured", "Predicted"});
+        const auto row = [&html](const std::string& name, double measured, double predicted,
+                                 int decimals, const std::string& unit) {
+            html += "<tr>" + cell(name) + number(fixedText(measured, decimals) + " " + unit) +
+                    number(fixedText(predicted, decimals) + " " + unit) + "</tr>\n";
+        };
+        row("Material left max", a.residualMaxMm, p.residualMaxMm, 3, "mm");
+        row("Material left p95", a.residualP95Mm, p.residualP95Mm, 3, "mm");
+        row("Material left beyond the tolerance", a.residualAreaMm2, p.residualAreaMm2, 2, "mm²");
+        row("Cut too deep max", a.overcutMaxMm, p.overcutMaxMm, 3, "mm");
+        row("Cut too deep p95", a.overcutP95Mm, p.overcutP95Mm, 3, "mm");
+        row("Cut too deep beyond the tolerance", a.overcutAreaMm2, p.overcutAreaMm2, 2, "mm²");
+        html += "</table>\n";
+    } else {
+        html += "<p>" + escape(a.noPrediction) + "</p>\n";
+    }
+    if (a.regions.empty()) return html;
+    html += openTable("cut-tooth-regions");
+    html += headerRow(
+        {"Region", "Measured max (mm)", "Predicted there (mm)", "Area (mm²)", "At x, y, z (mm)"});
+    for (const ReportAfterCut::Region& r : a.regions)
+        html += "<tr>" + cell(r.name) + number(fixedText(r.maxMm, 3)) +
+                number(r.predictedMm ? fixedText(*r.predictedMm, 3) : std::string("—")) +
+                number(fixedText(r.areaMm2, 2)) +
+                number(fixedText(r.at[0], 1) + ", " + fixedText(r.at[1], 1) + ", " +
+                       fixedText(r.at[2], 1)) +
+                "</tr>\n";
+    return html + "</table>\n";
+}
+
 // The scan of the cut tooth against its layer (docs/method.md §37–39).
 std::string afterCutSection(const DesignReport& report, ReportImages, double) {
     if (!report.afterCut) return {};
@@ -274,8 +312,9 @@ std::string afterCutSection(const DesignReport& report, ReportImages, double) {
          fixedText(a.overcutAreaMm2, 2) + " mm² in " + std::to_string(a.overcutRegions) +
              " regions"}};
     if (!a.touchUp.empty()) rows.push_back({"Touch-up", a.touchUp});
-    return "<h2 id=\"cut-tooth\">Scan of the cut tooth</h2>\n" +
-           nameValueTable(rows, "cut-tooth-table");
+    std::string html = "<h2 id=\"cut-tooth\">Scan of the cut tooth</h2>\n";
+    if (!a.note.empty()) html += "<p><b>" + escape(a.note) + "</b></p>\n";
+    return html + nameValueTable(rows, "cut-tooth-table") + afterCutPrediction(a);
 }
 
 std::string calibrationSection(const DesignReport& report, ReportImages, double) {

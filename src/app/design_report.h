@@ -136,6 +136,25 @@ struct ReportAfterCut {
     double overcutMaxMm = 0.0, overcutP95Mm = 0.0, overcutAreaMm2 = 0.0;
     int residualRegions = 0, overcutRegions = 0;
     std::string touchUp;  ///< what the touch-up came to; empty: not planned
+    /// Where the figures come from when not from a comparison made now (e.g. the project's
+    /// saved record, the scan's file missing); empty: compared in this session.
+    std::string note;
+    /// What the plan's simulated cut predicted at the same places (docs/method.md §50).
+    struct Predicted {
+        double residualMaxMm = 0.0, residualP95Mm = 0.0, residualAreaMm2 = 0.0;
+        double overcutMaxMm = 0.0, overcutP95Mm = 0.0, overcutAreaMm2 = 0.0;
+    };
+    std::optional<Predicted> predicted;
+    std::string noPrediction;  ///< why there is no prediction and how to get one
+    /// A region of material left or cut too deep: its measured largest deviation next to the
+    /// prediction at the place of that largest (unset: no prediction).
+    struct Region {
+        std::string name;  ///< "Material left 1", "Cut too deep 1"
+        double maxMm = 0.0, areaMm2 = 0.0;
+        std::array<double, 3> at{};  ///< the region's centroid, design frame, mm
+        std::optional<double> predictedMm;
+    };
+    std::vector<Region> regions;
 };
 
 struct DesignReport {

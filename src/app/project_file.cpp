@@ -104,6 +104,24 @@ class Reader {
     const std::string& file_;
 };
 
+// A file the project names, relative to the project when both lie under one root, so a folder
+// moved as a whole (a USB stick, another machine) keeps working.
+std::string pathFromProject(const std::string& file, const std::string& projectPath) {
+    const fs::path path(file);
+    const fs::path directory = fs::absolute(projectPath).parent_path();
+    std::error_code ec;
+    const fs::path relative = fs::relative(path, directory, ec);
+    return (!ec && !relative.empty() && path.root_path() == directory.root_path() ? relative : path)
+        .generic_string();
+}
+
+// A path the project holds, taken from the project's directory when relative.
+std::string pathInProject(const std::string& path, const std::string& projectPath) {
+    fs::path file(path);
+    if (file.is_relative()) file = fs::absolute(projectPath).parent_path() / file;
+    return file.lexically_normal().string();
+}
+
 std::string extensionOf(const std::string& name) {
     std::string ext = fs::path(name).extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -130,11 +148,10 @@ void parseScan(const Reader& in, const json& scan, const std::string& projectPat
     }
     const std::string path = in.string(in.member(scan, "/scan", "path"), "/scan/path");
     if (path.empty()) in.fail("/scan/path", "the scan path is empty");
-    fs::path scanPath(path);
-    if (scanPath.is_relative()) scanPath = fs::absolute(projectPath).parent_path() / scanPath;
-    project.scanPath = scanPath.lexically_normal().string();
+    project.scanPath = pathInProject(path, projectPath);
     const json* name = in.optionalMember(scan, "name");
-    project.scanName = name ? in.string(*name, "/scan/name") : scanPath.filename().string();
+    project.scanName =
+        name ? in.string(*name, "/scan/name") : fs::path(project.scanPath).filename().string();
 }
 
 void parseDesign(const Reader& in, const json& root, DesignProject& project) {
@@ -411,6 +428,148 @@ void parseGuidance(const Reader& in, const json& root, DesignProject& project) {
     }
 }
 
+json figuresJson(const DeviationFigures& f) {
+    return {{"maxMm", f.maxMm}, {"p95Mm", f.p95Mm}, {"areaMm2", f.areaMm2}};
+}
+
+json islandsJson(const std::vector<DeviationIsland>& islands) {
+    json list = json::array();
+    for (const DeviationIsland& i : islands)
+        list.push_back(
+            {{"centroid", point(i.centroid)}, {"areaMm2", i.areaMm2}, {"maxMm", i.maxMm}});
+    return list;
+}
+
+json afterCutJson(const AfterCutRecord& r, const std::string& projectPath) {
+    json transform = json::array();
+    for (int i = 0; i < 3; ++i)
+        transform.push_back({r.scanToDesign.rotation(i, 0), r.scanToDesign.rotation(i, 1),
+                             r.scanToDesign.rotation(i, 2), r.scanToDesign.translation[i]});
+    transform.push_back({0.0, 0.0, 0.0, 1.0});
+    return {{"scan",
+             {{"path", pathFromProject(r.afterScanPath, projectPath)},
+              {"sha256", r.afterScanSha256},
+              {"vertices", r.vertices},
+              {"faces", r.faces}}},
+            {"planSha256", r.planSha256},
+            {"layer", r.layer},
+            {"depthMm", r.depthMm},
+            {"toleranceMm", r.toleranceMm},
+            {"transform", transform},
+            {"bandMm", r.bandMm},
+            {"fit",
+             {{"rmsMm", r.rmsMm},
+              {"inlierFraction", r.inlierFraction},
+              {"overlapMm2", r.overlapMm2},
+              {"preparationCoverage", r.preparationCoverage}}},
+            {"residual", figuresJson(r.residual)},
+            {"overcut", figuresJson(r.overcut)},
+            {"residualRegions", islandsJson(r.residualIslands)},
+            {"overcutRegions", islandsJson(r.overcutIslands)}};
+}
+
+bool isSha256(const std::string& text) {
+    return text.size() == 64 && std::all_of(text.begin(), text.end(), [](char c) {
+               return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+           });
+}
+
+DeviationFigures parseFigures(const Reader& in, const json& f, const std::string& where) {
+    DeviationFigures out;
+    out.maxMm = in.number(in.member(f, where, "maxMm"), where + "/maxMm", 0, kMaxCoordinateMm);
+    out.p95Mm = in.number(in.member(f, where, "p95Mm"), where + "/p95Mm", 0, kMaxCoordinateMm);
+    out.areaMm2 = in.number(in.member(f, where, "areaMm2"), where + "/areaMm2", 0, 1e8);
+    return out;
+}
+
+std::vector<DeviationIsland> parseIslands(const Reader& in, const json& list,
+                                          const std::string& where) {
+    std::vector<DeviationIsland> out;
+    const json& islands = in.array(list, where, kMaxPoints);
+    for (size_t k = 0; k < islands.size(); ++k) {
+        const std::string at = where + "/" + std::to_string(k);
+        DeviationIsland island;
+        island.centroid = in.point(in.member(islands[k], at, "centroid"), at + "/centroid");
+        island.areaMm2 = in.number(in.member(islands[k], at, "areaMm2"), at + "/areaMm2", 0, 1e8);
+        island.maxMm =
+            in.number(in.member(islands[k], at, "maxMm"), at + "/maxMm", 0, kMaxCoordinateMm);
+        out.push_back(island);
+    }
+    return out;
+}
+
+// The transform after-scan → design as a 4 × 4 row-major matrix whose upper left 3 × 3 is a
+// rotation (orthonormal to 1e-9, determinant +1) and whose last row is 0 0 0 1.
+RigidTransform parseTransform(const Reader& in, const json& value, const std::string& where) {
+    const json& rows = in.array(value, where, 4);
+    if (rows.size() != 4) in.fail(where, "expected a 4 x 4 matrix (four rows of four numbers)");
+    Eigen::Matrix4d m;
+    for (int i = 0; i < 4; ++i) {
+        const std::string row = where + "/" + std::to_string(i);
+        const json& numbers = in.array(rows[size_t(i)], row, 4);
+        if (numbers.size() != 4) in.fail(row, "expected four numbers");
+        for (int j = 0; j < 4; ++j)
+            m(i, j) = in.number(numbers[size_t(j)], row + "/" + std::to_string(j),
+                                -kMaxCoordinateMm, kMaxCoordinateMm);
+    }
+    RigidTransform t;
+    t.rotation = m.topLeftCorner<3, 3>();
+    t.translation = m.topRightCorner<3, 1>();
+    if (!(m.row(3) - Eigen::RowVector4d(0, 0, 0, 1)).isZero(0.0))
+        in.fail(where + "/3", "the last row of a rigid transform is [0, 0, 0, 1]");
+    if (!(t.rotation.transpose() * t.rotation - Eigen::Matrix3d::Identity()).isZero(1e-9) ||
+        t.rotation.determinant() < 0.0)
+        in.fail(where, "the upper left 3 x 3 is not a rotation");
+    return t;
+}
+
+void parseAfterCut(const Reader& in, const json& root, const std::string& projectPath,
+                   DesignProject& project) {
+    const json* a = in.optionalMember(root, "afterCut");
+    if (!a) return;
+    const std::string where = "/afterCut";
+    AfterCutRecord r;
+    const json& scan = in.member(*a, where, "scan");
+    const std::string path =
+        in.string(in.member(scan, where + "/scan", "path"), where + "/scan/path");
+    if (path.empty())
+        in.fail(where + "/scan/path", "the path of the scan of the cut tooth is empty");
+    r.afterScanPath = pathInProject(path, projectPath);
+    r.afterScanSha256 =
+        in.string(in.member(scan, where + "/scan", "sha256"), where + "/scan/sha256");
+    if (!isSha256(r.afterScanSha256))
+        in.fail(where + "/scan/sha256", "expected 64 lower-case hexadecimal digits");
+    r.vertices = int(in.count(in.member(scan, where + "/scan", "vertices"),
+                              where + "/scan/vertices", 2147483647.0));
+    r.faces = int(
+        in.count(in.member(scan, where + "/scan", "faces"), where + "/scan/faces", 2147483647.0));
+    r.planSha256 = in.string(in.member(*a, where, "planSha256"), where + "/planSha256");
+    if (!isSha256(r.planSha256))
+        in.fail(where + "/planSha256", "expected 64 lower-case hexadecimal digits");
+    r.layer = int(in.count(in.member(*a, where, "layer"), where + "/layer", kMaxLayers - 1));
+    r.depthMm =
+        in.number(in.member(*a, where, "depthMm"), where + "/depthMm", kMinDepthMm, kMaxDepthMm);
+    r.toleranceMm =
+        in.number(in.member(*a, where, "toleranceMm"), where + "/toleranceMm", 1e-6, 1.0);
+    r.scanToDesign = parseTransform(in, in.member(*a, where, "transform"), where + "/transform");
+    r.bandMm = in.number(in.member(*a, where, "bandMm"), where + "/bandMm", 0.0, 100.0);
+    const json& fit = in.member(*a, where, "fit");
+    const std::string f = where + "/fit";
+    r.rmsMm = in.number(in.member(fit, f, "rmsMm"), f + "/rmsMm", 0.0, 100.0);
+    r.inlierFraction =
+        in.number(in.member(fit, f, "inlierFraction"), f + "/inlierFraction", 0.0, 1.0);
+    r.overlapMm2 = in.number(in.member(fit, f, "overlapMm2"), f + "/overlapMm2", 0.0, 1e8);
+    r.preparationCoverage =
+        in.number(in.member(fit, f, "preparationCoverage"), f + "/preparationCoverage", 0.0, 1.0);
+    r.residual = parseFigures(in, in.member(*a, where, "residual"), where + "/residual");
+    r.overcut = parseFigures(in, in.member(*a, where, "overcut"), where + "/overcut");
+    r.residualIslands =
+        parseIslands(in, in.member(*a, where, "residualRegions"), where + "/residualRegions");
+    r.overcutIslands =
+        parseIslands(in, in.member(*a, where, "overcutRegions"), where + "/overcutRegions");
+    project.afterCut = std::move(r);
+}
+
 }  // namespace
 
 bool CaseFields::empty() const {
@@ -437,16 +596,7 @@ std::string projectToJson(const DesignProject& project, const std::string& proje
         root["scan"]["embedded"] = {{"name", project.scanName}, {"base64", ""}};
         embedded = encodeBase64(bytes);
     } else {
-        // Relative to the project when both lie under one root, so a folder moved as a whole
-        // (a USB stick, another machine) keeps working.
-        const fs::path scan(project.scanPath);
-        const fs::path directory = fs::absolute(projectPath).parent_path();
-        std::error_code ec;
-        const fs::path relative = fs::relative(scan, directory, ec);
-        root["scan"]["path"] =
-            (!ec && !relative.empty() && scan.root_path() == directory.root_path() ? relative
-                                                                                   : scan)
-                .generic_string();
+        root["scan"]["path"] = pathFromProject(project.scanPath, projectPath);
         root["scan"]["name"] = project.scanName;
     }
     root["tooth"]["fdi"] = project.fdiTooth;
@@ -488,6 +638,7 @@ std::string projectToJson(const DesignProject& project, const std::string& proje
     if (!project.measurements.empty())
         root["measurements"] = measurementsJson(project.measurements);
     if (!project.runs.empty()) root["runs"] = runsJson(project.runs);
+    if (project.afterCut) root["afterCut"] = afterCutJson(*project.afterCut, projectPath);
     if (!project.savedAs.empty()) root["savedAs"] = project.savedAs;
     std::string text = root.dump(1) + "\n";
     if (embedded.empty()) return text;
@@ -540,6 +691,7 @@ DesignProject parseProject(std::string_view text, const std::string& projectPath
     parseRuns(in, root, project);
     parseInsertion(in, root, project);
     parseGuidance(in, root, project);
+    parseAfterCut(in, root, projectPath, project);
     return project;
 }
 

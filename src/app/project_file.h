@@ -34,6 +34,17 @@
 //                                 | "emergency stop",
 //                        "time": "...", "layer": 0, "depthMm": 0.15, "point": 0,
 //                        "pointsExecuted": 0, "armSeconds": 0, "detail": ""}, ...]}, ...],
+//  "afterCut": {"scan": {"path": "cut.stl", "sha256": "...", "vertices": V, "faces": F},
+//               "planSha256": "...", "layer": 0, "depthMm": 0.3, "toleranceMm": 0.02,
+//               "transform": [[r00, r01, r02, tx], [r10, r11, r12, ty], [r20, r21, r22, tz],
+//                             [0, 0, 0, 1]],
+//               "bandMm": 0.7, "fit": {"rmsMm", "inlierFraction", "overlapMm2",
+//                                      "preparationCoverage"},
+//               "residual": {"maxMm", "p95Mm", "areaMm2"}, "overcut": {…},
+//               "residualRegions": [{"centroid": [x, y, z], "areaMm2", "maxMm"}, …],
+//               "overcutRegions": […]},
+//              (version 2, optional: the Verify step's comparison; the scan's path relative to
+//               the project as the scan's is, transform after-scan → design, mm)
 //  "savedAs": "/abs/path.vprep"}   (autosaves only: the project the design belongs to)
 //
 // Version 1 files (without the members marked version 2) still open.
@@ -47,6 +58,7 @@
 #include <string_view>
 #include <vector>
 
+#include "after_cut_comparison.h"
 #include "design/enamel_reserve.h"
 #include "design/insertion_axis.h"
 #include "design/preparation.h"
@@ -119,6 +131,8 @@ struct DesignProject {
     std::string planSha256;
     MeasurementRecord measurements;
     std::vector<RunRecord> runs;  ///< every Send, oldest first
+    /// The Verify step's comparison of the scan of the cut tooth; unset: none.
+    std::optional<AfterCutRecord> afterCut;
     /// The project file an autosave belongs to, absolute; empty otherwise.
     std::string savedAs;
 };
@@ -139,7 +153,9 @@ void writeProject(const std::string& path, const DesignProject& project, bool em
 /// ±kMaxInsertionTiltDeg, an enamel thickness outside (0, 3] mm or reserve outside [0, 1] mm),
 /// depth by enamel with a three-zone profile, a material that is no preset, bad base64, a
 /// calibration scan that is not {name, vertices, faces, checksum of 64 hexadecimal digits}, a
-/// measurement of a point that is not among the feature points, an unknown run event.
+/// measurement of a point that is not among the feature points, an unknown run event, an
+/// after-cut comparison whose transform is not a rotation and translation or whose SHA-256 is
+/// not 64 hexadecimal digits.
 DesignProject parseProject(std::string_view text, const std::string& projectPath);
 /// readFileBytes + parseProject. \throw IoError.
 DesignProject readProject(const std::string& path);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "design/number_text.h"
 
@@ -259,27 +260,50 @@ ReportSimulation reportSimulation(const CutSimulationResult& result) {
     return out;
 }
 
-ReportAfterCut reportAfterCut(const AfterCutComparison& comparison, const std::string& scanName,
-                              const std::string& touchUp) {
-    const AfterCutDeviation& d = comparison.deviation;
+ReportAfterCut reportAfterCut(const AfterCutRecord& record, const std::string& touchUp,
+                              const ScanPrediction* predicted, const std::string& noPrediction,
+                              const std::string& note) {
     ReportAfterCut out;
-    out.scan = scanName + " (" + std::to_string(comparison.after->mesh.vertexCount()) +
-               " vertices, " + std::to_string(comparison.after->mesh.faceCount()) + " faces)";
-    out.depthMm = comparison.depthMm();
-    out.toleranceMm = comparison.request.toleranceMm;
-    out.rmsMm = comparison.fit.rmsMm;
-    out.inlierFraction = comparison.fit.inlierFraction;
-    out.overlapMm2 = comparison.fit.overlapMm2;
-    out.preparationCoverage = comparison.fit.preparationCoverage;
-    out.residualMaxMm = d.residual.maxMm;
-    out.residualP95Mm = d.residual.p95Mm;
-    out.residualAreaMm2 = d.residual.areaMm2;
-    out.overcutMaxMm = d.overcut.maxMm;
-    out.overcutP95Mm = d.overcut.p95Mm;
-    out.overcutAreaMm2 = d.overcut.areaMm2;
-    out.residualRegions = int(d.residualIslands.size());
-    out.overcutRegions = int(d.overcutIslands.size());
+    out.scan = std::filesystem::path(record.afterScanPath).filename().string() + " (" +
+               std::to_string(record.vertices) + " vertices, " + std::to_string(record.faces) +
+               " faces)";
+    out.depthMm = record.depthMm;
+    out.toleranceMm = record.toleranceMm;
+    out.rmsMm = record.rmsMm;
+    out.inlierFraction = record.inlierFraction;
+    out.overlapMm2 = record.overlapMm2;
+    out.preparationCoverage = record.preparationCoverage;
+    out.residualMaxMm = record.residual.maxMm;
+    out.residualP95Mm = record.residual.p95Mm;
+    out.residualAreaMm2 = record.residual.areaMm2;
+    out.overcutMaxMm = record.overcut.maxMm;
+    out.overcutP95Mm = record.overcut.p95Mm;
+    out.overcutAreaMm2 = record.overcut.areaMm2;
+    out.residualRegions = int(record.residualIslands.size());
+    out.overcutRegions = int(record.overcutIslands.size());
     out.touchUp = touchUp;
+    out.note = note;
+    out.noPrediction = noPrediction;
+    if (predicted)
+        out.predicted = ReportAfterCut::Predicted{
+            predicted->residual.maxMm, predicted->residual.p95Mm, predicted->residual.areaMm2,
+            predicted->overcut.maxMm,  predicted->overcut.p95Mm,  predicted->overcut.areaMm2};
+    const auto regions = [&](const std::vector<DeviationIsland>& islands, const char* name,
+                             const std::vector<double>* atPeakMm) {
+        for (size_t k = 0; k < islands.size(); ++k) {
+            ReportAfterCut::Region r;
+            r.name = name + std::to_string(k + 1);
+            r.maxMm = islands[k].maxMm;
+            r.areaMm2 = islands[k].areaMm2;
+            r.at = {islands[k].centroid.x(), islands[k].centroid.y(), islands[k].centroid.z()};
+            if (atPeakMm && k < atPeakMm->size()) r.predictedMm = (*atPeakMm)[k];
+            out.regions.push_back(r);
+        }
+    };
+    regions(record.residualIslands, "Material left ",
+            predicted ? &predicted->residualAtPeakMm : nullptr);
+    regions(record.overcutIslands, "Cut too deep ",
+            predicted ? &predicted->overcutAtPeakMm : nullptr);
     return out;
 }
 

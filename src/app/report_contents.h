@@ -68,9 +68,13 @@ std::string scorecardCheckName(const std::string& key);
 /// The simulated cut of a plan (simulationVerdict, its limits and each layer's figures).
 ReportSimulation reportSimulation(const CutSimulationResult& result);
 
-/// The scan of the cut tooth compared (its fit and deviation figures), named `scanName`;
-/// `touchUp` says what its touch-up came to (empty: not planned). \pre comparison.compared().
-ReportAfterCut reportAfterCut(const AfterCutComparison& comparison, const std::string& scanName,
-                              const std::string& touchUp);
+/// The scan of the cut tooth compared (its fit and deviation figures, recordOf a comparison or
+/// a project's saved record); `touchUp` says what its touch-up came to (empty: not planned);
+/// `predicted` what the plan's simulated cut predicted at the same places, or null with
+/// `noPrediction` saying why (docs/method.md §50); `note` where the figures come from when not
+/// from a comparison made now (empty: made now).
+ReportAfterCut reportAfterCut(const AfterCutRecord& record, const std::string& touchUp,
+                              const ScanPrediction* predicted, const std::string& noPrediction,
+                              const std::string& note = {});
 
 }  // namespace vp

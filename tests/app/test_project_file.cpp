@@ -1,9 +1,10 @@
 // The project file without the window: exact round trips of every field, the scan by relative
-// path or embedded, the case, the measurements and the run record, files of version 1, clear
-// errors on corrupt and hostile files; base64.
+// path or embedded, the case, the measurements, the run record and the comparison of the scan of
+// the cut tooth, files of version 1, clear errors on corrupt and hostile files; base64.
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -67,6 +68,33 @@ DesignProject sampleProject() {
         {RunEventKind::EmergencyStop, "2026-12-20T02:00:30Z", -1, 0, 0, 0, 0, ""}};
     p.runs = {run};
     return p;
+}
+
+// A comparison of the scan of the cut tooth with a turn and figures that have no short decimal
+// form, the scan beside the project.
+AfterCutRecord sampleAfterCut(const fs::path& dir) {
+    AfterCutRecord r;
+    r.afterScanPath = (dir / "scans" / "cut tooth 11.stl").lexically_normal().string();
+    r.afterScanSha256 = std::string(63, 'b') + "9";
+    r.planSha256 = std::string(64, 'a');
+    r.layer = 2;
+    r.depthMm = 0.45;
+    r.toleranceMm = 0.02;
+    r.vertices = 37413;
+    r.faces = 74520;
+    r.scanToDesign.rotation =
+        Eigen::AngleAxisd(2.6, Vec3(1.0, -2.0, 1.0 / 3.0).normalized()).toRotationMatrix();
+    r.scanToDesign.translation = {12.0 / 7.0, -40.1, 1e-3 / 3.0};
+    r.bandMm = 0.7 + 1.0 / 3.0;
+    r.rmsMm = 0.0031;
+    r.inlierFraction = 0.84;
+    r.overlapMm2 = 191.0 / 3.0;
+    r.preparationCoverage = 1.0;
+    r.residual = {0.0835, 0.01 / 3.0, 2.5};
+    r.overcut = {0.1865, 0.0476, 9.89};
+    r.residualIslands = {{{1.0 / 3.0, 2.0, -3.0}, 2.5, 0.0835}, {{4, 5, 6}, 0.01, 0.021}};
+    r.overcutIslands = {{{-1, 0.5, 7.0 / 9.0}, 9.89, 0.1865}};
+    return r;
 }
 
 void expectSameDesign(const DesignProject& a, const DesignProject& b) {
@@ -374,6 +402,89 @@ TEST(ProjectFile, CorruptAndHostileFilesNameWhatAndWhere) {
     infinite.replace(infinite.find("1234.5"), 6, "1e999");
     EXPECT_NE(parseError(infinite).find("a number is too large for a double"), std::string::npos)
         << parseError(infinite);
+}
+
+// The Verify step's comparison: the scan of the cut tooth by its path relative to the project and
+// its SHA-256, the plan and layer, the transform and the figures, all back bit for bit.
+TEST(ProjectFile, TheComparisonOfTheCutToothRoundTripsExactly) {
+    const fs::path dir = fs::path(testing::TempDir()) / "vp_project_after_cut";
+    fs::create_directories(dir);
+    const std::string path = (dir / "design.vprep").string();
+    DesignProject project = sampleProject();
+    project.afterCut = sampleAfterCut(dir);
+    writeProject(path, project, false);
+    const json j = json::parse(readFileBytes(path));
+    EXPECT_EQ(j["afterCut"]["scan"]["path"], "scans/cut tooth 11.stl");
+    EXPECT_EQ(j["afterCut"]["transform"][3], json::array({0.0, 0.0, 0.0, 1.0}));
+    const DesignProject back = readProject(path);
+    expectSameDesign(project, back);
+    ASSERT_TRUE(back.afterCut);
+    const AfterCutRecord& a = *project.afterCut;
+    const AfterCutRecord& b = *back.afterCut;
+    EXPECT_EQ(fs::path(b.afterScanPath), fs::path(a.afterScanPath));
+    EXPECT_EQ(b.scanToDesign.rotation, a.scanToDesign.rotation);
+    EXPECT_EQ(b.scanToDesign.translation, a.scanToDesign.translation);
+    EXPECT_EQ(b.vertices, a.vertices);
+    EXPECT_EQ(b.faces, a.faces);
+    EXPECT_EQ(b.depthMm, a.depthMm);
+    EXPECT_EQ(b.bandMm, a.bandMm);
+    EXPECT_EQ(b.overlapMm2, a.overlapMm2);
+    // Everything the comparison is judged by: the same record.
+    EXPECT_EQ(recordDifference(a, b), "");
+    // A project without one (older, or nothing compared) reads as none.
+    project.afterCut.reset();
+    EXPECT_FALSE(parseProject(projectToJson(project, path, false), path).afterCut);
+    fs::remove_all(dir);
+}
+
+// A damaged comparison names the member at fault, as the other keys do.
+TEST(ProjectFile, ADamagedComparisonNamesTheMember) {
+    DesignProject project = sampleProject();
+    project.afterCut = sampleAfterCut("/tmp");
+    const std::string good = projectToJson(project, "/tmp/hostile.vprep", false);
+    ASSERT_EQ(parseError(good), "");
+    const auto edited = [&](const std::function<void(json&)>& edit) {
+        json j = json::parse(good);
+        edit(j["afterCut"]);
+        return j.dump();
+    };
+    const struct {
+        std::string text;
+        std::string expected;
+    } cases[] = {
+        {edited([](json& a) { a["scan"].erase("sha256"); }),
+         "/afterCut/scan: the member \"sha256\" is missing"},
+        {edited([](json& a) { a["scan"]["sha256"] = "abc"; }),
+         "/afterCut/scan/sha256: expected 64 lower-case hexadecimal digits"},
+        {edited([](json& a) { a["scan"]["path"] = ""; }), "/afterCut/scan/path: the path"},
+        {edited([](json& a) { a["planSha256"] = std::string(64, 'G'); }), "/afterCut/planSha256"},
+        {edited([](json& a) { a["layer"] = -1; }), "/afterCut/layer"},
+        {edited([](json& a) { a["toleranceMm"] = 0; }), "/afterCut/toleranceMm: the number 0"},
+        {edited([](json& a) { a["transform"][1][1] = 2.0; }),
+         "/afterCut/transform: the upper left 3 x 3 is not a rotation"},
+        {edited([](json& a) { a["transform"][3][0] = 1.0; }),
+         "/afterCut/transform/3: the last row of a rigid transform is [0, 0, 0, 1]"},
+        {edited([](json& a) { a["transform"].erase(2); }),
+         "/afterCut/transform: expected a 4 x 4 matrix"},
+        {edited([](json& a) { a["transform"][0][3] = "far"; }),
+         "/afterCut/transform/0/3: expected a number"},
+        {edited([](json& a) { a["fit"]["inlierFraction"] = 1.5; }),
+         "/afterCut/fit/inlierFraction: the number 1.5 is outside [0.0, 1.0]"},
+        {edited([](json& a) { a["residual"].erase("p95Mm"); }),
+         "/afterCut/residual: the member \"p95Mm\" is missing"},
+        {edited([](json& a) {
+             a["overcutRegions"][0]["centroid"] = {1, 2};
+         }),
+         "/afterCut/overcutRegions/0/centroid: expected three coordinates"},
+        {edited([](json& a) { a["residualRegions"][1]["maxMm"] = -0.1; }),
+         "/afterCut/residualRegions/1/maxMm: the number -0.1 is outside"},
+    };
+    for (const auto& c : cases) {
+        const std::string message = parseError(c.text);
+        EXPECT_NE(message.find("/tmp/hostile.vprep: "), std::string::npos) << message;
+        EXPECT_NE(message.find(c.expected), std::string::npos)
+            << "expected \"" << c.expected << "\" in \"" << message << "\"";
+    }
 }
 
 TEST(ProjectFile, AMissingScanNamesTheProjectAndTheScan) {
