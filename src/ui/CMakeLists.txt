@@ -10,6 +10,7 @@ add_library(vp_ui STATIC
   case_fields_dialog.cpp
   main_window.cpp
   pointer_readout.cpp
+  pointer_rest.cpp
   main_window_design.cpp
   main_window_files.cpp
   main_window_steps.cpp

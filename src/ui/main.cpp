@@ -1,6 +1,6 @@
 // veneerprep: the VeneerPrep window.
 //   veneerprep [FILE] [--tooth FDI] [--view VIEW] [--depth MM] [--step STEP] [--plan]
-//              [--after-scan MESH] [--screenshot OUT.png [--size WxH]]
+//              [--after-scan MESH] [--simulate] [--screenshot OUT.png [--size WxH]]
 //              [--measure-distance X1,Y1,Z1,X2,Y2,Z2] [--crown-only] [--section PLANE[,MM]]
 // Opens FILE, a scan (or the bundled incisor scan) with the example margin beside it
 // (FILE.margin.csv) or a project (.vprep); --depth shows the preparation at MM instead of the
@@ -10,7 +10,9 @@
 // window (--screenshot) it must. A --tooth the file contradicts is refused. Interactively it keeps
 // the recent files and autosaves in the user's settings and application data, and first offers to
 // restore an autosave the last run left. --plan plans the bur path of the layers on opening, as
-// the Plan step's button does. With --screenshot it waits until the window has drawn the scan
+// the Plan step's button does; --simulate plans them and simulates their cut (the Check step's
+// Simulate the cut), whose prediction the Verify step shows beside --after-scan's measurement.
+// With --screenshot it waits until the window has drawn the scan
 // (and the plan asked for has been made), saves the window as a PNG and exits (1 on any error,
 // a failed plan included, which goes to stderr); it then touches no settings or autosave. The
 // Measure step's tools can be set up from the command line (a distance, the crown alone, a
@@ -190,6 +192,19 @@ void compareAfterScan(vp::MainWindow& window, const QString& path, bool headless
     window.planPanel()->planButton()->click();
 }
 
+// --simulate: once the plan is made (by --plan, --after-scan or here), its cut is simulated.
+void simulateOncePlanned(vp::MainWindow& window) {
+    auto* connection = new QMetaObject::Connection;
+    *connection = QObject::connect(window.planPanel(), &vp::PlanPanel::planned, &window,
+                                   [&window, connection] {
+                                       QObject::disconnect(*connection);
+                                       delete connection;
+                                       if (window.planPanel()->currentPlan())
+                                           window.simulatedCutPanel()->simulate();
+                                   });
+    if (!window.planPanel()->planning()) window.planPanel()->planButton()->click();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -239,8 +254,12 @@ int main(int argc, char** argv) {
         "mesh");
     const QCommandLineOption planFirst(
         "plan", "Plan the bur path of the layers on opening (as the Plan step's Plan button).");
-    parser.addOptions({tooth, view, depth, step, planFirst, afterScan, screenshot, size, distance,
-                       crownOnly, section});
+    const QCommandLineOption simulateCut(
+        "simulate",
+        "Plan the bur path and simulate its cut (the Check step's Simulate the cut): the Verify "
+        "step shows its prediction beside --after-scan's measurement.");
+    parser.addOptions({tooth, view, depth, step, planFirst, afterScan, simulateCut, screenshot,
+                       size, distance, crownOnly, section});
     parser.process(app);
 
     const QStringList files = parser.positionalArguments();
@@ -332,6 +351,7 @@ int main(int argc, char** argv) {
     }
     // Before the window shows: its first frame must find the comparison on its way.
     if (parser.isSet(afterScan)) compareAfterScan(window, parser.value(afterScan), headless);
+    if (parser.isSet(simulateCut)) simulateOncePlanned(window);
     window.show();
     return app.exec();
 }

@@ -49,6 +49,7 @@
 #include "step_dock.h"
 #include "tooth_question.h"
 #include "user_messages.h"
+#include "verify_panel.h"
 #include "viewport_widget.h"
 
 namespace vp {
@@ -113,6 +114,7 @@ bool MainWindow::openFile(const QString& path, std::optional<int> fdiTooth) {
     robot_->setRunRecords({});
     savedPlanSha256_.clear();
     savedMeasurements_ = {};
+    verify_->restoreRecord(std::nullopt);
     const QString margin = exampleMarginPath(path);
     if (QFileInfo::exists(margin)) loadMarginPoints(margin);
     // The example margin is part of the design as opened: undoable, but no unsaved change.
@@ -184,6 +186,7 @@ std::optional<DesignProject> MainWindow::currentProject() const {
     project->runs = robot_->layerRun().records();
     project->insertion = guidance_->insertionTilt();
     project->material = guidance_->material();
+    project->afterCut = verify_->record();
     const std::shared_ptr<const PreparationPlan> plan = plan_->currentPlan();
     if (plan && design() && plan_->isPlanFor(designedPoints_, design()->flipped())) {
         project->planSha256 = planDigest(*plan);
@@ -370,6 +373,8 @@ bool MainWindow::openProjectFile(const QString& path, bool fromAutosave,
     savedPlanSha256_ = project.planSha256;
     savedMeasurements_ = project.measurements;
     measure_->restore(project.measurements);
+    // The comparison of the scan of the cut tooth is measured again once the plan is made again.
+    verify_->restoreRecord(project.afterCut);
     editHistory()->clear();
     if (!fromAutosave) recent_.add(path);
     updateTitle();

@@ -13,6 +13,7 @@
 #include "margin_points_model.h"
 #include "plan_panel.h"
 #include "robot_panel.h"
+#include "simulated_cut_panel.h"
 #include "step_dock.h"
 #include "step_list.h"
 #include "trajectory/robot_frame.h"
@@ -37,7 +38,11 @@ void MainWindow::createVerifyStep() {
         if (!robot_->registration()) return std::nullopt;
         return robotUpInModel(robot_->registration()->modelToRobot);
     });
+    // What the plan's simulated cut predicted, beside what the scan of the cut tooth shows.
+    verify_->setSimulationSource([this] { return simulation_->result(); });
+    connect(simulation_, &SimulatedCutPanel::simulated, verify_, &VerifyPanel::simulationChanged);
     connect(verify_, &VerifyPanel::compared, this, &MainWindow::updateStepStates);
+    connect(verify_, &VerifyPanel::recordChanged, this, &MainWindow::markChanged);
     connect(verify_, &VerifyPanel::touchUpChanged, this,
             [this] { robot_->setTouchUp(verify_->touchUp()); });
     connect(verify_, &VerifyPanel::statusMessage, this,
@@ -54,6 +59,12 @@ void MainWindow::updateVerifyState() {
     const AfterCutComparison* last = verify_->lastRun();
     if (verify_->comparison())
         steps_->setState("verify", StepState::Done);
+    else if (verify_->savedRecord())
+        steps_->setState(
+            "verify", StepState::NeedsAttention,
+            verify_->savedRecordNote().isEmpty()
+                ? tr("the saved comparison is being measured again")
+                : tr("the saved comparison is shown as saved: %1").arg(verify_->savedRecordNote()));
     else if (last && last->error)
         steps_->setState("verify", StepState::NeedsAttention,
                          tr("the scan of the cut tooth does not fit the design"));
@@ -62,14 +73,20 @@ void MainWindow::updateVerifyState() {
 }
 
 void MainWindow::addAfterCutToReport(DesignReport& report) {
-    const AfterCutComparison* comparison = verify_->comparison();
-    if (!comparison) return;
+    const std::optional<AfterCutRecord> record = verify_->record();
+    if (!record) return;
+    if (!verify_->comparison()) {
+        report.afterCut = reportAfterCut(
+            *record, std::string(), nullptr, verify_->noPredictionText().toStdString(),
+            tr("From the project's saved comparison, not measured again: %1.")
+                .arg(verify_->savedRecordNote().isEmpty() ? tr("its plan was not made again")
+                                                          : verify_->savedRecordNote())
+                .toStdString());
+        return;
+    }
     report.afterCut =
-        reportAfterCut(*comparison,
-                       QFileInfo(QString::fromStdString(comparison->request.afterScanPath))
-                           .fileName()
-                           .toStdString(),
-                       verify_->touchUpText().toStdString());
+        reportAfterCut(*record, verify_->touchUpText().toStdString(), verify_->prediction(),
+                       verify_->noPredictionText().toStdString());
     if (std::optional<ReportImage> map = verify_->reportMap()) report.images.push_back(*map);
 }
 

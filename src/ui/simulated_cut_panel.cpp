@@ -9,7 +9,6 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMessageBox>
-#include <QMouseEvent>
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
@@ -21,6 +20,7 @@
 
 #include "check_panel.h"
 #include "mesh/errors.h"
+#include "pointer_rest.h"
 #include "render/overlay_shapes.h"
 #include "user_messages.h"
 #include "viewport_widget.h"
@@ -259,10 +259,9 @@ SimulatedCutPanel::SimulatedCutPanel(ViewportWidget* viewport, CheckPanel* check
         }
         if (previewLayer_ == layer_->currentIndex()) setPreviewPoint(slider_->value());
     });
-    hover_.setSingleShot(true);
-    hover_.setInterval(0);
-    connect(&hover_, &QTimer::timeout, this, &SimulatedCutPanel::readPointer);
-    viewport_->installEventFilter(this);
+    auto* rest = new PointerRest(
+        viewport_, 0, [this] { return shown_ != nullptr; }, this);
+    connect(rest, &PointerRest::rested, this, &SimulatedCutPanel::readPointer);
     fillLayers();
 }
 
@@ -750,19 +749,8 @@ std::optional<double> SimulatedCutPanel::deviationAt(const Vec3& point) const {
                           r->layers[size_t(k)].deviation.deviationMm);
 }
 
-bool SimulatedCutPanel::eventFilter(QObject* watched, QEvent* event) {
-    if (watched == viewport_ && event->type() == QEvent::MouseMove && shown_) {
-        const auto* move = static_cast<QMouseEvent*>(event);
-        if (move->buttons() == Qt::NoButton) {
-            hoverAt_ = move->pos();
-            hover_.start();
-        }
-    }
-    return QWidget::eventFilter(watched, event);
-}
-
-void SimulatedCutPanel::readPointer() {
-    const std::optional<Vec3> p = viewport_->surfacePointAt(hoverAt_);
+void SimulatedCutPanel::readPointer(const QPoint& at) {
+    const std::optional<Vec3> p = viewport_->surfacePointAt(at);
     const std::optional<double> d = p ? deviationAt(*p) : std::nullopt;
     if (!d) return;
     const double tol = result()->options.toleranceMm;

@@ -153,9 +153,6 @@ class SimulatedCutPanel : public QWidget {
     /// The panel no longer draws on the viewport: the window shows its own view again.
     void viewReleased();
 
-  protected:
-    bool eventFilter(QObject* watched, QEvent* event) override;
-
   private:
     void finish();
     void start();
@@ -164,7 +161,7 @@ class SimulatedCutPanel : public QWidget {
     void updateView();
     void takeViewport();
     void releaseView();
-    void readPointer();
+    void readPointer(const QPoint& at);
     void preparePreview();
     void dropPreview();
     void placeWorstMark();
@@ -191,8 +188,6 @@ class SimulatedCutPanel : public QWidget {
     bool mapDropped_ = false;
     QTimer poll_;
     QTimer playTimer_;
-    QTimer hover_;
-    QPoint hoverAt_;
     QString messageText_;
     std::function<bool(const QString&)> ask_;
 

@@ -54,6 +54,10 @@ QString userMessage(const std::exception& error) {
     return QObject::tr("Unexpected error: %1").arg(QString::fromStdString(error.what()));
 }
 
+QString errorDetail(const std::exception& error) {
+    return sentence(QString::fromStdString(error.what()));
+}
+
 QString userMessage(std::exception_ptr error) {
     if (!error) return QString();
     try {

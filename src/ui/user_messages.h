@@ -13,5 +13,9 @@ namespace vp {
 QString userMessage(const std::exception& error);
 /// The same for an exception caught as a pointer (a background run's); null gives "".
 QString userMessage(std::exception_ptr error);
+/// The core's message alone, as a sentence, without userMessage's opening line: for a handler
+/// whose own words already say what was refused ("The scan … is refused, so nothing was
+/// changed."), so that the refusal is said once.
+QString errorDetail(const std::exception& error);
 
 }  // namespace vp

@@ -11,7 +11,6 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
-#include <QMouseEvent>
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
@@ -21,7 +20,10 @@
 #include <cmath>
 
 #include "background_task.h"
+#include "mesh/checksum.h"
 #include "mesh/errors.h"
+#include "mesh/mesh_io.h"
+#include "pointer_rest.h"
 #include "simulated_cut_panel.h"
 #include "table_cells.h"
 #include "user_messages.h"
@@ -68,6 +70,68 @@ std::shared_ptr<const TriangleMesh> overlayMesh(const TriangleMesh& design,
     return std::make_shared<const TriangleMesh>(std::move(out));
 }
 
+QString tableRow(const QStringList& cells, const char* tag = "td") {
+    QString row = "<tr>";
+    for (int k = 0; k < cells.size(); ++k)
+        row += QString("<%1%2>%3</%1>").arg(tag, k ? " align=right" : "", cells[k]);
+    return row + "</tr>";
+}
+
+// The fit's figures against their limits, rows of a table.
+QString fitRows(double rmsMm, double inlierFraction, double overlapMm2, double coverage) {
+    const ScanRegistrationOptions limits;
+    QString rows;
+    const auto row = [&rows](const QString& name, const QString& value) {
+        rows += QString("<tr><td>%1</td><td>%2</td></tr>").arg(name, value);
+    };
+    row(VerifyPanel::tr("RMS over the inliers"),
+        VerifyPanel::tr("%1 mm (≤ %2)").arg(mm3(rmsMm), mm3(limits.maxRmsMm)));
+    row(VerifyPanel::tr("Inliers"),
+        VerifyPanel::tr("%1 % of the scan").arg(percent(inlierFraction)));
+    row(VerifyPanel::tr("Overlap"), VerifyPanel::tr("%1 mm² (≥ %2)")
+                                        .arg(overlapMm2, 0, 'f', 1)
+                                        .arg(limits.minOverlapMm2, 0, 'f', 0));
+    row(VerifyPanel::tr("Preparation covered"), VerifyPanel::tr("%1 %").arg(percent(coverage)));
+    return rows;
+}
+
+// The deviation's figures measured and, when there is a prediction, predicted at the same
+// places, in two columns (docs/method.md §50).
+QString deviationTable(const DeviationFigures& residual, const DeviationFigures& overcut,
+                       double toleranceMm, const ScanPrediction* predicted) {
+    QString html = "<table cellspacing=2>";
+    html += tableRow(
+        predicted ? QStringList{"", VerifyPanel::tr("Measured"), VerifyPanel::tr("Predicted")}
+                  : QStringList{"", VerifyPanel::tr("Measured")},
+        "th");
+    const auto rows = [&](const QString& what, const DeviationFigures& m,
+                          const DeviationFigures* p) {
+        const auto row = [&](const QString& name, const QString& measured,
+                             const QString& predictedText) {
+            html += tableRow(predicted ? QStringList{name, measured, predictedText}
+                                       : QStringList{name, measured});
+        };
+        const auto area = [](double mm2) { return VerifyPanel::tr("%1 mm²").arg(mm2, 0, 'f', 2); };
+        row(VerifyPanel::tr("%1, max").arg(what), VerifyPanel::tr("%1 mm").arg(mm3(m.maxMm)),
+            p ? VerifyPanel::tr("%1 mm").arg(mm3(p->maxMm)) : QString());
+        row(VerifyPanel::tr("p95"), VerifyPanel::tr("%1 mm").arg(mm3(m.p95Mm)),
+            p ? VerifyPanel::tr("%1 mm").arg(mm3(p->p95Mm)) : QString());
+        row(VerifyPanel::tr("beyond %1 mm").arg(mm3(toleranceMm)), area(m.areaMm2),
+            p ? area(p->areaMm2) : QString());
+    };
+    rows(VerifyPanel::tr("Material left"), residual, predicted ? &predicted->residual : nullptr);
+    rows(VerifyPanel::tr("Cut too deep"), overcut, predicted ? &predicted->overcut : nullptr);
+    return html + "</table>";
+}
+
+// A deviation in words: material left, cut too deep, or on the design within the tolerance.
+QString deviationWords(double d, double toleranceMm) {
+    return d > toleranceMm ? VerifyPanel::tr("%1 mm of material left above the design").arg(mm3(d))
+           : d < -toleranceMm ? VerifyPanel::tr("%1 mm deeper than the design").arg(mm3(-d))
+                              : VerifyPanel::tr("on the design (%1 mm, within ±%2 mm)")
+                                    .arg(mm3(d), mm3(toleranceMm));
+}
+
 // How far from the target a view of half-height r sits: Camera::fit of a cube of half-size r.
 constexpr double kFitMargin = 1.1;
 // The flight lasts as long however slowly the frames come.
@@ -102,6 +166,13 @@ VerifyPanel::VerifyPanel(ViewportWidget* viewport, QWidget* parent)
     row->addWidget(import_);
     row->addStretch(1);
     column->addLayout(row);
+    pairsButton_ = new QPushButton(tr("Fit from point pairs…"), this);
+    pairsButton_->setObjectName("showPointPairs");
+    pairsButton_->setToolTip(
+        tr("Pick 3 or more points on the untouched surface, each on the tooth's scan and on the "
+           "cut tooth's scan, as the fit's start instead of the automatic search"));
+    pairsButton_->setEnabled(false);
+    column->addWidget(pairsButton_, 0, Qt::AlignLeft);
     // The progress and Cancel under it: the column is narrow on a 1024 × 768 screen.
     auto* progressRow = new QHBoxLayout;
     progress_ = new QProgressBar(this);
@@ -134,10 +205,12 @@ VerifyPanel::VerifyPanel(ViewportWidget* viewport, QWidget* parent)
     column->addWidget(map_);
     column->addWidget(overlay_);
 
-    regionTable_ = new QTableWidget(0, 4, this);
+    regionTable_ = new QTableWidget(0, 5, this);
     regionTable_->setObjectName("verifyRegions");
     regionTable_->setHorizontalHeaderLabels(
-        {tr("Region"), tr("Max (mm)"), tr("mm²"), tr("At x, y, z (mm)")});
+        {tr("Region"), tr("Max (mm)"), tr("Predicted (mm)"), tr("mm²"), tr("At x, y, z (mm)")});
+    regionTable_->horizontalHeaderItem(2)->setToolTip(
+        tr("What the simulated cut predicted at the place of the region's largest deviation"));
     regionTable_->verticalHeader()->hide();
     regionTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
     regionTable_->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -162,9 +235,9 @@ VerifyPanel::VerifyPanel(ViewportWidget* viewport, QWidget* parent)
     column->addStretch(1);
 
     legend_ = new DeviationLegend(viewport_, tr("Cut tooth"), "cutToothLegend");
-    viewport_->installEventFilter(this);
-    hover_.setSingleShot(true);
-    hover_.setInterval(60);
+    auto* rest = new PointerRest(
+        viewport_, 60, [this] { return shown_ != nullptr; }, this);
+    connect(rest, &PointerRest::rested, this, &VerifyPanel::readPointer);
     poll_.setInterval(50);
     flight_.setInterval(kFlightStepMs);
 
@@ -185,7 +258,7 @@ VerifyPanel::VerifyPanel(ViewportWidget* viewport, QWidget* parent)
     connect(regionTable_, &QTableWidget::cellClicked, this,
             [this](int row, int) { flyToRegion(row); });
     connect(touchUpButton_, &QPushButton::clicked, this, &VerifyPanel::planTouchUpPass);
-    connect(&hover_, &QTimer::timeout, this, &VerifyPanel::readPointer);
+    connect(pairsButton_, &QPushButton::clicked, this, &VerifyPanel::showPairs);
     connect(&flight_, &QTimer::timeout, this, &VerifyPanel::flyStep);
     setMessage(
         tr("Plan the bur path (Plan step) first: the cut tooth is measured against the "
@@ -233,24 +306,17 @@ QWidget* VerifyPanel::createPairsBox() {
     buttons->addWidget(fitPairs_, 1, 1);
     buttons->setColumnStretch(2, 1);
     column->addLayout(buttons);
-    // A pick goes into the selected pair: a new one when none is selected or it is complete.
-    const auto row = [this](bool onCutScan) {
-        const int selected = pairTable_->currentRow();
-        if (selected >= 0 && selected < int(pairs_.size())) return selected;
-        if (!pairs_.empty()) {
-            const PointPair& last = pairs_.back();
-            if (onCutScan ? !last.robot.allFinite() : !last.model.allFinite())
-                return int(pairs_.size()) - 1;
-        }
-        return int(pairs_.size());
-    };
     connect(onTooth, &QPushButton::clicked, this,
-            [this, row] { pickPairPoint(row(false), false); });
-    connect(onCut, &QPushButton::clicked, this, [this, row] { pickPairPoint(row(true), true); });
+            [this] { pickPairPoint(pairRowToPick(false), false); });
+    connect(onCut, &QPushButton::clicked, this,
+            [this] { pickPairPoint(pairRowToPick(true), true); });
+    connect(pairTable_, &QTableWidget::cellClicked, this,
+            [this](int row, int) { clickedPair_ = row; });
     connect(remove, &QPushButton::clicked, this, [this] {
         const int selected = pairTable_->currentRow();
         if (selected < 0 || selected >= int(pairs_.size())) return;
         pairs_.erase(pairs_.begin() + selected);
+        clickedPair_ = -1;
         fillPairs();
     });
     connect(fitPairs_, &QPushButton::clicked, this, &VerifyPanel::fitFromPairs);
@@ -265,27 +331,34 @@ void VerifyPanel::setPlan(std::shared_ptr<const PreparationPlan> plan,
         run_.cancel();
         run_.take();
         poll_.stop();
+        restoring_ = false;
     }
     plan_ = std::move(plan);
     tooth_ = std::move(tooth);
     const bool had = accepted_ || last_;
     accepted_.reset();
+    acceptedRecord_.reset();
+    prediction_.reset();
     last_.reset();
     scanTree_.reset();
     pairs_.clear();
+    clickedPair_ = -1;
     dropTouchUp(QString());
     fillLayers();
     setMessage(!plan_ ? tr("Plan the bur path (Plan step) first: the cut tooth is measured "
                            "against the plan's layers.")
                : had  ? tr("A new plan: import the scan of the cut tooth again.")
                       : tr("Import the scan of the cut tooth."));
+    import_->setEnabled(plan_ != nullptr);
+    pairsButton_->setEnabled(false);
+    progress_->hide();
+    cancel_->setEnabled(false);
+    // A reopened project's comparison is measured again against the plan made again.
+    if (plan_ && saved_ && !savedShown_) remeasureSaved();
     showFit();
     fillRegions();
     fillPairs();
     updateView();
-    import_->setEnabled(plan_ != nullptr);
-    progress_->hide();
-    cancel_->setEnabled(false);
     emit compared();
 }
 
@@ -333,20 +406,103 @@ bool VerifyPanel::importScan(const QString& path, bool usePairs) {
     request.layer = layer_->currentIndex();
     request.toleranceMm = toleranceMm_;
     if (usePairs) request.pairs = pairs_;
-    runPath_ = path;
+    return startRun(std::move(request), usePairs
+                                            ? tr("Fitting %1 from %2 point pairs …")
+                                                  .arg(QFileInfo(path).fileName())
+                                                  .arg(pairs_.size())
+                                            : tr("Fitting %1 onto the tooth's untouched surface …")
+                                                  .arg(QFileInfo(path).fileName()));
+}
+
+bool VerifyPanel::startRun(AfterCutRequest request, const QString& what) {
+    runPath_ = QString::fromStdString(request.afterScanPath);
     run_.start(std::move(request));
     progress_->setValue(0);
     progress_->show();
     import_->setEnabled(false);
     fitPairs_->setEnabled(false);
     cancel_->setEnabled(true);
-    setMessage(usePairs ? tr("Fitting %1 from %2 point pairs …")
-                              .arg(QFileInfo(path).fileName())
-                              .arg(pairs_.size())
-                        : tr("Fitting %1 onto the tooth's untouched surface …")
-                              .arg(QFileInfo(path).fileName()));
+    setMessage(what);
     poll_.start();
     return true;
+}
+
+// The saved comparison against the plan made again: the same plan (by its digest) and the same
+// file (by its SHA-256), then the map made again from the file with the saved fit as the start
+// (docs/method.md §50).
+void VerifyPanel::remeasureSaved() {
+    const AfterCutRecord& saved = *saved_;
+    const QString path = QString::fromStdString(saved.afterScanPath);
+    if (planDigest(*plan_) != saved.planSha256 || saved.layer >= int(plan_->layers.size())) {
+        keepSaved(tr("it was measured against another plan than the one made now"));
+        return;
+    }
+    if (!QFileInfo::exists(path)) {
+        keepSaved(tr("its file %1 is missing").arg(path));
+        return;
+    }
+    try {
+        if (sha256Hex(readFileBytes(saved.afterScanPath)) != saved.afterScanSha256) {
+            keepSaved(tr("its file %1 has changed since the comparison was saved").arg(path));
+            return;
+        }
+    } catch (const std::exception&) {
+        keepSaved(tr("its file %1 cannot be read").arg(path));
+        return;
+    }
+    AfterCutRequest request;
+    request.afterScanPath = saved.afterScanPath;
+    request.plan = plan_;
+    request.tooth = tooth_;
+    request.layer = saved.layer;
+    request.toleranceMm = saved.toleranceMm;
+    request.savedFit = saved.scanToDesign;
+    layer_->setCurrentIndex(saved.layer);
+    restoring_ = true;
+    startRun(std::move(request), tr("Measuring %1 again from its file with the project's saved "
+                                    "fit …")
+                                     .arg(QFileInfo(path).fileName()));
+}
+
+void VerifyPanel::keepSaved(const QString& why) {
+    savedShown_ = true;
+    savedNote_ = why;
+    setMessage(tr("The project's comparison of the cut tooth is shown as it was saved: %1. Import "
+                  "the scan of the cut tooth to compare it anew.")
+                   .arg(why));
+}
+
+void VerifyPanel::restoreRecord(std::optional<AfterCutRecord> saved) {
+    if (run_.running() && restoring_) {
+        run_.cancel();
+        run_.take();
+        poll_.stop();
+        progress_->hide();
+        cancel_->setEnabled(false);
+        import_->setEnabled(plan_ != nullptr);
+    }
+    restoring_ = false;
+    saved_ = std::move(saved);
+    savedShown_ = false;
+    savedNote_.clear();
+    // Measured again when the plan is made again (setPlan), never against the plan on screen
+    // before the project opened.
+    if (saved_)
+        setMessage(tr("The project's comparison of %1 is measured again from its file once the "
+                      "plan is made again (Plan step).")
+                       .arg(QFileInfo(QString::fromStdString(saved_->afterScanPath)).fileName()));
+    showFit();
+    fillRegions();
+    emit compared();
+}
+
+std::optional<AfterCutRecord> VerifyPanel::record() const {
+    if (acceptedRecord_) return acceptedRecord_;
+    return saved_;
+}
+
+const AfterCutRecord* VerifyPanel::savedRecord() const {
+    return !accepted_ && saved_ ? &*saved_ : nullptr;
 }
 
 void VerifyPanel::cancel() {
@@ -359,18 +515,22 @@ void VerifyPanel::finish() {
     progress_->hide();
     cancel_->setEnabled(false);
     import_->setEnabled(plan_ != nullptr);
+    pairsButton_->setEnabled(done->after != nullptr);
     const QString name = QFileInfo(runPath_).fileName();
     last_ = done;
-    if (!done->error) {
-        accepted_ = done;
-        scanTree_.reset();
-        dropTouchUp(QString());
+    if (restoring_) {
+        restoring_ = false;
+        finishRestore(done);
+    } else if (!done->error) {
+        accept(done);
+        saved_.reset();
+        savedShown_ = false;
         setMessage(tr("%1 fitted in %2 s and measured against layer %3 mm.")
                        .arg(name)
                        .arg(done->seconds, 0, 'f', 1)
                        .arg(done->depthMm(), 0, 'f', 2));
         pairsBox_->setVisible(!pairs_.empty());
-        if (!map_->isChecked() && !overlay_->isChecked()) map_->setChecked(true);
+        emit recordChanged();
     } else {
         try {
             std::rethrow_exception(done->error);
@@ -380,18 +540,61 @@ void VerifyPanel::finish() {
             setMessage(tr("The scan %1 is refused, so nothing was changed.\n%2\nIs it a scan "
                           "of this tooth? If so, pick 3 or more point pairs below as the fit's "
                           "start.")
-                           .arg(name, userMessage(e)));
+                           .arg(name, errorDetail(e)));
             pairsBox_->show();
         } catch (const std::exception& e) {
             setMessage(tr("The scan %1 could not be compared, so nothing was changed.\n%2")
                            .arg(name, userMessage(e)));
         }
     }
-    fitPairs_->setEnabled(true);
+    fillPairs();
     showFit();
     fillRegions();
     updateView();
     emit compared();
+}
+
+void VerifyPanel::accept(const std::shared_ptr<const AfterCutComparison>& done) {
+    accepted_ = done;
+    acceptedRecord_ = recordOf(*done);
+    scanTree_.reset();
+    dropTouchUp(QString());
+    updatePrediction();
+    if (!map_->isChecked() && !overlay_->isChecked()) map_->setChecked(true);
+}
+
+// The saved comparison measured again: the same as saved, or what differs; refused or
+// cancelled, the saved record stays shown.
+void VerifyPanel::finishRestore(const std::shared_ptr<const AfterCutComparison>& done) {
+    const QString name = QFileInfo(runPath_).fileName();
+    if (done->error) {
+        QString why = tr("measuring it again was cancelled");
+        try {
+            std::rethrow_exception(done->error);
+        } catch (const CancelledError&) {
+        } catch (const InvalidInputError& e) {
+            why = tr("measured again, its fit is refused (%1)").arg(errorDetail(e));
+        } catch (const std::exception& e) {
+            why = tr("measuring it again failed (%1)").arg(userMessage(e));
+        }
+        keepSaved(why);
+        return;
+    }
+    const AfterCutRecord saved = *saved_;
+    accept(done);
+    saved_.reset();
+    savedShown_ = false;
+    const std::string difference = recordDifference(saved, *acceptedRecord_);
+    if (difference.empty())
+        setMessage(tr("Reopened with the project: %1 (SHA-256 %2…) measured again from its file "
+                      "with the saved fit, identical to the saved comparison.")
+                       .arg(name, QString::fromStdString(saved.afterScanSha256.substr(0, 12))));
+    else {
+        setMessage(tr("Reopened with the project: %1 measured again from its file, but not as "
+                      "saved (%2). The figures below are the new ones.")
+                       .arg(name, QString::fromStdString(difference)));
+        emit recordChanged();
+    }
 }
 
 void VerifyPanel::setMessage(const QString& text) {
@@ -411,34 +614,32 @@ void VerifyPanel::showFit() {
     touchUpButton_->setEnabled(c != nullptr && !touchUpBusy_);
     map_->setEnabled(c != nullptr);
     overlay_->setEnabled(c != nullptr);
+    if (!c && saved_) {
+        const AfterCutRecord& r = *saved_;
+        figures_->setText(
+            tr("<b>From the project's saved comparison</b> (%1): %2, layer %3 mm"
+               "<table cellspacing=2>%4</table><b>Deviation</b>%5<i>%6</i>")
+                .arg((savedShown_ ? savedNote_ : tr("being measured again")).toHtmlEscaped(),
+                     QFileInfo(QString::fromStdString(r.afterScanPath)).fileName().toHtmlEscaped())
+                .arg(r.depthMm, 0, 'f', 2)
+                .arg(fitRows(r.rmsMm, r.inlierFraction, r.overlapMm2, r.preparationCoverage),
+                     deviationTable(r.residual, r.overcut, r.toleranceMm, nullptr),
+                     noPredictionText().toHtmlEscaped()));
+        return;
+    }
     if (!c) {
         figures_->clear();
         return;
     }
-    const ScanRegistrationOptions limits;
     const AfterScanFaults& faults = c->after->faults;
     const AfterCutDeviation& d = c->deviation;
-    QString rows;
-    const auto row = [&rows](const QString& name, const QString& value) {
-        rows += QString("<tr><td>%1</td><td>%2</td></tr>").arg(name, value);
-    };
-    row(tr("RMS over the inliers"),
-        tr("%1 mm (≤ %2)").arg(mm3(c->fit.rmsMm), mm3(limits.maxRmsMm)));
-    row(tr("Inliers"), tr("%1 % of the scan").arg(percent(c->fit.inlierFraction)));
-    row(tr("Overlap"),
-        tr("%1 mm² (≥ %2)").arg(c->fit.overlapMm2, 0, 'f', 1).arg(limits.minOverlapMm2, 0, 'f', 0));
-    row(tr("Preparation covered"), tr("%1 %").arg(percent(c->fit.preparationCoverage)));
+    QString rows =
+        fitRows(c->fit.rmsMm, c->fit.inlierFraction, c->fit.overlapMm2, c->fit.preparationCoverage);
     const Eigen::AngleAxisd turn(c->fit.scanToDesign.rotation);
-    row(tr("Moved by"), tr("%1° and %2 mm")
-                            .arg(turn.angle() * 180.0 / M_PI, 0, 'f', 2)
-                            .arg(c->fit.scanToDesign.translation.norm(), 0, 'f', 2));
-    row(tr("Material left"), tr("max %1, p95 %2 mm; %3 mm² beyond %4 mm")
-                                 .arg(mm3(d.residual.maxMm), mm3(d.residual.p95Mm))
-                                 .arg(d.residual.areaMm2, 0, 'f', 2)
-                                 .arg(mm3(c->request.toleranceMm)));
-    row(tr("Cut too deep"), tr("max %1, p95 %2 mm; %3 mm²")
-                                .arg(mm3(d.overcut.maxMm), mm3(d.overcut.p95Mm))
-                                .arg(d.overcut.areaMm2, 0, 'f', 2));
+    rows += QString("<tr><td>%1</td><td>%2</td></tr>")
+                .arg(tr("Moved by"), tr("%1° and %2 mm")
+                                         .arg(turn.angle() * 180.0 / M_PI, 0, 'f', 2)
+                                         .arg(c->fit.scanToDesign.translation.norm(), 0, 'f', 2));
     QString notes = tr("%1 vertices, %2 faces")
                         .arg(c->after->mesh.vertexCount())
                         .arg(c->after->mesh.faceCount());
@@ -453,31 +654,89 @@ void VerifyPanel::showFit() {
                               ? tr(", %1 self-intersecting faces").arg(faults.selfIntersectingFaces)
                               : QString());
     if (c->fit.facesInward) notes += tr("; its faces turned inward, turned back");
-    figures_->setText(tr("<b>Fit</b> (untouched surface, %1 mm past the margin left out)"
-                         "<table cellspacing=2>%2</table>%3")
-                          .arg(mm3(c->bandMm), rows, notes.toHtmlEscaped()));
+    const QString predictedNote =
+        prediction() ? tr("Predicted: the plan's simulated cut read at the same places.")
+                     : noPredictionText();
+    figures_->setText(
+        tr("<b>Fit</b> (untouched surface, %1 mm past the margin left out)"
+           "<table cellspacing=2>%2</table>%3<br><b>Deviation</b> from the layer "
+           "%4 mm%5<i>%6</i>")
+            .arg(mm3(c->bandMm), rows, notes.toHtmlEscaped())
+            .arg(c->depthMm(), 0, 'f', 2)
+            .arg(deviationTable(d.residual, d.overcut, c->request.toleranceMm, prediction()),
+                 predictedNote.toHtmlEscaped()));
+}
+
+void VerifyPanel::setSimulationSource(std::function<const CutSimulationResult*()> source) {
+    simulation_ = std::move(source);
+    simulationChanged();
+}
+
+void VerifyPanel::simulationChanged() {
+    updatePrediction();
+    showFit();
+    fillRegions();
+}
+
+void VerifyPanel::updatePrediction() {
+    prediction_.reset();
+    const CutSimulationResult* simulated = simulation_ ? simulation_() : nullptr;
+    if (accepted_ && simulated) prediction_ = predictionAtScan(*accepted_, *simulated);
+}
+
+QString VerifyPanel::noPredictionText() const {
+    if (prediction_) return QString();
+    if (!accepted_ && saved_)
+        return tr(
+            "The simulated cut's prediction is read at the places of the scan: it shows "
+            "once the scan is measured again.");
+    const CutSimulationResult* simulated = simulation_ ? simulation_() : nullptr;
+    if (simulated)
+        return tr(
+            "The simulated cut of this plan has no result for this layer: simulate the cut "
+            "again in the Check step to see its prediction here.");
+    return tr(
+        "No prediction beside it: this plan's cut has not been simulated. Press Simulate "
+        "the cut in the Check step to see here what the plan said the bur would leave.");
 }
 
 void VerifyPanel::fillRegions() {
     regionList_.clear();
-    if (const AfterCutComparison* c = comparison()) {
-        for (const DeviationIsland& island : c->deviation.residualIslands)
-            regionList_.push_back({true, island});
-        for (const DeviationIsland& island : c->deviation.overcutIslands)
-            regionList_.push_back({false, island});
-    }
+    const AfterCutComparison* c = comparison();
+    const ScanPrediction* p = prediction();
+    const std::vector<DeviationIsland>* residual = c        ? &c->deviation.residualIslands
+                                                   : saved_ ? &saved_->residualIslands
+                                                            : nullptr;
+    const std::vector<DeviationIsland>* overcut = c        ? &c->deviation.overcutIslands
+                                                  : saved_ ? &saved_->overcutIslands
+                                                           : nullptr;
+    const auto add = [this](const std::vector<DeviationIsland>* islands, bool isResidual,
+                            const std::vector<double>* predictedMm) {
+        if (!islands) return;
+        for (size_t k = 0; k < islands->size(); ++k) {
+            Region region{isResidual, (*islands)[k], std::nullopt};
+            if (predictedMm && k < predictedMm->size()) region.predictedMm = (*predictedMm)[k];
+            regionList_.push_back(region);
+        }
+    };
+    add(residual, true, p ? &p->residualAtPeakMm : nullptr);
+    add(overcut, false, p ? &p->overcutAtPeakMm : nullptr);
     regionTable_->setRowCount(int(regionList_.size()));
-    int residual = 0, overcut = 0;
+    regionTable_->setColumnHidden(2, p == nullptr);
+    int residualCount = 0, overcutCount = 0;
     for (int r = 0; r < int(regionList_.size()); ++r) {
         const Region& region = regionList_[size_t(r)];
-        auto* name = new QTableWidgetItem(region.residual ? tr("Material left %1").arg(++residual)
-                                                          : tr("Cut too deep %1").arg(++overcut));
+        auto* name =
+            new QTableWidgetItem(region.residual ? tr("Material left %1").arg(++residualCount)
+                                                 : tr("Cut too deep %1").arg(++overcutCount));
         name->setFlags(Qt::ItemIsSelectable | Qt::ItemIsEnabled);
         name->setForeground(region.residual ? QColor(30, 70, 200) : QColor(190, 30, 20));
         regionTable_->setItem(r, 0, name);
         regionTable_->setItem(r, 1, resultCell(mm3(region.island.maxMm)));
-        regionTable_->setItem(r, 2, resultCell(QString::number(region.island.areaMm2, 'f', 2)));
-        regionTable_->setItem(r, 3, resultCell(pointText(region.island.centroid, 1)));
+        regionTable_->setItem(r, 2,
+                              resultCell(region.predictedMm ? mm3(*region.predictedMm) : tr("—")));
+        regionTable_->setItem(r, 3, resultCell(QString::number(region.island.areaMm2, 'f', 2)));
+        regionTable_->setItem(r, 4, resultCell(pointText(region.island.centroid, 1)));
     }
     regionTable_->setEnabled(!regionList_.empty());
 }
@@ -573,6 +832,7 @@ QString VerifyPanel::touchUpText() const {
 
 void VerifyPanel::setPairs(const std::vector<PointPair>& pairs) {
     pairs_ = pairs;
+    clickedPair_ = -1;
     pairsBox_->show();
     fillPairs();
 }
@@ -587,6 +847,23 @@ void VerifyPanel::fillPairs() {
     int complete = 0;
     for (const PointPair& p : pairs_) complete += p.model.allFinite() && p.robot.allFinite();
     fitPairs_->setEnabled(complete >= 3 && !run_.running());
+}
+
+int VerifyPanel::pairRowToPick(bool onCutScan) const {
+    if (clickedPair_ >= 0 && clickedPair_ < int(pairs_.size())) return clickedPair_;
+    for (int r = 0; r < int(pairs_.size()); ++r) {
+        const PointPair& p = pairs_[size_t(r)];
+        if (!(onCutScan ? p.robot : p.model).allFinite()) return r;
+    }
+    return int(pairs_.size());
+}
+
+void VerifyPanel::showPairs() {
+    pairsBox_->show();
+    setMessage(
+        tr("Pick 3 or more pairs: Pick on tooth, then click the point on the tooth's scan; "
+           "Pick on cut scan, then click the same point on the cut tooth's scan. Then Fit "
+           "from pairs."));
 }
 
 void VerifyPanel::pickPairPoint(int row, bool onCutScan) {
@@ -609,6 +886,8 @@ void VerifyPanel::pickPairPoint(int row, bool onCutScan) {
             pairs_[size_t(row)].robot = picked - pickOffset_;
         else
             pairs_[size_t(row)].model = picked;
+        // The next pick goes into the next pair unless the dentist clicks a row again.
+        clickedPair_ = -1;
         fillPairs();
         pairTable_->selectRow(row);
         setMessage(tr("Pair %1: %2 picked.")
@@ -710,36 +989,37 @@ void VerifyPanel::releaseView() {
     if (ours) emit viewReleased();
 }
 
-std::optional<double> VerifyPanel::deviationAt(const Vec3& point) const {
+std::optional<ClosestPoint> VerifyPanel::closestOnMap(const Vec3& point) const {
     const AfterCutComparison* c = comparison();
     if (!c || !map_->isChecked() || shown_ != c->registered) return std::nullopt;
     if (!scanTree_) {
         auto* self = const_cast<VerifyPanel*>(this);
         self->scanTree_ = std::make_unique<ClosestPointTree>(*c->registered);
     }
-    return valueAtClosest(*c->registered, scanTree_->closest(point), c->deviation.deviationMm);
+    return scanTree_->closest(point);
 }
 
-bool VerifyPanel::eventFilter(QObject* watched, QEvent* event) {
-    if (watched == viewport_ && event->type() == QEvent::MouseMove && shown_) {
-        const auto* move = static_cast<QMouseEvent*>(event);
-        if (move->buttons() == Qt::NoButton) {
-            hoverAt_ = move->pos();
-            hover_.start();
-        }
-    }
-    return QWidget::eventFilter(watched, event);
+std::optional<double> VerifyPanel::deviationAt(const Vec3& point) const {
+    const std::optional<ClosestPoint> at = closestOnMap(point);
+    if (!at) return std::nullopt;
+    return valueAtClosest(*comparison()->registered, *at, comparison()->deviation.deviationMm);
 }
 
-void VerifyPanel::readPointer() {
-    const std::optional<Vec3> p = viewport_->surfacePointAt(hoverAt_);
+std::optional<double> VerifyPanel::predictedAt(const Vec3& point) const {
+    const std::optional<ClosestPoint> at = prediction_ ? closestOnMap(point) : std::nullopt;
+    if (!at) return std::nullopt;
+    return valueAtClosest(*comparison()->registered, *at, prediction_->deviationMm);
+}
+
+void VerifyPanel::readPointer(const QPoint& at) {
+    const std::optional<Vec3> p = viewport_->surfacePointAt(at);
     const std::optional<double> d = p ? deviationAt(*p) : std::nullopt;
     if (!d) return;
     const double tol = comparison()->request.toleranceMm;
-    emit statusMessage(
-        *d > tol    ? tr("Cut tooth: %1 mm of material left above the design").arg(mm3(*d))
-        : *d < -tol ? tr("Cut tooth: %1 mm deeper than the design").arg(mm3(-*d))
-                    : tr("Cut tooth: on the design (%1 mm, within ±%2 mm)").arg(mm3(*d), mm3(tol)));
+    QString text = tr("Cut tooth: %1").arg(deviationWords(*d, tol));
+    if (const std::optional<double> predicted = predictedAt(*p))
+        text += tr("; predicted: %1").arg(deviationWords(*predicted, tol));
+    emit statusMessage(text);
 }
 
 std::optional<ReportImage> VerifyPanel::reportMap() {

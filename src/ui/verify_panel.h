@@ -8,8 +8,14 @@
 // within the tolerance, red cut too deep) with its legend, the value under the pointer in the
 // status bar; the regions of material left and cut too deep in a table, a click flying the
 // camera to one; Plan touch-up, whose layer the Robot step sends like the plan's; and, when the
-// automatic fit is refused, point pairs picked by hand (a point on the tooth's scan and the
-// same point on the cut tooth's scan) as the registration's start.
+// automatic fit is refused (or when the dentist chooses to), point pairs picked by hand (a
+// point on the tooth's scan and the same point on the cut tooth's scan) as the registration's
+// start. When the plan's cut was simulated (Check step), what the simulation predicted at the
+// same places beside what was measured: the figures in two columns, per region the prediction
+// at the place of its largest deviation, both under the pointer (docs/method.md §50). A
+// project keeps the comparison (record(), restoreRecord()): reopened, the scan is measured
+// again from its file with the saved fit as the start, or, when the file is missing or
+// changed, the saved figures are shown marked as the saved record's.
 
 #include <QElapsedTimer>
 #include <QFuture>
@@ -22,6 +28,7 @@
 #include <vector>
 
 #include "app/after_cut_comparison.h"
+#include "app/cut_simulation.h"
 #include "app/design_report.h"
 #include "mesh/closest_point.h"
 
@@ -53,6 +60,11 @@ class VerifyPanel : public QWidget {
     /// Where the touch-up's shank points (the robot's up in the model frame once calibrated);
     /// unset: away from the tooth along the feed axis.
     void setShankDirection(std::function<std::optional<Vec3>()> up) { up_ = std::move(up); }
+    /// Where the plan's simulated cut comes from (the Check step's, null while there is none);
+    /// read again on simulationChanged().
+    void setSimulationSource(std::function<const CutSimulationResult*()> source);
+    /// The simulated cut was made or dropped: the prediction beside the measurement follows.
+    void simulationChanged();
 
     /// Which layer of the plan the scan is measured against (0-based; the last by default).
     void setLayer(int layer);
@@ -80,11 +92,33 @@ class VerifyPanel : public QWidget {
     bool overlayShown() const;
     /// The deviation (mm) of the registered scan at a point on it, while the map is shown.
     std::optional<double> deviationAt(const Vec3& point) const;
+    /// What the simulated cut predicted at that point of the registered scan, while the map is
+    /// shown and there is a prediction.
+    std::optional<double> predictedAt(const Vec3& point) const;
+    /// The simulated cut's prediction at the accepted comparison's places; null without one.
+    const ScanPrediction* prediction() const { return prediction_ ? &*prediction_ : nullptr; }
+    /// Why there is no prediction and how to get one (empty when there is one).
+    QString noPredictionText() const;
+
+    /// The comparison as the project keeps it: the accepted one's, else the saved record still
+    /// shown; unset when there is neither.
+    std::optional<AfterCutRecord> record() const;
+    /// A reopened project's comparison (unset: none): measured again from its file with the
+    /// saved fit as the start once a plan with the saved plan's digest is set, else shown as
+    /// the saved record with the reason.
+    void restoreRecord(std::optional<AfterCutRecord> saved);
+    /// The saved record shown instead of a comparison (file missing or changed, another plan,
+    /// refused again); null when none is.
+    const AfterCutRecord* savedRecord() const;
+    /// Why the saved record is shown rather than measured again.
+    const QString& savedRecordNote() const { return savedNote_; }
 
     /// The regions listed: material left first, then cut too deep, largest first.
     struct Region {
         bool residual = true;  ///< material left (else cut too deep)
         DeviationIsland island;
+        /// What the simulated cut predicted at the place of the region's largest deviation.
+        std::optional<double> predictedMm;
     };
     const std::vector<Region>& regions() const { return regionList_; }
     /// Flies the camera to region `row` of regions(), as a click on its row does.
@@ -105,6 +139,11 @@ class VerifyPanel : public QWidget {
     /// or of the cut tooth's point (the viewport shows the scan as read, beside the tooth) of
     /// pair `row` (a new pair when row is the count).
     void pickPairPoint(int row, bool onCutScan);
+    /// Which pair the Pick buttons fill: the row the dentist clicked in the table (to pick
+    /// its point again), else the first pair without its point on that side, else a new one.
+    int pairRowToPick(bool onCutScan) const;
+    /// Shows the pairs' box (as after a refused fit), to fit from pairs by choice.
+    void showPairs();
     /// Registers again from the pairs. False (and a message) with fewer than 3 or no scan read.
     bool fitFromPairs();
 
@@ -120,19 +159,20 @@ class VerifyPanel : public QWidget {
     QTableWidget* regionTable() const { return regionTable_; }
     QPushButton* importButton() const { return import_; }
     QPushButton* touchUpButton() const { return touchUpButton_; }
+    QPushButton* pairsButton() const { return pairsButton_; }
 
   signals:
     /// A comparison ended (accepted, refused, failed or cancelled) or was dropped.
     void compared();
+    /// record() changed as the project keeps it: a comparison accepted (a reopened project's
+    /// measured again as saved leaves it as it was).
+    void recordChanged();
     /// touchUp() changed: planned, nothing to do, or dropped.
     void touchUpChanged();
     /// The value under the pointer, for the status bar.
     void statusMessage(const QString& text);
     /// The panel no longer draws on the viewport: the window shows its own view again.
     void viewReleased();
-
-  protected:
-    bool eventFilter(QObject* watched, QEvent* event) override;
 
   private:
     QWidget* createPairsBox();
@@ -145,7 +185,14 @@ class VerifyPanel : public QWidget {
     void showCutScanForPicking();
     void takeViewport();
     void releaseView();
-    void readPointer();
+    void readPointer(const QPoint& at);
+    bool startRun(AfterCutRequest request, const QString& what);
+    void remeasureSaved();
+    void keepSaved(const QString& why);
+    void accept(const std::shared_ptr<const AfterCutComparison>& done);
+    void finishRestore(const std::shared_ptr<const AfterCutComparison>& done);
+    void updatePrediction();
+    std::optional<ClosestPoint> closestOnMap(const Vec3& point) const;
     void setMessage(const QString& text);
     void dropTouchUp(const QString& why);
     void flyStep();
@@ -165,10 +212,9 @@ class VerifyPanel : public QWidget {
     QWidget* pairsBox_;
     QTableWidget* pairTable_;
     QPushButton* fitPairs_;
+    QPushButton* pairsButton_;
     DeviationLegend* legend_;
     QTimer poll_;
-    QTimer hover_;
-    QPoint hoverAt_;
     QTimer flight_;
     QString messageText_;
 
@@ -180,12 +226,22 @@ class VerifyPanel : public QWidget {
     QString runPath_;
     std::shared_ptr<const AfterCutComparison> last_;      ///< the last run, whatever its end
     std::shared_ptr<const AfterCutComparison> accepted_;  ///< the last accepted one
+    std::optional<AfterCutRecord> acceptedRecord_;        ///< recordOf(*accepted_)
+    std::function<const CutSimulationResult*()> simulation_;
+    std::optional<ScanPrediction> prediction_;  ///< at accepted_'s places
+    /// A reopened project's comparison: waiting for its plan, being measured again, or shown
+    /// (savedShown_) with savedNote_ when it cannot be measured again.
+    std::optional<AfterCutRecord> saved_;
+    bool savedShown_ = false;
+    bool restoring_ = false;  ///< the run going on measures saved_ again
+    QString savedNote_;
     std::vector<Region> regionList_;
     std::unique_ptr<ClosestPointTree> scanTree_;  ///< of the registered scan, for hover
     std::shared_ptr<const TriangleMesh> shown_;   ///< what this panel put on the viewport
     /// The bur path the viewport drew before this panel drew on it, given back after.
     std::vector<std::vector<Vec3>> burPath_;
     std::vector<PointPair> pairs_;
+    int clickedPair_ = -1;            ///< the pair row the dentist clicked, to pick its point again
     Vec3 pickOffset_ = Vec3::Zero();  ///< the cut tooth's scan is drawn moved by this to pick
     std::shared_ptr<const LayerPath> touchUp_;
     QString touchUpText_;
