@@ -67,7 +67,8 @@ target_link_libraries(test_ui_guidance PRIVATE vp_ui Qt5::Test nlohmann_json::nl
 vp_add_test(test_ui_measure_tools SHOWS_WINDOWS test_ui_measure_tools.cpp)
 target_link_libraries(test_ui_measure_tools PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 # The Verify step: the scan of the cut tooth (made from the planned layer, tests/verify's
-# after-cut scans) imported, fitted, mapped and refused; its touch-up sent on the simulated robot.
+# after-cut scans) imported, fitted, mapped and refused; pairs clicked on both scans; its touch-up
+# sent on the simulated robot; the project keeping it; the simulated cut's prediction beside it.
 vp_add_test(test_ui_verify SHOWS_WINDOWS test_ui_verify.cpp)
-target_link_libraries(test_ui_verify PRIVATE vp_ui Qt5::Test)
+target_link_libraries(test_ui_verify PRIVATE vp_ui vp_ui_test_support Qt5::Test)
 target_include_directories(test_ui_verify PRIVATE ${PROJECT_SOURCE_DIR}/tests/verify)

@@ -4,8 +4,10 @@
 // of 0.08 mm left and a dip of 0.05 mm cut too deep, moved by a known rigid motion), written
 // to a file and imported through the panel. The fit and its figures, the deviation map and its
 // regions, a click flying the camera to a region, the other incisor refused with nothing
-// changed, picked pairs as the fit's start, and the touch-up sent by the Robot step on the
-// simulated robot. Without a display every test is skipped.
+// changed, picked pairs as the fit's start (given, and clicked on the viewport on both scans),
+// the touch-up sent by the Robot step on the simulated robot, the project keeping the comparison
+// and reopening it equal (or, its file gone, as saved), and the simulated cut's prediction beside
+// the measurement. Without a display every test is skipped.
 
 #include <gtest/gtest.h>
 
@@ -27,13 +29,16 @@
 
 #include "after_cut_scans.h"
 #include "app/after_cut_comparison.h"
+#include "app/project_file.h"
 #include "mesh/mesh_io.h"
+#include "mesh_queries.h"
 #include "trajectory/calibration.h"
 #include "ui/colour_legend.h"
 #include "ui/depth_panel.h"
 #include "ui/main_window.h"
 #include "ui/plan_panel.h"
 #include "ui/robot_panel.h"
+#include "ui/simulated_cut_panel.h"
 #include "ui/step_list.h"
 #include "ui/verify_panel.h"
 #include "ui/viewport_widget.h"
@@ -94,6 +99,12 @@ class VerifyWindowTest : public ::testing::Test {
     static MainWindow* window() { return planned().window.get(); }
     static VerifyPanel* verify() { return window()->verifyPanel(); }
     static RobotPanel* robot() { return window()->robotPanel(); }
+    static QPushButton* button(const char* name) { return verify()->findChild<QPushButton*>(name); }
+    // The plan made again (after a project opened) and its comparison measured again.
+    static bool settled() {
+        return !window()->planPanel()->planning() && window()->planPanel()->currentPlan() &&
+               !verify()->comparing();
+    }
     static ViewportWidget* viewport() { return window()->viewport(); }
     // Imports `path` through the panel and waits for the run to end.
     static void importAndWait(const QString& path, bool usePairs = false) {
@@ -301,6 +312,132 @@ TEST_F(VerifyWindowTest, PickedPairsStartTheFit) {
     verify()->setPairs({});
 }
 
+// The widget pixel where the viewport, showing `shown` through `camera`, sees `p` unoccluded (the
+// ray through the pixel meets the mesh within 0.03 mm of p), or none.
+std::optional<QPoint> pixelSeeing(const TriangleMesh& shown, const Camera& camera,
+                                  ViewportWidget* viewport, const Vec3& p) {
+    const double ratio = viewport->devicePixelRatioF();
+    const Vec3 projected = camera.project(p);
+    const QPoint at = QPointF(projected.x() / ratio, projected.y() / ratio).toPoint();
+    if (at.x() < 10 || at.y() < 10 || at.x() > viewport->width() - 10 ||
+        at.y() > viewport->height() - 10)
+        return std::nullopt;
+    const RayHit hit = rayThroughPixel(shown, camera, at.x() * ratio, at.y() * ratio);
+    if (!hit.hit || (hit.point - p).norm() > 0.03) return std::nullopt;
+    return at;
+}
+
+// The dentist chooses to fit from pairs: four pairs clicked on the viewport, each point on the
+// tooth's scan (labial view) and the same point on the cut tooth's scan (shown beside the
+// tooth, the view turned as the scanner turned it). The clicks give the points under them, and
+// the fit from them recovers the known motion.
+TEST_F(VerifyWindowTest, PairsClickedOnBothScansStartTheFit) {
+    compared();
+    const AfterCutComparison c = *verify()->comparison();
+    ASSERT_TRUE(button("showPointPairs")->isEnabled());
+    QTest::mouseClick(button("showPointPairs"), Qt::LeftButton);
+    ASSERT_FALSE(verify()->findChild<QWidget*>("verifyPairs")->isHidden());
+    verify()->setPairs({});
+
+    // The tooth's view: what the window shows once the panel gives the viewport back.
+    QTest::mouseClick(button("pickPairOnTooth"), Qt::LeftButton);
+    viewport()->setView(ToothView::Labial);
+    QTest::qWait(50);
+    const ViewportWidget::ViewState toothView = viewport()->viewState();
+    const TriangleMesh toothShown =
+        viewport()->preparation() ? *viewport()->preparation() : *viewport()->mesh();
+    // The cut tooth's view, computed before it is shown: its scan moved beside the tooth
+    // (centroid on centroid, as the panel draws it), the camera turned by the scanner's turn.
+    const TriangleMesh& after = c.after->mesh;
+    const auto centroid = [](const TriangleMesh& m) {
+        Vec3 sum = Vec3::Zero();
+        for (const Vec3& p : m.positions) sum += p;
+        return Vec3(sum / double(m.positions.size()));
+    };
+    const Vec3 offset = centroid(*viewport()->mesh()) - centroid(after);
+    TriangleMesh cutShown = after;
+    for (Vec3& p : cutShown.positions) p += offset;
+    const RigidTransform& motion = planned().motion;  // design → after-scan
+    ViewportWidget::ViewState cutView = toothView;
+    cutView.camera.setOrientation(motion.rotation * toothView.camera.backward(),
+                                  motion.rotation * toothView.camera.up());
+    cutView.camera.fit(cutShown.positions);
+    cutView.navigated = true;
+
+    // Four points of the untouched surface seen in both views, spread out.
+    const std::vector<int> untouched = untouchedFaces(*c.request.tooth, c.bandMm);
+    const TriangleMesh& tooth = c.request.tooth->mesh;
+    std::vector<Vec3> seen;
+    for (size_t k = 0; k < untouched.size(); k += 31) {
+        const int f = untouched[k];
+        const Vec3 p = (tooth.corner(f, 0) + tooth.corner(f, 1) + tooth.corner(f, 2)) / 3.0;
+        if (pixelSeeing(toothShown, toothView.camera, viewport(), p) &&
+            pixelSeeing(cutShown, cutView.camera, viewport(), motion.apply(p) + offset))
+            seen.push_back(p);
+    }
+    ASSERT_GE(seen.size(), 4u);
+    std::vector<Vec3> chosen{seen.front()};
+    while (chosen.size() < 4) {
+        const auto spread = [&](const Vec3& p) {
+            double d = INFINITY;
+            for (const Vec3& q : chosen) d = std::min(d, (p - q).norm());
+            return d;
+        };
+        chosen.push_back(
+            *std::max_element(seen.begin(), seen.end(),
+                              [&](const Vec3& a, const Vec3& b) { return spread(a) < spread(b); }));
+    }
+
+    for (size_t k = 0; k < chosen.size(); ++k) {
+        SCOPED_TRACE(k + 1);
+        const Vec3& p = chosen[k];
+        if (k > 0) QTest::mouseClick(button("pickPairOnTooth"), Qt::LeftButton);
+        viewport()->setViewState(toothView);
+        QTest::qWait(30);
+        const std::optional<QPoint> onTooth =
+            pixelSeeing(toothShown, toothView.camera, viewport(), p);
+        ASSERT_TRUE(onTooth);
+        QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, *onTooth);
+        ASSERT_EQ(verify()->pairs().size(), k + 1) << verify()->message().toStdString();
+        EXPECT_LT((verify()->pairs()[k].model - p).norm(), 0.1);
+
+        QTest::mouseClick(button("pickPairOnCutScan"), Qt::LeftButton);
+        ASSERT_TRUE(viewport()->preparation());
+        ASSERT_EQ(viewport()->preparation()->positions.size(), after.positions.size());
+        EXPECT_LT((viewport()->preparation()->positions[0] - after.positions[0] - offset).norm(),
+                  1e-9)
+            << "the cut tooth's scan beside the tooth";
+        viewport()->setViewState(cutView);
+        QTest::qWait(30);
+        const Vec3 q = motion.apply(p) + offset;
+        const std::optional<QPoint> onCut = pixelSeeing(cutShown, cutView.camera, viewport(), q);
+        ASSERT_TRUE(onCut);
+        QTest::mouseClick(viewport(), Qt::LeftButton, Qt::NoModifier, *onCut);
+        ASSERT_EQ(verify()->pairs().size(), k + 1);
+        // The cut tooth's point in its own frame, where the scanner put p.
+        EXPECT_LT((verify()->pairs()[k].robot - motion.apply(p)).norm(), 0.1);
+        std::printf("pair %zu clicked %.3f mm and %.3f mm from its points\n", k + 1,
+                    (verify()->pairs()[k].model - p).norm(),
+                    (verify()->pairs()[k].robot - motion.apply(p)).norm());
+    }
+    EXPECT_EQ(verify()->findChild<QTableWidget*>("verifyPairTable")->rowCount(), 4);
+    ASSERT_TRUE(button("fitFromPairs")->isEnabled());
+    QTest::mouseClick(button("fitFromPairs"), Qt::LeftButton);
+    ASSERT_TRUE(waitUntil([] { return !verify()->comparing(); }, 60000));
+    ASSERT_TRUE(verify()->comparison() && verify()->comparison() == verify()->lastRun())
+        << verify()->message().toStdString();
+    const AfterCutComparison& fromPairs = *verify()->comparison();
+    EXPECT_EQ(fromPairs.request.pairs.size(), 4u);
+    EXPECT_EQ(fromPairs.fit.candidatesTried, 1) << "only the pairs' start";
+    const RigidTransform truth = motion.inverse();
+    EXPECT_LE(angleBetween(fromPairs.fit.scanToDesign.rotation, truth.rotation), 0.1);
+    EXPECT_LE((fromPairs.fit.scanToDesign.translation - truth.translation).norm(), 0.02);
+    // The pairs' own fit (their Kabsch start) is already close: the clicks were where meant.
+    const RigidTransform start = startFromPairs(fromPairs.request.pairs).inverse();
+    EXPECT_LE(angleBetween(start.rotation, motion.rotation), 1.0);
+    verify()->setPairs({});
+}
+
 // Plan touch-up: a path over the bump only; the Robot step checks it with the plan's layer and
 // sends it on the simulated robot as one more layer.
 TEST_F(VerifyWindowTest, ThePlannedTouchUpIsSentByTheRobotStep) {
@@ -347,6 +484,138 @@ TEST_F(VerifyWindowTest, ThePlannedTouchUpIsSentByTheRobotStep) {
         << robot()->lastReport()->message;
     EXPECT_EQ(robot()->pointsExecuted(), size_t(pointCount(touchUp)));
     robot()->emergencyStop();
+}
+
+// The project keeps the comparison: saved and reopened, the plan is made again and the scan
+// measured again from its file with the saved fit, identical to what was saved. Reopened with the
+// file gone, the saved figures stay, marked as the saved record's, and are saved again as they
+// were.
+TEST_F(VerifyWindowTest, AProjectKeepsTheComparisonAndReopensItEqual) {
+    compared();
+    const std::optional<AfterCutRecord> saved = verify()->record();
+    ASSERT_TRUE(saved);
+    const QString figures = verify()->figuresText();
+    const QString project = QString::fromStdString((planned().dir / "case.vprep").string());
+    ASSERT_TRUE(window()->saveProject(project));
+
+    ASSERT_TRUE(window()->openProject(project));
+    ASSERT_TRUE(waitUntil([] { return settled() && verify()->comparison(); }, 120000))
+        << verify()->message().toStdString();
+    EXPECT_NE(verify()->message().indexOf("identical to the saved comparison"), -1)
+        << verify()->message().toStdString();
+    const AfterCutComparison& reopened = *verify()->comparison();
+    EXPECT_EQ(reopened.request.savedFit.has_value(), true);
+    EXPECT_LE(reopened.savedFitMovedMm, kSavedFitKeptMm);
+    EXPECT_EQ(recordDifference(*saved, *verify()->record()), "");
+    EXPECT_EQ(verify()->figuresText(), figures) << "the same figures shown";
+    EXPECT_TRUE(verify()->mapShown());
+    EXPECT_EQ(viewport()->preparation(), reopened.registered.get());
+    EXPECT_EQ(window()->stepList()->state("verify"), StepState::Done);
+
+    // The file gone: the saved record, said so, kept as it was.
+    const std::string file = planned().afterScan.toStdString();
+    std::filesystem::rename(file, file + ".away");
+    ASSERT_TRUE(window()->openProject(project));
+    ASSERT_TRUE(waitUntil([] { return settled() && verify()->savedRecordNote() != ""; }, 120000))
+        << verify()->message().toStdString();
+    std::filesystem::rename(file + ".away", file);
+    EXPECT_FALSE(verify()->comparison());
+    ASSERT_TRUE(verify()->savedRecord());
+    EXPECT_NE(verify()->message().indexOf("is missing"), -1) << verify()->message().toStdString();
+    EXPECT_TRUE(verify()->figuresText().startsWith("<b>From the project's saved comparison</b>"))
+        << verify()->figuresText().toStdString();
+    EXPECT_NE(verify()->figuresText().indexOf(QString::number(saved->residual.maxMm, 'f', 3)), -1);
+    EXPECT_EQ(int(verify()->regions().size()),
+              int(saved->residualIslands.size() + saved->overcutIslands.size()));
+    EXPECT_FALSE(verify()->mapShown() && viewport()->vertexScalars().size() > 0);
+    EXPECT_EQ(window()->stepList()->state("verify"), StepState::NeedsAttention);
+    ASSERT_TRUE(verify()->record());
+    EXPECT_EQ(recordDifference(*saved, *verify()->record()), "");
+    // Saved again, the record is the same; the report says where its figures come from.
+    const QString again = QString::fromStdString((planned().dir / "case_again.vprep").string());
+    ASSERT_TRUE(window()->saveProject(again));
+    const DesignProject back = readProject(again.toStdString());
+    ASSERT_TRUE(back.afterCut);
+    EXPECT_EQ(recordDifference(*saved, *back.afterCut), "");
+    const QString report = QString::fromStdString((planned().dir / "saved_record.html").string());
+    ASSERT_TRUE(window()->exportReport(report));
+    std::ifstream in(report.toStdString());
+    const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(html.find("From the project's saved comparison, not measured again: its file"),
+              std::string::npos);
+}
+
+// With the plan's cut simulated (the Check step), the Verify step shows the prediction at the
+// same places beside the measurement: the figures in two columns, per region the prediction at
+// the place of its largest deviation, both under the pointer, and so does the report. Before,
+// it says there is none and how to get one.
+TEST_F(VerifyWindowTest, ThePredictionStandsBesideTheMeasurement) {
+    compared();
+    ASSERT_FALSE(window()->simulatedCutPanel()->result());
+    EXPECT_FALSE(verify()->prediction());
+    EXPECT_NE(verify()->figuresText().indexOf("Press Simulate the cut in the Check step"), -1)
+        << verify()->figuresText().toStdString();
+    EXPECT_EQ(verify()->figuresText().indexOf("Predicted</th>"), -1);
+    EXPECT_TRUE(verify()->regionTable()->isColumnHidden(2));
+
+    SimulatedCutPanel* simulation = window()->simulatedCutPanel();
+    simulation->setResolutionMm(0.05);
+    ASSERT_TRUE(simulation->simulate()) << simulation->message().toStdString();
+    ASSERT_TRUE(waitUntil([simulation] { return !simulation->simulating(); }, 120000));
+    ASSERT_TRUE(simulation->result()) << simulation->message().toStdString();
+    const ScanPrediction* p = verify()->prediction();
+    ASSERT_TRUE(p);
+    const AfterCutComparison& c = *verify()->comparison();
+    ASSERT_EQ(p->deviationMm.size(), c.deviation.deviationMm.size());
+    // The figures: measured | predicted, the predicted the simulation's map at these places.
+    const QString figures = verify()->figuresText();
+    const auto cell = [](double mm) {
+        return "<td align=right>" + QString::number(mm, 'f', 3) + " mm</td>";
+    };
+    EXPECT_NE(figures.indexOf("<th align=right>Measured</th><th align=right>Predicted</th>"), -1)
+        << figures.toStdString();
+    EXPECT_NE(figures.indexOf("<td>Material left, max</td>" + cell(c.deviation.residual.maxMm) +
+                              cell(p->residual.maxMm)),
+              -1)
+        << figures.toStdString();
+    EXPECT_NE(figures.indexOf("<td>Cut too deep, max</td>" + cell(c.deviation.overcut.maxMm) +
+                              cell(p->overcut.maxMm)),
+              -1)
+        << figures.toStdString();
+    // The design itself was cut, with the bump and the dip: the simulation predicts neither.
+    const BumpAndDip& marks = planned().marks;
+    ASSERT_FALSE(verify()->regions().empty());
+    const VerifyPanel::Region& bump = verify()->regions().front();
+    ASSERT_TRUE(bump.residual && bump.predictedMm);
+    EXPECT_NEAR(bump.island.maxMm - *bump.predictedMm, marks.bumpMm, 0.015);
+    QTableWidget* table = verify()->regionTable();
+    EXPECT_FALSE(table->isColumnHidden(2));
+    EXPECT_EQ(table->horizontalHeaderItem(2)->text(), "Predicted (mm)");
+    EXPECT_EQ(table->item(0, 2)->text(), QString::number(*bump.predictedMm, 'f', 3));
+    // Under the pointer, over the bump: both.
+    viewport()->setView(ToothView::Labial);
+    QTest::qWait(50);
+    window()->statusBar()->clearMessage();
+    QTest::mouseMove(viewport(), viewport()->widgetPosition(marks.bump).toPoint());
+    ASSERT_TRUE(waitUntil(
+        [] { return window()->statusBar()->currentMessage().contains("; predicted: "); }, 3000))
+        << window()->statusBar()->currentMessage().toStdString();
+    EXPECT_TRUE(window()->statusBar()->currentMessage().contains(
+        "mm of material left above the design; predicted: "))
+        << window()->statusBar()->currentMessage().toStdString();
+    // The report's section: the two columns and the regions with the prediction there.
+    const QString report = QString::fromStdString((planned().dir / "predicted.html").string());
+    ASSERT_TRUE(window()->exportReport(report));
+    std::ifstream in(report.toStdString());
+    const std::string html((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const size_t section = html.find("Measured against the simulated cut");
+    ASSERT_NE(section, std::string::npos);
+    const std::string columns = html.substr(section, html.find("</table>", section) - section);
+    for (const double mm : {c.deviation.residual.maxMm, p->residual.maxMm,
+                            c.deviation.overcut.maxMm, p->overcut.maxMm})
+        EXPECT_NE(columns.find(">" + QString::number(mm, 'f', 3).toStdString()), std::string::npos)
+            << mm;
+    EXPECT_NE(html.find("Predicted there (mm)"), std::string::npos);
 }
 
 }  // namespace vp::test
