@@ -147,7 +147,8 @@ struct ReportAfterCut {
     std::optional<Predicted> predicted;
     std::string noPrediction;  ///< why there is no prediction and how to get one
     /// A region of material left or cut too deep: its measured largest deviation next to the
-    /// prediction at the place of that largest (unset: no prediction).
+    /// prediction at the place of that largest (unset: no prediction), both in the region's
+    /// sense: material left, or how far past the design.
     struct Region {
         std::string name;  ///< "Material left 1", "Cut too deep 1"
         double maxMm = 0.0, areaMm2 = 0.0;

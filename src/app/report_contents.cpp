@@ -288,22 +288,23 @@ ReportAfterCut reportAfterCut(const AfterCutRecord& record, const std::string& t
         out.predicted = ReportAfterCut::Predicted{
             predicted->residual.maxMm, predicted->residual.p95Mm, predicted->residual.areaMm2,
             predicted->overcut.maxMm,  predicted->overcut.p95Mm,  predicted->overcut.areaMm2};
+    // The prediction in each row's sense, as its max: material left, or how far past the design.
     const auto regions = [&](const std::vector<DeviationIsland>& islands, const char* name,
-                             const std::vector<double>* atPeakMm) {
+                             const std::vector<double>* atPeakMm, double sense) {
         for (size_t k = 0; k < islands.size(); ++k) {
             ReportAfterCut::Region r;
             r.name = name + std::to_string(k + 1);
             r.maxMm = islands[k].maxMm;
             r.areaMm2 = islands[k].areaMm2;
             r.at = {islands[k].centroid.x(), islands[k].centroid.y(), islands[k].centroid.z()};
-            if (atPeakMm && k < atPeakMm->size()) r.predictedMm = (*atPeakMm)[k];
+            if (atPeakMm && k < atPeakMm->size()) r.predictedMm = sense * (*atPeakMm)[k];
             out.regions.push_back(r);
         }
     };
     regions(record.residualIslands, "Material left ",
-            predicted ? &predicted->residualAtPeakMm : nullptr);
+            predicted ? &predicted->residualAtPeakMm : nullptr, 1.0);
     regions(record.overcutIslands, "Cut too deep ",
-            predicted ? &predicted->overcutAtPeakMm : nullptr);
+            predicted ? &predicted->overcutAtPeakMm : nullptr, -1.0);
     return out;
 }
 

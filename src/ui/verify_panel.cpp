@@ -99,28 +99,31 @@ QString fitRows(double rmsMm, double inlierFraction, double overlapMm2, double c
 // places, in two columns (docs/method.md §50).
 QString deviationTable(const DeviationFigures& residual, const DeviationFigures& overcut,
                        double toleranceMm, const ScanPrediction* predicted) {
-    QString html = "<table cellspacing=2>";
+    QString html = "<table cellspacing=1 cellpadding=2>";
     html += tableRow(
         predicted ? QStringList{"", VerifyPanel::tr("Measured"), VerifyPanel::tr("Predicted")}
                   : QStringList{"", VerifyPanel::tr("Measured")},
         "th");
     const auto rows = [&](const QString& what, const DeviationFigures& m,
                           const DeviationFigures* p) {
+        html += QString("<tr><td colspan=3><b>%1</b></td></tr>").arg(what);
         const auto row = [&](const QString& name, const QString& measured,
                              const QString& predictedText) {
-            html += tableRow(predicted ? QStringList{name, measured, predictedText}
-                                       : QStringList{name, measured});
+            const QString indented = "&nbsp;&nbsp;" + name;
+            html += tableRow(predicted ? QStringList{indented, measured, predictedText}
+                                       : QStringList{indented, measured});
         };
         const auto area = [](double mm2) { return VerifyPanel::tr("%1 mm²").arg(mm2, 0, 'f', 2); };
-        row(VerifyPanel::tr("%1, max").arg(what), VerifyPanel::tr("%1 mm").arg(mm3(m.maxMm)),
+        row(VerifyPanel::tr("max"), VerifyPanel::tr("%1 mm").arg(mm3(m.maxMm)),
             p ? VerifyPanel::tr("%1 mm").arg(mm3(p->maxMm)) : QString());
         row(VerifyPanel::tr("p95"), VerifyPanel::tr("%1 mm").arg(mm3(m.p95Mm)),
             p ? VerifyPanel::tr("%1 mm").arg(mm3(p->p95Mm)) : QString());
-        row(VerifyPanel::tr("beyond %1 mm").arg(mm3(toleranceMm)), area(m.areaMm2),
-            p ? area(p->areaMm2) : QString());
+        row(VerifyPanel::tr("area"), area(m.areaMm2), p ? area(p->areaMm2) : QString());
     };
     rows(VerifyPanel::tr("Material left"), residual, predicted ? &predicted->residual : nullptr);
     rows(VerifyPanel::tr("Cut too deep"), overcut, predicted ? &predicted->overcut : nullptr);
+    html += QString("<tr><td colspan=3>%1</td></tr>")
+                .arg(VerifyPanel::tr("area: where it is beyond %1 mm").arg(mm3(toleranceMm)));
     return html + "</table>";
 }
 
@@ -208,9 +211,10 @@ VerifyPanel::VerifyPanel(ViewportWidget* viewport, QWidget* parent)
     regionTable_ = new QTableWidget(0, 5, this);
     regionTable_->setObjectName("verifyRegions");
     regionTable_->setHorizontalHeaderLabels(
-        {tr("Region"), tr("Max (mm)"), tr("Predicted (mm)"), tr("mm²"), tr("At x, y, z (mm)")});
+        {tr("Region"), tr("Max (mm)"), tr("Predicted"), tr("mm²"), tr("At x, y, z (mm)")});
     regionTable_->horizontalHeaderItem(2)->setToolTip(
-        tr("What the simulated cut predicted at the place of the region's largest deviation"));
+        tr("What the simulated cut predicted at the place of the region's largest deviation, mm, "
+           "in the same sense as Max: material left, or cut past the design"));
     regionTable_->verticalHeader()->hide();
     regionTable_->setSelectionBehavior(QAbstractItemView::SelectRows);
     regionTable_->setSelectionMode(QAbstractItemView::SingleSelection);
@@ -618,7 +622,8 @@ void VerifyPanel::showFit() {
         const AfterCutRecord& r = *saved_;
         figures_->setText(
             tr("<b>From the project's saved comparison</b> (%1): %2, layer %3 mm"
-               "<table cellspacing=2>%4</table><b>Deviation</b>%5<i>%6</i>")
+               "<table cellspacing=2>%4</table><b>Deviation</b>"
+               "%5<i>%6</i>")
                 .arg((savedShown_ ? savedNote_ : tr("being measured again")).toHtmlEscaped(),
                      QFileInfo(QString::fromStdString(r.afterScanPath)).fileName().toHtmlEscaped())
                 .arg(r.depthMm, 0, 'f', 2)
@@ -659,7 +664,7 @@ void VerifyPanel::showFit() {
                      : noPredictionText();
     figures_->setText(
         tr("<b>Fit</b> (untouched surface, %1 mm past the margin left out)"
-           "<table cellspacing=2>%2</table>%3<br><b>Deviation</b> from the layer "
+           "<table cellspacing=2>%2</table>%3<br><br><b>Deviation</b> from the layer "
            "%4 mm%5<i>%6</i>")
             .arg(mm3(c->bandMm), rows, notes.toHtmlEscaped())
             .arg(c->depthMm(), 0, 'f', 2)
@@ -715,7 +720,9 @@ void VerifyPanel::fillRegions() {
         if (!islands) return;
         for (size_t k = 0; k < islands->size(); ++k) {
             Region region{isResidual, (*islands)[k], std::nullopt};
-            if (predictedMm && k < predictedMm->size()) region.predictedMm = (*predictedMm)[k];
+            // In the region's sense, as its max: material left, or how far past the design.
+            if (predictedMm && k < predictedMm->size())
+                region.predictedMm = isResidual ? (*predictedMm)[k] : -(*predictedMm)[k];
             regionList_.push_back(region);
         }
     };

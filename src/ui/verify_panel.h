@@ -117,7 +117,8 @@ class VerifyPanel : public QWidget {
     struct Region {
         bool residual = true;  ///< material left (else cut too deep)
         DeviationIsland island;
-        /// What the simulated cut predicted at the place of the region's largest deviation.
+        /// What the simulated cut predicted at the place of the region's largest deviation, in
+        /// the region's sense as island.maxMm: material left, or how far past the design.
         std::optional<double> predictedMm;
     };
     const std::vector<Region>& regions() const { return regionList_; }

@@ -218,6 +218,39 @@ TEST(DesignReport, ShowsTheCalibrationWithItsFitAndScan) {
     EXPECT_EQ(html.find("RMS"), std::string::npos);
 }
 
+// The scan of the cut tooth: the figures measured beside the predicted in two columns, the
+// regions with the prediction at the place of their largest deviation; without a prediction,
+// why; from a saved record, said so.
+TEST(DesignReport, ShowsTheCutToothMeasuredBesidePredicted) {
+    DesignReport report;
+    ReportAfterCut a;
+    a.scan = "cut.stl (10 vertices, 16 faces)";
+    a.depthMm = 0.45;
+    a.toleranceMm = 0.02;
+    a.residualMaxMm = 0.164;
+    a.overcutMaxMm = 0.169;
+    a.predicted = ReportAfterCut::Predicted{0.010, 0.003, 0.0, 0.201, 0.168, 14.44};
+    a.regions = {{"Material left 1", 0.164, 33.83, {52.0, 1.0, 64.2}, 0.004},
+                 {"Cut too deep 1", 0.169, 8.06, {50.0, 0.5, 61.0}, std::nullopt}};
+    report.afterCut = a;
+    std::string html = designReportHtml(report);
+    for (const char* expected :
+         {"<h3 id=\"cut-tooth-predicted\">Measured against the simulated cut</h3>",
+          "<th>Figure</th><th>Measured</th><th>Predicted</th>", "<td>Material left max</td>",
+          ">0.164\u00a0mm</td>", ">0.010\u00a0mm</td>", ">14.44\u00a0mm²</td>",
+          "<th>Predicted there (mm)</th>", ">0.004</td>", ">—</td>"})
+        EXPECT_NE(html.find(expected), std::string::npos) << expected;
+    a.predicted.reset();
+    a.noPrediction = "No prediction beside it: this plan's cut has not been simulated.";
+    a.note = "From the project's saved comparison, not measured again: its file is missing.";
+    report.afterCut = a;
+    html = designReportHtml(report);
+    EXPECT_EQ(html.find("<th>Figure</th><th>Measured</th><th>Predicted</th>"), std::string::npos);
+    EXPECT_NE(html.find("<p>No prediction beside it: this plan's cut has not been simulated."),
+              std::string::npos);
+    EXPECT_NE(html.find("<p><b>From the project's saved comparison"), std::string::npos);
+}
+
 // Every Send with its events; one on the simulated robot says nothing was cut.
 TEST(DesignReport, RecordsEveryRunWithItsStopsAndResumes) {
     RunRecord run;

@@ -574,11 +574,11 @@ TEST_F(VerifyWindowTest, ThePredictionStandsBesideTheMeasurement) {
     };
     EXPECT_NE(figures.indexOf("<th align=right>Measured</th><th align=right>Predicted</th>"), -1)
         << figures.toStdString();
-    EXPECT_NE(figures.indexOf("<td>Material left, max</td>" + cell(c.deviation.residual.maxMm) +
+    EXPECT_NE(figures.indexOf("<td>&nbsp;&nbsp;max</td>" + cell(c.deviation.residual.maxMm) +
                               cell(p->residual.maxMm)),
               -1)
         << figures.toStdString();
-    EXPECT_NE(figures.indexOf("<td>Cut too deep, max</td>" + cell(c.deviation.overcut.maxMm) +
+    EXPECT_NE(figures.indexOf("<td>&nbsp;&nbsp;max</td>" + cell(c.deviation.overcut.maxMm) +
                               cell(p->overcut.maxMm)),
               -1)
         << figures.toStdString();
@@ -590,7 +590,7 @@ TEST_F(VerifyWindowTest, ThePredictionStandsBesideTheMeasurement) {
     EXPECT_NEAR(bump.island.maxMm - *bump.predictedMm, marks.bumpMm, 0.015);
     QTableWidget* table = verify()->regionTable();
     EXPECT_FALSE(table->isColumnHidden(2));
-    EXPECT_EQ(table->horizontalHeaderItem(2)->text(), "Predicted (mm)");
+    EXPECT_EQ(table->horizontalHeaderItem(2)->text(), "Predicted");
     EXPECT_EQ(table->item(0, 2)->text(), QString::number(*bump.predictedMm, 'f', 3));
     // Under the pointer, over the bump: both.
     viewport()->setView(ToothView::Labial);
