@@ -127,6 +127,18 @@ QString deviationTable(const DeviationFigures& residual, const DeviationFigures&
     return html + "</table>";
 }
 
+// What refused an input, after the panel's own words that it was refused: the core's message
+// alone for a refusal (said once), userMessage's sentence for any other failure.
+QString refusalDetail(std::exception_ptr error) {
+    try {
+        std::rethrow_exception(error);
+    } catch (const InvalidInputError& e) {
+        return errorDetail(e);
+    } catch (...) {
+        return userMessage(std::current_exception());
+    }
+}
+
 // A deviation in words: material left, cut too deep, or on the design within the tolerance.
 QString deviationWords(double d, double toleranceMm) {
     return d > toleranceMm ? VerifyPanel::tr("%1 mm of material left above the design").arg(mm3(d))
@@ -793,7 +805,7 @@ bool VerifyPanel::planTouchUpPass() {
             touchUpButton_->setEnabled(comparison == accepted_ && accepted_);
             if (comparison != accepted_) return;  // a new scan or plan meanwhile
             if (error) {
-                dropTouchUp(tr("The touch-up is refused: %1").arg(userMessage(error)));
+                dropTouchUp(tr("The touch-up is refused.\n%1").arg(refusalDetail(error)));
                 return;
             }
             const double tol = comparison->request.toleranceMm;

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 
@@ -100,7 +101,11 @@ TEST_F(AfterCutComparisonTest, WhatWasMeasuredStandsBesideWhatWasPredicted) {
     EXPECT_LE((c.fit.scanToDesign.translation - truth.translation).norm(), 0.02);
     EXPECT_EQ(c.afterScanSha256.size(), 64u);
 
+    const auto start = std::chrono::steady_clock::now();
     const std::optional<ScanPrediction> p = predictionAtScan(c, *simulation_);
+    std::printf("the prediction read at %zu vertices of the scan in %.3f s\n",
+                c.registered->positions.size(),
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     ASSERT_TRUE(p);
     const std::vector<double>& measured = c.deviation.deviationMm;
     ASSERT_EQ(p->deviationMm.size(), measured.size());

@@ -256,6 +256,7 @@ TEST_F(VerifyWindowTest, AScanOfTheOtherIncisorIsRefusedAndNothingChanges) {
     EXPECT_NE(message.find("incisor_cbct_openfulljaw_p26_fdi21.stl"), std::string::npos);
     EXPECT_NE(message.find("(fit: RMS "), std::string::npos) << "the figures: " << message;
     EXPECT_EQ(message.find("[json"), std::string::npos);
+    EXPECT_EQ(message.find("The input cannot be used"), std::string::npos) << "refused once";
     EXPECT_FALSE(verify()->findChild<QWidget*>("verifyPairs")->isHidden())
         << "the pairs are offered";
     EXPECT_EQ(window()->stepList()->state("verify"), StepState::Done);
