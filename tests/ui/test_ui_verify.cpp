@@ -500,7 +500,10 @@ TEST_F(VerifyWindowTest, AProjectKeepsTheComparisonAndReopensItEqual) {
     ASSERT_TRUE(window()->saveProject(project));
 
     ASSERT_TRUE(window()->openProject(project));
-    ASSERT_TRUE(waitUntil([] { return settled() && verify()->comparison(); }, 120000))
+    // Until the plan made again is the one on screen and the scan was measured again from it.
+    ASSERT_TRUE(waitUntil(
+        [] { return settled() && verify()->message().startsWith("Reopened with the project"); },
+        120000))
         << verify()->message().toStdString();
     EXPECT_NE(verify()->message().indexOf("identical to the saved comparison"), -1)
         << verify()->message().toStdString();
@@ -517,7 +520,9 @@ TEST_F(VerifyWindowTest, AProjectKeepsTheComparisonAndReopensItEqual) {
     const std::string file = planned().afterScan.toStdString();
     std::filesystem::rename(file, file + ".away");
     ASSERT_TRUE(window()->openProject(project));
-    ASSERT_TRUE(waitUntil([] { return settled() && verify()->savedRecordNote() != ""; }, 120000))
+    ASSERT_TRUE(waitUntil(
+        [] { return settled() && verify()->message().contains("is shown as it was saved"); },
+        120000))
         << verify()->message().toStdString();
     std::filesystem::rename(file + ".away", file);
     EXPECT_FALSE(verify()->comparison());
@@ -593,7 +598,11 @@ TEST_F(VerifyWindowTest, ThePredictionStandsBesideTheMeasurement) {
     EXPECT_FALSE(table->isColumnHidden(2));
     EXPECT_EQ(table->horizontalHeaderItem(2)->text(), "Predicted");
     EXPECT_EQ(table->item(0, 2)->text(), QString::number(*bump.predictedMm, 'f', 3));
-    // Under the pointer, over the bump: both.
+    // Under the pointer, over the bump: both (the cut tooth's map on the viewport again, which
+    // the simulated cut's map may have taken).
+    verify()->setMapShown(false);
+    verify()->setMapShown(true);
+    ASSERT_EQ(viewport()->preparation(), c.registered.get());
     viewport()->setView(ToothView::Labial);
     QTest::qWait(50);
     window()->statusBar()->clearMessage();
