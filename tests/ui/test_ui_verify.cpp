@@ -99,6 +99,13 @@ class VerifyWindowTest : public ::testing::Test {
     static MainWindow* window() { return planned().window.get(); }
     static VerifyPanel* verify() { return window()->verifyPanel(); }
     static RobotPanel* robot() { return window()->robotPanel(); }
+    // The pointer moved over the viewport with no button held, delivered to the viewport itself
+    // (not through the X server's cursor, which another window on the screen may be under).
+    static void hover(const QPoint& at) {
+        QMouseEvent move(QEvent::MouseMove, at, viewport()->mapToGlobal(at), Qt::NoButton,
+                         Qt::NoButton, Qt::NoModifier);
+        QApplication::sendEvent(viewport(), &move);
+    }
     static QPushButton* button(const char* name) { return verify()->findChild<QPushButton*>(name); }
     // The plan made again (after a project opened) and its comparison measured again.
     static bool settled() {
@@ -184,7 +191,7 @@ TEST_F(VerifyWindowTest, TheScanIsFittedAndItsMapNamesTheBumpAndTheDip) {
     viewport()->setView(ToothView::Labial);
     QTest::qWait(50);
     const QPointF at = viewport()->widgetPosition(marks.bump);
-    QTest::mouseMove(viewport(), at.toPoint());
+    hover(at.toPoint());
     ASSERT_TRUE(waitUntil(
         [] { return window()->statusBar()->currentMessage().startsWith("Cut tooth:"); }, 3000));
     EXPECT_TRUE(window()->statusBar()->currentMessage().contains("material left"))
@@ -606,7 +613,7 @@ TEST_F(VerifyWindowTest, ThePredictionStandsBesideTheMeasurement) {
     viewport()->setView(ToothView::Labial);
     QTest::qWait(50);
     window()->statusBar()->clearMessage();
-    QTest::mouseMove(viewport(), viewport()->widgetPosition(marks.bump).toPoint());
+    hover(viewport()->widgetPosition(marks.bump).toPoint());
     ASSERT_TRUE(waitUntil(
         [] { return window()->statusBar()->currentMessage().contains("; predicted: "); }, 3000))
         << window()->statusBar()->currentMessage().toStdString();
