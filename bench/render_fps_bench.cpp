@@ -143,8 +143,10 @@ void benchScan(const std::string& path, int frames) {
     std::printf("mesh: %s (%d triangles, %d vertices), viewport 1024 x 768\n", path.c_str(),
                 mesh.faceCount(), mesh.vertexCount());
     if (detail.triangles.empty())
-        std::printf("interaction copy: none (under %d faces: the mesh itself)\n",
-                    2 * vp::kInteractionFaces);
+        std::printf(
+            "interaction copy: none (under %d faces, or no copy within %.2f mm under "
+            "half of its faces: the mesh itself)\n",
+            vp::kInteractionMinFaces, vp::kInteractionErrorMm);
     else
         std::printf("interaction copy: %zu triangles, Hausdorff %.4f mm, made in %.2f s\n",
                     detail.triangles.size(), detail.hausdorffMm, simplify.wallMs / 1e3);

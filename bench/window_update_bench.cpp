@@ -5,11 +5,17 @@
 // Each is timed at rest (the full mesh, 4x multisampling: a step made in one go) and in
 // interaction (the viewport told the view moves, as its drag and the slider do: the interaction
 // copy, no multisampling, and the depth's figures, measured against the scan, left for when the
-// view rests; docs/method.md §40). The update the window makes once the slider rests, with
-// those figures, is printed too. The peer is the core call alone on the same
-// input, so the ratio is what the window adds. Needs an X display (run under xvfb-run).
-// Usage: window_update_bench [SCAN...] (default: the bundled incisor and the dense scan, with
-// the bundled scan's example margin, which fits both).
+// view rests; docs/method.md §40, §52), from the change to the frame on the screen (the
+// window composed and swapped), in wall and in CPU time (every thread of the process,
+// llvmpipe's included). The update the window makes once the slider rests, with those
+// figures, is printed too, and how many frames a step draws (more than one: a frame was drawn
+// again for nothing). The peer is the core call alone on the same input, so the ratio is what
+// the window adds. Needs an X display (run under xvfb-run).
+// Usage: window_update_bench [SCAN...] [--steps N] (default: the bundled incisor and the dense
+// scan, with the bundled scan's example margin, which fits both; 30 steps on a scan under
+// 100,000 faces, 10 on a larger one).
+
+#include <time.h>
 
 #include <QApplication>
 #include <QSignalSpy>
@@ -39,18 +45,37 @@ double ms(Clock::time_point since) {
     return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
 }
 
+double cpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
 }
 
-// Calls `change`, then waits for the frame it causes.
-double timedFrame(vp::ViewportWidget* viewport, const std::function<void()>& change) {
+struct Frame {
+    double wallMs = 0.0, cpuMs = 0.0;
+    int frames = 0;  ///< frames the step drew, counted once the window has nothing left to do
+};
+
+// Calls `change`, then waits for the frame it causes to be on the screen; counts the frames
+// drawn until the events the step left are handled.
+Frame timedFrame(vp::ViewportWidget* viewport, const std::function<void()>& change) {
     QSignalSpy drawn(viewport, &vp::ViewportWidget::frameDrawn);
+    QSignalSpy swapped(viewport, &QOpenGLWidget::frameSwapped);
+    Frame f;
     const auto start = Clock::now();
+    const double cpuStart = cpuMs();
     change();
-    if (drawn.isEmpty() && !drawn.wait(60000)) std::abort();
-    return ms(start);
+    if (swapped.isEmpty() && !swapped.wait(60000)) std::abort();
+    f.wallMs = ms(start);
+    f.cpuMs = cpuMs() - cpuStart;
+    QCoreApplication::processEvents();
+    f.frames = drawn.count();
+    return f;
 }
 
 // Waits until the viewport has drawn at rest again.
@@ -61,17 +86,27 @@ void waitForRest(vp::ViewportWidget* viewport) {
 }
 
 struct Timings {
-    std::vector<double> core, update, rest, moving;
-    int restFaces = 0, movingFaces = 0;
+    std::vector<double> core, update, rest, restCpu, moving, movingCpu;
+    int restFaces = 0, movingFaces = 0, frames = 0, steps = 0;
+    void add(bool isMoving, const Frame& f) {
+        (isMoving ? moving : rest).push_back(f.wallMs);
+        (isMoving ? movingCpu : restCpu).push_back(f.cpuMs);
+        frames += f.frames;
+        ++steps;
+    }
 };
 
 void printRow(const char* name, const Timings& t) {
-    const double core = median(t.core), rest = median(t.rest), moving = median(t.moving);
-    std::printf("| %-22s | %8.2f | %8.2f | %9.1f | %9.1f | %6.2f | %d / %d\n", name, core,
-                median(t.update), rest, moving, moving / rest, t.restFaces, t.movingFaces);
+    const double rest = median(t.rest), moving = median(t.moving);
+    std::printf(
+        "| %-22s | %6.2f | %6.2f | %7.1f | %7.1f | %7.1f | %7.1f | %5.2f | %5.2f | %d / %d "
+        "| %.2f\n",
+        name, median(t.core), median(t.update), rest, median(t.restCpu), moving,
+        median(t.movingCpu), moving / rest, median(t.movingCpu) / median(t.restCpu), t.restFaces,
+        t.movingFaces, double(t.frames) / t.steps);
 }
 
-bool benchScan(const QString& scan) {
+bool benchScan(const QString& scan, int stepsAsked) {
     vp::MainWindow window;
     if (!window.openFile(scan, 11)) return false;
     if (window.marginPoints()->points().size() < 3 &&
@@ -83,16 +118,18 @@ bool benchScan(const QString& scan) {
     window.show();
     if (!first.wait(60000)) return false;
     const vp::TriangleMesh& mesh = *viewport->mesh();
-    const bool dense = mesh.faceCount() >= 2 * vp::kInteractionFaces;
+    // The viewport makes a copy (or finds none is worth it) of a scan of kInteractionMinFaces.
+    const bool copied = mesh.faceCount() >= vp::kInteractionMinFaces;
     QSignalSpy ready(viewport, &vp::ViewportWidget::interactionDetailReady);
     const auto simplifyStart = Clock::now();
-    if (dense && viewport->interactionFaces() == 0 && !ready.wait(120000)) return false;
-    const double scanCopyMs = dense ? ms(simplifyStart) : 0.0;
+    if (copied && viewport->interactionFaces() == 0 && !ready.wait(120000)) return false;
+    const double scanCopyMs = copied ? ms(simplifyStart) : 0.0;
+    const bool dense = mesh.faceCount() >= 2 * vp::kInteractionFaces;
 
     const vp::ToothSurface surface(mesh);
     vp::MarginEditor editor(surface);
     const std::vector<vp::Vec3> base = window.marginPoints()->points();
-    const int steps = dense ? 10 : 30;
+    const int steps = stepsAsked > 0 ? stepsAsked : dense ? 10 : 30;
     // Point 3 dragged back and forth along the surface in 0.05 mm steps.
     std::vector<std::vector<vp::Vec3>> drags;
     for (int step = 0; step < steps; ++step) {
@@ -110,10 +147,10 @@ bool benchScan(const QString& scan) {
             auto start = Clock::now();
             editor.update(points);
             if (!moving) margin.core.push_back(ms(start));
-            (moving ? margin.moving : margin.rest).push_back(timedFrame(viewport, [&] {
-                if (moving) viewport->beginInteraction();
-                model->preview(3, points[3]);
-            }));
+            margin.add(moving, timedFrame(viewport, [&] {
+                           if (moving) viewport->beginInteraction();
+                           model->preview(3, points[3]);
+                       }));
             if (!moving) margin.update.push_back(window.lastMarginUpdateMs());
             (moving ? margin.movingFaces : margin.restFaces) =
                 viewport->renderStats().lastFrameFaces;
@@ -125,7 +162,7 @@ bool benchScan(const QString& scan) {
     vp::DepthPanel* depth = window.depthPanel();
     depth->setShowPreparation(true);
     QSignalSpy preparationReady(viewport, &vp::ViewportWidget::interactionDetailReady);
-    if (dense && !preparationReady.wait(120000)) return false;
+    if (copied && !preparationReady.wait(120000)) return false;
     waitForRest(viewport);
     const vp::PreparationDesigner designer(editor.current());
     vp::PreparationLayer layer;
@@ -134,14 +171,14 @@ bool benchScan(const QString& scan) {
     double restedUpdateMs = 0.0;
     for (bool moving : {false, true}) {
         for (int step = 0; step < steps; ++step) {
-            const double mm = (moving ? 0.50 : 0.20) + 0.01 * step;  // every step moves it
+            const double mm = (moving ? 0.50 : 0.20) + 0.01 * (step % 50);  // every step moves it
             auto start = Clock::now();
             designer.update(mm, layer);
             if (!moving) depthStep.core.push_back(ms(start));
-            (moving ? depthStep.moving : depthStep.rest).push_back(timedFrame(viewport, [&] {
-                if (moving) viewport->beginInteraction();
-                depth->setDepthMm(mm);
-            }));
+            depthStep.add(moving, timedFrame(viewport, [&] {
+                              if (moving) viewport->beginInteraction();
+                              depth->setDepthMm(mm);
+                          }));
             if (!moving) depthStep.update.push_back(window.lastPreparationUpdateMs());
             (moving ? depthStep.movingFaces : depthStep.restFaces) =
                 viewport->renderStats().lastFrameFaces;
@@ -152,15 +189,20 @@ bool benchScan(const QString& scan) {
     }
     std::printf("window_update_bench on %s (%d faces, %d vertices), %d steps, medians in ms\n",
                 qPrintable(scan), mesh.faceCount(), mesh.vertexCount(), steps);
-    if (dense)
-        std::printf("interaction copy of the scan: %d faces, ready %.1f s after the first frame\n",
-                    viewport->interactionFaces(), scanCopyMs / 1e3);
+    if (copied)
+        std::printf(
+            "interaction copy of the scan: %d faces, ready %.1f s after the first frame; "
+            "of the preparation: %d faces\n",
+            margin.movingFaces, scanCopyMs / 1e3, viewport->interactionFaces());
     std::printf("a depth step uploaded %zu bytes of vertices (the whole mesh: %zu)\n", movedBytes,
                 size_t(viewport->preparation()->vertexCount()) * 6 * sizeof(float));
-    std::printf("| %-22s | %8s | %8s | %9s | %9s | %6s | faces drawn\n", "update", "core", "window",
-                "at rest", "moving", "ratio");
     std::printf(
-        "|------------------------|----------|----------|-----------|-----------|--------|\n");
+        "| %-22s | %6s | %6s | %7s | %7s | %7s | %7s | %5s | %5s | faces drawn | frames "
+        "per step\n",
+        "update", "core", "window", "at rest", "CPU", "moving", "CPU", "ratio", "CPU");
+    std::printf(
+        "|------------------------|--------|--------|---------|---------|---------|------"
+        "---|-------|-------|\n");
     printRow("margin point dragged", margin);
     printRow("depth slider moved", depthStep);
     std::printf(
@@ -184,12 +226,18 @@ int main(int argc, char** argv) {
     QSurfaceFormat::setDefaultFormat(format);
     QApplication app(argc, argv);
     QStringList scans;
-    for (int i = 1; i < argc; ++i) scans << argv[i];
+    int steps = 0;
+    for (int i = 1; i < argc; ++i) {
+        if (std::string(argv[i]) == "--steps" && i + 1 < argc)
+            steps = std::max(1, std::atoi(argv[++i]));
+        else
+            scans << argv[i];
+    }
     if (scans.isEmpty())
         scans << QString::fromStdString(vp::bench::bundledScan())
               << QString::fromStdString(vp::bench::denseScan());
     for (const QString& scan : scans)
-        if (!benchScan(scan)) {
+        if (!benchScan(scan, steps)) {
             std::fprintf(stderr, "window_update_bench: %s could not be benched\n",
                          qPrintable(scan));
             return 1;

@@ -11,12 +11,17 @@ InteractionDetail makeInteractionDetail(const TriangleMesh& mesh, int targetFace
                                         const ProgressCallback& progress) {
     assert(targetFaces > 0);
     InteractionDetail detail;
-    if (mesh.faceCount() < 2 * targetFaces) return detail;
+    const bool dense = mesh.faceCount() >= 2 * targetFaces;
+    if (!dense && mesh.faceCount() < kInteractionMinFaces) return detail;
     SimplifyOptions options;
-    options.targetFaces = targetFaces;
+    if (dense)
+        options.targetFaces = targetFaces;
+    else
+        options.maxErrorMm = kInteractionErrorMm;
     options.keepInputVertices = true;
     options.progress = progress;
     const SimplifyResult simplified = simplifyMesh(mesh, options);
+    if (simplified.mesh.faceCount() > kInteractionMaxShare * mesh.faceCount()) return detail;
     detail.hausdorffMm = simplified.hausdorffMm;
     detail.triangles = simplified.mesh.triangles;
     for (Triangle& t : detail.triangles)

@@ -12,9 +12,16 @@
 
 namespace vp {
 
-/// Faces the interaction copy aims at; meshes with fewer than twice as many get none (they
-/// draw as fast as a copy would).
+/// Faces the interaction copy of a dense mesh (at least twice as many faces) aims at.
 constexpr int kInteractionFaces = 50000;
+/// The copy of a mesh under twice the face target strays at most this far from it (mm): about
+/// a pixel in the window's view of a tooth.
+constexpr double kInteractionErrorMm = 0.02;
+/// Meshes under this many faces get no copy: the rasteriser draws them in about the time the
+/// frame's fixed passes take.
+constexpr int kInteractionMinFaces = 10000;
+/// A copy with more than this share of the mesh's faces is dropped: it would draw barely faster.
+constexpr double kInteractionMaxShare = 0.5;
 
 struct InteractionDetail {
     /// Triangles over the full mesh's vertex indices, counter-clockwise as the mesh's; empty
@@ -24,8 +31,10 @@ struct InteractionDetail {
     double hausdorffMm = 0.0;
 };
 
-/// The interaction copy of `mesh`: none below 2 · targetFaces faces, else about targetFaces
-/// faces by subset-placement quadric collapse (simplifyMesh with keepInputVertices).
+/// The interaction copy of `mesh` by subset-placement quadric collapse (simplifyMesh with
+/// keepInputVertices): from 2 · targetFaces faces up about targetFaces faces; below that, from
+/// kInteractionMinFaces up, the fewest faces within kInteractionErrorMm (sampled Hausdorff),
+/// kept when they are at most kInteractionMaxShare of the mesh's; else none.
 /// \pre validateMesh(mesh) passes, targetFaces > 0.
 /// \throw CancelledError when `progress` returns false.
 InteractionDetail makeInteractionDetail(const TriangleMesh& mesh,

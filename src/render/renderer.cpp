@@ -12,6 +12,9 @@ namespace vp {
 namespace {
 
 constexpr int kSphereSubdivisions = 3;
+// While moving the spheres have a quarter of the triangles (320): their faces stay within 1.8 %
+// of the radius of the sphere, 5 µm on a margin point (docs/method.md §52).
+constexpr int kMovingSphereSubdivisions = 2;
 
 void grow(BoundingBox& box, const Vec3& p, double pad = 0.0) {
     box.min = box.min.cwiseMin(p - Vec3::Constant(pad));
@@ -59,7 +62,8 @@ Renderer::Impl::Impl(const ProcAddress& getProcAddress)
         gl.GenBuffers(1, &g.indices);
         gl.GenBuffers(1, &g.instanceBuffer);
     };
-    createShapeGeometry(sphere, unitSphere(kSphereSubdivisions));
+    createShapeGeometry(sphere, unitSphere(kSphereSubdivisions),
+                        unitSphere(kMovingSphereSubdivisions));
     gl.GenBuffers(1, &sphere.instanceBuffer);
     createInstancedGeometry(arrowGeometry);
     for (Geometry& g : frameGeometry) createInstancedGeometry(g);
@@ -68,7 +72,8 @@ Renderer::Impl::Impl(const ProcAddress& getProcAddress)
     createRibbonGeometry(burPath);
     createRibbonGeometry(markLines);
     for (Geometry& g : styledPath) createRibbonGeometry(g);
-    createShapeGeometry(burBall, unitSphere(kSphereSubdivisions));
+    createShapeGeometry(burBall, unitSphere(kSphereSubdivisions),
+                        unitSphere(kMovingSphereSubdivisions));
     gl.GenBuffers(1, &burBall.instanceBuffer);
     createInstancedGeometry(burShank);
 }

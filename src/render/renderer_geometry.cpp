@@ -8,7 +8,18 @@
 
 namespace vp {
 
-void Renderer::Impl::createShapeGeometry(Geometry& g, const ShapeMesh& shape) {
+void Renderer::Impl::createShapeGeometry(Geometry& g, const ShapeMesh& shape,
+                                         const ShapeMesh& moving) {
+    // One buffer of each: the moving shape's vertices after the shape's, its indices after
+    // the shape's and shifted by its vertex count.
+    ShapeMesh both;
+    if (!moving.indices.empty()) {
+        both = shape;
+        both.vertices.insert(both.vertices.end(), moving.vertices.begin(), moving.vertices.end());
+        for (std::uint32_t i : moving.indices)
+            both.indices.push_back(i + static_cast<std::uint32_t>(shape.vertexCount()));
+    }
+    const ShapeMesh& drawn = moving.indices.empty() ? shape : both;
     if (!g.vao) {
         gl.GenVertexArrays(1, &g.vao);
         gl.GenBuffers(1, &g.vertices);
@@ -16,18 +27,19 @@ void Renderer::Impl::createShapeGeometry(Geometry& g, const ShapeMesh& shape) {
     }
     gl.BindVertexArray(g.vao);
     gl.BindBuffer(GL_ARRAY_BUFFER, g.vertices);
-    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(shape.vertices.size() * sizeof(float)),
-                  shape.vertices.data(), GL_STATIC_DRAW);
+    gl.BufferData(GL_ARRAY_BUFFER, GLsizeiptr(drawn.vertices.size() * sizeof(float)),
+                  drawn.vertices.data(), GL_STATIC_DRAW);
     gl.EnableVertexAttribArray(0);
     gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
     gl.EnableVertexAttribArray(1);
     gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float),
                            reinterpret_cast<const void*>(3 * sizeof(float)));
     gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.indices);
-    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(shape.indices.size() * sizeof(GLuint)),
-                  shape.indices.data(), GL_STATIC_DRAW);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(drawn.indices.size() * sizeof(GLuint)),
+                  drawn.indices.data(), GL_STATIC_DRAW);
     gl.BindVertexArray(0);
     g.count = static_cast<GLsizei>(shape.indices.size());
+    g.movingCount = static_cast<GLsizei>(moving.indices.size());
 }
 
 void Renderer::Impl::createRibbonGeometry(Geometry& g) {

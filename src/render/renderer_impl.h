@@ -22,9 +22,11 @@ struct Renderer::Impl {
                          kAccumulatedUnit = 3, kOpaqueUnit = 4;
 
     // A vertex array with its buffers; `count` indices (or vertices) and `instances` instances.
+    // A shape with a coarser version for the moving view has its `movingCount` indices after
+    // those (docs/method.md §40).
     struct Geometry {
         GLuint vao = 0, vertices = 0, indices = 0, instanceBuffer = 0;
-        GLsizei count = 0, instances = 0;
+        GLsizei count = 0, instances = 0, movingCount = 0;
     };
 
     explicit Impl(const ProcAddress& getProcAddress);
@@ -43,7 +45,8 @@ struct Renderer::Impl {
     void ensurePickTargets(int w, int h);
     void deleteTargets(std::vector<GLuint>& fbos, std::vector<GLuint>& textures,
                        std::vector<GLuint>& renderbuffers);
-    void createShapeGeometry(Geometry& g, const ShapeMesh& shape);
+    /// The shape's buffers; `moving`, when it has indices, is drawn instead while moving.
+    void createShapeGeometry(Geometry& g, const ShapeMesh& shape, const ShapeMesh& moving = {});
     void createRibbonGeometry(Geometry& g);
     void uploadInstances(Geometry& g, const std::vector<float>& data);
     void bindScalars(GLuint vao);

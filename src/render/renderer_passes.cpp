@@ -110,8 +110,11 @@ void Renderer::Impl::drawSolids(const Camera& camera) {
     for (const Geometry* g : {&sphere, &arrowGeometry, &frameGeometry[0], &frameGeometry[1],
                               &frameGeometry[2], &burBall, &burShank}) {
         if (g->count == 0 || g->instances == 0) continue;
+        const bool coarser = movingView() && g->movingCount > 0;
         gl.BindVertexArray(g->vao);
-        gl.DrawElementsInstanced(GL_TRIANGLES, g->count, GL_UNSIGNED_INT, nullptr, g->instances);
+        gl.DrawElementsInstanced(
+            GL_TRIANGLES, coarser ? g->movingCount : g->count, GL_UNSIGNED_INT,
+            reinterpret_cast<const void*>(coarser ? g->count * sizeof(GLuint) : 0), g->instances);
     }
 }
 

@@ -199,7 +199,8 @@ class ViewportWidget : public QOpenGLWidget {
   signals:
     /// A frame was drawn and shown.
     void frameDrawn();
-    /// A simplified copy for the moving view is ready for the scan or the preparation shown.
+    /// The simplified copy for the moving view of the scan or the preparation shown is made
+    /// (interactionFaces() > 0), or none was worth making (interactionFaces() == 0).
     void interactionDetailReady();
     /// The view rests again: kRestMs passed without a movement (what waited for it may follow).
     void rested();

@@ -44,7 +44,7 @@ bool ViewportWidget::extendsScan(const TriangleMesh& m) const {
 // cancels it through its progress callback.
 void ViewportWidget::startInteractionDetail(std::shared_ptr<const TriangleMesh> mesh,
                                             bool preparation) {
-    if (!mesh || mesh->faceCount() < 2 * kInteractionFaces) return;
+    if (!mesh || mesh->faceCount() < kInteractionMinFaces) return;
     auto cancel = cancelDetails_;
     auto detail = std::make_shared<InteractionDetail>();
     runInBackground(

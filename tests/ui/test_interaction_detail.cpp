@@ -87,8 +87,43 @@ TEST(InteractionDetail, CopyUsesTheScansOwnVerticesWithinItsErrorBound) {
     EXPECT_EQ(agreeing, copy.faceCount());
 }
 
-TEST(InteractionDetail, SmallMeshesGetNoCopy) {
-    EXPECT_TRUE(makeInteractionDetail(scene().mesh).triangles.empty());  // 28k < 2 · 50k
+// Under twice the face target (the bundled scan: 28k < 2 · 50k) the copy is bounded by its
+// error instead: kInteractionErrorMm, measured again here with four times the samples.
+TEST(InteractionDetail, ScanUnderTheFaceTargetGetsACopyWithinTheErrorBound) {
+    const Scene& s = scene();
+    const InteractionDetail detail = makeInteractionDetail(s.mesh);
+    ASSERT_FALSE(detail.triangles.empty());
+    EXPECT_LE(double(detail.triangles.size()), kInteractionMaxShare * s.mesh.faceCount());
+    TriangleMesh copy;
+    copy.positions = s.mesh.positions;
+    copy.triangles = detail.triangles;
+    HausdorffSampling fine;
+    fine.sampleBudget = 200000;
+    const double measured = HausdorffMeter(s.mesh, fine).measure(copy).symmetricMm();
+    std::printf("[lod] bundled scan: copy of %zu of %d faces, Hausdorff %.4f mm (reported %.4f)\n",
+                detail.triangles.size(), s.mesh.faceCount(), measured, detail.hausdorffMm);
+    EXPECT_LE(detail.hausdorffMm, kInteractionErrorMm);
+    // Finer samples may find a point a little farther than the simplifier's own did.
+    EXPECT_LE(measured, kInteractionErrorMm + 0.001);
+}
+
+TEST(InteractionDetail, CoarseMeshesGetNoCopy) {
+    // The 6k-face copy of the bundled scan, as a mesh of its own: drawn as fast as a copy.
+    const Scene& s = scene();
+    TriangleMesh coarse;
+    std::vector<int> index(s.mesh.positions.size(), -1);
+    for (Triangle t : s.detail.triangles) {
+        for (int k = 0; k < 3; ++k) {
+            if (index[t[k]] < 0) {
+                index[t[k]] = int(coarse.positions.size());
+                coarse.positions.push_back(s.mesh.positions[t[k]]);
+            }
+            t[k] = index[t[k]];
+        }
+        coarse.triangles.push_back(t);
+    }
+    ASSERT_LT(coarse.faceCount(), kInteractionMinFaces);
+    EXPECT_TRUE(makeInteractionDetail(coarse).triangles.empty());
 }
 
 TEST(InteractionDetail, RegionsFollowTheFullMeshsRegions) {
@@ -148,6 +183,54 @@ TEST_F(GlTest, MovingFramesDrawTheCopyWithoutMultisamplingAndRestFramesAreUnchan
     const RgbaImage after = renderer().readImage();
     EXPECT_EQ(after.pixels, before.pixels);  // at rest: bit for bit the frame before
     EXPECT_EQ(renderer().stats().lastFrameFaces, s.mesh.faceCount());
+}
+
+// While moving the points' spheres have a quarter of the triangles: on screen they cover the
+// same pixels, within a pixel of their rim, around the same centres. Both frames single-sampled,
+// so that the spheres' triangles are all that differs.
+TEST_F(GlTest, MovingFramesDrawThePointsAtTheirPlacesAndSizes) {
+    const Scene& s = scene();
+    renderer().setMesh(s.mesh);
+    RenderSettings settings;
+    settings.transparency = 1.0f;  // the points alone, large enough that the rim is small
+    settings.pointRadiusMm = 0.8;
+    settings.antialiasing = false;
+    renderer().setSettings(settings);
+    const BoundingBox box = boundingBox(s.mesh);
+    const Vec3 centre = 0.5 * (box.min + box.max), size = box.max - box.min;
+    const std::vector<Vec3> points = {centre, centre + 0.3 * size.cwiseProduct(Vec3(1, 1, 0)),
+                                      centre - 0.3 * size.cwiseProduct(Vec3(1, 0, 1))};
+    renderer().setPickedPoints(points);
+    const Camera camera = labialCamera(renderer(), s.mesh);
+    // The pixels where the point colour (red) dominates, their count and centre.
+    struct Red {
+        double count = 0, x = 0, y = 0;
+    };
+    const auto red = [&] {
+        renderer().render(camera);
+        const RgbaImage image = renderer().readImage();
+        Red r;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const std::uint8_t* p = image.pixel(x, y);
+                if (p[0] < p[1] + 80) continue;
+                ++r.count;
+                r.x += x;
+                r.y += y;
+            }
+        return Red{r.count, r.x / r.count, r.y / r.count};
+    };
+    const Red rest = red();
+    renderer().setMoving(true);
+    const Red moving = red();
+    renderer().setMoving(false);
+    std::printf(
+        "[lod] points: %.0f red pixels at rest, %.0f moving; centre moved (%.2f, %.2f) px\n",
+        rest.count, moving.count, moving.x - rest.x, moving.y - rest.y);
+    ASSERT_GT(rest.count, 100);
+    EXPECT_NEAR(moving.count, rest.count, 0.04 * rest.count);
+    EXPECT_NEAR(moving.x, rest.x, 0.3);
+    EXPECT_NEAR(moving.y, rest.y, 0.3);
 }
 
 TEST_F(GlTest, MovingTransparentFramesPeelFewerLayers) {
