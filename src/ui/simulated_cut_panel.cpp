@@ -217,6 +217,8 @@ SimulatedCutPanel::SimulatedCutPanel(ViewportWidget* viewport, CheckPanel* check
         updateView();
     });
     connect(map_, &QCheckBox::toggled, this, [this](bool on) {
+        // The map turned off ends the preview: a step still waiting must not turn it on again.
+        if (!on) previewStep_.stop();
         if (on && check_->isActive()) check_->setActive(false);
         if (on) mapDropped_ = false;
         updateView();
@@ -225,13 +227,10 @@ SimulatedCutPanel::SimulatedCutPanel(ViewportWidget* viewport, CheckPanel* check
     connect(check_, &CheckPanel::activeChanged, this, [this](bool on) {
         if (on) map_->setChecked(false);
     });
-    // Each step of the slider is drawn once the event loop is free: a drag coalesces.
-    auto* previewTimer = new QTimer(this);
-    previewTimer->setSingleShot(true);
-    previewTimer->setInterval(0);
-    connect(slider_, &QSlider::valueChanged, previewTimer,
-            [previewTimer] { previewTimer->start(); });
-    connect(previewTimer, &QTimer::timeout, this, [this] { setPreviewPoint(slider_->value()); });
+    previewStep_.setSingleShot(true);
+    previewStep_.setInterval(0);
+    connect(slider_, &QSlider::valueChanged, &previewStep_, [this] { previewStep_.start(); });
+    connect(&previewStep_, &QTimer::timeout, this, [this] { setPreviewPoint(slider_->value()); });
     playTimer_.setInterval(40);
     connect(&playTimer_, &QTimer::timeout, this, [this] {
         const int step = std::max(1, slider_->maximum() / 150);

@@ -188,6 +188,8 @@ class SimulatedCutPanel : public QWidget {
     bool mapDropped_ = false;
     QTimer poll_;
     QTimer playTimer_;
+    /// Draws the slider's point once the event loop is free, so that a drag coalesces.
+    QTimer previewStep_;
     QString messageText_;
     std::function<bool(const QString&)> ask_;
 

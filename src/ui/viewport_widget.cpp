@@ -29,6 +29,14 @@ ViewportWidget::ViewportWidget(MarginPointsModel* points, QWidget* parent)
     restTimer_->setSingleShot(true);
     restTimer_->setInterval(kRestMs);
     connect(restTimer_, &QTimer::timeout, this, &ViewportWidget::settle);
+    preparationDetailTimer_ = new QTimer(this);
+    preparationDetailTimer_->setSingleShot(true);
+    preparationDetailTimer_->setInterval(kPreparationDetailDelayMs);
+    connect(preparationDetailTimer_, &QTimer::timeout, this, [this] {
+        if (preparation_ && !(preparationDetailSource_ &&
+                              preparationDetailSource_->triangles == preparation_->triangles))
+            startInteractionDetail(preparation_, true);
+    });
 }
 
 ViewportWidget::~ViewportWidget() {
@@ -57,6 +65,7 @@ void ViewportWidget::setMesh(std::shared_ptr<const TriangleMesh> mesh, int fdiTo
     scanDetail_.reset();
     preparationDetail_.reset();
     preparationDetailSource_.reset();
+    preparationDetailTimer_->stop();
     startInteractionDetail(mesh_, false);
     marginLine_.clear();
     cutScan_.reset();
@@ -212,7 +221,7 @@ void ViewportWidget::setPreparation(std::shared_ptr<const TriangleMesh> preparat
                           preparationDetailSource_->triangles == preparation_->triangles)) {
         preparationDetail_.reset();
         preparationDetailSource_.reset();
-        startInteractionDetail(preparation_, true);
+        preparationDetailTimer_->start();
     }
     if (renderer_ && (preparation_ || wasShown)) uploadMesh();
     if (contactTrack_ && !toolPath_.passes.empty()) updateToolPath();

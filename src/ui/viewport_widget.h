@@ -199,6 +199,8 @@ class ViewportWidget : public QOpenGLWidget {
 
     /// How long after the last movement the full mesh with multisampling returns, ms.
     static constexpr int kRestMs = 150;
+    /// How long a preparation is shown unchanged before its interaction copy is begun, ms.
+    static constexpr int kPreparationDetailDelayMs = 400;
     /// The view moves (a margin point dragged, the depth slider sliding; the viewport's own
     /// gestures call it too): frames draw the interaction level of detail until kRestMs pass
     /// without another call.
@@ -327,6 +329,10 @@ class ViewportWidget : public QOpenGLWidget {
     std::shared_ptr<const InteractionDetail> preparationDetail_;
     std::shared_ptr<const TriangleMesh> preparationDetailSource_;  ///< what it was made from
     std::shared_ptr<std::atomic<bool>> cancelDetails_;  ///< set: the copies being made are stale
+    /// A preparation's copy is begun once it has been shown unchanged for a moment: a cut
+    /// preview scrubbed or played, or the report's maps, show a new mesh at every step, and each
+    /// would begin a simplification of its own (docs/method.md §52).
+    QTimer* preparationDetailTimer_ = nullptr;
 };
 
 }  // namespace vp
