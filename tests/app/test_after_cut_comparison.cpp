@@ -8,6 +8,7 @@
 // file and the saved fit, and a changed file or another plan is named.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -43,7 +44,10 @@ class AfterCutComparisonTest : public ::testing::Test {
         CutSimulationOptions coarse;
         coarse.resolutionMm = 0.05;
         simulation_ = new CutSimulationResult(simulatePlan(*plan_, scan, coarse));
-        dir_ = new fs::path(fs::path(testing::TempDir()) / "vp_after_cut_comparison");
+        // A folder of this process's own: ctest runs each test of the suite as a process of
+        // its own, side by side, and each suite's teardown removes its folder.
+        dir_ = new fs::path(fs::path(testing::TempDir()) /
+                            ("vp_after_cut_comparison_" + std::to_string(getpid())));
         fs::remove_all(*dir_);
         fs::create_directories(*dir_);
         motion_ = new RigidTransform(randomMotion(70.0, 5));
