@@ -10,6 +10,7 @@
 // the measurement. Without a display every test is skipped.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <QLabel>
 #include <QListWidget>
@@ -84,7 +85,9 @@ class VerifyWindowTest : public ::testing::Test {
         TriangleMesh scan = crownWithBumpAndDip(layer, p.marks);
         addNoise(scan, 0.003, 11);
         p.motion = randomMotion(35.0, 11);
-        p.dir = std::filesystem::path(testing::TempDir()) / "vp_verify_window";
+        // A folder of this process's own: ctest runs the suite's tests side by side.
+        p.dir = std::filesystem::path(testing::TempDir()) /
+                ("vp_verify_window_" + std::to_string(getpid()));
         std::filesystem::remove_all(p.dir);
         std::filesystem::create_directories(p.dir);
         p.afterScan = QString::fromStdString((p.dir / "cut_tooth.stl").string());
