@@ -11,8 +11,6 @@
 //
 //   compare_bench [--voxel MM] [--starts DEG,DEG,...] [--runs N]
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
@@ -24,6 +22,7 @@
 #include <vector>
 
 #include "after_cut_scans.h"
+#include "bench_timer.h"
 #include "compare_peers.h"
 #include "design/vertex_normals.h"
 #include "verify/after_cut_deviation.h"
@@ -36,20 +35,7 @@ using namespace vp;
 using namespace vp::test;
 using Clock = std::chrono::steady_clock;
 
-double cpuSeconds() {
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
-           1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
-// Wall and CPU seconds since a start.
-struct Timer {
-    Clock::time_point wall = Clock::now();
-    double cpu = cpuSeconds();
-    double wallS() const { return std::chrono::duration<double>(Clock::now() - wall).count(); }
-    double cpuS() const { return cpuSeconds() - cpu; }
-};
+using vp::bench::Timer;
 
 struct Seconds {
     double wall = 0.0, cpu = 0.0;

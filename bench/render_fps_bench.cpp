@@ -11,8 +11,6 @@
 // Each figure is the median of three batches. Wall time depends on what else the machine
 // runs; CPU time (all threads of the process, llvmpipe's included) is the work a frame costs.
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -22,6 +20,7 @@
 #include <vector>
 
 #include "bench_data.h"
+#include "bench_timer.h"
 #include "mesh/mesh_io.h"
 #include "mesh/tooth_frame.h"
 #include "render/interaction_detail.h"
@@ -33,11 +32,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double cpuSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
+using vp::bench::cpuSeconds;
 
 struct Cost {
     double wallMs = 0.0;

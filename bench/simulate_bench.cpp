@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "bench_data.h"
+#include "bench_timer.h"
 #include "design/margin_points.h"
 #include "design/segmentation.h"
 #include "design/tooth_surface.h"
@@ -44,20 +45,7 @@ double since(Clock::time_point t) {
     return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-double cpuSeconds() {
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec +
-           1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
-}
-
-// Wall and CPU seconds since a start.
-struct Timer {
-    Clock::time_point wall = Clock::now();
-    double cpu = cpuSeconds();
-    double wallS() const { return since(wall); }
-    double cpuS() const { return cpuSeconds() - cpu; }
-};
+using vp::bench::Timer;
 
 std::string wallCpu(const Timer& t) {
     std::ostringstream out;

@@ -15,8 +15,6 @@
 // scan, with the bundled scan's example margin, which fits both; 30 steps on a scan under
 // 100,000 faces, 10 on a larger one).
 
-#include <time.h>
-
 #include <QApplication>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
@@ -29,6 +27,7 @@
 #include <vector>
 
 #include "bench_data.h"
+#include "bench_timer.h"
 #include "design/preparation.h"
 #include "design/segmentation.h"
 #include "design/tooth_surface.h"
@@ -46,9 +45,7 @@ double ms(Clock::time_point since) {
 }
 
 double cpuMs() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+    return 1e3 * vp::bench::cpuSeconds();
 }
 
 double median(std::vector<double> v) {
